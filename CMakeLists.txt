@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.22)
+project(depict VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Expressive rendering and style acquisition")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DEPICT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DEPICT_BUILD_BENCH "Build the Google Benchmark programs" OFF)
+option(DEPICT_BUILD_VIEWER "Build the interactive GLFW viewer (depict-view)" ON)
+option(DEPICT_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(DEPICT_WERROR "Treat warnings as errors (on in CI)" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+# One place for warning flags (pbrt's pbrt_warnings).
+add_library(depict_warnings INTERFACE)
+target_compile_options(depict_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       $<$<BOOL:${DEPICT_WERROR}>:-Werror>)
+# GCC 12 reports -Wrestrict on ordinary std::string concatenation at -O2 (GCC bug 105651).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(depict_warnings INTERFACE -Wno-restrict)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(fmt REQUIRED)
+find_package(TBB REQUIRED)
+find_package(glm REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(assimp REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(GLFW IMPORTED_TARGET glfw3)
+
+include(EmbedShaders)
+
+add_subdirectory(src/depict)
+add_subdirectory(apps/depict)
+
+if(DEPICT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DEPICT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(DEPICT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

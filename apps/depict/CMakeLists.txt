@@ -1,0 +1,16 @@
+add_executable(depict_cli
+  main.cpp
+  cli.cpp
+  cmd_color.cpp
+  cmd_render.cpp
+  cmd_demo.cpp
+)
+set_target_properties(depict_cli PROPERTIES OUTPUT_NAME depict)
+target_link_libraries(depict_cli PRIVATE depict depict_warnings CLI11::CLI11)
+
+if(DEPICT_BUILD_VIEWER AND GLFW_FOUND)
+  add_executable(depict_view view.cpp)
+  set_target_properties(depict_view PROPERTIES OUTPUT_NAME depict-view)
+  target_link_libraries(depict_view PRIVATE depict depict_warnings CLI11::CLI11 PkgConfig::GLFW
+                        PkgConfig::EPOXY)
+endif()

@@ -1,0 +1,101 @@
+#include "cli.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "depict/core/error.h"
+#include "depict/core/file.h"
+#include "depict/core/log.h"
+
+namespace depict::cli {
+
+std::pair<int, int> parse_size(const std::string& s, const char* option) {
+    auto x = s.find_first_of("xX");
+    auto bad = [&] {
+        return InputError(std::string(option) + ": expected WIDTHxHEIGHT (1 to 16384 each), got '" +
+                          s + "'");
+    };
+    if (x == std::string::npos) throw bad();
+    try {
+        std::size_t a = 0, b = 0;
+        int w = std::stoi(s.substr(0, x), &a);
+        int h = std::stoi(s.substr(x + 1), &b);
+        if (a != x || b != s.size() - x - 1 || w < 1 || h < 1 || w > 16384 || h > 16384) throw bad();
+        return {w, h};
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception&) {
+        throw bad();
+    }
+}
+
+void add_common(CLI::App& sub, Common& common, bool with_seed) {
+    sub.add_flag("-q,--quiet", common.quiet, "Print nothing but errors");
+    sub.add_flag("-v,--verbose", common.verbose, "Print details of the work");
+    sub.add_flag("--json", common.json, "Print a machine-readable report on stdout");
+    if (with_seed) sub.add_option("--seed", common.seed, "Random seed (same seed, same bytes)");
+}
+
+void print_json(const nlohmann::json& report) { std::cout << report.dump(2) << std::endl; }
+
+std::string shell_quote(const std::string& s) {
+    bool plain = !s.empty();
+    for (char c : s)
+        plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || std::string("-_./:=,+#@%").find(c) != std::string::npos);
+    if (plain && s[0] != '#') return s;
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+std::string command_line(const std::vector<std::string>& args) {
+    std::string out = "depict";
+    for (const auto& a : args) out += " " + shell_quote(a);
+    return out;
+}
+
+int run(const std::vector<std::string>& args) {
+    CLI::App app("depict: expressive rendering and style acquisition", "depict");
+    app.require_subcommand(0, 1);
+    app.set_version_flag("--version", std::string("depict ") + DEPICT_VERSION);
+    app.footer("Run 'depict VERB --help' for the options of a verb.");
+    Common common;
+    std::vector<Verb> verbs = {add_color(app, common), add_render(app, common),
+                               add_demo(app, common)};
+
+    clear_protected_inputs();
+    try {
+        std::vector<std::string> reversed(args.rbegin(), args.rend());
+        app.parse(reversed);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "depict: error: %s\n", e.what());
+        std::fprintf(stderr, "Run 'depict --help' or 'depict VERB --help' for usage.\n");
+        return 2;
+    }
+    log::set_level(common.quiet ? log::Level::Quiet
+                                : common.verbose ? log::Level::Verbose : log::Level::Normal);
+    try {
+        for (auto& v : verbs)
+            if (v.sub->parsed()) return v.run();
+        std::cout << app.help();
+        return args.empty() ? 2 : 0;
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "depict: error: %s\n", e.what());
+        return 2;
+    } catch (const IoError& e) {
+        std::fprintf(stderr, "depict: error: %s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "depict: error: %s\n", e.what());
+        return 1;
+    }
+}
+
+}  // namespace depict::cli

@@ -1,0 +1,294 @@
+// depict demo -o DIR: the gallery. Every capability adds a section: an index.html with the
+// pictures and, under each, the exact command line that made it (the demo runs those very
+// command lines through the same parser as the shell would).
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "cli.h"
+#include "depict/color/difference.h"
+#include "depict/color/spaces.h"
+#include "depict/core/error.h"
+#include "depict/core/file.h"
+#include "depict/core/log.h"
+#include "depict/core/progress.h"
+
+namespace depict::cli {
+namespace fs = std::filesystem;
+namespace {
+
+struct DemoOptions {
+    std::string output = "out/gallery";
+    std::string size = "640x480";
+    std::string data;  // test-data cache
+};
+
+struct Item {
+    std::string title, image, command, note;
+};
+struct Section {
+    std::string id, title, intro;
+    std::vector<Item> items;
+    std::string html;  // extra content (tables)
+};
+
+std::string html_escape(const std::string& s) {
+    std::string o;
+    for (char c : s) {
+        switch (c) {
+            case '&': o += "&amp;"; break;
+            case '<': o += "&lt;"; break;
+            case '>': o += "&gt;"; break;
+            case '"': o += "&quot;"; break;
+            default: o += c;
+        }
+    }
+    return o;
+}
+
+fs::path default_data_dir(const std::string& given) {
+    if (!given.empty()) return given;
+    if (const char* e = std::getenv("DEPICT_TEST_DATA")) return e;
+    if (const char* h = std::getenv("HOME")) return fs::path(h) / ".cache/depict/test-data";
+    return {};
+}
+
+// The first of `candidates` that exists, or "".
+std::string first_existing(const std::vector<fs::path>& candidates) {
+    for (const auto& c : candidates)
+        if (!c.empty() && fs::is_regular_file(c)) return c.string();
+    return "";
+}
+
+const char* kWarmStyle = R"({
+  "name": "warm cel",
+  "description": "Four hard bands from a dark plum to cream; light from the upper left.",
+  "shading": "toon",
+  "background": "#faf7f0",
+  "toon": {
+    "ramp": ["#3d2645", "#8e4a5c", "#d98f6f", "#f6e3c6"],
+    "thresholds": [0.2, 0.5, 0.8]
+  },
+  "lights": [{"type": "directional", "direction": [-0.6, 0.7, 0.4], "space": "camera"}]
+}
+)";
+
+const char* kSoftStyle = R"({
+  "name": "soft two-tone",
+  "description": "Two tones with a smooth transition, a transparent background.",
+  "shading": "toon",
+  "background": "transparent",
+  "toon": {"ramp": ["#34506b", "#a9d3e8"], "smooth": 0.15},
+  "lights": [{"type": "directional", "direction": [0.3, 0.8, 0.6]}]
+}
+)";
+
+void write_text(const fs::path& p, const std::string& s) { write_file_atomic(p, s); }
+
+std::string page(const std::vector<Section>& sections, double seconds) {
+    std::string h = R"(<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>depict gallery</title>
+<style>
+body{font:15px/1.45 system-ui,sans-serif;margin:0;background:#f4f3ef;color:#222}
+header{background:#1f2433;color:#eee;padding:18px 32px}header h1{margin:0;font-size:24px}
+main{padding:8px 32px 40px}section{margin-top:28px}h2{border-bottom:2px solid #ccc;padding-bottom:4px}
+.grid{display:flex;flex-wrap:wrap;gap:18px}.card{background:#fff;border-radius:8px;padding:10px;
+box-shadow:0 1px 3px rgba(0,0,0,.15);width:340px}.card img{width:100%;border-radius:4px;
+background:repeating-conic-gradient(#ddd 0 25%,#fff 0 50%) 0 0/16px 16px}
+.card h3{font-size:15px;margin:8px 0 4px}code{display:block;font-size:12px;background:#f0f0f0;
+padding:6px;border-radius:4px;white-space:pre-wrap;word-break:break-all}
+table{border-collapse:collapse;background:#fff}td,th{border:1px solid #ddd;padding:4px 8px;
+font-size:13px;text-align:right}.sw{width:36px;height:22px;display:inline-block;border:1px solid #999;vertical-align:middle}
+nav a{color:#9cf;margin-right:14px}
+</style></head><body>
+<header><h1>depict gallery</h1><nav>)";
+    for (const auto& s : sections) h += "<a href=\"#" + s.id + "\">" + html_escape(s.title) + "</a>";
+    h += "</nav></header><main>\n";
+    for (const auto& s : sections) {
+        h += "<section id=\"" + s.id + "\"><h2>" + html_escape(s.title) + "</h2><p>" + s.intro + "</p>\n";
+        if (!s.items.empty()) {
+            h += "<div class=\"grid\">\n";
+            for (const auto& it : s.items) {
+                h += "<div class=\"card\"><a href=\"" + html_escape(it.image) + "\"><img src=\"" +
+                     html_escape(it.image) + "\" alt=\"" + html_escape(it.title) + "\"></a><h3>" +
+                     html_escape(it.title) + "</h3>";
+                if (!it.note.empty()) h += "<p>" + html_escape(it.note) + "</p>";
+                h += "<code>" + html_escape(it.command) + "</code></div>\n";
+            }
+            h += "</div>\n";
+        }
+        h += s.html + "</section>\n";
+    }
+    h += fmt::format("<p style=\"color:#777;margin-top:30px\">Made by depict {} in {:.1f} s.</p>", DEPICT_VERSION, seconds);
+    h += "</main></body></html>\n";
+    return h;
+}
+
+// Colour-difference table: Sharma, Wu & Dalal (2005) pairs and a few sRGB pairs, every metric.
+Section color_section() {
+    Section s{"color", "Colour differences",
+              "The same pairs under every metric depict implements. The first rows are pairs of "
+              "the CIEDE2000 test set of Sharma, Wu &amp; Dalal (2005); the command under the "
+              "table reproduces any cell.",
+              {},
+              ""};
+    struct Pair {
+        color::dvec3 a, b;
+    };
+    std::vector<Pair> pairs = {
+        {{50, 2.6772, -79.7751}, {50, 0, -82.7485}},   {{50, 0, 0}, {50, -1, 2}},
+        {{50, 2.5, 0}, {73, 25, -18}},                 {{60.2574, -34.0099, 36.2677}, {60.4626, -34.1751, 39.4387}},
+        {{22.7233, 20.0904, -46.694}, {23.0331, 14.973, -42.5619}},
+    };
+    for (auto [x, y] : {std::pair{"#ff0000", "#ee1111"}, {"#3060c0", "#3565c0"}, {"#808080", "#8a8a8a"},
+                        {"#ffd700", "#ffc700"}})
+        pairs.push_back({color::srgb_to_lab(color::parse_hex(x)), color::srgb_to_lab(color::parse_hex(y))});
+    std::string t = "<table><tr><th>colour 1 (L a b)</th><th></th><th>colour 2</th><th></th>";
+    const color::Metric metrics[] = {color::Metric::Cie76, color::Metric::Cie94, color::Metric::Ciede2000,
+                                     color::Metric::Din99, color::Metric::Din99o};
+    for (auto m : metrics) t += "<th>ΔE " + color::metric_name(m) + "</th>";
+    t += "</tr>\n";
+    for (const auto& p : pairs) {
+        auto lab = [](const color::dvec3& c) { return fmt::format("{:.4f} {:.4f} {:.4f}", c.x, c.y, c.z); };
+        t += "<tr><td>" + lab(p.a) + "</td><td><span class=\"sw\" style=\"background:" +
+             color::to_hex(color::lab_to_srgb(p.a)) + "\"></span></td><td>" + lab(p.b) +
+             "</td><td><span class=\"sw\" style=\"background:" + color::to_hex(color::lab_to_srgb(p.b)) +
+             "\"></span></td>";
+        for (auto m : metrics) t += fmt::format("<td>{:.4f}</td>", color::delta_e(m, p.a, p.b));
+        t += "</tr>\n";
+    }
+    t += "</table>\n<code>depict color delta --metric ciede2000 50 2.6772 -79.7751 50 0 -82.7485\n"
+         "depict color delta --metric din99o '#ff0000' '#ee1111'\n"
+         "depict color convert --from srgb --to lab '#3060c0'</code>\n";
+    s.html = t;
+    return s;
+}
+
+int run_demo(const DemoOptions& o, const Common& common) {
+    auto t0 = std::chrono::steady_clock::now();
+    parse_size(o.size);
+    fs::path dir(o.output);
+    std::error_code ec;
+    fs::create_directories(dir / "render", ec);
+    fs::create_directories(dir / "styles", ec);
+    if (ec || !fs::is_directory(dir / "render"))
+        throw InputError(o.output, 0, "cannot create the gallery folder: " + ec.message());
+
+    const fs::path data = default_data_dir(o.data);
+    std::string bunny = first_existing({data / "npm/bunny/index.js"});
+    std::string wuson = first_existing({"/usr/share/assimp/models/PLY/Wuson.ply",
+                                        data / "deb/usr/share/assimp/models/PLY/Wuson.ply"});
+    std::string engine = first_existing(
+        {"/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
+         data / "deb/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"});
+    if (bunny.empty()) log::warn("the npm bunny is missing (run scripts/test-data.sh); using a built-in torus");
+    if (wuson.empty()) log::warn("assimp-testmodels is missing; using a built-in sphere");
+    if (bunny.empty()) bunny = "builtin:torus";
+    if (wuson.empty()) wuson = "builtin:sphere";
+
+    fs::path warm = dir / "styles/warm.json", soft = dir / "styles/soft.json";
+    write_text(warm, kWarmStyle);
+    write_text(soft, kSoftStyle);
+
+    struct Job {
+        std::size_t section;
+        std::string title, image, note;
+        std::vector<std::string> args;
+    };
+    std::vector<Section> sections = {
+        {"toon", "Toon shading",
+         "Classic toon shading (thesis ch. 2.1): the tone n·l, computed per fragment, indexes a "
+         "1D toon texture. Lambert shading for comparison. Real models: the Stanford bunny (npm "
+         "<i>bunny</i>) and models from Debian's <i>assimp-testmodels</i>.",
+         {}, ""},
+        {"styles", "Style documents",
+         "A style is a JSON document: ramp colours, thresholds, smoothness, lights, background. "
+         "These two are written next to this page (styles/).",
+         {}, ""},
+        {"paths", "Camera paths",
+         "Frames along a camera path (here an orbit with a rising elevation); the light follows "
+         "the camera.",
+         {}, ""},
+    };
+    std::vector<Job> jobs;
+    auto out = [&](const std::string& name) { return (dir / "render" / name).string(); };
+    auto render_job = [&](std::size_t sec, const std::string& title, const std::string& mesh,
+                          const std::string& name, std::vector<std::string> extra, const std::string& note = "") {
+        std::vector<std::string> args = {"render", mesh, "-o", out(name), "--size", o.size};
+        args.insert(args.end(), extra.begin(), extra.end());
+        jobs.push_back({sec, title, "render/" + name, note, args});
+    };
+    render_job(0, "Bunny, toon", bunny, "bunny_toon.png", {"--style", "toon"});
+    render_job(0, "Bunny, Lambert", bunny, "bunny_lambert.png", {"--style", "lambert"});
+    render_job(0, "Wuson (PLY), toon", wuson, "wuson_toon.png", {"--style", "toon", "--view", "0.5,-0.3,-1"});
+    if (!engine.empty())
+        render_job(0, "2CylinderEngine (glTF binary, 33 objects), toon", engine, "engine_toon.png",
+                   {"--style", "toon", "--view", "-1,-0.6,-0.8"});
+    render_job(0, "Procedural terrain (200K triangles), toon", "builtin:terrain:317", "terrain_toon.png",
+               {"--style", "toon", "--view", "0,-0.8,-1"});
+    render_job(1, "Warm cel: four hard bands", bunny, "bunny_warm.png", {"--style", warm.string()});
+    render_job(1, "Soft two-tone, transparent background", wuson, "wuson_soft.png",
+               {"--style", soft.string(), "--view", "0.5,-0.3,-1"});
+    render_job(1, "Warm cel on a torus", "builtin:torus", "torus_warm.png",
+               {"--style", warm.string(), "--view", "0,-0.7,-1"});
+    const int orbit_frames = 4;
+    render_job(2, "Orbit, frame 0 of 4", bunny, "orbit.png",
+               {"--style", "toon", "--frames", std::to_string(orbit_frames), "--camera-path", "orbit:270,25"},
+               "One command writes orbit_0000.png … orbit_0003.png.");
+
+    Progress progress("demo", jobs.size());
+    const log::Level level = log::level();
+    for (const auto& j : jobs) {
+        std::vector<std::string> args = j.args;
+        args.push_back("--quiet");
+        int rc = run(args);
+        log::set_level(level);
+        if (rc != 0) throw InputError("demo step failed: " + command_line(j.args));
+        sections[j.section].items.push_back({j.title, j.image, command_line(j.args), j.note});
+        progress.advance();
+    }
+    progress.finish();
+    // The orbit job made several frames: show each.
+    {
+        auto& items = sections[2].items;
+        Item first = items.front();
+        items.clear();
+        for (int i = 0; i < orbit_frames; ++i)
+            items.push_back({fmt::format("Orbit, frame {} of {}", i, orbit_frames),
+                             fmt::format("render/orbit_{:04d}.png", i), first.command,
+                             i == 0 ? first.note : ""});
+    }
+    sections.push_back(color_section());
+
+    double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    fs::path index = dir / "index.html";
+    write_text(index, page(sections, secs));
+    if (common.json) {
+        nlohmann::json imgs = nlohmann::json::array();
+        for (const auto& s : sections)
+            for (const auto& it : s.items) imgs.push_back((dir / it.image).string());
+        print_json({{"verb", "demo"}, {"index", index.string()}, {"images", imgs}, {"seconds", secs}});
+    } else if (!common.quiet) {
+        std::printf("%s\n", fs::absolute(index).string().c_str());
+    }
+    return 0;
+}
+
+}  // namespace
+
+Verb add_demo(CLI::App& app, Common& common) {
+    auto o = std::make_shared<DemoOptions>();
+    CLI::App* sub = app.add_subcommand("demo", "Make the gallery: an HTML page of what depict does");
+    sub->add_option("-o,--output", o->output, "Gallery folder")->capture_default_str();
+    sub->add_option("--size", o->size, "Size of each rendering")->capture_default_str();
+    sub->add_option("--data", o->data,
+                    "Test-data cache (default $DEPICT_TEST_DATA or ~/.cache/depict/test-data)");
+    add_common(*sub, common);
+    return {sub, [o, &common]() { return run_demo(*o, common); }};
+}
+
+}  // namespace depict::cli

@@ -1,0 +1,149 @@
+// depict render MESH -o OUT.png: toon or Lambert renderings of a mesh, one frame or an
+// animation along a camera path.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+
+#include "cli.h"
+#include "depict/core/error.h"
+#include "depict/core/file.h"
+#include "depict/core/log.h"
+#include "depict/core/progress.h"
+#include "depict/gl/context.h"
+#include "depict/image/io.h"
+#include "depict/mesh/io.h"
+#include "depict/render/toon/toon_renderer.h"
+#include "depict/scene/camera_path.h"
+
+namespace depict::cli {
+namespace fs = std::filesystem;
+namespace {
+
+struct RenderOptions {
+    std::string mesh, output, style = "toon", size = "800x600", camera_path, view;
+    int frames = 1;
+    int samples = 0;
+    float fov = 35.0f;
+};
+
+std::string frame_path(const fs::path& out, int i, int n) {
+    if (n <= 1) return out.string();
+    fs::path p = out;
+    return (p.parent_path() / fmt::format("{}_{:04d}{}", p.stem().string(), i, p.extension().string()))
+        .string();
+}
+
+glm::vec3 parse_view(const std::string& s) {
+    glm::vec3 v;
+    if (std::sscanf(s.c_str(), "%f,%f,%f", &v.x, &v.y, &v.z) != 3 || !(glm::length(v) > 0.0f))
+        throw InputError("--view: expected X,Y,Z (a direction toward the model), got '" + s + "'");
+    return v;
+}
+
+int run_render(const RenderOptions& o, const Common& common) {
+    auto t0 = std::chrono::steady_clock::now();
+    fs::path out(o.output);
+    std::string ext = out.extension().string();
+    if (ext != ".png" && ext != ".PNG")
+        throw InputError(o.output, 0, "output must be a .png file");
+    if (o.frames < 1 || o.frames > 100000) throw InputError("--frames must be in [1, 100000]");
+    if (!(o.fov > 1.0f && o.fov < 170.0f)) throw InputError("--fov must be in (1, 170) degrees");
+    auto [width, height] = parse_size(o.size);
+    fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+    if (!fs::is_directory(dir))
+        throw InputError(o.output, 0, "output folder " + dir.string() + " does not exist");
+
+    // Validate every input before any GL work or output.
+    if (o.mesh.rfind("builtin:", 0) != 0) protect_input(o.mesh);
+    scene::Style style = scene::load_style(o.style);
+    if (!style.file.empty()) protect_input(style.file);
+    if (o.samples > 0) {
+        if (o.samples > 16 || (o.samples & (o.samples - 1)))
+            throw InputError("--samples must be 1, 2, 4, 8 or 16");
+        style.samples = o.samples;
+    }
+    render::ToonShading shading = render::toon_shading_from_style(style);
+    scene::CameraPath path = scene::CameraPath::parse(
+        o.camera_path.empty() && o.frames > 1 ? "orbit:360" : o.camera_path);
+    mesh::TriangleMesh m = mesh::load_mesh(o.mesh);
+    log::verbose("{}: {} vertices, {} triangles, {} objects", o.mesh, m.vertex_count(),
+                 m.triangle_count(), m.object_count());
+    for (int i = 0; i < o.frames; ++i) {
+        std::string p = frame_path(out, i, o.frames);
+        for (const auto& in : {o.mesh, style.file})
+            if (!in.empty() && fs::exists(in) && fs::exists(p) && fs::equivalent(in, p))
+                throw InputError(p, 0, "refusing to overwrite an input of this command");
+    }
+
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    scene::Camera base = o.view.empty()
+                             ? scene::frame_model(m, aspect, glm::vec3(-0.35f, -0.35f, -1.0f), o.fov)
+                             : scene::frame_model(m, aspect, parse_view(o.view), o.fov);
+    const float radius = m.bounding_radius();
+
+    gl::Context& ctx = gl::headless_context();
+    gl::MeshBuffer gpu(m);
+    render::ToonRenderer renderer;
+    Progress progress("render " + fs::path(o.mesh).filename().string(),
+                      static_cast<std::size_t>(o.frames));
+    nlohmann::json outputs = nlohmann::json::array();
+    for (int i = 0; i < o.frames; ++i) {
+        scene::Camera cam = path.at(base, scene::CameraPath::frame_time(i, o.frames), radius);
+        image::Image img = renderer.render(gpu, cam, style, shading, width, height);
+        std::string p = frame_path(out, i, o.frames);
+        image::write_png(p, img);
+        outputs.push_back(p);
+        progress.advance();
+    }
+    progress.finish();
+    double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (common.json) {
+        print_json({{"verb", "render"},
+                    {"mesh", o.mesh},
+                    {"vertices", m.vertex_count()},
+                    {"triangles", m.triangle_count()},
+                    {"objects", m.object_count()},
+                    {"style", o.style},
+                    {"shading", style.shading},
+                    {"size", {width, height}},
+                    {"frames", o.frames},
+                    {"outputs", outputs},
+                    {"gl_renderer", ctx.renderer()},
+                    {"gl_platform", ctx.platform()},
+                    {"seconds", secs}});
+    } else {
+        log::info("wrote {}{} ({} triangles, {:.2f} s)", outputs.front().get<std::string>(),
+                  o.frames > 1 ? fmt::format(" … {} frames", o.frames) : "", m.triangle_count(), secs);
+    }
+    return 0;
+}
+
+}  // namespace
+
+Verb add_render(CLI::App& app, Common& common) {
+    auto o = std::make_shared<RenderOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "render", "Render a mesh with toon or Lambert shading (headless OpenGL 4.5)");
+    sub->add_option("mesh", o->mesh,
+                    "Mesh file (OBJ, PLY, STL, OFF, glTF/GLB, FBX, DAE, … or the npm bunny's "
+                    "index.js), or builtin:sphere|torus|cube|terrain[:CELLS]")
+        ->required();
+    sub->add_option("-o,--output", o->output, "Output PNG (OUT_0000.png … when --frames > 1)")
+        ->required();
+    sub->add_option("--style", o->style, "toon, lambert, or a style JSON file")->capture_default_str();
+    sub->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    sub->add_option("--frames", o->frames, "Number of frames along the camera path")
+        ->capture_default_str();
+    sub->add_option("--camera-path", o->camera_path,
+                    "Camera motion: orbit:DEG[,ELEV] pan:DX,DY zoom:F dolly:F roll:DEG "
+                    "keyframes:FILE.json, joined with '+' (default orbit:360 for several frames)");
+    sub->add_option("--view", o->view, "Direction from the camera toward the model, X,Y,Z");
+    sub->add_option("--fov", o->fov, "Vertical field of view in degrees")->capture_default_str();
+    sub->add_option("--samples", o->samples, "Antialiasing samples (1, 2, 4, 8, 16; default from style)");
+    add_common(*sub, common);
+    return {sub, [o, &common]() { return run_render(*o, common); }};
+}
+
+}  // namespace depict::cli

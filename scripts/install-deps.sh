@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Install what depict needs to build, test and run its demo on Debian 12.
+# Idempotent: packages already present are skipped, and apt is not touched at all when nothing is
+# missing. Uses sudo when not root.
+set -euo pipefail
+
+PACKAGES=(
+  # toolchain
+  build-essential cmake pkg-config git
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # OpenGL 4.5 core, headless through EGL on Mesa (llvmpipe without a GPU), windowed through GLFW
+  libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgles-dev libglfw3-dev
+  # maths, meshes, images, drawings, documents, CLI
+  libglm-dev libeigen3-dev libassimp-dev libstb-dev libcairo2-dev libpugixml-dev
+  nlohmann-json3-dev libcli11-dev libfmt-dev libtbb-dev libboost-dev
+  # demo and test inputs: meshes in many formats
+  assimp-testmodels
+)
+# npm fetches the Stanford bunny package; a machine whose Node.js already ships npm keeps it
+# (Debian's npm conflicts with the nodejs packages that bundle their own).
+if ! command -v npm >/dev/null 2>&1; then
+  PACKAGES+=(npm)
+fi
+
+# Extras: --bench adds OpenCV (the peer the benchmarks compare against; bench/ only), --fuzz adds
+# clang with libFuzzer.
+for arg in "$@"; do
+  case "$arg" in
+    --bench) PACKAGES+=(libopencv-imgcodecs-dev libopencv-imgproc-dev libopencv-core-dev) ;;
+    --fuzz) PACKAGES+=(clang libclang-rt-dev) ;;
+    *) echo "install-deps: unknown option $arg (valid: --bench, --fuzz)" >&2; exit 2 ;;
+  esac
+done
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then
+  SUDO="sudo"
+fi
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

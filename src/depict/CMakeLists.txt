@@ -1,0 +1,44 @@
+# libdepict: one library, its modules in folders (DESIGN.md "Layout"). Dependencies point one
+# way: core <- color, image <- mesh <- scene <- gl <- render.
+depict_embed_shaders(DEPICT_EMBEDDED_SHADERS)
+
+add_library(depict
+  core/check.cpp
+  core/error.cpp
+  core/file.cpp
+  core/log.cpp
+  core/progress.cpp
+  color/spaces.cpp
+  color/difference.cpp
+  image/image.cpp
+  image/io.cpp
+  image/filter.cpp
+  mesh/mesh.cpp
+  mesh/io.cpp
+  mesh/procedural.cpp
+  scene/camera.cpp
+  scene/camera_path.cpp
+  scene/light.cpp
+  scene/style.cpp
+  gl/context.cpp
+  gl/shader_source.cpp
+  gl/program.cpp
+  gl/texture.cpp
+  gl/framebuffer.cpp
+  gl/mesh_buffer.cpp
+  render/toon/toon_ramp.cpp
+  render/toon/toon_renderer.cpp
+  ${DEPICT_EMBEDDED_SHADERS}
+)
+target_include_directories(depict PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(depict PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL
+                           DEPICT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(depict
+  PUBLIC fmt::fmt TBB::tbb glm::glm Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE depict_warnings assimp::assimp PkgConfig::EPOXY PkgConfig::EGL PkgConfig::STB
+          Threads::Threads)
+if(GLFW_FOUND)
+  target_link_libraries(depict PRIVATE PkgConfig::GLFW)
+  target_compile_definitions(depict PRIVATE DEPICT_HAVE_GLFW=1)
+endif()
+set_target_properties(depict PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,149 @@
+#include "depict/color/difference.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <numbers>
+
+#include "depict/core/error.h"
+
+namespace depict::color {
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+double pow7(double x) {
+    double x2 = x * x;
+    return x2 * x2 * x2 * x;
+}
+constexpr double k25pow7 = 6103515625.0;  // 25^7
+}  // namespace
+
+double delta_e76(const dvec3& lab1, const dvec3& lab2) {
+    dvec3 d = lab1 - lab2;
+    return std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+}
+
+double delta_e94(const dvec3& lab1, const dvec3& lab2, Cie94Application app) {
+    const bool textiles = app == Cie94Application::Textiles;
+    const double kL = textiles ? 2.0 : 1.0, K1 = textiles ? 0.048 : 0.045,
+                 K2 = textiles ? 0.014 : 0.015;
+    double C1 = std::hypot(lab1.y, lab1.z), C2 = std::hypot(lab2.y, lab2.z);
+    double dL = lab1.x - lab2.x, dC = C1 - C2;
+    double da = lab1.y - lab2.y, db = lab1.z - lab2.z;
+    double dH2 = std::max(0.0, da * da + db * db - dC * dC);
+    double SC = 1.0 + K1 * C1, SH = 1.0 + K2 * C1;
+    double tL = dL / kL, tC = dC / SC;
+    return std::sqrt(tL * tL + tC * tC + dH2 / (SH * SH));
+}
+
+Ciede2000Terms ciede2000_terms(const dvec3& lab1, const dvec3& lab2, double kL, double kC,
+                               double kH) {
+    Ciede2000Terms t;
+    const double L1 = lab1.x, a1 = lab1.y, b1 = lab1.z;
+    const double L2 = lab2.x, a2 = lab2.y, b2 = lab2.z;
+    // Step 1: C′, h′
+    double Cbar = 0.5 * (std::hypot(a1, b1) + std::hypot(a2, b2));
+    double c7 = pow7(Cbar);
+    t.G = 0.5 * (1.0 - std::sqrt(c7 / (c7 + k25pow7)));
+    t.a1p = (1.0 + t.G) * a1;
+    t.a2p = (1.0 + t.G) * a2;
+    t.C1p = std::hypot(t.a1p, b1);
+    t.C2p = std::hypot(t.a2p, b2);
+    auto hue = [](double b, double ap) {
+        if (b == 0.0 && ap == 0.0) return 0.0;
+        double h = std::atan2(b, ap) / kDeg;
+        return h < 0 ? h + 360.0 : h;
+    };
+    t.h1p = hue(b1, t.a1p);
+    t.h2p = hue(b2, t.a2p);
+    // Step 2: ΔL′, ΔC′, ΔH′
+    t.dLp = L2 - L1;
+    t.dCp = t.C2p - t.C1p;
+    const double cprod = t.C1p * t.C2p;
+    if (cprod == 0.0) {
+        t.dhp = 0.0;
+    } else {
+        double d = t.h2p - t.h1p;
+        if (d > 180.0) d -= 360.0;
+        else if (d < -180.0) d += 360.0;
+        t.dhp = d;
+    }
+    t.dHp = 2.0 * std::sqrt(cprod) * std::sin(0.5 * t.dhp * kDeg);
+    // Step 3: the weighting functions
+    t.Lbar_p = 0.5 * (L1 + L2);
+    t.Cbar_p = 0.5 * (t.C1p + t.C2p);
+    double hsum = t.h1p + t.h2p;
+    if (cprod == 0.0) t.hbar_p = hsum;
+    else if (std::abs(t.h1p - t.h2p) <= 180.0) t.hbar_p = 0.5 * hsum;
+    else if (hsum < 360.0) t.hbar_p = 0.5 * (hsum + 360.0);
+    else t.hbar_p = 0.5 * (hsum - 360.0);
+    const double hb = t.hbar_p;
+    t.T = 1.0 - 0.17 * std::cos((hb - 30.0) * kDeg) + 0.24 * std::cos(2.0 * hb * kDeg) +
+          0.32 * std::cos((3.0 * hb + 6.0) * kDeg) - 0.20 * std::cos((4.0 * hb - 63.0) * kDeg);
+    double x = (hb - 275.0) / 25.0;
+    t.dtheta = 30.0 * std::exp(-x * x);
+    double cb7 = pow7(t.Cbar_p);
+    t.RC = 2.0 * std::sqrt(cb7 / (cb7 + k25pow7));
+    double l50 = (t.Lbar_p - 50.0) * (t.Lbar_p - 50.0);
+    t.SL = 1.0 + 0.015 * l50 / std::sqrt(20.0 + l50);
+    t.SC = 1.0 + 0.045 * t.Cbar_p;
+    t.SH = 1.0 + 0.015 * t.Cbar_p * t.T;
+    t.RT = -std::sin(2.0 * t.dtheta * kDeg) * t.RC;
+    double tl = t.dLp / (kL * t.SL), tc = t.dCp / (kC * t.SC), th = t.dHp / (kH * t.SH);
+    t.dE = std::sqrt(tl * tl + tc * tc + th * th + t.RT * tc * th);
+    return t;
+}
+
+double delta_e2000(const dvec3& lab1, const dvec3& lab2, double kL, double kC, double kH) {
+    return ciede2000_terms(lab1, lab2, kL, kC, kH).dE;
+}
+
+double delta_e99(const dvec3& lab1, const dvec3& lab2, Din99Variant v, double kE, double kCH) {
+    return delta_e76(lab_to_din99(lab1, v, kE, kCH), lab_to_din99(lab2, v, kE, kCH));
+}
+
+namespace {
+struct MetricName {
+    Metric metric;
+    const char* name;
+};
+constexpr MetricName kMetricNames[] = {
+    {Metric::Cie76, "cie76"},   {Metric::Cie94, "cie94"},   {Metric::Ciede2000, "ciede2000"},
+    {Metric::Din99, "din99"},   {Metric::Din99b, "din99b"}, {Metric::Din99c, "din99c"},
+    {Metric::Din99d, "din99d"}, {Metric::Din99o, "din99o"},
+};
+}  // namespace
+
+Metric parse_metric(std::string_view name) {
+    std::string lower(name);
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    if (lower == "de2000" || lower == "cie2000") lower = "ciede2000";
+    for (const auto& m : kMetricNames)
+        if (lower == m.name) return m.metric;
+    std::string valid;
+    for (const auto& m : kMetricNames) valid += std::string(valid.empty() ? "" : ", ") + m.name;
+    throw InputError("unknown colour-difference metric '" + std::string(name) +
+                     "' (valid: " + valid + ")");
+}
+
+std::string metric_name(Metric m) {
+    for (const auto& n : kMetricNames)
+        if (n.metric == m) return n.name;
+    return "?";
+}
+
+double delta_e(Metric m, const dvec3& lab1, const dvec3& lab2) {
+    switch (m) {
+        case Metric::Cie76: return delta_e76(lab1, lab2);
+        case Metric::Cie94: return delta_e94(lab1, lab2);
+        case Metric::Ciede2000: return delta_e2000(lab1, lab2);
+        case Metric::Din99: return delta_e99(lab1, lab2, Din99Variant::Din99);
+        case Metric::Din99b: return delta_e99(lab1, lab2, Din99Variant::Din99b);
+        case Metric::Din99c: return delta_e99(lab1, lab2, Din99Variant::Din99c);
+        case Metric::Din99d: return delta_e99(lab1, lab2, Din99Variant::Din99d);
+        case Metric::Din99o: return delta_e99(lab1, lab2, Din99Variant::Din99o);
+    }
+    return 0;
+}
+
+}  // namespace depict::color

@@ -1,0 +1,34 @@
+#pragma once
+//! \file Image files: PNG and JPEG in (8 or 16 bits, grey, grey+alpha, RGB, RGBA, through
+//! stb_image), PNG out (8-bit sRGB RGBA). Pixels are converted between sRGB and linear light.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "depict/image/image.h"
+
+namespace depict::image {
+
+//! \brief Largest image accepted, in pixels (a guard against decompression bombs).
+constexpr long long kMaxPixels = 1LL << 26;
+//! \brief Largest width or height accepted.
+constexpr int kMaxDimension = 32768;
+
+//! \brief Read a PNG or JPEG file. \throw InputError for a missing, corrupt, truncated,
+//! unsupported or oversized file, naming it.
+Image read_image(const std::filesystem::path& path);
+//! \brief Decode PNG or JPEG bytes; `name` is used in error messages.
+Image decode_image(std::string_view bytes, const std::string& name);
+
+//! \brief Encode as an 8-bit sRGB RGBA PNG (deterministic bytes for the same image).
+std::string encode_png(const Image& img);
+//! \brief Write a PNG atomically (core/file.h). \throw InputError / IoError.
+void write_png(const std::filesystem::path& path, const Image& img);
+
+//! \brief Linear [0, 1] → 8-bit sRGB code, correctly rounded.
+unsigned char linear_to_srgb8(float v);
+//! \brief 8-bit sRGB code → linear light.
+float srgb8_to_linear(unsigned char v);
+
+}  // namespace depict::image

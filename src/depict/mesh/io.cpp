@@ -1,0 +1,163 @@
+#include "depict/mesh/io.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <functional>
+
+#include "depict/core/error.h"
+#include "depict/core/file.h"
+#include "depict/core/log.h"
+#include "depict/mesh/procedural.h"
+
+namespace depict::mesh {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Line number of byte offset `pos` in `text`, for error messages.
+int line_of(const std::string& text, std::size_t pos) {
+    pos = std::min(pos, text.size());
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+}
+
+TriangleMesh finish(TriangleMesh m, const std::string& name) {
+    validate(m, name);
+    std::size_t dropped = weld(m);
+    if (dropped > 0) log::verbose("{}: dropped {} degenerate triangles", name, dropped);
+    validate(m, name);
+    compute_vertex_normals(m);
+    return m;
+}
+
+TriangleMesh load_with_assimp(const fs::path& path, const std::string& bytes) {
+    const std::string name = path.string();
+    Assimp::Importer importer;
+    // Points and lines are removed: depict renders surfaces.
+    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    std::string ext = path.extension().string();
+    if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
+    const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType |
+                           aiProcess_ValidateDataStructure | aiProcess_FindDegenerates;
+    const aiScene* scene =
+        importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, ext.c_str());
+    if (!scene) {
+        std::string why = importer.GetErrorString();
+        if (why.empty()) why = "unknown reason";
+        throw InputError(name, 0, "not a readable mesh: " + why);
+    }
+    if (!scene->mRootNode || scene->mNumMeshes == 0)
+        throw InputError(name, 0, "empty mesh: the file holds no triangle geometry");
+
+    TriangleMesh out;
+    std::function<void(const aiNode*, const aiMatrix4x4&)> visit = [&](const aiNode* node,
+                                                                       const aiMatrix4x4& parent) {
+        aiMatrix4x4 xf = parent * node->mTransformation;
+        for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+            const aiMesh* m = scene->mMeshes[node->mMeshes[i]];
+            if (!(m->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+            auto obj = static_cast<std::uint32_t>(out.object_names.size());
+            std::string oname = node->mName.length > 0 ? node->mName.C_Str() : "";
+            if (m->mName.length > 0) oname += (oname.empty() ? "" : "/") + std::string(m->mName.C_Str());
+            out.object_names.push_back(oname.empty() ? "object" + std::to_string(obj) : oname);
+            auto base = static_cast<std::uint32_t>(out.positions.size());
+            for (unsigned v = 0; v < m->mNumVertices; ++v) {
+                aiVector3D p = xf * m->mVertices[v];
+                out.positions.emplace_back(p.x, p.y, p.z);
+                out.vertex_object.push_back(obj);
+            }
+            for (unsigned f = 0; f < m->mNumFaces; ++f) {
+                const aiFace& face = m->mFaces[f];
+                if (face.mNumIndices != 3) continue;
+                out.triangles.emplace_back(base + face.mIndices[0], base + face.mIndices[1],
+                                           base + face.mIndices[2]);
+            }
+        }
+        for (unsigned c = 0; c < node->mNumChildren; ++c) visit(node->mChildren[c], xf);
+    };
+    visit(scene->mRootNode, aiMatrix4x4());
+    return finish(std::move(out), name);
+}
+
+bool looks_like_positions_cells(const std::string& text) {
+    return text.find("positions") != std::string::npos && text.find("cells") != std::string::npos &&
+           (text.find("exports") != std::string::npos || text.find('{') < 16);
+}
+
+}  // namespace
+
+TriangleMesh parse_positions_cells(const std::string& text, const std::string& name) {
+    // Either JSON {"positions": [...], "cells": [...]} or the CommonJS module the npm package
+    // ships: exports.positions=[...]; exports.cells=[...] (each array is JSON).
+    nlohmann::json positions, cells;
+    auto parse_array = [&](const char* key) {
+        std::size_t at = text.find(std::string("exports.") + key);
+        if (at == std::string::npos) at = text.find(std::string("\"") + key + "\"");
+        if (at == std::string::npos)
+            throw InputError(name, 0, std::string("no '") + key + "' array");
+        std::size_t open = text.find('[', at);
+        if (open == std::string::npos)
+            throw InputError(name, line_of(text, at), std::string("'") + key + "' is not an array");
+        int depth = 0;
+        std::size_t close = open;
+        for (; close < text.size(); ++close) {
+            if (text[close] == '[') ++depth;
+            else if (text[close] == ']' && --depth == 0) break;
+        }
+        if (close >= text.size())
+            throw InputError(name, line_of(text, open), std::string("unterminated '") + key + "' array");
+        try {
+            return nlohmann::json::parse(text.begin() + static_cast<long>(open),
+                                         text.begin() + static_cast<long>(close) + 1);
+        } catch (const nlohmann::json::parse_error& e) {
+            throw InputError(name, line_of(text, open + e.byte), std::string("bad '") + key +
+                                                                     "' array: " + e.what());
+        }
+    };
+    positions = parse_array("positions");
+    cells = parse_array("cells");
+    TriangleMesh m;
+    m.object_names = {fs::path(name).stem().string()};
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        const auto& p = positions[i];
+        if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
+            !p[2].is_number())
+            throw InputError(name, 0, "positions[" + std::to_string(i) + "] is not 3 numbers");
+        m.positions.emplace_back(p[0].get<float>(), p[1].get<float>(), p[2].get<float>());
+        m.vertex_object.push_back(0);
+    }
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+        const auto& c = cells[i];
+        if (!c.is_array() || c.size() < 3)
+            throw InputError(name, 0, "cells[" + std::to_string(i) + "] is not a polygon");
+        std::vector<std::uint32_t> idx;
+        for (const auto& v : c) {
+            if (!v.is_number_integer() || v.get<long long>() < 0 ||
+                v.get<long long>() >= static_cast<long long>(m.positions.size()))
+                throw InputError(name, 0, "cells[" + std::to_string(i) + "] has a bad vertex index");
+            idx.push_back(v.get<std::uint32_t>());
+        }
+        for (std::size_t k = 1; k + 1 < idx.size(); ++k) m.triangles.emplace_back(idx[0], idx[k], idx[k + 1]);
+    }
+    return finish(std::move(m), name);
+}
+
+TriangleMesh load_mesh(const std::string& spec) {
+    if (spec.rfind("builtin:", 0) == 0) return builtin_mesh(spec.substr(8));
+    fs::path path(spec);
+    std::string bytes = read_file(path);
+    if (bytes.empty()) throw InputError(spec, 0, "empty file (0 bytes), not a mesh");
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext == ".js" || ext == ".json" || (ext.empty() && looks_like_positions_cells(bytes)))
+        return parse_positions_cells(bytes, spec);
+    return load_with_assimp(path, bytes);
+}
+
+}  // namespace depict::mesh

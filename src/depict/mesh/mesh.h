@@ -1,0 +1,50 @@
+#pragma once
+//! \file TriangleMesh: welded positions, per-vertex normals, triangles, and the object each
+//! triangle belongs to (a file with several objects loads as one mesh with object ids).
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace depict::mesh {
+
+struct Bounds {
+    glm::vec3 min{0.0f}, max{0.0f};
+    glm::vec3 center() const { return 0.5f * (min + max); }
+    glm::vec3 extent() const { return max - min; }
+    float diagonal() const;
+};
+
+struct TriangleMesh {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;           //!< per vertex, unit length
+    std::vector<glm::uvec3> triangles;        //!< counter-clockwise seen from outside
+    std::vector<std::uint32_t> vertex_object; //!< object id of each vertex
+    std::vector<std::string> object_names;    //!< indexed by object id
+
+    std::size_t vertex_count() const { return positions.size(); }
+    std::size_t triangle_count() const { return triangles.size(); }
+    std::size_t object_count() const { return object_names.size(); }
+    Bounds bounds() const;
+    //! \brief Radius of the smallest sphere around bounds().center() holding every vertex.
+    float bounding_radius() const;
+};
+
+//! \brief Angle-weighted vertex normals (Thürmer & Wüthrich 1998): each triangle contributes
+//! its unit normal times the angle at the vertex, so normals do not depend on the tessellation.
+void compute_vertex_normals(TriangleMesh& mesh);
+
+//! \brief Merge vertices with identical positions within each object; drop triangles that
+//! become degenerate (repeated vertex or zero area). Returns the number of triangles dropped.
+std::size_t weld(TriangleMesh& mesh);
+
+//! \brief Check a mesh is usable: vertices finite, indices in range, at least one triangle with
+//! non-zero area. \throw InputError naming `source`.
+void validate(const TriangleMesh& mesh, const std::string& source);
+
+//! \brief Append `other` to `mesh`, giving its objects new ids after the existing ones.
+void append(TriangleMesh& mesh, const TriangleMesh& other);
+
+}  // namespace depict::mesh

@@ -1,0 +1,50 @@
+#pragma once
+//! \file The first renderer: Lambert and classic toon shading of a mesh, per fragment.
+
+#include <memory>
+
+#include "depict/gl/framebuffer.h"
+#include "depict/gl/mesh_buffer.h"
+#include "depict/gl/program.h"
+#include "depict/gl/texture.h"
+#include "depict/image/image.h"
+#include "depict/scene/camera.h"
+#include "depict/scene/style.h"
+
+namespace depict::render {
+
+//! \brief Parameters of the `toon` and `lambert` sections of a style document.
+struct ToonShading {
+    enum class Mode { Lambert, Toon } mode = Mode::Toon;
+    image::Image ramp;                       //!< 1D toon texture (N×1), linear RGBA
+    glm::vec4 base_color{0.8f, 0.8f, 0.8f, 1.0f};  //!< Lambert albedo, linear
+    float ambient = 0.1f;                    //!< Lambert ambient term in [0, 1]
+
+    //! \brief The default cel ramp: three bands of one hue.
+    static image::Image default_ramp();
+};
+
+//! \brief Read the shading parameters from a style: `shading`, and the sections
+//!   "toon":    {"ramp": [colours], "thresholds": [...], "smooth": 0, "texture": "file.png"}
+//!   "lambert": {"color": "#rrggbb", "ambient": 0.1}
+//! \throw InputError with the JSON path of a bad value.
+ToonShading toon_shading_from_style(const scene::Style& style);
+
+class ToonRenderer {
+public:
+    //! \brief Compile the program; a GL context must be current.
+    ToonRenderer();
+
+    //! \brief Render `mesh` seen by `cam` into a width×height image (linear RGBA).
+    image::Image render(const gl::MeshBuffer& mesh, const scene::Camera& cam,
+                        const scene::Style& style, const ToonShading& shading, int width,
+                        int height);
+
+private:
+    void ensure_targets(int width, int height, int samples);
+    gl::Program program_;
+    std::unique_ptr<gl::Framebuffer> msaa_, resolved_;
+    int samples_ = 0;
+};
+
+}  // namespace depict::render

@@ -1,0 +1,38 @@
+#pragma once
+//! \file Perspective camera: look-at, vertical field of view, near/far planes, and the focal
+//! axis (the viewing direction, along which the thesis measures depth z for detail maps).
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "depict/mesh/mesh.h"
+
+namespace depict::scene {
+
+struct Camera {
+    glm::vec3 eye{0.0f, 0.0f, 3.0f};
+    glm::vec3 target{0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float fov_y_deg = 35.0f;  //!< vertical field of view
+    float near_plane = 0.01f;
+    float far_plane = 100.0f;
+    float roll_deg = 0.0f;    //!< rotation about the focal axis
+
+    //! \brief Unit vector from the eye toward the target.
+    glm::vec3 focal_axis() const;
+    glm::mat4 view() const;
+    glm::mat4 projection(float aspect) const;
+    //! \brief Depth of a world point along the focal axis (positive in front of the eye).
+    float depth(const glm::vec3& p) const;
+};
+
+//! \brief A camera that frames the whole model: the bounding sphere fits the view with a
+//! margin, seen from `direction` (toward the model), and near/far hug the sphere.
+Camera frame_model(const mesh::TriangleMesh& mesh, float aspect,
+                   glm::vec3 direction = glm::vec3(-0.35f, -0.35f, -1.0f), float fov_y_deg = 35.0f,
+                   float margin = 1.08f);
+
+//! \brief Tighten near/far around a sphere (centre, radius) seen by `cam`.
+void fit_clip_planes(Camera& cam, const glm::vec3& center, float radius);
+
+}  // namespace depict::scene

@@ -1,0 +1,238 @@
+#include "depict/scene/style.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "depict/color/spaces.h"
+#include "depict/core/error.h"
+#include "depict/core/file.h"
+
+namespace depict::scene {
+using nlohmann::json;
+
+StyleReader::StyleReader(const json* j, std::string path, std::string file)
+    : j_(j), path_(std::move(path)), file_(std::move(file)) {}
+
+std::string StyleReader::path_of(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+}
+
+void StyleReader::fail(const std::string& path, const std::string& reason) const {
+    throw InputError(file_.empty() ? "style" : file_, 0, path + ": " + reason);
+}
+
+const json* StyleReader::get(const char* key) const {
+    if (!j_ || !j_->is_object()) return nullptr;
+    auto it = j_->find(key);
+    return it == j_->end() ? nullptr : &*it;
+}
+
+bool StyleReader::has(const char* key) const { return get(key) != nullptr; }
+
+double StyleReader::number(const char* key, double def, double lo, double hi) const {
+    const json* v = get(key);
+    if (!v) return def;
+    if (!v->is_number()) fail(path_of(key), "must be a number, got " + v->dump());
+    double x = v->get<double>();
+    if (!std::isfinite(x) || x < lo || x > hi) {
+        auto fmt = [](double d) {
+            std::string s = json(d).dump();
+            return s;
+        };
+        fail(path_of(key), "must be in [" + fmt(lo) + ", " + fmt(hi) + "], got " + v->dump());
+    }
+    return x;
+}
+
+int StyleReader::integer(const char* key, int def, int lo, int hi) const {
+    const json* v = get(key);
+    if (!v) return def;
+    if (!v->is_number_integer()) fail(path_of(key), "must be an integer, got " + v->dump());
+    long long x = v->get<long long>();
+    if (x < lo || x > hi)
+        fail(path_of(key), "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                               "], got " + v->dump());
+    return static_cast<int>(x);
+}
+
+bool StyleReader::boolean(const char* key, bool def) const {
+    const json* v = get(key);
+    if (!v) return def;
+    if (!v->is_boolean()) fail(path_of(key), "must be true or false, got " + v->dump());
+    return v->get<bool>();
+}
+
+std::string StyleReader::string(const char* key, const std::string& def) const {
+    const json* v = get(key);
+    if (!v) return def;
+    if (!v->is_string()) fail(path_of(key), "must be a string, got " + v->dump());
+    return v->get<std::string>();
+}
+
+std::string StyleReader::choice(const char* key, const std::string& def,
+                                std::initializer_list<const char*> allowed) const {
+    std::string s = string(key, def);
+    std::string list;
+    for (const char* a : allowed) {
+        if (s == a) return s;
+        list += std::string(list.empty() ? "" : ", ") + a;
+    }
+    fail(path_of(key), "must be one of " + list + ", got \"" + s + "\"");
+}
+
+glm::vec4 StyleReader::color_at(const json& v, const std::string& path) const {
+    if (v.is_string()) {
+        std::string s = v.get<std::string>();
+        if (s == "transparent") return glm::vec4(0.0f);
+        std::string hex = s;
+        float alpha = 1.0f;
+        if (!hex.empty() && hex[0] == '#' && hex.size() == 9) {
+            try {
+                alpha = static_cast<float>(std::stoi(hex.substr(7, 2), nullptr, 16)) / 255.0f;
+            } catch (const std::exception&) {
+                fail(path, "not a colour: \"" + s + "\"");
+            }
+            hex = hex.substr(0, 7);
+        }
+        try {
+            glm::dvec3 lin = color::srgb_to_linear(color::parse_hex(hex));
+            return glm::vec4(glm::vec3(lin), alpha);
+        } catch (const InputError&) {
+            fail(path, "not a colour: \"" + s + "\" (use #rrggbb, #rrggbbaa or [r, g, b])");
+        }
+    }
+    if (v.is_array() && (v.size() == 3 || v.size() == 4)) {
+        float c[4] = {0, 0, 0, 1};
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            if (!v[i].is_number() || !(v[i].get<double>() >= 0.0 && v[i].get<double>() <= 1.0))
+                fail(path + "[" + std::to_string(i) + "]", "must be a number in [0, 1]");
+            c[i] = v[i].get<float>();
+        }
+        glm::dvec3 lin = color::srgb_to_linear(glm::dvec3(c[0], c[1], c[2]));
+        return glm::vec4(glm::vec3(lin), c[3]);
+    }
+    fail(path, "not a colour: " + v.dump() + " (use \"#rrggbb\" or [r, g, b] in 0-1 sRGB)");
+}
+
+glm::vec4 StyleReader::color(const char* key, const glm::vec4& def) const {
+    const json* v = get(key);
+    return v ? color_at(*v, path_of(key)) : def;
+}
+
+glm::vec3 StyleReader::vec3(const char* key, const glm::vec3& def) const {
+    const json* v = get(key);
+    if (!v) return def;
+    if (!v->is_array() || v->size() != 3) fail(path_of(key), "must be [x, y, z], got " + v->dump());
+    glm::vec3 out;
+    for (int i = 0; i < 3; ++i) {
+        const json& c = (*v)[static_cast<std::size_t>(i)];
+        if (!c.is_number() || !std::isfinite(c.get<double>()))
+            fail(path_of(key) + "[" + std::to_string(i) + "]", "must be a finite number");
+        out[i] = c.get<float>();
+    }
+    return out;
+}
+
+StyleReader StyleReader::child(const char* key) const {
+    static const json empty = json::object();
+    const json* v = get(key);
+    if (!v) return StyleReader(&empty, path_of(key), file_);
+    if (!v->is_object()) fail(path_of(key), "must be an object, got " + v->dump());
+    return StyleReader(v, path_of(key), file_);
+}
+
+const json& StyleReader::array(const char* key) const {
+    static const json empty = json::array();
+    const json* v = get(key);
+    if (!v) return empty;
+    if (!v->is_array()) fail(path_of(key), "must be an array, got " + v->dump());
+    return *v;
+}
+
+void StyleReader::only_keys(std::initializer_list<const char*> allowed) const {
+    if (!j_ || !j_->is_object()) return;
+    for (auto it = j_->begin(); it != j_->end(); ++it) {
+        bool ok = std::any_of(allowed.begin(), allowed.end(),
+                              [&](const char* a) { return it.key() == a; });
+        if (!ok) {
+            std::string list;
+            for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+            fail(path_of(it.key()), "unknown key (valid here: " + list + ")");
+        }
+    }
+}
+
+std::filesystem::path StyleReader::resolve(const std::string& p) const {
+    std::filesystem::path path(p);
+    if (path.is_absolute() || file_.empty()) return path;
+    return std::filesystem::path(file_).parent_path() / path;
+}
+
+namespace {
+
+Light parse_light(const StyleReader& r) {
+    r.only_keys({"type", "direction", "position", "space", "color", "intensity"});
+    Light l;
+    std::string type = r.choice("type", "directional", {"directional", "point"});
+    l.type = type == "point" ? Light::Type::Point : Light::Type::Directional;
+    l.space = r.choice("space", "camera", {"camera", "world"}) == "world" ? Light::Space::World
+                                                                          : Light::Space::Camera;
+    if (l.type == Light::Type::Directional) {
+        l.vector = r.vec3("direction", l.vector);
+        if (!(glm::length(l.vector) > 0.0f)) r.fail(r.path_of("direction"), "must not be zero");
+    } else {
+        if (!r.has("position")) r.fail(r.path_of("position"), "a point light needs a position");
+        l.vector = r.vec3("position", glm::vec3(0.0f));
+    }
+    l.color = glm::vec3(r.color("color", glm::vec4(1.0f)));
+    l.intensity = static_cast<float>(r.number("intensity", 1.0, 0.0, 1000.0));
+    return l;
+}
+
+}  // namespace
+
+Style parse_style(const std::string& text, const std::string& file) {
+    Style s;
+    s.file = file;
+    try {
+        s.doc = json::parse(text);
+    } catch (const json::parse_error& e) {
+        std::size_t pos = std::min<std::size_t>(e.byte, text.size());
+        int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos > 0 ? pos - 1 : 0), '\n'));
+        std::string what = e.what();
+        auto cut = what.find("syntax error");
+        throw InputError(file, line, "malformed JSON: " + (cut == std::string::npos ? what : what.substr(cut)));
+    }
+    if (!s.doc.is_object()) throw InputError(file, 0, "a style document must be a JSON object");
+    StyleReader r = s.reader();
+    r.only_keys({"name", "description", "shading", "background", "lights", "samples", "toon",
+                 "lambert"});
+    s.shading = r.choice("shading", "toon", {"toon", "lambert"});
+    s.background = r.color("background", s.background);
+    s.samples = r.integer("samples", 4, 1, 16);
+    if (s.samples & (s.samples - 1)) r.fail("samples", "must be 1, 2, 4, 8 or 16");
+    if (r.has("lights")) {
+        const json& lights = r.array("lights");
+        if (lights.empty()) r.fail("lights", "needs at least one light");
+        s.lights.clear();
+        for (std::size_t i = 0; i < lights.size(); ++i) {
+            std::string p = "lights[" + std::to_string(i) + "]";
+            if (!lights[i].is_object()) r.fail(p, "must be an object");
+            s.lights.push_back(parse_light(StyleReader(&lights[i], p, file)));
+        }
+    }
+    return s;
+}
+
+Style load_style(const std::string& name_or_file) {
+    if (name_or_file == "toon" || name_or_file == "lambert") {
+        Style s = parse_style("{\"shading\": \"" + name_or_file + "\"}", "");
+        s.file.clear();
+        return s;
+    }
+    return parse_style(read_file(name_or_file, 1 << 24), name_or_file);
+}
+
+}  // namespace depict::scene
