@@ -128,12 +128,15 @@ int run_delta(const ColorOptions& o, const Common& common) {
         case color::Metric::Din99o: d = color::delta_e99(a, b, color::Din99Variant::Din99o, o.kE, o.kCH); break;
         default: d = color::delta_e(metric, a, b);
     }
-    nlohmann::json terms;
+    // In the order of Sharma, Wu & Dalal's table.
+    std::vector<std::pair<const char*, double>> named;
     if (metric == color::Metric::Ciede2000)
-        terms = {{"G", t.G},   {"a1'", t.a1p}, {"a2'", t.a2p}, {"C1'", t.C1p}, {"C2'", t.C2p},
-                 {"h1'", t.h1p}, {"h2'", t.h2p}, {"dL'", t.dLp}, {"dC'", t.dCp}, {"dH'", t.dHp},
-                 {"hbar'", t.hbar_p}, {"T", t.T}, {"SL", t.SL}, {"SC", t.SC}, {"SH", t.SH},
-                 {"RT", t.RT}};
+        named = {{"G", t.G},       {"a1'", t.a1p},   {"a2'", t.a2p},   {"C1'", t.C1p},
+                 {"C2'", t.C2p},   {"h1'", t.h1p},   {"h2'", t.h2p},   {"dL'", t.dLp},
+                 {"dC'", t.dCp},   {"dH'", t.dHp},   {"hbar'", t.hbar_p}, {"T", t.T},
+                 {"SL", t.SL},     {"SC", t.SC},     {"SH", t.SH},     {"RT", t.RT}};
+    nlohmann::json terms;
+    for (const auto& [k, v] : named) terms[k] = v;
     if (common.json) {
         nlohmann::json r = {{"metric", color::metric_name(metric)},
                             {"lab1", {a.x, a.y, a.z}},
@@ -144,9 +147,8 @@ int run_delta(const ColorOptions& o, const Common& common) {
         return 0;
     }
     std::cout << fmt::format("{}", d) << "\n";
-    if (o.terms && !terms.is_null())
-        for (auto it = terms.begin(); it != terms.end(); ++it)
-            std::cout << fmt::format("{} {}", it.key(), it.value().get<double>()) << "\n";
+    if (o.terms)
+        for (const auto& [k, v] : named) std::cout << fmt::format("{} {}", k, v) << "\n";
     return 0;
 }
 

@@ -55,10 +55,9 @@ int run_render(const RenderOptions& o, const Common& common) {
     if (!fs::is_directory(dir))
         throw InputError(o.output, 0, "output folder " + dir.string() + " does not exist");
 
-    // Validate every input before any GL work or output.
-    if (o.mesh.rfind("builtin:", 0) != 0) protect_input(o.mesh);
+    // Validate every input before any GL work or output. Every file read is protected from
+    // being overwritten (core/file.h).
     scene::Style style = scene::load_style(o.style);
-    if (!style.file.empty()) protect_input(style.file);
     if (o.samples > 0) {
         if (o.samples > 16 || (o.samples & (o.samples - 1)))
             throw InputError("--samples must be 1, 2, 4, 8 or 16");
@@ -70,12 +69,7 @@ int run_render(const RenderOptions& o, const Common& common) {
     mesh::TriangleMesh m = mesh::load_mesh(o.mesh);
     log::verbose("{}: {} vertices, {} triangles, {} objects", o.mesh, m.vertex_count(),
                  m.triangle_count(), m.object_count());
-    for (int i = 0; i < o.frames; ++i) {
-        std::string p = frame_path(out, i, o.frames);
-        for (const auto& in : {o.mesh, style.file})
-            if (!in.empty() && fs::exists(in) && fs::exists(p) && fs::equivalent(in, p))
-                throw InputError(p, 0, "refusing to overwrite an input of this command");
-    }
+    for (int i = 0; i < o.frames; ++i) check_not_input(frame_path(out, i, o.frames));
 
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
     scene::Camera base = o.view.empty()

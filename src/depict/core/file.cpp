@@ -31,6 +31,7 @@ std::string read_file(const fs::path& path, std::uintmax_t max_bytes) {
         throw InputError(path.string(), 0,
                          "file is " + std::to_string(size) + " bytes, over the limit of " +
                              std::to_string(max_bytes));
+    protect_input(path);
     std::string data;
     if (!ec) data.reserve(static_cast<std::size_t>(size));
     data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
@@ -48,17 +49,18 @@ void clear_protected_inputs() {
     g_inputs.clear();
 }
 
-void write_file_atomic(const fs::path& target, std::string_view data) {
-    {
-        std::lock_guard lock(g_inputs_mutex);
-        for (const auto& in : g_inputs) {
-            std::error_code ec;
-            bool same = fs::exists(target, ec) && fs::equivalent(in, target, ec) && !ec;
-            if (same || fs::weakly_canonical(in, ec) == fs::weakly_canonical(target, ec))
-                throw InputError(target.string(), 0,
-                                 "refusing to overwrite an input of this command");
-        }
+void check_not_input(const fs::path& target) {
+    std::lock_guard lock(g_inputs_mutex);
+    for (const auto& in : g_inputs) {
+        std::error_code ec;
+        bool same = fs::exists(target, ec) && fs::equivalent(in, target, ec) && !ec;
+        if (same || fs::weakly_canonical(in, ec) == fs::weakly_canonical(target, ec))
+            throw InputError(target.string(), 0, "refusing to overwrite an input of this command");
     }
+}
+
+void write_file_atomic(const fs::path& target, std::string_view data) {
+    check_not_input(target);
     fs::path dir = target.parent_path();
     if (dir.empty()) dir = ".";
     std::error_code ec;

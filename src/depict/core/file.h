@@ -12,8 +12,9 @@
 
 namespace depict {
 
-//! \brief Read a whole file. \throw InputError if it is missing or a directory, IoError if
-//! it cannot be read. Files over `max_bytes` are an InputError.
+//! \brief Read a whole file, and remember it as an input of this run (protect_input), so no
+//! output of the run can replace it. \throw InputError if it is missing or a directory,
+//! IoError if it cannot be read. Files over `max_bytes` are an InputError.
 std::string read_file(const std::filesystem::path& path,
                       std::uintmax_t max_bytes = std::uintmax_t{1} << 31);
 
@@ -21,6 +22,9 @@ std::string read_file(const std::filesystem::path& path,
 void protect_input(const std::filesystem::path& path);
 //! \brief Forget all protected inputs (tests, and each CLI invocation).
 void clear_protected_inputs();
+//! \brief \throw InputError if `target` is a protected input (checked before long work, so a
+//! command fails before writing anything).
+void check_not_input(const std::filesystem::path& target);
 
 //! \brief Write `data` to `target` through a temporary file and a rename.
 //! \throw InputError if target is a protected input or its folder does not exist;

@@ -35,17 +35,16 @@ TriangleMesh finish(TriangleMesh m, const std::string& name) {
     return m;
 }
 
-TriangleMesh load_with_assimp(const fs::path& path, const std::string& bytes) {
+// Through the file system, not from memory: glTF buffers, OBJ materials and other side files are
+// found next to the main file.
+TriangleMesh load_with_assimp(const fs::path& path) {
     const std::string name = path.string();
     Assimp::Importer importer;
     // Points and lines are removed: depict renders surfaces.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-    std::string ext = path.extension().string();
-    if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
     const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType |
                            aiProcess_ValidateDataStructure | aiProcess_FindDegenerates;
-    const aiScene* scene =
-        importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, ext.c_str());
+    const aiScene* scene = importer.ReadFile(path.string(), flags);
     if (!scene) {
         std::string why = importer.GetErrorString();
         if (why.empty()) why = "unknown reason";
@@ -150,14 +149,22 @@ TriangleMesh parse_positions_cells(const std::string& text, const std::string& n
 TriangleMesh load_mesh(const std::string& spec) {
     if (spec.rfind("builtin:", 0) == 0) return builtin_mesh(spec.substr(8));
     fs::path path(spec);
-    std::string bytes = read_file(path);
-    if (bytes.empty()) throw InputError(spec, 0, "empty file (0 bytes), not a mesh");
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext == ".js" || ext == ".json" || (ext.empty() && looks_like_positions_cells(bytes)))
-        return parse_positions_cells(bytes, spec);
-    return load_with_assimp(path, bytes);
+    std::error_code ec;
+    auto size = std::filesystem::file_size(path, ec);
+    if (ext == ".js" || ext == ".json" || ext.empty()) {
+        std::string bytes = read_file(path);
+        if (bytes.empty()) throw InputError(spec, 0, "empty file (0 bytes), not a mesh");
+        if (ext != "" || looks_like_positions_cells(bytes)) return parse_positions_cells(bytes, spec);
+    } else if (ec) {
+        read_file(path);  // throws the right error for a missing file or a folder
+    } else if (size == 0) {
+        throw InputError(spec, 0, "empty file (0 bytes), not a mesh");
+    }
+    protect_input(path);
+    return load_with_assimp(path);
 }
 
 }  // namespace depict::mesh

@@ -1,5 +1,6 @@
 #include "depict/scene/style.h"
 
+#include <fmt/format.h>
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -37,11 +38,7 @@ double StyleReader::number(const char* key, double def, double lo, double hi) co
     if (!v->is_number()) fail(path_of(key), "must be a number, got " + v->dump());
     double x = v->get<double>();
     if (!std::isfinite(x) || x < lo || x > hi) {
-        auto fmt = [](double d) {
-            std::string s = json(d).dump();
-            return s;
-        };
-        fail(path_of(key), "must be in [" + fmt(lo) + ", " + fmt(hi) + "], got " + v->dump());
+        fail(path_of(key), fmt::format("must be in [{}, {}], got {}", lo, hi, v->dump()));
     }
     return x;
 }

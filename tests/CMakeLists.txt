@@ -1,0 +1,54 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(depict_test_helpers STATIC helpers.cpp)
+target_link_libraries(depict_test_helpers PUBLIC depict GTest::gtest)
+target_compile_definitions(depict_test_helpers PRIVATE
+  DEPICT_CLI_PATH="$<TARGET_FILE:depict_cli>")
+target_include_directories(depict_test_helpers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Three runners, one per CTest label: unit tests (no label), tests that need an OpenGL context
+# (label gl, run on llvmpipe in CI), tests on real inputs from scripts/test-data.sh (label data).
+function(depict_test_runner name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE depict_test_helpers depict_warnings GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    DEPICT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DEPICT_CLI_PATH="$<TARGET_FILE:depict_cli>")
+  add_dependencies(${name} depict_cli)
+  if(label)
+    gtest_discover_tests(${name} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
+depict_test_runner(depict_tests ""
+  core/file_test.cpp
+  core/rng_test.cpp
+  core/progress_test.cpp
+  core/parallel_test.cpp
+  color/spaces_test.cpp
+  color/difference_test.cpp
+  image/io_test.cpp
+  image/filter_test.cpp
+  mesh/mesh_test.cpp
+  mesh/procedural_test.cpp
+  mesh/io_test.cpp
+  scene/camera_test.cpp
+  scene/camera_path_test.cpp
+  scene/style_test.cpp
+  gl/shader_source_test.cpp
+  cli/color_cli_test.cpp
+)
+depict_test_runner(depict_gl_tests "gl"
+  gl/context_test.cpp
+  gl/framebuffer_test.cpp
+  render/toon_test.cpp
+  cli/render_cli_test.cpp
+)
+depict_test_runner(depict_data_tests "data"
+  color/ciede2000_data_test.cpp
+  image/io_data_test.cpp
+  mesh/io_data_test.cpp
+)

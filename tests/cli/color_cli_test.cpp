@@ -1,0 +1,113 @@
+// End-to-end tests of `depict color` and the CLI's general behaviour (help, version, usage).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "helpers.h"
+
+namespace depict {
+namespace {
+using test::run_cli;
+
+std::vector<double> numbers(const std::string& s) {
+    std::istringstream in(s);
+    std::vector<double> v;
+    std::string tok;
+    while (in >> tok) {
+        try {
+            v.push_back(std::stod(tok));
+        } catch (...) {
+        }
+    }
+    return v;
+}
+
+TEST(CliColor, DeltaWithNegativePositionalsWithAndWithoutDashes) {
+    auto a = run_cli({"color", "delta", "--metric", "ciede2000", "50", "2.6772", "-79.7751", "50", "0", "-82.7485"});
+    ASSERT_EQ(a.code, 0) << a.err;
+    EXPECT_NEAR(std::stod(a.out), 2.0425, 1e-4);
+    auto b = run_cli({"color", "delta", "--metric", "ciede2000", "--", "50", "2.6772", "-79.7751", "50", "0", "-82.7485"});
+    ASSERT_EQ(b.code, 0) << b.err;
+    EXPECT_EQ(a.out, b.out);
+    // Full precision: enough digits to round-trip a double.
+    EXPECT_GT(a.out.size(), 15u);
+}
+
+TEST(CliColor, DeltaMetricsAndHexInputs) {
+    auto e76 = run_cli({"color", "delta", "--metric", "cie76", "50", "0", "0", "53", "4", "0"});
+    EXPECT_EQ(e76.out, "5\n");
+    auto hex = run_cli({"color", "delta", "--metric", "din99o", "#ff0000", "#ee1111"});
+    ASSERT_EQ(hex.code, 0) << hex.err;
+    EXPECT_GT(std::stod(hex.out), 0.0);
+    auto same = run_cli({"color", "delta", "#336699", "#336699"});
+    EXPECT_EQ(same.out, "0\n");
+    auto terms = run_cli({"color", "delta", "--terms", "50", "0", "0", "50", "-1", "2"});
+    EXPECT_NE(terms.out.find("hbar' 126.8697"), std::string::npos) << terms.out;
+    auto json = run_cli({"color", "delta", "--json", "50", "0", "0", "50", "-1", "2"});
+    EXPECT_NE(json.out.find("\"delta_e\""), std::string::npos);
+}
+
+TEST(CliColor, ConvertBetweenSpaces) {
+    auto white = run_cli({"color", "convert", "--from", "srgb", "--to", "lab", "#ffffff"});
+    ASSERT_EQ(white.code, 0) << white.err;
+    auto v = numbers(white.out);
+    ASSERT_EQ(v.size(), 3u);
+    EXPECT_NEAR(v[0], 100, 1e-9);
+    EXPECT_NEAR(v[1], 0, 1e-9);
+    auto back = run_cli({"color", "convert", "--from", "lab", "--to", "srgb", "53.23711559542933", "80.09011352310385", "67.20326351172214"});
+    EXPECT_NE(back.out.find("#ff0000"), std::string::npos) << back.out;
+    auto two = run_cli({"color", "convert", "--from", "srgb", "--to", "din99", "255", "0", "0", "#00ff00"});
+    EXPECT_EQ(numbers(two.out).size(), 6u);
+    auto lch = run_cli({"color", "convert", "--from", "lab", "--to", "lch", "50", "0", "-10"});
+    v = numbers(lch.out);
+    EXPECT_NEAR(v[2], 270, 1e-9);
+    auto gamut = run_cli({"color", "convert", "--from", "lab", "--to", "srgb", "50", "120", "0"});
+    EXPECT_EQ(gamut.code, 0);
+    EXPECT_NE(gamut.err.find("outside the sRGB gamut"), std::string::npos);
+}
+
+TEST(CliColor, BadInputsExitWithCode2AndAClearMessage) {
+    struct Case {
+        std::vector<std::string> args;
+        std::string message;
+    };
+    std::vector<Case> cases = {
+        {{"color", "convert", "--from", "hsv", "--to", "lab", "1", "2", "3"}, "unknown colour space 'hsv'"},
+        {{"color", "convert", "--from", "lab", "--to", "foo", "1", "2", "3"}, "unknown colour space 'foo'"},
+        {{"color", "convert", "--from", "lab", "--to", "xyz", "1", "2"}, "come in threes"},
+        {{"color", "convert", "--from", "lab", "--to", "xyz", "1", "two", "3"}, "'two' is neither"},
+        {{"color", "convert", "--from", "srgb", "--to", "lab", "#12345"}, "not a hex colour"},
+        {{"color", "delta", "--metric", "cmc", "50", "0", "0", "50", "0", "0"}, "unknown colour-difference metric"},
+        {{"color", "delta", "50", "0", "0"}, "exactly two colours"},
+        {{"color", "delta", "--kl", "0", "50", "0", "0", "50", "0", "0"}, "must be > 0"},
+        {{"color", "convert", "--to", "lab", "1", "2", "3"}, "--from"},
+        {{"color"}, "subcommand"},
+        {{"frobnicate"}, "frobnicate"},
+    };
+    for (const auto& c : cases) {
+        auto r = run_cli(c.args);
+        EXPECT_EQ(r.code, 2) << c.args.back() << ": " << r.err;
+        EXPECT_NE(r.err.find("depict: error: "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+        EXPECT_EQ(r.out, "");
+    }
+}
+
+TEST(Cli, HelpOnEveryVerbAndVersion) {
+    for (std::vector<std::string> args : {std::vector<std::string>{"--help"}, {"render", "--help"},
+                                          {"demo", "--help"}, {"color", "--help"},
+                                          {"color", "convert", "--help"}, {"color", "delta", "--help"}}) {
+        auto r = run_cli(args);
+        EXPECT_EQ(r.code, 0) << args.front();
+        EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
+    }
+    auto v = run_cli({"--version"});
+    EXPECT_EQ(v.code, 0);
+    EXPECT_EQ(v.out.rfind("depict ", 0), 0u);
+    auto none = run_cli({});
+    EXPECT_EQ(none.code, 2);
+}
+
+}  // namespace
+}  // namespace depict

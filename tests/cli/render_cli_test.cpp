@@ -1,0 +1,140 @@
+// End-to-end tests of `depict render` and `depict demo`, bad inputs included: each bad input
+// exits with code 2, names the problem, writes nothing and leaves its inputs untouched.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "depict/image/image.h"
+#include "depict/image/io.h"
+#include "helpers.h"
+
+namespace depict {
+namespace {
+namespace fs = std::filesystem;
+using test::run_cli;
+
+int count_files(const fs::path& dir) {
+    int n = 0;
+    for (const auto& e : fs::recursive_directory_iterator(dir)) n += e.is_regular_file();
+    return n;
+}
+
+TEST(CliRender, WritesAPngOfTheRequestedSize) {
+    test::TempDir dir;
+    auto r = run_cli({"render", "builtin:torus", "-o", (dir / "t.png").string(), "--size", "96x64", "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    image::Image img = image::read_image(dir / "t.png");
+    EXPECT_EQ(img.width(), 96);
+    EXPECT_EQ(img.height(), 64);
+    EXPECT_NE(r.out.find("\"triangles\": 9216"), std::string::npos) << r.out;
+    // The model is there: the centre column has pixels that are not background.
+    int fg = 0;
+    for (int y = 0; y < 64; ++y) fg += img.at(20, y) != glm::vec4(1.0f);
+    EXPECT_GT(fg, 3);
+}
+
+TEST(CliRender, FramesAlongACameraPathAreNumbered) {
+    test::TempDir dir;
+    auto r = run_cli({"render", "builtin:cube", "-o", (dir / "anim.png").string(), "--size", "40x30",
+                      "--frames", "3", "--camera-path", "orbit:90+dolly:0.8", "--style", "lambert"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (const char* f : {"anim_0000.png", "anim_0001.png", "anim_0002.png"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+    EXPECT_FALSE(fs::exists(dir / "anim.png"));
+    EXPECT_NE(test::read_text(dir / "anim_0000.png"), test::read_text(dir / "anim_0002.png"));
+}
+
+TEST(CliRender, SameCommandSameBytes) {
+    test::TempDir dir;
+    for (const char* f : {"a.png", "b.png"})
+        ASSERT_EQ(run_cli({"render", "builtin:sphere", "-o", (dir / f).string(), "--size", "64x48"}).code, 0);
+    EXPECT_EQ(test::read_text(dir / "a.png"), test::read_text(dir / "b.png"));
+}
+
+TEST(CliRender, StyleFileWithRampAndTexture) {
+    test::TempDir dir;
+    image::Image tex(4, 1);
+    tex.at(0, 0) = glm::vec4(0, 0, 0, 1);
+    tex.at(1, 0) = glm::vec4(1, 0, 0, 1);
+    tex.at(2, 0) = glm::vec4(0, 1, 0, 1);
+    tex.at(3, 0) = glm::vec4(0, 0, 1, 1);
+    image::write_png(dir / "ramp.png", tex);
+    test::write_text(dir / "tex.json", R"({"toon": {"texture": "ramp.png"}, "samples": 1})");
+    auto r = run_cli({"render", "builtin:sphere", "--style", (dir / "tex.json").string(), "-o",
+                      (dir / "out.png").string(), "--size", "64x48"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    test::write_text(dir / "ramp.json", R"({"toon": {"ramp": ["#000000", "#ffffff"], "smooth": 0.1}})");
+    EXPECT_EQ(run_cli({"render", "builtin:sphere", "--style", (dir / "ramp.json").string(), "-o",
+                       (dir / "out2.png").string(), "--size", "64x48"}).code, 0);
+}
+
+TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
+    test::TempDir dir;
+    test::write_text(dir / "notes.txt", "This is a shopping list, not a mesh.\n");
+    test::write_text(dir / "empty.obj", "");
+    test::write_text(dir / "nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+    test::write_text(dir / "malformed.json", "{\n  \"shading\": \"toon\"\n  \"samples\": 4\n}\n");
+    test::write_text(dir / "badvalue.json", "{\"lambert\": {\"ambient\": 7}}");
+    test::write_text(dir / "corrupt.png", std::string("\x89PNG\r\n\x1a\n", 8) + "garbage garbage garbage");
+    test::write_text(dir / "badtex.json", "{\"toon\": {\"texture\": \"corrupt.png\"}}");
+    image::write_png(dir / "precious.png", image::Image(2, 2, glm::vec4(0.5f)));
+    test::write_text(dir / "precious.json", "{\"toon\": {\"texture\": \"precious.png\"}}");
+    const std::string precious = test::read_text(dir / "precious.png");
+    const std::string out = (dir / "out.png").string();
+    struct Case {
+        std::vector<std::string> args;
+        std::string message;
+    };
+    std::vector<Case> cases = {
+        {{"render", (dir / "missing.obj").string(), "-o", out}, "missing.obj: no such file"},
+        {{"render", (dir / "notes.txt").string(), "-o", out}, "notes.txt: not a readable mesh"},
+        {{"render", (dir / "empty.obj").string(), "-o", out}, "empty.obj: empty file"},
+        {{"render", (dir / "nan.obj").string(), "-o", out}, "nan.obj"},
+        {{"render", "builtin:teapot", "-o", out}, "unknown built-in mesh"},
+        {{"render", "builtin:sphere", "-o", out, "--style", (dir / "malformed.json").string()}, "malformed.json:3: malformed JSON"},
+        {{"render", "builtin:sphere", "-o", out, "--style", (dir / "badvalue.json").string()}, "lambert.ambient: must be in [0, 1], got 7"},
+        {{"render", "builtin:sphere", "-o", out, "--style", (dir / "badtex.json").string()}, "toon.texture"},
+        {{"render", "builtin:sphere", "-o", out, "--style", "nonexistent"}, "nonexistent: no such file"},
+        {{"render", "builtin:sphere", "-o", out, "--size", "0x10"}, "--size"},
+        {{"render", "builtin:sphere", "-o", out, "--size", "big"}, "--size"},
+        {{"render", "builtin:sphere", "-o", (dir / "out.jpg").string()}, "must be a .png"},
+        {{"render", "builtin:sphere", "-o", (dir / "no/such/dir/out.png").string()}, "does not exist"},
+        {{"render", "builtin:sphere", "-o", out, "--camera-path", "spin:3", "--frames", "2"}, "unknown camera path move"},
+        {{"render", "builtin:sphere", "-o", out, "--frames", "0"}, "--frames"},
+        {{"render", "builtin:sphere", "-o", out, "--samples", "3"}, "--samples"},
+        {{"render", "builtin:sphere", "-o", (dir / "precious.png").string(), "--style", (dir / "precious.json").string()},
+         "refusing to overwrite an input"},
+        {{"render", "builtin:sphere"}, "--output"},
+    };
+    const int before = count_files(dir.path());
+    for (const auto& c : cases) {
+        auto r = run_cli(c.args);
+        EXPECT_EQ(r.code, 2) << c.message << ": " << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << "expected '" << c.message << "' in: " << r.err;
+        EXPECT_NE(r.err.find("depict: error: "), std::string::npos);
+    }
+    EXPECT_EQ(count_files(dir.path()), before) << "a failed command wrote a file";
+    EXPECT_EQ(test::read_text(dir / "precious.png"), precious);
+}
+
+TEST(CliDemo, WritesAGalleryWhoseImagesExist) {
+    test::TempDir dir;
+    auto r = run_cli({"demo", "-o", (dir / "g").string(), "--size", "160x120", "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::string html = test::read_text(dir / "g/index.html");
+    EXPECT_NE(html.find("Toon shading"), std::string::npos);
+    EXPECT_NE(html.find("Colour differences"), std::string::npos);
+    EXPECT_NE(html.find("depict render"), std::string::npos);
+    // Every image the page shows exists and decodes.
+    std::size_t pos = 0;
+    int images = 0;
+    while ((pos = html.find("<img src=\"", pos)) != std::string::npos) {
+        pos += 10;
+        std::string src = html.substr(pos, html.find('"', pos) - pos);
+        EXPECT_NO_THROW(image::read_image(dir / "g" / src)) << src;
+        ++images;
+    }
+    EXPECT_GE(images, 8);
+}
+
+}  // namespace
+}  // namespace depict

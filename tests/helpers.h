@@ -1,0 +1,64 @@
+#pragma once
+// Shared fixtures and factories for the depict tests.
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "depict/image/image.h"
+
+namespace depict::test {
+
+//! The test-data cache filled by scripts/test-data.sh ($DEPICT_TEST_DATA or
+//! ~/.cache/depict/test-data).
+std::filesystem::path test_data_dir();
+
+//! A file of the test data: the path under the cache, or under / for files of installed
+//! packages (e.g. "usr/share/assimp/models/PLY/Wuson.ply"). Returns "" when missing: tests then
+//! GTEST_SKIP, except under CI (CI=true) where missing data is a failure.
+std::filesystem::path data_file(const std::string& relative);
+
+#define DEPICT_REQUIRE_DATA(var, rel)                                                     \
+    const std::filesystem::path var = ::depict::test::data_file(rel);                     \
+    if (var.empty()) {                                                                    \
+        if (::depict::test::in_ci()) FAIL() << "test data missing under CI: " << (rel);   \
+        GTEST_SKIP() << "test data missing (run scripts/test-data.sh): " << (rel);        \
+    }
+
+bool in_ci();
+
+//! A fresh empty folder for one test, removed afterwards.
+class TempDir {
+public:
+    TempDir();
+    ~TempDir();
+    const std::filesystem::path& path() const { return path_; }
+    std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+private:
+    std::filesystem::path path_;
+};
+
+void write_text(const std::filesystem::path& p, const std::string& text);
+std::string read_text(const std::filesystem::path& p);
+
+//! A minimal PNG encoder written independently of stb (stored deflate blocks), so the reader
+//! can be tested on 16-bit and grey files that stb cannot write. `samples` holds
+//! width*height*channels values (8 or 16 bit).
+std::string encode_png_raw(int width, int height, int channels, int bits,
+                           const std::vector<std::uint16_t>& samples);
+
+struct CliResult {
+    int code = -1;
+    std::string out, err;
+};
+//! Run the depict binary with `args` (no shell interpretation of the arguments).
+CliResult run_cli(const std::vector<std::string>& args);
+
+//! Fraction of pixels whose largest channel difference exceeds `tol`.
+double fraction_different(const image::Image& a, const image::Image& b, float tol);
+
+}  // namespace depict::test

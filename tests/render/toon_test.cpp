@@ -1,0 +1,157 @@
+// The toon renderer checked against the analytic sphere: each pixel's normal and tone come
+// from a ray-sphere intersection, independent of the GPU.
+#include "depict/render/toon/toon_renderer.h"
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <optional>
+
+#include "depict/gl/context.h"
+#include "depict/image/io.h"
+#include "depict/mesh/procedural.h"
+#include "depict/render/toon/toon_ramp.h"
+#include "helpers.h"
+
+namespace depict::render {
+namespace {
+
+constexpr int W = 240, H = 180;
+
+struct SphereScene {
+    mesh::TriangleMesh mesh = mesh::make_sphere(1.0f, 96, 192);
+    scene::Camera cam;
+    float aspect = float(W) / float(H);
+    SphereScene() { cam = scene::frame_model(mesh, aspect, glm::vec3(0, 0, -1), 35.0f, 1.25f); }
+
+    // The view-space normal of the sphere under pixel (x, y), if the pixel centre hits it.
+    std::optional<glm::vec3> normal_at(int x, int y) const {
+        float t = std::tan(glm::radians(cam.fov_y_deg) / 2);
+        glm::vec3 dir = glm::normalize(glm::vec3(((x + 0.5f) / W * 2 - 1) * t * aspect,
+                                                 (1 - (y + 0.5f) / H * 2) * t, -1.0f));
+        glm::vec3 c(0, 0, -glm::length(cam.eye - cam.target));
+        float b = glm::dot(dir, c), disc = b * b - (glm::dot(c, c) - 1.0f);
+        if (disc < 0) return std::nullopt;
+        return glm::normalize(dir * (b - std::sqrt(disc)) - c);
+    }
+};
+
+scene::Style style_with(const std::string& shading, glm::vec3 light_dir) {
+    scene::Style s = scene::load_style(shading);
+    s.lights[0].vector = light_dir;
+    s.lights[0].space = scene::Light::Space::Camera;
+    s.background = glm::vec4(0.0f);
+    s.samples = 1;
+    return s;
+}
+
+TEST(ToonRenderer, LambertBrightestPixelFacesTheLight) {
+    gl::headless_context();
+    SphereScene sc;
+    const glm::vec3 L = glm::normalize(glm::vec3(-0.5f, 0.6f, 0.62f));
+    scene::Style style = style_with("lambert", L);
+    ToonShading shading = toon_shading_from_style(style);
+    gl::MeshBuffer gpu(sc.mesh);
+    ToonRenderer r;
+    image::Image img = r.render(gpu, sc.cam, style, shading, W, H);
+    int bx = 0, by = 0;
+    float best = -1;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+            if (img.at(x, y).g > best) best = img.at(x, y).g, bx = x, by = y;
+    auto n = sc.normal_at(bx, by);
+    ASSERT_TRUE(n);
+    EXPECT_GT(glm::dot(*n, L), 0.995f);
+    // Lambert everywhere: colour = albedo (ambient + n·l), within quantisation of normals.
+    int checked = 0;
+    for (int y = 0; y < H; y += 3)
+        for (int x = 0; x < W; x += 3) {
+            auto nn = sc.normal_at(x, y);
+            if (!nn || nn->z < 0.3f) continue;
+            float expect = shading.base_color.g * (shading.ambient + std::max(0.0f, glm::dot(*nn, L)));
+            ASSERT_NEAR(img.at(x, y).g, expect, 0.01f) << x << "," << y;
+            ++checked;
+        }
+    EXPECT_GT(checked, 500);
+}
+
+TEST(ToonRenderer, SilhouetteIsACircleOfTheProjectedRadius) {
+    gl::headless_context();
+    SphereScene sc;
+    scene::Style style = style_with("toon", glm::vec3(0, 0, 1));
+    style.samples = 8;
+    gl::MeshBuffer gpu(sc.mesh);
+    ToonRenderer r;
+    image::Image img = r.render(gpu, sc.cam, style, toon_shading_from_style(style), W, H);
+    double area = 0;
+    for (const auto& p : img.pixels()) area += p.a;
+    float d = glm::length(sc.cam.eye - sc.cam.target);
+    float radius_px = std::tan(std::asin(1.0f / d)) / std::tan(glm::radians(sc.cam.fov_y_deg) / 2) * H / 2;
+    EXPECT_NEAR(std::sqrt(area / M_PI), radius_px, 0.01 * radius_px);
+}
+
+TEST(ToonRenderer, BandsChangeWhereToneCrossesTheRampSteps) {
+    gl::headless_context();
+    SphereScene sc;
+    const glm::vec3 L = glm::normalize(glm::vec3(0.4f, 0.3f, 0.85f));
+    scene::Style style = style_with("toon", L);
+    ToonShading shading;
+    std::vector<glm::vec4> colors = {{0.1f, 0.0f, 0.0f, 1}, {0.0f, 0.5f, 0.0f, 1}, {0.0f, 0.0f, 0.9f, 1}};
+    const std::vector<float> thresholds = {0.35f, 0.7f};
+    shading.ramp = make_banded_ramp(colors, thresholds);
+    gl::MeshBuffer gpu(sc.mesh);
+    ToonRenderer r;
+    image::Image img = r.render(gpu, sc.cam, style, shading, W, H);
+    int checked = 0, wrong = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            auto n = sc.normal_at(x, y);
+            if (!n || n->z < 0.4f) continue;  // away from the silhouette (perspective: n·v < n.z)
+            float tone = std::clamp(glm::dot(*n, L), 0.0f, 1.0f);
+            if (std::abs(tone - thresholds[0]) < 0.02f || std::abs(tone - thresholds[1]) < 0.02f) continue;
+            int band = tone < thresholds[0] ? 0 : tone < thresholds[1] ? 1 : 2;
+            glm::vec4 p = img.at(x, y);
+            ++checked;
+            wrong += glm::length(glm::vec3(p) - glm::vec3(colors[static_cast<std::size_t>(band)])) > 0.02f;
+        }
+    EXPECT_GT(checked, 10000);
+    EXPECT_EQ(wrong, 0);
+}
+
+TEST(ToonRenderer, SameInputsSameBytes) {
+    gl::headless_context();
+    mesh::TriangleMesh m = mesh::make_torus();
+    scene::Style style = scene::load_style("toon");
+    scene::Camera cam = scene::frame_model(m, 4.0f / 3.0f);
+    gl::MeshBuffer gpu(m);
+    ToonRenderer r;
+    ToonShading sh = toon_shading_from_style(style);
+    std::string a = image::encode_png(r.render(gpu, cam, style, sh, 160, 120));
+    std::string b = image::encode_png(r.render(gpu, cam, style, sh, 160, 120));
+    EXPECT_EQ(a, b);
+}
+
+// Golden image made by the project (`make golden` sets DEPICT_UPDATE_GOLDEN=1), compared with a
+// tolerance: a few antialiased edge pixels may differ between drivers.
+TEST(GoldenToon, TorusMatchesTheGoldenImage) {
+    gl::headless_context();
+    mesh::TriangleMesh m = mesh::make_torus();
+    scene::Style style = scene::load_style("toon");
+    scene::Camera cam = scene::frame_model(m, 4.0f / 3.0f, glm::vec3(0, -0.7f, -1));
+    gl::MeshBuffer gpu(m);
+    ToonRenderer r;
+    image::Image img = r.render(gpu, cam, style, toon_shading_from_style(style), 200, 150);
+    const std::string golden = std::string(DEPICT_SOURCE_DIR) + "/tests/golden/torus_toon.png";
+    if (const char* u = std::getenv("DEPICT_UPDATE_GOLDEN"); u && std::string(u) == "1") {
+        image::write_png(golden, img);
+        GTEST_SKIP() << "golden image updated: " << golden;
+    }
+    image::Image ref = image::read_image(golden);
+    EXPECT_LT(test::fraction_different(img, ref, 0.02f), 0.01);
+}
+
+}  // namespace
+}  // namespace depict::render

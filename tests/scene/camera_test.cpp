@@ -1,0 +1,71 @@
+#include "depict/scene/camera.h"
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "depict/mesh/procedural.h"
+
+namespace depict::scene {
+namespace {
+
+TEST(Camera, FocalAxisAndDepth) {
+    Camera c;
+    c.eye = {0, 0, 5};
+    c.target = {0, 0, 0};
+    EXPECT_NEAR(glm::length(c.focal_axis() - glm::vec3(0, 0, -1)), 0.0f, 1e-6f);
+    EXPECT_NEAR(c.depth({3, 2, 1}), 4.0f, 1e-6f);
+    // The view matrix puts the target on the -z axis of view space.
+    glm::vec4 t = c.view() * glm::vec4(c.target, 1.0f);
+    EXPECT_NEAR(t.x, 0.0f, 1e-6f);
+    EXPECT_NEAR(t.y, 0.0f, 1e-6f);
+    EXPECT_NEAR(t.z, -5.0f, 1e-5f);
+}
+
+TEST(Camera, LookingStraightDownStillHasAValidView) {
+    Camera c;
+    c.eye = {0, 5, 0};
+    c.target = {0, 0, 0};
+    glm::mat4 v = c.view();
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) ASSERT_TRUE(std::isfinite(v[i][j]));
+}
+
+// The framed sphere's silhouette is a circle of the analytic projected radius, inside the view.
+TEST(FrameModel, SphereSilhouetteHasTheAnalyticRadius) {
+    const float r = 2.0f, fov = 40.0f, margin = 1.1f, aspect = 4.0f / 3.0f;
+    mesh::TriangleMesh sphere = mesh::make_sphere(r, 64, 128);
+    for (auto& p : sphere.positions) p += glm::vec3(1, 2, 3);
+    Camera cam = frame_model(sphere, aspect, glm::vec3(0.3f, -0.2f, -1.0f), fov, margin);
+    EXPECT_NEAR(glm::length(cam.target - glm::vec3(1, 2, 3)), 0.0f, 1e-4f);
+    float d = glm::length(cam.eye - cam.target);
+    float half = glm::radians(fov) / 2;
+    EXPECT_NEAR(r / d, std::sin(half) / margin, 1e-5f);
+    // Project the vertices: the largest NDC radius is the silhouette's.
+    glm::mat4 pv = cam.projection(aspect) * cam.view();
+    float max_r = 0;
+    for (const auto& p : sphere.positions) {
+        glm::vec4 c = pv * glm::vec4(p, 1.0f);
+        glm::vec2 ndc = glm::vec2(c) / c.w;
+        ASSERT_GT(c.w, cam.near_plane);
+        ASSERT_LT(c.z / c.w, 1.0f);
+        max_r = std::max(max_r, std::hypot(ndc.x * aspect, ndc.y));
+    }
+    float expected = std::tan(std::asin(r / d)) / std::tan(half);
+    EXPECT_NEAR(max_r, expected, 2e-3f);
+    EXPECT_LT(max_r, 1.0f);
+}
+
+TEST(FrameModel, ClipPlanesHugTheModel) {
+    mesh::TriangleMesh sphere = mesh::make_sphere(1.0f, 8, 16);
+    Camera cam = frame_model(sphere, 1.0f);
+    float d = glm::length(cam.eye - cam.target);
+    EXPECT_LT(cam.near_plane, d - 1.0f);
+    EXPECT_GT(cam.far_plane, d + 1.0f);
+    EXPECT_LT(cam.far_plane, d + 1.2f);
+}
+
+}  // namespace
+}  // namespace depict::scene
