@@ -35,7 +35,7 @@ target_compile_definitions(depict PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL
                            DEPICT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(depict
   PUBLIC fmt::fmt TBB::tbb glm::glm Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE depict_warnings assimp::assimp PkgConfig::EPOXY PkgConfig::EGL PkgConfig::STB
+  PRIVATE depict_warnings assimp::assimp ZLIB::ZLIB PkgConfig::EPOXY PkgConfig::EGL PkgConfig::STB
           Threads::Threads)
 if(GLFW_FOUND)
   target_link_libraries(depict PRIVATE PkgConfig::GLFW)

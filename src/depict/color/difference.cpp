@@ -26,7 +26,8 @@ double delta_e94(const dvec3& lab1, const dvec3& lab2, Cie94Application app) {
     const bool textiles = app == Cie94Application::Textiles;
     const double kL = textiles ? 2.0 : 1.0, K1 = textiles ? 0.048 : 0.045,
                  K2 = textiles ? 0.014 : 0.015;
-    double C1 = std::hypot(lab1.y, lab1.z), C2 = std::hypot(lab2.y, lab2.z);
+    double C1 = std::sqrt(lab1.y * lab1.y + lab1.z * lab1.z);
+    double C2 = std::sqrt(lab2.y * lab2.y + lab2.z * lab2.z);
     double dL = lab1.x - lab2.x, dC = C1 - C2;
     double da = lab1.y - lab2.y, db = lab1.z - lab2.z;
     double dH2 = std::max(0.0, da * da + db * db - dC * dC);
@@ -41,13 +42,16 @@ Ciede2000Terms ciede2000_terms(const dvec3& lab1, const dvec3& lab2, double kL, 
     const double L1 = lab1.x, a1 = lab1.y, b1 = lab1.z;
     const double L2 = lab2.x, a2 = lab2.y, b2 = lab2.z;
     // Step 1: C′, h′
-    double Cbar = 0.5 * (std::hypot(a1, b1) + std::hypot(a2, b2));
+    // sqrt(x² + y²) rather than std::hypot, which is several times slower; Lab values are far
+    // from overflow.
+    auto norm = [](double x, double y) { return std::sqrt(x * x + y * y); };
+    double Cbar = 0.5 * (norm(a1, b1) + norm(a2, b2));
     double c7 = pow7(Cbar);
     t.G = 0.5 * (1.0 - std::sqrt(c7 / (c7 + k25pow7)));
     t.a1p = (1.0 + t.G) * a1;
     t.a2p = (1.0 + t.G) * a2;
-    t.C1p = std::hypot(t.a1p, b1);
-    t.C2p = std::hypot(t.a2p, b2);
+    t.C1p = norm(t.a1p, b1);
+    t.C2p = norm(t.a2p, b2);
     auto hue = [](double b, double ap) {
         if (b == 0.0 && ap == 0.0) return 0.0;
         double h = std::atan2(b, ap) / kDeg;
@@ -77,8 +81,17 @@ Ciede2000Terms ciede2000_terms(const dvec3& lab1, const dvec3& lab2, double kL, 
     else if (hsum < 360.0) t.hbar_p = 0.5 * (hsum + 360.0);
     else t.hbar_p = 0.5 * (hsum - 360.0);
     const double hb = t.hbar_p;
-    t.T = 1.0 - 0.17 * std::cos((hb - 30.0) * kDeg) + 0.24 * std::cos(2.0 * hb * kDeg) +
-          0.32 * std::cos((3.0 * hb + 6.0) * kDeg) - 0.20 * std::cos((4.0 * hb - 63.0) * kDeg);
+    // T from one cosine and sine of h̄′ by the multiple-angle identities, instead of four
+    // cosines: cos(kh − φ) = cos(kh) cos φ + sin(kh) sin φ.
+    const double c1 = std::cos(hb * kDeg), s1 = std::sin(hb * kDeg);
+    const double c2 = c1 * c1 - s1 * s1, s2 = 2.0 * s1 * c1;
+    const double c3 = c2 * c1 - s2 * s1, s3 = s2 * c1 + c2 * s1;
+    const double c4 = c2 * c2 - s2 * s2, s4 = 2.0 * s2 * c2;
+    constexpr double cos30 = 0.86602540378443865, sin30 = 0.5;
+    constexpr double cos6 = 0.99452189536827334, sin6 = 0.10452846326765347;
+    constexpr double cos63 = 0.45399049973954675, sin63 = 0.89100652418836787;
+    t.T = 1.0 - 0.17 * (c1 * cos30 + s1 * sin30) + 0.24 * c2 + 0.32 * (c3 * cos6 - s3 * sin6) -
+          0.20 * (c4 * cos63 + s4 * sin63);
     double x = (hb - 275.0) / 25.0;
     t.dtheta = 30.0 * std::exp(-x * x);
     double cb7 = pow7(t.Cbar_p);

@@ -3,6 +3,7 @@
 #include <glm/mat3x3.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <numbers>
@@ -45,8 +46,9 @@ double lab_f_inv(double f) {
 struct Din99Coefficients {
     double c1, c2, c3, c4, c5, c6, c7;
     double x_mix;  // X' = (1 + x_mix) X − x_mix Z before CIELAB (DIN99c, DIN99d)
+    double cos3 = 0, sin3 = 0, cos7 = 0, sin7 = 0;  // of c3 and c7, filled once
 };
-Din99Coefficients coefficients(Din99Variant v) {
+Din99Coefficients make_coefficients(Din99Variant v) {
     switch (v) {
         case Din99Variant::Din99: return {105.509, 0.0158, 16.0, 0.7, 1.0 / 0.045, 0.045, 0.0, 0.0};
         case Din99Variant::Din99b: return {303.67, 0.0039, 26.0, 0.83, 23.0, 0.075, 26.0, 0.0};
@@ -56,6 +58,21 @@ Din99Coefficients coefficients(Din99Variant v) {
             return {303.67, 0.0039, 26.0, 0.83, 1.0 / 0.0435, 0.075, 26.0, 0.0};
     }
     return {};
+}
+const Din99Coefficients& coefficients(Din99Variant v) {
+    static const auto table = [] {
+        std::array<Din99Coefficients, 5> t{};
+        for (int i = 0; i < 5; ++i) {
+            Din99Coefficients c = make_coefficients(static_cast<Din99Variant>(i));
+            c.cos3 = std::cos(c.c3 * kDeg);
+            c.sin3 = std::sin(c.c3 * kDeg);
+            c.cos7 = std::cos(c.c7 * kDeg);
+            c.sin7 = std::sin(c.c7 * kDeg);
+            t[static_cast<std::size_t>(i)] = c;
+        }
+        return t;
+    }();
+    return table[static_cast<std::size_t>(v)];
 }
 
 dvec3 modify_x(const dvec3& xyz, double mix) {
@@ -123,20 +140,22 @@ dvec3 srgb_to_lab(const dvec3& srgb) { return xyz_to_lab(linear_to_xyz(srgb_to_l
 dvec3 lab_to_srgb(const dvec3& lab) { return linear_to_srgb(xyz_to_linear(lab_to_xyz(lab))); }
 
 dvec3 lab_to_din99(const dvec3& lab, Din99Variant v, double kE, double kCH) {
-    const auto c = coefficients(v);
-    double cs = std::cos(c.c3 * kDeg), sn = std::sin(c.c3 * kDeg);
-    double e = cs * lab.y + sn * lab.z;
-    double f = c.c4 * (-sn * lab.y + cs * lab.z);
-    double g = std::hypot(e, f);
-    double h = std::atan2(f, e) + c.c7 * kDeg;
+    const auto& c = coefficients(v);
+    double e = c.cos3 * lab.y + c.sin3 * lab.z;
+    double f = c.c4 * (-c.sin3 * lab.y + c.cos3 * lab.z);
+    double g = std::sqrt(e * e + f * f);
     double c99 = c.c5 * std::log1p(c.c6 * g) / (kCH * kE);
     double l99 = c.c1 * std::log1p(c.c2 * lab.x) / kE;
-    return {l99, c99 * std::cos(h), c99 * std::sin(h)};
+    if (g == 0.0) return {l99, 0.0, 0.0};
+    // The hue h = atan2(f, e) + c7 enters only through its cosine and sine.
+    double ch = e / g, sh = f / g;
+    double s = c99;
+    return {l99, s * (ch * c.cos7 - sh * c.sin7), s * (sh * c.cos7 + ch * c.sin7)};
 }
 
 dvec3 din99_to_lab(const dvec3& lab99, Din99Variant v, double kE, double kCH) {
-    const auto c = coefficients(v);
-    double cs = std::cos(c.c3 * kDeg), sn = std::sin(c.c3 * kDeg);
+    const auto& c = coefficients(v);
+    const double cs = c.cos3, sn = c.sin3;
     double h = std::atan2(lab99.z, lab99.y) - c.c7 * kDeg;
     double c99 = std::hypot(lab99.y, lab99.z);
     double g = std::expm1(c99 * kCH * kE / c.c5) / c.c6;

@@ -2,9 +2,14 @@
 
 #include <epoxy/gl.h>
 
+#include <glm/gtc/packing.hpp>
+
 #include <algorithm>
+#include <array>
+#include <cstdint>
 
 #include "depict/core/error.h"
+#include "depict/core/parallel.h"
 #include "depict/gl/context.h"
 
 namespace depict::gl {
@@ -93,21 +98,48 @@ void Framebuffer::resolve(Framebuffer& dst) const {
     check_error("resolving a multisampled framebuffer");
 }
 
+namespace {
+// Every half-float bit pattern as a float: converting a read-back RGBA16F target is a lookup.
+const std::array<float, 65536>& half_table() {
+    static const std::array<float, 65536> t = [] {
+        std::array<float, 65536> out{};
+        for (std::uint32_t i = 0; i < 65536; ++i)
+            out[i] = glm::unpackHalf1x16(static_cast<std::uint16_t>(i));
+        return out;
+    }();
+    return t;
+}
+}  // namespace
+
 image::Image Framebuffer::read(int index) const {
     if (samples_ > 1) throw GlError("read: resolve a multisampled framebuffer first");
     image::Image img(width_, height_);
-    std::vector<glm::vec4> rows(img.pixel_count());
+    const auto w = static_cast<std::size_t>(width_);
+    const auto h = static_cast<std::size_t>(height_);
     glNamedFramebufferReadBuffer(fbo_, static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + index));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    // Read in the target's own format (drivers convert formats slowly, llvmpipe very slowly),
+    // then convert and flip: OpenGL's rows go bottom-up, Image is top-down.
+    if (formats_[static_cast<std::size_t>(index)] == GL_RGBA16F) {
+        std::vector<std::uint16_t> rows(4 * w * h);
+        glReadPixels(0, 0, width_, height_, GL_RGBA, GL_HALF_FLOAT, rows.data());
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+        check_error("reading a framebuffer back");
+        const auto& t = half_table();
+        parallel_for(0, h, [&](std::size_t y) {
+            const std::uint16_t* src = rows.data() + 4 * (h - 1 - y) * w;
+            glm::vec4* dst = img.data() + y * w;
+            for (std::size_t x = 0; x < w; ++x, src += 4)
+                dst[x] = glm::vec4(t[src[0]], t[src[1]], t[src[2]], t[src[3]]);
+        }, 16);
+        return img;
+    }
+    std::vector<glm::vec4> rows(w * h);
     glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, rows.data());
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     check_error("reading a framebuffer back");
-    // OpenGL's rows go bottom-up; Image is top-down.
-    const auto w = static_cast<std::size_t>(width_);
-    for (int y = 0; y < height_; ++y)
-        std::copy_n(rows.data() + static_cast<std::size_t>(height_ - 1 - y) * w, w,
-                    img.data() + static_cast<std::size_t>(y) * w);
+    for (std::size_t y = 0; y < h; ++y) std::copy_n(rows.data() + (h - 1 - y) * w, w, img.data() + y * w);
     return img;
 }
 

@@ -1,7 +1,7 @@
 #include "depict/image/io.h"
 
 #include <stb/stb_image.h>
-#include <stb/stb_image_write.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <array>
@@ -60,11 +60,37 @@ bool jpeg_has_end_marker(std::string_view b) {
 
 float srgb8_to_linear(unsigned char v) { return decode_table()[v]; }
 
-unsigned char linear_to_srgb8(float v) {
-    if (!(v > 0.0f)) return 0;  // also maps NaN to 0
-    const auto& t = encode_thresholds();
-    return static_cast<unsigned char>(std::upper_bound(t.begin(), t.end(), v) - t.begin());
+namespace {
+// Code of the cell start for 4096 equal cells of [0, 1]. Thresholds between codes are at least
+// 1/(255·12.92) apart, wider than a cell, so from the cell's code at most one step up remains.
+constexpr int kEncodeCells = 4096;
+const std::array<unsigned char, kEncodeCells + 1>& encode_cells() {
+    static const std::array<unsigned char, kEncodeCells + 1> table = [] {
+        std::array<unsigned char, kEncodeCells + 1> t{};
+        const auto& thr = encode_thresholds();
+        for (int i = 0; i <= kEncodeCells; ++i) {
+            float v = static_cast<float>(i) / kEncodeCells;
+            t[static_cast<std::size_t>(i)] =
+                static_cast<unsigned char>(std::upper_bound(thr.begin(), thr.end(), v) - thr.begin());
+        }
+        return t;
+    }();
+    return table;
 }
+}  // namespace
+
+namespace {
+inline unsigned char encode_srgb8(float v, const std::array<unsigned char, kEncodeCells + 1>& cells,
+                                  const std::array<float, 255>& thr) {
+    if (!(v > 0.0f)) return 0;  // also maps NaN to 0
+    if (v >= 1.0f) return 255;
+    unsigned code = cells[static_cast<std::size_t>(v * kEncodeCells)];
+    while (code < 255 && v >= thr[code]) ++code;
+    return static_cast<unsigned char>(code);
+}
+}  // namespace
+
+unsigned char linear_to_srgb8(float v) { return encode_srgb8(v, encode_cells(), encode_thresholds()); }
 
 Image decode_image(std::string_view bytes, const std::string& name) {
     if (bytes.empty()) throw InputError(name, 0, "empty file (0 bytes), not an image");
@@ -120,27 +146,143 @@ Image read_image(const std::filesystem::path& path) {
     return decode_image(read_file(path, std::uintmax_t{1} << 30), path.string());
 }
 
+namespace {
+
+void put_u32(std::string& s, std::uint32_t v) {
+    for (int i = 3; i >= 0; --i) s += static_cast<char>((v >> (8 * i)) & 0xFF);
+}
+
+void put_chunk(std::string& png, const char* type, const unsigned char* data, std::size_t n) {
+    put_u32(png, static_cast<std::uint32_t>(n));
+    std::size_t at = png.size();
+    png.append(type, 4);
+    png.append(reinterpret_cast<const char*>(data), n);
+    uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(png.data() + at), static_cast<uInt>(n + 4));
+    put_u32(png, static_cast<std::uint32_t>(crc));
+}
+
+int paeth(int a, int b, int c) {
+    int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+    return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+}
+
+// PNG row filtering (ISO 15948 §9): each row gets the filter whose output has the smallest sum
+// of absolute values as signed bytes, the heuristic the PNG specification recommends. The five
+// costs are summed in one pass; only the chosen filter is written.
+inline unsigned char predict(int f, int a, int b, int c) {
+    switch (f) {
+        case 1: return static_cast<unsigned char>(a);
+        case 2: return static_cast<unsigned char>(b);
+        case 3: return static_cast<unsigned char>((a + b) >> 1);
+        case 4: return static_cast<unsigned char>(paeth(a, b, c));
+        default: return 0;
+    }
+}
+inline int cost_of(unsigned char v) { return v < 128 ? v : 256 - v; }
+
+void filter_row(const unsigned char* row, const unsigned char* prev, std::size_t n, int bpp,
+                unsigned char* out) {
+    const auto ub = static_cast<std::size_t>(bpp);
+    long cost[5] = {0, 0, 0, 0, 0};
+    // The costs are estimated on every third byte: the choice is nearly always the same and
+    // the estimate costs a third.
+    for (std::size_t i = 0; i < n; i += 3) {
+        int x = row[i];
+        int a = i >= ub ? row[i - ub] : 0;
+        int b = prev ? prev[i] : 0;
+        int c = prev && i >= ub ? prev[i - ub] : 0;
+        cost[0] += cost_of(static_cast<unsigned char>(x));
+        cost[1] += cost_of(static_cast<unsigned char>(x - a));
+        cost[2] += cost_of(static_cast<unsigned char>(x - b));
+        cost[3] += cost_of(static_cast<unsigned char>(x - ((a + b) >> 1)));
+        cost[4] += cost_of(static_cast<unsigned char>(x - paeth(a, b, c)));
+    }
+    int f = static_cast<int>(std::min_element(cost, cost + 5) - cost);
+    out[0] = static_cast<unsigned char>(f);
+    unsigned char* o = out + 1;
+    switch (f) {
+        case 0: std::copy_n(row, n, o); break;
+        case 1:
+            std::copy_n(row, std::min(ub, n), o);
+            for (std::size_t i = ub; i < n; ++i) o[i] = static_cast<unsigned char>(row[i] - row[i - ub]);
+            break;
+        case 2:
+            for (std::size_t i = 0; i < n; ++i) o[i] = static_cast<unsigned char>(row[i] - (prev ? prev[i] : 0));
+            break;
+        default:
+            for (std::size_t i = 0; i < n; ++i) {
+                int a = i >= ub ? row[i - ub] : 0;
+                int b = prev ? prev[i] : 0;
+                int c = prev && i >= ub ? prev[i - ub] : 0;
+                o[i] = static_cast<unsigned char>(row[i] - predict(f, a, b, c));
+            }
+    }
+}
+
+}  // namespace
+
 std::string encode_png(const Image& img) {
     if (img.empty()) throw InputError("cannot write an empty image");
     const std::size_t n = img.pixel_count();
-    std::vector<unsigned char> px(4 * n);
-    parallel_for(0, n, [&](std::size_t i) {
-        const glm::vec4& p = img.data()[i];
-        px[4 * i + 0] = linear_to_srgb8(p.r);
-        px[4 * i + 1] = linear_to_srgb8(p.g);
-        px[4 * i + 2] = linear_to_srgb8(p.b);
-        px[4 * i + 3] = static_cast<unsigned char>(
-            std::lround(std::clamp(std::isnan(p.a) ? 0.0f : p.a, 0.0f, 1.0f) * 255.0f));
-    }, 4096);
-    std::string out;
-    auto sink = [](void* ctx, void* data, int size) {
-        static_cast<std::string*>(ctx)->append(static_cast<const char*>(data),
-                                               static_cast<std::size_t>(size));
+    const auto w = static_cast<std::size_t>(img.width());
+    const auto h = static_cast<std::size_t>(img.height());
+    auto alpha8 = [](float a) {
+        return static_cast<unsigned char>(std::lround(std::clamp(std::isnan(a) ? 0.0f : a, 0.0f, 1.0f) * 255.0f));
     };
-    if (!stbi_write_png_to_func(sink, &out, img.width(), img.height(), 4, px.data(),
-                                img.width() * 4))
-        throw IoError("PNG encoding failed");
-    return out;
+    // RGB when every pixel is opaque (a quarter smaller), RGBA otherwise.
+    bool opaque = true;
+    for (std::size_t i = 0; i < n && opaque; ++i) opaque = alpha8(img.data()[i].a) == 255;
+    const int bpp = opaque ? 3 : 4;
+    const auto ub = static_cast<std::size_t>(bpp);
+    std::vector<unsigned char> px(ub * n);
+    const auto& cells = encode_cells();
+    const auto& thr = encode_thresholds();
+    parallel_for(0, h, [&](std::size_t y) {
+        for (std::size_t i = y * w; i < (y + 1) * w; ++i) {
+            const glm::vec4& p = img.data()[i];
+            unsigned char* o = px.data() + ub * i;
+            o[0] = encode_srgb8(p.r, cells, thr);
+            o[1] = encode_srgb8(p.g, cells, thr);
+            o[2] = encode_srgb8(p.b, cells, thr);
+            if (!opaque) o[3] = alpha8(p.a);
+        }
+    }, 8);
+    const std::size_t stride = w * static_cast<std::size_t>(bpp);
+    std::vector<unsigned char> filtered(h * (stride + 1));
+    parallel_for(0, h, [&](std::size_t y) {
+        filter_row(px.data() + y * stride, y > 0 ? px.data() + (y - 1) * stride : nullptr, stride, bpp,
+                   filtered.data() + y * (stride + 1));
+    }, 8);
+
+    z_stream zs{};
+    if (deflateInit2(&zs, 6, Z_DEFLATED, 15, 8, Z_RLE) != Z_OK)
+        throw IoError("PNG encoding: zlib initialisation failed");
+    std::vector<unsigned char> z(deflateBound(&zs, static_cast<uLong>(filtered.size())));
+    zs.next_in = filtered.data();
+    zs.avail_in = static_cast<uInt>(filtered.size());
+    zs.next_out = z.data();
+    zs.avail_out = static_cast<uInt>(z.size());
+    int rc = deflate(&zs, Z_FINISH);
+    std::size_t zsize = zs.total_out;
+    deflateEnd(&zs);
+    if (rc != Z_STREAM_END) throw IoError("PNG encoding: zlib deflate failed");
+
+    std::string png = "\x89PNG\r\n\x1a\n";
+    unsigned char ihdr[13];
+    for (int i = 0; i < 4; ++i) {
+        ihdr[i] = static_cast<unsigned char>((w >> (24 - 8 * i)) & 0xFF);
+        ihdr[4 + i] = static_cast<unsigned char>((h >> (24 - 8 * i)) & 0xFF);
+    }
+    ihdr[8] = 8;                          // bits per channel
+    ihdr[9] = opaque ? 2 : 6;             // colour type: RGB or RGBA
+    ihdr[10] = ihdr[11] = ihdr[12] = 0;   // deflate, adaptive filtering, no interlace
+    put_chunk(png, "IHDR", ihdr, 13);
+    // sRGB chunk: the pixels are sRGB-encoded (rendering intent: perceptual).
+    const unsigned char srgb = 0;
+    put_chunk(png, "sRGB", &srgb, 1);
+    put_chunk(png, "IDAT", z.data(), zsize);
+    put_chunk(png, "IEND", nullptr, 0);
+    return png;
 }
 
 void write_png(const std::filesystem::path& path, const Image& img) {

@@ -81,15 +81,24 @@ void ToonRenderer::ensure_targets(int width, int height, int samples) {
         return;
     samples_ = samples;
     msaa_.reset();
-    resolved_ = std::make_unique<gl::Framebuffer>(width, height, std::vector<unsigned>{GL_RGBA32F});
+    // Half floats: linear light with 10 mantissa bits is finer than any 8-bit sRGB step, and
+    // halves the memory traffic of the multisampled target.
+    resolved_ = std::make_unique<gl::Framebuffer>(width, height, std::vector<unsigned>{GL_RGBA16F});
     if (samples > 1)
-        msaa_ = std::make_unique<gl::Framebuffer>(width, height, std::vector<unsigned>{GL_RGBA32F},
+        msaa_ = std::make_unique<gl::Framebuffer>(width, height, std::vector<unsigned>{GL_RGBA16F},
                                                   true, samples);
 }
 
 image::Image ToonRenderer::render(const gl::MeshBuffer& mesh, const scene::Camera& cam,
                                   const scene::Style& style, const ToonShading& shading,
                                   int width, int height) {
+    draw(mesh, cam, style, shading, width, height);
+    return resolved_->read(0);
+}
+
+void ToonRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
+                        const scene::Style& style, const ToonShading& shading, int width,
+                        int height) {
     ensure_targets(width, height, style.samples);
     gl::Framebuffer& target = msaa_ ? *msaa_ : *resolved_;
     target.bind();
@@ -127,7 +136,6 @@ image::Image ToonRenderer::render(const gl::MeshBuffer& mesh, const scene::Camer
     gl::check_error("drawing with the toon shader");
     if (msaa_) msaa_->resolve(*resolved_);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    return resolved_->read(0);
 }
 
 }  // namespace depict::render

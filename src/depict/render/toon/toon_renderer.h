@@ -39,6 +39,12 @@ public:
     image::Image render(const gl::MeshBuffer& mesh, const scene::Camera& cam,
                         const scene::Style& style, const ToonShading& shading, int width,
                         int height);
+    //! \brief Draw into the renderer's own framebuffer without reading it back (for the
+    //! viewer and benchmarks); target() then holds the picture.
+    void draw(const gl::MeshBuffer& mesh, const scene::Camera& cam, const scene::Style& style,
+              const ToonShading& shading, int width, int height);
+    //! \brief The single-sampled framebuffer of the last draw().
+    gl::Framebuffer& target() { return *resolved_; }
 
 private:
     void ensure_targets(int width, int height, int samples);

@@ -1,0 +1,29 @@
+# Benchmarks (Google Benchmark), each beside its baseline or peer in the same run:
+#   toon frames:  toon vs Lambert shading, draw-only and with readback
+#   PNG I/O:      depict (stb + sRGB<->linear float) vs OpenCV imencode/imdecode (8-bit), when
+#                 OpenCV is installed (scripts/install-deps.sh --bench); OpenCV is used here only
+#   colour:       CIEDE2000 vs CIE76 per million pairs
+find_package(benchmark REQUIRED)
+# Debian's per-module OpenCV -dev packages ship headers and libraries without the CMake config
+# (that comes with the big libopencv-dev), so look for the two modules used directly.
+find_path(OPENCV_INCLUDE_DIR opencv2/imgcodecs.hpp PATH_SUFFIXES opencv4)
+find_library(OPENCV_CORE_LIB opencv_core)
+find_library(OPENCV_IMGCODECS_LIB opencv_imgcodecs)
+if(OPENCV_INCLUDE_DIR AND OPENCV_CORE_LIB AND OPENCV_IMGCODECS_LIB)
+  set(OpenCV_FOUND TRUE)
+  set(OpenCV_INCLUDE_DIRS ${OPENCV_INCLUDE_DIR})
+  set(OpenCV_LIBS ${OPENCV_IMGCODECS_LIB} ${OPENCV_CORE_LIB})
+  message(STATUS "bench: OpenCV found, PNG peer benchmarks enabled")
+else()
+  message(STATUS "bench: OpenCV not found (scripts/install-deps.sh --bench), PNG peer skipped")
+endif()
+
+add_executable(depict_bench bench_main.cpp bench_toon.cpp bench_image_io.cpp bench_color.cpp)
+target_link_libraries(depict_bench PRIVATE depict depict_warnings benchmark::benchmark
+                      PkgConfig::EPOXY)
+target_compile_definitions(depict_bench PRIVATE DEPICT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(OpenCV_FOUND)
+  target_link_libraries(depict_bench PRIVATE ${OpenCV_LIBS})
+  target_include_directories(depict_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_compile_definitions(depict_bench PRIVATE DEPICT_BENCH_OPENCV=1)
+endif()

@@ -1,0 +1,81 @@
+// Frames per second of the toon renderer at 1280×960, headless: a 200K-triangle procedural
+// terrain and Wuson.ply (assimp-testmodels). Lambert is the baseline; "draw" ends with glFinish,
+// "readback" adds the float RGBA read into an Image.
+#include <benchmark/benchmark.h>
+#include <epoxy/gl.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "depict/gl/context.h"
+#include "depict/mesh/io.h"
+#include "depict/mesh/procedural.h"
+#include "depict/render/toon/toon_renderer.h"
+
+namespace {
+using namespace depict;
+
+struct Scene {
+    mesh::TriangleMesh mesh;
+    std::unique_ptr<gl::MeshBuffer> gpu;
+    scene::Camera cam;
+};
+
+Scene* scene_for(int which) {
+    static std::unique_ptr<Scene> scenes[2];
+    if (!scenes[which]) {
+        gl::headless_context();
+        auto s = std::make_unique<Scene>();
+        if (which == 0) {
+            s->mesh = mesh::make_terrain(317);  // 2·317² = 200,978 triangles
+        } else {
+            const char* wuson = "/usr/share/assimp/models/PLY/Wuson.ply";
+            if (!std::filesystem::exists(wuson)) return nullptr;
+            s->mesh = mesh::load_mesh(wuson);
+        }
+        s->gpu = std::make_unique<gl::MeshBuffer>(s->mesh);
+        s->cam = scene::frame_model(s->mesh, 1280.0f / 960.0f);
+        scenes[which] = std::move(s);
+    }
+    return scenes[which].get();
+}
+
+void run(benchmark::State& state, int which, const char* shading, bool readback) {
+    Scene* s = scene_for(which);
+    if (!s) {
+        state.SkipWithError("Wuson.ply not installed (assimp-testmodels)");
+        return;
+    }
+    scene::Style style = scene::load_style(shading);
+    render::ToonShading sh = render::toon_shading_from_style(style);
+    render::ToonRenderer r;
+    r.draw(*s->gpu, s->cam, style, sh, 1280, 960);  // warm up: allocate targets, compile
+    glFinish();
+    for (auto _ : state) {
+        if (readback) {
+            image::Image img = r.render(*s->gpu, s->cam, style, sh, 1280, 960);
+            benchmark::DoNotOptimize(img.data());
+        } else {
+            r.draw(*s->gpu, s->cam, style, sh, 1280, 960);
+            glFinish();
+        }
+    }
+    state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["triangles"] = static_cast<double>(s->mesh.triangle_count());
+}
+
+void BM_Toon_Terrain200K_Draw(benchmark::State& s) { run(s, 0, "toon", false); }
+void BM_Lambert_Terrain200K_Draw(benchmark::State& s) { run(s, 0, "lambert", false); }
+void BM_Toon_Terrain200K_Readback(benchmark::State& s) { run(s, 0, "toon", true); }
+void BM_Toon_Wuson_Draw(benchmark::State& s) { run(s, 1, "toon", false); }
+void BM_Lambert_Wuson_Draw(benchmark::State& s) { run(s, 1, "lambert", false); }
+void BM_Toon_Wuson_Readback(benchmark::State& s) { run(s, 1, "toon", true); }
+
+BENCHMARK(BM_Toon_Terrain200K_Draw)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Lambert_Terrain200K_Draw)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Toon_Terrain200K_Readback)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Toon_Wuson_Draw)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Lambert_Wuson_Draw)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Toon_Wuson_Readback)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
