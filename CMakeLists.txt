@@ -42,7 +42,7 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(GLFW IMPORTED_TARGET glfw3)
 
-include(EmbedShaders)
+include(EmbedFiles)
 
 add_subdirectory(src/depict)
 add_subdirectory(apps/depict)

@@ -16,6 +16,7 @@
 #include "depict/core/file.h"
 #include "depict/core/log.h"
 #include "depict/core/progress.h"
+#include "depict/scene/style.h"
 
 namespace depict::cli {
 namespace fs = std::filesystem;
@@ -63,29 +64,6 @@ std::string first_existing(const std::vector<fs::path>& candidates) {
         if (!c.empty() && fs::is_regular_file(c)) return c.string();
     return "";
 }
-
-const char* kWarmStyle = R"({
-  "name": "warm cel",
-  "description": "Four hard bands from a dark plum to cream; light from the upper left.",
-  "shading": "toon",
-  "background": "#faf7f0",
-  "toon": {
-    "ramp": ["#3d2645", "#8e4a5c", "#d98f6f", "#f6e3c6"],
-    "thresholds": [0.2, 0.5, 0.8]
-  },
-  "lights": [{"type": "directional", "direction": [-0.6, 0.7, 0.4], "space": "camera"}]
-}
-)";
-
-const char* kSoftStyle = R"({
-  "name": "soft two-tone",
-  "description": "Two tones with a smooth transition, a transparent background.",
-  "shading": "toon",
-  "background": "transparent",
-  "toon": {"ramp": ["#34506b", "#a9d3e8"], "smooth": 0.15},
-  "lights": [{"type": "directional", "direction": [0.3, 0.8, 0.6]}]
-}
-)";
 
 void write_text(const fs::path& p, const std::string& s) { write_file_atomic(p, s); }
 
@@ -190,9 +168,8 @@ int run_demo(const DemoOptions& o, const Common& common) {
     if (bunny.empty()) bunny = "builtin:torus";
     if (wuson.empty()) wuson = "builtin:sphere";
 
-    fs::path warm = dir / "styles/warm.json", soft = dir / "styles/soft.json";
-    write_text(warm, kWarmStyle);
-    write_text(soft, kSoftStyle);
+    // The built-in presets, written out for reading and copying.
+    for (const auto& [file, text] : scene::builtin_style_documents()) write_text(dir / "styles" / file, text);
 
     struct Job {
         std::size_t section;
@@ -207,7 +184,8 @@ int run_demo(const DemoOptions& o, const Common& common) {
          {}, ""},
         {"styles", "Style documents",
          "A style is a JSON document: ramp colours, thresholds, smoothness, lights, background. "
-         "These two are written next to this page (styles/).",
+         "The built-in presets are written next to this page (<a href=\"styles/\">styles/</a>); "
+         "<code style=\"display:inline\">--style FILE.json</code> takes your own.",
          {}, ""},
         {"paths", "Camera paths",
          "Frames along a camera path (here an orbit with a rising elevation); the light follows "
@@ -230,11 +208,12 @@ int run_demo(const DemoOptions& o, const Common& common) {
                    {"--style", "toon", "--view", "-1,-0.6,-0.8"});
     render_job(0, "Procedural terrain (200K triangles), toon", "builtin:terrain:317", "terrain_toon.png",
                {"--style", "toon", "--view", "0,-0.8,-1"});
-    render_job(1, "Warm cel: four hard bands", bunny, "bunny_warm.png", {"--style", warm.string()});
-    render_job(1, "Soft two-tone, transparent background", wuson, "wuson_soft.png",
-               {"--style", soft.string(), "--view", "0.5,-0.3,-1"});
-    render_job(1, "Warm cel on a torus", "builtin:torus", "torus_warm.png",
-               {"--style", warm.string(), "--view", "0,-0.7,-1"});
+    render_job(1, "warm: four hard bands", bunny, "bunny_warm.png", {"--style", "warm"});
+    render_job(1, "soft: two tones, smooth step, transparent background", wuson, "wuson_soft.png",
+               {"--style", "soft", "--view", "0.5,-0.3,-1"});
+    render_job(1, "ink: black and white", bunny, "bunny_ink.png", {"--style", "ink"});
+    render_job(1, "warm on a torus", "builtin:torus", "torus_warm.png",
+               {"--style", "warm", "--view", "0,-0.7,-1"});
     const int orbit_frames = 4;
     render_job(2, "Orbit, frame 0 of 4", bunny, "orbit.png",
                {"--style", "toon", "--frames", std::to_string(orbit_frames), "--camera-path", "orbit:270,25"},

@@ -126,7 +126,10 @@ Verb add_render(CLI::App& app, Common& common) {
         ->required();
     sub->add_option("-o,--output", o->output, "Output PNG (OUT_0000.png … when --frames > 1)")
         ->required();
-    sub->add_option("--style", o->style, "toon, lambert, or a style JSON file")->capture_default_str();
+    std::string presets;
+    for (const auto& n : scene::builtin_style_names()) presets += (presets.empty() ? "" : ", ") + n;
+    sub->add_option("--style", o->style, "A built-in style (" + presets + ") or a style JSON file")
+        ->capture_default_str();
     sub->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     sub->add_option("--frames", o->frames, "Number of frames along the camera path")
         ->capture_default_str();

@@ -1,6 +1,9 @@
 # libdepict: one library, its modules in folders (DESIGN.md "Layout"). Dependencies point one
 # way: core <- color, image <- mesh <- scene <- gl <- render.
-depict_embed_shaders(DEPICT_EMBEDDED_SHADERS)
+depict_embed_files(DEPICT_EMBEDDED_SHADERS shaders ${PROJECT_SOURCE_DIR}/shaders
+  "*.vert;*.frag;*.geom;*.comp;*.glsl" depict/gl/shader_source.h depict::gl embedded_shader_sources)
+depict_embed_files(DEPICT_EMBEDDED_STYLES styles ${PROJECT_SOURCE_DIR}/data/styles
+  "*.json" depict/scene/style.h depict::scene builtin_style_documents)
 
 add_library(depict
   core/check.cpp
@@ -29,6 +32,7 @@ add_library(depict
   render/toon/toon_ramp.cpp
   render/toon/toon_renderer.cpp
   ${DEPICT_EMBEDDED_SHADERS}
+  ${DEPICT_EMBEDDED_STYLES}
 )
 target_include_directories(depict PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(depict PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL

@@ -72,6 +72,24 @@ TEST(Style, BuiltinNames) {
     EXPECT_EQ(load_style("lambert").shading, "lambert");
     EXPECT_EQ(load_style("toon").shading, "toon");
     EXPECT_THROW(load_style("/no/such/style.json"), InputError);
+    try {
+        load_style("toom");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("not a built-in style (ink, lambert"), std::string::npos) << e.what();
+    }
+}
+
+// Every preset in data/styles is valid, names itself, and describes itself.
+TEST(Style, EveryPresetParses) {
+    auto names = builtin_style_names();
+    EXPECT_GE(names.size(), 5u);
+    for (const auto& n : names) {
+        Style s = load_style(n);
+        EXPECT_EQ(s.doc.at("name"), n);
+        EXPECT_TRUE(s.doc.contains("description")) << n;
+        EXPECT_NO_THROW(render::toon_shading_from_style(s)) << n;
+    }
 }
 
 }  // namespace

@@ -223,11 +223,26 @@ Style parse_style(const std::string& text, const std::string& file) {
     return s;
 }
 
+std::vector<std::string> builtin_style_names() {
+    std::vector<std::string> names;
+    for (const auto& [file, text] : builtin_style_documents())
+        names.push_back(file.substr(0, file.size() - 5));  // without ".json"
+    return names;
+}
+
 Style load_style(const std::string& name_or_file) {
-    if (name_or_file == "toon" || name_or_file == "lambert") {
-        Style s = parse_style("{\"shading\": \"" + name_or_file + "\"}", "");
-        s.file.clear();
+    const auto& builtin = builtin_style_documents();
+    auto it = builtin.find(name_or_file + ".json");
+    if (it != builtin.end() && name_or_file.find('/') == std::string::npos) {
+        Style s = parse_style(it->second, "data/styles/" + it->first);
+        s.file.clear();  // not a file of the user's: nothing to protect, nothing relative
         return s;
+    }
+    std::error_code ec;
+    if (!std::filesystem::exists(name_or_file, ec)) {
+        std::string names;
+        for (const auto& n : builtin_style_names()) names += (names.empty() ? "" : ", ") + n;
+        throw InputError(name_or_file, 0, "no such file, and not a built-in style (" + names + ")");
     }
     return parse_style(read_file(name_or_file, 1 << 24), name_or_file);
 }

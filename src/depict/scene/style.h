@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <initializer_list>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -71,7 +72,14 @@ struct Style {
 //! \brief Parse a style document. \throw InputError with file, line (for syntax errors) and
 //! JSON path (for bad values).
 Style parse_style(const std::string& text, const std::string& file);
-//! \brief Load a style: a built-in name ("toon", "lambert") or a JSON file.
+//! \brief Load a style: a built-in preset by name (data/styles/NAME.json, embedded at build
+//! time: toon, lambert, warm, soft, ink, …) or a JSON file.
+//! \throw InputError naming the presets when neither exists.
 Style load_style(const std::string& name_or_file);
+
+//! \brief The preset documents of data/styles/, by file name ("toon.json").
+const std::map<std::string, std::string>& builtin_style_documents();
+//! \brief Names of the presets ("toon", "lambert", …).
+std::vector<std::string> builtin_style_names();
 
 }  // namespace depict::scene

@@ -11,11 +11,9 @@
 namespace depict::render {
 
 image::Image ToonShading::default_ramp() {
-    scene::StyleReader r(nullptr, "", "");
-    std::vector<glm::vec4> colors;
-    for (const char* hex : {"#2e3a59", "#7486b0", "#dde4f0"})
-        colors.push_back(r.color_at(nlohmann::json(hex), "toon.ramp"));
-    return make_banded_ramp(colors, {0.3f, 0.65f});
+    // The ramp of the built-in `toon` preset (data/styles/toon.json).
+    static const image::Image ramp = toon_shading_from_style(scene::load_style("toon")).ramp;
+    return ramp;
 }
 
 ToonShading toon_shading_from_style(const scene::Style& style) {
@@ -68,6 +66,7 @@ ToonShading toon_shading_from_style(const scene::Style& style) {
         s.ramp = make_banded_ramp(colors, thresholds, smooth);
     } else {
         if (toon.has("thresholds")) toon.fail(toon.path_of("thresholds"), "needs a ramp");
+        if (toon.has("smooth")) toon.fail(toon.path_of("smooth"), "needs a ramp");
         s.ramp = ToonShading::default_ramp();
     }
     return s;
