@@ -49,7 +49,7 @@ fuzz: deps
 	bash fuzz/run.sh $(BUILD)-fuzz $(FUZZ_SECONDS)
 
 golden: build
-	$(BUILD)/tests/depict_tests --gtest_filter='Golden*' --update-golden
+	DEPICT_UPDATE_GOLDEN=1 $(BUILD)/tests/depict_gl_tests --gtest_filter='Golden*'
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-fuzz out

@@ -202,7 +202,7 @@ int run_demo(const DemoOptions& o, const Common& common) {
     };
     render_job(0, "Bunny, toon", bunny, "bunny_toon.png", {"--style", "toon"});
     render_job(0, "Bunny, Lambert", bunny, "bunny_lambert.png", {"--style", "lambert"});
-    render_job(0, "Wuson (PLY), toon", wuson, "wuson_toon.png", {"--style", "toon", "--view", "0.5,-0.3,-1"});
+    render_job(0, "Wuson (PLY), toon", wuson, "wuson_toon.png", {"--style", "toon", "--view", "1,-0.3,0.2"});
     if (!engine.empty())
         render_job(0, "2CylinderEngine (glTF binary, 33 objects), toon", engine, "engine_toon.png",
                    {"--style", "toon", "--view", "-1,-0.6,-0.8"});
@@ -210,7 +210,7 @@ int run_demo(const DemoOptions& o, const Common& common) {
                {"--style", "toon", "--view", "0,-0.8,-1"});
     render_job(1, "warm: four hard bands", bunny, "bunny_warm.png", {"--style", "warm"});
     render_job(1, "soft: two tones, smooth step, transparent background", wuson, "wuson_soft.png",
-               {"--style", "soft", "--view", "0.5,-0.3,-1"});
+               {"--style", "soft", "--view", "1,-0.3,0.2"});
     render_job(1, "ink: black and white", bunny, "bunny_ink.png", {"--style", "ink"});
     render_job(1, "warm on a torus", "builtin:torus", "torus_warm.png",
                {"--style", "warm", "--view", "0,-0.7,-1"});

@@ -42,7 +42,6 @@ TEST(FrameModel, SphereSilhouetteHasTheAnalyticRadius) {
     EXPECT_NEAR(glm::length(cam.target - glm::vec3(1, 2, 3)), 0.0f, 1e-4f);
     float d = glm::length(cam.eye - cam.target);
     float half = glm::radians(fov) / 2;
-    EXPECT_NEAR(r / d, std::sin(half) / margin, 1e-5f);
     // Project the vertices: the largest NDC radius is the silhouette's.
     glm::mat4 pv = cam.projection(aspect) * cam.view();
     float max_r = 0;
@@ -55,7 +54,8 @@ TEST(FrameModel, SphereSilhouetteHasTheAnalyticRadius) {
     }
     float expected = std::tan(std::asin(r / d)) / std::tan(half);
     EXPECT_NEAR(max_r, expected, 2e-3f);
-    EXPECT_LT(max_r, 1.0f);
+    // Tight framing: the silhouette fills the (vertical, smaller) view up to the margin.
+    EXPECT_NEAR(max_r, 1.0f / margin, 2e-3f);
 }
 
 TEST(FrameModel, ClipPlanesHugTheModel) {

@@ -33,19 +33,42 @@ void fit_clip_planes(Camera& cam, const glm::vec3& center, float radius) {
     cam.near_plane = std::max(cam.far_plane * 1e-4f, d - radius * 1.05f);
 }
 
+namespace {
+// Largest |x| and |y| in normalised device coordinates over the vertices (≥ 1 when some
+// vertex is behind the eye or outside the view).
+float ndc_extent(const mesh::TriangleMesh& mesh, const Camera& cam, float aspect) {
+    const glm::mat4 pv = cam.projection(aspect) * cam.view();
+    float m = 0.0f;
+    for (const auto& p : mesh.positions) {
+        glm::vec4 c = pv * glm::vec4(p, 1.0f);
+        if (c.w <= 1e-6f) return 1e9f;
+        m = std::max(m, std::max(std::abs(c.x), std::abs(c.y)) / c.w);
+    }
+    return m;
+}
+}  // namespace
+
 Camera frame_model(const mesh::TriangleMesh& mesh, float aspect, glm::vec3 direction,
                    float fov_y_deg, float margin) {
     Camera cam;
     cam.fov_y_deg = fov_y_deg;
     const glm::vec3 c = mesh.bounds().center();
     const float r = std::max(mesh.bounding_radius(), 1e-6f);
-    // The sphere fits when its angular radius is below the smaller half field of view.
-    float half_v = glm::radians(fov_y_deg) * 0.5f;
-    float half_h = std::atan(std::tan(half_v) * aspect);
-    float half = std::min(half_v, half_h);
-    float dist = margin * r / std::sin(half);
+    const glm::vec3 dir = glm::normalize(direction);
     cam.target = c;
-    cam.eye = c - glm::normalize(direction) * dist;
+    // Far enough for the bounding sphere to fit: a safe start.
+    float half_v = glm::radians(fov_y_deg) * 0.5f;
+    float half = std::min(half_v, std::atan(std::tan(half_v) * aspect));
+    float far_d = margin * r / std::sin(half);
+    // Then move in until the model's own outline fills the view up to the margin: the
+    // projected extent shrinks as the distance grows, so bisect on the distance.
+    float near_d = std::min(far_d, r * 1.001f);
+    for (int i = 0; i < 40 && far_d - near_d > 1e-5f * far_d; ++i) {
+        float d = 0.5f * (near_d + far_d);
+        cam.eye = c - dir * d;
+        (ndc_extent(mesh, cam, aspect) * margin > 1.0f ? near_d : far_d) = d;
+    }
+    cam.eye = c - dir * far_d;
     fit_clip_planes(cam, c, r);
     return cam;
 }

@@ -26,8 +26,9 @@ struct Camera {
     float depth(const glm::vec3& p) const;
 };
 
-//! \brief A camera that frames the whole model: the bounding sphere fits the view with a
-//! margin, seen from `direction` (toward the model), and near/far hug the sphere.
+//! \brief A camera that frames the whole model, seen from `direction` (toward the model) and
+//! aimed at the centre of its bounding box: it comes as close as it can while every vertex
+//! stays inside the view shrunk by `margin`, and near/far hug the bounding sphere.
 Camera frame_model(const mesh::TriangleMesh& mesh, float aspect,
                    glm::vec3 direction = glm::vec3(-0.35f, -0.35f, -1.0f), float fov_y_deg = 35.0f,
                    float margin = 1.08f);
