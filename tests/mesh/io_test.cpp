@@ -34,6 +34,9 @@ TEST(MeshIo, PositionsCellsFormat) {
     EXPECT_THROW(parse_positions_cells("exports.positions=[[0,0]];exports.cells=[]", "x.js"), InputError);
     EXPECT_THROW(parse_positions_cells("exports.positions=[[0,0,0]];exports.cells=[[0,1,5]]", "x.js"), InputError);
     EXPECT_THROW(parse_positions_cells("exports.positions=[[0,0,0],", "x.js"), InputError);
+    // Found by fuzz/fuzz_positions_cells: number overflow inside an array.
+    EXPECT_THROW(parse_positions_cells("exports.positions=[[1e99999,0,0]];exports.cells=[[0,0,0]]", "x.js"),
+                 InputError);
 }
 
 TEST(MeshIo, BadInputsAreInputErrors) {

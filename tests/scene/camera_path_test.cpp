@@ -68,9 +68,10 @@ TEST(CameraPath, FrameTimes) {
 TEST(CameraPath, BadSpecsAreInputErrors) {
     test::TempDir dir;
     test::write_text(dir / "bad.json", "[{\"t\":0}]");
+    test::write_text(dir / "badt.json", R"([{"t":"x","eye":[0,0,1],"target":[0,0,0]},{"t":1,"eye":[0,0,2],"target":[0,0,0]}])");
     for (const std::string& s : std::vector<std::string>{"spin:3", "orbit:abc", "orbit:", "zoom:-1", "pan:1", "dolly:0",
                           "orbit:1,2,3", "keyframes:", "keyframes:/no/file.json",
-                          "keyframes:" + (dir / "bad.json").string()})
+                          "keyframes:" + (dir / "bad.json").string(), "keyframes:" + (dir / "badt.json").string()})
         EXPECT_THROW(CameraPath::parse(s), InputError) << s;
     EXPECT_TRUE(CameraPath::parse("").empty());
 }

@@ -59,6 +59,12 @@ TEST(Style, BadValuesNameTheJsonPath) {
     EXPECT_EQ(error_of(R"({"toon": {"ramp": ["#000", "#888", "#fff"], "thresholds": [0.4, 0.6]}})"), "");
 }
 
+// Found by fuzz/fuzz_style: a number too large for a double is not a json::parse_error.
+TEST(Style, HugeNumbersAreInputErrors) {
+    EXPECT_THROW(parse_style("2e2222", "s.json"), InputError);
+    EXPECT_THROW(parse_style("{\"samples\": 1e999}", "s.json"), InputError);
+}
+
 TEST(Style, ColoursInEveryNotation) {
     Style s = parse_style(R"({"background": "#ff000080", "lambert": {"color": [0, 0.5, 1]}})", "s.json");
     EXPECT_FLOAT_EQ(s.background.r, 1.0f);

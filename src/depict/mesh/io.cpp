@@ -116,6 +116,8 @@ TriangleMesh parse_positions_cells(const std::string& text, const std::string& n
         } catch (const nlohmann::json::parse_error& e) {
             throw InputError(name, line_of(text, open + e.byte), std::string("bad '") + key +
                                                                      "' array: " + e.what());
+        } catch (const nlohmann::json::exception& e) {  // e.g. a number out of range
+            throw InputError(name, line_of(text, open), std::string("bad '") + key + "' array: " + e.what());
         }
     };
     positions = parse_array("positions");

@@ -36,7 +36,7 @@ std::vector<CameraKey> load_keys(const std::string& file) {
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
         throw InputError(file, 0, std::string("malformed JSON: ") + e.what());
     }
     if (!j.is_array() || j.size() < 2)
@@ -46,7 +46,17 @@ std::vector<CameraKey> load_keys(const std::string& file) {
         if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
             !v[2].is_number())
             throw InputError(file, 0, path + ": must be [x, y, z]");
-        return glm::vec3(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
+        glm::vec3 out(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
+        if (!std::isfinite(out.x) || !std::isfinite(out.y) || !std::isfinite(out.z))
+            throw InputError(file, 0, path + ": must be finite");
+        return out;
+    };
+    auto number = [&](const nlohmann::json& k, const char* key, float def, const std::string& path) {
+        if (!k.contains(key)) return def;
+        const auto& v = k[key];
+        if (!v.is_number() || !std::isfinite(v.get<double>()))
+            throw InputError(file, 0, path + "." + key + ": must be a number");
+        return v.get<float>();
     };
     for (std::size_t i = 0; i < j.size(); ++i) {
         const auto& k = j[i];
@@ -54,11 +64,11 @@ std::vector<CameraKey> load_keys(const std::string& file) {
         if (!k.is_object() || !k.contains("eye") || !k.contains("target"))
             throw InputError(file, 0, p + ": a key needs \"eye\" and \"target\"");
         CameraKey key;
-        key.t = k.value("t", keys.empty() ? 0.0f : 1.0f);
+        key.t = number(k, "t", keys.empty() ? 0.0f : 1.0f, p);
         key.eye = vec(k["eye"], p + ".eye");
         key.target = vec(k["target"], p + ".target");
-        key.fov_y_deg = k.value("fov", 35.0f);
-        key.roll_deg = k.value("roll", 0.0f);
+        key.fov_y_deg = number(k, "fov", 35.0f, p);
+        key.roll_deg = number(k, "roll", 0.0f, p);
         if (!(key.fov_y_deg > 0.0f && key.fov_y_deg < 179.0f))
             throw InputError(file, 0, p + ".fov: must be in (0, 179)");
         if (!keys.empty() && !(key.t > keys.back().t))

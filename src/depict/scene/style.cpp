@@ -201,6 +201,8 @@ Style parse_style(const std::string& text, const std::string& file) {
         std::string what = e.what();
         auto cut = what.find("syntax error");
         throw InputError(file, line, "malformed JSON: " + (cut == std::string::npos ? what : what.substr(cut)));
+    } catch (const json::exception& e) {  // e.g. a number too large for a double
+        throw InputError(file, 0, std::string("malformed JSON: ") + e.what());
     }
     if (!s.doc.is_object()) throw InputError(file, 0, "a style document must be a JSON object");
     StyleReader r = s.reader();

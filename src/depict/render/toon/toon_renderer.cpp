@@ -23,7 +23,7 @@ ToonShading toon_shading_from_style(const scene::Style& style) {
 
     scene::StyleReader lam = root.child("lambert");
     lam.only_keys({"color", "ambient"});
-    s.base_color = lam.color("color", glm::vec4(0.62f, 0.55f, 0.45f, 1.0f));
+    s.base_color = lam.color("color", lam.color_at(nlohmann::json("#cbbba0"), "lambert.color"));
     s.ambient = static_cast<float>(lam.number("ambient", 0.1, 0.0, 1.0));
 
     scene::StyleReader toon = root.child("toon");
