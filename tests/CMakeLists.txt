@@ -52,3 +52,12 @@ depict_test_runner(depict_data_tests "data"
   image/io_data_test.cpp
   mesh/io_data_test.cpp
 )
+
+# The viewer opens a real window: run it under a virtual X server when there is one.
+find_program(XVFB_RUN xvfb-run)
+if(TARGET depict_view AND XVFB_RUN)
+  add_test(NAME Viewer.ScreenshotUnderXvfb
+    COMMAND sh -c "rm -f view_test.png && ${XVFB_RUN} -a -s '-screen 0 640x480x24' $<TARGET_FILE:depict_view> builtin:torus --size 64x48 --style warm --screenshot view_test.png && test -s view_test.png"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(Viewer.ScreenshotUnderXvfb PROPERTIES LABELS gl TIMEOUT 120)
+endif()

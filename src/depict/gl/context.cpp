@@ -9,6 +9,7 @@
 #include <vector>
 
 #ifdef DEPICT_HAVE_GLFW
+#define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #endif
 
@@ -183,7 +184,7 @@ std::unique_ptr<Context> Context::create_window(int width, int height, const std
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    glfwWindowHint(GLFW_SAMPLES, 4);
+    glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_TRUE);
     GLFWwindow* w = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
     if (!w) throw GlError("GLFW could not open an OpenGL 4.5 core window");
     glfwMakeContextCurrent(w);
