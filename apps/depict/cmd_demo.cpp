@@ -205,7 +205,7 @@ int run_demo(const DemoOptions& o, const Common& common) {
     render_job(0, "Wuson (PLY), toon", wuson, "wuson_toon.png", {"--style", "toon", "--view", "1,-0.3,0.2"});
     if (!engine.empty())
         render_job(0, "2CylinderEngine (glTF binary, 33 objects), toon", engine, "engine_toon.png",
-                   {"--style", "toon", "--view", "-1,-0.6,-0.8"});
+                   {"--style", "toon", "--view", "-1,-0.6,-0.8", "--crease-angle", "40"});
     render_job(0, "Procedural terrain (200K triangles), toon", "builtin:terrain:317", "terrain_toon.png",
                {"--style", "toon", "--view", "0,-0.8,-1"});
     render_job(1, "warm: four hard bands", bunny, "bunny_warm.png", {"--style", "warm"});

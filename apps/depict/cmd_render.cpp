@@ -26,6 +26,7 @@ struct RenderOptions {
     int frames = 1;
     int samples = 0;
     float fov = 35.0f;
+    float crease = 0.0f;
 };
 
 std::string frame_path(const fs::path& out, int i, int n) {
@@ -66,7 +67,13 @@ int run_render(const RenderOptions& o, const Common& common) {
     render::ToonShading shading = render::toon_shading_from_style(style);
     scene::CameraPath path = scene::CameraPath::parse(
         o.camera_path.empty() && o.frames > 1 ? "orbit:360" : o.camera_path);
+    if (!(o.crease >= 0.0f && o.crease <= 180.0f)) throw InputError("--crease-angle must be in [0, 180] degrees");
     mesh::TriangleMesh m = mesh::load_mesh(o.mesh);
+    if (o.crease > 0.0f) {
+        std::size_t added = mesh::split_creases(m, o.crease);
+        mesh::compute_vertex_normals(m);
+        log::verbose("{}: {} vertices added along creases over {} degrees", o.mesh, added, o.crease);
+    }
     log::verbose("{}: {} vertices, {} triangles, {} objects", o.mesh, m.vertex_count(),
                  m.triangle_count(), m.object_count());
     for (int i = 0; i < o.frames; ++i) check_not_input(frame_path(out, i, o.frames));
@@ -138,6 +145,8 @@ Verb add_render(CLI::App& app, Common& common) {
                     "keyframes:FILE.json, joined with '+' (default orbit:360 for several frames)");
     sub->add_option("--view", o->view, "Direction from the camera toward the model, X,Y,Z");
     sub->add_option("--fov", o->fov, "Vertical field of view in degrees")->capture_default_str();
+    sub->add_option("--crease-angle", o->crease,
+                    "Keep edges sharper than this many degrees hard (0: smooth normals everywhere)");
     sub->add_option("--samples", o->samples, "Antialiasing samples (1, 2, 4, 8, 16; default from style)");
     add_common(*sub, common);
     return {sub, [o, &common]() { return run_render(*o, common); }};

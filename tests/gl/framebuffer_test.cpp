@@ -21,6 +21,15 @@ const std::map<std::string, std::string> kSources = {
      "layout(location = 2) out vec4 c;\nvoid main() {\n  a = vec4(1.0, 0.0, 0.0, 1.0);\n"
      "  b = vec4(0.25, 0.5, 0.75, 1.0);\n  c = vec4(gl_FragCoord.xy, 0.0, 1.0);\n}\n"}};
 
+void draw_fullscreen_triangle(const Program& p) {
+    GLuint vao;
+    glCreateVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    p.use();
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDeleteVertexArrays(1, &vao);
+}
+
 TEST(Framebuffer, SeveralColourTargetsReadBackTopDown) {
     headless_context();
     Program p({"fs.vert", "mrt.frag"}, kSources);
@@ -30,12 +39,7 @@ TEST(Framebuffer, SeveralColourTargetsReadBackTopDown) {
     fb.clear_depth();
     glEnable(GL_DEPTH_TEST);  // depth is only written with the test on
     glDepthFunc(GL_ALWAYS);
-    GLuint vao;
-    glCreateVertexArrays(1, &vao);
-    glBindVertexArray(vao);
-    p.use();
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDeleteVertexArrays(1, &vao);
+    draw_fullscreen_triangle(p);
     image::Image a = fb.read(0), b = fb.read(1), c = fb.read(2);
     EXPECT_EQ(a.at(3, 3), glm::vec4(1, 0, 0, 1));
     EXPECT_EQ(b.at(7, 5), glm::vec4(0.25f, 0.5f, 0.75f, 1.0f));
@@ -55,12 +59,7 @@ TEST(Framebuffer, MultisampleResolvesToTheSameFlatColour) {
     EXPECT_GT(ms.samples(), 1);
     ms.bind();
     for (int i = 0; i < 3; ++i) ms.clear(i, glm::vec4(0.0f));
-    GLuint vao;
-    glCreateVertexArrays(1, &vao);
-    glBindVertexArray(vao);
-    p.use();
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDeleteVertexArrays(1, &vao);
+    draw_fullscreen_triangle(p);
     ms.resolve(single);
     EXPECT_EQ(single.read(1).at(9, 9), glm::vec4(0.25f, 0.5f, 0.75f, 1.0f));
     EXPECT_THROW(ms.read(0), GlError);

@@ -69,6 +69,39 @@ TEST(Normals, SphereNormalsPointOutward) {
         EXPECT_GT(glm::dot(m.normals[i], glm::normalize(m.positions[i])), 0.99f);
 }
 
+TEST(Creases, ACubeGetsItsFlatFacesBack) {
+    TriangleMesh m = triangle_soup_cube();
+    weld(m);
+    ASSERT_EQ(m.positions.size(), 8u);
+    EXPECT_EQ(split_creases(m, 30.0f), 16u);  // each corner: 3 faces, 3 vertices
+    compute_vertex_normals(m);
+    for (const auto& t : m.triangles) {
+        glm::vec3 face = glm::normalize(glm::cross(m.positions[t[1]] - m.positions[t[0]],
+                                                   m.positions[t[2]] - m.positions[t[0]]));
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(glm::dot(m.normals[t[k]], face), 1.0f, 1e-6f);
+    }
+}
+
+TEST(Creases, SmoothSurfacesAndLargeAnglesStayWhole) {
+    TriangleMesh s = make_sphere(1.0f, 24, 48);
+    EXPECT_EQ(split_creases(s, 30.0f), 0u);
+    TriangleMesh c = triangle_soup_cube();
+    weld(c);
+    EXPECT_EQ(split_creases(c, 95.0f), 0u);  // the cube's 90° edges are below the limit
+}
+
+TEST(SplitByObject, OneMeshPerObject) {
+    TriangleMesh both;
+    append(both, make_cube(1.0f));
+    append(both, make_sphere(1.0f, 8, 16));
+    auto parts = split_by_object(both);
+    ASSERT_EQ(parts.size(), 2u);
+    EXPECT_EQ(parts[0].triangles.size(), 12u);
+    EXPECT_EQ(parts[1].triangles.size(), make_sphere(1.0f, 8, 16).triangles.size());
+    EXPECT_EQ(parts[1].object_names[0], "sphere");
+    EXPECT_NO_THROW(validate(parts[1], "part"));
+}
+
 TEST(Validate, RejectsEmptyNonFiniteAndBadIndices) {
     TriangleMesh empty;
     EXPECT_THROW(validate(empty, "e.obj"), InputError);

@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
@@ -114,6 +115,107 @@ std::size_t weld(TriangleMesh& mesh) {
     mesh.triangles = std::move(tris);
     mesh.normals.clear();
     return dropped;
+}
+
+namespace {
+struct DisjointSets {
+    std::vector<std::uint32_t> parent;
+    explicit DisjointSets(std::size_t n) : parent(n) {
+        for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<std::uint32_t>(i);
+    }
+    std::uint32_t find(std::uint32_t x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+    }
+    void join(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
+};
+}  // namespace
+
+std::size_t split_creases(TriangleMesh& mesh, float angle_deg) {
+    const float cos_limit = std::cos(angle_deg * 3.14159265358979f / 180.0f);
+    const std::size_t nv = mesh.positions.size(), nt = mesh.triangles.size();
+    std::vector<glm::vec3> face_n(nt);
+    for (std::size_t t = 0; t < nt; ++t) {
+        const auto& tri = mesh.triangles[t];
+        glm::vec3 n = glm::cross(mesh.positions[tri[1]] - mesh.positions[tri[0]],
+                                 mesh.positions[tri[2]] - mesh.positions[tri[0]]);
+        float len = glm::length(n);
+        face_n[t] = len > 0.0f ? n / len : glm::vec3(0.0f);
+    }
+    // Triangles around each vertex (CSR layout).
+    std::vector<std::uint32_t> start(nv + 1, 0), around(3 * nt);
+    for (const auto& tri : mesh.triangles)
+        for (int k = 0; k < 3; ++k) ++start[tri[k] + 1];
+    for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < nt; ++t)
+        for (int k = 0; k < 3; ++k) around[fill[mesh.triangles[t][k]]++] = static_cast<std::uint32_t>(t);
+
+    std::size_t added = 0;
+    const bool has_objects = mesh.vertex_object.size() == nv;
+    for (std::size_t v = 0; v < nv; ++v) {
+        const std::uint32_t b = start[v], e = start[v + 1];
+        if (e - b < 2) continue;
+        DisjointSets sets(e - b);
+        // Two triangles around v that share a second vertex share an edge: smooth across it
+        // when their faces meet at less than the crease angle.
+        for (std::uint32_t i = b; i < e; ++i)
+            for (std::uint32_t j = i + 1; j < e; ++j) {
+                const auto& ti = mesh.triangles[around[i]];
+                const auto& tj = mesh.triangles[around[j]];
+                bool shared = false;
+                for (int a = 0; a < 3; ++a)
+                    for (int c = 0; c < 3; ++c)
+                        shared = shared || (ti[a] != v && ti[a] == tj[c]);
+                if (shared && glm::dot(face_n[around[i]], face_n[around[j]]) >= cos_limit)
+                    sets.join(i - b, j - b);
+            }
+        // The group of the first triangle keeps v; every other group gets a copy.
+        std::vector<std::int64_t> copy_of(e - b, -1);
+        const std::uint32_t keep = sets.find(0);
+        for (std::uint32_t i = b; i < e; ++i) {
+            std::uint32_t root = sets.find(i - b);
+            if (root == keep) continue;
+            if (copy_of[root] < 0) {
+                copy_of[root] = static_cast<std::int64_t>(mesh.positions.size());
+                mesh.positions.push_back(mesh.positions[v]);
+                if (has_objects) mesh.vertex_object.push_back(mesh.vertex_object[v]);
+                ++added;
+            }
+            auto& tri = mesh.triangles[around[i]];
+            for (int k = 0; k < 3; ++k)
+                if (tri[k] == v) tri[k] = static_cast<std::uint32_t>(copy_of[root]);
+        }
+    }
+    mesh.normals.clear();
+    return added;
+}
+
+std::vector<TriangleMesh> split_by_object(const TriangleMesh& mesh) {
+    std::size_t objects = std::max<std::size_t>(1, mesh.object_names.size());
+    std::vector<TriangleMesh> out(objects);
+    std::vector<std::uint32_t> local(mesh.positions.size(), UINT32_MAX);
+    auto object_of = [&](std::uint32_t v) {
+        return v < mesh.vertex_object.size() ? mesh.vertex_object[v] : 0u;
+    };
+    for (const auto& tri : mesh.triangles) {
+        std::uint32_t o = std::min<std::uint32_t>(object_of(tri[0]), static_cast<std::uint32_t>(objects - 1));
+        TriangleMesh& m = out[o];
+        glm::uvec3 t;
+        for (int k = 0; k < 3; ++k) {
+            if (local[tri[k]] == UINT32_MAX) {
+                local[tri[k]] = static_cast<std::uint32_t>(m.positions.size());
+                m.positions.push_back(mesh.positions[tri[k]]);
+                if (tri[k] < mesh.normals.size()) m.normals.push_back(mesh.normals[tri[k]]);
+                m.vertex_object.push_back(0);
+            }
+            t[k] = local[tri[k]];
+        }
+        m.triangles.push_back(t);
+    }
+    for (std::size_t o = 0; o < objects; ++o)
+        out[o].object_names = {o < mesh.object_names.size() ? mesh.object_names[o] : "object"};
+    return out;
 }
 
 void validate(const TriangleMesh& mesh, const std::string& source) {

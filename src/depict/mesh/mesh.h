@@ -36,6 +36,14 @@ struct TriangleMesh {
 //! its unit normal times the angle at the vertex, so normals do not depend on the tessellation.
 void compute_vertex_normals(TriangleMesh& mesh);
 
+//! \brief Keep hard edges: where the angle between two adjacent faces exceeds `angle_deg`,
+//! the vertices of the shared edge are split so each side gets its own vertex (and, after
+//! compute_vertex_normals, its own normal). Returns the number of vertices added.
+std::size_t split_creases(TriangleMesh& mesh, float angle_deg);
+
+//! \brief One mesh per object id (object names kept, vertices renumbered).
+std::vector<TriangleMesh> split_by_object(const TriangleMesh& mesh);
+
 //! \brief Merge vertices with identical positions within each object; drop triangles that
 //! become degenerate (repeated vertex or zero area). Returns the number of triangles dropped.
 std::size_t weld(TriangleMesh& mesh);
