@@ -34,10 +34,12 @@ depict_test_runner(depict_tests ""
   image/filter_test.cpp
   mesh/mesh_test.cpp
   mesh/procedural_test.cpp
+  mesh/abstract_shapes_test.cpp
   mesh/io_test.cpp
   scene/camera_test.cpp
   scene/camera_path_test.cpp
   scene/style_test.cpp
+  render/toon_texture_test.cpp
   gl/shader_source_test.cpp
   cli/color_cli_test.cpp
 )
@@ -45,6 +47,7 @@ depict_test_runner(depict_gl_tests "gl"
   gl/context_test.cpp
   gl/framebuffer_test.cpp
   render/toon_test.cpp
+  render/xtoon_test.cpp
   cli/render_cli_test.cpp
 )
 depict_test_runner(depict_data_tests "data"

@@ -3,6 +3,7 @@ add_executable(depict_cli
   cli.cpp
   cmd_color.cpp
   cmd_render.cpp
+  cmd_toon_texture.cpp
   cmd_demo.cpp
 )
 set_target_properties(depict_cli PROPERTIES OUTPUT_NAME depict)

@@ -15,6 +15,7 @@
 #include "depict/image/io.h"
 #include "depict/mesh/io.h"
 #include "depict/render/toon/toon_renderer.h"
+#include "depict/render/toon/xtoon.h"
 #include "depict/scene/camera_path.h"
 
 namespace depict::cli {
@@ -64,7 +65,11 @@ int run_render(const RenderOptions& o, const Common& common) {
             throw InputError("--samples must be 1, 2, 4, 8 or 16");
         style.samples = o.samples;
     }
-    render::ToonShading shading = render::toon_shading_from_style(style);
+    const bool xtoon = style.shading == "xtoon";
+    render::ToonShading shading;
+    render::XToonStyle xstyle;
+    if (xtoon) xstyle = render::xtoon_from_style(style);
+    else shading = render::toon_shading_from_style(style);
     scene::CameraPath path = scene::CameraPath::parse(
         o.camera_path.empty() && o.frames > 1 ? "orbit:360" : o.camera_path);
     if (!(o.crease >= 0.0f && o.crease <= 180.0f)) throw InputError("--crease-angle must be in [0, 180] degrees");
@@ -85,14 +90,28 @@ int run_render(const RenderOptions& o, const Common& common) {
     const float radius = m.bounding_radius();
 
     gl::Context& ctx = gl::headless_context();
-    gl::MeshBuffer gpu(m);
-    render::ToonRenderer renderer;
+    std::unique_ptr<gl::MeshBuffer> gpu;
+    std::unique_ptr<render::ToonRenderer> toon;
+    std::unique_ptr<render::XToonRenderer> xrenderer;
+    if (xtoon) {
+        xrenderer = std::make_unique<render::XToonRenderer>();
+        xrenderer->set_mesh(m, xstyle);
+    } else {
+        gpu = std::make_unique<gl::MeshBuffer>(m);
+        toon = std::make_unique<render::ToonRenderer>();
+    }
+    glm::mat4 prev_view_projection(1.0f);
     Progress progress("render " + fs::path(o.mesh).filename().string(),
                       static_cast<std::size_t>(o.frames));
     nlohmann::json outputs = nlohmann::json::array();
     for (int i = 0; i < o.frames; ++i) {
         scene::Camera cam = path.at(base, scene::CameraPath::frame_time(i, o.frames), radius);
-        image::Image img = renderer.render(gpu, cam, style, shading, width, height);
+        // The motion map compares with the previous frame (none before the first).
+        const glm::mat4 view_projection = cam.projection(aspect) * cam.view();
+        image::Image img = xtoon ? xrenderer->render(cam, style, xstyle, width, height,
+                                                     i > 0 ? &prev_view_projection : nullptr)
+                                 : toon->render(*gpu, cam, style, shading, width, height);
+        prev_view_projection = view_projection;
         std::string p = frame_path(out, i, o.frames);
         image::write_png(p, img);
         outputs.push_back(p);
@@ -126,7 +145,7 @@ int run_render(const RenderOptions& o, const Common& common) {
 Verb add_render(CLI::App& app, Common& common) {
     auto o = std::make_shared<RenderOptions>();
     CLI::App* sub = app.add_subcommand(
-        "render", "Render a mesh with toon or Lambert shading (headless OpenGL 4.5)");
+        "render", "Render a mesh with toon, Lambert or X-Toon shading (headless OpenGL 4.5)");
     sub->add_option("mesh", o->mesh,
                     "Mesh file (OBJ, PLY, STL, OFF, glTF/GLB, FBX, DAE, … or the npm bunny's "
                     "index.js), or builtin:sphere|torus|cube|terrain[:CELLS]")

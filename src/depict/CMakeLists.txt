@@ -4,6 +4,8 @@ depict_embed_files(DEPICT_EMBEDDED_SHADERS shaders ${PROJECT_SOURCE_DIR}/shaders
   "*.vert;*.frag;*.geom;*.comp;*.glsl" depict/gl/shader_source.h depict::gl embedded_shader_sources)
 depict_embed_files(DEPICT_EMBEDDED_STYLES styles ${PROJECT_SOURCE_DIR}/data/styles
   "*.json" depict/scene/style.h depict::scene builtin_style_documents)
+depict_embed_files(DEPICT_EMBEDDED_TOON toon_textures ${PROJECT_SOURCE_DIR}/data/toon
+  "*.json" depict/render/toon/toon_texture.h depict::render builtin_toon_texture_specs)
 
 add_library(depict
   core/check.cpp
@@ -19,6 +21,8 @@ add_library(depict
   mesh/mesh.cpp
   mesh/io.cpp
   mesh/procedural.cpp
+  mesh/abstract_shapes.cpp
+  mesh/curvature.cpp
   scene/camera.cpp
   scene/camera_path.cpp
   scene/light.cpp
@@ -31,8 +35,11 @@ add_library(depict
   gl/mesh_buffer.cpp
   render/toon/toon_ramp.cpp
   render/toon/toon_renderer.cpp
+  render/toon/toon_texture.cpp
+  render/toon/xtoon.cpp
   ${DEPICT_EMBEDDED_SHADERS}
   ${DEPICT_EMBEDDED_STYLES}
+  ${DEPICT_EMBEDDED_TOON}
 )
 target_include_directories(depict PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(depict PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL

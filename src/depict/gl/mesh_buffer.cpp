@@ -7,7 +7,8 @@
 
 namespace depict::gl {
 
-MeshBuffer::MeshBuffer(const mesh::TriangleMesh& m) : triangles_(m.triangles.size()) {
+MeshBuffer::MeshBuffer(const mesh::TriangleMesh& m)
+    : triangles_(m.triangles.size()), vertices_(m.positions.size()) {
     if (m.normals.size() != m.positions.size())
         throw GlError("MeshBuffer: mesh has no per-vertex normals");
     std::vector<std::uint32_t> objects = m.vertex_object;
@@ -37,7 +38,29 @@ MeshBuffer::MeshBuffer(const mesh::TriangleMesh& m) : triangles_(m.triangles.siz
     check_error("uploading a mesh");
 }
 
+void MeshBuffer::set_attribute(unsigned location, const std::vector<glm::vec3>& v) {
+    if (v.size() != vertices_) throw GlError("MeshBuffer: attribute size differs from the vertex count");
+    set_attribute(location, v.data(), v.size() * sizeof(glm::vec3), 3);
+}
+void MeshBuffer::set_attribute(unsigned location, const std::vector<float>& v) {
+    if (v.size() != vertices_) throw GlError("MeshBuffer: attribute size differs from the vertex count");
+    set_attribute(location, v.data(), v.size() * sizeof(float), 1);
+}
+void MeshBuffer::set_attribute(unsigned location, const void* data, std::size_t bytes, int components) {
+    if (location < 3 || location > 15) throw GlError("MeshBuffer: attribute locations 3..15 are free");
+    GLuint buf = 0;
+    glCreateBuffers(1, &buf);
+    glNamedBufferStorage(buf, static_cast<GLsizeiptr>(bytes), data, 0);
+    extra_.push_back(buf);
+    glVertexArrayVertexBuffer(vao_, location, buf, 0, static_cast<GLsizei>(components * sizeof(float)));
+    glEnableVertexArrayAttrib(vao_, location);
+    glVertexArrayAttribBinding(vao_, location, location);
+    glVertexArrayAttribFormat(vao_, location, components, GL_FLOAT, GL_FALSE, 0);
+    check_error("adding a vertex attribute");
+}
+
 MeshBuffer::~MeshBuffer() {
+    if (!extra_.empty()) glDeleteBuffers(static_cast<GLsizei>(extra_.size()), extra_.data());
     glDeleteBuffers(3, vbo_);
     glDeleteBuffers(1, &ibo_);
     glDeleteVertexArrays(1, &vao_);

@@ -65,10 +65,16 @@ TriangleMesh load_with_assimp(const fs::path& path) {
             if (m->mName.length > 0) oname += (oname.empty() ? "" : "/") + std::string(m->mName.C_Str());
             out.object_names.push_back(oname.empty() ? "object" + std::to_string(obj) : oname);
             auto base = static_cast<std::uint32_t>(out.positions.size());
+            const aiColor4D* colors = m->HasVertexColors(0) ? m->mColors[0] : nullptr;
+            if (colors && out.attribute.size() < base) out.attribute.resize(base, 0.0f);
             for (unsigned v = 0; v < m->mNumVertices; ++v) {
                 aiVector3D p = xf * m->mVertices[v];
                 out.positions.emplace_back(p.x, p.y, p.z);
                 out.vertex_object.push_back(obj);
+                if (colors)  // a user map for X-Toon: the colour's luminance
+                    out.attribute.push_back(0.2126f * colors[v].r + 0.7152f * colors[v].g + 0.0722f * colors[v].b);
+                else if (!out.attribute.empty())
+                    out.attribute.push_back(0.0f);
             }
             for (unsigned f = 0; f < m->mNumFaces; ++f) {
                 const aiFace& face = m->mFaces[f];

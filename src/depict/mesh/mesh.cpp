@@ -88,7 +88,9 @@ std::size_t weld(TriangleMesh& mesh) {
     std::vector<std::uint32_t> remap(mesh.positions.size());
     std::vector<glm::vec3> positions;
     std::vector<std::uint32_t> objects;
+    std::vector<float> attribute;
     const bool has_objects = mesh.vertex_object.size() == mesh.positions.size();
+    const bool has_attribute = mesh.attribute.size() == mesh.positions.size();
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
         const glm::vec3& p = mesh.positions[i];
         std::uint32_t obj = has_objects ? mesh.vertex_object[i] : 0;
@@ -97,6 +99,7 @@ std::size_t weld(TriangleMesh& mesh) {
         if (inserted) {
             positions.push_back(p);
             objects.push_back(obj);
+            if (has_attribute) attribute.push_back(mesh.attribute[i]);
         }
         remap[i] = it->second;
     }
@@ -112,6 +115,7 @@ std::size_t weld(TriangleMesh& mesh) {
     std::size_t dropped = mesh.triangles.size() - tris.size();
     mesh.positions = std::move(positions);
     mesh.vertex_object = std::move(objects);
+    mesh.attribute = std::move(attribute);
     mesh.triangles = std::move(tris);
     mesh.normals.clear();
     return dropped;
@@ -153,6 +157,7 @@ std::size_t split_creases(TriangleMesh& mesh, float angle_deg) {
 
     std::size_t added = 0;
     const bool has_objects = mesh.vertex_object.size() == nv;
+    const bool has_attribute = mesh.attribute.size() == nv;
     for (std::size_t v = 0; v < nv; ++v) {
         const std::uint32_t b = start[v], e = start[v + 1];
         if (e - b < 2) continue;
@@ -180,6 +185,7 @@ std::size_t split_creases(TriangleMesh& mesh, float angle_deg) {
                 copy_of[root] = static_cast<std::int64_t>(mesh.positions.size());
                 mesh.positions.push_back(mesh.positions[v]);
                 if (has_objects) mesh.vertex_object.push_back(mesh.vertex_object[v]);
+                if (has_attribute) mesh.attribute.push_back(mesh.attribute[v]);
                 ++added;
             }
             auto& tri = mesh.triangles[around[i]];
@@ -251,6 +257,11 @@ void append(TriangleMesh& mesh, const TriangleMesh& other) {
     mesh.positions.insert(mesh.positions.end(), other.positions.begin(), other.positions.end());
     mesh.normals.insert(mesh.normals.end(), other.normals.begin(), other.normals.end());
     for (const auto& t : other.triangles) mesh.triangles.push_back(t + glm::uvec3(base));
+    if (!other.attribute.empty() || !mesh.attribute.empty()) {
+        mesh.attribute.resize(base, 0.0f);
+        for (std::size_t i = 0; i < other.positions.size(); ++i)
+            mesh.attribute.push_back(i < other.attribute.size() ? other.attribute[i] : 0.0f);
+    }
     for (std::size_t i = 0; i < other.positions.size(); ++i)
         mesh.vertex_object.push_back(
             obj_base + (i < other.vertex_object.size() ? other.vertex_object[i] : 0));

@@ -23,6 +23,9 @@ struct TriangleMesh {
     std::vector<glm::uvec3> triangles;        //!< counter-clockwise seen from outside
     std::vector<std::uint32_t> vertex_object; //!< object id of each vertex
     std::vector<std::string> object_names;    //!< indexed by object id
+    //! Optional per-vertex scalar (a user map: the luminance of the file's vertex colours);
+    //! empty, or one value per vertex.
+    std::vector<float> attribute;
 
     std::size_t vertex_count() const { return positions.size(); }
     std::size_t triangle_count() const { return triangles.size(); }

@@ -24,16 +24,16 @@ void StyleReader::fail(const std::string& path, const std::string& reason) const
     throw InputError(file_.empty() ? "style" : file_, 0, path + ": " + reason);
 }
 
-const json* StyleReader::get(const char* key) const {
+const json* StyleReader::find(const char* key) const {
     if (!j_ || !j_->is_object()) return nullptr;
     auto it = j_->find(key);
     return it == j_->end() ? nullptr : &*it;
 }
 
-bool StyleReader::has(const char* key) const { return get(key) != nullptr; }
+bool StyleReader::has(const char* key) const { return find(key) != nullptr; }
 
 double StyleReader::number(const char* key, double def, double lo, double hi) const {
-    const json* v = get(key);
+    const json* v = find(key);
     if (!v) return def;
     if (!v->is_number()) fail(path_of(key), "must be a number, got " + v->dump());
     double x = v->get<double>();
@@ -44,7 +44,7 @@ double StyleReader::number(const char* key, double def, double lo, double hi) co
 }
 
 int StyleReader::integer(const char* key, int def, int lo, int hi) const {
-    const json* v = get(key);
+    const json* v = find(key);
     if (!v) return def;
     if (!v->is_number_integer()) fail(path_of(key), "must be an integer, got " + v->dump());
     long long x = v->get<long long>();
@@ -55,14 +55,14 @@ int StyleReader::integer(const char* key, int def, int lo, int hi) const {
 }
 
 bool StyleReader::boolean(const char* key, bool def) const {
-    const json* v = get(key);
+    const json* v = find(key);
     if (!v) return def;
     if (!v->is_boolean()) fail(path_of(key), "must be true or false, got " + v->dump());
     return v->get<bool>();
 }
 
 std::string StyleReader::string(const char* key, const std::string& def) const {
-    const json* v = get(key);
+    const json* v = find(key);
     if (!v) return def;
     if (!v->is_string()) fail(path_of(key), "must be a string, got " + v->dump());
     return v->get<std::string>();
@@ -114,12 +114,12 @@ glm::vec4 StyleReader::color_at(const json& v, const std::string& path) const {
 }
 
 glm::vec4 StyleReader::color(const char* key, const glm::vec4& def) const {
-    const json* v = get(key);
+    const json* v = find(key);
     return v ? color_at(*v, path_of(key)) : def;
 }
 
 glm::vec3 StyleReader::vec3(const char* key, const glm::vec3& def) const {
-    const json* v = get(key);
+    const json* v = find(key);
     if (!v) return def;
     if (!v->is_array() || v->size() != 3) fail(path_of(key), "must be [x, y, z], got " + v->dump());
     glm::vec3 out;
@@ -134,7 +134,7 @@ glm::vec3 StyleReader::vec3(const char* key, const glm::vec3& def) const {
 
 StyleReader StyleReader::child(const char* key) const {
     static const json empty = json::object();
-    const json* v = get(key);
+    const json* v = find(key);
     if (!v) return StyleReader(&empty, path_of(key), file_);
     if (!v->is_object()) fail(path_of(key), "must be an object, got " + v->dump());
     return StyleReader(v, path_of(key), file_);
@@ -142,7 +142,7 @@ StyleReader StyleReader::child(const char* key) const {
 
 const json& StyleReader::array(const char* key) const {
     static const json empty = json::array();
-    const json* v = get(key);
+    const json* v = find(key);
     if (!v) return empty;
     if (!v->is_array()) fail(path_of(key), "must be an array, got " + v->dump());
     return *v;
@@ -206,9 +206,14 @@ Style parse_style(const std::string& text, const std::string& file) {
     }
     if (!s.doc.is_object()) throw InputError(file, 0, "a style document must be a JSON object");
     StyleReader r = s.reader();
-    r.only_keys({"name", "description", "shading", "background", "lights", "samples", "toon",
-                 "lambert"});
-    s.shading = r.choice("shading", "toon", {"toon", "lambert"});
+    r.only_keys({"name", "description", "renderer", "shading", "background", "lights", "samples",
+                 "toon", "lambert", "texture", "detail", "shape", "blend", "opacity", "layers"});
+    if (r.has("renderer") && r.has("shading")) r.fail("shading", "give renderer or shading, not both");
+    s.shading = r.has("renderer") ? r.choice("renderer", "toon", {"toon", "lambert", "xtoon"})
+                                  : r.choice("shading", "toon", {"toon", "lambert", "xtoon"});
+    if (s.shading != "xtoon")
+        for (const char* k : {"texture", "detail", "shape", "blend", "opacity", "layers"})
+            if (r.has(k)) r.fail(k, "only the xtoon renderer takes this (set \"renderer\": \"xtoon\")");
     s.background = r.color("background", s.background);
     s.samples = r.integer("samples", 4, 1, 16);
     if (s.samples & (s.samples - 1)) r.fail("samples", "must be 1, 2, 4, 8 or 16");

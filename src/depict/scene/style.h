@@ -26,6 +26,8 @@ public:
     StyleReader(const nlohmann::json* j, std::string path, std::string file);
 
     bool has(const char* key) const;
+    //! \brief The raw value of `key`, or nullptr when absent.
+    const nlohmann::json* find(const char* key) const;
     //! \brief A number in [lo, hi]; `def` when absent.
     double number(const char* key, double def, double lo, double hi) const;
     int integer(const char* key, int def, int lo, int hi) const;
@@ -47,19 +49,20 @@ public:
     void only_keys(std::initializer_list<const char*> allowed) const;
 
     std::string path_of(const std::string& key) const;
+    //! \brief This object's own JSON path ("" at the root).
+    const std::string& path() const { return path_; }
     [[noreturn]] void fail(const std::string& path, const std::string& reason) const;
     const std::string& file() const { return file_; }
     //! \brief Resolve a path written in the document relative to the document's folder.
     std::filesystem::path resolve(const std::string& p) const;
 
 private:
-    const nlohmann::json* get(const char* key) const;
     const nlohmann::json* j_;
     std::string path_, file_;
 };
 
 struct Style {
-    std::string shading = "toon";       //!< which renderer: "lambert" or "toon" for now
+    std::string shading = "toon";       //!< the renderer: "toon", "lambert" or "xtoon" ("renderer" or "shading" key)
     glm::vec4 background{1.0f};         //!< linear RGB + alpha
     std::vector<Light> lights{Light{}}; //!< the first is the key light that toon shading uses
     int samples = 4;                    //!< MSAA samples (1, 2, 4, 8)

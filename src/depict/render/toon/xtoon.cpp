@@ -1,0 +1,383 @@
+#include "depict/render/toon/xtoon.h"
+
+#include <epoxy/gl.h>
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "depict/core/error.h"
+#include "depict/gl/context.h"
+#include "depict/image/io.h"
+#include "depict/mesh/curvature.h"
+#include "depict/render/toon/toon_texture.h"
+
+namespace depict::render {
+using nlohmann::json;
+
+// [SECTION] Style
+namespace {
+
+float positive(const scene::StyleReader& r, const char* key, float def, float above) {
+    const json* v = r.find(key);
+    if (!v) return def;
+    if (!v->is_number()) r.fail(r.path_of(key), "must be a number, got " + v->dump());
+    double x = v->get<double>();
+    if (!std::isfinite(x) || !(x > above) || x > 1e9)
+        r.fail(r.path_of(key), fmt::format("must be > {}, got {}", above, v->dump()));
+    return static_cast<float>(x);
+}
+
+DetailMap read_detail(const scene::StyleReader& r) {
+    DetailMap d;
+    if (!r.find("map") && r.path().empty()) return d;
+    std::string map = r.choice("map", "none", {"none", "depth", "focus", "silhouette", "highlight",
+                                               "motion", "curvature", "vertex", "image"});
+    r.only_keys({"map", "zmin", "r", "focus", "focus_pixel", "s", "max_pixels", "max", "invert", "image"});
+    d.invert = r.boolean("invert", false);
+    auto no = [&](std::initializer_list<const char*> keys) {
+        for (const char* k : keys)
+            if (r.has(k)) r.fail(r.path_of(k), "does not apply to the " + map + " map");
+    };
+    if (map == "depth" || map == "focus") {
+        d.kind = map == "depth" ? DetailMapKind::Depth : DetailMapKind::Focus;
+        d.zmin = positive(r, "zmin", 0.0f, 0.0f);
+        d.r = positive(r, "r", 0.0f, 1.0f);
+        no({"s", "max_pixels", "max", "image"});
+        if (map == "depth") no({"focus", "focus_pixel"});
+        if (r.has("focus") && r.has("focus_pixel")) r.fail(r.path_of("focus"), "give focus or focus_pixel, not both");
+        if (r.has("focus")) d.focus = r.vec3("focus", glm::vec3(0.0f));
+        if (r.has("focus_pixel")) {
+            const json& a = r.array("focus_pixel");
+            if (a.size() != 2 || !a[0].is_number() || !a[1].is_number())
+                r.fail(r.path_of("focus_pixel"), "must be [x, y] in pixels");
+            d.focus_pixel = glm::vec2(a[0].get<float>(), a[1].get<float>());
+        }
+    } else if (map == "silhouette") {
+        d.kind = DetailMapKind::Silhouette;
+        d.r = static_cast<float>(r.number("r", 1.0, 0.0, 1000.0));
+        no({"zmin", "focus", "focus_pixel", "s", "max_pixels", "max", "image"});
+    } else if (map == "highlight") {
+        d.kind = DetailMapKind::Highlight;
+        d.s = static_cast<float>(r.number("s", 20.0, 1.0, 10000.0));
+        no({"zmin", "r", "focus", "focus_pixel", "max_pixels", "max", "image"});
+    } else if (map == "motion") {
+        d.kind = DetailMapKind::Motion;
+        d.max = positive(r, "max_pixels", 20.0f, 0.0f);
+        no({"zmin", "r", "focus", "focus_pixel", "s", "max", "image"});
+    } else if (map == "curvature" || map == "vertex") {
+        d.kind = map == "curvature" ? DetailMapKind::Curvature : DetailMapKind::Vertex;
+        d.max = r.has("max") ? positive(r, "max", 0.0f, 0.0f) : 0.0f;
+        no({"zmin", "r", "focus", "focus_pixel", "s", "max_pixels", "image"});
+    } else if (map == "image") {
+        d.kind = DetailMapKind::Image;
+        if (!r.has("image")) r.fail(r.path_of("image"), "the image map needs an image file");
+        try {
+            d.image = image::read_image(r.resolve(r.string("image", "")));
+        } catch (const InputError& e) {
+            r.fail(r.path_of("image"), e.what());
+        }
+        no({"zmin", "r", "focus", "focus_pixel", "s", "max_pixels", "max"});
+    }
+    return d;
+}
+
+XToonLayer read_layer(const scene::StyleReader& r) {
+    XToonLayer layer;
+    if (const json* t = r.find("texture")) {
+        if (t->is_object()) {
+            layer.texture = build_toon_texture(r.child("texture"));
+        } else if (t->is_string()) {
+            try {
+                layer.texture = load_toon_texture(t->get<std::string>(), r);
+            } catch (const InputError& e) {
+                r.fail(r.path_of("texture"), e.what());
+            }
+        } else {
+            r.fail(r.path_of("texture"), "must be a file, a built-in name or a texture spec object");
+        }
+    } else {
+        layer.texture = load_toon_texture("blur", r);
+    }
+    if (r.has("detail")) layer.detail = read_detail(r.child("detail"));
+    scene::StyleReader shape = r.child("shape");
+    shape.only_keys({"abstraction", "weight", "iterations", "strength", "local"});
+    try {
+        layer.abstraction = mesh::parse_abstraction(shape.string("abstraction", "none"));
+    } catch (const InputError& e) {
+        shape.fail(shape.path_of("abstraction"), e.what());
+    }
+    layer.shape_weight = static_cast<float>(shape.number("weight", layer.abstraction == mesh::Abstraction::None ? 0.0 : 1.0, 0.0, 1.0));
+    layer.smooth_iterations = shape.integer("iterations", 20, 0, 10000);
+    layer.smooth_strength = static_cast<float>(shape.number("strength", 0.5, 0.0, 1.0));
+    if (shape.has("local")) layer.local = read_detail(shape.child("local"));
+    std::string blend = r.choice("blend", "normal", {"normal", "multiply", "screen", "add"});
+    layer.blend = blend == "multiply" ? BlendMode::Multiply
+                : blend == "screen"   ? BlendMode::Screen
+                : blend == "add"      ? BlendMode::Add
+                                      : BlendMode::Normal;
+    layer.opacity = static_cast<float>(r.number("opacity", 1.0, 0.0, 1.0));
+    return layer;
+}
+
+}  // namespace
+
+bool XToonStyle::needs_motion() const {
+    for (const auto& l : layers)
+        if (l.detail.kind == DetailMapKind::Motion || l.local.kind == DetailMapKind::Motion) return true;
+    return false;
+}
+
+XToonStyle xtoon_from_style(const scene::Style& style) {
+    XToonStyle xs;
+    scene::StyleReader root = style.reader();
+    if (root.has("layers")) {
+        for (const char* k : {"texture", "detail", "shape", "blend", "opacity"})
+            if (root.has(k)) root.fail(k, "with \"layers\", put it inside a layer");
+        const json& layers = root.array("layers");
+        if (layers.empty() || layers.size() > 4) root.fail("layers", "needs 1 to 4 layers");
+        for (std::size_t i = 0; i < layers.size(); ++i) {
+            std::string p = "layers[" + std::to_string(i) + "]";
+            if (!layers[i].is_object()) root.fail(p, "must be an object");
+            scene::StyleReader lr(&layers[i], p, style.file);
+            lr.only_keys({"name", "texture", "detail", "shape", "blend", "opacity"});
+            xs.layers.push_back(read_layer(lr));
+        }
+    } else {
+        xs.layers.push_back(read_layer(root));
+    }
+    return xs;
+}
+
+float detail_value(const DetailMap& d, const glm::vec3& p, const glm::vec3& n, const glm::vec3& l,
+                   float attribute, float motion, float zc) {
+    float D = 1.0f;
+    switch (d.kind) {
+        case DetailMapKind::None: break;
+        case DetailMapKind::Depth: D = 1.0f - std::log(std::max(-p.z, 1e-6f) / d.zmin) / std::log(d.r); break;
+        case DetailMapKind::Focus: {
+            float z = glm::length(p);
+            if (z < zc) {
+                float zmin_m = zc - d.zmin, zmax_m = zc - d.r * d.zmin;
+                D = zmax_m > 0 ? 1.0f - std::log(z / zmin_m) / std::log(zmax_m / zmin_m)
+                               : 1.0f - (zmin_m - z) / std::max(zmin_m, 1e-6f);
+            } else {
+                float zmin_p = zc + d.zmin, zmax_p = zc + d.r * d.zmin;
+                D = std::log(z / zmax_p) / std::log(zmin_p / zmax_p);
+            }
+            break;
+        }
+        case DetailMapKind::Silhouette: D = std::pow(std::abs(glm::dot(n, glm::normalize(-p))), d.r); break;
+        case DetailMapKind::Highlight: {
+            glm::vec3 r = glm::reflect(-l, n);
+            D = std::pow(std::max(glm::dot(glm::normalize(-p), r), 0.0f), d.s);
+            break;
+        }
+        case DetailMapKind::Motion: D = 1.0f - motion / d.max; break;
+        case DetailMapKind::Curvature:
+        case DetailMapKind::Vertex: D = attribute / (d.max > 0 ? d.max : 1.0f); break;
+        case DetailMapKind::Image: break;
+    }
+    D = std::clamp(D, 0.0f, 1.0f);
+    return d.invert ? 1.0f - D : D;
+}
+
+// [SECTION] Picking
+glm::vec3 pick_surface(const mesh::TriangleMesh& m, const scene::Camera& cam, int width, int height,
+                       glm::vec2 pixel) {
+    if (!(pixel.x >= 0 && pixel.y >= 0 && pixel.x < width && pixel.y < height))
+        throw InputError(fmt::format("focus_pixel ({}, {}) is outside the {}x{} image", pixel.x, pixel.y, width, height));
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    glm::mat4 inv = glm::inverse(cam.projection(aspect) * cam.view());
+    glm::vec2 ndc((pixel.x + 0.5f) / width * 2 - 1, 1 - (pixel.y + 0.5f) / height * 2);
+    glm::vec4 a = inv * glm::vec4(ndc, -1, 1), b = inv * glm::vec4(ndc, 1, 1);
+    glm::vec3 o = glm::vec3(a) / a.w, dir = glm::normalize(glm::vec3(b) / b.w - o);
+    float best = INFINITY;
+    for (const auto& t : m.triangles) {  // Möller & Trumbore 1997
+        glm::vec3 p0 = m.positions[t[0]], e1 = m.positions[t[1]] - p0, e2 = m.positions[t[2]] - p0;
+        glm::vec3 pv = glm::cross(dir, e2);
+        float det = glm::dot(e1, pv);
+        if (std::abs(det) < 1e-12f) continue;
+        glm::vec3 tv = o - p0;
+        float u = glm::dot(tv, pv) / det;
+        if (u < 0 || u > 1) continue;
+        glm::vec3 qv = glm::cross(tv, e1);
+        float v = glm::dot(dir, qv) / det;
+        if (v < 0 || u + v > 1) continue;
+        float s = glm::dot(e2, qv) / det;
+        if (s > 0 && s < best) best = s;
+    }
+    if (!std::isfinite(best))
+        throw InputError(fmt::format("focus_pixel ({}, {}) does not see the model", pixel.x, pixel.y));
+    return o + best * dir;
+}
+
+// [SECTION] Renderer
+XToonRenderer::XToonRenderer() : program_({"xtoon.vert", "xtoon.frag"}) {
+    image::Image white(1, 1, glm::vec4(1.0f));
+    blank_ = std::make_unique<gl::Texture2D>(white);
+}
+
+void XToonRenderer::set_mesh(const mesh::TriangleMesh& m, const XToonStyle& xs) {
+    if (xs.layers.empty() || xs.layers.size() > 4) throw InputError("X-Toon needs 1 to 4 layers");
+    mesh_copy_ = m;
+    gpu_ = std::make_unique<gl::MeshBuffer>(mesh_copy_);
+    for (std::size_t i = 0; i < xs.layers.size(); ++i) {
+        const auto& l = xs.layers[i];
+        if (l.shape_weight > 0.0f && l.abstraction != mesh::Abstraction::None)
+            gpu_->set_attribute(static_cast<unsigned>(3 + i),
+                                mesh::abstract_normals(m, l.abstraction, l.smooth_iterations, l.smooth_strength));
+    }
+    bool curvature = false, vertex = false;
+    for (const auto& l : xs.layers)
+        for (const DetailMap* d : {&l.detail, &l.local}) {
+            curvature = curvature || d->kind == DetailMapKind::Curvature;
+            vertex = vertex || d->kind == DetailMapKind::Vertex;
+        }
+    if (curvature && vertex) throw InputError("X-Toon: curvature and vertex maps cannot be mixed in one style");
+    if (vertex && m.attribute.size() != m.positions.size())
+        throw InputError("the vertex detail map needs a mesh with vertex colours");
+    if (curvature || vertex) {
+        std::vector<float> a = curvature ? mesh::curvature_magnitude(m) : m.attribute;
+        // Automatic scale: the 90th percentile, so a few sharp spots do not flatten the rest.
+        std::vector<float> sorted = a;
+        std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() * 9 / 10), sorted.end());
+        attribute_max_ = std::max(sorted[sorted.size() * 9 / 10], 1e-6f);
+        gpu_->set_attribute(7, a);
+    }
+}
+
+image::Image XToonRenderer::render(const scene::Camera& cam, const scene::Style& style,
+                                   const XToonStyle& xs, int width, int height,
+                                   const glm::mat4* prev) {
+    draw(cam, style, xs, width, height, prev);
+    return resolved_->read(0);
+}
+
+void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, const XToonStyle& xs,
+                         int width, int height, const glm::mat4* prev) {
+    if (!gpu_) throw InternalError("XToonRenderer::draw before set_mesh");
+    if (!resolved_ || resolved_->width() != width || resolved_->height() != height || samples_ != style.samples) {
+        samples_ = style.samples;
+        msaa_.reset();
+        resolved_ = std::make_unique<gl::Framebuffer>(width, height, std::vector<unsigned>{GL_RGBA16F});
+        if (samples_ > 1)
+            msaa_ = std::make_unique<gl::Framebuffer>(width, height, std::vector<unsigned>{GL_RGBA16F}, true, samples_);
+    }
+    gl::Framebuffer& target = msaa_ ? *msaa_ : *resolved_;
+    target.bind();
+    target.clear(0, style.background);
+    target.clear_depth();
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    // Textures with alpha (fuzzy fading, aerial perspective) show the background through.
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    const glm::mat4 view = cam.view(), proj = cam.projection(aspect);
+    program_.use();
+    program_.set("u_model_view", view);
+    program_.set("u_normal_matrix", glm::mat3(glm::inverseTranspose(view)));
+    program_.set("u_projection", proj);
+    program_.set("u_prev_view_projection", prev ? *prev : proj * view);
+    program_.set("u_viewport", glm::vec2(width, height));
+    const int count = static_cast<int>(std::min<std::size_t>(style.lights.size(), 8));
+    std::vector<glm::vec4> lights, colors;
+    for (int i = 0; i < count; ++i) {
+        const auto& l = style.lights[static_cast<std::size_t>(i)];
+        lights.push_back(scene::view_space(l, cam));
+        colors.emplace_back(l.color * l.intensity, 1.0f);
+    }
+    program_.set("u_light_count", count);
+    program_.set_array("u_light", lights);
+    program_.set_array("u_light_color", colors);
+
+    // Automatic parameters come from the framed model: its bounding sphere seen by the camera.
+    const mesh::Bounds b = mesh_copy_.bounds();
+    const float radius = mesh_copy_.bounding_radius();
+    const float dist = glm::length(b.center() - cam.eye);
+    auto set_detail = [&](const std::string& name, const DetailMap& d) {
+        int map = 0;
+        float zmin = d.zmin, r = d.r, zc = 0.0f, vmax = d.max;
+        switch (d.kind) {
+            case DetailMapKind::None: map = 0; break;
+            case DetailMapKind::Depth:
+                map = 1;
+                if (zmin <= 0) zmin = std::max(dist - radius, 1e-3f * radius);
+                if (r <= 1) r = std::max((dist + radius) / zmin, 1.001f);
+                break;
+            case DetailMapKind::Focus: {
+                map = 2;
+                glm::vec3 f = d.focus ? *d.focus
+                              : d.focus_pixel ? pick_surface(mesh_copy_, cam, width, height, *d.focus_pixel)
+                                              : b.center();
+                zc = glm::length(f - cam.eye);
+                if (zmin <= 0) zmin = 0.1f * radius;
+                if (r <= 1) r = 6.0f;
+                break;
+            }
+            case DetailMapKind::Silhouette: map = 3; break;
+            case DetailMapKind::Highlight: map = 4; break;
+            case DetailMapKind::Motion: map = 5; break;
+            case DetailMapKind::Curvature:
+            case DetailMapKind::Vertex:
+                map = 6;
+                if (vmax <= 0) vmax = attribute_max_;
+                break;
+            case DetailMapKind::Image: map = 7; break;
+        }
+        program_.set((name + ".map").c_str(), map);
+        program_.set((name + ".zmin").c_str(), zmin);
+        program_.set((name + ".r").c_str(), r);
+        program_.set((name + ".zc").c_str(), zc);
+        program_.set((name + ".s").c_str(), d.s);
+        program_.set((name + ".vmax").c_str(), vmax);
+        program_.set((name + ".invert").c_str(), d.invert ? 1 : 0);
+    };
+    textures_.resize(xs.layers.size());
+    images_.resize(xs.layers.size());
+    program_.set("u_layer_count", static_cast<int>(xs.layers.size()));
+    for (std::size_t i = 0; i < xs.layers.size(); ++i) {
+        const XToonLayer& l = xs.layers[i];
+        const std::string p = "u_layers[" + std::to_string(i) + "]";
+        set_detail(p + ".detail", l.detail);
+        set_detail(p + ".local", l.local);
+        const bool shaped = l.shape_weight > 0.0f && l.abstraction != mesh::Abstraction::None;
+        program_.set((p + ".shape_weight").c_str(), shaped ? l.shape_weight : 0.0f);
+        program_.set((p + ".blend").c_str(), static_cast<int>(l.blend));
+        program_.set((p + ".opacity").c_str(), l.opacity);
+        if (!textures_[i] || textures_[i]->width() != l.texture.width() || textures_[i]->height() != l.texture.height())
+            textures_[i] = std::make_unique<gl::Texture2D>(l.texture);
+        else
+            glTextureSubImage2D(textures_[i]->id(), 0, 0, 0, l.texture.width(), l.texture.height(), GL_RGBA,
+                                GL_FLOAT, l.texture.data());
+        textures_[i]->bind(static_cast<unsigned>(i));
+        program_.set(("u_texture[" + std::to_string(i) + "]").c_str(), static_cast<int>(i));
+        const bool has_image = l.detail.kind == DetailMapKind::Image || l.local.kind == DetailMapKind::Image;
+        if (has_image) {
+            const image::Image& img = l.detail.kind == DetailMapKind::Image ? l.detail.image : l.local.image;
+            images_[i] = std::make_unique<gl::Texture2D>(img);
+            images_[i]->bind(static_cast<unsigned>(4 + i));
+        } else {
+            blank_->bind(static_cast<unsigned>(4 + i));
+        }
+        program_.set(("u_image[" + std::to_string(i) + "]").c_str(), static_cast<int>(4 + i));
+    }
+    for (std::size_t i = xs.layers.size(); i < 4; ++i) {
+        blank_->bind(static_cast<unsigned>(i));
+        blank_->bind(static_cast<unsigned>(4 + i));
+        program_.set(("u_texture[" + std::to_string(i) + "]").c_str(), static_cast<int>(i));
+        program_.set(("u_image[" + std::to_string(i) + "]").c_str(), static_cast<int>(4 + i));
+    }
+    gpu_->draw();
+    glDisable(GL_BLEND);
+    gl::check_error("drawing with the X-Toon shader");
+    if (msaa_) msaa_->resolve(*resolved_);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+}  // namespace depict::render

@@ -1,0 +1,289 @@
+// X-Toon against the formulas: a probe texture whose red channel is D and green the tone
+// (exactly, under bilinear filtering: texel centres hold 1 − t and s) turns a rendering into a
+// picture of the detail map.
+#include "depict/render/toon/xtoon.h"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/trigonometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "depict/core/error.h"
+#include "depict/gl/context.h"
+#include "depict/mesh/procedural.h"
+#include "helpers.h"
+
+namespace depict::render {
+namespace {
+
+constexpr int W = 160, H = 120;
+
+image::Image probe_texture() {
+    image::Image t(64, 64);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) t.at(x, y) = glm::vec4(1.0f - (y + 0.5f) / 64.0f, (x + 0.5f) / 64.0f, 0, 1);
+    return t;
+}
+
+// A square at depth z in front of a camera at the origin looking down −z.
+mesh::TriangleMesh plane_at(float z, float half) {
+    mesh::TriangleMesh m;
+    m.object_names = {"plane"};
+    m.positions = {{-half, -half, -z}, {half, -half, -z}, {half, half, -z}, {-half, half, -z}};
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    m.vertex_object.assign(4, 0);
+    mesh::compute_vertex_normals(m);
+    return m;
+}
+
+scene::Camera origin_camera() {
+    scene::Camera c;
+    c.eye = {0, 0, 0};
+    c.target = {0, 0, -1};
+    c.fov_y_deg = 40;
+    c.near_plane = 0.05f;
+    c.far_plane = 200;
+    return c;
+}
+
+scene::Style plain_style() {
+    scene::Style s = scene::parse_style(R"({"renderer": "xtoon", "samples": 1, "background": "transparent"})", "");
+    s.lights[0].vector = {0, 0, 1};
+    return s;
+}
+
+XToonStyle one_layer(DetailMap d) {
+    XToonStyle xs;
+    XToonLayer l;
+    l.texture = probe_texture();
+    l.detail = d;
+    xs.layers.push_back(l);
+    return xs;
+}
+
+float centre_detail(const mesh::TriangleMesh& m, const scene::Camera& cam, const XToonStyle& xs,
+                    const glm::mat4* prev = nullptr) {
+    XToonRenderer r;
+    r.set_mesh(m, xs);
+    image::Image img = r.render(cam, plain_style(), xs, W, H, prev);
+    return img.at(W / 2, H / 2).r;
+}
+
+TEST(XToonDetail, DepthIsOneAtZminAndZeroAtRTimesZmin) {
+    gl::headless_context();
+    DetailMap d;
+    d.kind = DetailMapKind::Depth;
+    d.zmin = 2.0f;
+    d.r = 4.0f;
+    EXPECT_NEAR(centre_detail(plane_at(2.0f, 5), origin_camera(), one_layer(d)), 1.0f, 0.01f);
+    EXPECT_NEAR(centre_detail(plane_at(8.0f, 20), origin_camera(), one_layer(d)), 0.0f, 0.01f);
+    // Log scale: half way at z = zmin·sqrt(r).
+    EXPECT_NEAR(centre_detail(plane_at(4.0f, 10), origin_camera(), one_layer(d)), 0.5f, 0.01f);
+}
+
+TEST(XToonDetail, FocusIsOneAtTheFocusDepthAndFallsOffBothWays) {
+    gl::headless_context();
+    DetailMap d;
+    d.kind = DetailMapKind::Focus;
+    d.zmin = 0.5f;
+    d.r = 4.0f;
+    d.focus = glm::vec3(0, 0, -6);
+    EXPECT_NEAR(centre_detail(plane_at(6.0f, 10), origin_camera(), one_layer(d)), 1.0f, 0.01f);
+    for (float z : {3.0f, 4.5f, 7.0f, 8.5f}) {
+        float expect = detail_value(d, {0, 0, -z}, {0, 0, 1}, {0, 0, 1}, 0, 0, 6.0f);
+        EXPECT_NEAR(centre_detail(plane_at(z, 20), origin_camera(), one_layer(d)), expect, 0.01f) << z;
+    }
+    EXPECT_NEAR(detail_value(d, {0, 0, -8.0f}, {0, 0, 1}, {0, 0, 1}, 0, 0, 6.0f), 0.0f, 1e-6f);  // zc + r zmin
+    // The depth under a picked pixel: the centre of the plane.
+    DetailMap p = d;
+    p.focus.reset();
+    p.focus_pixel = glm::vec2(W / 2, H / 2);
+    EXPECT_NEAR(centre_detail(plane_at(7.0f, 10), origin_camera(), one_layer(p)), 1.0f, 0.01f);
+}
+
+struct SphereView {
+    mesh::TriangleMesh mesh = mesh::make_sphere(1.0f, 96, 192);
+    scene::Camera cam;
+    SphereView() { cam = scene::frame_model(mesh, float(W) / H, glm::vec3(0, 0, -1), 35.0f, 1.2f); }
+    // View-space normal and position under pixel (x, y).
+    bool hit(int x, int y, glm::vec3& n, glm::vec3& p) const {
+        float t = std::tan(glm::radians(cam.fov_y_deg) / 2), a = float(W) / H;
+        glm::vec3 dir = glm::normalize(glm::vec3(((x + 0.5f) / W * 2 - 1) * t * a, (1 - (y + 0.5f) / H * 2) * t, -1));
+        glm::vec3 c(0, 0, -glm::length(cam.eye - cam.target));
+        float b = glm::dot(dir, c), disc = b * b - (glm::dot(c, c) - 1);
+        if (disc < 0) return false;
+        p = dir * (b - std::sqrt(disc));
+        n = glm::normalize(p - c);
+        return true;
+    }
+};
+
+TEST(XToonDetail, SilhouetteMapMatchesTheFormulaAtEveryPixel) {
+    gl::headless_context();
+    SphereView sv;
+    DetailMap d;
+    d.kind = DetailMapKind::Silhouette;
+    d.r = 2.0f;
+    XToonStyle xs = one_layer(d);
+    XToonRenderer r;
+    r.set_mesh(sv.mesh, xs);
+    image::Image img = r.render(sv.cam, plain_style(), xs, W, H);
+    int checked = 0;
+    for (int y = 0; y < H; y += 2)
+        for (int x = 0; x < W; x += 2) {
+            glm::vec3 n, p;
+            if (!sv.hit(x, y, n, p) || glm::dot(n, glm::normalize(-p)) < 0.2f) continue;
+            ASSERT_NEAR(img.at(x, y).r, detail_value(d, p, n, {0, 0, 1}), 0.02f) << x << "," << y;
+            ++checked;
+        }
+    EXPECT_GT(checked, 300);
+}
+
+TEST(XToonDetail, HighlightPeaksWhereTheViewIsTheReflectedLight) {
+    gl::headless_context();
+    SphereView sv;
+    DetailMap d;
+    d.kind = DetailMapKind::Highlight;
+    d.s = 40.0f;
+    XToonStyle xs = one_layer(d);
+    scene::Style style = plain_style();
+    const glm::vec3 L = glm::normalize(glm::vec3(0.5f, 0.4f, 0.75f));
+    style.lights[0].vector = L;
+    XToonRenderer r;
+    r.set_mesh(sv.mesh, xs);
+    image::Image img = r.render(sv.cam, style, xs, W, H);
+    int bx = 0, by = 0;
+    float best = -1;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+            if (img.at(x, y).a > 0.99f && img.at(x, y).r > best) best = img.at(x, y).r, bx = x, by = y;
+    glm::vec3 n, p;
+    ASSERT_TRUE(sv.hit(bx, by, n, p));
+    EXPECT_GT(best, 0.97f);
+    EXPECT_GT(glm::dot(glm::reflect(-L, n), glm::normalize(-p)), 0.995f);
+}
+
+TEST(XToonDetail, MotionDetailFromPixelsMoved) {
+    gl::headless_context();
+    DetailMap d;
+    d.kind = DetailMapKind::Motion;
+    d.max = 20.0f;
+    scene::Camera cam = origin_camera();
+    // Last frame everything was 10 pixels to the left: shift clip x by 10 / (W / 2).
+    glm::mat4 prev = glm::translate(glm::mat4(1.0f), glm::vec3(-10.0f / (W / 2.0f), 0, 0)) *
+                     cam.projection(float(W) / H) * cam.view();
+    EXPECT_NEAR(centre_detail(plane_at(3.0f, 10), cam, one_layer(d), &prev), 0.5f, 0.01f);
+    EXPECT_NEAR(centre_detail(plane_at(3.0f, 10), cam, one_layer(d), nullptr), 1.0f, 0.01f);
+}
+
+TEST(XToonShape, SphereBlendedTowardItsOwnNormalsRendersIdentically) {
+    gl::headless_context();
+    SphereView sv;
+    DetailMap d;
+    d.kind = DetailMapKind::Silhouette;
+    XToonStyle plain = one_layer(d), shaped = one_layer(d);
+    shaped.layers[0].abstraction = mesh::Abstraction::Sphere;
+    shaped.layers[0].shape_weight = 1.0f;
+    XToonRenderer a, b;
+    a.set_mesh(sv.mesh, plain);
+    b.set_mesh(sv.mesh, shaped);
+    scene::Style style = plain_style();
+    style.lights[0].vector = glm::normalize(glm::vec3(-0.3f, 0.5f, 0.8f));
+    image::Image ia = a.render(sv.cam, style, plain, W, H), ib = b.render(sv.cam, style, shaped, W, H);
+    EXPECT_LT(test::fraction_different(ia, ib, 1.0f / 255.0f), 1e-3);
+}
+
+TEST(XToonShape, AbstractionChangesShadingButNotTheSilhouette) {
+    gl::headless_context();
+    mesh::TriangleMesh cube = mesh::make_cube(1.0f);
+    scene::Camera cam = scene::frame_model(cube, float(W) / H);
+    XToonStyle plain = one_layer({}), shaped = one_layer({});
+    shaped.layers[0].abstraction = mesh::Abstraction::Sphere;
+    shaped.layers[0].shape_weight = 1.0f;
+    XToonRenderer a, b;
+    a.set_mesh(cube, plain);
+    b.set_mesh(cube, shaped);
+    scene::Style style = plain_style();
+    style.lights[0].vector = glm::normalize(glm::vec3(-0.3f, 0.5f, 0.8f));
+    image::Image ia = a.render(cam, style, plain, W, H), ib = b.render(cam, style, shaped, W, H);
+    int differ = 0;
+    for (std::size_t i = 0; i < ia.pixel_count(); ++i) {
+        ASSERT_EQ(ia.data()[i].a, ib.data()[i].a);  // same coverage: positions never move
+        differ += std::abs(ia.data()[i].g - ib.data()[i].g) > 0.05f;
+    }
+    EXPECT_GT(differ, 500);  // the tone (green) follows the abstracted normals
+}
+
+TEST(XToonLayers, BlendModesComposeInOnePass) {
+    gl::headless_context();
+    auto flat = [](glm::vec4 c) { return image::Image(4, 4, c); };
+    const glm::vec4 A(0.2f, 0.5f, 0.8f, 1.0f), B(0.5f, 0.5f, 0.25f, 1.0f);
+    struct Case {
+        BlendMode mode;
+        float opacity;
+        glm::vec3 expect;
+    };
+    const glm::vec3 a(A), b(B);
+    for (const Case& c : {Case{BlendMode::Normal, 0.5f, glm::mix(a, b, 0.5f)},
+                          Case{BlendMode::Multiply, 1.0f, a * b},
+                          Case{BlendMode::Screen, 1.0f, 1.0f - (1.0f - a) * (1.0f - b)},
+                          Case{BlendMode::Add, 1.0f, a + b}}) {
+        XToonStyle xs;
+        XToonLayer base, top;
+        base.texture = flat(A);
+        top.texture = flat(B);
+        top.blend = c.mode;
+        top.opacity = c.opacity;
+        xs.layers = {base, top};
+        XToonRenderer r;
+        r.set_mesh(plane_at(3, 10), xs);
+        glm::vec4 px = r.render(origin_camera(), plain_style(), xs, W, H).at(W / 2, H / 2);
+        EXPECT_NEAR(px.r, c.expect.r, 2e-3f) << static_cast<int>(c.mode);
+        EXPECT_NEAR(px.g, c.expect.g, 2e-3f) << static_cast<int>(c.mode);
+        EXPECT_NEAR(px.b, c.expect.b, 2e-3f) << static_cast<int>(c.mode);
+        EXPECT_NEAR(px.a, 1.0f, 1e-3f);
+    }
+}
+
+TEST(XToonStyleDoc, TheIssueExampleParsesAndErrorsNameTheirPath) {
+    scene::Style s = scene::parse_style(R"({"renderer": "xtoon", "texture": "data/toon/receding.png",
+        "detail": {"map": "depth", "zmin": 2.0, "r": 4.0},
+        "shape": {"abstraction": "ellipsoid", "weight": 0.5}})", "/nonexistent/x.json");
+    XToonStyle xs = xtoon_from_style(s);
+    ASSERT_EQ(xs.layers.size(), 1u);
+    EXPECT_EQ(xs.layers[0].detail.kind, DetailMapKind::Depth);
+    EXPECT_EQ(xs.layers[0].abstraction, mesh::Abstraction::Ellipsoid);
+    EXPECT_EQ(xs.layers[0].texture.width(), 256);
+    auto error = [](const std::string& json) -> std::string {
+        try {
+            xtoon_from_style(scene::parse_style(json, "x.json"));
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        return "";
+    };
+    EXPECT_NE(error(R"({"renderer": "xtoon", "detail": {"map": "depth", "zmin": 0}})").find("detail.zmin: must be > 0, got 0"), std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "detail": {"map": "depth", "r": 0.5}})").find("detail.r: must be > 1, got 0.5"), std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "detail": {"map": "highlight", "s": 0.5}})").find("detail.s: must be in [1,"), std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "detail": {"map": "silhouette", "zmin": 2}})").find("detail.zmin: does not apply"), std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "layers": [{}, {"detail": {"map": "focus", "r": 1}}]})").find("layers[1].detail.r: must be > 1"), std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "shape": {"abstraction": "blob"}})").find("shape.abstraction"), std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "blend": "overlay"})").find("blend: must be one of"), std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "texture": "/no/such.png"})").find("texture:"), std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "detail": {"map": "fog"}})").find("detail.map"), std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "toon", "detail": {"map": "depth"}})").find("only the xtoon renderer"), std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "layers": [{}, {}, {}, {}, {}]})").find("layers: needs 1 to 4"), std::string::npos);
+}
+
+TEST(XToonPick, CentrePixelOfAFramedSphereIsItsFrontPoint) {
+    SphereView sv;
+    glm::vec3 p = pick_surface(sv.mesh, sv.cam, W, H, glm::vec2(W / 2.0f - 0.5f, H / 2.0f - 0.5f));
+    EXPECT_NEAR(p.z, 1.0f, 1e-3f);
+    EXPECT_THROW(pick_surface(sv.mesh, sv.cam, W, H, glm::vec2(1, 1)), InputError);
+    EXPECT_THROW(pick_surface(sv.mesh, sv.cam, W, H, glm::vec2(-5, 1)), InputError);
+}
+
+}  // namespace
+}  // namespace depict::render
