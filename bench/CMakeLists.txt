@@ -2,6 +2,7 @@
 #   toon frames:  toon vs Lambert shading, draw-only and with readback
 #   PNG I/O:      depict (stb + sRGB<->linear float) vs OpenCV imencode/imdecode (8-bit), when
 #                 OpenCV is installed (scripts/install-deps.sh --bench); OpenCV is used here only
+#   X-Toon:       every detail map beside plain toon, three model sizes, two resolutions
 #   colour:       CIEDE2000 vs CIE76 per million pairs
 find_package(benchmark REQUIRED)
 # Debian's per-module OpenCV -dev packages ship headers and libraries without the CMake config
@@ -18,7 +19,7 @@ else()
   message(STATUS "bench: OpenCV not found (scripts/install-deps.sh --bench), PNG peer skipped")
 endif()
 
-add_executable(depict_bench bench_main.cpp bench_toon.cpp bench_image_io.cpp bench_color.cpp)
+add_executable(depict_bench bench_main.cpp bench_toon.cpp bench_xtoon.cpp bench_image_io.cpp bench_color.cpp)
 target_link_libraries(depict_bench PRIVATE depict depict_warnings benchmark::benchmark
                       PkgConfig::EPOXY)
 target_compile_definitions(depict_bench PRIVATE DEPICT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,11 +4,16 @@
 
 #include "common/lighting.glsl"
 
+// TOON_SHADING is set when the program is built (render/toon/toon_renderer.cpp): 1 for toon,
+// 0 for Lambert; a compile-time switch, since software rasterisers run both sides of branches.
+#ifndef TOON_SHADING
+#define TOON_SHADING 1
+#endif
+
 in vec3 v_position;
 in vec3 v_normal;
 flat in uint v_object;
 
-uniform int u_mode;           // 0: Lambert, 1: toon
 uniform sampler2D u_ramp;     // 1D toon texture (N x 1), x = tone in [0, 1]
 uniform vec4 u_base_color;    // Lambert albedo, linear RGB + alpha
 uniform float u_ambient;      // Lambert ambient term
@@ -17,15 +22,15 @@ layout(location = 0) out vec4 o_color;
 
 void main() {
     vec3 n = shading_normal(v_normal);
-    if (u_mode == 1) {
-        // The key light alone sets the tone; the ramp carries the colours.
-        float tone = clamp(dot(n, light_direction(0, v_position)), 0.0, 1.0);
-        o_color = texture(u_ramp, vec2(tone, 0.5));
-        return;
-    }
+#if TOON_SHADING
+    // The key light alone sets the tone; the ramp carries the colours.
+    float tone = clamp(dot(n, light_direction(0, v_position)), 0.0, 1.0);
+    o_color = texture(u_ramp, vec2(tone, 0.5));
+#else
     vec3 c = u_ambient * u_base_color.rgb;
     for (int i = 0; i < u_light_count; ++i)
         c += max(dot(n, light_direction(i, v_position)), 0.0) * u_light_color[i].rgb *
              u_base_color.rgb;
     o_color = vec4(c, u_base_color.a);
+#endif
 }

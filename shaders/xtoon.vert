@@ -1,7 +1,18 @@
 #version 450 core
-// X-Toon vertex stage: view-space position and normals (mesh and up to four abstracted shapes,
-// thesis §2.3), a per-vertex attribute (curvature or a user map), and the screen-space motion
-// of the vertex since the previous frame in pixels (§2.4, Fig. 2.4).
+// X-Toon vertex stage: view-space position and normals, the abstracted shapes' normals
+// (thesis §2.3), a per-vertex attribute (curvature or a user map), and the screen-space motion
+// of the vertex since the previous frame in pixels (§2.4, Fig. 2.4). Compiled per style with
+// XT_SHAPE0..3, XT_NEEDS_ATTRIBUTE, XT_NEEDS_MOTION (render/toon/xtoon.cpp), so a style pays
+// only for the varyings it uses.
+
+#ifndef XT_SHAPE0
+#define XT_SHAPE0 0
+#define XT_SHAPE1 0
+#define XT_SHAPE2 0
+#define XT_SHAPE3 0
+#define XT_NEEDS_ATTRIBUTE 0
+#define XT_NEEDS_MOTION 0
+#endif
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -20,23 +31,49 @@ uniform vec2 u_viewport;
 
 out vec3 v_position;
 out vec3 v_normal;
-out vec3 v_shape[4];
+#if XT_SHAPE0
+out vec3 v_shape0;
+#endif
+#if XT_SHAPE1
+out vec3 v_shape1;
+#endif
+#if XT_SHAPE2
+out vec3 v_shape2;
+#endif
+#if XT_SHAPE3
+out vec3 v_shape3;
+#endif
+#if XT_NEEDS_ATTRIBUTE
 out float v_attribute;
+#endif
+#if XT_NEEDS_MOTION
 out float v_motion;
-
 vec2 to_pixels(vec4 clip) { return (clip.xy / clip.w * 0.5 + 0.5) * u_viewport; }
+#endif
 
 void main() {
     vec4 p = u_model_view * vec4(a_position, 1.0);
     v_position = p.xyz;
     v_normal = u_normal_matrix * a_normal;
-    v_shape[0] = u_normal_matrix * a_shape0;
-    v_shape[1] = u_normal_matrix * a_shape1;
-    v_shape[2] = u_normal_matrix * a_shape2;
-    v_shape[3] = u_normal_matrix * a_shape3;
+#if XT_SHAPE0
+    v_shape0 = u_normal_matrix * a_shape0;
+#endif
+#if XT_SHAPE1
+    v_shape1 = u_normal_matrix * a_shape1;
+#endif
+#if XT_SHAPE2
+    v_shape2 = u_normal_matrix * a_shape2;
+#endif
+#if XT_SHAPE3
+    v_shape3 = u_normal_matrix * a_shape3;
+#endif
+#if XT_NEEDS_ATTRIBUTE
     v_attribute = a_attribute;
+#endif
     vec4 clip = u_projection * p;
+#if XT_NEEDS_MOTION
     vec4 prev = u_prev_view_projection * vec4(a_position, 1.0);
     v_motion = length(to_pixels(clip) - to_pixels(prev));
+#endif
     gl_Position = clip;
 }

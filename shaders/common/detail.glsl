@@ -9,39 +9,48 @@ const int MAP_ATTRIBUTE = 6;   // D = attribute / amax (curvature magnitude, a u
 const int MAP_IMAGE = 7;       // D = the red channel of a screen-space image
 
 struct Detail {
-    int map;
-    float zmin;    // depth maps: start of the fall-off
-    float r;       // depth maps: zmax = r zmin; silhouette: the exponent
-    float zc;      // focus: distance of the focus point to the eye
-    float s;       // highlight: shininess
-    float vmax;    // motion: pixels at which D reaches 0; attribute: value at which D is 1
-    int invert;    // 1: D -> 1 − D
+    vec4 k;          // depth: D = k.x + k.y log2(z); focus: near side k.x + k.y log2(z) (or
+                     // k.x z when linear_near), far side k.z + k.w log2(z): the thesis'
+                     // formulas with their constants folded on the CPU (xtoon.cpp)
+    float zc;        // focus: distance of the focus point to the eye
+    int linear_near; // focus: zc − r zmin ≤ 0, the near side falls off linearly to the eye
+    float r;         // silhouette: the exponent
+    float s;         // highlight: shininess
+    float vmax;      // motion: pixels at which D reaches 0; attribute: value at which D is 1
+    int invert;      // 1: D -> 1 − D
 };
 
-float detail_value(Detail d, vec3 p, vec3 n, vec3 l, float attr, float motion, float image_d) {
+// x^e for e = `exponent` when it is a small whole number (a compile-time constant in X-Toon's
+// specialised shaders: 1 to 4), else the general pow.
+float power(float x, float e, int exponent) {
+    if (exponent == 1) return x;
+    if (exponent == 2) return x * x;
+    if (exponent == 3) return x * x * x;
+    if (exponent == 4) { float x2 = x * x; return x2 * x2; }
+    return pow(x, e);
+}
+
+// `map` is a compile-time constant in X-Toon's specialised shaders, so only one branch remains.
+float detail_value(int map, int exponent, Detail d, vec3 p, vec3 n, vec3 l, float attr,
+                   float motion, float image_d) {
     float D = 1.0;
-    if (d.map == MAP_DEPTH) {
-        D = 1.0 - log(max(-p.z, 1e-6) / d.zmin) / log(d.r);
-    } else if (d.map == MAP_FOCUS) {
+    if (map == MAP_NONE) return 1.0;
+    if (map == MAP_DEPTH) {
+        D = d.k.x + d.k.y * log2(max(-p.z, 1e-6));
+    } else if (map == MAP_FOCUS) {
         float z = length(p);
-        if (z < d.zc) {
-            float zmin_m = d.zc - d.zmin, zmax_m = d.zc - d.r * d.zmin;
-            D = zmax_m > 0.0 ? 1.0 - log(z / zmin_m) / log(zmax_m / zmin_m)
-                             : 1.0 - (zmin_m - z) / max(zmin_m, 1e-6);
-        } else {
-            float zmin_p = d.zc + d.zmin, zmax_p = d.zc + d.r * d.zmin;
-            D = log(z / zmax_p) / log(zmin_p / zmax_p);
-        }
-    } else if (d.map == MAP_SILHOUETTE) {
-        D = pow(abs(dot(n, normalize(-p))), d.r);
-    } else if (d.map == MAP_HIGHLIGHT) {
+        float lz = log2(z);
+        D = z < d.zc ? (d.linear_near == 1 ? d.k.x * z : d.k.x + d.k.y * lz) : d.k.z + d.k.w * lz;
+    } else if (map == MAP_SILHOUETTE) {
+        D = power(abs(dot(n, normalize(-p))), d.r, exponent);
+    } else if (map == MAP_HIGHLIGHT) {
         vec3 r = reflect(-l, n);
-        D = pow(max(dot(normalize(-p), r), 0.0), d.s);
-    } else if (d.map == MAP_MOTION) {
+        D = power(max(dot(normalize(-p), r), 0.0), d.s, exponent);
+    } else if (map == MAP_MOTION) {
         D = 1.0 - motion / d.vmax;
-    } else if (d.map == MAP_ATTRIBUTE) {
+    } else if (map == MAP_ATTRIBUTE) {
         D = attr / d.vmax;
-    } else if (d.map == MAP_IMAGE) {
+    } else if (map == MAP_IMAGE) {
         D = image_d;
     }
     D = clamp(D, 0.0, 1.0);

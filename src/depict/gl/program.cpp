@@ -22,14 +22,14 @@ GLenum stage_of(const std::string& file) {
 }
 
 unsigned build(const std::vector<std::string>& files,
-               const std::map<std::string, std::string>& sources) {
+               const std::map<std::string, std::string>& sources, const std::string& defines) {
     std::vector<GLuint> shaders;
     auto cleanup = [&] {
         for (GLuint s : shaders) glDeleteShader(s);
     };
     for (const auto& f : files) {
         GLenum stage = stage_of(f);
-        PreprocessedSource src = preprocess(f, sources);
+        PreprocessedSource src = preprocess(f, sources, defines);
         GLuint s = glCreateShader(stage);
         shaders.push_back(s);
         const char* text = src.text.c_str();
@@ -71,8 +71,8 @@ Program::Program(const std::vector<std::string>& files)
     : Program(files, embedded_shader_sources()) {}
 
 Program::Program(const std::vector<std::string>& files,
-                 const std::map<std::string, std::string>& sources)
-    : id_(build(files, sources)) {}
+                 const std::map<std::string, std::string>& sources, const std::string& defines)
+    : id_(build(files, sources, defines)) {}
 
 Program::~Program() {
     if (id_) glDeleteProgram(id_);

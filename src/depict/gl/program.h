@@ -18,9 +18,10 @@ public:
     //! \brief Compile and link the given stages (file names under shaders/; the stage follows
     //! the extension: .vert .frag .geom .comp). \throw GlError with "shaders/FILE:LINE: …".
     explicit Program(const std::vector<std::string>& files);
-    //! \brief The same from an explicit source table (tests).
+    //! \brief The same from an explicit source table (tests), with `defines` put after each
+    //! stage's #version line (specialised variants of one shader).
     Program(const std::vector<std::string>& files,
-            const std::map<std::string, std::string>& sources);
+            const std::map<std::string, std::string>& sources, const std::string& defines = "");
     ~Program();
     Program(Program&& o) noexcept;
     Program& operator=(Program&& o) noexcept;

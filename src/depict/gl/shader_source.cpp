@@ -11,7 +11,7 @@ namespace {
 
 void expand(const std::string& name, const std::map<std::string, std::string>& sources,
             PreprocessedSource& out, std::set<std::string>& done, std::vector<std::string>& stack,
-            bool is_main) {
+            bool is_main, const std::string& defines) {
     auto it = sources.find(name);
     if (it == sources.end()) {
         std::string from = stack.empty() ? "" : " (included from shaders/" + stack.back() + ")";
@@ -32,7 +32,7 @@ void expand(const std::string& name, const std::map<std::string, std::string>& s
         ++line_no;
         std::smatch m;
         if (is_main && line_no == 1 && line.rfind("#version", 0) == 0) {
-            out.text += line + "\n";
+            out.text += line + "\n" + defines;
             continue;
         }
         if (!emitted_line) {
@@ -40,7 +40,7 @@ void expand(const std::string& name, const std::map<std::string, std::string>& s
             emitted_line = true;
         }
         if (std::regex_match(line, m, include_re)) {
-            expand(m[1].str(), sources, out, done, stack, false);
+            expand(m[1].str(), sources, out, done, stack, false, "");
             out.text += "#line " + std::to_string(line_no + 1) + " " + std::to_string(index) + "\n";
             continue;
         }
@@ -52,11 +52,12 @@ void expand(const std::string& name, const std::map<std::string, std::string>& s
 }  // namespace
 
 PreprocessedSource preprocess(const std::string& name,
-                              const std::map<std::string, std::string>& sources) {
+                              const std::map<std::string, std::string>& sources,
+                              const std::string& defines) {
     PreprocessedSource out;
     std::set<std::string> done;
     std::vector<std::string> stack;
-    expand(name, sources, out, done, stack, true);
+    expand(name, sources, out, done, stack, true, defines);
     return out;
 }
 

@@ -5,12 +5,13 @@
 
 #include "depict/core/error.h"
 #include "depict/gl/context.h"
+#include "depict/gl/shader_source.h"
 #include "depict/image/io.h"
 #include "depict/render/toon/toon_ramp.h"
 
 namespace depict::render {
 
-image::Image ToonShading::default_ramp() {
+const image::Image& ToonShading::default_ramp() {
     // The ramp of the built-in `toon` preset (data/styles/toon.json).
     static const image::Image ramp = toon_shading_from_style(scene::load_style("toon")).ramp;
     return ramp;
@@ -72,7 +73,9 @@ ToonShading toon_shading_from_style(const scene::Style& style) {
     return s;
 }
 
-ToonRenderer::ToonRenderer() : program_({"mesh.vert", "toon.frag"}) {}
+ToonRenderer::ToonRenderer()
+    : toon_program_({"mesh.vert", "toon.frag"}, gl::embedded_shader_sources(), "#define TOON_SHADING 1\n"),
+      lambert_program_({"mesh.vert", "toon.frag"}, gl::embedded_shader_sources(), "#define TOON_SHADING 0\n") {}
 
 void ToonRenderer::ensure_targets(int width, int height, int samples) {
     if (resolved_ && resolved_->width() == width && resolved_->height() == height &&
@@ -110,6 +113,7 @@ void ToonRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
 
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
     const glm::mat4 view = cam.view();
+    gl::Program& program_ = shading.mode == ToonShading::Mode::Toon ? toon_program_ : lambert_program_;
     program_.use();
     program_.set("u_model_view", view);
     program_.set("u_normal_matrix", glm::mat3(glm::inverseTranspose(view)));
@@ -124,11 +128,14 @@ void ToonRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
     program_.set("u_light_count", count);
     program_.set_array("u_light", lights);
     program_.set_array("u_light_color", colors);
-    program_.set("u_mode", shading.mode == ToonShading::Mode::Toon ? 1 : 0);
     program_.set("u_base_color", shading.base_color);
     program_.set("u_ambient", shading.ambient);
-    gl::Texture2D ramp(shading.ramp.empty() ? ToonShading::default_ramp() : shading.ramp);
-    ramp.bind(0);
+    const image::Image& ramp = shading.ramp.empty() ? ToonShading::default_ramp() : shading.ramp;
+    if (!ramp_ || ramp_->width() != ramp.width() || ramp_->height() != ramp.height())
+        ramp_ = std::make_unique<gl::Texture2D>(ramp);
+    else
+        glTextureSubImage2D(ramp_->id(), 0, 0, 0, ramp.width(), ramp.height(), GL_RGBA, GL_FLOAT, ramp.data());
+    ramp_->bind(0);
     program_.set("u_ramp", 0);
 
     mesh.draw();

@@ -21,7 +21,7 @@ struct ToonShading {
     float ambient = 0.1f;                    //!< Lambert ambient term in [0, 1]
 
     //! \brief The default cel ramp: three bands of one hue.
-    static image::Image default_ramp();
+    static const image::Image& default_ramp();
 };
 
 //! \brief Read the shading parameters from a style: `shading`, and the sections
@@ -48,9 +48,10 @@ public:
 
 private:
     void ensure_targets(int width, int height, int samples);
-    gl::Program program_;
+    gl::Program toon_program_, lambert_program_;
     std::unique_ptr<gl::Framebuffer> msaa_, resolved_;
     int samples_ = 0;
+    std::unique_ptr<gl::Texture2D> ramp_;  //!< reused: re-creating textures stalls the pipeline
 };
 
 }  // namespace depict::render

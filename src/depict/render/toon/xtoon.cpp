@@ -10,6 +10,7 @@
 
 #include "depict/core/error.h"
 #include "depict/gl/context.h"
+#include "depict/gl/shader_source.h"
 #include "depict/image/io.h"
 #include "depict/mesh/curvature.h"
 #include "depict/render/toon/toon_texture.h"
@@ -215,9 +216,56 @@ glm::vec3 pick_surface(const mesh::TriangleMesh& m, const scene::Camera& cam, in
 }
 
 // [SECTION] Renderer
-XToonRenderer::XToonRenderer() : program_({"xtoon.vert", "xtoon.frag"}) {
+namespace {
+int map_code(DetailMapKind k) {
+    switch (k) {
+        case DetailMapKind::None: return 0;
+        case DetailMapKind::Depth: return 1;
+        case DetailMapKind::Focus: return 2;
+        case DetailMapKind::Silhouette: return 3;
+        case DetailMapKind::Highlight: return 4;
+        case DetailMapKind::Motion: return 5;
+        case DetailMapKind::Curvature:
+        case DetailMapKind::Vertex: return 6;
+        case DetailMapKind::Image: return 7;
+    }
+    return 0;
+}
+bool shaped(const XToonLayer& l) { return l.shape_weight > 0.0f && l.abstraction != mesh::Abstraction::None; }
+// A whole exponent 1-4 of the silhouette or highlight map, compiled as multiplications; 0 else.
+int exponent_code(const DetailMap& d) {
+    float e = d.kind == DetailMapKind::Silhouette ? d.r : d.kind == DetailMapKind::Highlight ? d.s : 0.0f;
+    return e >= 1.0f && e <= 4.0f && e == std::floor(e) ? static_cast<int>(e) : 0;
+}
+}  // namespace
+
+XToonRenderer::XToonRenderer() {
     image::Image white(1, 1, glm::vec4(1.0f));
     blank_ = std::make_unique<gl::Texture2D>(white);
+}
+
+gl::Program& XToonRenderer::program_for(const XToonStyle& xs) {
+    bool attribute = false, motion = false, image = false;
+    std::string d = fmt::format("#define XT_LAYERS {}\n", xs.layers.size());
+    for (std::size_t i = 0; i < 4; ++i) {
+        const XToonLayer* l = i < xs.layers.size() ? &xs.layers[i] : nullptr;
+        int map = l ? map_code(l->detail.kind) : 0, local = l && shaped(*l) ? map_code(l->local.kind) : 0;
+        for (int c : {map, local}) {
+            attribute = attribute || c == 6;
+            motion = motion || c == 5;
+            image = image || c == 7;
+        }
+        d += fmt::format("#define XT_MAP{0} {1}\n#define XT_LOCAL{0} {2}\n#define XT_SHAPE{0} {3}\n#define XT_BLEND{0} {4}\n"
+                         "#define XT_EXP{0} {5}\n#define XT_LEXP{0} {6}\n",
+                         i, map, local, l && shaped(*l) ? 1 : 0, l ? static_cast<int>(l->blend) : 0,
+                         l ? exponent_code(l->detail) : 0, l ? exponent_code(l->local) : 0);
+    }
+    d += fmt::format("#define XT_NEEDS_ATTRIBUTE {}\n#define XT_NEEDS_MOTION {}\n#define XT_NEEDS_IMAGE {}\n",
+                     attribute ? 1 : 0, motion ? 1 : 0, image ? 1 : 0);
+    auto it = programs_.find(d);
+    if (it == programs_.end())
+        it = programs_.emplace(d, gl::Program({"xtoon.vert", "xtoon.frag"}, gl::embedded_shader_sources(), d)).first;
+    return it->second;
 }
 
 void XToonRenderer::set_mesh(const mesh::TriangleMesh& m, const XToonStyle& xs) {
@@ -273,12 +321,19 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
-    // Textures with alpha (fuzzy fading, aerial perspective) show the background through.
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    // Textures with alpha (fuzzy fading, aerial perspective) show the background through. The
+    // composite is opaque when the first layer is (a normal layer over an opaque one keeps
+    // coverage 1), and then blending, costly on software rasterisers, stays off.
+    bool opaque = xs.layers[0].opacity >= 1.0f;
+    for (const auto& px : xs.layers[0].texture.pixels()) opaque = opaque && px.a >= 1.0f;
+    if (!opaque) {
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    }
 
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
     const glm::mat4 view = cam.view(), proj = cam.projection(aspect);
+    gl::Program& program_ = program_for(xs);
     program_.use();
     program_.set("u_model_view", view);
     program_.set("u_normal_matrix", glm::mat3(glm::inverseTranspose(view)));
@@ -301,54 +356,63 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
     const float radius = mesh_copy_.bounding_radius();
     const float dist = glm::length(b.center() - cam.eye);
     auto set_detail = [&](const std::string& name, const DetailMap& d) {
-        int map = 0;
         float zmin = d.zmin, r = d.r, zc = 0.0f, vmax = d.max;
+        glm::vec4 k(0.0f);
+        int linear_near = 0;
         switch (d.kind) {
-            case DetailMapKind::None: map = 0; break;
-            case DetailMapKind::Depth:
-                map = 1;
+            case DetailMapKind::Depth: {
                 if (zmin <= 0) zmin = std::max(dist - radius, 1e-3f * radius);
                 if (r <= 1) r = std::max((dist + radius) / zmin, 1.001f);
+                // D = 1 − log(z / zmin) / log(r) = k.x + k.y log2(z)
+                k = glm::vec4(1.0f + std::log2(zmin) / std::log2(r), -1.0f / std::log2(r), 0, 0);
                 break;
+            }
             case DetailMapKind::Focus: {
-                map = 2;
                 glm::vec3 f = d.focus ? *d.focus
                               : d.focus_pixel ? pick_surface(mesh_copy_, cam, width, height, *d.focus_pixel)
                                               : b.center();
                 zc = glm::length(f - cam.eye);
                 if (zmin <= 0) zmin = 0.1f * radius;
                 if (r <= 1) r = 6.0f;
+                const float zmin_m = zc - zmin, zmax_m = zc - r * zmin;
+                const float zmin_p = zc + zmin, zmax_p = zc + r * zmin;
+                if (zmax_m > 0 && zmin_m > 0) {
+                    // near: 1 − log(z / zmin−) / log(zmax− / zmin−)
+                    float den = std::log2(zmax_m / zmin_m);
+                    k.x = 1.0f + std::log2(zmin_m) / den;
+                    k.y = -1.0f / den;
+                } else {
+                    linear_near = 1;  // D = z / zmin−, 0 at the eye, 1 at zmin−
+                    k.x = 1.0f / std::max(zmin_m, 1e-6f);
+                }
+                // far: log(z / zmax+) / log(zmin+ / zmax+)
+                float den = std::log2(zmin_p / zmax_p);
+                k.z = -std::log2(zmax_p) / den;
+                k.w = 1.0f / den;
                 break;
             }
-            case DetailMapKind::Silhouette: map = 3; break;
-            case DetailMapKind::Highlight: map = 4; break;
-            case DetailMapKind::Motion: map = 5; break;
             case DetailMapKind::Curvature:
             case DetailMapKind::Vertex:
-                map = 6;
                 if (vmax <= 0) vmax = attribute_max_;
                 break;
-            case DetailMapKind::Image: map = 7; break;
+            default: break;
         }
-        program_.set((name + ".map").c_str(), map);
-        program_.set((name + ".zmin").c_str(), zmin);
-        program_.set((name + ".r").c_str(), r);
+        program_.set((name + ".k").c_str(), k);
         program_.set((name + ".zc").c_str(), zc);
+        program_.set((name + ".linear_near").c_str(), linear_near);
+        program_.set((name + ".r").c_str(), d.kind == DetailMapKind::Silhouette ? d.r : r);
         program_.set((name + ".s").c_str(), d.s);
         program_.set((name + ".vmax").c_str(), vmax);
         program_.set((name + ".invert").c_str(), d.invert ? 1 : 0);
     };
     textures_.resize(xs.layers.size());
     images_.resize(xs.layers.size());
-    program_.set("u_layer_count", static_cast<int>(xs.layers.size()));
     for (std::size_t i = 0; i < xs.layers.size(); ++i) {
         const XToonLayer& l = xs.layers[i];
         const std::string p = "u_layers[" + std::to_string(i) + "]";
         set_detail(p + ".detail", l.detail);
         set_detail(p + ".local", l.local);
-        const bool shaped = l.shape_weight > 0.0f && l.abstraction != mesh::Abstraction::None;
-        program_.set((p + ".shape_weight").c_str(), shaped ? l.shape_weight : 0.0f);
-        program_.set((p + ".blend").c_str(), static_cast<int>(l.blend));
+        program_.set((p + ".shape_weight").c_str(), shaped(l) ? l.shape_weight : 0.0f);
         program_.set((p + ".opacity").c_str(), l.opacity);
         if (!textures_[i] || textures_[i]->width() != l.texture.width() || textures_[i]->height() != l.texture.height())
             textures_[i] = std::make_unique<gl::Texture2D>(l.texture);

@@ -14,6 +14,7 @@
 //! vertex colours), image (a screen-space PNG); "invert": true flips any of them.
 
 #include <array>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -89,7 +90,9 @@ public:
     gl::Framebuffer& target() { return *resolved_; }
 
 private:
-    gl::Program program_;
+    //! The program specialised for a style's layers (compiled once per distinct signature).
+    gl::Program& program_for(const XToonStyle& xs);
+    std::map<std::string, gl::Program> programs_;
     std::unique_ptr<gl::MeshBuffer> gpu_;
     const mesh::TriangleMesh* mesh_ = nullptr;
     mesh::TriangleMesh mesh_copy_;
