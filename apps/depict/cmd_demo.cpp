@@ -16,6 +16,7 @@
 #include "depict/core/file.h"
 #include "depict/core/log.h"
 #include "depict/core/progress.h"
+#include "depict/render/toon/toon_texture.h"
 #include "depict/scene/style.h"
 
 namespace depict::cli {
@@ -175,6 +176,7 @@ int run_demo(const DemoOptions& o, const Common& common) {
         std::size_t section;
         std::string title, image, note;
         std::vector<std::string> args;
+        int frames = 1;
     };
     std::vector<Section> sections = {
         {"toon", "Toon shading",
@@ -191,14 +193,41 @@ int run_demo(const DemoOptions& o, const Common& common) {
          "Frames along a camera path (here an orbit with a rising elevation); the light follows "
          "the camera.",
          {}, ""},
+        {"xtoon-textures", "X-Toon: 2D toon textures",
+         "X-Toon (thesis ch. 2) indexes a 2D texture by tone (across) and detail D (down: the top "
+         "row is full detail). Each is built from a 1D ramp by operators applied down the detail "
+         "axis, restricted to tone ranges (docs/xtoon.md); these reproduce the textures of "
+         "Figs. 2.5-2.9.",
+         {}, ""},
+        {"xtoon-depth", "X-Toon: levels of abstraction and aerial perspective (Figs. 2.5, 2.7)",
+         "Detail from depth along the focal axis, D = 1 - log(z/zmin)/log(r), on the 200K-triangle "
+         "terrain: receding shadows, then three aerial-perspective textures.",
+         {}, ""},
+        {"xtoon-focus", "X-Toon: depth of field (Fig. 2.6)",
+         "Detail from the distance to the surface under the image centre (two-sided formula), on "
+         "assimp-testmodels' 2CylinderEngine.",
+         {}, ""},
+        {"xtoon-orientation", "X-Toon: near-silhouette, fuzzy fading, back-lighting, highlights (Figs. 2.8, 2.9)",
+         "Detail from orientation, D = |n·v|^r, and from the highlight term D = max(v·r, 0)^s with r "
+         "the reflected light vector.",
+         {}, ""},
+        {"xtoon-shape", "X-Toon: shape detail (Fig. 2.3)",
+         "Shading from the normals of an abstracted shape, precomputed per vertex; positions do not "
+         "move, so the silhouettes stay exact. Light at the camera.",
+         {}, ""},
+        {"xtoon-more", "X-Toon: motion and layers (Fig. 2.4, future work)",
+         "Coarser detail where the model moves faster on screen (pixels since the previous frame), "
+         "and three layers composited in one pass.",
+         {}, ""},
     };
     std::vector<Job> jobs;
     auto out = [&](const std::string& name) { return (dir / "render" / name).string(); };
     auto render_job = [&](std::size_t sec, const std::string& title, const std::string& mesh,
-                          const std::string& name, std::vector<std::string> extra, const std::string& note = "") {
+                          const std::string& name, std::vector<std::string> extra, const std::string& note = "",
+                          int frames = 1) {
         std::vector<std::string> args = {"render", mesh, "-o", out(name), "--size", o.size};
         args.insert(args.end(), extra.begin(), extra.end());
-        jobs.push_back({sec, title, "render/" + name, note, args});
+        jobs.push_back({sec, title, "render/" + name, note, args, frames});
     };
     render_job(0, "Bunny, toon", bunny, "bunny_toon.png", {"--style", "toon"});
     render_job(0, "Bunny, Lambert", bunny, "bunny_lambert.png", {"--style", "lambert"});
@@ -212,12 +241,31 @@ int run_demo(const DemoOptions& o, const Common& common) {
     render_job(1, "soft: two tones, smooth step, transparent background", wuson, "wuson_soft.png",
                {"--style", "soft", "--view", "1,-0.3,0.2"});
     render_job(1, "ink: black and white", bunny, "bunny_ink.png", {"--style", "ink"});
-    render_job(1, "warm on a torus", "builtin:torus", "torus_warm.png",
-               {"--style", "warm", "--view", "0,-0.7,-1"});
-    const int orbit_frames = 4;
-    render_job(2, "Orbit, frame 0 of 4", bunny, "orbit.png",
-               {"--style", "toon", "--frames", std::to_string(orbit_frames), "--camera-path", "orbit:270,25"},
-               "One command writes orbit_0000.png … orbit_0003.png.");
+    render_job(1, "warm on a torus", "builtin:torus", "torus_warm.png", {"--style", "warm", "--view", "0,-0.7,-1"});
+    render_job(2, "Orbit", bunny, "orbit.png",
+               {"--style", "toon", "--frames", "4", "--camera-path", "orbit:270,25"},
+               "One command writes orbit_0000.png … orbit_0003.png.", 4);
+
+    fs::create_directories(dir / "textures", ec);
+    for (const auto& [file, text] : render::builtin_toon_texture_specs()) {
+        std::string name = file.substr(0, file.size() - 5);
+        std::vector<std::string> args = {"toon-texture", name, "-o", (dir / "textures" / (name + ".png")).string()};
+        jobs.push_back({3, name, "textures/" + name + ".png", "", args, 1});
+    }
+    const std::string terrain = "builtin:terrain:317";
+    for (const char* st : {"xtoon-loa", "xtoon-aerial-ramp", "xtoon-aerial-pink", "xtoon-aerial-fade"})
+        render_job(4, st, terrain, std::string(st) + ".png", {"--style", st, "--view", "0,-0.45,-1", "--fov", "30"});
+    const std::string part = engine.empty() ? wuson : engine;
+    for (const char* st : {"xtoon-dof-blur", "xtoon-dof-fade"})
+        render_job(5, st, part, std::string(st) + ".png", {"--style", st, "--view", "-1,-0.6,-0.8", "--crease-angle", "40"});
+    for (const char* st : {"xtoon-silhouette", "xtoon-fuzzy", "xtoon-backlight", "xtoon-plastic", "xtoon-metal"})
+        render_job(6, st, bunny, std::string(st) + ".png", {"--style", st});
+    for (const char* st : {"xtoon-shade", "xtoon-smoothed", "xtoon-ellipsoid", "xtoon-cylinder", "xtoon-sphere"})
+        render_job(7, st, wuson, std::string(st) + ".png", {"--style", st, "--view", "1,-0.3,0.2"});
+    render_job(8, "xtoon-motion", bunny, "xtoon_motion.png",
+               {"--style", "xtoon-motion", "--frames", "4", "--camera-path", "orbit:40"},
+               "Frame 0 has no previous frame: full detail.", 4);
+    render_job(8, "xtoon-layers", bunny, "xtoon_layers.png", {"--style", "xtoon-layers"});
 
     Progress progress("demo", jobs.size());
     const log::Level level = log::level();
@@ -227,20 +275,19 @@ int run_demo(const DemoOptions& o, const Common& common) {
         int rc = run(args);
         log::set_level(level);
         if (rc != 0) throw InputError("demo step failed: " + command_line(j.args));
-        sections[j.section].items.push_back({j.title, j.image, command_line(j.args), j.note});
+        if (j.frames <= 1) {
+            sections[j.section].items.push_back({j.title, j.image, command_line(j.args), j.note});
+        } else {
+            fs::path img(j.image);
+            for (int i = 0; i < j.frames; ++i)
+                sections[j.section].items.push_back(
+                    {fmt::format("{}, frame {} of {}", j.title, i, j.frames),
+                     (img.parent_path() / fmt::format("{}_{:04d}{}", img.stem().string(), i, img.extension().string())).string(),
+                     command_line(j.args), i == 0 ? j.note : ""});
+        }
         progress.advance();
     }
     progress.finish();
-    // The orbit job made several frames: show each.
-    {
-        auto& items = sections[2].items;
-        Item first = items.front();
-        items.clear();
-        for (int i = 0; i < orbit_frames; ++i)
-            items.push_back({fmt::format("Orbit, frame {} of {}", i, orbit_frames),
-                             fmt::format("render/orbit_{:04d}.png", i), first.command,
-                             i == 0 ? first.note : ""});
-    }
     sections.push_back(color_section());
 
     double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -138,3 +138,88 @@ TEST(CliDemo, WritesAGalleryWhoseImagesExist) {
 
 }  // namespace
 }  // namespace depict
+
+namespace depict {
+namespace {
+
+TEST(CliToonTexture, BuiltinAndSpecFileAndBadInputs) {
+    test::TempDir dir;
+    auto r = test::run_cli({"toon-texture", "receding", "-o", (dir / "r.png").string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    image::Image t = image::read_image(dir / "r.png");
+    EXPECT_EQ(t.width(), 256);
+    EXPECT_EQ(t.height(), 64);
+    test::write_text(dir / "spec.json", R"({"width": 32, "height": 8, "base": {"ramp": ["#000", "#fff"]},
+        "operators": [{"op": "alpha", "amount": 1}]})");
+    ASSERT_EQ(test::run_cli({"toon-texture", (dir / "spec.json").string(), "-o", (dir / "s.png").string()}).code, 0);
+    image::Image s = image::read_image(dir / "s.png");
+    EXPECT_EQ(s.at(3, 0).a, 1.0f);  // D = 1
+    EXPECT_EQ(s.at(3, 7).a, 0.0f);  // D = 0
+    test::write_text(dir / "bad.json", R"({"base": {"ramp": ["#000"]}, "operators": [{"op": "blur", "amount": 3}]})");
+    auto bad = test::run_cli({"toon-texture", (dir / "bad.json").string(), "-o", (dir / "bad.png").string()});
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("operators[0].amount: must be in [0, 1], got 3"), std::string::npos) << bad.err;
+    auto missing = test::run_cli({"toon-texture", (dir / "none.json").string(), "-o", (dir / "m.png").string()});
+    EXPECT_EQ(missing.code, 2);
+    EXPECT_FALSE(std::filesystem::exists(dir / "bad.png"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "m.png"));
+}
+
+TEST(CliXToon, TheIssueExampleWorksAsWritten) {
+    test::TempDir dir;
+    test::write_text(dir / "xtoon.json", R"({"renderer": "xtoon", "texture": "data/toon/receding.png",
+        "detail": {"map": "depth", "zmin": 2.0, "r": 4.0},
+        "shape": {"abstraction": "ellipsoid", "weight": 0.5}})");
+    auto r = test::run_cli({"render", "builtin:torus", "--style", (dir / "xtoon.json").string(), "-o",
+                            (dir / "x.png").string(), "--size", "80x60"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(image::read_image(dir / "x.png").width(), 80);
+}
+
+TEST(CliXToon, EveryPresetRenders) {
+    test::TempDir dir;
+    int n = 0;
+    for (const char* st : {"xtoon-loa", "xtoon-aerial-ramp", "xtoon-aerial-pink", "xtoon-aerial-fade",
+                           "xtoon-dof-blur", "xtoon-dof-fade", "xtoon-silhouette", "xtoon-fuzzy",
+                           "xtoon-backlight", "xtoon-plastic", "xtoon-metal", "xtoon-shade", "xtoon-smoothed",
+                           "xtoon-ellipsoid", "xtoon-cylinder", "xtoon-sphere", "xtoon-motion", "xtoon-layers"}) {
+        auto r = test::run_cli({"render", "builtin:sphere", "--style", st, "-o",
+                                (dir / (std::string(st) + ".png")).string(), "--size", "48x36"});
+        EXPECT_EQ(r.code, 0) << st << ": " << r.err;
+        ++n;
+    }
+    EXPECT_EQ(n, 18);
+}
+
+TEST(CliXToon, MotionMapChangesWithTheCameraPath) {
+    test::TempDir dir;
+    auto r = test::run_cli({"render", "builtin:torus", "--style", "xtoon-motion", "--frames", "3",
+                            "--camera-path", "orbit:60", "-o", (dir / "m.png").string(), "--size", "64x48"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    // Frame 0 has no previous frame (full detail); later frames moved: coarser detail.
+    image::Image f0 = image::read_image(dir / "m_0000.png"), f2 = image::read_image(dir / "m_0002.png");
+    EXPECT_GT(test::fraction_different(f0, f2, 0.05f), 0.05);
+}
+
+TEST(CliXToon, BadStylesExitWith2AndNameThePath) {
+    test::TempDir dir;
+    struct Case {
+        const char* json;
+        const char* message;
+    };
+    for (const Case& c : {Case{R"({"renderer": "xtoon", "detail": {"map": "depth", "r": 0.5}})", "detail.r: must be > 1, got 0.5"},
+                          Case{R"({"renderer": "xtoon", "detail": {"map": "focus", "focus_pixel": [9999, 5]}})", "focus_pixel"},
+                          Case{R"({"renderer": "xtoon", "detail": {"map": "vertex"}})", "vertex colours"},
+                          Case{R"({"renderer": "xtoon", "texture": "nope"})", "texture:"},
+                          Case{R"({"renderer": "xtoon", "layers": [{"blend": "burn"}]})", "layers[0].blend"}}) {
+        test::write_text(dir / "s.json", c.json);
+        auto r = test::run_cli({"render", "builtin:sphere", "--style", (dir / "s.json").string(), "-o",
+                                (dir / "o.png").string(), "--size", "32x24"});
+        EXPECT_EQ(r.code, 2) << c.json;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+        EXPECT_FALSE(std::filesystem::exists(dir / "o.png"));
+    }
+}
+
+}  // namespace
+}  // namespace depict

@@ -36,7 +36,7 @@ DetailMap read_detail(const scene::StyleReader& r) {
     if (!r.find("map") && r.path().empty()) return d;
     std::string map = r.choice("map", "none", {"none", "depth", "focus", "silhouette", "highlight",
                                                "motion", "curvature", "vertex", "image"});
-    r.only_keys({"map", "zmin", "r", "focus", "focus_pixel", "s", "max_pixels", "max", "invert", "image"});
+    r.only_keys({"map", "zmin", "r", "focus", "focus_pixel", "focus_uv", "s", "max_pixels", "max", "invert", "image"});
     d.invert = r.boolean("invert", false);
     auto no = [&](std::initializer_list<const char*> keys) {
         for (const char* k : keys)
@@ -47,8 +47,9 @@ DetailMap read_detail(const scene::StyleReader& r) {
         d.zmin = positive(r, "zmin", 0.0f, 0.0f);
         d.r = positive(r, "r", 0.0f, 1.0f);
         no({"s", "max_pixels", "max", "image"});
-        if (map == "depth") no({"focus", "focus_pixel"});
-        if (r.has("focus") && r.has("focus_pixel")) r.fail(r.path_of("focus"), "give focus or focus_pixel, not both");
+        if (map == "depth") no({"focus", "focus_pixel", "focus_uv"});
+        if (r.has("focus") + r.has("focus_pixel") + r.has("focus_uv") > 1)
+            r.fail(r.path_of("focus"), "give one of focus, focus_pixel, focus_uv");
         if (r.has("focus")) d.focus = r.vec3("focus", glm::vec3(0.0f));
         if (r.has("focus_pixel")) {
             const json& a = r.array("focus_pixel");
@@ -56,22 +57,29 @@ DetailMap read_detail(const scene::StyleReader& r) {
                 r.fail(r.path_of("focus_pixel"), "must be [x, y] in pixels");
             d.focus_pixel = glm::vec2(a[0].get<float>(), a[1].get<float>());
         }
+        if (r.has("focus_uv")) {
+            const json& a = r.array("focus_uv");
+            if (a.size() != 2 || !a[0].is_number() || !a[1].is_number() || a[0].get<double>() < 0 ||
+                a[0].get<double>() > 1 || a[1].get<double>() < 0 || a[1].get<double>() > 1)
+                r.fail(r.path_of("focus_uv"), "must be [u, v] in [0, 1] (0, 0 the top left)");
+            d.focus_uv = glm::vec2(a[0].get<float>(), a[1].get<float>());
+        }
     } else if (map == "silhouette") {
         d.kind = DetailMapKind::Silhouette;
         d.r = static_cast<float>(r.number("r", 1.0, 0.0, 1000.0));
-        no({"zmin", "focus", "focus_pixel", "s", "max_pixels", "max", "image"});
+        no({"zmin", "focus", "focus_pixel", "focus_uv", "s", "max_pixels", "max", "image"});
     } else if (map == "highlight") {
         d.kind = DetailMapKind::Highlight;
         d.s = static_cast<float>(r.number("s", 20.0, 1.0, 10000.0));
-        no({"zmin", "r", "focus", "focus_pixel", "max_pixels", "max", "image"});
+        no({"zmin", "r", "focus", "focus_pixel", "focus_uv", "max_pixels", "max", "image"});
     } else if (map == "motion") {
         d.kind = DetailMapKind::Motion;
         d.max = positive(r, "max_pixels", 20.0f, 0.0f);
-        no({"zmin", "r", "focus", "focus_pixel", "s", "max", "image"});
+        no({"zmin", "r", "focus", "focus_pixel", "focus_uv", "s", "max", "image"});
     } else if (map == "curvature" || map == "vertex") {
         d.kind = map == "curvature" ? DetailMapKind::Curvature : DetailMapKind::Vertex;
         d.max = r.has("max") ? positive(r, "max", 0.0f, 0.0f) : 0.0f;
-        no({"zmin", "r", "focus", "focus_pixel", "s", "max_pixels", "image"});
+        no({"zmin", "r", "focus", "focus_pixel", "focus_uv", "s", "max_pixels", "image"});
     } else if (map == "image") {
         d.kind = DetailMapKind::Image;
         if (!r.has("image")) r.fail(r.path_of("image"), "the image map needs an image file");
@@ -80,7 +88,7 @@ DetailMap read_detail(const scene::StyleReader& r) {
         } catch (const InputError& e) {
             r.fail(r.path_of("image"), e.what());
         }
-        no({"zmin", "r", "focus", "focus_pixel", "s", "max_pixels", "max"});
+        no({"zmin", "r", "focus", "focus_pixel", "focus_uv", "s", "max_pixels", "max"});
     }
     return d;
 }
@@ -368,8 +376,11 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
                 break;
             }
             case DetailMapKind::Focus: {
-                glm::vec3 f = d.focus ? *d.focus
+                glm::vec3 f = d.focus          ? *d.focus
                               : d.focus_pixel ? pick_surface(mesh_copy_, cam, width, height, *d.focus_pixel)
+                              : d.focus_uv    ? pick_surface(mesh_copy_, cam, width, height,
+                                                             glm::min(*d.focus_uv * glm::vec2(width, height),
+                                                                      glm::vec2(width - 1, height - 1)))
                                               : b.center();
                 zc = glm::length(f - cam.eye);
                 if (zmin <= 0) zmin = 0.1f * radius;

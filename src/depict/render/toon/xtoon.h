@@ -9,7 +9,8 @@
 //!    "detail": {"map": "depth", "zmin": 2.0, "r": 4.0},
 //!    "shape": {"abstraction": "ellipsoid", "weight": 0.5, "local": {detail map}},
 //!    "blend": "normal", "opacity": 1}
-//! Detail maps: none, depth (zmin, r), focus (focus: [x,y,z] | focus_pixel: [x,y], zmin, r),
+//! Detail maps: none, depth (zmin, r), focus (focus: [x,y,z] | focus_pixel: [x,y] | focus_uv:
+//! [u,v], zmin, r),
 //! silhouette (r), highlight (s), motion (max_pixels), curvature (max), vertex (max; the mesh's
 //! vertex colours), image (a screen-space PNG); "invert": true flips any of them.
 
@@ -37,6 +38,7 @@ struct DetailMap {
     float r = 0.0f;      //!< depth, focus: > 1; silhouette: ≥ 0; 0 = automatic
     std::optional<glm::vec3> focus;        //!< focus point in world space
     std::optional<glm::vec2> focus_pixel;  //!< or the surface under this pixel
+    std::optional<glm::vec2> focus_uv;     //!< or under this point in [0, 1]² of the image
     float s = 20.0f;     //!< highlight shininess, ≥ 1
     float max = 0.0f;    //!< motion: pixels for D = 0; curvature/vertex: value for D = 1 (0 = auto)
     bool invert = false;
