@@ -223,3 +223,29 @@ TEST(CliXToon, BadStylesExitWith2AndNameThePath) {
 
 }  // namespace
 }  // namespace depict
+
+namespace depict {
+namespace {
+
+// The style examples the docs show render as documented.
+TEST(CliXToon, DocsExamplesRender) {
+    test::TempDir dir;
+    const std::filesystem::path examples = std::filesystem::path(DEPICT_SOURCE_DIR) / "docs/examples";
+    int n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(examples)) {
+        if (e.path().extension() != ".json") continue;
+        std::string mesh = "builtin:sphere";
+        if (e.path().stem() == "vertex") {
+            mesh = "/usr/share/assimp/models/OBJ/cube_with_vertexcolors.obj";
+            if (!std::filesystem::exists(mesh)) continue;
+        }
+        auto r = test::run_cli({"render", mesh, "--style", e.path().string(), "-o",
+                                (dir / (e.path().stem().string() + ".png")).string(), "--size", "48x36"});
+        EXPECT_EQ(r.code, 0) << e.path() << ": " << r.err;
+        ++n;
+    }
+    EXPECT_GE(n, 9);
+}
+
+}  // namespace
+}  // namespace depict
