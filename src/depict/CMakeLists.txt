@@ -33,6 +33,7 @@ add_library(depict
   gl/texture.cpp
   gl/framebuffer.cpp
   gl/mesh_buffer.cpp
+  render/frame.cpp
   render/toon/toon_ramp.cpp
   render/toon/toon_renderer.cpp
   render/toon/toon_texture.cpp

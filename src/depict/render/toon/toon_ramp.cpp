@@ -46,6 +46,32 @@ image::Image make_banded_ramp(const std::vector<glm::vec4>& colors,
     return ramp;
 }
 
+image::Image ramp_from_style(const scene::StyleReader& r, int resolution) {
+    const auto& ramp = r.array("ramp");
+    if (ramp.empty() || ramp.size() > 64) r.fail(r.path_of("ramp"), "needs 1 to 64 colours");
+    std::vector<glm::vec4> colors;
+    for (std::size_t i = 0; i < ramp.size(); ++i)
+        colors.push_back(r.color_at(ramp[i], r.path_of("ramp") + "[" + std::to_string(i) + "]"));
+    std::vector<float> thresholds = equal_thresholds(static_cast<int>(colors.size()));
+    if (r.has("thresholds")) {
+        const auto& t = r.array("thresholds");
+        thresholds.clear();
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            std::string p = r.path_of("thresholds") + "[" + std::to_string(i) + "]";
+            if (!t[i].is_number() || !(t[i].get<double>() > 0.0 && t[i].get<double>() < 1.0))
+                r.fail(p, "must be a number in (0, 1)");
+            if (i > 0 && !(t[i].get<double>() > t[i - 1].get<double>())) r.fail(p, "thresholds must increase");
+            thresholds.push_back(t[i].get<float>());
+        }
+        if (thresholds.size() + 1 != colors.size())
+            r.fail(r.path_of("thresholds"),
+                   "needs " + std::to_string(colors.size() - 1) + " values for " +
+                       std::to_string(colors.size()) + " colours, got " + std::to_string(thresholds.size()));
+    }
+    float smooth = static_cast<float>(r.number("smooth", 0.0, 0.0, 1.0));
+    return make_banded_ramp(colors, thresholds, smooth, resolution);
+}
+
 image::Image ramp_from_image(const image::Image& img, int resolution) {
     if (img.empty()) throw InputError("empty toon texture");
     image::Image row(img.width(), 1);

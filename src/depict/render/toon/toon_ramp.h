@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "depict/image/image.h"
+#include "depict/scene/style.h"
 
 namespace depict::render {
 
@@ -19,6 +20,10 @@ image::Image make_banded_ramp(const std::vector<glm::vec4>& colors,
 
 //! \brief Equally spaced thresholds for n bands: 1/n, 2/n, …
 std::vector<float> equal_thresholds(int bands);
+
+//! \brief A banded ramp from the "ramp" (colours), "thresholds" and "smooth" keys of a style
+//! object. \throw InputError naming the JSON path of a bad value.
+image::Image ramp_from_style(const scene::StyleReader& r, int resolution = 256);
 
 //! \brief A ramp from an image file: its top row, resampled to `resolution` texels.
 image::Image ramp_from_image(const image::Image& img, int resolution = 256);

@@ -8,6 +8,7 @@
 #include "depict/gl/program.h"
 #include "depict/gl/texture.h"
 #include "depict/image/image.h"
+#include "depict/render/frame.h"
 #include "depict/scene/camera.h"
 #include "depict/scene/style.h"
 
@@ -44,13 +45,11 @@ public:
     void draw(const gl::MeshBuffer& mesh, const scene::Camera& cam, const scene::Style& style,
               const ToonShading& shading, int width, int height);
     //! \brief The single-sampled framebuffer of the last draw().
-    gl::Framebuffer& target() { return *resolved_; }
+    gl::Framebuffer& target() { return frame_.resolved(); }
 
 private:
-    void ensure_targets(int width, int height, int samples);
     gl::Program toon_program_, lambert_program_;
-    std::unique_ptr<gl::Framebuffer> msaa_, resolved_;
-    int samples_ = 0;
+    FrameTargets frame_;
     std::unique_ptr<gl::Texture2D> ramp_;  //!< reused: re-creating textures stalls the pipeline
 };
 

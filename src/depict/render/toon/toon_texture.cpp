@@ -67,25 +67,7 @@ Pair pair_at(const scene::StyleReader& r, const char* key, float def) {
 
 image::Image ramp_from(const scene::StyleReader& r, int width) {
     r.only_keys({"ramp", "thresholds", "smooth"});
-    const json& ramp = r.array("ramp");
-    if (ramp.empty() || ramp.size() > 64) r.fail(r.path_of("ramp"), "needs 1 to 64 colours");
-    std::vector<glm::vec4> colors;
-    for (std::size_t i = 0; i < ramp.size(); ++i)
-        colors.push_back(r.color_at(ramp[i], r.path_of("ramp") + "[" + std::to_string(i) + "]"));
-    std::vector<float> thresholds = equal_thresholds(static_cast<int>(colors.size()));
-    if (r.has("thresholds")) {
-        thresholds.clear();
-        const json& t = r.array("thresholds");
-        for (std::size_t i = 0; i < t.size(); ++i) {
-            if (!t[i].is_number()) r.fail(r.path_of("thresholds") + "[" + std::to_string(i) + "]", "must be a number");
-            thresholds.push_back(t[i].get<float>());
-        }
-    }
-    try {
-        return make_banded_ramp(colors, thresholds, static_cast<float>(r.number("smooth", 0.0, 0.0, 1.0)), width);
-    } catch (const InputError& e) {
-        r.fail(r.path(), e.what());
-    }
+    return ramp_from_style(r, width);
 }
 
 Operator read_operator(const scene::StyleReader& r, int width) {

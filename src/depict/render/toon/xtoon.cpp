@@ -3,7 +3,6 @@
 #include <epoxy/gl.h>
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_inverse.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -309,26 +308,13 @@ image::Image XToonRenderer::render(const scene::Camera& cam, const scene::Style&
                                    const XToonStyle& xs, int width, int height,
                                    const glm::mat4* prev) {
     draw(cam, style, xs, width, height, prev);
-    return resolved_->read(0);
+    return frame_.resolved().read(0);
 }
 
 void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, const XToonStyle& xs,
                          int width, int height, const glm::mat4* prev) {
     if (!gpu_) throw InternalError("XToonRenderer::draw before set_mesh");
-    if (!resolved_ || resolved_->width() != width || resolved_->height() != height || samples_ != style.samples) {
-        samples_ = style.samples;
-        msaa_.reset();
-        resolved_ = std::make_unique<gl::Framebuffer>(width, height, std::vector<unsigned>{GL_RGBA16F});
-        if (samples_ > 1)
-            msaa_ = std::make_unique<gl::Framebuffer>(width, height, std::vector<unsigned>{GL_RGBA16F}, true, samples_);
-    }
-    gl::Framebuffer& target = msaa_ ? *msaa_ : *resolved_;
-    target.bind();
-    target.clear(0, style.background);
-    target.clear_depth();
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE);
+    frame_.begin(width, height, style.samples, style.background);
     // Textures with alpha (fuzzy fading, aerial perspective) show the background through. The
     // composite is opaque when the first layer is (a normal layer over an opaque one keeps
     // coverage 1), and then blending, costly on software rasterisers, stays off.
@@ -340,24 +326,11 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
     }
 
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    const glm::mat4 view = cam.view(), proj = cam.projection(aspect);
-    gl::Program& program_ = program_for(xs);
-    program_.use();
-    program_.set("u_model_view", view);
-    program_.set("u_normal_matrix", glm::mat3(glm::inverseTranspose(view)));
-    program_.set("u_projection", proj);
-    program_.set("u_prev_view_projection", prev ? *prev : proj * view);
-    program_.set("u_viewport", glm::vec2(width, height));
-    const int count = static_cast<int>(std::min<std::size_t>(style.lights.size(), 8));
-    std::vector<glm::vec4> lights, colors;
-    for (int i = 0; i < count; ++i) {
-        const auto& l = style.lights[static_cast<std::size_t>(i)];
-        lights.push_back(scene::view_space(l, cam));
-        colors.emplace_back(l.color * l.intensity, 1.0f);
-    }
-    program_.set("u_light_count", count);
-    program_.set_array("u_light", lights);
-    program_.set_array("u_light_color", colors);
+    gl::Program& program = program_for(xs);
+    program.use();
+    set_view_and_lights(program, cam, style, aspect);
+    program.set("u_prev_view_projection", prev ? *prev : cam.projection(aspect) * cam.view());
+    program.set("u_viewport", glm::vec2(width, height));
 
     // Automatic parameters come from the framed model: its bounding sphere seen by the camera.
     const mesh::Bounds b = mesh_copy_.bounds();
@@ -408,13 +381,13 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
                 break;
             default: break;
         }
-        program_.set((name + ".k").c_str(), k);
-        program_.set((name + ".zc").c_str(), zc);
-        program_.set((name + ".linear_near").c_str(), linear_near);
-        program_.set((name + ".r").c_str(), d.kind == DetailMapKind::Silhouette ? d.r : r);
-        program_.set((name + ".s").c_str(), d.s);
-        program_.set((name + ".vmax").c_str(), vmax);
-        program_.set((name + ".invert").c_str(), d.invert ? 1 : 0);
+        program.set((name + ".k").c_str(), k);
+        program.set((name + ".zc").c_str(), zc);
+        program.set((name + ".linear_near").c_str(), linear_near);
+        program.set((name + ".r").c_str(), d.kind == DetailMapKind::Silhouette ? d.r : r);
+        program.set((name + ".s").c_str(), d.s);
+        program.set((name + ".vmax").c_str(), vmax);
+        program.set((name + ".invert").c_str(), d.invert ? 1 : 0);
     };
     textures_.resize(xs.layers.size());
     images_.resize(xs.layers.size());
@@ -423,15 +396,15 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
         const std::string p = "u_layers[" + std::to_string(i) + "]";
         set_detail(p + ".detail", l.detail);
         set_detail(p + ".local", l.local);
-        program_.set((p + ".shape_weight").c_str(), shaped(l) ? l.shape_weight : 0.0f);
-        program_.set((p + ".opacity").c_str(), l.opacity);
+        program.set((p + ".shape_weight").c_str(), shaped(l) ? l.shape_weight : 0.0f);
+        program.set((p + ".opacity").c_str(), l.opacity);
         if (!textures_[i] || textures_[i]->width() != l.texture.width() || textures_[i]->height() != l.texture.height())
             textures_[i] = std::make_unique<gl::Texture2D>(l.texture);
         else
             glTextureSubImage2D(textures_[i]->id(), 0, 0, 0, l.texture.width(), l.texture.height(), GL_RGBA,
                                 GL_FLOAT, l.texture.data());
         textures_[i]->bind(static_cast<unsigned>(i));
-        program_.set(("u_texture[" + std::to_string(i) + "]").c_str(), static_cast<int>(i));
+        program.set(("u_texture[" + std::to_string(i) + "]").c_str(), static_cast<int>(i));
         const bool has_image = l.detail.kind == DetailMapKind::Image || l.local.kind == DetailMapKind::Image;
         if (has_image) {
             const image::Image& img = l.detail.kind == DetailMapKind::Image ? l.detail.image : l.local.image;
@@ -440,19 +413,18 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
         } else {
             blank_->bind(static_cast<unsigned>(4 + i));
         }
-        program_.set(("u_image[" + std::to_string(i) + "]").c_str(), static_cast<int>(4 + i));
+        program.set(("u_image[" + std::to_string(i) + "]").c_str(), static_cast<int>(4 + i));
     }
     for (std::size_t i = xs.layers.size(); i < 4; ++i) {
         blank_->bind(static_cast<unsigned>(i));
         blank_->bind(static_cast<unsigned>(4 + i));
-        program_.set(("u_texture[" + std::to_string(i) + "]").c_str(), static_cast<int>(i));
-        program_.set(("u_image[" + std::to_string(i) + "]").c_str(), static_cast<int>(4 + i));
+        program.set(("u_texture[" + std::to_string(i) + "]").c_str(), static_cast<int>(i));
+        program.set(("u_image[" + std::to_string(i) + "]").c_str(), static_cast<int>(4 + i));
     }
     gpu_->draw();
     glDisable(GL_BLEND);
     gl::check_error("drawing with the X-Toon shader");
-    if (msaa_) msaa_->resolve(*resolved_);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    frame_.end();
 }
 
 }  // namespace depict::render

@@ -25,6 +25,7 @@
 #include "depict/gl/program.h"
 #include "depict/gl/texture.h"
 #include "depict/mesh/abstract_shapes.h"
+#include "depict/render/frame.h"
 #include "depict/scene/camera.h"
 #include "depict/scene/style.h"
 
@@ -89,7 +90,7 @@ public:
                         int width, int height, const glm::mat4* prev_view_projection = nullptr);
     void draw(const scene::Camera& cam, const scene::Style& style, const XToonStyle& xs, int width,
               int height, const glm::mat4* prev_view_projection = nullptr);
-    gl::Framebuffer& target() { return *resolved_; }
+    gl::Framebuffer& target() { return frame_.resolved(); }
 
 private:
     //! The program specialised for a style's layers (compiled once per distinct signature).
@@ -99,8 +100,7 @@ private:
     const mesh::TriangleMesh* mesh_ = nullptr;
     mesh::TriangleMesh mesh_copy_;
     float attribute_max_ = 1.0f;
-    std::unique_ptr<gl::Framebuffer> msaa_, resolved_;
-    int samples_ = 0;
+    FrameTargets frame_;
     std::vector<std::unique_ptr<gl::Texture2D>> textures_, images_;
     std::unique_ptr<gl::Texture2D> blank_;
 };
