@@ -275,8 +275,27 @@ gl::Program& XToonRenderer::program_for(const XToonStyle& xs) {
     return it->second;
 }
 
-void XToonRenderer::set_mesh(const mesh::TriangleMesh& m, const XToonStyle& xs) {
+void XToonRenderer::set_style(const XToonStyle& xs) {
     if (xs.layers.empty() || xs.layers.size() > 4) throw InputError("X-Toon needs 1 to 4 layers");
+    // Uploaded once here, not per frame: replacing a texture the previous frame still reads
+    // makes the driver wait for it.
+    textures_.clear();
+    images_.clear();
+    for (const auto& l : xs.layers) {
+        textures_.push_back(std::make_unique<gl::Texture2D>(l.texture));
+        const DetailMap* im = l.detail.kind == DetailMapKind::Image  ? &l.detail
+                              : l.local.kind == DetailMapKind::Image ? &l.local
+                                                                     : nullptr;
+        images_.push_back(im ? std::make_unique<gl::Texture2D>(im->image) : nullptr);
+    }
+    // The composite is opaque when the first layer is: a normal layer over an opaque one keeps
+    // coverage 1, and the other modes keep the coverage under them.
+    opaque_ = xs.layers[0].opacity >= 1.0f;
+    for (const auto& px : xs.layers[0].texture.pixels()) opaque_ = opaque_ && px.a >= 1.0f;
+}
+
+void XToonRenderer::set_mesh(const mesh::TriangleMesh& m, const XToonStyle& xs) {
+    set_style(xs);
     mesh_copy_ = m;
     gpu_ = std::make_unique<gl::MeshBuffer>(mesh_copy_);
     for (std::size_t i = 0; i < xs.layers.size(); ++i) {
@@ -315,12 +334,9 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
                          int width, int height, const glm::mat4* prev) {
     if (!gpu_) throw InternalError("XToonRenderer::draw before set_mesh");
     frame_.begin(width, height, style.samples, style.background);
-    // Textures with alpha (fuzzy fading, aerial perspective) show the background through. The
-    // composite is opaque when the first layer is (a normal layer over an opaque one keeps
-    // coverage 1), and then blending, costly on software rasterisers, stays off.
-    bool opaque = xs.layers[0].opacity >= 1.0f;
-    for (const auto& px : xs.layers[0].texture.pixels()) opaque = opaque && px.a >= 1.0f;
-    if (!opaque) {
+    // Textures with alpha (fuzzy fading, aerial perspective) show the background through; when
+    // the composite is opaque (set_style) blending, costly on software rasterisers, stays off.
+    if (!opaque_) {
         glEnable(GL_BLEND);
         glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     }
@@ -389,8 +405,7 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
         program.set((name + ".vmax").c_str(), vmax);
         program.set((name + ".invert").c_str(), d.invert ? 1 : 0);
     };
-    textures_.resize(xs.layers.size());
-    images_.resize(xs.layers.size());
+    if (textures_.size() != xs.layers.size()) throw InternalError("XToonRenderer: call set_style after changing the layers");
     for (std::size_t i = 0; i < xs.layers.size(); ++i) {
         const XToonLayer& l = xs.layers[i];
         const std::string p = "u_layers[" + std::to_string(i) + "]";
@@ -398,21 +413,9 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
         set_detail(p + ".local", l.local);
         program.set((p + ".shape_weight").c_str(), shaped(l) ? l.shape_weight : 0.0f);
         program.set((p + ".opacity").c_str(), l.opacity);
-        if (!textures_[i] || textures_[i]->width() != l.texture.width() || textures_[i]->height() != l.texture.height())
-            textures_[i] = std::make_unique<gl::Texture2D>(l.texture);
-        else
-            glTextureSubImage2D(textures_[i]->id(), 0, 0, 0, l.texture.width(), l.texture.height(), GL_RGBA,
-                                GL_FLOAT, l.texture.data());
         textures_[i]->bind(static_cast<unsigned>(i));
         program.set(("u_texture[" + std::to_string(i) + "]").c_str(), static_cast<int>(i));
-        const bool has_image = l.detail.kind == DetailMapKind::Image || l.local.kind == DetailMapKind::Image;
-        if (has_image) {
-            const image::Image& img = l.detail.kind == DetailMapKind::Image ? l.detail.image : l.local.image;
-            images_[i] = std::make_unique<gl::Texture2D>(img);
-            images_[i]->bind(static_cast<unsigned>(4 + i));
-        } else {
-            blank_->bind(static_cast<unsigned>(4 + i));
-        }
+        (images_[i] ? *images_[i] : *blank_).bind(static_cast<unsigned>(4 + i));
         program.set(("u_image[" + std::to_string(i) + "]").c_str(), static_cast<int>(4 + i));
     }
     for (std::size_t i = xs.layers.size(); i < 4; ++i) {

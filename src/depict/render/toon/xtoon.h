@@ -81,8 +81,12 @@ public:
     XToonRenderer();
 
     //! \brief Upload a mesh with what the style's layers need (abstracted normals, curvature,
-    //! vertex attributes). Call again when the mesh or the style changes.
+    //! vertex attributes), and the style's textures (set_style). Call again when the mesh or
+    //! the layers' shapes change.
     void set_mesh(const mesh::TriangleMesh& mesh, const XToonStyle& xs);
+    //! \brief Upload the style's textures and images; call when only the style changes (same
+    //! shapes). draw() must then get the same style.
+    void set_style(const XToonStyle& xs);
 
     //! \brief Render the mesh of set_mesh. `prev_view_projection` is last frame's world-to-clip
     //! matrix for the motion map (none: no motion).
@@ -103,6 +107,7 @@ private:
     FrameTargets frame_;
     std::vector<std::unique_ptr<gl::Texture2D>> textures_, images_;
     std::unique_ptr<gl::Texture2D> blank_;
+    bool opaque_ = true;
 };
 
 //! \brief The surface point under pixel (x, y) of a width×height view, by ray casting.
