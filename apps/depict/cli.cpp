@@ -62,7 +62,8 @@ int run(const std::vector<std::string>& args) {
     app.footer("Run 'depict VERB --help' for the options of a verb.");
     Common common;
     std::vector<Verb> verbs = {add_color(app, common), add_render(app, common),
-                               add_toon_texture(app, common), add_demo(app, common)};
+                               add_toon_texture(app, common), add_draw(app, common),
+                               add_demo(app, common)};
 
     clear_protected_inputs();
     try {

@@ -29,6 +29,7 @@ Verb add_color(CLI::App& app, Common& common);
 Verb add_render(CLI::App& app, Common& common);
 Verb add_demo(CLI::App& app, Common& common);
 Verb add_toon_texture(CLI::App& app, Common& common);
+Verb add_draw(CLI::App& app, Common& common);
 
 //! \brief Run the command line `args` (without the program name). Returns the exit code:
 //! 0 ok, 2 bad input or usage, 1 internal error. Prints errors as

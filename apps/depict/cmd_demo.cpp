@@ -215,6 +215,11 @@ int run_demo(const DemoOptions& o, const Common& common) {
          "Shading from the normals of an abstracted shape, precomputed per vertex; positions do not "
          "move, so the silhouettes stay exact. Light at the camera.",
          {}, ""},
+        {"drawings", "Drawings",
+         "Real hand-drawn sketches (shared/data/sketches, from the StrokeStrip study) rasterised "
+         "with cairo, each stroke coloured by the curve its artist meant it to belong to (the "
+         "ground-truth clusters that line-drawing simplification aims to recover).",
+         {}, ""},
         {"xtoon-more", "X-Toon: motion and layers (Fig. 2.4, future work)",
          "Coarser detail where the model moves faster on screen (pixels since the previous frame), "
          "and three layers composited in one pass.",
@@ -262,10 +267,21 @@ int run_demo(const DemoOptions& o, const Common& common) {
         render_job(6, st, bunny, std::string(st) + ".png", {"--style", st});
     for (const char* st : {"xtoon-shade", "xtoon-smoothed", "xtoon-ellipsoid", "xtoon-cylinder", "xtoon-sphere"})
         render_job(7, st, wuson, std::string(st) + ".png", {"--style", st, "--view", "1,-0.3,0.2"});
-    render_job(8, "xtoon-motion", bunny, "xtoon_motion.png",
+    // Sketches next to the source tree (shared/ beside the clone), when there.
+    const fs::path sketches = fs::path(DEPICT_SOURCE_DIR) / "../shared/data/sketches";
+    fs::create_directories(dir / "drawings", ec);
+    for (const char* name : {"Bunny04", "hand1", "house", "Flower03"}) {
+        fs::path scap = sketches / (std::string(name) + "_SA_cluster.scap");
+        if (!fs::exists(scap)) continue;
+        std::vector<std::string> args = {"draw", fs::weakly_canonical(scap).string(), "-o",
+                                         (dir / "drawings" / (std::string(name) + ".png")).string(),
+                                         "--color-by", "cluster", "--width-scale", "2"};
+        jobs.push_back({8, name, "drawings/" + std::string(name) + ".png", "", args, 1});
+    }
+    render_job(9, "xtoon-motion", bunny, "xtoon_motion.png",
                {"--style", "xtoon-motion", "--frames", "4", "--camera-path", "orbit:40"},
                "Frame 0 has no previous frame: full detail.", 4);
-    render_job(8, "xtoon-layers", bunny, "xtoon_layers.png", {"--style", "xtoon-layers"});
+    render_job(9, "xtoon-layers", bunny, "xtoon_layers.png", {"--style", "xtoon-layers"});
 
     Progress progress("demo", jobs.size());
     const log::Level level = log::level();

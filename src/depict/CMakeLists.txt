@@ -33,6 +33,10 @@ add_library(depict
   gl/texture.cpp
   gl/framebuffer.cpp
   gl/mesh_buffer.cpp
+  drawing/drawing.cpp
+  drawing/scap.cpp
+  drawing/raster.cpp
+  drawing/svg.cpp
   render/frame.cpp
   render/toon/toon_ramp.cpp
   render/toon/toon_renderer.cpp
@@ -48,7 +52,7 @@ target_compile_definitions(depict PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL
 target_link_libraries(depict
   PUBLIC fmt::fmt TBB::tbb glm::glm Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE depict_warnings assimp::assimp ZLIB::ZLIB PkgConfig::EPOXY PkgConfig::EGL PkgConfig::STB
-          Threads::Threads)
+          Threads::Threads PkgConfig::CAIRO)
 if(GLFW_FOUND)
   target_link_libraries(depict PRIVATE PkgConfig::GLFW)
   target_compile_definitions(depict PRIVATE DEPICT_HAVE_GLFW=1)

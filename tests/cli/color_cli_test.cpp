@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "depict/image/io.h"
 #include "helpers.h"
 
 namespace depict {
@@ -107,6 +108,41 @@ TEST(Cli, HelpOnEveryVerbAndVersion) {
     EXPECT_EQ(v.out.rfind("depict ", 0), 0u);
     auto none = run_cli({});
     EXPECT_EQ(none.code, 2);
+}
+
+}  // namespace
+}  // namespace depict
+
+namespace depict {
+namespace {
+
+TEST(CliDraw, ScapToPngAndSvgAndBadInputs) {
+    test::TempDir dir;
+    test::write_text(dir / "s.scap", "#60 40\n@2\n{\n#1 3\n5 5\n55 35\n}\n");
+    auto png = test::run_cli({"draw", (dir / "s.scap").string(), "-o", (dir / "s.png").string(), "--color-by", "cluster"});
+    ASSERT_EQ(png.code, 0) << png.err;
+    EXPECT_EQ(image::read_image(dir / "s.png").width(), 60);
+    auto svg = test::run_cli({"draw", (dir / "s.scap").string(), "-o", (dir / "s.svg").string(), "--json"});
+    ASSERT_EQ(svg.code, 0) << svg.err;
+    EXPECT_NE(test::read_text(dir / "s.svg").find("<path"), std::string::npos);
+    EXPECT_NE(svg.out.find("\"strokes\": 1"), std::string::npos);
+    test::write_text(dir / "bad.scap", "#60 40\n{\n#1 3\n5 five\n}\n");
+    struct Case {
+        std::vector<std::string> args;
+        std::string message;
+    };
+    for (const Case& c : {Case{{"draw", (dir / "bad.scap").string(), "-o", (dir / "o.png").string()}, "bad.scap:4:"},
+                          Case{{"draw", (dir / "none.scap").string(), "-o", (dir / "o.png").string()}, "no such file"},
+                          Case{{"draw", (dir / "s.scap").string(), "-o", (dir / "o.jpg").string()}, ".png or .svg"},
+                          Case{{"draw", (dir / "s.scap").string(), "-o", (dir / "o.png").string(), "--color-by", "mood"}, "--color-by"},
+                          Case{{"draw", (dir / "s.scap").string(), "-o", (dir / "s.scap").string()}, ".png or .svg"},
+                          Case{{"draw", (dir / "s.png").string(), "-o", (dir / "o.png").string()}, "unsupported drawing format"}}) {
+        auto r = test::run_cli(c.args);
+        EXPECT_EQ(r.code, 2) << c.message << ": " << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "o.png"));
+    EXPECT_EQ(test::read_text(dir / "s.scap"), "#60 40\n@2\n{\n#1 3\n5 5\n55 35\n}\n");
 }
 
 }  // namespace

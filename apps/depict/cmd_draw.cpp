@@ -1,0 +1,86 @@
+// depict draw IN.scap -o OUT.png|OUT.svg: rasterise (cairo) or convert a vector drawing.
+#include <fmt/format.h>
+#include <glm/common.hpp>
+
+#include <filesystem>
+#include <memory>
+
+#include "cli.h"
+#include "depict/color/spaces.h"
+#include "depict/core/error.h"
+#include "depict/core/file.h"
+#include "depict/core/log.h"
+#include "depict/drawing/raster.h"
+#include "depict/drawing/scap.h"
+#include "depict/drawing/svg.h"
+#include "depict/image/io.h"
+
+namespace depict::cli {
+namespace fs = std::filesystem;
+namespace {
+
+struct DrawOptions {
+    std::string input, output, size, background = "#ffffff", color_by = "none";
+    float width_scale = 1.0f;
+};
+
+// Distinct hues for cluster ids, evenly spaced on the colour wheel in LCh (golden angle).
+glm::vec4 cluster_color(int id) {
+    double h = std::fmod(137.50776 * static_cast<double>(id < 0 ? 0 : id), 360.0);
+    color::dvec3 srgb = color::lab_to_srgb(color::lch_to_lab({55.0, 60.0, h}));
+    color::dvec3 lin = color::srgb_to_linear(glm::clamp(srgb, 0.0, 1.0));
+    return glm::vec4(glm::vec3(lin), 1.0f);
+}
+
+int run_draw(const DrawOptions& o, const Common& common) {
+    fs::path out(o.output);
+    const std::string ext = out.extension().string();
+    if (ext != ".png" && ext != ".svg") throw InputError(o.output, 0, "output must be .png or .svg");
+    fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+    if (!fs::is_directory(dir)) throw InputError(o.output, 0, "output folder " + dir.string() + " does not exist");
+    if (o.color_by != "none" && o.color_by != "cluster" && o.color_by != "stroke")
+        throw InputError("--color-by must be none, cluster or stroke, got '" + o.color_by + "'");
+    if (!(o.width_scale > 0.0f && o.width_scale < 1000.0f)) throw InputError("--width-scale must be in (0, 1000)");
+    const std::string in_ext = fs::path(o.input).extension().string();
+    if (in_ext != ".scap") throw InputError(o.input, 0, "unsupported drawing format '" + in_ext + "' (this version reads .scap)");
+    drawing::Drawing d = drawing::read_scap(o.input);
+    check_not_input(out);
+    if (o.color_by != "none")
+        for (auto& s : d.strokes) {
+            glm::vec4 c = cluster_color(o.color_by == "cluster" ? s.cluster : s.id);
+            for (auto& p : s.samples) p.color = c;
+        }
+    if (ext == ".svg") {
+        write_file_atomic(out, drawing::write_svg(d));
+    } else {
+        drawing::RasterOptions r;
+        if (!o.size.empty()) std::tie(r.width, r.height) = parse_size(o.size);
+        glm::dvec3 bg = color::srgb_to_linear(color::parse_hex(o.background));
+        r.background = glm::vec4(glm::vec3(bg), 1.0f);
+        r.width_scale = o.width_scale;
+        image::write_png(out, drawing::rasterize(d, r));
+    }
+    if (common.json)
+        print_json({{"verb", "draw"}, {"input", o.input}, {"output", o.output}, {"strokes", d.strokes.size()},
+                    {"samples", d.sample_count()}, {"canvas", {d.width, d.height}}});
+    else
+        log::info("wrote {} ({} strokes, {} samples)", o.output, d.strokes.size(), d.sample_count());
+    return 0;
+}
+
+}  // namespace
+
+Verb add_draw(CLI::App& app, Common& common) {
+    auto o = std::make_shared<DrawOptions>();
+    CLI::App* sub = app.add_subcommand("draw", "Rasterise a vector drawing (cairo) or write it as SVG");
+    sub->add_option("input", o->input, "Drawing: .scap sketch")->required();
+    sub->add_option("-o,--output", o->output, "Output .png (rasterised) or .svg")->required();
+    sub->add_option("--size", o->size, "Raster size WIDTHxHEIGHT (default: the canvas size)");
+    sub->add_option("--background", o->background, "Background colour, #rrggbb")->capture_default_str();
+    sub->add_option("--color-by", o->color_by, "none, cluster (ground-truth clusters) or stroke")->capture_default_str();
+    sub->add_option("--width-scale", o->width_scale, "Multiply stroke widths")->capture_default_str();
+    add_common(*sub, common);
+    return {sub, [o, &common]() { return run_draw(*o, common); }};
+}
+
+}  // namespace depict::cli

@@ -1,0 +1,57 @@
+#pragma once
+//! \file The Drawing model: an ordered list of strokes on a canvas (SVG user units, y down).
+//! A Stroke is a polyline with per-sample position, width, pressure and colour, and
+//! stroke-level id, category (layer), nature and closed flag. Order is drawing order.
+
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+
+#include <string>
+#include <vector>
+
+namespace depict::drawing {
+
+enum class Nature { Silhouette, Crease, Border, Suggestive, Hatching, User };
+std::string nature_name(Nature n);
+
+struct Sample {
+    glm::vec2 position{0.0f};
+    float width = 1.0f;     //!< stroke width at this sample, canvas units
+    float pressure = 0.0f;  //!< 0 where not recorded
+    glm::vec4 color{0.0f, 0.0f, 0.0f, 1.0f};  //!< linear RGB, straight alpha
+};
+
+struct Stroke {
+    std::vector<Sample> samples;
+    int id = 0;
+    std::string category;        //!< layer name ("" for none)
+    Nature nature = Nature::User;
+    bool closed = false;
+    int cluster = -1;            //!< ground-truth cluster id (.scap), −1 when unknown
+
+    //! \brief Length of the polyline (closing segment included when closed).
+    float arc_length() const;
+};
+
+struct Bounds2 {
+    glm::vec2 min{0.0f}, max{0.0f};
+    bool empty = true;
+};
+
+//! \brief Provenance of a stroke split (the .scap trailer "#S [b, e) --> #R": samples [b, e)
+//! of stroke S became stroke R).
+struct StrokeSplit {
+    int source = 0, begin = 0, end = 0, result = 0;
+};
+
+struct Drawing {
+    float width = 0.0f, height = 0.0f;  //!< canvas size
+    std::vector<Stroke> strokes;
+    std::vector<StrokeSplit> splits;
+
+    std::size_t sample_count() const;
+    //! \brief Bounding box of every sample (empty when there are none).
+    Bounds2 bounds() const;
+};
+
+}  // namespace depict::drawing
