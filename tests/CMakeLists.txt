@@ -41,6 +41,7 @@ depict_test_runner(depict_tests ""
   scene/style_test.cpp
   render/toon_texture_test.cpp
   gl/shader_source_test.cpp
+  geom/polyline_test.cpp
   drawing/drawing_test.cpp
   cli/color_cli_test.cpp
 )

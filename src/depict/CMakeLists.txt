@@ -33,6 +33,7 @@ add_library(depict
   gl/texture.cpp
   gl/framebuffer.cpp
   gl/mesh_buffer.cpp
+  geom/polyline.cpp
   drawing/drawing.cpp
   drawing/scap.cpp
   drawing/raster.cpp
