@@ -58,6 +58,13 @@ depict_test_runner(depict_data_tests "data"
   mesh/io_data_test.cpp
 )
 
+# The viewer validates its inputs before it opens a window: no display needed for bad input.
+if(TARGET depict_view)
+  add_test(NAME Viewer.BadInputExitsWith2
+    COMMAND sh -c "$<TARGET_FILE:depict_view> /no/such/mesh.obj 2> err.txt; rc=$?; test $rc -eq 2 && grep -q 'no such file' err.txt"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()
+
 # The viewer opens a real window: run it under a virtual X server when there is one.
 find_program(XVFB_RUN xvfb-run)
 if(TARGET depict_view AND XVFB_RUN)

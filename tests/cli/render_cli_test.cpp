@@ -116,6 +116,19 @@ TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
     EXPECT_EQ(test::read_text(dir / "precious.png"), precious);
 }
 
+TEST(CliDemo, BadInputsExitWith2) {
+    test::TempDir dir;
+    test::write_text(dir / "file", "not a folder");
+    auto a = run_cli({"demo", "-o", (dir / "file").string()});
+    EXPECT_EQ(a.code, 2) << a.err;
+    EXPECT_NE(a.err.find("depict: error: "), std::string::npos);
+    EXPECT_EQ(test::read_text(dir / "file"), "not a folder");
+    auto b = run_cli({"demo", "-o", (dir / "g").string(), "--size", "0x0"});
+    EXPECT_EQ(b.code, 2);
+    EXPECT_NE(b.err.find("--size"), std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(dir / "g"));
+}
+
 TEST(CliDemo, WritesAGalleryWhoseImagesExist) {
     test::TempDir dir;
     auto r = run_cli({"demo", "-o", (dir / "g").string(), "--size", "160x120", "--json"});
