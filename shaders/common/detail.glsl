@@ -38,14 +38,17 @@ float detail_value(int map, int exponent, Detail d, vec3 p, vec3 n, vec3 l, floa
     if (map == MAP_DEPTH) {
         D = d.k.x + d.k.y * log2(max(-p.z, 1e-6));
     } else if (map == MAP_FOCUS) {
-        float z = length(p);
-        float lz = log2(z);
-        D = z < d.zc ? (d.linear_near == 1 ? d.k.x * z : d.k.x + d.k.y * lz) : d.k.z + d.k.w * lz;
+        // log2(|p|) = log2(|p|²) / 2, and |p| < zc ⇔ |p|² < zc²: no square root.
+        float z2 = dot(p, p);
+        float lz = 0.5 * log2(z2);
+        D = z2 < d.zc * d.zc ? (d.linear_near == 1 ? d.k.x * sqrt(z2) : d.k.x + d.k.y * lz)
+                             : d.k.z + d.k.w * lz;
     } else if (map == MAP_SILHOUETTE) {
-        D = power(abs(dot(n, normalize(-p))), d.r, exponent);
+        // n·v with v = −p/|p|, scaling the dot product instead of normalising the vector.
+        D = power(abs(dot(n, p)) * inversesqrt(dot(p, p)), d.r, exponent);
     } else if (map == MAP_HIGHLIGHT) {
         vec3 r = reflect(-l, n);
-        D = power(max(dot(normalize(-p), r), 0.0), d.s, exponent);
+        D = power(max(-dot(p, r) * inversesqrt(dot(p, p)), 0.0), d.s, exponent);
     } else if (map == MAP_MOTION) {
         D = 1.0 - motion / d.vmax;
     } else if (map == MAP_ATTRIBUTE) {
