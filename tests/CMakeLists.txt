@@ -56,6 +56,7 @@ depict_test_runner(depict_data_tests "data"
   color/ciede2000_data_test.cpp
   image/io_data_test.cpp
   mesh/io_data_test.cpp
+  drawing/hershey_data_test.cpp
 )
 
 # The viewer validates its inputs before it opens a window: no display needed for bad input.

@@ -278,6 +278,12 @@ int run_demo(const DemoOptions& o, const Common& common) {
                                          "--color-by", "cluster", "--width-scale", "2"};
         jobs.push_back({8, name, "drawings/" + std::string(name) + ".png", "", args, 1});
     }
+    const fs::path triplex = data / "deb/usr/share/hershey-fonts/rowmant.jhf";
+    if (fs::exists(triplex))
+        jobs.push_back({8, "Hershey Roman triplex (hershey-fonts-data)", "drawings/hershey.png", "",
+                        {"draw", triplex.string(), "--text", "depict: lines\nfrom Hershey fonts", "--text-size", "48",
+                         "--width-scale", "1.5", "--color-by", "stroke", "-o", (dir / "drawings/hershey.png").string()},
+                        1});
     render_job(9, "xtoon-motion", bunny, "xtoon_motion.png",
                {"--style", "xtoon-motion", "--frames", "4", "--camera-path", "orbit:40"},
                "Frame 0 has no previous frame: full detail.", 4);

@@ -10,6 +10,7 @@
 #include "depict/core/error.h"
 #include "depict/core/file.h"
 #include "depict/core/log.h"
+#include "depict/drawing/hershey.h"
 #include "depict/drawing/raster.h"
 #include "depict/drawing/scap.h"
 #include "depict/drawing/svg.h"
@@ -20,7 +21,8 @@ namespace fs = std::filesystem;
 namespace {
 
 struct DrawOptions {
-    std::string input, output, size, background = "#ffffff", color_by = "none";
+    std::string input, output, size, background = "#ffffff", color_by = "none", text;
+    float text_size = 32.0f;
     float width_scale = 1.0f;
 };
 
@@ -42,8 +44,12 @@ int run_draw(const DrawOptions& o, const Common& common) {
         throw InputError("--color-by must be none, cluster or stroke, got '" + o.color_by + "'");
     if (!(o.width_scale > 0.0f && o.width_scale < 1000.0f)) throw InputError("--width-scale must be in (0, 1000)");
     const std::string in_ext = fs::path(o.input).extension().string();
-    if (in_ext != ".scap") throw InputError(o.input, 0, "unsupported drawing format '" + in_ext + "' (this version reads .scap)");
-    drawing::Drawing d = drawing::read_scap(o.input);
+    if (in_ext != ".scap" && in_ext != ".jhf")
+        throw InputError(o.input, 0, "unsupported drawing format '" + in_ext + "' (this version reads .scap and .jhf)");
+    if (in_ext == ".jhf" && o.text.empty()) throw InputError("a Hershey font needs --text to lay out");
+    if (!(o.text_size > 0.0f && o.text_size < 10000.0f)) throw InputError("--text-size must be in (0, 10000)");
+    drawing::Drawing d = in_ext == ".jhf" ? drawing::layout_text(drawing::read_jhf(o.input), o.text, o.text_size)
+                                          : drawing::read_scap(o.input);
     check_not_input(out);
     if (o.color_by != "none")
         for (auto& s : d.strokes) {
@@ -73,7 +79,9 @@ int run_draw(const DrawOptions& o, const Common& common) {
 Verb add_draw(CLI::App& app, Common& common) {
     auto o = std::make_shared<DrawOptions>();
     CLI::App* sub = app.add_subcommand("draw", "Rasterise a vector drawing (cairo) or write it as SVG");
-    sub->add_option("input", o->input, "Drawing: .scap sketch")->required();
+    sub->add_option("input", o->input, "Drawing: a .scap sketch, or a Hershey .jhf font with --text")->required();
+    sub->add_option("--text", o->text, "Text to lay out with a .jhf font ('\\n' in the shell's $'...' for lines)");
+    sub->add_option("--text-size", o->text_size, "Em size of the text, canvas units")->capture_default_str();
     sub->add_option("-o,--output", o->output, "Output .png (rasterised) or .svg")->required();
     sub->add_option("--size", o->size, "Raster size WIDTHxHEIGHT (default: the canvas size)");
     sub->add_option("--background", o->background, "Background colour, #rrggbb")->capture_default_str();

@@ -36,6 +36,7 @@ add_library(depict
   geom/polyline.cpp
   drawing/drawing.cpp
   drawing/scap.cpp
+  drawing/hershey.cpp
   drawing/raster.cpp
   drawing/svg.cpp
   render/frame.cpp

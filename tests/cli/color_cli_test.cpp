@@ -143,6 +143,13 @@ TEST(CliDraw, ScapToPngAndSvgAndBadInputs) {
     }
     EXPECT_FALSE(std::filesystem::exists(dir / "o.png"));
     EXPECT_EQ(test::read_text(dir / "s.scap"), "#60 40\n@2\n{\n#1 3\n5 5\n55 35\n}\n");
+    // Hershey text.
+    test::write_text(dir / "f.jhf", "   32  1JZ\n  714  9MWRFRT RRYQZR[SZRY\n");
+    auto text = test::run_cli({"draw", (dir / "f.jhf").string(), "--text", "!!", "-o", (dir / "t.svg").string()});
+    EXPECT_EQ(text.code, 0) << text.err;
+    auto notext = test::run_cli({"draw", (dir / "f.jhf").string(), "-o", (dir / "t2.svg").string()});
+    EXPECT_EQ(notext.code, 2);
+    EXPECT_NE(notext.err.find("--text"), std::string::npos);
 }
 
 }  // namespace

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <regex>
 
 #include "depict/core/error.h"
+#include "depict/drawing/hershey.h"
 #include "depict/drawing/raster.h"
 #include "depict/drawing/scap.h"
 #include "depict/drawing/svg.h"
@@ -149,6 +151,42 @@ TEST(Raster, VaryingWidthIsHonoured) {
         return n;
     };
     EXPECT_LT(thickness(15), thickness(85) - 8);
+}
+
+}  // namespace
+}  // namespace depict::drawing
+
+namespace depict::drawing {
+namespace {
+
+// One glyph for the space and one for '!': a vertical stroke and a dot (pen up between).
+const char* kTinyFont = "   32  1JZ\n  714  9MWRFRT RRYQZR[SZRY\n";
+
+TEST(Hershey, ParsesPenUpsAndMargins) {
+    HersheyFont f = parse_jhf(kTinyFont, "t.jhf");
+    ASSERT_EQ(f.glyphs.size(), 2u);
+    EXPECT_EQ(f.glyphs[0].right - f.glyphs[0].left, 'Z' - 'J');
+    ASSERT_EQ(f.glyphs[1].strokes.size(), 2u);
+    EXPECT_EQ(f.glyphs[1].strokes[0].size(), 2u);
+    EXPECT_EQ(f.glyphs[1].strokes[0][0], glm::ivec2(0, 'F' - 'R'));
+    Drawing d = layout_text(f, "! !\n!", 64.0f);
+    EXPECT_EQ(d.strokes.size(), 6u);
+    EXPECT_NEAR(d.height, 2 * 40 * 2.0f, 1e-4f);  // two lines at scale 2
+}
+
+TEST(Hershey, BadFontsNameTheLine) {
+    auto line_of = [](const std::string& t) {
+        try {
+            parse_jhf(t, "bad.jhf");
+        } catch (const InputError& e) {
+            return e.line();
+        }
+        return -1;
+    };
+    EXPECT_EQ(line_of(""), 0);
+    EXPECT_EQ(line_of("   32  1JZ\nabc\n"), 2);
+    EXPECT_EQ(line_of("  714  9MWRFRT\n"), 1);        // fewer vertices than announced
+    EXPECT_EQ(line_of("  714  xMWRFRT RRYQZR[SZRY\n"), 1);
 }
 
 }  // namespace
