@@ -13,7 +13,8 @@ const std::vector<color::dvec3>& labs() {
     static const std::vector<color::dvec3> v = [] {
         Rng rng(1);
         std::vector<color::dvec3> out(1000001);
-        for (auto& c : out) c = {rng.uniform(0, 100), rng.uniform(-100, 100), rng.uniform(-100, 100)};
+        for (auto& c : out)
+            c = {rng.uniform(0, 100), rng.uniform(-100, 100), rng.uniform(-100, 100)};
         return out;
     }();
     return v;
@@ -30,9 +31,15 @@ void per_million(benchmark::State& state, F f) {
     state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * 1000000);
 }
 
-void BM_DeltaE2000_PerMillion(benchmark::State& s) { per_million(s, [](auto& a, auto& b) { return color::delta_e2000(a, b); }); }
-void BM_DeltaE76_PerMillion(benchmark::State& s) { per_million(s, [](auto& a, auto& b) { return color::delta_e76(a, b); }); }
-void BM_DeltaE99_PerMillion(benchmark::State& s) { per_million(s, [](auto& a, auto& b) { return color::delta_e99(a, b); }); }
+void BM_DeltaE2000_PerMillion(benchmark::State& s) {
+    per_million(s, [](auto& a, auto& b) { return color::delta_e2000(a, b); });
+}
+void BM_DeltaE76_PerMillion(benchmark::State& s) {
+    per_million(s, [](auto& a, auto& b) { return color::delta_e76(a, b); });
+}
+void BM_DeltaE99_PerMillion(benchmark::State& s) {
+    per_million(s, [](auto& a, auto& b) { return color::delta_e99(a, b); });
+}
 BENCHMARK(BM_DeltaE2000_PerMillion)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DeltaE76_PerMillion)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DeltaE99_PerMillion)->Unit(benchmark::kMillisecond);

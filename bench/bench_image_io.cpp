@@ -30,7 +30,8 @@ const std::string& png_bytes() {
         } catch (const std::exception&) {
             img = image::Image(1280, 960);
             for (int y = 0; y < 960; ++y)
-                for (int x = 0; x < 1280; ++x) img.at(x, y) = glm::vec4(float((x * 7 + y * 13) % 255) / 255.0f);
+                for (int x = 0; x < 1280; ++x)
+                    img.at(x, y) = glm::vec4(float((x * 7 + y * 13) % 255) / 255.0f);
         }
         return image::encode_png(img);
     }();

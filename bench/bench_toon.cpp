@@ -60,7 +60,8 @@ void run(benchmark::State& state, int which, const char* shading, bool readback)
             glFinish();
         }
     }
-    state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["fps"] =
+        benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     state.counters["triangles"] = static_cast<double>(s->mesh.triangle_count());
 }
 

@@ -6,13 +6,12 @@
 //   200K: the 200,978-triangle terrain
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
-#include <glm/gtc/matrix_transform.hpp>
-
-#include <functional>
 
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <functional>
+#include <glm/gtc/matrix_transform.hpp>
 #include <map>
 #include <memory>
 
@@ -31,10 +30,12 @@ const mesh::TriangleMesh* model(int which) {
     if (!m) {
         m = std::make_unique<mesh::TriangleMesh>();
         if (which == 0) {
-            const char* engine = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+            const char* engine =
+                "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
             if (!std::filesystem::exists(engine)) return nullptr;
             auto parts = mesh::split_by_object(mesh::load_mesh(engine));
-            std::sort(parts.begin(), parts.end(), [](auto& a, auto& b) { return a.triangles.size() > b.triangles.size(); });
+            std::sort(parts.begin(), parts.end(),
+                      [](auto& a, auto& b) { return a.triangles.size() > b.triangles.size(); });
             for (auto& p : parts)  // largest parts first while the total stays near 10K
                 if (m->triangle_count() + p.triangle_count() <= 10500) mesh::append(*m, p);
         } else if (which == 1) {
@@ -58,8 +59,8 @@ const char* kModes[] = {
     R"({"renderer": "xtoon", "layers": [{"texture": "receding", "detail": {"map": "depth"}},
         {"texture": "plastic", "detail": {"map": "highlight"}, "blend": "screen"}]})",
 };
-const char* kModeNames[] = {"none", "depth", "focus", "silhouette", "highlight", "curvature",
-                            "motion", "depth+ellipsoid", "2 layers"};
+const char* kModeNames[] = {"none",      "depth",  "focus",           "silhouette", "highlight",
+                            "curvature", "motion", "depth+ellipsoid", "2 layers"};
 
 // Each iteration draws a toon frame and an X-Toon frame alternately and times both: the ratio
 // comes from the same stretch of time, so machine noise (two shared cores here) cancels.
@@ -74,7 +75,8 @@ void BM_Frame(benchmark::State& state) {
     }
     gl::headless_context();
     scene::Camera cam = scene::frame_model(*m, float(w) / float(h));
-    glm::mat4 prev = glm::translate(glm::mat4(1.0f), glm::vec3(0.01f, 0, 0)) * cam.projection(float(w) / h) * cam.view();
+    glm::mat4 prev = glm::translate(glm::mat4(1.0f), glm::vec3(0.01f, 0, 0)) *
+                     cam.projection(float(w) / h) * cam.view();
     scene::Style toon_style = scene::load_style("toon");
     render::ToonShading sh = render::toon_shading_from_style(toon_style);
     gl::MeshBuffer gpu(*m);
@@ -111,14 +113,17 @@ void BM_Frame(benchmark::State& state) {
         state.counters["ratio"] = t_x / t_toon;
     }
     state.counters["triangles"] = static_cast<double>(m->triangle_count());
-    state.SetLabel(std::string(which == 0 ? "engine10K " : which == 1 ? "torus50K " : "terrain200K ") +
+    state.SetLabel(std::string(which == 0   ? "engine10K "
+                               : which == 1 ? "torus50K "
+                                            : "terrain200K ") +
                    (res == 0 ? "640x480 " : "1280x960 ") + (mode < 0 ? "toon" : kModeNames[mode]));
 }
 
 void modes(benchmark::internal::Benchmark* b) {
     for (int which = 0; which < 3; ++which)
         for (int res = 0; res < 2; ++res)
-            for (int mode = 0; mode < static_cast<int>(std::size(kModes)); ++mode) b->Args({which, res, mode});
+            for (int mode = 0; mode < static_cast<int>(std::size(kModes)); ++mode)
+                b->Args({which, res, mode});
 }
 BENCHMARK(BM_Frame)->Apply(modes)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
 

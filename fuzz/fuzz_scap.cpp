@@ -10,7 +10,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     try {
-        auto d = depict::drawing::parse_scap(std::string(reinterpret_cast<const char*>(data), size), "fuzz.scap");
+        auto d = depict::drawing::parse_scap(std::string(reinterpret_cast<const char*>(data), size),
+                                             "fuzz.scap");
         depict::drawing::write_svg(d);
         depict::drawing::RasterOptions o;
         o.width = 32;

@@ -14,8 +14,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string text(reinterpret_cast<const char*>(data), size);
     try {
         auto style = depict::scene::parse_style(text, "/nonexistent/fuzz.json");
-        if (style.shading == "xtoon") depict::render::xtoon_from_style(style);
-        else depict::render::toon_shading_from_style(style);
+        if (style.shading == "xtoon")
+            depict::render::xtoon_from_style(style);
+        else
+            depict::render::toon_shading_from_style(style);
     } catch (const depict::Error&) {
     }
     try {

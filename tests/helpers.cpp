@@ -4,11 +4,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <glm/common.hpp>
-
 #include <array>
 #include <cstdlib>
 #include <fstream>
+#include <glm/common.hpp>
 #include <random>
 #include <sstream>
 

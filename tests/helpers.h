@@ -21,24 +21,24 @@ std::filesystem::path test_data_dir();
 //! GTEST_SKIP, except under CI (CI=true) where missing data is a failure.
 std::filesystem::path data_file(const std::string& relative);
 
-#define DEPICT_REQUIRE_DATA(var, rel)                                                     \
-    const std::filesystem::path var = ::depict::test::data_file(rel);                     \
-    if (var.empty()) {                                                                    \
-        if (::depict::test::in_ci()) FAIL() << "test data missing under CI: " << (rel);   \
-        GTEST_SKIP() << "test data missing (run scripts/test-data.sh): " << (rel);        \
+#define DEPICT_REQUIRE_DATA(var, rel)                                                   \
+    const std::filesystem::path var = ::depict::test::data_file(rel);                   \
+    if (var.empty()) {                                                                  \
+        if (::depict::test::in_ci()) FAIL() << "test data missing under CI: " << (rel); \
+        GTEST_SKIP() << "test data missing (run scripts/test-data.sh): " << (rel);      \
     }
 
 bool in_ci();
 
 //! A fresh empty folder for one test, removed afterwards.
 class TempDir {
-public:
+  public:
     TempDir();
     ~TempDir();
     const std::filesystem::path& path() const { return path_; }
     std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
 
-private:
+  private:
     std::filesystem::path path_;
 };
 

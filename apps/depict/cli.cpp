@@ -21,7 +21,8 @@ std::pair<int, int> parse_size(const std::string& s, const char* option) {
         std::size_t a = 0, b = 0;
         int w = std::stoi(s.substr(0, x), &a);
         int h = std::stoi(s.substr(x + 1), &b);
-        if (a != x || b != s.size() - x - 1 || w < 1 || h < 1 || w > 16384 || h > 16384) throw bad();
+        if (a != x || b != s.size() - x - 1 || w < 1 || h < 1 || w > 16384 || h > 16384)
+            throw bad();
         return {w, h};
     } catch (const InputError&) {
         throw;
@@ -42,7 +43,8 @@ void print_json(const nlohmann::json& report) { std::cout << report.dump(2) << s
 std::string shell_quote(const std::string& s) {
     bool plain = !s.empty();
     for (char c : s)
-        plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || std::string("-_./:=,+#@%").find(c) != std::string::npos);
+        plain = plain && (std::isalnum(static_cast<unsigned char>(c)) ||
+                          std::string("-_./:=,+#@%").find(c) != std::string::npos);
     if (plain && s[0] != '#') return s;
     std::string out = "'";
     for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -80,8 +82,9 @@ int run(const std::vector<std::string>& args) {
         std::fprintf(stderr, "Run 'depict --help' or 'depict VERB --help' for usage.\n");
         return 2;
     }
-    log::set_level(common.quiet ? log::Level::Quiet
-                                : common.verbose ? log::Level::Verbose : log::Level::Normal);
+    log::set_level(common.quiet     ? log::Level::Quiet
+                   : common.verbose ? log::Level::Verbose
+                                    : log::Level::Normal);
     try {
         for (auto& v : verbs)
             if (v.sub->parsed()) return v.run();

@@ -3,9 +3,8 @@
 //! error-to-exit-code mapping, and the --json report.
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 

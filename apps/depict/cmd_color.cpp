@@ -52,7 +52,8 @@ std::vector<color::dvec3> parse_colors(const std::vector<std::string>& tokens, c
     for (const auto& t : tokens) {
         if (is_hex_token(t)) {
             if (!pending.empty())
-                throw InputError("a hex colour '" + t + "' follows an incomplete triple of numbers");
+                throw InputError("a hex colour '" + t +
+                                 "' follows an incomplete triple of numbers");
             out.push_back(color::convert(color::parse_hex(t), color::Space::Srgb, space));
             continue;
         }
@@ -82,7 +83,8 @@ int run_convert(const ColorOptions& o, const Common& common) {
         color::dvec3 srgb = color::convert(c, from, color::Space::Srgb);
         bool gamut = color::in_gamut(srgb, 1e-7);
         if (to == color::Space::Srgb) line += " " + color::to_hex(r);
-        if (!gamut) log::warn("{} is outside the sRGB gamut", fmt::format("{} {} {}", c.x, c.y, c.z));
+        if (!gamut)
+            log::warn("{} is outside the sRGB gamut", fmt::format("{} {} {}", c.x, c.y, c.z));
         if (common.json) {
             report.push_back({{"from", color::space_name(from)},
                               {"to", color::space_name(to)},
@@ -102,39 +104,56 @@ int run_delta(const ColorOptions& o, const Common& common) {
     color::Metric metric = color::parse_metric(o.metric);
     auto labs = parse_colors(o.values, color::Space::Lab);
     if (labs.size() != 2)
-        throw InputError("color delta needs exactly two colours (L1 a1 b1 L2 a2 b2, or two hex "
-                         "colours), got " + std::to_string(labs.size()));
+        throw InputError(
+            "color delta needs exactly two colours (L1 a1 b1 L2 a2 b2, or two hex "
+            "colours), got " +
+            std::to_string(labs.size()));
     if (o.application != "graphic-arts" && o.application != "textiles")
-        throw InputError("--application must be graphic-arts or textiles, got '" + o.application + "'");
+        throw InputError("--application must be graphic-arts or textiles, got '" + o.application +
+                         "'");
     for (double k : {o.kL, o.kC, o.kH, o.kE, o.kCH})
-        if (!(k > 0.0)) throw InputError("parametric factors (--kl --kc --kh --ke --kch) must be > 0");
+        if (!(k > 0.0))
+            throw InputError("parametric factors (--kl --kc --kh --ke --kch) must be > 0");
     const auto& a = labs[0];
     const auto& b = labs[1];
     double d = 0;
     color::Ciede2000Terms t;
     switch (metric) {
         case color::Metric::Cie94:
-            d = color::delta_e94(a, b, o.application == "textiles" ? color::Cie94Application::Textiles
-                                                                   : color::Cie94Application::GraphicArts);
+            d = color::delta_e94(a, b,
+                                 o.application == "textiles"
+                                     ? color::Cie94Application::Textiles
+                                     : color::Cie94Application::GraphicArts);
             break;
         case color::Metric::Ciede2000:
             t = color::ciede2000_terms(a, b, o.kL, o.kC, o.kH);
             d = t.dE;
             break;
-        case color::Metric::Din99: d = color::delta_e99(a, b, color::Din99Variant::Din99, o.kE, o.kCH); break;
-        case color::Metric::Din99b: d = color::delta_e99(a, b, color::Din99Variant::Din99b, o.kE, o.kCH); break;
-        case color::Metric::Din99c: d = color::delta_e99(a, b, color::Din99Variant::Din99c, o.kE, o.kCH); break;
-        case color::Metric::Din99d: d = color::delta_e99(a, b, color::Din99Variant::Din99d, o.kE, o.kCH); break;
-        case color::Metric::Din99o: d = color::delta_e99(a, b, color::Din99Variant::Din99o, o.kE, o.kCH); break;
-        default: d = color::delta_e(metric, a, b);
+        case color::Metric::Din99:
+            d = color::delta_e99(a, b, color::Din99Variant::Din99, o.kE, o.kCH);
+            break;
+        case color::Metric::Din99b:
+            d = color::delta_e99(a, b, color::Din99Variant::Din99b, o.kE, o.kCH);
+            break;
+        case color::Metric::Din99c:
+            d = color::delta_e99(a, b, color::Din99Variant::Din99c, o.kE, o.kCH);
+            break;
+        case color::Metric::Din99d:
+            d = color::delta_e99(a, b, color::Din99Variant::Din99d, o.kE, o.kCH);
+            break;
+        case color::Metric::Din99o:
+            d = color::delta_e99(a, b, color::Din99Variant::Din99o, o.kE, o.kCH);
+            break;
+        default:
+            d = color::delta_e(metric, a, b);
     }
     // In the order of Sharma, Wu & Dalal's table.
     std::vector<std::pair<const char*, double>> named;
     if (metric == color::Metric::Ciede2000)
-        named = {{"G", t.G},       {"a1'", t.a1p},   {"a2'", t.a2p},   {"C1'", t.C1p},
-                 {"C2'", t.C2p},   {"h1'", t.h1p},   {"h2'", t.h2p},   {"dL'", t.dLp},
-                 {"dC'", t.dCp},   {"dH'", t.dHp},   {"hbar'", t.hbar_p}, {"T", t.T},
-                 {"SL", t.SL},     {"SC", t.SC},     {"SH", t.SH},     {"RT", t.RT}};
+        named = {{"G", t.G},     {"a1'", t.a1p}, {"a2'", t.a2p},      {"C1'", t.C1p},
+                 {"C2'", t.C2p}, {"h1'", t.h1p}, {"h2'", t.h2p},      {"dL'", t.dLp},
+                 {"dC'", t.dCp}, {"dH'", t.dHp}, {"hbar'", t.hbar_p}, {"T", t.T},
+                 {"SL", t.SL},   {"SC", t.SC},   {"SH", t.SH},        {"RT", t.RT}};
     nlohmann::json terms;
     for (const auto& [k, v] : named) terms[k] = v;
     if (common.json) {
@@ -169,11 +188,12 @@ Verb add_color(CLI::App& app, Common& common) {
         ->required();
     add_common(*conv, common);
 
-    CLI::App* delta = color->add_subcommand(
-        "delta",
-        "Colour difference between two CIELAB colours (L1 a1 b1 L2 a2 b2) or two hex sRGB colours.");
-    delta->add_option("--metric", o->metric,
-                      "cie76, cie94, ciede2000, din99, din99b, din99c, din99d, din99o")
+    CLI::App* delta = color->add_subcommand("delta",
+                                            "Colour difference between two CIELAB colours (L1 a1 "
+                                            "b1 L2 a2 b2) or two hex sRGB colours.");
+    delta
+        ->add_option("--metric", o->metric,
+                     "cie76, cie94, ciede2000, din99, din99b, din99c, din99d, din99o")
         ->capture_default_str();
     delta->add_option("--application", o->application, "CIE94 weights: graphic-arts or textiles")
         ->capture_default_str();

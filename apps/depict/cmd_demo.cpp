@@ -42,11 +42,20 @@ std::string html_escape(const std::string& s) {
     std::string o;
     for (char c : s) {
         switch (c) {
-            case '&': o += "&amp;"; break;
-            case '<': o += "&lt;"; break;
-            case '>': o += "&gt;"; break;
-            case '"': o += "&quot;"; break;
-            default: o += c;
+            case '&':
+                o += "&amp;";
+                break;
+            case '<':
+                o += "&lt;";
+                break;
+            case '>':
+                o += "&gt;";
+                break;
+            case '"':
+                o += "&quot;";
+                break;
+            default:
+                o += c;
         }
     }
     return o;
@@ -85,10 +94,12 @@ font-size:13px;text-align:right}.sw{width:36px;height:22px;display:inline-block;
 nav a{color:#9cf;margin-right:14px}
 </style></head><body>
 <header><h1>depict gallery</h1><nav>)";
-    for (const auto& s : sections) h += "<a href=\"#" + s.id + "\">" + html_escape(s.title) + "</a>";
+    for (const auto& s : sections)
+        h += "<a href=\"#" + s.id + "\">" + html_escape(s.title) + "</a>";
     h += "</nav></header><main>\n";
     for (const auto& s : sections) {
-        h += "<section id=\"" + s.id + "\"><h2>" + html_escape(s.title) + "</h2><p>" + s.intro + "</p>\n";
+        h += "<section id=\"" + s.id + "\"><h2>" + html_escape(s.title) + "</h2><p>" + s.intro +
+             "</p>\n";
         if (!s.items.empty()) {
             h += "<div class=\"grid\">\n";
             for (const auto& it : s.items) {
@@ -102,14 +113,16 @@ nav a{color:#9cf;margin-right:14px}
         }
         h += s.html + "</section>\n";
     }
-    h += fmt::format("<p style=\"color:#777;margin-top:30px\">Made by depict {} in {:.1f} s.</p>", DEPICT_VERSION, seconds);
+    h += fmt::format("<p style=\"color:#777;margin-top:30px\">Made by depict {} in {:.1f} s.</p>",
+                     DEPICT_VERSION, seconds);
     h += "</main></body></html>\n";
     return h;
 }
 
 // Colour-difference table: Sharma, Wu & Dalal (2005) pairs and a few sRGB pairs, every metric.
 Section color_section() {
-    Section s{"color", "Colour differences",
+    Section s{"color",
+              "Colour differences",
               "The same pairs under every metric depict implements. The first rows are pairs of "
               "the CIEDE2000 test set of Sharma, Wu &amp; Dalal (2005); the command under the "
               "table reproduces any cell.",
@@ -119,24 +132,32 @@ Section color_section() {
         color::dvec3 a, b;
     };
     std::vector<Pair> pairs = {
-        {{50, 2.6772, -79.7751}, {50, 0, -82.7485}},   {{50, 0, 0}, {50, -1, 2}},
-        {{50, 2.5, 0}, {73, 25, -18}},                 {{60.2574, -34.0099, 36.2677}, {60.4626, -34.1751, 39.4387}},
+        {{50, 2.6772, -79.7751}, {50, 0, -82.7485}},
+        {{50, 0, 0}, {50, -1, 2}},
+        {{50, 2.5, 0}, {73, 25, -18}},
+        {{60.2574, -34.0099, 36.2677}, {60.4626, -34.1751, 39.4387}},
         {{22.7233, 20.0904, -46.694}, {23.0331, 14.973, -42.5619}},
     };
-    for (auto [x, y] : {std::pair{"#ff0000", "#ee1111"}, {"#3060c0", "#3565c0"}, {"#808080", "#8a8a8a"},
+    for (auto [x, y] : {std::pair{"#ff0000", "#ee1111"},
+                        {"#3060c0", "#3565c0"},
+                        {"#808080", "#8a8a8a"},
                         {"#ffd700", "#ffc700"}})
-        pairs.push_back({color::srgb_to_lab(color::parse_hex(x)), color::srgb_to_lab(color::parse_hex(y))});
+        pairs.push_back(
+            {color::srgb_to_lab(color::parse_hex(x)), color::srgb_to_lab(color::parse_hex(y))});
     std::string t = "<table><tr><th>colour 1 (L a b)</th><th></th><th>colour 2</th><th></th>";
-    const color::Metric metrics[] = {color::Metric::Cie76, color::Metric::Cie94, color::Metric::Ciede2000,
-                                     color::Metric::Din99, color::Metric::Din99o};
+    const color::Metric metrics[] = {color::Metric::Cie76, color::Metric::Cie94,
+                                     color::Metric::Ciede2000, color::Metric::Din99,
+                                     color::Metric::Din99o};
     for (auto m : metrics) t += "<th>ΔE " + color::metric_name(m) + "</th>";
     t += "</tr>\n";
     for (const auto& p : pairs) {
-        auto lab = [](const color::dvec3& c) { return fmt::format("{:.4f} {:.4f} {:.4f}", c.x, c.y, c.z); };
+        auto lab = [](const color::dvec3& c) {
+            return fmt::format("{:.4f} {:.4f} {:.4f}", c.x, c.y, c.z);
+        };
         t += "<tr><td>" + lab(p.a) + "</td><td><span class=\"sw\" style=\"background:" +
              color::to_hex(color::lab_to_srgb(p.a)) + "\"></span></td><td>" + lab(p.b) +
-             "</td><td><span class=\"sw\" style=\"background:" + color::to_hex(color::lab_to_srgb(p.b)) +
-             "\"></span></td>";
+             "</td><td><span class=\"sw\" style=\"background:" +
+             color::to_hex(color::lab_to_srgb(p.b)) + "\"></span></td>";
         for (auto m : metrics) t += fmt::format("<td>{:.4f}</td>", color::delta_e(m, p.a, p.b));
         t += "</tr>\n";
     }
@@ -163,14 +184,17 @@ int run_demo(const DemoOptions& o, const Common& common) {
                                         data / "deb/usr/share/assimp/models/PLY/Wuson.ply"});
     std::string engine = first_existing(
         {"/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
-         data / "deb/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"});
-    if (bunny.empty()) log::warn("the npm bunny is missing (run scripts/test-data.sh); using a built-in torus");
+         data /
+             "deb/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"});
+    if (bunny.empty())
+        log::warn("the npm bunny is missing (run scripts/test-data.sh); using a built-in torus");
     if (wuson.empty()) log::warn("assimp-testmodels is missing; using a built-in sphere");
     if (bunny.empty()) bunny = "builtin:torus";
     if (wuson.empty()) wuson = "builtin:sphere";
 
     // The built-in presets, written out for reading and copying.
-    for (const auto& [file, text] : scene::builtin_style_documents()) write_text(dir / "styles" / file, text);
+    for (const auto& [file, text] : scene::builtin_style_documents())
+        write_text(dir / "styles" / file, text);
 
     struct Job {
         std::size_t section;
@@ -179,74 +203,98 @@ int run_demo(const DemoOptions& o, const Common& common) {
         int frames = 1;
     };
     std::vector<Section> sections = {
-        {"toon", "Toon shading",
+        {"toon",
+         "Toon shading",
          "Classic toon shading (thesis ch. 2.1): the tone n·l, computed per fragment, indexes a "
          "1D toon texture. Lambert shading for comparison. Real models: the Stanford bunny (npm "
          "<i>bunny</i>) and models from Debian's <i>assimp-testmodels</i>.",
-         {}, ""},
-        {"styles", "Style documents",
+         {},
+         ""},
+        {"styles",
+         "Style documents",
          "A style is a JSON document: ramp colours, thresholds, smoothness, lights, background. "
          "The built-in presets are written next to this page (<a href=\"styles/\">styles/</a>); "
          "<code style=\"display:inline\">--style FILE.json</code> takes your own.",
-         {}, ""},
-        {"paths", "Camera paths",
+         {},
+         ""},
+        {"paths",
+         "Camera paths",
          "Frames along a camera path (here an orbit with a rising elevation); the light follows "
          "the camera.",
-         {}, ""},
-        {"xtoon-textures", "X-Toon: 2D toon textures",
+         {},
+         ""},
+        {"xtoon-textures",
+         "X-Toon: 2D toon textures",
          "X-Toon (thesis ch. 2) indexes a 2D texture by tone (across) and detail D (down: the top "
          "row is full detail). Each is built from a 1D ramp by operators applied down the detail "
          "axis, restricted to tone ranges (docs/xtoon.md); these reproduce the textures of "
          "Figs. 2.5-2.9.",
-         {}, ""},
-        {"xtoon-depth", "X-Toon: levels of abstraction and aerial perspective (Figs. 2.5, 2.7)",
+         {},
+         ""},
+        {"xtoon-depth",
+         "X-Toon: levels of abstraction and aerial perspective (Figs. 2.5, 2.7)",
          "Detail from depth along the focal axis, D = 1 - log(z/zmin)/log(r), on the 200K-triangle "
          "terrain: receding shadows, then three aerial-perspective textures.",
-         {}, ""},
-        {"xtoon-focus", "X-Toon: depth of field (Fig. 2.6)",
+         {},
+         ""},
+        {"xtoon-focus",
+         "X-Toon: depth of field (Fig. 2.6)",
          "Detail from the distance to the surface under the image centre (two-sided formula), on "
          "assimp-testmodels' 2CylinderEngine.",
-         {}, ""},
-        {"xtoon-orientation", "X-Toon: near-silhouette, fuzzy fading, back-lighting, highlights (Figs. 2.8, 2.9)",
-         "Detail from orientation, D = |n·v|^r, and from the highlight term D = max(v·r, 0)^s with r "
+         {},
+         ""},
+        {"xtoon-orientation",
+         "X-Toon: near-silhouette, fuzzy fading, back-lighting, highlights (Figs. 2.8, 2.9)",
+         "Detail from orientation, D = |n·v|^r, and from the highlight term D = max(v·r, 0)^s with "
+         "r "
          "the reflected light vector.",
-         {}, ""},
-        {"xtoon-shape", "X-Toon: shape detail (Fig. 2.3)",
-         "Shading from the normals of an abstracted shape, precomputed per vertex; positions do not "
+         {},
+         ""},
+        {"xtoon-shape",
+         "X-Toon: shape detail (Fig. 2.3)",
+         "Shading from the normals of an abstracted shape, precomputed per vertex; positions do "
+         "not "
          "move, so the silhouettes stay exact. Light at the camera.",
-         {}, ""},
-        {"drawings", "Drawings",
+         {},
+         ""},
+        {"drawings",
+         "Drawings",
          "Real hand-drawn sketches (shared/data/sketches, from the StrokeStrip study) rasterised "
          "with cairo, each stroke coloured by the curve its artist meant it to belong to (the "
          "ground-truth clusters that line-drawing simplification aims to recover).",
-         {}, ""},
-        {"xtoon-more", "X-Toon: motion and layers (Fig. 2.4, future work)",
+         {},
+         ""},
+        {"xtoon-more",
+         "X-Toon: motion and layers (Fig. 2.4, future work)",
          "Coarser detail where the model moves faster on screen (pixels since the previous frame), "
          "and three layers composited in one pass.",
-         {}, ""},
+         {},
+         ""},
     };
     std::vector<Job> jobs;
     auto out = [&](const std::string& name) { return (dir / "render" / name).string(); };
     auto render_job = [&](std::size_t sec, const std::string& title, const std::string& mesh,
-                          const std::string& name, std::vector<std::string> extra, const std::string& note = "",
-                          int frames = 1) {
+                          const std::string& name, std::vector<std::string> extra,
+                          const std::string& note = "", int frames = 1) {
         std::vector<std::string> args = {"render", mesh, "-o", out(name), "--size", o.size};
         args.insert(args.end(), extra.begin(), extra.end());
         jobs.push_back({sec, title, "render/" + name, note, args, frames});
     };
     render_job(0, "Bunny, toon", bunny, "bunny_toon.png", {"--style", "toon"});
     render_job(0, "Bunny, Lambert", bunny, "bunny_lambert.png", {"--style", "lambert"});
-    render_job(0, "Wuson (PLY), toon", wuson, "wuson_toon.png", {"--style", "toon", "--view", "1,-0.3,0.2"});
+    render_job(0, "Wuson (PLY), toon", wuson, "wuson_toon.png",
+               {"--style", "toon", "--view", "1,-0.3,0.2"});
     if (!engine.empty())
         render_job(0, "2CylinderEngine (glTF binary, 33 objects), toon", engine, "engine_toon.png",
                    {"--style", "toon", "--view", "-1,-0.6,-0.8", "--crease-angle", "40"});
-    render_job(0, "Procedural terrain (200K triangles), toon", "builtin:terrain:317", "terrain_toon.png",
-               {"--style", "toon", "--view", "0,-0.8,-1"});
+    render_job(0, "Procedural terrain (200K triangles), toon", "builtin:terrain:317",
+               "terrain_toon.png", {"--style", "toon", "--view", "0,-0.8,-1"});
     render_job(1, "warm: four hard bands", bunny, "bunny_warm.png", {"--style", "warm"});
     render_job(1, "soft: two tones, smooth step, transparent background", wuson, "wuson_soft.png",
                {"--style", "soft", "--view", "1,-0.3,0.2"});
     render_job(1, "ink: black and white", bunny, "bunny_ink.png", {"--style", "ink"});
-    render_job(1, "warm on a torus", "builtin:torus", "torus_warm.png", {"--style", "warm", "--view", "0,-0.7,-1"});
+    render_job(1, "warm on a torus", "builtin:torus", "torus_warm.png",
+               {"--style", "warm", "--view", "0,-0.7,-1"});
     render_job(2, "Orbit", bunny, "orbit.png",
                {"--style", "toon", "--frames", "4", "--camera-path", "orbit:270,25"},
                "One command writes orbit_0000.png … orbit_0003.png.", 4);
@@ -254,18 +302,24 @@ int run_demo(const DemoOptions& o, const Common& common) {
     fs::create_directories(dir / "textures", ec);
     for (const auto& [file, text] : render::builtin_toon_texture_specs()) {
         std::string name = file.substr(0, file.size() - 5);
-        std::vector<std::string> args = {"toon-texture", name, "-o", (dir / "textures" / (name + ".png")).string()};
+        std::vector<std::string> args = {"toon-texture", name, "-o",
+                                         (dir / "textures" / (name + ".png")).string()};
         jobs.push_back({3, name, "textures/" + name + ".png", "", args, 1});
     }
     const std::string terrain = "builtin:terrain:317";
-    for (const char* st : {"xtoon-loa", "xtoon-aerial-ramp", "xtoon-aerial-pink", "xtoon-aerial-fade"})
-        render_job(4, st, terrain, std::string(st) + ".png", {"--style", st, "--view", "0,-0.45,-1", "--fov", "30"});
+    for (const char* st :
+         {"xtoon-loa", "xtoon-aerial-ramp", "xtoon-aerial-pink", "xtoon-aerial-fade"})
+        render_job(4, st, terrain, std::string(st) + ".png",
+                   {"--style", st, "--view", "0,-0.45,-1", "--fov", "30"});
     const std::string part = engine.empty() ? wuson : engine;
     for (const char* st : {"xtoon-dof-blur", "xtoon-dof-fade"})
-        render_job(5, st, part, std::string(st) + ".png", {"--style", st, "--view", "-1,-0.6,-0.8", "--crease-angle", "40"});
-    for (const char* st : {"xtoon-silhouette", "xtoon-fuzzy", "xtoon-backlight", "xtoon-plastic", "xtoon-metal"})
+        render_job(5, st, part, std::string(st) + ".png",
+                   {"--style", st, "--view", "-1,-0.6,-0.8", "--crease-angle", "40"});
+    for (const char* st :
+         {"xtoon-silhouette", "xtoon-fuzzy", "xtoon-backlight", "xtoon-plastic", "xtoon-metal"})
         render_job(6, st, bunny, std::string(st) + ".png", {"--style", st});
-    for (const char* st : {"xtoon-shade", "xtoon-smoothed", "xtoon-ellipsoid", "xtoon-cylinder", "xtoon-sphere"})
+    for (const char* st :
+         {"xtoon-shade", "xtoon-smoothed", "xtoon-ellipsoid", "xtoon-cylinder", "xtoon-sphere"})
         render_job(7, st, wuson, std::string(st) + ".png", {"--style", st, "--view", "1,-0.3,0.2"});
     // Sketches next to the source tree (shared/ beside the clone), when there.
     const fs::path sketches = fs::path(DEPICT_SOURCE_DIR) / "../shared/data/sketches";
@@ -273,16 +327,25 @@ int run_demo(const DemoOptions& o, const Common& common) {
     for (const char* name : {"Bunny04", "hand1", "house", "Flower03"}) {
         fs::path scap = sketches / (std::string(name) + "_SA_cluster.scap");
         if (!fs::exists(scap)) continue;
-        std::vector<std::string> args = {"draw", fs::weakly_canonical(scap).string(), "-o",
+        std::vector<std::string> args = {"draw",
+                                         fs::weakly_canonical(scap).string(),
+                                         "-o",
                                          (dir / "drawings" / (std::string(name) + ".png")).string(),
-                                         "--color-by", "cluster", "--width-scale", "2"};
+                                         "--color-by",
+                                         "cluster",
+                                         "--width-scale",
+                                         "2"};
         jobs.push_back({8, name, "drawings/" + std::string(name) + ".png", "", args, 1});
     }
     const fs::path triplex = data / "deb/usr/share/hershey-fonts/rowmant.jhf";
     if (fs::exists(triplex))
-        jobs.push_back({8, "Hershey Roman triplex (hershey-fonts-data)", "drawings/hershey.png", "",
-                        {"draw", triplex.string(), "--text", "depict: lines\nfrom Hershey fonts", "--text-size", "48",
-                         "--width-scale", "1.5", "--color-by", "stroke", "-o", (dir / "drawings/hershey.png").string()},
+        jobs.push_back({8,
+                        "Hershey Roman triplex (hershey-fonts-data)",
+                        "drawings/hershey.png",
+                        "",
+                        {"draw", triplex.string(), "--text", "depict: lines\nfrom Hershey fonts",
+                         "--text-size", "48", "--width-scale", "1.5", "--color-by", "stroke", "-o",
+                         (dir / "drawings/hershey.png").string()},
                         1});
     render_job(9, "xtoon-motion", bunny, "xtoon_motion.png",
                {"--style", "xtoon-motion", "--frames", "4", "--camera-path", "orbit:40"},
@@ -304,7 +367,9 @@ int run_demo(const DemoOptions& o, const Common& common) {
             for (int i = 0; i < j.frames; ++i)
                 sections[j.section].items.push_back(
                     {fmt::format("{}, frame {} of {}", j.title, i, j.frames),
-                     (img.parent_path() / fmt::format("{}_{:04d}{}", img.stem().string(), i, img.extension().string())).string(),
+                     (img.parent_path() /
+                      fmt::format("{}_{:04d}{}", img.stem().string(), i, img.extension().string()))
+                         .string(),
                      command_line(j.args), i == 0 ? j.note : ""});
         }
         progress.advance();
@@ -319,7 +384,8 @@ int run_demo(const DemoOptions& o, const Common& common) {
         nlohmann::json imgs = nlohmann::json::array();
         for (const auto& s : sections)
             for (const auto& it : s.items) imgs.push_back((dir / it.image).string());
-        print_json({{"verb", "demo"}, {"index", index.string()}, {"images", imgs}, {"seconds", secs}});
+        print_json(
+            {{"verb", "demo"}, {"index", index.string()}, {"images", imgs}, {"seconds", secs}});
     } else if (!common.quiet) {
         std::printf("%s\n", fs::absolute(index).string().c_str());
     }
@@ -330,7 +396,8 @@ int run_demo(const DemoOptions& o, const Common& common) {
 
 Verb add_demo(CLI::App& app, Common& common) {
     auto o = std::make_shared<DemoOptions>();
-    CLI::App* sub = app.add_subcommand("demo", "Make the gallery: an HTML page of what depict does");
+    CLI::App* sub =
+        app.add_subcommand("demo", "Make the gallery: an HTML page of what depict does");
     sub->add_option("-o,--output", o->output, "Gallery folder")->capture_default_str();
     sub->add_option("--size", o->size, "Size of each rendering")->capture_default_str();
     sub->add_option("--data", o->data,

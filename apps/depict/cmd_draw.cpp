@@ -1,8 +1,8 @@
 // depict draw IN.scap -o OUT.png|OUT.svg: rasterise (cairo) or convert a vector drawing.
 #include <fmt/format.h>
-#include <glm/common.hpp>
 
 #include <filesystem>
+#include <glm/common.hpp>
 #include <memory>
 
 #include "cli.h"
@@ -37,19 +37,27 @@ glm::vec4 cluster_color(int id) {
 int run_draw(const DrawOptions& o, const Common& common) {
     fs::path out(o.output);
     const std::string ext = out.extension().string();
-    if (ext != ".png" && ext != ".svg") throw InputError(o.output, 0, "output must be .png or .svg");
+    if (ext != ".png" && ext != ".svg")
+        throw InputError(o.output, 0, "output must be .png or .svg");
     fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-    if (!fs::is_directory(dir)) throw InputError(o.output, 0, "output folder " + dir.string() + " does not exist");
+    if (!fs::is_directory(dir))
+        throw InputError(o.output, 0, "output folder " + dir.string() + " does not exist");
     if (o.color_by != "none" && o.color_by != "cluster" && o.color_by != "stroke")
         throw InputError("--color-by must be none, cluster or stroke, got '" + o.color_by + "'");
-    if (!(o.width_scale > 0.0f && o.width_scale < 1000.0f)) throw InputError("--width-scale must be in (0, 1000)");
+    if (!(o.width_scale > 0.0f && o.width_scale < 1000.0f))
+        throw InputError("--width-scale must be in (0, 1000)");
     const std::string in_ext = fs::path(o.input).extension().string();
     if (in_ext != ".scap" && in_ext != ".jhf")
-        throw InputError(o.input, 0, "unsupported drawing format '" + in_ext + "' (this version reads .scap and .jhf)");
-    if (in_ext == ".jhf" && o.text.empty()) throw InputError("a Hershey font needs --text to lay out");
-    if (!(o.text_size > 0.0f && o.text_size < 10000.0f)) throw InputError("--text-size must be in (0, 10000)");
-    drawing::Drawing d = in_ext == ".jhf" ? drawing::layout_text(drawing::read_jhf(o.input), o.text, o.text_size)
-                                          : drawing::read_scap(o.input);
+        throw InputError(
+            o.input, 0,
+            "unsupported drawing format '" + in_ext + "' (this version reads .scap and .jhf)");
+    if (in_ext == ".jhf" && o.text.empty())
+        throw InputError("a Hershey font needs --text to lay out");
+    if (!(o.text_size > 0.0f && o.text_size < 10000.0f))
+        throw InputError("--text-size must be in (0, 10000)");
+    drawing::Drawing d = in_ext == ".jhf"
+                             ? drawing::layout_text(drawing::read_jhf(o.input), o.text, o.text_size)
+                             : drawing::read_scap(o.input);
     check_not_input(out);
     if (o.color_by != "none")
         for (auto& s : d.strokes) {
@@ -67,10 +75,15 @@ int run_draw(const DrawOptions& o, const Common& common) {
         image::write_png(out, drawing::rasterize(d, r));
     }
     if (common.json)
-        print_json({{"verb", "draw"}, {"input", o.input}, {"output", o.output}, {"strokes", d.strokes.size()},
-                    {"samples", d.sample_count()}, {"canvas", {d.width, d.height}}});
+        print_json({{"verb", "draw"},
+                    {"input", o.input},
+                    {"output", o.output},
+                    {"strokes", d.strokes.size()},
+                    {"samples", d.sample_count()},
+                    {"canvas", {d.width, d.height}}});
     else
-        log::info("wrote {} ({} strokes, {} samples)", o.output, d.strokes.size(), d.sample_count());
+        log::info("wrote {} ({} strokes, {} samples)", o.output, d.strokes.size(),
+                  d.sample_count());
     return 0;
 }
 
@@ -78,15 +91,23 @@ int run_draw(const DrawOptions& o, const Common& common) {
 
 Verb add_draw(CLI::App& app, Common& common) {
     auto o = std::make_shared<DrawOptions>();
-    CLI::App* sub = app.add_subcommand("draw", "Rasterise a vector drawing (cairo) or write it as SVG");
-    sub->add_option("input", o->input, "Drawing: a .scap sketch, or a Hershey .jhf font with --text")->required();
-    sub->add_option("--text", o->text, "Text to lay out with a .jhf font ('\\n' in the shell's $'...' for lines)");
-    sub->add_option("--text-size", o->text_size, "Em size of the text, canvas units")->capture_default_str();
+    CLI::App* sub =
+        app.add_subcommand("draw", "Rasterise a vector drawing (cairo) or write it as SVG");
+    sub->add_option("input", o->input,
+                    "Drawing: a .scap sketch, or a Hershey .jhf font with --text")
+        ->required();
+    sub->add_option("--text", o->text,
+                    "Text to lay out with a .jhf font ('\\n' in the shell's $'...' for lines)");
+    sub->add_option("--text-size", o->text_size, "Em size of the text, canvas units")
+        ->capture_default_str();
     sub->add_option("-o,--output", o->output, "Output .png (rasterised) or .svg")->required();
     sub->add_option("--size", o->size, "Raster size WIDTHxHEIGHT (default: the canvas size)");
-    sub->add_option("--background", o->background, "Background colour, #rrggbb")->capture_default_str();
-    sub->add_option("--color-by", o->color_by, "none, cluster (ground-truth clusters) or stroke")->capture_default_str();
-    sub->add_option("--width-scale", o->width_scale, "Multiply stroke widths")->capture_default_str();
+    sub->add_option("--background", o->background, "Background colour, #rrggbb")
+        ->capture_default_str();
+    sub->add_option("--color-by", o->color_by, "none, cluster (ground-truth clusters) or stroke")
+        ->capture_default_str();
+    sub->add_option("--width-scale", o->width_scale, "Multiply stroke widths")
+        ->capture_default_str();
     add_common(*sub, common);
     return {sub, [o, &common]() { return run_draw(*o, common); }};
 }

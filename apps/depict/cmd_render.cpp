@@ -33,7 +33,8 @@ struct RenderOptions {
 std::string frame_path(const fs::path& out, int i, int n) {
     if (n <= 1) return out.string();
     fs::path p = out;
-    return (p.parent_path() / fmt::format("{}_{:04d}{}", p.stem().string(), i, p.extension().string()))
+    return (p.parent_path() /
+            fmt::format("{}_{:04d}{}", p.stem().string(), i, p.extension().string()))
         .string();
 }
 
@@ -48,8 +49,7 @@ int run_render(const RenderOptions& o, const Common& common) {
     auto t0 = std::chrono::steady_clock::now();
     fs::path out(o.output);
     std::string ext = out.extension().string();
-    if (ext != ".png" && ext != ".PNG")
-        throw InputError(o.output, 0, "output must be a .png file");
+    if (ext != ".png" && ext != ".PNG") throw InputError(o.output, 0, "output must be a .png file");
     if (o.frames < 1 || o.frames > 100000) throw InputError("--frames must be in [1, 100000]");
     if (!(o.fov > 1.0f && o.fov < 170.0f)) throw InputError("--fov must be in (1, 170) degrees");
     auto [width, height] = parse_size(o.size);
@@ -68,25 +68,29 @@ int run_render(const RenderOptions& o, const Common& common) {
     const bool xtoon = style.shading == "xtoon";
     render::ToonShading shading;
     render::XToonStyle xstyle;
-    if (xtoon) xstyle = render::xtoon_from_style(style);
-    else shading = render::toon_shading_from_style(style);
+    if (xtoon)
+        xstyle = render::xtoon_from_style(style);
+    else
+        shading = render::toon_shading_from_style(style);
     scene::CameraPath path = scene::CameraPath::parse(
         o.camera_path.empty() && o.frames > 1 ? "orbit:360" : o.camera_path);
-    if (!(o.crease >= 0.0f && o.crease <= 180.0f)) throw InputError("--crease-angle must be in [0, 180] degrees");
+    if (!(o.crease >= 0.0f && o.crease <= 180.0f))
+        throw InputError("--crease-angle must be in [0, 180] degrees");
     mesh::TriangleMesh m = mesh::load_mesh(o.mesh);
     if (o.crease > 0.0f) {
         std::size_t added = mesh::split_creases(m, o.crease);
         mesh::compute_vertex_normals(m);
-        log::verbose("{}: {} vertices added along creases over {} degrees", o.mesh, added, o.crease);
+        log::verbose("{}: {} vertices added along creases over {} degrees", o.mesh, added,
+                     o.crease);
     }
     log::verbose("{}: {} vertices, {} triangles, {} objects", o.mesh, m.vertex_count(),
                  m.triangle_count(), m.object_count());
     for (int i = 0; i < o.frames; ++i) check_not_input(frame_path(out, i, o.frames));
 
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    scene::Camera base = o.view.empty()
-                             ? scene::frame_model(m, aspect, glm::vec3(-0.35f, -0.35f, -1.0f), o.fov)
-                             : scene::frame_model(m, aspect, parse_view(o.view), o.fov);
+    scene::Camera base =
+        o.view.empty() ? scene::frame_model(m, aspect, glm::vec3(-0.35f, -0.35f, -1.0f), o.fov)
+                       : scene::frame_model(m, aspect, parse_view(o.view), o.fov);
     const float radius = m.bounding_radius();
 
     gl::Context& ctx = gl::headless_context();
@@ -135,7 +139,8 @@ int run_render(const RenderOptions& o, const Common& common) {
                     {"seconds", secs}});
     } else {
         log::info("wrote {}{} ({} triangles, {:.2f} s)", outputs.front().get<std::string>(),
-                  o.frames > 1 ? fmt::format(" … {} frames", o.frames) : "", m.triangle_count(), secs);
+                  o.frames > 1 ? fmt::format(" … {} frames", o.frames) : "", m.triangle_count(),
+                  secs);
     }
     return 0;
 }
@@ -164,9 +169,11 @@ Verb add_render(CLI::App& app, Common& common) {
                     "keyframes:FILE.json, joined with '+' (default orbit:360 for several frames)");
     sub->add_option("--view", o->view, "Direction from the camera toward the model, X,Y,Z");
     sub->add_option("--fov", o->fov, "Vertical field of view in degrees")->capture_default_str();
-    sub->add_option("--crease-angle", o->crease,
-                    "Keep edges sharper than this many degrees hard (0: smooth normals everywhere)");
-    sub->add_option("--samples", o->samples, "Antialiasing samples (1, 2, 4, 8, 16; default from style)");
+    sub->add_option(
+        "--crease-angle", o->crease,
+        "Keep edges sharper than this many degrees hard (0: smooth normals everywhere)");
+    sub->add_option("--samples", o->samples,
+                    "Antialiasing samples (1, 2, 4, 8, 16; default from style)");
     add_common(*sub, common);
     return {sub, [o, &common]() { return run_render(*o, common); }};
 }

@@ -32,7 +32,9 @@ int run_toon_texture(const TextureOptions& o, const Common& common) {
     }
     image::write_png(out, tex);
     if (common.json)
-        print_json({{"verb", "toon-texture"}, {"spec", o.spec}, {"output", o.output},
+        print_json({{"verb", "toon-texture"},
+                    {"spec", o.spec},
+                    {"output", o.output},
                     {"size", {tex.width(), tex.height()}}});
     else
         log::info("wrote {} ({}x{}: tone across, detail down, row 0 = full detail)", o.output,
@@ -50,7 +52,8 @@ Verb add_toon_texture(CLI::App& app, Common& common) {
     CLI::App* sub = app.add_subcommand(
         "toon-texture",
         "Build a 2D X-Toon texture (x: tone, y: detail, top row D = 1) from a spec JSON or a "
-        "built-in spec (" + names + ")");
+        "built-in spec (" +
+            names + ")");
     sub->add_option("spec", o->spec, "Texture spec JSON, or a built-in name")->required();
     sub->add_option("-o,--output", o->output, "Output PNG")->required();
     sub->add_option("--resize", o->scale, "Resample the result to WIDTHxHEIGHT");

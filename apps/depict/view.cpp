@@ -5,12 +5,12 @@
 #include <epoxy/gl.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
-
-#include <cstdio>
 
 #include "depict/core/error.h"
 #include "depict/gl/context.h"
@@ -96,7 +96,8 @@ int run(int argc, char** argv) {
                                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
             glDisable(GL_FRAMEBUFFER_SRGB);
             if (save) {
-                std::string out = screenshot.empty() ? fmt::format("depict-view-{:03d}.png", shot++) : screenshot;
+                std::string out =
+                    screenshot.empty() ? fmt::format("depict-view-{:03d}.png", shot++) : screenshot;
                 image::write_png(out, renderer.target().read(0));
                 std::printf("saved %s\n", out.c_str());
                 save = false;
@@ -109,7 +110,9 @@ int run(int argc, char** argv) {
             if (glfwGetKey(win, GLFW_KEY_1 + k) == GLFW_PRESS) {
                 style = scene::load_style(styles[static_cast<std::size_t>(k)]);
                 shading = render::toon_shading_from_style(style);
-                glfwSetWindowTitle(win, ("depict-view — " + mesh_path + " — " + styles[static_cast<std::size_t>(k)]).c_str());
+                glfwSetWindowTitle(win, ("depict-view — " + mesh_path + " — " +
+                                         styles[static_cast<std::size_t>(k)])
+                                            .c_str());
             }
         if (glfwGetKey(win, GLFW_KEY_S) == GLFW_PRESS) save = true;
         if (glfwGetKey(win, GLFW_KEY_R) == GLFW_PRESS) {

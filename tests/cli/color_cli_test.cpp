@@ -25,10 +25,12 @@ std::vector<double> numbers(const std::string& s) {
 }
 
 TEST(CliColor, DeltaWithNegativePositionalsWithAndWithoutDashes) {
-    auto a = run_cli({"color", "delta", "--metric", "ciede2000", "50", "2.6772", "-79.7751", "50", "0", "-82.7485"});
+    auto a = run_cli({"color", "delta", "--metric", "ciede2000", "50", "2.6772", "-79.7751", "50",
+                      "0", "-82.7485"});
     ASSERT_EQ(a.code, 0) << a.err;
     EXPECT_NEAR(std::stod(a.out), 2.0425, 1e-4);
-    auto b = run_cli({"color", "delta", "--metric", "ciede2000", "--", "50", "2.6772", "-79.7751", "50", "0", "-82.7485"});
+    auto b = run_cli({"color", "delta", "--metric", "ciede2000", "--", "50", "2.6772", "-79.7751",
+                      "50", "0", "-82.7485"});
     ASSERT_EQ(b.code, 0) << b.err;
     EXPECT_EQ(a.out, b.out);
     // Full precision: enough digits to round-trip a double.
@@ -56,9 +58,11 @@ TEST(CliColor, ConvertBetweenSpaces) {
     ASSERT_EQ(v.size(), 3u);
     EXPECT_NEAR(v[0], 100, 1e-9);
     EXPECT_NEAR(v[1], 0, 1e-9);
-    auto back = run_cli({"color", "convert", "--from", "lab", "--to", "srgb", "53.23711559542933", "80.09011352310385", "67.20326351172214"});
+    auto back = run_cli({"color", "convert", "--from", "lab", "--to", "srgb", "53.23711559542933",
+                         "80.09011352310385", "67.20326351172214"});
     EXPECT_NE(back.out.find("#ff0000"), std::string::npos) << back.out;
-    auto two = run_cli({"color", "convert", "--from", "srgb", "--to", "din99", "255", "0", "0", "#00ff00"});
+    auto two = run_cli(
+        {"color", "convert", "--from", "srgb", "--to", "din99", "255", "0", "0", "#00ff00"});
     EXPECT_EQ(numbers(two.out).size(), 6u);
     auto lch = run_cli({"color", "convert", "--from", "lab", "--to", "lch", "50", "0", "-10"});
     v = numbers(lch.out);
@@ -74,12 +78,15 @@ TEST(CliColor, BadInputsExitWithCode2AndAClearMessage) {
         std::string message;
     };
     std::vector<Case> cases = {
-        {{"color", "convert", "--from", "hsv", "--to", "lab", "1", "2", "3"}, "unknown colour space 'hsv'"},
-        {{"color", "convert", "--from", "lab", "--to", "foo", "1", "2", "3"}, "unknown colour space 'foo'"},
+        {{"color", "convert", "--from", "hsv", "--to", "lab", "1", "2", "3"},
+         "unknown colour space 'hsv'"},
+        {{"color", "convert", "--from", "lab", "--to", "foo", "1", "2", "3"},
+         "unknown colour space 'foo'"},
         {{"color", "convert", "--from", "lab", "--to", "xyz", "1", "2"}, "come in threes"},
         {{"color", "convert", "--from", "lab", "--to", "xyz", "1", "two", "3"}, "'two' is neither"},
         {{"color", "convert", "--from", "srgb", "--to", "lab", "#12345"}, "not a hex colour"},
-        {{"color", "delta", "--metric", "cmc", "50", "0", "0", "50", "0", "0"}, "unknown colour-difference metric"},
+        {{"color", "delta", "--metric", "cmc", "50", "0", "0", "50", "0", "0"},
+         "unknown colour-difference metric"},
         {{"color", "delta", "50", "0", "0"}, "exactly two colours"},
         {{"color", "delta", "--kl", "0", "50", "0", "0", "50", "0", "0"}, "must be > 0"},
         {{"color", "convert", "--to", "lab", "1", "2", "3"}, "--from"},
@@ -96,9 +103,12 @@ TEST(CliColor, BadInputsExitWithCode2AndAClearMessage) {
 }
 
 TEST(Cli, HelpOnEveryVerbAndVersion) {
-    for (std::vector<std::string> args : {std::vector<std::string>{"--help"}, {"render", "--help"},
-                                          {"demo", "--help"}, {"color", "--help"},
-                                          {"color", "convert", "--help"}, {"color", "delta", "--help"}}) {
+    for (std::vector<std::string> args : {std::vector<std::string>{"--help"},
+                                          {"render", "--help"},
+                                          {"demo", "--help"},
+                                          {"color", "--help"},
+                                          {"color", "convert", "--help"},
+                                          {"color", "delta", "--help"}}) {
         auto r = run_cli(args);
         EXPECT_EQ(r.code, 0) << args.front();
         EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
@@ -119,10 +129,12 @@ namespace {
 TEST(CliDraw, ScapToPngAndSvgAndBadInputs) {
     test::TempDir dir;
     test::write_text(dir / "s.scap", "#60 40\n@2\n{\n#1 3\n5 5\n55 35\n}\n");
-    auto png = test::run_cli({"draw", (dir / "s.scap").string(), "-o", (dir / "s.png").string(), "--color-by", "cluster"});
+    auto png = test::run_cli({"draw", (dir / "s.scap").string(), "-o", (dir / "s.png").string(),
+                              "--color-by", "cluster"});
     ASSERT_EQ(png.code, 0) << png.err;
     EXPECT_EQ(image::read_image(dir / "s.png").width(), 60);
-    auto svg = test::run_cli({"draw", (dir / "s.scap").string(), "-o", (dir / "s.svg").string(), "--json"});
+    auto svg = test::run_cli(
+        {"draw", (dir / "s.scap").string(), "-o", (dir / "s.svg").string(), "--json"});
     ASSERT_EQ(svg.code, 0) << svg.err;
     EXPECT_NE(test::read_text(dir / "s.svg").find("<path"), std::string::npos);
     EXPECT_NE(svg.out.find("\"strokes\": 1"), std::string::npos);
@@ -131,12 +143,19 @@ TEST(CliDraw, ScapToPngAndSvgAndBadInputs) {
         std::vector<std::string> args;
         std::string message;
     };
-    for (const Case& c : {Case{{"draw", (dir / "bad.scap").string(), "-o", (dir / "o.png").string()}, "bad.scap:4:"},
-                          Case{{"draw", (dir / "none.scap").string(), "-o", (dir / "o.png").string()}, "no such file"},
-                          Case{{"draw", (dir / "s.scap").string(), "-o", (dir / "o.jpg").string()}, ".png or .svg"},
-                          Case{{"draw", (dir / "s.scap").string(), "-o", (dir / "o.png").string(), "--color-by", "mood"}, "--color-by"},
-                          Case{{"draw", (dir / "s.scap").string(), "-o", (dir / "s.scap").string()}, ".png or .svg"},
-                          Case{{"draw", (dir / "s.png").string(), "-o", (dir / "o.png").string()}, "unsupported drawing format"}}) {
+    for (const Case& c :
+         {Case{{"draw", (dir / "bad.scap").string(), "-o", (dir / "o.png").string()},
+               "bad.scap:4:"},
+          Case{{"draw", (dir / "none.scap").string(), "-o", (dir / "o.png").string()},
+               "no such file"},
+          Case{{"draw", (dir / "s.scap").string(), "-o", (dir / "o.jpg").string()}, ".png or .svg"},
+          Case{{"draw", (dir / "s.scap").string(), "-o", (dir / "o.png").string(), "--color-by",
+                "mood"},
+               "--color-by"},
+          Case{{"draw", (dir / "s.scap").string(), "-o", (dir / "s.scap").string()},
+               ".png or .svg"},
+          Case{{"draw", (dir / "s.png").string(), "-o", (dir / "o.png").string()},
+               "unsupported drawing format"}}) {
         auto r = test::run_cli(c.args);
         EXPECT_EQ(r.code, 2) << c.message << ": " << r.err;
         EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
@@ -145,9 +164,11 @@ TEST(CliDraw, ScapToPngAndSvgAndBadInputs) {
     EXPECT_EQ(test::read_text(dir / "s.scap"), "#60 40\n@2\n{\n#1 3\n5 5\n55 35\n}\n");
     // Hershey text.
     test::write_text(dir / "f.jhf", "   32  1JZ\n  714  9MWRFRT RRYQZR[SZRY\n");
-    auto text = test::run_cli({"draw", (dir / "f.jhf").string(), "--text", "!!", "-o", (dir / "t.svg").string()});
+    auto text = test::run_cli(
+        {"draw", (dir / "f.jhf").string(), "--text", "!!", "-o", (dir / "t.svg").string()});
     EXPECT_EQ(text.code, 0) << text.err;
-    auto notext = test::run_cli({"draw", (dir / "f.jhf").string(), "-o", (dir / "t2.svg").string()});
+    auto notext =
+        test::run_cli({"draw", (dir / "f.jhf").string(), "-o", (dir / "t2.svg").string()});
     EXPECT_EQ(notext.code, 2);
     EXPECT_NE(notext.err.find("--text"), std::string::npos);
 }

@@ -21,7 +21,8 @@ int count_files(const fs::path& dir) {
 
 TEST(CliRender, WritesAPngOfTheRequestedSize) {
     test::TempDir dir;
-    auto r = run_cli({"render", "builtin:torus", "-o", (dir / "t.png").string(), "--size", "96x64", "--json"});
+    auto r = run_cli(
+        {"render", "builtin:torus", "-o", (dir / "t.png").string(), "--size", "96x64", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     image::Image img = image::read_image(dir / "t.png");
     EXPECT_EQ(img.width(), 96);
@@ -35,10 +36,12 @@ TEST(CliRender, WritesAPngOfTheRequestedSize) {
 
 TEST(CliRender, FramesAlongACameraPathAreNumbered) {
     test::TempDir dir;
-    auto r = run_cli({"render", "builtin:cube", "-o", (dir / "anim.png").string(), "--size", "40x30",
-                      "--frames", "3", "--camera-path", "orbit:90+dolly:0.8", "--style", "lambert"});
+    auto r =
+        run_cli({"render", "builtin:cube", "-o", (dir / "anim.png").string(), "--size", "40x30",
+                 "--frames", "3", "--camera-path", "orbit:90+dolly:0.8", "--style", "lambert"});
     ASSERT_EQ(r.code, 0) << r.err;
-    for (const char* f : {"anim_0000.png", "anim_0001.png", "anim_0002.png"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+    for (const char* f : {"anim_0000.png", "anim_0001.png", "anim_0002.png"})
+        EXPECT_TRUE(fs::exists(dir / f)) << f;
     EXPECT_FALSE(fs::exists(dir / "anim.png"));
     EXPECT_NE(test::read_text(dir / "anim_0000.png"), test::read_text(dir / "anim_0002.png"));
 }
@@ -46,7 +49,9 @@ TEST(CliRender, FramesAlongACameraPathAreNumbered) {
 TEST(CliRender, SameCommandSameBytes) {
     test::TempDir dir;
     for (const char* f : {"a.png", "b.png"})
-        ASSERT_EQ(run_cli({"render", "builtin:sphere", "-o", (dir / f).string(), "--size", "64x48"}).code, 0);
+        ASSERT_EQ(
+            run_cli({"render", "builtin:sphere", "-o", (dir / f).string(), "--size", "64x48"}).code,
+            0);
     EXPECT_EQ(test::read_text(dir / "a.png"), test::read_text(dir / "b.png"));
 }
 
@@ -62,9 +67,12 @@ TEST(CliRender, StyleFileWithRampAndTexture) {
     auto r = run_cli({"render", "builtin:sphere", "--style", (dir / "tex.json").string(), "-o",
                       (dir / "out.png").string(), "--size", "64x48"});
     ASSERT_EQ(r.code, 0) << r.err;
-    test::write_text(dir / "ramp.json", R"({"toon": {"ramp": ["#000000", "#ffffff"], "smooth": 0.1}})");
+    test::write_text(dir / "ramp.json",
+                     R"({"toon": {"ramp": ["#000000", "#ffffff"], "smooth": 0.1}})");
     EXPECT_EQ(run_cli({"render", "builtin:sphere", "--style", (dir / "ramp.json").string(), "-o",
-                       (dir / "out2.png").string(), "--size", "64x48"}).code, 0);
+                       (dir / "out2.png").string(), "--size", "64x48"})
+                  .code,
+              0);
 }
 
 TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
@@ -74,7 +82,8 @@ TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
     test::write_text(dir / "nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
     test::write_text(dir / "malformed.json", "{\n  \"shading\": \"toon\"\n  \"samples\": 4\n}\n");
     test::write_text(dir / "badvalue.json", "{\"lambert\": {\"ambient\": 7}}");
-    test::write_text(dir / "corrupt.png", std::string("\x89PNG\r\n\x1a\n", 8) + "garbage garbage garbage");
+    test::write_text(dir / "corrupt.png",
+                     std::string("\x89PNG\r\n\x1a\n", 8) + "garbage garbage garbage");
     test::write_text(dir / "badtex.json", "{\"toon\": {\"texture\": \"corrupt.png\"}}");
     image::write_png(dir / "precious.png", image::Image(2, 2, glm::vec4(0.5f)));
     test::write_text(dir / "precious.json", "{\"toon\": {\"texture\": \"precious.png\"}}");
@@ -90,18 +99,25 @@ TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
         {{"render", (dir / "empty.obj").string(), "-o", out}, "empty.obj: empty file"},
         {{"render", (dir / "nan.obj").string(), "-o", out}, "nan.obj"},
         {{"render", "builtin:teapot", "-o", out}, "unknown built-in mesh"},
-        {{"render", "builtin:sphere", "-o", out, "--style", (dir / "malformed.json").string()}, "malformed.json:3: malformed JSON"},
-        {{"render", "builtin:sphere", "-o", out, "--style", (dir / "badvalue.json").string()}, "lambert.ambient: must be in [0, 1], got 7"},
-        {{"render", "builtin:sphere", "-o", out, "--style", (dir / "badtex.json").string()}, "toon.texture"},
-        {{"render", "builtin:sphere", "-o", out, "--style", "nonexistent"}, "nonexistent: no such file"},
+        {{"render", "builtin:sphere", "-o", out, "--style", (dir / "malformed.json").string()},
+         "malformed.json:3: malformed JSON"},
+        {{"render", "builtin:sphere", "-o", out, "--style", (dir / "badvalue.json").string()},
+         "lambert.ambient: must be in [0, 1], got 7"},
+        {{"render", "builtin:sphere", "-o", out, "--style", (dir / "badtex.json").string()},
+         "toon.texture"},
+        {{"render", "builtin:sphere", "-o", out, "--style", "nonexistent"},
+         "nonexistent: no such file"},
         {{"render", "builtin:sphere", "-o", out, "--size", "0x10"}, "--size"},
         {{"render", "builtin:sphere", "-o", out, "--size", "big"}, "--size"},
         {{"render", "builtin:sphere", "-o", (dir / "out.jpg").string()}, "must be a .png"},
-        {{"render", "builtin:sphere", "-o", (dir / "no/such/dir/out.png").string()}, "does not exist"},
-        {{"render", "builtin:sphere", "-o", out, "--camera-path", "spin:3", "--frames", "2"}, "unknown camera path move"},
+        {{"render", "builtin:sphere", "-o", (dir / "no/such/dir/out.png").string()},
+         "does not exist"},
+        {{"render", "builtin:sphere", "-o", out, "--camera-path", "spin:3", "--frames", "2"},
+         "unknown camera path move"},
         {{"render", "builtin:sphere", "-o", out, "--frames", "0"}, "--frames"},
         {{"render", "builtin:sphere", "-o", out, "--samples", "3"}, "--samples"},
-        {{"render", "builtin:sphere", "-o", (dir / "precious.png").string(), "--style", (dir / "precious.json").string()},
+        {{"render", "builtin:sphere", "-o", (dir / "precious.png").string(), "--style",
+          (dir / "precious.json").string()},
          "refusing to overwrite an input"},
         {{"render", "builtin:sphere"}, "--output"},
     };
@@ -109,7 +125,8 @@ TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
     for (const auto& c : cases) {
         auto r = run_cli(c.args);
         EXPECT_EQ(r.code, 2) << c.message << ": " << r.err;
-        EXPECT_NE(r.err.find(c.message), std::string::npos) << "expected '" << c.message << "' in: " << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos)
+            << "expected '" << c.message << "' in: " << r.err;
         EXPECT_NE(r.err.find("depict: error: "), std::string::npos);
     }
     EXPECT_EQ(count_files(dir.path()), before) << "a failed command wrote a file";
@@ -162,17 +179,25 @@ TEST(CliToonTexture, BuiltinAndSpecFileAndBadInputs) {
     image::Image t = image::read_image(dir / "r.png");
     EXPECT_EQ(t.width(), 256);
     EXPECT_EQ(t.height(), 64);
-    test::write_text(dir / "spec.json", R"({"width": 32, "height": 8, "base": {"ramp": ["#000", "#fff"]},
+    test::write_text(dir / "spec.json",
+                     R"({"width": 32, "height": 8, "base": {"ramp": ["#000", "#fff"]},
         "operators": [{"op": "alpha", "amount": 1}]})");
-    ASSERT_EQ(test::run_cli({"toon-texture", (dir / "spec.json").string(), "-o", (dir / "s.png").string()}).code, 0);
+    ASSERT_EQ(test::run_cli(
+                  {"toon-texture", (dir / "spec.json").string(), "-o", (dir / "s.png").string()})
+                  .code,
+              0);
     image::Image s = image::read_image(dir / "s.png");
     EXPECT_EQ(s.at(3, 0).a, 1.0f);  // D = 1
     EXPECT_EQ(s.at(3, 7).a, 0.0f);  // D = 0
-    test::write_text(dir / "bad.json", R"({"base": {"ramp": ["#000"]}, "operators": [{"op": "blur", "amount": 3}]})");
-    auto bad = test::run_cli({"toon-texture", (dir / "bad.json").string(), "-o", (dir / "bad.png").string()});
+    test::write_text(dir / "bad.json",
+                     R"({"base": {"ramp": ["#000"]}, "operators": [{"op": "blur", "amount": 3}]})");
+    auto bad = test::run_cli(
+        {"toon-texture", (dir / "bad.json").string(), "-o", (dir / "bad.png").string()});
     EXPECT_EQ(bad.code, 2);
-    EXPECT_NE(bad.err.find("operators[0].amount: must be in [0, 1], got 3"), std::string::npos) << bad.err;
-    auto missing = test::run_cli({"toon-texture", (dir / "none.json").string(), "-o", (dir / "m.png").string()});
+    EXPECT_NE(bad.err.find("operators[0].amount: must be in [0, 1], got 3"), std::string::npos)
+        << bad.err;
+    auto missing = test::run_cli(
+        {"toon-texture", (dir / "none.json").string(), "-o", (dir / "m.png").string()});
     EXPECT_EQ(missing.code, 2);
     EXPECT_FALSE(std::filesystem::exists(dir / "bad.png"));
     EXPECT_FALSE(std::filesystem::exists(dir / "m.png"));
@@ -180,11 +205,12 @@ TEST(CliToonTexture, BuiltinAndSpecFileAndBadInputs) {
 
 TEST(CliXToon, TheIssueExampleWorksAsWritten) {
     test::TempDir dir;
-    test::write_text(dir / "xtoon.json", R"({"renderer": "xtoon", "texture": "data/toon/receding.png",
+    test::write_text(dir / "xtoon.json",
+                     R"({"renderer": "xtoon", "texture": "data/toon/receding.png",
         "detail": {"map": "depth", "zmin": 2.0, "r": 4.0},
         "shape": {"abstraction": "ellipsoid", "weight": 0.5}})");
-    auto r = test::run_cli({"render", "builtin:torus", "--style", (dir / "xtoon.json").string(), "-o",
-                            (dir / "x.png").string(), "--size", "80x60"});
+    auto r = test::run_cli({"render", "builtin:torus", "--style", (dir / "xtoon.json").string(),
+                            "-o", (dir / "x.png").string(), "--size", "80x60"});
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(image::read_image(dir / "x.png").width(), 80);
 }
@@ -192,10 +218,11 @@ TEST(CliXToon, TheIssueExampleWorksAsWritten) {
 TEST(CliXToon, EveryPresetRenders) {
     test::TempDir dir;
     int n = 0;
-    for (const char* st : {"xtoon-loa", "xtoon-aerial-ramp", "xtoon-aerial-pink", "xtoon-aerial-fade",
-                           "xtoon-dof-blur", "xtoon-dof-fade", "xtoon-silhouette", "xtoon-fuzzy",
-                           "xtoon-backlight", "xtoon-plastic", "xtoon-metal", "xtoon-shade", "xtoon-smoothed",
-                           "xtoon-ellipsoid", "xtoon-cylinder", "xtoon-sphere", "xtoon-motion", "xtoon-layers"}) {
+    for (const char* st :
+         {"xtoon-loa", "xtoon-aerial-ramp", "xtoon-aerial-pink", "xtoon-aerial-fade",
+          "xtoon-dof-blur", "xtoon-dof-fade", "xtoon-silhouette", "xtoon-fuzzy", "xtoon-backlight",
+          "xtoon-plastic", "xtoon-metal", "xtoon-shade", "xtoon-smoothed", "xtoon-ellipsoid",
+          "xtoon-cylinder", "xtoon-sphere", "xtoon-motion", "xtoon-layers"}) {
         auto r = test::run_cli({"render", "builtin:sphere", "--style", st, "-o",
                                 (dir / (std::string(st) + ".png")).string(), "--size", "48x36"});
         EXPECT_EQ(r.code, 0) << st << ": " << r.err;
@@ -207,10 +234,12 @@ TEST(CliXToon, EveryPresetRenders) {
 TEST(CliXToon, MotionMapChangesWithTheCameraPath) {
     test::TempDir dir;
     auto r = test::run_cli({"render", "builtin:torus", "--style", "xtoon-motion", "--frames", "3",
-                            "--camera-path", "orbit:60", "-o", (dir / "m.png").string(), "--size", "64x48"});
+                            "--camera-path", "orbit:60", "-o", (dir / "m.png").string(), "--size",
+                            "64x48"});
     ASSERT_EQ(r.code, 0) << r.err;
     // Frame 0 has no previous frame (full detail); later frames moved: coarser detail.
-    image::Image f0 = image::read_image(dir / "m_0000.png"), f2 = image::read_image(dir / "m_0002.png");
+    image::Image f0 = image::read_image(dir / "m_0000.png"),
+                 f2 = image::read_image(dir / "m_0002.png");
     EXPECT_GT(test::fraction_different(f0, f2, 0.05f), 0.05);
 }
 
@@ -220,14 +249,17 @@ TEST(CliXToon, BadStylesExitWith2AndNameThePath) {
         const char* json;
         const char* message;
     };
-    for (const Case& c : {Case{R"({"renderer": "xtoon", "detail": {"map": "depth", "r": 0.5}})", "detail.r: must be > 1, got 0.5"},
-                          Case{R"({"renderer": "xtoon", "detail": {"map": "focus", "focus_pixel": [9999, 5]}})", "focus_pixel"},
-                          Case{R"({"renderer": "xtoon", "detail": {"map": "vertex"}})", "vertex colours"},
-                          Case{R"({"renderer": "xtoon", "texture": "nope"})", "texture:"},
-                          Case{R"({"renderer": "xtoon", "layers": [{"blend": "burn"}]})", "layers[0].blend"}}) {
+    for (const Case& c :
+         {Case{R"({"renderer": "xtoon", "detail": {"map": "depth", "r": 0.5}})",
+               "detail.r: must be > 1, got 0.5"},
+          Case{R"({"renderer": "xtoon", "detail": {"map": "focus", "focus_pixel": [9999, 5]}})",
+               "focus_pixel"},
+          Case{R"({"renderer": "xtoon", "detail": {"map": "vertex"}})", "vertex colours"},
+          Case{R"({"renderer": "xtoon", "texture": "nope"})", "texture:"},
+          Case{R"({"renderer": "xtoon", "layers": [{"blend": "burn"}]})", "layers[0].blend"}}) {
         test::write_text(dir / "s.json", c.json);
-        auto r = test::run_cli({"render", "builtin:sphere", "--style", (dir / "s.json").string(), "-o",
-                                (dir / "o.png").string(), "--size", "32x24"});
+        auto r = test::run_cli({"render", "builtin:sphere", "--style", (dir / "s.json").string(),
+                                "-o", (dir / "o.png").string(), "--size", "32x24"});
         EXPECT_EQ(r.code, 2) << c.json;
         EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
         EXPECT_FALSE(std::filesystem::exists(dir / "o.png"));
@@ -243,7 +275,8 @@ namespace {
 // The style examples the docs show render as documented.
 TEST(CliXToon, DocsExamplesRender) {
     test::TempDir dir;
-    const std::filesystem::path examples = std::filesystem::path(DEPICT_SOURCE_DIR) / "docs/examples";
+    const std::filesystem::path examples =
+        std::filesystem::path(DEPICT_SOURCE_DIR) / "docs/examples";
     int n = 0;
     for (const auto& e : std::filesystem::directory_iterator(examples)) {
         if (e.path().extension() != ".json") continue;
@@ -253,7 +286,8 @@ TEST(CliXToon, DocsExamplesRender) {
             if (!std::filesystem::exists(mesh)) continue;
         }
         auto r = test::run_cli({"render", mesh, "--style", e.path().string(), "-o",
-                                (dir / (e.path().stem().string() + ".png")).string(), "--size", "48x36"});
+                                (dir / (e.path().stem().string() + ".png")).string(), "--size",
+                                "48x36"});
         EXPECT_EQ(r.code, 0) << e.path() << ": " << r.err;
         ++n;
     }

@@ -14,7 +14,8 @@ namespace depict::color {
 namespace {
 
 TEST(Ciede2000Data, ReproducesAll34SharmaPairsWithIntermediates) {
-    DEPICT_REQUIRE_DATA(file, "deb/usr/lib/python3/dist-packages/skimage/color/tests/ciede2000_test_data.txt");
+    DEPICT_REQUIRE_DATA(
+        file, "deb/usr/lib/python3/dist-packages/skimage/color/tests/ciede2000_test_data.txt");
     std::ifstream in(file);
     std::string line;
     int pairs = 0;
@@ -31,7 +32,9 @@ TEST(Ciede2000Data, ReproducesAll34SharmaPairsWithIntermediates) {
         // the unrounded inputs: for a small C', a rounding of ±5e-5 in a and b moves
         // h' = atan2(b, a') by up to (|a'| + (1 + G)|b|) · 5e-5 / C'^2 radians. Allow that.
         auto hue_tol = [&](double ap, double b, double cp) {
-            return cp == 0 ? tol : tol + (std::abs(ap) + (1 + t.G) * std::abs(b)) * 5e-5 / (cp * cp) * 180 / M_PI;
+            return cp == 0 ? tol
+                           : tol + (std::abs(ap) + (1 + t.G) * std::abs(b)) * 5e-5 / (cp * cp) *
+                                       180 / M_PI;
         };
         const double h1_tol = hue_tol(t.a1p, v[4], t.C1p), h2_tol = hue_tol(t.a2p, v[19], t.C2p);
         EXPECT_NEAR(t.a1p, v[5], tol);

@@ -10,9 +10,7 @@
 namespace depict::color {
 namespace {
 
-TEST(DeltaE76, IsEuclidean) {
-    EXPECT_DOUBLE_EQ(delta_e76({50, 0, 0}, {53, 4, 0}), 5.0);
-}
+TEST(DeltaE76, IsEuclidean) { EXPECT_DOUBLE_EQ(delta_e76({50, 0, 0}, {53, 4, 0}), 5.0); }
 
 TEST(DeltaE94, HandComputedExample) {
     // Reference (50, 30, 40): C1 = 50, SC = 1 + 0.045*50 = 3.25, SH = 1 + 0.015*50 = 1.75.
@@ -32,7 +30,8 @@ TEST(Ciede2000, SharmaPairs) {
     EXPECT_NEAR(delta_e2000({50, 2.6772, -79.7751}, {50, 0, -82.7485}), 2.0425, 1e-4);
     EXPECT_NEAR(delta_e2000({50, 0, 0}, {50, -1, 2}), 2.3669, 1e-4);
     EXPECT_NEAR(delta_e2000({50, 2.5, 0}, {73, 25, -18}), 27.1492, 1e-4);
-    EXPECT_NEAR(delta_e2000({60.2574, -34.0099, 36.2677}, {60.4626, -34.1751, 39.4387}), 1.2644, 1e-4);
+    EXPECT_NEAR(delta_e2000({60.2574, -34.0099, 36.2677}, {60.4626, -34.1751, 39.4387}), 1.2644,
+                1e-4);
 }
 
 TEST(Ciede2000, IsSymmetricAndZeroOnTheDiagonal) {

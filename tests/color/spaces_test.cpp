@@ -54,9 +54,8 @@ TEST(Lab, WhiteBlackAndGreyAreNeutral) {
 
 TEST(RoundTrips, EverySpaceBackToSrgbTo1e9) {
     Rng rng(11);
-    const Space spaces[] = {Space::Linear, Space::Xyz,    Space::Lab,    Space::Lch,
-                            Space::Din99,  Space::Din99b, Space::Din99c, Space::Din99d,
-                            Space::Din99o};
+    const Space spaces[] = {Space::Linear, Space::Xyz,    Space::Lab,    Space::Lch,   Space::Din99,
+                            Space::Din99b, Space::Din99c, Space::Din99d, Space::Din99o};
     for (int i = 0; i < 2000; ++i) {
         dvec3 c(rng.uniform(), rng.uniform(), rng.uniform());
         for (Space s : spaces) {
@@ -78,8 +77,9 @@ TEST(Lch, HueIsInDegreesAndWrapped) {
 TEST(Bradford, MapsWhiteToWhiteAndRoundTrips) {
     expect_near3(bradford_adapt(d65_white(), d65_white(), d50_white()), d50_white(), 1e-12);
     dvec3 x(0.3, 0.4, 0.2);
-    expect_near3(bradford_adapt(bradford_adapt(x, d65_white(), d50_white()), d50_white(), d65_white()),
-                 x, 1e-12);
+    expect_near3(
+        bradford_adapt(bradford_adapt(x, d65_white(), d50_white()), d50_white(), d65_white()), x,
+        1e-12);
 }
 
 // Reference values from the colour-science package's test suite (colour.models.din99), which
@@ -92,18 +92,25 @@ TEST(Din99, MatchesPublishedReferenceValues) {
     expect_near3(lab_to_din99({29.80565520, 20.01830466, -48.34913874}, Din99Variant::Din99),
                  {40.71533366, 3.48714163, -21.45321411}, 1e-7);
     const dvec3 lab(55.11636304, -41.08791787, 30.91825778);
-    expect_near3(lab_to_din99(lab, Din99Variant::Din99b), {59.12639059, -28.53302263, 18.11595447}, 1e-7);
-    expect_near3(lab_to_din99(lab, Din99Variant::Din99c), {58.95318981, -27.48315361, 19.43995694}, 1e-7);
-    expect_near3(lab_to_din99(lab, Din99Variant::Din99d), {58.86583159, -26.97194924, 20.57222052}, 1e-7);
+    expect_near3(lab_to_din99(lab, Din99Variant::Din99b), {59.12639059, -28.53302263, 18.11595447},
+                 1e-7);
+    expect_near3(lab_to_din99(lab, Din99Variant::Din99c), {58.95318981, -27.48315361, 19.43995694},
+                 1e-7);
+    expect_near3(lab_to_din99(lab, Din99Variant::Din99d), {58.86583159, -26.97194924, 20.57222052},
+                 1e-7);
     const dvec3 lab99(66.08943912, -17.35290106, 16.09690691);
-    expect_near3(din99_to_lab(lab99, Din99Variant::Din99b), {62.34208624, -19.58921167, 20.42580918}, 1e-7);
-    expect_near3(din99_to_lab(lab99, Din99Variant::Din99c), {62.50915311, -19.97854178, 19.71543094}, 1e-7);
-    expect_near3(din99_to_lab(lab99, Din99Variant::Din99d), {62.59315213, -19.84954543, 18.67113788}, 1e-7);
+    expect_near3(din99_to_lab(lab99, Din99Variant::Din99b),
+                 {62.34208624, -19.58921167, 20.42580918}, 1e-7);
+    expect_near3(din99_to_lab(lab99, Din99Variant::Din99c),
+                 {62.50915311, -19.97854178, 19.71543094}, 1e-7);
+    expect_near3(din99_to_lab(lab99, Din99Variant::Din99d),
+                 {62.59315213, -19.84954543, 18.67113788}, 1e-7);
 }
 
 TEST(Din99, DefinitionFromTheFormulas) {
     // DIN99: L99 = 105.509 ln(1 + 0.0158 L); for a neutral colour a99 = b99 = 0.
-    expect_near3(lab_to_din99({50, 0, 0}, Din99Variant::Din99), {105.509 * std::log(1 + 0.0158 * 50), 0, 0}, 1e-12);
+    expect_near3(lab_to_din99({50, 0, 0}, Din99Variant::Din99),
+                 {105.509 * std::log(1 + 0.0158 * 50), 0, 0}, 1e-12);
     // On the e axis (b = a tan 16°, so f = 0): C99 = ln(1 + 0.045 G) / 0.045, hue 0.
     double a = 30 * std::cos(16 * M_PI / 180), b = 30 * std::sin(16 * M_PI / 180);
     expect_near3(lab_to_din99({50, a, b}, Din99Variant::Din99),

@@ -10,7 +10,8 @@ namespace {
 
 TEST(ParallelFor, VisitsEveryIndexOnce) {
     std::vector<std::atomic<int>> hits(100000);
-    parallel_for(0, hits.size(), [&](std::size_t i) { hits[i]++; }, 64);
+    parallel_for(
+        0, hits.size(), [&](std::size_t i) { hits[i]++; }, 64);
     for (const auto& h : hits) ASSERT_EQ(h.load(), 1);
 }
 

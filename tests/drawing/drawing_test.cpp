@@ -2,10 +2,10 @@
 // and cairo rasterising.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <algorithm>
 #include <regex>
 
 #include "depict/core/error.h"
@@ -22,7 +22,8 @@ namespace fs = std::filesystem;
 fs::path sketches() { return fs::path(DEPICT_SOURCE_DIR) / "../shared/data/sketches"; }
 
 TEST(Scap, ParsesStrokesWidthsAndClusters) {
-    Drawing d = parse_scap("#100 50\n@2\n{\n\t#1 7\n\t1 2 0.5\n\t3 4 0\n}\n{\n#2 7\n@3\n5 5\n6 6\n}\n", "t.scap");
+    Drawing d = parse_scap(
+        "#100 50\n@2\n{\n\t#1 7\n\t1 2 0.5\n\t3 4 0\n}\n{\n#2 7\n@3\n5 5\n6 6\n}\n", "t.scap");
     EXPECT_EQ(d.width, 100);
     EXPECT_EQ(d.height, 50);
     ASSERT_EQ(d.strokes.size(), 2u);
@@ -60,11 +61,11 @@ TEST(Scap, BadInputsNameTheLine) {
     };
     EXPECT_EQ(line_of(""), 0);
     EXPECT_EQ(line_of("#0 10\n"), 1);
-    EXPECT_EQ(line_of("#10 10\n{\n#1 1\n1 2\n"), 4);           // ends inside a stroke
+    EXPECT_EQ(line_of("#10 10\n{\n#1 1\n1 2\n"), 4);  // ends inside a stroke
     EXPECT_EQ(line_of("#10 10\n{\n#1 1\nnan 2\n}\n"), 4);
-    EXPECT_EQ(line_of("#10 10\n1 2\n"), 2);                    // a sample outside a stroke
+    EXPECT_EQ(line_of("#10 10\n1 2\n"), 2);  // a sample outside a stroke
     EXPECT_EQ(line_of("#10 10\n}\n"), 2);
-    EXPECT_EQ(line_of("#10 10\n{\n#1 1\n1e30 2\n}\n"), 4);     // absurd coordinate
+    EXPECT_EQ(line_of("#10 10\n{\n#1 1\n1e30 2\n}\n"), 4);                // absurd coordinate
     EXPECT_EQ(line_of("#10 10\n{\n#1 1\n1 2\n}\n#1 [0, 3 --> #2\n"), 6);  // bad split record
 }
 
@@ -85,9 +86,12 @@ TEST(Scap, AllRealSketchesLoadWithEveryStroke) {
             auto a = line.find_first_not_of(" \t\r");
             if (a == std::string::npos) continue;
             char c = line[a];
-            if (c == '{') in_block = 0;
-            else if (c == '}') blocks += in_block > 0, in_block = -1;
-            else if (in_block >= 0 && c != '#' && c != '@') ++in_block;
+            if (c == '{')
+                in_block = 0;
+            else if (c == '}')
+                blocks += in_block > 0, in_block = -1;
+            else if (in_block >= 0 && c != '#' && c != '@')
+                ++in_block;
         }
         EXPECT_EQ(d.strokes.size(), blocks) << e.path();
         EXPECT_GT(d.width, 0.0f);
@@ -103,15 +107,19 @@ TEST(Svg, OnePathPerStrokeInLayersWithTheViewBox) {
     for (int i = 0; i < 3; ++i) {
         Stroke s;
         s.category = i < 2 ? "ink" : "";
-        for (int k = 0; k < 4; ++k) s.samples.push_back({{float(k), float(i)}, 2.0f, 0.0f, {1, 0, 0, 0.5f}});
+        for (int k = 0; k < 4; ++k)
+            s.samples.push_back({{float(k), float(i)}, 2.0f, 0.0f, {1, 0, 0, 0.5f}});
         d.strokes.push_back(s);
     }
     std::string svg = write_svg(d);
     EXPECT_NE(svg.find("viewBox=\"0 0 40 30\""), std::string::npos);
     EXPECT_NE(svg.find("inkscape:label=\"ink\""), std::string::npos);
     std::regex path_re("<path ");
-    EXPECT_EQ(std::distance(std::sregex_iterator(svg.begin(), svg.end(), path_re), std::sregex_iterator()), 3);
-    EXPECT_NE(svg.find("stroke=\"#ff0000\" stroke-opacity=\"0.5\" stroke-width=\"2\""), std::string::npos);
+    EXPECT_EQ(std::distance(std::sregex_iterator(svg.begin(), svg.end(), path_re),
+                            std::sregex_iterator()),
+              3);
+    EXPECT_NE(svg.find("stroke=\"#ff0000\" stroke-opacity=\"0.5\" stroke-width=\"2\""),
+              std::string::npos);
     EXPECT_NE(svg.find("stroke-linecap=\"round\""), std::string::npos);
 }
 
@@ -123,11 +131,11 @@ TEST(Raster, AHorizontalLineCoversItsWidth) {
     d.strokes.push_back(s);
     image::Image img = rasterize(d);
     ASSERT_EQ(img.width(), 100);
-    EXPECT_LT(img.at(50, 49).r, 0.01f);   // inside the 6-unit line (y 47..53)
+    EXPECT_LT(img.at(50, 49).r, 0.01f);  // inside the 6-unit line (y 47..53)
     EXPECT_LT(img.at(50, 51).r, 0.01f);
-    EXPECT_GT(img.at(50, 44).r, 0.99f);   // outside
+    EXPECT_GT(img.at(50, 44).r, 0.99f);  // outside
     EXPECT_GT(img.at(50, 56).r, 0.99f);
-    EXPECT_LT(img.at(8, 50).r, 0.01f);    // the round cap reaches 3 units past the end
+    EXPECT_LT(img.at(8, 50).r, 0.01f);  // the round cap reaches 3 units past the end
     EXPECT_GT(img.at(4, 50).r, 0.99f);
     // Scaled to 200 wide: the same picture at twice the size.
     RasterOptions o;
@@ -142,7 +150,8 @@ TEST(Raster, VaryingWidthIsHonoured) {
     Drawing d;
     d.width = 100, d.height = 40;
     Stroke s;
-    for (int k = 0; k <= 10; ++k) s.samples.push_back({{10.0f + 8.0f * k, 20}, 1.0f + 1.5f * k, 0, {0, 0, 0, 1}});
+    for (int k = 0; k <= 10; ++k)
+        s.samples.push_back({{10.0f + 8.0f * k, 20}, 1.0f + 1.5f * k, 0, {0, 0, 0, 1}});
     d.strokes.push_back(s);
     image::Image img = rasterize(d);
     auto thickness = [&](int x) {
@@ -185,7 +194,7 @@ TEST(Hershey, BadFontsNameTheLine) {
     };
     EXPECT_EQ(line_of(""), 0);
     EXPECT_EQ(line_of("   32  1JZ\nabc\n"), 2);
-    EXPECT_EQ(line_of("  714  9MWRFRT\n"), 1);        // fewer vertices than announced
+    EXPECT_EQ(line_of("  714  9MWRFRT\n"), 1);  // fewer vertices than announced
     EXPECT_EQ(line_of("  714  xMWRFRT RRYQZR[SZRY\n"), 1);
 }
 

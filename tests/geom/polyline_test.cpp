@@ -1,9 +1,9 @@
 #include "depict/geom/polyline.h"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/geometric.hpp>
 
 #include "depict/core/error.h"
 #include "depict/core/rng.h"
@@ -24,7 +24,8 @@ TEST(Polyline, ResampleKeepsTheStepAndTheEnds) {
     Polyline p = {{0, 0}, {10, 0}, {10, 5}};
     Polyline q = resample(p, 1.0f);
     ASSERT_EQ(q.size(), 16u);  // 15 units long: 0..14 and the end
-    for (std::size_t i = 1; i + 1 < q.size(); ++i) EXPECT_NEAR(glm::distance(q[i - 1], q[i]), 1.0f, 1e-5f);
+    for (std::size_t i = 1; i + 1 < q.size(); ++i)
+        EXPECT_NEAR(glm::distance(q[i - 1], q[i]), 1.0f, 1e-5f);
     EXPECT_EQ(q.front(), p.front());
     EXPECT_EQ(q.back(), p.back());
     EXPECT_NEAR(q[12].y, 2.0f, 1e-5f);  // past the corner at 10

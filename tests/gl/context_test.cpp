@@ -24,21 +24,26 @@ TEST(Program, CompileErrorNamesTheShaderFileAndLine) {
     std::map<std::string, std::string> src = {
         {"ok.vert", "#version 450 core\nvoid main() { gl_Position = vec4(0.0); }\n"},
         {"broken.frag",
-         "#version 450 core\n#include \"common/helper.glsl\"\nout vec4 o;\nvoid main() {\n  o = vec4(undefined_thing);\n}\n"},
+         "#version 450 core\n#include \"common/helper.glsl\"\nout vec4 o;\nvoid main() {\n  o = "
+         "vec4(undefined_thing);\n}\n"},
         {"common/helper.glsl", "float helper() { return 1.0; }\n"},
-        {"bad_include.frag", "#version 450 core\n#include \"common/oops.glsl\"\nout vec4 o;\nvoid main() { o = vec4(oops()); }\n"},
+        {"bad_include.frag",
+         "#version 450 core\n#include \"common/oops.glsl\"\nout vec4 o;\nvoid main() { o = "
+         "vec4(oops()); }\n"},
         {"common/oops.glsl", "float oops() {\n  return nothing_here;\n}\n"}};
     try {
         Program p({"ok.vert", "broken.frag"}, src);
         FAIL() << "compiled";
     } catch (const GlError& e) {
-        EXPECT_NE(std::string(e.what()).find("shaders/broken.frag:5:"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("shaders/broken.frag:5:"), std::string::npos)
+            << e.what();
     }
     try {
         Program p({"ok.vert", "bad_include.frag"}, src);
         FAIL() << "compiled";
     } catch (const GlError& e) {
-        EXPECT_NE(std::string(e.what()).find("shaders/common/oops.glsl:2:"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("shaders/common/oops.glsl:2:"), std::string::npos)
+            << e.what();
     }
 }
 

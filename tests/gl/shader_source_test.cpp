@@ -16,7 +16,8 @@ TEST(ShaderSource, EmbedsTheShaderFolder) {
 
 TEST(ShaderSource, IncludesOnceWithLineDirectives) {
     std::map<std::string, std::string> src = {
-        {"main.frag", "#version 450 core\n#include \"a.glsl\"\n#include \"a.glsl\"\nvoid main() {}\n"},
+        {"main.frag",
+         "#version 450 core\n#include \"a.glsl\"\n#include \"a.glsl\"\nvoid main() {}\n"},
         {"a.glsl", "float a() { return 1.0; }\n"}};
     PreprocessedSource p = preprocess("main.frag", src);
     ASSERT_EQ(p.files.size(), 2u);
@@ -29,11 +30,13 @@ TEST(ShaderSource, IncludesOnceWithLineDirectives) {
 }
 
 TEST(ShaderSource, MissingIncludeAndCyclesAreErrors) {
-    std::map<std::string, std::string> missing = {{"m.frag", "#version 450 core\n#include \"x.glsl\"\n"}};
+    std::map<std::string, std::string> missing = {
+        {"m.frag", "#version 450 core\n#include \"x.glsl\"\n"}};
     EXPECT_THROW(preprocess("m.frag", missing), GlError);
-    std::map<std::string, std::string> cycle = {{"m.frag", "#version 450 core\n#include \"a.glsl\"\n"},
-                                                {"a.glsl", "#include \"b.glsl\"\n"},
-                                                {"b.glsl", "#include \"a.glsl\"\n"}};
+    std::map<std::string, std::string> cycle = {
+        {"m.frag", "#version 450 core\n#include \"a.glsl\"\n"},
+        {"a.glsl", "#include \"b.glsl\"\n"},
+        {"b.glsl", "#include \"a.glsl\"\n"}};
     EXPECT_THROW(preprocess("m.frag", cycle), GlError);
 }
 

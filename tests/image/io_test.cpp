@@ -66,7 +66,8 @@ TEST(ImageIo, ReadsGreyGreyAlphaAndSixteenBitPng) {
 TEST(ImageIo, RejectsBadData) {
     EXPECT_THROW(decode_image("", "empty.png"), InputError);
     EXPECT_THROW(decode_image("hello, I am text", "text.png"), InputError);
-    std::string png = test::encode_png_raw(64, 64, 3, 8, std::vector<std::uint16_t>(64 * 64 * 3, 7));
+    std::string png =
+        test::encode_png_raw(64, 64, 3, 8, std::vector<std::uint16_t>(64 * 64 * 3, 7));
     EXPECT_THROW(decode_image(png.substr(0, png.size() / 2), "half.png"), InputError);
     EXPECT_THROW(decode_image(png.substr(0, 20), "header.png"), InputError);
     // Random bytes after a PNG signature.

@@ -1,9 +1,9 @@
 #include "depict/mesh/abstract_shapes.h"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/geometric.hpp>
 
 #include "depict/core/error.h"
 #include "depict/mesh/curvature.h"
@@ -18,7 +18,8 @@ TriangleMesh spindle(bool with_centre) {
     TriangleMesh m;
     m.object_names = {"spindle"};
     m.positions = {{5, 0, 0}, {-5, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    m.triangles = {{0, 2, 4}, {0, 4, 3}, {0, 3, 5}, {0, 5, 2}, {1, 4, 2}, {1, 3, 4}, {1, 5, 3}, {1, 2, 5}};
+    m.triangles = {{0, 2, 4}, {0, 4, 3}, {0, 3, 5}, {0, 5, 2},
+                   {1, 4, 2}, {1, 3, 4}, {1, 5, 3}, {1, 2, 5}};
     if (with_centre) {
         m.positions.push_back({0, 0, 0});
         m.triangles.push_back({6, 0, 2});
@@ -34,10 +35,11 @@ TEST(AbstractShapes, EveryNormalIsUnitAndFiniteEvenOnAxesAndCentres) {
     flat.triangles = {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
     flat.vertex_object.assign(5, 0);
     compute_vertex_normals(flat);
-    for (const TriangleMesh& m : {spindle(false), spindle(true), make_sphere(1, 8, 16), make_cube(), flat,
-                                  make_torus()})
-        for (Abstraction a : {Abstraction::Smoothed, Abstraction::Ellipsoid, Abstraction::EllipsoidPca,
-                              Abstraction::Cylinder, Abstraction::Sphere}) {
+    for (const TriangleMesh& m :
+         {spindle(false), spindle(true), make_sphere(1, 8, 16), make_cube(), flat, make_torus()})
+        for (Abstraction a :
+             {Abstraction::Smoothed, Abstraction::Ellipsoid, Abstraction::EllipsoidPca,
+              Abstraction::Cylinder, Abstraction::Sphere}) {
             auto n = abstract_normals(m, a);
             ASSERT_EQ(n.size(), m.positions.size());
             for (const auto& v : n) {
@@ -50,10 +52,12 @@ TEST(AbstractShapes, EveryNormalIsUnitAndFiniteEvenOnAxesAndCentres) {
 TEST(AbstractShapes, SphereAbstractionOfASphereIsItsOwnNormals) {
     TriangleMesh s = make_sphere(2.0f, 16, 32);
     auto n = abstract_normals(s, Abstraction::Sphere);
-    for (std::size_t i = 0; i < n.size(); ++i) EXPECT_NEAR(glm::dot(n[i], s.normals[i]), 1.0f, 1e-5f);
+    for (std::size_t i = 0; i < n.size(); ++i)
+        EXPECT_NEAR(glm::dot(n[i], s.normals[i]), 1.0f, 1e-5f);
     // And the ellipsoid of a sphere's (cubic) bounding box is a sphere too.
     auto e = abstract_normals(s, Abstraction::Ellipsoid);
-    for (std::size_t i = 0; i < e.size(); ++i) EXPECT_NEAR(glm::dot(e[i], s.normals[i]), 1.0f, 1e-4f);
+    for (std::size_t i = 0; i < e.size(); ++i)
+        EXPECT_NEAR(glm::dot(e[i], s.normals[i]), 1.0f, 1e-4f);
 }
 
 TEST(AbstractShapes, CylinderNormalsAreOrthogonalToThePrincipalAxis) {

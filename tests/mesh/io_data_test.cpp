@@ -27,10 +27,10 @@ TEST(MeshIoData, OneModelInFourFormatsGivesTheSameShape) {
 }
 
 TEST(MeshIoData, ReadsEveryListedFormat) {
-    for (const char* f : {"glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
-                          "glTF2/BoxTextured-glTF/BoxTextured.gltf", "FBX/box.fbx",
-                          "Collada/duck.dae", "PLY/cube_binary.ply", "STL/Spider_ascii.stl",
-                          "OFF/Cube.off", "OBJ/spider.obj"}) {
+    for (const char* f :
+         {"glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
+          "glTF2/BoxTextured-glTF/BoxTextured.gltf", "FBX/box.fbx", "Collada/duck.dae",
+          "PLY/cube_binary.ply", "STL/Spider_ascii.stl", "OFF/Cube.off", "OBJ/spider.obj"}) {
         DEPICT_REQUIRE_DATA(file, kModels + f);
         TriangleMesh m = load_mesh(file.string());
         EXPECT_GE(m.triangle_count(), 12u) << f;
@@ -48,8 +48,9 @@ TEST(MeshIoData, KeepsObjectIds) {
 }
 
 TEST(MeshIoData, InvalidModelsAreInputErrors) {
-    for (const char* f : {"invalid/empty.off", "glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb",
-                          "glTF2/IndexOutOfRange/AllIndicesOutOfRange.gltf"}) {
+    for (const char* f :
+         {"invalid/empty.off", "glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb",
+          "glTF2/IndexOutOfRange/AllIndicesOutOfRange.gltf"}) {
         DEPICT_REQUIRE_DATA(file, kModels + f);
         EXPECT_THROW(load_mesh(file.string()), InputError) << f;
     }

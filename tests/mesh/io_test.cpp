@@ -31,12 +31,16 @@ TEST(MeshIo, PositionsCellsFormat) {
     TriangleMesh j = parse_positions_cells(
         R"({"positions": [[0,0,0],[1,0,0],[1,1,0],[0,1,0]], "cells": [[0,1,2,3]]})", "quad.json");
     EXPECT_EQ(j.triangle_count(), 2u);  // the quad is fanned into two triangles
-    EXPECT_THROW(parse_positions_cells("exports.positions=[[0,0]];exports.cells=[]", "x.js"), InputError);
-    EXPECT_THROW(parse_positions_cells("exports.positions=[[0,0,0]];exports.cells=[[0,1,5]]", "x.js"), InputError);
+    EXPECT_THROW(parse_positions_cells("exports.positions=[[0,0]];exports.cells=[]", "x.js"),
+                 InputError);
+    EXPECT_THROW(
+        parse_positions_cells("exports.positions=[[0,0,0]];exports.cells=[[0,1,5]]", "x.js"),
+        InputError);
     EXPECT_THROW(parse_positions_cells("exports.positions=[[0,0,0],", "x.js"), InputError);
     // Found by fuzz/fuzz_positions_cells: number overflow inside an array.
-    EXPECT_THROW(parse_positions_cells("exports.positions=[[1e99999,0,0]];exports.cells=[[0,0,0]]", "x.js"),
-                 InputError);
+    EXPECT_THROW(
+        parse_positions_cells("exports.positions=[[1e99999,0,0]];exports.cells=[[0,0,0]]", "x.js"),
+        InputError);
 }
 
 TEST(MeshIo, BadInputsAreInputErrors) {
@@ -46,7 +50,8 @@ TEST(MeshIo, BadInputsAreInputErrors) {
     test::write_text(dir / "points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
     test::write_text(dir / "nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
     test::write_text(dir / "flat.obj", "v 0 0 0\nv 1 1 1\nv 2 2 2\nf 1 2 3\n");
-    for (const char* name : {"notes.txt", "empty.obj", "points.obj", "nan.obj", "flat.obj", "missing.obj"}) {
+    for (const char* name :
+         {"notes.txt", "empty.obj", "points.obj", "nan.obj", "flat.obj", "missing.obj"}) {
         try {
             load_mesh((dir / name).string());
             ADD_FAILURE() << name << " loaded";

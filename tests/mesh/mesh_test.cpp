@@ -1,9 +1,9 @@
 #include "depict/mesh/mesh.h"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/geometric.hpp>
 
 #include "depict/core/error.h"
 #include "depict/mesh/procedural.h"

@@ -1,8 +1,8 @@
 #include "depict/mesh/procedural.h"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
 #include <map>
 
 #include "depict/core/error.h"
@@ -58,7 +58,8 @@ TEST(Terrain, SizeDeterminismAndUpwardFaces) {
     EXPECT_EQ(a.positions, b.positions);
     EXPECT_NE(a.positions, c.positions);
     for (const auto& t : a.triangles) {
-        glm::vec3 n = glm::cross(a.positions[t[1]] - a.positions[t[0]], a.positions[t[2]] - a.positions[t[0]]);
+        glm::vec3 n = glm::cross(a.positions[t[1]] - a.positions[t[0]],
+                                 a.positions[t[2]] - a.positions[t[0]]);
         ASSERT_GT(n.y, 0.0f);
     }
     float lo = 1e9f, hi = -1e9f;

@@ -1,19 +1,18 @@
 // The toon renderer checked against the analytic sphere: each pixel's normal and tone come
 // from a ray-sphere intersection, independent of the GPU.
-#include "depict/render/toon/toon_renderer.h"
-
-#include <glm/geometric.hpp>
-#include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 #include <optional>
 
 #include "depict/gl/context.h"
 #include "depict/image/io.h"
 #include "depict/mesh/procedural.h"
 #include "depict/render/toon/toon_ramp.h"
+#include "depict/render/toon/toon_renderer.h"
 #include "helpers.h"
 
 namespace depict::render {
@@ -30,8 +29,8 @@ struct SphereScene {
     // The view-space normal of the sphere under pixel (x, y), if the pixel centre hits it.
     std::optional<glm::vec3> normal_at(int x, int y) const {
         float t = std::tan(glm::radians(cam.fov_y_deg) / 2);
-        glm::vec3 dir = glm::normalize(glm::vec3(((x + 0.5f) / W * 2 - 1) * t * aspect,
-                                                 (1 - (y + 0.5f) / H * 2) * t, -1.0f));
+        glm::vec3 dir = glm::normalize(
+            glm::vec3(((x + 0.5f) / W * 2 - 1) * t * aspect, (1 - (y + 0.5f) / H * 2) * t, -1.0f));
         glm::vec3 c(0, 0, -glm::length(cam.eye - cam.target));
         float b = glm::dot(dir, c), disc = b * b - (glm::dot(c, c) - 1.0f);
         if (disc < 0) return std::nullopt;
@@ -71,7 +70,8 @@ TEST(ToonRenderer, LambertBrightestPixelFacesTheLight) {
         for (int x = 0; x < W; x += 3) {
             auto nn = sc.normal_at(x, y);
             if (!nn || nn->z < 0.3f) continue;
-            float expect = shading.base_color.g * (shading.ambient + std::max(0.0f, glm::dot(*nn, L)));
+            float expect =
+                shading.base_color.g * (shading.ambient + std::max(0.0f, glm::dot(*nn, L)));
             ASSERT_NEAR(img.at(x, y).g, expect, 0.01f) << x << "," << y;
             ++checked;
         }
@@ -89,7 +89,8 @@ TEST(ToonRenderer, SilhouetteIsACircleOfTheProjectedRadius) {
     double area = 0;
     for (const auto& p : img.pixels()) area += p.a;
     float d = glm::length(sc.cam.eye - sc.cam.target);
-    float radius_px = std::tan(std::asin(1.0f / d)) / std::tan(glm::radians(sc.cam.fov_y_deg) / 2) * H / 2;
+    float radius_px =
+        std::tan(std::asin(1.0f / d)) / std::tan(glm::radians(sc.cam.fov_y_deg) / 2) * H / 2;
     EXPECT_NEAR(std::sqrt(area / M_PI), radius_px, 0.01 * radius_px);
 }
 
@@ -99,7 +100,8 @@ TEST(ToonRenderer, BandsChangeWhereToneCrossesTheRampSteps) {
     const glm::vec3 L = glm::normalize(glm::vec3(0.4f, 0.3f, 0.85f));
     scene::Style style = style_with("toon", L);
     ToonShading shading;
-    std::vector<glm::vec4> colors = {{0.1f, 0.0f, 0.0f, 1}, {0.0f, 0.5f, 0.0f, 1}, {0.0f, 0.0f, 0.9f, 1}};
+    std::vector<glm::vec4> colors = {
+        {0.1f, 0.0f, 0.0f, 1}, {0.0f, 0.5f, 0.0f, 1}, {0.0f, 0.0f, 0.9f, 1}};
     const std::vector<float> thresholds = {0.35f, 0.7f};
     shading.ramp = make_banded_ramp(colors, thresholds);
     gl::MeshBuffer gpu(sc.mesh);
@@ -111,11 +113,13 @@ TEST(ToonRenderer, BandsChangeWhereToneCrossesTheRampSteps) {
             auto n = sc.normal_at(x, y);
             if (!n || n->z < 0.4f) continue;  // away from the silhouette (perspective: n·v < n.z)
             float tone = std::clamp(glm::dot(*n, L), 0.0f, 1.0f);
-            if (std::abs(tone - thresholds[0]) < 0.02f || std::abs(tone - thresholds[1]) < 0.02f) continue;
+            if (std::abs(tone - thresholds[0]) < 0.02f || std::abs(tone - thresholds[1]) < 0.02f)
+                continue;
             int band = tone < thresholds[0] ? 0 : tone < thresholds[1] ? 1 : 2;
             glm::vec4 p = img.at(x, y);
             ++checked;
-            wrong += glm::length(glm::vec3(p) - glm::vec3(colors[static_cast<std::size_t>(band)])) > 0.02f;
+            wrong += glm::length(glm::vec3(p) - glm::vec3(colors[static_cast<std::size_t>(band)])) >
+                     0.02f;
         }
     EXPECT_GT(checked, 10000);
     EXPECT_EQ(wrong, 0);

@@ -36,8 +36,8 @@ TEST(ToonTexture, ShiftMovesTheStepTowardTheDarkEnd) {
         return x;
     };
     EXPECT_EQ(step(0), 50);
-    EXPECT_NEAR(step(10), 20, 1);   // D = 0: moved by 0.3 of the width
-    EXPECT_NEAR(step(5), 35, 1);    // D = 0.5: half way
+    EXPECT_NEAR(step(10), 20, 1);  // D = 0: moved by 0.3 of the width
+    EXPECT_NEAR(step(5), 35, 1);   // D = 0.5: half way
 }
 
 TEST(ToonTexture, DesaturateContrastAlphaTintAtFullStrength) {
@@ -48,10 +48,11 @@ TEST(ToonTexture, DesaturateContrastAlphaTintAtFullStrength) {
     EXPECT_NEAR(grey.r, 0.2126f, 1e-4f);  // the luminance of linear red
     image::Image c = build(std::string(R"({"width": 16, "height": 3, )") + kTwoBands +
                            R"(, "operators": [{"op": "contrast", "amount": 1}]})");
-    EXPECT_NEAR(c.at(2, 2).r, 0.5f, 1e-5f);   // converged to the mean colour
+    EXPECT_NEAR(c.at(2, 2).r, 0.5f, 1e-5f);  // converged to the mean colour
     EXPECT_NEAR(c.at(14, 2).r, 0.5f, 1e-5f);
-    image::Image a = build(std::string(R"({"width": 100, "height": 3, )") + kTwoBands +
-                           R"(, "operators": [{"op": "alpha", "amount": 1, "tones": [0.6, 1], "feather": 0}]})");
+    image::Image a =
+        build(std::string(R"({"width": 100, "height": 3, )") + kTwoBands +
+              R"(, "operators": [{"op": "alpha", "amount": 1, "tones": [0.6, 1], "feather": 0}]})");
     EXPECT_EQ(a.at(80, 2).a, 0.0f);
     EXPECT_EQ(a.at(20, 2).a, 1.0f);  // outside the tone range
     EXPECT_EQ(a.at(80, 0).a, 1.0f);  // D = 1
@@ -99,18 +100,23 @@ TEST(ToonTexture, ErrorsNameTheJsonPath) {
         }
         return "";
     };
-    EXPECT_NE(error(R"({"width": 16})").find("base: a texture needs a base ramp"), std::string::npos);
-    EXPECT_NE(error(R"({"base": {"ramp": ["#000"]}, "operators": [{"op": "smudge"}]})").find("operators[0].op"),
+    EXPECT_NE(error(R"({"width": 16})").find("base: a texture needs a base ramp"),
+              std::string::npos);
+    EXPECT_NE(error(R"({"base": {"ramp": ["#000"]}, "operators": [{"op": "smudge"}]})")
+                  .find("operators[0].op"),
               std::string::npos);
     EXPECT_NE(error(R"({"base": {"ramp": ["#000"]}, "operators": [{"op": "blur", "amount": 3}]})")
                   .find("operators[0].amount: must be in [0, 1], got 3"),
               std::string::npos);
-    EXPECT_NE(error(R"({"base": {"ramp": ["#000"]}, "operators": [{"op": "alpha", "tones": "dim"}]})")
-                  .find("operators[0].tones"),
-              std::string::npos);
-    EXPECT_NE(error(R"({"base": {"ramp": ["#000"]}, "operators": [{"op": "ramps", "ramps": [{"ramp": ["#000"]}]}]})")
-                  .find("operators[0].ramps: needs at least two"),
-              std::string::npos);
+    EXPECT_NE(
+        error(R"({"base": {"ramp": ["#000"]}, "operators": [{"op": "alpha", "tones": "dim"}]})")
+            .find("operators[0].tones"),
+        std::string::npos);
+    EXPECT_NE(
+        error(
+            R"({"base": {"ramp": ["#000"]}, "operators": [{"op": "ramps", "ramps": [{"ramp": ["#000"]}]}]})")
+            .find("operators[0].ramps: needs at least two"),
+        std::string::npos);
     EXPECT_NE(error(R"({"base": "/no/such.png"})").find("base:"), std::string::npos);
 }
 

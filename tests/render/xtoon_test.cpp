@@ -3,12 +3,12 @@
 // picture of the detail map.
 #include "depict/render/toon/xtoon.h"
 
-#include <glm/geometric.hpp>
-#include <glm/gtc/matrix_transform.hpp>
-#include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "depict/core/error.h"
 #include "depict/gl/context.h"
@@ -23,7 +23,8 @@ constexpr int W = 160, H = 120;
 image::Image probe_texture() {
     image::Image t(64, 64);
     for (int y = 0; y < 64; ++y)
-        for (int x = 0; x < 64; ++x) t.at(x, y) = glm::vec4(1.0f - (y + 0.5f) / 64.0f, (x + 0.5f) / 64.0f, 0, 1);
+        for (int x = 0; x < 64; ++x)
+            t.at(x, y) = glm::vec4(1.0f - (y + 0.5f) / 64.0f, (x + 0.5f) / 64.0f, 0, 1);
     return t;
 }
 
@@ -49,7 +50,8 @@ scene::Camera origin_camera() {
 }
 
 scene::Style plain_style() {
-    scene::Style s = scene::parse_style(R"({"renderer": "xtoon", "samples": 1, "background": "transparent"})", "");
+    scene::Style s = scene::parse_style(
+        R"({"renderer": "xtoon", "samples": 1, "background": "transparent"})", "");
     s.lights[0].vector = {0, 0, 1};
     return s;
 }
@@ -93,9 +95,11 @@ TEST(XToonDetail, FocusIsOneAtTheFocusDepthAndFallsOffBothWays) {
     EXPECT_NEAR(centre_detail(plane_at(6.0f, 10), origin_camera(), one_layer(d)), 1.0f, 0.01f);
     for (float z : {3.0f, 4.5f, 7.0f, 8.5f}) {
         float expect = detail_value(d, {0, 0, -z}, {0, 0, 1}, {0, 0, 1}, 0, 0, 6.0f);
-        EXPECT_NEAR(centre_detail(plane_at(z, 20), origin_camera(), one_layer(d)), expect, 0.01f) << z;
+        EXPECT_NEAR(centre_detail(plane_at(z, 20), origin_camera(), one_layer(d)), expect, 0.01f)
+            << z;
     }
-    EXPECT_NEAR(detail_value(d, {0, 0, -8.0f}, {0, 0, 1}, {0, 0, 1}, 0, 0, 6.0f), 0.0f, 1e-6f);  // zc + r zmin
+    EXPECT_NEAR(detail_value(d, {0, 0, -8.0f}, {0, 0, 1}, {0, 0, 1}, 0, 0, 6.0f), 0.0f,
+                1e-6f);  // zc + r zmin
     // The depth under a picked pixel: the centre of the plane.
     DetailMap p = d;
     p.focus.reset();
@@ -110,7 +114,8 @@ struct SphereView {
     // View-space normal and position under pixel (x, y).
     bool hit(int x, int y, glm::vec3& n, glm::vec3& p) const {
         float t = std::tan(glm::radians(cam.fov_y_deg) / 2), a = float(W) / H;
-        glm::vec3 dir = glm::normalize(glm::vec3(((x + 0.5f) / W * 2 - 1) * t * a, (1 - (y + 0.5f) / H * 2) * t, -1));
+        glm::vec3 dir = glm::normalize(
+            glm::vec3(((x + 0.5f) / W * 2 - 1) * t * a, (1 - (y + 0.5f) / H * 2) * t, -1));
         glm::vec3 c(0, 0, -glm::length(cam.eye - cam.target));
         float b = glm::dot(dir, c), disc = b * b - (glm::dot(c, c) - 1);
         if (disc < 0) return false;
@@ -158,7 +163,8 @@ TEST(XToonDetail, HighlightPeaksWhereTheViewIsTheReflectedLight) {
     float best = -1;
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x)
-            if (img.at(x, y).a > 0.99f && img.at(x, y).r > best) best = img.at(x, y).r, bx = x, by = y;
+            if (img.at(x, y).a > 0.99f && img.at(x, y).r > best)
+                best = img.at(x, y).r, bx = x, by = y;
     glm::vec3 n, p;
     ASSERT_TRUE(sv.hit(bx, by, n, p));
     EXPECT_GT(best, 0.97f);
@@ -191,7 +197,8 @@ TEST(XToonShape, SphereBlendedTowardItsOwnNormalsRendersIdentically) {
     b.set_mesh(sv.mesh, shaped);
     scene::Style style = plain_style();
     style.lights[0].vector = glm::normalize(glm::vec3(-0.3f, 0.5f, 0.8f));
-    image::Image ia = a.render(sv.cam, style, plain, W, H), ib = b.render(sv.cam, style, shaped, W, H);
+    image::Image ia = a.render(sv.cam, style, plain, W, H),
+                 ib = b.render(sv.cam, style, shaped, W, H);
     EXPECT_LT(test::fraction_different(ia, ib, 1.0f / 255.0f), 1e-3);
 }
 
@@ -248,9 +255,11 @@ TEST(XToonLayers, BlendModesComposeInOnePass) {
 }
 
 TEST(XToonStyleDoc, TheIssueExampleParsesAndErrorsNameTheirPath) {
-    scene::Style s = scene::parse_style(R"({"renderer": "xtoon", "texture": "data/toon/receding.png",
+    scene::Style s =
+        scene::parse_style(R"({"renderer": "xtoon", "texture": "data/toon/receding.png",
         "detail": {"map": "depth", "zmin": 2.0, "r": 4.0},
-        "shape": {"abstraction": "ellipsoid", "weight": 0.5}})", "/nonexistent/x.json");
+        "shape": {"abstraction": "ellipsoid", "weight": 0.5}})",
+                           "/nonexistent/x.json");
     XToonStyle xs = xtoon_from_style(s);
     ASSERT_EQ(xs.layers.size(), 1u);
     EXPECT_EQ(xs.layers[0].detail.kind, DetailMapKind::Depth);
@@ -264,17 +273,37 @@ TEST(XToonStyleDoc, TheIssueExampleParsesAndErrorsNameTheirPath) {
         }
         return "";
     };
-    EXPECT_NE(error(R"({"renderer": "xtoon", "detail": {"map": "depth", "zmin": 0}})").find("detail.zmin: must be > 0, got 0"), std::string::npos);
-    EXPECT_NE(error(R"({"renderer": "xtoon", "detail": {"map": "depth", "r": 0.5}})").find("detail.r: must be > 1, got 0.5"), std::string::npos);
-    EXPECT_NE(error(R"({"renderer": "xtoon", "detail": {"map": "highlight", "s": 0.5}})").find("detail.s: must be in [1,"), std::string::npos);
-    EXPECT_NE(error(R"({"renderer": "xtoon", "detail": {"map": "silhouette", "zmin": 2}})").find("detail.zmin: does not apply"), std::string::npos);
-    EXPECT_NE(error(R"({"renderer": "xtoon", "layers": [{}, {"detail": {"map": "focus", "r": 1}}]})").find("layers[1].detail.r: must be > 1"), std::string::npos);
-    EXPECT_NE(error(R"({"renderer": "xtoon", "shape": {"abstraction": "blob"}})").find("shape.abstraction"), std::string::npos);
-    EXPECT_NE(error(R"({"renderer": "xtoon", "blend": "overlay"})").find("blend: must be one of"), std::string::npos);
-    EXPECT_NE(error(R"({"renderer": "xtoon", "texture": "/no/such.png"})").find("texture:"), std::string::npos);
-    EXPECT_NE(error(R"({"renderer": "xtoon", "detail": {"map": "fog"}})").find("detail.map"), std::string::npos);
-    EXPECT_NE(error(R"({"renderer": "toon", "detail": {"map": "depth"}})").find("only the xtoon renderer"), std::string::npos);
-    EXPECT_NE(error(R"({"renderer": "xtoon", "layers": [{}, {}, {}, {}, {}]})").find("layers: needs 1 to 4"), std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "detail": {"map": "depth", "zmin": 0}})")
+                  .find("detail.zmin: must be > 0, got 0"),
+              std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "detail": {"map": "depth", "r": 0.5}})")
+                  .find("detail.r: must be > 1, got 0.5"),
+              std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "detail": {"map": "highlight", "s": 0.5}})")
+                  .find("detail.s: must be in [1,"),
+              std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "detail": {"map": "silhouette", "zmin": 2}})")
+                  .find("detail.zmin: does not apply"),
+              std::string::npos);
+    EXPECT_NE(
+        error(R"({"renderer": "xtoon", "layers": [{}, {"detail": {"map": "focus", "r": 1}}]})")
+            .find("layers[1].detail.r: must be > 1"),
+        std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "shape": {"abstraction": "blob"}})")
+                  .find("shape.abstraction"),
+              std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "blend": "overlay"})").find("blend: must be one of"),
+              std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "texture": "/no/such.png"})").find("texture:"),
+              std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "detail": {"map": "fog"}})").find("detail.map"),
+              std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "toon", "detail": {"map": "depth"}})")
+                  .find("only the xtoon renderer"),
+              std::string::npos);
+    EXPECT_NE(error(R"({"renderer": "xtoon", "layers": [{}, {}, {}, {}, {}]})")
+                  .find("layers: needs 1 to 4"),
+              std::string::npos);
 }
 
 TEST(XToonPick, CentrePixelOfAFramedSphereIsItsFrontPoint) {

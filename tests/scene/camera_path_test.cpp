@@ -1,10 +1,10 @@
 #include "depict/scene/camera_path.h"
 
-#include <glm/geometric.hpp>
-#include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "depict/core/error.h"
 #include "helpers.h"
@@ -38,7 +38,8 @@ TEST(CameraPath, DollyZoomPanRoll) {
     Camera d = CameraPath::parse("dolly:0.5").at(base(), 1.0f, 1.0f);
     EXPECT_NEAR(glm::length(d.eye - d.target), 2.0f, 1e-5f);
     Camera z = CameraPath::parse("zoom:2").at(base(), 1.0f, 1.0f);
-    EXPECT_NEAR(std::tan(glm::radians(z.fov_y_deg) / 2), std::tan(glm::radians(base().fov_y_deg) / 2) / 2, 1e-5f);
+    EXPECT_NEAR(std::tan(glm::radians(z.fov_y_deg) / 2),
+                std::tan(glm::radians(base().fov_y_deg) / 2) / 2, 1e-5f);
     Camera p = CameraPath::parse("pan:1,0").at(base(), 1.0f, 2.0f);
     EXPECT_LT(dist(p.eye - p.target, base().eye - base().target), 1e-5f);
     EXPECT_NEAR(p.target.x, 2.0f, 1e-5f);  // one radius to the right (+x seen from +z)
@@ -68,10 +69,13 @@ TEST(CameraPath, FrameTimes) {
 TEST(CameraPath, BadSpecsAreInputErrors) {
     test::TempDir dir;
     test::write_text(dir / "bad.json", "[{\"t\":0}]");
-    test::write_text(dir / "badt.json", R"([{"t":"x","eye":[0,0,1],"target":[0,0,0]},{"t":1,"eye":[0,0,2],"target":[0,0,0]}])");
-    for (const std::string& s : std::vector<std::string>{"spin:3", "orbit:abc", "orbit:", "zoom:-1", "pan:1", "dolly:0",
-                          "orbit:1,2,3", "keyframes:", "keyframes:/no/file.json",
-                          "keyframes:" + (dir / "bad.json").string(), "keyframes:" + (dir / "badt.json").string()})
+    test::write_text(
+        dir / "badt.json",
+        R"([{"t":"x","eye":[0,0,1],"target":[0,0,0]},{"t":1,"eye":[0,0,2],"target":[0,0,0]}])");
+    for (const std::string& s : std::vector<std::string>{
+             "spin:3", "orbit:abc", "orbit:", "zoom:-1", "pan:1", "dolly:0", "orbit:1,2,3",
+             "keyframes:", "keyframes:/no/file.json", "keyframes:" + (dir / "bad.json").string(),
+             "keyframes:" + (dir / "badt.json").string()})
         EXPECT_THROW(CameraPath::parse(s), InputError) << s;
     EXPECT_TRUE(CameraPath::parse("").empty());
 }

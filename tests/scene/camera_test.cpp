@@ -1,10 +1,10 @@
 #include "depict/scene/camera.h"
 
-#include <glm/geometric.hpp>
-#include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "depict/mesh/procedural.h"
 

@@ -39,24 +39,31 @@ TEST(Style, SyntaxErrorNamesFileAndLine) {
 
 TEST(Style, BadValuesNameTheJsonPath) {
     EXPECT_NE(error_of(R"({"shadin": "toon"})").find("shadin: unknown key"), std::string::npos);
-    EXPECT_NE(error_of(R"({"shading": "xtoon2"})").find("shading: must be one of"), std::string::npos);
+    EXPECT_NE(error_of(R"({"shading": "xtoon2"})").find("shading: must be one of"),
+              std::string::npos);
     EXPECT_NE(error_of(R"({"samples": 3})").find("samples:"), std::string::npos);
-    EXPECT_NE(error_of(R"({"lights": [{"intensity": -1}]})").find("lights[0].intensity: must be in"),
+    EXPECT_NE(
+        error_of(R"({"lights": [{"intensity": -1}]})").find("lights[0].intensity: must be in"),
+        std::string::npos);
+    EXPECT_NE(error_of(R"({"lights": [{"type": "point"}]})").find("lights[0].position"),
               std::string::npos);
-    EXPECT_NE(error_of(R"({"lights": [{"type": "point"}]})").find("lights[0].position"), std::string::npos);
-    EXPECT_NE(error_of(R"({"toon": {"ramp": ["#000", "blue"]}})").find("toon.ramp[1]: not a colour"),
-              std::string::npos);
+    EXPECT_NE(
+        error_of(R"({"toon": {"ramp": ["#000", "blue"]}})").find("toon.ramp[1]: not a colour"),
+        std::string::npos);
     EXPECT_NE(error_of(R"({"toon": {"ramp": ["#000", "#fff"], "thresholds": [0.2, 0.4]}})")
                   .find("toon.thresholds: needs 1 values"),
               std::string::npos);
     EXPECT_NE(error_of(R"({"toon": {"ramp": ["#000", "#888", "#fff"], "thresholds": [0.6, 0.4]}})")
                   .find("toon.thresholds[1]"),
               std::string::npos);
-    EXPECT_NE(error_of(R"({"lambert": {"ambient": 2}})").find("lambert.ambient: must be in [0, 1], got 2"),
+    EXPECT_NE(error_of(R"({"lambert": {"ambient": 2}})")
+                  .find("lambert.ambient: must be in [0, 1], got 2"),
               std::string::npos);
-    EXPECT_NE(error_of(R"({"toon": {"texture": "/no/such.png"}})").find("toon.texture"), std::string::npos);
+    EXPECT_NE(error_of(R"({"toon": {"texture": "/no/such.png"}})").find("toon.texture"),
+              std::string::npos);
     EXPECT_NE(error_of("[1, 2]").find("must be a JSON object"), std::string::npos);
-    EXPECT_EQ(error_of(R"({"toon": {"ramp": ["#000", "#888", "#fff"], "thresholds": [0.4, 0.6]}})"), "");
+    EXPECT_EQ(error_of(R"({"toon": {"ramp": ["#000", "#888", "#fff"], "thresholds": [0.4, 0.6]}})"),
+              "");
 }
 
 // Found by fuzz/fuzz_style: a number too large for a double is not a json::parse_error.
@@ -66,12 +73,14 @@ TEST(Style, HugeNumbersAreInputErrors) {
 }
 
 TEST(Style, ColoursInEveryNotation) {
-    Style s = parse_style(R"({"background": "#ff000080", "lambert": {"color": [0, 0.5, 1]}})", "s.json");
+    Style s =
+        parse_style(R"({"background": "#ff000080", "lambert": {"color": [0, 0.5, 1]}})", "s.json");
     EXPECT_FLOAT_EQ(s.background.r, 1.0f);
     EXPECT_NEAR(s.background.a, 128 / 255.0f, 1e-6f);
     render::ToonShading t = render::toon_shading_from_style(s);
     EXPECT_NEAR(t.base_color.g, 0.214041f, 1e-5f);  // sRGB 0.5 in linear light
-    EXPECT_EQ(parse_style(R"({"background": "transparent"})", "s.json").background, glm::vec4(0.0f));
+    EXPECT_EQ(parse_style(R"({"background": "transparent"})", "s.json").background,
+              glm::vec4(0.0f));
 }
 
 TEST(Style, BuiltinNames) {
@@ -82,7 +91,9 @@ TEST(Style, BuiltinNames) {
         load_style("toom");
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("not a built-in style (ink, lambert"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("not a built-in style (ink, lambert"),
+                  std::string::npos)
+            << e.what();
     }
 }
 

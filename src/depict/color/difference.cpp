@@ -67,8 +67,10 @@ Ciede2000Terms ciede2000_terms(const dvec3& lab1, const dvec3& lab2, double kL, 
         t.dhp = 0.0;
     } else {
         double d = t.h2p - t.h1p;
-        if (d > 180.0) d -= 360.0;
-        else if (d < -180.0) d += 360.0;
+        if (d > 180.0)
+            d -= 360.0;
+        else if (d < -180.0)
+            d += 360.0;
         t.dhp = d;
     }
     t.dHp = 2.0 * std::sqrt(cprod) * std::sin(0.5 * t.dhp * kDeg);
@@ -76,10 +78,14 @@ Ciede2000Terms ciede2000_terms(const dvec3& lab1, const dvec3& lab2, double kL, 
     t.Lbar_p = 0.5 * (L1 + L2);
     t.Cbar_p = 0.5 * (t.C1p + t.C2p);
     double hsum = t.h1p + t.h2p;
-    if (cprod == 0.0) t.hbar_p = hsum;
-    else if (std::abs(t.h1p - t.h2p) <= 180.0) t.hbar_p = 0.5 * hsum;
-    else if (hsum < 360.0) t.hbar_p = 0.5 * (hsum + 360.0);
-    else t.hbar_p = 0.5 * (hsum - 360.0);
+    if (cprod == 0.0)
+        t.hbar_p = hsum;
+    else if (std::abs(t.h1p - t.h2p) <= 180.0)
+        t.hbar_p = 0.5 * hsum;
+    else if (hsum < 360.0)
+        t.hbar_p = 0.5 * (hsum + 360.0);
+    else
+        t.hbar_p = 0.5 * (hsum - 360.0);
     const double hb = t.hbar_p;
     // T from one cosine and sine of h̄′ by the multiple-angle identities, instead of four
     // cosines: cos(kh − φ) = cos(kh) cos φ + sin(kh) sin φ.
@@ -147,14 +153,22 @@ std::string metric_name(Metric m) {
 
 double delta_e(Metric m, const dvec3& lab1, const dvec3& lab2) {
     switch (m) {
-        case Metric::Cie76: return delta_e76(lab1, lab2);
-        case Metric::Cie94: return delta_e94(lab1, lab2);
-        case Metric::Ciede2000: return delta_e2000(lab1, lab2);
-        case Metric::Din99: return delta_e99(lab1, lab2, Din99Variant::Din99);
-        case Metric::Din99b: return delta_e99(lab1, lab2, Din99Variant::Din99b);
-        case Metric::Din99c: return delta_e99(lab1, lab2, Din99Variant::Din99c);
-        case Metric::Din99d: return delta_e99(lab1, lab2, Din99Variant::Din99d);
-        case Metric::Din99o: return delta_e99(lab1, lab2, Din99Variant::Din99o);
+        case Metric::Cie76:
+            return delta_e76(lab1, lab2);
+        case Metric::Cie94:
+            return delta_e94(lab1, lab2);
+        case Metric::Ciede2000:
+            return delta_e2000(lab1, lab2);
+        case Metric::Din99:
+            return delta_e99(lab1, lab2, Din99Variant::Din99);
+        case Metric::Din99b:
+            return delta_e99(lab1, lab2, Din99Variant::Din99b);
+        case Metric::Din99c:
+            return delta_e99(lab1, lab2, Din99Variant::Din99c);
+        case Metric::Din99d:
+            return delta_e99(lab1, lab2, Din99Variant::Din99d);
+        case Metric::Din99o:
+            return delta_e99(lab1, lab2, Din99Variant::Din99o);
     }
     return 0;
 }

@@ -23,9 +23,9 @@ double delta_e94(const dvec3& lab1, const dvec3& lab2,
 //! and mathematical observations", CR&A 30(1). Angles in degrees.
 struct Ciede2000Terms {
     double G = 0;
-    double a1p = 0, a2p = 0;    // a′
-    double C1p = 0, C2p = 0;    // C′
-    double h1p = 0, h2p = 0;    // h′ in [0, 360)
+    double a1p = 0, a2p = 0;  // a′
+    double C1p = 0, C2p = 0;  // C′
+    double h1p = 0, h2p = 0;  // h′ in [0, 360)
     double dLp = 0, dCp = 0, dhp = 0, dHp = 0;
     double Lbar_p = 0, Cbar_p = 0, hbar_p = 0;
     double T = 0, dtheta = 0, RC = 0;

@@ -1,11 +1,10 @@
 #include "depict/color/spaces.h"
 
-#include <glm/mat3x3.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <glm/mat3x3.hpp>
 #include <numbers>
 
 #include "depict/core/error.h"
@@ -50,10 +49,14 @@ struct Din99Coefficients {
 };
 Din99Coefficients make_coefficients(Din99Variant v) {
     switch (v) {
-        case Din99Variant::Din99: return {105.509, 0.0158, 16.0, 0.7, 1.0 / 0.045, 0.045, 0.0, 0.0};
-        case Din99Variant::Din99b: return {303.67, 0.0039, 26.0, 0.83, 23.0, 0.075, 26.0, 0.0};
-        case Din99Variant::Din99c: return {317.65, 0.0037, 0.0, 0.94, 23.0, 0.066, 0.0, 0.1};
-        case Din99Variant::Din99d: return {325.22, 0.0036, 50.0, 1.14, 22.5, 0.06, 50.0, 0.12};
+        case Din99Variant::Din99:
+            return {105.509, 0.0158, 16.0, 0.7, 1.0 / 0.045, 0.045, 0.0, 0.0};
+        case Din99Variant::Din99b:
+            return {303.67, 0.0039, 26.0, 0.83, 23.0, 0.075, 26.0, 0.0};
+        case Din99Variant::Din99c:
+            return {317.65, 0.0037, 0.0, 0.94, 23.0, 0.066, 0.0, 0.1};
+        case Din99Variant::Din99d:
+            return {325.22, 0.0036, 50.0, 1.14, 22.5, 0.06, 50.0, 0.12};
         case Din99Variant::Din99o:
             return {303.67, 0.0039, 26.0, 0.83, 1.0 / 0.0435, 0.075, 26.0, 0.0};
     }
@@ -106,8 +109,8 @@ dvec3 xyz_to_linear(const dvec3& xyz) { return m_xyz_to_rgb() * xyz; }
 
 dvec3 bradford_adapt(const dvec3& xyz, const dvec3& from_white, const dvec3& to_white) {
     // glm is column-major: rows of the Bradford matrix are written as columns, then transposed.
-    static const glm::dmat3 m = glm::transpose(glm::dmat3(0.8951, 0.2664, -0.1614,   //
-                                                          -0.7502, 1.7135, 0.0367,   //
+    static const glm::dmat3 m = glm::transpose(glm::dmat3(0.8951, 0.2664, -0.1614,  //
+                                                          -0.7502, 1.7135, 0.0367,  //
                                                           0.0389, -0.0685, 1.0296));
     static const glm::dmat3 m_inv = glm::inverse(m);
     dvec3 s = m * from_white, d = m * to_white;
@@ -171,8 +174,7 @@ dvec3 xyz_to_din99(const dvec3& xyz, Din99Variant v, const dvec3& white, double 
     return lab_to_din99(xyz_to_lab(modify_x(xyz, mix), modify_x(white, mix)), v, kE, kCH);
 }
 
-dvec3 din99_to_xyz(const dvec3& lab99, Din99Variant v, const dvec3& white, double kE,
-                   double kCH) {
+dvec3 din99_to_xyz(const dvec3& lab99, Din99Variant v, const dvec3& white, double kE, double kCH) {
     double mix = coefficients(v).x_mix;
     dvec3 xyz = lab_to_xyz(din99_to_lab(lab99, v, kE, kCH), modify_x(white, mix));
     xyz.x = (xyz.x + mix * xyz.z) / (1.0 + mix);
@@ -192,12 +194,23 @@ constexpr SpaceName kSpaceNames[] = {
 };
 bool is_din(Space s, Din99Variant* v) {
     switch (s) {
-        case Space::Din99: *v = Din99Variant::Din99; return true;
-        case Space::Din99b: *v = Din99Variant::Din99b; return true;
-        case Space::Din99c: *v = Din99Variant::Din99c; return true;
-        case Space::Din99d: *v = Din99Variant::Din99d; return true;
-        case Space::Din99o: *v = Din99Variant::Din99o; return true;
-        default: return false;
+        case Space::Din99:
+            *v = Din99Variant::Din99;
+            return true;
+        case Space::Din99b:
+            *v = Din99Variant::Din99b;
+            return true;
+        case Space::Din99c:
+            *v = Din99Variant::Din99c;
+            return true;
+        case Space::Din99d:
+            *v = Din99Variant::Din99d;
+            return true;
+        case Space::Din99o:
+            *v = Din99Variant::Din99o;
+            return true;
+        default:
+            return false;
     }
 }
 }  // namespace
@@ -224,21 +237,36 @@ dvec3 convert(const dvec3& value, Space from, Space to) {
     Din99Variant v{};
     dvec3 xyz;
     switch (from) {
-        case Space::Srgb: xyz = linear_to_xyz(srgb_to_linear(value)); break;
-        case Space::Linear: xyz = linear_to_xyz(value); break;
-        case Space::Xyz: xyz = value; break;
-        case Space::Lab: xyz = lab_to_xyz(value); break;
-        case Space::Lch: xyz = lab_to_xyz(lch_to_lab(value)); break;
+        case Space::Srgb:
+            xyz = linear_to_xyz(srgb_to_linear(value));
+            break;
+        case Space::Linear:
+            xyz = linear_to_xyz(value);
+            break;
+        case Space::Xyz:
+            xyz = value;
+            break;
+        case Space::Lab:
+            xyz = lab_to_xyz(value);
+            break;
+        case Space::Lch:
+            xyz = lab_to_xyz(lch_to_lab(value));
+            break;
         default:
             is_din(from, &v);
             xyz = din99_to_xyz(value, v);
     }
     switch (to) {
-        case Space::Srgb: return linear_to_srgb(xyz_to_linear(xyz));
-        case Space::Linear: return xyz_to_linear(xyz);
-        case Space::Xyz: return xyz;
-        case Space::Lab: return xyz_to_lab(xyz);
-        case Space::Lch: return lab_to_lch(xyz_to_lab(xyz));
+        case Space::Srgb:
+            return linear_to_srgb(xyz_to_linear(xyz));
+        case Space::Linear:
+            return xyz_to_linear(xyz);
+        case Space::Xyz:
+            return xyz;
+        case Space::Lab:
+            return xyz_to_lab(xyz);
+        case Space::Lch:
+            return lab_to_lch(xyz_to_lab(xyz));
         default:
             is_din(to, &v);
             return xyz_to_din99(xyz, v);
@@ -259,8 +287,7 @@ dvec3 parse_hex(std::string_view hex) {
     if (!ok)
         throw InputError("'" + std::string(hex) +
                          "' is not a hex colour (expected #rrggbb or #rgb)");
-    if (h.size() == 3)
-        return dvec3(digit(h[0]) * 17, digit(h[1]) * 17, digit(h[2]) * 17) / 255.0;
+    if (h.size() == 3) return dvec3(digit(h[0]) * 17, digit(h[1]) * 17, digit(h[2]) * 17) / 255.0;
     return dvec3(digit(h[0]) * 16 + digit(h[1]), digit(h[2]) * 16 + digit(h[3]),
                  digit(h[4]) * 16 + digit(h[5])) /
            255.0;

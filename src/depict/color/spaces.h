@@ -7,7 +7,6 @@
 //! another; D50 is there for chromatic adaptation (Bradford).
 
 #include <glm/vec3.hpp>
-
 #include <string>
 #include <string_view>
 

@@ -11,14 +11,14 @@ namespace depict {
 
 //! \brief Base of every error depict throws on purpose.
 class Error : public std::runtime_error {
-public:
+  public:
     explicit Error(const std::string& what) : std::runtime_error(what) {}
 };
 
 //! \brief Bad user data: a file that does not parse, a value out of range, a bad option.
 //! Carries the file and line (0 when unknown) so the message points at the problem.
 class InputError : public Error {
-public:
+  public:
     InputError(std::string file, int line, std::string reason)
         : Error(format(file, line, reason)),
           file_(std::move(file)),
@@ -30,7 +30,7 @@ public:
     int line() const { return line_; }
     const std::string& reason() const { return reason_; }
 
-private:
+  private:
     static std::string format(const std::string& file, int line, const std::string& reason);
     std::string file_;
     int line_ = 0;
@@ -39,19 +39,19 @@ private:
 
 //! \brief Reading or writing a file failed for a reason outside the data (permissions, disk).
 class IoError : public Error {
-public:
+  public:
     explicit IoError(const std::string& what) : Error(what) {}
 };
 
 //! \brief OpenGL could not be initialised, or a shader/program/framebuffer failed.
 class GlError : public Error {
-public:
+  public:
     explicit GlError(const std::string& what) : Error(what) {}
 };
 
 //! \brief An internal invariant did not hold (a bug in depict, not in the input).
 class InternalError : public Error {
-public:
+  public:
     explicit InternalError(const std::string& what) : Error(what) {}
 };
 

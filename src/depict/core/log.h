@@ -17,7 +17,8 @@ void write(Level at_least, std::string_view prefix, std::string_view message);
 //! \brief A line for the user (suppressed by --quiet).
 template <typename... Args>
 void info(fmt::format_string<Args...> f, Args&&... args) {
-    if (level() >= Level::Normal) write(Level::Normal, "", fmt::format(f, std::forward<Args>(args)...));
+    if (level() >= Level::Normal)
+        write(Level::Normal, "", fmt::format(f, std::forward<Args>(args)...));
 }
 //! \brief Detail only shown with --verbose.
 template <typename... Args>

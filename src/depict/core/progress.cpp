@@ -48,8 +48,7 @@ void Progress::draw(std::size_t done) {
     if (done > total_) done = total_;
     constexpr int width = 30;
     int filled = static_cast<int>(width * done / total_);
-    double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     std::string bar(static_cast<std::size_t>(filled), '#');
     bar.append(static_cast<std::size_t>(width - filled), '.');
     std::fprintf(stderr, "\r%-24.24s [%s] %3d%% %zu/%zu %.1fs", label_.c_str(), bar.c_str(),

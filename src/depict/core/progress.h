@@ -11,7 +11,7 @@
 namespace depict {
 
 class Progress {
-public:
+  public:
     //! \brief Start a bar labelled `label` for `total` units of work.
     Progress(std::string label, std::size_t total);
     ~Progress();
@@ -26,7 +26,7 @@ public:
     //! \brief Force the bar on or off regardless of the terminal (tests, `--progress`).
     static void set_forced(int mode);  // -1 auto, 0 off, 1 on
 
-private:
+  private:
     void draw(std::size_t done);
     std::string label_;
     std::size_t total_;

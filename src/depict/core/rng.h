@@ -10,7 +10,7 @@
 namespace depict {
 
 class Rng {
-public:
+  public:
     explicit Rng(std::uint64_t seed = 0, std::uint64_t stream = 0x853c49e6748fea9bULL) {
         inc_ = (stream << 1u) | 1u;
         state_ = 0;
@@ -50,7 +50,7 @@ public:
         return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
     }
 
-private:
+  private:
     std::uint64_t state_ = 0, inc_ = 0;
 };
 

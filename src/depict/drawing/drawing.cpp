@@ -7,12 +7,18 @@ namespace depict::drawing {
 
 std::string nature_name(Nature n) {
     switch (n) {
-        case Nature::Silhouette: return "silhouette";
-        case Nature::Crease: return "crease";
-        case Nature::Border: return "border";
-        case Nature::Suggestive: return "suggestive";
-        case Nature::Hatching: return "hatching";
-        case Nature::User: return "user";
+        case Nature::Silhouette:
+            return "silhouette";
+        case Nature::Crease:
+            return "crease";
+        case Nature::Border:
+            return "border";
+        case Nature::Suggestive:
+            return "suggestive";
+        case Nature::Hatching:
+            return "hatching";
+        case Nature::User:
+            return "user";
     }
     return "user";
 }
@@ -21,7 +27,8 @@ float Stroke::arc_length() const {
     float len = 0.0f;
     for (std::size_t i = 1; i < samples.size(); ++i)
         len += glm::distance(samples[i - 1].position, samples[i].position);
-    if (closed && samples.size() > 2) len += glm::distance(samples.back().position, samples.front().position);
+    if (closed && samples.size() > 2)
+        len += glm::distance(samples.back().position, samples.front().position);
     return len;
 }
 

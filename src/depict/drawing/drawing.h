@@ -5,7 +5,6 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
-
 #include <string>
 #include <vector>
 
@@ -16,18 +15,18 @@ std::string nature_name(Nature n);
 
 struct Sample {
     glm::vec2 position{0.0f};
-    float width = 1.0f;     //!< stroke width at this sample, canvas units
-    float pressure = 0.0f;  //!< 0 where not recorded
+    float width = 1.0f;                       //!< stroke width at this sample, canvas units
+    float pressure = 0.0f;                    //!< 0 where not recorded
     glm::vec4 color{0.0f, 0.0f, 0.0f, 1.0f};  //!< linear RGB, straight alpha
 };
 
 struct Stroke {
     std::vector<Sample> samples;
     int id = 0;
-    std::string category;        //!< layer name ("" for none)
+    std::string category;  //!< layer name ("" for none)
     Nature nature = Nature::User;
     bool closed = false;
-    int cluster = -1;            //!< ground-truth cluster id (.scap), −1 when unknown
+    int cluster = -1;  //!< ground-truth cluster id (.scap), −1 when unknown
 
     //! \brief Length of the polyline (closing segment included when closed).
     float arc_length() const;

@@ -17,12 +17,12 @@ namespace depict::drawing {
 
 struct HersheyGlyph {
     int number = 0;
-    int left = 0, right = 0;                   //!< margins: the advance is right − left
+    int left = 0, right = 0;  //!< margins: the advance is right − left
     std::vector<std::vector<glm::ivec2>> strokes;
 };
 
 struct HersheyFont {
-    std::vector<HersheyGlyph> glyphs;          //!< glyphs[i] is character 32 + i
+    std::vector<HersheyGlyph> glyphs;  //!< glyphs[i] is character 32 + i
 };
 
 //! \brief \throw InputError naming the line of a malformed glyph.

@@ -15,9 +15,12 @@ namespace depict::drawing {
 image::Image rasterize(const Drawing& d, const RasterOptions& o) {
     if (!(d.width > 0 && d.height > 0)) throw InputError("drawing has no canvas size");
     int w = o.width, h = o.height;
-    if (w <= 0 && h <= 0) w = static_cast<int>(std::ceil(d.width)), h = static_cast<int>(std::ceil(d.height));
-    else if (w <= 0) w = std::max(1, static_cast<int>(std::lround(h * d.width / d.height)));
-    else if (h <= 0) h = std::max(1, static_cast<int>(std::lround(w * d.height / d.width)));
+    if (w <= 0 && h <= 0)
+        w = static_cast<int>(std::ceil(d.width)), h = static_cast<int>(std::ceil(d.height));
+    else if (w <= 0)
+        w = std::max(1, static_cast<int>(std::lround(h * d.width / d.height)));
+    else if (h <= 0)
+        h = std::max(1, static_cast<int>(std::lround(w * d.height / d.width)));
     if (w > 16384 || h > 16384) throw InputError("raster size over 16384 pixels");
     std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)> surface(
         cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h), cairo_surface_destroy);
@@ -45,7 +48,8 @@ image::Image rasterize(const Drawing& d, const RasterOptions& o) {
             cairo_set_source_rgba(c, col.r, col.g, col.b, col.a);
             cairo_set_line_width(c, s.samples[0].width * o.width_scale);
             cairo_move_to(c, s.samples[0].position.x, s.samples[0].position.y);
-            if (s.samples.size() == 1) cairo_line_to(c, s.samples[0].position.x, s.samples[0].position.y);
+            if (s.samples.size() == 1)
+                cairo_line_to(c, s.samples[0].position.x, s.samples[0].position.y);
             for (std::size_t i = 1; i < s.samples.size(); ++i)
                 cairo_line_to(c, s.samples[i].position.x, s.samples[i].position.y);
             if (s.closed) cairo_close_path(c);
@@ -69,7 +73,8 @@ image::Image rasterize(const Drawing& d, const RasterOptions& o) {
     const unsigned char* data = cairo_image_surface_get_data(surface.get());
     const int stride = cairo_image_surface_get_stride(surface.get());
     for (int y = 0; y < h; ++y) {
-        const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+        const auto* row =
+            reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
         for (int x = 0; x < w; ++x) {
             std::uint32_t px = row[x];  // premultiplied ARGB, native endian
             float a = static_cast<float>((px >> 24) & 0xFF) / 255.0f;

@@ -7,9 +7,9 @@
 namespace depict::drawing {
 
 struct RasterOptions {
-    int width = 0, height = 0;                   //!< 0: the canvas size (aspect kept when one is 0)
+    int width = 0, height = 0;  //!< 0: the canvas size (aspect kept when one is 0)
     glm::vec4 background{1.0f, 1.0f, 1.0f, 1.0f};  //!< linear RGBA
-    float width_scale = 1.0f;                    //!< multiplies every stroke width
+    float width_scale = 1.0f;                      //!< multiplies every stroke width
 };
 
 //! \brief Draw `d` scaled from its canvas to the output size. Strokes of constant width are

@@ -26,7 +26,8 @@ Drawing parse_scap(const std::string& text, const std::string& name) {
         std::istringstream ls(s.substr(s[0] == '#' || s[0] == '@' ? 1 : 0));
         if (s[0] == '#') {
             if (!in_stroke && !have_canvas) {
-                if (!(ls >> d.width >> d.height) || !finite(d.width) || !finite(d.height) || d.width <= 0 || d.height <= 0)
+                if (!(ls >> d.width >> d.height) || !finite(d.width) || !finite(d.height) ||
+                    d.width <= 0 || d.height <= 0)
                     fail("expected the canvas size '#W H' with W, H > 0");
                 have_canvas = true;
             } else if (in_stroke && !have_id) {
@@ -37,7 +38,8 @@ Drawing parse_scap(const std::string& text, const std::string& name) {
                 StrokeSplit sp;
                 char open = 0, comma = 0, close = 0, hash = 0;
                 std::string arrow;
-                if (!(ls >> sp.source >> open >> sp.begin >> comma >> sp.end >> close >> arrow >> hash >> sp.result) ||
+                if (!(ls >> sp.source >> open >> sp.begin >> comma >> sp.end >> close >> arrow >>
+                      hash >> sp.result) ||
                     open != '[' || comma != ',' || close != ')' || arrow != "-->" || hash != '#')
                     fail("malformed split record, expected '#S [b, e) --> #R'");
                 d.splits.push_back(sp);
@@ -76,7 +78,8 @@ Drawing parse_scap(const std::string& text, const std::string& name) {
         }
     }
     if (in_stroke) fail("the file ends inside a stroke (missing '}')");
-    if (!have_canvas) throw InputError(name, 0, "empty or not a .scap file (no '#W H' canvas size)");
+    if (!have_canvas)
+        throw InputError(name, 0, "empty or not a .scap file (no '#W H' canvas size)");
     return d;
 }
 

@@ -11,11 +11,16 @@ namespace {
 std::string escape(const std::string& s) {
     std::string o;
     for (char c : s) {
-        if (c == '&') o += "&amp;";
-        else if (c == '<') o += "&lt;";
-        else if (c == '>') o += "&gt;";
-        else if (c == '"') o += "&quot;";
-        else o += c;
+        if (c == '&')
+            o += "&amp;";
+        else if (c == '<')
+            o += "&lt;";
+        else if (c == '>')
+            o += "&gt;";
+        else if (c == '"')
+            o += "&quot;";
+        else
+            o += c;
     }
     return o;
 }
@@ -38,22 +43,27 @@ std::string write_svg(const Drawing& d) {
     for (const auto& cat : order) {
         const bool layer = !cat.empty();
         if (layer)
-            out += fmt::format("  <g inkscape:groupmode=\"layer\" inkscape:label=\"{0}\" id=\"{0}\">\n", escape(cat));
+            out += fmt::format(
+                "  <g inkscape:groupmode=\"layer\" inkscape:label=\"{0}\" id=\"{0}\">\n",
+                escape(cat));
         for (const Stroke* s : groups[cat]) {
             if (s->samples.empty()) continue;
             float w = 0.0f;
             for (const auto& p : s->samples) w += p.width;
             w /= static_cast<float>(s->samples.size());
             const glm::vec4 col = s->samples[0].color;
-            std::string path = fmt::format("M{} {}", s->samples[0].position.x, s->samples[0].position.y);
+            std::string path =
+                fmt::format("M{} {}", s->samples[0].position.x, s->samples[0].position.y);
             for (std::size_t i = 1; i < s->samples.size(); ++i)
                 path += fmt::format(" L{} {}", s->samples[i].position.x, s->samples[i].position.y);
             if (s->closed) path += " Z";
             out += fmt::format(
-                "{}  <path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-opacity=\"{}\" stroke-width=\"{}\" "
+                "{}  <path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-opacity=\"{}\" "
+                "stroke-width=\"{}\" "
                 "stroke-linecap=\"round\" stroke-linejoin=\"round\" data-nature=\"{}\"{}/>\n",
-                layer ? "  " : "", path, color::to_hex(color::linear_to_srgb(color::dvec3(col))), col.a, w,
-                nature_name(s->nature), s->cluster >= 0 ? fmt::format(" data-cluster=\"{}\"", s->cluster) : "");
+                layer ? "  " : "", path, color::to_hex(color::linear_to_srgb(color::dvec3(col))),
+                col.a, w, nature_name(s->nature),
+                s->cluster >= 0 ? fmt::format(" data-cluster=\"{}\"", s->cluster) : "");
         }
         if (layer) out += "  </g>\n";
     }

@@ -1,10 +1,9 @@
 #include "depict/geom/polyline.h"
 
-#include <glm/common.hpp>
-#include <glm/geometric.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <limits>
 
 #include "depict/core/error.h"
@@ -63,7 +62,8 @@ Polyline catmull_rom(const Polyline& p, int per_segment) {
     return out;
 }
 
-UniformGrid::UniformGrid(const std::vector<glm::vec2>& points, float cell) : points_(points), cell_(cell) {
+UniformGrid::UniformGrid(const std::vector<glm::vec2>& points, float cell)
+    : points_(points), cell_(cell) {
     if (!(cell > 0.0f)) throw InputError("grid cell size must be > 0");
     if (points.empty()) {
         start_.assign(2, 0);
@@ -91,7 +91,9 @@ UniformGrid::UniformGrid(const std::vector<glm::vec2>& points, float cell) : poi
     }
 }
 
-std::int64_t UniformGrid::key(int cx, int cy) const { return static_cast<std::int64_t>(cy) * nx_ + cx; }
+std::int64_t UniformGrid::key(int cx, int cy) const {
+    return static_cast<std::int64_t>(cy) * nx_ + cx;
+}
 
 glm::ivec2 UniformGrid::cell_of(glm::vec2 p) const {
     glm::vec2 c = (p - origin_) / cell_;
@@ -134,7 +136,8 @@ std::vector<int> UniformGrid::within(glm::vec2 q, float radius) const {
         for (int x = lo.x; x <= hi.x; ++x) {
             auto k = static_cast<std::size_t>(key(x, y));
             for (std::uint32_t i = start_[k]; i < start_[k + 1]; ++i)
-                if (glm::distance(points_[items_[i]], q) <= radius) out.push_back(static_cast<int>(items_[i]));
+                if (glm::distance(points_[items_[i]], q) <= radius)
+                    out.push_back(static_cast<int>(items_[i]));
         }
     std::sort(out.begin(), out.end());
     return out;

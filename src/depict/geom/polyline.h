@@ -2,9 +2,8 @@
 //! \file Polyline utilities every drawing algorithm needs: arc length, resampling at a fixed
 //! step, Catmull-Rom smoothing, and a uniform grid for nearest-sample queries.
 
-#include <glm/vec2.hpp>
-
 #include <cstdint>
+#include <glm/vec2.hpp>
 #include <utility>
 #include <vector>
 
@@ -25,7 +24,7 @@ Polyline catmull_rom(const Polyline& p, int per_segment = 8);
 
 //! \brief Points in cells of a fixed size for nearest-point and radius queries.
 class UniformGrid {
-public:
+  public:
     //! \brief Index `points` (kept by reference: they must outlive the grid) in cells of `cell`.
     UniformGrid(const std::vector<glm::vec2>& points, float cell);
     //! \brief Index of the nearest point and its distance (−1, inf when empty).
@@ -33,7 +32,7 @@ public:
     //! \brief Indices of the points within `radius` of q, in increasing index order.
     std::vector<int> within(glm::vec2 q, float radius) const;
 
-private:
+  private:
     std::int64_t key(int cx, int cy) const;
     glm::ivec2 cell_of(glm::vec2 p) const;
     const std::vector<glm::vec2>& points_;

@@ -21,18 +21,30 @@ namespace {
 
 std::string egl_error_name(EGLint e) {
     switch (e) {
-        case EGL_SUCCESS: return "EGL_SUCCESS";
-        case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-        case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-        case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-        case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-        case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-        case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-        case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-        case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-        case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-        case EGL_BAD_SURFACE: return "EGL_BAD_SURFACE";
-        default: return "EGL error " + std::to_string(e);
+        case EGL_SUCCESS:
+            return "EGL_SUCCESS";
+        case EGL_NOT_INITIALIZED:
+            return "EGL_NOT_INITIALIZED";
+        case EGL_BAD_ACCESS:
+            return "EGL_BAD_ACCESS";
+        case EGL_BAD_ALLOC:
+            return "EGL_BAD_ALLOC";
+        case EGL_BAD_ATTRIBUTE:
+            return "EGL_BAD_ATTRIBUTE";
+        case EGL_BAD_CONFIG:
+            return "EGL_BAD_CONFIG";
+        case EGL_BAD_CONTEXT:
+            return "EGL_BAD_CONTEXT";
+        case EGL_BAD_DISPLAY:
+            return "EGL_BAD_DISPLAY";
+        case EGL_BAD_MATCH:
+            return "EGL_BAD_MATCH";
+        case EGL_BAD_PARAMETER:
+            return "EGL_BAD_PARAMETER";
+        case EGL_BAD_SURFACE:
+            return "EGL_BAD_SURFACE";
+        default:
+            return "EGL error " + std::to_string(e);
     }
 }
 
@@ -41,9 +53,7 @@ struct Candidate {
     std::string name;
 };
 
-bool has_client_extension(const char* ext) {
-    return epoxy_has_egl_extension(EGL_NO_DISPLAY, ext);
-}
+bool has_client_extension(const char* ext) { return epoxy_has_egl_extension(EGL_NO_DISPLAY, ext); }
 
 std::vector<EGLDeviceEXT> devices() {
     std::vector<EGLDeviceEXT> out;
@@ -95,11 +105,17 @@ std::unique_ptr<Context> Context::create_headless() {
     std::string tried;
     for (const auto& name : order) {
         EGLDisplay dpy = EGL_NO_DISPLAY;
-        if (name == "device-hw") dpy = device_display(true);
-        else if (name == "device") dpy = device_display(false);
-        else if (name == "surfaceless") dpy = surfaceless_display();
-        else if (name == "default") dpy = eglGetDisplay(EGL_DEFAULT_DISPLAY);
-        else throw GlError("DEPICT_EGL_PLATFORM=" + name + ": valid values are device, surfaceless, default");
+        if (name == "device-hw")
+            dpy = device_display(true);
+        else if (name == "device")
+            dpy = device_display(false);
+        else if (name == "surfaceless")
+            dpy = surfaceless_display();
+        else if (name == "default")
+            dpy = eglGetDisplay(EGL_DEFAULT_DISPLAY);
+        else
+            throw GlError("DEPICT_EGL_PLATFORM=" + name +
+                          ": valid values are device, surfaceless, default");
         if (dpy == EGL_NO_DISPLAY) {
             tried += " " + name + " (no display)";
             continue;
@@ -114,11 +130,16 @@ std::unique_ptr<Context> Context::create_headless() {
             eglTerminate(dpy);
             continue;
         }
-        const EGLint config_attribs[] = {EGL_SURFACE_TYPE,    EGL_PBUFFER_BIT,
-                                         EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                         EGL_RED_SIZE,        8,
-                                         EGL_GREEN_SIZE,      8,
-                                         EGL_BLUE_SIZE,       8,
+        const EGLint config_attribs[] = {EGL_SURFACE_TYPE,
+                                         EGL_PBUFFER_BIT,
+                                         EGL_RENDERABLE_TYPE,
+                                         EGL_OPENGL_BIT,
+                                         EGL_RED_SIZE,
+                                         8,
+                                         EGL_GREEN_SIZE,
+                                         8,
+                                         EGL_BLUE_SIZE,
+                                         8,
                                          EGL_NONE};
         EGLConfig config = nullptr;
         EGLint count = 0;
@@ -139,7 +160,8 @@ std::unique_ptr<Context> Context::create_headless() {
         EGLContext ctx = eglCreateContext(dpy, have_config ? config : EGL_NO_CONFIG_KHR,
                                           EGL_NO_CONTEXT, ctx_attribs);
         if (ctx == EGL_NO_CONTEXT) {
-            tried += " " + name + " (no OpenGL 4.5 core context: " + egl_error_name(eglGetError()) + ")";
+            tried +=
+                " " + name + " (no OpenGL 4.5 core context: " + egl_error_name(eglGetError()) + ")";
             eglTerminate(dpy);
             continue;
         }
@@ -236,8 +258,10 @@ Context& headless_context() {
     static std::unique_ptr<Context> ctx;
     static std::mutex m;
     std::lock_guard lock(m);
-    if (!ctx) ctx = Context::create_headless();
-    else ctx->make_current();
+    if (!ctx)
+        ctx = Context::create_headless();
+    else
+        ctx->make_current();
     return *ctx;
 }
 
@@ -246,12 +270,23 @@ void check_error(const char* what) {
     if (e == GL_NO_ERROR) return;
     std::string name;
     switch (e) {
-        case GL_INVALID_ENUM: name = "GL_INVALID_ENUM"; break;
-        case GL_INVALID_VALUE: name = "GL_INVALID_VALUE"; break;
-        case GL_INVALID_OPERATION: name = "GL_INVALID_OPERATION"; break;
-        case GL_INVALID_FRAMEBUFFER_OPERATION: name = "GL_INVALID_FRAMEBUFFER_OPERATION"; break;
-        case GL_OUT_OF_MEMORY: name = "GL_OUT_OF_MEMORY"; break;
-        default: name = "GL error " + std::to_string(e);
+        case GL_INVALID_ENUM:
+            name = "GL_INVALID_ENUM";
+            break;
+        case GL_INVALID_VALUE:
+            name = "GL_INVALID_VALUE";
+            break;
+        case GL_INVALID_OPERATION:
+            name = "GL_INVALID_OPERATION";
+            break;
+        case GL_INVALID_FRAMEBUFFER_OPERATION:
+            name = "GL_INVALID_FRAMEBUFFER_OPERATION";
+            break;
+        case GL_OUT_OF_MEMORY:
+            name = "GL_OUT_OF_MEMORY";
+            break;
+        default:
+            name = "GL error " + std::to_string(e);
     }
     while (glGetError() != GL_NO_ERROR) {
     }

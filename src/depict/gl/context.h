@@ -10,7 +10,7 @@ struct GLFWwindow;
 namespace depict::gl {
 
 class Context {
-public:
+  public:
     //! \brief A headless context with no default framebuffer (render into Framebuffer objects).
     //! Platforms tried in order: a hardware EGL device, Mesa's surfaceless platform, any EGL
     //! device, the default display. DEPICT_EGL_PLATFORM=device|surfaceless|default forces one.
@@ -30,7 +30,7 @@ public:
     std::string version() const;
     const std::string& platform() const { return platform_; }
 
-private:
+  private:
     Context() = default;
     void* display_ = nullptr;  // EGLDisplay
     void* context_ = nullptr;  // EGLContext

@@ -2,11 +2,10 @@
 
 #include <epoxy/gl.h>
 
-#include <glm/gtc/packing.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <glm/gtc/packing.hpp>
 
 #include "depict/core/error.h"
 #include "depict/core/parallel.h"
@@ -49,7 +48,8 @@ Framebuffer::Framebuffer(int width, int height, const std::vector<unsigned>& for
     if (depth) {
         glCreateRenderbuffers(1, &depth_);
         if (samples_ > 1)
-            glNamedRenderbufferStorageMultisample(depth_, samples_, GL_DEPTH_COMPONENT32F, width, height);
+            glNamedRenderbufferStorageMultisample(depth_, samples_, GL_DEPTH_COMPONENT32F, width,
+                                                  height);
         else
             glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT32F, width, height);
         glNamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
@@ -61,8 +61,10 @@ Framebuffer::Framebuffer(int width, int height, const std::vector<unsigned>& for
 }
 
 Framebuffer::~Framebuffer() {
-    if (samples_ > 1) glDeleteRenderbuffers(static_cast<GLsizei>(colors_.size()), colors_.data());
-    else glDeleteTextures(static_cast<GLsizei>(colors_.size()), colors_.data());
+    if (samples_ > 1)
+        glDeleteRenderbuffers(static_cast<GLsizei>(colors_.size()), colors_.data());
+    else
+        glDeleteTextures(static_cast<GLsizei>(colors_.size()), colors_.data());
     if (depth_) glDeleteRenderbuffers(1, &depth_);
     if (fbo_) glDeleteFramebuffers(1, &fbo_);
 }
@@ -127,19 +129,23 @@ image::Image Framebuffer::read(int index) const {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
         check_error("reading a framebuffer back");
         const auto& t = half_table();
-        parallel_for(0, h, [&](std::size_t y) {
-            const std::uint16_t* src = rows.data() + 4 * (h - 1 - y) * w;
-            glm::vec4* dst = img.data() + y * w;
-            for (std::size_t x = 0; x < w; ++x, src += 4)
-                dst[x] = glm::vec4(t[src[0]], t[src[1]], t[src[2]], t[src[3]]);
-        }, 16);
+        parallel_for(
+            0, h,
+            [&](std::size_t y) {
+                const std::uint16_t* src = rows.data() + 4 * (h - 1 - y) * w;
+                glm::vec4* dst = img.data() + y * w;
+                for (std::size_t x = 0; x < w; ++x, src += 4)
+                    dst[x] = glm::vec4(t[src[0]], t[src[1]], t[src[2]], t[src[3]]);
+            },
+            16);
         return img;
     }
     std::vector<glm::vec4> rows(w * h);
     glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, rows.data());
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     check_error("reading a framebuffer back");
-    for (std::size_t y = 0; y < h; ++y) std::copy_n(rows.data() + (h - 1 - y) * w, w, img.data() + y * w);
+    for (std::size_t y = 0; y < h; ++y)
+        std::copy_n(rows.data() + (h - 1 - y) * w, w, img.data() + y * w);
     return img;
 }
 

@@ -10,7 +10,7 @@
 namespace depict::gl {
 
 class Framebuffer {
-public:
+  public:
     //! \brief `formats` lists the colour targets' sized formats (GL_RGBA32F, GL_RGBA16F, GL_R32F,
     //! …), bound to fragment outputs 0, 1, … in order. samples > 1 makes a multisampled
     //! framebuffer (resolve() it into a single-sampled one to read it).
@@ -40,7 +40,7 @@ public:
     //! \brief The texture of colour target `index` (single-sampled framebuffers only).
     unsigned texture(int index) const { return colors_[static_cast<std::size_t>(index)]; }
 
-private:
+  private:
     int width_, height_, samples_;
     unsigned fbo_ = 0, depth_ = 0;
     std::vector<unsigned> colors_;

@@ -39,20 +39,25 @@ MeshBuffer::MeshBuffer(const mesh::TriangleMesh& m)
 }
 
 void MeshBuffer::set_attribute(unsigned location, const std::vector<glm::vec3>& v) {
-    if (v.size() != vertices_) throw GlError("MeshBuffer: attribute size differs from the vertex count");
+    if (v.size() != vertices_)
+        throw GlError("MeshBuffer: attribute size differs from the vertex count");
     set_attribute(location, v.data(), v.size() * sizeof(glm::vec3), 3);
 }
 void MeshBuffer::set_attribute(unsigned location, const std::vector<float>& v) {
-    if (v.size() != vertices_) throw GlError("MeshBuffer: attribute size differs from the vertex count");
+    if (v.size() != vertices_)
+        throw GlError("MeshBuffer: attribute size differs from the vertex count");
     set_attribute(location, v.data(), v.size() * sizeof(float), 1);
 }
-void MeshBuffer::set_attribute(unsigned location, const void* data, std::size_t bytes, int components) {
-    if (location < 3 || location > 15) throw GlError("MeshBuffer: attribute locations 3..15 are free");
+void MeshBuffer::set_attribute(unsigned location, const void* data, std::size_t bytes,
+                               int components) {
+    if (location < 3 || location > 15)
+        throw GlError("MeshBuffer: attribute locations 3..15 are free");
     GLuint buf = 0;
     glCreateBuffers(1, &buf);
     glNamedBufferStorage(buf, static_cast<GLsizeiptr>(bytes), data, 0);
     extra_.push_back(buf);
-    glVertexArrayVertexBuffer(vao_, location, buf, 0, static_cast<GLsizei>(components * sizeof(float)));
+    glVertexArrayVertexBuffer(vao_, location, buf, 0,
+                              static_cast<GLsizei>(components * sizeof(float)));
     glEnableVertexArrayAttrib(vao_, location);
     glVertexArrayAttribBinding(vao_, location, location);
     glVertexArrayAttribFormat(vao_, location, components, GL_FLOAT, GL_FALSE, 0);

@@ -8,7 +8,7 @@
 namespace depict::gl {
 
 class MeshBuffer {
-public:
+  public:
     explicit MeshBuffer(const mesh::TriangleMesh& mesh);
     ~MeshBuffer();
     MeshBuffer(const MeshBuffer&) = delete;
@@ -22,7 +22,7 @@ public:
     void set_attribute(unsigned location, const std::vector<glm::vec3>& values);
     void set_attribute(unsigned location, const std::vector<float>& values);
 
-private:
+  private:
     void set_attribute(unsigned location, const void* data, std::size_t bytes, int components);
     unsigned vao_ = 0, vbo_[3] = {0, 0, 0}, ibo_ = 0;
     std::vector<unsigned> extra_;  // buffers of set_attribute

@@ -1,6 +1,7 @@
 #include "depict/gl/program.h"
 
 #include <epoxy/gl.h>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "depict/core/error.h"

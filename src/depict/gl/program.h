@@ -5,7 +5,6 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
-
 #include <map>
 #include <string>
 #include <unordered_map>
@@ -14,7 +13,7 @@
 namespace depict::gl {
 
 class Program {
-public:
+  public:
     //! \brief Compile and link the given stages (file names under shaders/; the stage follows
     //! the extension: .vert .frag .geom .comp). \throw GlError with "shaders/FILE:LINE: …".
     explicit Program(const std::vector<std::string>& files);
@@ -41,7 +40,7 @@ public:
     void set(const char* name, const glm::mat4& v);
     void set_array(const char* name, const std::vector<glm::vec4>& v);
 
-private:
+  private:
     int location(const char* name);
     unsigned id_ = 0;
     std::unordered_map<std::string, int> locations_;

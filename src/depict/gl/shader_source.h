@@ -21,10 +21,10 @@ struct PreprocessedSource {
 //! `defines` (lines such as "#define LAYERS 2\n") go right after the #version line, so one
 //! file can be compiled into specialised variants.
 //! \throw GlError for a missing file or an include cycle.
-PreprocessedSource preprocess(const std::string& name,
-                              const std::map<std::string, std::string>& sources =
-                                  embedded_shader_sources(),
-                              const std::string& defines = "");
+PreprocessedSource preprocess(
+    const std::string& name,
+    const std::map<std::string, std::string>& sources = embedded_shader_sources(),
+    const std::string& defines = "");
 
 //! \brief Rewrite a driver's info log (Mesa "0:12(5): error", NVIDIA "0(12) : error") so each
 //! message starts with "shaders/FILE:LINE:".

@@ -6,7 +6,7 @@
 namespace depict::gl {
 
 class Texture2D {
-public:
+  public:
     enum class Filter { Nearest, Linear };
     enum class Wrap { Clamp, Repeat };
 
@@ -32,7 +32,7 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
 
-private:
+  private:
     unsigned id_ = 0;
     int width_ = 0, height_ = 0;
 };

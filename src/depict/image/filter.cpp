@@ -69,19 +69,27 @@ float sinc(float x) {
 float kernel_value(ResampleFilter f, float x) {
     x = std::abs(x);
     switch (f) {
-        case ResampleFilter::Box: return x < 0.5f ? 1.0f : 0.0f;
-        case ResampleFilter::Triangle: return std::max(0.0f, 1.0f - x);
-        case ResampleFilter::Lanczos3: return x < 3.0f ? sinc(x) * sinc(x / 3.0f) : 0.0f;
-        case ResampleFilter::Nearest: return 0.0f;
+        case ResampleFilter::Box:
+            return x < 0.5f ? 1.0f : 0.0f;
+        case ResampleFilter::Triangle:
+            return std::max(0.0f, 1.0f - x);
+        case ResampleFilter::Lanczos3:
+            return x < 3.0f ? sinc(x) * sinc(x / 3.0f) : 0.0f;
+        case ResampleFilter::Nearest:
+            return 0.0f;
     }
     return 0.0f;
 }
 float kernel_support(ResampleFilter f) {
     switch (f) {
-        case ResampleFilter::Box: return 0.5f;
-        case ResampleFilter::Triangle: return 1.0f;
-        case ResampleFilter::Lanczos3: return 3.0f;
-        case ResampleFilter::Nearest: return 0.5f;
+        case ResampleFilter::Box:
+            return 0.5f;
+        case ResampleFilter::Triangle:
+            return 1.0f;
+        case ResampleFilter::Lanczos3:
+            return 3.0f;
+        case ResampleFilter::Nearest:
+            return 0.5f;
     }
     return 1.0f;
 }

@@ -2,15 +2,14 @@
 //! \file The Image type: float RGBA in linear light, origin top-left, y down, straight
 //! (not premultiplied) alpha. I/O converts to and from sRGB (image/io.h).
 
-#include <glm/vec4.hpp>
-
 #include <cstddef>
+#include <glm/vec4.hpp>
 #include <vector>
 
 namespace depict::image {
 
 class Image {
-public:
+  public:
     Image() = default;
     Image(int width, int height, glm::vec4 fill = glm::vec4(0, 0, 0, 1));
 
@@ -36,7 +35,7 @@ public:
     int source_bits() const { return source_bits_; }
     void set_source_bits(int b) { source_bits_ = b; }
 
-private:
+  private:
     std::size_t index(int x, int y) const {
         return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
                static_cast<std::size_t>(x);

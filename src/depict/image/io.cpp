@@ -51,7 +51,8 @@ bool is_jpeg(std::string_view b) {
 bool jpeg_has_end_marker(std::string_view b) {
     std::size_t from = b.size() > 65536 ? b.size() - 65536 : 2;
     for (std::size_t i = b.size() - 1; i > from; --i)
-        if (static_cast<unsigned char>(b[i]) == 0xD9 && static_cast<unsigned char>(b[i - 1]) == 0xFF)
+        if (static_cast<unsigned char>(b[i]) == 0xD9 &&
+            static_cast<unsigned char>(b[i - 1]) == 0xFF)
             return true;
     return false;
 }
@@ -70,8 +71,8 @@ const std::array<unsigned char, kEncodeCells + 1>& encode_cells() {
         const auto& thr = encode_thresholds();
         for (int i = 0; i <= kEncodeCells; ++i) {
             float v = static_cast<float>(i) / kEncodeCells;
-            t[static_cast<std::size_t>(i)] =
-                static_cast<unsigned char>(std::upper_bound(thr.begin(), thr.end(), v) - thr.begin());
+            t[static_cast<std::size_t>(i)] = static_cast<unsigned char>(
+                std::upper_bound(thr.begin(), thr.end(), v) - thr.begin());
         }
         return t;
     }();
@@ -90,7 +91,9 @@ inline unsigned char encode_srgb8(float v, const std::array<unsigned char, kEnco
 }
 }  // namespace
 
-unsigned char linear_to_srgb8(float v) { return encode_srgb8(v, encode_cells(), encode_thresholds()); }
+unsigned char linear_to_srgb8(float v) {
+    return encode_srgb8(v, encode_cells(), encode_thresholds());
+}
 
 Image decode_image(std::string_view bytes, const std::string& name) {
     if (bytes.empty()) throw InputError(name, 0, "empty file (0 bytes), not an image");
@@ -102,8 +105,7 @@ Image decode_image(std::string_view bytes, const std::string& name) {
     const int len = static_cast<int>(bytes.size());
     int w = 0, h = 0, channels = 0;
     if (!stbi_info_from_memory(data, len, &w, &h, &channels))
-        throw InputError(name, 0,
-                         std::string("corrupt image header: ") + stbi_failure_reason());
+        throw InputError(name, 0, std::string("corrupt image header: ") + stbi_failure_reason());
     if (w <= 0 || h <= 0 || w > kMaxDimension || h > kMaxDimension ||
         static_cast<long long>(w) * h > kMaxPixels)
         throw InputError(name, 0,
@@ -122,22 +124,28 @@ Image decode_image(std::string_view bytes, const std::string& name) {
         std::unique_ptr<stbi_us, void (*)(void*)> px(
             stbi_load_16_from_memory(data, len, &got_w, &got_h, &got_c, 4), stbi_image_free);
         if (!px) throw InputError(name, 0, std::string("corrupt image: ") + stbi_failure_reason());
-        parallel_for(0, n, [&](std::size_t i) {
-            const stbi_us* p = px.get() + 4 * i;
-            img.data()[i] = glm::vec4(static_cast<float>(color::srgb_to_linear(p[0] / 65535.0)),
-                                      static_cast<float>(color::srgb_to_linear(p[1] / 65535.0)),
-                                      static_cast<float>(color::srgb_to_linear(p[2] / 65535.0)),
-                                      p[3] / 65535.0f);
-        }, 4096);
+        parallel_for(
+            0, n,
+            [&](std::size_t i) {
+                const stbi_us* p = px.get() + 4 * i;
+                img.data()[i] = glm::vec4(static_cast<float>(color::srgb_to_linear(p[0] / 65535.0)),
+                                          static_cast<float>(color::srgb_to_linear(p[1] / 65535.0)),
+                                          static_cast<float>(color::srgb_to_linear(p[2] / 65535.0)),
+                                          p[3] / 65535.0f);
+            },
+            4096);
     } else {
         std::unique_ptr<stbi_uc, void (*)(void*)> px(
             stbi_load_from_memory(data, len, &got_w, &got_h, &got_c, 4), stbi_image_free);
         if (!px) throw InputError(name, 0, std::string("corrupt image: ") + stbi_failure_reason());
         const auto& t = decode_table();
-        parallel_for(0, n, [&](std::size_t i) {
-            const stbi_uc* p = px.get() + 4 * i;
-            img.data()[i] = glm::vec4(t[p[0]], t[p[1]], t[p[2]], p[3] / 255.0f);
-        }, 4096);
+        parallel_for(
+            0, n,
+            [&](std::size_t i) {
+                const stbi_uc* p = px.get() + 4 * i;
+                img.data()[i] = glm::vec4(t[p[0]], t[p[1]], t[p[2]], p[3] / 255.0f);
+            },
+            4096);
     }
     return img;
 }
@@ -157,7 +165,8 @@ void put_chunk(std::string& png, const char* type, const unsigned char* data, st
     std::size_t at = png.size();
     png.append(type, 4);
     png.append(reinterpret_cast<const char*>(data), n);
-    uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(png.data() + at), static_cast<uInt>(n + 4));
+    uLong crc =
+        crc32(0L, reinterpret_cast<const Bytef*>(png.data() + at), static_cast<uInt>(n + 4));
     put_u32(png, static_cast<std::uint32_t>(crc));
 }
 
@@ -171,11 +180,16 @@ int paeth(int a, int b, int c) {
 // costs are summed in one pass; only the chosen filter is written.
 inline unsigned char predict(int f, int a, int b, int c) {
     switch (f) {
-        case 1: return static_cast<unsigned char>(a);
-        case 2: return static_cast<unsigned char>(b);
-        case 3: return static_cast<unsigned char>((a + b) >> 1);
-        case 4: return static_cast<unsigned char>(paeth(a, b, c));
-        default: return 0;
+        case 1:
+            return static_cast<unsigned char>(a);
+        case 2:
+            return static_cast<unsigned char>(b);
+        case 3:
+            return static_cast<unsigned char>((a + b) >> 1);
+        case 4:
+            return static_cast<unsigned char>(paeth(a, b, c));
+        default:
+            return 0;
     }
 }
 inline int cost_of(unsigned char v) { return v < 128 ? v : 256 - v; }
@@ -201,13 +215,17 @@ void filter_row(const unsigned char* row, const unsigned char* prev, std::size_t
     out[0] = static_cast<unsigned char>(f);
     unsigned char* o = out + 1;
     switch (f) {
-        case 0: std::copy_n(row, n, o); break;
+        case 0:
+            std::copy_n(row, n, o);
+            break;
         case 1:
             std::copy_n(row, std::min(ub, n), o);
-            for (std::size_t i = ub; i < n; ++i) o[i] = static_cast<unsigned char>(row[i] - row[i - ub]);
+            for (std::size_t i = ub; i < n; ++i)
+                o[i] = static_cast<unsigned char>(row[i] - row[i - ub]);
             break;
         case 2:
-            for (std::size_t i = 0; i < n; ++i) o[i] = static_cast<unsigned char>(row[i] - (prev ? prev[i] : 0));
+            for (std::size_t i = 0; i < n; ++i)
+                o[i] = static_cast<unsigned char>(row[i] - (prev ? prev[i] : 0));
             break;
         default:
             for (std::size_t i = 0; i < n; ++i) {
@@ -227,7 +245,8 @@ std::string encode_png(const Image& img) {
     const auto w = static_cast<std::size_t>(img.width());
     const auto h = static_cast<std::size_t>(img.height());
     auto alpha8 = [](float a) {
-        return static_cast<unsigned char>(std::lround(std::clamp(std::isnan(a) ? 0.0f : a, 0.0f, 1.0f) * 255.0f));
+        return static_cast<unsigned char>(
+            std::lround(std::clamp(std::isnan(a) ? 0.0f : a, 0.0f, 1.0f) * 255.0f));
     };
     // RGB when every pixel is opaque (a quarter smaller), RGBA otherwise.
     bool opaque = true;
@@ -237,22 +256,28 @@ std::string encode_png(const Image& img) {
     std::vector<unsigned char> px(ub * n);
     const auto& cells = encode_cells();
     const auto& thr = encode_thresholds();
-    parallel_for(0, h, [&](std::size_t y) {
-        for (std::size_t i = y * w; i < (y + 1) * w; ++i) {
-            const glm::vec4& p = img.data()[i];
-            unsigned char* o = px.data() + ub * i;
-            o[0] = encode_srgb8(p.r, cells, thr);
-            o[1] = encode_srgb8(p.g, cells, thr);
-            o[2] = encode_srgb8(p.b, cells, thr);
-            if (!opaque) o[3] = alpha8(p.a);
-        }
-    }, 8);
+    parallel_for(
+        0, h,
+        [&](std::size_t y) {
+            for (std::size_t i = y * w; i < (y + 1) * w; ++i) {
+                const glm::vec4& p = img.data()[i];
+                unsigned char* o = px.data() + ub * i;
+                o[0] = encode_srgb8(p.r, cells, thr);
+                o[1] = encode_srgb8(p.g, cells, thr);
+                o[2] = encode_srgb8(p.b, cells, thr);
+                if (!opaque) o[3] = alpha8(p.a);
+            }
+        },
+        8);
     const std::size_t stride = w * static_cast<std::size_t>(bpp);
     std::vector<unsigned char> filtered(h * (stride + 1));
-    parallel_for(0, h, [&](std::size_t y) {
-        filter_row(px.data() + y * stride, y > 0 ? px.data() + (y - 1) * stride : nullptr, stride, bpp,
-                   filtered.data() + y * (stride + 1));
-    }, 8);
+    parallel_for(
+        0, h,
+        [&](std::size_t y) {
+            filter_row(px.data() + y * stride, y > 0 ? px.data() + (y - 1) * stride : nullptr,
+                       stride, bpp, filtered.data() + y * (stride + 1));
+        },
+        8);
 
     z_stream zs{};
     if (deflateInit2(&zs, 6, Z_DEFLATED, 15, 8, Z_RLE) != Z_OK)
@@ -273,9 +298,9 @@ std::string encode_png(const Image& img) {
         ihdr[i] = static_cast<unsigned char>((w >> (24 - 8 * i)) & 0xFF);
         ihdr[4 + i] = static_cast<unsigned char>((h >> (24 - 8 * i)) & 0xFF);
     }
-    ihdr[8] = 8;                          // bits per channel
-    ihdr[9] = opaque ? 2 : 6;             // colour type: RGB or RGBA
-    ihdr[10] = ihdr[11] = ihdr[12] = 0;   // deflate, adaptive filtering, no interlace
+    ihdr[8] = 8;                         // bits per channel
+    ihdr[9] = opaque ? 2 : 6;            // colour type: RGB or RGBA
+    ihdr[10] = ihdr[11] = ihdr[12] = 0;  // deflate, adaptive filtering, no interlace
     put_chunk(png, "IHDR", ihdr, 13);
     // sRGB chunk: the pixels are sRGB-encoded (rendering intent: perceptual).
     const unsigned char srgb = 0;

@@ -1,10 +1,9 @@
 #include "depict/mesh/abstract_shapes.h"
 
 #include <Eigen/Eigenvalues>
-#include <glm/geometric.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 
 #include "depict/core/error.h"
 
@@ -23,8 +22,8 @@ glm::vec3 mesh_normal(const TriangleMesh& m, std::size_t i) {
 
 // An ellipsoid in the frame (c, axes, semi-axes a): the normal at the radial projection of p is
 // the gradient of Σ (x_k / a_k)², i.e. Σ x_k / a_k² · axis_k.
-std::vector<glm::vec3> ellipsoid_normals(const TriangleMesh& m, glm::vec3 c, const glm::vec3 axes[3],
-                                         glm::vec3 a) {
+std::vector<glm::vec3> ellipsoid_normals(const TriangleMesh& m, glm::vec3 c,
+                                         const glm::vec3 axes[3], glm::vec3 a) {
     std::vector<glm::vec3> out(m.positions.size());
     for (std::size_t i = 0; i < out.size(); ++i) {
         glm::vec3 d = m.positions[i] - c;
@@ -117,9 +116,11 @@ std::vector<glm::vec3> abstract_normals(const TriangleMesh& m, Abstraction a, in
     std::vector<glm::vec3> out(n);
     switch (a) {
         case Abstraction::None:
-            for (std::size_t i = 0; i < n; ++i) out[i] = safe_normalize(mesh_normal(m, i), {0, 0, 1});
+            for (std::size_t i = 0; i < n; ++i)
+                out[i] = safe_normalize(mesh_normal(m, i), {0, 0, 1});
             return out;
-        case Abstraction::Smoothed: return smoothed_normals(m, iterations, strength);
+        case Abstraction::Smoothed:
+            return smoothed_normals(m, iterations, strength);
         case Abstraction::Ellipsoid: {
             Bounds b = m.bounds();
             // The ellipsoid through the box's corners encloses it: semi-axes √3 × half extents.
@@ -136,8 +137,9 @@ std::vector<glm::vec3> abstract_normals(const TriangleMesh& m, Abstraction a, in
             PrincipalFrame f = principal_frame(m);
             for (std::size_t i = 0; i < n; ++i) {
                 glm::vec3 d = m.positions[i] - f.center;
-                glm::vec3 g = glm::dot(d, f.axis[1]) / (f.half_extent[1] * f.half_extent[1]) * f.axis[1] +
-                              glm::dot(d, f.axis[2]) / (f.half_extent[2] * f.half_extent[2]) * f.axis[2];
+                glm::vec3 g =
+                    glm::dot(d, f.axis[1]) / (f.half_extent[1] * f.half_extent[1]) * f.axis[1] +
+                    glm::dot(d, f.axis[2]) / (f.half_extent[2] * f.half_extent[2]) * f.axis[2];
                 // On the axis: the mesh normal without its axial part; if that vanishes too (a tip
                 // facing along the axis), a fixed radial direction.
                 glm::vec3 nm = safe_normalize(mesh_normal(m, i), f.axis[1]);
@@ -149,7 +151,8 @@ std::vector<glm::vec3> abstract_normals(const TriangleMesh& m, Abstraction a, in
         case Abstraction::Sphere: {
             glm::vec3 c = m.bounds().center();
             for (std::size_t i = 0; i < n; ++i)
-                out[i] = safe_normalize(m.positions[i] - c, safe_normalize(mesh_normal(m, i), {0, 0, 1}));
+                out[i] = safe_normalize(m.positions[i] - c,
+                                        safe_normalize(mesh_normal(m, i), {0, 0, 1}));
             return out;
         }
     }

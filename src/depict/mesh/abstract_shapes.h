@@ -33,7 +33,7 @@ PrincipalFrame principal_frame(const TriangleMesh& mesh);
 //! \brief Normals of the abstracted shape at every vertex. Where the analytic normal is
 //! undefined (a vertex at the centre, or on the cylinder's axis), the mesh normal is projected
 //! onto what is defined, or used as it is, so no normal degenerates.
-std::vector<glm::vec3> abstract_normals(const TriangleMesh& mesh, Abstraction a, int iterations = 20,
-                                        float strength = 0.5f);
+std::vector<glm::vec3> abstract_normals(const TriangleMesh& mesh, Abstraction a,
+                                        int iterations = 20, float strength = 0.5f);
 
 }  // namespace depict::mesh

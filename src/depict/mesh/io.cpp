@@ -3,12 +3,11 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
-#include <assimp/Importer.hpp>
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
+#include <assimp/Importer.hpp>
 #include <cctype>
 #include <functional>
+#include <nlohmann/json.hpp>
 
 #include "depict/core/error.h"
 #include "depict/core/file.h"
@@ -23,7 +22,8 @@ namespace {
 // Line number of byte offset `pos` in `text`, for error messages.
 int line_of(const std::string& text, std::size_t pos) {
     pos = std::min(pos, text.size());
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+    return 1 +
+           static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
 }
 
 TriangleMesh finish(TriangleMesh m, const std::string& name) {
@@ -41,7 +41,8 @@ TriangleMesh load_with_assimp(const fs::path& path) {
     const std::string name = path.string();
     Assimp::Importer importer;
     // Points and lines are removed: depict renders surfaces.
-    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                                aiPrimitiveType_POINT | aiPrimitiveType_LINE);
     const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType |
                            aiProcess_ValidateDataStructure | aiProcess_FindDegenerates;
     const aiScene* scene = importer.ReadFile(path.string(), flags);
@@ -62,7 +63,8 @@ TriangleMesh load_with_assimp(const fs::path& path) {
             if (!(m->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
             auto obj = static_cast<std::uint32_t>(out.object_names.size());
             std::string oname = node->mName.length > 0 ? node->mName.C_Str() : "";
-            if (m->mName.length > 0) oname += (oname.empty() ? "" : "/") + std::string(m->mName.C_Str());
+            if (m->mName.length > 0)
+                oname += (oname.empty() ? "" : "/") + std::string(m->mName.C_Str());
             out.object_names.push_back(oname.empty() ? "object" + std::to_string(obj) : oname);
             auto base = static_cast<std::uint32_t>(out.positions.size());
             const aiColor4D* colors = m->HasVertexColors(0) ? m->mColors[0] : nullptr;
@@ -72,7 +74,8 @@ TriangleMesh load_with_assimp(const fs::path& path) {
                 out.positions.emplace_back(p.x, p.y, p.z);
                 out.vertex_object.push_back(obj);
                 if (colors)  // a user map for X-Toon: the colour's luminance
-                    out.attribute.push_back(0.2126f * colors[v].r + 0.7152f * colors[v].g + 0.0722f * colors[v].b);
+                    out.attribute.push_back(0.2126f * colors[v].r + 0.7152f * colors[v].g +
+                                            0.0722f * colors[v].b);
                 else if (!out.attribute.empty())
                     out.attribute.push_back(0.0f);
             }
@@ -111,19 +114,23 @@ TriangleMesh parse_positions_cells(const std::string& text, const std::string& n
         int depth = 0;
         std::size_t close = open;
         for (; close < text.size(); ++close) {
-            if (text[close] == '[') ++depth;
-            else if (text[close] == ']' && --depth == 0) break;
+            if (text[close] == '[')
+                ++depth;
+            else if (text[close] == ']' && --depth == 0)
+                break;
         }
         if (close >= text.size())
-            throw InputError(name, line_of(text, open), std::string("unterminated '") + key + "' array");
+            throw InputError(name, line_of(text, open),
+                             std::string("unterminated '") + key + "' array");
         try {
             return nlohmann::json::parse(text.begin() + static_cast<long>(open),
                                          text.begin() + static_cast<long>(close) + 1);
         } catch (const nlohmann::json::parse_error& e) {
-            throw InputError(name, line_of(text, open + e.byte), std::string("bad '") + key +
-                                                                     "' array: " + e.what());
+            throw InputError(name, line_of(text, open + e.byte),
+                             std::string("bad '") + key + "' array: " + e.what());
         } catch (const nlohmann::json::exception& e) {  // e.g. a number out of range
-            throw InputError(name, line_of(text, open), std::string("bad '") + key + "' array: " + e.what());
+            throw InputError(name, line_of(text, open),
+                             std::string("bad '") + key + "' array: " + e.what());
         }
     };
     positions = parse_array("positions");
@@ -146,10 +153,12 @@ TriangleMesh parse_positions_cells(const std::string& text, const std::string& n
         for (const auto& v : c) {
             if (!v.is_number_integer() || v.get<long long>() < 0 ||
                 v.get<long long>() >= static_cast<long long>(m.positions.size()))
-                throw InputError(name, 0, "cells[" + std::to_string(i) + "] has a bad vertex index");
+                throw InputError(name, 0,
+                                 "cells[" + std::to_string(i) + "] has a bad vertex index");
             idx.push_back(v.get<std::uint32_t>());
         }
-        for (std::size_t k = 1; k + 1 < idx.size(); ++k) m.triangles.emplace_back(idx[0], idx[k], idx[k + 1]);
+        for (std::size_t k = 1; k + 1 < idx.size(); ++k)
+            m.triangles.emplace_back(idx[0], idx[k], idx[k + 1]);
     }
     return finish(std::move(m), name);
 }
@@ -165,7 +174,8 @@ TriangleMesh load_mesh(const std::string& spec) {
     if (ext == ".js" || ext == ".json" || ext.empty()) {
         std::string bytes = read_file(path);
         if (bytes.empty()) throw InputError(spec, 0, "empty file (0 bytes), not a mesh");
-        if (ext != "" || looks_like_positions_cells(bytes)) return parse_positions_cells(bytes, spec);
+        if (ext != "" || looks_like_positions_cells(bytes))
+            return parse_positions_cells(bytes, spec);
     } else if (ec) {
         read_file(path);  // throws the right error for a missing file or a folder
     } else if (size == 0) {

@@ -1,11 +1,10 @@
 #include "depict/mesh/mesh.h"
 
-#include <glm/geometric.hpp>
-
 #include <algorithm>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <glm/geometric.hpp>
 #include <unordered_map>
 
 #include "depict/core/error.h"
@@ -108,7 +107,8 @@ std::size_t weld(TriangleMesh& mesh) {
     for (const auto& t : mesh.triangles) {
         glm::uvec3 r(remap[t[0]], remap[t[1]], remap[t[2]]);
         if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2]) continue;
-        glm::vec3 n = glm::cross(positions[r[1]] - positions[r[0]], positions[r[2]] - positions[r[0]]);
+        glm::vec3 n =
+            glm::cross(positions[r[1]] - positions[r[0]], positions[r[2]] - positions[r[0]]);
         if (!(glm::dot(n, n) > 0.0f)) continue;
         tris.push_back(r);
     }
@@ -153,7 +153,8 @@ std::size_t split_creases(TriangleMesh& mesh, float angle_deg) {
     for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     for (std::size_t t = 0; t < nt; ++t)
-        for (int k = 0; k < 3; ++k) around[fill[mesh.triangles[t][k]]++] = static_cast<std::uint32_t>(t);
+        for (int k = 0; k < 3; ++k)
+            around[fill[mesh.triangles[t][k]]++] = static_cast<std::uint32_t>(t);
 
     std::size_t added = 0;
     const bool has_objects = mesh.vertex_object.size() == nv;
@@ -170,8 +171,7 @@ std::size_t split_creases(TriangleMesh& mesh, float angle_deg) {
                 const auto& tj = mesh.triangles[around[j]];
                 bool shared = false;
                 for (int a = 0; a < 3; ++a)
-                    for (int c = 0; c < 3; ++c)
-                        shared = shared || (ti[a] != v && ti[a] == tj[c]);
+                    for (int c = 0; c < 3; ++c) shared = shared || (ti[a] != v && ti[a] == tj[c]);
                 if (shared && glm::dot(face_n[around[i]], face_n[around[j]]) >= cos_limit)
                     sets.join(i - b, j - b);
             }
@@ -205,7 +205,8 @@ std::vector<TriangleMesh> split_by_object(const TriangleMesh& mesh) {
         return v < mesh.vertex_object.size() ? mesh.vertex_object[v] : 0u;
     };
     for (const auto& tri : mesh.triangles) {
-        std::uint32_t o = std::min<std::uint32_t>(object_of(tri[0]), static_cast<std::uint32_t>(objects - 1));
+        std::uint32_t o =
+            std::min<std::uint32_t>(object_of(tri[0]), static_cast<std::uint32_t>(objects - 1));
         TriangleMesh& m = out[o];
         glm::uvec3 t;
         for (int k = 0; k < 3; ++k) {
@@ -263,8 +264,8 @@ void append(TriangleMesh& mesh, const TriangleMesh& other) {
             mesh.attribute.push_back(i < other.attribute.size() ? other.attribute[i] : 0.0f);
     }
     for (std::size_t i = 0; i < other.positions.size(); ++i)
-        mesh.vertex_object.push_back(
-            obj_base + (i < other.vertex_object.size() ? other.vertex_object[i] : 0));
+        mesh.vertex_object.push_back(obj_base +
+                                     (i < other.vertex_object.size() ? other.vertex_object[i] : 0));
     if (other.object_names.empty()) mesh.object_names.push_back("object");
     mesh.object_names.insert(mesh.object_names.end(), other.object_names.begin(),
                              other.object_names.end());

@@ -2,9 +2,8 @@
 //! \file TriangleMesh: welded positions, per-vertex normals, triangles, and the object each
 //! triangle belongs to (a file with several objects loads as one mesh with object ids).
 
-#include <glm/vec3.hpp>
-
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <string>
 #include <vector>
 
@@ -19,10 +18,10 @@ struct Bounds {
 
 struct TriangleMesh {
     std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;           //!< per vertex, unit length
-    std::vector<glm::uvec3> triangles;        //!< counter-clockwise seen from outside
-    std::vector<std::uint32_t> vertex_object; //!< object id of each vertex
-    std::vector<std::string> object_names;    //!< indexed by object id
+    std::vector<glm::vec3> normals;            //!< per vertex, unit length
+    std::vector<glm::uvec3> triangles;         //!< counter-clockwise seen from outside
+    std::vector<std::uint32_t> vertex_object;  //!< object id of each vertex
+    std::vector<std::string> object_names;     //!< indexed by object id
     //! Optional per-vertex scalar (a user map: the luminance of the file's vertex colours);
     //! empty, or one value per vertex.
     std::vector<float> attribute;

@@ -1,8 +1,7 @@
 #include "depict/mesh/procedural.h"
 
-#include <glm/geometric.hpp>
-
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <numbers>
 #include <vector>
 
@@ -32,11 +31,14 @@ struct ValueNoise {
         std::vector<int> p(kSize);
         for (int i = 0; i < kSize; ++i) p[static_cast<std::size_t>(i)] = i;
         for (int i = kSize - 1; i > 0; --i)
-            std::swap(p[static_cast<std::size_t>(i)], p[rng.below(static_cast<std::uint32_t>(i + 1))]);
-        for (int i = 0; i < 2 * kSize; ++i) perm[static_cast<std::size_t>(i)] = p[static_cast<std::size_t>(i % kSize)];
+            std::swap(p[static_cast<std::size_t>(i)],
+                      p[rng.below(static_cast<std::uint32_t>(i + 1))]);
+        for (int i = 0; i < 2 * kSize; ++i)
+            perm[static_cast<std::size_t>(i)] = p[static_cast<std::size_t>(i % kSize)];
     }
     float lattice(int x, int y) const {
-        return table[static_cast<std::size_t>(perm[static_cast<std::size_t>(perm[static_cast<std::size_t>(x & 255)] + (y & 255))])];
+        return table[static_cast<std::size_t>(
+            perm[static_cast<std::size_t>(perm[static_cast<std::size_t>(x & 255)] + (y & 255))])];
     }
     float operator()(float x, float y) const {
         int xi = static_cast<int>(std::floor(x)), yi = static_cast<int>(std::floor(y));
@@ -58,7 +60,8 @@ TriangleMesh make_sphere(float radius, int rings, int segments) {
         float theta = kPi * static_cast<float>(i) / static_cast<float>(rings);
         for (int j = 0; j < segments; ++j) {
             float phi = 2 * kPi * static_cast<float>(j) / static_cast<float>(segments);
-            m.positions.emplace_back(radius * std::sin(theta) * std::cos(phi), radius * std::cos(theta),
+            m.positions.emplace_back(radius * std::sin(theta) * std::cos(phi),
+                                     radius * std::cos(theta),
                                      -radius * std::sin(theta) * std::sin(phi));
         }
     }
@@ -73,7 +76,8 @@ TriangleMesh make_sphere(float radius, int rings, int segments) {
             m.triangles.emplace_back(ring(i, j), ring(i + 1, j), ring(i + 1, j + 1));
             m.triangles.emplace_back(ring(i, j), ring(i + 1, j + 1), ring(i, j + 1));
         }
-    for (int j = 0; j < segments; ++j) m.triangles.emplace_back(ring(rings - 1, j), south, ring(rings - 1, j + 1));
+    for (int j = 0; j < segments; ++j)
+        m.triangles.emplace_back(ring(rings - 1, j), south, ring(rings - 1, j + 1));
     finish_single(m);
     // Exact normals of the sphere, not the tessellation's.
     for (const auto& p : m.positions) m.normals.push_back(glm::normalize(p));
@@ -126,7 +130,8 @@ TriangleMesh make_terrain(int cells, std::uint64_t seed, float height) {
         }
     for (int i = 0; i < cells; ++i)
         for (int j = 0; j < cells; ++j) {
-            auto a = static_cast<unsigned>(i * n + j), b = a + 1, c = a + static_cast<unsigned>(n), d = c + 1;
+            auto a = static_cast<unsigned>(i * n + j), b = a + 1, c = a + static_cast<unsigned>(n),
+                 d = c + 1;
             m.triangles.emplace_back(a, c, d);  // counter-clockwise seen from above (+y)
             m.triangles.emplace_back(a, d, b);
         }
@@ -167,7 +172,8 @@ TriangleMesh builtin_mesh(const std::string& name) {
                 cells = std::stoi(name.substr(8), &used);
                 if (used != name.size() - 8) throw std::invalid_argument("junk");
             } catch (const std::exception&) {
-                throw InputError("builtin:terrain:CELLS needs an integer, got '" + name.substr(8) + "'");
+                throw InputError("builtin:terrain:CELLS needs an integer, got '" + name.substr(8) +
+                                 "'");
             }
         }
         return make_terrain(cells);

@@ -1,22 +1,25 @@
 #include "depict/render/frame.h"
 
 #include <epoxy/gl.h>
-#include <glm/gtc/matrix_inverse.hpp>
 
 #include <algorithm>
+#include <glm/gtc/matrix_inverse.hpp>
 
 namespace depict::render {
 
-gl::Framebuffer& FrameTargets::begin(int width, int height, int samples, const glm::vec4& background) {
-    if (!resolved_ || resolved_->width() != width || resolved_->height() != height || samples_ != samples) {
+gl::Framebuffer& FrameTargets::begin(int width, int height, int samples,
+                                     const glm::vec4& background) {
+    if (!resolved_ || resolved_->width() != width || resolved_->height() != height ||
+        samples_ != samples) {
         samples_ = samples;
         msaa_.reset();
         // Half floats: linear light with 10 mantissa bits is finer than any 8-bit sRGB step, and
         // halves the memory traffic of the multisampled target.
-        resolved_ = std::make_unique<gl::Framebuffer>(width, height, std::vector<unsigned>{GL_RGBA16F});
+        resolved_ =
+            std::make_unique<gl::Framebuffer>(width, height, std::vector<unsigned>{GL_RGBA16F});
         if (samples > 1)
-            msaa_ = std::make_unique<gl::Framebuffer>(width, height, std::vector<unsigned>{GL_RGBA16F},
-                                                      true, samples);
+            msaa_ = std::make_unique<gl::Framebuffer>(
+                width, height, std::vector<unsigned>{GL_RGBA16F}, true, samples);
     }
     gl::Framebuffer& target = msaa_ ? *msaa_ : *resolved_;
     target.bind();

@@ -13,7 +13,7 @@
 namespace depict::render {
 
 class FrameTargets {
-public:
+  public:
     //! \brief Bind a width×height target with `samples` MSAA samples (reallocated only when
     //! these change), cleared to `background` and depth 1, depth test on, culling off.
     gl::Framebuffer& begin(int width, int height, int samples, const glm::vec4& background);
@@ -22,7 +22,7 @@ public:
     //! \brief The single-sampled RGBA16F target holding the last frame.
     gl::Framebuffer& resolved() { return *resolved_; }
 
-private:
+  private:
     std::unique_ptr<gl::Framebuffer> msaa_, resolved_;
     int samples_ = 0;
 };

@@ -16,7 +16,7 @@ struct Camera {
     float fov_y_deg = 35.0f;  //!< vertical field of view
     float near_plane = 0.01f;
     float far_plane = 100.0f;
-    float roll_deg = 0.0f;    //!< rotation about the focal axis
+    float roll_deg = 0.0f;  //!< rotation about the focal axis
 
     //! \brief Unit vector from the eye toward the target.
     glm::vec3 focal_axis() const;

@@ -1,11 +1,10 @@
 #include "depict/scene/camera_path.h"
 
+#include <algorithm>
+#include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
-
-#include <algorithm>
-#include <cmath>
 #include <sstream>
 
 #include "depict/core/error.h"
@@ -51,7 +50,8 @@ std::vector<CameraKey> load_keys(const std::string& file) {
             throw InputError(file, 0, path + ": must be finite");
         return out;
     };
-    auto number = [&](const nlohmann::json& k, const char* key, float def, const std::string& path) {
+    auto number = [&](const nlohmann::json& k, const char* key, float def,
+                      const std::string& path) {
         if (!k.contains(key)) return def;
         const auto& v = k[key];
         if (!v.is_number() || !std::isfinite(v.get<double>()))
@@ -91,7 +91,8 @@ CameraPath CameraPath::parse(const std::string& spec) {
         std::string args = colon == std::string::npos ? "" : part.substr(colon + 1);
         CameraMove m;
         if (kind == "keyframes") {
-            if (args.empty()) throw InputError("camera path 'keyframes' needs a file: keyframes:FILE.json");
+            if (args.empty())
+                throw InputError("camera path 'keyframes' needs a file: keyframes:FILE.json");
             m.kind = CameraMove::Kind::Keyframes;
             m.keys = load_keys(args);
             path.moves_.push_back(m);
@@ -163,7 +164,9 @@ Camera CameraPath::at(const Camera& base, float t, float radius) const {
             case CameraMove::Kind::Dolly:
                 cam.eye = cam.target + (cam.eye - cam.target) * std::pow(m.a, t);
                 break;
-            case CameraMove::Kind::Roll: cam.roll_deg += m.a * t; break;
+            case CameraMove::Kind::Roll:
+                cam.roll_deg += m.a * t;
+                break;
             case CameraMove::Kind::Keyframes: {
                 const auto& k = m.keys;
                 float tt = std::clamp(t, k.front().t, k.back().t);

@@ -32,7 +32,7 @@ struct CameraMove {
 };
 
 class CameraPath {
-public:
+  public:
     CameraPath() = default;
     //! \brief Parse a path description (see the file comment). `radius` scales pans.
     //! \throw InputError naming the bad part.
@@ -46,7 +46,7 @@ public:
     bool empty() const { return moves_.empty(); }
     const std::vector<CameraMove>& moves() const { return moves_; }
 
-private:
+  private:
     std::vector<CameraMove> moves_;
 };
 

@@ -1,10 +1,10 @@
 #include "depict/scene/style.h"
 
 #include <fmt/format.h>
-#include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 
 #include "depict/color/spaces.h"
 #include "depict/core/error.h"
@@ -197,10 +197,13 @@ Style parse_style(const std::string& text, const std::string& file) {
         s.doc = json::parse(text);
     } catch (const json::parse_error& e) {
         std::size_t pos = std::min<std::size_t>(e.byte, text.size());
-        int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos > 0 ? pos - 1 : 0), '\n'));
+        int line =
+            1 + static_cast<int>(std::count(
+                    text.begin(), text.begin() + static_cast<long>(pos > 0 ? pos - 1 : 0), '\n'));
         std::string what = e.what();
         auto cut = what.find("syntax error");
-        throw InputError(file, line, "malformed JSON: " + (cut == std::string::npos ? what : what.substr(cut)));
+        throw InputError(file, line,
+                         "malformed JSON: " + (cut == std::string::npos ? what : what.substr(cut)));
     } catch (const json::exception& e) {  // e.g. a number too large for a double
         throw InputError(file, 0, std::string("malformed JSON: ") + e.what());
     }
@@ -208,12 +211,14 @@ Style parse_style(const std::string& text, const std::string& file) {
     StyleReader r = s.reader();
     r.only_keys({"name", "description", "renderer", "shading", "background", "lights", "samples",
                  "toon", "lambert", "texture", "detail", "shape", "blend", "opacity", "layers"});
-    if (r.has("renderer") && r.has("shading")) r.fail("shading", "give renderer or shading, not both");
+    if (r.has("renderer") && r.has("shading"))
+        r.fail("shading", "give renderer or shading, not both");
     s.shading = r.has("renderer") ? r.choice("renderer", "toon", {"toon", "lambert", "xtoon"})
                                   : r.choice("shading", "toon", {"toon", "lambert", "xtoon"});
     if (s.shading != "xtoon")
         for (const char* k : {"texture", "detail", "shape", "blend", "opacity", "layers"})
-            if (r.has(k)) r.fail(k, "only the xtoon renderer takes this (set \"renderer\": \"xtoon\")");
+            if (r.has(k))
+                r.fail(k, "only the xtoon renderer takes this (set \"renderer\": \"xtoon\")");
     s.background = r.color("background", s.background);
     s.samples = r.integer("samples", 4, 1, 16);
     if (s.samples & (s.samples - 1)) r.fail("samples", "must be 1, 2, 4, 8 or 16");

@@ -6,13 +6,12 @@
 //! The common part (background, lights, antialiasing) is read here; each renderer reads its
 //! own section (`toon`, later `xtoon`, `painterly`, …) with StyleReader.
 
+#include <filesystem>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
-#include <nlohmann/json.hpp>
-
-#include <filesystem>
 #include <initializer_list>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -22,7 +21,7 @@ namespace depict::scene {
 
 //! \brief Reads one JSON object, tracking its path for error messages.
 class StyleReader {
-public:
+  public:
     StyleReader(const nlohmann::json* j, std::string path, std::string file);
 
     bool has(const char* key) const;
@@ -56,18 +55,19 @@ public:
     //! \brief Resolve a path written in the document relative to the document's folder.
     std::filesystem::path resolve(const std::string& p) const;
 
-private:
+  private:
     const nlohmann::json* j_;
     std::string path_, file_;
 };
 
 struct Style {
-    std::string shading = "toon";       //!< the renderer: "toon", "lambert" or "xtoon" ("renderer" or "shading" key)
-    glm::vec4 background{1.0f};         //!< linear RGB + alpha
-    std::vector<Light> lights{Light{}}; //!< the first is the key light that toon shading uses
-    int samples = 4;                    //!< MSAA samples (1, 2, 4, 8)
+    std::string shading =
+        "toon";  //!< the renderer: "toon", "lambert" or "xtoon" ("renderer" or "shading" key)
+    glm::vec4 background{1.0f};          //!< linear RGB + alpha
+    std::vector<Light> lights{Light{}};  //!< the first is the key light that toon shading uses
+    int samples = 4;                     //!< MSAA samples (1, 2, 4, 8)
     nlohmann::json doc = nlohmann::json::object();  //!< the whole document, for the renderers
-    std::string file;                   //!< where it came from ("" for a built-in style)
+    std::string file;  //!< where it came from ("" for a built-in style)
 
     StyleReader reader() const { return StyleReader(&doc, "", file); }
 };

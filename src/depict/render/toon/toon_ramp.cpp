@@ -1,9 +1,8 @@
 #include "depict/render/toon/toon_ramp.h"
 
-#include <glm/common.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/common.hpp>
 
 #include "depict/core/error.h"
 #include "depict/image/filter.h"
@@ -29,16 +28,17 @@ image::Image make_banded_ramp(const std::vector<glm::vec4>& colors,
         if (i > 0 && !(thresholds[i] > thresholds[i - 1]))
             throw InputError("toon ramp thresholds must increase");
     }
-    if (!(smooth >= 0.0f && smooth <= 1.0f)) throw InputError("toon ramp smoothness must be in [0, 1]");
+    if (!(smooth >= 0.0f && smooth <= 1.0f))
+        throw InputError("toon ramp smoothness must be in [0, 1]");
     image::Image ramp(resolution, 1);
     for (int x = 0; x < resolution; ++x) {
         // Texel centres sample tone t; texture(u_ramp, t) then hits this texel's value.
         float t = (static_cast<float>(x) + 0.5f) / static_cast<float>(resolution);
         glm::vec4 c = colors[0];
         for (std::size_t i = 0; i < thresholds.size(); ++i) {
-            float w = smooth > 0.0f
-                          ? glm::smoothstep(thresholds[i] - 0.5f * smooth, thresholds[i] + 0.5f * smooth, t)
-                          : (t >= thresholds[i] ? 1.0f : 0.0f);
+            float w = smooth > 0.0f ? glm::smoothstep(thresholds[i] - 0.5f * smooth,
+                                                      thresholds[i] + 0.5f * smooth, t)
+                                    : (t >= thresholds[i] ? 1.0f : 0.0f);
             c = glm::mix(c, colors[i + 1], w);
         }
         ramp.at(x, 0) = c;
@@ -60,13 +60,15 @@ image::Image ramp_from_style(const scene::StyleReader& r, int resolution) {
             std::string p = r.path_of("thresholds") + "[" + std::to_string(i) + "]";
             if (!t[i].is_number() || !(t[i].get<double>() > 0.0 && t[i].get<double>() < 1.0))
                 r.fail(p, "must be a number in (0, 1)");
-            if (i > 0 && !(t[i].get<double>() > t[i - 1].get<double>())) r.fail(p, "thresholds must increase");
+            if (i > 0 && !(t[i].get<double>() > t[i - 1].get<double>()))
+                r.fail(p, "thresholds must increase");
             thresholds.push_back(t[i].get<float>());
         }
         if (thresholds.size() + 1 != colors.size())
-            r.fail(r.path_of("thresholds"),
-                   "needs " + std::to_string(colors.size() - 1) + " values for " +
-                       std::to_string(colors.size()) + " colours, got " + std::to_string(thresholds.size()));
+            r.fail(r.path_of("thresholds"), "needs " + std::to_string(colors.size() - 1) +
+                                                " values for " + std::to_string(colors.size()) +
+                                                " colours, got " +
+                                                std::to_string(thresholds.size()));
     }
     float smooth = static_cast<float>(r.number("smooth", 0.0, 0.0, 1.0));
     return make_banded_ramp(colors, thresholds, smooth, resolution);

@@ -29,7 +29,8 @@ ToonShading toon_shading_from_style(const scene::Style& style) {
     scene::StyleReader toon = root.child("toon");
     toon.only_keys({"ramp", "thresholds", "smooth", "texture"});
     if (toon.has("texture")) {
-        if (toon.has("ramp")) toon.fail(toon.path_of("texture"), "give either a texture or a ramp, not both");
+        if (toon.has("ramp"))
+            toon.fail(toon.path_of("texture"), "give either a texture or a ramp, not both");
         std::string file = toon.string("texture", "");
         image::Image img;
         try {
@@ -49,12 +50,14 @@ ToonShading toon_shading_from_style(const scene::Style& style) {
 }
 
 ToonRenderer::ToonRenderer()
-    : toon_program_({"mesh.vert", "toon.frag"}, gl::embedded_shader_sources(), "#define TOON_SHADING 1\n"),
-      lambert_program_({"mesh.vert", "toon.frag"}, gl::embedded_shader_sources(), "#define TOON_SHADING 0\n") {}
+    : toon_program_({"mesh.vert", "toon.frag"}, gl::embedded_shader_sources(),
+                    "#define TOON_SHADING 1\n"),
+      lambert_program_({"mesh.vert", "toon.frag"}, gl::embedded_shader_sources(),
+                       "#define TOON_SHADING 0\n") {}
 
 image::Image ToonRenderer::render(const gl::MeshBuffer& mesh, const scene::Camera& cam,
-                                  const scene::Style& style, const ToonShading& shading,
-                                  int width, int height) {
+                                  const scene::Style& style, const ToonShading& shading, int width,
+                                  int height) {
     draw(mesh, cam, style, shading, width, height);
     return frame_.resolved().read(0);
 }
@@ -64,7 +67,8 @@ void ToonRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
                         int height) {
     frame_.begin(width, height, style.samples, style.background);
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    gl::Program& program = shading.mode == ToonShading::Mode::Toon ? toon_program_ : lambert_program_;
+    gl::Program& program =
+        shading.mode == ToonShading::Mode::Toon ? toon_program_ : lambert_program_;
     program.use();
     set_view_and_lights(program, cam, style, aspect);
     program.set("u_base_color", shading.base_color);
@@ -73,7 +77,8 @@ void ToonRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
     if (!ramp_ || ramp_->width() != ramp.width() || ramp_->height() != ramp.height())
         ramp_ = std::make_unique<gl::Texture2D>(ramp);
     else
-        glTextureSubImage2D(ramp_->id(), 0, 0, 0, ramp.width(), ramp.height(), GL_RGBA, GL_FLOAT, ramp.data());
+        glTextureSubImage2D(ramp_->id(), 0, 0, 0, ramp.width(), ramp.height(), GL_RGBA, GL_FLOAT,
+                            ramp.data());
     ramp_->bind(0);
     program.set("u_ramp", 0);
 

@@ -17,9 +17,9 @@ namespace depict::render {
 //! \brief Parameters of the `toon` and `lambert` sections of a style document.
 struct ToonShading {
     enum class Mode { Lambert, Toon } mode = Mode::Toon;
-    image::Image ramp;                       //!< 1D toon texture (N×1), linear RGBA
+    image::Image ramp;                             //!< 1D toon texture (N×1), linear RGBA
     glm::vec4 base_color{0.8f, 0.8f, 0.8f, 1.0f};  //!< Lambert albedo, linear
-    float ambient = 0.1f;                    //!< Lambert ambient term in [0, 1]
+    float ambient = 0.1f;                          //!< Lambert ambient term in [0, 1]
 
     //! \brief The default cel ramp: three bands of one hue.
     static const image::Image& default_ramp();
@@ -32,7 +32,7 @@ struct ToonShading {
 ToonShading toon_shading_from_style(const scene::Style& style);
 
 class ToonRenderer {
-public:
+  public:
     //! \brief Compile the program; a GL context must be current.
     ToonRenderer();
 
@@ -47,7 +47,7 @@ public:
     //! \brief The single-sampled framebuffer of the last draw().
     gl::Framebuffer& target() { return frame_.resolved(); }
 
-private:
+  private:
     gl::Program toon_program_, lambert_program_;
     FrameTargets frame_;
     std::unique_ptr<gl::Texture2D> ramp_;  //!< reused: re-creating textures stalls the pipeline

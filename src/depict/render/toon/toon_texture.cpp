@@ -1,10 +1,9 @@
 #include "depict/render/toon/toon_texture.h"
 
-#include <glm/common.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <glm/common.hpp>
 
 #include "depict/color/spaces.h"
 #include "depict/core/error.h"
@@ -72,21 +71,27 @@ image::Image ramp_from(const scene::StyleReader& r, int width) {
 
 Operator read_operator(const scene::StyleReader& r, int width) {
     Operator o;
-    o.op = r.choice("op", "", {"blur", "shift", "ramps", "desaturate", "hue", "contrast", "tint", "alpha"});
-    r.only_keys({"op", "amount", "tones", "feather", "from", "to", "color", "lighten", "ramps", "transition"});
+    o.op = r.choice("op", "",
+                    {"blur", "shift", "ramps", "desaturate", "hue", "contrast", "tint", "alpha"});
+    r.only_keys({"op", "amount", "tones", "feather", "from", "to", "color", "lighten", "ramps",
+                 "transition"});
     o.amount = static_cast<float>(r.number("amount", 1.0, 0.0, 1.0));
     o.feather = static_cast<float>(r.number("feather", 0.1, 0.0, 1.0));
     if (const json* tv = r.find("tones")) {
         if (tv->is_string()) {
             std::string name = r.choice("tones", "all", {"dark", "middle", "light", "all"});
-            if (name == "dark") o.lo = 0.0f, o.hi = 0.33f;
-            else if (name == "middle") o.lo = 0.33f, o.hi = 0.67f;
-            else if (name == "light") o.lo = 0.67f, o.hi = 1.0f;
+            if (name == "dark")
+                o.lo = 0.0f, o.hi = 0.33f;
+            else if (name == "middle")
+                o.lo = 0.33f, o.hi = 0.67f;
+            else if (name == "light")
+                o.lo = 0.67f, o.hi = 1.0f;
         } else {
             const json* t = &r.array("tones");
             if (t->size() != 2 || !(*t)[0].is_number() || !(*t)[1].is_number() ||
                 !((*t)[0].get<double>() <= (*t)[1].get<double>()))
-                r.fail(r.path_of("tones"), "must be dark, middle, light, all or [lo, hi] with lo <= hi");
+                r.fail(r.path_of("tones"),
+                       "must be dark, middle, light, all or [lo, hi] with lo <= hi");
             o.lo = (*t)[0].get<float>();
             o.hi = (*t)[1].get<float>();
         }
@@ -121,12 +126,15 @@ void apply(const Operator& o, std::vector<glm::vec4>& row, float D, const glm::v
         float u = (1.0f - D) * static_cast<float>(k - 1);
         int i = std::min(k - 2, static_cast<int>(std::floor(u)));
         float f = u - static_cast<float>(i);
-        if (o.transition == "smooth") f = f * f * (3 - 2 * f);
-        else if (o.transition == "stepped") f = glm::smoothstep(0.4f, 0.6f, f);
+        if (o.transition == "smooth")
+            f = f * f * (3 - 2 * f);
+        else if (o.transition == "stepped")
+            f = glm::smoothstep(0.4f, 0.6f, f);
         for (int x = 0; x < w; ++x) {
             glm::vec4 c = glm::mix(o.ramps[static_cast<std::size_t>(i)].at(x, 0),
                                    o.ramps[static_cast<std::size_t>(i + 1)].at(x, 0), f);
-            row[static_cast<std::size_t>(x)] = glm::mix(src[static_cast<std::size_t>(x)], c, o.amount * o.tone_weight(tone_of(x)));
+            row[static_cast<std::size_t>(x)] =
+                glm::mix(src[static_cast<std::size_t>(x)], c, o.amount * o.tone_weight(tone_of(x)));
         }
         return;
     }
@@ -169,7 +177,8 @@ void apply(const Operator& o, std::vector<glm::vec4>& row, float D, const glm::v
         } else if (o.op == "contrast") {
             c = glm::vec4(glm::mix(glm::vec3(in), glm::vec3(base_mean), s), in.a);
         } else if (o.op == "tint") {
-            c = glm::vec4(glm::mix(glm::vec3(in), glm::vec3(o.color), s), glm::mix(in.a, o.color.a, s));
+            c = glm::vec4(glm::mix(glm::vec3(in), glm::vec3(o.color), s),
+                          glm::mix(in.a, o.color.a, s));
         } else if (o.op == "alpha") {
             c.a = in.a * (1.0f - s);
         }
@@ -208,7 +217,8 @@ image::Image build_toon_texture(const scene::StyleReader& r) {
     mean /= static_cast<float>(width);
     image::Image tex(width, height);
     for (int y = 0; y < height; ++y) {
-        float D = height == 1 ? 1.0f : 1.0f - static_cast<float>(y) / static_cast<float>(height - 1);
+        float D =
+            height == 1 ? 1.0f : 1.0f - static_cast<float>(y) / static_cast<float>(height - 1);
         std::vector<glm::vec4> row(static_cast<std::size_t>(width));
         for (int x = 0; x < width; ++x) row[static_cast<std::size_t>(x)] = base.at(x, 0);
         for (const auto& o : ops) apply(o, row, D, mean);
@@ -235,7 +245,8 @@ image::Image load_toon_texture(const std::string& name, const scene::StyleReader
         return it == specs.end() ? nullptr : &it->second;
     };
     if (name.find('/') == std::string::npos && name.find('.') == std::string::npos)
-        if (const std::string* s = builtin(name)) return build_toon_texture_file(*s, "data/toon/" + name + ".json");
+        if (const std::string* s = builtin(name))
+            return build_toon_texture_file(*s, "data/toon/" + name + ".json");
     fs::path p = at.resolve(name);
     std::error_code ec;
     if (!fs::exists(p, ec) && fs::exists(name, ec)) p = name;  // relative to the working folder
@@ -243,7 +254,8 @@ image::Image load_toon_texture(const std::string& name, const scene::StyleReader
     if (const std::string* s = builtin(fs::path(name).stem().string()))
         return build_toon_texture_file(*s, "data/toon/" + fs::path(name).stem().string() + ".json");
     std::string names;
-    for (const auto& [f, t] : specs) names += (names.empty() ? "" : ", ") + f.substr(0, f.size() - 5);
+    for (const auto& [f, t] : specs)
+        names += (names.empty() ? "" : ", ") + f.substr(0, f.size() - 5);
     throw InputError(name, 0, "no such toon texture file, and not a built-in one (" + names + ")");
 }
 

@@ -2,10 +2,10 @@
 
 #include <epoxy/gl.h>
 #include <fmt/format.h>
-#include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 
 #include "depict/core/error.h"
 #include "depict/gl/context.h"
@@ -33,9 +33,11 @@ float positive(const scene::StyleReader& r, const char* key, float def, float ab
 DetailMap read_detail(const scene::StyleReader& r) {
     DetailMap d;
     if (!r.find("map") && r.path().empty()) return d;
-    std::string map = r.choice("map", "none", {"none", "depth", "focus", "silhouette", "highlight",
-                                               "motion", "curvature", "vertex", "image"});
-    r.only_keys({"map", "zmin", "r", "focus", "focus_pixel", "focus_uv", "s", "max_pixels", "max", "invert", "image"});
+    std::string map = r.choice("map", "none",
+                               {"none", "depth", "focus", "silhouette", "highlight", "motion",
+                                "curvature", "vertex", "image"});
+    r.only_keys({"map", "zmin", "r", "focus", "focus_pixel", "focus_uv", "s", "max_pixels", "max",
+                 "invert", "image"});
     d.invert = r.boolean("invert", false);
     auto no = [&](std::initializer_list<const char*> keys) {
         for (const char* k : keys)
@@ -104,7 +106,8 @@ XToonLayer read_layer(const scene::StyleReader& r) {
                 r.fail(r.path_of("texture"), e.what());
             }
         } else {
-            r.fail(r.path_of("texture"), "must be a file, a built-in name or a texture spec object");
+            r.fail(r.path_of("texture"),
+                   "must be a file, a built-in name or a texture spec object");
         }
     } else {
         layer.texture = load_toon_texture("blur", r);
@@ -117,14 +120,15 @@ XToonLayer read_layer(const scene::StyleReader& r) {
     } catch (const InputError& e) {
         shape.fail(shape.path_of("abstraction"), e.what());
     }
-    layer.shape_weight = static_cast<float>(shape.number("weight", layer.abstraction == mesh::Abstraction::None ? 0.0 : 1.0, 0.0, 1.0));
+    layer.shape_weight = static_cast<float>(
+        shape.number("weight", layer.abstraction == mesh::Abstraction::None ? 0.0 : 1.0, 0.0, 1.0));
     layer.smooth_iterations = shape.integer("iterations", 20, 0, 10000);
     layer.smooth_strength = static_cast<float>(shape.number("strength", 0.5, 0.0, 1.0));
     if (shape.has("local")) layer.local = read_detail(shape.child("local"));
     std::string blend = r.choice("blend", "normal", {"normal", "multiply", "screen", "add"});
     layer.blend = blend == "multiply" ? BlendMode::Multiply
-                : blend == "screen"   ? BlendMode::Screen
-                : blend == "add"      ? BlendMode::Add
+                  : blend == "screen" ? BlendMode::Screen
+                  : blend == "add"    ? BlendMode::Add
                                       : BlendMode::Normal;
     layer.opacity = static_cast<float>(r.number("opacity", 1.0, 0.0, 1.0));
     return layer;
@@ -134,7 +138,8 @@ XToonLayer read_layer(const scene::StyleReader& r) {
 
 bool XToonStyle::needs_motion() const {
     for (const auto& l : layers)
-        if (l.detail.kind == DetailMapKind::Motion || l.local.kind == DetailMapKind::Motion) return true;
+        if (l.detail.kind == DetailMapKind::Motion || l.local.kind == DetailMapKind::Motion)
+            return true;
     return false;
 }
 
@@ -163,8 +168,11 @@ float detail_value(const DetailMap& d, const glm::vec3& p, const glm::vec3& n, c
                    float attribute, float motion, float zc) {
     float D = 1.0f;
     switch (d.kind) {
-        case DetailMapKind::None: break;
-        case DetailMapKind::Depth: D = 1.0f - std::log(std::max(-p.z, 1e-6f) / d.zmin) / std::log(d.r); break;
+        case DetailMapKind::None:
+            break;
+        case DetailMapKind::Depth:
+            D = 1.0f - std::log(std::max(-p.z, 1e-6f) / d.zmin) / std::log(d.r);
+            break;
         case DetailMapKind::Focus: {
             float z = glm::length(p);
             if (z < zc) {
@@ -177,16 +185,23 @@ float detail_value(const DetailMap& d, const glm::vec3& p, const glm::vec3& n, c
             }
             break;
         }
-        case DetailMapKind::Silhouette: D = std::pow(std::abs(glm::dot(n, glm::normalize(-p))), d.r); break;
+        case DetailMapKind::Silhouette:
+            D = std::pow(std::abs(glm::dot(n, glm::normalize(-p))), d.r);
+            break;
         case DetailMapKind::Highlight: {
             glm::vec3 r = glm::reflect(-l, n);
             D = std::pow(std::max(glm::dot(glm::normalize(-p), r), 0.0f), d.s);
             break;
         }
-        case DetailMapKind::Motion: D = 1.0f - motion / d.max; break;
+        case DetailMapKind::Motion:
+            D = 1.0f - motion / d.max;
+            break;
         case DetailMapKind::Curvature:
-        case DetailMapKind::Vertex: D = attribute / (d.max > 0 ? d.max : 1.0f); break;
-        case DetailMapKind::Image: break;
+        case DetailMapKind::Vertex:
+            D = attribute / (d.max > 0 ? d.max : 1.0f);
+            break;
+        case DetailMapKind::Image:
+            break;
     }
     D = std::clamp(D, 0.0f, 1.0f);
     return d.invert ? 1.0f - D : D;
@@ -196,7 +211,8 @@ float detail_value(const DetailMap& d, const glm::vec3& p, const glm::vec3& n, c
 glm::vec3 pick_surface(const mesh::TriangleMesh& m, const scene::Camera& cam, int width, int height,
                        glm::vec2 pixel) {
     if (!(pixel.x >= 0 && pixel.y >= 0 && pixel.x < width && pixel.y < height))
-        throw InputError(fmt::format("focus_pixel ({}, {}) is outside the {}x{} image", pixel.x, pixel.y, width, height));
+        throw InputError(fmt::format("focus_pixel ({}, {}) is outside the {}x{} image", pixel.x,
+                                     pixel.y, width, height));
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
     glm::mat4 inv = glm::inverse(cam.projection(aspect) * cam.view());
     glm::vec2 ndc((pixel.x + 0.5f) / width * 2 - 1, 1 - (pixel.y + 0.5f) / height * 2);
@@ -218,7 +234,8 @@ glm::vec3 pick_surface(const mesh::TriangleMesh& m, const scene::Camera& cam, in
         if (s > 0 && s < best) best = s;
     }
     if (!std::isfinite(best))
-        throw InputError(fmt::format("focus_pixel ({}, {}) does not see the model", pixel.x, pixel.y));
+        throw InputError(
+            fmt::format("focus_pixel ({}, {}) does not see the model", pixel.x, pixel.y));
     return o + best * dir;
 }
 
@@ -226,22 +243,34 @@ glm::vec3 pick_surface(const mesh::TriangleMesh& m, const scene::Camera& cam, in
 namespace {
 int map_code(DetailMapKind k) {
     switch (k) {
-        case DetailMapKind::None: return 0;
-        case DetailMapKind::Depth: return 1;
-        case DetailMapKind::Focus: return 2;
-        case DetailMapKind::Silhouette: return 3;
-        case DetailMapKind::Highlight: return 4;
-        case DetailMapKind::Motion: return 5;
+        case DetailMapKind::None:
+            return 0;
+        case DetailMapKind::Depth:
+            return 1;
+        case DetailMapKind::Focus:
+            return 2;
+        case DetailMapKind::Silhouette:
+            return 3;
+        case DetailMapKind::Highlight:
+            return 4;
+        case DetailMapKind::Motion:
+            return 5;
         case DetailMapKind::Curvature:
-        case DetailMapKind::Vertex: return 6;
-        case DetailMapKind::Image: return 7;
+        case DetailMapKind::Vertex:
+            return 6;
+        case DetailMapKind::Image:
+            return 7;
     }
     return 0;
 }
-bool shaped(const XToonLayer& l) { return l.shape_weight > 0.0f && l.abstraction != mesh::Abstraction::None; }
+bool shaped(const XToonLayer& l) {
+    return l.shape_weight > 0.0f && l.abstraction != mesh::Abstraction::None;
+}
 // A whole exponent 1-4 of the silhouette or highlight map, compiled as multiplications; 0 else.
 int exponent_code(const DetailMap& d) {
-    float e = d.kind == DetailMapKind::Silhouette ? d.r : d.kind == DetailMapKind::Highlight ? d.s : 0.0f;
+    float e = d.kind == DetailMapKind::Silhouette  ? d.r
+              : d.kind == DetailMapKind::Highlight ? d.s
+                                                   : 0.0f;
     return e >= 1.0f && e <= 4.0f && e == std::floor(e) ? static_cast<int>(e) : 0;
 }
 }  // namespace
@@ -256,22 +285,29 @@ gl::Program& XToonRenderer::program_for(const XToonStyle& xs) {
     std::string d = fmt::format("#define XT_LAYERS {}\n", xs.layers.size());
     for (std::size_t i = 0; i < 4; ++i) {
         const XToonLayer* l = i < xs.layers.size() ? &xs.layers[i] : nullptr;
-        int map = l ? map_code(l->detail.kind) : 0, local = l && shaped(*l) ? map_code(l->local.kind) : 0;
+        int map = l ? map_code(l->detail.kind) : 0,
+            local = l && shaped(*l) ? map_code(l->local.kind) : 0;
         for (int c : {map, local}) {
             attribute = attribute || c == 6;
             motion = motion || c == 5;
             image = image || c == 7;
         }
-        d += fmt::format("#define XT_MAP{0} {1}\n#define XT_LOCAL{0} {2}\n#define XT_SHAPE{0} {3}\n#define XT_BLEND{0} {4}\n"
-                         "#define XT_EXP{0} {5}\n#define XT_LEXP{0} {6}\n",
-                         i, map, local, l && shaped(*l) ? 1 : 0, l ? static_cast<int>(l->blend) : 0,
-                         l ? exponent_code(l->detail) : 0, l ? exponent_code(l->local) : 0);
+        d += fmt::format(
+            "#define XT_MAP{0} {1}\n#define XT_LOCAL{0} {2}\n#define XT_SHAPE{0} {3}\n#define "
+            "XT_BLEND{0} {4}\n"
+            "#define XT_EXP{0} {5}\n#define XT_LEXP{0} {6}\n",
+            i, map, local, l && shaped(*l) ? 1 : 0, l ? static_cast<int>(l->blend) : 0,
+            l ? exponent_code(l->detail) : 0, l ? exponent_code(l->local) : 0);
     }
-    d += fmt::format("#define XT_NEEDS_ATTRIBUTE {}\n#define XT_NEEDS_MOTION {}\n#define XT_NEEDS_IMAGE {}\n",
-                     attribute ? 1 : 0, motion ? 1 : 0, image ? 1 : 0);
+    d += fmt::format(
+        "#define XT_NEEDS_ATTRIBUTE {}\n#define XT_NEEDS_MOTION {}\n#define XT_NEEDS_IMAGE {}\n",
+        attribute ? 1 : 0, motion ? 1 : 0, image ? 1 : 0);
     auto it = programs_.find(d);
     if (it == programs_.end())
-        it = programs_.emplace(d, gl::Program({"xtoon.vert", "xtoon.frag"}, gl::embedded_shader_sources(), d)).first;
+        it = programs_
+                 .emplace(
+                     d, gl::Program({"xtoon.vert", "xtoon.frag"}, gl::embedded_shader_sources(), d))
+                 .first;
     return it->second;
 }
 
@@ -301,8 +337,9 @@ void XToonRenderer::set_mesh(const mesh::TriangleMesh& m, const XToonStyle& xs) 
     for (std::size_t i = 0; i < xs.layers.size(); ++i) {
         const auto& l = xs.layers[i];
         if (l.shape_weight > 0.0f && l.abstraction != mesh::Abstraction::None)
-            gpu_->set_attribute(static_cast<unsigned>(3 + i),
-                                mesh::abstract_normals(m, l.abstraction, l.smooth_iterations, l.smooth_strength));
+            gpu_->set_attribute(
+                static_cast<unsigned>(3 + i),
+                mesh::abstract_normals(m, l.abstraction, l.smooth_iterations, l.smooth_strength));
     }
     bool curvature = false, vertex = false;
     for (const auto& l : xs.layers)
@@ -310,14 +347,16 @@ void XToonRenderer::set_mesh(const mesh::TriangleMesh& m, const XToonStyle& xs) 
             curvature = curvature || d->kind == DetailMapKind::Curvature;
             vertex = vertex || d->kind == DetailMapKind::Vertex;
         }
-    if (curvature && vertex) throw InputError("X-Toon: curvature and vertex maps cannot be mixed in one style");
+    if (curvature && vertex)
+        throw InputError("X-Toon: curvature and vertex maps cannot be mixed in one style");
     if (vertex && m.attribute.size() != m.positions.size())
         throw InputError("the vertex detail map needs a mesh with vertex colours");
     if (curvature || vertex) {
         std::vector<float> a = curvature ? mesh::curvature_magnitude(m) : m.attribute;
         // Automatic scale: the 90th percentile, so a few sharp spots do not flatten the rest.
         std::vector<float> sorted = a;
-        std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() * 9 / 10), sorted.end());
+        std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() * 9 / 10),
+                         sorted.end());
         attribute_max_ = std::max(sorted[sorted.size() * 9 / 10], 1e-6f);
         gpu_->set_attribute(7, a);
     }
@@ -365,12 +404,13 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
                 break;
             }
             case DetailMapKind::Focus: {
-                glm::vec3 f = d.focus          ? *d.focus
-                              : d.focus_pixel ? pick_surface(mesh_copy_, cam, width, height, *d.focus_pixel)
-                              : d.focus_uv    ? pick_surface(mesh_copy_, cam, width, height,
-                                                             glm::min(*d.focus_uv * glm::vec2(width, height),
-                                                                      glm::vec2(width - 1, height - 1)))
-                                              : b.center();
+                glm::vec3 f =
+                    d.focus         ? *d.focus
+                    : d.focus_pixel ? pick_surface(mesh_copy_, cam, width, height, *d.focus_pixel)
+                    : d.focus_uv    ? pick_surface(mesh_copy_, cam, width, height,
+                                                   glm::min(*d.focus_uv * glm::vec2(width, height),
+                                                            glm::vec2(width - 1, height - 1)))
+                                    : b.center();
                 zc = glm::length(f - cam.eye);
                 if (zmin <= 0) zmin = 0.1f * radius;
                 if (r <= 1) r = 6.0f;
@@ -395,7 +435,8 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
             case DetailMapKind::Vertex:
                 if (vmax <= 0) vmax = attribute_max_;
                 break;
-            default: break;
+            default:
+                break;
         }
         program.set((name + ".k").c_str(), k);
         program.set((name + ".zc").c_str(), zc);
@@ -405,7 +446,8 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
         program.set((name + ".vmax").c_str(), vmax);
         program.set((name + ".invert").c_str(), d.invert ? 1 : 0);
     };
-    if (textures_.size() != xs.layers.size()) throw InternalError("XToonRenderer: call set_style after changing the layers");
+    if (textures_.size() != xs.layers.size())
+        throw InternalError("XToonRenderer: call set_style after changing the layers");
     for (std::size_t i = 0; i < xs.layers.size(); ++i) {
         const XToonLayer& l = xs.layers[i];
         const std::string p = "u_layers[" + std::to_string(i) + "]";

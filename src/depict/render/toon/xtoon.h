@@ -31,17 +31,27 @@
 
 namespace depict::render {
 
-enum class DetailMapKind { None, Depth, Focus, Silhouette, Highlight, Motion, Curvature, Vertex, Image };
+enum class DetailMapKind {
+    None,
+    Depth,
+    Focus,
+    Silhouette,
+    Highlight,
+    Motion,
+    Curvature,
+    Vertex,
+    Image
+};
 
 struct DetailMap {
     DetailMapKind kind = DetailMapKind::None;
-    float zmin = 0.0f;   //!< depth, focus: > 0; 0 = automatic (from the framed model)
-    float r = 0.0f;      //!< depth, focus: > 1; silhouette: ≥ 0; 0 = automatic
-    std::optional<glm::vec3> focus;        //!< focus point in world space
+    float zmin = 0.0f;               //!< depth, focus: > 0; 0 = automatic (from the framed model)
+    float r = 0.0f;                  //!< depth, focus: > 1; silhouette: ≥ 0; 0 = automatic
+    std::optional<glm::vec3> focus;  //!< focus point in world space
     std::optional<glm::vec2> focus_pixel;  //!< or the surface under this pixel
     std::optional<glm::vec2> focus_uv;     //!< or under this point in [0, 1]² of the image
-    float s = 20.0f;     //!< highlight shininess, ≥ 1
-    float max = 0.0f;    //!< motion: pixels for D = 0; curvature/vertex: value for D = 1 (0 = auto)
+    float s = 20.0f;                       //!< highlight shininess, ≥ 1
+    float max = 0.0f;  //!< motion: pixels for D = 0; curvature/vertex: value for D = 1 (0 = auto)
     bool invert = false;
     image::Image image;  //!< for Image
 };
@@ -55,7 +65,7 @@ struct XToonLayer {
     float shape_weight = 0.0f;
     int smooth_iterations = 20;
     float smooth_strength = 0.5f;
-    DetailMap local;       //!< local shape weight (None: the global weight alone)
+    DetailMap local;  //!< local shape weight (None: the global weight alone)
     BlendMode blend = BlendMode::Normal;
     float opacity = 1.0f;
 };
@@ -76,7 +86,7 @@ float detail_value(const DetailMap& d, const glm::vec3& p_view, const glm::vec3&
                    float zc = 0.0f);
 
 class XToonRenderer {
-public:
+  public:
     //! \brief Compile the program; a GL context must be current.
     XToonRenderer();
 
@@ -96,7 +106,7 @@ public:
               int height, const glm::mat4* prev_view_projection = nullptr);
     gl::Framebuffer& target() { return frame_.resolved(); }
 
-private:
+  private:
     //! The program specialised for a style's layers (compiled once per distinct signature).
     gl::Program& program_for(const XToonStyle& xs);
     std::map<std::string, gl::Program> programs_;
