@@ -257,17 +257,17 @@ int run_demo(const DemoOptions& o, const Common& common) {
          "move, so the silhouettes stay exact. Light at the camera.",
          {},
          ""},
+        {"xtoon-more",
+         "X-Toon: motion and layers (Fig. 2.4, future work)",
+         "Coarser detail where the model moves faster on screen (pixels since the previous frame), "
+         "and three layers composited in one pass.",
+         {},
+         ""},
         {"drawings",
          "Drawings",
          "Real hand-drawn sketches (shared/data/sketches, from the StrokeStrip study) rasterised "
          "with cairo, each stroke coloured by the curve its artist meant it to belong to (the "
          "ground-truth clusters that line-drawing simplification aims to recover).",
-         {},
-         ""},
-        {"xtoon-more",
-         "X-Toon: motion and layers (Fig. 2.4, future work)",
-         "Coarser detail where the model moves faster on screen (pixels since the previous frame), "
-         "and three layers composited in one pass.",
          {},
          ""},
     };
@@ -335,11 +335,11 @@ int run_demo(const DemoOptions& o, const Common& common) {
                                          "cluster",
                                          "--width-scale",
                                          "2"};
-        jobs.push_back({8, name, "drawings/" + std::string(name) + ".png", "", args, 1});
+        jobs.push_back({9, name, "drawings/" + std::string(name) + ".png", "", args, 1});
     }
     const fs::path triplex = data / "deb/usr/share/hershey-fonts/rowmant.jhf";
     if (fs::exists(triplex))
-        jobs.push_back({8,
+        jobs.push_back({9,
                         "Hershey Roman triplex (hershey-fonts-data)",
                         "drawings/hershey.png",
                         "",
@@ -347,10 +347,10 @@ int run_demo(const DemoOptions& o, const Common& common) {
                          "--text-size", "48", "--width-scale", "1.5", "--color-by", "stroke", "-o",
                          (dir / "drawings/hershey.png").string()},
                         1});
-    render_job(9, "xtoon-motion", bunny, "xtoon_motion.png",
+    render_job(8, "xtoon-motion", bunny, "xtoon_motion.png",
                {"--style", "xtoon-motion", "--frames", "4", "--camera-path", "orbit:40"},
                "Frame 0 has no previous frame: full detail.", 4);
-    render_job(9, "xtoon-layers", bunny, "xtoon_layers.png", {"--style", "xtoon-layers"});
+    render_job(8, "xtoon-layers", bunny, "xtoon_layers.png", {"--style", "xtoon-layers"});
 
     Progress progress("demo", jobs.size());
     const log::Level level = log::level();
