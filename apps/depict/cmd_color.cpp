@@ -116,37 +116,13 @@ int run_delta(const ColorOptions& o, const Common& common) {
             throw InputError("parametric factors (--kl --kc --kh --ke --kch) must be > 0");
     const auto& a = labs[0];
     const auto& b = labs[1];
-    double d = 0;
+    color::DeltaParams params;
+    params.kL = o.kL, params.kC = o.kC, params.kH = o.kH, params.kE = o.kE, params.kCH = o.kCH;
+    params.application = o.application == "textiles" ? color::Cie94Application::Textiles
+                                                     : color::Cie94Application::GraphicArts;
+    const double d = color::delta_e(metric, a, b, params);
     color::Ciede2000Terms t;
-    switch (metric) {
-        case color::Metric::Cie94:
-            d = color::delta_e94(a, b,
-                                 o.application == "textiles"
-                                     ? color::Cie94Application::Textiles
-                                     : color::Cie94Application::GraphicArts);
-            break;
-        case color::Metric::Ciede2000:
-            t = color::ciede2000_terms(a, b, o.kL, o.kC, o.kH);
-            d = t.dE;
-            break;
-        case color::Metric::Din99:
-            d = color::delta_e99(a, b, color::Din99Variant::Din99, o.kE, o.kCH);
-            break;
-        case color::Metric::Din99b:
-            d = color::delta_e99(a, b, color::Din99Variant::Din99b, o.kE, o.kCH);
-            break;
-        case color::Metric::Din99c:
-            d = color::delta_e99(a, b, color::Din99Variant::Din99c, o.kE, o.kCH);
-            break;
-        case color::Metric::Din99d:
-            d = color::delta_e99(a, b, color::Din99Variant::Din99d, o.kE, o.kCH);
-            break;
-        case color::Metric::Din99o:
-            d = color::delta_e99(a, b, color::Din99Variant::Din99o, o.kE, o.kCH);
-            break;
-        default:
-            d = color::delta_e(metric, a, b);
-    }
+    if (metric == color::Metric::Ciede2000) t = color::ciede2000_terms(a, b, o.kL, o.kC, o.kH);
     // In the order of Sharma, Wu & Dalal's table.
     std::vector<std::pair<const char*, double>> named;
     if (metric == color::Metric::Ciede2000)

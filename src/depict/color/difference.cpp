@@ -151,24 +151,24 @@ std::string metric_name(Metric m) {
     return "?";
 }
 
-double delta_e(Metric m, const dvec3& lab1, const dvec3& lab2) {
+double delta_e(Metric m, const dvec3& lab1, const dvec3& lab2, const DeltaParams& p) {
     switch (m) {
         case Metric::Cie76:
             return delta_e76(lab1, lab2);
         case Metric::Cie94:
-            return delta_e94(lab1, lab2);
+            return delta_e94(lab1, lab2, p.application);
         case Metric::Ciede2000:
-            return delta_e2000(lab1, lab2);
+            return delta_e2000(lab1, lab2, p.kL, p.kC, p.kH);
         case Metric::Din99:
-            return delta_e99(lab1, lab2, Din99Variant::Din99);
+            return delta_e99(lab1, lab2, Din99Variant::Din99, p.kE, p.kCH);
         case Metric::Din99b:
-            return delta_e99(lab1, lab2, Din99Variant::Din99b);
+            return delta_e99(lab1, lab2, Din99Variant::Din99b, p.kE, p.kCH);
         case Metric::Din99c:
-            return delta_e99(lab1, lab2, Din99Variant::Din99c);
+            return delta_e99(lab1, lab2, Din99Variant::Din99c, p.kE, p.kCH);
         case Metric::Din99d:
-            return delta_e99(lab1, lab2, Din99Variant::Din99d);
+            return delta_e99(lab1, lab2, Din99Variant::Din99d, p.kE, p.kCH);
         case Metric::Din99o:
-            return delta_e99(lab1, lab2, Din99Variant::Din99o);
+            return delta_e99(lab1, lab2, Din99Variant::Din99o, p.kE, p.kCH);
     }
     return 0;
 }

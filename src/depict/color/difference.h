@@ -50,6 +50,14 @@ enum class Metric { Cie76, Cie94, Ciede2000, Din99, Din99b, Din99c, Din99d, Din9
 //! \throw InputError for an unknown name, listing the valid ones.
 Metric parse_metric(std::string_view name);
 std::string metric_name(Metric m);
-double delta_e(Metric m, const dvec3& lab1, const dvec3& lab2);
+
+//! \brief The parametric factors and weights of every metric (reference conditions by default).
+struct DeltaParams {
+    double kL = 1, kC = 1, kH = 1;                                 //!< CIEDE2000
+    double kE = 1, kCH = 1;                                        //!< DIN99 family
+    Cie94Application application = Cie94Application::GraphicArts;  //!< CIE94
+};
+//! \brief ΔE under metric `m` with its parameters.
+double delta_e(Metric m, const dvec3& lab1, const dvec3& lab2, const DeltaParams& p = {});
 
 }  // namespace depict::color

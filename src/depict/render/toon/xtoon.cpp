@@ -332,7 +332,9 @@ void XToonRenderer::set_style(const XToonStyle& xs) {
 
 void XToonRenderer::set_mesh(const mesh::TriangleMesh& m, const XToonStyle& xs) {
     set_style(xs);
-    mesh_copy_ = m;
+    mesh_copy_ = m;  // kept for picking the focus under a pixel
+    center_ = m.bounds().center();
+    radius_ = m.bounding_radius();
     gpu_ = std::make_unique<gl::MeshBuffer>(mesh_copy_);
     for (std::size_t i = 0; i < xs.layers.size(); ++i) {
         const auto& l = xs.layers[i];
@@ -388,9 +390,8 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
     program.set("u_viewport", glm::vec2(width, height));
 
     // Automatic parameters come from the framed model: its bounding sphere seen by the camera.
-    const mesh::Bounds b = mesh_copy_.bounds();
-    const float radius = mesh_copy_.bounding_radius();
-    const float dist = glm::length(b.center() - cam.eye);
+    const float radius = radius_;
+    const float dist = glm::length(center_ - cam.eye);
     auto set_detail = [&](const std::string& name, const DetailMap& d) {
         float zmin = d.zmin, r = d.r, zc = 0.0f, vmax = d.max;
         glm::vec4 k(0.0f);
@@ -410,7 +411,7 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
                     : d.focus_uv    ? pick_surface(mesh_copy_, cam, width, height,
                                                    glm::min(*d.focus_uv * glm::vec2(width, height),
                                                             glm::vec2(width - 1, height - 1)))
-                                    : b.center();
+                                    : center_;
                 zc = glm::length(f - cam.eye);
                 if (zmin <= 0) zmin = 0.1f * radius;
                 if (r <= 1) r = 6.0f;

@@ -113,6 +113,8 @@ class XToonRenderer {
     std::unique_ptr<gl::MeshBuffer> gpu_;
     const mesh::TriangleMesh* mesh_ = nullptr;
     mesh::TriangleMesh mesh_copy_;
+    glm::vec3 center_{0.0f};  //!< bounding-box centre, for the automatic detail parameters
+    float radius_ = 1.0f;     //!< bounding radius, likewise (computed once, not per frame)
     float attribute_max_ = 1.0f;
     FrameTargets frame_;
     std::vector<std::unique_ptr<gl::Texture2D>> textures_, images_;
