@@ -43,6 +43,7 @@ depict_test_runner(depict_tests ""
   gl/shader_source_test.cpp
   geom/polyline_test.cpp
   drawing/drawing_test.cpp
+  drawing/svg_test.cpp
   cli/color_cli_test.cpp
 )
 depict_test_runner(depict_gl_tests "gl"
@@ -57,6 +58,7 @@ depict_test_runner(depict_data_tests "data"
   image/io_data_test.cpp
   mesh/io_data_test.cpp
   drawing/hershey_data_test.cpp
+  drawing/svg_data_test.cpp
 )
 
 # The viewer validates its inputs before it opens a window: no display needed for bad input.

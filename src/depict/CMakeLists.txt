@@ -38,7 +38,9 @@ add_library(depict
   drawing/scap.cpp
   drawing/hershey.cpp
   drawing/raster.cpp
-  drawing/svg.cpp
+  drawing/svg_path.cpp
+  drawing/svg_read.cpp
+  drawing/svg_write.cpp
   render/frame.cpp
   render/toon/toon_ramp.cpp
   render/toon/toon_renderer.cpp
@@ -53,7 +55,7 @@ target_compile_definitions(depict PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL
                            DEPICT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(depict
   PUBLIC fmt::fmt TBB::tbb glm::glm Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE depict_warnings assimp::assimp ZLIB::ZLIB PkgConfig::EPOXY PkgConfig::EGL PkgConfig::STB
+  PRIVATE depict_warnings pugixml::pugixml assimp::assimp ZLIB::ZLIB PkgConfig::EPOXY PkgConfig::EGL PkgConfig::STB
           Threads::Threads PkgConfig::CAIRO)
 if(GLFW_FOUND)
   target_link_libraries(depict PRIVATE PkgConfig::GLFW)
