@@ -42,6 +42,7 @@ depict_test_runner(depict_tests ""
   render/toon_texture_test.cpp
   gl/shader_source_test.cpp
   geom/polyline_test.cpp
+  geom/hausdorff_test.cpp
   drawing/drawing_test.cpp
   drawing/svg_test.cpp
   cli/color_cli_test.cpp

@@ -34,6 +34,7 @@ add_library(depict
   gl/framebuffer.cpp
   gl/mesh_buffer.cpp
   geom/polyline.cpp
+  geom/hausdorff.cpp
   drawing/drawing.cpp
   drawing/scap.cpp
   drawing/hershey.cpp

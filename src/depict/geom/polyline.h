@@ -1,6 +1,7 @@
 #pragma once
 //! \file Polyline utilities every drawing algorithm needs: arc length, resampling at a fixed
-//! step, Catmull-Rom smoothing, and a uniform grid for nearest-sample queries.
+//! step, Catmull-Rom smoothing, and a uniform grid for nearest-sample queries (Hausdorff
+//! distances: geom/hausdorff.h).
 
 #include <cstdint>
 #include <glm/vec2.hpp>
