@@ -35,6 +35,7 @@ depict_test_runner(depict_tests ""
   mesh/mesh_test.cpp
   mesh/procedural_test.cpp
   mesh/abstract_shapes_test.cpp
+  mesh/curvature_test.cpp
   mesh/io_test.cpp
   scene/camera_test.cpp
   scene/camera_path_test.cpp
