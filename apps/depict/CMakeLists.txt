@@ -5,6 +5,7 @@ add_executable(depict_cli
   cmd_render.cpp
   cmd_toon_texture.cpp
   cmd_draw.cpp
+  cmd_lines.cpp
   cmd_demo.cpp
 )
 set_target_properties(depict_cli PROPERTIES OUTPUT_NAME depict)

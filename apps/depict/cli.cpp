@@ -1,6 +1,9 @@
 #include "cli.h"
 
+#include <cmath>
 #include <cstdio>
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
 #include <iostream>
 #include <memory>
 
@@ -29,6 +32,22 @@ std::pair<int, int> parse_size(const std::string& s, const char* option) {
     } catch (const std::exception&) {
         throw bad();
     }
+}
+
+std::string frame_path(const std::filesystem::path& out, int i, int n) {
+    if (n <= 1) return out.string();
+    return (out.parent_path() /
+            fmt::format("{}_{:04d}{}", out.stem().string(), i, out.extension().string()))
+        .string();
+}
+
+glm::vec3 parse_view(const std::string& s) {
+    glm::vec3 v;
+    char tail = 0;
+    if (std::sscanf(s.c_str(), "%f,%f,%f%c", &v.x, &v.y, &v.z, &tail) != 3 ||
+        !(glm::length(v) > 0.0f) || !std::isfinite(glm::length(v)))
+        throw InputError("--view: expected X,Y,Z (a direction toward the model), got '" + s + "'");
+    return v;
 }
 
 void add_common(CLI::App& sub, Common& common, bool with_seed) {
@@ -65,6 +84,7 @@ int run(const std::vector<std::string>& args) {
     Common common;
     std::vector<Verb> verbs = {add_color(app, common), add_render(app, common),
                                add_toon_texture(app, common), add_draw(app, common),
+                               add_lines(app, common),
                                add_demo(app, common)};
 
     clear_protected_inputs();

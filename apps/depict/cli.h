@@ -3,7 +3,9 @@
 //! error-to-exit-code mapping, and the --json report.
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <functional>
+#include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -29,6 +31,7 @@ Verb add_render(CLI::App& app, Common& common);
 Verb add_demo(CLI::App& app, Common& common);
 Verb add_toon_texture(CLI::App& app, Common& common);
 Verb add_draw(CLI::App& app, Common& common);
+Verb add_lines(CLI::App& app, Common& common);
 
 //! \brief Run the command line `args` (without the program name). Returns the exit code:
 //! 0 ok, 2 bad input or usage, 1 internal error. Prints errors as
@@ -37,6 +40,12 @@ int run(const std::vector<std::string>& args);
 
 //! \brief Parse "WxH" (each 1..16384). \throw InputError.
 std::pair<int, int> parse_size(const std::string& s, const char* option = "--size");
+
+//! \brief OUT.png for one frame, OUT_0000.png … for several.
+std::string frame_path(const std::filesystem::path& out, int i, int n);
+
+//! \brief Parse --view X,Y,Z (a direction toward the model). \throw InputError.
+glm::vec3 parse_view(const std::string& s);
 
 //! \brief Add --quiet, --verbose, --json, --seed to a sub-command.
 void add_common(CLI::App& sub, Common& common, bool with_seed = false);

@@ -30,21 +30,6 @@ struct RenderOptions {
     float crease = 0.0f;
 };
 
-std::string frame_path(const fs::path& out, int i, int n) {
-    if (n <= 1) return out.string();
-    fs::path p = out;
-    return (p.parent_path() /
-            fmt::format("{}_{:04d}{}", p.stem().string(), i, p.extension().string()))
-        .string();
-}
-
-glm::vec3 parse_view(const std::string& s) {
-    glm::vec3 v;
-    if (std::sscanf(s.c_str(), "%f,%f,%f", &v.x, &v.y, &v.z) != 3 || !(glm::length(v) > 0.0f))
-        throw InputError("--view: expected X,Y,Z (a direction toward the model), got '" + s + "'");
-    return v;
-}
-
 int run_render(const RenderOptions& o, const Common& common) {
     auto t0 = std::chrono::steady_clock::now();
     fs::path out(o.output);

@@ -47,6 +47,7 @@ add_library(depict
   render/toon/toon_renderer.cpp
   render/toon/toon_texture.cpp
   render/toon/xtoon.cpp
+  render/lines/lines.cpp
   ${DEPICT_EMBEDDED_SHADERS}
   ${DEPICT_EMBEDDED_STYLES}
   ${DEPICT_EMBEDDED_TOON}

@@ -1,0 +1,159 @@
+// depict lines MESH -o OUT.svg|OUT.png: line drawings extracted from a mesh (silhouettes,
+// creases, borders, suggestive contours) with hidden lines removed, one frame or an animation.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+
+#include "cli.h"
+#include "depict/core/error.h"
+#include "depict/core/file.h"
+#include "depict/core/log.h"
+#include "depict/core/progress.h"
+#include "depict/drawing/raster.h"
+#include "depict/drawing/svg.h"
+#include "depict/image/io.h"
+#include "depict/mesh/io.h"
+#include "depict/render/lines/lines.h"
+#include "depict/scene/camera_path.h"
+
+namespace depict::cli {
+namespace fs = std::filesystem;
+namespace {
+
+struct LinesOptions {
+    std::string mesh, output, size = "800x600", camera_path, view, kinds = "all",
+                                    hidden = "drop";
+    int frames = 1;
+    float fov = 35.0f, crease = 40.0f, suggestive = 1.0f, width = 1.5f;
+};
+
+int run_lines(const LinesOptions& o, const Common& common) {
+    const auto t0 = std::chrono::steady_clock::now();
+    fs::path out(o.output);
+    const std::string ext = out.extension().string();
+    if (ext != ".svg" && ext != ".png")
+        throw InputError(o.output, 0, "output must be .svg or .png");
+    fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+    if (!fs::is_directory(dir))
+        throw InputError(o.output, 0, "output folder " + dir.string() + " does not exist");
+    if (o.frames < 1 || o.frames > 100000) throw InputError("--frames must be in [1, 100000]");
+    if (!(o.fov > 1.0f && o.fov < 170.0f)) throw InputError("--fov must be in (1, 170) degrees");
+    if (o.hidden != "drop" && o.hidden != "keep")
+        throw InputError("--hidden must be drop or keep, got '" + o.hidden + "'");
+    if (!(o.crease >= 0.0f && o.crease <= 180.0f))
+        throw InputError("--crease-angle must be in [0, 180] degrees");
+    if (!(o.suggestive >= 0.0f && o.suggestive < 1e6f))
+        throw InputError("--suggestive-threshold must be ≥ 0");
+    if (!(o.width > 0.0f && o.width < 1000.0f)) throw InputError("--width must be in (0, 1000)");
+    auto [width, height] = parse_size(o.size);
+    render::lines::LineOptions lo;
+    lo.kinds = render::lines::parse_kinds(o.kinds);
+    lo.keep_hidden = o.hidden == "keep";
+    lo.crease_angle_deg = o.crease;
+    lo.suggestive_threshold = o.suggestive;
+    lo.stroke_width = o.width;
+    scene::CameraPath path = scene::CameraPath::parse(
+        o.camera_path.empty() && o.frames > 1 ? "orbit:360" : o.camera_path);
+    const glm::vec3 view = o.view.empty() ? glm::vec3(-0.35f, -0.35f, -1.0f) : parse_view(o.view);
+    mesh::TriangleMesh m = mesh::load_mesh(o.mesh);
+    for (int i = 0; i < o.frames; ++i) check_not_input(frame_path(out, i, o.frames));
+
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    const scene::Camera base = scene::frame_model(m, aspect, view, o.fov);
+    const float radius = m.bounding_radius();
+    const auto tp = std::chrono::steady_clock::now();
+    render::lines::LineMesh lm(m, lo);
+    const double prep_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
+    log::verbose("{}: {} triangles, {} crease edges; curvature in {:.3f} s", o.mesh,
+                 lm.welded().triangle_count(), lm.crease_edge_count(), prep_s);
+
+    Progress progress("lines " + fs::path(o.mesh).filename().string(),
+                      static_cast<std::size_t>(o.frames));
+    nlohmann::json frames = nlohmann::json::array();
+    double extract_s = 0.0;
+    for (int i = 0; i < o.frames; ++i) {
+        const scene::Camera cam = path.at(base, scene::CameraPath::frame_time(i, o.frames), radius);
+        render::lines::LineStats st;
+        const auto te = std::chrono::steady_clock::now();
+        drawing::Drawing d = render::lines::extract_lines(lm, cam, width, height, lo, &st);
+        extract_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
+        const std::string p = frame_path(out, i, o.frames);
+        if (ext == ".svg") {
+            write_file_atomic(p, drawing::write_svg(d));
+        } else {
+            drawing::RasterOptions r;
+            r.width = width, r.height = height;
+            image::write_png(p, drawing::rasterize(d, r));
+        }
+        frames.push_back({{"output", p},
+                          {"strokes", st.strokes},
+                          {"hidden_strokes", st.hidden_strokes},
+                          {"silhouette", st.by_kind[0]},
+                          {"crease", st.by_kind[1]},
+                          {"border", st.by_kind[2]},
+                          {"suggestive", st.by_kind[3]}});
+        progress.advance();
+    }
+    progress.finish();
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (common.json) {
+        print_json({{"verb", "lines"},
+                    {"mesh", o.mesh},
+                    {"triangles", lm.welded().triangle_count()},
+                    {"size", {width, height}},
+                    {"frames", frames},
+                    {"curvature_seconds", prep_s},
+                    {"extract_seconds_per_frame", extract_s / o.frames},
+                    {"seconds", secs}});
+    } else {
+        log::info("wrote {}{} ({} strokes{}, {:.1f} ms per frame)",
+                  frames.front()["output"].get<std::string>(),
+                  o.frames > 1 ? fmt::format(" … {} frames", o.frames) : "",
+                  frames.front()["strokes"].get<std::size_t>(), o.frames > 1 ? " in the first" : "",
+                  1e3 * extract_s / o.frames);
+    }
+    return 0;
+}
+
+}  // namespace
+
+Verb add_lines(CLI::App& app, Common& common) {
+    auto o = std::make_shared<LinesOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "lines",
+        "Extract a line drawing from a mesh: silhouettes, creases, borders, suggestive contours");
+    sub->add_option("mesh", o->mesh,
+                    "Mesh file (OBJ, PLY, STL, OFF, glTF/GLB, FBX, DAE, … or the npm bunny's "
+                    "index.js), or builtin:sphere|torus|cube|terrain[:CELLS]")
+        ->required();
+    sub->add_option("-o,--output", o->output,
+                    "Output .svg (vector) or .png (rasterised); OUT_0000 … for several frames")
+        ->required();
+    sub->add_option("--size", o->size, "Canvas size WIDTHxHEIGHT, pixels")->capture_default_str();
+    sub->add_option("--kinds", o->kinds,
+                    "Comma-separated: silhouette, crease, border, suggestive, or all")
+        ->capture_default_str();
+    sub->add_option("--hidden", o->hidden,
+                    "drop hidden lines, or keep them (grey, in layers hidden/OBJECT)")
+        ->capture_default_str();
+    sub->add_option("--frames", o->frames, "Number of frames along the camera path")
+        ->capture_default_str();
+    sub->add_option("--camera-path", o->camera_path,
+                    "Camera motion: orbit:DEG[,ELEV] pan:DX,DY zoom:F dolly:F roll:DEG "
+                    "keyframes:FILE.json, joined with '+' (default orbit:360 for several frames)");
+    sub->add_option("--view", o->view, "Direction from the camera toward the model, X,Y,Z");
+    sub->add_option("--fov", o->fov, "Vertical field of view in degrees")->capture_default_str();
+    sub->add_option("--crease-angle", o->crease, "Edges sharper than this (degrees) are creases")
+        ->capture_default_str();
+    sub->add_option("--suggestive-threshold", o->suggestive,
+                    "Minimum derivative of radial curvature for suggestive contours, in "
+                    "1/(bounding radius)² (higher: fewer, stronger lines)")
+        ->capture_default_str();
+    sub->add_option("--width", o->width, "Stroke width, pixels")->capture_default_str();
+    add_common(*sub, common);
+    return {sub, [o, &common]() { return run_lines(*o, common); }};
+}
+
+}  // namespace depict::cli

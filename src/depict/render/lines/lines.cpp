@@ -1,0 +1,473 @@
+#include "depict/render/lines/lines.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <limits>
+#include <sstream>
+#include <unordered_map>
+
+#include "depict/core/error.h"
+#include "depict/core/parallel.h"
+
+namespace depict::render::lines {
+namespace {
+using glm::vec2;
+using glm::vec3;
+using glm::vec4;
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+    if (a > b) std::swap(a, b);
+    return (static_cast<std::uint64_t>(a) << 32) | b;
+}
+
+// Chain-end keys: a crossing on a mesh edge or a mesh vertex, tagged with the line kind so
+// lines of different kinds never join.
+std::uint64_t crossing_key(std::uint64_t edge, int kind) {
+    return (edge * 8u + static_cast<std::uint64_t>(kind)) * 2u;
+}
+std::uint64_t vertex_key(std::uint32_t v, int kind) {
+    return ((static_cast<std::uint64_t>(v) * 8u + static_cast<std::uint64_t>(kind)) * 2u) + 1u;
+}
+
+drawing::Nature nature_of(int kind) {
+    switch (kind) {
+        case 0:
+            return drawing::Nature::Silhouette;
+        case 1:
+            return drawing::Nature::Crease;
+        case 2:
+            return drawing::Nature::Border;
+        default:
+            return drawing::Nature::Suggestive;
+    }
+}
+
+struct Segment {
+    std::uint64_t ka, kb;
+    vec3 a, b;
+    int kind;             // 0 silhouette, 1 crease, 2 border, 3 suggestive
+    std::uint32_t object;
+};
+
+// World → pixel projection with linear depth (the clip w).
+struct Projector {
+    glm::mat4 vp;
+    float width, height, near_plane;
+    // x, y in pixels (y down), z = depth along the focal axis.
+    vec3 operator()(vec3 p) const {
+        vec4 c = vp * vec4(p, 1.0f);
+        if (!(c.w > near_plane)) return vec3(0.0f, 0.0f, -1.0f);
+        return {(c.x / c.w * 0.5f + 0.5f) * width, (0.5f - c.y / c.w * 0.5f) * height, c.w};
+    }
+};
+
+}  // namespace
+
+unsigned parse_kinds(const std::string& list) {
+    unsigned k = 0;
+    std::stringstream ss(list);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        if (item == "silhouette" || item == "silhouettes")
+            k |= kSilhouette;
+        else if (item == "crease" || item == "creases")
+            k |= kCrease;
+        else if (item == "border" || item == "borders")
+            k |= kBorder;
+        else if (item == "suggestive")
+            k |= kSuggestive;
+        else if (item == "all")
+            k |= kAllKinds;
+        else
+            throw InputError("--kinds: unknown line kind '" + item +
+                             "' (silhouette, crease, border, suggestive, all)");
+    }
+    if (k == 0) throw InputError("--kinds: name at least one line kind");
+    return k;
+}
+
+LineMesh::LineMesh(const mesh::TriangleMesh& input, const LineOptions& o) : welded_(input) {
+    if (!(o.crease_angle_deg >= 0.0f && o.crease_angle_deg <= 180.0f))
+        throw InputError("crease angle must be in [0, 180] degrees");
+    mesh::weld(welded_);
+    mesh::compute_vertex_normals(welded_);
+    radius_ = std::max(welded_.bounding_radius(), 1e-20f);
+    const std::size_t nf = welded_.triangles.size();
+    face_normals_.resize(nf);
+    for (std::size_t f = 0; f < nf; ++f) {
+        const auto& t = welded_.triangles[f];
+        vec3 n = glm::cross(welded_.positions[t[1]] - welded_.positions[t[0]],
+                            welded_.positions[t[2]] - welded_.positions[t[0]]);
+        float len = glm::length(n);
+        face_normals_[f] = len > 0.0f ? n / len : vec3(0.0f);
+    }
+    // Edges and their faces; an edge of more than two faces (non-manifold) keeps the first two.
+    std::unordered_map<std::uint64_t, std::uint32_t> index;
+    index.reserve(3 * nf / 2 + 1);
+    for (std::size_t f = 0; f < nf; ++f)
+        for (int k = 0; k < 3; ++k) {
+            std::uint32_t a = welded_.triangles[f][k], b = welded_.triangles[f][(k + 1) % 3];
+            auto [it, fresh] = index.try_emplace(edge_key(a, b), static_cast<std::uint32_t>(edges_.size()));
+            if (fresh)
+                edges_.push_back({std::min(a, b), std::max(a, b), static_cast<std::int32_t>(f), -1});
+            else if (edges_[it->second].f1 < 0)
+                edges_[it->second].f1 = static_cast<std::int32_t>(f);
+        }
+    const float cos_limit = std::cos(o.crease_angle_deg * 3.14159265358979f / 180.0f);
+    for (auto& e : edges_)
+        if (e.f1 >= 0)
+            e.crease = glm::dot(face_normals_[e.f0], face_normals_[e.f1]) < cos_limit;
+    // Smooth normals per corner: split the vertices along creases, then average.
+    smooth_ = welded_;
+    mesh::split_creases(smooth_, o.crease_angle_deg);
+    mesh::compute_vertex_normals(smooth_);
+    curv_ = mesh::estimate_curvatures(smooth_);
+}
+
+std::size_t LineMesh::crease_edge_count() const {
+    return static_cast<std::size_t>(
+        std::count_if(edges_.begin(), edges_.end(), [](const Edge& e) { return e.crease; }));
+}
+
+std::vector<float> depth_buffer(const mesh::TriangleMesh& m, const scene::Camera& cam, int width,
+                                int height) {
+    std::vector<float> depth(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), kInf);
+    const Projector proj{cam.projection(static_cast<float>(width) / static_cast<float>(height)) *
+                             cam.view(),
+                         static_cast<float>(width), static_cast<float>(height), cam.near_plane};
+    std::vector<vec3> s(m.positions.size());
+    for (std::size_t i = 0; i < s.size(); ++i) s[i] = proj(m.positions[i]);
+    // Bands of rows in parallel: each band rasterises every triangle that overlaps it, so the
+    // result does not depend on scheduling.
+    const int bands = std::max(1, std::min(height, 16));
+    parallel_for(0, bands, [&](int band) {
+        const int y0 = band * height / bands, y1 = (band + 1) * height / bands;
+        for (const auto& t : m.triangles) {
+            const vec3 a = s[t[0]], b = s[t[1]], c = s[t[2]];
+            if (a.z <= 0.0f || b.z <= 0.0f || c.z <= 0.0f) continue;  // crosses the near plane
+            const float minx = std::min({a.x, b.x, c.x}), maxx = std::max({a.x, b.x, c.x});
+            const float miny = std::min({a.y, b.y, c.y}), maxy = std::max({a.y, b.y, c.y});
+            const int ix0 = std::max(0, static_cast<int>(std::ceil(minx - 0.5f)));
+            const int ix1 = std::min(width - 1, static_cast<int>(std::floor(maxx - 0.5f)));
+            const int iy0 = std::max(y0, static_cast<int>(std::ceil(miny - 0.5f)));
+            const int iy1 = std::min(y1 - 1, static_cast<int>(std::floor(maxy - 0.5f)));
+            if (ix0 > ix1 || iy0 > iy1) continue;
+            const float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+            if (!(std::abs(area) > 1e-12f)) continue;
+            const float inv = 1.0f / area;
+            const float iw0 = 1.0f / a.z, iw1 = 1.0f / b.z, iw2 = 1.0f / c.z;
+            for (int y = iy0; y <= iy1; ++y) {
+                const float py = static_cast<float>(y) + 0.5f;
+                for (int x = ix0; x <= ix1; ++x) {
+                    const float px = static_cast<float>(x) + 0.5f;
+                    float w0 = ((b.x - px) * (c.y - py) - (b.y - py) * (c.x - px)) * inv;
+                    float w1 = ((c.x - px) * (a.y - py) - (c.y - py) * (a.x - px)) * inv;
+                    float w2 = 1.0f - w0 - w1;
+                    if (w0 < 0.0f || w1 < 0.0f || w2 < 0.0f) continue;
+                    // Depth is not linear in screen space; its inverse is.
+                    float z = 1.0f / (w0 * iw0 + w1 * iw1 + w2 * iw2);
+                    float& d = depth[static_cast<std::size_t>(y) * width + x];
+                    d = std::min(d, z);
+                }
+            }
+        }
+    });
+    return depth;
+}
+
+class Extractor {
+  public:
+    Extractor(const LineMesh& lm, const scene::Camera& cam, int width, int height,
+              const LineOptions& o)
+        : lm_(lm), cam_(cam), width_(width), height_(height), o_(o),
+          proj_{cam.projection(static_cast<float>(width) / static_cast<float>(height)) * cam.view(),
+                static_cast<float>(width), static_cast<float>(height), cam.near_plane} {}
+
+    drawing::Drawing run(LineStats* stats) {
+        collect_segments();
+        depth_ = depth_buffer(lm_.welded_, cam_, width_, height_);
+        drawing::Drawing d;
+        d.width = static_cast<float>(width_), d.height = static_cast<float>(height_);
+        LineStats st;
+        st.segments = segments_.size();
+        for (const auto& chain : chains()) emit(chain, d, st);
+        st.strokes = d.strokes.size();
+        for (std::size_t i = 0; i < d.strokes.size(); ++i) d.strokes[i].id = static_cast<int>(i);
+        if (stats) *stats = st;
+        return d;
+    }
+
+  private:
+    void collect_segments() {
+        const auto& W = lm_.welded_;
+        const auto& S = lm_.smooth_;
+        const vec3 eye = cam_.eye;
+        const std::size_t ns = S.positions.size();
+        const bool want_sil = o_.kinds & kSilhouette, want_sug = o_.kinds & kSuggestive;
+        std::vector<float> ndotv(ns), kr, dwkr;
+        for (std::size_t i = 0; i < ns; ++i)
+            ndotv[i] = glm::dot(S.normals[i], glm::normalize(eye - S.positions[i]));
+        if (want_sug) {
+            kr.resize(ns), dwkr.resize(ns);
+            const auto& C = lm_.curv_;
+            for (std::size_t i = 0; i < ns; ++i) {
+                const vec3 v = glm::normalize(eye - S.positions[i]);
+                const vec3 n = S.normals[i];
+                const float ndv = glm::dot(n, v);
+                const vec3 w = v - ndv * n;
+                const float sw = glm::length(w);
+                if (!(sw > 1e-6f)) {  // looking straight down the normal: κ_r undefined
+                    kr[i] = 1.0f, dwkr[i] = 0.0f;
+                    continue;
+                }
+                const float u1 = glm::dot(w, C.dir1[i]) / sw, u2 = glm::dot(w, C.dir2[i]) / sw;
+                kr[i] = C.k1[i] * u1 * u1 + C.k2[i] * u2 * u2;
+                const glm::vec4 c = C.dcurv[i];
+                const float www = c[0] * u1 * u1 * u1 + 3.0f * c[1] * u1 * u1 * u2 +
+                                  3.0f * c[2] * u1 * u2 * u2 + c[3] * u2 * u2 * u2;
+                // D_w κ_r at κ_r = 0 (DeCarlo et al. 2004): C(ŵ,ŵ,ŵ) + 2 K cot θ.
+                dwkr[i] = www + 2.0f * C.k1[i] * C.k2[i] * ndv / sw;
+            }
+        }
+        const float sug_min = o_.suggestive_threshold / (lm_.radius_ * lm_.radius_);
+        for (std::size_t f = 0; f < W.triangles.size(); ++f) {
+            const auto& wt = W.triangles[f];
+            const auto& st = S.triangles[f];
+            const std::uint32_t object = W.vertex_object.empty() ? 0 : W.vertex_object[wt[0]];
+            auto zero_set = [&](const std::vector<float>& val, int kind, bool suggestive) {
+                int found = 0;
+                vec3 p[2];
+                std::uint64_t key[2];
+                float dw[2] = {0, 0}, nv[2] = {0, 0};
+                for (int k = 0; k < 3 && found < 2; ++k) {
+                    const int j = (k + 1) % 3;
+                    // Orient the edge by welded id, so both faces sharing it compute the
+                    // same crossing bit for bit (and chains close exactly).
+                    const bool flip = wt[k] > wt[j];
+                    const std::uint32_t ia = flip ? st[j] : st[k], ib = flip ? st[k] : st[j];
+                    const float va = val[ia], vb = val[ib];
+                    if ((va >= 0.0f) == (vb >= 0.0f)) continue;
+                    const float t = va / (va - vb);
+                    p[found] = glm::mix(S.positions[ia], S.positions[ib], t);
+                    key[found] = crossing_key(edge_key(wt[k], wt[j]), kind);
+                    if (suggestive) {
+                        dw[found] = glm::mix(dwkr[ia], dwkr[ib], t);
+                        nv[found] = glm::mix(ndotv[ia], ndotv[ib], t);
+                    }
+                    ++found;
+                }
+                if (found != 2) return;
+                if (suggestive && !(dw[0] > sug_min && dw[1] > sug_min && nv[0] > 0.0f && nv[1] > 0.0f))
+                    return;
+                segments_.push_back({key[0], key[1], p[0], p[1], kind, object});
+            };
+            if (want_sil) zero_set(ndotv, 0, false);
+            if (want_sug) zero_set(kr, 3, true);
+        }
+        // Edges: creases, borders, and crease edges on the silhouette (one face toward the
+        // eye, the other away), which are silhouettes.
+        for (const auto& e : lm_.edges_) {
+            const std::uint32_t object = W.vertex_object.empty() ? 0 : W.vertex_object[e.v0];
+            const vec3 a = W.positions[e.v0], b = W.positions[e.v1];
+            int kind = -1;
+            if (e.f1 < 0) {
+                if (o_.kinds & kBorder) kind = 2;
+            } else if (e.crease) {
+                const vec3 mid = 0.5f * (a + b);
+                const bool front0 = glm::dot(lm_.face_normals_[e.f0], eye - mid) > 0.0f;
+                const bool front1 = glm::dot(lm_.face_normals_[e.f1], eye - mid) > 0.0f;
+                if (front0 != front1 && want_sil)
+                    kind = 0;
+                else if (o_.kinds & kCrease)
+                    kind = 1;
+            }
+            if (kind < 0) continue;
+            segments_.push_back({vertex_key(e.v0, kind), vertex_key(e.v1, kind), a, b, kind, object});
+        }
+    }
+
+    struct Chain {
+        std::vector<vec3> points;
+        bool closed = false;
+        int kind = 0;
+        std::uint32_t object = 0;
+    };
+
+    std::vector<Chain> chains() {
+        // End key → segments touching it, in segment order (deterministic).
+        std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> at;
+        at.reserve(2 * segments_.size());
+        for (std::uint32_t i = 0; i < segments_.size(); ++i) {
+            at[segments_[i].ka].push_back(i);
+            at[segments_[i].kb].push_back(i);
+        }
+        std::vector<char> used(segments_.size(), 0);
+        // Continue from `key` (the free end of the chain), appending points.
+        // Returns true when the walk came back to `stop` (a loop).
+        auto extend = [&](std::uint64_t key, std::vector<vec3>& pts, std::uint64_t stop) {
+            while (key != stop) {
+                const auto& list = at[key];
+                if (list.size() != 2) return false;  // an end, or a junction
+                std::uint32_t next = used[list[0]] ? list[1] : list[0];
+                if (used[next]) return false;
+                used[next] = 1;
+                const Segment& s = segments_[next];
+                if (s.ka == key) {
+                    pts.push_back(s.b);
+                    key = s.kb;
+                } else {
+                    pts.push_back(s.a);
+                    key = s.ka;
+                }
+            }
+            return true;
+        };
+        std::vector<Chain> out;
+        // Open chains first, from their ends, then what is left: loops.
+        for (int pass = 0; pass < 2; ++pass)
+            for (std::uint32_t i = 0; i < segments_.size(); ++i) {
+                if (used[i]) continue;
+                const Segment& s = segments_[i];
+                const bool end_a = at[s.ka].size() != 2, end_b = at[s.kb].size() != 2;
+                if (pass == 0 && !end_a && !end_b) continue;
+                used[i] = 1;
+                Chain c;
+                c.kind = s.kind, c.object = s.object;
+                std::uint64_t start = s.ka, key = s.kb;
+                std::vector<vec3> fwd{s.a, s.b};
+                if (end_b && !end_a) std::swap(start, key), fwd = {s.b, s.a};
+                if (extend(key, fwd, start) && fwd.size() > 3) {
+                    fwd.pop_back();  // back at the start: a loop
+                    c.closed = true;
+                    c.points = std::move(fwd);
+                } else {
+                    std::vector<vec3> back;
+                    if (at[start].size() == 2) extend(start, back, ~0ull);
+                    std::reverse(back.begin(), back.end());
+                    back.insert(back.end(), fwd.begin(), fwd.end());
+                    c.points = std::move(back);
+                }
+                out.push_back(std::move(c));
+            }
+        return out;
+    }
+
+    // 0 clipped (behind the eye or off the canvas), 1 visible, 2 hidden. A silhouette point
+    // sits on a depth discontinuity, so it is compared with the farthest surface around it;
+    // other lines with the surface under them, allowing for the depth change across a pixel.
+    int visibility(vec3 p, bool silhouette) const {
+        const vec3 s = proj_(p);
+        if (s.z <= 0.0f || s.x < 0.0f || s.y < 0.0f || s.x >= static_cast<float>(width_) ||
+            s.y >= static_cast<float>(height_))
+            return 0;
+        const int x = static_cast<int>(s.x), y = static_cast<int>(s.y);
+        const float here = depth_[static_cast<std::size_t>(y) * width_ + x];
+        float far_d = 0.0f, lo = kInf, hi = 0.0f;
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                int xx = std::clamp(x + dx, 0, width_ - 1), yy = std::clamp(y + dy, 0, height_ - 1);
+                const float d = depth_[static_cast<std::size_t>(yy) * width_ + xx];
+                far_d = std::max(far_d, d);
+                if (d < kInf) lo = std::min(lo, d), hi = std::max(hi, d);
+            }
+        const float tol = o_.depth_tolerance * lm_.radius_;
+        if (silhouette) return s.z <= far_d + tol ? 1 : 2;
+        const float slack = tol + (hi > lo ? 0.5f * (hi - lo) : 0.0f);
+        return s.z <= here + slack ? 1 : 2;
+    }
+
+    void emit(const Chain& c, drawing::Drawing& d, LineStats& st) {
+        // Walk the chain in steps of about a pixel, splitting where visibility changes.
+        std::vector<vec3> pts = c.points;
+        if (c.closed) pts.push_back(pts.front());
+        struct Run {
+            int vis;
+            std::vector<vec2> p;
+        };
+        std::vector<Run> runs;
+        auto add = [&](int vis, vec3 world) {
+            const vec3 s = proj_(world);
+            if (runs.empty() || runs.back().vis != vis) {
+                if (!runs.empty() && vis != 0 && runs.back().vis != 0)
+                    runs.back().p.push_back(vec2(s));  // join the pieces at the change
+                runs.push_back({vis, {}});
+            }
+            if (vis != 0) runs.back().p.push_back(vec2(s));
+        };
+        const bool sil = c.kind == 0;
+        int prev = visibility(pts[0], sil);
+        add(prev, pts[0]);
+        for (std::size_t i = 1; i < pts.size(); ++i) {
+            const vec3 a = pts[i - 1], b = pts[i];
+            const vec3 sa = proj_(a), sb = proj_(b);
+            const float len = (sa.z > 0.0f && sb.z > 0.0f) ? glm::distance(vec2(sa), vec2(sb)) : 1.0f;
+            const int n = std::clamp(static_cast<int>(std::ceil(len)), 1, 4096);
+            for (int k = 1; k <= n; ++k) {
+                const float t = static_cast<float>(k) / static_cast<float>(n);
+                const int vis = visibility(glm::mix(a, b, t), sil);
+                if (vis != prev) {
+                    // The change lies between the previous sample and this one: bisect.
+                    float lo = static_cast<float>(k - 1) / static_cast<float>(n), hi = t;
+                    for (int it = 0; it < 6; ++it) {
+                        float mid = 0.5f * (lo + hi);
+                        (visibility(glm::mix(a, b, mid), sil) == prev ? lo : hi) = mid;
+                    }
+                    add(vis, glm::mix(a, b, hi));
+                    prev = vis;
+                }
+                if (k == n) add(vis, b);
+            }
+        }
+        const auto& names = lm_.welded_.object_names;
+        const std::string object =
+            c.object < names.size() && !names[c.object].empty() ? names[c.object]
+                                                                 : "object " + std::to_string(c.object);
+        for (auto& r : runs) {
+            if (r.vis == 0 || r.p.size() < 2) continue;
+            if (r.vis == 2 && !o_.keep_hidden) continue;
+            // Drop repeated points.
+            std::vector<vec2> p;
+            for (vec2 q : r.p)
+                if (p.empty() || glm::distance(p.back(), q) > 1e-4f) p.push_back(q);
+            float len = 0.0f;
+            for (std::size_t i = 1; i < p.size(); ++i) len += glm::distance(p[i - 1], p[i]);
+            if (p.size() < 2 || len < o_.min_length_px) continue;
+            drawing::Stroke s;
+            s.nature = nature_of(c.kind);
+            s.category = r.vis == 2 ? "hidden/" + object : object;
+            const bool whole_loop = c.closed && runs.size() == 1;
+            s.closed = whole_loop;
+            if (whole_loop) p.pop_back();
+            const glm::vec4 color = r.vis == 2 ? glm::vec4(0.45f, 0.45f, 0.45f, 1.0f)
+                                               : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+            for (vec2 q : p) s.samples.push_back({q, o_.stroke_width, 0.0f, color});
+            if (r.vis == 2)
+                ++st.hidden_strokes;
+            else
+                ++st.by_kind[c.kind];
+            d.strokes.push_back(std::move(s));
+        }
+    }
+
+    const LineMesh& lm_;
+    const scene::Camera& cam_;
+    int width_, height_;
+    const LineOptions& o_;
+    Projector proj_;
+    std::vector<Segment> segments_;
+    std::vector<float> depth_;
+};
+
+drawing::Drawing extract_lines(const LineMesh& mesh, const scene::Camera& camera, int width,
+                               int height, const LineOptions& options, LineStats* stats) {
+    if (width < 1 || height < 1 || width > 16384 || height > 16384)
+        throw InputError("line drawing size must be within 1..16384 pixels a side");
+    Extractor e(mesh, camera, width, height, options);
+    return e.run(stats);
+}
+
+}  // namespace depict::render::lines
