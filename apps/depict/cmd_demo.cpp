@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <tuple>
 
 #include "cli.h"
 #include "depict/color/difference.h"
@@ -267,7 +268,19 @@ int run_demo(const DemoOptions& o, const Common& common) {
          "Drawings",
          "Real hand-drawn sketches (shared/data/sketches, from the StrokeStrip study) rasterised "
          "with cairo, each stroke coloured by the curve its artist meant it to belong to (the "
-         "ground-truth clusters that line-drawing simplification aims to recover).",
+         "ground-truth clusters that line-drawing simplification aims to recover). SVG drawings "
+         "from Debian's <i>openclipart-svg</i> and the npm icon sets <i>lucide-static</i> and "
+         "<i>feather-icons</i> read into strokes (curves flattened to 0.1 units) and drawn again; "
+         "a sketch written with <code style=\"display:inline\">--width-style outline</code>, "
+         "its strokes as filled outlines.",
+         {},
+         ""},
+        {"lines",
+         "Line drawings from meshes",
+         "Silhouettes (zero crossings of n·v inside triangles), creases, borders and suggestive "
+         "contours (zero crossings of radial curvature where its derivative toward the viewer is "
+         "positive, from Rusinkiewicz's curvature estimator), hidden lines removed against a "
+         "depth buffer, chained into strokes. Output is SVG (shown as is) or PNG.",
          {},
          ""},
     };
@@ -347,6 +360,68 @@ int run_demo(const DemoOptions& o, const Common& common) {
                          "--text-size", "48", "--width-scale", "1.5", "--color-by", "stroke", "-o",
                          (dir / "drawings/hershey.png").string()},
                         1});
+    // SVG drawings, read and drawn again.
+    const fs::path clip = data / "deb/usr/share/openclipart/svg";
+    for (auto [title, rel, name] :
+         {std::tuple{"openclipart: cavallo (horse)",
+                     "animals/mammals/horses/cavallo_architetto_franc_02.svg", "horse"},
+          std::tuple{"openclipart: Shelby Cobra blueprint",
+                     "transportation/shelby_cobra_blueprint_i_01.svg", "shelby"}}) {
+        const bool big = std::string(name) == "shelby";  // a 1467-unit canvas
+        const fs::path f = clip / rel;
+        if (!fs::exists(f)) continue;
+        jobs.push_back({9, title, "drawings/" + std::string(name) + ".png", "",
+                        {"draw", f.string(), "-o", (dir / "drawings" / (std::string(name) + ".png")).string(),
+                         "--size", big ? "800x800" : "415x354"},
+                        1});
+    }
+    for (auto [set, rel] : {std::pair{"lucide", "npm/lucide-static/icons/rabbit.svg"},
+                            std::pair{"feather", "npm/feather-icons/dist/icons/feather.svg"}}) {
+        const fs::path f = data / rel;
+        if (!fs::exists(f)) continue;
+        const std::string png = "drawings/" + std::string(set) + "_" + f.stem().string() + ".png";
+        jobs.push_back({9, std::string(set) + " icon: " + f.stem().string(), png, "",
+                        {"draw", f.string(), "-o", (dir / png).string(), "--size", "240x240",
+                         "--color-by", "stroke"},
+                        1});
+    }
+    {
+        const fs::path scap = sketches / "Bunny04_SA_cluster.scap";
+        if (fs::exists(scap))
+            jobs.push_back({9, "Bunny04 as SVG outlines", "drawings/Bunny04_outline.svg",
+                            "Open the SVG: each stroke is a filled outline.",
+                            {"draw", fs::weakly_canonical(scap).string(), "-o",
+                             (dir / "drawings/Bunny04_outline.svg").string(), "--width-style",
+                             "outline"},
+                            1});
+    }
+    // Line drawings.
+    fs::create_directories(dir / "lines", ec);
+    auto lines_job = [&](const std::string& title, const std::string& mesh, const std::string& name,
+                         std::vector<std::string> extra, const std::string& note = "") {
+        std::vector<std::string> args = {"lines", mesh, "-o", (dir / "lines" / name).string(),
+                                         "--size", o.size};
+        args.insert(args.end(), extra.begin(), extra.end());
+        jobs.push_back({10, title, "lines/" + name, note, args, 1});
+    };
+    lines_job("Bunny: silhouettes and suggestive contours", bunny, "bunny_lines.svg",
+              {"--kinds", "silhouette,suggestive"});
+    const std::string dino = first_existing(
+        {data / "deb/usr/share/doc/opencv-doc/examples/surface_matching/data/"
+                "parasaurolophus_low_normals2.ply"});
+    if (!dino.empty())
+        lines_job("Parasaurolophus (opencv-doc, 55K triangles)", dino, "dino_lines.svg",
+                  {"--kinds", "silhouette,suggestive", "--view", "0.2,1,-0.35",
+                   "--suggestive-threshold", "3"});
+    lines_job("Wuson: all kinds", wuson, "wuson_lines.png", {"--view", "1,-0.3,0.2"});
+    lines_job("Torus: suggestive contours continue the inner silhouette", "builtin:torus",
+              "torus_lines.png", {"--view", "0,-0.7,-1"});
+    lines_job("Cube, hidden lines kept (grey)", "builtin:cube", "cube_hidden.svg",
+              {"--hidden", "keep", "--view", "-1,-0.8,-1.3"});
+    if (!engine.empty())
+        lines_job("2CylinderEngine: creases and silhouettes of 33 objects", engine,
+                  "engine_lines.svg", {"--view", "-1,-0.6,-0.8", "--kinds", "silhouette,crease,border"});
+
     render_job(8, "xtoon-motion", bunny, "xtoon_motion.png",
                {"--style", "xtoon-motion", "--frames", "4", "--camera-path", "orbit:40"},
                "Frame 0 has no previous frame: full detail.", 4);

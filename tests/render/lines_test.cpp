@@ -65,6 +65,24 @@ TEST(Lines, SphereSilhouetteIsACircleOfTheProjectedRadius) {
     EXPECT_NEAR(d.strokes[0].arc_length(), 2 * kPi * expected, 0.01f * expected);
 }
 
+TEST(Lines, CoarseConvexMeshesShowTheirWholeSilhouette) {
+    // On a coarse mesh the smooth silhouette runs behind the mesh's own nearby faces; nothing
+    // else can hide it on a convex shape.
+    for (int rings : {6, 10, 16}) {
+        mesh::TriangleMesh m = mesh::make_sphere(1.0f, rings, 2 * rings);
+        LineOptions o;
+        o.kinds = kSilhouette;
+        o.keep_hidden = true;
+        LineMesh lm(m, o);
+        for (vec3 eye : {vec3(0.3f, 0.5f, 4.0f), vec3(-3.0f, 2.0f, 1.0f)}) {
+            LineStats st;
+            extract_lines(lm, camera_at(eye), 500, 400, o, &st);
+            EXPECT_EQ(st.hidden_strokes, 0u) << rings << " rings";
+            EXPECT_GE(st.by_kind[0], 1u);
+        }
+    }
+}
+
 TEST(Lines, CubeShowsExactlyItsVisibleEdges) {
     mesh::TriangleMesh m = mesh::make_cube(1.0f);
     const int w = 640, h = 480;

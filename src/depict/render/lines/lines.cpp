@@ -133,9 +133,12 @@ std::size_t LineMesh::crease_edge_count() const {
         std::count_if(edges_.begin(), edges_.end(), [](const Edge& e) { return e.crease; }));
 }
 
-std::vector<float> depth_buffer(const mesh::TriangleMesh& m, const scene::Camera& cam, int width,
-                                int height) {
+namespace {
+// Depth and, when `ids` is given, the index of the nearest triangle per pixel (−1 for none).
+std::vector<float> rasterize_depth(const mesh::TriangleMesh& m, const scene::Camera& cam, int width,
+                                   int height, std::vector<std::int32_t>* ids) {
     std::vector<float> depth(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), kInf);
+    if (ids) ids->assign(depth.size(), -1);
     const Projector proj{cam.projection(static_cast<float>(width) / static_cast<float>(height)) *
                              cam.view(),
                          static_cast<float>(width), static_cast<float>(height), cam.near_plane};
@@ -146,7 +149,8 @@ std::vector<float> depth_buffer(const mesh::TriangleMesh& m, const scene::Camera
     const int bands = std::max(1, std::min(height, 16));
     parallel_for(0, bands, [&](int band) {
         const int y0 = band * height / bands, y1 = (band + 1) * height / bands;
-        for (const auto& t : m.triangles) {
+        for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+            const auto& t = m.triangles[f];
             const vec3 a = s[t[0]], b = s[t[1]], c = s[t[2]];
             if (a.z <= 0.0f || b.z <= 0.0f || c.z <= 0.0f) continue;  // crosses the near plane
             const float minx = std::min({a.x, b.x, c.x}), maxx = std::max({a.x, b.x, c.x});
@@ -170,13 +174,22 @@ std::vector<float> depth_buffer(const mesh::TriangleMesh& m, const scene::Camera
                     if (w0 < 0.0f || w1 < 0.0f || w2 < 0.0f) continue;
                     // Depth is not linear in screen space; its inverse is.
                     float z = 1.0f / (w0 * iw0 + w1 * iw1 + w2 * iw2);
-                    float& d = depth[static_cast<std::size_t>(y) * width + x];
-                    d = std::min(d, z);
+                    const std::size_t at = static_cast<std::size_t>(y) * width + x;
+                    if (z < depth[at]) {
+                        depth[at] = z;
+                        if (ids) (*ids)[at] = static_cast<std::int32_t>(f);
+                    }
                 }
             }
         }
     });
     return depth;
+}
+}  // namespace
+
+std::vector<float> depth_buffer(const mesh::TriangleMesh& m, const scene::Camera& cam, int width,
+                                int height) {
+    return rasterize_depth(m, cam, width, height, nullptr);
 }
 
 class Extractor {
@@ -189,7 +202,7 @@ class Extractor {
 
     drawing::Drawing run(LineStats* stats) {
         collect_segments();
-        depth_ = depth_buffer(lm_.welded_, cam_, width_, height_);
+        depth_ = rasterize_depth(lm_.welded_, cam_, width_, height_, &face_id_);
         drawing::Drawing d;
         d.width = static_cast<float>(width_), d.height = static_cast<float>(height_);
         LineStats st;
@@ -367,17 +380,32 @@ class Extractor {
         const int x = static_cast<int>(s.x), y = static_cast<int>(s.y);
         const float here = depth_[static_cast<std::size_t>(y) * width_ + x];
         float far_d = 0.0f, lo = kInf, hi = 0.0f;
+        bool self = false;  // a silhouette point next to the face in front of it
         for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx) {
                 int xx = std::clamp(x + dx, 0, width_ - 1), yy = std::clamp(y + dy, 0, height_ - 1);
                 const float d = depth_[static_cast<std::size_t>(yy) * width_ + xx];
                 far_d = std::max(far_d, d);
                 if (d < kInf) lo = std::min(lo, d), hi = std::max(hi, d);
+                if (silhouette && !self) self = next_to_face(p, face_id_[static_cast<std::size_t>(yy) * width_ + xx]);
             }
         const float tol = o_.depth_tolerance * lm_.radius_;
-        if (silhouette) return s.z <= far_d + tol ? 1 : 2;
+        // The smooth silhouette of a coarse mesh runs a little behind the mesh's own faces
+        // around it: those do not hide it, only surfaces farther along the mesh do.
+        if (silhouette) return s.z <= far_d + tol || self ? 1 : 2;
         const float slack = tol + (hi > lo ? 0.5f * (hi - lo) : 0.0f);
         return s.z <= here + slack ? 1 : 2;
+    }
+
+    // Whether p lies within one edge length of a vertex of face f.
+    bool next_to_face(vec3 p, std::int32_t f) const {
+        if (f < 0) return false;
+        const auto& t = lm_.welded_.triangles[static_cast<std::size_t>(f)];
+        const auto& P = lm_.welded_.positions;
+        const float e = std::max({glm::distance(P[t[0]], P[t[1]]), glm::distance(P[t[1]], P[t[2]]),
+                                  glm::distance(P[t[2]], P[t[0]])});
+        return std::min({glm::distance(p, P[t[0]]), glm::distance(p, P[t[1]]),
+                         glm::distance(p, P[t[2]])}) <= e;
     }
 
     void emit(const Chain& c, drawing::Drawing& d, LineStats& st) {
@@ -460,6 +488,7 @@ class Extractor {
     Projector proj_;
     std::vector<Segment> segments_;
     std::vector<float> depth_;
+    std::vector<std::int32_t> face_id_;
 };
 
 drawing::Drawing extract_lines(const LineMesh& mesh, const scene::Camera& camera, int width,
