@@ -48,6 +48,7 @@ depict_test_runner(depict_tests ""
   drawing/drawing_test.cpp
   drawing/svg_test.cpp
   cli/color_cli_test.cpp
+  cli/draw_cli_test.cpp
 )
 depict_test_runner(depict_gl_tests "gl"
   gl/context_test.cpp

@@ -126,6 +126,12 @@ TEST(Cli, HelpOnEveryVerbAndVersion) {
 namespace depict {
 namespace {
 
+}  // namespace
+}  // namespace depict
+
+namespace depict {
+namespace {
+
 TEST(CliDraw, ScapToPngAndSvgAndBadInputs) {
     test::TempDir dir;
     test::write_text(dir / "s.scap", "#60 40\n@2\n{\n#1 3\n5 5\n55 35\n}\n");

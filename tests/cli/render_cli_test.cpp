@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "depict/drawing/svg.h"
 #include "depict/image/image.h"
 #include "depict/image/io.h"
 #include "helpers.h"
@@ -154,13 +155,19 @@ TEST(CliDemo, WritesAGalleryWhoseImagesExist) {
     EXPECT_NE(html.find("Toon shading"), std::string::npos);
     EXPECT_NE(html.find("Colour differences"), std::string::npos);
     EXPECT_NE(html.find("depict render"), std::string::npos);
-    // Every image the page shows exists and decodes.
+    // Every image the page shows exists and decodes (SVGs read back with strokes).
     std::size_t pos = 0;
     int images = 0;
     while ((pos = html.find("<img src=\"", pos)) != std::string::npos) {
         pos += 10;
         std::string src = html.substr(pos, html.find('"', pos) - pos);
-        EXPECT_NO_THROW(image::read_image(dir / "g" / src)) << src;
+        if (fs::path(src).extension() == ".svg") {
+            drawing::Drawing d;
+            EXPECT_NO_THROW(d = drawing::read_svg(dir / "g" / src)) << src;
+            EXPECT_GT(d.strokes.size(), 0u) << src;
+        } else {
+            EXPECT_NO_THROW(image::read_image(dir / "g" / src)) << src;
+        }
         ++images;
     }
     EXPECT_GE(images, 8);
