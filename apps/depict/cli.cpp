@@ -1,8 +1,9 @@
 #include "cli.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdio>
-#include <fmt/format.h>
 #include <glm/geometric.hpp>
 #include <iostream>
 #include <memory>
@@ -82,10 +83,9 @@ int run(const std::vector<std::string>& args) {
     app.set_version_flag("--version", std::string("depict ") + DEPICT_VERSION);
     app.footer("Run 'depict VERB --help' for the options of a verb.");
     Common common;
-    std::vector<Verb> verbs = {add_color(app, common), add_render(app, common),
+    std::vector<Verb> verbs = {add_color(app, common),        add_render(app, common),
                                add_toon_texture(app, common), add_draw(app, common),
-                               add_lines(app, common),
-                               add_demo(app, common)};
+                               add_lines(app, common),        add_demo(app, common)};
 
     clear_protected_inputs();
     try {

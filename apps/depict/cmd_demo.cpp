@@ -370,17 +370,24 @@ int run_demo(const DemoOptions& o, const Common& common) {
         const bool big = std::string(name) == "shelby";  // a 1467-unit canvas
         const fs::path f = clip / rel;
         if (!fs::exists(f)) continue;
-        jobs.push_back({9, title, "drawings/" + std::string(name) + ".png", "",
-                        {"draw", f.string(), "-o", (dir / "drawings" / (std::string(name) + ".png")).string(),
-                         "--size", big ? "800x800" : "415x354"},
-                        1});
+        jobs.push_back(
+            {9,
+             title,
+             "drawings/" + std::string(name) + ".png",
+             "",
+             {"draw", f.string(), "-o", (dir / "drawings" / (std::string(name) + ".png")).string(),
+              "--size", big ? "800x800" : "415x354"},
+             1});
     }
     for (auto [set, rel] : {std::pair{"lucide", "npm/lucide-static/icons/rabbit.svg"},
                             std::pair{"feather", "npm/feather-icons/dist/icons/feather.svg"}}) {
         const fs::path f = data / rel;
         if (!fs::exists(f)) continue;
         const std::string png = "drawings/" + std::string(set) + "_" + f.stem().string() + ".png";
-        jobs.push_back({9, std::string(set) + " icon: " + f.stem().string(), png, "",
+        jobs.push_back({9,
+                        std::string(set) + " icon: " + f.stem().string(),
+                        png,
+                        "",
                         {"draw", f.string(), "-o", (dir / png).string(), "--size", "240x240",
                          "--color-by", "stroke"},
                         1});
@@ -388,27 +395,29 @@ int run_demo(const DemoOptions& o, const Common& common) {
     {
         const fs::path scap = sketches / "Bunny04_SA_cluster.scap";
         if (fs::exists(scap))
-            jobs.push_back({9, "Bunny04 as SVG outlines", "drawings/Bunny04_outline.svg",
-                            "Open the SVG: each stroke is a filled outline.",
-                            {"draw", fs::weakly_canonical(scap).string(), "-o",
-                             (dir / "drawings/Bunny04_outline.svg").string(), "--width-style",
-                             "outline"},
-                            1});
+            jobs.push_back(
+                {9,
+                 "Bunny04 as SVG outlines",
+                 "drawings/Bunny04_outline.svg",
+                 "Open the SVG: each stroke is a filled outline.",
+                 {"draw", fs::weakly_canonical(scap).string(), "-o",
+                  (dir / "drawings/Bunny04_outline.svg").string(), "--width-style", "outline"},
+                 1});
     }
     // Line drawings.
     fs::create_directories(dir / "lines", ec);
     auto lines_job = [&](const std::string& title, const std::string& mesh, const std::string& name,
                          std::vector<std::string> extra, const std::string& note = "") {
-        std::vector<std::string> args = {"lines", mesh, "-o", (dir / "lines" / name).string(),
+        std::vector<std::string> args = {"lines",  mesh,  "-o", (dir / "lines" / name).string(),
                                          "--size", o.size};
         args.insert(args.end(), extra.begin(), extra.end());
         jobs.push_back({10, title, "lines/" + name, note, args, 1});
     };
     lines_job("Bunny: silhouettes and suggestive contours", bunny, "bunny_lines.svg",
               {"--kinds", "silhouette,suggestive"});
-    const std::string dino = first_existing(
-        {data / "deb/usr/share/doc/opencv-doc/examples/surface_matching/data/"
-                "parasaurolophus_low_normals2.ply"});
+    const std::string dino =
+        first_existing({data / "deb/usr/share/doc/opencv-doc/examples/surface_matching/data/"
+                               "parasaurolophus_low_normals2.ply"});
     if (!dino.empty())
         lines_job("Parasaurolophus (opencv-doc, 55K triangles)", dino, "dino_lines.svg",
                   {"--kinds", "silhouette,suggestive", "--view", "0.2,1,-0.35",
@@ -420,7 +429,8 @@ int run_demo(const DemoOptions& o, const Common& common) {
               {"--hidden", "keep", "--view", "-1,-0.8,-1.3"});
     if (!engine.empty())
         lines_job("2CylinderEngine: creases and silhouettes of 33 objects", engine,
-                  "engine_lines.svg", {"--view", "-1,-0.6,-0.8", "--kinds", "silhouette,crease,border"});
+                  "engine_lines.svg",
+                  {"--view", "-1,-0.6,-0.8", "--kinds", "silhouette,crease,border"});
 
     render_job(8, "xtoon-motion", bunny, "xtoon_motion.png",
                {"--style", "xtoon-motion", "--frames", "4", "--camera-path", "orbit:40"},

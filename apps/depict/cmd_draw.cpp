@@ -1,4 +1,5 @@
-// depict draw IN.svg|IN.scap|FONT.jhf -o OUT.png|OUT.svg: rasterise (cairo) or convert a vector drawing.
+// depict draw IN.svg|IN.scap|FONT.jhf -o OUT.png|OUT.svg: rasterise (cairo) or convert a vector
+// drawing.
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -84,9 +85,9 @@ int run_draw(const DrawOptions& o, const Common& common) {
             for (auto& p : s.samples) p.color = c;
         }
     if (ext == ".svg") {
-        write_file_atomic(out, drawing::write_svg(d, o.width_style == "outline"
-                                                         ? drawing::WidthStyle::Outline
-                                                         : drawing::WidthStyle::Stroke));
+        write_file_atomic(
+            out, drawing::write_svg(d, o.width_style == "outline" ? drawing::WidthStyle::Outline
+                                                                  : drawing::WidthStyle::Stroke));
     } else {
         drawing::RasterOptions r;
         if (!o.size.empty()) std::tie(r.width, r.height) = parse_size(o.size);

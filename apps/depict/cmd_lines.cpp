@@ -23,8 +23,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct LinesOptions {
-    std::string mesh, output, size = "800x600", camera_path, view, kinds = "all",
-                                    hidden = "drop";
+    std::string mesh, output, size = "800x600", camera_path, view, kinds = "all", hidden = "drop";
     int frames = 1;
     float fov = 35.0f, crease = 40.0f, suggestive = 1.0f, width = 1.5f;
 };
@@ -65,7 +64,8 @@ int run_lines(const LinesOptions& o, const Common& common) {
     const float radius = m.bounding_radius();
     const auto tp = std::chrono::steady_clock::now();
     render::lines::LineMesh lm(m, lo);
-    const double prep_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
+    const double prep_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
     log::verbose("{}: {} triangles, {} crease edges; curvature in {:.3f} s", o.mesh,
                  lm.welded().triangle_count(), lm.crease_edge_count(), prep_s);
 
@@ -73,11 +73,13 @@ int run_lines(const LinesOptions& o, const Common& common) {
                       static_cast<std::size_t>(o.frames));
     nlohmann::json frames = nlohmann::json::array();
     double extract_s = 0.0;
+    render::lines::LineWorkspace workspace;  // buffers reused frame to frame
     for (int i = 0; i < o.frames; ++i) {
         const scene::Camera cam = path.at(base, scene::CameraPath::frame_time(i, o.frames), radius);
         render::lines::LineStats st;
         const auto te = std::chrono::steady_clock::now();
-        drawing::Drawing d = render::lines::extract_lines(lm, cam, width, height, lo, &st);
+        drawing::Drawing d =
+            render::lines::extract_lines(lm, cam, width, height, lo, &st, &workspace);
         extract_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
         const std::string p = frame_path(out, i, o.frames);
         if (ext == ".svg") {
@@ -97,7 +99,8 @@ int run_lines(const LinesOptions& o, const Common& common) {
         progress.advance();
     }
     progress.finish();
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (common.json) {
         print_json({{"verb", "lines"},
                     {"mesh", o.mesh},

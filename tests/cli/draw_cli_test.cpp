@@ -20,7 +20,6 @@ int count_files(const fs::path& dir) {
     return n;
 }
 
-
 TEST(CliDraw, SvgInToPngAndSvgOutWithOutlines) {
     test::TempDir dir;
     const std::string svg =
@@ -55,10 +54,13 @@ TEST(CliDraw, SvgInToPngAndSvgOutWithOutlines) {
 TEST(CliDraw, BadSvgInputsExitWith2AndWriteNothing) {
     test::TempDir dir;
     test::write_text(dir / "empty.svg", "");
-    test::write_text(dir / "broken.svg", "<svg xmlns='http://www.w3.org/2000/svg'>\n<path d='M0 0'\n");
-    test::write_text(dir / "badpath.svg",
-                     "<svg xmlns='http://www.w3.org/2000/svg'>\n\n<path d='M0 0 L 1' stroke='#000'/></svg>");
-    test::write_text(dir / "unit.svg", "<svg xmlns='http://www.w3.org/2000/svg' width='3parsecs'/>");
+    test::write_text(dir / "broken.svg",
+                     "<svg xmlns='http://www.w3.org/2000/svg'>\n<path d='M0 0'\n");
+    test::write_text(
+        dir / "badpath.svg",
+        "<svg xmlns='http://www.w3.org/2000/svg'>\n\n<path d='M0 0 L 1' stroke='#000'/></svg>");
+    test::write_text(dir / "unit.svg",
+                     "<svg xmlns='http://www.w3.org/2000/svg' width='3parsecs'/>");
     test::write_text(dir / "ok.svg", "<svg xmlns='http://www.w3.org/2000/svg'/>");
     struct Case {
         std::vector<std::string> args;
@@ -67,12 +69,16 @@ TEST(CliDraw, BadSvgInputsExitWith2AndWriteNothing) {
     const std::string out = (dir / "o.png").string();
     for (const Case& c : {
              Case{{"draw", (dir / "empty.svg").string(), "-o", out}, "empty.svg: empty file"},
-             Case{{"draw", (dir / "broken.svg").string(), "-o", out}, "broken.svg:2: malformed XML"},
-             Case{{"draw", (dir / "badpath.svg").string(), "-o", out}, "badpath.svg:3: <path>: path data"},
+             Case{{"draw", (dir / "broken.svg").string(), "-o", out},
+                  "broken.svg:2: malformed XML"},
+             Case{{"draw", (dir / "badpath.svg").string(), "-o", out},
+                  "badpath.svg:3: <path>: path data"},
              Case{{"draw", (dir / "unit.svg").string(), "-o", out}, "unknown unit 'parsecs'"},
-             Case{{"draw", (dir / "ok.svg").string(), "-o", out, "--width-style", "fat"}, "--width-style"},
+             Case{{"draw", (dir / "ok.svg").string(), "-o", out, "--width-style", "fat"},
+                  "--width-style"},
              Case{{"draw", (dir / "ok.svg").string(), "-o", out, "--fills", "paint"}, "--fills"},
-             Case{{"draw", (dir / "ok.svg").string(), "-o", out, "--tolerance", "0"}, "--tolerance"},
+             Case{{"draw", (dir / "ok.svg").string(), "-o", out, "--tolerance", "0"},
+                  "--tolerance"},
              Case{{"draw", (dir / "ok.svg").string(), "-o", (dir / "ok.svg").string()},
                   "refusing to overwrite an input"},
          }) {
@@ -110,7 +116,10 @@ TEST(CliLines, SvgWithLayersPngAndFrames) {
     EXPECT_EQ(image::read_image(dir / "t_0001.png").width(), 160);
     // Same command, same bytes.
     for (const char* f : {"a.svg", "b.svg"})
-        ASSERT_EQ(test::run_cli({"lines", "builtin:torus", "-o", (dir / f).string(), "--size", "200x150"}).code, 0);
+        ASSERT_EQ(
+            test::run_cli({"lines", "builtin:torus", "-o", (dir / f).string(), "--size", "200x150"})
+                .code,
+            0);
     EXPECT_EQ(test::read_text(dir / "a.svg"), test::read_text(dir / "b.svg"));
 }
 
@@ -127,15 +136,18 @@ TEST(CliLines, BadInputsExitWith2WriteNothingAndKeepInputs) {
     for (const Case& c : {
              Case{{"lines", (dir / "missing.obj").string(), "-o", out}, "no such file"},
              Case{{"lines", (dir / "notes.txt").string(), "-o", out}, "notes.txt"},
-             Case{{"lines", "builtin:cube", "-o", out, "--kinds", "silhouette,outline"}, "unknown line kind 'outline'"},
+             Case{{"lines", "builtin:cube", "-o", out, "--kinds", "silhouette,outline"},
+                  "unknown line kind 'outline'"},
              Case{{"lines", "builtin:cube", "-o", out, "--hidden", "ghost"}, "--hidden"},
              Case{{"lines", "builtin:cube", "-o", out, "--crease-angle", "400"}, "--crease-angle"},
              Case{{"lines", "builtin:cube", "-o", out, "--size", "0x5"}, "--size"},
              Case{{"lines", "builtin:cube", "-o", out, "--view", "0,0,0"}, "--view"},
              Case{{"lines", "builtin:cube", "-o", out, "--width", "-1"}, "--width"},
              Case{{"lines", "builtin:cube", "-o", (dir / "o.pdf").string()}, ".svg or .png"},
-             Case{{"lines", "builtin:cube", "-o", (dir / "no/dir/o.svg").string()}, "does not exist"},
-             Case{{"lines", (dir / "tri.obj").string(), "-o", (dir / "tri.obj").string()}, ".svg or .png"},
+             Case{{"lines", "builtin:cube", "-o", (dir / "no/dir/o.svg").string()},
+                  "does not exist"},
+             Case{{"lines", (dir / "tri.obj").string(), "-o", (dir / "tri.obj").string()},
+                  ".svg or .png"},
          }) {
         const int before = count_files(dir.path());
         auto r = test::run_cli(c.args);

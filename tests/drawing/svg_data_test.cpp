@@ -3,8 +3,8 @@
 // count over the file text: one stroke per subpath of every stroked path, one per other shape.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <algorithm>
+#include <filesystem>
 
 #include "depict/drawing/svg.h"
 #include "helpers.h"
@@ -31,7 +31,8 @@ int expected_strokes(const std::string& text, const std::string& stroked) {
             continue;
         }
         std::size_t d = attrs.find("d=\"");
-        while (d != std::string::npos && (d == 0 || !std::isspace(static_cast<unsigned char>(attrs[d - 1]))))
+        while (d != std::string::npos &&
+               (d == 0 || !std::isspace(static_cast<unsigned char>(attrs[d - 1]))))
             d = attrs.find("d=\"", d + 1);  // not "id=" or "sodipodi:d="
         if (d == std::string::npos) continue;
         d -= 1;
@@ -59,8 +60,7 @@ void check_icon_set(const fs::path& dir, std::size_t at_least) {
         SvgReport r;
         Drawing d = read_svg(e.path(), {}, &r);
         // Icons: the root sets stroke="currentColor" and fill="none": every shape is a stroke.
-        EXPECT_EQ(static_cast<int>(d.strokes.size()), expected_strokes(text, ""))
-            << e.path();
+        EXPECT_EQ(static_cast<int>(d.strokes.size()), expected_strokes(text, "")) << e.path();
         EXPECT_EQ(r.fill_only_skipped, 0) << e.path();
         EXPECT_EQ(d.width, 24);
         auto b = d.bounds();

@@ -1,5 +1,7 @@
 // The SVG reader against analytic geometry (circles, arcs, Béziers, composed transforms), its
 // style and structure rules, bad inputs, and write → read round trips.
+#include "depict/drawing/svg.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include "depict/color/spaces.h"
 #include "depict/core/error.h"
 #include "depict/drawing/scap.h"
-#include "depict/drawing/svg.h"
 #include "depict/drawing/svg_path.h"
 #include "helpers.h"
 
@@ -18,9 +19,9 @@ constexpr double kPi = 3.14159265358979323846;
 
 Drawing svg(const std::string& body, const std::string& root_attrs = "viewBox=\"0 0 100 100\"",
             SvgReadOptions o = {}, SvgReport* report = nullptr) {
-    return parse_svg("<svg xmlns=\"http://www.w3.org/2000/svg\" " + root_attrs + ">" + body +
-                         "</svg>",
-                     "t.svg", o, report);
+    return parse_svg(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" " + root_attrs + ">" + body + "</svg>", "t.svg",
+        o, report);
 }
 
 double distance_to_polyline(glm::dvec2 q, const Stroke& s) {
@@ -29,7 +30,8 @@ double distance_to_polyline(glm::dvec2 q, const Stroke& s) {
     for (std::size_t i = 0; i + 1 < n + (s.closed ? 1 : 0); ++i) {
         glm::dvec2 a(s.samples[i].position), b(s.samples[(i + 1) % n].position);
         glm::dvec2 ab = b - a;
-        double t = glm::dot(ab, ab) > 0 ? glm::clamp(glm::dot(q - a, ab) / glm::dot(ab, ab), 0.0, 1.0) : 0;
+        double t =
+            glm::dot(ab, ab) > 0 ? glm::clamp(glm::dot(q - a, ab) / glm::dot(ab, ab), 0.0, 1.0) : 0;
         best = std::min(best, glm::length(q - (a + t * ab)));
     }
     return best;
@@ -91,7 +93,8 @@ TEST(SvgPath, ArcIsOnItsCircleAndSweepPicksTheSide) {
     auto small = svg::flatten_path("M0 10 A10 10 0 0 0 10 0", {}, 0.01);
     auto length = [](const svg::Subpath& s) {
         double l = 0;
-        for (std::size_t i = 1; i < s.points.size(); ++i) l += glm::length(s.points[i] - s.points[i - 1]);
+        for (std::size_t i = 1; i < s.points.size(); ++i)
+            l += glm::length(s.points[i] - s.points[i - 1]);
         return l;
     };
     EXPECT_NEAR(length(large[0]), 1.5 * kPi * 10.0, 0.05);
@@ -194,15 +197,15 @@ TEST(SvgRead, CircleSamplesAtTheRadiusWithinTolerance) {
 TEST(SvgRead, ShapesAndTheirTransforms) {
     SvgReadOptions fine;
     fine.tolerance = 1e-4;
-    Drawing d = svg(
-        "<g stroke='black' fill='none' transform='translate(10,20)'>"
-        "<g transform='rotate(90)'><line x1='0' y1='0' x2='1' y2='0' transform='scale(2)'/></g>"
-        "<rect x='0' y='0' width='10' height='5'/>"
-        "<polyline points='0,0 1,1 2,0'/><polygon points='0 0 1 0 1 1'/>"
-        "<ellipse cx='0' cy='0' rx='4' ry='2' transform='skewX(30)'/>"
-        "<rect x='0' y='0' width='20' height='10' rx='3'/>"
-        "</g>",
-        "viewBox='0 0 100 100'", fine);
+    Drawing d =
+        svg("<g stroke='black' fill='none' transform='translate(10,20)'>"
+            "<g transform='rotate(90)'><line x1='0' y1='0' x2='1' y2='0' transform='scale(2)'/></g>"
+            "<rect x='0' y='0' width='10' height='5'/>"
+            "<polyline points='0,0 1,1 2,0'/><polygon points='0 0 1 0 1 1'/>"
+            "<ellipse cx='0' cy='0' rx='4' ry='2' transform='skewX(30)'/>"
+            "<rect x='0' y='0' width='20' height='10' rx='3'/>"
+            "</g>",
+            "viewBox='0 0 100 100'", fine);
     ASSERT_EQ(d.strokes.size(), 6u);
     EXPECT_NEAR(d.strokes[0].samples[0].position.x, 10, 1e-5);
     EXPECT_NEAR(d.strokes[0].samples[1].position.x, 10, 1e-5);
@@ -224,7 +227,8 @@ TEST(SvgRead, ShapesAndTheirTransforms) {
 }
 
 TEST(SvgRead, ViewBoxAndUnitsSetTheCanvas) {
-    Drawing d = svg("<path d='M-10 -10 L90 40' stroke='#000'/>", "viewBox='-10 -10 100 50' width='10cm'");
+    Drawing d =
+        svg("<path d='M-10 -10 L90 40' stroke='#000'/>", "viewBox='-10 -10 100 50' width='10cm'");
     EXPECT_EQ(d.width, 100);
     EXPECT_EQ(d.height, 50);
     EXPECT_EQ(d.strokes[0].samples[0].position, glm::vec2(0, 0));
@@ -237,15 +241,15 @@ TEST(SvgRead, ViewBoxAndUnitsSetTheCanvas) {
 }
 
 TEST(SvgRead, InheritedStylesAndOpacity) {
-    Drawing d = svg(
-        "<g stroke='red' stroke-width='3' opacity='0.5'>"
-        "  <g style='stroke-opacity:0.5' opacity='0.5'><path d='M0 0 L1 1'/></g>"
-        "  <path d='M0 0 L1 1' style='stroke: #00ff00 ; stroke-width: 2px'/>"
-        "  <path d='M0 0 L1 1' transform='scale(2)'/>"
-        "  <g color='blue'><path d='M0 0 L1 1' stroke='currentColor'/></g>"
-        "  <path d='M0 0 L1 1' stroke='rgb(0, 0, 255)'/>"
-        "  <path d='M0 0 L1 1' stroke='rgb(100%, 0%, 0%)' stroke-opacity='50%'/>"
-        "</g>");
+    Drawing d =
+        svg("<g stroke='red' stroke-width='3' opacity='0.5'>"
+            "  <g style='stroke-opacity:0.5' opacity='0.5'><path d='M0 0 L1 1'/></g>"
+            "  <path d='M0 0 L1 1' style='stroke: #00ff00 ; stroke-width: 2px'/>"
+            "  <path d='M0 0 L1 1' transform='scale(2)'/>"
+            "  <g color='blue'><path d='M0 0 L1 1' stroke='currentColor'/></g>"
+            "  <path d='M0 0 L1 1' stroke='rgb(0, 0, 255)'/>"
+            "  <path d='M0 0 L1 1' stroke='rgb(100%, 0%, 0%)' stroke-opacity='50%'/>"
+            "</g>");
     ASSERT_EQ(d.strokes.size(), 6u);
     const glm::vec4 red = d.strokes[0].samples[0].color;
     EXPECT_NEAR(red.r, 1, 1e-6);
@@ -263,9 +267,9 @@ TEST(SvgRead, InheritedStylesAndOpacity) {
 
 TEST(SvgRead, FillRuleDisplayVisibilityAndUnsupported) {
     const std::string body =
-        "<path d='M0 0 L10 0 L10 10 z'/>"  // fill only (SVG's default black fill)
-        "<path d='M0 0 L10 0' fill='none'/>"                           // neither
-        "<g display='none'><path d='M0 0 L1 1' stroke='black'/></g>"   // not displayed
+        "<path d='M0 0 L10 0 L10 10 z'/>"     // fill only (SVG's default black fill)
+        "<path d='M0 0 L10 0' fill='none'/>"  // neither
+        "<g display='none'><path d='M0 0 L1 1' stroke='black'/></g>"  // not displayed
         "<g visibility='hidden'><path d='M0 0 L1 1' stroke='black'/>"
         "<path d='M0 0 L2 2' stroke='black' visibility='visible'/></g>"
         "<text x='0' y='0'>hi</text><image href='x.png'/>"
@@ -289,12 +293,12 @@ TEST(SvgRead, FillRuleDisplayVisibilityAndUnsupported) {
 }
 
 TEST(SvgRead, InkscapeLayersBecomeCategories) {
-    Drawing d = svg(
-        "<g inkscape:groupmode='layer' inkscape:label='ink' stroke='black' "
-        "xmlns:inkscape='http://www.inkscape.org/namespaces/inkscape'>"
-        "<path d='M0 0 L1 1'/>"
-        "<g inkscape:groupmode='layer' inkscape:label='detail'><path d='M0 0 L1 1'/></g>"
-        "<g><path d='M0 0 L1 1'/></g></g><path d='M0 0 L1 1' stroke='black'/>");
+    Drawing d =
+        svg("<g inkscape:groupmode='layer' inkscape:label='ink' stroke='black' "
+            "xmlns:inkscape='http://www.inkscape.org/namespaces/inkscape'>"
+            "<path d='M0 0 L1 1'/>"
+            "<g inkscape:groupmode='layer' inkscape:label='detail'><path d='M0 0 L1 1'/></g>"
+            "<g><path d='M0 0 L1 1'/></g></g><path d='M0 0 L1 1' stroke='black'/>");
     ASSERT_EQ(d.strokes.size(), 4u);
     EXPECT_EQ(d.strokes[0].category, "ink");
     EXPECT_EQ(d.strokes[1].category, "ink/detail");
@@ -303,17 +307,17 @@ TEST(SvgRead, InkscapeLayersBecomeCategories) {
 }
 
 TEST(SvgRead, UseSymbolsCssAndNestedSvg) {
-    Drawing d = svg(
-        "<style>/* rules */ .ink, #special { stroke: blue; stroke-width: 4 } path.thin "
-        "{stroke-width:0.5}</style>"
-        "<defs><path id='seg' d='M0 0 L1 0' stroke='black'/>"
-        "<symbol id='sym'><path d='M0 0 L0 1' stroke='black'/></symbol></defs>"
-        "<use href='#seg' x='5' y='6'/><use xlink:href='#sym' x='1' "
-        "xmlns:xlink='http://www.w3.org/1999/xlink'/>"
-        "<path class='x ink' d='M0 0 L1 1'/><path id='special' class='thin' d='M0 0 L1 1'/>"
-        "<svg x='10' y='10' width='20' height='20' viewBox='0 0 10 10'>"
-        "<path d='M0 0 L10 10' stroke='black'/></svg>"
-        "<use href='#nowhere'/>");
+    Drawing d =
+        svg("<style>/* rules */ .ink, #special { stroke: blue; stroke-width: 4 } path.thin "
+            "{stroke-width:0.5}</style>"
+            "<defs><path id='seg' d='M0 0 L1 0' stroke='black'/>"
+            "<symbol id='sym'><path d='M0 0 L0 1' stroke='black'/></symbol></defs>"
+            "<use href='#seg' x='5' y='6'/><use xlink:href='#sym' x='1' "
+            "xmlns:xlink='http://www.w3.org/1999/xlink'/>"
+            "<path class='x ink' d='M0 0 L1 1'/><path id='special' class='thin' d='M0 0 L1 1'/>"
+            "<svg x='10' y='10' width='20' height='20' viewBox='0 0 10 10'>"
+            "<path d='M0 0 L10 10' stroke='black'/></svg>"
+            "<use href='#nowhere'/>");
     ASSERT_EQ(d.strokes.size(), 5u);  // defs and symbols draw only through <use>
     EXPECT_EQ(d.strokes[0].samples[0].position, glm::vec2(5, 6));
     EXPECT_EQ(d.strokes[1].samples[1].position, glm::vec2(1, 1));
@@ -372,13 +376,18 @@ Drawing sample_drawing() {
     a.cluster = 3;
     for (int i = 0; i < 6; ++i)
         a.samples.push_back({{10.25f + 7.0f * i, 20.0f + std::sin(0.7f * i) * 9.0f},
-                             0.5f + 0.3f * i, 0.1f * i, srgb8(200, 10, 30, 0.75f)});
+                             0.5f + 0.3f * i,
+                             0.1f * i,
+                             srgb8(200, 10, 30, 0.75f)});
     Stroke b;
     b.closed = true;
     b.nature = Nature::Crease;
     for (int i = 0; i < 5; ++i)
-        b.samples.push_back({{60.0f + 10.0f * std::cos(1.2566f * i), 40.0f + 10.0f * std::sin(1.2566f * i)},
-                             2.0f, 0.0f, srgb8(0, 0, 255, 1.0f)});
+        b.samples.push_back(
+            {{60.0f + 10.0f * std::cos(1.2566f * i), 40.0f + 10.0f * std::sin(1.2566f * i)},
+             2.0f,
+             0.0f,
+             srgb8(0, 0, 255, 1.0f)});
     d.strokes = {a, b};
     return d;
 }

@@ -1,6 +1,8 @@
 // Exact Hausdorff distances: analytic cases where the maximum is between vertices, and a
 // property check against dense sampling (the exact value is ≥ any sampled one and within the
 // sampling step of it, since distance is 1-Lipschitz along a curve).
+#include "depict/geom/hausdorff.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include <limits>
 
 #include "depict/core/rng.h"
-#include "depict/geom/hausdorff.h"
 
 namespace depict::geom {
 namespace {
@@ -49,7 +50,9 @@ TEST(Hausdorff, AgreesWithDenseSamplingOnRandomPolylines) {
     for (int trial = 0; trial < 200; ++trial) {
         auto random_polyline = [&](int n) {
             Polyline p;
-            for (int i = 0; i < n; ++i) p.push_back({static_cast<float>(rng.uniform(0.0, 10.0)), static_cast<float>(rng.uniform(0.0, 10.0))});
+            for (int i = 0; i < n; ++i)
+                p.push_back({static_cast<float>(rng.uniform(0.0, 10.0)),
+                             static_cast<float>(rng.uniform(0.0, 10.0))});
             return p;
         };
         Polyline a = random_polyline(2 + trial % 7), b = random_polyline(1 + trial % 5);
@@ -60,7 +63,8 @@ TEST(Hausdorff, AgreesWithDenseSamplingOnRandomPolylines) {
             glm::dvec2 p0(a[i - 1]), p1(a[i]);
             step = std::max(step, glm::length(p1 - p0) / k);
             for (int s = 0; s <= k; ++s)
-                sampled = std::max(sampled, distance_to_polyline(p0 + (p1 - p0) * (double(s) / k), b));
+                sampled =
+                    std::max(sampled, distance_to_polyline(p0 + (p1 - p0) * (double(s) / k), b));
         }
         EXPECT_GE(exact, sampled - 1e-9) << "trial " << trial;
         EXPECT_LE(exact, sampled + step + 1e-9) << "trial " << trial;

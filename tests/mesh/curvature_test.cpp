@@ -2,12 +2,13 @@
 // derivative) and a torus, whose principal curvatures are 1/r along the tube and
 // cos v / (R + r cos v) around the axis, and whose derivative ∂k2/∂s along the tube is
 // −R sin v / (r (R + r cos v)²).
+#include "depict/mesh/curvature.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <glm/geometric.hpp>
 
-#include "depict/mesh/curvature.h"
 #include "depict/mesh/procedural.h"
 
 namespace depict::mesh {
@@ -20,7 +21,8 @@ TEST(Curvatures, SphereHasUniformCurvatureAndNoDerivative) {
     double worst = 0.0, worst_d = 0.0;
     for (std::size_t i = 0; i < m.vertex_count(); ++i) {
         if (std::abs(m.normals[i].y) > 0.95f) continue;  // pole fans are badly shaped
-        worst = std::max({worst, double(std::abs(c.k1[i] - 1 / R) * R), double(std::abs(c.k2[i] - 1 / R) * R)});
+        worst = std::max(
+            {worst, double(std::abs(c.k1[i] - 1 / R) * R), double(std::abs(c.k2[i] - 1 / R) * R)});
         worst_d = std::max(worst_d, double(glm::length(c.dcurv[i])) * R * R);
         EXPECT_NEAR(glm::dot(c.dir1[i], m.normals[i]), 0.0f, 1e-4f);
         EXPECT_NEAR(glm::dot(c.dir1[i], c.dir2[i]), 0.0f, 1e-4f);

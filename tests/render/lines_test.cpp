@@ -2,6 +2,8 @@
 // of the projected radius; a cube shows exactly its visible edges (convex: an edge is visible
 // when one of its faces is front-facing); a torus's suggestive contours lie on the analytic
 // zero set of radial curvature, where its derivative toward the viewer is positive.
+#include "depict/render/lines/lines.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +13,6 @@
 #include "depict/core/error.h"
 #include "depict/geom/hausdorff.h"
 #include "depict/mesh/procedural.h"
-#include "depict/render/lines/lines.h"
 
 namespace depict::render::lines {
 namespace {
@@ -131,7 +132,8 @@ TEST(Lines, CubeShowsExactlyItsVisibleEdges) {
                 glm::dvec2 q = glm::mix(glm::dvec2(edge[0]), glm::dvec2(edge[1]), k / 20.0);
                 double best = 1e9;
                 for (std::size_t k2 = 0; k2 < shown_strokes.size(); ++k2)
-                    best = std::min(best, geom::distance_to_polyline(q, shown_strokes[k2], shown_closed[k2]));
+                    best = std::min(
+                        best, geom::distance_to_polyline(q, shown_strokes[k2], shown_closed[k2]));
                 worst = std::max(worst, best);
             }
             EXPECT_LT(worst, 0.5);
@@ -157,7 +159,8 @@ TEST(Lines, CubeShowsExactlyItsVisibleEdges) {
         for (auto [a, b] : hidden) {
             const glm::dvec2 mid = glm::dvec2(project(cam, 0.5f * (a + b), w, h));
             double best = 1e9;
-            for (const auto& s : shown_strokes) best = std::min(best, geom::distance_to_polyline(mid, s));
+            for (const auto& s : shown_strokes)
+                best = std::min(best, geom::distance_to_polyline(mid, s));
             EXPECT_GT(best, 5.0);
             if (keep) {
                 double near_back = 1e9;
@@ -231,8 +234,8 @@ TEST(Lines, TorusSuggestiveContoursLieWhereTheTheoryPutsThem) {
                 float dd = glm::distance(z.screen, q.position);
                 if (dd < bd) bd = dd, best = &z;
             }
-            EXPECT_LT(bd, 1.5f);                   // on the analytic zero set of κ_r
-            EXPECT_LT(std::cos(best->v), 0.0f);    // in the saddle region inside the ring
+            EXPECT_LT(bd, 1.5f);                 // on the analytic zero set of κ_r
+            EXPECT_LT(std::cos(best->v), 0.0f);  // in the saddle region inside the ring
             ++checked;
         }
     EXPECT_GT(checked, 20u);

@@ -30,21 +30,21 @@ namespace depict::drawing {
 enum class FillRule { Skip, Outline };
 
 struct SvgReadOptions {
-    double tolerance = 0.1;         //!< flattening tolerance, canvas units (> 0)
+    double tolerance = 0.1;  //!< flattening tolerance, canvas units (> 0)
     FillRule fills = FillRule::Skip;
-    float outline_width = 1.0f;     //!< stroke width of outlined fills, canvas units
+    float outline_width = 1.0f;  //!< stroke width of outlined fills, canvas units
 };
 
 struct SvgReport {
     int strokes = 0;
-    int fill_only_skipped = 0;   //!< shapes with a fill and no stroke (FillRule::Skip)
-    int invisible_skipped = 0;   //!< no stroke and no fill, display:none, visibility:hidden
-    int unsupported_skipped = 0; //!< text, image, foreignObject
+    int fill_only_skipped = 0;    //!< shapes with a fill and no stroke (FillRule::Skip)
+    int invisible_skipped = 0;    //!< no stroke and no fill, display:none, visibility:hidden
+    int unsupported_skipped = 0;  //!< text, image, foreignObject
 };
 
 //! \brief Parse SVG text; `name` for messages. \throw InputError naming file, line and reason.
-Drawing parse_svg(std::string_view text, const std::string& name, const SvgReadOptions& options = {},
-                  SvgReport* report = nullptr);
+Drawing parse_svg(std::string_view text, const std::string& name,
+                  const SvgReadOptions& options = {}, SvgReport* report = nullptr);
 Drawing read_svg(const std::filesystem::path& path, const SvgReadOptions& options = {},
                  SvgReport* report = nullptr);
 

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <charconv>
-#include <glm/common.hpp>
 #include <cmath>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <string>
 
@@ -15,7 +15,7 @@ namespace depict::drawing::svg {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kMaxDepth = 16;            // 2^16 pieces per Bézier at most
+constexpr int kMaxDepth = 16;  // 2^16 pieces per Bézier at most
 constexpr std::size_t kMaxArcPoints = 1u << 16;
 
 bool is_space(char ch) { return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r' || ch == '\f'; }
@@ -58,7 +58,7 @@ double vector_angle(glm::dvec2 u, glm::dvec2 v) {
 }  // namespace
 
 Affine Affine::operator*(const Affine& n) const {
-    return {a * n.a + c * n.b, b * n.a + d * n.b, a * n.c + c * n.d,
+    return {a * n.a + c * n.b, b * n.a + d * n.b,     a * n.c + c * n.d,
             b * n.c + d * n.d, a * n.e + c * n.f + e, b * n.e + d * n.f + f};
 }
 
@@ -103,8 +103,8 @@ Affine parse_transform(std::string_view s) {
     Affine m;
     std::size_t pos = 0;
     auto fail = [&](const std::string& why) {
-        throw InputError(fmt::format("transform \"{}\": {} at character {}", std::string(s), why,
-                                     pos + 1));
+        throw InputError(
+            fmt::format("transform \"{}\": {} at character {}", std::string(s), why, pos + 1));
     };
     while (true) {
         while (pos < s.size() && (is_space(s[pos]) || s[pos] == ',')) ++pos;
@@ -205,7 +205,8 @@ std::vector<Subpath> flatten_path(std::string_view s, const Affine& m, double to
     };
     auto flag = [&]() {
         skip_separators(s, pos);
-        if (pos >= s.size() || (s[pos] != '0' && s[pos] != '1')) fail("expected an arc flag 0 or 1");
+        if (pos >= s.size() || (s[pos] != '0' && s[pos] != '1'))
+            fail("expected an arc flag 0 or 1");
         return s[pos++] == '1';
     };
     auto line_to = [&](glm::dvec2 p) {

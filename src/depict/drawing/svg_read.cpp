@@ -19,10 +19,10 @@ namespace depict::drawing {
 namespace {
 using svg::Affine;
 
-constexpr double kMaxCanvas = 1e6;        // canvas side, canvas units
-constexpr double kMaxCoordinate = 1e7;    // any flattened coordinate
+constexpr double kMaxCanvas = 1e6;      // canvas side, canvas units
+constexpr double kMaxCoordinate = 1e7;  // any flattened coordinate
 constexpr std::size_t kMaxSamples = 50'000'000;
-constexpr int kMaxDepth = 256;            // element nesting, <use> included
+constexpr int kMaxDepth = 256;  // element nesting, <use> included
 constexpr double kPi = 3.14159265358979323846;
 
 // CSS colour keywords (CSS Color Module Level 3, the 147 SVG names).
@@ -94,7 +94,7 @@ std::string local_name(const char* name) {
 }
 
 struct Paint {
-    bool set = false;   // false: inherit
+    bool set = false;  // false: inherit
     bool none = true;
     bool current = false;  // currentColor
     glm::dvec3 srgb{0.0};
@@ -327,7 +327,8 @@ class Reader {
         std::string t = trim(v);
         std::size_t p = 0;
         double x = 0.0;
-        if (!svg::parse_number(t, p, x)) fail(n, fmt::format("{}: expected a number, got '{}'", prop, v));
+        if (!svg::parse_number(t, p, x))
+            fail(n, fmt::format("{}: expected a number, got '{}'", prop, v));
         if (p < t.size() && t[p] == '%') x /= 100.0;
         return std::clamp(x, 0.0, 1.0);
     }
@@ -381,9 +382,9 @@ class Reader {
     // its style attribute (CSS precedence, without specificity between rules).
     Style element_style(const pugi::xml_node& n, Style st, bool& displayed,
                         const Viewport& vp) const {
-        static const char* const props[] = {"color",          "stroke",       "fill",
-                                            "stroke-width",   "stroke-opacity", "fill-opacity",
-                                            "opacity",        "display",      "visibility"};
+        static const char* const props[] = {"color",        "stroke",         "fill",
+                                            "stroke-width", "stroke-opacity", "fill-opacity",
+                                            "opacity",      "display",        "visibility"};
         // opacity is not inherited: the group's value multiplies in, then the element's.
         for (const char* p : props)
             if (pugi::xml_attribute a = n.attribute(p))
@@ -426,7 +427,8 @@ class Reader {
         if (trim(v).empty()) return false;
         std::size_t pos = 0;
         for (int k = 0; k < 4; ++k) {
-            while (pos < v.size() && (std::isspace(static_cast<unsigned char>(v[pos])) || v[pos] == ','))
+            while (pos < v.size() &&
+                   (std::isspace(static_cast<unsigned char>(v[pos])) || v[pos] == ','))
                 ++pos;
             if (!svg::parse_number(v, pos, vb[k]))
                 fail(n, fmt::format("viewBox: expected 4 numbers, got '{}'", v));
@@ -465,11 +467,10 @@ class Reader {
               const std::string& category, const Viewport& vp, int depth) {
         if (depth > kMaxDepth) fail(n, "elements nested too deeply (or a <use> cycle)");
         const std::string tag = local_name(n.name());
-        static const char* const skipped[] = {"defs",     "symbol",   "clipPath", "mask",
-                                              "marker",   "pattern",  "style",    "title",
-                                              "desc",     "metadata", "linearGradient",
-                                              "radialGradient", "filter", "script", "namedview",
-                                              "font", "font-face", "cursor"};
+        static const char* const skipped[] = {
+            "defs",   "symbol", "clipPath",  "mask",     "marker",         "pattern",
+            "style",  "title",  "desc",      "metadata", "linearGradient", "radialGradient",
+            "filter", "script", "namedview", "font",     "font-face",      "cursor"};
         for (const char* s : skipped)
             if (tag == s) return;
         bool displayed = true;
@@ -530,7 +531,8 @@ class Reader {
         std::vector<double> out;
         std::size_t pos = 0;
         while (true) {
-            while (pos < v.size() && (std::isspace(static_cast<unsigned char>(v[pos])) || v[pos] == ','))
+            while (pos < v.size() &&
+                   (std::isspace(static_cast<unsigned char>(v[pos])) || v[pos] == ','))
                 ++pos;
             if (pos >= v.size()) break;
             double x = 0.0;
@@ -554,8 +556,9 @@ class Reader {
         };
         try {
             if (tag == "path") {
-                const char* d = n.attribute("data-centerline") ? n.attribute("data-centerline").value()
-                                                               : n.attribute("d").value();
+                const char* d = n.attribute("data-centerline")
+                                    ? n.attribute("data-centerline").value()
+                                    : n.attribute("d").value();
                 return svg::flatten_path(d, m, tol);
             }
             if (tag == "line") {
@@ -569,7 +572,8 @@ class Reader {
                 polygon(pts, tag == "polygon");
             } else if (tag == "rect") {
                 double x = attr_length(n, "x", vp.width), y = attr_length(n, "y", vp.height);
-                double w = attr_length(n, "width", vp.width), h = attr_length(n, "height", vp.height);
+                double w = attr_length(n, "width", vp.width),
+                       h = attr_length(n, "height", vp.height);
                 if (w < 0 || h < 0) fail(n, "width and height must be ≥ 0");
                 if (w == 0 || h == 0) return out;
                 bool has_rx = !!n.attribute("rx"), has_ry = !!n.attribute("ry");
@@ -584,7 +588,8 @@ class Reader {
                     sp.closed = true;
                     sp.points.push_back(m.apply({x + rx, y}));
                     auto corner = [&](double cx, double cy, double t0) {
-                        svg::flatten_arc(sp.points, {cx, cy}, rx, ry, 0.0, t0, t0 + kPi / 2, m, tol);
+                        svg::flatten_arc(sp.points, {cx, cy}, rx, ry, 0.0, t0, t0 + kPi / 2, m,
+                                         tol);
                     };
                     sp.points.push_back(m.apply({x + w - rx, y}));
                     corner(x + w - rx, y + ry, -kPi / 2);
@@ -654,7 +659,8 @@ class Reader {
         for (Nature k : {Nature::Silhouette, Nature::Crease, Nature::Border, Nature::Suggestive,
                          Nature::Hatching, Nature::User})
             if (nat == nature_name(k)) nature = k;
-        const int cluster = n.attribute("data-cluster") ? n.attribute("data-cluster").as_int(-1) : -1;
+        const int cluster =
+            n.attribute("data-cluster") ? n.attribute("data-cluster").as_int(-1) : -1;
         std::vector<float> widths, pressures;
         if (n.attribute("data-widths")) widths = float_list(n, "data-widths");
         if (n.attribute("data-pressures")) pressures = float_list(n, "data-pressures");
@@ -685,7 +691,8 @@ class Reader {
             offset += sp.points.size();
             samples_ += sp.points.size();
             if (samples_ > kMaxSamples)
-                fail(n, fmt::format("more than {} samples: lower the precision (tolerance)", kMaxSamples));
+                fail(n, fmt::format("more than {} samples: lower the precision (tolerance)",
+                                    kMaxSamples));
             drawing_.strokes.push_back(std::move(s));
         }
     }

@@ -84,7 +84,8 @@ void roots(double c2, double c1, double c0, double lo, double hi, std::vector<do
     }
     double disc = c1 * c1 - 4.0 * c2 * c0;
     if (disc < 0.0) {
-        if (disc > -1e-12 * c1 * c1) disc = 0.0;  // a double root lost to rounding
+        if (disc > -1e-12 * c1 * c1)
+            disc = 0.0;  // a double root lost to rounding
         else
             return;
     }

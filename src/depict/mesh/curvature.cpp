@@ -194,7 +194,8 @@ Curvatures estimate_curvatures(const TriangleMesh& m) {
         float c = 1.0f, s = 0.0f, tt = 0.0f;
         if (kuv != 0.0f) {  // one Jacobi rotation
             const float h = 0.5f * (kv - ku) / kuv;
-            tt = h < 0.0f ? 1.0f / (h - std::sqrt(1.0f + h * h)) : 1.0f / (h + std::sqrt(1.0f + h * h));
+            tt = h < 0.0f ? 1.0f / (h - std::sqrt(1.0f + h * h))
+                          : 1.0f / (h + std::sqrt(1.0f + h * h));
             c = 1.0f / std::sqrt(1.0f + tt * tt);
             s = tt * c;
         }
@@ -220,7 +221,8 @@ Curvatures estimate_curvatures(const TriangleMesh& m) {
         glm::vec3 fii[3];
         for (int k = 0; k < 3; ++k) {
             const std::uint32_t i = t[k];
-            fii[k] = project_ii(out.dir1[i], out.dir2[i], {out.k1[i], 0.0f, out.k2[i]}, fu[f], fv[f]);
+            fii[k] =
+                project_ii(out.dir1[i], out.dir2[i], {out.k1[i], 0.0f, out.k2[i]}, fu[f], fv[f]);
         }
         Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
         Eigen::Vector4d b = Eigen::Vector4d::Zero();

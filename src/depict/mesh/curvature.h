@@ -27,8 +27,8 @@ namespace depict::mesh {
 std::vector<float> curvature_magnitude(const TriangleMesh& mesh);
 
 struct Curvatures {
-    std::vector<float> k1, k2;             //!< principal curvatures, |k1| ≥ |k2|
-    std::vector<glm::vec3> dir1, dir2;     //!< unit principal directions; dir2 = n × dir1
+    std::vector<float> k1, k2;          //!< principal curvatures, |k1| ≥ |k2|
+    std::vector<glm::vec3> dir1, dir2;  //!< unit principal directions; dir2 = n × dir1
     //! Derivative of curvature C = ∇II in the frame (dir1, dir2): C(e1,e1,e1), C(e1,e1,e2),
     //! C(e1,e2,e2), C(e2,e2,e2). C(a,b,c) is symmetric: the change of II(b, c) along a.
     std::vector<glm::vec4> dcurv;

@@ -49,8 +49,14 @@ drawing::Nature nature_of(int kind) {
 struct Segment {
     std::uint64_t ka, kb;
     vec3 a, b;
-    int kind;             // 0 silhouette, 1 crease, 2 border, 3 suggestive
+    int kind;  // 0 silhouette, 1 crease, 2 border, 3 suggestive
     std::uint32_t object;
+};
+
+// How many segments share a chain-end key, and the first two of them.
+struct Touch {
+    std::uint32_t n = 0, s0 = 0, s1 = 0;
+    std::size_t size() const { return n; }
 };
 
 // World → pixel projection with linear depth (the clip w).
@@ -111,16 +117,17 @@ LineMesh::LineMesh(const mesh::TriangleMesh& input, const LineOptions& o) : weld
     for (std::size_t f = 0; f < nf; ++f)
         for (int k = 0; k < 3; ++k) {
             std::uint32_t a = welded_.triangles[f][k], b = welded_.triangles[f][(k + 1) % 3];
-            auto [it, fresh] = index.try_emplace(edge_key(a, b), static_cast<std::uint32_t>(edges_.size()));
+            auto [it, fresh] =
+                index.try_emplace(edge_key(a, b), static_cast<std::uint32_t>(edges_.size()));
             if (fresh)
-                edges_.push_back({std::min(a, b), std::max(a, b), static_cast<std::int32_t>(f), -1});
+                edges_.push_back(
+                    {std::min(a, b), std::max(a, b), static_cast<std::int32_t>(f), -1});
             else if (edges_[it->second].f1 < 0)
                 edges_[it->second].f1 = static_cast<std::int32_t>(f);
         }
     const float cos_limit = std::cos(o.crease_angle_deg * 3.14159265358979f / 180.0f);
     for (auto& e : edges_)
-        if (e.f1 >= 0)
-            e.crease = glm::dot(face_normals_[e.f0], face_normals_[e.f1]) < cos_limit;
+        if (e.f1 >= 0) e.crease = glm::dot(face_normals_[e.f0], face_normals_[e.f1]) < cos_limit;
     // Smooth normals per corner: split the vertices along creases, then average.
     smooth_ = welded_;
     mesh::split_creases(smooth_, o.crease_angle_deg);
@@ -135,24 +142,44 @@ std::size_t LineMesh::crease_edge_count() const {
 
 namespace {
 // Depth and, when `ids` is given, the index of the nearest triangle per pixel (−1 for none).
-std::vector<float> rasterize_depth(const mesh::TriangleMesh& m, const scene::Camera& cam, int width,
-                                   int height, std::vector<std::int32_t>* ids) {
-    std::vector<float> depth(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), kInf);
+// `s` and `binned` are scratch space, kept by the caller across frames.
+void rasterize_depth(const mesh::TriangleMesh& m, const scene::Camera& cam, int width, int height,
+                     std::vector<float>& depth, std::vector<std::int32_t>* ids,
+                     std::vector<vec3>& s, std::vector<std::vector<std::uint32_t>>& binned) {
+    depth.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), kInf);
     if (ids) ids->assign(depth.size(), -1);
-    const Projector proj{cam.projection(static_cast<float>(width) / static_cast<float>(height)) *
-                             cam.view(),
-                         static_cast<float>(width), static_cast<float>(height), cam.near_plane};
-    std::vector<vec3> s(m.positions.size());
-    for (std::size_t i = 0; i < s.size(); ++i) s[i] = proj(m.positions[i]);
-    // Bands of rows in parallel: each band rasterises every triangle that overlaps it, so the
-    // result does not depend on scheduling.
-    const int bands = std::max(1, std::min(height, 16));
-    parallel_for(0, bands, [&](int band) {
-        const int y0 = band * height / bands, y1 = (band + 1) * height / bands;
-        for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+    const Projector proj{
+        cam.projection(static_cast<float>(width) / static_cast<float>(height)) * cam.view(),
+        static_cast<float>(width), static_cast<float>(height), cam.near_plane};
+    s.resize(m.positions.size());
+    parallel_for(
+        0, s.size(), [&](std::size_t i) { s[i] = proj(m.positions[i]); }, 4096);
+    // Bin the triangles into bands of rows once; each band then rasterises its own list, so
+    // the bands run in parallel and the result does not depend on scheduling.
+    const int bands = std::max(1, std::min(height, 32));
+    const float band_h = static_cast<float>(height) / static_cast<float>(bands);
+    binned.resize(static_cast<std::size_t>(bands));
+    for (auto& b : binned) b.clear();
+    for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+        const auto& t = m.triangles[f];
+        const vec3 a = s[t[0]], b = s[t[1]], c = s[t[2]];
+        if (a.z <= 0.0f || b.z <= 0.0f || c.z <= 0.0f) continue;  // crosses the near plane
+        const float miny = std::min({a.y, b.y, c.y}), maxy = std::max({a.y, b.y, c.y});
+        const float minx = std::min({a.x, b.x, c.x}), maxx = std::max({a.x, b.x, c.x});
+        if (maxy < 0.0f || miny >= static_cast<float>(height) || maxx < 0.0f ||
+            minx >= static_cast<float>(width))
+            continue;
+        const int b0 = std::clamp(static_cast<int>(miny / band_h), 0, bands - 1);
+        const int b1 = std::clamp(static_cast<int>(maxy / band_h), 0, bands - 1);
+        for (int k = b0; k <= b1; ++k)
+            binned[static_cast<std::size_t>(k)].push_back(static_cast<std::uint32_t>(f));
+    }
+    parallel_for(0, static_cast<std::size_t>(bands), [&](std::size_t band) {
+        const int y0 = static_cast<int>(band) * height / bands;
+        const int y1 = (static_cast<int>(band) + 1) * height / bands;
+        for (std::uint32_t f : binned[band]) {
             const auto& t = m.triangles[f];
             const vec3 a = s[t[0]], b = s[t[1]], c = s[t[2]];
-            if (a.z <= 0.0f || b.z <= 0.0f || c.z <= 0.0f) continue;  // crosses the near plane
             const float minx = std::min({a.x, b.x, c.x}), maxx = std::max({a.x, b.x, c.x});
             const float miny = std::min({a.y, b.y, c.y}), maxy = std::max({a.y, b.y, c.y});
             const int ix0 = std::max(0, static_cast<int>(std::ceil(minx - 0.5f)));
@@ -164,16 +191,18 @@ std::vector<float> rasterize_depth(const mesh::TriangleMesh& m, const scene::Cam
             if (!(std::abs(area) > 1e-12f)) continue;
             const float inv = 1.0f / area;
             const float iw0 = 1.0f / a.z, iw1 = 1.0f / b.z, iw2 = 1.0f / c.z;
+            // Barycentrics are affine in the pixel position: step them along each row.
+            const float d0x = -(c.y - b.y) * inv, d1x = -(a.y - c.y) * inv;
             for (int y = iy0; y <= iy1; ++y) {
                 const float py = static_cast<float>(y) + 0.5f;
-                for (int x = ix0; x <= ix1; ++x) {
-                    const float px = static_cast<float>(x) + 0.5f;
-                    float w0 = ((b.x - px) * (c.y - py) - (b.y - py) * (c.x - px)) * inv;
-                    float w1 = ((c.x - px) * (a.y - py) - (c.y - py) * (a.x - px)) * inv;
-                    float w2 = 1.0f - w0 - w1;
+                const float px0 = static_cast<float>(ix0) + 0.5f;
+                float w0 = ((b.x - px0) * (c.y - py) - (b.y - py) * (c.x - px0)) * inv;
+                float w1 = ((c.x - px0) * (a.y - py) - (c.y - py) * (a.x - px0)) * inv;
+                for (int x = ix0; x <= ix1; ++x, w0 += d0x, w1 += d1x) {
+                    const float w2 = 1.0f - w0 - w1;
                     if (w0 < 0.0f || w1 < 0.0f || w2 < 0.0f) continue;
                     // Depth is not linear in screen space; its inverse is.
-                    float z = 1.0f / (w0 * iw0 + w1 * iw1 + w2 * iw2);
+                    const float z = 1.0f / (w0 * iw0 + w1 * iw1 + w2 * iw2);
                     const std::size_t at = static_cast<std::size_t>(y) * width + x;
                     if (z < depth[at]) {
                         depth[at] = z;
@@ -183,31 +212,68 @@ std::vector<float> rasterize_depth(const mesh::TriangleMesh& m, const scene::Cam
             }
         }
     });
-    return depth;
 }
 }  // namespace
 
 std::vector<float> depth_buffer(const mesh::TriangleMesh& m, const scene::Camera& cam, int width,
                                 int height) {
-    return rasterize_depth(m, cam, width, height, nullptr);
+    std::vector<float> depth;
+    std::vector<vec3> screen;
+    std::vector<std::vector<std::uint32_t>> binned;
+    rasterize_depth(m, cam, width, height, depth, nullptr, screen, binned);
+    return depth;
 }
+
+struct LineWorkspace::Buffers {
+    std::vector<float> depth;
+    std::vector<std::int32_t> face_id;
+    std::vector<vec3> screen;
+    std::vector<std::vector<std::uint32_t>> binned;
+    std::vector<float> ndotv, kr, dwkr;
+    std::vector<Segment> segments;
+    std::vector<std::vector<Segment>> parts;
+    std::vector<Touch> touch;
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> ends;
+};
+
+LineWorkspace::LineWorkspace() : buffers_(std::make_unique<Buffers>()) {}
+LineWorkspace::~LineWorkspace() = default;
 
 class Extractor {
   public:
     Extractor(const LineMesh& lm, const scene::Camera& cam, int width, int height,
-              const LineOptions& o)
-        : lm_(lm), cam_(cam), width_(width), height_(height), o_(o),
+              const LineOptions& o, LineWorkspace::Buffers& ws)
+        : lm_(lm),
+          cam_(cam),
+          width_(width),
+          height_(height),
+          o_(o),
+          ws_(ws),
+          segments_(ws.segments),
+          depth_(ws.depth),
+          face_id_(ws.face_id),
           proj_{cam.projection(static_cast<float>(width) / static_cast<float>(height)) * cam.view(),
                 static_cast<float>(width), static_cast<float>(height), cam.near_plane} {}
 
     drawing::Drawing run(LineStats* stats) {
         collect_segments();
-        depth_ = rasterize_depth(lm_.welded_, cam_, width_, height_, &face_id_);
+        rasterize_depth(lm_.welded_, cam_, width_, height_, depth_, &face_id_, ws_.screen,
+                        ws_.binned);
         drawing::Drawing d;
         d.width = static_cast<float>(width_), d.height = static_cast<float>(height_);
         LineStats st;
         st.segments = segments_.size();
-        for (const auto& chain : chains()) emit(chain, d, st);
+        // Chains are independent: emit them in parallel, then gather in chain order.
+        const std::vector<Chain> all = chains();
+        std::vector<std::vector<drawing::Stroke>> parts(all.size());
+        std::vector<LineStats> part_stats(all.size());
+        parallel_for(
+            0, all.size(), [&](std::size_t i) { emit(all[i], parts[i], part_stats[i]); }, 16);
+        for (std::size_t i = 0; i < all.size(); ++i) {
+            for (auto& s : parts[i]) d.strokes.push_back(std::move(s));
+            st.hidden_strokes += part_stats[i].hidden_strokes;
+            for (int k = 0; k < 4; ++k) st.by_kind[k] += part_stats[i].by_kind[k];
+        }
         st.strokes = d.strokes.size();
         for (std::size_t i = 0; i < d.strokes.size(); ++i) d.strokes[i].id = static_cast<int>(i);
         if (stats) *stats = st;
@@ -216,38 +282,49 @@ class Extractor {
 
   private:
     void collect_segments() {
+        segments_.clear();
         const auto& W = lm_.welded_;
         const auto& S = lm_.smooth_;
         const vec3 eye = cam_.eye;
         const std::size_t ns = S.positions.size();
         const bool want_sil = o_.kinds & kSilhouette, want_sug = o_.kinds & kSuggestive;
-        std::vector<float> ndotv(ns), kr, dwkr;
-        for (std::size_t i = 0; i < ns; ++i)
-            ndotv[i] = glm::dot(S.normals[i], glm::normalize(eye - S.positions[i]));
+        auto& ndotv = ws_.ndotv;
+        auto& kr = ws_.kr;
+        auto& dwkr = ws_.dwkr;
+        ndotv.resize(ns);
+        parallel_for(
+            0, ns,
+            [&](std::size_t i) {
+                ndotv[i] = glm::dot(S.normals[i], glm::normalize(eye - S.positions[i]));
+            },
+            4096);
         if (want_sug) {
             kr.resize(ns), dwkr.resize(ns);
             const auto& C = lm_.curv_;
-            for (std::size_t i = 0; i < ns; ++i) {
-                const vec3 v = glm::normalize(eye - S.positions[i]);
-                const vec3 n = S.normals[i];
-                const float ndv = glm::dot(n, v);
-                const vec3 w = v - ndv * n;
-                const float sw = glm::length(w);
-                if (!(sw > 1e-6f)) {  // looking straight down the normal: κ_r undefined
-                    kr[i] = 1.0f, dwkr[i] = 0.0f;
-                    continue;
-                }
-                const float u1 = glm::dot(w, C.dir1[i]) / sw, u2 = glm::dot(w, C.dir2[i]) / sw;
-                kr[i] = C.k1[i] * u1 * u1 + C.k2[i] * u2 * u2;
-                const glm::vec4 c = C.dcurv[i];
-                const float www = c[0] * u1 * u1 * u1 + 3.0f * c[1] * u1 * u1 * u2 +
-                                  3.0f * c[2] * u1 * u2 * u2 + c[3] * u2 * u2 * u2;
-                // D_w κ_r at κ_r = 0 (DeCarlo et al. 2004): C(ŵ,ŵ,ŵ) + 2 K cot θ.
-                dwkr[i] = www + 2.0f * C.k1[i] * C.k2[i] * ndv / sw;
-            }
+            parallel_for(
+                0, ns,
+                [&](std::size_t i) {
+                    const vec3 v = glm::normalize(eye - S.positions[i]);
+                    const vec3 n = S.normals[i];
+                    const float ndv = glm::dot(n, v);
+                    const vec3 w = v - ndv * n;
+                    const float sw = glm::length(w);
+                    if (!(sw > 1e-6f)) {  // looking straight down the normal: κ_r undefined
+                        kr[i] = 1.0f, dwkr[i] = 0.0f;
+                        return;
+                    }
+                    const float u1 = glm::dot(w, C.dir1[i]) / sw, u2 = glm::dot(w, C.dir2[i]) / sw;
+                    kr[i] = C.k1[i] * u1 * u1 + C.k2[i] * u2 * u2;
+                    const glm::vec4 c = C.dcurv[i];
+                    const float www = c[0] * u1 * u1 * u1 + 3.0f * c[1] * u1 * u1 * u2 +
+                                      3.0f * c[2] * u1 * u2 * u2 + c[3] * u2 * u2 * u2;
+                    // D_w κ_r at κ_r = 0 (DeCarlo et al. 2004): C(ŵ,ŵ,ŵ) + 2 K cot θ.
+                    dwkr[i] = www + 2.0f * C.k1[i] * C.k2[i] * ndv / sw;
+                },
+                4096);
         }
         const float sug_min = o_.suggestive_threshold / (lm_.radius_ * lm_.radius_);
-        for (std::size_t f = 0; f < W.triangles.size(); ++f) {
+        gather(W.triangles.size(), [&](std::size_t f, std::vector<Segment>& out) {
             const auto& wt = W.triangles[f];
             const auto& st = S.triangles[f];
             const std::uint32_t object = W.vertex_object.empty() ? 0 : W.vertex_object[wt[0]];
@@ -274,16 +351,18 @@ class Extractor {
                     ++found;
                 }
                 if (found != 2) return;
-                if (suggestive && !(dw[0] > sug_min && dw[1] > sug_min && nv[0] > 0.0f && nv[1] > 0.0f))
+                if (suggestive &&
+                    !(dw[0] > sug_min && dw[1] > sug_min && nv[0] > 0.0f && nv[1] > 0.0f))
                     return;
-                segments_.push_back({key[0], key[1], p[0], p[1], kind, object});
+                out.push_back({key[0], key[1], p[0], p[1], kind, object});
             };
             if (want_sil) zero_set(ndotv, 0, false);
             if (want_sug) zero_set(kr, 3, true);
-        }
+        });
         // Edges: creases, borders, and crease edges on the silhouette (one face toward the
         // eye, the other away), which are silhouettes.
-        for (const auto& e : lm_.edges_) {
+        gather(lm_.edges_.size(), [&](std::size_t i, std::vector<Segment>& out) {
+            const auto& e = lm_.edges_[i];
             const std::uint32_t object = W.vertex_object.empty() ? 0 : W.vertex_object[e.v0];
             const vec3 a = W.positions[e.v0], b = W.positions[e.v1];
             int kind = -1;
@@ -298,9 +377,24 @@ class Extractor {
                 else if (o_.kinds & kCrease)
                     kind = 1;
             }
-            if (kind < 0) continue;
-            segments_.push_back({vertex_key(e.v0, kind), vertex_key(e.v1, kind), a, b, kind, object});
-        }
+            if (kind < 0) return;
+            out.push_back({vertex_key(e.v0, kind), vertex_key(e.v1, kind), a, b, kind, object});
+        });
+    }
+
+    // Call item(i, out) for i in [0, n) in parallel chunks and append the chunks' segments in
+    // order, so the result does not depend on scheduling.
+    template <class Item>
+    void gather(std::size_t n, Item item) {
+        const std::size_t chunks = std::clamp<std::size_t>(n / 4096, 1, 64);
+        auto& parts = ws_.parts;
+        parts.resize(chunks);
+        parallel_for(0, chunks, [&](std::size_t c) {
+            parts[c].clear();
+            for (std::size_t i = c * n / chunks; i < (c + 1) * n / chunks; ++i) item(i, parts[c]);
+        });
+        for (std::size_t c = 0; c < chunks; ++c)
+            segments_.insert(segments_.end(), parts[c].begin(), parts[c].end());
     }
 
     struct Chain {
@@ -312,23 +406,47 @@ class Extractor {
 
     std::vector<Chain> chains() {
         // End key → segments touching it, in segment order (deterministic).
-        std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> at;
-        at.reserve(2 * segments_.size());
+        // Sorted (key, segment) pairs: the segments at a key are a contiguous run.
+        auto& ends = ws_.ends;
+        ends.clear();
         for (std::uint32_t i = 0; i < segments_.size(); ++i) {
-            at[segments_[i].ka].push_back(i);
-            at[segments_[i].kb].push_back(i);
+            ends.push_back({segments_[i].ka, i});
+            ends.push_back({segments_[i].kb, i});
         }
+        std::sort(ends.begin(), ends.end());
+        // Per segment end (2 i + 0 for ka, 2 i + 1 for kb): the segments sharing its key.
+        auto& touch = ws_.touch;
+        touch.assign(2 * segments_.size(), Touch{});
+        for (std::size_t g = 0; g < ends.size();) {
+            std::size_t h = g;
+            while (h < ends.size() && ends[h].first == ends[g].first) ++h;
+            Touch t;
+            t.n = static_cast<std::uint32_t>(h - g);
+            t.s0 = ends[g].second;
+            t.s1 = h - g > 1 ? ends[g + 1].second : 0;
+            for (std::size_t k = g; k < h; ++k) {
+                const std::uint32_t i = ends[k].second;
+                touch[2 * i + (segments_[i].ka == ends[g].first ? 0 : 1)] = t;
+            }
+            g = h;
+        }
+        // The segments at `key`, known to be an end of segment `seg`.
+        auto at_end = [&](std::uint32_t seg, std::uint64_t key) {
+            return touch[2 * seg + (segments_[seg].ka == key ? 0 : 1)];
+        };
         std::vector<char> used(segments_.size(), 0);
-        // Continue from `key` (the free end of the chain), appending points.
-        // Returns true when the walk came back to `stop` (a loop).
-        auto extend = [&](std::uint64_t key, std::vector<vec3>& pts, std::uint64_t stop) {
+        // Continue from `key`, the free end of segment `seg`, appending points. Returns true
+        // when the walk came back to `stop` (a loop).
+        auto extend = [&](std::uint32_t seg, std::uint64_t key, std::vector<vec3>& pts,
+                          std::uint64_t stop) {
             while (key != stop) {
-                const auto& list = at[key];
+                const Touch list = at_end(seg, key);
                 if (list.size() != 2) return false;  // an end, or a junction
-                std::uint32_t next = used[list[0]] ? list[1] : list[0];
+                std::uint32_t next = used[list.s0] ? list.s1 : list.s0;
                 if (used[next]) return false;
                 used[next] = 1;
                 const Segment& s = segments_[next];
+                seg = next;
                 if (s.ka == key) {
                     pts.push_back(s.b);
                     key = s.kb;
@@ -345,7 +463,7 @@ class Extractor {
             for (std::uint32_t i = 0; i < segments_.size(); ++i) {
                 if (used[i]) continue;
                 const Segment& s = segments_[i];
-                const bool end_a = at[s.ka].size() != 2, end_b = at[s.kb].size() != 2;
+                const bool end_a = at_end(i, s.ka).size() != 2, end_b = at_end(i, s.kb).size() != 2;
                 if (pass == 0 && !end_a && !end_b) continue;
                 used[i] = 1;
                 Chain c;
@@ -353,13 +471,13 @@ class Extractor {
                 std::uint64_t start = s.ka, key = s.kb;
                 std::vector<vec3> fwd{s.a, s.b};
                 if (end_b && !end_a) std::swap(start, key), fwd = {s.b, s.a};
-                if (extend(key, fwd, start) && fwd.size() > 3) {
+                if (extend(i, key, fwd, start) && fwd.size() > 3) {
                     fwd.pop_back();  // back at the start: a loop
                     c.closed = true;
                     c.points = std::move(fwd);
                 } else {
                     std::vector<vec3> back;
-                    if (at[start].size() == 2) extend(start, back, ~0ull);
+                    if (at_end(i, start).size() == 2) extend(i, start, back, ~0ull);
                     std::reverse(back.begin(), back.end());
                     back.insert(back.end(), fwd.begin(), fwd.end());
                     c.points = std::move(back);
@@ -387,7 +505,8 @@ class Extractor {
                 const float d = depth_[static_cast<std::size_t>(yy) * width_ + xx];
                 far_d = std::max(far_d, d);
                 if (d < kInf) lo = std::min(lo, d), hi = std::max(hi, d);
-                if (silhouette && !self) self = next_to_face(p, face_id_[static_cast<std::size_t>(yy) * width_ + xx]);
+                if (silhouette && !self)
+                    self = next_to_face(p, face_id_[static_cast<std::size_t>(yy) * width_ + xx]);
             }
         const float tol = o_.depth_tolerance * lm_.radius_;
         // The smooth silhouette of a coarse mesh runs a little behind the mesh's own faces
@@ -408,7 +527,7 @@ class Extractor {
                          glm::distance(p, P[t[2]])}) <= e;
     }
 
-    void emit(const Chain& c, drawing::Drawing& d, LineStats& st) {
+    void emit(const Chain& c, std::vector<drawing::Stroke>& out, LineStats& st) const {
         // Walk the chain in steps of about a pixel, splitting where visibility changes.
         std::vector<vec3> pts = c.points;
         if (c.closed) pts.push_back(pts.front());
@@ -432,7 +551,8 @@ class Extractor {
         for (std::size_t i = 1; i < pts.size(); ++i) {
             const vec3 a = pts[i - 1], b = pts[i];
             const vec3 sa = proj_(a), sb = proj_(b);
-            const float len = (sa.z > 0.0f && sb.z > 0.0f) ? glm::distance(vec2(sa), vec2(sb)) : 1.0f;
+            const float len =
+                (sa.z > 0.0f && sb.z > 0.0f) ? glm::distance(vec2(sa), vec2(sb)) : 1.0f;
             const int n = std::clamp(static_cast<int>(std::ceil(len)), 1, 4096);
             for (int k = 1; k <= n; ++k) {
                 const float t = static_cast<float>(k) / static_cast<float>(n);
@@ -451,9 +571,9 @@ class Extractor {
             }
         }
         const auto& names = lm_.welded_.object_names;
-        const std::string object =
-            c.object < names.size() && !names[c.object].empty() ? names[c.object]
-                                                                 : "object " + std::to_string(c.object);
+        const std::string object = c.object < names.size() && !names[c.object].empty()
+                                       ? names[c.object]
+                                       : "object " + std::to_string(c.object);
         for (auto& r : runs) {
             if (r.vis == 0 || r.p.size() < 2) continue;
             if (r.vis == 2 && !o_.keep_hidden) continue;
@@ -477,7 +597,7 @@ class Extractor {
                 ++st.hidden_strokes;
             else
                 ++st.by_kind[c.kind];
-            d.strokes.push_back(std::move(s));
+            out.push_back(std::move(s));
         }
     }
 
@@ -485,17 +605,21 @@ class Extractor {
     const scene::Camera& cam_;
     int width_, height_;
     const LineOptions& o_;
+    LineWorkspace::Buffers& ws_;
+    std::vector<Segment>& segments_;
+    std::vector<float>& depth_;
+    std::vector<std::int32_t>& face_id_;
     Projector proj_;
-    std::vector<Segment> segments_;
-    std::vector<float> depth_;
-    std::vector<std::int32_t> face_id_;
 };
 
 drawing::Drawing extract_lines(const LineMesh& mesh, const scene::Camera& camera, int width,
-                               int height, const LineOptions& options, LineStats* stats) {
+                               int height, const LineOptions& options, LineStats* stats,
+                               LineWorkspace* workspace) {
     if (width < 1 || height < 1 || width > 16384 || height > 16384)
         throw InputError("line drawing size must be within 1..16384 pixels a side");
-    Extractor e(mesh, camera, width, height, options);
+    LineWorkspace local;
+    Extractor e(mesh, camera, width, height, options,
+                workspace ? *workspace->buffers_ : *local.buffers_);
     return e.run(stats);
 }
 

@@ -19,6 +19,7 @@
 //!   strokes; each stroke carries its nature and its object's name as category.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -47,10 +48,10 @@ struct LineOptions {
     //! Minimum D_w κ_r for suggestive contours, in units of 1/(bounding radius)²: small values
     //! keep faint contours, large ones only strong concavities.
     float suggestive_threshold = 1.0f;
-    bool keep_hidden = false;  //!< keep hidden parts as strokes in category "hidden/OBJECT"
+    bool keep_hidden = false;        //!< keep hidden parts as strokes in category "hidden/OBJECT"
     float depth_tolerance = 0.004f;  //!< visibility slack, fraction of the bounding radius
-    float stroke_width = 1.5f;      //!< pixels
-    float min_length_px = 2.0f;     //!< shorter strokes are dropped
+    float stroke_width = 1.5f;       //!< pixels
+    float min_length_px = 2.0f;      //!< shorter strokes are dropped
 };
 
 //! \brief The view-independent part: welded mesh, adjacency, crease flags, smooth normals per
@@ -62,8 +63,8 @@ class LineMesh {
     std::size_t crease_edge_count() const;
 
     struct Edge {
-        std::uint32_t v0, v1;             //!< welded vertices, v0 < v1
-        std::int32_t f0 = -1, f1 = -1;    //!< adjacent faces (f1 = −1 on a border)
+        std::uint32_t v0, v1;           //!< welded vertices, v0 < v1
+        std::int32_t f0 = -1, f1 = -1;  //!< adjacent faces (f1 = −1 on a border)
         bool crease = false;
     };
 
@@ -79,13 +80,31 @@ class LineMesh {
 
 struct LineStats {
     std::size_t segments = 0, strokes = 0, hidden_strokes = 0;
-    std::size_t by_kind[4] = {0, 0, 0, 0};  //!< visible strokes: silhouette, crease, border, suggestive
+    std::size_t by_kind[4] = {0, 0, 0,
+                              0};  //!< visible strokes: silhouette, crease, border, suggestive
+};
+
+//! \brief Buffers reused from frame to frame (depth and face-id buffers, per-vertex values,
+//! segments): pass one to extract_lines for animations. One per thread.
+class LineWorkspace {
+  public:
+    LineWorkspace();
+    ~LineWorkspace();
+    LineWorkspace(const LineWorkspace&) = delete;
+    LineWorkspace& operator=(const LineWorkspace&) = delete;
+    struct Buffers;
+
+  private:
+    friend drawing::Drawing extract_lines(const LineMesh&, const scene::Camera&, int, int,
+                                          const LineOptions&, struct LineStats*, LineWorkspace*);
+    std::unique_ptr<Buffers> buffers_;
 };
 
 //! \brief The line drawing of `mesh` seen by `camera` on a width × height canvas (pixels, y
 //! down). Strokes are black, `stroke_width` wide; hidden ones (when kept) grey.
 drawing::Drawing extract_lines(const LineMesh& mesh, const scene::Camera& camera, int width,
-                               int height, const LineOptions& options, LineStats* stats = nullptr);
+                               int height, const LineOptions& options, LineStats* stats = nullptr,
+                               LineWorkspace* workspace = nullptr);
 
 //! \brief Linear depth (distance along the focal axis) of the nearest surface per pixel,
 //! +inf where there is none; row-major, y down. The visibility test's depth buffer.
