@@ -4,6 +4,8 @@
 #                 OpenCV is installed (scripts/install-deps.sh --bench); OpenCV is used here only
 #   X-Toon:       every detail map beside plain toon, three model sizes, two resolutions
 #   colour:       CIEDE2000 vs CIE76 per million pairs
+#   SVG:          reading real openclipart drawings (MB/s) vs the XML parse alone (pugixml)
+#   lines:        line extraction per frame (200K triangles) vs its depth buffer and a toon frame
 find_package(benchmark REQUIRED)
 # Debian's per-module OpenCV -dev packages ship headers and libraries without the CMake config
 # (that comes with the big libopencv-dev), so look for the two modules used directly.
@@ -19,9 +21,10 @@ else()
   message(STATUS "bench: OpenCV not found (scripts/install-deps.sh --bench), PNG peer skipped")
 endif()
 
-add_executable(depict_bench bench_main.cpp bench_toon.cpp bench_xtoon.cpp bench_image_io.cpp bench_color.cpp)
+add_executable(depict_bench bench_main.cpp bench_toon.cpp bench_xtoon.cpp bench_image_io.cpp bench_color.cpp
+  bench_svg.cpp bench_lines.cpp)
 target_link_libraries(depict_bench PRIVATE depict depict_warnings benchmark::benchmark
-                      PkgConfig::EPOXY)
+                      PkgConfig::EPOXY pugixml::pugixml)
 target_compile_definitions(depict_bench PRIVATE DEPICT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(OpenCV_FOUND)
   target_link_libraries(depict_bench PRIVATE ${OpenCV_LIBS})

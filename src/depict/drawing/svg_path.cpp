@@ -15,7 +15,7 @@ namespace depict::drawing::svg {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kMaxDepth = 16;  // 2^16 pieces per Bézier at most
+constexpr int kMaxPieces = 1 << 16;  // per Bézier
 constexpr std::size_t kMaxArcPoints = 1u << 16;
 
 bool is_space(char ch) { return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r' || ch == '\f'; }
@@ -27,27 +27,20 @@ void skip_separators(std::string_view s, std::size_t& pos) {
     while (pos < s.size() && is_space(s[pos])) ++pos;
 }
 
-double point_segment_distance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
-    glm::dvec2 ab = b - a;
-    double len2 = glm::dot(ab, ab);
-    double t = len2 > 0.0 ? glm::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-    return glm::length(p - (a + t * ab));
-}
-
+// Wang's formula: n uniform pieces keep a degree-3 Bézier within tol of its polyline when
+// n ≥ sqrt(3·2/8 · L / tol), L the largest second difference of the control points.
 void flatten_cubic(std::vector<glm::dvec2>& out, glm::dvec2 p0, glm::dvec2 p1, glm::dvec2 p2,
-                   glm::dvec2 p3, double tol, int depth) {
-    // The curve lies in the hull of its control points: once they are within tol of the chord,
-    // so is the curve.
-    if (depth >= kMaxDepth ||
-        std::max(point_segment_distance(p1, p0, p3), point_segment_distance(p2, p0, p3)) <= tol) {
-        out.push_back(p3);
-        return;
+                   glm::dvec2 p3, double tol) {
+    const double l = std::max(glm::length(p0 - 2.0 * p1 + p2), glm::length(p1 - 2.0 * p2 + p3));
+    const double pieces = std::ceil(std::sqrt(0.75 * l / tol));
+    const int n = static_cast<int>(
+        std::clamp(std::isfinite(pieces) ? pieces : 1.0, 1.0, static_cast<double>(kMaxPieces)));
+    for (int i = 1; i < n; ++i) {
+        const double t = static_cast<double>(i) / n, u = 1.0 - t;
+        out.push_back(u * u * u * p0 + 3.0 * u * u * t * p1 + 3.0 * u * t * t * p2 +
+                      t * t * t * p3);
     }
-    glm::dvec2 p01 = 0.5 * (p0 + p1), p12 = 0.5 * (p1 + p2), p23 = 0.5 * (p2 + p3);
-    glm::dvec2 p012 = 0.5 * (p01 + p12), p123 = 0.5 * (p12 + p23);
-    glm::dvec2 mid = 0.5 * (p012 + p123);
-    flatten_cubic(out, p0, p01, p012, mid, tol, depth + 1);
-    flatten_cubic(out, mid, p123, p23, p3, tol, depth + 1);
+    out.push_back(p3);
 }
 
 // Angle between two vectors, signed (SVG F.6.5.4).
@@ -217,7 +210,7 @@ std::vector<Subpath> flatten_path(std::string_view s, const Affine& m, double to
     };
     auto cubic_to = [&](glm::dvec2 c1, glm::dvec2 c2, glm::dvec2 p) {
         if (sub.points.empty()) sub.points.push_back(m.apply(cur));
-        flatten_cubic(sub.points, m.apply(cur), m.apply(c1), m.apply(c2), m.apply(p), tol, 0);
+        flatten_cubic(sub.points, m.apply(cur), m.apply(c1), m.apply(c2), m.apply(p), tol);
         drawn = true;
         cur = p;
     };

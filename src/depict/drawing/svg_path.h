@@ -34,8 +34,9 @@ struct Subpath {
     bool closed = false;
 };
 
-//! \brief Flatten path data `d` transformed by `m`: Béziers are subdivided until their control
-//! points lie within `tolerance` of the chord, arcs are sampled so the sagitta stays below it.
+//! \brief Flatten path data `d` transformed by `m`: Béziers are cut into as many uniform pieces
+//! as Wang's formula needs to stay within `tolerance`, arcs are sampled so the sagitta stays
+//! below it.
 //! A closing `Z` sets `closed` without repeating the first point. Subpaths with no drawing
 //! command are dropped. \throw InputError (no file) naming the offending character position.
 std::vector<Subpath> flatten_path(std::string_view d, const Affine& m, double tolerance);
