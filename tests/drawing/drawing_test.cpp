@@ -101,6 +101,20 @@ TEST(Scap, AllRealSketchesLoadWithEveryStroke) {
     EXPECT_GE(files, 50);  // 53 sketches in shared/data/sketches
 }
 
+TEST(Stroke, BoundsAndPolyline) {
+    Stroke s;
+    EXPECT_TRUE(s.bounds().empty);
+    s.samples = {{{3, 4}}, {{-1, 7}}, {{5, -2}}};
+    Bounds2 b = s.bounds();
+    EXPECT_FALSE(b.empty);
+    EXPECT_EQ(b.min, glm::vec2(-1, -2));
+    EXPECT_EQ(b.max, glm::vec2(5, 7));
+    EXPECT_EQ(s.polyline().size(), 3u);
+    s.closed = true;
+    ASSERT_EQ(s.polyline().size(), 4u);
+    EXPECT_EQ(s.polyline().back(), glm::vec2(3, 4));
+}
+
 TEST(Svg, OnePathPerStrokeInLayersWithTheViewBox) {
     Drawing d;
     d.width = 40, d.height = 30;

@@ -32,6 +32,26 @@ float Stroke::arc_length() const {
     return len;
 }
 
+void Bounds2::add(glm::vec2 p) {
+    if (empty) min = max = p, empty = false;
+    min = glm::min(min, p);
+    max = glm::max(max, p);
+}
+
+Bounds2 Stroke::bounds() const {
+    Bounds2 b;
+    for (const auto& p : samples) b.add(p.position);
+    return b;
+}
+
+std::vector<glm::vec2> Stroke::polyline() const {
+    std::vector<glm::vec2> p;
+    p.reserve(samples.size() + 1);
+    for (const auto& s : samples) p.push_back(s.position);
+    if (closed && samples.size() > 2) p.push_back(samples.front().position);
+    return p;
+}
+
 std::size_t Drawing::sample_count() const {
     std::size_t n = 0;
     for (const auto& s : strokes) n += s.samples.size();
@@ -41,11 +61,7 @@ std::size_t Drawing::sample_count() const {
 Bounds2 Drawing::bounds() const {
     Bounds2 b;
     for (const auto& s : strokes)
-        for (const auto& p : s.samples) {
-            if (b.empty) b.min = b.max = p.position, b.empty = false;
-            b.min = glm::min(b.min, p.position);
-            b.max = glm::max(b.max, p.position);
-        }
+        for (const auto& p : s.samples) b.add(p.position);
     return b;
 }
 

@@ -20,6 +20,12 @@ struct Sample {
     glm::vec4 color{0.0f, 0.0f, 0.0f, 1.0f};  //!< linear RGB, straight alpha
 };
 
+struct Bounds2 {
+    glm::vec2 min{0.0f}, max{0.0f};
+    bool empty = true;
+    void add(glm::vec2 p);
+};
+
 struct Stroke {
     std::vector<Sample> samples;
     int id = 0;
@@ -30,11 +36,11 @@ struct Stroke {
 
     //! \brief Length of the polyline (closing segment included when closed).
     float arc_length() const;
-};
-
-struct Bounds2 {
-    glm::vec2 min{0.0f}, max{0.0f};
-    bool empty = true;
+    //! \brief Bounding box of the samples (empty when there are none).
+    Bounds2 bounds() const;
+    //! \brief The sample positions (for geom/ functions), the first repeated at the end when
+    //! closed.
+    std::vector<glm::vec2> polyline() const;
 };
 
 //! \brief Provenance of a stroke split (the .scap trailer "#S [b, e) --> #R": samples [b, e)
