@@ -280,7 +280,7 @@ int run_demo(const DemoOptions& o, const Common& common) {
          "Silhouettes (zero crossings of n·v inside triangles), creases, borders and suggestive "
          "contours (zero crossings of radial curvature where its derivative toward the viewer is "
          "positive, from Rusinkiewicz's curvature estimator), hidden lines removed against a "
-         "depth buffer, chained into strokes. Output is SVG (shown as is) or PNG.",
+         "depth buffer, chained into strokes. Output is SVG (the cube and the engine, shown as is) or PNG rasterised with cairo.",
          {},
          ""},
     };
@@ -413,13 +413,13 @@ int run_demo(const DemoOptions& o, const Common& common) {
         args.insert(args.end(), extra.begin(), extra.end());
         jobs.push_back({10, title, "lines/" + name, note, args, 1});
     };
-    lines_job("Bunny: silhouettes and suggestive contours", bunny, "bunny_lines.svg",
+    lines_job("Bunny: silhouettes and suggestive contours", bunny, "bunny_lines.png",
               {"--kinds", "silhouette,suggestive"});
     const std::string dino =
         first_existing({data / "deb/usr/share/doc/opencv-doc/examples/surface_matching/data/"
                                "parasaurolophus_low_normals2.ply"});
     if (!dino.empty())
-        lines_job("Parasaurolophus (opencv-doc, 55K triangles)", dino, "dino_lines.svg",
+        lines_job("Parasaurolophus (opencv-doc, 55K triangles)", dino, "dino_lines.png",
                   {"--kinds", "silhouette,suggestive", "--view", "0.2,1,-0.35",
                    "--suggestive-threshold", "3"});
     lines_job("Wuson: all kinds", wuson, "wuson_lines.png", {"--view", "1,-0.3,0.2"});
