@@ -48,6 +48,9 @@ add_library(depict
   render/toon/toon_texture.cpp
   render/toon/xtoon.cpp
   render/lines/lines.cpp
+  simplify/epsilon_line.cpp
+  simplify/cluster.cpp
+  simplify/simplify.cpp
   ${DEPICT_EMBEDDED_SHADERS}
   ${DEPICT_EMBEDDED_STYLES}
   ${DEPICT_EMBEDDED_TOON}

@@ -1,0 +1,454 @@
+#include "depict/simplify/cluster.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <limits>
+#include <queue>
+#include <tuple>
+#include <unordered_map>
+
+namespace depict::simplify {
+namespace {
+using glm::vec2;
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// Sample indices of one ε-line hashed by cell.
+class IndexGrid {
+  public:
+    IndexGrid(const EpsLine& l, float cell) : cell_(cell) {
+        for (std::size_t i = 0; i < l.size(); ++i) cells_[key(l.p[i])].push_back(static_cast<int>(i));
+    }
+    // Indices of samples whose centre is within `r` (≤ cell · reach) of q, unordered.
+    template <class F>
+    void near(vec2 q, float r, F f) const {
+        const int reach = static_cast<int>(std::ceil(r / cell_));
+        const auto cx = static_cast<std::int64_t>(std::floor(q.x / cell_));
+        const auto cy = static_cast<std::int64_t>(std::floor(q.y / cell_));
+        for (std::int64_t y = cy - reach; y <= cy + reach; ++y)
+            for (std::int64_t x = cx - reach; x <= cx + reach; ++x) {
+                auto it = cells_.find(x * 73856093LL ^ y * 19349663LL);
+                if (it == cells_.end()) continue;
+                for (int i : it->second) f(i);
+            }
+    }
+
+  private:
+    std::int64_t key(vec2 p) const {
+        return static_cast<std::int64_t>(std::floor(p.x / cell_)) * 73856093LL ^
+               static_cast<std::int64_t>(std::floor(p.y / cell_)) * 19349663LL;
+    }
+    float cell_;
+    std::unordered_map<std::int64_t, std::vector<int>> cells_;
+};
+
+float hull_radius(const EpsLine& l) {
+    float r = 0.0f;
+    for (std::size_t i = 0; i < l.size(); ++i)
+        r = std::max({r, glm::distance(l.p[i], l.hull_pos[i]), glm::distance(l.p[i], l.hull_neg[i])});
+    return r;
+}
+
+// Distance between samples of two ε-groups: the largest over the four hull-point pairs.
+float hull_distance(const EpsLine& a, std::size_t i, const EpsLine& b, std::size_t j) {
+    return std::max({glm::distance(a.hull_pos[i], b.hull_pos[j]),
+                     glm::distance(a.hull_pos[i], b.hull_neg[j]),
+                     glm::distance(a.hull_neg[i], b.hull_pos[j]),
+                     glm::distance(a.hull_neg[i], b.hull_neg[j])});
+}
+
+// For every sample of `a`: the hull distance to the nearest sample of `b` and its index.
+void nearest(const EpsLine& a, const EpsLine& b, const IndexGrid& gb, float reach,
+             std::vector<float>& dist, std::vector<int>& idx) {
+    dist.assign(a.size(), kInf);
+    idx.assign(a.size(), -1);
+    for (std::size_t i = 0; i < a.size(); ++i)
+        gb.near(a.p[i], reach, [&](int j) {
+            float d = hull_distance(a, i, b, static_cast<std::size_t>(j));
+            if (d < dist[i] || (d == dist[i] && j < idx[i])) dist[i] = d, idx[i] = j;
+        });
+}
+
+// Runs of consecutive overlapping samples, [begin, end] inclusive; on a closed line a run may
+// wrap around (then begin > end).
+std::vector<std::pair<int, int>> runs(const std::vector<char>& on, bool closed) {
+    std::vector<std::pair<int, int>> r;
+    const int n = static_cast<int>(on.size());
+    for (int i = 0; i < n;) {
+        if (!on[static_cast<std::size_t>(i)]) {
+            ++i;
+            continue;
+        }
+        int j = i;
+        while (j + 1 < n && on[static_cast<std::size_t>(j + 1)]) ++j;
+        r.push_back({i, j});
+        i = j + 1;
+    }
+    if (closed && r.size() > 1 && r.front().first == 0 && r.back().second == n - 1) {
+        r.front().first = r.back().first;  // joined across the seam
+        r.pop_back();
+    }
+    return r;
+}
+
+EpsLine reversed(const EpsLine& l) {
+    EpsLine r = l;
+    std::reverse(r.p.begin(), r.p.end());
+    std::reverse(r.hull_pos.begin(), r.hull_pos.end());
+    std::reverse(r.hull_neg.begin(), r.hull_neg.end());
+    std::reverse(r.lab.begin(), r.lab.end());
+    std::reverse(r.width.begin(), r.width.end());
+    std::swap(r.hull_pos, r.hull_neg);  // the normal flips with the direction
+    return r;
+}
+
+EpsLine rotated(const EpsLine& l, int start) {
+    EpsLine r = l;
+    auto rot = [&](auto& v) { std::rotate(v.begin(), v.begin() + start, v.end()); };
+    rot(r.p), rot(r.hull_pos), rot(r.hull_neg), rot(r.lab), rot(r.width);
+    return r;
+}
+
+// Samples of l from index b to e (inclusive) resampled to k points by arc fraction.
+struct Portion {
+    std::vector<vec2> p;
+    std::vector<glm::vec3> lab;
+    std::vector<float> width;
+};
+Portion resample_portion(const EpsLine& l, int b, int e, int k) {
+    std::vector<float> a{0.0f};
+    for (int i = b + 1; i <= e; ++i) a.push_back(a.back() + glm::distance(l.p[i - 1], l.p[i]));
+    Portion out;
+    for (int s = 0; s < k; ++s) {
+        const float t = k > 1 ? a.back() * static_cast<float>(s) / static_cast<float>(k - 1) : 0.0f;
+        std::size_t j = static_cast<std::size_t>(std::lower_bound(a.begin(), a.end(), t) - a.begin());
+        j = std::clamp<std::size_t>(j, 1, std::max<std::size_t>(a.size() - 1, 1));
+        if (a.size() == 1) {
+            out.p.push_back(l.p[b]), out.lab.push_back(l.lab[b]), out.width.push_back(l.width[b]);
+            continue;
+        }
+        const float seg = a[j] - a[j - 1];
+        const float u = seg > 0.0f ? (t - a[j - 1]) / seg : 0.0f;
+        const std::size_t i0 = static_cast<std::size_t>(b) + j - 1, i1 = i0 + 1;
+        out.p.push_back(glm::mix(l.p[i0], l.p[i1], u));
+        out.lab.push_back(glm::mix(l.lab[i0], l.lab[i1], u));
+        out.width.push_back(glm::mix(l.width[i0], l.width[i1], u));
+    }
+    return out;
+}
+
+float attribute_distance(const ClusterOptions& o, const glm::vec3& la, float wa,
+                         const glm::vec3& lb, float wb) {
+    switch (o.attribute) {
+        case Attribute::None:
+            return 0.0f;
+        case Attribute::Color:
+            return std::min(1.0f, glm::distance(la, lb) / o.color_range);
+        case Attribute::Width:
+            return std::max(wa, wb) > 0.0f ? std::abs(wa - wb) / std::max(wa, wb) : 0.0f;
+    }
+    return 0.0f;
+}
+
+struct Builder {
+    EpsLine line;
+    std::vector<float> attr_err;  // per sample
+    void take(const EpsLine& l, int b, int e) {  // inclusive, e may be < b (nothing)
+        for (int i = b; i <= e; ++i) {
+            line.p.push_back(l.p[i]), line.lab.push_back(l.lab[i]), line.width.push_back(l.width[i]);
+            attr_err.push_back(0.0f);
+        }
+    }
+    // Interpolate from weight w0 (of b) at the start to w1 at the end.
+    void blend(const Portion& a, const Portion& b, float w0, float w1, const ClusterOptions& o) {
+        const std::size_t k = a.p.size();
+        for (std::size_t s = 0; s < k; ++s) {
+            const float u = k > 1 ? static_cast<float>(s) / static_cast<float>(k - 1) : 0.5f;
+            const float sm = u * u * (3.0f - 2.0f * u);
+            const float w = w0 + (w1 - w0) * sm;
+            line.p.push_back(glm::mix(a.p[s], b.p[s], w));
+            line.lab.push_back(glm::mix(a.lab[s], b.lab[s], w));
+            line.width.push_back(glm::mix(a.width[s], b.width[s], w));
+            attr_err.push_back(attribute_distance(o, a.lab[s], a.width[s], b.lab[s], b.width[s]));
+        }
+    }
+};
+
+int zone_samples(const EpsLine& a, int a0, int a1, const EpsLine& b, int b0, int b1, float step) {
+    auto len = [](const EpsLine& l, int i0, int i1) {
+        float s = 0.0f;
+        for (int i = i0 + 1; i <= i1; ++i) s += glm::distance(l.p[i - 1], l.p[i]);
+        return s;
+    };
+    const float L = std::max(len(a, a0, a1), len(b, b0, b1));
+    return std::clamp(static_cast<int>(std::round(L / step)) + 1, 2, 100000);
+}
+
+// The hull of the new line (ch. 7.2.2): along each normal, the extremal intersections with the
+// two merged hulls; where the normal meets neither, the closest hull points projected onto it
+// (Fig. 7.7).
+void build_hull(EpsLine& l, const EpsLine& a, const EpsLine& b, const IndexGrid& ga,
+                const IndexGrid& gb, float eps) {
+    const std::size_t n = l.size();
+    l.hull_pos.resize(n), l.hull_neg.resize(n);
+    const float reach = 2.0f * eps + std::max(hull_radius(a), hull_radius(b));
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t k0 = k > 0 ? k - 1 : (l.closed ? n - 1 : k);
+        const std::size_t k1 = k + 1 < n ? k + 1 : (l.closed ? 0 : k);
+        vec2 t = l.p[k1] - l.p[k0];
+        if (glm::dot(t, t) <= 0.0f) t = vec2(1.0f, 0.0f);
+        t = glm::normalize(t);
+        const vec2 nrm(-t.y, t.x), c = l.p[k];
+        float tmin = 0.0f, tmax = 0.0f;
+        bool hit = false;
+        float best_a = kInf, best_b = kInf, ta = 0.0f, tb = 0.0f;
+        auto visit = [&](const EpsLine& m, const IndexGrid& g, float& best, float& tbest) {
+            const int sz = static_cast<int>(m.size());
+            auto segment = [&](vec2 p, vec2 q) {
+                // Intersection of c + s·nrm with segment pq.
+                const vec2 d = q - p;
+                const float den = nrm.x * d.y - nrm.y * d.x;
+                const vec2 w = p - c;
+                if (std::abs(den) > 1e-12f) {
+                    const float s = (w.x * d.y - w.y * d.x) / den;
+                    const float u = (w.x * nrm.y - w.y * nrm.x) / den;
+                    if (u >= 0.0f && u <= 1.0f && std::abs(s) <= reach) {
+                        tmin = std::min(tmin, s), tmax = std::max(tmax, s);
+                        hit = true;
+                    }
+                }
+                // The closest point, for the fallback.
+                const float dd = glm::dot(d, d);
+                const float u2 = dd > 0.0f ? std::clamp(glm::dot(c - p, d) / dd, 0.0f, 1.0f) : 0.0f;
+                const vec2 q2 = p + u2 * d;
+                const float dist = glm::distance(q2, c);
+                if (dist < best) best = dist, tbest = glm::dot(q2 - c, nrm);
+            };
+            g.near(c, reach, [&](int i) {
+                if (i + 1 < sz) {
+                    segment(m.hull_pos[i], m.hull_pos[i + 1]);
+                    segment(m.hull_neg[i], m.hull_neg[i + 1]);
+                } else if (m.closed && sz > 2) {
+                    segment(m.hull_pos[i], m.hull_pos[0]);
+                    segment(m.hull_neg[i], m.hull_neg[0]);
+                }
+                if (!m.closed && (i == 0 || i == sz - 1)) segment(m.hull_pos[i], m.hull_neg[i]);
+                if (sz == 1) segment(m.hull_pos[0], m.hull_neg[0]);
+            });
+        };
+        visit(a, ga, best_a, ta);
+        visit(b, gb, best_b, tb);
+        if (!hit) {
+            if (best_a < kInf) tmin = std::min(tmin, ta), tmax = std::max(tmax, ta);
+            if (best_b < kInf) tmin = std::min(tmin, tb), tmax = std::max(tmax, tb);
+        }
+        l.hull_pos[k] = c + tmax * nrm;
+        l.hull_neg[k] = c + tmin * nrm;
+    }
+}
+
+}  // namespace
+
+std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, const ClusterOptions& o,
+                                  float* error) {
+    const float eps = o.eps, step = eps / 5.0f;
+    if (a_in.size() == 0 || b_in.size() == 0) return std::nullopt;
+    // Bounding boxes farther than ε apart: no overlap at all.
+    if (a_in.lo.x > b_in.hi.x + eps || b_in.lo.x > a_in.hi.x + eps || a_in.lo.y > b_in.hi.y + eps ||
+        b_in.lo.y > a_in.hi.y + eps)
+        return std::nullopt;
+    // Put a closed line first: the configurations below assume it.
+    const bool swap = !a_in.closed && b_in.closed;
+    const EpsLine& A0 = swap ? b_in : a_in;
+    const EpsLine& B0 = swap ? a_in : b_in;
+    const float reach = eps + hull_radius(A0) + hull_radius(B0);
+    const float cell = std::max(eps, 1e-6f);
+    IndexGrid ga0(A0, cell), gb0(B0, cell);
+    std::vector<float> da, db;
+    std::vector<int> ia, ib;
+    nearest(A0, B0, gb0, reach, da, ia);
+    nearest(B0, A0, ga0, reach, db, ib);
+    const int n = static_cast<int>(A0.size()), m = static_cast<int>(B0.size());
+    // Early rejection (ch. 7.3.2): more than two extremities farther than ε from the other line.
+    if (!A0.closed && !B0.closed) {
+        int far = (da[0] >= eps) + (da[n - 1] >= eps) + (db[0] >= eps) + (db[m - 1] >= eps);
+        if (far > 2) return std::nullopt;
+    }
+    std::vector<char> oa(n), ob(m);
+    for (int i = 0; i < n; ++i) oa[i] = da[i] < eps;
+    for (int j = 0; j < m; ++j) ob[j] = db[j] < eps;
+    auto ra = runs(oa, A0.closed), rb = runs(ob, B0.closed);
+    if (ra.empty() || rb.empty()) return std::nullopt;
+
+    Builder out;
+    const float wa = A0.weight, wb = B0.weight, mid = wb / (wa + wb);
+    bool closed = false;
+    EpsLine A = A0, B = B0;
+
+    if (A0.closed && B0.closed) {
+        // Two loops: an ε-group only when each covers the other entirely; the new loop is their
+        // weighted average, B aligned to A (nearest start, same direction).
+        if (ra.size() != 1 || rb.size() != 1) return std::nullopt;
+        if (!(ra[0].first == 0 && ra[0].second == n - 1) || !(rb[0].first == 0 && rb[0].second == m - 1))
+            return std::nullopt;
+        B = rotated(B, ia[0]);
+        const int quarter = std::max(1, n / 4);
+        int j1 = ia[static_cast<std::size_t>(quarter)] - ia[0];
+        j1 = ((j1 % m) + m) % m;
+        if (j1 > m / 2) {  // runs the other way
+            B = reversed(B);
+            B = rotated(B, m - 1);
+        }
+        const int k = std::max(n, m);
+        EpsLine Ac = A, Bc = B;  // close the loops for resampling
+        Ac.p.push_back(A.p[0]), Ac.lab.push_back(A.lab[0]), Ac.width.push_back(A.width[0]);
+        Bc.p.push_back(B.p[0]), Bc.lab.push_back(B.lab[0]), Bc.width.push_back(B.width[0]);
+        Portion pa = resample_portion(Ac, 0, n, k + 1), pb = resample_portion(Bc, 0, m, k + 1);
+        pa.p.pop_back(), pa.lab.pop_back(), pa.width.pop_back();
+        pb.p.pop_back(), pb.lab.pop_back(), pb.width.pop_back();
+        out.blend(pa, pb, mid, mid, o);
+        closed = true;
+    } else if (A0.closed) {
+        // An open line inside a loop: B covered entirely, A's overlap one arc of it.
+        if (ra.size() != 1 || rb.size() != 1 || !(rb[0].first == 0 && rb[0].second == m - 1))
+            return std::nullopt;
+        if (ra[0].first == 0 && ra[0].second == n - 1) return std::nullopt;
+        // Rotate A so the arc lies inside [1, n−1) and A starts outside it.
+        const int start = (ra[0].second + 1) % n;
+        A = rotated(A0, start);
+        int a0 = ((ra[0].first - start) % n + n) % n, a1 = ((ra[0].second - start) % n + n) % n;
+        std::vector<float> d2;
+        std::vector<int> i2;
+        IndexGrid gbB(B, cell);
+        nearest(A, B, gbB, reach, d2, i2);
+        if (i2[static_cast<std::size_t>(a0)] > i2[static_cast<std::size_t>(a1)]) B = reversed(B);
+        out.take(A, 0, a0 - 1);
+        const int k = zone_samples(A, a0, a1, B, 0, m - 1, step);
+        out.blend(resample_portion(A, a0, a1, k), resample_portion(B, 0, m - 1, k), 0.0f, 0.0f, o);
+        out.take(A, a1 + 1, n - 1);
+        closed = true;
+    } else if (ra.size() == 2 && rb.size() == 2) {
+        // Two paths (Fig. 7.4c): each line's ends overlap the other's: a loop.
+        if (!(ra[0].first == 0 && ra[1].second == n - 1 && rb[0].first == 0 && rb[1].second == m - 1))
+            return std::nullopt;
+        // Orient B so that A's end meets B's start.
+        if (ia[static_cast<std::size_t>(n - 1)] > m / 2) {
+            B = reversed(B0);
+            rb = {{m - 1 - rb[1].second, m - 1 - rb[1].first}, {m - 1 - rb[0].second, m - 1 - rb[0].first}};
+        }
+        const int a_s = ra[0].second, a_e = ra[1].first, b_s = rb[0].second, b_e = rb[1].first;
+        if (a_s >= a_e || b_s >= b_e) return std::nullopt;
+        out.take(A, a_s + 1, a_e - 1);
+        int k = zone_samples(A, a_e, n - 1, B, 0, b_s, step);
+        out.blend(resample_portion(A, a_e, n - 1, k), resample_portion(B, 0, b_s, k), 0.0f, 1.0f, o);
+        out.take(B, b_s + 1, b_e - 1);
+        k = zone_samples(B, b_e, m - 1, A, 0, a_s, step);
+        out.blend(resample_portion(B, b_e, m - 1, k), resample_portion(A, 0, a_s, k), 0.0f, 1.0f, o);
+        closed = true;
+    } else {
+        // Open lines, one path (Fig. 7.4b).
+        if (ra.size() != 1 || rb.size() != 1) return std::nullopt;
+        int a0 = ra[0].first, a1 = ra[0].second, b0 = rb[0].first, b1 = rb[0].second;
+        // B's direction along the zone: where A's zone ends map to on B.
+        const int ja = ia[static_cast<std::size_t>(a0)], jb = ia[static_cast<std::size_t>(a1)];
+        if (ja > jb || (ja == jb && m > 1 && ib[0] > ib[static_cast<std::size_t>(m - 1)])) {
+            B = reversed(B0);
+            std::tie(b0, b1) = std::make_pair(m - 1 - b1, m - 1 - b0);
+        }
+        // A path: at each end of the zone, at least one line ends there.
+        const bool a_before = a0 > 0, b_before = b0 > 0, a_after = a1 < n - 1, b_after = b1 < m - 1;
+        if ((a_before && b_before) || (a_after && b_after)) return std::nullopt;  // a fork
+        if (a_before) out.take(A, 0, a0 - 1);
+        if (b_before) out.take(B, 0, b0 - 1);
+        const float w0 = a_before ? 0.0f : b_before ? 1.0f : mid;
+        const float w1 = a_after ? 0.0f : b_after ? 1.0f : mid;
+        const int k = zone_samples(A, a0, a1, B, b0, b1, step);
+        out.blend(resample_portion(A, a0, a1, k), resample_portion(B, b0, b1, k), w0, w1, o);
+        if (a_after) out.take(A, a1 + 1, n - 1);
+        if (b_after) out.take(B, b1 + 1, m - 1);
+    }
+    EpsLine& l = out.line;
+    l.closed = closed;
+    if (l.p.empty()) return std::nullopt;
+    if (folds(l.p, closed, eps)) return std::nullopt;  // the morphological property
+    IndexGrid ga(A, cell), gb(B, cell);
+    build_hull(l, A, B, ga, gb, eps);
+    float es = 0.0f;
+    for (std::size_t k = 0; k < l.size(); ++k)
+        es = std::max(es, glm::distance(l.hull_pos[k], l.hull_neg[k]) / eps);
+    if (!(es < 1.0f)) return std::nullopt;
+    float ea = 0.0f;
+    for (float e : out.attr_err) ea += e;
+    ea /= static_cast<float>(out.attr_err.size());
+    const float err = 1.0f - (1.0f - es) * (1.0f - ea);
+    if (!(err < 1.0f)) return std::nullopt;
+    l.weight = wa + wb;
+    l.alpha = a_in.alpha;
+    l.set = std::max(a_in.set, b_in.set);
+    l.members = a_in.members;
+    l.members.insert(l.members.end(), b_in.members.begin(), b_in.members.end());
+    std::sort(l.members.begin(), l.members.end());
+    l.stroke = -1;
+    l.update_bounds();
+    if (error) *error = err;
+    return l;
+}
+
+Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
+    Clustering c;
+    c.nodes = std::move(inputs);
+    std::vector<char> alive(c.nodes.size(), 1);
+    struct Edge {
+        float error;
+        int a, b;
+        std::size_t result;
+        bool operator>(const Edge& e) const { return std::tie(error, a, b) > std::tie(e.error, e.a, e.b); }
+    };
+    std::priority_queue<Edge, std::vector<Edge>, std::greater<Edge>> queue;
+    std::vector<EpsLine> results;
+    auto try_pair = [&](int i, int j) {
+        if (o.between_sets_only && c.nodes[i].set == c.nodes[j].set) return;
+        const EpsLine &a = c.nodes[i], &b = c.nodes[j];
+        if (a.lo.x > b.hi.x + o.eps || b.lo.x > a.hi.x + o.eps || a.lo.y > b.hi.y + o.eps ||
+            b.lo.y > a.hi.y + o.eps)
+            return;
+        ++c.pairs_tested;
+        float err = 0.0f;
+        if (auto r = merge_pair(a, b, o, &err)) {
+            results.push_back(std::move(*r));
+            queue.push({err, std::min(i, j), std::max(i, j), results.size() - 1});
+        }
+    };
+    // Initial graph: a sweep over the bounding boxes sorted by their left side.
+    std::vector<int> order(c.nodes.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    std::sort(order.begin(), order.end(), [&](int x, int y) {
+        return std::tie(c.nodes[x].lo.x, x) < std::tie(c.nodes[y].lo.x, y);
+    });
+    for (std::size_t s = 0; s < order.size(); ++s)
+        for (std::size_t t = s + 1; t < order.size(); ++t) {
+            if (c.nodes[order[t]].lo.x > c.nodes[order[s]].hi.x + o.eps) break;
+            try_pair(std::min(order[s], order[t]), std::max(order[s], order[t]));
+        }
+    while (!queue.empty()) {
+        Edge e = queue.top();
+        queue.pop();
+        if (!alive[e.a] || !alive[e.b]) continue;  // an endpoint was merged since
+        EpsLine merged = std::move(results[e.result]);
+        merged.left = e.a, merged.right = e.b;
+        alive[e.a] = alive[e.b] = 0;
+        c.nodes.push_back(std::move(merged));
+        alive.push_back(1);
+        ++c.merges;
+        const int id = static_cast<int>(c.nodes.size()) - 1;
+        // Only edges at the merged nodes change (ch. 7.3.3).
+        for (int j = 0; j < id; ++j)
+            if (alive[j]) try_pair(j, id);
+    }
+    for (std::size_t i = 0; i < c.nodes.size(); ++i)
+        if (alive[i]) c.roots.push_back(static_cast<int>(i));
+    return c;
+}
+
+}  // namespace depict::simplify

@@ -1,0 +1,43 @@
+#pragma once
+//! \file The clustering stage of line-drawing simplification (thesis ch. 7.2–7.3): pairs of
+//! ε-lines that form an ε-group are merged greedily, least error first, by edge collapse on
+//! the graph of ε-groups, keeping every merge as a history tree.
+
+#include <optional>
+#include <vector>
+
+#include "depict/simplify/epsilon_line.h"
+
+namespace depict::simplify {
+
+enum class Attribute { None, Color, Width };
+
+struct ClusterOptions {
+    float eps = 10.0f;
+    Attribute attribute = Attribute::Color;
+    //! ΔE76 (CIELAB) at which two colours count as completely different (e_a = 1).
+    float color_range = 50.0f;
+    //! Over-sketching: edges only between ε-lines of different sets (ch. 7.4, Fig. 7.12).
+    bool between_sets_only = false;
+};
+
+//! \brief Merge two ε-lines when they form an ε-group (ch. 7.2.1): their overlapping zone (the
+//! portions closer than ε, distances taken over the four hull-point pairs) must be a path —
+//! an extremity of one of them at each end, one of the five configurations of Fig. 7.4 — the
+//! new line (the parts outside the path, an interpolation inside) must not fold, and its error
+//! E = 1 − (1 − Es)(1 − Ea) must be < 1. Returns the new ε-line with its hull (ch. 7.2.2) and
+//! sets `error`; nullopt when the pair is not an ε-group.
+std::optional<EpsLine> merge_pair(const EpsLine& a, const EpsLine& b, const ClusterOptions& o,
+                                  float* error = nullptr);
+
+struct Clustering {
+    std::vector<EpsLine> nodes;  //!< inputs first, then every merge (history: left/right)
+    std::vector<int> roots;      //!< the clusters: nodes never merged further, in order
+    std::size_t merges = 0, pairs_tested = 0;
+};
+
+//! \brief Greedy edge collapse until no pair is an ε-group (ch. 7.3.2–7.3.3). Deterministic:
+//! ties are broken by node index.
+Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o);
+
+}  // namespace depict::simplify

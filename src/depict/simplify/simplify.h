@@ -1,0 +1,68 @@
+#pragma once
+//! \file Line-drawing simplification by geometric clustering (thesis ch. 7): the drawing's lines
+//! are grouped into ε-groups (simplify/cluster.h), then one new line is drawn per group by a
+//! strategy (ch. 7.4): the average line, or the group's most significant line. Clustering
+//! happens within categories (layer, colour, nature), each with its own ε and strategy;
+//! level-of-detail series and over-sketching build on it.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "depict/drawing/drawing.h"
+#include "depict/simplify/cluster.h"
+
+namespace depict::simplify {
+
+enum class Strategy {
+    Average,  //!< the merged ε-line: a weighted interpolation of the group's lines
+    Longest,  //!< the group's most significant line: by nature priority, then length
+};
+enum class CategoryBy { None, Layer, Color, Nature };
+
+Strategy parse_strategy(const std::string& s);
+CategoryBy parse_category_by(const std::string& s);
+Attribute parse_attribute(const std::string& s);
+
+struct SimplifyOptions {
+    float eps = 10.0f;
+    Strategy strategy = Strategy::Average;
+    CategoryBy category_by = CategoryBy::None;
+    Attribute attribute = Attribute::Color;
+    float color_range = 50.0f;     //!< ΔE76 counted as a full attribute error
+    bool width_from_hull = false;  //!< each new line as wide as its group's mean hull thickness
+    int smooth = 0;                //!< Laplacian smoothing passes on the new lines
+    std::map<std::string, float> eps_for;          //!< per category
+    std::map<std::string, Strategy> strategy_for;  //!< per category
+};
+
+struct SimplifyResult {
+    drawing::Drawing drawing;          //!< one stroke per cluster (cluster = its index)
+    std::vector<int> stroke_cluster;   //!< per input stroke: its cluster (its longest piece's)
+    std::vector<std::vector<int>> cluster_strokes;  //!< per cluster: input stroke indices
+    std::size_t eps_lines = 0, merges = 0, pairs_tested = 0;
+    double length_in = 0.0, length_out = 0.0;
+};
+
+//! \brief The category of a stroke under `by` ("" for CategoryBy::None).
+std::string category_of(const drawing::Stroke& s, CategoryBy by);
+
+//! \brief Simplify `d` at the scale ε. \throw InputError for an empty drawing, ε ≤ 0 or ε
+//! larger than the drawing's diagonal.
+SimplifyResult simplify(const drawing::Drawing& d, const SimplifyOptions& o);
+
+//! \brief Over-sketching (ch. 7.4, Fig. 7.12): the strokes of `sketch` are clustered with the
+//! lines of `base`, edges only between the two sets, the sketch weighted `sketch_weight` times.
+SimplifyResult oversketch(const drawing::Drawing& base, const drawing::Drawing& sketch,
+                          const SimplifyOptions& o, float sketch_weight = 2.0f);
+
+//! \brief The input drawing with each stroke coloured by its cluster (Fig. 7.1 left).
+drawing::Drawing color_by_cluster(const drawing::Drawing& d, const std::vector<int>& stroke_cluster);
+
+//! \brief Adjusted Rand index of two labellings of the same items (Hubert & Arabie 1985).
+double adjusted_rand_index(const std::vector<int>& a, const std::vector<int>& b);
+//! \brief Purity of `predicted` against `truth`: the share of items in their cluster's
+//! majority true class.
+double purity(const std::vector<int>& predicted, const std::vector<int>& truth);
+
+}  // namespace depict::simplify
