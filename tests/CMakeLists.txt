@@ -47,6 +47,7 @@ depict_test_runner(depict_tests ""
   geom/hausdorff_test.cpp
   drawing/drawing_test.cpp
   drawing/svg_test.cpp
+  simplify/simplify_test.cpp
   cli/color_cli_test.cpp
   cli/draw_cli_test.cpp
 )

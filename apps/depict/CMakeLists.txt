@@ -6,6 +6,7 @@ add_executable(depict_cli
   cmd_toon_texture.cpp
   cmd_draw.cpp
   cmd_lines.cpp
+  cmd_simplify.cpp
   cmd_demo.cpp
 )
 set_target_properties(depict_cli PROPERTIES OUTPUT_NAME depict)

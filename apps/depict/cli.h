@@ -32,6 +32,8 @@ Verb add_demo(CLI::App& app, Common& common);
 Verb add_toon_texture(CLI::App& app, Common& common);
 Verb add_draw(CLI::App& app, Common& common);
 Verb add_lines(CLI::App& app, Common& common);
+Verb add_simplify(CLI::App& app, Common& common);
+Verb add_oversketch(CLI::App& app, Common& common);
 
 //! \brief Run the command line `args` (without the program name). Returns the exit code:
 //! 0 ok, 2 bad input or usage, 1 internal error. Prints errors as

@@ -1,0 +1,280 @@
+// depict simplify IN -o OUT.svg --epsilon E: line-drawing simplification by geometric
+// clustering (thesis ch. 7); depict oversketch BASE STROKE -o OUT.svg --epsilon E.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "cli.h"
+#include "depict/core/error.h"
+#include "depict/core/file.h"
+#include "depict/core/log.h"
+#include "depict/core/progress.h"
+#include "depict/drawing/hershey.h"
+#include "depict/drawing/raster.h"
+#include "depict/drawing/scap.h"
+#include "depict/drawing/svg.h"
+#include "depict/image/io.h"
+#include "depict/simplify/simplify.h"
+
+namespace depict::cli {
+namespace fs = std::filesystem;
+namespace {
+
+struct SimplifyCli {
+    std::string input, sketch, output, strategy = "average", category_by = "none",
+                                       attribute = "color", lod, clusters, report;
+    std::vector<std::string> eps_for, strategy_for;
+    float eps = 0.0f, color_range = 50.0f, sketch_weight = 2.0f;
+    bool width_from_hull = false;
+    int smooth = 0;
+};
+
+drawing::Drawing read_drawing(const std::string& path) {
+    const std::string ext = fs::path(path).extension().string();
+    if (ext == ".svg") return drawing::read_svg(path);
+    if (ext == ".scap") return drawing::read_scap(path);
+    throw InputError(path, 0, "unsupported drawing format '" + ext + "' (reads .svg and .scap)");
+}
+
+void check_output(const std::string& out, const char* what) {
+    const std::string ext = fs::path(out).extension().string();
+    if (ext != ".svg" && ext != ".png")
+        throw InputError(out, 0, std::string(what) + " must be .svg or .png");
+    fs::path dir = fs::path(out).parent_path().empty() ? fs::path(".") : fs::path(out).parent_path();
+    if (!fs::is_directory(dir))
+        throw InputError(out, 0, "output folder " + dir.string() + " does not exist");
+}
+
+void write_drawing(const std::string& out, const drawing::Drawing& d) {
+    if (fs::path(out).extension() == ".svg") {
+        write_file_atomic(out, drawing::write_svg(d));
+    } else {
+        image::write_png(out, drawing::rasterize(d, {}));
+    }
+}
+
+// "CATEGORY=VALUE" pairs.
+template <class F>
+void parse_pairs(const std::vector<std::string>& items, const char* option, F set) {
+    for (const auto& it : items) {
+        auto eq = it.rfind('=');
+        if (eq == std::string::npos || eq == 0)
+            throw InputError(std::string(option) + ": expected CATEGORY=VALUE, got '" + it + "'");
+        set(it.substr(0, eq), it.substr(eq + 1));
+    }
+}
+
+simplify::SimplifyOptions options_from(const SimplifyCli& o) {
+    simplify::SimplifyOptions so;
+    so.eps = o.eps;
+    so.strategy = simplify::parse_strategy(o.strategy);
+    so.category_by = simplify::parse_category_by(o.category_by);
+    so.attribute = simplify::parse_attribute(o.attribute);
+    if (!(o.color_range > 0.0f)) throw InputError("--color-range must be > 0");
+    so.color_range = o.color_range;
+    so.width_from_hull = o.width_from_hull;
+    if (o.smooth < 0 || o.smooth > 100) throw InputError("--smooth must be in [0, 100]");
+    so.smooth = o.smooth;
+    parse_pairs(o.eps_for, "--epsilon-for", [&](const std::string& cat, const std::string& v) {
+        try {
+            std::size_t used = 0;
+            float e = std::stof(v, &used);
+            if (used != v.size()) throw std::invalid_argument(v);
+            so.eps_for[cat] = e;
+        } catch (const std::exception&) {
+            throw InputError("--epsilon-for: '" + v + "' is not a number");
+        }
+    });
+    parse_pairs(o.strategy_for, "--strategy-for", [&](const std::string& cat, const std::string& v) {
+        so.strategy_for[cat] = simplify::parse_strategy(v);
+    });
+    return so;
+}
+
+std::vector<float> parse_lod(const std::string& s) {
+    std::vector<float> out;
+    std::stringstream ss(s);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        try {
+            std::size_t used = 0;
+            float e = std::stof(item, &used);
+            if (used != item.size()) throw std::invalid_argument(item);
+            if (!out.empty() && !(e > out.back()))
+                throw InputError("--lod: scales must increase, got " + s);
+            out.push_back(e);
+        } catch (const InputError&) {
+            throw;
+        } catch (const std::exception&) {
+            throw InputError("--lod: expected E1,E2,… (increasing scales), got '" + s + "'");
+        }
+    }
+    if (out.empty()) throw InputError("--lod: expected E1,E2,…");
+    return out;
+}
+
+nlohmann::json report_of(const drawing::Drawing& in, const simplify::SimplifyResult& r, float eps,
+                         double seconds, bool ground_truth) {
+    nlohmann::json lines = nlohmann::json::array();
+    for (const auto& members : r.cluster_strokes) {
+        nlohmann::json ids = nlohmann::json::array();
+        for (int i : members) ids.push_back(in.strokes[static_cast<std::size_t>(i)].id);
+        lines.push_back(ids);
+    }
+    nlohmann::json j = {{"epsilon", eps},
+                        {"input_lines", in.strokes.size()},
+                        {"epsilon_lines", r.eps_lines},
+                        {"output_lines", r.drawing.strokes.size()},
+                        {"merges", r.merges},
+                        {"length_in", r.length_in},
+                        {"length_out", r.length_out},
+                        {"seconds", seconds},
+                        {"output_line_input_ids", lines}};
+    // Ground truth (.scap cluster ids): how close the clusters come to the artist's.
+    bool truth = ground_truth && !in.strokes.empty();
+    for (const auto& s : in.strokes) truth = truth && s.cluster >= 0;
+    if (truth) {
+        std::vector<int> t, p;
+        for (std::size_t i = 0; i < in.strokes.size(); ++i)
+            t.push_back(in.strokes[i].cluster), p.push_back(r.stroke_cluster[i]);
+        j["adjusted_rand_index"] = simplify::adjusted_rand_index(p, t);
+        j["purity"] = simplify::purity(p, t);
+    }
+    return j;
+}
+
+int run_simplify(const SimplifyCli& o, const Common& common, bool over) {
+    const auto t0 = std::chrono::steady_clock::now();
+    check_output(o.output, "output");
+    if (!o.clusters.empty()) check_output(o.clusters, "--clusters");
+    if (!o.report.empty() && fs::path(o.report).extension() != ".json")
+        throw InputError(o.report, 0, "--report must be a .json file");
+    simplify::SimplifyOptions so = options_from(o);
+    if (o.lod.empty() && o.eps == 0.0f) throw InputError("--epsilon is required (or --lod)");
+    std::vector<float> levels = o.lod.empty() ? std::vector<float>{o.eps} : parse_lod(o.lod);
+    if (over && levels.size() > 1) throw InputError("oversketch takes one --epsilon, not --lod");
+    drawing::Drawing in = read_drawing(o.input);
+    drawing::Drawing sketch;
+    if (over) sketch = read_drawing(o.sketch);
+    std::vector<std::string> outputs;
+    for (std::size_t i = 0; i < levels.size(); ++i)
+        outputs.push_back(frame_path(o.output, static_cast<int>(i), static_cast<int>(levels.size())));
+    for (const auto& p : outputs) check_not_input(p);
+    if (!o.clusters.empty()) check_not_input(o.clusters);
+    if (!o.report.empty()) check_not_input(o.report);
+
+    nlohmann::json reports = nlohmann::json::array();
+    Progress progress(over ? "oversketch" : "simplify", levels.size());
+    drawing::Drawing current = in;
+    simplify::SimplifyResult first;
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+        so.eps = levels[i];
+        const auto ts = std::chrono::steady_clock::now();
+        simplify::SimplifyResult r = over ? simplify::oversketch(current, sketch, so, o.sketch_weight)
+                                          : simplify::simplify(current, so);
+        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+        write_drawing(outputs[i], r.drawing);
+        drawing::Drawing level_in = current;
+        if (over)
+            for (const auto& s : sketch.strokes) level_in.strokes.push_back(s);
+        nlohmann::json rep = report_of(level_in, r, levels[i], secs, !over && i == 0);
+        rep["output"] = outputs[i];
+        reports.push_back(rep);
+        if (i == 0) {
+            first = r;
+            if (!o.clusters.empty()) write_drawing(o.clusters, simplify::color_by_cluster(level_in, r.stroke_cluster));
+        }
+        current = r.drawing;  // the next level starts from this one (ch. 7.4, Fig. 7.11)
+        for (auto& s : current.strokes) s.cluster = -1;
+        progress.advance();
+    }
+    progress.finish();
+    nlohmann::json report = {{"verb", over ? "oversketch" : "simplify"},
+                             {"input", o.input},
+                             {"levels", reports},
+                             {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+    if (over) report["sketch"] = o.sketch;
+    if (!o.report.empty()) write_file_atomic(o.report, report.dump(2) + "\n");
+    if (common.json) {
+        print_json(report);
+    } else {
+        for (const auto& r : reports)
+            log::info("wrote {} (ε = {}: {} lines → {}{})", r["output"].get<std::string>(),
+                      r["epsilon"].get<float>(), r["input_lines"].get<std::size_t>(),
+                      r["output_lines"].get<std::size_t>(),
+                      r.contains("adjusted_rand_index")
+                          ? fmt::format(", adjusted Rand index {:.3f} against the artist's clusters",
+                                        r["adjusted_rand_index"].get<double>())
+                          : "");
+    }
+    return 0;
+}
+
+void add_shared(CLI::App* sub, SimplifyCli& o) {
+    sub->add_option("-o,--output", o.output,
+                    "Output .svg (or .png); OUT_0000.svg … for several --lod levels")
+        ->required();
+    sub->add_option("--epsilon,-e", o.eps,
+                    "The scale ε: lines closer than ε may merge (canvas units); required unless "
+                    "--lod gives the scales");
+    sub->add_option("--strategy", o.strategy,
+                    "New line per cluster: average (interpolates the cluster's lines) or longest "
+                    "(its most significant line: nature priority, then length)")
+        ->capture_default_str();
+    sub->add_option("--category-by", o.category_by,
+                    "Cluster only within categories: none, layer, color or nature")
+        ->capture_default_str();
+    sub->add_option("--epsilon-for", o.eps_for, "A category's own ε: CATEGORY=E (repeatable)");
+    sub->add_option("--strategy-for", o.strategy_for,
+                    "A category's own strategy: CATEGORY=average|longest (repeatable)");
+    sub->add_option("--attribute", o.attribute,
+                    "Attribute error: color (CIELAB), width or none")
+        ->capture_default_str();
+    sub->add_option("--color-range", o.color_range,
+                    "ΔE76 at which colours count as completely different")
+        ->capture_default_str();
+    sub->add_flag("--width-from-hull", o.width_from_hull,
+                  "Draw each new line as wide as its cluster's mean hull thickness");
+    sub->add_option("--smooth", o.smooth, "Laplacian smoothing passes on the new lines")
+        ->capture_default_str();
+    sub->add_option("--clusters", o.clusters, "Also write the input coloured by cluster (.svg/.png)");
+    sub->add_option("--report", o.report,
+                    "Also write a JSON report: line counts, lengths, input ids per new line, and "
+                    "for .scap input the agreement with the ground-truth clusters");
+}
+
+}  // namespace
+
+Verb add_simplify(CLI::App& app, Common& common) {
+    auto o = std::make_shared<SimplifyCli>();
+    CLI::App* sub = app.add_subcommand(
+        "simplify", "Simplify a line drawing by geometric clustering at a scale ε (thesis ch. 7)");
+    sub->add_option("input", o->input, "Drawing: .svg or .scap")->required();
+    add_shared(sub, *o);
+    sub->add_option("--lod", o->lod,
+                    "A level-of-detail series: increasing scales E1,E2,…, each level simplified "
+                    "from the previous one (replaces --epsilon)");
+    add_common(*sub, common);
+    return {sub, [o, &common]() { return run_simplify(*o, common, false); }};
+}
+
+Verb add_oversketch(CLI::App& app, Common& common) {
+    auto o = std::make_shared<SimplifyCli>();
+    CLI::App* sub = app.add_subcommand(
+        "oversketch",
+        "Merge new strokes into a drawing at a scale ε (progressive drawing, thesis Fig. 7.12)");
+    sub->add_option("base", o->input, "The drawing so far: .svg or .scap")->required();
+    sub->add_option("sketch", o->sketch, "The new strokes: .svg or .scap")->required();
+    add_shared(sub, *o);
+    sub->add_option("--sketch-weight", o->sketch_weight,
+                    "How much more the new strokes count than the old lines")
+        ->capture_default_str();
+    add_common(*sub, common);
+    return {sub, [o, &common]() { return run_simplify(*o, common, true); }};
+}
+
+}  // namespace depict::cli
