@@ -44,7 +44,8 @@ void check_output(const std::string& out, const char* what) {
     const std::string ext = fs::path(out).extension().string();
     if (ext != ".svg" && ext != ".png")
         throw InputError(out, 0, std::string(what) + " must be .svg or .png");
-    fs::path dir = fs::path(out).parent_path().empty() ? fs::path(".") : fs::path(out).parent_path();
+    fs::path dir =
+        fs::path(out).parent_path().empty() ? fs::path(".") : fs::path(out).parent_path();
     if (!fs::is_directory(dir))
         throw InputError(out, 0, "output folder " + dir.string() + " does not exist");
 }
@@ -89,9 +90,10 @@ simplify::SimplifyOptions options_from(const SimplifyCli& o) {
             throw InputError("--epsilon-for: '" + v + "' is not a number");
         }
     });
-    parse_pairs(o.strategy_for, "--strategy-for", [&](const std::string& cat, const std::string& v) {
-        so.strategy_for[cat] = simplify::parse_strategy(v);
-    });
+    parse_pairs(o.strategy_for, "--strategy-for",
+                [&](const std::string& cat, const std::string& v) {
+                    so.strategy_for[cat] = simplify::parse_strategy(v);
+                });
     return so;
 }
 
@@ -162,7 +164,8 @@ int run_simplify(const SimplifyCli& o, const Common& common, bool over) {
     if (over) sketch = read_drawing(o.sketch);
     std::vector<std::string> outputs;
     for (std::size_t i = 0; i < levels.size(); ++i)
-        outputs.push_back(frame_path(o.output, static_cast<int>(i), static_cast<int>(levels.size())));
+        outputs.push_back(
+            frame_path(o.output, static_cast<int>(i), static_cast<int>(levels.size())));
     for (const auto& p : outputs) check_not_input(p);
     if (!o.clusters.empty()) check_not_input(o.clusters);
     if (!o.report.empty()) check_not_input(o.report);
@@ -174,9 +177,11 @@ int run_simplify(const SimplifyCli& o, const Common& common, bool over) {
     for (std::size_t i = 0; i < levels.size(); ++i) {
         so.eps = levels[i];
         const auto ts = std::chrono::steady_clock::now();
-        simplify::SimplifyResult r = over ? simplify::oversketch(current, sketch, so, o.sketch_weight)
-                                          : simplify::simplify(current, so);
-        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+        simplify::SimplifyResult r =
+            over ? simplify::oversketch(current, sketch, so, o.sketch_weight)
+                 : simplify::simplify(current, so);
+        const double secs =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
         write_drawing(outputs[i], r.drawing);
         drawing::Drawing level_in = current;
         if (over)
@@ -186,30 +191,33 @@ int run_simplify(const SimplifyCli& o, const Common& common, bool over) {
         reports.push_back(rep);
         if (i == 0) {
             first = r;
-            if (!o.clusters.empty()) write_drawing(o.clusters, simplify::color_by_cluster(level_in, r.stroke_cluster));
+            if (!o.clusters.empty())
+                write_drawing(o.clusters, simplify::color_by_cluster(level_in, r.stroke_cluster));
         }
         current = r.drawing;  // the next level starts from this one (ch. 7.4, Fig. 7.11)
         for (auto& s : current.strokes) s.cluster = -1;
         progress.advance();
     }
     progress.finish();
-    nlohmann::json report = {{"verb", over ? "oversketch" : "simplify"},
-                             {"input", o.input},
-                             {"levels", reports},
-                             {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+    nlohmann::json report = {
+        {"verb", over ? "oversketch" : "simplify"},
+        {"input", o.input},
+        {"levels", reports},
+        {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
     if (over) report["sketch"] = o.sketch;
     if (!o.report.empty()) write_file_atomic(o.report, report.dump(2) + "\n");
     if (common.json) {
         print_json(report);
     } else {
         for (const auto& r : reports)
-            log::info("wrote {} (ε = {}: {} lines → {}{})", r["output"].get<std::string>(),
-                      r["epsilon"].get<float>(), r["input_lines"].get<std::size_t>(),
-                      r["output_lines"].get<std::size_t>(),
-                      r.contains("adjusted_rand_index")
-                          ? fmt::format(", adjusted Rand index {:.3f} against the artist's clusters",
-                                        r["adjusted_rand_index"].get<double>())
-                          : "");
+            log::info(
+                "wrote {} (ε = {}: {} lines → {}{})", r["output"].get<std::string>(),
+                r["epsilon"].get<float>(), r["input_lines"].get<std::size_t>(),
+                r["output_lines"].get<std::size_t>(),
+                r.contains("adjusted_rand_index")
+                    ? fmt::format(", adjusted Rand index {:.3f} against the artist's clusters",
+                                  r["adjusted_rand_index"].get<double>())
+                    : "");
     }
     return 0;
 }
@@ -231,8 +239,7 @@ void add_shared(CLI::App* sub, SimplifyCli& o) {
     sub->add_option("--epsilon-for", o.eps_for, "A category's own ε: CATEGORY=E (repeatable)");
     sub->add_option("--strategy-for", o.strategy_for,
                     "A category's own strategy: CATEGORY=average|longest (repeatable)");
-    sub->add_option("--attribute", o.attribute,
-                    "Attribute error: color (CIELAB), width or none")
+    sub->add_option("--attribute", o.attribute, "Attribute error: color (CIELAB), width or none")
         ->capture_default_str();
     sub->add_option("--color-range", o.color_range,
                     "ΔE76 at which colours count as completely different")
@@ -241,7 +248,8 @@ void add_shared(CLI::App* sub, SimplifyCli& o) {
                   "Draw each new line as wide as its cluster's mean hull thickness");
     sub->add_option("--smooth", o.smooth, "Laplacian smoothing passes on the new lines")
         ->capture_default_str();
-    sub->add_option("--clusters", o.clusters, "Also write the input coloured by cluster (.svg/.png)");
+    sub->add_option("--clusters", o.clusters,
+                    "Also write the input coloured by cluster (.svg/.png)");
     sub->add_option("--report", o.report,
                     "Also write a JSON report: line counts, lengths, input ids per new line, and "
                     "for .scap input the agreement with the ground-truth clusters");

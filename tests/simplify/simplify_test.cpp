@@ -1,6 +1,8 @@
 // Line-drawing simplification (thesis ch. 7): the coverage and morphological guarantees,
 // invariance under similarities, forks, hatching and colour, closed curves, agreement with the
 // artists' clusters on real sketches, and bad inputs.
+#include "depict/simplify/simplify.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +13,6 @@
 #include "depict/core/rng.h"
 #include "depict/drawing/scap.h"
 #include "depict/geom/hausdorff.h"
-#include "depict/simplify/simplify.h"
 
 namespace depict::simplify {
 namespace {
@@ -19,7 +20,8 @@ namespace fs = std::filesystem;
 using glm::vec2;
 constexpr float kPi = 3.14159265358979f;
 
-drawing::Stroke line_stroke(std::vector<vec2> pts, glm::vec4 color = {0, 0, 0, 1}, bool closed = false) {
+drawing::Stroke line_stroke(std::vector<vec2> pts, glm::vec4 color = {0, 0, 0, 1},
+                            bool closed = false) {
     drawing::Stroke s;
     for (vec2 p : pts) s.samples.push_back({p, 1.0f, 0.0f, color});
     s.closed = closed;
@@ -71,8 +73,8 @@ TEST(Simplify, OverlappingStrokesMergeAndCoverTheirGroup) {
         for (float x = x0; x <= x1; x += 2.0f) p.push_back({x, 100 + 15 * std::sin(x / 30) + dy});
         return line_stroke(p);
     };
-    drawing::Drawing d = drawing_of({wave(10, 150, 0), wave(120, 260, 2), wave(230, 380, -2),
-                                     segment({20, 250}, {380, 250})});
+    drawing::Drawing d = drawing_of(
+        {wave(10, 150, 0), wave(120, 260, 2), wave(230, 380, -2), segment({20, 250}, {380, 250})});
     SimplifyOptions o;
     o.eps = 8;
     SimplifyResult r = simplify(d, o);
@@ -110,13 +112,15 @@ void expect_coverage(const drawing::Drawing& d, const SimplifyResult& r, float e
 
 TEST(Simplify, RealSketchesKeepTheCoverageAndMorphologicalProperties) {
     for (const char* name : {"Bunny04", "house", "hand1"}) {
-        drawing::Drawing d = drawing::read_scap(sketches() / (std::string(name) + "_SA_cluster.scap"));
+        drawing::Drawing d =
+            drawing::read_scap(sketches() / (std::string(name) + "_SA_cluster.scap"));
         for (float eps : {5.0f, 12.0f}) {
             SimplifyOptions o;
             o.eps = eps;
             SimplifyResult r = simplify(d, o);
             EXPECT_LT(r.drawing.strokes.size(), d.strokes.size()) << name;
-            for (const auto& s : r.drawing.strokes) EXPECT_FALSE(folds(positions(s), s.closed, eps));
+            for (const auto& s : r.drawing.strokes)
+                EXPECT_FALSE(folds(positions(s), s.closed, eps));
             // Only strokes that were not split into several ε-lines are checked whole.
             expect_coverage(d, r, eps);
         }
@@ -151,14 +155,16 @@ TEST(Simplify, SimilarityInvariance) {
 TEST(Simplify, ForksAreNotMergedIntoAFoldedLine) {
     // Two strokes leaving one point at a narrow angle (Fig. 7.2a): near the junction they are
     // closer than ε, but both go on past the zone: a fork.
-    drawing::Drawing d = drawing_of({segment({50, 150}, {350, 130}, 60), segment({50, 150}, {350, 170}, 60)});
+    drawing::Drawing d =
+        drawing_of({segment({50, 150}, {350, 130}, 60), segment({50, 150}, {350, 170}, 60)});
     SimplifyOptions o;
     o.eps = 10;
     SimplifyResult r = simplify(d, o);
     EXPECT_EQ(r.drawing.strokes.size(), 2u);
     // A Y: the stem merges with one branch at most.
-    drawing::Drawing y = drawing_of({segment({10, 150}, {150, 150}, 40), segment({150, 150}, {300, 100}, 40),
-                                     segment({150, 150}, {300, 200}, 40)});
+    drawing::Drawing y =
+        drawing_of({segment({10, 150}, {150, 150}, 40), segment({150, 150}, {300, 100}, 40),
+                    segment({150, 150}, {300, 200}, 40)});
     SimplifyResult ry = simplify(y, o);
     EXPECT_GE(ry.drawing.strokes.size(), 2u);
     for (const auto& s : ry.drawing.strokes) EXPECT_FALSE(folds(positions(s), s.closed, o.eps));
@@ -178,7 +184,8 @@ TEST(Simplify, HatchingFartherThanEpsilonStaysApart) {
 
 TEST(Simplify, DifferentColoursDoNotMergeWithTheColourAttribute) {
     const glm::vec4 red(1, 0, 0, 1), blue(0, 0, 1, 1);
-    drawing::Drawing d = drawing_of({segment({50, 100}, {350, 100}, 40, red), segment({50, 103}, {350, 103}, 40, blue)});
+    drawing::Drawing d = drawing_of(
+        {segment({50, 100}, {350, 100}, 40, red), segment({50, 103}, {350, 103}, 40, blue)});
     SimplifyOptions o;
     o.eps = 10;
     EXPECT_EQ(simplify(d, o).drawing.strokes.size(), 2u);
@@ -232,7 +239,8 @@ TEST(Simplify, CategoriesSeparateAndTakeTheirOwnScale) {
 TEST(Simplify, OversketchMergesOnlyThroughTheNewStroke) {
     // Two base lines close together stay apart (no edges inside a set) while the new stroke is
     // elsewhere; a new stroke over them gathers them, and is weighted higher.
-    drawing::Drawing base = drawing_of({segment({50, 100}, {350, 100}), segment({50, 104}, {350, 104})});
+    drawing::Drawing base =
+        drawing_of({segment({50, 100}, {350, 100}), segment({50, 104}, {350, 104})});
     SimplifyOptions o;
     o.eps = 10;
     SimplifyResult apart = oversketch(base, drawing_of({segment({60, 200}, {340, 200})}), o);
@@ -249,7 +257,8 @@ TEST(Simplify, OversketchMergesOnlyThroughTheNewStroke) {
 TEST(Simplify, AgreesWithTheArtistsClustersOnRealSketches) {
     // Chance agreement is ARI 0; every stroke alone or all strokes together score 0 too.
     for (const char* name : {"Bunny04", "house", "Flower03"}) {
-        drawing::Drawing d = drawing::read_scap(sketches() / (std::string(name) + "_SA_cluster.scap"));
+        drawing::Drawing d =
+            drawing::read_scap(sketches() / (std::string(name) + "_SA_cluster.scap"));
         double best = -1;
         for (float eps : {4.0f, 8.0f, 12.0f, 16.0f}) {
             SimplifyOptions o;
@@ -275,8 +284,9 @@ TEST(Simplify, BadAndDegenerateInputs) {
     EXPECT_THROW(simplify(ok, o), InputError);
     // One-point, duplicate-point and zero-length strokes are handled, never a crash.
     o.eps = 10;
-    drawing::Drawing odd = drawing_of({line_stroke({{50, 50}}), line_stroke({{60, 60}, {60, 60}, {60, 60}}),
-                                       segment({0, 55}, {200, 55}), line_stroke({{10, 10}, {10, 10}, {90, 10}})});
+    drawing::Drawing odd =
+        drawing_of({line_stroke({{50, 50}}), line_stroke({{60, 60}, {60, 60}, {60, 60}}),
+                    segment({0, 55}, {200, 55}), line_stroke({{10, 10}, {10, 10}, {90, 10}})});
     SimplifyResult r = simplify(odd, o);
     EXPECT_GE(r.drawing.strokes.size(), 1u);
     EXPECT_LE(r.drawing.strokes.size(), 4u);

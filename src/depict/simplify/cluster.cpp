@@ -14,60 +14,64 @@ namespace {
 using glm::vec2;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-// Sample indices of one ε-line hashed by cell.
-class IndexGrid {
-  public:
-    IndexGrid(const EpsLine& l, float cell) : cell_(cell) {
-        for (std::size_t i = 0; i < l.size(); ++i) cells_[key(l.p[i])].push_back(static_cast<int>(i));
-    }
-    // Indices of samples whose centre is within `r` (≤ cell · reach) of q, unordered.
+// The acceleration grid over an ε-line's centre samples, cell ε.
+struct IndexGrid {
+    IndexGrid(const EpsLine& l, float cell) : grid(grid_of(l, cell)) {}
+    // Every sample whose centre is within r of q (and some farther).
     template <class F>
     void near(vec2 q, float r, F f) const {
-        const int reach = static_cast<int>(std::ceil(r / cell_));
-        const auto cx = static_cast<std::int64_t>(std::floor(q.x / cell_));
-        const auto cy = static_cast<std::int64_t>(std::floor(q.y / cell_));
-        for (std::int64_t y = cy - reach; y <= cy + reach; ++y)
-            for (std::int64_t x = cx - reach; x <= cx + reach; ++x) {
-                auto it = cells_.find(x * 73856093LL ^ y * 19349663LL);
-                if (it == cells_.end()) continue;
-                for (int i : it->second) f(i);
-            }
+        grid.near(q, std::max(1, static_cast<int>(std::ceil(r / grid.cell()))), f);
     }
-
-  private:
-    std::int64_t key(vec2 p) const {
-        return static_cast<std::int64_t>(std::floor(p.x / cell_)) * 73856093LL ^
-               static_cast<std::int64_t>(std::floor(p.y / cell_)) * 19349663LL;
-    }
-    float cell_;
-    std::unordered_map<std::int64_t, std::vector<int>> cells_;
+    const SampleGrid& grid;
 };
 
 float hull_radius(const EpsLine& l) {
     float r = 0.0f;
     for (std::size_t i = 0; i < l.size(); ++i)
-        r = std::max({r, glm::distance(l.p[i], l.hull_pos[i]), glm::distance(l.p[i], l.hull_neg[i])});
+        r = std::max(
+            {r, glm::distance(l.p[i], l.hull_pos[i]), glm::distance(l.p[i], l.hull_neg[i])});
     return r;
 }
 
-// Distance between samples of two ε-groups: the largest over the four hull-point pairs.
-float hull_distance(const EpsLine& a, std::size_t i, const EpsLine& b, std::size_t j) {
-    return std::max({glm::distance(a.hull_pos[i], b.hull_pos[j]),
-                     glm::distance(a.hull_pos[i], b.hull_neg[j]),
-                     glm::distance(a.hull_neg[i], b.hull_pos[j]),
-                     glm::distance(a.hull_neg[i], b.hull_neg[j])});
+float d2(vec2 a, vec2 b) {
+    const vec2 d = a - b;
+    return glm::dot(d, d);
 }
 
-// For every sample of `a`: the hull distance to the nearest sample of `b` and its index.
-void nearest(const EpsLine& a, const EpsLine& b, const IndexGrid& gb, float reach,
+// Squared distance between samples of two ε-groups: the largest over the four hull-point pairs.
+float hull_distance2(const EpsLine& a, std::size_t i, const EpsLine& b, std::size_t j) {
+    return std::max({d2(a.hull_pos[i], b.hull_pos[j]), d2(a.hull_pos[i], b.hull_neg[j]),
+                     d2(a.hull_neg[i], b.hull_pos[j]), d2(a.hull_neg[i], b.hull_neg[j])});
+}
+
+// The hull distance from sample i of `a` to the nearest sample of `b` closer than ε (and its
+// index), or inf. The centres are inside the hulls, so samples whose centres are ε apart or
+// more are never closer than ε: only the 3 × 3 cells around need looking at.
+std::pair<float, int> nearest_one(const EpsLine& a, std::size_t i, const EpsLine& b,
+                                  const IndexGrid& gb, float eps) {
+    const float eps2 = eps * eps;
+    float best = kInf;
+    int arg = -1;
+    gb.grid.near(a.p[i], 1, [&](int j) {
+        const auto jj = static_cast<std::size_t>(j);
+        if (d2(a.p[i], b.p[jj]) >= eps2) return;
+        const float d = hull_distance2(a, i, b, jj);
+        if (d < best || (d == best && j < arg)) best = d, arg = j;
+    });
+    return {best < eps2 ? std::sqrt(best) : kInf, best < eps2 ? arg : -1};
+}
+
+void nearest(const EpsLine& a, const EpsLine& b, const IndexGrid& gb, float eps,
              std::vector<float>& dist, std::vector<int>& idx) {
     dist.assign(a.size(), kInf);
     idx.assign(a.size(), -1);
-    for (std::size_t i = 0; i < a.size(); ++i)
-        gb.near(a.p[i], reach, [&](int j) {
-            float d = hull_distance(a, i, b, static_cast<std::size_t>(j));
-            if (d < dist[i] || (d == dist[i] && j < idx[i])) dist[i] = d, idx[i] = j;
-        });
+    // Samples outside b's box grown by ε have nothing of b within ε.
+    const vec2 lo = b.lo - vec2(eps), hi = b.hi + vec2(eps);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const vec2 q = a.p[i];
+        if (q.x < lo.x || q.y < lo.y || q.x > hi.x || q.y > hi.y) continue;
+        std::tie(dist[i], idx[i]) = nearest_one(a, i, b, gb, eps);
+    }
 }
 
 // Runs of consecutive overlapping samples, [begin, end] inclusive; on a closed line a run may
@@ -94,6 +98,7 @@ std::vector<std::pair<int, int>> runs(const std::vector<char>& on, bool closed) 
 
 EpsLine reversed(const EpsLine& l) {
     EpsLine r = l;
+    r.grid_cache.reset();
     std::reverse(r.p.begin(), r.p.end());
     std::reverse(r.hull_pos.begin(), r.hull_pos.end());
     std::reverse(r.hull_neg.begin(), r.hull_neg.end());
@@ -105,6 +110,7 @@ EpsLine reversed(const EpsLine& l) {
 
 EpsLine rotated(const EpsLine& l, int start) {
     EpsLine r = l;
+    r.grid_cache.reset();
     auto rot = [&](auto& v) { std::rotate(v.begin(), v.begin() + start, v.end()); };
     rot(r.p), rot(r.hull_pos), rot(r.hull_neg), rot(r.lab), rot(r.width);
     return r;
@@ -122,7 +128,8 @@ Portion resample_portion(const EpsLine& l, int b, int e, int k) {
     Portion out;
     for (int s = 0; s < k; ++s) {
         const float t = k > 1 ? a.back() * static_cast<float>(s) / static_cast<float>(k - 1) : 0.0f;
-        std::size_t j = static_cast<std::size_t>(std::lower_bound(a.begin(), a.end(), t) - a.begin());
+        std::size_t j =
+            static_cast<std::size_t>(std::lower_bound(a.begin(), a.end(), t) - a.begin());
         j = std::clamp<std::size_t>(j, 1, std::max<std::size_t>(a.size() - 1, 1));
         if (a.size() == 1) {
             out.p.push_back(l.p[b]), out.lab.push_back(l.lab[b]), out.width.push_back(l.width[b]);
@@ -154,16 +161,33 @@ float attribute_distance(const ClusterOptions& o, const glm::vec3& la, float wa,
 struct Builder {
     EpsLine line;
     std::vector<float> attr_err;  // per sample
-    void take(const EpsLine& l, int b, int e) {  // inclusive, e may be < b (nothing)
+    std::vector<int> part;        // per sample: which take() or blend() call made it
+    std::vector<char> verbatim;   // per part: copied from one line (take)
+    // Per sample: the line it was copied from when its hull can be copied too (farther than
+    // ε of arc from every zone, where the other line's hull cannot reach its normal), or null.
+    std::vector<const EpsLine*> src;
+    std::vector<int> src_index;
+    // Copy samples b..e (inclusive; nothing when e < b) of l. `zone_before` / `zone_after`: a
+    // zone touches this part before b / after e.
+    void take(const EpsLine& l, int b, int e, bool zone_before, bool zone_after, int far) {
+        if (e < b) return;
+        const int id = static_cast<int>(verbatim.size());
+        verbatim.push_back(1);
         for (int i = b; i <= e; ++i) {
-            line.p.push_back(l.p[i]), line.lab.push_back(l.lab[i]), line.width.push_back(l.width[i]);
+            line.p.push_back(l.p[i]), line.lab.push_back(l.lab[i]),
+                line.width.push_back(l.width[i]);
             attr_err.push_back(0.0f);
+            const bool near = (zone_before && i - b < far) || (zone_after && e - i < far);
+            part.push_back(id), src.push_back(near ? nullptr : &l), src_index.push_back(i);
         }
     }
     // Interpolate from weight w0 (of b) at the start to w1 at the end.
     void blend(const Portion& a, const Portion& b, float w0, float w1, const ClusterOptions& o) {
         const std::size_t k = a.p.size();
+        const int id = static_cast<int>(verbatim.size());
+        verbatim.push_back(0);
         for (std::size_t s = 0; s < k; ++s) {
+            part.push_back(id), src.push_back(nullptr), src_index.push_back(-1);
             const float u = k > 1 ? static_cast<float>(s) / static_cast<float>(k - 1) : 0.5f;
             const float sm = u * u * (3.0f - 2.0f * u);
             const float w = w0 + (w1 - w0) * sm;
@@ -188,11 +212,12 @@ int zone_samples(const EpsLine& a, int a0, int a1, const EpsLine& b, int b0, int
 // The hull of the new line (ch. 7.2.2): along each normal, the extremal intersections with the
 // two merged hulls; where the normal meets neither, the closest hull points projected onto it
 // (Fig. 7.7).
-void build_hull(EpsLine& l, const EpsLine& a, const EpsLine& b, const IndexGrid& ga,
-                const IndexGrid& gb, float eps) {
+void build_hull(EpsLine& l, const Builder& from, const EpsLine& a, const EpsLine& b,
+                const IndexGrid& ga, const IndexGrid& gb, float eps) {
     const std::size_t n = l.size();
     l.hull_pos.resize(n), l.hull_neg.resize(n);
-    const float reach = 2.0f * eps + std::max(hull_radius(a), hull_radius(b));
+    const float ra = hull_radius(a), rb = hull_radius(b);
+    const float limit = 1.25f * eps;  // an intersection farther than ε makes the group too thick
     for (std::size_t k = 0; k < n; ++k) {
         const std::size_t k0 = k > 0 ? k - 1 : (l.closed ? n - 1 : k);
         const std::size_t k1 = k + 1 < n ? k + 1 : (l.closed ? 0 : k);
@@ -200,48 +225,64 @@ void build_hull(EpsLine& l, const EpsLine& a, const EpsLine& b, const IndexGrid&
         if (glm::dot(t, t) <= 0.0f) t = vec2(1.0f, 0.0f);
         t = glm::normalize(t);
         const vec2 nrm(-t.y, t.x), c = l.p[k];
+        // A sample copied from one line away from the zones: its hull is that line's (same
+        // normal, and the other line does not overlap it).
+        if (const EpsLine* src = from.src[k]) {
+            const auto i = static_cast<std::size_t>(from.src_index[k]);
+            l.hull_pos[k] = src->hull_pos[i];
+            l.hull_neg[k] = src->hull_neg[i];
+            continue;
+        }
         float tmin = 0.0f, tmax = 0.0f;
         bool hit = false;
-        float best_a = kInf, best_b = kInf, ta = 0.0f, tb = 0.0f;
-        auto visit = [&](const EpsLine& m, const IndexGrid& g, float& best, float& tbest) {
+        // Each hull boundary segment of m near c: both sides, the end caps, the closing pair.
+        auto segments = [&](const EpsLine& m, const IndexGrid& g, float r, auto&& f) {
             const int sz = static_cast<int>(m.size());
-            auto segment = [&](vec2 p, vec2 q) {
-                // Intersection of c + s·nrm with segment pq.
-                const vec2 d = q - p;
-                const float den = nrm.x * d.y - nrm.y * d.x;
-                const vec2 w = p - c;
-                if (std::abs(den) > 1e-12f) {
-                    const float s = (w.x * d.y - w.y * d.x) / den;
-                    const float u = (w.x * nrm.y - w.y * nrm.x) / den;
-                    if (u >= 0.0f && u <= 1.0f && std::abs(s) <= reach) {
-                        tmin = std::min(tmin, s), tmax = std::max(tmax, s);
-                        hit = true;
-                    }
-                }
-                // The closest point, for the fallback.
-                const float dd = glm::dot(d, d);
-                const float u2 = dd > 0.0f ? std::clamp(glm::dot(c - p, d) / dd, 0.0f, 1.0f) : 0.0f;
-                const vec2 q2 = p + u2 * d;
-                const float dist = glm::distance(q2, c);
-                if (dist < best) best = dist, tbest = glm::dot(q2 - c, nrm);
-            };
-            g.near(c, reach, [&](int i) {
+            g.near(c, r, [&](int i) {
                 if (i + 1 < sz) {
-                    segment(m.hull_pos[i], m.hull_pos[i + 1]);
-                    segment(m.hull_neg[i], m.hull_neg[i + 1]);
+                    f(m.hull_pos[i], m.hull_pos[i + 1]);
+                    f(m.hull_neg[i], m.hull_neg[i + 1]);
                 } else if (m.closed && sz > 2) {
-                    segment(m.hull_pos[i], m.hull_pos[0]);
-                    segment(m.hull_neg[i], m.hull_neg[0]);
+                    f(m.hull_pos[i], m.hull_pos[0]);
+                    f(m.hull_neg[i], m.hull_neg[0]);
                 }
-                if (!m.closed && (i == 0 || i == sz - 1)) segment(m.hull_pos[i], m.hull_neg[i]);
-                if (sz == 1) segment(m.hull_pos[0], m.hull_neg[0]);
+                if ((!m.closed && (i == 0 || i == sz - 1)) || sz == 1)
+                    f(m.hull_pos[i], m.hull_neg[i]);
             });
         };
-        visit(a, ga, best_a, ta);
-        visit(b, gb, best_b, tb);
+        auto intersect = [&](vec2 p, vec2 q) {
+            const vec2 d = q - p;
+            const float den = nrm.x * d.y - nrm.y * d.x;
+            if (std::abs(den) <= 1e-12f) return;
+            const vec2 w = p - c;
+            const float s = (w.x * d.y - w.y * d.x) / den;
+            const float u = (w.x * nrm.y - w.y * nrm.x) / den;
+            if (u >= 0.0f && u <= 1.0f && std::abs(s) <= limit) {
+                tmin = std::min(tmin, s), tmax = std::max(tmax, s);
+                hit = true;
+            }
+        };
+        segments(a, ga, limit + ra, intersect);
+        segments(b, gb, limit + rb, intersect);
         if (!hit) {
-            if (best_a < kInf) tmin = std::min(tmin, ta), tmax = std::max(tmax, ta);
-            if (best_b < kInf) tmin = std::min(tmin, tb), tmax = std::max(tmax, tb);
+            // Fig. 7.7: project each hull's closest point onto the normal.
+            for (int side = 0; side < 2; ++side) {
+                float best = kInf, tbest = 0.0f;
+                auto closest = [&](vec2 p, vec2 q) {
+                    const vec2 d = q - p;
+                    const float dd = glm::dot(d, d);
+                    const float u =
+                        dd > 0.0f ? std::clamp(glm::dot(c - p, d) / dd, 0.0f, 1.0f) : 0.0f;
+                    const vec2 q2 = p + u * d;
+                    const float dist = d2(q2, c);
+                    if (dist < best) best = dist, tbest = glm::dot(q2 - c, nrm);
+                };
+                if (side == 0)
+                    segments(a, ga, limit + ra, closest);
+                else
+                    segments(b, gb, limit + rb, closest);
+                if (best < kInf) tmin = std::min(tmin, tbest), tmax = std::max(tmax, tbest);
+            }
         }
         l.hull_pos[k] = c + tmax * nrm;
         l.hull_neg[k] = c + tmin * nrm;
@@ -252,7 +293,7 @@ void build_hull(EpsLine& l, const EpsLine& a, const EpsLine& b, const IndexGrid&
 
 std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, const ClusterOptions& o,
                                   float* error) {
-    const float eps = o.eps, step = eps / 5.0f;
+    const float eps = o.eps, step = eps * kStep;
     if (a_in.size() == 0 || b_in.size() == 0) return std::nullopt;
     // Bounding boxes farther than ε apart: no overlap at all.
     if (a_in.lo.x > b_in.hi.x + eps || b_in.lo.x > a_in.hi.x + eps || a_in.lo.y > b_in.hi.y + eps ||
@@ -262,19 +303,21 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
     const bool swap = !a_in.closed && b_in.closed;
     const EpsLine& A0 = swap ? b_in : a_in;
     const EpsLine& B0 = swap ? a_in : b_in;
-    const float reach = eps + hull_radius(A0) + hull_radius(B0);
     const float cell = std::max(eps, 1e-6f);
     IndexGrid ga0(A0, cell), gb0(B0, cell);
-    std::vector<float> da, db;
-    std::vector<int> ia, ib;
-    nearest(A0, B0, gb0, reach, da, ia);
-    nearest(B0, A0, ga0, reach, db, ib);
     const int n = static_cast<int>(A0.size()), m = static_cast<int>(B0.size());
     // Early rejection (ch. 7.3.2): more than two extremities farther than ε from the other line.
     if (!A0.closed && !B0.closed) {
-        int far = (da[0] >= eps) + (da[n - 1] >= eps) + (db[0] >= eps) + (db[m - 1] >= eps);
+        int far = (nearest_one(A0, 0, B0, gb0, eps).second < 0) +
+                  (nearest_one(A0, static_cast<std::size_t>(n - 1), B0, gb0, eps).second < 0) +
+                  (nearest_one(B0, 0, A0, ga0, eps).second < 0) +
+                  (nearest_one(B0, static_cast<std::size_t>(m - 1), A0, ga0, eps).second < 0);
         if (far > 2) return std::nullopt;
     }
+    std::vector<float> da, db;
+    std::vector<int> ia, ib;
+    nearest(A0, B0, gb0, eps, da, ia);
+    nearest(B0, A0, ga0, eps, db, ib);
     std::vector<char> oa(n), ob(m);
     for (int i = 0; i < n; ++i) oa[i] = da[i] < eps;
     for (int j = 0; j < m; ++j) ob[j] = db[j] < eps;
@@ -282,32 +325,40 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
     if (ra.empty() || rb.empty()) return std::nullopt;
 
     Builder out;
+    const int far =
+        static_cast<int>(std::ceil(1.6f / kStep));  // 1.6 ε of arc from a zone: hull copied
     const float wa = A0.weight, wb = B0.weight, mid = wb / (wa + wb);
     bool closed = false;
-    EpsLine A = A0, B = B0;
+    // A and B: the two lines as merged (B reversed or rotated to run along A), copied only
+    // when they change.
+    EpsLine a_store, b_store;
+    const EpsLine* pa = &A0;
+    const EpsLine* pb = &B0;
 
     if (A0.closed && B0.closed) {
         // Two loops: an ε-group only when each covers the other entirely; the new loop is their
         // weighted average, B aligned to A (nearest start, same direction).
         if (ra.size() != 1 || rb.size() != 1) return std::nullopt;
-        if (!(ra[0].first == 0 && ra[0].second == n - 1) || !(rb[0].first == 0 && rb[0].second == m - 1))
+        if (!(ra[0].first == 0 && ra[0].second == n - 1) ||
+            !(rb[0].first == 0 && rb[0].second == m - 1))
             return std::nullopt;
-        B = rotated(B, ia[0]);
+        b_store = rotated(*pb, ia[0]), pb = &b_store;
         const int quarter = std::max(1, n / 4);
         int j1 = ia[static_cast<std::size_t>(quarter)] - ia[0];
         j1 = ((j1 % m) + m) % m;
         if (j1 > m / 2) {  // runs the other way
-            B = reversed(B);
-            B = rotated(B, m - 1);
+            b_store = rotated(reversed(*pb), m - 1), pb = &b_store;
         }
         const int k = std::max(n, m);
-        EpsLine Ac = A, Bc = B;  // close the loops for resampling
-        Ac.p.push_back(A.p[0]), Ac.lab.push_back(A.lab[0]), Ac.width.push_back(A.width[0]);
-        Bc.p.push_back(B.p[0]), Bc.lab.push_back(B.lab[0]), Bc.width.push_back(B.width[0]);
-        Portion pa = resample_portion(Ac, 0, n, k + 1), pb = resample_portion(Bc, 0, m, k + 1);
-        pa.p.pop_back(), pa.lab.pop_back(), pa.width.pop_back();
-        pb.p.pop_back(), pb.lab.pop_back(), pb.width.pop_back();
-        out.blend(pa, pb, mid, mid, o);
+        EpsLine Ac = (*pa), Bc = (*pb);  // close the loops for resampling
+        Ac.p.push_back((*pa).p[0]), Ac.lab.push_back((*pa).lab[0]),
+            Ac.width.push_back((*pa).width[0]);
+        Bc.p.push_back((*pb).p[0]), Bc.lab.push_back((*pb).lab[0]),
+            Bc.width.push_back((*pb).width[0]);
+        Portion qa = resample_portion(Ac, 0, n, k + 1), qb = resample_portion(Bc, 0, m, k + 1);
+        qa.p.pop_back(), qa.lab.pop_back(), qa.width.pop_back();
+        qb.p.pop_back(), qb.lab.pop_back(), qb.width.pop_back();
+        out.blend(qa, qb, mid, mid, o);
         closed = true;
     } else if (A0.closed) {
         // An open line inside a loop: B covered entirely, A's overlap one arc of it.
@@ -316,35 +367,41 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
         if (ra[0].first == 0 && ra[0].second == n - 1) return std::nullopt;
         // Rotate A so the arc lies inside [1, n−1) and A starts outside it.
         const int start = (ra[0].second + 1) % n;
-        A = rotated(A0, start);
+        a_store = rotated(A0, start), pa = &a_store;
         int a0 = ((ra[0].first - start) % n + n) % n, a1 = ((ra[0].second - start) % n + n) % n;
-        std::vector<float> d2;
+        std::vector<float> dd;
         std::vector<int> i2;
-        IndexGrid gbB(B, cell);
-        nearest(A, B, gbB, reach, d2, i2);
-        if (i2[static_cast<std::size_t>(a0)] > i2[static_cast<std::size_t>(a1)]) B = reversed(B);
-        out.take(A, 0, a0 - 1);
-        const int k = zone_samples(A, a0, a1, B, 0, m - 1, step);
-        out.blend(resample_portion(A, a0, a1, k), resample_portion(B, 0, m - 1, k), 0.0f, 0.0f, o);
-        out.take(A, a1 + 1, n - 1);
+        IndexGrid gbB((*pb), cell);
+        nearest((*pa), (*pb), gbB, eps, dd, i2);
+        if (i2[static_cast<std::size_t>(a0)] > i2[static_cast<std::size_t>(a1)])
+            b_store = reversed(*pb), pb = &b_store;
+        out.take((*pa), 0, a0 - 1, false, true, far);
+        const int k = zone_samples((*pa), a0, a1, (*pb), 0, m - 1, step);
+        out.blend(resample_portion((*pa), a0, a1, k), resample_portion((*pb), 0, m - 1, k), 0.0f,
+                  0.0f, o);
+        out.take((*pa), a1 + 1, n - 1, true, false, far);
         closed = true;
     } else if (ra.size() == 2 && rb.size() == 2) {
         // Two paths (Fig. 7.4c): each line's ends overlap the other's: a loop.
-        if (!(ra[0].first == 0 && ra[1].second == n - 1 && rb[0].first == 0 && rb[1].second == m - 1))
+        if (!(ra[0].first == 0 && ra[1].second == n - 1 && rb[0].first == 0 &&
+              rb[1].second == m - 1))
             return std::nullopt;
         // Orient B so that A's end meets B's start.
         if (ia[static_cast<std::size_t>(n - 1)] > m / 2) {
-            B = reversed(B0);
-            rb = {{m - 1 - rb[1].second, m - 1 - rb[1].first}, {m - 1 - rb[0].second, m - 1 - rb[0].first}};
+            b_store = reversed(B0), pb = &b_store;
+            rb = {{m - 1 - rb[1].second, m - 1 - rb[1].first},
+                  {m - 1 - rb[0].second, m - 1 - rb[0].first}};
         }
         const int a_s = ra[0].second, a_e = ra[1].first, b_s = rb[0].second, b_e = rb[1].first;
         if (a_s >= a_e || b_s >= b_e) return std::nullopt;
-        out.take(A, a_s + 1, a_e - 1);
-        int k = zone_samples(A, a_e, n - 1, B, 0, b_s, step);
-        out.blend(resample_portion(A, a_e, n - 1, k), resample_portion(B, 0, b_s, k), 0.0f, 1.0f, o);
-        out.take(B, b_s + 1, b_e - 1);
-        k = zone_samples(B, b_e, m - 1, A, 0, a_s, step);
-        out.blend(resample_portion(B, b_e, m - 1, k), resample_portion(A, 0, a_s, k), 0.0f, 1.0f, o);
+        out.take((*pa), a_s + 1, a_e - 1, true, true, far);
+        int k = zone_samples((*pa), a_e, n - 1, (*pb), 0, b_s, step);
+        out.blend(resample_portion((*pa), a_e, n - 1, k), resample_portion((*pb), 0, b_s, k), 0.0f,
+                  1.0f, o);
+        out.take((*pb), b_s + 1, b_e - 1, true, true, far);
+        k = zone_samples((*pb), b_e, m - 1, (*pa), 0, a_s, step);
+        out.blend(resample_portion((*pb), b_e, m - 1, k), resample_portion((*pa), 0, a_s, k), 0.0f,
+                  1.0f, o);
         closed = true;
     } else {
         // Open lines, one path (Fig. 7.4b).
@@ -353,27 +410,29 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
         // B's direction along the zone: where A's zone ends map to on B.
         const int ja = ia[static_cast<std::size_t>(a0)], jb = ia[static_cast<std::size_t>(a1)];
         if (ja > jb || (ja == jb && m > 1 && ib[0] > ib[static_cast<std::size_t>(m - 1)])) {
-            B = reversed(B0);
+            b_store = reversed(B0), pb = &b_store;
             std::tie(b0, b1) = std::make_pair(m - 1 - b1, m - 1 - b0);
         }
         // A path: at each end of the zone, at least one line ends there.
         const bool a_before = a0 > 0, b_before = b0 > 0, a_after = a1 < n - 1, b_after = b1 < m - 1;
         if ((a_before && b_before) || (a_after && b_after)) return std::nullopt;  // a fork
-        if (a_before) out.take(A, 0, a0 - 1);
-        if (b_before) out.take(B, 0, b0 - 1);
+        if (a_before) out.take((*pa), 0, a0 - 1, false, true, far);
+        if (b_before) out.take((*pb), 0, b0 - 1, false, true, far);
         const float w0 = a_before ? 0.0f : b_before ? 1.0f : mid;
         const float w1 = a_after ? 0.0f : b_after ? 1.0f : mid;
-        const int k = zone_samples(A, a0, a1, B, b0, b1, step);
-        out.blend(resample_portion(A, a0, a1, k), resample_portion(B, b0, b1, k), w0, w1, o);
-        if (a_after) out.take(A, a1 + 1, n - 1);
-        if (b_after) out.take(B, b1 + 1, m - 1);
+        const int k = zone_samples((*pa), a0, a1, (*pb), b0, b1, step);
+        out.blend(resample_portion((*pa), a0, a1, k), resample_portion((*pb), b0, b1, k), w0, w1,
+                  o);
+        if (a_after) out.take((*pa), a1 + 1, n - 1, true, false, far);
+        if (b_after) out.take((*pb), b1 + 1, m - 1, true, false, far);
     }
     EpsLine& l = out.line;
     l.closed = closed;
     if (l.p.empty()) return std::nullopt;
-    if (folds(l.p, closed, eps)) return std::nullopt;  // the morphological property
-    IndexGrid ga(A, cell), gb(B, cell);
-    build_hull(l, A, B, ga, gb, eps);
+    // The morphological property; parts copied from one ε-line cannot fold on themselves.
+    if (folds(l.p, closed, eps, &out.part, &out.verbatim)) return std::nullopt;
+    IndexGrid ga((*pa), cell), gb((*pb), cell);
+    build_hull(l, out, (*pa), (*pb), ga, gb, eps);
     float es = 0.0f;
     for (std::size_t k = 0; k < l.size(); ++k)
         es = std::max(es, glm::distance(l.hull_pos[k], l.hull_neg[k]) / eps);
@@ -403,7 +462,9 @@ Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
         float error;
         int a, b;
         std::size_t result;
-        bool operator>(const Edge& e) const { return std::tie(error, a, b) > std::tie(e.error, e.a, e.b); }
+        bool operator>(const Edge& e) const {
+            return std::tie(error, a, b) > std::tie(e.error, e.a, e.b);
+        }
     };
     std::priority_queue<Edge, std::vector<Edge>, std::greater<Edge>> queue;
     std::vector<EpsLine> results;

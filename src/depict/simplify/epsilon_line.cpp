@@ -4,40 +4,12 @@
 #include <cmath>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
-#include <unordered_map>
 
 #include "depict/color/spaces.h"
 #include "depict/geom/polyline.h"
 
 namespace depict::simplify {
 namespace {
-
-std::int64_t cell_key(glm::vec2 p, float cell) {
-    const auto cx = static_cast<std::int64_t>(std::floor(p.x / cell));
-    const auto cy = static_cast<std::int64_t>(std::floor(p.y / cell));
-    return cx * 73856093LL ^ cy * 19349663LL;
-}
-
-// A small spatial hash of samples with cell size ε (ch. 7.3.1: "an acceleration grid of cell
-// size ε").
-class Hash {
-  public:
-    explicit Hash(float cell) : cell_(cell) {}
-    void add(glm::vec2 p, int i) { cells_[cell_key(p, cell_)].push_back({p, i}); }
-    template <class F>
-    void near(glm::vec2 p, F f) const {
-        for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) {
-                auto it = cells_.find(cell_key(p + cell_ * glm::vec2(dx, dy), cell_));
-                if (it == cells_.end()) continue;
-                for (const auto& e : it->second) f(e.first, e.second);
-            }
-    }
-
-  private:
-    float cell_;
-    std::unordered_map<std::int64_t, std::vector<std::pair<glm::vec2, int>>> cells_;
-};
 
 std::vector<float> arc(const std::vector<glm::vec2>& p) {
     std::vector<float> a(p.size(), 0.0f);
@@ -46,6 +18,44 @@ std::vector<float> arc(const std::vector<glm::vec2>& p) {
 }
 
 }  // namespace
+
+SampleGrid::SampleGrid(const std::vector<glm::vec2>& points, float cell) : cell_(cell) {
+    if (points.empty()) return;
+    glm::vec2 lo(points[0]), hi(points[0]);
+    for (const auto& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    origin_ = lo;
+    const double nx = std::floor((hi.x - lo.x) / cell) + 1.0,
+                 ny = std::floor((hi.y - lo.y) / cell) + 1.0;
+    if (nx * ny <= 16.0 * static_cast<double>(points.size()) + 4096.0) {
+        dense_ = true;
+        nx_ = static_cast<long long>(nx), ny_ = static_cast<long long>(ny);
+        start_.assign(static_cast<std::size_t>(nx_ * ny_ + 1), 0);
+        std::vector<std::uint32_t> cell_of(points.size());
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const long long x = std::min(cell_coord(points[i].x - lo.x), nx_ - 1);
+            const long long y = std::min(cell_coord(points[i].y - lo.y), ny_ - 1);
+            cell_of[i] = static_cast<std::uint32_t>(y * nx_ + x);
+            ++start_[cell_of[i] + 1];
+        }
+        for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+        items_.resize(points.size());
+        std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+        for (std::size_t i = 0; i < points.size(); ++i)
+            items_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+        return;
+    }
+    entries_.reserve(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+        entries_.push_back({key(cell_coord(points[i].x - lo.x), cell_coord(points[i].y - lo.y)),
+                            static_cast<int>(i)});
+    std::sort(entries_.begin(), entries_.end());
+}
+
+const SampleGrid& grid_of(const EpsLine& l, float cell) {
+    if (!l.grid_cache || l.grid_cache->cell() != cell)
+        l.grid_cache = std::make_shared<const SampleGrid>(l.p, cell);
+    return *l.grid_cache;
+}
 
 float EpsLine::length() const {
     float l = 0.0f;
@@ -63,19 +73,27 @@ void EpsLine::update_bounds() {
     }
 }
 
-bool folds(const std::vector<glm::vec2>& p, bool closed, float eps) {
+bool folds(const std::vector<glm::vec2>& p, bool closed, float eps, const std::vector<int>* part,
+           const std::vector<char>* verbatim) {
     if (p.size() < 3) return false;
     const std::vector<float> a = arc(p);
     const float total = a.back() + (closed ? glm::distance(p.back(), p.front()) : 0.0f);
-    Hash h(eps);
-    for (std::size_t i = 0; i < p.size(); ++i) h.add(p[i], static_cast<int>(i));
+    // Only a line longer than 1.5 ε can come back within ε of itself.
+    if (total <= 1.5f * eps) return false;
+    SampleGrid g(p, eps);
+    const float eps2 = eps * eps;
     for (std::size_t i = 0; i < p.size(); ++i) {
         bool bad = false;
-        h.near(p[i], [&](glm::vec2 q, int j) {
-            if (bad || glm::distance(q, p[i]) >= eps) return;
-            float d = std::abs(a[i] - a[static_cast<std::size_t>(j)]);
-            if (closed) d = std::min(d, total - d);
-            bad = d > 1.5f * eps;
+        g.near(p[i], 1, [&](int j) {
+            if (bad || j <= static_cast<int>(i)) return;  // each pair once
+            if (part && (*part)[i] == (*part)[static_cast<std::size_t>(j)] &&
+                (*verbatim)[static_cast<std::size_t>((*part)[i])])
+                return;
+            const glm::vec2 d = p[static_cast<std::size_t>(j)] - p[i];
+            if (glm::dot(d, d) >= eps2) return;
+            float s = a[static_cast<std::size_t>(j)] - a[i];
+            if (closed) s = std::min(s, total - s);
+            bad = s > 1.5f * eps;
         });
         if (bad) return true;
     }
@@ -84,7 +102,7 @@ bool folds(const std::vector<glm::vec2>& p, bool closed, float eps) {
 
 std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vector<int>& which,
                                       float eps) {
-    const float step = eps / 5.0f;
+    const float step = eps * kStep;
     std::vector<EpsLine> out;
     for (int si : which) {
         const drawing::Stroke& s = d.strokes[static_cast<std::size_t>(si)];
@@ -97,8 +115,9 @@ std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vect
                 pts.push_back(q.position), src_w.push_back(q.width), src_c.push_back(q.color);
         if (pts.empty()) continue;
         bool closed = s.closed && pts.size() > 2;
-        if (closed) pts.push_back(pts.front()), src_w.push_back(src_w.front()),
-                    src_c.push_back(src_c.front());
+        if (closed)
+            pts.push_back(pts.front()), src_w.push_back(src_w.front()),
+                src_c.push_back(src_c.front());
         std::vector<glm::vec2> dense = pts;
         if (pts.size() >= 3) {
             float longest = 0.0f;
@@ -117,34 +136,36 @@ std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vect
         const std::vector<float> pa = arc(pts), qa = arc(p);
         auto attr_at = [&](std::size_t k, float& w, glm::vec4& c) {
             const float t = qa.back() > 0.0f ? qa[k] / qa.back() * pa.back() : 0.0f;
-            const std::size_t j = static_cast<std::size_t>(
-                std::lower_bound(pa.begin(), pa.end(), t) - pa.begin());
+            const std::size_t j =
+                static_cast<std::size_t>(std::lower_bound(pa.begin(), pa.end(), t) - pa.begin());
             const std::size_t jj = std::min(j, pts.size() - 1);
             w = src_w[jj], c = src_c[jj];
         };
         // Split where the line comes back within ε of its own past (the fold test, walked).
         std::vector<std::pair<std::size_t, std::size_t>> pieces;  // [begin, end)
         if (closed) {
-            if (folds(p, true, eps)) closed = false;  // a folded loop is cut like an open line
+            if (folds(p, true, eps))
+                closed = false;  // a folded loop is cut like an open line
             else
                 pieces.push_back({0, p.size()});
         }
         if (!closed) {
-            Hash h(eps);
+            // Walk the line; cut at the first sample that comes back within ε of an earlier
+            // sample of the current piece more than 1.5 ε of arc behind it.
+            SampleGrid g(p, eps);
             std::size_t begin = 0;
             for (std::size_t i = 0; i < p.size(); ++i) {
                 bool bad = false;
-                h.near(p[i], [&](glm::vec2 q, int j) {
-                    if (!bad && static_cast<std::size_t>(j) >= begin &&
-                        glm::distance(q, p[i]) < eps &&
-                        qa[i] - qa[static_cast<std::size_t>(j)] > 1.5f * eps)
+                g.near(p[i], 1, [&](int j) {
+                    const auto jj = static_cast<std::size_t>(j);
+                    if (!bad && jj >= begin && jj < i && glm::distance(p[jj], p[i]) < eps &&
+                        qa[i] - qa[jj] > 1.5f * eps)
                         bad = true;
                 });
                 if (bad) {
                     pieces.push_back({begin, i});
                     begin = i;
                 }
-                h.add(p[i], static_cast<int>(i));
             }
             pieces.push_back({begin, p.size()});
         }
@@ -158,7 +179,8 @@ std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vect
                 attr_at(k, w, c);
                 l.p.push_back(p[k]);
                 l.width.push_back(w);
-                l.lab.push_back(glm::vec3(color::srgb_to_lab(color::linear_to_srgb(color::dvec3(glm::vec3(c))))));
+                l.lab.push_back(glm::vec3(
+                    color::srgb_to_lab(color::linear_to_srgb(color::dvec3(glm::vec3(c))))));
                 if (k == b) l.alpha = c.a;
             }
             l.hull_pos = l.p, l.hull_neg = l.p;

@@ -3,14 +3,21 @@
 //! each with a hull (the extremal points of the lines it represents along its normals, ch.
 //! 7.2.2) and per-sample attributes. The clustering works on these.
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <memory>
 #include <vector>
 
 #include "depict/drawing/drawing.h"
 
 namespace depict::simplify {
+
+//! Sampling step of ε-lines, as a fraction of ε: every distance test is resolved to it.
+constexpr float kStep = 0.3f;
 
 struct EpsLine {
     std::vector<glm::vec2> p;                   //!< centre line, regularly sampled
@@ -19,24 +26,77 @@ struct EpsLine {
     std::vector<float> width;                   //!< stroke width per sample
     float alpha = 1.0f;                         //!< opacity of the first input line
     bool closed = false;
-    float weight = 1.0f;       //!< how many input lines it stands for (or user weights)
-    int set = 0;               //!< over-sketching: 0 the drawing, 1 the new stroke
-    std::vector<int> members;  //!< indices of the input ε-lines it represents
-    int stroke = -1;           //!< input ε-lines: index of the drawing stroke it comes from
-    int left = -1, right = -1; //!< history: the two ε-lines merged into this one (−1: input)
+    float weight = 1.0f;           //!< how many input lines it stands for (or user weights)
+    int set = 0;                   //!< over-sketching: 0 the drawing, 1 the new stroke
+    std::vector<int> members;      //!< indices of the input ε-lines it represents
+    int stroke = -1;               //!< input ε-lines: index of the drawing stroke it comes from
+    int left = -1, right = -1;     //!< history: the two ε-lines merged into this one (−1: input)
     glm::vec2 lo{0.0f}, hi{0.0f};  //!< bounding box of the hull
+    //! The acceleration grid over p, built on first use (a line is tested against many).
+    mutable std::shared_ptr<const class SampleGrid> grid_cache;
 
     std::size_t size() const { return p.size(); }
     float length() const;
     void update_bounds();
 };
 
+//! \brief Points binned into square cells (the acceleration grid of ch. 7.3.1): a dense grid
+//! over the points' bounding box (counting sort, one allocation), or sorted (cell, index)
+//! pairs when the box would hold far more cells than points.
+class SampleGrid {
+  public:
+    SampleGrid(const std::vector<glm::vec2>& points, float cell);
+    //! \brief Call f(index) for every point in the cells within `reach` cells of q's (so every
+    //! point within reach · cell of q, and some farther).
+    template <class F>
+    void near(glm::vec2 q, int reach, F f) const {
+        const long long cx = cell_coord(q.x - origin_.x), cy = cell_coord(q.y - origin_.y);
+        if (dense_) {
+            const long long x0 = std::max(cx - reach, 0LL), x1 = std::min(cx + reach, nx_ - 1);
+            const long long y0 = std::max(cy - reach, 0LL), y1 = std::min(cy + reach, ny_ - 1);
+            for (long long y = y0; y <= y1; ++y)
+                for (long long x = x0; x <= x1; ++x) {
+                    const std::size_t c = static_cast<std::size_t>(y * nx_ + x);
+                    for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k)
+                        f(static_cast<int>(items_[k]));
+                }
+            return;
+        }
+        for (long long y = cy - reach; y <= cy + reach; ++y)
+            for (long long x = cx - reach; x <= cx + reach; ++x) {
+                const unsigned long long k = key(x, y);
+                auto lo = std::lower_bound(entries_.begin(), entries_.end(), std::make_pair(k, 0));
+                for (auto it = lo; it != entries_.end() && it->first == k; ++it) f(it->second);
+            }
+    }
+    float cell() const { return cell_; }
+
+  private:
+    long long cell_coord(float v) const { return static_cast<long long>(std::floor(v / cell_)); }
+    static unsigned long long key(long long x, long long y) {
+        return (static_cast<unsigned long long>(x) * 0x9E3779B97F4A7C15ull) ^
+               (static_cast<unsigned long long>(y) + 0x632BE59BD9B4E019ull);
+    }
+    float cell_;
+    glm::vec2 origin_{0.0f};
+    bool dense_ = false;
+    long long nx_ = 0, ny_ = 0;
+    std::vector<std::uint32_t> start_, items_;
+    std::vector<std::pair<unsigned long long, int>> entries_;
+};
+
+//! \brief The cached grid of l's samples with cell `cell` (built when missing or different).
+const SampleGrid& grid_of(const EpsLine& l, float cell);
+
 //! \brief True when the polyline folds at the scale ε: two samples closer than ε whose arc
 //! distance along the line exceeds 1.5 ε (a curve of radius ≥ ε never does; a fold or a
 //! hairpin tighter than about 0.8 ε does). Arc distance is cyclic on closed lines.
-bool folds(const std::vector<glm::vec2>& p, bool closed, float eps);
+//! `part` and `verbatim` (optional): pairs of samples within one part marked verbatim are
+//! skipped (a piece copied from an ε-line does not fold on itself).
+bool folds(const std::vector<glm::vec2>& p, bool closed, float eps,
+           const std::vector<int>* part = nullptr, const std::vector<char>* verbatim = nullptr);
 
-//! \brief Resample the strokes of `d` listed in `which` regularly (Catmull-Rom, step ≈ ε/5)
+//! \brief Resample the strokes of `d` listed in `which` regularly (Catmull-Rom, step kStep · ε)
 //! and split them into ε-lines where they fold (ch. 7.3.1: follow the line and cut it as soon
 //! as it comes back within ε of itself). Lines whose ends are closer than ε and that do not
 //! fold are closed (ch. 7.2.4). Zero-length strokes become one-sample ε-lines.

@@ -119,13 +119,14 @@ void simplify_category(const drawing::Drawing& d, const std::vector<int>& stroke
         r.stroke_cluster[static_cast<std::size_t>(stroke)] = lp.second;
 }
 
-SimplifyResult run(const drawing::Drawing& d, const SimplifyOptions& o, const std::vector<int>* sets,
-                   float sketch_weight) {
+SimplifyResult run(const drawing::Drawing& d, const SimplifyOptions& o,
+                   const std::vector<int>* sets, float sketch_weight) {
     if (!(o.eps > 0.0f) || !std::isfinite(o.eps))
         throw InputError("ε (--epsilon) must be > 0, got " + std::to_string(o.eps));
     std::size_t samples = 0;
     for (const auto& s : d.strokes) samples += s.samples.size();
-    if (d.strokes.empty() || samples == 0) throw InputError("the drawing has no strokes to simplify");
+    if (d.strokes.empty() || samples == 0)
+        throw InputError("the drawing has no strokes to simplify");
     const drawing::Bounds2 b = d.bounds();
     const float diag = glm::distance(b.min, b.max);
     auto check_eps = [&](float e, const std::string& what) {
@@ -133,7 +134,8 @@ SimplifyResult run(const drawing::Drawing& d, const SimplifyOptions& o, const st
             throw InputError(what + " must be > 0, got " + std::to_string(e));
         if (diag > 0.0f && e > diag)
             throw InputError(what + " = " + std::to_string(e) +
-                             " is larger than the drawing (its diagonal is " + std::to_string(diag) + ")");
+                             " is larger than the drawing (its diagonal is " +
+                             std::to_string(diag) + ")");
     };
     check_eps(o.eps, "ε (--epsilon)");
     for (const auto& [cat, e] : o.eps_for) check_eps(e, "ε for category '" + cat + "'");
@@ -208,7 +210,8 @@ SimplifyResult oversketch(const drawing::Drawing& base, const drawing::Drawing& 
     if (!(sketch_weight > 0.0f)) throw InputError("the sketch weight must be > 0");
     if (sketch.strokes.empty()) throw InputError("the new sketch has no strokes");
     drawing::Drawing both = base;
-    both.width = std::max(base.width, sketch.width), both.height = std::max(base.height, sketch.height);
+    both.width = std::max(base.width, sketch.width),
+    both.height = std::max(base.height, sketch.height);
     std::vector<int> sets(base.strokes.size(), 0);
     for (const auto& s : sketch.strokes) {
         both.strokes.push_back(s);
@@ -217,13 +220,15 @@ SimplifyResult oversketch(const drawing::Drawing& base, const drawing::Drawing& 
     return run(both, o, &sets, sketch_weight);
 }
 
-drawing::Drawing color_by_cluster(const drawing::Drawing& d, const std::vector<int>& stroke_cluster) {
+drawing::Drawing color_by_cluster(const drawing::Drawing& d,
+                                  const std::vector<int>& stroke_cluster) {
     drawing::Drawing out = d;
     for (std::size_t i = 0; i < out.strokes.size(); ++i) {
         const int c = i < stroke_cluster.size() ? stroke_cluster[i] : -1;
         // Distinct hues for neighbouring ids: the golden angle around the LCh wheel.
         const double h = std::fmod(137.50776 * static_cast<double>(c < 0 ? 0 : c), 360.0);
-        color::dvec3 srgb = glm::clamp(color::lab_to_srgb(color::lch_to_lab({55.0, 60.0, h})), 0.0, 1.0);
+        color::dvec3 srgb =
+            glm::clamp(color::lab_to_srgb(color::lch_to_lab({55.0, 60.0, h})), 0.0, 1.0);
         const glm::vec4 col(glm::vec3(color::srgb_to_linear(srgb)), 1.0f);
         out.strokes[i].cluster = c;
         for (auto& q : out.strokes[i].samples) q.color = col;

@@ -37,8 +37,8 @@ struct SimplifyOptions {
 };
 
 struct SimplifyResult {
-    drawing::Drawing drawing;          //!< one stroke per cluster (cluster = its index)
-    std::vector<int> stroke_cluster;   //!< per input stroke: its cluster (its longest piece's)
+    drawing::Drawing drawing;         //!< one stroke per cluster (cluster = its index)
+    std::vector<int> stroke_cluster;  //!< per input stroke: its cluster (its longest piece's)
     std::vector<std::vector<int>> cluster_strokes;  //!< per cluster: input stroke indices
     std::size_t eps_lines = 0, merges = 0, pairs_tested = 0;
     double length_in = 0.0, length_out = 0.0;
@@ -57,7 +57,8 @@ SimplifyResult oversketch(const drawing::Drawing& base, const drawing::Drawing& 
                           const SimplifyOptions& o, float sketch_weight = 2.0f);
 
 //! \brief The input drawing with each stroke coloured by its cluster (Fig. 7.1 left).
-drawing::Drawing color_by_cluster(const drawing::Drawing& d, const std::vector<int>& stroke_cluster);
+drawing::Drawing color_by_cluster(const drawing::Drawing& d,
+                                  const std::vector<int>& stroke_cluster);
 
 //! \brief Adjusted Rand index of two labellings of the same items (Hubert & Arabie 1985).
 double adjusted_rand_index(const std::vector<int>& a, const std::vector<int>& b);
