@@ -6,6 +6,7 @@
 #   colour:       CIEDE2000 vs CIE76 per million pairs
 #   SVG:          reading real openclipart drawings (MB/s) vs the XML parse alone (pugixml)
 #   lines:        line extraction per frame (200K triangles) vs its depth buffer and a toon frame
+#   simplify:     line-drawing simplification, 500 to 5000 strokes, the real sketches
 find_package(benchmark REQUIRED)
 # Debian's per-module OpenCV -dev packages ship headers and libraries without the CMake config
 # (that comes with the big libopencv-dev), so look for the two modules used directly.
@@ -22,7 +23,7 @@ else()
 endif()
 
 add_executable(depict_bench bench_main.cpp bench_toon.cpp bench_xtoon.cpp bench_image_io.cpp bench_color.cpp
-  bench_svg.cpp bench_lines.cpp)
+  bench_svg.cpp bench_lines.cpp bench_simplify.cpp)
 target_link_libraries(depict_bench PRIVATE depict depict_warnings benchmark::benchmark
                       PkgConfig::EPOXY pugixml::pugixml)
 target_compile_definitions(depict_bench PRIVATE DEPICT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -314,11 +314,13 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
                   (nearest_one(B0, static_cast<std::size_t>(m - 1), A0, ga0, eps).second < 0);
         if (far > 2) return std::nullopt;
     }
-    std::vector<float> da, db;
-    std::vector<int> ia, ib;
+    // Scratch reused from call to call (one set per thread).
+    thread_local std::vector<float> da, db;
+    thread_local std::vector<int> ia, ib;
     nearest(A0, B0, gb0, eps, da, ia);
     nearest(B0, A0, ga0, eps, db, ib);
-    std::vector<char> oa(n), ob(m);
+    thread_local std::vector<char> oa, ob;
+    oa.assign(static_cast<std::size_t>(n), 0), ob.assign(static_cast<std::size_t>(m), 0);
     for (int i = 0; i < n; ++i) oa[i] = da[i] < eps;
     for (int j = 0; j < m; ++j) ob[j] = db[j] < eps;
     auto ra = runs(oa, A0.closed), rb = runs(ob, B0.closed);
@@ -481,21 +483,56 @@ Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
             queue.push({err, std::min(i, j), std::max(i, j), results.size() - 1});
         }
     };
-    // Initial graph: a sweep over the bounding boxes sorted by their left side.
-    std::vector<int> order(c.nodes.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-    std::sort(order.begin(), order.end(), [&](int x, int y) {
-        return std::tie(c.nodes[x].lo.x, x) < std::tie(c.nodes[y].lo.x, y);
-    });
-    for (std::size_t s = 0; s < order.size(); ++s)
-        for (std::size_t t = s + 1; t < order.size(); ++t) {
-            if (c.nodes[order[t]].lo.x > c.nodes[order[s]].hi.x + o.eps) break;
-            try_pair(std::min(order[s], order[t]), std::max(order[s], order[t]));
+    // Candidate pairs from a coarse grid of the nodes' boxes (grown by ε/2 each, so boxes
+    // within ε of each other share a cell): near-linear in the number of lines.
+    float cell = 4.0f * o.eps;
+    {
+        std::vector<float> sizes;
+        for (const auto& n : c.nodes) sizes.push_back(glm::length(n.hi - n.lo));
+        if (!sizes.empty()) {
+            std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+            cell = std::max(cell, sizes[sizes.size() / 2]);
         }
+    }
+    std::unordered_map<std::int64_t, std::vector<int>> cells;
+    auto cell_range = [&](const EpsLine& l, std::int64_t& x0, std::int64_t& y0, std::int64_t& x1,
+                          std::int64_t& y1) {
+        const vec2 lo = l.lo - vec2(0.5f * o.eps), hi = l.hi + vec2(0.5f * o.eps);
+        x0 = static_cast<std::int64_t>(std::floor(lo.x / cell)), y0 = static_cast<std::int64_t>(std::floor(lo.y / cell));
+        x1 = static_cast<std::int64_t>(std::floor(hi.x / cell)), y1 = static_cast<std::int64_t>(std::floor(hi.y / cell));
+    };
+    auto cell_key = [](std::int64_t x, std::int64_t y) { return x * 73856093LL ^ y * 19349663LL; };
+    std::vector<int> stamp;
+    int stamp_id = 0;
+    // Alive nodes whose boxes may be within ε of node id's, ascending; then register id.
+    auto neighbours_then_insert = [&](int id) {
+        std::int64_t x0, y0, x1, y1;
+        cell_range(c.nodes[static_cast<std::size_t>(id)], x0, y0, x1, y1);
+        stamp.resize(c.nodes.size(), -1);
+        ++stamp_id;
+        std::vector<int> found;
+        for (std::int64_t y = y0; y <= y1; ++y)
+            for (std::int64_t x = x0; x <= x1; ++x) {
+                auto& list = cells[cell_key(x, y)];
+                for (int j : list)
+                    if (alive[static_cast<std::size_t>(j)] && stamp[static_cast<std::size_t>(j)] != stamp_id) {
+                        stamp[static_cast<std::size_t>(j)] = stamp_id;
+                        found.push_back(j);
+                    }
+                list.push_back(id);
+            }
+        std::sort(found.begin(), found.end());
+        return found;
+    };
+    for (int i = 0; i < static_cast<int>(c.nodes.size()); ++i)
+        for (int j : neighbours_then_insert(i)) try_pair(j, i);
     while (!queue.empty()) {
         Edge e = queue.top();
         queue.pop();
-        if (!alive[e.a] || !alive[e.b]) continue;  // an endpoint was merged since
+        if (!alive[e.a] || !alive[e.b]) {  // an endpoint was merged since
+            results[e.result] = EpsLine();  // free it
+            continue;
+        }
         EpsLine merged = std::move(results[e.result]);
         merged.left = e.a, merged.right = e.b;
         alive[e.a] = alive[e.b] = 0;
@@ -504,8 +541,7 @@ Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
         ++c.merges;
         const int id = static_cast<int>(c.nodes.size()) - 1;
         // Only edges at the merged nodes change (ch. 7.3.3).
-        for (int j = 0; j < id; ++j)
-            if (alive[j]) try_pair(j, id);
+        for (int j : neighbours_then_insert(id)) try_pair(j, id);
     }
     for (std::size_t i = 0; i < c.nodes.size(); ++i)
         if (alive[i]) c.roots.push_back(static_cast<int>(i));

@@ -1,0 +1,106 @@
+// Line-drawing simplification (thesis ch. 7). Targets: ≤ 100 ms for 500 strokes on one core,
+// near-linear growth at uniform density (500 → 5 000 strokes: ratio ≤ 12), all 54 shared
+// sketches in under 10 s. The thesis reports seconds to a minute for 357–531 lines.
+//   Uniform/N: N strokes in over-drawn bundles of five at a constant density (the area grows
+//              with N), ε = 6.
+//   Sketch:    the largest real sketch (LbkSmart03, 476 strokes), ε = 8.
+//   AllSketches: the 54 sketches of shared/data/sketches, ε = 8, one pass.
+#include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "depict/core/rng.h"
+#include "depict/drawing/scap.h"
+#include "depict/simplify/simplify.h"
+
+namespace {
+using namespace depict;
+namespace fs = std::filesystem;
+
+fs::path sketches() { return fs::path(DEPICT_SOURCE_DIR) / "../shared/data/sketches"; }
+
+// n strokes in bundles of five over-drawn strokes (a sketchy line drawn five times, each a
+// little off and shifted along it), the bundles spread at a constant density.
+drawing::Drawing uniform(int n, std::uint64_t seed) {
+    Rng rng(seed);
+    const float side = 60.0f * std::sqrt(static_cast<float>(n));
+    drawing::Drawing d;
+    d.width = d.height = side;
+    for (int i = 0; i < n; i += 5) {
+        const float x = static_cast<float>(rng.uniform(0.0, side)), y = static_cast<float>(rng.uniform(0.0, side));
+        const float a = static_cast<float>(rng.uniform(0.0, 3.14159265));
+        const float bend = static_cast<float>(rng.uniform(-0.01, 0.01));
+        for (int k = 0; k < 5 && i + k < n; ++k) {
+            const float off = static_cast<float>(rng.uniform(-1.5, 1.5));
+            const float shift = static_cast<float>(rng.uniform(-15.0, 15.0));
+            drawing::Stroke s;
+            s.id = i + k;
+            for (int q = 0; q <= 24; ++q) {
+                const float t = shift + static_cast<float>(q) * 3.0f, th = a + bend * t;
+                const glm::vec2 dir(std::cos(th), std::sin(th)), nrm(-dir.y, dir.x);
+                s.samples.push_back({glm::vec2(x, y) + t * dir + off * nrm});
+            }
+            d.strokes.push_back(std::move(s));
+        }
+    }
+    return d;
+}
+
+void BM_SimplifyUniform(benchmark::State& state) {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    const drawing::Drawing d = uniform(static_cast<int>(state.range(0)), 7);
+    simplify::SimplifyOptions o;
+    o.eps = 6.0f;
+    std::size_t out = 0, pairs = 0;
+    for (auto _ : state) {
+        auto r = simplify::simplify(d, o);
+        out = r.drawing.strokes.size(), pairs = r.pairs_tested;
+    }
+    state.counters["strokes"] = static_cast<double>(d.strokes.size());
+    state.counters["clusters"] = static_cast<double>(out);
+    state.counters["pairs_per_stroke"] = static_cast<double>(pairs) / static_cast<double>(d.strokes.size());
+}
+
+void BM_SimplifySketch(benchmark::State& state) {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    const fs::path p = sketches() / "LbkSmart03_SA_cluster.scap";
+    if (!fs::exists(p)) {
+        state.SkipWithError("shared/data/sketches missing");
+        return;
+    }
+    const drawing::Drawing d = drawing::read_scap(p);
+    simplify::SimplifyOptions o;
+    o.eps = 8.0f;
+    std::size_t out = 0;
+    for (auto _ : state) out = simplify::simplify(d, o).drawing.strokes.size();
+    state.counters["strokes"] = static_cast<double>(d.strokes.size());
+    state.counters["clusters"] = static_cast<double>(out);
+}
+
+void BM_SimplifyAllSketches(benchmark::State& state) {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    std::vector<drawing::Drawing> all;
+    if (fs::is_directory(sketches()))
+        for (const auto& e : fs::directory_iterator(sketches()))
+            if (e.path().extension() == ".scap") all.push_back(drawing::read_scap(e.path()));
+    if (all.empty()) {
+        state.SkipWithError("shared/data/sketches missing");
+        return;
+    }
+    std::size_t strokes = 0;
+    for (const auto& d : all) strokes += d.strokes.size();
+    simplify::SimplifyOptions o;
+    o.eps = 8.0f;
+    for (auto _ : state)
+        for (const auto& d : all) benchmark::DoNotOptimize(simplify::simplify(d, o).drawing.strokes.data());
+    state.counters["drawings"] = static_cast<double>(all.size());
+    state.counters["strokes"] = static_cast<double>(strokes);
+}
+
+BENCHMARK(BM_SimplifyUniform)->Arg(500)->Arg(1000)->Arg(2000)->Arg(5000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_SimplifySketch)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimplifyAllSketches)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
