@@ -29,7 +29,8 @@ drawing::Drawing uniform(int n, std::uint64_t seed) {
     drawing::Drawing d;
     d.width = d.height = side;
     for (int i = 0; i < n; i += 5) {
-        const float x = static_cast<float>(rng.uniform(0.0, side)), y = static_cast<float>(rng.uniform(0.0, side));
+        const float x = static_cast<float>(rng.uniform(0.0, side)),
+                    y = static_cast<float>(rng.uniform(0.0, side));
         const float a = static_cast<float>(rng.uniform(0.0, 3.14159265));
         const float bend = static_cast<float>(rng.uniform(-0.01, 0.01));
         for (int k = 0; k < 5 && i + k < n; ++k) {
@@ -60,7 +61,8 @@ void BM_SimplifyUniform(benchmark::State& state) {
     }
     state.counters["strokes"] = static_cast<double>(d.strokes.size());
     state.counters["clusters"] = static_cast<double>(out);
-    state.counters["pairs_per_stroke"] = static_cast<double>(pairs) / static_cast<double>(d.strokes.size());
+    state.counters["pairs_per_stroke"] =
+        static_cast<double>(pairs) / static_cast<double>(d.strokes.size());
 }
 
 void BM_SimplifySketch(benchmark::State& state) {
@@ -94,12 +96,19 @@ void BM_SimplifyAllSketches(benchmark::State& state) {
     simplify::SimplifyOptions o;
     o.eps = 8.0f;
     for (auto _ : state)
-        for (const auto& d : all) benchmark::DoNotOptimize(simplify::simplify(d, o).drawing.strokes.data());
+        for (const auto& d : all)
+            benchmark::DoNotOptimize(simplify::simplify(d, o).drawing.strokes.data());
     state.counters["drawings"] = static_cast<double>(all.size());
     state.counters["strokes"] = static_cast<double>(strokes);
 }
 
-BENCHMARK(BM_SimplifyUniform)->Arg(500)->Arg(1000)->Arg(2000)->Arg(5000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_SimplifyUniform)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Arg(5000)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 BENCHMARK(BM_SimplifySketch)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimplifyAllSketches)->Unit(benchmark::kMillisecond)->Iterations(1);
 

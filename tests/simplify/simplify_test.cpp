@@ -127,6 +127,28 @@ TEST(Simplify, RealSketchesKeepTheCoverageAndMorphologicalProperties) {
     }
 }
 
+TEST(Cluster, RootsPartitionTheInputLines) {
+    // Every input ε-line ends in exactly one cluster, on every real sketch (a node merged with
+    // itself once made members double until memory ran out).
+    for (const auto& e : fs::directory_iterator(sketches())) {
+        if (e.path().extension() != ".scap") continue;
+        drawing::Drawing d = drawing::read_scap(e.path());
+        std::vector<int> all(d.strokes.size());
+        for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+        ClusterOptions o;
+        o.eps = 8.0f;
+        std::vector<EpsLine> in = to_epsilon_lines(d, all, o.eps);
+        const std::size_t n = in.size();
+        Clustering c = cluster(std::move(in), o);
+        std::vector<int> seen(n, 0);
+        for (int r : c.roots)
+            for (int m : c.nodes[static_cast<std::size_t>(r)].members)
+                ++seen[static_cast<std::size_t>(m)];
+        for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(seen[i], 1) << e.path() << " line " << i;
+        EXPECT_EQ(c.roots.size() + c.merges, n);
+    }
+}
+
 TEST(Simplify, SimilarityInvariance) {
     drawing::Drawing d = drawing::read_scap(sketches() / "house_SA_cluster.scap");
     SimplifyOptions o;

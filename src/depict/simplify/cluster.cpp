@@ -498,8 +498,10 @@ Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
     auto cell_range = [&](const EpsLine& l, std::int64_t& x0, std::int64_t& y0, std::int64_t& x1,
                           std::int64_t& y1) {
         const vec2 lo = l.lo - vec2(0.5f * o.eps), hi = l.hi + vec2(0.5f * o.eps);
-        x0 = static_cast<std::int64_t>(std::floor(lo.x / cell)), y0 = static_cast<std::int64_t>(std::floor(lo.y / cell));
-        x1 = static_cast<std::int64_t>(std::floor(hi.x / cell)), y1 = static_cast<std::int64_t>(std::floor(hi.y / cell));
+        x0 = static_cast<std::int64_t>(std::floor(lo.x / cell)),
+        y0 = static_cast<std::int64_t>(std::floor(lo.y / cell));
+        x1 = static_cast<std::int64_t>(std::floor(hi.x / cell)),
+        y1 = static_cast<std::int64_t>(std::floor(hi.y / cell));
     };
     auto cell_key = [](std::int64_t x, std::int64_t y) { return x * 73856093LL ^ y * 19349663LL; };
     std::vector<int> stamp;
@@ -510,12 +512,14 @@ Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
         cell_range(c.nodes[static_cast<std::size_t>(id)], x0, y0, x1, y1);
         stamp.resize(c.nodes.size(), -1);
         ++stamp_id;
+        stamp[static_cast<std::size_t>(id)] = stamp_id;  // never itself (cell keys can collide)
         std::vector<int> found;
         for (std::int64_t y = y0; y <= y1; ++y)
             for (std::int64_t x = x0; x <= x1; ++x) {
                 auto& list = cells[cell_key(x, y)];
                 for (int j : list)
-                    if (alive[static_cast<std::size_t>(j)] && stamp[static_cast<std::size_t>(j)] != stamp_id) {
+                    if (alive[static_cast<std::size_t>(j)] &&
+                        stamp[static_cast<std::size_t>(j)] != stamp_id) {
                         stamp[static_cast<std::size_t>(j)] = stamp_id;
                         found.push_back(j);
                     }
@@ -529,7 +533,7 @@ Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
     while (!queue.empty()) {
         Edge e = queue.top();
         queue.pop();
-        if (!alive[e.a] || !alive[e.b]) {  // an endpoint was merged since
+        if (!alive[e.a] || !alive[e.b]) {   // an endpoint was merged since
             results[e.result] = EpsLine();  // free it
             continue;
         }
