@@ -31,6 +31,7 @@ struct SimplifyCli {
     float eps = 0.0f, color_range = 50.0f, sketch_weight = 2.0f;
     bool width_from_hull = false;
     int smooth = 0;
+    CLI::Option* eps_option = nullptr;
 };
 
 drawing::Drawing read_drawing(const std::string& path) {
@@ -156,7 +157,8 @@ int run_simplify(const SimplifyCli& o, const Common& common, bool over) {
     if (!o.report.empty() && fs::path(o.report).extension() != ".json")
         throw InputError(o.report, 0, "--report must be a .json file");
     simplify::SimplifyOptions so = options_from(o);
-    if (o.lod.empty() && o.eps == 0.0f) throw InputError("--epsilon is required (or --lod)");
+    if (o.lod.empty() && o.eps_option->count() == 0)
+        throw InputError("--epsilon is required (or --lod)");
     std::vector<float> levels = o.lod.empty() ? std::vector<float>{o.eps} : parse_lod(o.lod);
     if (over && levels.size() > 1) throw InputError("oversketch takes one --epsilon, not --lod");
     drawing::Drawing in = read_drawing(o.input);
@@ -226,7 +228,7 @@ void add_shared(CLI::App* sub, SimplifyCli& o) {
     sub->add_option("-o,--output", o.output,
                     "Output .svg (or .png); OUT_0000.svg … for several --lod levels")
         ->required();
-    sub->add_option("--epsilon,-e", o.eps,
+    o.eps_option = sub->add_option("--epsilon,-e", o.eps,
                     "The scale ε: lines closer than ε may merge (canvas units); required unless "
                     "--lod gives the scales");
     sub->add_option("--strategy", o.strategy,

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "depict/drawing/svg.h"
 #include "depict/image/image.h"
@@ -156,6 +157,84 @@ TEST(CliLines, BadInputsExitWith2WriteNothingAndKeepInputs) {
         EXPECT_EQ(count_files(dir.path()), before);
     }
     EXPECT_EQ(test::read_text(dir / "tri.obj"), tri);
+}
+
+}  // namespace
+}  // namespace depict
+
+namespace depict {
+namespace {
+
+TEST(CliSimplify, SvgReportClustersLodAndOversketch) {
+    test::TempDir dir;
+    const fs::path sketch = fs::path(DEPICT_SOURCE_DIR) / "../shared/data/sketches/house_SA_cluster.scap";
+    auto r = test::run_cli({"simplify", sketch.string(), "-o", (dir / "s.svg").string(), "--epsilon",
+                            "8", "--clusters", (dir / "c.svg").string(), "--report",
+                            (dir / "r.json").string(), "--width-from-hull"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto report = nlohmann::json::parse(test::read_text(dir / "r.json"));
+    const auto& level = report["levels"][0];
+    EXPECT_LT(level["output_lines"].get<int>(), level["input_lines"].get<int>());
+    EXPECT_GT(level["adjusted_rand_index"].get<double>(), 0.2);
+    EXPECT_EQ(level["output_line_input_ids"].size(), level["output_lines"].get<std::size_t>());
+    EXPECT_LT(level["length_out"].get<double>(), level["length_in"].get<double>());
+    drawing::Drawing out = drawing::read_svg(dir / "s.svg");
+    EXPECT_EQ(out.strokes.size(), level["output_lines"].get<std::size_t>());
+    EXPECT_EQ(drawing::read_svg(dir / "c.svg").strokes.size(), level["input_lines"].get<std::size_t>());
+    // A level-of-detail series: each level from the previous one, fewer lines each time.
+    auto lod = test::run_cli({"simplify", sketch.string(), "-o", (dir / "lod.svg").string(), "--lod",
+                              "4,8,16", "--json"});
+    ASSERT_EQ(lod.code, 0) << lod.err;
+    std::size_t prev = 1u << 30;
+    for (const char* f : {"lod_0000.svg", "lod_0001.svg", "lod_0002.svg"}) {
+        const std::size_t n = drawing::read_svg(dir / f).strokes.size();
+        EXPECT_LE(n, prev) << f;
+        prev = n;
+    }
+    // Over-sketching the simplified drawing with the first few strokes again.
+    auto os = test::run_cli({"oversketch", (dir / "s.svg").string(), (dir / "s.svg").string(), "-o",
+                             (dir / "o.svg").string(), "-e", "8"});
+    ASSERT_EQ(os.code, 0) << os.err;
+    EXPECT_LE(drawing::read_svg(dir / "o.svg").strokes.size(), 2 * out.strokes.size());
+    // Same command, same bytes.
+    for (const char* f : {"a.svg", "b.svg"})
+        ASSERT_EQ(test::run_cli({"simplify", sketch.string(), "-o", (dir / f).string(), "-e", "6"}).code, 0);
+    EXPECT_EQ(test::read_text(dir / "a.svg"), test::read_text(dir / "b.svg"));
+}
+
+TEST(CliSimplify, BadInputsExitWith2AndWriteNothing) {
+    test::TempDir dir;
+    test::write_text(dir / "empty.svg", "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 10 10'/>");
+    test::write_text(dir / "one.svg",
+                     "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100'><path d='M10 10 L90 90' "
+                     "stroke='black'/></svg>");
+    const std::string one = (dir / "one.svg").string(), out = (dir / "o.svg").string();
+    struct Case {
+        std::vector<std::string> args;
+        std::string message;
+    };
+    for (const Case& c : {
+             Case{{"simplify", (dir / "empty.svg").string(), "-o", out, "-e", "2"}, "no strokes"},
+             Case{{"simplify", one, "-o", out, "-e", "0"}, "must be > 0"},
+             Case{{"simplify", one, "-o", out, "-e", "-1"}, "must be > 0"},
+             Case{{"simplify", one, "-o", out, "-e", "5000"}, "larger than the drawing"},
+             Case{{"simplify", one, "-o", out}, "--epsilon is required"},
+             Case{{"simplify", one, "-o", out, "-e", "5", "--strategy", "median"}, "strategy"},
+             Case{{"simplify", one, "-o", out, "-e", "5", "--category-by", "mood"}, "--category-by"},
+             Case{{"simplify", one, "-o", out, "-e", "5", "--attribute", "smell"}, "--attribute"},
+             Case{{"simplify", one, "-o", out, "--lod", "8,4"}, "--lod"},
+             Case{{"simplify", one, "-o", out, "-e", "5", "--epsilon-for", "x"}, "--epsilon-for"},
+             Case{{"simplify", one, "-o", (dir / "o.txt").string(), "-e", "5"}, ".svg or .png"},
+             Case{{"simplify", one, "-o", one, "-e", "5"}, "refusing to overwrite an input"},
+             Case{{"simplify", (dir / "none.svg").string(), "-o", out, "-e", "5"}, "no such file"},
+             Case{{"oversketch", one, (dir / "empty.svg").string(), "-o", out, "-e", "5"}, "no strokes"},
+         }) {
+        const int before = count_files(dir.path());
+        auto r = test::run_cli(c.args);
+        EXPECT_EQ(r.code, 2) << c.message << ": " << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+        EXPECT_EQ(count_files(dir.path()), before) << c.message;
+    }
 }
 
 }  // namespace
