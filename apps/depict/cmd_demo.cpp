@@ -280,7 +280,18 @@ int run_demo(const DemoOptions& o, const Common& common) {
          "Silhouettes (zero crossings of n·v inside triangles), creases, borders and suggestive "
          "contours (zero crossings of radial curvature where its derivative toward the viewer is "
          "positive, from Rusinkiewicz's curvature estimator), hidden lines removed against a "
-         "depth buffer, chained into strokes. Output is SVG (the cube and the engine, shown as is) or PNG rasterised with cairo.",
+         "depth buffer, chained into strokes. Output is SVG (the cube and the engine, shown as is) "
+         "or PNG rasterised with cairo.",
+         {},
+         ""},
+        {"simplify",
+         "Line-drawing simplification (thesis ch. 7)",
+         "Lines that one line can represent at the scale ε are clustered (greedy merging of "
+         "ε-lines over their hulls) and one new line is drawn per cluster. Clusters coloured "
+         "(Fig. 7.1 left), the simplified drawing (line width from the hull), a level-of-detail "
+         "series, over-sketching, and lines extracted from a 3D model simplified with two "
+         "categories (silhouettes averaged at a larger ε, suggestive contours keep their "
+         "longest line, Fig. 7.10).",
          {},
          ""},
     };
@@ -432,6 +443,58 @@ int run_demo(const DemoOptions& o, const Common& common) {
                   "engine_lines.svg",
                   {"--view", "-1,-0.6,-0.8", "--kinds", "silhouette,crease,border"});
 
+    // Simplification.
+    fs::create_directories(dir / "simplify", ec);
+    auto simplify_job = [&](const std::string& title, std::vector<std::string> args,
+                            const std::string& image, const std::string& note = "",
+                            int frames = 1) {
+        jobs.push_back({11, title, "simplify/" + image, note, args, frames});
+    };
+    auto sp = [&](const std::string& name) { return (dir / "simplify" / name).string(); };
+    const fs::path bunny_sketch = sketches / "Bunny04_SA_cluster.scap";
+    if (fs::exists(bunny_sketch)) {
+        const std::string in = fs::weakly_canonical(bunny_sketch).string();
+        simplify_job("Bunny04: the 250 strokes drawn", {"draw", in, "-o", sp("bunny_input.png")},
+                     "bunny_input.png");
+        simplify_job("Clusters at ε = 10 (colour per cluster)",
+                     {"simplify", in, "-o", sp("bunny_simplified.png"), "-e", "10", "--clusters",
+                      sp("bunny_clusters.png"), "--width-from-hull"},
+                     "bunny_clusters.png");
+        jobs.push_back({11,
+                        "One line per cluster, as wide as its hull",
+                        "simplify/bunny_simplified.png",
+                        "",
+                        {},
+                        0});
+        simplify_job("Level of detail: ε = 4, 8, 16, 32, each from the previous",
+                     {"simplify", in, "-o", sp("bunny_lod.png"), "--lod", "4,8,16,32"},
+                     "bunny_lod.png", "", 4);
+    }
+    const fs::path flower = sketches / "Flower03_SA_cluster.scap";
+    if (fs::exists(flower)) {
+        const std::string in = fs::weakly_canonical(flower).string();
+        simplify_job("Flower03 simplified at ε = 8 (density reduction)",
+                     {"simplify", in, "-o", sp("flower.png"), "-e", "8", "--strategy", "longest"},
+                     "flower.png", "The longest line of each cluster.");
+        // Over-sketching: the simplified flower, then the first strokes drawn over it again.
+        simplify_job("Over-sketching: the flower drawn over itself merges into one drawing",
+                     {"oversketch", sp("flower.svg"), in, "-o", sp("flower_over.png"), "-e", "8"},
+                     "flower_over.png");
+        jobs.insert(jobs.end() - 1,
+                    {11, "", "", "", {"simplify", in, "-o", sp("flower.svg"), "-e", "8"}, -1});
+    }
+    // Lines from a 3D model, simplified in two categories.
+    lines_job("Bunny lines for simplification", bunny, "bunny_lines_for_simplify.svg",
+              {"--kinds", "silhouette,suggestive"});
+    jobs.back().frames = -1;  // an input only, not shown
+    simplify_job(
+        "Bunny lines: silhouettes averaged at ε = 12, suggestive contours keep their longest at ε "
+        "= 6",
+        {"simplify", (dir / "lines" / "bunny_lines_for_simplify.svg").string(), "-o",
+         sp("bunny3d.png"), "-e", "6", "--category-by", "nature", "--epsilon-for", "silhouette=12",
+         "--strategy-for", "suggestive=longest"},
+        "bunny3d.png");
+
     render_job(8, "xtoon-motion", bunny, "xtoon_motion.png",
                {"--style", "xtoon-motion", "--frames", "4", "--camera-path", "orbit:40"},
                "Frame 0 has no previous frame: full detail.", 4);
@@ -440,12 +503,21 @@ int run_demo(const DemoOptions& o, const Common& common) {
     Progress progress("demo", jobs.size());
     const log::Level level = log::level();
     for (const auto& j : jobs) {
-        std::vector<std::string> args = j.args;
-        args.push_back("--quiet");
-        int rc = run(args);
-        log::set_level(level);
-        if (rc != 0) throw InputError("demo step failed: " + command_line(j.args));
-        if (j.frames <= 1) {
+        if (!j.args.empty()) {
+            std::vector<std::string> args = j.args;
+            args.push_back("--quiet");
+            int rc = run(args);
+            log::set_level(level);
+            if (rc != 0) throw InputError("demo step failed: " + command_line(j.args));
+        }
+        if (j.frames < 0) {  // an intermediate file only
+            progress.advance();
+            continue;
+        }
+        if (j.frames == 0) {  // a picture written by the previous step
+            sections[j.section].items.push_back(
+                {j.title, j.image, command_line(jobs[&j - &jobs[0] - 1].args), j.note});
+        } else if (j.frames == 1) {
             sections[j.section].items.push_back({j.title, j.image, command_line(j.args), j.note});
         } else {
             fs::path img(j.image);

@@ -228,9 +228,10 @@ void add_shared(CLI::App* sub, SimplifyCli& o) {
     sub->add_option("-o,--output", o.output,
                     "Output .svg (or .png); OUT_0000.svg … for several --lod levels")
         ->required();
-    o.eps_option = sub->add_option("--epsilon,-e", o.eps,
-                    "The scale ε: lines closer than ε may merge (canvas units); required unless "
-                    "--lod gives the scales");
+    o.eps_option = sub->add_option(
+        "--epsilon,-e", o.eps,
+        "The scale ε: lines closer than ε may merge (canvas units); required unless "
+        "--lod gives the scales");
     sub->add_option("--strategy", o.strategy,
                     "New line per cluster: average (interpolates the cluster's lines) or longest "
                     "(its most significant line: nature priority, then length)")

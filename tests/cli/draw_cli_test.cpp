@@ -167,9 +167,10 @@ namespace {
 
 TEST(CliSimplify, SvgReportClustersLodAndOversketch) {
     test::TempDir dir;
-    const fs::path sketch = fs::path(DEPICT_SOURCE_DIR) / "../shared/data/sketches/house_SA_cluster.scap";
-    auto r = test::run_cli({"simplify", sketch.string(), "-o", (dir / "s.svg").string(), "--epsilon",
-                            "8", "--clusters", (dir / "c.svg").string(), "--report",
+    const fs::path sketch =
+        fs::path(DEPICT_SOURCE_DIR) / "../shared/data/sketches/house_SA_cluster.scap";
+    auto r = test::run_cli({"simplify", sketch.string(), "-o", (dir / "s.svg").string(),
+                            "--epsilon", "8", "--clusters", (dir / "c.svg").string(), "--report",
                             (dir / "r.json").string(), "--width-from-hull"});
     ASSERT_EQ(r.code, 0) << r.err;
     const auto report = nlohmann::json::parse(test::read_text(dir / "r.json"));
@@ -180,10 +181,11 @@ TEST(CliSimplify, SvgReportClustersLodAndOversketch) {
     EXPECT_LT(level["length_out"].get<double>(), level["length_in"].get<double>());
     drawing::Drawing out = drawing::read_svg(dir / "s.svg");
     EXPECT_EQ(out.strokes.size(), level["output_lines"].get<std::size_t>());
-    EXPECT_EQ(drawing::read_svg(dir / "c.svg").strokes.size(), level["input_lines"].get<std::size_t>());
+    EXPECT_EQ(drawing::read_svg(dir / "c.svg").strokes.size(),
+              level["input_lines"].get<std::size_t>());
     // A level-of-detail series: each level from the previous one, fewer lines each time.
-    auto lod = test::run_cli({"simplify", sketch.string(), "-o", (dir / "lod.svg").string(), "--lod",
-                              "4,8,16", "--json"});
+    auto lod = test::run_cli({"simplify", sketch.string(), "-o", (dir / "lod.svg").string(),
+                              "--lod", "4,8,16", "--json"});
     ASSERT_EQ(lod.code, 0) << lod.err;
     std::size_t prev = 1u << 30;
     for (const char* f : {"lod_0000.svg", "lod_0001.svg", "lod_0002.svg"}) {
@@ -198,16 +200,20 @@ TEST(CliSimplify, SvgReportClustersLodAndOversketch) {
     EXPECT_LE(drawing::read_svg(dir / "o.svg").strokes.size(), 2 * out.strokes.size());
     // Same command, same bytes.
     for (const char* f : {"a.svg", "b.svg"})
-        ASSERT_EQ(test::run_cli({"simplify", sketch.string(), "-o", (dir / f).string(), "-e", "6"}).code, 0);
+        ASSERT_EQ(
+            test::run_cli({"simplify", sketch.string(), "-o", (dir / f).string(), "-e", "6"}).code,
+            0);
     EXPECT_EQ(test::read_text(dir / "a.svg"), test::read_text(dir / "b.svg"));
 }
 
 TEST(CliSimplify, BadInputsExitWith2AndWriteNothing) {
     test::TempDir dir;
-    test::write_text(dir / "empty.svg", "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 10 10'/>");
-    test::write_text(dir / "one.svg",
-                     "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100'><path d='M10 10 L90 90' "
-                     "stroke='black'/></svg>");
+    test::write_text(dir / "empty.svg",
+                     "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 10 10'/>");
+    test::write_text(
+        dir / "one.svg",
+        "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 100 100'><path d='M10 10 L90 90' "
+        "stroke='black'/></svg>");
     const std::string one = (dir / "one.svg").string(), out = (dir / "o.svg").string();
     struct Case {
         std::vector<std::string> args;
@@ -220,14 +226,16 @@ TEST(CliSimplify, BadInputsExitWith2AndWriteNothing) {
              Case{{"simplify", one, "-o", out, "-e", "5000"}, "larger than the drawing"},
              Case{{"simplify", one, "-o", out}, "--epsilon is required"},
              Case{{"simplify", one, "-o", out, "-e", "5", "--strategy", "median"}, "strategy"},
-             Case{{"simplify", one, "-o", out, "-e", "5", "--category-by", "mood"}, "--category-by"},
+             Case{{"simplify", one, "-o", out, "-e", "5", "--category-by", "mood"},
+                  "--category-by"},
              Case{{"simplify", one, "-o", out, "-e", "5", "--attribute", "smell"}, "--attribute"},
              Case{{"simplify", one, "-o", out, "--lod", "8,4"}, "--lod"},
              Case{{"simplify", one, "-o", out, "-e", "5", "--epsilon-for", "x"}, "--epsilon-for"},
              Case{{"simplify", one, "-o", (dir / "o.txt").string(), "-e", "5"}, ".svg or .png"},
              Case{{"simplify", one, "-o", one, "-e", "5"}, "refusing to overwrite an input"},
              Case{{"simplify", (dir / "none.svg").string(), "-o", out, "-e", "5"}, "no such file"},
-             Case{{"oversketch", one, (dir / "empty.svg").string(), "-o", out, "-e", "5"}, "no strokes"},
+             Case{{"oversketch", one, (dir / "empty.svg").string(), "-o", out, "-e", "5"},
+                  "no strokes"},
          }) {
         const int before = count_files(dir.path());
         auto r = test::run_cli(c.args);
