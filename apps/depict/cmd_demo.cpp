@@ -476,17 +476,29 @@ int run_demo(const DemoOptions& o, const Common& common) {
         simplify_job("Flower03 simplified at ε = 8 (density reduction)",
                      {"simplify", in, "-o", sp("flower.png"), "-e", "8", "--strategy", "longest"},
                      "flower.png", "The longest line of each cluster.");
-        // Over-sketching: the simplified flower, then the first strokes drawn over it again.
-        simplify_job("Over-sketching: the flower drawn over itself merges into one drawing",
-                     {"oversketch", sp("flower.svg"), in, "-o", sp("flower_over.png"), "-e", "8"},
-                     "flower_over.png");
-        jobs.insert(jobs.end() - 1,
-                    {11, "", "", "", {"simplify", in, "-o", sp("flower.svg"), "-e", "8"}, -1});
     }
     // Lines from a 3D model, simplified in two categories.
     lines_job("Bunny lines for simplification", bunny, "bunny_lines_for_simplify.svg",
               {"--kinds", "silhouette,suggestive"});
     jobs.back().frames = -1;  // an input only, not shown
+    // Over-sketching, a sequence (Fig. 7.12): the model's lines, then outlines re-drawn twice
+    // (the silhouettes seen from a little to each side stand in for the user's strokes).
+    lines_job("Over-sketching, start: the model's lines", bunny, "os_base.svg",
+              {"--kinds", "silhouette,suggestive"});
+    jobs.back().section = 11;
+    lines_job("", bunny, "os_strokes1.svg", {"--kinds", "silhouette", "--view", "-0.31,-0.35,-1"});
+    jobs.back().frames = -1;
+    lines_job("", bunny, "os_strokes2.svg", {"--kinds", "silhouette", "--view", "-0.39,-0.33,-1"});
+    jobs.back().frames = -1;
+    const std::string ls = (dir / "lines").string();
+    simplify_job("Over-sketching, step 1: new outline strokes merged at ε = 6",
+                 {"oversketch", ls + "/os_base.svg", ls + "/os_strokes1.svg", "-o",
+                  sp("os_step1.svg"), "-e", "6"},
+                 "os_step1.svg");
+    simplify_job("Over-sketching, step 2: more strokes, a larger ε = 10",
+                 {"oversketch", sp("os_step1.svg"), ls + "/os_strokes2.svg", "-o",
+                  sp("os_step2.svg"), "-e", "10"},
+                 "os_step2.svg");
     simplify_job(
         "Bunny lines: silhouettes averaged at ε = 12, suggestive contours keep their longest at ε "
         "= 6",

@@ -26,7 +26,8 @@ namespace {
 
 struct SimplifyCli {
     std::string input, sketch, output, strategy = "average", category_by = "none",
-                                       attribute = "color", lod, clusters, report;
+                                       attribute = "color", lod, clusters, report,
+                                       significance = "nature", categories;
     std::vector<std::string> eps_for, strategy_for;
     float eps = 0.0f, color_range = 50.0f, sketch_weight = 2.0f;
     bool width_from_hull = false;
@@ -81,6 +82,31 @@ simplify::SimplifyOptions options_from(const SimplifyCli& o) {
     so.width_from_hull = o.width_from_hull;
     if (o.smooth < 0 || o.smooth > 100) throw InputError("--smooth must be in [0, 100]");
     so.smooth = o.smooth;
+    so.significance = simplify::parse_significance(o.significance);
+    if (!o.categories.empty()) {
+        // {"categories": {"NAME": [ids…]}, "priority": {"ID": p, …}}: the user's lists.
+        nlohmann::json j;
+        try {
+            j = nlohmann::json::parse(read_file(o.categories));
+        } catch (const nlohmann::json::parse_error& e) {
+            throw InputError(o.categories, 0, std::string("malformed JSON: ") + e.what());
+        }
+        try {
+            if (j.contains("categories"))
+                for (const auto& [name, ids] : j.at("categories").items())
+                    for (const auto& id : ids) so.category_list[id.get<int>()] = name;
+            if (j.contains("priority"))
+                for (const auto& [id, p] : j.at("priority").items())
+                    so.priority[std::stoi(id)] = p.get<float>();
+        } catch (const std::exception& e) {
+            throw InputError(o.categories, 0,
+                             std::string("expected {\"categories\": {NAME: [stroke ids]}, "
+                                         "\"priority\": {ID: number}}: ") +
+                                 e.what());
+        }
+        if (o.category_by == "none" && !so.category_list.empty())
+            so.category_by = simplify::CategoryBy::List;
+    }
     parse_pairs(o.eps_for, "--epsilon-for", [&](const std::string& cat, const std::string& v) {
         try {
             std::size_t used = 0;
@@ -237,7 +263,15 @@ void add_shared(CLI::App* sub, SimplifyCli& o) {
                     "(its most significant line: nature priority, then length)")
         ->capture_default_str();
     sub->add_option("--category-by", o.category_by,
-                    "Cluster only within categories: none, layer, color or nature")
+                    "Cluster only within categories: none, layer, color, nature, or list "
+                    "(from --categories)")
+        ->capture_default_str();
+    sub->add_option("--categories", o.categories,
+                    "JSON of the user's lists: {\"categories\": {NAME: [stroke ids]}, "
+                    "\"priority\": {ID: number}}");
+    sub->add_option("--significance", o.significance,
+                    "The most significant line (--strategy longest): by nature, length, or "
+                    "priority (from --categories)")
         ->capture_default_str();
     sub->add_option("--epsilon-for", o.eps_for, "A category's own ε: CATEGORY=E (repeatable)");
     sub->add_option("--strategy-for", o.strategy_for,

@@ -258,6 +258,26 @@ TEST(Simplify, CategoriesSeparateAndTakeTheirOwnScale) {
     EXPECT_EQ(simplify(drawing_of({a, c}), o).drawing.strokes.size(), 1u);
 }
 
+TEST(Simplify, UserListsAndPriorities) {
+    // Two overlapping strokes: a long one (id 0) and a short one (id 1).
+    drawing::Drawing d =
+        drawing_of({segment({50, 100}, {350, 100}, 60), segment({100, 103}, {300, 103}, 40)});
+    SimplifyOptions o;
+    o.eps = 10;
+    o.category_by = CategoryBy::List;
+    o.category_list = {{0, "outline"}, {1, "detail"}};
+    EXPECT_EQ(simplify(d, o).drawing.strokes.size(), 2u);
+    o.category_list = {{0, "outline"}, {1, "outline"}};
+    EXPECT_EQ(simplify(d, o).drawing.strokes.size(), 1u);
+    // The most significant line: by length the long one, by priority the one the user marks.
+    o.strategy = Strategy::Longest;
+    o.significance = Significance::Length;
+    EXPECT_NEAR(simplify(d, o).drawing.strokes[0].arc_length(), 300.0f, 2.0f);
+    o.significance = Significance::Priority;
+    o.priority = {{1, 5.0f}};
+    EXPECT_NEAR(simplify(d, o).drawing.strokes[0].arc_length(), 200.0f, 2.0f);
+}
+
 TEST(Simplify, OversketchMergesOnlyThroughTheNewStroke) {
     // Two base lines close together stay apart (no edges inside a set) while the new stroke is
     // elsewhere; a new stroke over them gathers them, and is weighted higher.

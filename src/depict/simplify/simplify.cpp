@@ -75,7 +75,7 @@ void simplify_category(const drawing::Drawing& d, const std::vector<int>& stroke
         const int cluster_id = static_cast<int>(r.cluster_strokes.size());
         std::vector<int> members_strokes;
         const EpsLine* best = nullptr;
-        int best_rank = -1;
+        float best_rank = -1e30f;
         float best_len = -1.0f;
         for (int mi : g.members) {
             const EpsLine& in = c.nodes[static_cast<std::size_t>(mi)];
@@ -83,7 +83,14 @@ void simplify_category(const drawing::Drawing& d, const std::vector<int>& stroke
             const float len = in.length();
             auto& lp = longest_piece[in.stroke];
             if (len > lp.first || lp.second < 0) lp = {len, cluster_id};
-            const int rank = nature_priority(d.strokes[static_cast<std::size_t>(in.stroke)].nature);
+            const drawing::Stroke& src = d.strokes[static_cast<std::size_t>(in.stroke)];
+            float rank = 0.0f;
+            if (o.significance == Significance::Nature)
+                rank = static_cast<float>(nature_priority(src.nature));
+            if (o.significance == Significance::Priority) {
+                auto it = o.priority.find(src.id);
+                rank = it != o.priority.end() ? it->second : 0.0f;
+            }
             if (rank > best_rank || (rank == best_rank && len > best_len))
                 best = &in, best_rank = rank, best_len = len;
         }
@@ -148,7 +155,7 @@ SimplifyResult run(const drawing::Drawing& d, const SimplifyOptions& o,
     std::map<std::string, std::vector<int>> members;
     for (std::size_t i = 0; i < d.strokes.size(); ++i) {
         if (d.strokes[i].samples.empty()) continue;
-        const std::string cat = category_of(d.strokes[i], o.category_by);
+        const std::string cat = category_of(d.strokes[i], o.category_by, o.category_list);
         if (!members.count(cat)) order.push_back(cat);
         members[cat].push_back(static_cast<int>(i));
     }
@@ -175,7 +182,8 @@ CategoryBy parse_category_by(const std::string& s) {
     if (s == "layer") return CategoryBy::Layer;
     if (s == "color" || s == "colour") return CategoryBy::Color;
     if (s == "nature") return CategoryBy::Nature;
-    throw InputError("--category-by must be none, layer, color or nature, got '" + s + "'");
+    if (s == "list") return CategoryBy::List;
+    throw InputError("--category-by must be none, layer, color, nature or list, got '" + s + "'");
 }
 
 Attribute parse_attribute(const std::string& s) {
@@ -185,8 +193,20 @@ Attribute parse_attribute(const std::string& s) {
     throw InputError("--attribute must be color, width or none, got '" + s + "'");
 }
 
-std::string category_of(const drawing::Stroke& s, CategoryBy by) {
+Significance parse_significance(const std::string& s) {
+    if (s == "nature") return Significance::Nature;
+    if (s == "length") return Significance::Length;
+    if (s == "priority") return Significance::Priority;
+    throw InputError("--significance must be nature, length or priority, got '" + s + "'");
+}
+
+std::string category_of(const drawing::Stroke& s, CategoryBy by,
+                        const std::map<int, std::string>& list) {
     switch (by) {
+        case CategoryBy::List: {
+            auto it = list.find(s.id);
+            return it != list.end() ? it->second : "";
+        }
         case CategoryBy::None:
             return "";
         case CategoryBy::Layer:

@@ -18,7 +18,15 @@ enum class Strategy {
     Average,  //!< the merged ε-line: a weighted interpolation of the group's lines
     Longest,  //!< the group's most significant line: by nature priority, then length
 };
-enum class CategoryBy { None, Layer, Color, Nature };
+enum class CategoryBy { None, Layer, Color, Nature, List };
+
+//! \brief What makes a cluster's line the most significant (Strategy::Longest).
+enum class Significance {
+    Nature,    //!< silhouette > crease > border > suggestive > hatching > user, then length
+    Length,    //!< the longest
+    Priority,  //!< the highest per-stroke priority (SimplifyOptions::priority), then length
+};
+Significance parse_significance(const std::string& s);
 
 Strategy parse_strategy(const std::string& s);
 CategoryBy parse_category_by(const std::string& s);
@@ -34,6 +42,9 @@ struct SimplifyOptions {
     int smooth = 0;                //!< Laplacian smoothing passes on the new lines
     std::map<std::string, float> eps_for;          //!< per category
     std::map<std::string, Strategy> strategy_for;  //!< per category
+    Significance significance = Significance::Nature;
+    std::map<int, float> priority;             //!< stroke id → priority (Significance::Priority)
+    std::map<int, std::string> category_list;  //!< stroke id → category (CategoryBy::List)
 };
 
 struct SimplifyResult {
@@ -44,8 +55,10 @@ struct SimplifyResult {
     double length_in = 0.0, length_out = 0.0;
 };
 
-//! \brief The category of a stroke under `by` ("" for CategoryBy::None).
-std::string category_of(const drawing::Stroke& s, CategoryBy by);
+//! \brief The category of a stroke under `by` ("" for CategoryBy::None; for List, the
+//! stroke id's entry in `list`, "" when it has none).
+std::string category_of(const drawing::Stroke& s, CategoryBy by,
+                        const std::map<int, std::string>& list = {});
 
 //! \brief Simplify `d` at the scale ε. \throw InputError for an empty drawing, ε ≤ 0 or ε
 //! larger than the drawing's diagonal.
