@@ -213,6 +213,16 @@ TEST(Simplify, DifferentColoursDoNotMergeWithTheColourAttribute) {
     EXPECT_EQ(simplify(d, o).drawing.strokes.size(), 2u);
     o.attribute = Attribute::None;
     EXPECT_EQ(simplify(d, o).drawing.strokes.size(), 1u);
+    // A plugged attribute distance: here, lines whose widths differ at all never merge.
+    o.attribute = Attribute::Custom;
+    o.custom = [](const glm::vec3&, float wa, const glm::vec3&, float wb) {
+        return wa == wb ? 0.0f : 1.0f;
+    };
+    drawing::Drawing w =
+        drawing_of({segment({50, 100}, {350, 100}), segment({50, 103}, {350, 103})});
+    EXPECT_EQ(simplify(w, o).drawing.strokes.size(), 1u);
+    for (auto& q : w.strokes[1].samples) q.width = 3.0f;
+    EXPECT_EQ(simplify(w, o).drawing.strokes.size(), 2u);
     // Similar colours still merge.
     drawing::Drawing e = drawing_of({segment({50, 100}, {350, 100}, 40, red),
                                      segment({50, 103}, {350, 103}, 40, {0.9f, 0.05f, 0, 1})});

@@ -154,6 +154,8 @@ float attribute_distance(const ClusterOptions& o, const glm::vec3& la, float wa,
             return std::min(1.0f, glm::distance(la, lb) / o.color_range);
         case Attribute::Width:
             return std::max(wa, wb) > 0.0f ? std::abs(wa - wb) / std::max(wa, wb) : 0.0f;
+        case Attribute::Custom:
+            return o.custom ? std::clamp(o.custom(la, wa, lb, wb), 0.0f, 1.0f) : 0.0f;
     }
     return 0.0f;
 }

@@ -3,6 +3,7 @@
 //! ε-lines that form an ε-group are merged greedily, least error first, by edge collapse on
 //! the graph of ε-groups, keeping every merge as a history tree.
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -10,13 +11,20 @@
 
 namespace depict::simplify {
 
-enum class Attribute { None, Color, Width };
+enum class Attribute { None, Color, Width, Custom };
+
+//! \brief A per-point attribute distance in [0, 1] between two lines' samples (CIELAB colour,
+//! width): the plug for Attribute::Custom.
+using AttributeDistance = std::function<float(const glm::vec3& lab_a, float width_a,
+                                              const glm::vec3& lab_b, float width_b)>;
 
 struct ClusterOptions {
     float eps = 10.0f;
     Attribute attribute = Attribute::Color;
     //! ΔE76 (CIELAB) at which two colours count as completely different (e_a = 1).
     float color_range = 50.0f;
+    //! Attribute::Custom: the distance to use (values are clamped to [0, 1]).
+    AttributeDistance custom;
     //! Over-sketching: edges only between ε-lines of different sets (ch. 7.4, Fig. 7.12).
     bool between_sets_only = false;
 };

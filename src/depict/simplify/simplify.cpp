@@ -64,6 +64,7 @@ void simplify_category(const drawing::Drawing& d, const std::vector<int>& stroke
     co.eps = eps;
     co.attribute = o.attribute;
     co.color_range = o.color_range;
+    co.custom = o.custom;
     co.between_sets_only = sets != nullptr;
     Clustering c = cluster(lines, co);
     r.merges += c.merges;

@@ -38,6 +38,7 @@ struct SimplifyOptions {
     CategoryBy category_by = CategoryBy::None;
     Attribute attribute = Attribute::Color;
     float color_range = 50.0f;     //!< ΔE76 counted as a full attribute error
+    AttributeDistance custom;      //!< Attribute::Custom
     bool width_from_hull = false;  //!< each new line as wide as its group's mean hull thickness
     int smooth = 0;                //!< Laplacian smoothing passes on the new lines
     std::map<std::string, float> eps_for;          //!< per category
