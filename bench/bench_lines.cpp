@@ -48,13 +48,20 @@ Model* model(int which) {
 
 const char* const kNames[] = {"rs1 scan 221K", "terrain 200K", "torus 200K"};
 
-void BM_LinesFrame(benchmark::State& state) {
+// The model of the benchmark's argument, labelled; null (the benchmark skipped) when missing.
+Model* model_for(benchmark::State& state) {
     Model* m = model(static_cast<int>(state.range(0)));
     if (!m) {
         state.SkipWithError("opencv-doc missing (scripts/test-data.sh)");
-        return;
+        return nullptr;
     }
     state.SetLabel(kNames[state.range(0)]);
+    return m;
+}
+
+void BM_LinesFrame(benchmark::State& state) {
+    Model* m = model_for(state);
+    if (!m) return;
     render::lines::LineOptions o;
     render::lines::LineWorkspace ws;
     render::lines::LineStats st;
@@ -67,12 +74,8 @@ void BM_LinesFrame(benchmark::State& state) {
 }
 
 void BM_DepthBufferOnly(benchmark::State& state) {
-    Model* m = model(static_cast<int>(state.range(0)));
-    if (!m) {
-        state.SkipWithError("opencv-doc missing (scripts/test-data.sh)");
-        return;
-    }
-    state.SetLabel(kNames[state.range(0)]);
+    Model* m = model_for(state);
+    if (!m) return;
     for (auto _ : state) {
         auto depth = render::lines::depth_buffer(m->lines->welded(), m->cam, kW, kH);
         benchmark::DoNotOptimize(depth.data());
@@ -80,12 +83,8 @@ void BM_DepthBufferOnly(benchmark::State& state) {
 }
 
 void BM_LinesPrepare(benchmark::State& state) {
-    Model* m = model(static_cast<int>(state.range(0)));
-    if (!m) {
-        state.SkipWithError("opencv-doc missing (scripts/test-data.sh)");
-        return;
-    }
-    state.SetLabel(kNames[state.range(0)]);
+    Model* m = model_for(state);
+    if (!m) return;
     for (auto _ : state) {
         render::lines::LineMesh lm(m->mesh, {});
         benchmark::DoNotOptimize(&lm);
@@ -93,12 +92,8 @@ void BM_LinesPrepare(benchmark::State& state) {
 }
 
 void BM_ToonFrameSameMesh(benchmark::State& state) {
-    Model* m = model(static_cast<int>(state.range(0)));
-    if (!m) {
-        state.SkipWithError("opencv-doc missing (scripts/test-data.sh)");
-        return;
-    }
-    state.SetLabel(kNames[state.range(0)]);
+    Model* m = model_for(state);
+    if (!m) return;
     gl::headless_context();
     gl::MeshBuffer gpu(m->mesh);
     scene::Style style = scene::load_style("toon");

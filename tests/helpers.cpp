@@ -41,6 +41,13 @@ TempDir::~TempDir() {
     fs::remove_all(path_, ec);
 }
 
+int count_files(const std::filesystem::path& dir) {
+    int n = 0;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+        n += e.is_regular_file();
+    return n;
+}
+
 void write_text(const fs::path& p, const std::string& text) {
     std::ofstream out(p, std::ios::binary);
     out << text;

@@ -43,6 +43,8 @@ class TempDir {
 };
 
 void write_text(const std::filesystem::path& p, const std::string& text);
+//! Regular files under `dir`, at any depth (a failed command must not add one).
+int count_files(const std::filesystem::path& dir);
 std::string read_text(const std::filesystem::path& p);
 
 //! A minimal PNG encoder written independently of stb (stored deflate blocks), so the reader

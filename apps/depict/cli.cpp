@@ -11,6 +11,7 @@
 #include "depict/core/error.h"
 #include "depict/core/file.h"
 #include "depict/core/log.h"
+#include "depict/image/io.h"
 
 namespace depict::cli {
 
@@ -51,6 +52,53 @@ glm::vec3 parse_view(const std::string& s) {
     return v;
 }
 
+void CameraOptions::add_to(CLI::App& sub) {
+    sub.add_option("--frames", frames, "Number of frames along the camera path")
+        ->capture_default_str();
+    sub.add_option("--camera-path", path,
+                   "Camera motion: orbit:DEG[,ELEV] pan:DX,DY zoom:F dolly:F roll:DEG "
+                   "keyframes:FILE.json, joined with '+' (default orbit:360 for several frames)");
+    sub.add_option("--view", view, "Direction from the camera toward the model, X,Y,Z");
+    sub.add_option("--fov", fov, "Vertical field of view in degrees")->capture_default_str();
+}
+
+void CameraOptions::validate() const {
+    if (frames < 1 || frames > 100000) throw InputError("--frames must be in [1, 100000]");
+    if (!(fov > 1.0f && fov < 170.0f)) throw InputError("--fov must be in (1, 170) degrees");
+}
+
+scene::CameraPath CameraOptions::camera_path() const {
+    return scene::CameraPath::parse(path.empty() && frames > 1 ? "orbit:360" : path);
+}
+
+scene::Camera CameraOptions::base(const mesh::TriangleMesh& mesh, float aspect) const {
+    const glm::vec3 direction = view.empty() ? glm::vec3(-0.35f, -0.35f, -1.0f) : parse_view(view);
+    return scene::frame_model(mesh, aspect, direction, fov);
+}
+
+void check_output_folder(const std::string& path) {
+    const std::filesystem::path p(path);
+    const std::filesystem::path dir =
+        p.parent_path().empty() ? std::filesystem::path(".") : p.parent_path();
+    if (!std::filesystem::is_directory(dir))
+        throw InputError(path, 0, "output folder " + dir.string() + " does not exist");
+}
+
+void check_drawing_output(const std::string& path, const char* what) {
+    const std::string ext = std::filesystem::path(path).extension().string();
+    if (ext != ".svg" && ext != ".png")
+        throw InputError(path, 0, std::string(what) + " must be .svg or .png");
+    check_output_folder(path);
+}
+
+void write_drawing(const std::string& path, const drawing::Drawing& d, drawing::WidthStyle style,
+                   const drawing::RasterOptions& raster) {
+    if (std::filesystem::path(path).extension() == ".svg")
+        write_file_atomic(path, drawing::write_svg(d, style));
+    else
+        image::write_png(path, drawing::rasterize(d, raster));
+}
+
 void add_common(CLI::App& sub, Common& common, bool with_seed) {
     sub.add_flag("-q,--quiet", common.quiet, "Print nothing but errors");
     sub.add_flag("-v,--verbose", common.verbose, "Print details of the work");
@@ -85,10 +133,8 @@ int run(const std::vector<std::string>& args) {
     Common common;
     std::vector<Verb> verbs = {add_color(app, common),        add_render(app, common),
                                add_toon_texture(app, common), add_draw(app, common),
-                               add_lines(app, common),
-                               add_simplify(app, common),
-                               add_oversketch(app, common),
-                               add_demo(app, common)};
+                               add_lines(app, common),        add_simplify(app, common),
+                               add_oversketch(app, common),   add_demo(app, common)};
 
     clear_protected_inputs();
     try {

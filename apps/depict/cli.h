@@ -10,6 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "depict/drawing/raster.h"
+#include "depict/drawing/svg.h"
+#include "depict/mesh/mesh.h"
+#include "depict/scene/camera.h"
+#include "depict/scene/camera_path.h"
+
 namespace depict::cli {
 
 //! \brief Options every verb has.
@@ -48,6 +54,34 @@ std::string frame_path(const std::filesystem::path& out, int i, int n);
 
 //! \brief Parse --view X,Y,Z (a direction toward the model). \throw InputError.
 glm::vec3 parse_view(const std::string& s);
+
+//! \brief The camera options of the verbs that look at a mesh (render, lines).
+struct CameraOptions {
+    int frames = 1;
+    std::string path, view;
+    float fov = 35.0f;
+
+    //! \brief Add --frames, --camera-path, --view, --fov to a sub-command.
+    void add_to(CLI::App& sub);
+    //! \brief \throw InputError for --frames or --fov out of range.
+    void validate() const;
+    //! \brief The camera path (orbit:360 by default when there are several frames).
+    scene::CameraPath camera_path() const;
+    //! \brief The camera at time 0: framing `mesh` from --view (or the default direction).
+    scene::Camera base(const mesh::TriangleMesh& mesh, float aspect) const;
+};
+
+//! \brief \throw InputError when `path`'s folder does not exist.
+void check_output_folder(const std::string& path);
+
+//! \brief \throw InputError unless `path` ends in .svg or .png (`what` names it in the message),
+//! or its folder does not exist.
+void check_drawing_output(const std::string& path, const char* what = "output");
+
+//! \brief Write a drawing as SVG or, for .png, rasterised with cairo.
+void write_drawing(const std::string& path, const drawing::Drawing& d,
+                   drawing::WidthStyle style = drawing::WidthStyle::Stroke,
+                   const drawing::RasterOptions& raster = {});
 
 //! \brief Add --quiet, --verbose, --json, --seed to a sub-command.
 void add_common(CLI::App& sub, Common& common, bool with_seed = false);

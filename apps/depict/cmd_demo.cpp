@@ -198,10 +198,16 @@ int run_demo(const DemoOptions& o, const Common& common) {
         write_text(dir / "styles" / file, text);
 
     struct Job {
+        Job(std::size_t section_, std::string title_, std::string image_, std::string note_,
+            std::vector<std::string> args_, int frames_ = 1)
+            : section(section_), title(std::move(title_)), image(std::move(image_)),
+              note(std::move(note_)), args(std::move(args_)), frames(frames_) {}
         std::size_t section;
         std::string title, image, note;
         std::vector<std::string> args;
         int frames = 1;
+        bool shown = true;  // false: it writes an input of a later step
+        std::vector<std::pair<std::string, std::string>> also;  // more (title, image) it writes
     };
     std::vector<Section> sections = {
         {"toon",
@@ -460,12 +466,8 @@ int run_demo(const DemoOptions& o, const Common& common) {
                      {"simplify", in, "-o", sp("bunny_simplified.png"), "-e", "10", "--clusters",
                       sp("bunny_clusters.png"), "--width-from-hull"},
                      "bunny_clusters.png");
-        jobs.push_back({11,
-                        "One line per cluster, as wide as its hull",
-                        "simplify/bunny_simplified.png",
-                        "",
-                        {},
-                        0});
+        jobs.back().also = {
+            {"One line per cluster, as wide as its hull", "simplify/bunny_simplified.png"}};
         simplify_job("Level of detail: ε = 4, 8, 16, 32, each from the previous",
                      {"simplify", in, "-o", sp("bunny_lod.png"), "--lod", "4,8,16,32"},
                      "bunny_lod.png", "", 4);
@@ -480,16 +482,16 @@ int run_demo(const DemoOptions& o, const Common& common) {
     // Lines from a 3D model, simplified in two categories.
     lines_job("Bunny lines for simplification", bunny, "bunny_lines_for_simplify.svg",
               {"--kinds", "silhouette,suggestive"});
-    jobs.back().frames = -1;  // an input only, not shown
+    jobs.back().shown = false;  // an input only
     // Over-sketching, a sequence (Fig. 7.12): the model's lines, then outlines re-drawn twice
     // (the silhouettes seen from a little to each side stand in for the user's strokes).
     lines_job("Over-sketching, start: the model's lines", bunny, "os_base.svg",
               {"--kinds", "silhouette,suggestive"});
     jobs.back().section = 11;
     lines_job("", bunny, "os_strokes1.svg", {"--kinds", "silhouette", "--view", "-0.31,-0.35,-1"});
-    jobs.back().frames = -1;
+    jobs.back().shown = false;
     lines_job("", bunny, "os_strokes2.svg", {"--kinds", "silhouette", "--view", "-0.39,-0.33,-1"});
-    jobs.back().frames = -1;
+    jobs.back().shown = false;
     const std::string ls = (dir / "lines").string();
     simplify_job("Over-sketching, step 1: new outline strokes merged at ε = 6",
                  {"oversketch", ls + "/os_base.svg", ls + "/os_strokes1.svg", "-o",
@@ -515,31 +517,22 @@ int run_demo(const DemoOptions& o, const Common& common) {
     Progress progress("demo", jobs.size());
     const log::Level level = log::level();
     for (const auto& j : jobs) {
-        if (!j.args.empty()) {
-            std::vector<std::string> args = j.args;
-            args.push_back("--quiet");
-            int rc = run(args);
-            log::set_level(level);
-            if (rc != 0) throw InputError("demo step failed: " + command_line(j.args));
-        }
-        if (j.frames < 0) {  // an intermediate file only
-            progress.advance();
-            continue;
-        }
-        if (j.frames == 0) {  // a picture written by the previous step
-            sections[j.section].items.push_back(
-                {j.title, j.image, command_line(jobs[&j - &jobs[0] - 1].args), j.note});
-        } else if (j.frames == 1) {
-            sections[j.section].items.push_back({j.title, j.image, command_line(j.args), j.note});
-        } else {
-            fs::path img(j.image);
-            for (int i = 0; i < j.frames; ++i)
-                sections[j.section].items.push_back(
-                    {fmt::format("{}, frame {} of {}", j.title, i, j.frames),
-                     (img.parent_path() /
-                      fmt::format("{}_{:04d}{}", img.stem().string(), i, img.extension().string()))
-                         .string(),
-                     command_line(j.args), i == 0 ? j.note : ""});
+        std::vector<std::string> args = j.args;
+        args.push_back("--quiet");
+        int rc = run(args);
+        log::set_level(level);
+        if (rc != 0) throw InputError("demo step failed: " + command_line(j.args));
+        if (j.shown) {
+            auto& items = sections[j.section].items;
+            if (j.frames == 1)
+                items.push_back({j.title, j.image, command_line(j.args), j.note});
+            else
+                for (int i = 0; i < j.frames; ++i)
+                    items.push_back({fmt::format("{}, frame {} of {}", j.title, i, j.frames),
+                                     frame_path(j.image, i, j.frames), command_line(j.args),
+                                     i == 0 ? j.note : ""});
+            for (const auto& [title, image] : j.also)
+                items.push_back({title, image, command_line(j.args), ""});
         }
         progress.advance();
     }

@@ -29,22 +29,12 @@ struct DrawOptions {
     double tolerance = 0.1;
 };
 
-// Distinct hues for cluster ids, evenly spaced on the colour wheel in LCh (golden angle).
-glm::vec4 cluster_color(int id) {
-    double h = std::fmod(137.50776 * static_cast<double>(id < 0 ? 0 : id), 360.0);
-    color::dvec3 srgb = color::lab_to_srgb(color::lch_to_lab({55.0, 60.0, h}));
-    color::dvec3 lin = color::srgb_to_linear(glm::clamp(srgb, 0.0, 1.0));
-    return glm::vec4(glm::vec3(lin), 1.0f);
-}
-
 int run_draw(const DrawOptions& o, const Common& common) {
     fs::path out(o.output);
     const std::string ext = out.extension().string();
     if (ext != ".png" && ext != ".svg")
         throw InputError(o.output, 0, "output must be .png or .svg");
-    fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-    if (!fs::is_directory(dir))
-        throw InputError(o.output, 0, "output folder " + dir.string() + " does not exist");
+    check_output_folder(o.output);
     if (o.color_by != "none" && o.color_by != "cluster" && o.color_by != "stroke")
         throw InputError("--color-by must be none, cluster or stroke, got '" + o.color_by + "'");
     if (!(o.width_scale > 0.0f && o.width_scale < 1000.0f))
@@ -81,21 +71,19 @@ int run_draw(const DrawOptions& o, const Common& common) {
     check_not_input(out);
     if (o.color_by != "none")
         for (auto& s : d.strokes) {
-            glm::vec4 c = cluster_color(o.color_by == "cluster" ? s.cluster : s.id);
+            glm::vec4 c = drawing::id_color(o.color_by == "cluster" ? s.cluster : s.id);
             for (auto& p : s.samples) p.color = c;
         }
-    if (ext == ".svg") {
-        write_file_atomic(
-            out, drawing::write_svg(d, o.width_style == "outline" ? drawing::WidthStyle::Outline
-                                                                  : drawing::WidthStyle::Stroke));
-    } else {
-        drawing::RasterOptions r;
+    drawing::RasterOptions r;  // read only for PNG output
+    if (ext == ".png") {
         if (!o.size.empty()) std::tie(r.width, r.height) = parse_size(o.size);
         glm::dvec3 bg = color::srgb_to_linear(color::parse_hex(o.background));
         r.background = glm::vec4(glm::vec3(bg), 1.0f);
         r.width_scale = o.width_scale;
-        image::write_png(out, drawing::rasterize(d, r));
     }
+    write_drawing(
+        o.output, d,
+        o.width_style == "outline" ? drawing::WidthStyle::Outline : drawing::WidthStyle::Stroke, r);
     if (common.json)
         print_json({{"verb", "draw"},
                     {"input", o.input},

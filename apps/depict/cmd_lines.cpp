@@ -23,22 +23,16 @@ namespace fs = std::filesystem;
 namespace {
 
 struct LinesOptions {
-    std::string mesh, output, size = "800x600", camera_path, view, kinds = "all", hidden = "drop";
-    int frames = 1;
-    float fov = 35.0f, crease = 40.0f, suggestive = 1.0f, width = 1.5f;
+    std::string mesh, output, size = "800x600", kinds = "all", hidden = "drop";
+    CameraOptions camera;
+    float crease = 40.0f, suggestive = 1.0f, width = 1.5f;
 };
 
 int run_lines(const LinesOptions& o, const Common& common) {
     const auto t0 = std::chrono::steady_clock::now();
     fs::path out(o.output);
-    const std::string ext = out.extension().string();
-    if (ext != ".svg" && ext != ".png")
-        throw InputError(o.output, 0, "output must be .svg or .png");
-    fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-    if (!fs::is_directory(dir))
-        throw InputError(o.output, 0, "output folder " + dir.string() + " does not exist");
-    if (o.frames < 1 || o.frames > 100000) throw InputError("--frames must be in [1, 100000]");
-    if (!(o.fov > 1.0f && o.fov < 170.0f)) throw InputError("--fov must be in (1, 170) degrees");
+    check_drawing_output(o.output);
+    o.camera.validate();
     if (o.hidden != "drop" && o.hidden != "keep")
         throw InputError("--hidden must be drop or keep, got '" + o.hidden + "'");
     if (!(o.crease >= 0.0f && o.crease <= 180.0f))
@@ -53,14 +47,13 @@ int run_lines(const LinesOptions& o, const Common& common) {
     lo.crease_angle_deg = o.crease;
     lo.suggestive_threshold = o.suggestive;
     lo.stroke_width = o.width;
-    scene::CameraPath path = scene::CameraPath::parse(
-        o.camera_path.empty() && o.frames > 1 ? "orbit:360" : o.camera_path);
-    const glm::vec3 view = o.view.empty() ? glm::vec3(-0.35f, -0.35f, -1.0f) : parse_view(o.view);
+    scene::CameraPath path = o.camera.camera_path();
+    if (!o.camera.view.empty()) parse_view(o.camera.view);  // a bad --view fails before loading
     mesh::TriangleMesh m = mesh::load_mesh(o.mesh);
-    for (int i = 0; i < o.frames; ++i) check_not_input(frame_path(out, i, o.frames));
+    for (int i = 0; i < o.camera.frames; ++i) check_not_input(frame_path(out, i, o.camera.frames));
 
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    const scene::Camera base = scene::frame_model(m, aspect, view, o.fov);
+    const scene::Camera base = o.camera.base(m, aspect);
     const float radius = m.bounding_radius();
     const auto tp = std::chrono::steady_clock::now();
     render::lines::LineMesh lm(m, lo);
@@ -70,25 +63,22 @@ int run_lines(const LinesOptions& o, const Common& common) {
                  lm.welded().triangle_count(), lm.crease_edge_count(), prep_s);
 
     Progress progress("lines " + fs::path(o.mesh).filename().string(),
-                      static_cast<std::size_t>(o.frames));
+                      static_cast<std::size_t>(o.camera.frames));
     nlohmann::json frames = nlohmann::json::array();
     double extract_s = 0.0;
     render::lines::LineWorkspace workspace;  // buffers reused frame to frame
-    for (int i = 0; i < o.frames; ++i) {
-        const scene::Camera cam = path.at(base, scene::CameraPath::frame_time(i, o.frames), radius);
+    for (int i = 0; i < o.camera.frames; ++i) {
+        const scene::Camera cam =
+            path.at(base, scene::CameraPath::frame_time(i, o.camera.frames), radius);
         render::lines::LineStats st;
         const auto te = std::chrono::steady_clock::now();
         drawing::Drawing d =
             render::lines::extract_lines(lm, cam, width, height, lo, &st, &workspace);
         extract_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
-        const std::string p = frame_path(out, i, o.frames);
-        if (ext == ".svg") {
-            write_file_atomic(p, drawing::write_svg(d));
-        } else {
-            drawing::RasterOptions r;
-            r.width = width, r.height = height;
-            image::write_png(p, drawing::rasterize(d, r));
-        }
+        const std::string p = frame_path(out, i, o.camera.frames);
+        drawing::RasterOptions r;
+        r.width = width, r.height = height;
+        write_drawing(p, d, drawing::WidthStyle::Stroke, r);
         frames.push_back({{"output", p},
                           {"strokes", st.strokes},
                           {"hidden_strokes", st.hidden_strokes},
@@ -108,14 +98,14 @@ int run_lines(const LinesOptions& o, const Common& common) {
                     {"size", {width, height}},
                     {"frames", frames},
                     {"curvature_seconds", prep_s},
-                    {"extract_seconds_per_frame", extract_s / o.frames},
+                    {"extract_seconds_per_frame", extract_s / o.camera.frames},
                     {"seconds", secs}});
     } else {
         log::info("wrote {}{} ({} strokes{}, {:.1f} ms per frame)",
                   frames.front()["output"].get<std::string>(),
-                  o.frames > 1 ? fmt::format(" … {} frames", o.frames) : "",
-                  frames.front()["strokes"].get<std::size_t>(), o.frames > 1 ? " in the first" : "",
-                  1e3 * extract_s / o.frames);
+                  o.camera.frames > 1 ? fmt::format(" … {} frames", o.camera.frames) : "",
+                  frames.front()["strokes"].get<std::size_t>(),
+                  o.camera.frames > 1 ? " in the first" : "", 1e3 * extract_s / o.camera.frames);
     }
     return 0;
 }
@@ -141,13 +131,7 @@ Verb add_lines(CLI::App& app, Common& common) {
     sub->add_option("--hidden", o->hidden,
                     "drop hidden lines, or keep them (grey, in layers hidden/OBJECT)")
         ->capture_default_str();
-    sub->add_option("--frames", o->frames, "Number of frames along the camera path")
-        ->capture_default_str();
-    sub->add_option("--camera-path", o->camera_path,
-                    "Camera motion: orbit:DEG[,ELEV] pan:DX,DY zoom:F dolly:F roll:DEG "
-                    "keyframes:FILE.json, joined with '+' (default orbit:360 for several frames)");
-    sub->add_option("--view", o->view, "Direction from the camera toward the model, X,Y,Z");
-    sub->add_option("--fov", o->fov, "Vertical field of view in degrees")->capture_default_str();
+    o->camera.add_to(*sub);
     sub->add_option("--crease-angle", o->crease, "Edges sharper than this (degrees) are creases")
         ->capture_default_str();
     sub->add_option("--suggestive-threshold", o->suggestive,

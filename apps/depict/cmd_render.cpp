@@ -23,10 +23,9 @@ namespace fs = std::filesystem;
 namespace {
 
 struct RenderOptions {
-    std::string mesh, output, style = "toon", size = "800x600", camera_path, view;
-    int frames = 1;
+    std::string mesh, output, style = "toon", size = "800x600";
+    CameraOptions camera;
     int samples = 0;
-    float fov = 35.0f;
     float crease = 0.0f;
 };
 
@@ -35,12 +34,9 @@ int run_render(const RenderOptions& o, const Common& common) {
     fs::path out(o.output);
     std::string ext = out.extension().string();
     if (ext != ".png" && ext != ".PNG") throw InputError(o.output, 0, "output must be a .png file");
-    if (o.frames < 1 || o.frames > 100000) throw InputError("--frames must be in [1, 100000]");
-    if (!(o.fov > 1.0f && o.fov < 170.0f)) throw InputError("--fov must be in (1, 170) degrees");
+    o.camera.validate();
     auto [width, height] = parse_size(o.size);
-    fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-    if (!fs::is_directory(dir))
-        throw InputError(o.output, 0, "output folder " + dir.string() + " does not exist");
+    check_output_folder(o.output);
 
     // Validate every input before any GL work or output. Every file read is protected from
     // being overwritten (core/file.h).
@@ -57,8 +53,7 @@ int run_render(const RenderOptions& o, const Common& common) {
         xstyle = render::xtoon_from_style(style);
     else
         shading = render::toon_shading_from_style(style);
-    scene::CameraPath path = scene::CameraPath::parse(
-        o.camera_path.empty() && o.frames > 1 ? "orbit:360" : o.camera_path);
+    scene::CameraPath path = o.camera.camera_path();
     if (!(o.crease >= 0.0f && o.crease <= 180.0f))
         throw InputError("--crease-angle must be in [0, 180] degrees");
     mesh::TriangleMesh m = mesh::load_mesh(o.mesh);
@@ -70,12 +65,10 @@ int run_render(const RenderOptions& o, const Common& common) {
     }
     log::verbose("{}: {} vertices, {} triangles, {} objects", o.mesh, m.vertex_count(),
                  m.triangle_count(), m.object_count());
-    for (int i = 0; i < o.frames; ++i) check_not_input(frame_path(out, i, o.frames));
+    for (int i = 0; i < o.camera.frames; ++i) check_not_input(frame_path(out, i, o.camera.frames));
 
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    scene::Camera base =
-        o.view.empty() ? scene::frame_model(m, aspect, glm::vec3(-0.35f, -0.35f, -1.0f), o.fov)
-                       : scene::frame_model(m, aspect, parse_view(o.view), o.fov);
+    scene::Camera base = o.camera.base(m, aspect);
     const float radius = m.bounding_radius();
 
     gl::Context& ctx = gl::headless_context();
@@ -91,17 +84,18 @@ int run_render(const RenderOptions& o, const Common& common) {
     }
     glm::mat4 prev_view_projection(1.0f);
     Progress progress("render " + fs::path(o.mesh).filename().string(),
-                      static_cast<std::size_t>(o.frames));
+                      static_cast<std::size_t>(o.camera.frames));
     nlohmann::json outputs = nlohmann::json::array();
-    for (int i = 0; i < o.frames; ++i) {
-        scene::Camera cam = path.at(base, scene::CameraPath::frame_time(i, o.frames), radius);
+    for (int i = 0; i < o.camera.frames; ++i) {
+        scene::Camera cam =
+            path.at(base, scene::CameraPath::frame_time(i, o.camera.frames), radius);
         // The motion map compares with the previous frame (none before the first).
         const glm::mat4 view_projection = cam.projection(aspect) * cam.view();
         image::Image img = xtoon ? xrenderer->render(cam, style, xstyle, width, height,
                                                      i > 0 ? &prev_view_projection : nullptr)
                                  : toon->render(*gpu, cam, style, shading, width, height);
         prev_view_projection = view_projection;
-        std::string p = frame_path(out, i, o.frames);
+        std::string p = frame_path(out, i, o.camera.frames);
         image::write_png(p, img);
         outputs.push_back(p);
         progress.advance();
@@ -117,15 +111,15 @@ int run_render(const RenderOptions& o, const Common& common) {
                     {"style", o.style},
                     {"shading", style.shading},
                     {"size", {width, height}},
-                    {"frames", o.frames},
+                    {"frames", o.camera.frames},
                     {"outputs", outputs},
                     {"gl_renderer", ctx.renderer()},
                     {"gl_platform", ctx.platform()},
                     {"seconds", secs}});
     } else {
         log::info("wrote {}{} ({} triangles, {:.2f} s)", outputs.front().get<std::string>(),
-                  o.frames > 1 ? fmt::format(" … {} frames", o.frames) : "", m.triangle_count(),
-                  secs);
+                  o.camera.frames > 1 ? fmt::format(" … {} frames", o.camera.frames) : "",
+                  m.triangle_count(), secs);
     }
     return 0;
 }
@@ -147,13 +141,7 @@ Verb add_render(CLI::App& app, Common& common) {
     sub->add_option("--style", o->style, "A built-in style (" + presets + ") or a style JSON file")
         ->capture_default_str();
     sub->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
-    sub->add_option("--frames", o->frames, "Number of frames along the camera path")
-        ->capture_default_str();
-    sub->add_option("--camera-path", o->camera_path,
-                    "Camera motion: orbit:DEG[,ELEV] pan:DX,DY zoom:F dolly:F roll:DEG "
-                    "keyframes:FILE.json, joined with '+' (default orbit:360 for several frames)");
-    sub->add_option("--view", o->view, "Direction from the camera toward the model, X,Y,Z");
-    sub->add_option("--fov", o->fov, "Vertical field of view in degrees")->capture_default_str();
+    o->camera.add_to(*sub);
     sub->add_option(
         "--crease-angle", o->crease,
         "Keep edges sharper than this many degrees hard (0: smooth normals everywhere)");

@@ -42,24 +42,6 @@ drawing::Drawing read_drawing(const std::string& path) {
     throw InputError(path, 0, "unsupported drawing format '" + ext + "' (reads .svg and .scap)");
 }
 
-void check_output(const std::string& out, const char* what) {
-    const std::string ext = fs::path(out).extension().string();
-    if (ext != ".svg" && ext != ".png")
-        throw InputError(out, 0, std::string(what) + " must be .svg or .png");
-    fs::path dir =
-        fs::path(out).parent_path().empty() ? fs::path(".") : fs::path(out).parent_path();
-    if (!fs::is_directory(dir))
-        throw InputError(out, 0, "output folder " + dir.string() + " does not exist");
-}
-
-void write_drawing(const std::string& out, const drawing::Drawing& d) {
-    if (fs::path(out).extension() == ".svg") {
-        write_file_atomic(out, drawing::write_svg(d));
-    } else {
-        image::write_png(out, drawing::rasterize(d, {}));
-    }
-}
-
 // "CATEGORY=VALUE" pairs.
 template <class F>
 void parse_pairs(const std::vector<std::string>& items, const char* option, F set) {
@@ -178,8 +160,8 @@ nlohmann::json report_of(const drawing::Drawing& in, const simplify::SimplifyRes
 
 int run_simplify(const SimplifyCli& o, const Common& common, bool over) {
     const auto t0 = std::chrono::steady_clock::now();
-    check_output(o.output, "output");
-    if (!o.clusters.empty()) check_output(o.clusters, "--clusters");
+    check_drawing_output(o.output);
+    if (!o.clusters.empty()) check_drawing_output(o.clusters, "--clusters");
     if (!o.report.empty() && fs::path(o.report).extension() != ".json")
         throw InputError(o.report, 0, "--report must be a .json file");
     simplify::SimplifyOptions so = options_from(o);

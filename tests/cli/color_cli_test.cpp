@@ -124,9 +124,7 @@ TEST(Cli, HelpOnEveryVerbAndVersion) {
 }  // namespace depict
 
 namespace depict {
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 }  // namespace depict
 
 namespace depict {

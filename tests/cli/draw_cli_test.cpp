@@ -15,12 +15,6 @@ namespace depict {
 namespace {
 namespace fs = std::filesystem;
 
-int count_files(const fs::path& dir) {
-    int n = 0;
-    for (const auto& e : fs::recursive_directory_iterator(dir)) n += e.is_regular_file();
-    return n;
-}
-
 TEST(CliDraw, SvgInToPngAndSvgOutWithOutlines) {
     test::TempDir dir;
     const std::string svg =
@@ -83,11 +77,11 @@ TEST(CliDraw, BadSvgInputsExitWith2AndWriteNothing) {
              Case{{"draw", (dir / "ok.svg").string(), "-o", (dir / "ok.svg").string()},
                   "refusing to overwrite an input"},
          }) {
-        const int before = count_files(dir.path());
+        const int before = test::count_files(dir.path());
         auto r = test::run_cli(c.args);
         EXPECT_EQ(r.code, 2) << c.message << ": " << r.err;
         EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
-        EXPECT_EQ(count_files(dir.path()), before);
+        EXPECT_EQ(test::count_files(dir.path()), before);
     }
     EXPECT_EQ(test::read_text(dir / "ok.svg"), "<svg xmlns='http://www.w3.org/2000/svg'/>");
 }
@@ -150,11 +144,11 @@ TEST(CliLines, BadInputsExitWith2WriteNothingAndKeepInputs) {
              Case{{"lines", (dir / "tri.obj").string(), "-o", (dir / "tri.obj").string()},
                   ".svg or .png"},
          }) {
-        const int before = count_files(dir.path());
+        const int before = test::count_files(dir.path());
         auto r = test::run_cli(c.args);
         EXPECT_EQ(r.code, 2) << c.message << ": " << r.err;
         EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
-        EXPECT_EQ(count_files(dir.path()), before);
+        EXPECT_EQ(test::count_files(dir.path()), before);
     }
     EXPECT_EQ(test::read_text(dir / "tri.obj"), tri);
 }
@@ -237,11 +231,11 @@ TEST(CliSimplify, BadInputsExitWith2AndWriteNothing) {
              Case{{"oversketch", one, (dir / "empty.svg").string(), "-o", out, "-e", "5"},
                   "no strokes"},
          }) {
-        const int before = count_files(dir.path());
+        const int before = test::count_files(dir.path());
         auto r = test::run_cli(c.args);
         EXPECT_EQ(r.code, 2) << c.message << ": " << r.err;
         EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
-        EXPECT_EQ(count_files(dir.path()), before) << c.message;
+        EXPECT_EQ(test::count_files(dir.path()), before) << c.message;
     }
 }
 

@@ -14,12 +14,6 @@ namespace {
 namespace fs = std::filesystem;
 using test::run_cli;
 
-int count_files(const fs::path& dir) {
-    int n = 0;
-    for (const auto& e : fs::recursive_directory_iterator(dir)) n += e.is_regular_file();
-    return n;
-}
-
 TEST(CliRender, WritesAPngOfTheRequestedSize) {
     test::TempDir dir;
     auto r = run_cli(
@@ -122,7 +116,7 @@ TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
          "refusing to overwrite an input"},
         {{"render", "builtin:sphere"}, "--output"},
     };
-    const int before = count_files(dir.path());
+    const int before = test::count_files(dir.path());
     for (const auto& c : cases) {
         auto r = run_cli(c.args);
         EXPECT_EQ(r.code, 2) << c.message << ": " << r.err;
@@ -130,7 +124,7 @@ TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
             << "expected '" << c.message << "' in: " << r.err;
         EXPECT_NE(r.err.find("depict: error: "), std::string::npos);
     }
-    EXPECT_EQ(count_files(dir.path()), before) << "a failed command wrote a file";
+    EXPECT_EQ(test::count_files(dir.path()), before) << "a failed command wrote a file";
     EXPECT_EQ(test::read_text(dir / "precious.png"), precious);
 }
 

@@ -1,7 +1,10 @@
 #include "depict/drawing/drawing.h"
 
+#include <cmath>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+
+#include "depict/color/spaces.h"
 
 namespace depict::drawing {
 
@@ -21,6 +24,13 @@ std::string nature_name(Nature n) {
             return "user";
     }
     return "user";
+}
+
+glm::vec4 id_color(int id) {
+    const double h = std::fmod(137.50776 * static_cast<double>(id < 0 ? 0 : id), 360.0);
+    const color::dvec3 srgb =
+        glm::clamp(color::lab_to_srgb(color::lch_to_lab({55.0, 60.0, h})), 0.0, 1.0);
+    return glm::vec4(glm::vec3(color::srgb_to_linear(srgb)), 1.0f);
 }
 
 float Stroke::arc_length() const {

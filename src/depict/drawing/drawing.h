@@ -13,6 +13,10 @@ namespace depict::drawing {
 enum class Nature { Silhouette, Crease, Border, Suggestive, Hatching, User };
 std::string nature_name(Nature n);
 
+//! \brief A colour per id (cluster, stroke), distinct for neighbouring ids: the golden angle
+//! around the LCh wheel at L 55, C 60. Linear RGB, opaque; negative ids get id 0's.
+glm::vec4 id_color(int id);
+
 struct Sample {
     glm::vec2 position{0.0f};
     float width = 1.0f;                       //!< stroke width at this sample, canvas units

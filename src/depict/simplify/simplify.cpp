@@ -246,11 +246,7 @@ drawing::Drawing color_by_cluster(const drawing::Drawing& d,
     drawing::Drawing out = d;
     for (std::size_t i = 0; i < out.strokes.size(); ++i) {
         const int c = i < stroke_cluster.size() ? stroke_cluster[i] : -1;
-        // Distinct hues for neighbouring ids: the golden angle around the LCh wheel.
-        const double h = std::fmod(137.50776 * static_cast<double>(c < 0 ? 0 : c), 360.0);
-        color::dvec3 srgb =
-            glm::clamp(color::lab_to_srgb(color::lch_to_lab({55.0, 60.0, h})), 0.0, 1.0);
-        const glm::vec4 col(glm::vec3(color::srgb_to_linear(srgb)), 1.0f);
+        const glm::vec4 col = drawing::id_color(c);
         out.strokes[i].cluster = c;
         for (auto& q : out.strokes[i].samples) q.color = col;
     }
