@@ -7,6 +7,9 @@ add_executable(depict_cli
   cmd_draw.cpp
   cmd_lines.cpp
   cmd_simplify.cpp
+  cmd_palette.cpp
+  cmd_recolor.cpp
+  palette_args.cpp
   cmd_demo.cpp
 )
 set_target_properties(depict_cli PROPERTIES OUTPUT_NAME depict)

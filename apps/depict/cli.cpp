@@ -134,7 +134,8 @@ int run(const std::vector<std::string>& args) {
     std::vector<Verb> verbs = {add_color(app, common),        add_render(app, common),
                                add_toon_texture(app, common), add_draw(app, common),
                                add_lines(app, common),        add_simplify(app, common),
-                               add_oversketch(app, common),   add_demo(app, common)};
+                               add_oversketch(app, common),   add_palette(app, common),
+                               add_recolor(app, common),      add_demo(app, common)};
 
     clear_protected_inputs();
     try {

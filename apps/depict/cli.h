@@ -40,6 +40,8 @@ Verb add_draw(CLI::App& app, Common& common);
 Verb add_lines(CLI::App& app, Common& common);
 Verb add_simplify(CLI::App& app, Common& common);
 Verb add_oversketch(CLI::App& app, Common& common);
+Verb add_palette(CLI::App& app, Common& common);
+Verb add_recolor(CLI::App& app, Common& common);
 
 //! \brief Run the command line `args` (without the program name). Returns the exit code:
 //! 0 ok, 2 bad input or usage, 1 internal error. Prints errors as

@@ -15,9 +15,11 @@ add_library(depict
   core/progress.cpp
   color/spaces.cpp
   color/difference.cpp
+  color/terms.cpp
   image/image.cpp
   image/io.cpp
   image/filter.cpp
+  image/draw.cpp
   mesh/mesh.cpp
   mesh/io.cpp
   mesh/procedural.cpp
@@ -51,6 +53,11 @@ add_library(depict
   simplify/epsilon_line.cpp
   simplify/cluster.cpp
   simplify/simplify.cpp
+  palette/mean_shift.cpp
+  palette/palette.cpp
+  palette/palette_io.cpp
+  palette/pictures.cpp
+  palette/recolor.cpp
   ${DEPICT_EMBEDDED_SHADERS}
   ${DEPICT_EMBEDDED_STYLES}
   ${DEPICT_EMBEDDED_TOON}

@@ -1,0 +1,76 @@
+#include "palette_args.h"
+
+#include "depict/color/spaces.h"
+#include "depict/core/error.h"
+
+namespace depict::cli {
+
+void PaletteArgs::add_to(CLI::App& sub) {
+    sub.add_option("--tolerance,-t", tolerance,
+                   "Tolerance t: colour-space bandwidth that merges region modes into prototypes "
+                   "(ΔE; larger, fewer prototypes)")
+        ->capture_default_str();
+    sub.add_option("--sigma-d", sigma_d,
+                   "Spatial bandwidth σd and smallest region width kept, pixels")
+        ->capture_default_str();
+    sub.add_option("--sigma-r", sigma_r,
+                   "Range bandwidth σr of the segmentation (ΔE; 3 is just noticeable)")
+        ->capture_default_str();
+    sub.add_option("--metric", metric,
+                   "Colour space of the Euclidean metric: lab (ΔE76), din99, din99b, din99c, "
+                   "din99d, din99o")
+        ->capture_default_str();
+    sub.add_option("--kernel", kernel, "Mean-shift kernel: flat or epanechnikov")
+        ->capture_default_str();
+    sub.add_option("--speedup", speedup,
+                   "none (exact) or trajectory (adopt the mode of converged pixels met on the "
+                   "way; faster, approximate)")
+        ->capture_default_str();
+    sub.add_option("--merge-fraction", merge_fraction,
+                   "Touching pixels form a region when their modes are within this fraction of σr")
+        ->capture_default_str();
+    sub.add_option("--max-colors", max_colors,
+                   "Raise the tolerance until at most N prototypes remain (0: off)")
+        ->capture_default_str();
+    sub.add_flag("--keep-terms-apart", keep_terms_apart,
+                 "Never merge modes named by different basic colour terms");
+    sub.add_option("--background", background,
+                   "Pixels to ignore: 'alpha' (transparent ones) or a colour #rrggbb as well")
+        ->capture_default_str();
+    sub.add_option("--background-tolerance", background_tolerance,
+                   "ΔE around the --background colour that is ignored")
+        ->capture_default_str();
+    sub.add_option("--max-pixels", max_pixels,
+                   "Pictures larger than this many pixels are downscaled before the analysis")
+        ->capture_default_str();
+}
+
+palette::PaletteOptions PaletteArgs::options() const {
+    palette::PaletteOptions o;
+    o.space = palette::parse_palette_space(metric);
+    o.tolerance = tolerance;
+    o.mean_shift.sigma_d = sigma_d;
+    o.mean_shift.sigma_r = sigma_r;
+    o.mean_shift.merge_fraction = merge_fraction;
+    if (kernel == "flat")
+        o.mean_shift.kernel = palette::Kernel::Flat;
+    else if (kernel == "epanechnikov")
+        o.mean_shift.kernel = palette::Kernel::Epanechnikov;
+    else
+        throw InputError("--kernel must be flat or epanechnikov, got '" + kernel + "'");
+    if (speedup == "none")
+        o.mean_shift.speedup = palette::Speedup::None;
+    else if (speedup == "trajectory")
+        o.mean_shift.speedup = palette::Speedup::Trajectory;
+    else
+        throw InputError("--speedup must be none or trajectory, got '" + speedup + "'");
+    o.max_colors = max_colors;
+    if (max_colors < 0) throw InputError("--max-colors must be ≥ 0");
+    o.keep_terms_apart = keep_terms_apart;
+    if (background != "alpha") o.background = color::parse_hex(background);
+    o.background_tolerance = background_tolerance;
+    o.max_pixels = max_pixels;
+    return o;
+}
+
+}  // namespace depict::cli

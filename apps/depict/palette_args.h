@@ -1,0 +1,24 @@
+#pragma once
+// The palette-extraction options shared by `depict palette` and `depict recolor` (which
+// extracts the palettes it is not given).
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "depict/palette/palette.h"
+
+namespace depict::cli {
+
+struct PaletteArgs {
+    double tolerance = 3, sigma_d = 3, sigma_r = 3, merge_fraction = 0.5;
+    double background_tolerance = 3;
+    std::string metric = "din99b", kernel = "flat", speedup = "none", background = "alpha";
+    int max_colors = 0;
+    bool keep_terms_apart = false;
+    long long max_pixels = 2048LL * 2048LL;
+
+    void add_to(CLI::App& sub);
+    //! \throw InputError naming the option.
+    palette::PaletteOptions options() const;
+};
+
+}  // namespace depict::cli

@@ -1,0 +1,314 @@
+#include "depict/palette/palette.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numeric>
+
+#include "depict/color/difference.h"
+#include "depict/core/check.h"
+#include "depict/core/error.h"
+#include "depict/core/log.h"
+#include "depict/core/parallel.h"
+#include "depict/core/progress.h"
+#include "depict/image/filter.h"
+
+namespace depict::palette {
+namespace {
+
+constexpr float kInvalid = 1e6f;  // colour of background pixels: never inside any window
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void validate(const PaletteOptions& o) {
+    auto bad = [](const std::string& what) { throw InputError(what); };
+    if (!(o.tolerance > 0 && o.tolerance <= 1000))
+        bad(fmt::format("--tolerance must be in (0, 1000], got {}", o.tolerance));
+    if (!(o.mean_shift.sigma_d > 0 && o.mean_shift.sigma_d <= 100))
+        bad(fmt::format("--sigma-d must be in (0, 100] pixels, got {}", o.mean_shift.sigma_d));
+    if (!(o.mean_shift.sigma_r > 0 && o.mean_shift.sigma_r <= 1000))
+        bad(fmt::format("--sigma-r must be in (0, 1000], got {}", o.mean_shift.sigma_r));
+    if (!(o.mean_shift.convergence > 0 && o.mean_shift.convergence < 1))
+        bad("the mean-shift convergence threshold must be in (0, 1)");
+    if (o.mean_shift.max_iterations < 1 || o.mean_shift.max_iterations > 10000)
+        bad("the mean-shift iteration limit must be in [1, 10000]");
+    if (!(o.mean_shift.merge_fraction > 0 && o.mean_shift.merge_fraction <= 1))
+        bad("--merge-fraction must be in (0, 1]");
+    if (o.max_colors < 0 || o.max_colors > 10000) bad("--max-colors must be in [1, 10000]");
+    if (!(o.alpha_threshold >= 0 && o.alpha_threshold <= 1)) bad("the alpha threshold must be in [0, 1]");
+    if (!(o.background_tolerance >= 0 && o.background_tolerance <= 1000))
+        bad("--background-tolerance must be in [0, 1000]");
+    if (o.max_pixels < 1) bad("--max-pixels must be at least 1");
+}
+
+glm::dvec3 clamp01(const glm::dvec3& v) { return glm::clamp(v, glm::dvec3(0), glm::dvec3(1)); }
+
+}  // namespace
+
+color::Space parse_palette_space(const std::string& name) {
+    std::string lower = name;
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (lower == "lab" || lower == "cie76") return color::Space::Lab;
+    if (lower == "din99") return color::Space::Din99;
+    if (lower == "din99b") return color::Space::Din99b;
+    if (lower == "din99c") return color::Space::Din99c;
+    if (lower == "din99d") return color::Space::Din99d;
+    if (lower == "din99o") return color::Space::Din99o;
+    throw InputError("--metric must be lab, din99, din99b, din99c, din99d or din99o (a Euclidean "
+                     "distance in a colour space), got '" + name + "'");
+}
+
+std::string palette_space_name(color::Space s) { return color::space_name(s); }
+
+glm::dvec3 linear_to_space(const glm::dvec3& linear, color::Space s) {
+    return color::convert(linear, color::Space::Linear, s);
+}
+glm::dvec3 space_to_lab(const glm::dvec3& v, color::Space s) {
+    return s == color::Space::Lab ? v : color::convert(v, s, color::Space::Lab);
+}
+glm::dvec3 lab_to_space(const glm::dvec3& lab, color::Space s) {
+    return s == color::Space::Lab ? lab : color::convert(lab, color::Space::Lab, s);
+}
+glm::dvec3 space_to_linear(const glm::dvec3& v, color::Space s) {
+    return clamp01(color::convert(v, s, color::Space::Linear));
+}
+
+void refresh_prototype(Prototype& p, color::Space space) {
+    p.lab = space_to_lab(p.mean, space);
+    p.srgb = clamp01(color::lab_to_srgb(p.lab));
+    p.memberships = color::term_memberships(p.lab);
+    p.term = color::dominant_term(p.memberships);
+    p.membership = p.memberships[static_cast<int>(p.term)];
+    Eigen::Matrix3d c;
+    for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k) c(r, k) = p.covariance[k][r];
+    c = 0.5 * (c + c.transpose());
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(c);
+    for (int k = 0; k < 3; ++k) {
+        const int src = 2 - k;  // decreasing
+        p.variances[k] = std::max(0.0, es.eigenvalues()(src));
+        Eigen::Vector3d v = es.eigenvectors().col(src);
+        int big = 0;  // sign convention: the largest component positive (deterministic)
+        for (int j = 1; j < 3; ++j)
+            if (std::abs(v(j)) > std::abs(v(big)) + 1e-12) big = j;
+        if (v(big) < 0) v = -v;
+        p.axes[k] = glm::dvec3(v(0), v(1), v(2));
+    }
+}
+
+Prototype make_prototype(const glm::dvec3& sum, const glm::dmat3& sum_outer, long long count,
+                         color::Space space) {
+    DEPICT_CHECK(count > 0);
+    Prototype p;
+    p.pixels = count;
+    const double n = static_cast<double>(count);
+    p.mean = sum / n;
+    for (int k = 0; k < 3; ++k)
+        for (int r = 0; r < 3; ++r) p.covariance[k][r] = sum_outer[k][r] / n - p.mean[k] * p.mean[r];
+    refresh_prototype(p, space);
+    return p;
+}
+
+FeatureImage to_features(const image::Image& img, const PaletteOptions& o) {
+    FeatureImage f;
+    f.width = img.width();
+    f.height = img.height();
+    const std::size_t n = f.size();
+    f.c0.resize(n);
+    f.c1.resize(n);
+    f.c2.resize(n);
+    f.valid.assign(n, 0);
+    std::optional<glm::dvec3> bg;
+    if (o.background) bg = linear_to_space(color::srgb_to_linear(*o.background), o.space);
+    const double bg2 = o.background_tolerance * o.background_tolerance;
+    parallel_for(0, static_cast<std::size_t>(f.height), [&](std::size_t y) {
+        for (std::size_t x = 0; x < static_cast<std::size_t>(f.width); ++x) {
+            const std::size_t i = y * static_cast<std::size_t>(f.width) + x;
+            const glm::vec4 px = img.pixels()[i];
+            bool ok = px.a >= o.alpha_threshold && px.a > 0.0f;
+            glm::dvec3 c(kInvalid);
+            if (ok) {
+                c = linear_to_space(clamp01(glm::dvec3(px.r, px.g, px.b)), o.space);
+                if (bg) {
+                    const glm::dvec3 d = c - *bg;
+                    if (glm::dot(d, d) <= bg2) ok = false;
+                }
+            }
+            if (!ok) c = glm::dvec3(kInvalid);
+            f.c0[i] = static_cast<float>(c.x);
+            f.c1[i] = static_cast<float>(c.y);
+            f.c2[i] = static_cast<float>(c.z);
+            f.valid[i] = ok ? 1 : 0;
+        }
+    });
+    if (std::find(f.valid.begin(), f.valid.end(), 1) == f.valid.end())
+        throw InputError(o.background ? "no visible pixel: the picture is transparent or all background colour"
+                                      : "no visible pixel: the picture is fully transparent");
+    return f;
+}
+
+Extraction extract_palette(const image::Image& input, const PaletteOptions& o,
+                           Progress* progress) {
+    validate(o);
+    if (input.empty()) throw InputError("empty picture");
+    Extraction ex;
+    ex.options = o;
+    ex.input_width = input.width();
+    ex.input_height = input.height();
+    const long long area = static_cast<long long>(input.width()) * input.height();
+    image::Image resized;
+    const image::Image* img = &input;
+    if (area > o.max_pixels) {
+        const double f = std::sqrt(static_cast<double>(o.max_pixels) / static_cast<double>(area));
+        const int w = std::max(1, static_cast<int>(std::floor(input.width() * f)));
+        const int h = std::max(1, static_cast<int>(std::floor(input.height() * f)));
+        log::info("palette: {}x{} is over --max-pixels {}; analysing it at {}x{}", input.width(),
+                  input.height(), o.max_pixels, w, h);
+        resized = image::resize(input, w, h, image::ResampleFilter::Box);
+        img = &resized;
+    }
+    ex.features = to_features(*img, o);
+    const FeatureImage& f = ex.features;
+
+    // Stage 1
+    auto t0 = std::chrono::steady_clock::now();
+    ex.segmentation = mean_shift_segment(f, o.mean_shift, progress);
+    ex.seconds_segment = seconds_since(t0);
+    Segmentation& seg = ex.segmentation;
+    ex.regions = static_cast<int>(seg.region_mode.size());
+    ex.valid_pixels = std::count(f.valid.begin(), f.valid.end(), 1);
+
+    // Stage 2
+    t0 = std::chrono::steady_clock::now();
+    ex.kept_regions = denoise(seg, o.mean_shift.sigma_d);
+    ex.seconds_denoise = seconds_since(t0);
+    if (ex.kept_regions == 0)
+        throw InputError(fmt::format(
+            "no region of interest: no region of the {}x{} picture holds a disc of diameter "
+            "--sigma-d {} (try a smaller --sigma-d or a larger --sigma-r)",
+            f.width, f.height, o.mean_shift.sigma_d));
+
+    // Stage 3: mean shift on the kept modes, weighted by region size.
+    t0 = std::chrono::steady_clock::now();
+    std::vector<int> kept;
+    for (int r = 0; r < ex.regions; ++r)
+        if (seg.region_kept[r]) kept.push_back(r);
+    std::vector<glm::dvec3> modes(kept.size());
+    std::vector<double> weights(kept.size());
+    std::vector<int> terms(kept.size());
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+        modes[k] = seg.region_mode[kept[k]];
+        weights[k] = seg.region_size[kept[k]];
+        terms[k] = static_cast<int>(color::dominant_term(space_to_lab(modes[k], o.space)));
+    }
+    double t = o.tolerance;
+    ColorClusters clusters;
+    for (int round = 0;; ++round) {
+        clusters = color_mean_shift(modes, weights, t, o.keep_terms_apart ? &terms : nullptr);
+        if (o.max_colors <= 0 || static_cast<int>(clusters.centre.size()) <= o.max_colors) break;
+        if (t >= 400 || round >= 80) {
+            ex.max_colors_reached = false;
+            log::warn("palette: {} prototypes remain at tolerance {:.3g}; --max-colors {} is not "
+                      "reached{}",
+                      clusters.centre.size(), t, o.max_colors,
+                      o.keep_terms_apart ? " (basic colour terms are kept apart)" : "");
+            break;
+        }
+        t *= 1.1;
+    }
+    ex.tolerance_used = t;
+    ex.seconds_cluster = seconds_since(t0);
+
+    // Stage 4: PCA over each prototype's pixels (their own colours, not their modes).
+    t0 = std::chrono::steady_clock::now();
+    const std::size_t groups = clusters.centre.size();
+    std::vector<int> region_group(ex.regions, -1);
+    for (std::size_t k = 0; k < kept.size(); ++k) region_group[kept[k]] = clusters.group[k];
+    std::vector<glm::dvec3> sum(groups, glm::dvec3(0));
+    std::vector<glm::dmat3> outer(groups, glm::dmat3(0));
+    std::vector<glm::dvec2> pos(groups, glm::dvec2(0));
+    std::vector<long long> count(groups, 0);
+    const std::size_t n = f.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const int l = seg.label[i];
+        if (l < 0) continue;
+        const int g = region_group[l];
+        if (g < 0) continue;
+        const glm::dvec3 c(f.color(i));
+        sum[g] += c;
+        outer[g] += glm::dmat3(c * c.x, c * c.y, c * c.z);
+        pos[g] += glm::dvec2(static_cast<double>(i % static_cast<std::size_t>(f.width)),
+                             static_cast<double>(i / static_cast<std::size_t>(f.width)));
+        ++count[g];
+        ++ex.kept_pixels;
+    }
+    std::vector<Prototype> protos(groups);
+    for (std::size_t g = 0; g < groups; ++g) {
+        protos[g] = make_prototype(sum[g], outer[g], count[g], o.space);
+        protos[g].mode = clusters.centre[g];
+        protos[g].share = static_cast<double>(count[g]) / static_cast<double>(ex.kept_pixels);
+        protos[g].centroid = pos[g] / static_cast<double>(count[g]);
+    }
+    // Order: largest share first, then lighter first; remap the groups.
+    std::vector<int> order(groups);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        if (protos[a].pixels != protos[b].pixels) return protos[a].pixels > protos[b].pixels;
+        return protos[a].lab.x > protos[b].lab.x;
+    });
+    std::vector<int> rank(groups);
+    ex.palette.space = o.space;
+    for (std::size_t k = 0; k < groups; ++k) {
+        rank[order[k]] = static_cast<int>(k);
+        ex.palette.prototypes.push_back(protos[order[k]]);
+    }
+    ex.region_prototype.assign(ex.regions, -1);
+    for (int r = 0; r < ex.regions; ++r)
+        if (region_group[r] >= 0) ex.region_prototype[r] = rank[region_group[r]];
+
+    // Every visible pixel gets a prototype: its region's, or the nearest to its mode.
+    ex.pixel_prototype.assign(n, -1);
+    const auto& pp = ex.palette.prototypes;
+    std::vector<double> de(n, 0.0), de00(n, 0.0);
+    parallel_for(0, static_cast<std::size_t>(f.height), [&](std::size_t y) {
+        for (std::size_t x = 0; x < static_cast<std::size_t>(f.width); ++x) {
+            const std::size_t i = y * static_cast<std::size_t>(f.width) + x;
+            const int l = seg.label[i];
+            if (l < 0) continue;
+            int p = ex.region_prototype[l];
+            if (p < 0) {
+                const glm::dvec3 m(seg.pixel_mode[i]);
+                double best = 1e300;
+                for (std::size_t k = 0; k < pp.size(); ++k) {
+                    const glm::dvec3 d = pp[k].mean - m;
+                    const double d2 = glm::dot(d, d);
+                    if (d2 < best) {
+                        best = d2;
+                        p = static_cast<int>(k);
+                    }
+                }
+            } else {
+                const glm::dvec3 c(f.color(i));
+                de[i] = glm::length(c - pp[p].mean);
+                de00[i] = color::delta_e2000(space_to_lab(c, o.space), pp[p].lab);
+            }
+            ex.pixel_prototype[i] = p;
+        }
+    });
+    if (ex.kept_pixels > 0) {
+        ex.mean_delta_e = std::accumulate(de.begin(), de.end(), 0.0) / static_cast<double>(ex.kept_pixels);
+        ex.mean_delta_e2000 =
+            std::accumulate(de00.begin(), de00.end(), 0.0) / static_cast<double>(ex.kept_pixels);
+    }
+    ex.seconds_pca = seconds_since(t0);
+    return ex;
+}
+
+}  // namespace depict::palette
