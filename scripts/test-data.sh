@@ -11,7 +11,7 @@ set -uo pipefail
 DATA="${DEPICT_TEST_DATA:-$HOME/.cache/depict/test-data}"
 mkdir -p "$DATA/deb" "$DATA/npm" "$DATA/dl"
 
-DEBS=(assimp-testmodels python3-skimage opencv-doc hershey-fonts-data openclipart-svg)
+DEBS=(assimp-testmodels python3-skimage opencv-doc hershey-fonts-data openclipart-svg python3-matplotlib)
 NPMS=(bunny lucide-static feather-icons)
 
 status=0

@@ -30,8 +30,10 @@ depict_test_runner(depict_tests ""
   core/parallel_test.cpp
   color/spaces_test.cpp
   color/difference_test.cpp
+  color/terms_test.cpp
   image/io_test.cpp
   image/filter_test.cpp
+  image/draw_test.cpp
   mesh/mesh_test.cpp
   mesh/procedural_test.cpp
   mesh/abstract_shapes_test.cpp
@@ -48,8 +50,11 @@ depict_test_runner(depict_tests ""
   drawing/drawing_test.cpp
   drawing/svg_test.cpp
   simplify/simplify_test.cpp
+  palette/palette_test.cpp
+  palette/recolor_test.cpp
   cli/color_cli_test.cpp
   cli/draw_cli_test.cpp
+  cli/palette_cli_test.cpp
 )
 depict_test_runner(depict_gl_tests "gl"
   gl/context_test.cpp
@@ -64,6 +69,8 @@ depict_test_runner(depict_data_tests "data"
   mesh/io_data_test.cpp
   drawing/hershey_data_test.cpp
   drawing/svg_data_test.cpp
+  color/terms_data_test.cpp
+  palette/palette_data_test.cpp
 )
 
 # The viewer validates its inputs before it opens a window: no display needed for bad input.
