@@ -7,23 +7,26 @@
 #   SVG:          reading real openclipart drawings (MB/s) vs the XML parse alone (pugixml)
 #   lines:        line extraction per frame (200K triangles) vs its depth buffer and a toon frame
 #   simplify:     line-drawing simplification, 500 to 5000 strokes, the real sketches
+#   palette:      palette extraction at 512² and 2048² vs OpenCV's pyrMeanShiftFiltering; the
+#                 quality against colorthief and node-vibrant is palette_quality.sh's
 find_package(benchmark REQUIRED)
 # Debian's per-module OpenCV -dev packages ship headers and libraries without the CMake config
-# (that comes with the big libopencv-dev), so look for the two modules used directly.
+# (that comes with the big libopencv-dev), so look for the three modules used directly.
 find_path(OPENCV_INCLUDE_DIR opencv2/imgcodecs.hpp PATH_SUFFIXES opencv4)
 find_library(OPENCV_CORE_LIB opencv_core)
 find_library(OPENCV_IMGCODECS_LIB opencv_imgcodecs)
-if(OPENCV_INCLUDE_DIR AND OPENCV_CORE_LIB AND OPENCV_IMGCODECS_LIB)
+find_library(OPENCV_IMGPROC_LIB opencv_imgproc)
+if(OPENCV_INCLUDE_DIR AND OPENCV_CORE_LIB AND OPENCV_IMGCODECS_LIB AND OPENCV_IMGPROC_LIB)
   set(OpenCV_FOUND TRUE)
   set(OpenCV_INCLUDE_DIRS ${OPENCV_INCLUDE_DIR})
-  set(OpenCV_LIBS ${OPENCV_IMGCODECS_LIB} ${OPENCV_CORE_LIB})
-  message(STATUS "bench: OpenCV found, PNG peer benchmarks enabled")
+  set(OpenCV_LIBS ${OPENCV_IMGCODECS_LIB} ${OPENCV_IMGPROC_LIB} ${OPENCV_CORE_LIB})
+  message(STATUS "bench: OpenCV found, PNG and mean-shift peer benchmarks enabled")
 else()
   message(STATUS "bench: OpenCV not found (scripts/install-deps.sh --bench), PNG peer skipped")
 endif()
 
 add_executable(depict_bench bench_main.cpp bench_toon.cpp bench_xtoon.cpp bench_image_io.cpp bench_color.cpp
-  bench_svg.cpp bench_lines.cpp bench_simplify.cpp)
+  bench_svg.cpp bench_lines.cpp bench_simplify.cpp bench_palette.cpp)
 target_link_libraries(depict_bench PRIVATE depict depict_warnings benchmark::benchmark
                       PkgConfig::EPOXY pugixml::pugixml)
 target_compile_definitions(depict_bench PRIVATE DEPICT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

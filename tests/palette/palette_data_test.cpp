@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <glm/geometric.hpp>
 
 #include "depict/image/io.h"
@@ -92,6 +93,28 @@ TEST(PaletteData, StarryNight) { check_picture("deb/usr/share/doc/opencv-doc/exa
 TEST(PaletteData, Astronaut) { check_picture("deb/usr/lib/python3/dist-packages/skimage/data/astronaut.png"); }
 TEST(PaletteData, Coffee) { check_picture("deb/usr/lib/python3/dist-packages/skimage/data/coffee.png"); }
 TEST(PaletteData, Chelsea) { check_picture("deb/usr/lib/python3/dist-packages/skimage/data/chelsea.png"); }
+
+}  // namespace
+}  // namespace depict::palette
+
+namespace depict::palette {
+namespace {
+
+TEST(PaletteData, VectorPathsGiveTheSameBits) {
+    DEPICT_REQUIRE_DATA(file, "deb/usr/lib/python3/dist-packages/skimage/data/astronaut.png");
+    const image::Image img = image::read_image(file);
+    PaletteOptions o;
+    const FeatureImage f = to_features(img, o);
+    set_simd_path(0);
+    const Segmentation portable = mean_shift_segment(f, o.mean_shift);
+    set_simd_path(1);
+    const Segmentation fast = mean_shift_segment(f, o.mean_shift);
+    set_simd_path(-1);
+    ASSERT_EQ(portable.pixel_mode.size(), fast.pixel_mode.size());
+    EXPECT_EQ(0, std::memcmp(portable.pixel_mode.data(), fast.pixel_mode.data(),
+                             portable.pixel_mode.size() * sizeof(glm::vec3)));
+    EXPECT_EQ(portable.label, fast.label);
+}
 
 }  // namespace
 }  // namespace depict::palette

@@ -66,6 +66,10 @@ struct Segmentation {
 Segmentation mean_shift_segment(const FeatureImage& f, const MeanShiftOptions& o,
                                 Progress* progress = nullptr);
 
+//! \brief Which vector code the mean shift runs: −1 the fastest the processor has (default), 0
+//! the portable SSE code, 1 AVX2 where available. Every path gives the same bits (tests).
+void set_simd_path(int path);
+
 //! \brief Stage 2: keep a region only when a disc of diameter `sigma_d` fits inside it: the
 //! unit squares of its pixels cover the disc, centred on a pixel centre or a pixel corner.
 //! Sets region_kept; returns the number of regions kept.

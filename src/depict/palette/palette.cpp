@@ -5,6 +5,8 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <cstring>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <numeric>
@@ -30,8 +32,8 @@ void validate(const PaletteOptions& o) {
     auto bad = [](const std::string& what) { throw InputError(what); };
     if (!(o.tolerance > 0 && o.tolerance <= 1000))
         bad(fmt::format("--tolerance must be in (0, 1000], got {}", o.tolerance));
-    if (!(o.mean_shift.sigma_d > 0 && o.mean_shift.sigma_d <= 100))
-        bad(fmt::format("--sigma-d must be in (0, 100] pixels, got {}", o.mean_shift.sigma_d));
+    if (!(o.mean_shift.sigma_d > 0 && o.mean_shift.sigma_d <= 30))
+        bad(fmt::format("--sigma-d must be in (0, 30] pixels, got {}", o.mean_shift.sigma_d));
     if (!(o.mean_shift.sigma_r > 0 && o.mean_shift.sigma_r <= 1000))
         bad(fmt::format("--sigma-r must be in (0, 1000], got {}", o.mean_shift.sigma_r));
     if (!(o.mean_shift.convergence > 0 && o.mean_shift.convergence < 1))
@@ -128,25 +130,47 @@ FeatureImage to_features(const image::Image& img, const PaletteOptions& o) {
     std::optional<glm::dvec3> bg;
     if (o.background) bg = linear_to_space(color::srgb_to_linear(*o.background), o.space);
     const double bg2 = o.background_tolerance * o.background_tolerance;
-    parallel_for(0, static_cast<std::size_t>(f.height), [&](std::size_t y) {
-        for (std::size_t x = 0; x < static_cast<std::size_t>(f.width); ++x) {
-            const std::size_t i = y * static_cast<std::size_t>(f.width) + x;
-            const glm::vec4 px = img.pixels()[i];
-            bool ok = px.a >= o.alpha_threshold && px.a > 0.0f;
-            glm::dvec3 c(kInvalid);
-            if (ok) {
-                c = linear_to_space(clamp01(glm::dvec3(px.r, px.g, px.b)), o.space);
-                if (bg) {
-                    const glm::dvec3 d = c - *bg;
-                    if (glm::dot(d, d) <= bg2) ok = false;
+    // Pictures repeat colours (8-bit sources have at most 2^24): a small direct-mapped cache
+    // per band of rows spares most conversions; hits return the same bits as a conversion.
+    constexpr int kBandRows = 32;
+    constexpr std::size_t kCache = 4096;
+    const std::size_t bands = (static_cast<std::size_t>(f.height) + kBandRows - 1) / kBandRows;
+    parallel_for(0, bands, [&](std::size_t b) {
+        struct Entry {
+            glm::vec3 key{-1.0f};
+            glm::dvec3 value{0.0};
+        };
+        std::vector<Entry> cache(kCache);
+        const std::size_t y1 = std::min(static_cast<std::size_t>(f.height), (b + 1) * kBandRows);
+        for (std::size_t y = b * kBandRows; y < y1; ++y)
+            for (std::size_t x = 0; x < static_cast<std::size_t>(f.width); ++x) {
+                const std::size_t i = y * static_cast<std::size_t>(f.width) + x;
+                const glm::vec4 px = img.pixels()[i];
+                bool ok = px.a >= o.alpha_threshold && px.a > 0.0f;
+                glm::dvec3 c(kInvalid);
+                if (ok) {
+                    const glm::vec3 rgb = glm::clamp(glm::vec3(px), glm::vec3(0.0f), glm::vec3(1.0f));
+                    std::uint32_t h[3];
+                    std::memcpy(h, &rgb, sizeof h);
+                    const std::size_t slot =
+                        ((h[0] * 73856093u) ^ (h[1] * 19349663u) ^ (h[2] * 83492791u)) % kCache;
+                    Entry& e = cache[slot];
+                    if (e.key != rgb) {
+                        e.key = rgb;
+                        e.value = linear_to_space(glm::dvec3(rgb), o.space);
+                    }
+                    c = e.value;
+                    if (bg) {
+                        const glm::dvec3 d = c - *bg;
+                        if (glm::dot(d, d) <= bg2) ok = false;
+                    }
                 }
+                if (!ok) c = glm::dvec3(kInvalid);
+                f.c0[i] = static_cast<float>(c.x);
+                f.c1[i] = static_cast<float>(c.y);
+                f.c2[i] = static_cast<float>(c.z);
+                f.valid[i] = ok ? 1 : 0;
             }
-            if (!ok) c = glm::dvec3(kInvalid);
-            f.c0[i] = static_cast<float>(c.x);
-            f.c1[i] = static_cast<float>(c.y);
-            f.c2[i] = static_cast<float>(c.z);
-            f.valid[i] = ok ? 1 : 0;
-        }
     });
     if (std::find(f.valid.begin(), f.valid.end(), 1) == f.valid.end())
         throw InputError(o.background ? "no visible pixel: the picture is transparent or all background colour"
@@ -174,11 +198,13 @@ Extraction extract_palette(const image::Image& input, const PaletteOptions& o,
         resized = image::resize(input, w, h, image::ResampleFilter::Box);
         img = &resized;
     }
+    auto t0 = std::chrono::steady_clock::now();
     ex.features = to_features(*img, o);
     const FeatureImage& f = ex.features;
+    ex.seconds_features = seconds_since(t0);
 
     // Stage 1
-    auto t0 = std::chrono::steady_clock::now();
+    t0 = std::chrono::steady_clock::now();
     ex.segmentation = mean_shift_segment(f, o.mean_shift, progress);
     ex.seconds_segment = seconds_since(t0);
     Segmentation& seg = ex.segmentation;
@@ -231,24 +257,49 @@ Extraction extract_palette(const image::Image& input, const PaletteOptions& o,
     const std::size_t groups = clusters.centre.size();
     std::vector<int> region_group(ex.regions, -1);
     for (std::size_t k = 0; k < kept.size(); ++k) region_group[kept[k]] = clusters.group[k];
+    // Sums per prototype, over fixed bands of rows in parallel, added in band order (the same
+    // bits whatever the thread count).
+    struct Acc {
+        glm::dvec3 sum{0};
+        glm::dmat3 outer{0};
+        glm::dvec2 pos{0};
+        long long count = 0;
+    };
+    const std::size_t n = f.size();
+    const std::size_t parts = groups <= 4096 ? 16 : 1;
+    std::vector<std::vector<Acc>> part_acc(parts, std::vector<Acc>(groups));
+    parallel_for(0, parts, [&](std::size_t b) {
+        auto& acc = part_acc[b];
+        const std::size_t y0 = b * static_cast<std::size_t>(f.height) / parts;
+        const std::size_t y1 = (b + 1) * static_cast<std::size_t>(f.height) / parts;
+        for (std::size_t y = y0; y < y1; ++y)
+            for (std::size_t x = 0; x < static_cast<std::size_t>(f.width); ++x) {
+                const std::size_t i = y * static_cast<std::size_t>(f.width) + x;
+                const int l = seg.label[i];
+                if (l < 0) continue;
+                const int g = region_group[static_cast<std::size_t>(l)];
+                if (g < 0) continue;
+                Acc& a = acc[static_cast<std::size_t>(g)];
+                const glm::dvec3 c(f.color(i));
+                a.sum += c;
+                a.outer += glm::dmat3(c * c.x, c * c.y, c * c.z);
+                a.pos += glm::dvec2(static_cast<double>(x), static_cast<double>(y));
+                ++a.count;
+            }
+    });
     std::vector<glm::dvec3> sum(groups, glm::dvec3(0));
     std::vector<glm::dmat3> outer(groups, glm::dmat3(0));
     std::vector<glm::dvec2> pos(groups, glm::dvec2(0));
     std::vector<long long> count(groups, 0);
-    const std::size_t n = f.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        const int l = seg.label[i];
-        if (l < 0) continue;
-        const int g = region_group[l];
-        if (g < 0) continue;
-        const glm::dvec3 c(f.color(i));
-        sum[g] += c;
-        outer[g] += glm::dmat3(c * c.x, c * c.y, c * c.z);
-        pos[g] += glm::dvec2(static_cast<double>(i % static_cast<std::size_t>(f.width)),
-                             static_cast<double>(i / static_cast<std::size_t>(f.width)));
-        ++count[g];
-        ++ex.kept_pixels;
-    }
+    for (std::size_t b = 0; b < parts; ++b)
+        for (std::size_t g = 0; g < groups; ++g) {
+            const Acc& a = part_acc[b][g];
+            sum[g] += a.sum;
+            outer[g] += a.outer;
+            pos[g] += a.pos;
+            count[g] += a.count;
+            ex.kept_pixels += a.count;
+        }
     std::vector<Prototype> protos(groups);
     for (std::size_t g = 0; g < groups; ++g) {
         protos[g] = make_prototype(sum[g], outer[g], count[g], o.space);
@@ -273,39 +324,80 @@ Extraction extract_palette(const image::Image& input, const PaletteOptions& o,
     for (int r = 0; r < ex.regions; ++r)
         if (region_group[r] >= 0) ex.region_prototype[r] = rank[region_group[r]];
 
-    // Every visible pixel gets a prototype: its region's, or the nearest to its mode.
-    ex.pixel_prototype.assign(n, -1);
+    // Every visible pixel gets a prototype: its region's, or for a region too thin to be a
+    // region of interest, the prototype nearest to that region's mode.
     const auto& pp = ex.palette.prototypes;
-    std::vector<double> de(n, 0.0), de00(n, 0.0);
-    parallel_for(0, static_cast<std::size_t>(f.height), [&](std::size_t y) {
+    std::vector<int> region_nearest(ex.regions, -1);
+    // Exact nearest prototype: candidates by increasing lightness difference from the query,
+    // stopping once that difference alone exceeds the best distance.
+    std::vector<int> by_l(pp.size());
+    std::iota(by_l.begin(), by_l.end(), 0);
+    std::stable_sort(by_l.begin(), by_l.end(),
+                     [&](int a, int b) { return pp[static_cast<std::size_t>(a)].mean.x < pp[static_cast<std::size_t>(b)].mean.x; });
+    std::vector<double> sorted_l(pp.size());
+    for (std::size_t k = 0; k < pp.size(); ++k) sorted_l[k] = pp[static_cast<std::size_t>(by_l[k])].mean.x;
+    parallel_for(0, static_cast<std::size_t>(ex.regions), [&](std::size_t r) {
+        if (ex.region_prototype[r] >= 0) {
+            region_nearest[r] = ex.region_prototype[r];
+            return;
+        }
+        const glm::dvec3 q = seg.region_mode[r];
+        double best = 1e300;
+        int pick = -1;
+        auto consider = [&](std::size_t k) {
+            const int idx = by_l[k];
+            const glm::dvec3 d = pp[static_cast<std::size_t>(idx)].mean - q;
+            const double d2 = glm::dot(d, d);
+            if (d2 < best || (d2 == best && idx < pick)) {
+                best = d2;
+                pick = idx;
+            }
+        };
+        const std::size_t mid = static_cast<std::size_t>(
+            std::lower_bound(sorted_l.begin(), sorted_l.end(), q.x) - sorted_l.begin());
+        std::size_t lo = mid, hi = mid;  // [lo, hi) visited
+        while (lo > 0 || hi < sorted_l.size()) {
+            const double dl = lo > 0 ? q.x - sorted_l[lo - 1] : 1e300;
+            const double dh = hi < sorted_l.size() ? sorted_l[hi] - q.x : 1e300;
+            if (std::min(dl, dh) * std::min(dl, dh) > best) break;
+            if (dl <= dh)
+                consider(--lo);
+            else
+                consider(hi++);
+        }
+        region_nearest[r] = pick;
+    }, 256);
+    ex.pixel_prototype.resize(n);
+    parallel_for(0, n, [&](std::size_t i) {
+        ex.pixel_prototype[i] =
+            seg.label[i] >= 0 ? region_nearest[static_cast<std::size_t>(seg.label[i])] : -1;
+    }, 4096);
+    // Mean colour differences of the kept pixels to their prototype: ΔE in the space over all
+    // of them, CIEDE2000 over about 2^16 of them at a regular stride (it is costly).
+    const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(ex.kept_pixels) >> 16);
+    const std::size_t rows = static_cast<std::size_t>(f.height);
+    std::vector<double> row_de(rows, 0.0), row_de00(rows, 0.0);
+    std::vector<long long> row_n00(rows, 0);
+    parallel_for(0, rows, [&](std::size_t y) {
         for (std::size_t x = 0; x < static_cast<std::size_t>(f.width); ++x) {
             const std::size_t i = y * static_cast<std::size_t>(f.width) + x;
             const int l = seg.label[i];
-            if (l < 0) continue;
-            int p = ex.region_prototype[l];
-            if (p < 0) {
-                const glm::dvec3 m(seg.pixel_mode[i]);
-                double best = 1e300;
-                for (std::size_t k = 0; k < pp.size(); ++k) {
-                    const glm::dvec3 d = pp[k].mean - m;
-                    const double d2 = glm::dot(d, d);
-                    if (d2 < best) {
-                        best = d2;
-                        p = static_cast<int>(k);
-                    }
-                }
-            } else {
-                const glm::dvec3 c(f.color(i));
-                de[i] = glm::length(c - pp[p].mean);
-                de00[i] = color::delta_e2000(space_to_lab(c, o.space), pp[p].lab);
+            if (l < 0 || ex.region_prototype[static_cast<std::size_t>(l)] < 0) continue;
+            const Prototype& q = pp[static_cast<std::size_t>(ex.pixel_prototype[i])];
+            const glm::dvec3 c(f.color(i));
+            row_de[y] += glm::length(c - q.mean);
+            if (i % stride == 0) {
+                row_de00[y] += color::delta_e2000(space_to_lab(c, o.space), q.lab);
+                ++row_n00[y];
             }
-            ex.pixel_prototype[i] = p;
         }
     });
     if (ex.kept_pixels > 0) {
-        ex.mean_delta_e = std::accumulate(de.begin(), de.end(), 0.0) / static_cast<double>(ex.kept_pixels);
+        ex.mean_delta_e = std::accumulate(row_de.begin(), row_de.end(), 0.0) /
+                          static_cast<double>(ex.kept_pixels);
+        const long long n00 = std::accumulate(row_n00.begin(), row_n00.end(), 0LL);
         ex.mean_delta_e2000 =
-            std::accumulate(de00.begin(), de00.end(), 0.0) / static_cast<double>(ex.kept_pixels);
+            n00 > 0 ? std::accumulate(row_de00.begin(), row_de00.end(), 0.0) / static_cast<double>(n00) : 0.0;
     }
     ex.seconds_pca = seconds_since(t0);
     return ex;

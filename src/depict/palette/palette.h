@@ -89,8 +89,9 @@ struct Extraction {
     long long valid_pixels = 0, kept_pixels = 0;
     int regions = 0, kept_regions = 0;
     double mean_delta_e = 0;       //!< kept pixels to their prototype's mean, in the space
-    double mean_delta_e2000 = 0;   //!< the same in CIEDE2000
-    double seconds_segment = 0, seconds_denoise = 0, seconds_cluster = 0, seconds_pca = 0;
+    double mean_delta_e2000 = 0;   //!< the same in CIEDE2000 (over about 2^16 pixels, regular stride)
+    double seconds_features = 0, seconds_segment = 0, seconds_denoise = 0, seconds_cluster = 0,
+           seconds_pca = 0;
 };
 
 //! \brief The picture's colours in the palette space; background pixels marked invalid.

@@ -110,7 +110,8 @@ json extraction_json(const Extraction& ex, const std::string& input) {
         {"mean_delta_e", ex.mean_delta_e},
         {"mean_delta_e2000", ex.mean_delta_e2000},
         {"mean_shift_iterations", ex.segmentation.mean_iterations},
-        {"seconds", {{"segment", ex.seconds_segment},
+        {"seconds", {{"features", ex.seconds_features},
+                     {"segment", ex.seconds_segment},
                      {"denoise", ex.seconds_denoise},
                      {"cluster", ex.seconds_cluster},
                      {"pca", ex.seconds_pca}}}};
