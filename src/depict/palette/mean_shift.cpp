@@ -552,7 +552,7 @@ ColorClusters color_mean_shift(const std::vector<glm::dvec3>& points,
             const glm::dvec3 nx = sum / w;
             const glm::dvec3 d = nx - x;
             x = nx;
-            if (glm::dot(d, d) < 1e-4 * h2) break;  // converged within t/100
+            if (glm::dot(d, d) < 1e-6 * h2) break;  // converged within t/1000
         }
         uconv[i] = x;
     }, 16);
