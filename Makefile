@@ -38,8 +38,9 @@ test: build data
 bench: deps data
 	bash scripts/install-deps.sh --bench
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DDEPICT_BUILD_BENCH=ON $(CMAKE_FLAGS)
-	cmake --build $(BUILD) -j $(JOBS) --target depict_bench
+	cmake --build $(BUILD) -j $(JOBS) --target depict_bench palette_score depict_cli
 	$(BUILD)/bench/depict_bench --benchmark_counters_tabular=true
+	bash bench/palette_quality.sh $(BUILD)
 
 fuzz: deps
 	bash scripts/install-deps.sh --fuzz

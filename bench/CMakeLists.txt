@@ -30,6 +30,11 @@ add_executable(depict_bench bench_main.cpp bench_toon.cpp bench_xtoon.cpp bench_
 target_link_libraries(depict_bench PRIVATE depict depict_warnings benchmark::benchmark
                       PkgConfig::EPOXY pugixml::pugixml)
 target_compile_definitions(depict_bench PRIVATE DEPICT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# How well a palette describes a picture (mean CIEDE2000 to the nearest colour), for
+# palette_quality.sh's comparison with the npm peers.
+add_executable(palette_score palette_score.cpp)
+target_link_libraries(palette_score PRIVATE depict depict_warnings)
 if(OpenCV_FOUND)
   target_link_libraries(depict_bench PRIVATE ${OpenCV_LIBS})
   target_include_directories(depict_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

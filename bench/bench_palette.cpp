@@ -33,7 +33,8 @@ const image::Image& picture(int size) {
     static bool loaded = false;
     if (!loaded) {
         loaded = true;
-        const auto f = bench::data_file("deb/usr/lib/python3/dist-packages/skimage/data/astronaut.png");
+        const auto f =
+            bench::data_file("deb/usr/lib/python3/dist-packages/skimage/data/astronaut.png");
         if (f.empty()) return small;
         small = image::read_image(f);
         large = image::Image(small.width() * 4, small.height() * 4);
@@ -118,7 +119,8 @@ void BM_Speedup(benchmark::State& state) {
         moved += d > 0.5 * o.mean_shift.sigma_r;
     }
     state.counters["mean_dE"] = sum / static_cast<double>(exact.pixel_mode.size());
-    state.counters["moved"] = static_cast<double>(moved) / static_cast<double>(exact.pixel_mode.size());
+    state.counters["moved"] =
+        static_cast<double>(moved) / static_cast<double>(exact.pixel_mode.size());
     state.counters["regions_exact"] = static_cast<double>(exact.region_mode.size());
     state.counters["regions_fast"] = static_cast<double>(fast.region_mode.size());
 }
@@ -132,8 +134,9 @@ void BM_OpenCvFilter(benchmark::State& state) {
     for (int y = 0; y < img.height(); ++y)
         for (int x = 0; x < img.width(); ++x) {
             const glm::vec4 p = img.at(x, y);
-            src.at<cv::Vec3b>(y, x) = cv::Vec3b(image::linear_to_srgb8(p.b), image::linear_to_srgb8(p.g),
-                                                image::linear_to_srgb8(p.r));
+            src.at<cv::Vec3b>(y, x) =
+                cv::Vec3b(image::linear_to_srgb8(p.b), image::linear_to_srgb8(p.g),
+                          image::linear_to_srgb8(p.r));
         }
     for (auto _ : state) {
         cv::pyrMeanShiftFiltering(src, dst, 3, 3, 0);

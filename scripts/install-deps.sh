@@ -25,11 +25,13 @@ if ! command -v npm >/dev/null 2>&1; then
   PACKAGES+=(npm)
 fi
 
-# Extras: --bench adds OpenCV (the peer the benchmarks compare against; bench/ only), --fuzz adds
-# clang with libFuzzer.
+# Extras: --bench adds OpenCV (the peer the benchmarks compare against; bench/ only) and the npm
+# palette peers colorthief and node-vibrant (into $DEPICT_NPM_PEERS, default
+# ~/.cache/depict/npm-peers, never into the clone), --fuzz adds clang with libFuzzer.
+BENCH=0
 for arg in "$@"; do
   case "$arg" in
-    --bench) PACKAGES+=(libopencv-imgcodecs-dev libopencv-imgproc-dev libopencv-core-dev) ;;
+    --bench) PACKAGES+=(libopencv-imgcodecs-dev libopencv-imgproc-dev libopencv-core-dev); BENCH=1 ;;
     --fuzz) PACKAGES+=(clang libclang-rt-dev) ;;
     *) echo "install-deps: unknown option $arg (valid: --bench, --fuzz)" >&2; exit 2 ;;
   esac
@@ -49,10 +51,20 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#PACKAGES[@]} packages present"
-  exit 0
+else
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-echo "install-deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -q
-$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+if [ "$BENCH" -eq 1 ]; then
+  PEERS="${DEPICT_NPM_PEERS:-$HOME/.cache/depict/npm-peers}"
+  if [ -d "$PEERS/node_modules/colorthief" ] && [ -d "$PEERS/node_modules/node-vibrant" ]; then
+    echo "install-deps: npm peers present in $PEERS"
+  else
+    mkdir -p "$PEERS"
+    npm install --no-audit --no-fund --prefix "$PEERS" colorthief node-vibrant >/dev/null ||
+      echo "install-deps: could not install the npm peers (palette quality comparison skipped)" >&2
+  fi
+fi

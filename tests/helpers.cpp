@@ -11,6 +11,8 @@
 #include <random>
 #include <sstream>
 
+#include "depict/color/spaces.h"
+
 namespace depict::test {
 namespace fs = std::filesystem;
 
@@ -171,6 +173,16 @@ double fraction_different(const image::Image& a, const image::Image& b, float to
         if (std::max(std::max(d.r, d.g), std::max(d.b, d.a)) > tol) ++bad;
     }
     return static_cast<double>(bad) / static_cast<double>(a.pixel_count());
+}
+
+image::Image bands_image(const std::vector<std::string>& colors, int w, int h) {
+    image::Image img(w * static_cast<int>(colors.size()), h);
+    for (int x = 0; x < img.width(); ++x) {
+        const glm::dvec3 lin =
+            color::srgb_to_linear(color::parse_hex(colors[static_cast<std::size_t>(x / w)]));
+        for (int y = 0; y < h; ++y) img.at(x, y) = glm::vec4(glm::vec3(lin), 1.0f);
+    }
+    return img;
 }
 
 }  // namespace depict::test

@@ -60,6 +60,9 @@ struct CliResult {
 //! Run the depict binary with `args` (no shell interpretation of the arguments).
 CliResult run_cli(const std::vector<std::string>& args);
 
+//! Vertical bands of the given sRGB colours (#rrggbb), `w` pixels wide each, `h` high.
+image::Image bands_image(const std::vector<std::string>& colors, int w, int h);
+
 //! Fraction of pixels whose largest channel difference exceeds `tol`.
 double fraction_different(const image::Image& a, const image::Image& b, float tol);
 

@@ -17,6 +17,7 @@
 #include "depict/core/file.h"
 #include "depict/core/log.h"
 #include "depict/core/progress.h"
+#include "depict/image/io.h"
 #include "depict/render/toon/toon_texture.h"
 #include "depict/scene/style.h"
 
@@ -200,8 +201,12 @@ int run_demo(const DemoOptions& o, const Common& common) {
     struct Job {
         Job(std::size_t section_, std::string title_, std::string image_, std::string note_,
             std::vector<std::string> args_, int frames_ = 1)
-            : section(section_), title(std::move(title_)), image(std::move(image_)),
-              note(std::move(note_)), args(std::move(args_)), frames(frames_) {}
+            : section(section_),
+              title(std::move(title_)),
+              image(std::move(image_)),
+              note(std::move(note_)),
+              args(std::move(args_)),
+              frames(frames_) {}
         std::size_t section;
         std::string title, image, note;
         std::vector<std::string> args;
@@ -298,6 +303,19 @@ int run_demo(const DemoOptions& o, const Common& common) {
          "series, over-sketching, and lines extracted from a 3D model simplified with two "
          "categories (silhouettes averaged at a larger ε, suggestive contours keep their "
          "longest line, Fig. 7.10).",
+         {},
+         ""},
+        {"palette",
+         "Colour palettes (thesis ch. 11)",
+         "A palette is a few prototypes, each a Gaussian in DIN99b: mean-shift regions in the "
+         "joint image–colour domain (σd = σr = 3), regions thinner than σd dropped, region modes "
+         "merged by a colour-space mean shift at the tolerance t, then a PCA per prototype. For "
+         "each picture: the picture, its swatch (each disc spans ±2σ along the prototype's two "
+         "main axes, on L* = 50 grey, share bar below; Fig. 11.9b), the segmentation (every pixel "
+         "painted with its prototype; Fig. 11.6b) and the scatter in the (a, b), (a, L) and (b, L) "
+         "planes (pixels, dimmed outside the regions of interest; region modes as squares; "
+         "prototypes as 2σ ellipses; Figs. 11.7–11.8). Then recolouring: a palette edited, and a "
+         "palette transferred from another picture.",
          {},
          ""},
     };
@@ -508,6 +526,97 @@ int run_demo(const DemoOptions& o, const Common& common) {
          sp("bunny3d.png"), "-e", "6", "--category-by", "nature", "--epsilon-for", "silhouette=12",
          "--strategy-for", "suggestive=longest"},
         "bunny3d.png");
+
+    // Colour palettes: a painting, a gradient, a render, a photograph; then recolouring.
+    fs::create_directories(dir / "palette", ec);
+    auto pal = [&](const std::string& name) { return (dir / "palette" / name).string(); };
+    {
+        // A "metallic" gradient (Fig. 11.11): dark blue-grey through steel to warm highlights.
+        const char* stops[] = {"#1b2330", "#4a5a70", "#9aa6b4", "#e8e4dc", "#b89a6a", "#5a4630"};
+        image::Image g(480, 120);
+        for (int x = 0; x < g.width(); ++x) {
+            const double u = 5.0 * x / (g.width() - 1.0);
+            const int k = std::min(4, static_cast<int>(u));
+            const glm::dvec3 a = color::srgb_to_lab(color::parse_hex(stops[k]));
+            const glm::dvec3 b = color::srgb_to_lab(color::parse_hex(stops[k + 1]));
+            const glm::dvec3 lin = color::srgb_to_linear(glm::clamp(
+                color::lab_to_srgb(glm::mix(a, b, u - k)), glm::dvec3(0), glm::dvec3(1)));
+            for (int y = 0; y < g.height(); ++y) g.at(x, y) = glm::vec4(glm::vec3(lin), 1.0f);
+        }
+        image::write_png(pal("metallic.png"), g);
+    }
+    struct PalettePicture {
+        std::string title, input, name;
+        std::vector<std::string> extra;
+    };
+    std::vector<PalettePicture> pictures;
+    const fs::path starry = data / "deb/usr/share/doc/opencv-doc/examples/data/starry_night.jpg";
+    const fs::path coffee = data / "deb/usr/lib/python3/dist-packages/skimage/data/coffee.png";
+    const fs::path astronaut =
+        data / "deb/usr/lib/python3/dist-packages/skimage/data/astronaut.png";
+    if (fs::exists(starry))
+        pictures.push_back(
+            {"A painting: The Starry Night (opencv-doc), σr = 6, t from 5 up to 24 prototypes",
+             starry.string(),
+             "starry",
+             {"-t", "5", "--sigma-r", "6", "--max-colors", "24"}});
+    pictures.push_back({"A gradient (the metallic ramp of Fig. 11.11), t = 5",
+                        pal("metallic.png"),
+                        "metallic",
+                        {"-t", "5"}});
+    pictures.push_back({"A render: the X-Toon plastic bunny of this gallery, t = 3",
+                        out("xtoon-plastic.png"),
+                        "render",
+                        {"-t", "3"}});
+    if (fs::exists(coffee))
+        pictures.push_back({"A photograph: coffee (scikit-image), t = 4, at most 16 prototypes",
+                            coffee.string(),
+                            "coffee",
+                            {"-t", "4", "--max-colors", "16"}});
+    for (const auto& pic : pictures) {
+        const std::string ext = fs::path(pic.input).extension().string();
+        const std::string shown = "palette/" + pic.name + "_input" + ext;
+        if (pic.name != "render" && pic.name != "metallic")
+            fs::copy_file(pic.input, dir / shown, fs::copy_options::overwrite_existing, ec);
+        std::vector<std::string> args = {"palette",
+                                         pic.input,
+                                         "-o",
+                                         pal(pic.name + ".json"),
+                                         "--swatch",
+                                         pal(pic.name + "_swatch.png"),
+                                         "--segmentation",
+                                         pal(pic.name + "_segmentation.png"),
+                                         "--scatter",
+                                         pal(pic.name + "_scatter.png")};
+        args.insert(args.end(), pic.extra.begin(), pic.extra.end());
+        jobs.push_back({12, pic.title + ": swatch", "palette/" + pic.name + "_swatch.png",
+                        "The palette itself: " + pic.name + ".json (also .gpl and .css with -o).",
+                        args});
+        auto& j = jobs.back();
+        const std::string in_gallery = pic.name == "render"     ? "render/xtoon-plastic.png"
+                                       : pic.name == "metallic" ? "palette/metallic.png"
+                                                                : shown;
+        j.also = {{pic.title + ": the picture", in_gallery},
+                  {pic.title + ": segmentation", "palette/" + pic.name + "_segmentation.png"},
+                  {pic.title + ": scatter", "palette/" + pic.name + "_scatter.png"}};
+    }
+    if (fs::exists(coffee) && fs::exists(starry)) {
+        jobs.push_back({12,
+                        "Recolouring: coffee with the palette of The Starry Night",
+                        "palette/coffee_like_starry.png",
+                        "Prototypes paired by lightness rank and share, each Gaussian carried onto "
+                        "its partner by the Monge–Kantorovich map.",
+                        {"recolor", coffee.string(), "--like", starry.string(), "-o",
+                         pal("coffee_like_starry.png"), "-t", "4", "--max-colors", "16"}});
+    }
+    if (fs::exists(astronaut))
+        jobs.push_back({12,
+                        "Recolouring: the astronaut's orange prototypes turned 150° in hue",
+                        "palette/astronaut_edit.png",
+                        "Every prototype named orange moves and rotates its axes; soft "
+                        "association keeps the shading.",
+                        {"recolor", astronaut.string(), "--edit", "orange:hue=150", "-o",
+                         pal("astronaut_edit.png"), "-t", "4", "--max-colors", "24"}});
 
     render_job(8, "xtoon-motion", bunny, "xtoon_motion.png",
                {"--style", "xtoon-motion", "--frames", "4", "--camera-path", "orbit:40"},

@@ -45,8 +45,9 @@ int run_palette(const PaletteCmd& c, const Common& common) {
     check_ext(c.scatter, {".png"}, "--scatter");
     if (c.output.empty() && c.swatch.empty() && c.segmentation.empty() && c.scatter.empty() &&
         !common.json)
-        throw InputError("nothing to write: give -o OUT.json|.gpl|.css, --swatch, --segmentation, "
-                         "--scatter or --json");
+        throw InputError(
+            "nothing to write: give -o OUT.json|.gpl|.css, --swatch, --segmentation, "
+            "--scatter or --json");
     const palette::PaletteOptions o = c.args.options();
     const image::Image img = image::read_image(c.input);
     for (const auto* p : {&c.output, &c.swatch, &c.segmentation, &c.scatter})
@@ -74,12 +75,13 @@ int run_palette(const PaletteCmd& c, const Common& common) {
         print_json(palette::extraction_json(ex, c.input));
         return 0;
     }
-    log::info("{}: {} prototypes (t = {:.3g}, {}), {} regions of interest of {}, {:.1f}% of the "
-              "pixels; mean ΔE to the prototype {:.2f} (ΔE2000 {:.2f})",
-              c.input, ex.palette.prototypes.size(), ex.tolerance_used,
-              palette::palette_space_name(o.space), ex.kept_regions, ex.regions,
-              100.0 * static_cast<double>(ex.kept_pixels) / static_cast<double>(ex.valid_pixels),
-              ex.mean_delta_e, ex.mean_delta_e2000);
+    log::info(
+        "{}: {} prototypes (t = {:.3g}, {}), {} regions of interest of {}, {:.1f}% of the "
+        "pixels; mean ΔE to the prototype {:.2f} (ΔE2000 {:.2f})",
+        c.input, ex.palette.prototypes.size(), ex.tolerance_used,
+        palette::palette_space_name(o.space), ex.kept_regions, ex.regions,
+        100.0 * static_cast<double>(ex.kept_pixels) / static_cast<double>(ex.valid_pixels),
+        ex.mean_delta_e, ex.mean_delta_e2000);
     int i = 1;
     for (const auto& p : ex.palette.prototypes)
         log::info("  {:3d}  {}  {:5.1f}%  {} ({:.2f})", i++, color::to_hex(p.srgb), 100 * p.share,

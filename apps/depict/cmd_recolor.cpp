@@ -2,6 +2,7 @@
 // picture through its palette (thesis ch. 11.5): association, edited or transferred prototypes.
 #include <fmt/format.h>
 
+#include <cctype>
 #include <filesystem>
 #include <memory>
 
@@ -20,8 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct RecolorCmd {
-    std::string input, output, palette, to, like, association = "soft", match = "share",
-                                               target_out;
+    std::string input, output, palette, to, like, association = "soft", match = "share", target_out;
     std::vector<std::string> edits;
     double softness = 1, max_gain = 4, min_variance = 1;
     PaletteArgs args;
@@ -42,7 +42,8 @@ int run_recolor(const RecolorCmd& c, const Common& common) {
             throw InputError(c.target_out, 0, "--target-palette must be .json");
         check_output_folder(c.target_out);
     }
-    const int sources = (c.to.empty() ? 0 : 1) + (c.like.empty() ? 0 : 1) + (c.edits.empty() ? 0 : 1);
+    const int sources =
+        (c.to.empty() ? 0 : 1) + (c.like.empty() ? 0 : 1) + (c.edits.empty() ? 0 : 1);
     if (sources != 1)
         throw InputError("give exactly one of --to Q.json, --like REFERENCE.png or --edit");
     palette::RecolorOptions ro;
@@ -80,20 +81,41 @@ int run_recolor(const RecolorCmd& c, const Common& common) {
             maps.push_back(palette::axes_map(from.prototypes[i], target.prototypes[i], ro));
     } else if (!c.edits.empty()) {
         for (const auto& e : c.edits) {
+            // K:OP with K a prototype number (1-based) or a basic colour term (every prototype
+            // that term names).
             const auto colon = e.find(':');
-            int k = 0;
-            try {
-                std::size_t used = 0;
-                k = std::stoi(e.substr(0, colon), &used);
-                if (colon == std::string::npos || used != colon) throw std::invalid_argument(e);
-            } catch (const std::exception&) {
-                throw InputError("--edit '" + e + "': expected K:NAME=VALUE, K the prototype number");
+            if (colon == std::string::npos || colon == 0)
+                throw InputError("--edit '" + e +
+                                 "': expected K:NAME=VALUE, K a prototype number "
+                                 "or a basic colour term");
+            const std::string sel = e.substr(0, colon);
+            std::vector<std::size_t> which;
+            if (std::isdigit(static_cast<unsigned char>(sel[0]))) {
+                int k = 0;
+                try {
+                    std::size_t used = 0;
+                    k = std::stoi(sel, &used);
+                    if (used != sel.size()) throw std::invalid_argument(sel);
+                } catch (const std::exception&) {
+                    throw InputError("--edit '" + e + "': '" + sel + "' is not a prototype number");
+                }
+                if (k < 1 || k > static_cast<int>(target.prototypes.size()))
+                    throw InputError(fmt::format("--edit '{}': prototype {} does not exist (1..{})",
+                                                 e, k, target.prototypes.size()));
+                which.push_back(static_cast<std::size_t>(k - 1));
+            } else {
+                color::BasicTerm term;
+                try {
+                    term = color::parse_term(sel);
+                } catch (const InputError& err) {
+                    throw InputError("--edit '" + e + "': " + err.reason());
+                }
+                for (std::size_t i = 0; i < target.prototypes.size(); ++i)
+                    if (from.prototypes[i].term == term) which.push_back(i);
+                if (which.empty()) log::warn("--edit '{}': no prototype is named {}", e, sel);
             }
-            if (k < 1 || k > static_cast<int>(target.prototypes.size()))
-                throw InputError(fmt::format("--edit '{}': prototype {} does not exist (1..{})", e,
-                                             k, target.prototypes.size()));
-            palette::apply_edit(target.prototypes[static_cast<std::size_t>(k - 1)], target.space,
-                                e.substr(colon + 1));
+            for (std::size_t i : which)
+                palette::apply_edit(target.prototypes[i], target.space, e.substr(colon + 1));
         }
         for (std::size_t i = 0; i < from.prototypes.size(); ++i)
             maps.push_back(palette::axes_map(from.prototypes[i], target.prototypes[i], ro));
@@ -137,7 +159,8 @@ int run_recolor(const RecolorCmd& c, const Common& common) {
 Verb add_recolor(CLI::App& app, Common& common) {
     auto c = std::make_shared<RecolorCmd>();
     CLI::App* sub = app.add_subcommand(
-        "recolor", "Re-render a picture through its palette: edit prototypes or transfer a palette");
+        "recolor",
+        "Re-render a picture through its palette: edit prototypes or transfer a palette");
     sub->add_option("input", c->input, "Picture: PNG or JPEG")->required();
     sub->add_option("-o,--output", c->output, "Recoloured picture, .png")->required();
     sub->add_option("--palette", c->palette,
@@ -146,9 +169,11 @@ Verb add_recolor(CLI::App& app, Common& common) {
                     "Target palette .json: one prototype per source prototype, same order "
                     "(an edited copy of the source palette)");
     sub->add_option("--like", c->like, "Transfer the palette of this reference picture");
-    sub->add_option("--edit", c->edits,
-                    "Edit prototype K: K:hex=#rrggbb, K:lightness=+10, K:chroma=1.2, K:hue=+30, "
-                    "K:scale=1.5, K:shift=dL,da,db (repeatable)");
+    sub->add_option(
+        "--edit", c->edits,
+        "Edit prototype K (a number, or a basic colour term for all it names): K:hex=#rrggbb, "
+        "K:lightness=+10, K:chroma=1.2, K:hue=+30, K:scale=1.5, K:shift=dL,da,db "
+        "(repeatable)");
     sub->add_option("--association", c->association,
                     "soft (Gaussian-mixture weights from Mahalanobis distances) or hard (nearest "
                     "prototype)")

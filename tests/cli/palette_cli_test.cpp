@@ -15,12 +15,7 @@ namespace fs = std::filesystem;
 
 // A flag: blue, white, red bands of 20×30 pixels.
 void write_flag(const fs::path& p) {
-    image::Image img(60, 30);
-    const char* colors[] = {"#0055a4", "#ffffff", "#ef4135"};
-    for (int y = 0; y < 30; ++y)
-        for (int x = 0; x < 60; ++x)
-            img.at(x, y) = glm::vec4(glm::vec3(color::srgb_to_linear(color::parse_hex(colors[x / 20]))), 1.0f);
-    image::write_png(p, img);
+    image::write_png(p, test::bands_image({"#0055a4", "#ffffff", "#ef4135"}, 20, 30));
 }
 
 TEST(CliPalette, WritesEveryFormatAndPicture) {
@@ -113,7 +108,8 @@ TEST(CliPalette, BadInputsExitWith2AndWriteNothing) {
         {{"recolor", flag, "-o", (dir / "r.png").string(), "--edit", "1:wobble=1"}, "wobble"},
         {{"recolor", flag, "-o", (dir / "r.png").string(), "--to", (dir / "missing.json").string()},
          "missing.json"},
-        {{"recolor", flag, "-o", (dir / "r.png").string(), "--like", (dir / "corrupt.png").string()},
+        {{"recolor", flag, "-o", (dir / "r.png").string(), "--like",
+          (dir / "corrupt.png").string()},
          "corrupt.png"},
         {{"recolor", flag, "-o", (dir / "r.jpg").string(), "--edit", "1:hue=10"}, ".png"},
         {{"recolor", flag, "-o", flag, "--edit", "1:hue=10"}, "flag.png"},
@@ -152,12 +148,8 @@ TEST(CliRecolor, EditToAndLike) {
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(fs::exists(dir / "t.json"));
     // --like: a flag of other colours; lightness ranks pair the bands.
-    image::Image other(60, 30);
-    const char* colors[] = {"#101040", "#f0e000", "#30a030"};
-    for (int y = 0; y < 30; ++y)
-        for (int x = 0; x < 60; ++x)
-            other.at(x, y) = glm::vec4(glm::vec3(color::srgb_to_linear(color::parse_hex(colors[x / 20]))), 1.0f);
-    image::write_png(dir / "other.png", other);
+    image::write_png(dir / "other.png",
+                     test::bands_image({"#101040", "#f0e000", "#30a030"}, 20, 30));
     r = test::run_cli({"recolor", flag, "--like", (dir / "other.png").string(), "-o",
                        (dir / "like.png").string(), "--association", "hard"});
     ASSERT_EQ(r.code, 0) << r.err;

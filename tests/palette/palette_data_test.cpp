@@ -59,7 +59,8 @@ void check_picture(const std::string& rel) {
             x = nx;
             if (done) break;
         }
-        const auto& p = ex.palette.prototypes[static_cast<std::size_t>(ex.region_prototype[regions[k]])];
+        const auto& p =
+            ex.palette.prototypes[static_cast<std::size_t>(ex.region_prototype[regions[k]])];
         ASSERT_LE(glm::length(p.mode - x), 0.5 * t + 0.01 * t) << rel << " region " << regions[k];
     }
     long long kept = 0;
@@ -77,11 +78,12 @@ void check_picture(const std::string& rel) {
         }
     EXPECT_GT(ex.mean_delta_e, 0.0);
     EXPECT_LT(ex.mean_delta_e, 3 * (o.tolerance + o.mean_shift.sigma_r));
-    std::printf("%s: %zu prototypes, %d regions of interest of %d, coverage %.1f%%, mean ΔE %.2f "
-                "(ΔE2000 %.2f)\n",
-                rel.c_str(), ex.palette.prototypes.size(), ex.kept_regions, ex.regions,
-                100.0 * static_cast<double>(ex.kept_pixels) / static_cast<double>(ex.valid_pixels),
-                ex.mean_delta_e, ex.mean_delta_e2000);
+    std::printf(
+        "%s: %zu prototypes, %d regions of interest of %d, coverage %.1f%%, mean ΔE %.2f "
+        "(ΔE2000 %.2f)\n",
+        rel.c_str(), ex.palette.prototypes.size(), ex.kept_regions, ex.regions,
+        100.0 * static_cast<double>(ex.kept_pixels) / static_cast<double>(ex.valid_pixels),
+        ex.mean_delta_e, ex.mean_delta_e2000);
     // Deterministic: same bytes.
     auto a = extraction_json(ex, "x"), b = extraction_json(extract_palette(img, o), "x");
     a["statistics"].erase("seconds");
@@ -89,10 +91,18 @@ void check_picture(const std::string& rel) {
     EXPECT_EQ(a.dump(), b.dump());
 }
 
-TEST(PaletteData, StarryNight) { check_picture("deb/usr/share/doc/opencv-doc/examples/data/starry_night.jpg"); }
-TEST(PaletteData, Astronaut) { check_picture("deb/usr/lib/python3/dist-packages/skimage/data/astronaut.png"); }
-TEST(PaletteData, Coffee) { check_picture("deb/usr/lib/python3/dist-packages/skimage/data/coffee.png"); }
-TEST(PaletteData, Chelsea) { check_picture("deb/usr/lib/python3/dist-packages/skimage/data/chelsea.png"); }
+TEST(PaletteData, StarryNight) {
+    check_picture("deb/usr/share/doc/opencv-doc/examples/data/starry_night.jpg");
+}
+TEST(PaletteData, Astronaut) {
+    check_picture("deb/usr/lib/python3/dist-packages/skimage/data/astronaut.png");
+}
+TEST(PaletteData, Coffee) {
+    check_picture("deb/usr/lib/python3/dist-packages/skimage/data/coffee.png");
+}
+TEST(PaletteData, Chelsea) {
+    check_picture("deb/usr/lib/python3/dist-packages/skimage/data/chelsea.png");
+}
 
 }  // namespace
 }  // namespace depict::palette

@@ -14,6 +14,7 @@
 #include "depict/core/error.h"
 #include "depict/core/rng.h"
 #include "depict/palette/palette_io.h"
+#include "helpers.h"
 
 namespace depict::palette {
 namespace {
@@ -23,28 +24,20 @@ glm::vec4 lin(const char* hex, float a = 1.0f) {
     return glm::vec4(glm::vec3(l), a);
 }
 
-// Vertical bands of the given colours, `w` pixels each.
-image::Image bands(const std::vector<const char*>& colors, int w, int h) {
-    image::Image img(w * static_cast<int>(colors.size()), h);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < img.width(); ++x) img.at(x, y) = lin(colors[x / w]);
-    return img;
-}
-
-glm::dvec3 in_space(const char* hex, color::Space s) {
+glm::dvec3 in_space(const std::string& hex, color::Space s) {
     return linear_to_space(color::srgb_to_linear(color::parse_hex(hex)), s);
 }
 
-const std::vector<const char*> kFlag = {"#0055a4", "#ffffff", "#ef4135"};
+const std::vector<std::string> kFlag = {"#0055a4", "#ffffff", "#ef4135"};
 
 TEST(Palette, FlagGivesItsThreeColoursAtEveryTolerance) {
-    const image::Image flag = bands(kFlag, 30, 40);
+    const image::Image flag = test::bands_image(kFlag, 30, 40);
     for (double t : {1.0, 3.0, 5.0, 10.0, 20.0}) {
         PaletteOptions o;
         o.tolerance = t;
         const Extraction ex = extract_palette(flag, o);
         ASSERT_EQ(ex.palette.prototypes.size(), 3u) << "t = " << t;
-        for (const char* c : kFlag) {
+        for (const std::string& c : kFlag) {
             const glm::dvec3 want = in_space(c, o.space);
             double best = 1e9;
             for (const auto& p : ex.palette.prototypes)
@@ -61,8 +54,8 @@ TEST(Palette, FlagGivesItsThreeColoursAtEveryTolerance) {
 }
 
 TEST(Palette, EveryKernelMetricAndSpeedupRecoversExactColours) {
-    const std::vector<const char*> colors = {"#204060", "#c08040", "#40a040", "#e0e0d0"};
-    const image::Image img = bands(colors, 12, 16);
+    const std::vector<std::string> colors = {"#204060", "#c08040", "#40a040", "#e0e0d0"};
+    const image::Image img = test::bands_image(colors, 12, 16);
     for (const char* metric : {"lab", "din99", "din99b", "din99c", "din99d", "din99o"})
         for (Kernel k : {Kernel::Flat, Kernel::Epanechnikov})
             for (Speedup s : {Speedup::None, Speedup::Trajectory}) {
@@ -74,8 +67,9 @@ TEST(Palette, EveryKernelMetricAndSpeedupRecoversExactColours) {
                 ASSERT_EQ(ex.palette.prototypes.size(), colors.size()) << metric;
                 for (const auto& p : ex.palette.prototypes) {
                     double best = 1e9;
-                    for (const char* c : colors)
-                        best = std::min(best, color::delta_e76(p.lab, color::srgb_to_lab(color::parse_hex(c))));
+                    for (const std::string& c : colors)
+                        best = std::min(
+                            best, color::delta_e76(p.lab, color::srgb_to_lab(color::parse_hex(c))));
                     EXPECT_LT(best, 1e-3) << metric;
                 }
             }
@@ -127,8 +121,7 @@ TEST(Palette, DiscTestKeepsRegionsAsWideAsSigmaD) {
         return s;
     };
     // Region 1: a 3×3 block; region 2: a 2-pixel stripe; region 3: a 2×2 block.
-    Segmentation s = seg_of({"0000000000", "0111022000", "0111022033", "0111022033",
-                             "0000022000"});
+    Segmentation s = seg_of({"0000000000", "0111022000", "0111022033", "0111022033", "0000022000"});
     EXPECT_EQ(denoise(s, 3.0), 1);  // only the 3×3 block holds a disc of diameter 3
     EXPECT_TRUE(s.region_kept[1]);
     EXPECT_FALSE(s.region_kept[2]);
@@ -153,15 +146,14 @@ TEST(Palette, RegionsThinnerThanSigmaDAreDropped) {
     PaletteOptions o;
     const Extraction ex = extract_palette(img, o);
     ASSERT_EQ(ex.palette.prototypes.size(), 2u);
-    for (const auto& p : ex.palette.prototypes)
-        EXPECT_NE(color::term_name(p.term), "blue");
+    for (const auto& p : ex.palette.prototypes) EXPECT_NE(color::term_name(p.term), "blue");
     EXPECT_EQ(ex.kept_pixels, 60 * 40 - 2 * 40);
     o.mean_shift.sigma_d = 2;  // now the stripe is as wide as σd
     EXPECT_EQ(extract_palette(img, o).palette.prototypes.size(), 3u);
 }
 
 TEST(Palette, NoiseOnFlatRegionsAddsNoPrototype) {
-    image::Image img = bands({"#5080b0", "#d0a060"}, 40, 40);
+    image::Image img = test::bands_image({"#5080b0", "#d0a060"}, 40, 40);
     Rng rng(7);
     for (auto& px : img.pixels()) {
         // ±1.5 sRGB codes of uniform noise per channel: well under σr once averaged.
@@ -178,7 +170,8 @@ TEST(Palette, NoiseOnFlatRegionsAddsNoPrototype) {
 }
 
 TEST(Palette, SharesSumToOneAndKeptPixelsStayWithinReach) {
-    image::Image img = bands({"#102030", "#304050", "#506070", "#708090", "#90a0b0"}, 8, 20);
+    image::Image img =
+        test::bands_image({"#102030", "#304050", "#506070", "#708090", "#90a0b0"}, 8, 20);
     PaletteOptions o;
     o.tolerance = 8;
     const Extraction ex = extract_palette(img, o);
@@ -197,7 +190,7 @@ TEST(Palette, SharesSumToOneAndKeptPixelsStayWithinReach) {
 }
 
 TEST(Palette, BackgroundByAlphaOrColourIsIgnored) {
-    image::Image img = bands({"#ffffff", "#c02020", "#2020c0"}, 20, 20);
+    image::Image img = test::bands_image({"#ffffff", "#c02020", "#2020c0"}, 20, 20);
     for (int y = 0; y < 20; ++y)
         for (int x = 40; x < 60; ++x) img.at(x, y).a = 0.0f;  // the blue band is transparent
     PaletteOptions o;
@@ -212,8 +205,8 @@ TEST(Palette, BackgroundByAlphaOrColourIsIgnored) {
 }
 
 TEST(Palette, MaxColorsRaisesTheTolerance) {
-    image::Image img = bands({"#806040", "#846848", "#886c50", "#a08060", "#a48468", "#404080"},
-                             10, 12);
+    image::Image img = test::bands_image(
+        {"#806040", "#846848", "#886c50", "#a08060", "#a48468", "#404080"}, 10, 12);
     PaletteOptions o;
     o.tolerance = 1;
     EXPECT_EQ(extract_palette(img, o).palette.prototypes.size(), 6u);
@@ -240,7 +233,7 @@ TEST(Palette, KeepTermsApartRefusesMixedPrototypes) {
         return color::to_hex(color::lab_to_srgb(glm::mix(red, orange, std::clamp(s, 0.0, 1.0))));
     };
     const std::string h1 = hex_at(cut - 0.08), h2 = hex_at(cut + 0.08);
-    image::Image img = bands({h1.c_str(), h2.c_str()}, 20, 20);
+    image::Image img = test::bands_image({h1.c_str(), h2.c_str()}, 20, 20);
     PaletteOptions o;
     o.tolerance = 30;
     EXPECT_EQ(extract_palette(img, o).palette.prototypes.size(), 1u);
@@ -264,12 +257,13 @@ TEST(Palette, DeterministicAndDownscaledPastTheLimit) {
     o.max_pixels = 1000;
     const Extraction small = extract_palette(img, o);
     EXPECT_LE(static_cast<long long>(small.features.width) * small.features.height, 1000);
-    EXPECT_NEAR(static_cast<double>(small.features.width) / small.features.height, 90.0 / 70.0, 0.05);
+    EXPECT_NEAR(static_cast<double>(small.features.width) / small.features.height, 90.0 / 70.0,
+                0.05);
 }
 
 TEST(Palette, BadInputsAreRejected) {
     PaletteOptions o;
-    const image::Image flag = bands(kFlag, 10, 10);
+    const image::Image flag = test::bands_image(kFlag, 10, 10);
     o.tolerance = 0;
     EXPECT_THROW(extract_palette(flag, o), InputError);
     o.tolerance = -1;
@@ -289,14 +283,15 @@ TEST(Palette, BadInputsAreRejected) {
 }
 
 TEST(PaletteIo, JsonRoundTripAndErrorsNameThePath) {
-    const Extraction ex = extract_palette(bands(kFlag, 10, 10), PaletteOptions{});
+    const Extraction ex = extract_palette(test::bands_image(kFlag, 10, 10), PaletteOptions{});
     const std::string text = palette_json(ex.palette).dump();
     const Palette back = parse_palette_json(text, "p.json");
     ASSERT_EQ(back.prototypes.size(), 3u);
     EXPECT_EQ(back.space, ex.palette.space);
     for (std::size_t i = 0; i < 3; ++i) {
         EXPECT_LT(glm::length(back.prototypes[i].mean - ex.palette.prototypes[i].mean), 1e-9);
-        EXPECT_EQ(color::to_hex(back.prototypes[i].srgb), color::to_hex(ex.palette.prototypes[i].srgb));
+        EXPECT_EQ(color::to_hex(back.prototypes[i].srgb),
+                  color::to_hex(ex.palette.prototypes[i].srgb));
     }
     // An edited hex wins over the stale mean.
     auto j = nlohmann::json::parse(text);
@@ -315,16 +310,19 @@ TEST(PaletteIo, JsonRoundTripAndErrorsNameThePath) {
     expect_error("{\"prototypes\": []}", "space");
     expect_error("{\"space\": \"din99b\", \"prototypes\": []}", "prototypes");
     expect_error("{\"space\": \"xyz\", \"prototypes\": [{\"hex\": \"#fff\"}]}", "space");
-    expect_error("{\"space\": \"lab\", \"prototypes\": [{\"mean\": [1, 2]}]}", "prototypes[0].mean");
-    expect_error("{\"space\": \"lab\", \"prototypes\": [{\"hex\": \"#zzz\"}]}", "prototypes[0].hex");
-    expect_error("{\"space\": \"lab\", \"prototypes\": [{\"lab\": [50, 0, 0], \"covariance\": "
-                 "[[1,2,0],[0,1,0],[0,0,1]]}]}",
-                 "symmetric");
+    expect_error("{\"space\": \"lab\", \"prototypes\": [{\"mean\": [1, 2]}]}",
+                 "prototypes[0].mean");
+    expect_error("{\"space\": \"lab\", \"prototypes\": [{\"hex\": \"#zzz\"}]}",
+                 "prototypes[0].hex");
+    expect_error(
+        "{\"space\": \"lab\", \"prototypes\": [{\"lab\": [50, 0, 0], \"covariance\": "
+        "[[1,2,0],[0,1,0],[0,0,1]]}]}",
+        "symmetric");
     expect_error("{\"space\": \"lab\", \"prototypes\": [{\"share\": 1}]}", "needs a mean");
 }
 
 TEST(PaletteIo, GplAndCssListEveryPrototype) {
-    const Extraction ex = extract_palette(bands(kFlag, 10, 10), PaletteOptions{});
+    const Extraction ex = extract_palette(test::bands_image(kFlag, 10, 10), PaletteOptions{});
     const std::string gpl = palette_gpl(ex.palette, "flag");
     EXPECT_EQ(gpl.rfind("GIMP Palette\nName: flag\n", 0), 0u);
     EXPECT_NE(gpl.find("255 255 255"), std::string::npos);

@@ -11,18 +11,13 @@
 #include "depict/core/error.h"
 #include "depict/core/rng.h"
 #include "depict/image/io.h"
+#include "helpers.h"
 
 namespace depict::palette {
 namespace {
 
 glm::vec4 lin(const char* hex) {
     return glm::vec4(glm::vec3(color::srgb_to_linear(color::parse_hex(hex))), 1.0f);
-}
-image::Image bands(const std::vector<const char*>& colors, int w, int h) {
-    image::Image img(w * static_cast<int>(colors.size()), h);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < img.width(); ++x) img.at(x, y) = lin(colors[x / w]);
-    return img;
 }
 std::string hex_at(const image::Image& img, int x, int y) {
     return color::to_hex(color::linear_to_srgb(glm::dvec3(glm::vec3(img.at(x, y)))));
@@ -49,7 +44,8 @@ TEST(Recolor, TransportMapCarriesOneGaussianOntoTheOther) {
         const glm::dmat3 pushed = m.A * a.covariance * glm::transpose(m.A);
         for (int c = 0; c < 3; ++c)
             for (int r = 0; r < 3; ++r)
-                EXPECT_NEAR(pushed[c][r], b.covariance[c][r], 1e-6 * (1 + std::abs(b.covariance[c][r])));
+                EXPECT_NEAR(pushed[c][r], b.covariance[c][r],
+                            1e-6 * (1 + std::abs(b.covariance[c][r])));
         EXPECT_LT(glm::length(m.apply(a.mean) - b.mean), 1e-9);
         // The optimal map is symmetric positive definite.
         for (int c = 0; c < 3; ++c)
@@ -73,7 +69,7 @@ TEST(Recolor, AxesMapOfAPrototypeOntoItselfIsTheIdentity) {
 }
 
 TEST(Recolor, IdentityMapsLeaveThePictureUnchanged) {
-    image::Image img = bands({"#0055a4", "#ffffff", "#ef4135"}, 8, 8);
+    image::Image img = test::bands_image({"#0055a4", "#ffffff", "#ef4135"}, 8, 8);
     img.at(3, 3) = lin("#7a6b5c");  // a pixel far from every prototype
     const Extraction ex = extract_palette(img, PaletteOptions{});
     std::vector<GaussianMap> maps;
@@ -88,7 +84,7 @@ TEST(Recolor, IdentityMapsLeaveThePictureUnchanged) {
 }
 
 TEST(Recolor, EditMovesOnlyTheNamedPrototype) {
-    const image::Image img = bands({"#0055a4", "#ffffff", "#ef4135"}, 8, 8);
+    const image::Image img = test::bands_image({"#0055a4", "#ffffff", "#ef4135"}, 8, 8);
     const Extraction ex = extract_palette(img, PaletteOptions{});
     Palette target = ex.palette;
     int blue = -1;
@@ -121,16 +117,17 @@ TEST(Recolor, HueEditRotatesTheCentreAboutTheLightnessAxis) {
 }
 
 TEST(Recolor, TransferPairsPrototypesByLightnessRank) {
-    const image::Image src = bands({"#202020", "#808080", "#e0e0e0"}, 8, 8);
-    const image::Image ref = bands({"#f0d000", "#102080", "#c03020"}, 8, 8);
+    const image::Image src = test::bands_image({"#202020", "#808080", "#e0e0e0"}, 8, 8);
+    const image::Image ref = test::bands_image({"#f0d000", "#102080", "#c03020"}, 8, 8);
     const Palette ps = extract_palette(src, PaletteOptions{}).palette;
     const Palette pr = extract_palette(ref, PaletteOptions{}).palette;
     const auto partner = match_prototypes(ps, pr, Matching::Share);
     std::vector<GaussianMap> maps;
     for (std::size_t i = 0; i < ps.prototypes.size(); ++i)
-        maps.push_back(transport_map(ps.prototypes[i], pr.prototypes[static_cast<std::size_t>(partner[i])]));
+        maps.push_back(
+            transport_map(ps.prototypes[i], pr.prototypes[static_cast<std::size_t>(partner[i])]));
     const image::Image out = recolor(src, ps, maps);
-    EXPECT_EQ(hex_at(out, 2, 2), "#102080");   // darkest to darkest
+    EXPECT_EQ(hex_at(out, 2, 2), "#102080");  // darkest to darkest
     EXPECT_EQ(hex_at(out, 10, 2), "#c03020");
     EXPECT_EQ(hex_at(out, 20, 2), "#f0d000");  // lightest to lightest
     const auto nearest = match_prototypes(ps, pr, Matching::Nearest);
@@ -138,8 +135,9 @@ TEST(Recolor, TransferPairsPrototypesByLightnessRank) {
 }
 
 TEST(Recolor, AssociationWeightsArePartitionsOfUnity) {
-    const Palette p =
-        extract_palette(bands({"#0055a4", "#ffffff", "#ef4135"}, 8, 8), PaletteOptions{}).palette;
+    const Palette p = extract_palette(test::bands_image({"#0055a4", "#ffffff", "#ef4135"}, 8, 8),
+                                      PaletteOptions{})
+                          .palette;
     RecolorOptions o;
     for (const char* hex : {"#0055a4", "#808080", "#ff0000", "#123456"}) {
         const glm::dvec3 c = linear_to_space(color::srgb_to_linear(color::parse_hex(hex)), p.space);
@@ -149,7 +147,8 @@ TEST(Recolor, AssociationWeightsArePartitionsOfUnity) {
         EXPECT_NEAR(sum, 1.0, 1e-12) << hex;
     }
     o.association = Association::Hard;
-    const auto w = associate(p, linear_to_space(color::srgb_to_linear(color::parse_hex("#e04030")), p.space), o);
+    const auto w = associate(
+        p, linear_to_space(color::srgb_to_linear(color::parse_hex("#e04030")), p.space), o);
     int ones = 0;
     for (std::size_t i = 0; i < w.size(); ++i)
         if (w[i] == 1.0) {
@@ -160,7 +159,7 @@ TEST(Recolor, AssociationWeightsArePartitionsOfUnity) {
 }
 
 TEST(Recolor, MismatchedMapsAndBadOptionsAreRejected) {
-    const image::Image img = bands({"#0055a4", "#ffffff"}, 8, 8);
+    const image::Image img = test::bands_image({"#0055a4", "#ffffff"}, 8, 8);
     const Palette p = extract_palette(img, PaletteOptions{}).palette;
     EXPECT_THROW(recolor(img, p, {}), InputError);
     std::vector<GaussianMap> maps(p.prototypes.size());

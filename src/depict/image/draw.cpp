@@ -14,20 +14,22 @@ void blend_pixel(Image& img, int x, int y, const glm::vec4& color, float coverag
     glm::vec4& d = img.at(x, y);
     const float out_a = a + d.a * (1.0f - a);
     if (out_a <= 0.0f) return;
-    const glm::vec3 rgb =
-        (glm::vec3(color) * a + glm::vec3(d) * d.a * (1.0f - a)) / out_a;
+    const glm::vec3 rgb = (glm::vec3(color) * a + glm::vec3(d) * d.a * (1.0f - a)) / out_a;
     d = glm::vec4(rgb, out_a);
 }
 
 void fill_disc(Image& img, glm::vec2 c, float r, const glm::vec4& color) {
     if (!(r > 0)) return;
-    const int x0 = static_cast<int>(std::floor(c.x - r - 1)), x1 = static_cast<int>(std::ceil(c.x + r + 1));
-    const int y0 = static_cast<int>(std::floor(c.y - r - 1)), y1 = static_cast<int>(std::ceil(c.y + r + 1));
+    const int x0 = static_cast<int>(std::floor(c.x - r - 1)),
+              x1 = static_cast<int>(std::ceil(c.x + r + 1));
+    const int y0 = static_cast<int>(std::floor(c.y - r - 1)),
+              y1 = static_cast<int>(std::ceil(c.y + r + 1));
     for (int y = std::max(0, y0); y <= std::min(img.height() - 1, y1); ++y)
         for (int x = std::max(0, x0); x <= std::min(img.width() - 1, x1); ++x) {
             const float d = glm::length(glm::vec2(x + 0.5f, y + 0.5f) - c);
             // Small discs: the coverage ramp would overshoot the disc's own area.
-            const float cov = std::clamp(r + 0.5f - d, 0.0f, 1.0f) * std::min(1.0f, r * r * 3.14159265f);
+            const float cov =
+                std::clamp(r + 0.5f - d, 0.0f, 1.0f) * std::min(1.0f, r * r * 3.14159265f);
             if (cov > 0) blend_pixel(img, x, y, color, cov);
         }
 }

@@ -1,9 +1,9 @@
 #include "depict/palette/mean_shift.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
-#include <atomic>
 #include <cstring>
 #include <glm/geometric.hpp>
 #include <numeric>
@@ -59,7 +59,8 @@ struct Planes {
     const float *c0, *c1, *c2;
     int width, height;
     std::size_t at(int x, int y) const {
-        return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
+        return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+               static_cast<std::size_t>(x);
     }
 };
 
@@ -133,72 +134,72 @@ Sum window_sum_interior(const Planes& p, int bx, int by, int reach, int chunks, 
 // The interior sum for blocks of two chunks (σd in (1, 3]: the default), with one accumulator
 // set per chunk and a fixed final order, so that the SSE and the AVX2 versions below give the
 // same bits: lane j of chunk k holds column 4k + j, reduced as columns 0, 1, …, 7.
-#define DEPICT_WINDOW_TWO_CHUNKS(VEC, LANES, LOADS, SPLAT)                                         \
-    const int rows = 2 * reach + 2;                                                                \
-    alignas(32) float dx2[8];                                                                      \
-    for (int j = 0; j < 8; ++j) {                                                                  \
-        const float dx = static_cast<float>(bx + j) - x;                                           \
-        dx2[j] = dx * dx;                                                                          \
-    }                                                                                              \
-    const float inv_hs2 = 1.0f / hs2, inv_hr2 = 1.0f / hr2;                                        \
-    alignas(32) float acc[6][8] = {};                                                              \
-    for (int part = 0; part < 8 / LANES; ++part) {                                                 \
-        const int o = part * LANES;                                                                \
-        const VEC one = SPLAT(1.0f), zero = SPLAT(0.0f), cx = SPLAT(c.x), cy = SPLAT(c.y),         \
-                  cz = SPLAT(c.z), vhr2 = SPLAT(hr2), vhs2 = SPLAT(hs2),                           \
-                  vinv_hs2 = SPLAT(inv_hs2), vinv_hr2 = SPLAT(inv_hr2);                            \
-        VEC col, ddx2;                                                                             \
-        for (int j = 0; j < LANES; ++j) col[j] = static_cast<float>(o + j);                        \
-        __builtin_memcpy(&ddx2, dx2 + o, sizeof ddx2);                                             \
-        VEC w = zero, sx = zero, sy = zero, s0 = zero, s1 = zero, s2 = zero;                       \
-        for (int r = 0; r < rows; ++r) {                                                           \
-            const int qy = by + r;                                                                 \
-            const float dy = static_cast<float>(qy) - y;                                           \
-            const float dy2 = dy * dy;                                                             \
-            if (dy2 > hs2) continue;                                                               \
-            const std::size_t at = p.at(bx, qy) + static_cast<std::size_t>(o);                     \
-            VEC a0, a1, a2;                                                                        \
-            LOADS                                                                                  \
-            const VEC d0 = a0 - cx, d1 = a1 - cy, d2 = a2 - cz;                                    \
-            const VEC dr2 = d0 * d0 + d1 * d1 + d2 * d2;                                           \
-            const VEC ds2 = ddx2 + SPLAT(dy2);                                                     \
-            VEC m, val;                                                                            \
-            if constexpr (K == Kernel::Flat) {                                                     \
-                mask = (dr2 <= vhr2) & (ds2 <= vhs2);                                              \
-                val = one;                                                                         \
-            } else {                                                                               \
-                const VEC ws = one - ds2 * vinv_hs2, wr = one - dr2 * vinv_hr2;                    \
-                mask = (ws >= zero) & (wr >= zero);                                                \
-                val = ws * wr;                                                                     \
-            }                                                                                      \
-            __builtin_memcpy(&bits, &val, sizeof bits);                                            \
-            bits &= mask;                                                                          \
-            __builtin_memcpy(&m, &bits, sizeof m);                                                 \
-            w += m;                                                                                \
-            sx += m * col;                                                                         \
-            sy += m * SPLAT(static_cast<float>(r));                                                \
-            s0 += m * a0;                                                                          \
-            s1 += m * a1;                                                                          \
-            s2 += m * a2;                                                                          \
-        }                                                                                          \
-        __builtin_memcpy(acc[0] + o, &w, sizeof w);                                                \
-        __builtin_memcpy(acc[1] + o, &sx, sizeof sx);                                              \
-        __builtin_memcpy(acc[2] + o, &sy, sizeof sy);                                              \
-        __builtin_memcpy(acc[3] + o, &s0, sizeof s0);                                              \
-        __builtin_memcpy(acc[4] + o, &s1, sizeof s1);                                              \
-        __builtin_memcpy(acc[5] + o, &s2, sizeof s2);                                              \
-    }                                                                                              \
-    Sum s;                                                                                         \
-    for (int j = 0; j < 8; ++j) {                                                                  \
-        s.w += acc[0][j];                                                                          \
-        s.x += acc[1][j];                                                                          \
-        s.y += acc[2][j];                                                                          \
-        s.c0 += acc[3][j];                                                                         \
-        s.c1 += acc[4][j];                                                                         \
-        s.c2 += acc[5][j];                                                                         \
-    }                                                                                              \
-    s.x += s.w * static_cast<float>(bx);                                                           \
-    s.y += s.w * static_cast<float>(by);                                                           \
+#define DEPICT_WINDOW_TWO_CHUNKS(VEC, LANES, LOADS, SPLAT)                                 \
+    const int rows = 2 * reach + 2;                                                        \
+    alignas(32) float dx2[8];                                                              \
+    for (int j = 0; j < 8; ++j) {                                                          \
+        const float dx = static_cast<float>(bx + j) - x;                                   \
+        dx2[j] = dx * dx;                                                                  \
+    }                                                                                      \
+    const float inv_hs2 = 1.0f / hs2, inv_hr2 = 1.0f / hr2;                                \
+    alignas(32) float acc[6][8] = {};                                                      \
+    for (int part = 0; part < 8 / LANES; ++part) {                                         \
+        const int o = part * LANES;                                                        \
+        const VEC one = SPLAT(1.0f), zero = SPLAT(0.0f), cx = SPLAT(c.x), cy = SPLAT(c.y), \
+                  cz = SPLAT(c.z), vhr2 = SPLAT(hr2), vhs2 = SPLAT(hs2),                   \
+                  vinv_hs2 = SPLAT(inv_hs2), vinv_hr2 = SPLAT(inv_hr2);                    \
+        VEC col, ddx2;                                                                     \
+        for (int j = 0; j < LANES; ++j) col[j] = static_cast<float>(o + j);                \
+        __builtin_memcpy(&ddx2, dx2 + o, sizeof ddx2);                                     \
+        VEC w = zero, sx = zero, sy = zero, s0 = zero, s1 = zero, s2 = zero;               \
+        for (int r = 0; r < rows; ++r) {                                                   \
+            const int qy = by + r;                                                         \
+            const float dy = static_cast<float>(qy) - y;                                   \
+            const float dy2 = dy * dy;                                                     \
+            if (dy2 > hs2) continue;                                                       \
+            const std::size_t at = p.at(bx, qy) + static_cast<std::size_t>(o);             \
+            VEC a0, a1, a2;                                                                \
+            LOADS                                                                          \
+            const VEC d0 = a0 - cx, d1 = a1 - cy, d2 = a2 - cz;                            \
+            const VEC dr2 = d0 * d0 + d1 * d1 + d2 * d2;                                   \
+            const VEC ds2 = ddx2 + SPLAT(dy2);                                             \
+            VEC m, val;                                                                    \
+            if constexpr (K == Kernel::Flat) {                                             \
+                mask = (dr2 <= vhr2) & (ds2 <= vhs2);                                      \
+                val = one;                                                                 \
+            } else {                                                                       \
+                const VEC ws = one - ds2 * vinv_hs2, wr = one - dr2 * vinv_hr2;            \
+                mask = (ws >= zero) & (wr >= zero);                                        \
+                val = ws * wr;                                                             \
+            }                                                                              \
+            __builtin_memcpy(&bits, &val, sizeof bits);                                    \
+            bits &= mask;                                                                  \
+            __builtin_memcpy(&m, &bits, sizeof m);                                         \
+            w += m;                                                                        \
+            sx += m * col;                                                                 \
+            sy += m * SPLAT(static_cast<float>(r));                                        \
+            s0 += m * a0;                                                                  \
+            s1 += m * a1;                                                                  \
+            s2 += m * a2;                                                                  \
+        }                                                                                  \
+        __builtin_memcpy(acc[0] + o, &w, sizeof w);                                        \
+        __builtin_memcpy(acc[1] + o, &sx, sizeof sx);                                      \
+        __builtin_memcpy(acc[2] + o, &sy, sizeof sy);                                      \
+        __builtin_memcpy(acc[3] + o, &s0, sizeof s0);                                      \
+        __builtin_memcpy(acc[4] + o, &s1, sizeof s1);                                      \
+        __builtin_memcpy(acc[5] + o, &s2, sizeof s2);                                      \
+    }                                                                                      \
+    Sum s;                                                                                 \
+    for (int j = 0; j < 8; ++j) {                                                          \
+        s.w += acc[0][j];                                                                  \
+        s.x += acc[1][j];                                                                  \
+        s.y += acc[2][j];                                                                  \
+        s.c0 += acc[3][j];                                                                 \
+        s.c1 += acc[4][j];                                                                 \
+        s.c2 += acc[5][j];                                                                 \
+    }                                                                                      \
+    s.x += s.w * static_cast<float>(bx);                                                   \
+    s.y += s.w * static_cast<float>(by);                                                   \
     return s;
 
 template <Kernel K>
@@ -206,9 +207,9 @@ Sum window_two_chunks_sse(const Planes& p, int bx, int by, int reach, float x, f
                           const glm::vec3& c, float hs2, float hr2) {
     V8i mask, bits;
 #define DEPICT_SPLAT4(v) (V8{(v), (v), (v), (v)})
-#define DEPICT_LOAD4                                  \
-    __builtin_memcpy(&a0, p.c0 + at, sizeof a0);      \
-    __builtin_memcpy(&a1, p.c1 + at, sizeof a1);      \
+#define DEPICT_LOAD4                             \
+    __builtin_memcpy(&a0, p.c0 + at, sizeof a0); \
+    __builtin_memcpy(&a1, p.c1 + at, sizeof a1); \
     __builtin_memcpy(&a2, p.c2 + at, sizeof a2);
     DEPICT_WINDOW_TWO_CHUNKS(V8, 4, DEPICT_LOAD4, DEPICT_SPLAT4)
 }
@@ -219,9 +220,9 @@ typedef float V8x __attribute__((vector_size(32)));
 typedef std::int32_t V8xi __attribute__((vector_size(32)));
 template <Kernel K>
 __attribute__((target("avx2"))) Sum window_two_chunks_avx2(const Planes& p, int bx, int by,
-                                                            int reach, float x, float y,
-                                                            const glm::vec3& c, float hs2,
-                                                            float hr2) {
+                                                           int reach, float x, float y,
+                                                           const glm::vec3& c, float hs2,
+                                                           float hr2) {
     V8xi mask, bits;
 #define DEPICT_SPLAT8(v) (V8x{(v), (v), (v), (v), (v), (v), (v), (v)})
     DEPICT_WINDOW_TWO_CHUNKS(V8x, 8, DEPICT_LOAD4, DEPICT_SPLAT8)
@@ -376,8 +377,7 @@ Segmentation mean_shift_segment(const FeatureImage& f, const MeanShiftOptions& o
     };
     std::vector<At> stack;
     long long valid = 0;
-    const long long total_it =
-        std::accumulate(band_iterations.begin(), band_iterations.end(), 0LL);
+    const long long total_it = std::accumulate(band_iterations.begin(), band_iterations.end(), 0LL);
     const int W = f.width, H = f.height;
     for (std::size_t i = 0; i < n; ++i) {
         if (!f.valid[i]) continue;
@@ -451,8 +451,8 @@ int denoise(Segmentation& s, double sigma_d) {
     };
     for (int py = 0; py < s.height; ++py)
         for (int px = 0; px < s.width; ++px) {
-            const int l = s.label[static_cast<std::size_t>(py) * static_cast<std::size_t>(s.width) +
-                                  px];
+            const int l =
+                s.label[static_cast<std::size_t>(py) * static_cast<std::size_t>(s.width) + px];
             if (l < 0 || s.region_kept[l]) continue;
             if (static_cast<std::size_t>(s.region_size[l]) < need) continue;
             if (fits(px, py, l, centred) || fits(px, py, l, cornered)) s.region_kept[l] = 1;
@@ -466,7 +466,8 @@ namespace {
 class ColorGrid {
   public:
     ColorGrid(const std::vector<glm::dvec3>& pts, double h) : h_(h) {
-        for (std::size_t i = 0; i < pts.size(); ++i) cells_[key(cell(pts[i]))].push_back(static_cast<int>(i));
+        for (std::size_t i = 0; i < pts.size(); ++i)
+            cells_[key(cell(pts[i]))].push_back(static_cast<int>(i));
     }
     template <typename Fn>
     void near(const glm::dvec3& p, Fn&& fn) const {
@@ -482,7 +483,8 @@ class ColorGrid {
 
   private:
     glm::ivec3 cell(const glm::dvec3& p) const {
-        return glm::ivec3(static_cast<int>(std::floor(p.x / h_)), static_cast<int>(std::floor(p.y / h_)),
+        return glm::ivec3(static_cast<int>(std::floor(p.x / h_)),
+                          static_cast<int>(std::floor(p.y / h_)),
                           static_cast<int>(std::floor(p.z / h_)));
     }
     static std::int64_t key(const glm::ivec3& c) {
@@ -518,9 +520,9 @@ ColorClusters color_mean_shift(const std::vector<glm::dvec3>& points,
         return a < b;
     };
     std::sort(order.begin(), order.end(), key_less);
-    std::vector<glm::dvec3> up;   // unique points
-    std::vector<double> uw;       // their summed weights
-    std::vector<int> uc;          // their class
+    std::vector<glm::dvec3> up;  // unique points
+    std::vector<double> uw;      // their summed weights
+    std::vector<int> uc;         // their class
     std::vector<std::size_t> unique_of(n);
     for (std::size_t k = 0; k < n; ++k) {
         const std::size_t i = order[k];
@@ -536,26 +538,29 @@ ColorClusters color_mean_shift(const std::vector<glm::dvec3>& points,
     const double h2 = bandwidth * bandwidth;
     const ColorGrid grid(up, bandwidth);
     std::vector<glm::dvec3> uconv(m);
-    parallel_for(0, m, [&](std::size_t i) {
-        glm::dvec3 x = up[i];
-        for (int it = 0; it < 200; ++it) {
-            glm::dvec3 sum(0);
-            double w = 0;
-            grid.near(x, [&](int j) {
-                const glm::dvec3 d = up[static_cast<std::size_t>(j)] - x;
-                if (glm::dot(d, d) <= h2 && uc[static_cast<std::size_t>(j)] == uc[i]) {
-                    sum += uw[static_cast<std::size_t>(j)] * up[static_cast<std::size_t>(j)];
-                    w += uw[static_cast<std::size_t>(j)];
-                }
-            });
-            if (w <= 0) break;
-            const glm::dvec3 nx = sum / w;
-            const glm::dvec3 d = nx - x;
-            x = nx;
-            if (glm::dot(d, d) < 1e-6 * h2) break;  // converged within t/1000
-        }
-        uconv[i] = x;
-    }, 16);
+    parallel_for(
+        0, m,
+        [&](std::size_t i) {
+            glm::dvec3 x = up[i];
+            for (int it = 0; it < 200; ++it) {
+                glm::dvec3 sum(0);
+                double w = 0;
+                grid.near(x, [&](int j) {
+                    const glm::dvec3 d = up[static_cast<std::size_t>(j)] - x;
+                    if (glm::dot(d, d) <= h2 && uc[static_cast<std::size_t>(j)] == uc[i]) {
+                        sum += uw[static_cast<std::size_t>(j)] * up[static_cast<std::size_t>(j)];
+                        w += uw[static_cast<std::size_t>(j)];
+                    }
+                });
+                if (w <= 0) break;
+                const glm::dvec3 nx = sum / w;
+                const glm::dvec3 d = nx - x;
+                x = nx;
+                if (glm::dot(d, d) < 1e-6 * h2) break;  // converged within t/1000
+            }
+            uconv[i] = x;
+        },
+        16);
     for (std::size_t i = 0; i < n; ++i) out.converged[i] = uconv[unique_of[i]];
 
     // Grouping, seeds in decreasing weight (summed over identical points).

@@ -40,10 +40,10 @@ struct FeatureImage {
 };
 
 struct MeanShiftOptions {
-    double sigma_d = 3.0;       //!< spatial bandwidth, pixels (radius of the window)
-    double sigma_r = 3.0;       //!< range bandwidth, colour-space units (ΔE)
+    double sigma_d = 3.0;  //!< spatial bandwidth, pixels (radius of the window)
+    double sigma_r = 3.0;  //!< range bandwidth, colour-space units (ΔE)
     Kernel kernel = Kernel::Flat;
-    double convergence = 0.1;   //!< stop when the shift is below this fraction of the bandwidths
+    double convergence = 0.1;  //!< stop when the shift is below this fraction of the bandwidths
     int max_iterations = 100;
     double merge_fraction = 0.5;  //!< touching pixels join a region when their modes are
                                   //!< within this fraction of σr of the region seed's mode
@@ -53,10 +53,10 @@ struct MeanShiftOptions {
 //! \brief Regions of the joint-domain segmentation.
 struct Segmentation {
     int width = 0, height = 0;
-    std::vector<glm::vec3> pixel_mode;  //!< colour of each pixel's mode
-    std::vector<int> label;             //!< region of each pixel, −1 for background
-    std::vector<glm::dvec3> region_mode;  //!< mean mode colour of each region
-    std::vector<int> region_size;         //!< pixels
+    std::vector<glm::vec3> pixel_mode;      //!< colour of each pixel's mode
+    std::vector<int> label;                 //!< region of each pixel, −1 for background
+    std::vector<glm::dvec3> region_mode;    //!< mean mode colour of each region
+    std::vector<int> region_size;           //!< pixels
     std::vector<std::uint8_t> region_kept;  //!< after denoise(): 1 when a region of interest
     double mean_iterations = 0;             //!< per pixel, over the valid pixels
 };
@@ -81,9 +81,9 @@ int denoise(Segmentation& s, double sigma_d);
 //! `same_class(i, j)`, when given, restricts both the kernel and the grouping to points of the
 //! same class (used to keep basic colour terms apart). Returns the group of each point.
 struct ColorClusters {
-    std::vector<int> group;               //!< per point
-    std::vector<glm::dvec3> centre;       //!< per group: the converged mode of its seed
-    std::vector<glm::dvec3> converged;    //!< per point
+    std::vector<int> group;             //!< per point
+    std::vector<glm::dvec3> centre;     //!< per group: the converged mode of its seed
+    std::vector<glm::dvec3> converged;  //!< per point
 };
 ColorClusters color_mean_shift(const std::vector<glm::dvec3>& points,
                                const std::vector<double>& weights, double bandwidth,

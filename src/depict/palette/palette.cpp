@@ -5,9 +5,9 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <cmath>
 #include <glm/geometric.hpp>
 #include <numeric>
 
@@ -43,7 +43,8 @@ void validate(const PaletteOptions& o) {
     if (!(o.mean_shift.merge_fraction > 0 && o.mean_shift.merge_fraction <= 1))
         bad("--merge-fraction must be in (0, 1]");
     if (o.max_colors < 0 || o.max_colors > 10000) bad("--max-colors must be in [1, 10000]");
-    if (!(o.alpha_threshold >= 0 && o.alpha_threshold <= 1)) bad("the alpha threshold must be in [0, 1]");
+    if (!(o.alpha_threshold >= 0 && o.alpha_threshold <= 1))
+        bad("the alpha threshold must be in [0, 1]");
     if (!(o.background_tolerance >= 0 && o.background_tolerance <= 1000))
         bad("--background-tolerance must be in [0, 1000]");
     if (o.max_pixels < 1) bad("--max-pixels must be at least 1");
@@ -63,8 +64,10 @@ color::Space parse_palette_space(const std::string& name) {
     if (lower == "din99c") return color::Space::Din99c;
     if (lower == "din99d") return color::Space::Din99d;
     if (lower == "din99o") return color::Space::Din99o;
-    throw InputError("--metric must be lab, din99, din99b, din99c, din99d or din99o (a Euclidean "
-                     "distance in a colour space), got '" + name + "'");
+    throw InputError(
+        "--metric must be lab, din99, din99b, din99c, din99d or din99o (a Euclidean "
+        "distance in a colour space), got '" +
+        name + "'");
 }
 
 std::string palette_space_name(color::Space s) { return color::space_name(s); }
@@ -113,7 +116,8 @@ Prototype make_prototype(const glm::dvec3& sum, const glm::dmat3& sum_outer, lon
     const double n = static_cast<double>(count);
     p.mean = sum / n;
     for (int k = 0; k < 3; ++k)
-        for (int r = 0; r < 3; ++r) p.covariance[k][r] = sum_outer[k][r] / n - p.mean[k] * p.mean[r];
+        for (int r = 0; r < 3; ++r)
+            p.covariance[k][r] = sum_outer[k][r] / n - p.mean[k] * p.mean[r];
     refresh_prototype(p, space);
     return p;
 }
@@ -149,7 +153,8 @@ FeatureImage to_features(const image::Image& img, const PaletteOptions& o) {
                 bool ok = px.a >= o.alpha_threshold && px.a > 0.0f;
                 glm::dvec3 c(kInvalid);
                 if (ok) {
-                    const glm::vec3 rgb = glm::clamp(glm::vec3(px), glm::vec3(0.0f), glm::vec3(1.0f));
+                    const glm::vec3 rgb =
+                        glm::clamp(glm::vec3(px), glm::vec3(0.0f), glm::vec3(1.0f));
                     std::uint32_t h[3];
                     std::memcpy(h, &rgb, sizeof h);
                     const std::size_t slot =
@@ -173,13 +178,13 @@ FeatureImage to_features(const image::Image& img, const PaletteOptions& o) {
             }
     });
     if (std::find(f.valid.begin(), f.valid.end(), 1) == f.valid.end())
-        throw InputError(o.background ? "no visible pixel: the picture is transparent or all background colour"
-                                      : "no visible pixel: the picture is fully transparent");
+        throw InputError(
+            o.background ? "no visible pixel: the picture is transparent or all background colour"
+                         : "no visible pixel: the picture is fully transparent");
     return f;
 }
 
-Extraction extract_palette(const image::Image& input, const PaletteOptions& o,
-                           Progress* progress) {
+Extraction extract_palette(const image::Image& input, const PaletteOptions& o, Progress* progress) {
     validate(o);
     if (input.empty()) throw InputError("empty picture");
     Extraction ex;
@@ -234,20 +239,42 @@ Extraction extract_palette(const image::Image& input, const PaletteOptions& o,
         weights[k] = seg.region_size[kept[k]];
         terms[k] = static_cast<int>(color::dominant_term(space_to_lab(modes[k], o.space)));
     }
+    // --max-colors: grow t by 10 % until at most N prototypes remain, then bisect between the
+    // last t with too many and the first with few enough, so the count comes as close to N as
+    // the picture allows (a count can be skipped: merging is not one prototype at a time).
     double t = o.tolerance;
-    ColorClusters clusters;
-    for (int round = 0;; ++round) {
-        clusters = color_mean_shift(modes, weights, t, o.keep_terms_apart ? &terms : nullptr);
-        if (o.max_colors <= 0 || static_cast<int>(clusters.centre.size()) <= o.max_colors) break;
-        if (t >= 400 || round >= 80) {
-            ex.max_colors_reached = false;
-            log::warn("palette: {} prototypes remain at tolerance {:.3g}; --max-colors {} is not "
-                      "reached{}",
-                      clusters.centre.size(), t, o.max_colors,
-                      o.keep_terms_apart ? " (basic colour terms are kept apart)" : "");
-            break;
+    auto run = [&](double tol) {
+        return color_mean_shift(modes, weights, tol, o.keep_terms_apart ? &terms : nullptr);
+    };
+    ColorClusters clusters = run(t);
+    const auto count_of = [](const ColorClusters& c) { return static_cast<int>(c.centre.size()); };
+    if (o.max_colors > 0 && count_of(clusters) > o.max_colors) {
+        double lo = t;
+        for (int round = 0; count_of(clusters) > o.max_colors; ++round) {
+            if (t >= 400 || round >= 80) {
+                ex.max_colors_reached = false;
+                log::warn(
+                    "palette: {} prototypes remain at tolerance {:.3g}; --max-colors {} is "
+                    "not reached{}",
+                    clusters.centre.size(), t, o.max_colors,
+                    o.keep_terms_apart ? " (basic colour terms are kept apart)" : "");
+                break;
+            }
+            lo = t;
+            t *= 1.1;
+            clusters = run(t);
         }
-        t *= 1.1;
+        if (ex.max_colors_reached)
+            for (int k = 0; k < 8; ++k) {
+                const double mid = 0.5 * (lo + t);
+                ColorClusters c = run(mid);
+                if (count_of(c) <= o.max_colors) {
+                    t = mid;
+                    clusters = std::move(c);
+                } else {
+                    lo = mid;
+                }
+            }
     }
     ex.tolerance_used = t;
     ex.seconds_cluster = seconds_since(t0);
@@ -332,49 +359,58 @@ Extraction extract_palette(const image::Image& input, const PaletteOptions& o,
     // stopping once that difference alone exceeds the best distance.
     std::vector<int> by_l(pp.size());
     std::iota(by_l.begin(), by_l.end(), 0);
-    std::stable_sort(by_l.begin(), by_l.end(),
-                     [&](int a, int b) { return pp[static_cast<std::size_t>(a)].mean.x < pp[static_cast<std::size_t>(b)].mean.x; });
+    std::stable_sort(by_l.begin(), by_l.end(), [&](int a, int b) {
+        return pp[static_cast<std::size_t>(a)].mean.x < pp[static_cast<std::size_t>(b)].mean.x;
+    });
     std::vector<double> sorted_l(pp.size());
-    for (std::size_t k = 0; k < pp.size(); ++k) sorted_l[k] = pp[static_cast<std::size_t>(by_l[k])].mean.x;
-    parallel_for(0, static_cast<std::size_t>(ex.regions), [&](std::size_t r) {
-        if (ex.region_prototype[r] >= 0) {
-            region_nearest[r] = ex.region_prototype[r];
-            return;
-        }
-        const glm::dvec3 q = seg.region_mode[r];
-        double best = 1e300;
-        int pick = -1;
-        auto consider = [&](std::size_t k) {
-            const int idx = by_l[k];
-            const glm::dvec3 d = pp[static_cast<std::size_t>(idx)].mean - q;
-            const double d2 = glm::dot(d, d);
-            if (d2 < best || (d2 == best && idx < pick)) {
-                best = d2;
-                pick = idx;
+    for (std::size_t k = 0; k < pp.size(); ++k)
+        sorted_l[k] = pp[static_cast<std::size_t>(by_l[k])].mean.x;
+    parallel_for(
+        0, static_cast<std::size_t>(ex.regions),
+        [&](std::size_t r) {
+            if (ex.region_prototype[r] >= 0) {
+                region_nearest[r] = ex.region_prototype[r];
+                return;
             }
-        };
-        const std::size_t mid = static_cast<std::size_t>(
-            std::lower_bound(sorted_l.begin(), sorted_l.end(), q.x) - sorted_l.begin());
-        std::size_t lo = mid, hi = mid;  // [lo, hi) visited
-        while (lo > 0 || hi < sorted_l.size()) {
-            const double dl = lo > 0 ? q.x - sorted_l[lo - 1] : 1e300;
-            const double dh = hi < sorted_l.size() ? sorted_l[hi] - q.x : 1e300;
-            if (std::min(dl, dh) * std::min(dl, dh) > best) break;
-            if (dl <= dh)
-                consider(--lo);
-            else
-                consider(hi++);
-        }
-        region_nearest[r] = pick;
-    }, 256);
+            const glm::dvec3 q = seg.region_mode[r];
+            double best = 1e300;
+            int pick = -1;
+            auto consider = [&](std::size_t k) {
+                const int idx = by_l[k];
+                const glm::dvec3 d = pp[static_cast<std::size_t>(idx)].mean - q;
+                const double d2 = glm::dot(d, d);
+                if (d2 < best || (d2 == best && idx < pick)) {
+                    best = d2;
+                    pick = idx;
+                }
+            };
+            const std::size_t mid = static_cast<std::size_t>(
+                std::lower_bound(sorted_l.begin(), sorted_l.end(), q.x) - sorted_l.begin());
+            std::size_t lo = mid, hi = mid;  // [lo, hi) visited
+            while (lo > 0 || hi < sorted_l.size()) {
+                const double dl = lo > 0 ? q.x - sorted_l[lo - 1] : 1e300;
+                const double dh = hi < sorted_l.size() ? sorted_l[hi] - q.x : 1e300;
+                if (std::min(dl, dh) * std::min(dl, dh) > best) break;
+                if (dl <= dh)
+                    consider(--lo);
+                else
+                    consider(hi++);
+            }
+            region_nearest[r] = pick;
+        },
+        256);
     ex.pixel_prototype.resize(n);
-    parallel_for(0, n, [&](std::size_t i) {
-        ex.pixel_prototype[i] =
-            seg.label[i] >= 0 ? region_nearest[static_cast<std::size_t>(seg.label[i])] : -1;
-    }, 4096);
+    parallel_for(
+        0, n,
+        [&](std::size_t i) {
+            ex.pixel_prototype[i] =
+                seg.label[i] >= 0 ? region_nearest[static_cast<std::size_t>(seg.label[i])] : -1;
+        },
+        4096);
     // Mean colour differences of the kept pixels to their prototype: ΔE in the space over all
     // of them, CIEDE2000 over about 2^16 of them at a regular stride (it is costly).
-    const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(ex.kept_pixels) >> 16);
+    const std::size_t stride =
+        std::max<std::size_t>(1, static_cast<std::size_t>(ex.kept_pixels) >> 16);
     const std::size_t rows = static_cast<std::size_t>(f.height);
     std::vector<double> row_de(rows, 0.0), row_de00(rows, 0.0);
     std::vector<long long> row_n00(rows, 0);
@@ -396,8 +432,9 @@ Extraction extract_palette(const image::Image& input, const PaletteOptions& o,
         ex.mean_delta_e = std::accumulate(row_de.begin(), row_de.end(), 0.0) /
                           static_cast<double>(ex.kept_pixels);
         const long long n00 = std::accumulate(row_n00.begin(), row_n00.end(), 0LL);
-        ex.mean_delta_e2000 =
-            n00 > 0 ? std::accumulate(row_de00.begin(), row_de00.end(), 0.0) / static_cast<double>(n00) : 0.0;
+        ex.mean_delta_e2000 = n00 > 0 ? std::accumulate(row_de00.begin(), row_de00.end(), 0.0) /
+                                            static_cast<double>(n00)
+                                      : 0.0;
     }
     ex.seconds_pca = seconds_since(t0);
     return ex;

@@ -42,13 +42,13 @@ glm::dvec3 space_to_linear(const glm::dvec3& v, color::Space s);
 
 struct PaletteOptions {
     color::Space space = color::Space::Din99b;
-    double tolerance = 3.0;   //!< t, the colour-space bandwidth of stage 3
-    MeanShiftOptions mean_shift;  //!< σd, σr, kernel, … of stage 1 (σd also sets stage 2)
-    int max_colors = 0;       //!< > 0: raise t until at most this many prototypes remain
+    double tolerance = 3.0;         //!< t, the colour-space bandwidth of stage 3
+    MeanShiftOptions mean_shift;    //!< σd, σr, kernel, … of stage 1 (σd also sets stage 2)
+    int max_colors = 0;             //!< > 0: raise t until at most this many prototypes remain
     bool keep_terms_apart = false;  //!< never merge modes whose basic colour terms differ
     double alpha_threshold = 0.5;   //!< pixels less opaque than this are background
-    std::optional<glm::dvec3> background;  //!< sRGB colour to ignore too
-    double background_tolerance = 3.0;     //!< ΔE around `background` that is ignored
+    std::optional<glm::dvec3> background;    //!< sRGB colour to ignore too
+    double background_tolerance = 3.0;       //!< ΔE around `background` that is ignored
     long long max_pixels = 2048LL * 2048LL;  //!< larger pictures are downscaled first
 };
 
@@ -62,10 +62,10 @@ struct Prototype {
     glm::dmat3 axes{1};        //!< columns: the unit principal axes, in the same order
     glm::dvec3 mode{0};        //!< the colour-space mode stage 3 converged to
     long long pixels = 0;
-    double share = 0;          //!< of the regions of interest; the shares sum to 1
-    glm::dvec2 centroid{0};    //!< mean pixel position (in the analysed picture)
+    double share = 0;        //!< of the regions of interest; the shares sum to 1
+    glm::dvec2 centroid{0};  //!< mean pixel position (in the analysed picture)
     color::BasicTerm term = color::BasicTerm::Grey;
-    double membership = 0;     //!< of `term`
+    double membership = 0;  //!< of `term`
     color::TermMemberships memberships{};
 };
 
@@ -78,18 +78,19 @@ struct Palette {
 struct Extraction {
     Palette palette;
     PaletteOptions options;
-    double tolerance_used = 0;       //!< t after --max-colors
+    double tolerance_used = 0;  //!< t after --max-colors
     bool max_colors_reached = true;
     int input_width = 0, input_height = 0;
-    FeatureImage features;           //!< the analysed (possibly downscaled) picture
+    FeatureImage features;  //!< the analysed (possibly downscaled) picture
     Segmentation segmentation;
     std::vector<int> region_prototype;  //!< per region, −1 when not a region of interest
     std::vector<int> pixel_prototype;   //!< per pixel: its prototype (nearest one for pixels
                                         //!< outside the regions of interest), −1 background
     long long valid_pixels = 0, kept_pixels = 0;
     int regions = 0, kept_regions = 0;
-    double mean_delta_e = 0;       //!< kept pixels to their prototype's mean, in the space
-    double mean_delta_e2000 = 0;   //!< the same in CIEDE2000 (over about 2^16 pixels, regular stride)
+    double mean_delta_e = 0;  //!< kept pixels to their prototype's mean, in the space
+    double mean_delta_e2000 =
+        0;  //!< the same in CIEDE2000 (over about 2^16 pixels, regular stride)
     double seconds_features = 0, seconds_segment = 0, seconds_denoise = 0, seconds_cluster = 0,
            seconds_pca = 0;
 };

@@ -96,25 +96,25 @@ json extraction_json(const Extraction& ex, const std::string& input) {
                        {"keep_terms_apart", o.keep_terms_apart},
                        {"max_pixels", o.max_pixels}};
     if (o.background) j["parameters"]["background"] = color::to_hex(*o.background);
-    j["statistics"] = {
-        {"input_size", {ex.input_width, ex.input_height}},
-        {"analysed_size", {ex.features.width, ex.features.height}},
-        {"visible_pixels", ex.valid_pixels},
-        {"kept_pixels", ex.kept_pixels},
-        {"coverage", ex.valid_pixels > 0 ? static_cast<double>(ex.kept_pixels) /
-                                               static_cast<double>(ex.valid_pixels)
-                                         : 0.0},
-        {"regions", ex.regions},
-        {"regions_of_interest", ex.kept_regions},
-        {"prototypes", ex.palette.prototypes.size()},
-        {"mean_delta_e", ex.mean_delta_e},
-        {"mean_delta_e2000", ex.mean_delta_e2000},
-        {"mean_shift_iterations", ex.segmentation.mean_iterations},
-        {"seconds", {{"features", ex.seconds_features},
-                     {"segment", ex.seconds_segment},
-                     {"denoise", ex.seconds_denoise},
-                     {"cluster", ex.seconds_cluster},
-                     {"pca", ex.seconds_pca}}}};
+    j["statistics"] = {{"input_size", {ex.input_width, ex.input_height}},
+                       {"analysed_size", {ex.features.width, ex.features.height}},
+                       {"visible_pixels", ex.valid_pixels},
+                       {"kept_pixels", ex.kept_pixels},
+                       {"coverage", ex.valid_pixels > 0 ? static_cast<double>(ex.kept_pixels) /
+                                                              static_cast<double>(ex.valid_pixels)
+                                                        : 0.0},
+                       {"regions", ex.regions},
+                       {"regions_of_interest", ex.kept_regions},
+                       {"prototypes", ex.palette.prototypes.size()},
+                       {"mean_delta_e", ex.mean_delta_e},
+                       {"mean_delta_e2000", ex.mean_delta_e2000},
+                       {"mean_shift_iterations", ex.segmentation.mean_iterations},
+                       {"seconds",
+                        {{"features", ex.seconds_features},
+                         {"segment", ex.seconds_segment},
+                         {"denoise", ex.seconds_denoise},
+                         {"cluster", ex.seconds_cluster},
+                         {"pca", ex.seconds_pca}}}};
     return j;
 }
 
@@ -221,7 +221,8 @@ Palette parse_palette_json(const std::string& text, const std::string& name) {
             proto.share = 1.0 / static_cast<double>(arr.size());
         }
         refresh_prototype(proto, p.space);
-        if (proto.variances.z < -1e-9) rd.fail(at + ".covariance", "must be positive semi-definite");
+        if (proto.variances.z < -1e-9)
+            rd.fail(at + ".covariance", "must be positive semi-definite");
         proto.mode = proto.mean;
         p.prototypes.push_back(proto);
     }

@@ -29,8 +29,10 @@ struct Layout {
 };
 Layout layout(std::size_t n, const SwatchOptions& o) {
     Layout l;
-    l.cols = static_cast<int>(std::max<std::size_t>(1, std::min<std::size_t>(n, static_cast<std::size_t>(std::max(1, o.columns)))));
-    l.rows = static_cast<int>((n + static_cast<std::size_t>(l.cols) - 1) / static_cast<std::size_t>(l.cols));
+    l.cols = static_cast<int>(std::max<std::size_t>(
+        1, std::min<std::size_t>(n, static_cast<std::size_t>(std::max(1, o.columns)))));
+    l.rows = static_cast<int>((n + static_cast<std::size_t>(l.cols) - 1) /
+                              static_cast<std::size_t>(l.cols));
     l.margin = std::max(8, o.disc / 6);
     l.cell = o.disc + l.margin;
     l.w = l.cols * l.cell + l.margin;
@@ -55,8 +57,8 @@ image::Image swatch_image(const Palette& p, const SwatchOptions& o) {
                 const double fx = std::max(std::abs(x - cx), std::abs(x + 1 - cx));
                 const double fy = std::max(std::abs(y - cy), std::abs(y + 1 - cy));
                 if (fx * fx + fy * fy < r * r) {
-                    img.at(x, y) = linear4(disc_color(q, p.space, (x + 0.5 - cx) / r,
-                                                      -(y + 0.5 - cy) / r, o.spread));
+                    img.at(x, y) = linear4(
+                        disc_color(q, p.space, (x + 0.5 - cx) / r, -(y + 0.5 - cy) / r, o.spread));
                     continue;
                 }
                 glm::dvec3 sum(0);
@@ -97,17 +99,20 @@ std::string swatch_svg(const Palette& p, const SwatchOptions& o) {
         const int col = static_cast<int>(k) % l.cols, row = static_cast<int>(k) / l.cols;
         const double x0 = l.margin + col * l.cell;
         const double y0 = l.margin + row * (l.cell + l.margin / 2 + text_h);
-        s += fmt::format("<clipPath id=\"p{}\"><circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\"/></clipPath>\n",
-                         k, x0 + r, y0 + r, r);
+        s += fmt::format(
+            "<clipPath id=\"p{}\"><circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\"/></clipPath>\n",
+            k, x0 + r, y0 + r, r);
         s += fmt::format("<g clip-path=\"url(#p{})\"><title>{} {} {:.1f}%</title>\n", k,
                          color::to_hex(q.srgb), color::term_name(q.term), 100 * q.share);
         for (int j = 0; j < cells; ++j)
             for (int i = 0; i < cells; ++i) {
                 const double u = ((i + 0.5) * cs - r) / r, v = -((j + 0.5) * cs - r) / r;
                 const glm::dvec3 lin = disc_color(q, p.space, u, v, o.spread);
-                s += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"{}\"/>",
-                                 x0 + i * cs, y0 + j * cs, cs + 0.05, cs + 0.05,
-                                 color::to_hex(color::linear_to_srgb(lin)));
+                s += fmt::format(
+                    "<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" "
+                    "fill=\"{}\"/>",
+                    x0 + i * cs, y0 + j * cs, cs + 0.05, cs + 0.05,
+                    color::to_hex(color::linear_to_srgb(lin)));
             }
         s += "\n</g>\n";
         s += fmt::format(
@@ -143,14 +148,19 @@ image::Image scatter_image(const Extraction& ex, int panel) {
     // Extent of the chromatic axes, from the data (symmetric, rounded up to 10).
     double extent = 10;
     for (std::size_t i = 0; i < f.size(); ++i)
-        if (f.valid[i]) extent = std::max({extent, std::abs(static_cast<double>(f.c1[i])),
-                                           std::abs(static_cast<double>(f.c2[i]))});
+        if (f.valid[i])
+            extent = std::max({extent, std::abs(static_cast<double>(f.c1[i])),
+                               std::abs(static_cast<double>(f.c2[i]))});
     extent = std::ceil(extent * 1.05 / 10.0) * 10.0;
     const double lmax = 100.0;
     // Panel k maps (channel hx, channel vy) to pixels.
-    struct Plane { int hx, vy; };
+    struct Plane {
+        int hx, vy;
+    };
     const Plane planes[3] = {{1, 2}, {1, 0}, {2, 0}};
-    auto range = [&](int ch) { return ch == 0 ? glm::dvec2(0, lmax) : glm::dvec2(-extent, extent); };
+    auto range = [&](int ch) {
+        return ch == 0 ? glm::dvec2(0, lmax) : glm::dvec2(-extent, extent);
+    };
     auto to_px = [&](int k, const glm::dvec3& c) {
         const Plane pl = planes[k];
         const glm::dvec2 rx = range(pl.hx), ry = range(pl.vy);
@@ -176,7 +186,8 @@ image::Image scatter_image(const Extraction& ex, int panel) {
         if (!f.valid[i]) continue;
         if (seen++ % stride != 0) continue;
         const glm::dvec3 c(f.color(i));
-        const bool kept = seg.label[i] >= 0 && seg.region_kept[static_cast<std::size_t>(seg.label[i])];
+        const bool kept =
+            seg.label[i] >= 0 && seg.region_kept[static_cast<std::size_t>(seg.label[i])];
         glm::vec4 col = linear4(space_to_linear(c, space));
         col.a = kept ? 0.9f : 0.25f;
         for (int k = 0; k < 3; ++k) image::fill_disc(img, to_px(k, c), kept ? 1.2f : 0.9f, col);
@@ -189,7 +200,8 @@ image::Image scatter_image(const Extraction& ex, int panel) {
         const glm::vec4 col = linear4(space_to_linear(m, space));
         for (int k = 0; k < 3; ++k) {
             const glm::vec2 p = to_px(k, m);
-            image::fill_rect(img, p - glm::vec2(s + 1), p + glm::vec2(s + 1), glm::vec4(0, 0, 0, 1));
+            image::fill_rect(img, p - glm::vec2(s + 1), p + glm::vec2(s + 1),
+                             glm::vec4(0, 0, 0, 1));
             image::fill_rect(img, p - glm::vec2(s), p + glm::vec2(s), col);
         }
     }
@@ -206,7 +218,8 @@ image::Image scatter_image(const Extraction& ex, int panel) {
             std::vector<glm::vec2> pts;
             for (int i = 0; i < 48; ++i) {
                 const double t = 2 * 3.14159265358979 * i / 48.0;
-                const double eu = 2 * std::sqrt(l1) * std::cos(t), ev = 2 * std::sqrt(l2) * std::sin(t);
+                const double eu = 2 * std::sqrt(l1) * std::cos(t),
+                             ev = 2 * std::sqrt(l2) * std::sin(t);
                 glm::dvec3 c = q.mean;
                 c[pl.hx] += eu * std::cos(ang) - ev * std::sin(ang);
                 c[pl.vy] += eu * std::sin(ang) + ev * std::cos(ang);

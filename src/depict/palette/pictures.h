@@ -16,8 +16,8 @@
 namespace depict::palette {
 
 struct SwatchOptions {
-    int disc = 112;    //!< diameter, pixels
-    int columns = 6;   //!< discs per row (fewer when there are fewer prototypes)
+    int disc = 112;       //!< diameter, pixels
+    int columns = 6;      //!< discs per row (fewer when there are fewer prototypes)
     double spread = 2.0;  //!< standard deviations at the rim
 };
 image::Image swatch_image(const Palette& p, const SwatchOptions& o = {});

@@ -197,8 +197,10 @@ image::Image recolor(const image::Image& img, const Palette& from,
     if (maps.size() != from.prototypes.size())
         throw InputError(fmt::format("the target palette has {} prototypes, the source {}",
                                      maps.size(), from.prototypes.size()));
-    if (!(o.softness > 0 && o.softness <= 1000)) throw InputError("--softness must be in (0, 1000]");
-    if (!(o.min_variance > 0 && o.min_variance <= 1e4)) throw InputError("--min-variance must be in (0, 1e4]");
+    if (!(o.softness > 0 && o.softness <= 1000))
+        throw InputError("--softness must be in (0, 1000]");
+    if (!(o.min_variance > 0 && o.min_variance <= 1e4))
+        throw InputError("--min-variance must be in (0, 1e4]");
     if (!(o.max_gain >= 1 && o.max_gain <= 100)) throw InputError("--max-gain must be in [1, 100]");
     const auto a = prepare(from, o);
     image::Image out = img;
@@ -207,7 +209,8 @@ image::Image recolor(const image::Image& img, const Palette& from,
         for (int x = 0; x < img.width(); ++x) {
             glm::vec4& px = out.at(x, static_cast<int>(y));
             if (px.a < o.alpha_threshold || px.a <= 0.0f) continue;
-            const glm::dvec3 lin = glm::clamp(glm::dvec3(px.r, px.g, px.b), glm::dvec3(0), glm::dvec3(1));
+            const glm::dvec3 lin =
+                glm::clamp(glm::dvec3(px.r, px.g, px.b), glm::dvec3(0), glm::dvec3(1));
             const glm::dvec3 c = linear_to_space(lin, from.space);
             weights_into(from, a, c, o, w);
             glm::dvec3 r(0);
@@ -223,7 +226,8 @@ image::Image recolor(const image::Image& img, const Palette& from,
 void apply_edit(Prototype& p, color::Space space, const std::string& op) {
     const auto eq = op.find('=');
     if (eq == std::string::npos)
-        throw InputError("edit '" + op + "': expected NAME=VALUE (hex, lightness, chroma, hue, scale, shift)");
+        throw InputError("edit '" + op +
+                         "': expected NAME=VALUE (hex, lightness, chroma, hue, scale, shift)");
     const std::string name = op.substr(0, eq), value = op.substr(eq + 1);
     if (name == "hex") {
         p.mean = lab_to_space(color::srgb_to_lab(color::parse_hex(value)), space);
@@ -231,7 +235,8 @@ void apply_edit(Prototype& p, color::Space space, const std::string& op) {
         p.mean.x += parse_number(value, op);
     } else if (name == "chroma") {
         const double k = parse_number(value, op);
-        if (!(k >= 0 && k <= 100)) throw InputError("edit '" + op + "': chroma factor must be in [0, 100]");
+        if (!(k >= 0 && k <= 100))
+            throw InputError("edit '" + op + "': chroma factor must be in [0, 100]");
         p.mean.y *= k;
         p.mean.z *= k;
     } else if (name == "hue") {

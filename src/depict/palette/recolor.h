@@ -31,9 +31,9 @@ enum class Matching {
 
 struct RecolorOptions {
     Association association = Association::Soft;
-    double softness = 1.0;      //!< > 1 blends more between prototypes
-    double min_variance = 1.0;  //!< δ, squared colour units
-    double max_gain = 4.0;      //!< largest stretch a map may apply along any direction
+    double softness = 1.0;         //!< > 1 blends more between prototypes
+    double min_variance = 1.0;     //!< δ, squared colour units
+    double max_gain = 4.0;         //!< largest stretch a map may apply along any direction
     double alpha_threshold = 0.5;  //!< less opaque pixels are copied unchanged
 };
 
