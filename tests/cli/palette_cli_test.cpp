@@ -79,6 +79,15 @@ TEST(CliPalette, BadInputsExitWith2AndWriteNothing) {
     test::write_text(dir / "truncated.png", before.substr(0, before.size() / 2));
     image::write_png(dir / "one.png", image::Image(1, 1));
     image::write_png(dir / "clear.png", image::Image(8, 8, glm::vec4(0)));
+    {
+        // A valid header claiming 100000 × 100000 pixels (CRC not updated: rejected either way).
+        std::string big = test::encode_png_raw(1, 1, 3, 8, {1, 2, 3});
+        for (std::size_t at : {16u, 20u})
+            for (int i = 0; i < 4; ++i)
+                big[at + static_cast<std::size_t>(i)] =
+                    static_cast<char>((100000u >> (24 - 8 * i)) & 0xFF);
+        test::write_text(dir / "huge.png", big);
+    }
     const int files = test::count_files(dir.path());
     const std::string out = (dir / "out.json").string();
     struct Case {
@@ -91,6 +100,7 @@ TEST(CliPalette, BadInputsExitWith2AndWriteNothing) {
         {{"palette", (dir / "truncated.png").string(), "-o", out}, "truncated.png"},
         {{"palette", (dir / "one.png").string(), "-o", out}, "sigma-d"},
         {{"palette", (dir / "clear.png").string(), "-o", out}, "transparent"},
+        {{"palette", (dir / "huge.png").string(), "-o", out}, "huge.png"},
         {{"palette", flag, "-o", out, "--tolerance", "0"}, "--tolerance"},
         {{"palette", flag, "-o", out, "--tolerance", "-2"}, "--tolerance"},
         {{"palette", flag, "-o", out, "--sigma-d", "0"}, "--sigma-d"},
