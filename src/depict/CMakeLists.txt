@@ -13,6 +13,7 @@ add_library(depict
   core/file.cpp
   core/log.cpp
   core/progress.cpp
+  core/memory.cpp
   color/spaces.cpp
   color/difference.cpp
   color/terms.cpp

@@ -6,6 +6,8 @@
 #include <glm/vec4.hpp>
 #include <vector>
 
+#include "depict/core/memory.h"
+
 namespace depict::image {
 
 class Image {
@@ -25,8 +27,8 @@ class Image {
 
     glm::vec4* data() { return pixels_.data(); }
     const glm::vec4* data() const { return pixels_.data(); }
-    std::vector<glm::vec4>& pixels() { return pixels_; }
-    const std::vector<glm::vec4>& pixels() const { return pixels_; }
+    LargeVector<glm::vec4>& pixels() { return pixels_; }
+    const LargeVector<glm::vec4>& pixels() const { return pixels_; }
 
     //! \brief Channels the source file had (1 grey, 2 grey+alpha, 3 RGB, 4 RGBA); 4 otherwise.
     int source_channels() const { return source_channels_; }
@@ -42,7 +44,7 @@ class Image {
     }
     int width_ = 0, height_ = 0;
     int source_channels_ = 4, source_bits_ = 8;
-    std::vector<glm::vec4> pixels_;
+    LargeVector<glm::vec4> pixels_;  // huge pages for large pictures (core/memory.h)
 };
 
 }  // namespace depict::image

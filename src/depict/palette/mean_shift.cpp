@@ -280,7 +280,7 @@ Sum window_sum(const Planes& p, int reach, int chunks, float x, float y, const g
 
 template <Kernel K>
 long long shift_band(const FeatureImage& f, const Planes& pl, const MeanShiftOptions& o,
-                     int band_y0, int band_y1, std::vector<glm::vec3>& mode,
+                     int band_y0, int band_y1, LargeVector<glm::vec3>& mode,
                      std::vector<std::uint8_t>& done) {
     long long total_iterations = 0;
     const float hs = static_cast<float>(o.sigma_d);

@@ -16,6 +16,8 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
+#include "depict/core/memory.h"
+
 namespace depict {
 class Progress;
 }
@@ -33,8 +35,8 @@ enum class Speedup { None, Trajectory };
 //! for the inner loops). Pixels with valid = 0 (background) are neither moved nor counted.
 struct FeatureImage {
     int width = 0, height = 0;
-    std::vector<float> c0, c1, c2;
-    std::vector<std::uint8_t> valid;
+    LargeVector<float> c0, c1, c2;
+    LargeVector<std::uint8_t> valid;
     std::size_t size() const { return static_cast<std::size_t>(width) * height; }
     glm::vec3 color(std::size_t i) const { return {c0[i], c1[i], c2[i]}; }
 };
@@ -53,8 +55,8 @@ struct MeanShiftOptions {
 //! \brief Regions of the joint-domain segmentation.
 struct Segmentation {
     int width = 0, height = 0;
-    std::vector<glm::vec3> pixel_mode;      //!< colour of each pixel's mode
-    std::vector<int> label;                 //!< region of each pixel, −1 for background
+    LargeVector<glm::vec3> pixel_mode;      //!< colour of each pixel's mode
+    LargeVector<int> label;                 //!< region of each pixel, −1 for background
     std::vector<glm::dvec3> region_mode;    //!< mean mode colour of each region
     std::vector<int> region_size;           //!< pixels
     std::vector<std::uint8_t> region_kept;  //!< after denoise(): 1 when a region of interest

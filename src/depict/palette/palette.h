@@ -84,7 +84,7 @@ struct Extraction {
     FeatureImage features;  //!< the analysed (possibly downscaled) picture
     Segmentation segmentation;
     std::vector<int> region_prototype;  //!< per region, −1 when not a region of interest
-    std::vector<int> pixel_prototype;   //!< per pixel: its prototype (nearest one for pixels
+    LargeVector<int> pixel_prototype;   //!< per pixel: its prototype (nearest one for pixels
                                         //!< outside the regions of interest), −1 background
     long long valid_pixels = 0, kept_pixels = 0;
     int regions = 0, kept_regions = 0;
