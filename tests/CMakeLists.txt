@@ -52,6 +52,8 @@ depict_test_runner(depict_tests ""
   simplify/simplify_test.cpp
   palette/palette_test.cpp
   palette/recolor_test.cpp
+  geom/pattern_geom_test.cpp
+  synth/synth_test.cpp
   cli/color_cli_test.cpp
   cli/draw_cli_test.cpp
   cli/palette_cli_test.cpp

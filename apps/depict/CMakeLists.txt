@@ -9,6 +9,8 @@ add_executable(depict_cli
   cmd_simplify.cpp
   cmd_palette.cpp
   cmd_recolor.cpp
+  cmd_analyze.cpp
+  cmd_synth.cpp
   palette_args.cpp
   cmd_demo.cpp
 )

@@ -11,6 +11,7 @@
 #include "depict/core/error.h"
 #include "depict/core/file.h"
 #include "depict/core/log.h"
+#include "depict/drawing/scap.h"
 #include "depict/image/io.h"
 
 namespace depict::cli {
@@ -91,6 +92,17 @@ void check_drawing_output(const std::string& path, const char* what) {
     check_output_folder(path);
 }
 
+drawing::Drawing read_drawing_input(const std::string& path) {
+    const std::string ext = std::filesystem::path(path).extension().string();
+    if (ext == ".scap") return drawing::read_scap(path);
+    if (ext == ".svg") {
+        drawing::SvgReadOptions o;
+        o.fills = drawing::FillRule::Outline;
+        return drawing::read_svg(path, o);
+    }
+    throw InputError(path, 0, "unsupported drawing format '" + ext + "' (reads .svg, .scap)");
+}
+
 void write_drawing(const std::string& path, const drawing::Drawing& d, drawing::WidthStyle style,
                    const drawing::RasterOptions& raster) {
     if (std::filesystem::path(path).extension() == ".svg")
@@ -135,7 +147,8 @@ int run(const std::vector<std::string>& args) {
                                add_toon_texture(app, common), add_draw(app, common),
                                add_lines(app, common),        add_simplify(app, common),
                                add_oversketch(app, common),   add_palette(app, common),
-                               add_recolor(app, common),      add_demo(app, common)};
+                               add_recolor(app, common),      add_analyze(app, common),
+                               add_synth(app, common),        add_demo(app, common)};
 
     clear_protected_inputs();
     try {

@@ -42,6 +42,8 @@ Verb add_simplify(CLI::App& app, Common& common);
 Verb add_oversketch(CLI::App& app, Common& common);
 Verb add_palette(CLI::App& app, Common& common);
 Verb add_recolor(CLI::App& app, Common& common);
+Verb add_analyze(CLI::App& app, Common& common);
+Verb add_synth(CLI::App& app, Common& common);
 
 //! \brief Run the command line `args` (without the program name). Returns the exit code:
 //! 0 ok, 2 bad input or usage, 1 internal error. Prints errors as
@@ -79,6 +81,10 @@ void check_output_folder(const std::string& path);
 //! \brief \throw InputError unless `path` ends in .svg or .png (`what` names it in the message),
 //! or its folder does not exist.
 void check_drawing_output(const std::string& path, const char* what = "output");
+
+//! \brief Read a drawing to analyse: .svg (fill-only shapes kept as their outlines) or .scap.
+//! \throw InputError naming the file.
+drawing::Drawing read_drawing_input(const std::string& path);
 
 //! \brief Write a drawing as SVG or, for .png, rasterised with cairo.
 void write_drawing(const std::string& path, const drawing::Drawing& d,

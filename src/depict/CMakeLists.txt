@@ -38,6 +38,9 @@ add_library(depict
   gl/mesh_buffer.cpp
   geom/polyline.cpp
   geom/hausdorff.cpp
+  geom/box.cpp
+  geom/delaunay.cpp
+  geom/region.cpp
   drawing/drawing.cpp
   drawing/scap.cpp
   drawing/hershey.cpp
@@ -59,6 +62,9 @@ add_library(depict
   palette/palette_io.cpp
   palette/pictures.cpp
   palette/recolor.cpp
+  synth/analysis.cpp
+  synth/synthesis.cpp
+  synth/statistics.cpp
   ${DEPICT_EMBEDDED_SHADERS}
   ${DEPICT_EMBEDDED_STYLES}
   ${DEPICT_EMBEDDED_TOON}

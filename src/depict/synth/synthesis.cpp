@@ -1,0 +1,409 @@
+#include "depict/synth/synthesis.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numeric>
+
+#include "depict/color/spaces.h"
+#include "depict/core/error.h"
+#include "depict/core/parallel.h"
+#include "depict/core/rng.h"
+#include "depict/geom/delaunay.h"
+
+namespace depict::synth {
+namespace {
+
+glm::dvec2 rotate(glm::dvec2 v, double a) {
+    const double c = std::cos(a), s = std::sin(a);
+    return {c * v.x - s * v.y, s * v.x + c * v.y};
+}
+
+// Per-pair measures between reference elements, computed once (the target's elements are
+// copies of reference elements, so every comparison is a look-up).
+struct Measures {
+    std::size_t n = 0;
+    std::vector<float> shape, par, ov, sup, col;
+    std::size_t at(int a, int b) const {
+        return static_cast<std::size_t>(a) * n + static_cast<std::size_t>(b);
+    }
+};
+
+Measures measures_of(const Analysis& a) {
+    Measures m;
+    m.n = a.elements.size();
+    const std::size_t nn = m.n * m.n;
+    for (auto* v : {&m.shape, &m.par, &m.ov, &m.sup, &m.col}) v->assign(nn, 0.0f);
+    parallel_for(0, m.n, [&](std::size_t i) {
+        const auto& x = a.elements[i];
+        for (std::size_t j = 0; j < m.n; ++j) {
+            const auto& y = a.elements[j];
+            const std::size_t k = i * m.n + j;
+            m.shape[k] = static_cast<float>(geom::centred_hausdorff(x.box, y.box));
+            m.par[k] = static_cast<float>(geom::axis_angle(x.box, y.box));
+            const double la = std::max(x.box.length(), 1e-9), lb = std::max(y.box.length(), 1e-9);
+            m.ov[k] = static_cast<float>(std::max(la / lb, lb / la));
+            m.sup[k] = static_cast<float>(std::abs(x.box.thickness() - y.box.thickness()));
+            m.col[k] = glm::length(x.color - y.color) / std::sqrt(3.0f);
+        }
+    });
+    return m;
+}
+
+struct Frame {
+    glm::dvec2 along{1.0, 0.0};
+    glm::dvec2 local(glm::dvec2 v) const {
+        return {glm::dot(v, along), glm::dot(v, glm::dvec2(-along.y, along.x))};
+    }
+};
+
+// Links between seeds, as in the analysis.
+std::vector<std::vector<int>> link(const std::vector<glm::dvec2>& p, int dimension) {
+    std::vector<std::vector<int>> g(p.size());
+    if (dimension == 1) {
+        for (std::size_t k = 0; k + 1 < p.size(); ++k) {
+            g[k].push_back(static_cast<int>(k + 1));
+            g[k + 1].push_back(static_cast<int>(k));
+        }
+        return g;
+    }
+    const auto tri = geom::delaunay(p);
+    auto edges = geom::unskewed_edges(p, tri, 2.0 * M_PI / 3.0);
+    if (edges.empty()) edges = tri.edges;
+    for (const auto& [i, j] : edges) {
+        g[static_cast<std::size_t>(i)].push_back(j);
+        g[static_cast<std::size_t>(j)].push_back(i);
+    }
+    for (auto& v : g) std::sort(v.begin(), v.end());
+    return g;
+}
+
+}  // namespace
+
+Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisOptions& o) {
+    if (o.rings < 1 || o.rings > 5) throw InputError("--rings must be in 1..5, got " + std::to_string(o.rings));
+    if (!(o.variation >= 0 && o.variation <= 1))
+        throw InputError("--variation must be in [0, 1]");
+    if (target.dimension != ref.options.dimension)
+        throw InputError("the reference was analysed as a " + std::to_string(ref.options.dimension) +
+                         "D pattern, the target is " + std::to_string(target.dimension) + "D");
+    Synthesis out;
+    out.drawing.width = target.width;
+    out.drawing.height = target.height;
+    const std::size_t nref = ref.elements.size();
+    std::vector<glm::dvec2> tangents;
+    if (target.dimension == 1) {
+        out.target_area = geom::path_length(target.path);
+        if (!(out.target_area > 0)) throw InputError("the target path is empty or has no length");
+    } else {
+        if (target.region.empty()) throw InputError("the target region is empty");
+        out.target_area = target.region.area();
+        if (!(out.target_area > 0)) throw InputError("the target region has no area");
+    }
+    const double per_element = ref.area / static_cast<double>(nref);
+    const double want = out.target_area / per_element;
+    const int n = static_cast<int>(std::lround(want));
+    if (n < 1)
+        throw InputError(fmt::format(
+            "the target ({} {:.4g}) is smaller than one element's share of the reference "
+            "({:.4g}): no element fits",
+            target.dimension == 1 ? "length" : "area", out.target_area, per_element));
+    if (n > 200000) throw InputError(fmt::format("the target would hold {} elements (at most 200000)", n));
+    Rng rng(o.seed);
+    if (target.dimension == 1)
+        out.seeds = geom::points_along(target.path, n, &tangents);
+    else
+        out.seeds = geom::lloyd_points(target.region, n, rng, o.lloyd_iterations);
+    const std::size_t nt = out.seeds.size();
+    if (nt == 0) throw InputError("no element fits in the target");
+    out.neighbours = link(out.seeds, target.dimension);
+
+    // Local frames: canvas axes in 2D; along the chain (reference) or the path (target) in 1D.
+    std::vector<Frame> tframe(nt);
+    if (target.dimension == 1)
+        for (std::size_t i = 0; i < nt; ++i) tframe[i].along = tangents[i];
+    Frame rframe;
+    if (target.dimension == 1) rframe.along = ref.chain_direction;
+
+    // Reference neighbourhoods (offsets in the local frame), for every ring count up to o.rings.
+    std::vector<std::vector<int>> rring(nref);
+    std::vector<std::vector<glm::dvec2>> roff(nref);
+    for (std::size_t r = 0; r < nref; ++r) {
+        rring[r] = ring_neighbourhood(ref.neighbours, static_cast<int>(r), o.rings);
+        for (int j : rring[r])
+            roff[r].push_back(rframe.local(ref.elements[static_cast<std::size_t>(j)].box.centre -
+                                           ref.elements[r].box.centre));
+    }
+    const Measures m = measures_of(ref);
+    const double L = ref.mean_length;
+    const double s_shape = o.sigma_shape * L, s_sup = o.sigma_sup * L;
+
+    // Growth order: breadth first from the seed nearest the centroid.
+    glm::dvec2 centroid(0.0);
+    for (const auto& s : out.seeds) centroid += s;
+    centroid /= static_cast<double>(nt);
+    std::size_t start = 0;
+    for (std::size_t i = 1; i < nt; ++i)
+        if (glm::length(out.seeds[i] - centroid) < glm::length(out.seeds[start] - centroid)) start = i;
+    std::vector<int> order;
+    {
+        std::vector<int> hop(nt, -1);
+        hop[start] = 0;
+        std::vector<int> frontier = {static_cast<int>(start)};
+        order.push_back(static_cast<int>(start));
+        while (!frontier.empty()) {
+            std::vector<int> next;
+            for (int f : frontier)
+                for (int g : out.neighbours[static_cast<std::size_t>(f)])
+                    if (hop[static_cast<std::size_t>(g)] < 0) {
+                        hop[static_cast<std::size_t>(g)] = hop[static_cast<std::size_t>(f)] + 1;
+                        next.push_back(g);
+                    }
+            std::sort(next.begin(), next.end(), [&](int a, int b) {
+                const double da = glm::length(out.seeds[static_cast<std::size_t>(a)] - out.seeds[start]);
+                const double db = glm::length(out.seeds[static_cast<std::size_t>(b)] - out.seeds[start]);
+                return da < db || (da == db && a < b);
+            });
+            order.insert(order.end(), next.begin(), next.end());
+            frontier = std::move(next);
+        }
+        // Seeds the graph does not reach (isolated), by distance.
+        std::vector<int> rest;
+        for (std::size_t i = 0; i < nt; ++i)
+            if (hop[i] < 0) rest.push_back(static_cast<int>(i));
+        order.insert(order.end(), rest.begin(), rest.end());
+    }
+
+    // The reference element nearest the reference's centre starts.
+    glm::dvec2 rc(0.0);
+    for (const auto& e : ref.elements) rc += e.box.centre;
+    rc /= static_cast<double>(nref);
+    int first = 0;
+    for (std::size_t r = 1; r < nref; ++r)
+        if (glm::length(ref.elements[r].box.centre - rc) <
+            glm::length(ref.elements[static_cast<std::size_t>(first)].box.centre - rc))
+            first = static_cast<int>(r);
+
+    out.source.assign(nt, -1);
+    std::vector<int> known;
+    std::vector<glm::dvec2> koff;
+    std::vector<float> score(nref);
+    std::vector<char> pass(nref);
+    for (int t : order) {
+        const std::size_t ti = static_cast<std::size_t>(t);
+        if (t == static_cast<int>(start)) {
+            out.source[ti] = first;
+            continue;
+        }
+        known.clear();
+        koff.clear();
+        for (int j : ring_neighbourhood(out.neighbours, t, o.rings))
+            if (out.source[static_cast<std::size_t>(j)] >= 0) {
+                known.push_back(j);
+                koff.push_back(tframe[ti].local(out.seeds[static_cast<std::size_t>(j)] - out.seeds[ti]));
+            }
+        if (known.empty()) {  // a seed the growth cannot reach: any element
+            out.source[ti] = static_cast<int>(rng.uniform() * static_cast<double>(nref)) % static_cast<int>(nref);
+            continue;
+        }
+        parallel_for(0, nref, [&](std::size_t r) {
+            const auto& ro = roff[r];
+            double sh = 0, pa = 0, ovv = 0, su = 0, co = 0;
+            int pairs = 0;
+            for (std::size_t a = 0; a < ro.size(); ++a) {
+                // Nearest known target neighbour to reference neighbour a, and back.
+                std::size_t b = 0;
+                double bd = 1e300;
+                for (std::size_t k = 0; k < koff.size(); ++k) {
+                    const glm::dvec2 d = koff[k] - ro[a];
+                    const double d2 = glm::dot(d, d);
+                    if (d2 < bd) {
+                        bd = d2;
+                        b = k;
+                    }
+                }
+                std::size_t back = 0;
+                double bk = 1e300;
+                for (std::size_t q = 0; q < ro.size(); ++q) {
+                    const glm::dvec2 d = koff[b] - ro[q];
+                    const double d2 = glm::dot(d, d);
+                    if (d2 < bk) {
+                        bk = d2;
+                        back = q;
+                    }
+                }
+                if (back != a) continue;
+                const int er = rring[r][a];
+                const int et = out.source[static_cast<std::size_t>(known[b])];
+                const std::size_t k = m.at(er, et);
+                sh += m.shape[k];
+                pa += m.par[k];
+                ovv += m.ov[k];
+                su += m.sup[k];
+                co += m.col[k];
+                ++pairs;
+            }
+            if (pairs == 0) {
+                pass[r] = 0;
+                score[r] = 1e30f;
+                return;
+            }
+            sh /= pairs;
+            pa /= pairs;
+            ovv /= pairs;
+            su /= pairs;
+            co /= pairs;
+            const bool col = co < o.sigma_col;
+            const bool shape = sh < s_shape;
+            const bool geo = pa < o.sigma_par && ovv < o.sigma_ov && su < s_sup;
+            pass[r] = (col && (shape || geo)) ? 1 : 0;
+            const double geo_err = std::max({pa / o.sigma_par, (ovv - 1.0) / (o.sigma_ov - 1.0),
+                                             s_sup > 0 ? su / s_sup : 0.0});
+            const double shape_err = s_shape > 0 ? sh / s_shape : 0.0;
+            score[r] = static_cast<float>(co / o.sigma_col + std::min(shape_err, geo_err));
+        }, 8);
+        std::vector<int> cands;
+        for (std::size_t r = 0; r < nref; ++r)
+            if (pass[r]) cands.push_back(static_cast<int>(r));
+        if (!cands.empty()) {
+            const std::size_t pick = std::min(
+                cands.size() - 1, static_cast<std::size_t>(rng.uniform() * static_cast<double>(cands.size())));
+            out.source[ti] = cands[pick];
+        } else {
+            ++out.unmatched;
+            out.source[ti] = static_cast<int>(std::min_element(score.begin(), score.end()) - score.begin());
+        }
+    }
+
+    // Copy each chosen element's strokes to its seed.
+    std::vector<double> turn(nt, 0.0);
+    if (target.dimension == 1 && o.orient) {
+        const double base = std::atan2(rframe.along.y, rframe.along.x);
+        for (std::size_t i = 0; i < nt; ++i) turn[i] = std::atan2(tangents[i].y, tangents[i].x) - base;
+    }
+    out.element_strokes.assign(nt, {});
+    std::vector<geom::Box> boxes(nt);
+    std::vector<glm::vec3> colors(nt);
+    for (std::size_t i = 0; i < nt; ++i) {
+        const Element& e = ref.elements[static_cast<std::size_t>(out.source[i])];
+        boxes[i] = e.box;
+        boxes[i].centre = out.seeds[i];
+        boxes[i].axis = rotate(e.box.axis, turn[i]);
+        colors[i] = e.color;
+        for (int s : e.strokes) {
+            drawing::Stroke st = ref.drawing.strokes[static_cast<std::size_t>(s)];
+            for (auto& p : st.samples)
+                p.position = glm::vec2(out.seeds[i] + rotate(glm::dvec2(p.position) - e.box.centre, turn[i]));
+            st.id = static_cast<int>(out.drawing.strokes.size());
+            st.cluster = static_cast<int>(i);
+            out.element_strokes[i].push_back(st.id);
+            out.drawing.strokes.push_back(std::move(st));
+        }
+    }
+
+    // Variation (ch. 8.2.3).
+    if (o.variation > 0) {
+        auto similar = [&](int param, std::size_t i) {
+            std::vector<int> c;
+            for (std::size_t r = 0; r < nref; ++r) {
+                const auto& b = ref.elements[r].box;
+                const bool ok =
+                    param == 0   ? geom::axis_angle(b, boxes[i]) < o.sigma_par
+                    : param == 1 ? std::max(b.length() / std::max(boxes[i].length(), 1e-9),
+                                            boxes[i].length() / std::max(b.length(), 1e-9)) < o.sigma_ov
+                    : param == 2 ? std::abs(b.thickness() - boxes[i].thickness()) < s_sup
+                                 : glm::length(ref.elements[r].color - colors[i]) / std::sqrt(3.0f) < o.sigma_col;
+                if (ok) c.push_back(static_cast<int>(r));
+            }
+            return c;
+        };
+        for (std::size_t i = 0; i < nt; ++i) {
+            for (int param = 0; param < 4; ++param) {
+                if (rng.uniform() >= o.variation) continue;
+                const auto c = similar(param, i);
+                if (c.empty()) continue;
+                const std::size_t pick =
+                    std::min(c.size() - 1, static_cast<std::size_t>(rng.uniform() * static_cast<double>(c.size())));
+                const Element& donor = ref.elements[static_cast<std::size_t>(c[pick])];
+                geom::Box& b = boxes[i];
+                const glm::dvec2 ctr = b.centre;
+                auto each = [&](auto&& fn) {
+                    for (int s : out.element_strokes[i])
+                        for (auto& p : out.drawing.strokes[static_cast<std::size_t>(s)].samples) fn(p);
+                };
+                if (param == 0) {  // orientation: turn about the centre to the donor's angle
+                    double da = (donor.box.angle() + turn[i]) - b.angle();
+                    while (da > M_PI / 2) da -= M_PI;
+                    while (da < -M_PI / 2) da += M_PI;
+                    each([&](drawing::Sample& p) {
+                        p.position = glm::vec2(ctr + rotate(glm::dvec2(p.position) - ctr, da));
+                    });
+                    b.axis = rotate(b.axis, da);
+                } else if (param == 1 || param == 2) {  // length or thickness: stretch an axis
+                    const glm::dvec2 u = param == 1 ? b.axis : b.normal();
+                    const double cur = param == 1 ? b.length() : b.thickness();
+                    const double want_len = param == 1 ? donor.box.length() : donor.box.thickness();
+                    if (cur <= 1e-9) continue;
+                    const double k = want_len / cur;
+                    each([&](drawing::Sample& p) {
+                        const glm::dvec2 d = glm::dvec2(p.position) - ctr;
+                        p.position = glm::vec2(ctr + d + (k - 1.0) * glm::dot(d, u) * u);
+                    });
+                    (param == 1 ? b.half_a : b.half_b) *= k;
+                } else {  // colour: shift towards the donor's mean, in sRGB
+                    const glm::vec3 shift = donor.color - colors[i];
+                    each([&](drawing::Sample& p) {
+                        const glm::dvec3 s = color::linear_to_srgb(glm::dvec3(glm::vec3(p.color)));
+                        const glm::dvec3 n2 = glm::clamp(s + glm::dvec3(shift), glm::dvec3(0.0), glm::dvec3(1.0));
+                        p.color = glm::vec4(glm::vec3(color::srgb_to_linear(n2)), p.color.a);
+                    });
+                    colors[i] = donor.color;
+                }
+            }
+        }
+        // Positions: to the neighbours' barycentre plus V · S_tar, all at once.
+        const std::size_t k_min = target.dimension == 1 ? 2 : 4;
+        std::vector<glm::dvec2> moved = out.seeds;
+        for (std::size_t i = 0; i < nt; ++i) {
+            const auto& nb = out.neighbours[i];
+            if (nb.size() < k_min) continue;
+            glm::dvec2 bary(0.0);
+            double dist = 0;
+            for (int j : nb) {
+                bary += out.seeds[static_cast<std::size_t>(j)];
+                dist += glm::length(out.seeds[static_cast<std::size_t>(j)] - out.seeds[i]);
+            }
+            bary /= static_cast<double>(nb.size());
+            dist /= static_cast<double>(nb.size());
+            const std::size_t src = static_cast<std::size_t>(out.source[i]);
+            const double a_tar = target.dimension == 1 ? dist : M_PI * dist * dist;
+            const double a_ref = ref.neighbourhood_area[src];
+            if (!(a_ref > 0)) continue;
+            glm::dvec2 s_ref = ref.shift[src];
+            if (target.dimension == 1) {  // the shift in the chain's frame, then the path's
+                const glm::dvec2 l = rframe.local(s_ref);
+                const glm::dvec2 u = tframe[i].along, v(-u.y, u.x);
+                s_ref = l.x * u + l.y * v;
+            }
+            const glm::dvec2 s_tar = s_ref * a_tar / (static_cast<double>(nb.size()) * a_ref);
+            moved[i] = bary + o.variation * s_tar;
+        }
+        for (std::size_t i = 0; i < nt; ++i) {
+            const glm::dvec2 d = moved[i] - out.seeds[i];
+            if (d == glm::dvec2(0.0)) continue;
+            for (int s : out.element_strokes[i])
+                for (auto& p : out.drawing.strokes[static_cast<std::size_t>(s)].samples)
+                    p.position += glm::vec2(d);
+            boxes[i].centre += d;
+        }
+        out.seeds = moved;
+    }
+    out.boxes = boxes;
+    out.colors = colors;
+    out.turn = turn;
+    return out;
+}
+
+}  // namespace depict::synth
