@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
-#include <unordered_map>
 
 #include "depict/core/check.h"
+#include "depict/core/parallel.h"
 
 namespace depict::geom {
 
@@ -126,33 +126,49 @@ std::vector<glm::dvec2> lloyd_points(const Region& r, int n, Rng& rng, int itera
         std::swap(idx[i], idx[std::min(j, m - 1)]);
         seeds.push_back(samples[idx[i]]);
     }
-    // k-means iterations with a uniform grid over the seeds (cell ≈ seed spacing).
+    // k-means iterations. Nearest seeds through a dense uniform grid (cell ≈ seed spacing),
+    // searched ring by ring until no unsearched cell can hold a nearer seed (exact); samples in
+    // fixed chunks in parallel, their sums added in chunk order (the same bits every run).
     const double cell = std::sqrt(area / static_cast<double>(count));
-    std::vector<glm::dvec2> sum(count);
-    std::vector<long long> num(count);
+    const int gw = std::max(1, static_cast<int>(std::ceil((hi.x - lo.x) / cell)) + 1);
+    const int gh = std::max(1, static_cast<int>(std::ceil((hi.y - lo.y) / cell)) + 1);
+    auto cell_of = [&](glm::dvec2 p) {
+        const int gx = std::clamp(static_cast<int>(std::floor((p.x - lo.x) / cell)), 0, gw - 1);
+        const int gy = std::clamp(static_cast<int>(std::floor((p.y - lo.y) / cell)), 0, gh - 1);
+        return std::pair<int, int>(gx, gy);
+    };
+    std::vector<int> start(static_cast<std::size_t>(gw) * gh + 1), items(count);
+    constexpr std::size_t kChunks = 32;
+    std::vector<std::vector<glm::dvec2>> part_sum(kChunks, std::vector<glm::dvec2>(count));
+    std::vector<std::vector<long long>> part_num(kChunks, std::vector<long long>(count));
+    std::vector<int> owner(m);
     for (int it = 0; it < iterations; ++it) {
-        std::unordered_map<long long, std::vector<int>> grid;
-        auto key = [&](int gx, int gy) { return (static_cast<long long>(gx) << 32) ^ static_cast<long long>(static_cast<unsigned>(gy)); };
+        // Counting sort of the seeds into cells.
+        std::fill(start.begin(), start.end(), 0);
+        std::vector<int> cell_idx(count);
+        for (std::size_t s = 0; s < count; ++s) {
+            const auto [gx, gy] = cell_of(seeds[s]);
+            cell_idx[s] = gy * gw + gx;
+            ++start[static_cast<std::size_t>(cell_idx[s]) + 1];
+        }
+        for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+        std::vector<int> fill(start.begin(), start.end() - 1);
         for (std::size_t s = 0; s < count; ++s)
-            grid[key(static_cast<int>(std::floor((seeds[s].x - lo.x) / cell)),
-                     static_cast<int>(std::floor((seeds[s].y - lo.y) / cell)))]
-                .push_back(static_cast<int>(s));
-        std::fill(sum.begin(), sum.end(), glm::dvec2(0.0));
-        std::fill(num.begin(), num.end(), 0);
-        for (const auto& p : samples) {
-            const int gx = static_cast<int>(std::floor((p.x - lo.x) / cell));
-            const int gy = static_cast<int>(std::floor((p.y - lo.y) / cell));
+            items[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_idx[s])]++)] = static_cast<int>(s);
+        parallel_for(0, m, [&](std::size_t i) {
+            const glm::dvec2 p = samples[i];
+            const auto [gx, gy] = cell_of(p);
             int best = -1;
             double bd = 1e300;
-            for (int ring = 1; best < 0 || ring <= 2; ++ring) {
-                // Search the square of radius `ring` cells; a hit found within radius r cells is
-                // final once the square of radius r + 1 has been searched.
+            for (int ring = 0; ring <= std::max(gw, gh); ++ring) {
                 for (int dy = -ring; dy <= ring; ++dy)
                     for (int dx = -ring; dx <= ring; ++dx) {
-                        if (std::max(std::abs(dx), std::abs(dy)) != ring && ring > 1) continue;
-                        auto itc = grid.find(key(gx + dx, gy + dy));
-                        if (itc == grid.end()) continue;
-                        for (int s : itc->second) {
+                        if (std::max(std::abs(dx), std::abs(dy)) != ring) continue;
+                        const int cx = gx + dx, cy = gy + dy;
+                        if (cx < 0 || cy < 0 || cx >= gw || cy >= gh) continue;
+                        const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(gw) + static_cast<std::size_t>(cx);
+                        for (int k = start[c]; k < start[c + 1]; ++k) {
+                            const int s = items[static_cast<std::size_t>(k)];
                             const glm::dvec2 d = seeds[static_cast<std::size_t>(s)] - p;
                             const double d2 = glm::dot(d, d);
                             if (d2 < bd || (d2 == bd && s < best)) {
@@ -161,14 +177,33 @@ std::vector<glm::dvec2> lloyd_points(const Region& r, int n, Rng& rng, int itera
                             }
                         }
                     }
-                if (ring > 64) break;
+                // Cells beyond this ring are at least `reach` away from p.
+                const double reach = std::min({p.x - (lo.x + (gx - ring) * cell), lo.x + (gx + ring + 1) * cell - p.x,
+                                               p.y - (lo.y + (gy - ring) * cell), lo.y + (gy + ring + 1) * cell - p.y});
+                if (best >= 0 && bd <= reach * reach) break;
             }
-            if (best < 0) continue;
-            sum[static_cast<std::size_t>(best)] += p;
-            ++num[static_cast<std::size_t>(best)];
+            owner[i] = best;
+        }, 1024);
+        parallel_for(0, kChunks, [&](std::size_t c) {
+            auto& ps = part_sum[c];
+            auto& pn = part_num[c];
+            std::fill(ps.begin(), ps.end(), glm::dvec2(0.0));
+            std::fill(pn.begin(), pn.end(), 0);
+            for (std::size_t i = c * m / kChunks; i < (c + 1) * m / kChunks; ++i) {
+                if (owner[i] < 0) continue;
+                ps[static_cast<std::size_t>(owner[i])] += samples[i];
+                ++pn[static_cast<std::size_t>(owner[i])];
+            }
+        });
+        for (std::size_t s = 0; s < count; ++s) {
+            glm::dvec2 sum(0.0);
+            long long num = 0;
+            for (std::size_t c = 0; c < kChunks; ++c) {
+                sum += part_sum[c][s];
+                num += part_num[c][s];
+            }
+            if (num > 0) seeds[s] = sum / static_cast<double>(num);
         }
-        for (std::size_t s = 0; s < count; ++s)
-            if (num[s] > 0) seeds[s] = sum[s] / static_cast<double>(num[s]);
     }
     // A centroid can fall outside a non-convex region: put it on its nearest sample.
     for (auto& s : seeds)

@@ -29,7 +29,7 @@ struct Region {
 //! a seeded random subset of the samples, `iterations` rounds. Converges toward a centroidal
 //! Voronoi tessellation; points stay on samples of the region.
 std::vector<glm::dvec2> lloyd_points(const Region& r, int n, Rng& rng, int iterations = 30,
-                                     int samples_per_point = 24);
+                                     int samples_per_point = 16);
 
 //! \brief `n` points evenly spread along an open polyline of arc length L, at (i + ½) L / n:
 //! the centroidal Voronoi tessellation of a segment (the fixed point of 1D Lloyd).

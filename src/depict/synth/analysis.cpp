@@ -149,21 +149,20 @@ std::vector<Element> cluster_elements(const drawing::Drawing& d, const AnalysisO
 }
 
 std::vector<int> ring_neighbourhood(const std::vector<std::vector<int>>& graph, int e, int rings) {
-    std::vector<int> out;
-    std::vector<int> frontier = {e};
-    std::vector<char> seen(graph.size(), 0);
-    seen[static_cast<std::size_t>(e)] = 1;
+    // Rings hold tens of elements: a small sorted visited list beats a graph-sized array.
+    std::vector<int> out, seen = {e}, frontier = {e}, next;
     for (int r = 0; r < rings && !frontier.empty(); ++r) {
-        std::vector<int> next;
+        next.clear();
         for (int f : frontier)
-            for (int g : graph[static_cast<std::size_t>(f)])
-                if (!seen[static_cast<std::size_t>(g)]) {
-                    seen[static_cast<std::size_t>(g)] = 1;
-                    next.push_back(g);
-                }
+            for (int g : graph[static_cast<std::size_t>(f)]) {
+                auto it = std::lower_bound(seen.begin(), seen.end(), g);
+                if (it != seen.end() && *it == g) continue;
+                seen.insert(it, g);
+                next.push_back(g);
+            }
         std::sort(next.begin(), next.end());
         out.insert(out.end(), next.begin(), next.end());
-        frontier = std::move(next);
+        frontier.swap(next);
     }
     return out;
 }

@@ -263,7 +263,7 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
                                              s_sup > 0 ? su / s_sup : 0.0});
             const double shape_err = s_shape > 0 ? sh / s_shape : 0.0;
             score[r] = static_cast<float>(co / o.sigma_col + std::min(shape_err, geo_err));
-        }, 8);
+        }, 32);
         std::vector<int> cands;
         for (std::size_t r = 0; r < nref; ++r)
             if (pass[r]) cands.push_back(static_cast<int>(r));
