@@ -57,6 +57,7 @@ depict_test_runner(depict_tests ""
   cli/color_cli_test.cpp
   cli/draw_cli_test.cpp
   cli/palette_cli_test.cpp
+  cli/synth_cli_test.cpp
 )
 depict_test_runner(depict_gl_tests "gl"
   gl/context_test.cpp
@@ -73,6 +74,7 @@ depict_test_runner(depict_data_tests "data"
   drawing/svg_data_test.cpp
   color/terms_data_test.cpp
   palette/palette_data_test.cpp
+  synth/synth_data_test.cpp
 )
 
 # The viewer validates its inputs before it opens a window: no display needed for bad input.
