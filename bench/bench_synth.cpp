@@ -32,7 +32,8 @@ const synth::Analysis& reference(int dimension) {
                 d2.strokes.push_back(hatch({(x + 0.5 + 0.5 * (y % 2)) * 16 + rng.uniform(-1, 1),
                                             (y + 0.5) * 13.86 + rng.uniform(-1, 1)},
                                            0.8 + rng.uniform(-0.1, 0.1), 9.6));
-        for (int i = 0; i < 30; ++i) d1.strokes.push_back(hatch({10 + 12.0 * i, 30}, 1.0 + i * 0.035, 20));
+        for (int i = 0; i < 30; ++i)
+            d1.strokes.push_back(hatch({10 + 12.0 * i, 30}, 1.0 + i * 0.035, 20));
         a2 = synth::analyze(d2, {3.0, synth::Fit::Skeleton, 2});
         a1 = synth::analyze(d1, {3.0, synth::Fit::Skeleton, 1});
     }

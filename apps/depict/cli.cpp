@@ -143,12 +143,11 @@ int run(const std::vector<std::string>& args) {
     app.set_version_flag("--version", std::string("depict ") + DEPICT_VERSION);
     app.footer("Run 'depict VERB --help' for the options of a verb.");
     Common common;
-    std::vector<Verb> verbs = {add_color(app, common),        add_render(app, common),
-                               add_toon_texture(app, common), add_draw(app, common),
-                               add_lines(app, common),        add_simplify(app, common),
-                               add_oversketch(app, common),   add_palette(app, common),
-                               add_recolor(app, common),      add_analyze(app, common),
-                               add_synth(app, common),        add_demo(app, common)};
+    std::vector<Verb> verbs = {
+        add_color(app, common),      add_render(app, common),  add_toon_texture(app, common),
+        add_draw(app, common),       add_lines(app, common),   add_simplify(app, common),
+        add_oversketch(app, common), add_palette(app, common), add_recolor(app, common),
+        add_analyze(app, common),    add_synth(app, common),   add_demo(app, common)};
 
     clear_protected_inputs();
     try {

@@ -58,10 +58,11 @@ int run_analyze(const AnalyzeCmd& c, const Common& common) {
                     {"area", a.area},
                     {"alternation", st.alternation}});
     } else {
-        log::info("{}: {} strokes, {} elements at ε = {} (mean length {:.3g}, spacing {:.3g}); "
-                  "wrote {}",
-                  c.input, d.strokes.size(), a.elements.size(), c.scale, a.mean_length,
-                  a.mean_spacing, c.output);
+        log::info(
+            "{}: {} strokes, {} elements at ε = {} (mean length {:.3g}, spacing {:.3g}); "
+            "wrote {}",
+            c.input, d.strokes.size(), a.elements.size(), c.scale, a.mean_length, a.mean_spacing,
+            c.output);
     }
     return 0;
 }

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,7 @@
 #include "depict/core/file.h"
 #include "depict/core/log.h"
 #include "depict/core/progress.h"
+#include "depict/core/rng.h"
 #include "depict/image/io.h"
 #include "depict/render/toon/toon_texture.h"
 #include "depict/scene/style.h"
@@ -318,6 +320,15 @@ int run_demo(const DemoOptions& o, const Common& common) {
          "palette transferred from another picture.",
          {},
          ""},
+        {"patterns",
+         "Stroke patterns by example (thesis ch. 8)",
+         "A small reference pattern is analysed at a scale ε into elements (strokes seen as one "
+         "feature: oriented boxes) and their neighbourhoods (Fig. 8.1b), then a path or a region "
+         "of any size is filled: seeds by Lloyd relaxation, elements chosen by comparing "
+         "neighbourhoods with the perceptual measures of ch. 8.2.1, optionally varied "
+         "(ch. 8.2.3). Each reference is drawn first, then its results.",
+         {},
+         ""},
     };
     std::vector<Job> jobs;
     auto out = [&](const std::string& name) { return (dir / "render" / name).string(); };
@@ -617,6 +628,113 @@ int run_demo(const DemoOptions& o, const Common& common) {
                         "association keeps the shading.",
                         {"recolor", astronaut.string(), "--edit", "orange:hue=150", "-o",
                          pal("astronaut_edit.png"), "-t", "4", "--max-colors", "24"}});
+
+    // Stroke patterns: references made here, drawn, analysed and synthesised.
+    fs::create_directories(dir / "patterns", ec);
+    auto pat = [&](const std::string& name) { return (dir / "patterns" / name).string(); };
+    {
+        auto line = [](double x0, double y0, double x1, double y1, const char* col, double w) {
+            return fmt::format(
+                "<path d=\"M{:.2f},{:.2f} L{:.2f},{:.2f}\" stroke=\"{}\" "
+                "stroke-width=\"{}\" stroke-linecap=\"round\" fill=\"none\"/>\n",
+                x0, y0, x1, y1, col, w);
+        };
+        Rng rng(5);
+        // 2D: sketchy hatches in two colours on a jittered lattice, each hatch drawn twice.
+        std::string h =
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"140\" height=\"130\" viewBox=\"0 0 "
+            "140 130\">\n";
+        for (int y = 0; y < 7; ++y)
+            for (int x = 0; x < 7; ++x) {
+                const double cx = 12 + x * 18 + (y % 2) * 9 + rng.uniform(-2, 2);
+                const double cy = 10 + y * 16 + rng.uniform(-2, 2);
+                const double a = 0.9 + rng.uniform(-0.15, 0.15), len = 12 + rng.uniform(-2, 2);
+                const char* col = (x + y) % 3 == 0 ? "#2850b0" : "#b03a28";
+                for (int k = 0; k < 2; ++k) {
+                    const double off = k * 1.2, da = rng.uniform(-0.05, 0.05);
+                    h += line(cx - 0.5 * len * std::cos(a + da) + off,
+                              cy - 0.5 * len * std::sin(a + da),
+                              cx + 0.5 * len * std::cos(a + da) + off,
+                              cy + 0.5 * len * std::sin(a + da), col, 1.3);
+                }
+            }
+        write_text(dir / "patterns/hatching.svg", h + "</svg>\n");
+        // 1D: hatches turning and growing along a line (Figs. 8.6c–d).
+        std::string g =
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"420\" height=\"70\" viewBox=\"0 0 "
+            "420 70\">\n";
+        for (int i = 0; i < 30; ++i) {
+            const double a = (60 + 2.0 * i) * M_PI / 180, len = 14 + 0.5 * i, cx = 12 + 13.5 * i;
+            g += line(cx - 0.5 * len * std::cos(a), 35 - 0.5 * len * std::sin(a),
+                      cx + 0.5 * len * std::cos(a), 35 + 0.5 * len * std::sin(a), "#202020", 1.4);
+        }
+        write_text(dir / "patterns/gradient.svg", g + "</svg>\n");
+        // 1D: brush strokes of alternating colours (Fig. 8.6f).
+        std::string c =
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"300\" height=\"60\" viewBox=\"0 0 "
+            "300 60\">\n";
+        for (int i = 0; i < 20; ++i)
+            c += line(10 + 14.0 * i, 15 + rng.uniform(-2, 2), 14 + 14.0 * i,
+                      45 + rng.uniform(-2, 2), i % 2 ? "#d08020" : "#3070a0", 4);
+        write_text(dir / "patterns/alternating.svg", c + "</svg>\n");
+        write_text(dir / "patterns/path.svg",
+                   "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"260\" "
+                   "viewBox=\"0 0 640 260\">"
+                   "<path d=\"M20,220 C160,-40 300,260 440,60 S600,120 620,200\" stroke=\"#000\" "
+                   "fill=\"none\"/></svg>\n");
+        write_text(
+            dir / "patterns/region.svg",
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"480\" height=\"360\" viewBox=\"0 0 "
+            "480 360\">"
+            "<path fill-rule=\"evenodd\" fill=\"#ccc\" d=\"M240,10 C420,10 470,160 470,190 "
+            "C470,330 330,350 240,350 "
+            "C110,350 10,300 10,180 C10,60 120,10 240,10 Z M170,130 H310 V230 H170 Z\"/></svg>\n");
+    }
+    auto pattern_job = [&](const std::string& title, std::vector<std::string> args,
+                           const std::string& image, const std::string& note = "") {
+        jobs.push_back({13, title, "patterns/" + image, note, std::move(args)});
+    };
+    pattern_job("Reference: two-colour sketchy hatching (98 strokes)",
+                {"draw", pat("hatching.svg"), "-o", pat("hatching.png"), "--size", "280x260"},
+                "hatching.png");
+    pattern_job("Its analysis at ε = 3: 49 elements, the unskewed Delaunay neighbourhoods",
+                {"analyze", pat("hatching.svg"), "-e", "3", "-o", pat("hatching_analysis.svg")},
+                "hatching_analysis.svg");
+    pattern_job("Synthesised in a 420 × 300 rectangle, 2 rings",
+                {"synth", pat("hatching.svg"), "-e", "3", "--rect", "420x300", "-o",
+                 pat("hatching_rect.svg"), "--report", pat("hatching_rect.json")},
+                "hatching_rect.svg", "The report, hatching_rect.json, compares the statistics.");
+    pattern_job("The same with variation 0.8 (parameters exchanged, positions jittered)",
+                {"synth", pat("hatching.svg"), "-e", "3", "--rect", "420x300", "--variation", "0.8",
+                 "-o", pat("hatching_varied.svg")},
+                "hatching_varied.svg");
+    pattern_job("Inside a region with a hole (even-odd)",
+                {"synth", pat("hatching.svg"), "-e", "3", "--region", pat("region.svg"), "-o",
+                 pat("hatching_region.svg"), "--rings", "3"},
+                "hatching_region.svg");
+    pattern_job("Reference, 1D: hatches turning and growing along a line",
+                {"draw", pat("gradient.svg"), "-o", pat("gradient.png")}, "gradient.png");
+    pattern_job("Along a curve, 5 rings, turned with the path: the turn and the growth continue",
+                {"synth", pat("gradient.svg"), "-e", "3", "--path", pat("path.svg"), "--orient",
+                 "--rings", "5", "-o", pat("gradient_path.svg")},
+                "gradient_path.svg");
+    pattern_job("Reference, 1D: alternating brush strokes",
+                {"draw", pat("alternating.svg"), "-o", pat("alternating.png")}, "alternating.png");
+    pattern_job("Along the curve: the colours keep alternating",
+                {"synth", pat("alternating.svg"), "-e", "2", "--path", pat("path.svg"), "--orient",
+                 "-o", pat("alternating_path.svg")},
+                "alternating_path.svg");
+    if (fs::exists(data / "deb/usr/share/hershey-fonts/futural.jhf")) {
+        const std::string font = (data / "deb/usr/share/hershey-fonts/futural.jhf").string();
+        pattern_job("Reference: small figures, Hershey glyphs (hershey-fonts-data)",
+                    {"draw", font, "--text", "o  x  *  o  x\n*  o  x  *  o\nx  *  o  x  *",
+                     "--text-size", "24", "-o", pat("glyphs.svg")},
+                    "glyphs.svg");
+        pattern_job("Synthesised at ε = 6 (each glyph one element), 2 rings",
+                    {"synth", pat("glyphs.svg"), "-e", "6", "--rect", "420x220", "-o",
+                     pat("glyphs_rect.svg")},
+                    "glyphs_rect.svg");
+    }
 
     render_job(8, "xtoon-motion", bunny, "xtoon_motion.png",
                {"--style", "xtoon-motion", "--frames", "4", "--camera-path", "orbit:40"},

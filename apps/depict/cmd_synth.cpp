@@ -39,7 +39,8 @@ int run_synth(const SynthCmd& c, const Common& common) {
             throw InputError(c.report, 0, "--report must be .json");
         check_output_folder(c.report);
     }
-    const int targets = (c.path.empty() ? 0 : 1) + (c.region.empty() ? 0 : 1) + (c.rect.empty() ? 0 : 1);
+    const int targets =
+        (c.path.empty() ? 0 : 1) + (c.region.empty() ? 0 : 1) + (c.rect.empty() ? 0 : 1);
     if (targets != 1) throw InputError("give exactly one of --path, --region or --rect");
     if (!(c.scale > 0)) throw InputError("--scale must be > 0");
     synth::AnalysisOptions ao;
@@ -71,7 +72,8 @@ int run_synth(const SynthCmd& c, const Common& common) {
                 if (s.closed) t.path.push_back(t.path.front());
                 break;
             }
-        if (t.path.size() < 2) throw InputError(c.path, 0, "no path (a stroke of two points or more)");
+        if (t.path.size() < 2)
+            throw InputError(c.path, 0, "no path (a stroke of two points or more)");
         t.dimension = 1;
         t.width = p.width;
         t.height = p.height;
@@ -92,11 +94,12 @@ int run_synth(const SynthCmd& c, const Common& common) {
     const auto t2 = std::chrono::steady_clock::now();
     nlohmann::json rep = synth::compare_statistics(synth::reference_statistics(a),
                                                    synth::result_statistics(a, s), t.dimension);
-    rep["parameters"] = {{"scale", c.scale}, {"rings", c.rings}, {"variation", c.variation},
-                         {"seed", common.seed}, {"dimension", t.dimension}, {"fit", c.fit},
+    rep["parameters"] = {{"scale", c.scale},         {"rings", c.rings},
+                         {"variation", c.variation}, {"seed", common.seed},
+                         {"dimension", t.dimension}, {"fit", c.fit},
                          {"orient", c.orient}};
-    rep["elements"] = {{"reference", a.elements.size()}, {"result", s.seeds.size()},
-                       {"unmatched", s.unmatched}};
+    rep["elements"] = {
+        {"reference", a.elements.size()}, {"result", s.seeds.size()}, {"unmatched", s.unmatched}};
     rep["seconds"] = {{"analysis", std::chrono::duration<double>(t1 - t0).count()},
                       {"synthesis", std::chrono::duration<double>(t2 - t1).count()}};
     write_drawing(c.output, s.drawing);
@@ -132,7 +135,8 @@ Verb add_synth(CLI::App& app, Common& common) {
                     "the reference's position jitter")
         ->capture_default_str();
     sub->add_flag("--orient", c->orient, "1D: turn the elements with the path's direction");
-    sub->add_option("--fit", c->fit, "skeleton or outline (see depict analyze)")->capture_default_str();
+    sub->add_option("--fit", c->fit, "skeleton or outline (see depict analyze)")
+        ->capture_default_str();
     sub->add_option("--report", c->report,
                     "Statistics of the reference and the result and their distances (.json)");
     add_common(*sub, common, true);

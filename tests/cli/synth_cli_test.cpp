@@ -15,7 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string hatch_svg(int n, bool one_element = false) {
-    std::string s = "<svg xmlns='http://www.w3.org/2000/svg' width='200' height='200' viewBox='0 0 200 200'>";
+    std::string s =
+        "<svg xmlns='http://www.w3.org/2000/svg' width='200' height='200' viewBox='0 0 200 200'>";
     for (int y = 0; y < n; ++y)
         for (int x = 0; x < n; ++x) {
             const double cx = 10 + x * 16 + (y % 2) * 8, cy = 10 + y * 14;
@@ -44,9 +45,10 @@ TEST(CliSynth, AnalyzeAndSynthesiseIn1DAnd2D) {
     EXPECT_NEAR(rep["distances"]["density_ratio"].get<double>(), 1.0, 0.05);
     EXPECT_GT(rep["elements"]["result"].get<int>(), 36);
     // A region with a hole (even-odd), from SVG.
-    test::write_text(dir / "region.svg",
-                     "<svg xmlns='http://www.w3.org/2000/svg' width='300' height='300'>"
-                     "<path d='M10 10 H290 V290 H10 Z M100 100 H200 V200 H100 Z' fill='#ccc'/></svg>");
+    test::write_text(
+        dir / "region.svg",
+        "<svg xmlns='http://www.w3.org/2000/svg' width='300' height='300'>"
+        "<path d='M10 10 H290 V290 H10 Z M100 100 H200 V200 H100 Z' fill='#ccc'/></svg>");
     r = test::run_cli({"synth", (dir / "ref.svg").string(), "-e", "3", "--region",
                        (dir / "region.svg").string(), "-o", (dir / "region_out.svg").string(),
                        "--json"});
@@ -61,13 +63,14 @@ TEST(CliSynth, AnalyzeAndSynthesiseIn1DAnd2D) {
                      "<svg xmlns='http://www.w3.org/2000/svg' width='400' height='200'>"
                      "<path d='M10 150 Q200 -50 390 150' stroke='black' fill='none'/></svg>");
     r = test::run_cli({"synth", (dir / "ref.svg").string(), "-e", "3", "--path",
-                       (dir / "path.svg").string(), "--orient", "-o", (dir / "path_out.svg").string(),
-                       "--json"});
+                       (dir / "path.svg").string(), "--orient", "-o",
+                       (dir / "path_out.svg").string(), "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(nlohmann::json::parse(r.out)["parameters"]["dimension"], 1);
     // Same seed, same bytes.
-    auto again = test::run_cli({"synth", (dir / "ref.svg").string(), "-e", "3", "--rect", "300x200",
-                                "-o", (dir / "out2.png").string(), "--rings", "3", "--variation", "0.5"});
+    auto again =
+        test::run_cli({"synth", (dir / "ref.svg").string(), "-e", "3", "--rect", "300x200", "-o",
+                       (dir / "out2.png").string(), "--rings", "3", "--variation", "0.5"});
     ASSERT_EQ(again.code, 0);
     EXPECT_EQ(test::read_text(dir / "out.png"), test::read_text(dir / "out2.png"));
 }
@@ -76,10 +79,12 @@ TEST(CliSynth, BadInputsExitWith2AndWriteNothing) {
     test::TempDir dir;
     test::write_text(dir / "ref.svg", hatch_svg(5));
     test::write_text(dir / "one.svg", hatch_svg(5, true));
-    test::write_text(dir / "empty.svg", "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'/>");
+    test::write_text(dir / "empty.svg",
+                     "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'/>");
     test::write_text(dir / "bad.svg", "<svg><path d='M0 0 L'");
-    test::write_text(dir / "tiny.svg", "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'>"
-                                       "<rect x='0' y='0' width='2' height='2'/></svg>");
+    test::write_text(dir / "tiny.svg",
+                     "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'>"
+                     "<rect x='0' y='0' width='2' height='2'/></svg>");
     const std::string before = test::read_text(dir / "ref.svg");
     const int files = test::count_files(dir.path());
     const std::string ref = (dir / "ref.svg").string(), out = (dir / "o.svg").string();
@@ -98,13 +103,18 @@ TEST(CliSynth, BadInputsExitWith2AndWriteNothing) {
         {{"analyze", ref, "-e", "3", "-o", ref}, "ref.svg"},
         {{"synth", ref, "-e", "3", "-o", out}, "exactly one"},
         {{"synth", ref, "-e", "3", "-o", out, "--rect", "100x100", "--path", ref}, "exactly one"},
-        {{"synth", ref, "-e", "3", "-o", out, "--region", (dir / "tiny.svg").string()}, "no element fits"},
+        {{"synth", ref, "-e", "3", "-o", out, "--region", (dir / "tiny.svg").string()},
+         "no element fits"},
         {{"synth", ref, "-e", "3", "-o", out, "--rect", "100x100", "--rings", "0"}, "--rings"},
-        {{"synth", ref, "-e", "3", "-o", out, "--rect", "100x100", "--variation", "2"}, "--variation"},
+        {{"synth", ref, "-e", "3", "-o", out, "--rect", "100x100", "--variation", "2"},
+         "--variation"},
         {{"synth", ref, "-e", "3", "-o", out, "--rect", "0x100"}, "--rect"},
         {{"synth", ref, "-e", "3", "-o", out, "--path", (dir / "empty.svg").string()}, "no path"},
-        {{"synth", ref, "-e", "3", "-o", out, "--rect", "100x100", "--report", (dir / "r.txt").string()}, ".json"},
-        {{"synth", (dir / "one.svg").string(), "-e", "3", "-o", out, "--rect", "100x100"}, "one element"},
+        {{"synth", ref, "-e", "3", "-o", out, "--rect", "100x100", "--report",
+          (dir / "r.txt").string()},
+         ".json"},
+        {{"synth", (dir / "one.svg").string(), "-e", "3", "-o", out, "--rect", "100x100"},
+         "one element"},
     };
     for (const auto& c : cases) {
         const auto r = test::run_cli(c.args);

@@ -58,8 +58,12 @@ TEST(Delaunay, TrianglesHaveEmptyCircumcircles) {
         const glm::dvec2 a = p[tri[0]], b = p[tri[1]], c = p[tri[2]];
         const double d = 2 * (a.x * (b.y - c.y) + b.x * (c.y - a.y) + c.x * (a.y - b.y));
         ASSERT_NE(d, 0.0);
-        const glm::dvec2 o((glm::dot(a, a) * (b.y - c.y) + glm::dot(b, b) * (c.y - a.y) + glm::dot(c, c) * (a.y - b.y)) / d,
-                           (glm::dot(a, a) * (c.x - b.x) + glm::dot(b, b) * (a.x - c.x) + glm::dot(c, c) * (b.x - a.x)) / d);
+        const glm::dvec2 o((glm::dot(a, a) * (b.y - c.y) + glm::dot(b, b) * (c.y - a.y) +
+                            glm::dot(c, c) * (a.y - b.y)) /
+                               d,
+                           (glm::dot(a, a) * (c.x - b.x) + glm::dot(b, b) * (a.x - c.x) +
+                            glm::dot(c, c) * (b.x - a.x)) /
+                               d);
         const double r = glm::length(a - o);
         for (std::size_t k = 0; k < p.size(); ++k)
             ASSERT_GE(glm::length(p[k] - o), r * (1 - 1e-6)) << "point " << k << " inside";

@@ -15,7 +15,8 @@ TEST(SynthData, HersheyGlyphsAsSmallFigures) {
     DEPICT_REQUIRE_DATA(font, "deb/usr/share/hershey-fonts/futural.jhf");
     // Three rows of letters two spaces apart: 21 glyphs, 31 strokes (an x is two).
     const drawing::Drawing ref = drawing::layout_text(
-        drawing::read_jhf(font), "o  x  o  x  o  x  o\nx  o  x  o  x  o  x\no  x  o  x  o  x  o", 24.0f);
+        drawing::read_jhf(font), "o  x  o  x  o  x  o\nx  o  x  o  x  o  x\no  x  o  x  o  x  o",
+        24.0f);
     ASSERT_EQ(ref.strokes.size(), 31u);
     // At ε = 3 the two crossing strokes of an x are separate elements (neither box is within ε
     // of the other everywhere); at ε = 6, below the letter spacing, each glyph is one figure.

@@ -17,7 +17,8 @@
 namespace depict::synth {
 namespace {
 
-drawing::Stroke segment(glm::dvec2 a, glm::dvec2 b, const char* hex = "#000000", float width = 1.0f) {
+drawing::Stroke segment(glm::dvec2 a, glm::dvec2 b, const char* hex = "#000000",
+                        float width = 1.0f) {
     drawing::Stroke s;
     const glm::vec4 c(glm::vec3(color::srgb_to_linear(color::parse_hex(hex))), 1.0f);
     for (int i = 0; i <= 8; ++i)
@@ -43,8 +44,10 @@ drawing::Drawing hatching2d(int n, double step, std::uint64_t seed, bool two_kin
             const glm::dvec2 c((x + 0.5 + 0.5 * (y % 2)) * step + rng.uniform(-1, 1),
                                (y + 0.5) * row + rng.uniform(-1, 1));
             const bool odd = y % 2 == 1;
-            const double a = two_kinds && odd ? M_PI / 2 + rng.uniform(-0.05, 0.05) : 0.8 + rng.uniform(-0.1, 0.1);
-            d.strokes.push_back(hatch(c, a, 0.6 * step, two_colours && odd ? "#2040c0" : "#c03020"));
+            const double a = two_kinds && odd ? M_PI / 2 + rng.uniform(-0.05, 0.05)
+                                              : 0.8 + rng.uniform(-0.1, 0.1);
+            d.strokes.push_back(
+                hatch(c, a, 0.6 * step, two_colours && odd ? "#2040c0" : "#c03020"));
         }
     return d;
 }
@@ -55,7 +58,8 @@ drawing::Drawing gradient1d(int n) {
     d.width = static_cast<float>(n * 12 + 20);
     d.height = 60;
     for (int i = 0; i < n; ++i)
-        d.strokes.push_back(hatch({10 + i * 12.0, 30}, (60.0 + 60.0 * i / (n - 1)) * M_PI / 180.0, 20));
+        d.strokes.push_back(
+            hatch({10 + i * 12.0, 30}, (60.0 + 60.0 * i / (n - 1)) * M_PI / 180.0, 20));
     return d;
 }
 
@@ -64,8 +68,8 @@ TEST(SynthAnalysis, ClustersByProximityAndContinuation) {
     d.strokes.push_back(segment({0, 0}, {10, 0}));
     d.strokes.push_back(segment({12, 0.3}, {22, 0.3}));  // continues the first (gap 2 < ε)
     d.strokes.push_back(segment({0, 20}, {10, 20}));
-    d.strokes.push_back(segment({0, 22}, {10, 22}));     // parallel, 2 apart: proximity
-    d.strokes.push_back(segment({40, 0}, {50, 0}));      // far away
+    d.strokes.push_back(segment({0, 22}, {10, 22}));  // parallel, 2 apart: proximity
+    d.strokes.push_back(segment({40, 0}, {50, 0}));   // far away
     AnalysisOptions o;
     o.scale = 3;
     const auto e = cluster_elements(d, o);
@@ -82,7 +86,8 @@ TEST(SynthAnalysis, LatticeNeighbourhoodsAndShifts) {
     drawing::Drawing d;
     for (int y = 0; y < 6; ++y)
         for (int x = 0; x < 6; ++x)  // a hexagonal lattice: rows offset by half a step
-            d.strokes.push_back(hatch({x * 20.0 + (y % 2) * 10.0, y * 20.0 * std::sqrt(3.0) / 2}, 0.3, 8));
+            d.strokes.push_back(
+                hatch({x * 20.0 + (y % 2) * 10.0, y * 20.0 * std::sqrt(3.0) / 2}, 0.3, 8));
     AnalysisOptions o;
     o.scale = 2;
     const Analysis a = analyze(d, o);
@@ -138,7 +143,9 @@ TEST(Synth, SmoothGradientIsKeptAlongThePath) {
 
 TEST(Synth, AlternatingColoursAlternate) {
     drawing::Drawing d;
-    for (int i = 0; i < 20; ++i) d.strokes.push_back(hatch({10 + i * 10.0, 20}, M_PI / 2, 14, i % 2 ? "#2040c0" : "#c03020"));
+    for (int i = 0; i < 20; ++i)
+        d.strokes.push_back(
+            hatch({10 + i * 10.0, 20}, M_PI / 2, 14, i % 2 ? "#2040c0" : "#c03020"));
     const Analysis a = analyze(d, {2.0, Fit::Skeleton, 1});
     Target t;
     t.dimension = 1;
@@ -162,7 +169,8 @@ TEST(Synth, TwoKindsOfHatchingKeepAlternating) {
         for (int j : s.neighbours[i]) {
             if (static_cast<std::size_t>(j) < i) continue;
             links += 1;
-            if (geom::axis_angle(s.boxes[i], s.boxes[static_cast<std::size_t>(j)]) > M_PI / 4) crossed += 1;
+            if (geom::axis_angle(s.boxes[i], s.boxes[static_cast<std::size_t>(j)]) > M_PI / 4)
+                crossed += 1;
         }
     }
     // Both kinds, in about the reference's proportion (half each), and side by side: the

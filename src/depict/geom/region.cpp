@@ -38,8 +38,7 @@ bool Region::contains(glm::dvec2 p) const {
         if (n < 3) continue;
         for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
             const glm::dvec2 a = ring[i], b = ring[j];
-            if ((a.y > p.y) != (b.y > p.y) &&
-                p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x)
+            if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x)
                 inside = !inside;
         }
     }
@@ -122,7 +121,8 @@ std::vector<glm::dvec2> lloyd_points(const Region& r, int n, Rng& rng, int itera
     std::vector<std::size_t> idx(m);
     for (std::size_t i = 0; i < m; ++i) idx[i] = i;
     for (std::size_t i = 0; i < count; ++i) {
-        const std::size_t j = i + static_cast<std::size_t>(rng.uniform() * static_cast<double>(m - i));
+        const std::size_t j =
+            i + static_cast<std::size_t>(rng.uniform() * static_cast<double>(m - i));
         std::swap(idx[i], idx[std::min(j, m - 1)]);
         seeds.push_back(samples[idx[i]]);
     }
@@ -154,36 +154,43 @@ std::vector<glm::dvec2> lloyd_points(const Region& r, int n, Rng& rng, int itera
         for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
         std::vector<int> fill(start.begin(), start.end() - 1);
         for (std::size_t s = 0; s < count; ++s)
-            items[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_idx[s])]++)] = static_cast<int>(s);
-        parallel_for(0, m, [&](std::size_t i) {
-            const glm::dvec2 p = samples[i];
-            const auto [gx, gy] = cell_of(p);
-            int best = -1;
-            double bd = 1e300;
-            for (int ring = 0; ring <= std::max(gw, gh); ++ring) {
-                for (int dy = -ring; dy <= ring; ++dy)
-                    for (int dx = -ring; dx <= ring; ++dx) {
-                        if (std::max(std::abs(dx), std::abs(dy)) != ring) continue;
-                        const int cx = gx + dx, cy = gy + dy;
-                        if (cx < 0 || cy < 0 || cx >= gw || cy >= gh) continue;
-                        const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(gw) + static_cast<std::size_t>(cx);
-                        for (int k = start[c]; k < start[c + 1]; ++k) {
-                            const int s = items[static_cast<std::size_t>(k)];
-                            const glm::dvec2 d = seeds[static_cast<std::size_t>(s)] - p;
-                            const double d2 = glm::dot(d, d);
-                            if (d2 < bd || (d2 == bd && s < best)) {
-                                bd = d2;
-                                best = s;
+            items[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_idx[s])]++)] =
+                static_cast<int>(s);
+        parallel_for(
+            0, m,
+            [&](std::size_t i) {
+                const glm::dvec2 p = samples[i];
+                const auto [gx, gy] = cell_of(p);
+                int best = -1;
+                double bd = 1e300;
+                for (int ring = 0; ring <= std::max(gw, gh); ++ring) {
+                    for (int dy = -ring; dy <= ring; ++dy)
+                        for (int dx = -ring; dx <= ring; ++dx) {
+                            if (std::max(std::abs(dx), std::abs(dy)) != ring) continue;
+                            const int cx = gx + dx, cy = gy + dy;
+                            if (cx < 0 || cy < 0 || cx >= gw || cy >= gh) continue;
+                            const std::size_t c =
+                                static_cast<std::size_t>(cy) * static_cast<std::size_t>(gw) +
+                                static_cast<std::size_t>(cx);
+                            for (int k = start[c]; k < start[c + 1]; ++k) {
+                                const int s = items[static_cast<std::size_t>(k)];
+                                const glm::dvec2 d = seeds[static_cast<std::size_t>(s)] - p;
+                                const double d2 = glm::dot(d, d);
+                                if (d2 < bd || (d2 == bd && s < best)) {
+                                    bd = d2;
+                                    best = s;
+                                }
                             }
                         }
-                    }
-                // Cells beyond this ring are at least `reach` away from p.
-                const double reach = std::min({p.x - (lo.x + (gx - ring) * cell), lo.x + (gx + ring + 1) * cell - p.x,
-                                               p.y - (lo.y + (gy - ring) * cell), lo.y + (gy + ring + 1) * cell - p.y});
-                if (best >= 0 && bd <= reach * reach) break;
-            }
-            owner[i] = best;
-        }, 1024);
+                    // Cells beyond this ring are at least `reach` away from p.
+                    const double reach = std::min(
+                        {p.x - (lo.x + (gx - ring) * cell), lo.x + (gx + ring + 1) * cell - p.x,
+                         p.y - (lo.y + (gy - ring) * cell), lo.y + (gy + ring + 1) * cell - p.y});
+                    if (best >= 0 && bd <= reach * reach) break;
+                }
+                owner[i] = best;
+            },
+            1024);
         parallel_for(0, kChunks, [&](std::size_t c) {
             auto& ps = part_sum[c];
             auto& pn = part_num[c];

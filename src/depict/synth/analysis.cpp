@@ -235,7 +235,8 @@ Analysis analyze(const drawing::Drawing& d, const AnalysisOptions& o) {
         double chain = 0;
         for (std::size_t i = 0; i < n; ++i)
             for (int j : a.neighbours[i])
-                if (static_cast<std::size_t>(j) > i) chain += glm::length(c[static_cast<std::size_t>(j)] - c[i]);
+                if (static_cast<std::size_t>(j) > i)
+                    chain += glm::length(c[static_cast<std::size_t>(j)] - c[i]);
         a.area = chain + a.mean_spacing;  // n elements span n − 1 gaps: one spacing more
     } else {
         // The hull of the centres grown by half a spacing on every side (Steiner's formula).
@@ -273,8 +274,8 @@ drawing::Drawing analysis_drawing(const Analysis& a) {
             e.category = "neighbourhoods";
             const glm::vec4 black(0.0f, 0.0f, 0.0f, 1.0f);
             e.samples.push_back({glm::vec2(a.elements[i].box.centre), 0.75f, 0.0f, black});
-            e.samples.push_back(
-                {glm::vec2(a.elements[static_cast<std::size_t>(j)].box.centre), 0.75f, 0.0f, black});
+            e.samples.push_back({glm::vec2(a.elements[static_cast<std::size_t>(j)].box.centre),
+                                 0.75f, 0.0f, black});
             out.strokes.push_back(std::move(e));
         }
     return out;

@@ -28,13 +28,13 @@ enum class Fit { Skeleton, Outline };
 struct Element {
     std::vector<int> strokes;  //!< indices into the analysed drawing, in drawing order
     geom::Box box;
-    glm::vec3 color{0.0f};     //!< mean sRGB colour of its samples, [0, 1]
+    glm::vec3 color{0.0f};  //!< mean sRGB colour of its samples, [0, 1]
 };
 
 struct AnalysisOptions {
     double scale = 10.0;  //!< ε, canvas units
     Fit fit = Fit::Skeleton;
-    int dimension = 2;    //!< 1: a chain along a path; 2: a triangulated region
+    int dimension = 2;  //!< 1: a chain along a path; 2: a triangulated region
 };
 
 struct Analysis {

@@ -11,7 +11,8 @@ namespace {
 std::vector<double> ranks(const std::vector<double>& v) {
     std::vector<std::size_t> idx(v.size());
     std::iota(idx.begin(), idx.end(), 0);
-    std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+    std::stable_sort(idx.begin(), idx.end(),
+                     [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
     std::vector<double> r(v.size());
     for (std::size_t i = 0; i < idx.size();) {
         std::size_t j = i;
@@ -63,7 +64,8 @@ PatternStatistics common(const std::vector<geom::Box>& boxes, const std::vector<
         for (int j : graph[i]) {
             if (static_cast<std::size_t>(j) <= i) continue;
             links += 1;
-            if (glm::length(colors[i] - colors[static_cast<std::size_t>(j)]) / std::sqrt(3.0f) >= sigma_col)
+            if (glm::length(colors[i] - colors[static_cast<std::size_t>(j)]) / std::sqrt(3.0f) >=
+                sigma_col)
                 differ += 1;
         }
     s.alternation = links > 0 ? differ / links : 0.0;
@@ -112,8 +114,10 @@ double ks_distance(std::vector<double> a, std::vector<double> b) {
 double spearman(const std::vector<double>& x, const std::vector<double>& y) {
     const std::size_t n = std::min(x.size(), y.size());
     if (n < 3) return 0.0;
-    const auto rx = ranks(std::vector<double>(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n)));
-    const auto ry = ranks(std::vector<double>(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(n)));
+    const auto rx =
+        ranks(std::vector<double>(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n)));
+    const auto ry =
+        ranks(std::vector<double>(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(n)));
     const double mx = std::accumulate(rx.begin(), rx.end(), 0.0) / static_cast<double>(n);
     const double my = std::accumulate(ry.begin(), ry.end(), 0.0) / static_cast<double>(n);
     double sxy = 0, sxx = 0, syy = 0;
@@ -157,14 +161,17 @@ PatternStatistics result_statistics(const Analysis& ref, const Synthesis& s, dou
     std::vector<double> along;
     if (ref.options.dimension == 1)
         for (std::size_t i = 0; i < boxes.size(); ++i) along.push_back(static_cast<double>(i));
-    return common(boxes, colors, s.neighbours, s.target_area, reference_axis(ref), along, sigma_col);
+    return common(boxes, colors, s.neighbours, s.target_area, reference_axis(ref), along,
+                  sigma_col);
 }
 
 nlohmann::json compare_statistics(const PatternStatistics& ref, const PatternStatistics& out,
                                   int dimension) {
     auto summary = [&](const PatternStatistics& s) {
         auto mean = [](const std::vector<double>& v) {
-            return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+            return v.empty()
+                       ? 0.0
+                       : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
         };
         nlohmann::json j = {{"elements", s.elements},
                             {"density", s.density},
@@ -173,11 +180,14 @@ nlohmann::json compare_statistics(const PatternStatistics& ref, const PatternSta
                             {"mean_thickness", mean(s.thickness)},
                             {"alternation", s.alternation}};
         if (dimension == 1)
-            j["trend"] = {{"angle", s.trend_angle}, {"length", s.trend_length}, {"thickness", s.trend_thickness}};
+            j["trend"] = {{"angle", s.trend_angle},
+                          {"length", s.trend_length},
+                          {"thickness", s.trend_thickness}};
         return j;
     };
     auto mean_of = [](const std::vector<double>& v) {
-        return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+        return v.empty() ? 0.0
+                         : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
     };
     const double rn = mean_of(ref.nearest);
     nlohmann::json d = {{"density_ratio", ref.density > 0 ? out.density / ref.density : 0.0},
@@ -188,9 +198,10 @@ nlohmann::json compare_statistics(const PatternStatistics& ref, const PatternSta
                         {"ks_thickness", ks_distance(ref.thickness, out.thickness)},
                         {"alternation_difference", std::abs(ref.alternation - out.alternation)}};
     if (dimension == 1)
-        d["trend_difference"] = {{"angle", std::abs(ref.trend_angle - out.trend_angle)},
-                                 {"length", std::abs(ref.trend_length - out.trend_length)},
-                                 {"thickness", std::abs(ref.trend_thickness - out.trend_thickness)}};
+        d["trend_difference"] = {
+            {"angle", std::abs(ref.trend_angle - out.trend_angle)},
+            {"length", std::abs(ref.trend_length - out.trend_length)},
+            {"thickness", std::abs(ref.trend_thickness - out.trend_thickness)}};
     return {{"reference", summary(ref)}, {"result", summary(out)}, {"distances", d}};
 }
 

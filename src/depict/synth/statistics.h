@@ -32,7 +32,8 @@ double spearman(const std::vector<double>& x, const std::vector<double>& y);
 PatternStatistics reference_statistics(const Analysis& a, double sigma_col = 0.15);
 //! \brief Statistics of a result, its elements refitted to its strokes. Angles are measured
 //! against the same axis as the reference's (`reference_mean_angle`), in [−π/2, π/2).
-PatternStatistics result_statistics(const Analysis& ref, const Synthesis& s, double sigma_col = 0.15);
+PatternStatistics result_statistics(const Analysis& ref, const Synthesis& s,
+                                    double sigma_col = 0.15);
 
 //! \brief The report: both statistics and their distances.
 nlohmann::json compare_statistics(const PatternStatistics& ref, const PatternStatistics& out,

@@ -52,6 +52,21 @@ Measures measures_of(const Analysis& a) {
     return m;
 }
 
+// Index of the offset nearest to `p` (the first on ties).
+std::size_t nearest(const std::vector<glm::dvec2>& offsets, glm::dvec2 p) {
+    std::size_t best = 0;
+    double bd = 1e300;
+    for (std::size_t k = 0; k < offsets.size(); ++k) {
+        const glm::dvec2 d = offsets[k] - p;
+        const double d2 = glm::dot(d, d);
+        if (d2 < bd) {
+            bd = d2;
+            best = k;
+        }
+    }
+    return best;
+}
+
 struct Frame {
     glm::dvec2 along{1.0, 0.0};
     glm::dvec2 local(glm::dvec2 v) const {
@@ -83,12 +98,13 @@ std::vector<std::vector<int>> link(const std::vector<glm::dvec2>& p, int dimensi
 }  // namespace
 
 Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisOptions& o) {
-    if (o.rings < 1 || o.rings > 5) throw InputError("--rings must be in 1..5, got " + std::to_string(o.rings));
-    if (!(o.variation >= 0 && o.variation <= 1))
-        throw InputError("--variation must be in [0, 1]");
+    if (o.rings < 1 || o.rings > 5)
+        throw InputError("--rings must be in 1..5, got " + std::to_string(o.rings));
+    if (!(o.variation >= 0 && o.variation <= 1)) throw InputError("--variation must be in [0, 1]");
     if (target.dimension != ref.options.dimension)
-        throw InputError("the reference was analysed as a " + std::to_string(ref.options.dimension) +
-                         "D pattern, the target is " + std::to_string(target.dimension) + "D");
+        throw InputError("the reference was analysed as a " +
+                         std::to_string(ref.options.dimension) + "D pattern, the target is " +
+                         std::to_string(target.dimension) + "D");
     Synthesis out;
     out.drawing.width = target.width;
     out.drawing.height = target.height;
@@ -110,7 +126,8 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
             "the target ({} {:.4g}) is smaller than one element's share of the reference "
             "({:.4g}): no element fits",
             target.dimension == 1 ? "length" : "area", out.target_area, per_element));
-    if (n > 200000) throw InputError(fmt::format("the target would hold {} elements (at most 200000)", n));
+    if (n > 200000)
+        throw InputError(fmt::format("the target would hold {} elements (at most 200000)", n));
     Rng rng(o.seed);
     if (target.dimension == 1)
         out.seeds = geom::points_along(target.path, n, &tangents);
@@ -146,7 +163,8 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
     centroid /= static_cast<double>(nt);
     std::size_t start = 0;
     for (std::size_t i = 1; i < nt; ++i)
-        if (glm::length(out.seeds[i] - centroid) < glm::length(out.seeds[start] - centroid)) start = i;
+        if (glm::length(out.seeds[i] - centroid) < glm::length(out.seeds[start] - centroid))
+            start = i;
     std::vector<int> order;
     {
         std::vector<int> hop(nt, -1);
@@ -162,8 +180,10 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
                         next.push_back(g);
                     }
             std::sort(next.begin(), next.end(), [&](int a, int b) {
-                const double da = glm::length(out.seeds[static_cast<std::size_t>(a)] - out.seeds[start]);
-                const double db = glm::length(out.seeds[static_cast<std::size_t>(b)] - out.seeds[start]);
+                const double da =
+                    glm::length(out.seeds[static_cast<std::size_t>(a)] - out.seeds[start]);
+                const double db =
+                    glm::length(out.seeds[static_cast<std::size_t>(b)] - out.seeds[start]);
                 return da < db || (da == db && a < b);
             });
             order.insert(order.end(), next.begin(), next.end());
@@ -202,78 +222,67 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
         for (int j : ring_neighbourhood(out.neighbours, t, o.rings))
             if (out.source[static_cast<std::size_t>(j)] >= 0) {
                 known.push_back(j);
-                koff.push_back(tframe[ti].local(out.seeds[static_cast<std::size_t>(j)] - out.seeds[ti]));
+                koff.push_back(
+                    tframe[ti].local(out.seeds[static_cast<std::size_t>(j)] - out.seeds[ti]));
             }
         if (known.empty()) {  // a seed the growth cannot reach: any element
-            out.source[ti] = static_cast<int>(rng.uniform() * static_cast<double>(nref)) % static_cast<int>(nref);
+            out.source[ti] = static_cast<int>(rng.uniform() * static_cast<double>(nref)) %
+                             static_cast<int>(nref);
             continue;
         }
-        parallel_for(0, nref, [&](std::size_t r) {
-            const auto& ro = roff[r];
-            double sh = 0, pa = 0, ovv = 0, su = 0, co = 0;
-            int pairs = 0;
-            for (std::size_t a = 0; a < ro.size(); ++a) {
-                // Nearest known target neighbour to reference neighbour a, and back.
-                std::size_t b = 0;
-                double bd = 1e300;
-                for (std::size_t k = 0; k < koff.size(); ++k) {
-                    const glm::dvec2 d = koff[k] - ro[a];
-                    const double d2 = glm::dot(d, d);
-                    if (d2 < bd) {
-                        bd = d2;
-                        b = k;
-                    }
+        parallel_for(
+            0, nref,
+            [&](std::size_t r) {
+                const auto& ro = roff[r];
+                double sh = 0, pa = 0, ovv = 0, su = 0, co = 0;
+                int pairs = 0;
+                for (std::size_t a = 0; a < ro.size(); ++a) {
+                    // Nearest known target neighbour to reference neighbour a, and back.
+                    const std::size_t b = nearest(koff, ro[a]);
+                    const std::size_t back = nearest(ro, koff[b]);
+                    if (back != a) continue;
+                    const int er = rring[r][a];
+                    const int et = out.source[static_cast<std::size_t>(known[b])];
+                    const std::size_t k = m.at(er, et);
+                    sh += m.shape[k];
+                    pa += m.par[k];
+                    ovv += m.ov[k];
+                    su += m.sup[k];
+                    co += m.col[k];
+                    ++pairs;
                 }
-                std::size_t back = 0;
-                double bk = 1e300;
-                for (std::size_t q = 0; q < ro.size(); ++q) {
-                    const glm::dvec2 d = koff[b] - ro[q];
-                    const double d2 = glm::dot(d, d);
-                    if (d2 < bk) {
-                        bk = d2;
-                        back = q;
-                    }
+                if (pairs == 0) {
+                    pass[r] = 0;
+                    score[r] = 1e30f;
+                    return;
                 }
-                if (back != a) continue;
-                const int er = rring[r][a];
-                const int et = out.source[static_cast<std::size_t>(known[b])];
-                const std::size_t k = m.at(er, et);
-                sh += m.shape[k];
-                pa += m.par[k];
-                ovv += m.ov[k];
-                su += m.sup[k];
-                co += m.col[k];
-                ++pairs;
-            }
-            if (pairs == 0) {
-                pass[r] = 0;
-                score[r] = 1e30f;
-                return;
-            }
-            sh /= pairs;
-            pa /= pairs;
-            ovv /= pairs;
-            su /= pairs;
-            co /= pairs;
-            const bool col = co < o.sigma_col;
-            const bool shape = sh < s_shape;
-            const bool geo = pa < o.sigma_par && ovv < o.sigma_ov && su < s_sup;
-            pass[r] = (col && (shape || geo)) ? 1 : 0;
-            const double geo_err = std::max({pa / o.sigma_par, (ovv - 1.0) / (o.sigma_ov - 1.0),
-                                             s_sup > 0 ? su / s_sup : 0.0});
-            const double shape_err = s_shape > 0 ? sh / s_shape : 0.0;
-            score[r] = static_cast<float>(co / o.sigma_col + std::min(shape_err, geo_err));
-        }, 32);
+                sh /= pairs;
+                pa /= pairs;
+                ovv /= pairs;
+                su /= pairs;
+                co /= pairs;
+                const bool col = co < o.sigma_col;
+                const bool shape = sh < s_shape;
+                const bool geo = pa < o.sigma_par && ovv < o.sigma_ov && su < s_sup;
+                pass[r] = (col && (shape || geo)) ? 1 : 0;
+                const double geo_err = std::max({pa / o.sigma_par, (ovv - 1.0) / (o.sigma_ov - 1.0),
+                                                 s_sup > 0 ? su / s_sup : 0.0});
+                const double shape_err = s_shape > 0 ? sh / s_shape : 0.0;
+                score[r] = static_cast<float>(co / o.sigma_col + std::min(shape_err, geo_err));
+            },
+            32);
         std::vector<int> cands;
         for (std::size_t r = 0; r < nref; ++r)
             if (pass[r]) cands.push_back(static_cast<int>(r));
         if (!cands.empty()) {
             const std::size_t pick = std::min(
-                cands.size() - 1, static_cast<std::size_t>(rng.uniform() * static_cast<double>(cands.size())));
+                cands.size() - 1,
+                static_cast<std::size_t>(rng.uniform() * static_cast<double>(cands.size())));
             out.source[ti] = cands[pick];
         } else {
             ++out.unmatched;
-            out.source[ti] = static_cast<int>(std::min_element(score.begin(), score.end()) - score.begin());
+            out.source[ti] =
+                static_cast<int>(std::min_element(score.begin(), score.end()) - score.begin());
         }
     }
 
@@ -281,7 +290,8 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
     std::vector<double> turn(nt, 0.0);
     if (target.dimension == 1 && o.orient) {
         const double base = std::atan2(rframe.along.y, rframe.along.x);
-        for (std::size_t i = 0; i < nt; ++i) turn[i] = std::atan2(tangents[i].y, tangents[i].x) - base;
+        for (std::size_t i = 0; i < nt; ++i)
+            turn[i] = std::atan2(tangents[i].y, tangents[i].x) - base;
     }
     out.element_strokes.assign(nt, {});
     std::vector<geom::Box> boxes(nt);
@@ -295,7 +305,8 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
         for (int s : e.strokes) {
             drawing::Stroke st = ref.drawing.strokes[static_cast<std::size_t>(s)];
             for (auto& p : st.samples)
-                p.position = glm::vec2(out.seeds[i] + rotate(glm::dvec2(p.position) - e.box.centre, turn[i]));
+                p.position = glm::vec2(out.seeds[i] +
+                                       rotate(glm::dvec2(p.position) - e.box.centre, turn[i]));
             st.id = static_cast<int>(out.drawing.strokes.size());
             st.cluster = static_cast<int>(i);
             out.element_strokes[i].push_back(st.id);
@@ -310,11 +321,14 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
             for (std::size_t r = 0; r < nref; ++r) {
                 const auto& b = ref.elements[r].box;
                 const bool ok =
-                    param == 0   ? geom::axis_angle(b, boxes[i]) < o.sigma_par
-                    : param == 1 ? std::max(b.length() / std::max(boxes[i].length(), 1e-9),
-                                            boxes[i].length() / std::max(b.length(), 1e-9)) < o.sigma_ov
-                    : param == 2 ? std::abs(b.thickness() - boxes[i].thickness()) < s_sup
-                                 : glm::length(ref.elements[r].color - colors[i]) / std::sqrt(3.0f) < o.sigma_col;
+                    param == 0 ? geom::axis_angle(b, boxes[i]) < o.sigma_par
+                    : param == 1
+                        ? std::max(b.length() / std::max(boxes[i].length(), 1e-9),
+                                   boxes[i].length() / std::max(b.length(), 1e-9)) < o.sigma_ov
+                    : param == 2
+                        ? std::abs(b.thickness() - boxes[i].thickness()) < s_sup
+                        : glm::length(ref.elements[r].color - colors[i]) / std::sqrt(3.0f) <
+                              o.sigma_col;
                 if (ok) c.push_back(static_cast<int>(r));
             }
             return c;
@@ -324,14 +338,16 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
                 if (rng.uniform() >= o.variation) continue;
                 const auto c = similar(param, i);
                 if (c.empty()) continue;
-                const std::size_t pick =
-                    std::min(c.size() - 1, static_cast<std::size_t>(rng.uniform() * static_cast<double>(c.size())));
+                const std::size_t pick = std::min(
+                    c.size() - 1,
+                    static_cast<std::size_t>(rng.uniform() * static_cast<double>(c.size())));
                 const Element& donor = ref.elements[static_cast<std::size_t>(c[pick])];
                 geom::Box& b = boxes[i];
                 const glm::dvec2 ctr = b.centre;
                 auto each = [&](auto&& fn) {
                     for (int s : out.element_strokes[i])
-                        for (auto& p : out.drawing.strokes[static_cast<std::size_t>(s)].samples) fn(p);
+                        for (auto& p : out.drawing.strokes[static_cast<std::size_t>(s)].samples)
+                            fn(p);
                 };
                 if (param == 0) {  // orientation: turn about the centre to the donor's angle
                     double da = (donor.box.angle() + turn[i]) - b.angle();
@@ -356,7 +372,8 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
                     const glm::vec3 shift = donor.color - colors[i];
                     each([&](drawing::Sample& p) {
                         const glm::dvec3 s = color::linear_to_srgb(glm::dvec3(glm::vec3(p.color)));
-                        const glm::dvec3 n2 = glm::clamp(s + glm::dvec3(shift), glm::dvec3(0.0), glm::dvec3(1.0));
+                        const glm::dvec3 n2 =
+                            glm::clamp(s + glm::dvec3(shift), glm::dvec3(0.0), glm::dvec3(1.0));
                         p.color = glm::vec4(glm::vec3(color::srgb_to_linear(n2)), p.color.a);
                     });
                     colors[i] = donor.color;

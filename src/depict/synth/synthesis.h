@@ -33,20 +33,20 @@ namespace depict::synth {
 
 struct Target {
     int dimension = 2;
-    geom::Region region;               //!< 2D
-    std::vector<glm::dvec2> path;      //!< 1D
-    float width = 0, height = 0;       //!< canvas of the result
+    geom::Region region;           //!< 2D
+    std::vector<glm::dvec2> path;  //!< 1D
+    float width = 0, height = 0;   //!< canvas of the result
 };
 
 struct SynthesisOptions {
-    int rings = 2;             //!< 1 to 5
-    double variation = 0.0;    //!< V in [0, 1]
+    int rings = 2;           //!< 1 to 5
+    double variation = 0.0;  //!< V in [0, 1]
     std::uint64_t seed = 1;
-    bool orient = false;       //!< 1D: turn elements with the path
-    double sigma_shape = 0.1;  //!< × L
+    bool orient = false;                     //!< 1D: turn elements with the path
+    double sigma_shape = 0.1;                //!< × L
     double sigma_par = 0.15707963267948966;  //!< π/20
     double sigma_ov = 1.5;
-    double sigma_sup = 0.1;    //!< × L
+    double sigma_sup = 0.1;  //!< × L
     double sigma_col = 0.15;
     int lloyd_iterations = 30;
 };
@@ -55,13 +55,13 @@ struct Synthesis {
     drawing::Drawing drawing;
     std::vector<glm::dvec2> seeds;
     std::vector<std::vector<int>> neighbours;
-    std::vector<int> source;           //!< reference element copied at each seed
-    std::vector<double> turn;          //!< 1D with orient: the rotation applied at each seed
+    std::vector<int> source;   //!< reference element copied at each seed
+    std::vector<double> turn;  //!< 1D with orient: the rotation applied at each seed
     std::vector<std::vector<int>> element_strokes;  //!< strokes of the result per seed
-    std::vector<geom::Box> boxes;      //!< the result's elements, refitted
-    std::vector<glm::vec3> colors;     //!< their mean sRGB colours
-    double target_area = 0;            //!< 2D area or 1D length
-    int unmatched = 0;                 //!< seeds where no candidate passed the thresholds
+    std::vector<geom::Box> boxes;                   //!< the result's elements, refitted
+    std::vector<glm::vec3> colors;                  //!< their mean sRGB colours
+    double target_area = 0;                         //!< 2D area or 1D length
+    int unmatched = 0;  //!< seeds where no candidate passed the thresholds
 };
 
 //! \brief \throw InputError for an empty target, one too small for a single element, rings
