@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
-# Run every fuzzer for SECONDS/7 each on a copy of its seed corpus (the corpus in the tree stays
+# Run every fuzzer for SECONDS/8 each on a copy of its seed corpus (the corpus in the tree stays
 # small: new inputs go to a scratch folder). Usage: fuzz/run.sh BUILD_DIR [SECONDS]
 set -euo pipefail
 build=$1
 seconds=${2:-60}
-each=$(( seconds / 7 > 1 ? seconds / 7 : 1 ))
+each=$(( seconds / 8 > 1 ? seconds / 8 : 1 ))
 here=$(cd "$(dirname "$0")/.." && pwd)
 status=0
-for name in image style positions_cells scap svg simplify palette; do
+for name in image style positions_cells scap svg simplify palette synth; do
   work=$(mktemp -d)
   cp -r "$here/tests/fuzz_corpus/$name/." "$work/"
   echo "fuzz: $name for ${each}s"

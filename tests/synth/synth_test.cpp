@@ -182,6 +182,26 @@ TEST(Synth, TwoKindsOfHatchingKeepAlternating) {
     EXPECT_GT(crossed / links, 0.15);
 }
 
+TEST(Synth, MultiDirectionalBarsKeepTheirSpreadOfAngles) {
+    // Bars in every direction (Fig. 8.7a): the result's angles follow the reference's.
+    Rng rng(21);
+    drawing::Drawing d;
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x)
+            d.strokes.push_back(hatch({(x + 0.5 + 0.5 * (y % 2)) * 18, (y + 0.5) * 15.6},
+                                      rng.uniform(0, M_PI), rng.uniform(8, 12)));
+    const Analysis a = analyze(d, {2.0, Fit::Skeleton, 2});
+    ASSERT_EQ(a.elements.size(), 64u);
+    Target t;
+    t.region = geom::Region::rectangle(0, 0, 300, 300);
+    SynthesisOptions o;
+    o.rings = 3;
+    const Synthesis s = synthesize(a, t, o);
+    const auto rep = compare_statistics(reference_statistics(a), result_statistics(a, s), 2);
+    EXPECT_LT(rep["distances"]["ks_angle"].get<double>(), 0.25);
+    EXPECT_LT(rep["distances"]["ks_length"].get<double>(), 0.25);
+}
+
 TEST(Synth, StipplesAndDeterminism) {
     Rng rng(9);
     drawing::Drawing d;

@@ -104,7 +104,8 @@ std::vector<glm::dvec2> lloyd_points(const Region& r, int n, Rng& rng, int itera
     if (!(area > 0)) return seeds;
     // Uniform samples on a square grid by scanlines (even-odd rule).
     const double h = std::sqrt(area / (static_cast<double>(n) * samples_per_point));
-    const auto [lo, hi] = r.bounds();
+    const auto box = r.bounds();
+    const glm::dvec2 lo = box.first, hi = box.second;
     std::vector<glm::dvec2> samples;
     std::vector<double> xs;
     for (double y = lo.y + 0.5 * h; y < hi.y; y += h) {
