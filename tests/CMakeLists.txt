@@ -44,6 +44,7 @@ depict_test_runner(depict_tests ""
   scene/style_test.cpp
   render/toon_texture_test.cpp
   render/lines_test.cpp
+  render/pattern_frame_test.cpp
   gl/shader_source_test.cpp
   geom/polyline_test.cpp
   geom/hausdorff_test.cpp

@@ -54,6 +54,7 @@ add_library(depict
   render/toon/toon_texture.cpp
   render/toon/xtoon.cpp
   render/lines/lines.cpp
+  render/patterns/pattern_frame.cpp
   simplify/epsilon_line.cpp
   simplify/cluster.cpp
   simplify/simplify.cpp

@@ -1,0 +1,175 @@
+// The dynamic-pattern transform (ch. 4.2): pan, zoom and roll give exactly a translation, a
+// scale and a rotation; the symmetric fit inverts; objects get their own frames; the LOD fold
+// keeps the pattern's period in range over a 16× zoom; sliding is measured, and is larger for a
+// pattern that stays on the screen (shower door) than for the fitted one on an orbit.
+#include "depict/render/patterns/pattern_frame.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "depict/mesh/procedural.h"
+
+namespace depict::render {
+namespace {
+
+std::vector<SurfaceSample> plane_samples(float z, std::uint32_t object = 0) {
+    std::vector<SurfaceSample> s;
+    for (int y = -3; y <= 3; ++y)
+        for (int x = -4; x <= 4; ++x)
+            s.push_back({glm::vec3(0.2f * x, 0.2f * y, z), glm::vec3(0, 0, 1), object});
+    return s;
+}
+
+scene::Camera camera() {
+    scene::Camera c;
+    c.eye = {0, 0, 3};
+    c.target = {0, 0, 0};
+    return c;
+}
+
+TEST(PatternFrame, PanIsAPureTranslation) {
+    const auto s = plane_samples(0.0f);
+    scene::Camera a = camera(), b = camera();
+    b.eye.x += 0.3f;
+    b.target.x += 0.3f;
+    const Similarity t = object_similarity(s, 0, a, b, 640, 480);
+    EXPECT_NEAR(t.scale(), 1.0, 1e-6);
+    EXPECT_NEAR(t.angle(), 0.0, 1e-6);
+    EXPECT_LT(measure_sliding(s, 0, a, b, 640, 480, t).p95, 1e-3);
+}
+
+TEST(PatternFrame, ZoomIsAPureScaleAndRollAPureRotation) {
+    // Samples at several depths: a zoom (field of view) and a roll both act on the image alone.
+    auto s = plane_samples(0.0f);
+    const auto far = plane_samples(-1.0f);
+    s.insert(s.end(), far.begin(), far.end());
+    scene::Camera a = camera(), b = camera();
+    b.fov_y_deg = 20.0f;
+    const Similarity z = object_similarity(s, 0, a, b, 640, 480);
+    const double want = std::tan(glm::radians(35.0f / 2)) / std::tan(glm::radians(20.0f / 2));
+    EXPECT_NEAR(z.scale(), want, 1e-5);
+    EXPECT_NEAR(z.angle(), 0.0, 1e-6);
+    EXPECT_LT(measure_sliding(s, 0, a, b, 640, 480, z).p95, 1e-3);
+    scene::Camera r = camera();
+    r.roll_deg = 25.0f;
+    const Similarity rot = object_similarity(s, 0, a, r, 640, 480);
+    EXPECT_NEAR(rot.scale(), 1.0, 1e-6);
+    EXPECT_NEAR(std::abs(rot.angle()), glm::radians(25.0), 1e-5);
+    EXPECT_LT(measure_sliding(s, 0, a, r, 640, 480, rot).p95, 1e-3);
+}
+
+TEST(PatternFrame, SymmetricFitInvertsAndTheAsymmetricDoesNot) {
+    Rng rng(2);
+    std::vector<glm::dvec2> p, c;
+    for (int i = 0; i < 50; ++i) {
+        const glm::dvec2 q(rng.uniform(0, 100), rng.uniform(0, 80));
+        p.push_back(q);
+        c.push_back(glm::dvec2(1.3 * q.x - 0.2 * q.y + 5, 0.25 * q.x + 1.1 * q.y - 3) +
+                    glm::dvec2(rng.uniform(-2, 2), rng.uniform(-2, 2)));
+    }
+    const Similarity f = fit_similarity(p, c), g = fit_similarity(c, p);
+    EXPECT_NEAR(std::abs(f.z * g.z - 1.0), 0.0, 1e-12);
+    const glm::dvec2 q(30, 40);
+    EXPECT_LT(glm::length(g.apply(f.apply(q)) - q), 1e-9);
+    const Similarity fa = fit_similarity(p, c, nullptr, false),
+                     ga = fit_similarity(c, p, nullptr, false);
+    EXPECT_GT(std::abs(std::abs(fa.z * ga.z) - 1.0),
+              1e-3);  // noise: the plain fit is not symmetric
+}
+
+TEST(PatternFrame, ObjectsGetIndependentFrames) {
+    auto s = plane_samples(0.0f, 0);
+    auto other = plane_samples(0.0f, 1);
+    for (auto& x : other) x.position.x += 2.0f;  // object 1 sits to the right
+    s.insert(s.end(), other.begin(), other.end());
+    scene::Camera a = camera();
+    a.eye = {1, 0, 4};
+    a.target = {1, 0, 0};
+    // Object 1 moves up between the frames: apply it by moving the samples themselves.
+    auto moved = s;
+    for (auto& x : moved)
+        if (x.object == 1) x.position.y += 0.4f;
+    std::vector<glm::dvec2> p0, c0, p1, c1;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const auto a0 = project(s[i], a, 640, 480), a1 = project(moved[i], a, 640, 480);
+        (s[i].object == 0 ? p0 : p1).push_back(a0.pixel);
+        (s[i].object == 0 ? c0 : c1).push_back(a1.pixel);
+    }
+    const Similarity t0 = fit_similarity(p0, c0), t1 = fit_similarity(p1, c1);
+    EXPECT_LT(glm::length(t0.to - t0.from), 1e-9);  // object 0 did not move
+    EXPECT_GT(glm::length(t1.to - t1.from), 10.0);  // object 1 did
+    EXPECT_LT(t1.to.y - t1.from.y, -10.0);          // up on the screen (y down)
+}
+
+TEST(PatternFrame, FrameUpdateAndUv) {
+    PatternFrame f;
+    f.o = {10, 20};
+    f.u = {8, 0};
+    f.v = {0, 8};
+    Similarity s;
+    s.from = {10, 20};
+    s.to = {110, 20};
+    s.z = std::polar(2.0, M_PI / 2);
+    f.update(s);
+    EXPECT_LT(glm::length(f.o - glm::dvec2(110, 20)), 1e-12);
+    EXPECT_LT(glm::length(f.u - glm::dvec2(0, 16)), 1e-12);
+    EXPECT_NEAR(f.scale, 2.0, 1e-12);
+    const glm::dvec2 uv = f.uv(f.o + 0.5 * f.u + 0.25 * f.v);
+    EXPECT_NEAR(uv.x, 0.5, 1e-12);
+    EXPECT_NEAR(uv.y, 0.25, 1e-12);
+}
+
+TEST(PatternFrame, LodFoldKeepsThePeriodInRangeOver16xZoom) {
+    const double period = 8.0;  // pixels at scale 1
+    double prev_t = 0;
+    for (int k = 0; k <= 400; ++k) {
+        const double s = std::pow(16.0, k / 400.0);
+        const LodBlend b = lod_blend(s);
+        ASSERT_GE(b.folded, 1.0);
+        ASSERT_LT(b.folded, 2.0);
+        EXPECT_NEAR(std::log2(s / b.folded), std::round(std::log2(s / b.folded)), 1e-9);
+        // The two blended layers have periods folded·P and folded·P/2: both within [P/2, 2P).
+        EXPECT_GE(b.folded * period / 2, period / 2);
+        EXPECT_LT(b.folded * period, 2 * period);
+        EXPECT_GE(b.t, 0.0);
+        EXPECT_LE(b.t, 1.0);
+        prev_t = b.t;
+    }
+    (void)prev_t;
+    EXPECT_DOUBLE_EQ(lod_blend(1.0).t, 0.0);
+    EXPECT_DOUBLE_EQ(lod_blend(1.9).t, 1.0);
+    EXPECT_NEAR(lod_blend(1.5).t, 0.5, 1e-12);
+    EXPECT_NEAR(lod_blend(3.0).folded, 1.5, 1e-12);
+}
+
+TEST(PatternFrame, OrbitSlidesLessThanShowerDoor) {
+    const mesh::TriangleMesh m = mesh::make_sphere(1.0f, 24, 48);
+    Rng rng(3);
+    const auto s = stratified_samples(m, sample_cell_for(m, 300), rng);
+    EXPECT_GT(s.size(), 150u);
+    EXPECT_LT(s.size(), 600u);
+    scene::Camera a = camera(), b = camera();
+    const float ang = glm::radians(5.0f);
+    b.eye = glm::vec3(3 * std::sin(ang), 0, 3 * std::cos(ang));
+    const Similarity t = object_similarity(s, 0, a, b, 640, 480);
+    const Sliding fitted = measure_sliding(s, 0, a, b, 640, 480, t);
+    const Sliding shower = measure_sliding(s, 0, a, b, 640, 480, Similarity{});
+    EXPECT_GT(fitted.samples, 50);
+    EXPECT_LT(fitted.mean, 0.5 * shower.mean);
+}
+
+TEST(PatternFrame, StratifiedSamplesAreEvenWhateverTheTriangulation) {
+    // The same sphere at two tessellations gets about as many samples.
+    Rng r1(1), r2(1);
+    const auto coarse = mesh::make_sphere(1.0f, 8, 16), fine = mesh::make_sphere(1.0f, 48, 96);
+    const float cell = 0.25f;
+    const double a = static_cast<double>(stratified_samples(coarse, cell, r1).size());
+    const double b = static_cast<double>(stratified_samples(fine, cell, r2).size());
+    EXPECT_NEAR(a / b, 1.0, 0.15);
+}
+
+}  // namespace
+}  // namespace depict::render
