@@ -65,6 +65,7 @@ depict_test_runner(depict_gl_tests "gl"
   gl/framebuffer_test.cpp
   render/toon_test.cpp
   render/xtoon_test.cpp
+  render/pattern_render_test.cpp
   cli/render_cli_test.cpp
 )
 depict_test_runner(depict_data_tests "data"

@@ -14,6 +14,7 @@
 #include "depict/gl/context.h"
 #include "depict/image/io.h"
 #include "depict/mesh/io.h"
+#include "depict/render/patterns/pattern_renderer.h"
 #include "depict/render/toon/toon_renderer.h"
 #include "depict/render/toon/xtoon.h"
 #include "depict/scene/camera_path.h"
@@ -27,7 +28,12 @@ struct RenderOptions {
     CameraOptions camera;
     int samples = 0;
     float crease = 0.0f;
+    std::string report;  //!< dynamic patterns: the measured sliding per frame (.json)
 };
+
+nlohmann::json sliding_json(const render::Sliding& s) {
+    return {{"mean", s.mean}, {"median", s.median}, {"p95", s.p95}, {"samples", s.samples}};
+}
 
 int run_render(const RenderOptions& o, const Common& common) {
     auto t0 = std::chrono::steady_clock::now();
@@ -37,6 +43,11 @@ int run_render(const RenderOptions& o, const Common& common) {
     o.camera.validate();
     auto [width, height] = parse_size(o.size);
     check_output_folder(o.output);
+    if (!o.report.empty()) {
+        if (fs::path(o.report).extension() != ".json")
+            throw InputError(o.report, 0, "--report must be .json");
+        check_output_folder(o.report);
+    }
 
     // Validate every input before any GL work or output. Every file read is protected from
     // being overwritten (core/file.h).
@@ -47,10 +58,18 @@ int run_render(const RenderOptions& o, const Common& common) {
         style.samples = o.samples;
     }
     const bool xtoon = style.shading == "xtoon";
+    const bool patterned = render::is_pattern_renderer(style.shading);
+    if (!o.report.empty() && !patterned)
+        throw InputError(
+            "--report measures the sliding of dynamic patterns: it needs a halftone, "
+            "hatching or paper style");
     render::ToonShading shading;
     render::XToonStyle xstyle;
+    render::PatternStyle pstyle;
     if (xtoon)
         xstyle = render::xtoon_from_style(style);
+    else if (patterned)
+        pstyle = render::pattern_from_style(style);
     else
         shading = render::toon_shading_from_style(style);
     scene::CameraPath path = o.camera.camera_path();
@@ -66,6 +85,7 @@ int run_render(const RenderOptions& o, const Common& common) {
     log::verbose("{}: {} vertices, {} triangles, {} objects", o.mesh, m.vertex_count(),
                  m.triangle_count(), m.object_count());
     for (int i = 0; i < o.camera.frames; ++i) check_not_input(frame_path(out, i, o.camera.frames));
+    if (!o.report.empty()) check_not_input(o.report);
 
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
     scene::Camera base = o.camera.base(m, aspect);
@@ -75,7 +95,15 @@ int run_render(const RenderOptions& o, const Common& common) {
     std::unique_ptr<gl::MeshBuffer> gpu;
     std::unique_ptr<render::ToonRenderer> toon;
     std::unique_ptr<render::XToonRenderer> xrenderer;
-    if (xtoon) {
+    std::unique_ptr<render::PatternRenderer> prenderer;
+    std::unique_ptr<render::PatternAnimator> animator;
+    if (patterned) {
+        gpu = std::make_unique<gl::MeshBuffer>(m);
+        prenderer = std::make_unique<render::PatternRenderer>(pstyle.kind);
+        animator = std::make_unique<render::PatternAnimator>(
+            m, pstyle, path.at(base, scene::CameraPath::frame_time(0, o.camera.frames), radius),
+            width, height, common.seed);
+    } else if (xtoon) {
         xrenderer = std::make_unique<render::XToonRenderer>();
         xrenderer->set_mesh(m, xstyle);
     } else {
@@ -86,21 +114,45 @@ int run_render(const RenderOptions& o, const Common& common) {
     Progress progress("render " + fs::path(o.mesh).filename().string(),
                       static_cast<std::size_t>(o.camera.frames));
     nlohmann::json outputs = nlohmann::json::array();
+    nlohmann::json sliding = nlohmann::json::array();
+    scene::Camera prev_cam;
     for (int i = 0; i < o.camera.frames; ++i) {
         scene::Camera cam =
             path.at(base, scene::CameraPath::frame_time(i, o.camera.frames), radius);
         // The motion map compares with the previous frame (none before the first).
         const glm::mat4 view_projection = cam.projection(aspect) * cam.view();
-        image::Image img = xtoon ? xrenderer->render(cam, style, xstyle, width, height,
-                                                     i > 0 ? &prev_view_projection : nullptr)
-                                 : toon->render(*gpu, cam, style, shading, width, height);
+        if (patterned && i > 0) {
+            const auto step = animator->advance(prev_cam, cam);
+            nlohmann::json objs = nlohmann::json::array();
+            for (std::size_t k = 0; k < step.tracked.size(); ++k)
+                objs.push_back({{"object", k},
+                                {"samples_used", step.used[k]},
+                                {"tracked", sliding_json(step.tracked[k])},
+                                {"shower_door", sliding_json(step.screen[k])},
+                                {"no_scale", sliding_json(step.no_scale[k])}});
+            sliding.push_back({{"frame", i}, {"objects", objs}});
+        }
+        image::Image img = patterned ? prenderer->render(*gpu, cam, style, pstyle,
+                                                         animator->frames(), width, height)
+                           : xtoon   ? xrenderer->render(cam, style, xstyle, width, height,
+                                                       i > 0 ? &prev_view_projection : nullptr)
+                                     : toon->render(*gpu, cam, style, shading, width, height);
         prev_view_projection = view_projection;
+        prev_cam = cam;
         std::string p = frame_path(out, i, o.camera.frames);
         image::write_png(p, img);
         outputs.push_back(p);
         progress.advance();
     }
     progress.finish();
+    if (!o.report.empty())
+        write_file_atomic(o.report, nlohmann::json({{"mesh", o.mesh},
+                                                    {"style", o.style},
+                                                    {"size", {width, height}},
+                                                    {"surface_samples", animator->sample_count()},
+                                                    {"frames", sliding}})
+                                            .dump(2) +
+                                        "\n");
     double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (common.json) {
         print_json({{"verb", "render"},
@@ -145,6 +197,9 @@ Verb add_render(CLI::App& app, Common& common) {
     sub->add_option(
         "--crease-angle", o->crease,
         "Keep edges sharper than this many degrees hard (0: smooth normals everywhere)");
+    sub->add_option("--report", o->report,
+                    "Dynamic patterns: the measured sliding per frame and object, beside a "
+                    "screen-fixed pattern and a fit without scale (.json)");
     sub->add_option("--samples", o->samples,
                     "Antialiasing samples (1, 2, 4, 8, 16; default from style)");
     add_common(*sub, common);

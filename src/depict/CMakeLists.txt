@@ -55,6 +55,7 @@ add_library(depict
   render/toon/xtoon.cpp
   render/lines/lines.cpp
   render/patterns/pattern_frame.cpp
+  render/patterns/pattern_renderer.cpp
   simplify/epsilon_line.cpp
   simplify/cluster.cpp
   simplify/simplify.cpp

@@ -210,11 +210,18 @@ Style parse_style(const std::string& text, const std::string& file) {
     if (!s.doc.is_object()) throw InputError(file, 0, "a style document must be a JSON object");
     StyleReader r = s.reader();
     r.only_keys({"name", "description", "renderer", "shading", "background", "lights", "samples",
-                 "toon", "lambert", "texture", "detail", "shape", "blend", "opacity", "layers"});
+                 "toon", "lambert", "texture", "detail", "shape", "blend", "opacity", "layers",
+                 "pattern"});
     if (r.has("renderer") && r.has("shading"))
         r.fail("shading", "give renderer or shading, not both");
-    s.shading = r.has("renderer") ? r.choice("renderer", "toon", {"toon", "lambert", "xtoon"})
-                                  : r.choice("shading", "toon", {"toon", "lambert", "xtoon"});
+    const std::initializer_list<const char*> renderers = {"toon",     "lambert",  "xtoon",
+                                                          "halftone", "hatching", "paper"};
+    s.shading = r.has("renderer") ? r.choice("renderer", "toon", renderers)
+                                  : r.choice("shading", "toon", renderers);
+    const bool patterned =
+        s.shading == "halftone" || s.shading == "hatching" || s.shading == "paper";
+    if (!patterned && r.has("pattern"))
+        r.fail("pattern", "only the halftone, hatching and paper renderers take this");
     if (s.shading != "xtoon")
         for (const char* k : {"texture", "detail", "shape", "blend", "opacity", "layers"})
             if (r.has(k))

@@ -1,0 +1,162 @@
+#include "depict/render/patterns/pattern_renderer.h"
+
+#include <epoxy/gl.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+#include <string>
+
+#include "depict/core/error.h"
+#include "depict/gl/shader_source.h"
+
+namespace depict::render {
+
+bool is_pattern_renderer(const std::string& shading) {
+    return shading == "halftone" || shading == "hatching" || shading == "paper";
+}
+
+PatternStyle pattern_from_style(const scene::Style& style) {
+    PatternStyle p;
+    p.kind = style.shading == "hatching" ? PatternKind::Hatching
+             : style.shading == "paper"  ? PatternKind::Paper
+                                         : PatternKind::Halftone;
+    scene::Style tone_style = style;
+    tone_style.shading = "toon";
+    p.tone = toon_shading_from_style(tone_style);
+    const scene::StyleReader r = style.reader().child("pattern");
+    r.only_keys({"period", "angle", "ink", "paper", "edge", "layers", "paper_contrast",
+                 "tone_gamma", "backlight", "lod", "samples", "tracking"});
+    p.period = static_cast<float>(r.number("period", 8.0, 1.0, 512.0));
+    p.angle_deg = static_cast<float>(r.number("angle", 0.0, -360.0, 360.0));
+    p.ink = r.color("ink", p.ink);
+    p.paper = r.color("paper", style.background.a > 0 ? style.background : p.paper);
+    p.edge = static_cast<float>(r.number("edge", 0.1, 0.001, 0.5));
+    p.layers = r.integer("layers", 1, 1, 2);
+    p.paper_contrast = static_cast<float>(r.number("paper_contrast", 0.5, 0.0, 2.0));
+    p.tone_gamma = static_cast<float>(r.number("tone_gamma", 1.0, 0.1, 10.0));
+    const scene::StyleReader b = r.child("backlight");
+    b.only_keys({"power", "strength"});
+    p.backlight_power = static_cast<float>(b.number("power", 3.0, 0.1, 64.0));
+    p.backlight_strength = static_cast<float>(b.number("strength", 0.8, 0.0, 1.0));
+    const scene::StyleReader l = r.child("lod");
+    l.only_keys({"s0", "s1"});
+    p.lod_s0 = l.number("s0", 1.3, 1.0, 2.0);
+    p.lod_s1 = l.number("s1", 1.7, 1.0, 2.0);
+    if (!(p.lod_s0 < p.lod_s1)) l.fail(l.path_of("s1"), "must be greater than s0");
+    p.samples = r.integer("samples", 300, 3, 100000);
+    const std::string t = r.choice("tracking", "similarity", {"similarity", "no-scale", "screen"});
+    p.tracking = t == "screen"     ? Tracking::Screen
+                 : t == "no-scale" ? Tracking::NoScale
+                                   : Tracking::Similarity;
+    return p;
+}
+
+PatternAnimator::PatternAnimator(const mesh::TriangleMesh& m, const PatternStyle& s,
+                                 const scene::Camera& first, int width, int height,
+                                 std::uint64_t seed)
+    : style_(s),
+      width_(width),
+      height_(height),
+      objects_(std::max<std::size_t>(1, m.object_count())) {
+    Rng rng(seed);
+    const std::size_t target = static_cast<std::size_t>(s.samples) * objects_;
+    samples_ = stratified_samples(m, sample_cell_for(m, static_cast<int>(target)), rng);
+    frames_.resize(objects_);
+    const double a = glm::radians(static_cast<double>(s.angle_deg));
+    for (std::size_t k = 0; k < objects_; ++k) {
+        // Anchor each pattern on its object: o at the projected centroid of its samples.
+        glm::dvec2 c(0.5 * width, 0.5 * height);
+        double n = 0;
+        glm::dvec2 sum(0.0);
+        for (const auto& smp : samples_)
+            if (smp.object == k) {
+                const Projected p = project(smp, first, width, height);
+                if (p.before_near) {
+                    sum += p.pixel;
+                    n += 1;
+                }
+            }
+        if (n > 0) c = sum / n;
+        frames_[k].o = c;
+        frames_[k].u = static_cast<double>(s.period) * glm::dvec2(std::cos(a), std::sin(a));
+        frames_[k].v = static_cast<double>(s.period) * glm::dvec2(-std::sin(a), std::cos(a));
+    }
+}
+
+PatternAnimator::Step PatternAnimator::advance(const scene::Camera& prev,
+                                               const scene::Camera& cur) {
+    Step st;
+    for (std::size_t k = 0; k < objects_; ++k) {
+        const auto obj = static_cast<std::uint32_t>(k);
+        int used = 0;
+        Similarity fit = object_similarity(samples_, obj, prev, cur, width_, height_, &used);
+        Similarity flat = fit;
+        if (std::abs(flat.z) > 0) flat.z /= std::abs(flat.z);
+        st.used.push_back(used);
+        st.tracked.push_back(measure_sliding(samples_, obj, prev, cur, width_, height_,
+                                             style_.tracking == Tracking::Screen    ? Similarity{}
+                                             : style_.tracking == Tracking::NoScale ? flat
+                                                                                    : fit));
+        st.screen.push_back(
+            measure_sliding(samples_, obj, prev, cur, width_, height_, Similarity{}));
+        st.no_scale.push_back(measure_sliding(samples_, obj, prev, cur, width_, height_, flat));
+        if (style_.tracking == Tracking::Similarity) frames_[k].update(fit);
+        if (style_.tracking == Tracking::NoScale) frames_[k].update(flat);
+    }
+    return st;
+}
+
+PatternRenderer::PatternRenderer(PatternKind kind)
+    : program_({"mesh.vert", "pattern.frag"}, gl::embedded_shader_sources(),
+               "#define PATTERN_KIND " + std::to_string(static_cast<int>(kind)) + "\n") {}
+
+image::Image PatternRenderer::render(const gl::MeshBuffer& mesh, const scene::Camera& cam,
+                                     const scene::Style& style, const PatternStyle& ps,
+                                     const std::vector<PatternFrame>& frames, int width,
+                                     int height) {
+    draw(mesh, cam, style, ps, frames, width, height);
+    return frame_.resolved().read(0);
+}
+
+void PatternRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
+                           const scene::Style& style, const PatternStyle& ps,
+                           const std::vector<PatternFrame>& frames, int width, int height) {
+    frame_.begin(width, height, style.samples, style.background);
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    program_.use();
+    set_view_and_lights(program_, cam, style, aspect);
+    const image::Image& ramp = ps.tone.ramp.empty() ? ToonShading::default_ramp() : ps.tone.ramp;
+    if (!ramp_ || ramp_->width() != ramp.width() || ramp_->height() != ramp.height())
+        ramp_ = std::make_unique<gl::Texture2D>(ramp);
+    else
+        glTextureSubImage2D(ramp_->id(), 0, 0, 0, ramp.width(), ramp.height(), GL_RGBA, GL_FLOAT,
+                            ramp.data());
+    ramp_->bind(0);
+    program_.set("u_ramp", 0);
+    for (std::size_t k = 0; k < 8; ++k) {
+        const PatternFrame f =
+            k < frames.size() ? frames[k] : (frames.empty() ? PatternFrame{} : frames[0]);
+        // The pattern at its folded scale: the frame's axes scaled back by folded / s.
+        const LodBlend lod = lod_blend(f.scale, ps.lod_s0, ps.lod_s1);
+        const double back = lod.folded / f.scale;
+        const std::string i = "[" + std::to_string(k) + "]";
+        program_.set(("u_origin" + i).c_str(), glm::vec2(f.o));
+        program_.set(("u_axis_u" + i).c_str(), glm::vec2(f.u * back));
+        program_.set(("u_axis_v" + i).c_str(), glm::vec2(f.v * back));
+        program_.set(("u_lod_t" + i).c_str(), static_cast<float>(lod.t));
+    }
+    program_.set("u_height", static_cast<float>(height));
+    program_.set("u_ink", ps.ink);
+    program_.set("u_paper", ps.paper);
+    program_.set("u_edge", ps.edge);
+    program_.set("u_backlight_power", ps.backlight_power);
+    program_.set("u_backlight_strength", ps.backlight_strength);
+    program_.set("u_layers", ps.layers);
+    program_.set("u_paper_contrast", ps.paper_contrast);
+    program_.set("u_tone_gamma", ps.tone_gamma);
+    mesh.draw();
+    frame_.end();
+}
+
+}  // namespace depict::render

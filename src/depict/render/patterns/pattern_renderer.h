@@ -1,0 +1,86 @@
+#pragma once
+//! \file Dynamic 2D patterns rendered (thesis ch. 4.3): halftone, parallel hatching and paper
+//! over the toon tone, in a pattern frame per object that follows the object's apparent motion
+//! (pattern_frame.h), with the level-of-detail blend and a virtual back light.
+//!
+//! Style: {"renderer": "halftone"|"hatching"|"paper", "toon": {…the tone…}, "pattern": {
+//!   "period": 8 (pixels), "angle": 0 (degrees), "ink": "#1a1a1a", "paper": "#ffffff",
+//!   "edge": 0.1 (halftone antialiasing e), "layers": 1|2 (hatching), "paper_contrast": 0.5,
+//!   "tone_gamma": 1, "backlight": {"power": 3, "strength": 0.8}, "lod": {"s0": 1.3, "s1": 1.7},
+//!   "samples": 300 (surface samples per object), "tracking": "similarity"|"no-scale"|"screen"}}.
+
+#include <memory>
+#include <vector>
+
+#include "depict/gl/mesh_buffer.h"
+#include "depict/gl/program.h"
+#include "depict/gl/texture.h"
+#include "depict/image/image.h"
+#include "depict/render/frame.h"
+#include "depict/render/patterns/pattern_frame.h"
+#include "depict/render/toon/toon_renderer.h"
+
+namespace depict::render {
+
+enum class PatternKind { Halftone, Hatching, Paper };
+enum class Tracking { Similarity, NoScale, Screen };
+
+struct PatternStyle {
+    PatternKind kind = PatternKind::Halftone;
+    ToonShading tone;  //!< the tone reference: the toon shading's luminance
+    float period = 8.0f, angle_deg = 0.0f;
+    glm::vec4 ink{0.02f, 0.02f, 0.02f, 1.0f}, paper{1.0f};
+    float edge = 0.1f, backlight_power = 3.0f, backlight_strength = 0.8f;
+    int layers = 1;
+    float paper_contrast = 0.5f, tone_gamma = 1.0f;
+    double lod_s0 = 1.3, lod_s1 = 1.7;
+    int samples = 300;
+    Tracking tracking = Tracking::Similarity;
+};
+
+//! \throw InputError with the JSON path of a bad value.
+PatternStyle pattern_from_style(const scene::Style& style);
+bool is_pattern_renderer(const std::string& shading);
+
+//! \brief Per-object pattern frames along an animation.
+class PatternAnimator {
+  public:
+    PatternAnimator(const mesh::TriangleMesh& m, const PatternStyle& s, const scene::Camera& first,
+                    int width, int height, std::uint64_t seed = 1);
+    //! \brief Move the frames from `prev` to `cur`; returns, per object, the sliding of the
+    //! pattern as tracked, and of the two baselines (a screen-fixed pattern, a fit without
+    //! scale) for the report.
+    struct Step {
+        std::vector<Sliding> tracked, screen, no_scale;
+        std::vector<int> used;
+    };
+    Step advance(const scene::Camera& prev, const scene::Camera& cur);
+    const std::vector<PatternFrame>& frames() const { return frames_; }
+    std::size_t sample_count() const { return samples_.size(); }
+
+  private:
+    PatternStyle style_;
+    int width_, height_;
+    std::size_t objects_;
+    std::vector<SurfaceSample> samples_;
+    std::vector<PatternFrame> frames_;
+};
+
+class PatternRenderer {
+  public:
+    explicit PatternRenderer(PatternKind kind);
+    image::Image render(const gl::MeshBuffer& mesh, const scene::Camera& cam,
+                        const scene::Style& style, const PatternStyle& ps,
+                        const std::vector<PatternFrame>& frames, int width, int height);
+    void draw(const gl::MeshBuffer& mesh, const scene::Camera& cam, const scene::Style& style,
+              const PatternStyle& ps, const std::vector<PatternFrame>& frames, int width,
+              int height);
+    gl::Framebuffer& target() { return frame_.resolved(); }
+
+  private:
+    gl::Program program_;
+    FrameTargets frame_;
+    std::unique_ptr<gl::Texture2D> ramp_;
+};
+
+}  // namespace depict::render

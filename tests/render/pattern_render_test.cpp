@@ -1,0 +1,153 @@
+// Dynamic patterns rendered (ch. 4.3): halftone coverage grows monotonically with darkness;
+// every kind renders; the pattern follows the object (a pan moves the dots with it) and a
+// screen-fixed pattern does not; the CLI writes frames and the sliding report.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <glm/trigonometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "depict/gl/context.h"
+#include "depict/image/io.h"
+#include "depict/mesh/procedural.h"
+#include "depict/render/patterns/pattern_renderer.h"
+#include "helpers.h"
+
+namespace depict::render {
+namespace {
+
+constexpr int W = 200, H = 160;
+
+// A style whose tone is the constant grey `g` (a one-colour ramp) and no back light.
+scene::Style constant_tone(const std::string& kind, double g) {
+    const int v = static_cast<int>(std::lround(255 * g));
+    const std::string hex = fmt::format("#{:02x}{:02x}{:02x}", v, v, v);
+    return scene::parse_style("{\"renderer\": \"" + kind +
+                                  "\", \"background\": \"#ffffff\", \"samples\": 1, \"toon\": "
+                                  "{\"ramp\": [\"" +
+                                  hex +
+                                  "\"]}, \"pattern\": {\"period\": 6, \"ink\": \"#000000\", "
+                                  "\"paper\": \"#ffffff\", \"backlight\": {\"strength\": 0}}}",
+                              "test.json");
+}
+
+// Fraction of the pixels darker than mid-grey (ink), over the whole image.
+double ink_fraction(const image::Image& img) {
+    double ink = 0;
+    for (const auto& p : img.pixels()) ink += (p.r + p.g + p.b) / 3.0f < 0.5f ? 1.0 : 0.0;
+    return ink / static_cast<double>(img.pixel_count());
+}
+
+mesh::TriangleMesh plane() {
+    // A square facing the camera, filling the view.
+    mesh::TriangleMesh m;
+    m.positions = {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}};
+    m.normals.assign(4, glm::vec3(0, 0, 1));
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    m.vertex_object.assign(4, 0);
+    m.object_names = {"plane"};
+    return m;
+}
+
+scene::Camera front_camera() {
+    scene::Camera c;
+    c.eye = {0, 0, 3};
+    c.target = {0, 0, 0};
+    return c;
+}
+
+TEST(PatternRenderer, HalftoneCoverageGrowsWithDarkness) {
+    gl::headless_context();
+    const mesh::TriangleMesh m = plane();
+    const gl::MeshBuffer gpu(m);
+    PatternRenderer r(PatternKind::Halftone);
+    double prev = -1;
+    for (double g = 0.9; g >= 0.05; g -= 0.1) {
+        const scene::Style st = constant_tone("halftone", g);
+        const PatternStyle ps = pattern_from_style(st);
+        PatternAnimator anim(m, ps, front_camera(), W, H);
+        const double f = ink_fraction(r.render(gpu, front_camera(), st, ps, anim.frames(), W, H));
+        EXPECT_GE(f, prev - 0.002) << "grey " << g;  // never less ink for a darker tone
+        if (g > 0.25 && g < 0.85) {
+            EXPECT_GT(f, prev + 0.02) << "grey " << g;  // and more in the mids
+        }
+        prev = f;
+    }
+    EXPECT_GT(prev, 0.8);  // near black: nearly all ink
+}
+
+TEST(PatternRenderer, EveryKindRendersAndTheDotsFollowAPan) {
+    gl::headless_context();
+    const mesh::TriangleMesh m = plane();
+    const gl::MeshBuffer gpu(m);
+    for (const char* kind : {"halftone", "hatching", "paper"}) {
+        const scene::Style st = constant_tone(kind, 0.5);
+        const PatternStyle ps = pattern_from_style(st);
+        PatternRenderer r(ps.kind);
+        PatternAnimator anim(m, ps, front_camera(), W, H);
+        const image::Image a = r.render(gpu, front_camera(), st, ps, anim.frames(), W, H);
+        double mean = 0, var = 0;
+        for (const auto& p : a.pixels()) mean += p.r;
+        mean /= static_cast<double>(a.pixel_count());
+        for (const auto& p : a.pixels()) var += (p.r - mean) * (p.r - mean);
+        EXPECT_GT(std::sqrt(var / static_cast<double>(a.pixel_count())), 0.05)
+            << kind << ": no marks";
+        EXPECT_GT(mean, 0.1) << kind;
+        EXPECT_LT(mean, 0.9) << kind;
+    }
+    // Pan by a whole number of pixels: the tracked pattern moves with the plane, so the
+    // picture shifts by the same amount (compare the overlapping part).
+    const scene::Style st = constant_tone("halftone", 0.5);
+    const PatternStyle ps = pattern_from_style(st);
+    PatternRenderer r(ps.kind);
+    PatternAnimator anim(m, ps, front_camera(), W, H);
+    const image::Image a = r.render(gpu, front_camera(), st, ps, anim.frames(), W, H);
+    scene::Camera moved = front_camera();
+    // The plane spans 2·3·tan(17.5°) world units over H pixels: 10 pixels to the left.
+    const float world_per_px = 2.0f * 3.0f * std::tan(glm::radians(17.5f)) / H;
+    moved.eye.x += 10 * world_per_px;
+    moved.target.x += 10 * world_per_px;
+    const auto step = anim.advance(front_camera(), moved);
+    EXPECT_LT(step.tracked[0].p95, 0.01);
+    const image::Image b = r.render(gpu, moved, st, ps, anim.frames(), W, H);
+    int same = 0, total = 0;
+    for (int y = 20; y < H - 20; ++y)
+        for (int x = 30; x < W - 30; ++x) {
+            ++total;
+            same += std::abs(a.at(x, y).r - b.at(x - 10, y).r) < 0.1f;
+        }
+    EXPECT_GT(static_cast<double>(same) / total, 0.97);
+}
+
+TEST(PatternRenderer, CliWritesFramesAndTheSlidingReport) {
+    test::TempDir dir;
+    auto r = test::run_cli({"render", "builtin:sphere", "--style", "halftone", "-o",
+                            (dir / "h.png").string(), "--size", "160x120", "--frames", "3",
+                            "--camera-path", "orbit:20", "--report", (dir / "s.json").string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto j = nlohmann::json::parse(test::read_text(dir / "s.json"));
+    ASSERT_EQ(j["frames"].size(), 2u);
+    for (const auto& f : j["frames"]) {
+        const auto& o = f["objects"][0];
+        EXPECT_LT(o["tracked"]["mean"].get<double>(), o["shower_door"]["mean"].get<double>());
+    }
+    r = test::run_cli({"render", "builtin:sphere", "--style", "toon", "-o",
+                       (dir / "t.png").string(), "--report", (dir / "t.json").string()});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--report"), std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(dir / "t.png"));
+    r = test::run_cli({"render", "builtin:sphere", "--style", (dir / "missing_style.json").string(),
+                       "-o", (dir / "u.png").string()});
+    EXPECT_EQ(r.code, 2);
+    test::write_text(dir / "bad.json",
+                     "{\"renderer\": \"halftone\", \"pattern\": {\"period\": 0}}");
+    r = test::run_cli({"render", "builtin:sphere", "--style", (dir / "bad.json").string(), "-o",
+                       (dir / "u.png").string()});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("pattern.period"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace depict::render
