@@ -16,10 +16,10 @@ in vec3 v_normal;
 flat in uint v_object;
 
 uniform sampler2D u_ramp;       // the toon texture: its luminance is the tone
-uniform vec2 u_origin[8];       // o per object, pixels (y down)
-uniform vec2 u_axis_u[8];       // u per object, pixels: one pattern period at the folded scale
-uniform vec2 u_axis_v[8];
-uniform float u_lod_t[8];       // blend toward the half-size pattern, per object
+// Per object, two vec4: (o, u) and (v, t, 0): o in pixels (y down); u and v one pattern period
+// at the folded scale; t the blend toward the half-size pattern.
+layout(std430, binding = 0) readonly buffer PatternFrames { vec4 u_frames[]; };
+uniform int u_frame_count;
 uniform float u_height;         // framebuffer height (gl_FragCoord is y up)
 uniform vec4 u_ink;             // linear RGB + alpha
 uniform vec4 u_paper;           // the colour under the ink
@@ -95,12 +95,12 @@ void main() {
     // Virtual back light: lighter toward silhouettes, so marks stop short of them.
     float ndv = abs(dot(n, normalize(-v_position)));
     tone = mix(tone, 1.0, u_backlight_strength * pow(1.0 - ndv, u_backlight_power));
-    uint k = min(v_object, 7u);
+    int k = min(int(v_object), u_frame_count - 1);
+    vec4 f0 = u_frames[2 * k], f1 = u_frames[2 * k + 1];
     vec2 q = vec2(gl_FragCoord.x, u_height - gl_FragCoord.y);
-    vec2 d = q - u_origin[k];
-    vec2 uv = vec2(dot(d, u_axis_u[k]) / dot(u_axis_u[k], u_axis_u[k]),
-                   dot(d, u_axis_v[k]) / dot(u_axis_v[k], u_axis_v[k]));
-    float t = u_lod_t[k];
+    vec2 d = q - f0.xy;
+    vec2 uv = vec2(dot(d, f0.zw) / dot(f0.zw, f0.zw), dot(d, f1.xy) / dot(f1.xy, f1.xy));
+    float t = f1.z;
     float ink;
 #if PATTERN_KIND == 0
     // Halftone: the tone is split between the two layers (the morph of ch. 4.3.3): darkness

@@ -329,6 +329,16 @@ int run_demo(const DemoOptions& o, const Common& common) {
          "(ch. 8.2.3). Each reference is drawn first, then its results.",
          {},
          ""},
+        {"dynamic",
+         "Dynamic 2D patterns (thesis ch. 4)",
+         "Halftone, hatching and paper in image space, in a pattern frame per object that "
+         "follows the object: a least-squares similarity (Horn's symmetric scale) of a few "
+         "hundred surface samples between frames, with the level-of-detail fold of the scale. "
+         "Sequences: an orbit, a zoom (the dots keep their size: the LOD morph), and an engine "
+         "of 33 objects, each with its own frame. The sliding reports (--report) measure, per "
+         "frame, how far the pattern slides over the surface beside a screen-fixed pattern.",
+         {},
+         ""},
     };
     std::vector<Job> jobs;
     auto out = [&](const std::string& name) { return (dir / "render" / name).string(); };
@@ -735,6 +745,27 @@ int run_demo(const DemoOptions& o, const Common& common) {
                      pat("glyphs_rect.svg")},
                     "glyphs_rect.svg");
     }
+
+    // Dynamic patterns.
+    render_job(14, "halftone", bunny, "bunny_halftone.png", {"--style", "halftone"});
+    render_job(14, "hatching (cross-hatching in the darks)", bunny, "bunny_hatching.png",
+               {"--style", "hatching"});
+    render_job(14, "paper", wuson, "wuson_paper.png", {"--style", "paper", "--view", "1,-0.3,0.2"});
+    render_job(14, "Halftone on an orbit", bunny, "halftone_orbit.png",
+               {"--style", "halftone", "--frames", "4", "--camera-path", "orbit:24", "--report",
+                out("halftone_orbit_sliding.json")},
+               "Sliding per frame: render/halftone_orbit_sliding.json.", 4);
+    render_job(14, "Halftone on a zoom ×3: the dots stay the same size", bunny, "halftone_zoom.png",
+               {"--style", "halftone", "--frames", "4", "--camera-path", "zoom:3", "--report",
+                out("halftone_zoom_sliding.json")},
+               "", 4);
+    if (!engine.empty())
+        render_job(14, "Hatching on the engine's parts turning: one pattern frame each", engine,
+                   "engine_hatching.png",
+                   {"--style", "hatching", "--view", "-1,-0.6,-0.8", "--crease-angle", "40",
+                    "--frames", "3", "--camera-path", "orbit:20", "--report",
+                    out("engine_hatching_sliding.json")},
+                   "", 3);
 
     render_job(8, "xtoon-motion", bunny, "xtoon_motion.png",
                {"--style", "xtoon-motion", "--frames", "4", "--camera-path", "orbit:40"},

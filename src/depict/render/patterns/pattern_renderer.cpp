@@ -111,6 +111,10 @@ PatternRenderer::PatternRenderer(PatternKind kind)
     : program_({"mesh.vert", "pattern.frag"}, gl::embedded_shader_sources(),
                "#define PATTERN_KIND " + std::to_string(static_cast<int>(kind)) + "\n") {}
 
+PatternRenderer::~PatternRenderer() {
+    if (frames_buffer_ != 0) glDeleteBuffers(1, &frames_buffer_);
+}
+
 image::Image PatternRenderer::render(const gl::MeshBuffer& mesh, const scene::Camera& cam,
                                      const scene::Style& style, const PatternStyle& ps,
                                      const std::vector<PatternFrame>& frames, int width,
@@ -134,18 +138,22 @@ void PatternRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
                             ramp.data());
     ramp_->bind(0);
     program_.set("u_ramp", 0);
-    for (std::size_t k = 0; k < 8; ++k) {
-        const PatternFrame f =
-            k < frames.size() ? frames[k] : (frames.empty() ? PatternFrame{} : frames[0]);
+    // The frames, two vec4 per object, in a shader storage buffer (any number of objects).
+    std::vector<glm::vec4> packed;
+    const std::size_t count = std::max<std::size_t>(1, frames.size());
+    for (std::size_t k = 0; k < count; ++k) {
+        const PatternFrame f = k < frames.size() ? frames[k] : PatternFrame{};
         // The pattern at its folded scale: the frame's axes scaled back by folded / s.
         const LodBlend lod = lod_blend(f.scale, ps.lod_s0, ps.lod_s1);
         const double back = lod.folded / f.scale;
-        const std::string i = "[" + std::to_string(k) + "]";
-        program_.set(("u_origin" + i).c_str(), glm::vec2(f.o));
-        program_.set(("u_axis_u" + i).c_str(), glm::vec2(f.u * back));
-        program_.set(("u_axis_v" + i).c_str(), glm::vec2(f.v * back));
-        program_.set(("u_lod_t" + i).c_str(), static_cast<float>(lod.t));
+        packed.emplace_back(glm::vec2(f.o), glm::vec2(f.u * back));
+        packed.emplace_back(glm::vec2(f.v * back), static_cast<float>(lod.t), 0.0f);
     }
+    if (frames_buffer_ == 0) glCreateBuffers(1, &frames_buffer_);
+    glNamedBufferData(frames_buffer_, static_cast<GLsizeiptr>(packed.size() * sizeof(glm::vec4)),
+                      packed.data(), GL_DYNAMIC_DRAW);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, frames_buffer_);
+    program_.set("u_frame_count", static_cast<int>(count));
     program_.set("u_height", static_cast<float>(height));
     program_.set("u_ink", ps.ink);
     program_.set("u_paper", ps.paper);

@@ -69,6 +69,9 @@ class PatternAnimator {
 class PatternRenderer {
   public:
     explicit PatternRenderer(PatternKind kind);
+    ~PatternRenderer();
+    PatternRenderer(const PatternRenderer&) = delete;
+    PatternRenderer& operator=(const PatternRenderer&) = delete;
     image::Image render(const gl::MeshBuffer& mesh, const scene::Camera& cam,
                         const scene::Style& style, const PatternStyle& ps,
                         const std::vector<PatternFrame>& frames, int width, int height);
@@ -81,6 +84,7 @@ class PatternRenderer {
     gl::Program program_;
     FrameTargets frame_;
     std::unique_ptr<gl::Texture2D> ramp_;
+    unsigned frames_buffer_ = 0;  //!< the per-object frames (shader storage buffer)
 };
 
 }  // namespace depict::render
