@@ -1,10 +1,18 @@
-// Dynamic 2D patterns (thesis ch. 4): the least-squares similarity fit. Target: ≤ 0.05 ms for
-// 500 samples (the fit is O(n)); beside it the projection of the samples by two cameras.
+// Dynamic 2D patterns (thesis ch. 4): the least-squares similarity fit (target ≤ 0.05 ms for
+// 500 samples; the fit is O(n)), an object's whole fit with the projection of its samples, and
+// whole frames beside plain toon (target ≤ 1.3×).
 #include <benchmark/benchmark.h>
+#include <epoxy/gl.h>
+
+#include <filesystem>
+#include <memory>
 
 #include "depict/core/rng.h"
+#include "depict/gl/context.h"
+#include "depict/mesh/io.h"
 #include "depict/mesh/procedural.h"
 #include "depict/render/patterns/pattern_frame.h"
+#include "depict/render/patterns/pattern_renderer.h"
 
 namespace {
 using namespace depict;
@@ -35,5 +43,69 @@ void BM_ObjectSimilarity(benchmark::State& state) {
     state.counters["used"] = used;
 }
 BENCHMARK(BM_ObjectSimilarity)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+// Whole frames at 1280×960 on Wuson (assimp-testmodels), draw only (glFinish): plain toon beside
+// halftone and hatching, each with the per-frame fit of its pattern frame. Target: a pattern
+// frame ≤ 1.3× the toon frame.
+namespace {
+
+struct PatternScene {
+    mesh::TriangleMesh mesh;
+    std::unique_ptr<gl::MeshBuffer> gpu;
+    scene::Camera cam;
+};
+
+PatternScene* pattern_scene() {
+    static std::unique_ptr<PatternScene> s;
+    if (!s) {
+        const char* wuson = "/usr/share/assimp/models/PLY/Wuson.ply";
+        if (!std::filesystem::exists(wuson)) return nullptr;
+        gl::headless_context();
+        s = std::make_unique<PatternScene>();
+        s->mesh = mesh::load_mesh(wuson);
+        s->gpu = std::make_unique<gl::MeshBuffer>(s->mesh);
+        s->cam = scene::frame_model(s->mesh, 1280.0f / 960.0f);
+    }
+    return s.get();
+}
+
+void BM_FrameToon(benchmark::State& state) {
+    PatternScene* s = pattern_scene();
+    if (!s) return state.SkipWithError("Wuson.ply not installed (assimp-testmodels)");
+    const scene::Style style = scene::load_style("toon");
+    const render::ToonShading sh = render::toon_shading_from_style(style);
+    render::ToonRenderer r;
+    r.draw(*s->gpu, s->cam, style, sh, 1280, 960);
+    glFinish();
+    for (auto _ : state) {
+        r.draw(*s->gpu, s->cam, style, sh, 1280, 960);
+        glFinish();
+    }
+}
+BENCHMARK(BM_FrameToon)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_FramePattern(benchmark::State& state) {
+    PatternScene* s = pattern_scene();
+    if (!s) return state.SkipWithError("Wuson.ply not installed (assimp-testmodels)");
+    const scene::Style style = scene::load_style(state.range(0) == 0 ? "halftone" : "hatching");
+    const render::PatternStyle ps = render::pattern_from_style(style);
+    render::PatternRenderer r(ps.kind);
+    render::PatternAnimator anim(s->mesh, ps, s->cam, 1280, 960);
+    r.draw(*s->gpu, s->cam, style, ps, anim.frames(), 1280, 960);
+    glFinish();
+    scene::Camera a = s->cam, b = s->cam;
+    b.eye += glm::vec3(0.01f, 0.0f, 0.0f);
+    bool flip = false;
+    for (auto _ : state) {
+        anim.advance(flip ? b : a, flip ? a : b);  // the per-frame fit, both ways
+        flip = !flip;
+        r.draw(*s->gpu, flip ? b : a, style, ps, anim.frames(), 1280, 960);
+        glFinish();
+    }
+    state.SetLabel(state.range(0) == 0 ? "halftone" : "hatching");
+}
+BENCHMARK(BM_FramePattern)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
