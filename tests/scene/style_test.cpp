@@ -91,9 +91,10 @@ TEST(Style, BuiltinNames) {
         load_style("toom");
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("not a built-in style (ink, lambert"),
-                  std::string::npos)
-            << e.what();
+        // The message lists the presets, in alphabetical order.
+        const std::string w = e.what();
+        EXPECT_NE(w.find("not a built-in style (halftone, hatching, ink, lambert"), std::string::npos)
+            << w;
     }
 }
 
