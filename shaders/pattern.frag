@@ -66,8 +66,10 @@ float hatch(float v, float darkness) {
     float d = abs(fract(v) - 0.5) * 2.0;  // 0 on a line, 1 between lines
     float w = darkness;                   // covered fraction of the period
     float aa = max(fwidth(v) * 2.0, 1e-4);
-    // No ink at all where the width vanishes (the light tones of a layer).
-    return (1.0 - smoothstep(w - aa, w + aa, d)) * smoothstep(0.0, aa, w);
+    // A line thinner than the pixel footprint is drawn at the footprint's width and lighter in
+    // proportion (its coverage), not as a broken line of dots; none where the width vanishes.
+    float wd = max(w, aa);
+    return (1.0 - smoothstep(wd - aa, wd + aa, d)) * (w / wd) * smoothstep(0.0, 0.5 * aa, w);
 }
 
 float marks(vec2 uv, float tone) {

@@ -12,8 +12,10 @@
 #include "depict/core/log.h"
 #include "depict/core/progress.h"
 #include "depict/gl/context.h"
+#include "depict/image/draw.h"
 #include "depict/image/io.h"
 #include "depict/mesh/io.h"
+#include "depict/render/lines/lines.h"
 #include "depict/render/patterns/pattern_renderer.h"
 #include "depict/render/toon/toon_renderer.h"
 #include "depict/render/toon/xtoon.h"
@@ -97,6 +99,14 @@ int run_render(const RenderOptions& o, const Common& common) {
     std::unique_ptr<render::XToonRenderer> xrenderer;
     std::unique_ptr<render::PatternRenderer> prenderer;
     std::unique_ptr<render::PatternAnimator> animator;
+    std::unique_ptr<render::lines::LineMesh> line_mesh;
+    render::lines::LineOptions line_options;
+    render::lines::LineWorkspace line_workspace;
+    if (patterned && pstyle.line_kinds != 0) {
+        line_options.kinds = pstyle.line_kinds;
+        line_options.stroke_width = pstyle.line_width;
+        line_mesh = std::make_unique<render::lines::LineMesh>(m, line_options);
+    }
     if (patterned) {
         gpu = std::make_unique<gl::MeshBuffer>(m);
         prenderer = std::make_unique<render::PatternRenderer>(pstyle.kind);
@@ -137,6 +147,24 @@ int run_render(const RenderOptions& o, const Common& common) {
                            : xtoon   ? xrenderer->render(cam, style, xstyle, width, height,
                                                        i > 0 ? &prev_view_projection : nullptr)
                                      : toon->render(*gpu, cam, style, shading, width, height);
+        if (line_mesh) {
+            // The lines as strokes over the pattern: rasterised on a transparent canvas, then
+            // blended over the frame.
+            drawing::Drawing d = render::lines::extract_lines(
+                *line_mesh, cam, width, height, line_options, nullptr, &line_workspace);
+            for (auto& st : d.strokes)
+                for (auto& p : st.samples) p.color = pstyle.line_color;
+            drawing::RasterOptions ro;
+            ro.width = width;
+            ro.height = height;
+            ro.background = glm::vec4(0.0f);
+            const image::Image lines = drawing::rasterize(d, ro);
+            log::verbose("{} line strokes over the pattern", d.strokes.size());
+            for (std::size_t k = 0; k < img.pixel_count(); ++k)
+                image::blend_pixel(img, static_cast<int>(k % static_cast<std::size_t>(width)),
+                                   static_cast<int>(k / static_cast<std::size_t>(width)),
+                                   lines.pixels()[k]);
+        }
         prev_view_projection = view_projection;
         prev_cam = cam;
         std::string p = frame_path(out, i, o.camera.frames);

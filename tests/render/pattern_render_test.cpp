@@ -121,6 +121,31 @@ TEST(PatternRenderer, EveryKindRendersAndTheDotsFollowAPan) {
     EXPECT_GT(static_cast<double>(same) / total, 0.97);
 }
 
+TEST(PatternRenderer, LinesAreDrawnOverThePattern) {
+    test::TempDir dir;
+    const std::string base =
+        "{\"renderer\": \"halftone\", \"background\": \"#ffffff\", \"pattern\": {\"paper\": "
+        "\"#ffffff\", \"ink\": \"#000000\"";
+    test::write_text(dir / "plain.json", base + "}}");
+    test::write_text(dir / "lines.json",
+                     base + ", \"lines\": {\"kinds\": \"silhouette\", \"width\": 3}}}");
+    for (const char* s : {"plain", "lines"}) {
+        const auto r = test::run_cli(
+            {"render", "builtin:sphere", "--style", (dir / (std::string(s) + ".json")).string(),
+             "-o", (dir / (std::string(s) + ".png")).string(), "--size", "160x120"});
+        ASSERT_EQ(r.code, 0) << r.err;
+    }
+    const double plain = ink_fraction(image::read_image(dir / "plain.png"));
+    const double lined = ink_fraction(image::read_image(dir / "lines.png"));
+    // A 3-pixel ring around a sphere of radius ~50 pixels: ~940 pixels, 5 % of 160 × 120.
+    EXPECT_GT(lined, plain + 0.02);
+    test::write_text(dir / "bad.json", base + ", \"lines\": {\"kinds\": \"outline\"}}}");
+    const auto bad = test::run_cli({"render", "builtin:sphere", "--style",
+                                    (dir / "bad.json").string(), "-o", (dir / "bad.png").string()});
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("pattern.lines.kinds"), std::string::npos) << bad.err;
+}
+
 TEST(PatternRenderer, CliWritesFramesAndTheSlidingReport) {
     test::TempDir dir;
     auto r = test::run_cli({"render", "builtin:sphere", "--style", "halftone", "-o",

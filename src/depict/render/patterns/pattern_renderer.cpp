@@ -9,6 +9,7 @@
 
 #include "depict/core/error.h"
 #include "depict/gl/shader_source.h"
+#include "depict/render/lines/lines.h"
 
 namespace depict::render {
 
@@ -26,7 +27,7 @@ PatternStyle pattern_from_style(const scene::Style& style) {
     p.tone = toon_shading_from_style(tone_style);
     const scene::StyleReader r = style.reader().child("pattern");
     r.only_keys({"period", "angle", "ink", "paper", "edge", "layers", "paper_contrast",
-                 "tone_gamma", "backlight", "lod", "samples", "tracking"});
+                 "tone_gamma", "backlight", "lod", "samples", "tracking", "lines"});
     p.period = static_cast<float>(r.number("period", 8.0, 1.0, 512.0));
     p.angle_deg = static_cast<float>(r.number("angle", 0.0, -360.0, 360.0));
     p.ink = r.color("ink", p.ink);
@@ -49,6 +50,17 @@ PatternStyle pattern_from_style(const scene::Style& style) {
     p.tracking = t == "screen"     ? Tracking::Screen
                  : t == "no-scale" ? Tracking::NoScale
                                    : Tracking::Similarity;
+    if (r.has("lines")) {
+        const scene::StyleReader ln = r.child("lines");
+        ln.only_keys({"kinds", "width", "color"});
+        try {
+            p.line_kinds = lines::parse_kinds(ln.string("kinds", "silhouette"));
+        } catch (const InputError& e) {
+            ln.fail(ln.path_of("kinds"), e.reason());
+        }
+        p.line_width = static_cast<float>(ln.number("width", 1.5, 0.1, 64.0));
+        p.line_color = ln.color("color", p.line_color);
+    }
     return p;
 }
 

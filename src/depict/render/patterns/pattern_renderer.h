@@ -7,7 +7,9 @@
 //!   "period": 8 (pixels), "angle": 0 (degrees), "ink": "#1a1a1a", "paper": "#ffffff",
 //!   "edge": 0.1 (halftone antialiasing e), "layers": 1|2 (hatching), "paper_contrast": 0.5,
 //!   "tone_gamma": 1, "backlight": {"power": 3, "strength": 0.8}, "lod": {"s0": 1.3, "s1": 1.7},
-//!   "samples": 300 (surface samples per object), "tracking": "similarity"|"no-scale"|"screen"}}.
+//!   "samples": 300 (surface samples per object), "tracking": "similarity"|"no-scale"|"screen",
+//!   "lines": {"kinds": "silhouette", "width": 1.5, "color": "#1a1a1a"}} — lines extracted from
+//!   the mesh (render/lines) drawn over the pattern as strokes.
 
 #include <memory>
 #include <vector>
@@ -36,6 +38,11 @@ struct PatternStyle {
     double lod_s0 = 1.3, lod_s1 = 1.7;
     int samples = 300;
     Tracking tracking = Tracking::Similarity;
+    //! Lines drawn over the pattern ("lines": {"kinds": "silhouette", "width": 1.5, "color"}):
+    //! 0 for none, else a mask of render/lines kinds.
+    unsigned line_kinds = 0;
+    float line_width = 1.5f;
+    glm::vec4 line_color{0.02f, 0.02f, 0.02f, 1.0f};
 };
 
 //! \throw InputError with the JSON path of a bad value.
