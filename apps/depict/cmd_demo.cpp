@@ -172,6 +172,33 @@ Section color_section() {
     return s;
 }
 
+// "Sliding per frame, mean pixels, tracked / screen-fixed: …" from a render --report.
+std::string sliding_summary(const std::string& report) {
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(read_file(report));
+    } catch (const std::exception&) {
+        return "";
+    }
+    std::string out =
+        " Sliding per frame (mean pixels over the parts, pattern as tracked / fixed on "
+        "the screen):";
+    for (const auto& f : j["frames"]) {
+        double tracked = 0, screen = 0;
+        int n = 0;
+        for (const auto& o : f["objects"]) {
+            if (o["tracked"]["samples"].get<int>() == 0) continue;
+            tracked += o["tracked"]["mean"].get<double>();
+            screen += o["shower_door"]["mean"].get<double>();
+            ++n;
+        }
+        if (n > 0)
+            out += fmt::format(" {}: {:.1f} / {:.1f};", f["frame"].get<int>(), tracked / n,
+                               screen / n);
+    }
+    return out;
+}
+
 int run_demo(const DemoOptions& o, const Common& common) {
     auto t0 = std::chrono::steady_clock::now();
     parse_size(o.size);
@@ -215,6 +242,7 @@ int run_demo(const DemoOptions& o, const Common& common) {
         int frames = 1;
         bool shown = true;  // false: it writes an input of a later step
         std::vector<std::pair<std::string, std::string>> also;  // more (title, image) it writes
+        std::string sliding_report;  // a render --report to summarise in the note
     };
     std::vector<Section> sections = {
         {"toon",
@@ -754,18 +782,21 @@ int run_demo(const DemoOptions& o, const Common& common) {
     render_job(14, "Halftone on an orbit", bunny, "halftone_orbit.png",
                {"--style", "halftone", "--frames", "4", "--camera-path", "orbit:24", "--report",
                 out("halftone_orbit_sliding.json")},
-               "Sliding per frame: render/halftone_orbit_sliding.json.", 4);
+               "The report: render/halftone_orbit_sliding.json.", 4);
+    jobs.back().sliding_report = out("halftone_orbit_sliding.json");
     render_job(14, "Halftone on a zoom ×3: the dots stay the same size", bunny, "halftone_zoom.png",
                {"--style", "halftone", "--frames", "4", "--camera-path", "zoom:3", "--report",
                 out("halftone_zoom_sliding.json")},
                "", 4);
+    jobs.back().sliding_report = out("halftone_zoom_sliding.json");
     if (!engine.empty())
-        render_job(14, "Hatching on the engine's parts turning: one pattern frame each", engine,
-                   "engine_hatching.png",
-                   {"--style", "hatching", "--view", "-1,-0.6,-0.8", "--crease-angle", "40",
-                    "--frames", "3", "--camera-path", "orbit:20", "--report",
-                    out("engine_hatching_sliding.json")},
-                   "", 3);
+        render_job(
+            14, "Hatching on the engine's parts turning: one pattern frame each", engine,
+            "engine_hatching.png",
+            {"--style", "hatching", "--view", "-1,-0.6,-0.8", "--crease-angle", "40", "--frames",
+             "3", "--camera-path", "orbit:20", "--report", out("engine_hatching_sliding.json")},
+            "", 3);
+    if (!engine.empty()) jobs.back().sliding_report = out("engine_hatching_sliding.json");
 
     render_job(8, "xtoon-motion", bunny, "xtoon_motion.png",
                {"--style", "xtoon-motion", "--frames", "4", "--camera-path", "orbit:40"},
@@ -780,15 +811,17 @@ int run_demo(const DemoOptions& o, const Common& common) {
         int rc = run(args);
         log::set_level(level);
         if (rc != 0) throw InputError("demo step failed: " + command_line(j.args));
+        std::string note = j.note;
+        if (!j.sliding_report.empty()) note += sliding_summary(j.sliding_report);
         if (j.shown) {
             auto& items = sections[j.section].items;
             if (j.frames == 1)
-                items.push_back({j.title, j.image, command_line(j.args), j.note});
+                items.push_back({j.title, j.image, command_line(j.args), note});
             else
                 for (int i = 0; i < j.frames; ++i)
                     items.push_back({fmt::format("{}, frame {} of {}", j.title, i, j.frames),
                                      frame_path(j.image, i, j.frames), command_line(j.args),
-                                     i == 0 ? j.note : ""});
+                                     i == 0 ? note : ""});
             for (const auto& [title, image] : j.also)
                 items.push_back({title, image, command_line(j.args), ""});
         }
