@@ -756,6 +756,10 @@ int run_demo(const DemoOptions& o, const Common& common) {
                 {"synth", pat("gradient.svg"), "-e", "3", "--path", pat("path.svg"), "--orient",
                  "--rings", "5", "-o", pat("gradient_path.svg")},
                 "gradient_path.svg");
+    pattern_job("The same with variation 0.6: lengths and angles exchanged, positions jittered",
+                {"synth", pat("gradient.svg"), "-e", "3", "--path", pat("path.svg"), "--orient",
+                 "--rings", "5", "--variation", "0.6", "-o", pat("gradient_path_varied.svg")},
+                "gradient_path_varied.svg");
     pattern_job("Reference, 1D: alternating brush strokes",
                 {"draw", pat("alternating.svg"), "-o", pat("alternating.png")}, "alternating.png");
     pattern_job("Along the curve: the colours keep alternating",
