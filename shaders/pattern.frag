@@ -29,6 +29,8 @@ uniform float u_backlight_strength;
 uniform int u_layers;           // hatching: 1 parallel, 2 cross-hatching
 uniform float u_paper_contrast; // paper: how much the grain modulates the ink
 uniform float u_tone_gamma;     // tone^gamma before the marks
+uniform sampler2D u_grain;      // paper: a grain picture (luminance), when u_use_grain is 1
+uniform int u_use_grain;
 
 layout(location = 0) out vec4 o_color;
 
@@ -80,7 +82,7 @@ float marks(vec2 uv, float tone) {
     if (u_layers > 1) a = max(a, hatch(uv.x, clamp((0.5 - tone) * 1.6, 0.0, 1.0)));
     return a;
 #else
-    float h = paper_grain(uv);
+    float h = u_use_grain == 1 ? luminance(texture(u_grain, uv).rgb) : paper_grain(uv);
     float darkness = 1.0 - tone;
     // Kalnins et al.'s paper effect: ink settles where the grain is low.
     return clamp(darkness + u_paper_contrast * (darkness - h) * (1.0 - darkness) * 2.0, 0.0, 1.0);

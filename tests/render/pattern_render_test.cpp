@@ -146,6 +146,35 @@ TEST(PatternRenderer, LinesAreDrawnOverThePattern) {
     EXPECT_NE(bad.err.find("pattern.lines.kinds"), std::string::npos) << bad.err;
 }
 
+TEST(PatternRenderer, PaperGrainFromAPicture) {
+    test::TempDir dir;
+    // A grain of vertical stripes: the paper's ink follows it, unlike the procedural grain.
+    image::Image grain(32, 32);
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x)
+            grain.at(x, y) = glm::vec4(glm::vec3(x < 16 ? 0.0f : 1.0f), 1.0f);
+    image::write_png(dir / "grain.png", grain);
+    const std::string base = "{\"renderer\": \"paper\", \"pattern\": {\"period\": 40";
+    test::write_text(dir / "tex.json", base + ", \"texture\": \"grain.png\"}}");
+    test::write_text(dir / "proc.json", base + "}}");
+    for (const char* s : {"tex", "proc"}) {
+        const auto r = test::run_cli(
+            {"render", "builtin:sphere", "--style", (dir / (std::string(s) + ".json")).string(),
+             "-o", (dir / (std::string(s) + ".png")).string(), "--size", "160x120"});
+        ASSERT_EQ(r.code, 0) << r.err;
+    }
+    EXPECT_GT(test::fraction_different(image::read_image(dir / "tex.png"),
+                                       image::read_image(dir / "proc.png"), 0.05f),
+              0.05);
+    test::write_text(dir / "missing.json", base + ", \"texture\": \"nope.png\"}}");
+    const auto bad =
+        test::run_cli({"render", "builtin:sphere", "--style", (dir / "missing.json").string(), "-o",
+                       (dir / "m.png").string()});
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("pattern.texture"), std::string::npos) << bad.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "m.png"));
+}
+
 TEST(PatternRenderer, CliWritesFramesAndTheSlidingReport) {
     test::TempDir dir;
     auto r = test::run_cli({"render", "builtin:sphere", "--style", "halftone", "-o",

@@ -9,6 +9,7 @@
 
 #include "depict/core/error.h"
 #include "depict/gl/shader_source.h"
+#include "depict/image/io.h"
 #include "depict/render/lines/lines.h"
 
 namespace depict::render {
@@ -27,7 +28,7 @@ PatternStyle pattern_from_style(const scene::Style& style) {
     p.tone = toon_shading_from_style(tone_style);
     const scene::StyleReader r = style.reader().child("pattern");
     r.only_keys({"period", "angle", "ink", "paper", "edge", "layers", "paper_contrast",
-                 "tone_gamma", "backlight", "lod", "samples", "tracking", "lines"});
+                 "tone_gamma", "backlight", "lod", "samples", "tracking", "lines", "texture"});
     p.period = static_cast<float>(r.number("period", 8.0, 1.0, 512.0));
     p.angle_deg = static_cast<float>(r.number("angle", 0.0, -360.0, 360.0));
     p.ink = r.color("ink", p.ink);
@@ -50,6 +51,16 @@ PatternStyle pattern_from_style(const scene::Style& style) {
     p.tracking = t == "screen"     ? Tracking::Screen
                  : t == "no-scale" ? Tracking::NoScale
                                    : Tracking::Similarity;
+    if (r.has("texture")) {
+        if (p.kind != PatternKind::Paper)
+            r.fail(r.path_of("texture"), "only the paper renderer takes a texture");
+        const std::string file = r.string("texture", "");
+        try {
+            p.paper_texture = image::read_image(r.resolve(file));
+        } catch (const InputError& e) {
+            r.fail(r.path_of("texture"), e.what());
+        }
+    }
     if (r.has("lines")) {
         const scene::StyleReader ln = r.child("lines");
         ln.only_keys({"kinds", "width", "color"});
@@ -150,6 +161,15 @@ void PatternRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
                             ramp.data());
     ramp_->bind(0);
     program_.set("u_ramp", 0);
+    const bool textured = !ps.paper_texture.empty();
+    if (textured && (!grain_ || grain_source_ != &ps.paper_texture)) {
+        grain_ = std::make_unique<gl::Texture2D>(ps.paper_texture, gl::Texture2D::Filter::Linear,
+                                                 gl::Texture2D::Wrap::Repeat);
+        grain_source_ = &ps.paper_texture;
+    }
+    if (textured) grain_->bind(1);
+    program_.set("u_grain", 1);
+    program_.set("u_use_grain", textured ? 1 : 0);
     // The frames, two vec4 per object, in a shader storage buffer (any number of objects).
     std::vector<glm::vec4> packed;
     const std::size_t count = std::max<std::size_t>(1, frames.size());

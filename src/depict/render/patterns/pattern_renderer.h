@@ -8,6 +8,7 @@
 //!   "edge": 0.1 (halftone antialiasing e), "layers": 1|2 (hatching), "paper_contrast": 0.5,
 //!   "tone_gamma": 1, "backlight": {"power": 3, "strength": 0.8}, "lod": {"s0": 1.3, "s1": 1.7},
 //!   "samples": 300 (surface samples per object), "tracking": "similarity"|"no-scale"|"screen",
+//!   "texture": "grain.png" (paper: the grain from a picture's luminance, one tile per period),
 //!   "lines": {"kinds": "silhouette", "width": 1.5, "color": "#1a1a1a"}} — lines extracted from
 //!   the mesh (render/lines) drawn over the pattern as strokes.
 
@@ -40,6 +41,8 @@ struct PatternStyle {
     Tracking tracking = Tracking::Similarity;
     //! Lines drawn over the pattern ("lines": {"kinds": "silhouette", "width": 1.5, "color"}):
     //! 0 for none, else a mask of render/lines kinds.
+    image::Image paper_texture;  //!< paper: a grain from a PNG (luminance), tiled in uv; empty:
+                                 //!< the procedural grain
     unsigned line_kinds = 0;
     float line_width = 1.5f;
     glm::vec4 line_color{0.02f, 0.02f, 0.02f, 1.0f};
@@ -90,7 +93,8 @@ class PatternRenderer {
   private:
     gl::Program program_;
     FrameTargets frame_;
-    std::unique_ptr<gl::Texture2D> ramp_;
+    std::unique_ptr<gl::Texture2D> ramp_, grain_;
+    const image::Image* grain_source_ = nullptr;
     unsigned frames_buffer_ = 0;  //!< the per-object frames (shader storage buffer)
 };
 
