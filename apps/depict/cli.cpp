@@ -85,11 +85,23 @@ void check_output_folder(const std::string& path) {
         throw InputError(path, 0, "output folder " + dir.string() + " does not exist");
 }
 
-void check_drawing_output(const std::string& path, const char* what) {
+void check_output(const std::string& path, std::initializer_list<const char*> extensions,
+                  const char* what) {
+    if (path.empty()) return;
     const std::string ext = std::filesystem::path(path).extension().string();
-    if (ext != ".svg" && ext != ".png")
-        throw InputError(path, 0, std::string(what) + " must be .svg or .png");
-    check_output_folder(path);
+    for (const char* e : extensions)
+        if (ext == e) {
+            check_output_folder(path);
+            return;
+        }
+    std::string list;
+    for (const char* e : extensions) list += std::string(list.empty() ? "" : " or ") + e;
+    throw InputError(path, 0, std::string(what) + " must be " + list);
+}
+
+void check_drawing_output(const std::string& path, const char* what) {
+    if (path.empty()) throw InputError(path, 0, std::string(what) + " must be .svg or .png");
+    check_output(path, {".svg", ".png"}, what);
 }
 
 drawing::Drawing read_drawing_input(const std::string& path) {

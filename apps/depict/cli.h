@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <glm/vec3.hpp>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -77,6 +78,11 @@ struct CameraOptions {
 
 //! \brief \throw InputError when `path`'s folder does not exist.
 void check_output_folder(const std::string& path);
+
+//! \brief \throw InputError unless `path` (when not empty) ends in one of `extensions` (`what`
+//! names it in the message), or when its folder does not exist.
+void check_output(const std::string& path, std::initializer_list<const char*> extensions,
+                  const char* what);
 
 //! \brief \throw InputError unless `path` ends in .svg or .png (`what` names it in the message),
 //! or its folder does not exist.

@@ -2,7 +2,6 @@
 // with its swatch, segmentation and colour-space scatter.
 #include <fmt/format.h>
 
-#include <cmath>
 #include <filesystem>
 #include <memory>
 
@@ -10,7 +9,6 @@
 #include "depict/core/error.h"
 #include "depict/core/file.h"
 #include "depict/core/log.h"
-#include "depict/core/progress.h"
 #include "depict/image/io.h"
 #include "depict/palette/palette_io.h"
 #include "depict/palette/pictures.h"
@@ -25,24 +23,11 @@ struct PaletteCmd {
     PaletteArgs args;
 };
 
-void check_ext(const std::string& path, std::initializer_list<const char*> exts, const char* what) {
-    if (path.empty()) return;
-    const std::string ext = fs::path(path).extension().string();
-    for (const char* e : exts)
-        if (ext == e) {
-            check_output_folder(path);
-            return;
-        }
-    std::string list;
-    for (const char* e : exts) list += std::string(list.empty() ? "" : " or ") + e;
-    throw InputError(path, 0, std::string(what) + " must be " + list);
-}
-
 int run_palette(const PaletteCmd& c, const Common& common) {
-    check_ext(c.output, {".json", ".gpl", ".css"}, "the palette output");
-    check_ext(c.swatch, {".png", ".svg"}, "--swatch");
-    check_ext(c.segmentation, {".png"}, "--segmentation");
-    check_ext(c.scatter, {".png"}, "--scatter");
+    check_output(c.output, {".json", ".gpl", ".css"}, "the palette output");
+    check_output(c.swatch, {".png", ".svg"}, "--swatch");
+    check_output(c.segmentation, {".png"}, "--segmentation");
+    check_output(c.scatter, {".png"}, "--scatter");
     if (c.output.empty() && c.swatch.empty() && c.segmentation.empty() && c.scatter.empty() &&
         !common.json)
         throw InputError(
@@ -52,16 +37,7 @@ int run_palette(const PaletteCmd& c, const Common& common) {
     const image::Image img = image::read_image(c.input);
     for (const auto* p : {&c.output, &c.swatch, &c.segmentation, &c.scatter})
         if (!p->empty()) check_not_input(*p);
-    palette::Extraction ex;
-    {
-        const long long area = static_cast<long long>(img.width()) * img.height();
-        const int rows = area > o.max_pixels
-                             ? static_cast<int>(img.height() *
-                                                std::sqrt(static_cast<double>(o.max_pixels) / area))
-                             : img.height();
-        Progress bar("mean shift", static_cast<std::size_t>(std::max(1, rows)));
-        ex = palette::extract_palette(img, o, &bar);
-    }
+    const palette::Extraction ex = extract_with_progress(img, o, "mean shift");
     if (!c.output.empty()) palette::write_palette(c.output, ex, c.input);
     if (!c.swatch.empty()) {
         if (fs::path(c.swatch).extension() == ".svg")

@@ -10,7 +10,6 @@
 #include "depict/core/error.h"
 #include "depict/core/file.h"
 #include "depict/core/log.h"
-#include "depict/core/progress.h"
 #include "depict/image/io.h"
 #include "depict/palette/palette_io.h"
 #include "depict/palette/recolor.h"
@@ -27,21 +26,9 @@ struct RecolorCmd {
     PaletteArgs args;
 };
 
-palette::Palette extract(const image::Image& img, const palette::PaletteOptions& o,
-                         const char* label) {
-    Progress bar(label, static_cast<std::size_t>(img.height()));
-    return palette::extract_palette(img, o, &bar).palette;
-}
-
 int run_recolor(const RecolorCmd& c, const Common& common) {
-    if (fs::path(c.output).extension() != ".png")
-        throw InputError(c.output, 0, "the recoloured picture must be .png");
-    check_output_folder(c.output);
-    if (!c.target_out.empty()) {
-        if (fs::path(c.target_out).extension() != ".json")
-            throw InputError(c.target_out, 0, "--target-palette must be .json");
-        check_output_folder(c.target_out);
-    }
+    check_output(c.output, {".png"}, "the recoloured picture");
+    check_output(c.target_out, {".json"}, "--target-palette");
     const int sources =
         (c.to.empty() ? 0 : 1) + (c.like.empty() ? 0 : 1) + (c.edits.empty() ? 0 : 1);
     if (sources != 1)
@@ -61,8 +48,8 @@ int run_recolor(const RecolorCmd& c, const Common& common) {
     const palette::PaletteOptions po = c.args.options();
 
     const image::Image img = image::read_image(c.input);
-    palette::Palette from =
-        c.palette.empty() ? extract(img, po, "palette") : palette::read_palette(c.palette);
+    palette::Palette from = c.palette.empty() ? extract_with_progress(img, po, "palette").palette
+                                              : palette::read_palette(c.palette);
     std::vector<palette::GaussianMap> maps;
     palette::Palette target = from;
     if (!c.to.empty()) {
@@ -121,7 +108,7 @@ int run_recolor(const RecolorCmd& c, const Common& common) {
             maps.push_back(palette::axes_map(from.prototypes[i], target.prototypes[i], ro));
     } else {
         const image::Image ref = image::read_image(c.like);
-        const palette::Palette rp = extract(ref, po, "reference palette");
+        const palette::Palette rp = extract_with_progress(ref, po, "reference palette").palette;
         const auto partner = palette::match_prototypes(
             from, rp, c.match == "share" ? palette::Matching::Share : palette::Matching::Nearest);
         for (std::size_t i = 0; i < from.prototypes.size(); ++i) {

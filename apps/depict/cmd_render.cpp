@@ -45,11 +45,7 @@ int run_render(const RenderOptions& o, const Common& common) {
     o.camera.validate();
     auto [width, height] = parse_size(o.size);
     check_output_folder(o.output);
-    if (!o.report.empty()) {
-        if (fs::path(o.report).extension() != ".json")
-            throw InputError(o.report, 0, "--report must be .json");
-        check_output_folder(o.report);
-    }
+    check_output(o.report, {".json"}, "--report");
 
     // Validate every input before any GL work or output. Every file read is protected from
     // being overwritten (core/file.h).
@@ -160,10 +156,7 @@ int run_render(const RenderOptions& o, const Common& common) {
             ro.background = glm::vec4(0.0f);
             const image::Image lines = drawing::rasterize(d, ro);
             log::verbose("{} line strokes over the pattern", d.strokes.size());
-            for (std::size_t k = 0; k < img.pixel_count(); ++k)
-                image::blend_pixel(img, static_cast<int>(k % static_cast<std::size_t>(width)),
-                                   static_cast<int>(k / static_cast<std::size_t>(width)),
-                                   lines.pixels()[k]);
+            image::composite_over(img, lines);
         }
         prev_view_projection = view_projection;
         prev_cam = cam;

@@ -34,11 +34,7 @@ drawing::Drawing read_shape(const std::string& file) {
 
 int run_synth(const SynthCmd& c, const Common& common) {
     check_drawing_output(c.output);
-    if (!c.report.empty()) {
-        if (fs::path(c.report).extension() != ".json")
-            throw InputError(c.report, 0, "--report must be .json");
-        check_output_folder(c.report);
-    }
+    check_output(c.report, {".json"}, "--report");
     const int targets =
         (c.path.empty() ? 0 : 1) + (c.region.empty() ? 0 : 1) + (c.rect.empty() ? 0 : 1);
     if (targets != 1) throw InputError("give exactly one of --path, --region or --rect");

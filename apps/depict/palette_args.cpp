@@ -2,6 +2,7 @@
 
 #include "depict/color/spaces.h"
 #include "depict/core/error.h"
+#include "depict/core/progress.h"
 
 namespace depict::cli {
 
@@ -71,6 +72,13 @@ palette::PaletteOptions PaletteArgs::options() const {
     o.background_tolerance = background_tolerance;
     o.max_pixels = max_pixels;
     return o;
+}
+
+palette::Extraction extract_with_progress(const image::Image& img, const palette::PaletteOptions& o,
+                                          const char* label) {
+    const int rows = palette::analysed_size(img.width(), img.height(), o.max_pixels).second;
+    Progress bar(label, static_cast<std::size_t>(rows));
+    return palette::extract_palette(img, o, &bar);
 }
 
 }  // namespace depict::cli

@@ -21,4 +21,8 @@ struct PaletteArgs {
     palette::PaletteOptions options() const;
 };
 
+//! \brief extract_palette with a progress bar labelled `label` over the analysed rows.
+palette::Extraction extract_with_progress(const image::Image& img, const palette::PaletteOptions& o,
+                                          const char* label);
+
 }  // namespace depict::cli

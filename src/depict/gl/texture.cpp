@@ -62,4 +62,13 @@ image::Image Texture2D::read() const {
     return img;
 }
 
+void upload_image(std::unique_ptr<Texture2D>& tex, const image::Image& img) {
+    if (!tex || tex->width() != img.width() || tex->height() != img.height()) {
+        tex = std::make_unique<Texture2D>(img);
+        return;
+    }
+    glTextureSubImage2D(tex->id(), 0, 0, 0, img.width(), img.height(), GL_RGBA, GL_FLOAT,
+                        img.data());
+}
+
 }  // namespace depict::gl

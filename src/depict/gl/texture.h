@@ -1,6 +1,8 @@
 #pragma once
 //! \file 2D textures (DSA, OpenGL 4.5).
 
+#include <memory>
+
 #include "depict/image/image.h"
 
 namespace depict::gl {
@@ -36,5 +38,9 @@ class Texture2D {
     unsigned id_ = 0;
     int width_ = 0, height_ = 0;
 };
+
+//! \brief Upload `img` into `tex`, reusing the texture when its size matches (re-creating
+//! textures every frame stalls the pipeline) and creating it otherwise.
+void upload_image(std::unique_ptr<Texture2D>& tex, const image::Image& img);
 
 }  // namespace depict::gl

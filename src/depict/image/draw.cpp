@@ -18,6 +18,12 @@ void blend_pixel(Image& img, int x, int y, const glm::vec4& color, float coverag
     d = glm::vec4(rgb, out_a);
 }
 
+void composite_over(Image& dst, const Image& src) {
+    for (int y = 0; y < std::min(dst.height(), src.height()); ++y)
+        for (int x = 0; x < std::min(dst.width(), src.width()); ++x)
+            blend_pixel(dst, x, y, src.at(x, y));
+}
+
 void fill_disc(Image& img, glm::vec2 c, float r, const glm::vec4& color) {
     if (!(r > 0)) return;
     const int x0 = static_cast<int>(std::floor(c.x - r - 1)),

@@ -15,6 +15,8 @@ namespace depict::image {
 //! \brief Blend `color` (straight alpha) over pixel (x, y) with extra coverage in [0, 1];
 //! pixels outside the image are ignored.
 void blend_pixel(Image& img, int x, int y, const glm::vec4& color, float coverage = 1.0f);
+//! \brief Blend every pixel of `src` over `dst` (same size).
+void composite_over(Image& dst, const Image& src);
 //! \brief Disc of centre `c` and radius `r` (pixel centres at integer + 0.5).
 void fill_disc(Image& img, glm::vec2 c, float r, const glm::vec4& color);
 //! \brief Axis-aligned rectangle [x0, x1) × [y0, y1) in pixel units.

@@ -122,6 +122,14 @@ Prototype make_prototype(const glm::dvec3& sum, const glm::dmat3& sum_outer, lon
     return p;
 }
 
+std::pair<int, int> analysed_size(int width, int height, long long max_pixels) {
+    const long long area = static_cast<long long>(width) * height;
+    if (area <= max_pixels) return {width, height};
+    const double f = std::sqrt(static_cast<double>(max_pixels) / static_cast<double>(area));
+    return {std::max(1, static_cast<int>(std::floor(width * f))),
+            std::max(1, static_cast<int>(std::floor(height * f)))};
+}
+
 FeatureImage to_features(const image::Image& img, const PaletteOptions& o) {
     FeatureImage f;
     f.width = img.width();
@@ -191,13 +199,10 @@ Extraction extract_palette(const image::Image& input, const PaletteOptions& o, P
     ex.options = o;
     ex.input_width = input.width();
     ex.input_height = input.height();
-    const long long area = static_cast<long long>(input.width()) * input.height();
     image::Image resized;
     const image::Image* img = &input;
-    if (area > o.max_pixels) {
-        const double f = std::sqrt(static_cast<double>(o.max_pixels) / static_cast<double>(area));
-        const int w = std::max(1, static_cast<int>(std::floor(input.width() * f)));
-        const int h = std::max(1, static_cast<int>(std::floor(input.height() * f)));
+    const auto [w, h] = analysed_size(input.width(), input.height(), o.max_pixels);
+    if (w != input.width() || h != input.height()) {
         log::info("palette: {}x{} is over --max-pixels {}; analysing it at {}x{}", input.width(),
                   input.height(), o.max_pixels, w, h);
         resized = image::resize(input, w, h, image::ResampleFilter::Box);
@@ -233,11 +238,13 @@ Extraction extract_palette(const image::Image& input, const PaletteOptions& o, P
         if (seg.region_kept[r]) kept.push_back(r);
     std::vector<glm::dvec3> modes(kept.size());
     std::vector<double> weights(kept.size());
-    std::vector<int> terms(kept.size());
+    std::vector<int> terms;  // the modes' basic colour terms, only when they are kept apart
     for (std::size_t k = 0; k < kept.size(); ++k) {
         modes[k] = seg.region_mode[kept[k]];
         weights[k] = seg.region_size[kept[k]];
-        terms[k] = static_cast<int>(color::dominant_term(space_to_lab(modes[k], o.space)));
+        if (o.keep_terms_apart)
+            terms.push_back(
+                static_cast<int>(color::dominant_term(space_to_lab(modes[k], o.space))));
     }
     // --max-colors: grow t by 10 % until at most N prototypes remain, then bisect between the
     // last t with too many and the first with few enough, so the count comes as close to N as

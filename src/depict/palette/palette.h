@@ -16,6 +16,7 @@
 #include <glm/vec3.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "depict/color/spaces.h"
@@ -94,6 +95,10 @@ struct Extraction {
     double seconds_features = 0, seconds_segment = 0, seconds_denoise = 0, seconds_cluster = 0,
            seconds_pca = 0;
 };
+
+//! \brief The size a width×height picture is analysed at: itself, or scaled down (aspect kept)
+//! to at most `max_pixels` pixels.
+std::pair<int, int> analysed_size(int width, int height, long long max_pixels);
 
 //! \brief The picture's colours in the palette space; background pixels marked invalid.
 //! \throw InputError when no pixel is left.

@@ -8,6 +8,11 @@
 namespace depict::synth {
 namespace {
 
+double mean_of(const std::vector<double>& v) {
+    return v.empty() ? 0.0
+                     : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
 std::vector<double> ranks(const std::vector<double>& v) {
     std::vector<std::size_t> idx(v.size());
     std::iota(idx.begin(), idx.end(), 0);
@@ -168,26 +173,17 @@ PatternStatistics result_statistics(const Analysis& ref, const Synthesis& s, dou
 nlohmann::json compare_statistics(const PatternStatistics& ref, const PatternStatistics& out,
                                   int dimension) {
     auto summary = [&](const PatternStatistics& s) {
-        auto mean = [](const std::vector<double>& v) {
-            return v.empty()
-                       ? 0.0
-                       : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-        };
         nlohmann::json j = {{"elements", s.elements},
                             {"density", s.density},
-                            {"mean_nearest", mean(s.nearest)},
-                            {"mean_length", mean(s.length)},
-                            {"mean_thickness", mean(s.thickness)},
+                            {"mean_nearest", mean_of(s.nearest)},
+                            {"mean_length", mean_of(s.length)},
+                            {"mean_thickness", mean_of(s.thickness)},
                             {"alternation", s.alternation}};
         if (dimension == 1)
             j["trend"] = {{"angle", s.trend_angle},
                           {"length", s.trend_length},
                           {"thickness", s.trend_thickness}};
         return j;
-    };
-    auto mean_of = [](const std::vector<double>& v) {
-        return v.empty() ? 0.0
-                         : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
     };
     const double rn = mean_of(ref.nearest);
     nlohmann::json d = {{"density_ratio", ref.density > 0 ? out.density / ref.density : 0.0},

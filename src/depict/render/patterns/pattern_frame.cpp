@@ -154,71 +154,47 @@ Projected project(const SurfaceSample& s, const scene::Camera& cam, const glm::m
     return p;
 }
 
-namespace {
-
-void usable(const std::vector<SurfaceSample>& samples, std::uint32_t object,
-            const scene::Camera& prev, const scene::Camera& cur, int width, int height,
-            int min_samples, double relax, std::vector<glm::dvec2>& a, std::vector<glm::dvec2>& b,
-            std::vector<std::size_t>* which) {
+SampleMatch match_samples(const std::vector<SurfaceSample>& samples, std::uint32_t object,
+                          const scene::Camera& prev, const scene::Camera& cur, int width,
+                          int height, double relax) {
+    SampleMatch m;
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
     const glm::mat4 mp = prev.projection(aspect) * prev.view(),
                     mc = cur.projection(aspect) * cur.view();
-    for (int pass = 0; pass < 2; ++pass) {
-        a.clear();
-        b.clear();
-        if (which) which->clear();
-        for (std::size_t i = 0; i < samples.size(); ++i) {
-            if (samples[i].object != object) continue;
-            const Projected p = project(samples[i], prev, mp, width, height);
-            const Projected c = project(samples[i], cur, mc, width, height);
-            bool ok;
-            if (pass == 0) {
-                ok = p.front && c.front && p.in_frustum && c.in_frustum;
-            } else {
-                auto inside = [&](const Projected& q) {
-                    const double mx = 0.5 * (relax - 1.0) * width,
-                                 my = 0.5 * (relax - 1.0) * height;
-                    return q.before_near && q.pixel.x >= -mx && q.pixel.x <= width + mx &&
-                           q.pixel.y >= -my && q.pixel.y <= height + my;
-                };
-                ok = inside(p) && inside(c);
-            }
-            if (!ok) continue;
-            a.push_back(p.pixel);
-            b.push_back(c.pixel);
-            if (which) which->push_back(i);
-        }
-        if (static_cast<int>(a.size()) >= min_samples) return;
-    }
-}
-
-}  // namespace
-
-Similarity object_similarity(const std::vector<SurfaceSample>& samples, std::uint32_t object,
-                             const scene::Camera& prev, const scene::Camera& cur, int width,
-                             int height, int* used, int min_samples, double relax) {
-    std::vector<glm::dvec2> a, b;
-    usable(samples, object, prev, cur, width, height, min_samples, relax, a, b, nullptr);
-    if (used) *used = static_cast<int>(a.size());
-    if (a.empty()) return Similarity{};
-    return fit_similarity(a, b);
-}
-
-Sliding measure_sliding(const std::vector<SurfaceSample>& samples, std::uint32_t object,
-                        const scene::Camera& prev, const scene::Camera& cur, int width, int height,
-                        const Similarity& s) {
-    Sliding out;
-    std::vector<double> d;
-    const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    const glm::mat4 mp = prev.projection(aspect) * prev.view(),
-                    mc = cur.projection(aspect) * cur.view();
+    const double mx = 0.5 * (relax - 1.0) * width, my = 0.5 * (relax - 1.0) * height;
+    auto inside = [&](const Projected& q) {
+        return q.before_near && q.pixel.x >= -mx && q.pixel.x <= width + mx && q.pixel.y >= -my &&
+               q.pixel.y <= height + my;
+    };
     for (const auto& smp : samples) {
         if (smp.object != object) continue;
         const Projected p = project(smp, prev, mp, width, height);
         const Projected c = project(smp, cur, mc, width, height);
-        if (!(p.front && c.front && p.in_frustum && c.in_frustum)) continue;
-        d.push_back(glm::length(s.apply(p.pixel) - c.pixel));
+        if (p.front && c.front && p.in_frustum && c.in_frustum) {
+            m.strict.prev.push_back(p.pixel);
+            m.strict.cur.push_back(c.pixel);
+        }
+        if (inside(p) && inside(c)) {
+            m.relaxed.prev.push_back(p.pixel);
+            m.relaxed.cur.push_back(c.pixel);
+        }
     }
+    return m;
+}
+
+Similarity fit_object(const SampleMatch& m, int* used, int min_samples) {
+    const SamplePairs& pairs =
+        static_cast<int>(m.strict.prev.size()) >= min_samples ? m.strict : m.relaxed;
+    if (used) *used = static_cast<int>(pairs.prev.size());
+    if (pairs.prev.empty()) return Similarity{};
+    return fit_similarity(pairs.prev, pairs.cur);
+}
+
+Sliding sliding_of(const SamplePairs& visible, const Similarity& s) {
+    Sliding out;
+    std::vector<double> d;
+    for (std::size_t i = 0; i < visible.prev.size(); ++i)
+        d.push_back(glm::length(s.apply(visible.prev[i]) - visible.cur[i]));
     out.samples = static_cast<int>(d.size());
     if (d.empty()) return out;
     std::sort(d.begin(), d.end());
@@ -229,6 +205,19 @@ Sliding measure_sliding(const std::vector<SurfaceSample>& samples, std::uint32_t
     out.p95 =
         d[std::min(d.size() - 1, static_cast<std::size_t>(0.95 * static_cast<double>(d.size())))];
     return out;
+}
+
+Similarity object_similarity(const std::vector<SurfaceSample>& samples, std::uint32_t object,
+                             const scene::Camera& prev, const scene::Camera& cur, int width,
+                             int height, int* used, int min_samples, double relax) {
+    return fit_object(match_samples(samples, object, prev, cur, width, height, relax), used,
+                      min_samples);
+}
+
+Sliding measure_sliding(const std::vector<SurfaceSample>& samples, std::uint32_t object,
+                        const scene::Camera& prev, const scene::Camera& cur, int width, int height,
+                        const Similarity& s) {
+    return sliding_of(match_samples(samples, object, prev, cur, width, height).strict, s);
 }
 
 }  // namespace depict::render

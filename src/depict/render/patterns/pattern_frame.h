@@ -79,9 +79,23 @@ Projected project(const SurfaceSample& s, const scene::Camera& cam, int width, i
 Projected project(const SurfaceSample& s, const scene::Camera& cam, const glm::mat4& view_proj,
                   int width, int height);
 
-//! \brief The similarity of one object between two frames: samples front-facing and in the
-//! frustum in both; when fewer than `min_samples` remain, those in front of the near plane
-//! and inside the window enlarged `relax` times; none: the identity. `used` receives the count.
+//! \brief The image positions of one object's samples in two frames: `strict`, those
+//! front-facing and in the frustum in both; `relaxed`, those in front of the near plane and
+//! inside the window enlarged `relax` times in both. Each sample is projected once per frame.
+struct SamplePairs {
+    std::vector<glm::dvec2> prev, cur;
+};
+struct SampleMatch {
+    SamplePairs strict, relaxed;
+};
+SampleMatch match_samples(const std::vector<SurfaceSample>& samples, std::uint32_t object,
+                          const scene::Camera& prev, const scene::Camera& cur, int width,
+                          int height, double relax = 3.0);
+
+//! \brief The object's similarity: from the strict pairs, or the relaxed ones when fewer than
+//! `min_samples` are strict; none: the identity. `used` receives the count.
+Similarity fit_object(const SampleMatch& m, int* used = nullptr, int min_samples = 3);
+//! \brief match_samples then fit_object.
 Similarity object_similarity(const std::vector<SurfaceSample>& samples, std::uint32_t object,
                              const scene::Camera& prev, const scene::Camera& cur, int width,
                              int height, int* used = nullptr, int min_samples = 3,
@@ -94,6 +108,8 @@ struct Sliding {
     double mean = 0, median = 0, p95 = 0;
     int samples = 0;
 };
+//! \brief The sliding of `s` over matched visible positions (SampleMatch::strict).
+Sliding sliding_of(const SamplePairs& visible, const Similarity& s);
 Sliding measure_sliding(const std::vector<SurfaceSample>& samples, std::uint32_t object,
                         const scene::Camera& prev, const scene::Camera& cur, int width, int height,
                         const Similarity& s);

@@ -111,19 +111,19 @@ PatternAnimator::Step PatternAnimator::advance(const scene::Camera& prev,
                                                const scene::Camera& cur) {
     Step st;
     for (std::size_t k = 0; k < objects_; ++k) {
-        const auto obj = static_cast<std::uint32_t>(k);
+        // Project the samples once; the fit and the three slidings all use those positions.
+        const SampleMatch m =
+            match_samples(samples_, static_cast<std::uint32_t>(k), prev, cur, width_, height_);
         int used = 0;
-        Similarity fit = object_similarity(samples_, obj, prev, cur, width_, height_, &used);
+        const Similarity fit = fit_object(m, &used);
         Similarity flat = fit;
         if (std::abs(flat.z) > 0) flat.z /= std::abs(flat.z);
         st.used.push_back(used);
-        st.tracked.push_back(measure_sliding(samples_, obj, prev, cur, width_, height_,
-                                             style_.tracking == Tracking::Screen    ? Similarity{}
-                                             : style_.tracking == Tracking::NoScale ? flat
-                                                                                    : fit));
-        st.screen.push_back(
-            measure_sliding(samples_, obj, prev, cur, width_, height_, Similarity{}));
-        st.no_scale.push_back(measure_sliding(samples_, obj, prev, cur, width_, height_, flat));
+        st.screen.push_back(sliding_of(m.strict, Similarity{}));
+        st.no_scale.push_back(sliding_of(m.strict, flat));
+        st.tracked.push_back(style_.tracking == Tracking::Screen    ? st.screen.back()
+                             : style_.tracking == Tracking::NoScale ? st.no_scale.back()
+                                                                    : sliding_of(m.strict, fit));
         if (style_.tracking == Tracking::Similarity) frames_[k].update(fit);
         if (style_.tracking == Tracking::NoScale) frames_[k].update(flat);
     }
@@ -154,11 +154,7 @@ void PatternRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
     program_.use();
     set_view_and_lights(program_, cam, style, aspect);
     const image::Image& ramp = ps.tone.ramp.empty() ? ToonShading::default_ramp() : ps.tone.ramp;
-    if (!ramp_ || ramp_->width() != ramp.width() || ramp_->height() != ramp.height())
-        ramp_ = std::make_unique<gl::Texture2D>(ramp);
-    else
-        glTextureSubImage2D(ramp_->id(), 0, 0, 0, ramp.width(), ramp.height(), GL_RGBA, GL_FLOAT,
-                            ramp.data());
+    gl::upload_image(ramp_, ramp);
     ramp_->bind(0);
     program_.set("u_ramp", 0);
     const bool textured = !ps.paper_texture.empty();

@@ -74,11 +74,7 @@ void ToonRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
     program.set("u_base_color", shading.base_color);
     program.set("u_ambient", shading.ambient);
     const image::Image& ramp = shading.ramp.empty() ? ToonShading::default_ramp() : shading.ramp;
-    if (!ramp_ || ramp_->width() != ramp.width() || ramp_->height() != ramp.height())
-        ramp_ = std::make_unique<gl::Texture2D>(ramp);
-    else
-        glTextureSubImage2D(ramp_->id(), 0, 0, 0, ramp.width(), ramp.height(), GL_RGBA, GL_FLOAT,
-                            ramp.data());
+    gl::upload_image(ramp_, ramp);
     ramp_->bind(0);
     program.set("u_ramp", 0);
 
