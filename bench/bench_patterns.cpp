@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
 
+#include <chrono>
 #include <filesystem>
 #include <memory>
 
@@ -86,26 +87,55 @@ void BM_FrameToon(benchmark::State& state) {
 }
 BENCHMARK(BM_FrameToon)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_FramePattern(benchmark::State& state) {
+// Halftone and hatching frames beside the toon frame within each iteration (a toon frame, then a
+// pattern frame with its fit), so the drift of a shared machine falls on both alike: their
+// times and the ratio as counters. Arg 1: 0 at the pattern's own scale (one layer drawn), 1 half
+// way through a level-of-detail transition (both layers: the worst case).
+void BM_FramePatternOverToon(benchmark::State& state) {
     PatternScene* s = pattern_scene();
     if (!s) return state.SkipWithError("Wuson.ply not installed (assimp-testmodels)");
+    const scene::Style toon_style = scene::load_style("toon");
+    const render::ToonShading sh = render::toon_shading_from_style(toon_style);
+    render::ToonRenderer toon;
     const scene::Style style = scene::load_style(state.range(0) == 0 ? "halftone" : "hatching");
     const render::PatternStyle ps = render::pattern_from_style(style);
     render::PatternRenderer r(ps.kind);
     render::PatternAnimator anim(s->mesh, ps, s->cam, 1280, 960);
+    const bool blending = state.range(1) == 1;
+    toon.draw(*s->gpu, s->cam, toon_style, sh, 1280, 960);
     r.draw(*s->gpu, s->cam, style, ps, anim.frames(), 1280, 960);
     glFinish();
     scene::Camera a = s->cam, b = s->cam;
     b.eye += glm::vec3(0.01f, 0.0f, 0.0f);
     bool flip = false;
+    double toon_s = 0, pattern_s = 0;
+    using clock = std::chrono::steady_clock;
     for (auto _ : state) {
-        anim.advance(flip ? b : a, flip ? a : b);  // the per-frame fit, both ways
-        flip = !flip;
-        r.draw(*s->gpu, flip ? b : a, style, ps, anim.frames(), 1280, 960);
+        auto t0 = clock::now();
+        toon.draw(*s->gpu, flip ? b : a, toon_style, sh, 1280, 960);
         glFinish();
+        auto t1 = clock::now();
+        anim.advance(flip ? b : a, flip ? a : b);
+        flip = !flip;
+        std::vector<render::PatternFrame> frames = anim.frames();
+        if (blending)
+            for (auto& f : frames) f.scale = 0.5 * (ps.lod_s0 + ps.lod_s1);
+        r.draw(*s->gpu, flip ? b : a, style, ps, frames, 1280, 960);
+        glFinish();
+        auto t2 = clock::now();
+        toon_s += std::chrono::duration<double>(t1 - t0).count();
+        pattern_s += std::chrono::duration<double>(t2 - t1).count();
     }
-    state.SetLabel(state.range(0) == 0 ? "halftone" : "hatching");
+    const double n = static_cast<double>(state.iterations());
+    state.counters["toon_ms"] = 1e3 * toon_s / n;
+    state.counters["pattern_ms"] = 1e3 * pattern_s / n;
+    state.counters["ratio"] = pattern_s / toon_s;
+    state.SetLabel(std::string(state.range(0) == 0 ? "halftone" : "hatching") +
+                   (blending ? ", LOD blend" : "") + " over toon");
 }
-BENCHMARK(BM_FramePattern)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FramePatternOverToon)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace

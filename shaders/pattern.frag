@@ -10,27 +10,35 @@
 #ifndef PATTERN_KIND
 #define PATTERN_KIND 0
 #endif
+// PATTERN_BLEND: 1 when some object is in a level-of-detail transition (0 < t < 1), else 0
+// (a cheaper program without the second layer; render/patterns/pattern_renderer.cpp).
+#ifndef PATTERN_BLEND
+#define PATTERN_BLEND 1
+#endif
 
 in vec3 v_position;
 in vec3 v_normal;
 flat in uint v_object;
 
-uniform sampler2D u_ramp;       // the toon texture: its luminance is the tone
-// Per object, two vec4: (o, u) and (v, t, 0): o in pixels (y down); u and v one pattern period
-// at the folded scale; t the blend toward the half-size pattern.
-layout(std430, binding = 0) readonly buffer PatternFrames { vec4 u_frames[]; };
-uniform int u_frame_count;
+uniform sampler2D u_ramp;       // the tone (red) at x = n·l and y = |n·v|: the toon ramp's
+                                // luminance as seen (through the sRGB curve), raised to the
+                                // tone gamma, lightened by the back light
+                                // (render/patterns/pattern_renderer.cpp tone_table)
+// The object's pattern frame (shaders/mesh.vert with PATTERN_FRAMES): o in pixels (y down);
+// u and v one pattern period at the folded scale, divided by their squared lengths; t the
+// blend toward the half-size pattern.
+flat in vec4 v_frame_ou;
+flat in vec4 v_frame_vt;
 uniform float u_height;         // framebuffer height (gl_FragCoord is y up)
 uniform vec4 u_ink;             // linear RGB + alpha
 uniform vec4 u_paper;           // the colour under the ink
 uniform float u_edge;           // halftone antialiasing e
-uniform float u_backlight_power;
-uniform float u_backlight_strength;
 uniform int u_layers;           // hatching: 1 parallel, 2 cross-hatching
 uniform float u_paper_contrast; // paper: how much the grain modulates the ink
-uniform float u_tone_gamma;     // tone^gamma before the marks
 uniform sampler2D u_grain;      // paper: a grain picture (luminance), when u_use_grain is 1
 uniform int u_use_grain;
+uniform sampler2D u_halftone_lut;  // halftone morph: the two layers' thresholds (r, g) at tone x
+                                   // and transition y (render/patterns/pattern_renderer.cpp)
 
 layout(location = 0) out vec4 o_color;
 
@@ -57,32 +65,46 @@ float paper_grain(vec2 uv) {
 
 // Halftone screen of period 1: the average of a sinusoid in u and one in v, amplitude 0.4,
 // offset 0.5; ink where the screen is above the tone (Freudenberg et al.).
-float halftone(vec2 uv, float tone) {
-    float h = 0.5 + 0.4 * 0.5 * (sin(6.2831853 * uv.x) + sin(6.2831853 * uv.y));
-    float e = max(u_edge, 0.5 * fwidth(h));
+// The screen from the sines and cosines of 2πu and 2πv (sc.xy sines, sc.zw cosines) —
+// so the half-size layer's come from the doubled-angle formulas, not four more calls; duv:
+// fwidth(uv), taken outside the branches (derivatives need uniform control flow).
+float halftone_sc(vec4 sc, vec2 duv, float tone) {
+    float h = 0.5 + 0.2 * (sc.x + sc.y);
+    // fwidth(h) from the derivative of the sinusoids.
+    float fw = 0.2 * 6.2831853 * (abs(sc.z) * duv.x + abs(sc.w) * duv.y);
+    float e = max(u_edge, 0.5 * fw);
     return smoothstep(-e, e, h - tone);
 }
+vec4 screen_trig(vec2 uv) {
+    vec2 a = 6.2831853 * uv;
+    return vec4(sin(a), cos(a));
+}
+vec4 doubled(vec4 sc) { return vec4(2.0 * sc.xy * sc.zw, 1.0 - 2.0 * sc.xy * sc.xy); }
+float halftone(vec2 uv, vec2 duv, float tone) { return halftone_sc(screen_trig(uv), duv, tone); }
 
 // Parallel lines of constant v: ink within a half-width that grows with darkness.
-float hatch(float v, float darkness) {
+float hatch(float v, float dv, float darkness) {
     float d = abs(fract(v) - 0.5) * 2.0;  // 0 on a line, 1 between lines
     float w = darkness;                   // covered fraction of the period
-    float aa = max(fwidth(v) * 2.0, 1e-4);
+    float aa = max(dv * 2.0, 1e-4);
     // A line thinner than the pixel footprint is drawn at the footprint's width and lighter in
     // proportion (its coverage), not as a broken line of dots; none where the width vanishes.
     float wd = max(w, aa);
     return (1.0 - smoothstep(wd - aa, wd + aa, d)) * (w / wd) * smoothstep(0.0, 0.5 * aa, w);
 }
 
-float marks(vec2 uv, float tone) {
+// gx, gy: the derivatives of uv, taken outside the branches.
+float marks(vec2 uv, vec2 gx, vec2 gy, float tone) {
+    vec2 duv = abs(gx) + abs(gy);
 #if PATTERN_KIND == 0
-    return halftone(uv, tone);
+    return halftone(uv, duv, tone);
 #elif PATTERN_KIND == 1
-    float a = hatch(uv.y, clamp((1.0 - tone) * (u_layers > 1 ? 1.6 : 1.0), 0.0, 1.0));
-    if (u_layers > 1) a = max(a, hatch(uv.x, clamp((0.5 - tone) * 1.6, 0.0, 1.0)));
+    float a = hatch(uv.y, duv.y, clamp((1.0 - tone) * (u_layers > 1 ? 1.6 : 1.0), 0.0, 1.0));
+    if (u_layers > 1) a = max(a, hatch(uv.x, duv.x, clamp((0.5 - tone) * 1.6, 0.0, 1.0)));
     return a;
 #else
-    float h = u_use_grain == 1 ? luminance(texture(u_grain, uv).rgb) : paper_grain(uv);
+    float h = u_use_grain == 1 ? luminance(textureGrad(u_grain, uv, gx, gy).rgb)
+                               : paper_grain(uv);
     float darkness = 1.0 - tone;
     // Kalnins et al.'s paper effect: ink settles where the grain is low.
     return clamp(darkness + u_paper_contrast * (darkness - h) * (1.0 - darkness) * 2.0, 0.0, 1.0);
@@ -91,30 +113,37 @@ float marks(vec2 uv, float tone) {
 
 void main() {
     vec3 n = shading_normal(v_normal);
-    float tone = luminance(texture(u_ramp, vec2(clamp(dot(n, light_direction(0, v_position)), 0.0, 1.0), 0.5)).rgb);
-    // The tone as it is seen: the luminance through the sRGB transfer curve.
-    tone = clamp(tone, 0.0, 1.0);
-    tone = tone <= 0.0031308 ? 12.92 * tone : 1.055 * pow(tone, 1.0 / 2.4) - 0.055;
-    tone = pow(tone, u_tone_gamma);
-    // Virtual back light: lighter toward silhouettes, so marks stop short of them.
+    // The tone at n·l, lightened by the virtual back light toward silhouettes (small n·v) so
+    // that marks stop short of them: one lookup in the table of both.
+    float ndl = clamp(dot(n, light_direction(0, v_position)), 0.0, 1.0);
     float ndv = abs(dot(n, normalize(-v_position)));
-    tone = mix(tone, 1.0, u_backlight_strength * pow(1.0 - ndv, u_backlight_power));
-    int k = min(int(v_object), u_frame_count - 1);
-    vec4 f0 = u_frames[2 * k], f1 = u_frames[2 * k + 1];
+    float tone = texture(u_ramp, vec2(ndl, ndv)).r;
     vec2 q = vec2(gl_FragCoord.x, u_height - gl_FragCoord.y);
-    vec2 d = q - f0.xy;
-    vec2 uv = vec2(dot(d, f0.zw) / dot(f0.zw, f0.zw), dot(d, f1.xy) / dot(f1.xy, f1.xy));
-    float t = f1.z;
+    vec2 d = q - v_frame_ou.xy;
+    vec2 uv = vec2(dot(d, v_frame_ou.zw), dot(d, v_frame_vt.xy));
+    float t = v_frame_vt.z;
+    vec2 gx = dFdx(uv), gy = dFdy(uv), duv = abs(gx) + abs(gy);
     float ink;
-#if PATTERN_KIND == 0
-    // Halftone: the tone is split between the two layers (the morph of ch. 4.3.3): darkness
-    // (1 − t) d in the pattern at its scale, t d in the one at half its size.
-    float dark = 1.0 - tone;
-    float a = halftone(uv, 1.0 - (1.0 - t) * dark);
-    float b = halftone(2.0 * uv, 1.0 - t * dark);
-    ink = clamp(a + b, 0.0, 1.0);
+#if PATTERN_BLEND == 0
+    // No object of this frame is in a level-of-detail transition (t = 0 or 1 for each): one
+    // layer, at the object's scale or at half its size.
+    float m = t >= 1.0 ? 2.0 : 1.0;
+    ink = marks(m * uv, m * gx, m * gy, tone);
+#elif PATTERN_KIND == 0
+    // Halftone: the tone is split between the two layers (the morph of ch. 4.3.3), with tone
+    // correction: the screen's coverage C at this tone (its own response) is split so that
+    // the two layers together cover C — layer a covers 1 − (1 − C)^(1−t), layer b
+    // 1 − (1 − C)^t, their union 1 − (1 − a)(1 − b) = C for independent layers — and each
+    // layer's threshold is the screen's quantile for its share: the two thresholds, per tone
+    // and t, from a table made once (render/patterns/pattern_renderer.cpp halftone_lut).
+    vec2 th = texture(u_halftone_lut, vec2(tone, t)).rg;
+    vec4 sc = screen_trig(uv);
+    float a = halftone_sc(sc, duv, th.x);
+    float b = halftone_sc(doubled(sc), 2.0 * duv, th.y);
+    ink = 1.0 - (1.0 - a) * (1.0 - b);
 #else
-    ink = mix(marks(uv, tone), marks(2.0 * uv, tone), t);
+    // Hatching and paper: alpha blending (the mean ink is the same in both layers).
+    ink = mix(marks(uv, gx, gy, tone), marks(2.0 * uv, 2.0 * gx, 2.0 * gy, tone), t);
 #endif
     o_color = vec4(mix(u_paper.rgb, u_ink.rgb, ink * u_ink.a), 1.0);
 }

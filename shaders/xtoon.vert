@@ -5,6 +5,8 @@
 // XT_SHAPE0..3, XT_NEEDS_ATTRIBUTE, XT_NEEDS_MOTION (render/toon/xtoon.cpp), so a style pays
 // only for the varyings it uses.
 
+#include "common/objects.glsl"
+
 #ifndef XT_SHAPE0
 #define XT_SHAPE0 0
 #define XT_SHAPE1 0
@@ -52,27 +54,29 @@ vec2 to_pixels(vec4 clip) { return (clip.xy / clip.w * 0.5 + 0.5) * u_viewport; 
 #endif
 
 void main() {
-    vec4 p = u_model_view * vec4(a_position, 1.0);
+    mat4 model = object_model(a_object);
+    mat3 nm = u_normal_matrix * mat3(model);  // rigid motions and uniform scales
+    vec4 p = u_model_view * (model * vec4(a_position, 1.0));
     v_position = p.xyz;
-    v_normal = u_normal_matrix * a_normal;
+    v_normal = nm * a_normal;
 #if XT_SHAPE0
-    v_shape0 = u_normal_matrix * a_shape0;
+    v_shape0 = nm * a_shape0;
 #endif
 #if XT_SHAPE1
-    v_shape1 = u_normal_matrix * a_shape1;
+    v_shape1 = nm * a_shape1;
 #endif
 #if XT_SHAPE2
-    v_shape2 = u_normal_matrix * a_shape2;
+    v_shape2 = nm * a_shape2;
 #endif
 #if XT_SHAPE3
-    v_shape3 = u_normal_matrix * a_shape3;
+    v_shape3 = nm * a_shape3;
 #endif
 #if XT_NEEDS_ATTRIBUTE
     v_attribute = a_attribute;
 #endif
     vec4 clip = u_projection * p;
 #if XT_NEEDS_MOTION
-    vec4 prev = u_prev_view_projection * vec4(a_position, 1.0);
+    vec4 prev = u_prev_view_projection * (object_prev_model(a_object) * vec4(a_position, 1.0));
     v_motion = length(to_pixels(clip) - to_pixels(prev));
 #endif
     gl_Position = clip;

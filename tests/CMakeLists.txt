@@ -41,6 +41,7 @@ depict_test_runner(depict_tests ""
   mesh/io_test.cpp
   scene/camera_test.cpp
   scene/camera_path_test.cpp
+  scene/object_motion_test.cpp
   scene/style_test.cpp
   render/toon_texture_test.cpp
   render/lines_test.cpp

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <glm/geometric.hpp>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include "depict/core/error.h"
@@ -58,7 +59,11 @@ void CameraOptions::add_to(CLI::App& sub) {
         ->capture_default_str();
     sub.add_option("--camera-path", path,
                    "Camera motion: orbit:DEG[,ELEV] pan:DX,DY zoom:F dolly:F roll:DEG "
-                   "keyframes:FILE.json, joined with '+' (default orbit:360 for several frames)");
+                   "keyframes:FILE.json, joined with '+' (default orbit:360 for several frames "
+                   "without --object-motion)");
+    sub.add_option("--object-motion", object_motion,
+                   "Objects moving on their own over the frames: OBJECT:spin:DEG[,AXIS] "
+                   "OBJECT:move:DX,DY,DZ OBJECT:scale:F, joined with '+' (OBJECT an id or *)");
     sub.add_option("--view", view, "Direction from the camera toward the model, X,Y,Z");
     sub.add_option("--fov", fov, "Vertical field of view in degrees")->capture_default_str();
 }
@@ -66,10 +71,34 @@ void CameraOptions::add_to(CLI::App& sub) {
 void CameraOptions::validate() const {
     if (frames < 1 || frames > 100000) throw InputError("--frames must be in [1, 100000]");
     if (!(fov > 1.0f && fov < 170.0f)) throw InputError("--fov must be in (1, 170) degrees");
+    try {
+        scene::ObjectMotion::parse(object_motion, std::numeric_limits<std::uint32_t>::max());
+    } catch (const InputError& e) {
+        throw InputError("--object-motion: " + e.reason());
+    }
+}
+
+ObjectAnimation CameraOptions::object_animation(const mesh::TriangleMesh& mesh) const {
+    ObjectAnimation a;
+    try {
+        a.motion = scene::ObjectMotion::parse(object_motion, mesh.object_count());
+    } catch (const InputError& e) {
+        throw InputError("--object-motion: " + e.reason());
+    }
+    for (const auto& b : mesh::object_bounds(mesh)) a.centres.push_back(b.center());
+    a.radius = mesh.bounding_radius();
+    return a;
+}
+
+std::vector<glm::mat4> ObjectAnimation::at_frame(int i, int n) const {
+    if (motion.empty()) return {};
+    return motion.at(scene::CameraPath::frame_time(i, n), centres, radius);
 }
 
 scene::CameraPath CameraOptions::camera_path() const {
-    return scene::CameraPath::parse(path.empty() && frames > 1 ? "orbit:360" : path);
+    // Several frames and no motion at all asked for: the camera turns round the model.
+    return scene::CameraPath::parse(
+        path.empty() && frames > 1 && object_motion.empty() ? "orbit:360" : path);
 }
 
 scene::Camera CameraOptions::base(const mesh::TriangleMesh& mesh, float aspect) const {

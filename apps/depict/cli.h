@@ -16,6 +16,7 @@
 #include "depict/mesh/mesh.h"
 #include "depict/scene/camera.h"
 #include "depict/scene/camera_path.h"
+#include "depict/scene/object_motion.h"
 
 namespace depict::cli {
 
@@ -61,16 +62,30 @@ std::string frame_path(const std::filesystem::path& out, int i, int n);
 glm::vec3 parse_view(const std::string& s);
 
 //! \brief The camera options of the verbs that look at a mesh (render, lines).
+//! \brief Objects moving on their own over the frames (--object-motion).
+struct ObjectAnimation {
+    scene::ObjectMotion motion;
+    std::vector<glm::vec3> centres;  //!< per object, its bounding-box centre
+    float radius = 1.0f;
+    bool empty() const { return motion.empty(); }
+    //! \brief The objects' model matrices at frame i of n (empty when nothing moves).
+    std::vector<glm::mat4> at_frame(int i, int n) const;
+};
+
 struct CameraOptions {
     int frames = 1;
-    std::string path, view;
+    std::string path, view, object_motion;
     float fov = 35.0f;
 
-    //! \brief Add --frames, --camera-path, --view, --fov to a sub-command.
+    //! \brief Add --frames, --camera-path, --object-motion, --view, --fov to a sub-command.
     void add_to(CLI::App& sub);
-    //! \brief \throw InputError for --frames or --fov out of range.
+    //! \brief \throw InputError for --frames or --fov out of range, or a malformed
+    //! --object-motion (its object ids are checked by object_animation).
     void validate() const;
-    //! \brief The camera path (orbit:360 by default when there are several frames).
+    //! \brief --object-motion for `mesh`. \throw InputError for an object it does not have.
+    ObjectAnimation object_animation(const mesh::TriangleMesh& mesh) const;
+    //! \brief The camera path (orbit:360 by default when there are several frames and no
+    //! --object-motion).
     scene::CameraPath camera_path() const;
     //! \brief The camera at time 0: framing `mesh` from --view (or the default direction).
     scene::Camera base(const mesh::TriangleMesh& mesh, float aspect) const;

@@ -35,6 +35,7 @@ struct DemoOptions {
 
 struct Item {
     std::string title, image, command, note;
+    std::vector<std::string> frames;  //!< an animation: the image cycles through these
 };
 struct Section {
     std::string id, title, intro;
@@ -107,9 +108,14 @@ nav a{color:#9cf;margin-right:14px}
         if (!s.items.empty()) {
             h += "<div class=\"grid\">\n";
             for (const auto& it : s.items) {
+                std::string frames;
+                for (const auto& f : it.frames) frames += (frames.empty() ? "" : "|") + f;
                 h += "<div class=\"card\"><a href=\"" + html_escape(it.image) + "\"><img src=\"" +
-                     html_escape(it.image) + "\" alt=\"" + html_escape(it.title) + "\"></a><h3>" +
-                     html_escape(it.title) + "</h3>";
+                     html_escape(it.image) + "\" alt=\"" + html_escape(it.title) + "\"" +
+                     (frames.empty()
+                          ? ""
+                          : " class=\"anim\" data-frames=\"" + html_escape(frames) + "\"") +
+                     "></a><h3>" + html_escape(it.title) + "</h3>";
                 if (!it.note.empty()) h += "<p>" + html_escape(it.note) + "</p>";
                 h += "<code>" + html_escape(it.command) + "</code></div>\n";
             }
@@ -119,6 +125,10 @@ nav a{color:#9cf;margin-right:14px}
     }
     h += fmt::format("<p style=\"color:#777;margin-top:30px\">Made by depict {} in {:.1f} s.</p>",
                      DEPICT_VERSION, seconds);
+    // Animations: each cycles through its frames (no script: the first frame stays).
+    h += "<script>document.querySelectorAll('img.anim').forEach(function(im){"
+         "var f=im.dataset.frames.split('|'),i=0;f.forEach(function(s){new Image().src=s;});"
+         "setInterval(function(){i=(i+1)%f.length;im.src=f[i];},400);});</script>\n";
     h += "</main></body></html>\n";
     return h;
 }
@@ -181,9 +191,26 @@ std::string sliding_summary(const std::string& report) {
         return "";
     }
     std::string out =
-        " Sliding per frame (mean pixels over the parts, pattern as tracked / fixed on "
-        "the screen):";
+        " Sliding per frame (mean pixels, over the parts when there are many; pattern as "
+        "tracked / fixed on the screen):";
     for (const auto& f : j["frames"]) {
+        if (f["objects"].size() == 1) {
+            const auto& o = f["objects"][0];
+            out += fmt::format(" {}: {:.1f} / {:.1f};", f["frame"].get<int>(),
+                               o["tracked"]["mean"].get<double>(),
+                               o["shower_door"]["mean"].get<double>());
+            continue;
+        }
+        if (f["objects"].size() <= 3) {
+            // A few objects: each on its own.
+            out += fmt::format(" {}:", f["frame"].get<int>());
+            for (const auto& o : f["objects"])
+                out += fmt::format(" {} {:.1f} / {:.1f}", o.value("name", std::string("object")),
+                                   o["tracked"]["mean"].get<double>(),
+                                   o["shower_door"]["mean"].get<double>());
+            out += ";";
+            continue;
+        }
         double tracked = 0, screen = 0;
         int n = 0;
         for (const auto& o : f["objects"]) {
@@ -801,6 +828,34 @@ int run_demo(const DemoOptions& o, const Common& common) {
              "3", "--camera-path", "orbit:20", "--report", out("engine_hatching_sliding.json")},
             "", 3);
     if (!engine.empty()) jobs.back().sliding_report = out("engine_hatching_sliding.json");
+    render_job(14, "Fig. 4.2(b): highlight hatching, a light ink on a dark ground", bunny,
+               "bunny_hatching_highlight.png", {"--style", "hatching-highlight"},
+               "The light is put where the picture should be dark (the thesis' trick).");
+    render_job(14, "Fig. 4.3: hatching on a zoom ×4, the strokes keep their thickness", bunny,
+               "hatching_zoom.png",
+               {"--style", "hatching", "--frames", "5", "--camera-path", "zoom:4", "--report",
+                out("hatching_zoom_sliding.json")},
+               "", 5);
+    jobs.back().sliding_report = out("hatching_zoom_sliding.json");
+    render_job(14,
+               "Two objects moving differently: the torus rolls and slides right, the sphere "
+               "rises and grows",
+               "builtin:pair", "pair_halftone.png",
+               {"--style", "halftone", "--view", "0,0,-1", "--frames", "5", "--object-motion",
+                "0:spin:90,z+0:move:0.25,0,0+1:move:-0.15,0.08,0+1:scale:1.4", "--report",
+                out("pair_halftone_sliding.json")},
+               "One pattern frame per object (--object-motion).", 5);
+    jobs.back().sliding_report = out("pair_halftone_sliding.json");
+    render_job(14,
+               "Fig. 4.4, the bad case: the torus turns about a vertical axis in the image "
+               "plane",
+               "builtin:pair", "pair_turn_hatching.png",
+               {"--style", "hatching", "--view", "0,0,-1", "--frames", "5", "--object-motion",
+                "0:spin:60,y", "--report", out("pair_turn_hatching_sliding.json")},
+               "A 2D similarity cannot follow this motion: the pattern swims (the sliding "
+               "figures say how much); the sphere stays still.",
+               5);
+    jobs.back().sliding_report = out("pair_turn_hatching_sliding.json");
 
     render_job(8, "xtoon-motion", bunny, "xtoon_motion.png",
                {"--style", "xtoon-motion", "--frames", "4", "--camera-path", "orbit:40"},
@@ -819,15 +874,24 @@ int run_demo(const DemoOptions& o, const Common& common) {
         if (!j.sliding_report.empty()) note += sliding_summary(j.sliding_report);
         if (j.shown) {
             auto& items = sections[j.section].items;
-            if (j.frames == 1)
-                items.push_back({j.title, j.image, command_line(j.args), note});
-            else
+            if (j.frames == 1) {
+                items.push_back({j.title, j.image, command_line(j.args), note, {}});
+            } else {
+                // The sequence played, then its frames one by one.
+                std::vector<std::string> frames;
+                for (int i = 0; i < j.frames; ++i)
+                    frames.push_back(frame_path(j.image, i, j.frames));
+                items.push_back({fmt::format("{} (animated, {} frames)", j.title, j.frames),
+                                 frames.front(), command_line(j.args), note, frames});
                 for (int i = 0; i < j.frames; ++i)
                     items.push_back({fmt::format("{}, frame {} of {}", j.title, i, j.frames),
-                                     frame_path(j.image, i, j.frames), command_line(j.args),
-                                     i == 0 ? note : ""});
+                                     frames[static_cast<std::size_t>(i)],
+                                     command_line(j.args),
+                                     "",
+                                     {}});
+            }
             for (const auto& [title, image] : j.also)
-                items.push_back({title, image, command_line(j.args), ""});
+                items.push_back({title, image, command_line(j.args), "", {}});
         }
         progress.advance();
     }

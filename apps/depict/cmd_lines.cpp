@@ -50,17 +50,19 @@ int run_lines(const LinesOptions& o, const Common& common) {
     scene::CameraPath path = o.camera.camera_path();
     if (!o.camera.view.empty()) parse_view(o.camera.view);  // a bad --view fails before loading
     mesh::TriangleMesh m = mesh::load_mesh(o.mesh);
+    const ObjectAnimation objects = o.camera.object_animation(m);
     for (int i = 0; i < o.camera.frames; ++i) check_not_input(frame_path(out, i, o.camera.frames));
 
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
     const scene::Camera base = o.camera.base(m, aspect);
     const float radius = m.bounding_radius();
     const auto tp = std::chrono::steady_clock::now();
-    render::lines::LineMesh lm(m, lo);
+    auto lm = std::make_unique<render::lines::LineMesh>(
+        objects.empty() ? m : mesh::posed(m, objects.at_frame(0, o.camera.frames)), lo);
     const double prep_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
     log::verbose("{}: {} triangles, {} crease edges; curvature in {:.3f} s", o.mesh,
-                 lm.welded().triangle_count(), lm.crease_edge_count(), prep_s);
+                 lm->welded().triangle_count(), lm->crease_edge_count(), prep_s);
 
     Progress progress("lines " + fs::path(o.mesh).filename().string(),
                       static_cast<std::size_t>(o.camera.frames));
@@ -72,8 +74,12 @@ int run_lines(const LinesOptions& o, const Common& common) {
             path.at(base, scene::CameraPath::frame_time(i, o.camera.frames), radius);
         render::lines::LineStats st;
         const auto te = std::chrono::steady_clock::now();
+        // Objects moving on their own: the lines of the mesh as posed in this frame.
+        if (!objects.empty() && i > 0)
+            lm = std::make_unique<render::lines::LineMesh>(
+                mesh::posed(m, objects.at_frame(i, o.camera.frames)), lo);
         drawing::Drawing d =
-            render::lines::extract_lines(lm, cam, width, height, lo, &st, &workspace);
+            render::lines::extract_lines(*lm, cam, width, height, lo, &st, &workspace);
         extract_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
         const std::string p = frame_path(out, i, o.camera.frames);
         drawing::RasterOptions r;
@@ -94,7 +100,7 @@ int run_lines(const LinesOptions& o, const Common& common) {
     if (common.json) {
         print_json({{"verb", "lines"},
                     {"mesh", o.mesh},
-                    {"triangles", lm.welded().triangle_count()},
+                    {"triangles", lm->welded().triangle_count()},
                     {"size", {width, height}},
                     {"frames", frames},
                     {"curvature_seconds", prep_s},
@@ -119,7 +125,7 @@ Verb add_lines(CLI::App& app, Common& common) {
         "Extract a line drawing from a mesh: silhouettes, creases, borders, suggestive contours");
     sub->add_option("mesh", o->mesh,
                     "Mesh file (OBJ, PLY, STL, OFF, glTF/GLB, FBX, DAE, … or the npm bunny's "
-                    "index.js), or builtin:sphere|torus|cube|terrain[:CELLS]")
+                    "index.js), or builtin:sphere|torus|cube|pair|terrain[:CELLS]")
         ->required();
     sub->add_option("-o,--output", o->output,
                     "Output .svg (vector) or .png (rasterised); OUT_0000 … for several frames")

@@ -1,5 +1,5 @@
-// depict render MESH -o OUT.png: toon or Lambert renderings of a mesh, one frame or an
-// animation along a camera path.
+// depict render MESH -o OUT.png: toon, Lambert, X-Toon or dynamic-pattern renderings of a
+// mesh, one frame or an animation along a camera path, objects moving on their own.
 #include <fmt/format.h>
 
 #include <chrono>
@@ -82,6 +82,7 @@ int run_render(const RenderOptions& o, const Common& common) {
     }
     log::verbose("{}: {} vertices, {} triangles, {} objects", o.mesh, m.vertex_count(),
                  m.triangle_count(), m.object_count());
+    const ObjectAnimation objects = o.camera.object_animation(m);
     for (int i = 0; i < o.camera.frames; ++i) check_not_input(frame_path(out, i, o.camera.frames));
     if (!o.report.empty()) check_not_input(o.report);
 
@@ -108,7 +109,7 @@ int run_render(const RenderOptions& o, const Common& common) {
         prenderer = std::make_unique<render::PatternRenderer>(pstyle.kind);
         animator = std::make_unique<render::PatternAnimator>(
             m, pstyle, path.at(base, scene::CameraPath::frame_time(0, o.camera.frames), radius),
-            width, height, common.seed);
+            width, height, common.seed, objects.at_frame(0, o.camera.frames));
     } else if (xtoon) {
         xrenderer = std::make_unique<render::XToonRenderer>();
         xrenderer->set_mesh(m, xstyle);
@@ -122,16 +123,27 @@ int run_render(const RenderOptions& o, const Common& common) {
     nlohmann::json outputs = nlohmann::json::array();
     nlohmann::json sliding = nlohmann::json::array();
     scene::Camera prev_cam;
+    std::vector<glm::mat4> prev_models;
     for (int i = 0; i < o.camera.frames; ++i) {
         scene::Camera cam =
             path.at(base, scene::CameraPath::frame_time(i, o.camera.frames), radius);
+        const std::vector<glm::mat4> models = objects.at_frame(i, o.camera.frames);
+        if (!objects.empty()) {
+            // Each object placed by its own model matrix (the previous frame's too, for the
+            // motion detail map).
+            const std::vector<glm::mat4>& before = i > 0 ? prev_models : models;
+            if (toon) toon->poses().set(models, before);
+            if (xrenderer) xrenderer->poses().set(models, before);
+            if (prenderer) prenderer->poses().set(models, before);
+        }
         // The motion map compares with the previous frame (none before the first).
         const glm::mat4 view_projection = cam.projection(aspect) * cam.view();
         if (patterned && i > 0) {
-            const auto step = animator->advance(prev_cam, cam);
+            const auto step = animator->advance(prev_cam, cam, prev_models, models);
             nlohmann::json objs = nlohmann::json::array();
             for (std::size_t k = 0; k < step.tracked.size(); ++k)
                 objs.push_back({{"object", k},
+                                {"name", k < m.object_names.size() ? m.object_names[k] : ""},
                                 {"samples_used", step.used[k]},
                                 {"tracked", sliding_json(step.tracked[k])},
                                 {"shower_door", sliding_json(step.screen[k])},
@@ -146,6 +158,10 @@ int run_render(const RenderOptions& o, const Common& common) {
         if (line_mesh) {
             // The lines as strokes over the pattern: rasterised on a transparent canvas, then
             // blended over the frame.
+            // Objects moving on their own: the lines of the mesh as posed in this frame.
+            if (!objects.empty())
+                line_mesh =
+                    std::make_unique<render::lines::LineMesh>(mesh::posed(m, models), line_options);
             drawing::Drawing d = render::lines::extract_lines(
                 *line_mesh, cam, width, height, line_options, nullptr, &line_workspace);
             for (auto& st : d.strokes)
@@ -160,6 +176,7 @@ int run_render(const RenderOptions& o, const Common& common) {
         }
         prev_view_projection = view_projection;
         prev_cam = cam;
+        prev_models = models;
         std::string p = frame_path(out, i, o.camera.frames);
         image::write_png(p, img);
         outputs.push_back(p);
@@ -205,7 +222,7 @@ Verb add_render(CLI::App& app, Common& common) {
         "render", "Render a mesh with toon, Lambert or X-Toon shading (headless OpenGL 4.5)");
     sub->add_option("mesh", o->mesh,
                     "Mesh file (OBJ, PLY, STL, OFF, glTF/GLB, FBX, DAE, … or the npm bunny's "
-                    "index.js), or builtin:sphere|torus|cube|terrain[:CELLS]")
+                    "index.js), or builtin:sphere|torus|cube|pair|terrain[:CELLS]")
         ->required();
     sub->add_option("-o,--output", o->output, "Output PNG (OUT_0000.png … when --frames > 1)")
         ->required();

@@ -28,6 +28,7 @@ add_library(depict
   mesh/curvature.cpp
   scene/camera.cpp
   scene/camera_path.cpp
+  scene/object_motion.cpp
   scene/light.cpp
   scene/style.cpp
   gl/context.cpp

@@ -11,6 +11,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "depict/mesh/procedural.h"
+#include "depict/scene/object_motion.h"
 
 namespace depict::render {
 namespace {
@@ -159,6 +160,39 @@ TEST(PatternFrame, OrbitSlidesLessThanShowerDoor) {
     const Sliding shower = measure_sliding(s, 0, a, b, 640, 480, Similarity{});
     EXPECT_GT(fitted.samples, 50);
     EXPECT_LT(fitted.mean, 0.5 * shower.mean);
+}
+
+TEST(PatternFrame, ObjectsMovingOnTheirOwnAreTrackedEach) {
+    // Two planes (objects 0 and 1) under a still camera: object 0 rolls about the view axis
+    // through its centre, object 1 moves right and grows. Each object's fit is its own motion,
+    // exactly (both are similarities on the screen); the other object does not disturb it.
+    auto s = plane_samples(0.0f, 0);
+    auto other = plane_samples(0.0f, 1);
+    for (auto& x : other) x.position.x += 2.0f;
+    s.insert(s.end(), other.begin(), other.end());
+    scene::Camera a = camera();
+    a.eye = {1, 0, 5};
+    a.target = {1, 0, 0};
+    const scene::ObjectMotion motion =
+        scene::ObjectMotion::parse("0:spin:30,z+1:move:0.2,0,0+1:scale:1.5", 2);
+    const std::vector<glm::vec3> centres = {{0, 0, 0}, {2, 0, 0}};
+    const auto m0 = motion.at(0.0f, centres, 1.0f), m1 = motion.at(1.0f, centres, 1.0f);
+    const SampleMatch roll = match_samples(s, 0, a, a, 640, 480, 3.0, m0[0], m1[0]);
+    const Similarity r = fit_object(roll);
+    EXPECT_NEAR(r.scale(), 1.0, 1e-5);
+    EXPECT_NEAR(std::abs(glm::degrees(r.angle())), 30.0, 1e-3);
+    EXPECT_LT(sliding_of(roll.strict, r).p95, 1e-3);
+    const SampleMatch grow = match_samples(s, 1, a, a, 640, 480, 3.0, m0[1], m1[1]);
+    const Similarity g = fit_object(grow);
+    EXPECT_NEAR(g.scale(), 1.5, 1e-4);
+    EXPECT_NEAR(g.angle(), 0.0, 1e-5);
+    EXPECT_GT(g.to.x - g.from.x, 10.0);  // moved right on the screen
+    EXPECT_LT(sliding_of(grow.strict, g).p95, 1e-3);
+    EXPECT_GT(sliding_of(grow.strict, Similarity{}).mean, 10.0);  // a fixed pattern slides
+    // Without the models the objects stand still: the identity.
+    const Similarity still = fit_object(match_samples(s, 1, a, a, 640, 480));
+    EXPECT_NEAR(still.scale(), 1.0, 1e-9);
+    EXPECT_LT(glm::length(still.to - still.from), 1e-9);
 }
 
 TEST(PatternFrame, StratifiedSamplesAreEvenWhateverTheTriangulation) {

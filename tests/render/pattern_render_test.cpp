@@ -78,6 +78,47 @@ TEST(PatternRenderer, HalftoneCoverageGrowsWithDarkness) {
     EXPECT_GT(prev, 0.8);  // near black: nearly all ink
 }
 
+// The mean luminance of an image.
+double mean_luminance(const image::Image& img) {
+    double sum = 0;
+    for (const auto& p : img.pixels()) sum += 0.2126 * p.r + 0.7152 * p.g + 0.0722 * p.b;
+    return sum / static_cast<double>(img.pixel_count());
+}
+
+TEST(PatternRenderer, LodTransitionKeepsTheTone) {
+    // A flat tone through a whole level-of-detail transition (the frame's cumulative scale from
+    // 1 to 2, where the pattern at s has blended into the one at s/2): the picture neither
+    // lightens nor darkens — the mean ink stays within 0.03 of its value at s = 1 (before the
+    // tone correction the halftone morph lost up to 0.35 half way),
+    // for the halftone morph and for the alpha blend of hatching and paper.
+    gl::headless_context();
+    const mesh::TriangleMesh m = plane();
+    const gl::MeshBuffer gpu(m);
+    for (const char* kind : {"halftone", "hatching", "paper"})
+        for (double g : {0.3, 0.5, 0.7}) {
+            const scene::Style st = constant_tone(kind, g);
+            const PatternStyle ps = pattern_from_style(st);
+            PatternRenderer r(ps.kind);
+            PatternAnimator anim(m, ps, front_camera(), 2 * W, 2 * H);
+            std::vector<PatternFrame> frames = anim.frames();
+            double ref = 0;
+            for (double s : {1.0, 1.2, 1.4, 1.5, 1.6, 1.8, 1.99}) {
+                // Scale the frame about its origin: the pattern's period grows with s.
+                frames[0].u = anim.frames()[0].u * s;
+                frames[0].v = anim.frames()[0].v * s;
+                frames[0].scale = s;
+                const double ink = 1.0 - mean_luminance(r.render(gpu, front_camera(), st, ps,
+                                                                 frames, 2 * W, 2 * H));
+                if (s == 1.0) {
+                    ref = ink;
+                    EXPECT_GT(ink, 0.1) << kind << " grey " << g;
+                    continue;
+                }
+                EXPECT_NEAR(ink, ref, 0.03) << kind << " grey " << g << " scale " << s;
+            }
+        }
+}
+
 TEST(PatternRenderer, EveryKindRendersAndTheDotsFollowAPan) {
     gl::headless_context();
     const mesh::TriangleMesh m = plane();
@@ -173,6 +214,41 @@ TEST(PatternRenderer, PaperGrainFromAPicture) {
     EXPECT_EQ(bad.code, 2);
     EXPECT_NE(bad.err.find("pattern.texture"), std::string::npos) << bad.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "m.png"));
+}
+
+TEST(PatternRenderer, CliObjectMotionTracksEachObject) {
+    // The pair under a still camera: the torus rolls about the view axis and the sphere moves
+    // and grows — similarities on the screen but for perspective (the torus' tube and the
+    // sphere have depth), so the tracked pattern slides a small fraction of what a
+    // screen-fixed one does. (The exact case, flat objects, is in pattern_frame_test.)
+    test::TempDir dir;
+    auto r = test::run_cli(
+        {"render", "builtin:pair", "--style", "halftone", "-o", (dir / "p.png").string(), "--size",
+         "240x160", "--frames", "3", "--view", "0,0,-1", "--object-motion",
+         "0:spin:40,z+1:move:0,0.2,0+1:scale:1.3", "--report", (dir / "p.json").string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (int i = 0; i < 3; ++i)
+        EXPECT_TRUE(std::filesystem::exists(dir / fmt::format("p_{:04d}.png", i)));
+    const auto j = nlohmann::json::parse(test::read_text(dir / "p.json"));
+    ASSERT_EQ(j["frames"].size(), 2u);
+    for (const auto& f : j["frames"]) {
+        ASSERT_EQ(f["objects"].size(), 2u);
+        for (const auto& o : f["objects"]) {
+            EXPECT_GT(o["shower_door"]["mean"].get<double>(), 5.0) << o.dump();
+            EXPECT_LT(o["tracked"]["mean"].get<double>(),
+                      0.1 * o["shower_door"]["mean"].get<double>())
+                << o.dump();
+            EXPECT_LT(o["tracked"]["p95"].get<double>(), 2.0) << o.dump();
+        }
+    }
+    // Bad descriptions: exit 2, nothing written.
+    for (const char* bad : {"5:spin:10", "0:wobble:3", "0:move:1", "x"}) {
+        r = test::run_cli({"render", "builtin:pair", "-o", (dir / "bad.png").string(), "--frames",
+                           "2", "--object-motion", bad});
+        EXPECT_EQ(r.code, 2) << bad;
+        EXPECT_NE(r.err.find("--object-motion"), std::string::npos) << r.err;
+        EXPECT_FALSE(std::filesystem::exists(dir / "bad_0000.png"));
+    }
 }
 
 TEST(PatternRenderer, CliWritesFramesAndTheSlidingReport) {

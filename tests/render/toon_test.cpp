@@ -13,6 +13,7 @@
 #include "depict/mesh/procedural.h"
 #include "depict/render/toon/toon_ramp.h"
 #include "depict/render/toon/toon_renderer.h"
+#include "depict/scene/object_motion.h"
 #include "helpers.h"
 
 namespace depict::render {
@@ -92,6 +93,29 @@ TEST(ToonRenderer, SilhouetteIsACircleOfTheProjectedRadius) {
     float radius_px =
         std::tan(std::asin(1.0f / d)) / std::tan(glm::radians(sc.cam.fov_y_deg) / 2) * H / 2;
     EXPECT_NEAR(std::sqrt(area / M_PI), radius_px, 0.01 * radius_px);
+}
+
+TEST(ToonRenderer, ObjectPosesMatchTheMeshMovedOnTheCpu) {
+    // The pair (a torus and a sphere), each object moved by its own model matrix on the GPU,
+    // renders as the same mesh moved on the CPU (mesh::posed): positions and normals.
+    gl::headless_context();
+    const mesh::TriangleMesh pair = mesh::make_pair();
+    const auto b = mesh::object_bounds(pair);
+    const scene::ObjectMotion motion =
+        scene::ObjectMotion::parse("0:spin:50,1,1,0+0:move:0,0.2,0+1:scale:0.7", 2);
+    const auto models = motion.at(1.0f, {b[0].center(), b[1].center()}, 1.0f);
+    const scene::Camera cam = scene::frame_model(pair, float(W) / H, glm::vec3(0, 0, -1));
+    scene::Style style = style_with("toon", glm::normalize(glm::vec3(0.3f, 0.6f, 1)));
+    const ToonShading shading = toon_shading_from_style(style);
+    gl::MeshBuffer gpu(pair), moved(mesh::posed(pair, models));
+    ToonRenderer r;
+    const image::Image still = r.render(gpu, cam, style, shading, W, H);
+    r.poses().set(models);
+    const image::Image posed = r.render(gpu, cam, style, shading, W, H);
+    r.poses().clear();
+    const image::Image cpu = r.render(moved, cam, style, shading, W, H);
+    EXPECT_LT(test::fraction_different(posed, cpu, 2.0f / 255.0f), 2e-3);
+    EXPECT_GT(test::fraction_different(posed, still, 2.0f / 255.0f), 0.05);
 }
 
 TEST(ToonRenderer, BandsChangeWhereToneCrossesTheRampSteps) {

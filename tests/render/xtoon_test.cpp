@@ -184,6 +184,27 @@ TEST(XToonDetail, MotionDetailFromPixelsMoved) {
     EXPECT_NEAR(centre_detail(plane_at(3.0f, 10), cam, one_layer(d), nullptr), 1.0f, 0.01f);
 }
 
+TEST(XToonDetail, MotionFollowsObjectsMovingOnTheirOwn) {
+    // A still camera; the plane (at depth 3) moved so it appears 10 pixels to the right since
+    // the previous frame: the motion map sees 10 pixels from the objects' own model matrices.
+    gl::headless_context();
+    DetailMap d;
+    d.kind = DetailMapKind::Motion;
+    d.max = 20.0f;
+    const scene::Camera cam = origin_camera();
+    // 10 pixels at depth 3: x = 10 / (H / 2) · tan(fov / 2) · 3.
+    const float dx = 10.0f / (H / 2.0f) * std::tan(glm::radians(cam.fov_y_deg) / 2) * 3.0f;
+    const glm::mat4 before = glm::translate(glm::mat4(1.0f), glm::vec3(-dx, 0, 0));
+    const XToonStyle xs = one_layer(d);
+    XToonRenderer r;
+    r.set_mesh(plane_at(3.0f, 10), xs);
+    r.poses().set({glm::mat4(1.0f)}, {before});
+    const glm::mat4 vp = cam.projection(float(W) / H) * cam.view();
+    EXPECT_NEAR(r.render(cam, plain_style(), xs, W, H, &vp).at(W / 2, H / 2).r, 0.5f, 0.01f);
+    r.poses().set({glm::mat4(1.0f)}, {glm::mat4(1.0f)});
+    EXPECT_NEAR(r.render(cam, plain_style(), xs, W, H, &vp).at(W / 2, H / 2).r, 1.0f, 0.01f);
+}
+
 TEST(XToonShape, SphereBlendedTowardItsOwnNormalsRendersIdentically) {
     gl::headless_context();
     SphereView sv;

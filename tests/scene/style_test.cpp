@@ -93,7 +93,9 @@ TEST(Style, BuiltinNames) {
     } catch (const InputError& e) {
         // The message lists the presets, in alphabetical order.
         const std::string w = e.what();
-        EXPECT_NE(w.find("not a built-in style (halftone, hatching, ink, lambert"), std::string::npos)
+        EXPECT_NE(
+            w.find("not a built-in style (halftone, hatching, hatching-highlight, ink, lambert"),
+            std::string::npos)
             << w;
     }
 }

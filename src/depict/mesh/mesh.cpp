@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
 #include <unordered_map>
 
 #include "depict/core/error.h"
@@ -269,6 +270,41 @@ void append(TriangleMesh& mesh, const TriangleMesh& other) {
     if (other.object_names.empty()) mesh.object_names.push_back("object");
     mesh.object_names.insert(mesh.object_names.end(), other.object_names.begin(),
                              other.object_names.end());
+}
+
+std::vector<Bounds> object_bounds(const TriangleMesh& mesh) {
+    const std::size_t n = std::max<std::size_t>(1, mesh.object_count());
+    std::vector<Bounds> out(n);
+    std::vector<bool> seen(n, false);
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        const std::size_t k =
+            std::min<std::size_t>(i < mesh.vertex_object.size() ? mesh.vertex_object[i] : 0, n - 1);
+        const glm::vec3 p = mesh.positions[i];
+        if (!seen[k]) {
+            out[k].min = out[k].max = p;
+            seen[k] = true;
+        }
+        out[k].min = glm::min(out[k].min, p);
+        out[k].max = glm::max(out[k].max, p);
+    }
+    return out;
+}
+
+TriangleMesh posed(const TriangleMesh& mesh, const std::vector<glm::mat4>& models) {
+    TriangleMesh out = mesh;
+    std::vector<glm::mat3> normal_matrices;
+    for (const auto& m : models) normal_matrices.push_back(glm::inverseTranspose(glm::mat3(m)));
+    for (std::size_t i = 0; i < out.positions.size(); ++i) {
+        const std::size_t k = i < mesh.vertex_object.size() ? mesh.vertex_object[i] : 0;
+        if (k >= models.size()) continue;
+        out.positions[i] = glm::vec3(models[k] * glm::vec4(mesh.positions[i], 1.0f));
+        if (i < out.normals.size()) {
+            const glm::vec3 n = normal_matrices[k] * mesh.normals[i];
+            const float len = glm::length(n);
+            if (len > 0.0f) out.normals[i] = n / len;
+        }
+    }
+    return out;
 }
 
 }  // namespace depict::mesh

@@ -3,6 +3,7 @@
 //! triangle belongs to (a file with several objects loads as one mesh with object ids).
 
 #include <cstdint>
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <string>
 #include <vector>
@@ -56,5 +57,13 @@ void validate(const TriangleMesh& mesh, const std::string& source);
 
 //! \brief Append `other` to `mesh`, giving its objects new ids after the existing ones.
 void append(TriangleMesh& mesh, const TriangleMesh& other);
+
+//! \brief The bounding box of each object (object_count() of them, at least one).
+std::vector<Bounds> object_bounds(const TriangleMesh& mesh);
+
+//! \brief A copy with each object moved by its model matrix (`models[k]` for object k; an
+//! object without one stays): positions by the matrix, normals by its inverse transpose,
+//! renormalised.
+TriangleMesh posed(const TriangleMesh& mesh, const std::vector<glm::mat4>& models);
 
 }  // namespace depict::mesh

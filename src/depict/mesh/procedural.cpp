@@ -159,8 +159,25 @@ TriangleMesh make_cube(float h) {
     return m;
 }
 
+TriangleMesh make_pair() {
+    TriangleMesh torus = make_torus(0.8f, 0.3f);
+    // Ring axis along z (y up before): rotate +90° about x.
+    for (auto* v : {&torus.positions, &torus.normals})
+        for (auto& p : *v) p = glm::vec3(p.x, -p.z, p.y);
+    for (auto& p : torus.positions) p.x -= 1.4f;
+    torus.object_names = {"torus"};
+    TriangleMesh sphere = make_sphere(1.0f);
+    for (auto& p : sphere.positions) p.x += 1.4f;
+    sphere.object_names = {"sphere"};
+    TriangleMesh m;
+    append(m, torus);
+    append(m, sphere);
+    return m;
+}
+
 TriangleMesh builtin_mesh(const std::string& name) {
     if (name == "sphere") return make_sphere();
+    if (name == "pair") return make_pair();
     if (name == "torus") return make_torus();
     if (name == "cube") return make_cube();
     if (name.rfind("terrain", 0) == 0) {
@@ -179,7 +196,7 @@ TriangleMesh builtin_mesh(const std::string& name) {
         return make_terrain(cells);
     }
     throw InputError("unknown built-in mesh '" + name +
-                     "' (valid: sphere, torus, cube, terrain[:CELLS])");
+                     "' (valid: sphere, torus, cube, pair, terrain[:CELLS])");
 }
 
 }  // namespace depict::mesh

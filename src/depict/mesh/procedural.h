@@ -19,7 +19,12 @@ TriangleMesh make_terrain(int cells = 256, std::uint64_t seed = 1, float height 
 //! \brief Axis-aligned cube of half-size `h` with flat faces (vertices not shared between faces).
 TriangleMesh make_cube(float h = 1.0f);
 
-//! \brief A built-in mesh by name: sphere, torus, terrain[:CELLS], cube.
+//! \brief Two objects side by side: a torus (object 0, "torus", centred at x = −1.4, its ring
+//! facing +z) and a unit sphere (object 1, "sphere", at x = +1.4), for objects moving on
+//! their own.
+TriangleMesh make_pair();
+
+//! \brief A built-in mesh by name: sphere, torus, terrain[:CELLS], cube, pair.
 //! \throw InputError for an unknown name.
 TriangleMesh builtin_mesh(const std::string& name);
 

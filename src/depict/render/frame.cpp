@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "depict/core/check.h"
+
 namespace depict::render {
 
 gl::Framebuffer& FrameTargets::begin(int width, int height, int samples,
@@ -53,6 +55,31 @@ void set_view_and_lights(gl::Program& program, const scene::Camera& cam, const s
     program.set("u_light_count", count);
     program.set_array("u_light", lights);
     program.set_array("u_light_color", colors);
+}
+
+ObjectPoses::~ObjectPoses() {
+    if (buffer_ != 0) glDeleteBuffers(1, &buffer_);
+}
+
+void ObjectPoses::set(const std::vector<glm::mat4>& current,
+                      const std::vector<glm::mat4>& previous) {
+    DEPICT_CHECK(previous.empty() || previous.size() == current.size());
+    count_ = static_cast<int>(current.size());
+    if (count_ == 0) return;
+    std::vector<glm::mat4> packed;
+    packed.reserve(2 * current.size());
+    for (std::size_t k = 0; k < current.size(); ++k) {
+        packed.push_back(current[k]);
+        packed.push_back(previous.empty() ? current[k] : previous[k]);
+    }
+    if (buffer_ == 0) glCreateBuffers(1, &buffer_);
+    glNamedBufferData(buffer_, static_cast<GLsizeiptr>(packed.size() * sizeof(glm::mat4)),
+                      packed.data(), GL_DYNAMIC_DRAW);
+}
+
+void ObjectPoses::bind(gl::Program& program) const {
+    program.set("u_object_count", count_);
+    if (count_ > 0) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, buffer_);
 }
 
 }  // namespace depict::render

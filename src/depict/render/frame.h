@@ -4,6 +4,7 @@
 //! shaders/mesh.vert-style programs with shaders/common/lighting.glsl.
 
 #include <memory>
+#include <vector>
 
 #include "depict/gl/framebuffer.h"
 #include "depict/gl/program.h"
@@ -25,6 +26,28 @@ class FrameTargets {
   private:
     std::unique_ptr<gl::Framebuffer> msaa_, resolved_;
     int samples_ = 0;
+};
+
+//! \brief Objects moving on their own (scene/object_motion.h) for programs that include
+//! shaders/common/objects.glsl: per object this frame's and the previous frame's model matrix,
+//! in a shader storage buffer (binding 1). Empty: every object stays where the mesh has it.
+class ObjectPoses {
+  public:
+    ObjectPoses() = default;
+    ~ObjectPoses();
+    ObjectPoses(const ObjectPoses&) = delete;
+    ObjectPoses& operator=(const ObjectPoses&) = delete;
+    //! \brief This frame's models and the previous frame's (the same count, or `previous`
+    //! empty: no motion since then). Both empty: no poses.
+    void set(const std::vector<glm::mat4>& current, const std::vector<glm::mat4>& previous = {});
+    void clear() { count_ = 0; }
+    bool empty() const { return count_ == 0; }
+    //! \brief Set u_object_count on the (used) program and bind the buffer.
+    void bind(gl::Program& program) const;
+
+  private:
+    unsigned buffer_ = 0;
+    int count_ = 0;
 };
 
 //! \brief Set u_model_view, u_normal_matrix, u_projection and the lights (u_light_count,

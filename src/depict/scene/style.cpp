@@ -246,6 +246,7 @@ std::vector<std::string> builtin_style_names() {
     std::vector<std::string> names;
     for (const auto& [file, text] : builtin_style_documents())
         names.push_back(file.substr(0, file.size() - 5));  // without ".json"
+    std::sort(names.begin(), names.end());  // by name ("hatching" before "hatching-…")
     return names;
 }
 

@@ -156,11 +156,20 @@ Projected project(const SurfaceSample& s, const scene::Camera& cam, const glm::m
 
 SampleMatch match_samples(const std::vector<SurfaceSample>& samples, std::uint32_t object,
                           const scene::Camera& prev, const scene::Camera& cur, int width,
-                          int height, double relax) {
+                          int height, double relax, const glm::mat4& prev_model,
+                          const glm::mat4& cur_model) {
     SampleMatch m;
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
     const glm::mat4 mp = prev.projection(aspect) * prev.view(),
                     mc = cur.projection(aspect) * cur.view();
+    const glm::mat4 identity(1.0f);
+    const bool moving = prev_model != identity || cur_model != identity;
+    auto placed = [](const SurfaceSample& s, const glm::mat4& model) {
+        SurfaceSample o = s;
+        o.position = glm::vec3(model * glm::vec4(s.position, 1.0f));
+        o.normal = glm::mat3(model) * s.normal;  // rigid or uniformly scaled: the sign suffices
+        return o;
+    };
     const double mx = 0.5 * (relax - 1.0) * width, my = 0.5 * (relax - 1.0) * height;
     auto inside = [&](const Projected& q) {
         return q.before_near && q.pixel.x >= -mx && q.pixel.x <= width + mx && q.pixel.y >= -my &&
@@ -168,8 +177,10 @@ SampleMatch match_samples(const std::vector<SurfaceSample>& samples, std::uint32
     };
     for (const auto& smp : samples) {
         if (smp.object != object) continue;
-        const Projected p = project(smp, prev, mp, width, height);
-        const Projected c = project(smp, cur, mc, width, height);
+        const Projected p = moving ? project(placed(smp, prev_model), prev, mp, width, height)
+                                   : project(smp, prev, mp, width, height);
+        const Projected c = moving ? project(placed(smp, cur_model), cur, mc, width, height)
+                                   : project(smp, cur, mc, width, height);
         if (p.front && c.front && p.in_frustum && c.in_frustum) {
             m.strict.prev.push_back(p.pixel);
             m.strict.cur.push_back(c.pixel);

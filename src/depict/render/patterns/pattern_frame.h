@@ -82,6 +82,8 @@ Projected project(const SurfaceSample& s, const scene::Camera& cam, const glm::m
 //! \brief The image positions of one object's samples in two frames: `strict`, those
 //! front-facing and in the frustum in both; `relaxed`, those in front of the near plane and
 //! inside the window enlarged `relax` times in both. Each sample is projected once per frame.
+//! `prev_model` and `cur_model` place the object in each frame (objects moving on their own,
+//! scene/object_motion.h; rigid motions and uniform scales).
 struct SamplePairs {
     std::vector<glm::dvec2> prev, cur;
 };
@@ -90,7 +92,9 @@ struct SampleMatch {
 };
 SampleMatch match_samples(const std::vector<SurfaceSample>& samples, std::uint32_t object,
                           const scene::Camera& prev, const scene::Camera& cur, int width,
-                          int height, double relax = 3.0);
+                          int height, double relax = 3.0,
+                          const glm::mat4& prev_model = glm::mat4(1.0f),
+                          const glm::mat4& cur_model = glm::mat4(1.0f));
 
 //! \brief The object's similarity: from the strict pairs, or the relaxed ones when fewer than
 //! `min_samples` are strict; none: the identity. `used` receives the count.

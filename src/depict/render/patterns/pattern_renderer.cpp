@@ -2,11 +2,13 @@
 
 #include <epoxy/gl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 #include <string>
 
+#include "depict/color/spaces.h"
 #include "depict/core/error.h"
 #include "depict/gl/shader_source.h"
 #include "depict/image/io.h"
@@ -77,7 +79,7 @@ PatternStyle pattern_from_style(const scene::Style& style) {
 
 PatternAnimator::PatternAnimator(const mesh::TriangleMesh& m, const PatternStyle& s,
                                  const scene::Camera& first, int width, int height,
-                                 std::uint64_t seed)
+                                 std::uint64_t seed, const std::vector<glm::mat4>& first_models)
     : style_(s),
       width_(width),
       height_(height),
@@ -94,7 +96,10 @@ PatternAnimator::PatternAnimator(const mesh::TriangleMesh& m, const PatternStyle
         glm::dvec2 sum(0.0);
         for (const auto& smp : samples_)
             if (smp.object == k) {
-                const Projected p = project(smp, first, width, height);
+                SurfaceSample placed = smp;
+                if (k < first_models.size())
+                    placed.position = glm::vec3(first_models[k] * glm::vec4(smp.position, 1.0f));
+                const Projected p = project(placed, first, width, height);
                 if (p.before_near) {
                     sum += p.pixel;
                     n += 1;
@@ -107,13 +112,17 @@ PatternAnimator::PatternAnimator(const mesh::TriangleMesh& m, const PatternStyle
     }
 }
 
-PatternAnimator::Step PatternAnimator::advance(const scene::Camera& prev,
-                                               const scene::Camera& cur) {
+PatternAnimator::Step PatternAnimator::advance(const scene::Camera& prev, const scene::Camera& cur,
+                                               const std::vector<glm::mat4>& prev_models,
+                                               const std::vector<glm::mat4>& cur_models) {
     Step st;
+    const glm::mat4 identity(1.0f);
     for (std::size_t k = 0; k < objects_; ++k) {
         // Project the samples once; the fit and the three slidings all use those positions.
         const SampleMatch m =
-            match_samples(samples_, static_cast<std::uint32_t>(k), prev, cur, width_, height_);
+            match_samples(samples_, static_cast<std::uint32_t>(k), prev, cur, width_, height_, 3.0,
+                          k < prev_models.size() ? prev_models[k] : identity,
+                          k < cur_models.size() ? cur_models[k] : identity);
         int used = 0;
         const Similarity fit = fit_object(m, &used);
         Similarity flat = fit;
@@ -130,9 +139,78 @@ PatternAnimator::Step PatternAnimator::advance(const scene::Camera& prev,
     return st;
 }
 
+namespace {
+
+//! The tone the marks follow, as a table of n·l (x, the toon ramp's texels) and |n·v| (y, 64
+//! rows from 0 to 1): the ramp's luminance as it is seen (through the sRGB transfer curve),
+//! raised to the tone gamma, then lightened by the virtual back light, tone + (1 − tone) ·
+//! strength · (1 − n·v)^power — once per texel here, not per fragment.
+void tone_table(const image::Image& ramp, const PatternStyle& ps, image::Image& out) {
+    constexpr int rows = 64;
+    if (out.width() != ramp.width() || out.height() != rows) out = image::Image(ramp.width(), rows);
+    for (int x = 0; x < ramp.width(); ++x) {
+        const glm::vec4 c = ramp.at(x, ramp.height() / 2);
+        const float lum = std::clamp(0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b, 0.0f, 1.0f);
+        float tone = static_cast<float>(color::linear_to_srgb(static_cast<double>(lum)));
+        if (ps.tone_gamma != 1.0f) tone = std::pow(tone, ps.tone_gamma);
+        for (int y = 0; y < rows; ++y) {
+            const float ndv = static_cast<float>(y) / (rows - 1);
+            const float light = ps.backlight_strength * std::pow(1.0f - ndv, ps.backlight_power);
+            const float t = tone + (1.0f - tone) * light;
+            out.at(x, y) = glm::vec4(t, t, t, 1.0f);
+        }
+    }
+}
+
+//! The halftone screen's response, for the tone-corrected morph of its level of detail (ch.
+//! 4.3.3): texel (i, j) of 256 × 33 holds, for tone x = i/255 and transition t = j/32, the
+//! thresholds of the two layers (red: the pattern at its scale, green: at half its size) such
+//! that layer a covers 1 − (1 − C)^(1−t) of the page and layer b 1 − (1 − C)^t, C being what
+//! the screen covers at x alone; coverage and quantiles of h = 0.5 + 0.2 (sin 2πu + sin 2πv)
+//! from 512² samples of one period.
+image::Image halftone_lut() {
+    constexpr int n = 512, tones = 256, steps = 33;
+    std::vector<float> h;
+    h.reserve(n * n);
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const double a = 2.0 * M_PI * (x + 0.5) / n, b = 2.0 * M_PI * (y + 0.5) / n;
+            h.push_back(static_cast<float>(0.5 + 0.2 * (std::sin(a) + std::sin(b))));
+        }
+    std::sort(h.begin(), h.end());
+    auto coverage = [&](double threshold) {  // the fraction of the period with h > threshold
+        const auto above = h.end() - std::upper_bound(h.begin(), h.end(), threshold);
+        return static_cast<double>(above) / static_cast<double>(h.size());
+    };
+    auto threshold = [&](double c) {  // the threshold leaving a fraction c above it
+        const auto k = static_cast<std::size_t>(
+            std::clamp<double>(std::round((1.0 - c) * (h.size() - 1)), 0, h.size() - 1));
+        return h[k];
+    };
+    image::Image lut(tones, steps);
+    for (int j = 0; j < steps; ++j) {
+        const double t = static_cast<double>(j) / (steps - 1);
+        for (int i = 0; i < tones; ++i) {
+            const double c = coverage(static_cast<double>(i) / (tones - 1));
+            const double ca = 1.0 - std::pow(1.0 - c, 1.0 - t), cb = 1.0 - std::pow(1.0 - c, t);
+            lut.at(i, j) = glm::vec4(threshold(ca), threshold(cb), 0.0f, 1.0f);
+        }
+    }
+    return lut;
+}
+
+}  // namespace
+
 PatternRenderer::PatternRenderer(PatternKind kind)
-    : program_({"mesh.vert", "pattern.frag"}, gl::embedded_shader_sources(),
-               "#define PATTERN_KIND " + std::to_string(static_cast<int>(kind)) + "\n") {}
+    : single_({"mesh.vert", "pattern.frag"}, gl::embedded_shader_sources(),
+              "#define PATTERN_KIND " + std::to_string(static_cast<int>(kind)) +
+                  "\n#define PATTERN_BLEND 0\n#define PATTERN_FRAMES 1\n"),
+      blend_({"mesh.vert", "pattern.frag"}, gl::embedded_shader_sources(),
+             "#define PATTERN_KIND " + std::to_string(static_cast<int>(kind)) +
+                 "\n#define PATTERN_BLEND 1\n#define PATTERN_FRAMES 1\n") {
+    if (kind == PatternKind::Halftone)
+        halftone_lut_ = std::make_unique<gl::Texture2D>(halftone_lut());
+}
 
 PatternRenderer::~PatternRenderer() {
     if (frames_buffer_ != 0) glDeleteBuffers(1, &frames_buffer_);
@@ -151,21 +229,7 @@ void PatternRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
                            const std::vector<PatternFrame>& frames, int width, int height) {
     frame_.begin(width, height, style.samples, style.background);
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    program_.use();
-    set_view_and_lights(program_, cam, style, aspect);
-    const image::Image& ramp = ps.tone.ramp.empty() ? ToonShading::default_ramp() : ps.tone.ramp;
-    gl::upload_image(ramp_, ramp);
-    ramp_->bind(0);
-    program_.set("u_ramp", 0);
-    const bool textured = !ps.paper_texture.empty();
-    if (textured && (!grain_ || grain_source_ != &ps.paper_texture)) {
-        grain_ = std::make_unique<gl::Texture2D>(ps.paper_texture, gl::Texture2D::Filter::Linear,
-                                                 gl::Texture2D::Wrap::Repeat);
-        grain_source_ = &ps.paper_texture;
-    }
-    if (textured) grain_->bind(1);
-    program_.set("u_grain", 1);
-    program_.set("u_use_grain", textured ? 1 : 0);
+    bool blending = false;
     // The frames, two vec4 per object, in a shader storage buffer (any number of objects).
     std::vector<glm::vec4> packed;
     const std::size_t count = std::max<std::size_t>(1, frames.size());
@@ -176,21 +240,40 @@ void PatternRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
         const double back = lod.folded / f.scale;
         packed.emplace_back(glm::vec2(f.o), glm::vec2(f.u * back));
         packed.emplace_back(glm::vec2(f.v * back), static_cast<float>(lod.t), 0.0f);
+        blending = blending || (lod.t > 0.0 && lod.t < 1.0);
     }
+    // Only a frame with an object in a level-of-detail transition needs the two-layer program.
+    gl::Program& program = blending ? blend_ : single_;
+    program.use();
+    set_view_and_lights(program, cam, style, aspect);
+    poses_.bind(program);
+    const image::Image& ramp = ps.tone.ramp.empty() ? ToonShading::default_ramp() : ps.tone.ramp;
+    tone_table(ramp, ps, tone_);
+    gl::upload_image(ramp_, tone_);
+    ramp_->bind(0);
+    program.set("u_ramp", 0);
+    const bool textured = !ps.paper_texture.empty();
+    if (textured && (!grain_ || grain_source_ != &ps.paper_texture)) {
+        grain_ = std::make_unique<gl::Texture2D>(ps.paper_texture, gl::Texture2D::Filter::Linear,
+                                                 gl::Texture2D::Wrap::Repeat);
+        grain_source_ = &ps.paper_texture;
+    }
+    if (textured) grain_->bind(1);
+    program.set("u_grain", 1);
+    program.set("u_use_grain", textured ? 1 : 0);
+    if (halftone_lut_) halftone_lut_->bind(2);
+    program.set("u_halftone_lut", 2);
     if (frames_buffer_ == 0) glCreateBuffers(1, &frames_buffer_);
     glNamedBufferData(frames_buffer_, static_cast<GLsizeiptr>(packed.size() * sizeof(glm::vec4)),
                       packed.data(), GL_DYNAMIC_DRAW);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, frames_buffer_);
-    program_.set("u_frame_count", static_cast<int>(count));
-    program_.set("u_height", static_cast<float>(height));
-    program_.set("u_ink", ps.ink);
-    program_.set("u_paper", ps.paper);
-    program_.set("u_edge", ps.edge);
-    program_.set("u_backlight_power", ps.backlight_power);
-    program_.set("u_backlight_strength", ps.backlight_strength);
-    program_.set("u_layers", ps.layers);
-    program_.set("u_paper_contrast", ps.paper_contrast);
-    program_.set("u_tone_gamma", ps.tone_gamma);
+    program.set("u_frame_count", static_cast<int>(count));
+    program.set("u_height", static_cast<float>(height));
+    program.set("u_ink", ps.ink);
+    program.set("u_paper", ps.paper);
+    program.set("u_edge", ps.edge);
+    program.set("u_layers", ps.layers);
+    program.set("u_paper_contrast", ps.paper_contrast);
     mesh.draw();
     frame_.end();
 }

@@ -55,8 +55,10 @@ bool is_pattern_renderer(const std::string& shading);
 //! \brief Per-object pattern frames along an animation.
 class PatternAnimator {
   public:
+    //! `first_models`: the objects' model matrices in the first frame (empty: none).
     PatternAnimator(const mesh::TriangleMesh& m, const PatternStyle& s, const scene::Camera& first,
-                    int width, int height, std::uint64_t seed = 1);
+                    int width, int height, std::uint64_t seed = 1,
+                    const std::vector<glm::mat4>& first_models = {});
     //! \brief Move the frames from `prev` to `cur`; returns, per object, the sliding of the
     //! pattern as tracked, and of the two baselines (a screen-fixed pattern, a fit without
     //! scale) for the report.
@@ -64,7 +66,11 @@ class PatternAnimator {
         std::vector<Sliding> tracked, screen, no_scale;
         std::vector<int> used;
     };
-    Step advance(const scene::Camera& prev, const scene::Camera& cur);
+    //! `prev_models` and `cur_models`: per object its model matrix in each frame (objects
+    //! moving on their own); empty: the objects stay.
+    Step advance(const scene::Camera& prev, const scene::Camera& cur,
+                 const std::vector<glm::mat4>& prev_models = {},
+                 const std::vector<glm::mat4>& cur_models = {});
     const std::vector<PatternFrame>& frames() const { return frames_; }
     std::size_t sample_count() const { return samples_.size(); }
 
@@ -89,11 +95,16 @@ class PatternRenderer {
               const PatternStyle& ps, const std::vector<PatternFrame>& frames, int width,
               int height);
     gl::Framebuffer& target() { return frame_.resolved(); }
+    //! \brief Objects moving on their own: set per frame (empty: none move).
+    ObjectPoses& poses() { return poses_; }
 
   private:
-    gl::Program program_;
+    //! The pattern in one layer (no object in a level-of-detail transition), and in two.
+    gl::Program single_, blend_;
+    ObjectPoses poses_;
     FrameTargets frame_;
-    std::unique_ptr<gl::Texture2D> ramp_, grain_;
+    std::unique_ptr<gl::Texture2D> ramp_, grain_, halftone_lut_;
+    image::Image tone_;  //!< the tone per ramp texel (uploaded as ramp_)
     const image::Image* grain_source_ = nullptr;
     unsigned frames_buffer_ = 0;  //!< the per-object frames (shader storage buffer)
 };

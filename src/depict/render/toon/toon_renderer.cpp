@@ -71,6 +71,7 @@ void ToonRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
         shading.mode == ToonShading::Mode::Toon ? toon_program_ : lambert_program_;
     program.use();
     set_view_and_lights(program, cam, style, aspect);
+    poses_.bind(program);
     program.set("u_base_color", shading.base_color);
     program.set("u_ambient", shading.ambient);
     const image::Image& ramp = shading.ramp.empty() ? ToonShading::default_ramp() : shading.ramp;

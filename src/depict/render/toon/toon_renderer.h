@@ -46,10 +46,13 @@ class ToonRenderer {
               const ToonShading& shading, int width, int height);
     //! \brief The single-sampled framebuffer of the last draw().
     gl::Framebuffer& target() { return frame_.resolved(); }
+    //! \brief Objects moving on their own: set per frame (empty: none move).
+    ObjectPoses& poses() { return poses_; }
 
   private:
     gl::Program toon_program_, lambert_program_;
     FrameTargets frame_;
+    ObjectPoses poses_;
     std::unique_ptr<gl::Texture2D> ramp_;  //!< reused: re-creating textures stalls the pipeline
 };
 

@@ -386,6 +386,7 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
     gl::Program& program = program_for(xs);
     program.use();
     set_view_and_lights(program, cam, style, aspect);
+    poses_.bind(program);
     program.set("u_prev_view_projection", prev ? *prev : cam.projection(aspect) * cam.view());
     program.set("u_viewport", glm::vec2(width, height));
 

@@ -105,8 +105,12 @@ class XToonRenderer {
     void draw(const scene::Camera& cam, const scene::Style& style, const XToonStyle& xs, int width,
               int height, const glm::mat4* prev_view_projection = nullptr);
     gl::Framebuffer& target() { return frame_.resolved(); }
+    //! \brief Objects moving on their own: set per frame with the previous frame's models
+    //! too (the motion map follows them); empty: none move.
+    ObjectPoses& poses() { return poses_; }
 
   private:
+    ObjectPoses poses_;
     //! The program specialised for a style's layers (compiled once per distinct signature).
     gl::Program& program_for(const XToonStyle& xs);
     std::map<std::string, gl::Program> programs_;
