@@ -15,6 +15,10 @@
 #ifndef PATTERN_BLEND
 #define PATTERN_BLEND 1
 #endif
+// PATTERN_GRAIN: 1 for the paper effect on halftone and hatching (pattern.paper_contrast > 0).
+#ifndef PATTERN_GRAIN
+#define PATTERN_GRAIN 0
+#endif
 
 in vec3 v_position;
 in vec3 v_normal;
@@ -34,7 +38,7 @@ uniform vec4 u_ink;             // linear RGB + alpha
 uniform vec4 u_paper;           // the colour under the ink
 uniform float u_edge;           // halftone antialiasing e
 uniform int u_layers;           // hatching: 1 parallel, 2 cross-hatching
-uniform float u_paper_contrast; // paper: how much the grain modulates the ink
+uniform float u_paper_contrast; // how much the grain modulates the ink
 uniform sampler2D u_grain;      // paper: a grain picture (luminance), when u_use_grain is 1
 uniform int u_use_grain;
 uniform sampler2D u_halftone_lut;  // halftone morph: the two layers' thresholds (r, g) at tone x
@@ -93,18 +97,34 @@ float hatch(float v, float dv, float darkness) {
     return (1.0 - smoothstep(wd - aa, wd + aa, d)) * (w / wd) * smoothstep(0.0, 0.5 * aa, w);
 }
 
+// The paper's grain in uv (it moves with the pattern): a picture's luminance or the procedural
+// grain. gx, gy: the derivatives of uv.
+float grain(vec2 uv, vec2 gx, vec2 gy) {
+    return u_use_grain == 1 ? luminance(textureGrad(u_grain, uv, gx, gy).rgb) : paper_grain(uv);
+}
+
+// The paper effect on halftone and hatching (PATTERN_GRAIN): the marks' opacity remapped by
+// the grain h, a · clamp(1 − c (1 − 2h), 0, 1) — the ink takes on the grain's high points
+// (h ≥ ½) and fails in its hollows, by up to c; never more ink than the mark has.
+float on_paper(float a, vec2 uv, vec2 gx, vec2 gy) {
+#if PATTERN_GRAIN
+    return a * clamp(1.0 - u_paper_contrast * (1.0 - 2.0 * grain(uv, gx, gy)), 0.0, 1.0);
+#else
+    return a;
+#endif
+}
+
 // gx, gy: the derivatives of uv, taken outside the branches.
 float marks(vec2 uv, vec2 gx, vec2 gy, float tone) {
     vec2 duv = abs(gx) + abs(gy);
 #if PATTERN_KIND == 0
-    return halftone(uv, duv, tone);
+    return on_paper(halftone(uv, duv, tone), uv, gx, gy);
 #elif PATTERN_KIND == 1
     float a = hatch(uv.y, duv.y, clamp((1.0 - tone) * (u_layers > 1 ? 1.6 : 1.0), 0.0, 1.0));
     if (u_layers > 1) a = max(a, hatch(uv.x, duv.x, clamp((0.5 - tone) * 1.6, 0.0, 1.0)));
-    return a;
+    return on_paper(a, uv, gx, gy);
 #else
-    float h = u_use_grain == 1 ? luminance(textureGrad(u_grain, uv, gx, gy).rgb)
-                               : paper_grain(uv);
+    float h = grain(uv, gx, gy);
     float darkness = 1.0 - tone;
     // Kalnins et al.'s paper effect: ink settles where the grain is low.
     return clamp(darkness + u_paper_contrast * (darkness - h) * (1.0 - darkness) * 2.0, 0.0, 1.0);
@@ -140,7 +160,7 @@ void main() {
     vec4 sc = screen_trig(uv);
     float a = halftone_sc(sc, duv, th.x);
     float b = halftone_sc(doubled(sc), 2.0 * duv, th.y);
-    ink = 1.0 - (1.0 - a) * (1.0 - b);
+    ink = on_paper(1.0 - (1.0 - a) * (1.0 - b), uv, gx, gy);
 #else
     // Hatching and paper: alpha blending (the mean ink is the same in both layers).
     ink = mix(marks(uv, gx, gy, tone), marks(2.0 * uv, 2.0 * gx, 2.0 * gy, tone), t);

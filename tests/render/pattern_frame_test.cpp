@@ -195,6 +195,35 @@ TEST(PatternFrame, ObjectsMovingOnTheirOwnAreTrackedEach) {
     EXPECT_LT(glm::length(still.to - still.from), 1e-9);
 }
 
+TEST(PatternFrame, SampleWeightsFollowFacingAndDistance) {
+    // A plane facing the camera at distance 3: the facing weight of a sample is the cosine
+    // between its normal and its line of sight, the projected-area weight that over the
+    // squared distance; a pan stays a pure translation with either.
+    const auto s = plane_samples(0.0f);
+    scene::Camera a = camera(), b = camera();
+    b.eye.x += 0.3f;
+    b.target.x += 0.3f;
+    for (auto w : {SampleWeights::Facing, SampleWeights::ProjectedArea}) {
+        const SampleMatch m =
+            match_samples(s, 0, a, b, 640, 480, 3.0, glm::mat4(1.0f), glm::mat4(1.0f), w);
+        ASSERT_EQ(m.strict.weight.size(), m.strict.prev.size());
+        for (std::size_t i = 0, j = 0; i < s.size(); ++i) {
+            double expect = 0;
+            for (const scene::Camera* c : {&a, &b}) {
+                const glm::vec3 e = c->eye - s[i].position;
+                const double cosine = e.z / glm::length(e);
+                expect += 0.5 * (w == SampleWeights::Facing ? cosine : cosine / glm::dot(e, e));
+            }
+            ASSERT_NEAR(m.strict.weight[j++], expect, 1e-6);
+        }
+        const Similarity t = fit_object(m);
+        EXPECT_NEAR(t.scale(), 1.0, 1e-6);
+        EXPECT_NEAR(t.angle(), 0.0, 1e-6);
+        EXPECT_LT(sliding_of(m.strict, t).p95, 1e-3);
+    }
+    EXPECT_TRUE(match_samples(s, 0, a, b, 640, 480).strict.weight.empty());
+}
+
 TEST(PatternFrame, StratifiedSamplesAreEvenWhateverTheTriangulation) {
     // The same sphere at two tessellations gets about as many samples.
     Rng r1(1), r2(1);

@@ -9,6 +9,7 @@
 #include <glm/trigonometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "depict/core/error.h"
 #include "depict/gl/context.h"
 #include "depict/image/io.h"
 #include "depict/mesh/procedural.h"
@@ -117,6 +118,50 @@ TEST(PatternRenderer, LodTransitionKeepsTheTone) {
                 EXPECT_NEAR(ink, ref, 0.03) << kind << " grey " << g << " scale " << s;
             }
         }
+}
+
+TEST(PatternRenderer, PaperEffectOnHatchingKeepsTheMeanInk) {
+    // Hatching with the paper effect (paper_contrast 0.8): the ink fails in the grain's
+    // hollows — the picture changes, never with more ink than the plain hatching anywhere, and
+    // keeps most of it (on the grain's high points, half the paper, the ink is whole).
+    gl::headless_context();
+    const mesh::TriangleMesh m = plane();
+    const gl::MeshBuffer gpu(m);
+    scene::Style grainy = scene::parse_style(
+        R"({"renderer": "hatching", "background": "#ffffff", "samples": 1,
+            "toon": {"ramp": ["#808080"]},
+            "pattern": {"period": 12, "ink": "#000000", "paper": "#ffffff",
+                        "backlight": {"strength": 0}, "paper_contrast": 0.8}})",
+        "test.json");
+    scene::Style plain12 = scene::parse_style(
+        R"({"renderer": "hatching", "background": "#ffffff", "samples": 1,
+            "toon": {"ramp": ["#808080"]},
+            "pattern": {"period": 12, "ink": "#000000", "paper": "#ffffff",
+                        "backlight": {"strength": 0}}})",
+        "test.json");
+    const PatternStyle pa = pattern_from_style(plain12), pb = pattern_from_style(grainy);
+    EXPECT_EQ(pa.paper_contrast, 0.0f);
+    PatternRenderer r(PatternKind::Hatching);
+    PatternAnimator anim(m, pa, front_camera(), 2 * W, 2 * H);
+    const image::Image ia = r.render(gpu, front_camera(), plain12, pa, anim.frames(), 2 * W, 2 * H);
+    const image::Image ib = r.render(gpu, front_camera(), grainy, pb, anim.frames(), 2 * W, 2 * H);
+    EXPECT_GT(test::fraction_different(ia, ib, 0.05f), 0.05);
+    int darker = 0;
+    for (std::size_t i = 0; i < ia.pixels().size(); ++i)
+        darker += ib.pixels()[i].g < ia.pixels()[i].g - 1.0f / 255.0f ? 1 : 0;
+    EXPECT_EQ(darker, 0);
+    const double ink_a = 1.0 - mean_luminance(ia), ink_b = 1.0 - mean_luminance(ib);
+    EXPECT_LT(ink_b, ink_a);
+    EXPECT_GT(ink_b, 0.6 * ink_a);
+    // A grain picture on hatching needs the paper effect.
+    try {
+        scene::Style bad = scene::parse_style(
+            R"({"renderer": "hatching", "pattern": {"texture": "grain.png"}})", "bad.json");
+        pattern_from_style(bad);
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("pattern.texture"), std::string::npos) << e.what();
+    }
 }
 
 TEST(PatternRenderer, EveryKindRendersAndTheDotsFollowAPan) {

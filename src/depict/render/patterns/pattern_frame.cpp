@@ -157,7 +157,7 @@ Projected project(const SurfaceSample& s, const scene::Camera& cam, const glm::m
 SampleMatch match_samples(const std::vector<SurfaceSample>& samples, std::uint32_t object,
                           const scene::Camera& prev, const scene::Camera& cur, int width,
                           int height, double relax, const glm::mat4& prev_model,
-                          const glm::mat4& cur_model) {
+                          const glm::mat4& cur_model, SampleWeights weights) {
     SampleMatch m;
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
     const glm::mat4 mp = prev.projection(aspect) * prev.view(),
@@ -184,6 +184,19 @@ SampleMatch match_samples(const std::vector<SurfaceSample>& samples, std::uint32
         if (p.front && c.front && p.in_frustum && c.in_frustum) {
             m.strict.prev.push_back(p.pixel);
             m.strict.cur.push_back(c.pixel);
+            if (weights != SampleWeights::None) {
+                // n·v (and / distance²) in each frame, averaged.
+                double w = 0;
+                for (int f = 0; f < 2; ++f) {
+                    const SurfaceSample q = placed(smp, f == 0 ? prev_model : cur_model);
+                    const glm::vec3 to_eye = (f == 0 ? prev : cur).eye - q.position;
+                    const float d2 = glm::dot(to_eye, to_eye);
+                    const float facing = std::max(0.0f, glm::dot(glm::normalize(q.normal), to_eye) /
+                                                            std::sqrt(std::max(d2, 1e-20f)));
+                    w += 0.5 * (weights == SampleWeights::Facing ? facing : facing / d2);
+                }
+                m.strict.weight.push_back(w);
+            }
         }
         if (inside(p) && inside(c)) {
             m.relaxed.prev.push_back(p.pixel);
@@ -198,7 +211,7 @@ Similarity fit_object(const SampleMatch& m, int* used, int min_samples) {
         static_cast<int>(m.strict.prev.size()) >= min_samples ? m.strict : m.relaxed;
     if (used) *used = static_cast<int>(pairs.prev.size());
     if (pairs.prev.empty()) return Similarity{};
-    return fit_similarity(pairs.prev, pairs.cur);
+    return fit_similarity(pairs.prev, pairs.cur, pairs.weight.empty() ? nullptr : &pairs.weight);
 }
 
 Sliding sliding_of(const SamplePairs& visible, const Similarity& s) {

@@ -84,8 +84,14 @@ Projected project(const SurfaceSample& s, const scene::Camera& cam, const glm::m
 //! inside the window enlarged `relax` times in both. Each sample is projected once per frame.
 //! `prev_model` and `cur_model` place the object in each frame (objects moving on their own,
 //! scene/object_motion.h; rigid motions and uniform scales).
+//! How the fit weighs the matched samples (ch. 4.2, optional): equally; by how squarely they face
+//! the camera (n·v); or by the screen area they stand for (n·v / distance², so near and facing
+//! parts of the surface count for what they cover) — the mean over the two frames.
+enum class SampleWeights { None, Facing, ProjectedArea };
+
 struct SamplePairs {
     std::vector<glm::dvec2> prev, cur;
+    std::vector<double> weight;  //!< empty: equal weights
 };
 struct SampleMatch {
     SamplePairs strict, relaxed;
@@ -94,10 +100,12 @@ SampleMatch match_samples(const std::vector<SurfaceSample>& samples, std::uint32
                           const scene::Camera& prev, const scene::Camera& cur, int width,
                           int height, double relax = 3.0,
                           const glm::mat4& prev_model = glm::mat4(1.0f),
-                          const glm::mat4& cur_model = glm::mat4(1.0f));
+                          const glm::mat4& cur_model = glm::mat4(1.0f),
+                          SampleWeights weights = SampleWeights::None);
 
-//! \brief The object's similarity: from the strict pairs, or the relaxed ones when fewer than
-//! `min_samples` are strict; none: the identity. `used` receives the count.
+//! \brief The object's similarity: from the strict pairs (with their weights), or the relaxed
+//! ones (equal weights) when fewer than `min_samples` are strict; none: the identity. `used`
+//! receives the count.
 Similarity fit_object(const SampleMatch& m, int* used = nullptr, int min_samples = 3);
 //! \brief match_samples then fit_object.
 Similarity object_similarity(const std::vector<SurfaceSample>& samples, std::uint32_t object,

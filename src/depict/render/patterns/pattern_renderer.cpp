@@ -1,6 +1,7 @@
 #include "depict/render/patterns/pattern_renderer.h"
 
 #include <epoxy/gl.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -30,14 +31,19 @@ PatternStyle pattern_from_style(const scene::Style& style) {
     p.tone = toon_shading_from_style(tone_style);
     const scene::StyleReader r = style.reader().child("pattern");
     r.only_keys({"period", "angle", "ink", "paper", "edge", "layers", "paper_contrast",
-                 "tone_gamma", "backlight", "lod", "samples", "tracking", "lines", "texture"});
+                 "tone_gamma", "backlight", "lod", "samples", "tracking", "weights", "lines",
+                 "texture"});
     p.period = static_cast<float>(r.number("period", 8.0, 1.0, 512.0));
     p.angle_deg = static_cast<float>(r.number("angle", 0.0, -360.0, 360.0));
     p.ink = r.color("ink", p.ink);
     p.paper = r.color("paper", style.background.a > 0 ? style.background : p.paper);
     p.edge = static_cast<float>(r.number("edge", 0.1, 0.001, 0.5));
     p.layers = r.integer("layers", 1, 1, 2);
-    p.paper_contrast = static_cast<float>(r.number("paper_contrast", 0.5, 0.0, 2.0));
+    // Paper: how much the grain moves the ink (default 0.5); halftone and hatching: the paper
+    // effect on their marks, in [0, 1] (default 0, none).
+    p.paper_contrast = p.kind == PatternKind::Paper
+                           ? static_cast<float>(r.number("paper_contrast", 0.5, 0.0, 2.0))
+                           : static_cast<float>(r.number("paper_contrast", 0.0, 0.0, 1.0));
     p.tone_gamma = static_cast<float>(r.number("tone_gamma", 1.0, 0.1, 10.0));
     const scene::StyleReader b = r.child("backlight");
     b.only_keys({"power", "strength"});
@@ -53,9 +59,14 @@ PatternStyle pattern_from_style(const scene::Style& style) {
     p.tracking = t == "screen"     ? Tracking::Screen
                  : t == "no-scale" ? Tracking::NoScale
                                    : Tracking::Similarity;
+    const std::string w = r.choice("weights", "none", {"none", "facing", "projected-area"});
+    p.weights = w == "facing"           ? SampleWeights::Facing
+                : w == "projected-area" ? SampleWeights::ProjectedArea
+                                        : SampleWeights::None;
     if (r.has("texture")) {
-        if (p.kind != PatternKind::Paper)
-            r.fail(r.path_of("texture"), "only the paper renderer takes a texture");
+        if (p.kind != PatternKind::Paper && !(p.paper_contrast > 0.0f))
+            r.fail(r.path_of("texture"),
+                   "a grain picture needs the paper renderer, or paper_contrast > 0");
         const std::string file = r.string("texture", "");
         try {
             p.paper_texture = image::read_image(r.resolve(file));
@@ -122,7 +133,7 @@ PatternAnimator::Step PatternAnimator::advance(const scene::Camera& prev, const 
         const SampleMatch m =
             match_samples(samples_, static_cast<std::uint32_t>(k), prev, cur, width_, height_, 3.0,
                           k < prev_models.size() ? prev_models[k] : identity,
-                          k < cur_models.size() ? cur_models[k] : identity);
+                          k < cur_models.size() ? cur_models[k] : identity, style_.weights);
         int used = 0;
         const Similarity fit = fit_object(m, &used);
         Similarity flat = fit;
@@ -201,15 +212,26 @@ image::Image halftone_lut() {
 
 }  // namespace
 
-PatternRenderer::PatternRenderer(PatternKind kind)
-    : single_({"mesh.vert", "pattern.frag"}, gl::embedded_shader_sources(),
-              "#define PATTERN_KIND " + std::to_string(static_cast<int>(kind)) +
-                  "\n#define PATTERN_BLEND 0\n#define PATTERN_FRAMES 1\n"),
-      blend_({"mesh.vert", "pattern.frag"}, gl::embedded_shader_sources(),
-             "#define PATTERN_KIND " + std::to_string(static_cast<int>(kind)) +
-                 "\n#define PATTERN_BLEND 1\n#define PATTERN_FRAMES 1\n") {
+PatternRenderer::PatternRenderer(PatternKind kind) : kind_(kind) {
     if (kind == PatternKind::Halftone)
         halftone_lut_ = std::make_unique<gl::Texture2D>(halftone_lut());
+    program_for(false, false);  // the common one, compiled now (shader errors show up here)
+}
+
+gl::Program& PatternRenderer::program_for(bool blend, bool grain) {
+    const int key = (blend ? 1 : 0) + (grain ? 2 : 0);
+    auto it = programs_.find(key);
+    if (it == programs_.end())
+        it = programs_
+                 .emplace(key,
+                          gl::Program(
+                              {"mesh.vert", "pattern.frag"}, gl::embedded_shader_sources(),
+                              fmt::format("#define PATTERN_KIND {}\n#define "
+                                          "PATTERN_BLEND {}\n#define PATTERN_GRAIN "
+                                          "{}\n#define PATTERN_FRAMES 1\n",
+                                          static_cast<int>(kind_), blend ? 1 : 0, grain ? 1 : 0)))
+                 .first;
+    return it->second;
 }
 
 PatternRenderer::~PatternRenderer() {
@@ -243,7 +265,9 @@ void PatternRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
         blending = blending || (lod.t > 0.0 && lod.t < 1.0);
     }
     // Only a frame with an object in a level-of-detail transition needs the two-layer program.
-    gl::Program& program = blending ? blend_ : single_;
+    // The paper effect on halftone and hatching needs the grain (paper always has it).
+    gl::Program& program =
+        program_for(blending, kind_ != PatternKind::Paper && ps.paper_contrast > 0.0f);
     program.use();
     set_view_and_lights(program, cam, style, aspect);
     poses_.bind(program);

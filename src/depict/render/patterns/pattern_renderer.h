@@ -8,10 +8,14 @@
 //!   "edge": 0.1 (halftone antialiasing e), "layers": 1|2 (hatching), "paper_contrast": 0.5,
 //!   "tone_gamma": 1, "backlight": {"power": 3, "strength": 0.8}, "lod": {"s0": 1.3, "s1": 1.7},
 //!   "samples": 300 (surface samples per object), "tracking": "similarity"|"no-scale"|"screen",
-//!   "texture": "grain.png" (paper: the grain from a picture's luminance, one tile per period),
+//!   "weights": "none"|"facing"|"projected-area" (how the fit weighs the samples),
+//!   "paper_contrast": the paper effect (paper: 0.5 by default; halftone and hatching: their
+//!   marks' opacity remapped by the grain, 0 to 1, default 0),
+//!   "texture": "grain.png" (the grain from a picture's luminance, one tile per period),
 //!   "lines": {"kinds": "silhouette", "width": 1.5, "color": "#1a1a1a"}} — lines extracted from
 //!   the mesh (render/lines) drawn over the pattern as strokes.
 
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -39,6 +43,7 @@ struct PatternStyle {
     double lod_s0 = 1.3, lod_s1 = 1.7;
     int samples = 300;
     Tracking tracking = Tracking::Similarity;
+    SampleWeights weights = SampleWeights::None;  //!< "weights": "none"|"facing"|"projected-area"
     //! Lines drawn over the pattern ("lines": {"kinds": "silhouette", "width": 1.5, "color"}):
     //! 0 for none, else a mask of render/lines kinds.
     image::Image paper_texture;  //!< paper: a grain from a PNG (luminance), tiled in uv; empty:
@@ -99,8 +104,11 @@ class PatternRenderer {
     ObjectPoses& poses() { return poses_; }
 
   private:
-    //! The pattern in one layer (no object in a level-of-detail transition), and in two.
-    gl::Program single_, blend_;
+    //! The program for one layer (no object in a level-of-detail transition) or two, with the
+    //! paper effect or without; compiled when first needed.
+    gl::Program& program_for(bool blend, bool grain);
+    PatternKind kind_;
+    std::map<int, gl::Program> programs_;
     ObjectPoses poses_;
     FrameTargets frame_;
     std::unique_ptr<gl::Texture2D> ramp_, grain_, halftone_lut_;
