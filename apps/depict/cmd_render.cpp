@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <glm/trigonometric.hpp>
 #include <memory>
 
 #include "cli.h"
@@ -16,6 +18,7 @@
 #include "depict/image/io.h"
 #include "depict/mesh/io.h"
 #include "depict/render/lines/lines.h"
+#include "depict/render/painterly/painterly.h"
 #include "depict/render/patterns/pattern_renderer.h"
 #include "depict/render/toon/toon_renderer.h"
 #include "depict/render/toon/xtoon.h"
@@ -30,8 +33,20 @@ struct RenderOptions {
     CameraOptions camera;
     int samples = 0;
     float crease = 0.0f;
-    std::string report;  //!< dynamic patterns: the measured sliding per frame (.json)
+    std::string report;        //!< dynamic patterns: the measured sliding per frame (.json)
+    float light_orbit = 0.0f;  //!< degrees the lights turn about the up axis over the frames
 };
+
+//! The style's lights turned by `deg` about the up axis (the camera's for camera-space lights,
+//! the world's for world-space ones).
+scene::Style with_lights_turned(scene::Style s, float deg) {
+    if (deg == 0.0f) return s;
+    const float a = glm::radians(deg), c = std::cos(a), sn = std::sin(a);
+    for (auto& l : s.lights)
+        l.vector = glm::vec3(c * l.vector.x + sn * l.vector.z, l.vector.y,
+                             -sn * l.vector.x + c * l.vector.z);
+    return s;
+}
 
 nlohmann::json sliding_json(const render::Sliding& s) {
     return {{"mean", s.mean}, {"median", s.median}, {"p95", s.p95}, {"samples", s.samples}};
@@ -57,17 +72,23 @@ int run_render(const RenderOptions& o, const Common& common) {
     }
     const bool xtoon = style.shading == "xtoon";
     const bool patterned = render::is_pattern_renderer(style.shading);
-    if (!o.report.empty() && !patterned)
+    const bool painterly = render::is_painterly_renderer(style.shading);
+    if (!o.report.empty() && !patterned && !painterly)
         throw InputError(
-            "--report measures the sliding of dynamic patterns: it needs a halftone, "
-            "hatching or paper style");
+            "--report measures the sliding of dynamic patterns or the strokes of a painting: it "
+            "needs a halftone, hatching, paper or painterly style");
+    if (!(std::abs(o.light_orbit) <= 36000.0f))
+        throw InputError("--light-orbit must be a number of degrees in [-36000, 36000]");
     render::ToonShading shading;
     render::XToonStyle xstyle;
     render::PatternStyle pstyle;
+    render::PainterlyStyle paint_style;
     if (xtoon)
         xstyle = render::xtoon_from_style(style);
     else if (patterned)
         pstyle = render::pattern_from_style(style);
+    else if (painterly)
+        paint_style = render::painterly_from_style(style);
     else
         shading = render::toon_shading_from_style(style);
     scene::CameraPath path = o.camera.camera_path();
@@ -96,6 +117,7 @@ int run_render(const RenderOptions& o, const Common& common) {
     std::unique_ptr<render::XToonRenderer> xrenderer;
     std::unique_ptr<render::PatternRenderer> prenderer;
     std::unique_ptr<render::PatternAnimator> animator;
+    std::unique_ptr<render::PainterlyRenderer> painter;
     std::unique_ptr<render::lines::LineMesh> line_mesh;
     render::lines::LineOptions line_options;
     render::lines::LineWorkspace line_workspace;
@@ -104,7 +126,9 @@ int run_render(const RenderOptions& o, const Common& common) {
         line_options.stroke_width = pstyle.line_width;
         line_mesh = std::make_unique<render::lines::LineMesh>(m, line_options);
     }
-    if (patterned) {
+    if (painterly) {
+        painter = std::make_unique<render::PainterlyRenderer>(m, paint_style, common.seed);
+    } else if (patterned) {
         gpu = std::make_unique<gl::MeshBuffer>(m);
         prenderer = std::make_unique<render::PatternRenderer>(pstyle.kind);
         animator = std::make_unique<render::PatternAnimator>(
@@ -122,6 +146,7 @@ int run_render(const RenderOptions& o, const Common& common) {
                       static_cast<std::size_t>(o.camera.frames));
     nlohmann::json outputs = nlohmann::json::array();
     nlohmann::json sliding = nlohmann::json::array();
+    nlohmann::json strokes = nlohmann::json::array();  // painterly: per frame and layer
     scene::Camera prev_cam;
     std::vector<glm::mat4> prev_models;
     for (int i = 0; i < o.camera.frames; ++i) {
@@ -135,7 +160,10 @@ int run_render(const RenderOptions& o, const Common& common) {
             if (toon) toon->poses().set(models, before);
             if (xrenderer) xrenderer->poses().set(models, before);
             if (prenderer) prenderer->poses().set(models, before);
+            if (painter) painter->set_object_models(models);
         }
+        const scene::Style frame_style = with_lights_turned(
+            style, o.light_orbit * scene::CameraPath::frame_time(i, o.camera.frames));
         // The motion map compares with the previous frame (none before the first).
         const glm::mat4 view_projection = cam.projection(aspect) * cam.view();
         if (patterned && i > 0) {
@@ -150,11 +178,24 @@ int run_render(const RenderOptions& o, const Common& common) {
                                 {"no_scale", sliding_json(step.no_scale[k])}});
             sliding.push_back({{"frame", i}, {"objects", objs}});
         }
-        image::Image img = patterned ? prenderer->render(*gpu, cam, style, pstyle,
-                                                         animator->frames(), width, height)
-                           : xtoon   ? xrenderer->render(cam, style, xstyle, width, height,
+        image::Image img = painter     ? painter->render(cam, frame_style, width, height, i > 0)
+                           : patterned ? prenderer->render(*gpu, cam, frame_style, pstyle,
+                                                           animator->frames(), width, height)
+                           : xtoon     ? xrenderer->render(cam, frame_style, xstyle, width, height,
                                                        i > 0 ? &prev_view_projection : nullptr)
-                                     : toon->render(*gpu, cam, style, shading, width, height);
+                                   : toon->render(*gpu, cam, frame_style, shading, width, height);
+        if (painter) {
+            nlohmann::json layers = nlohmann::json::array();
+            for (const auto& st : painter->stats())
+                layers.push_back({{"anchors", st.anchors},
+                                  {"strokes", st.drawn},
+                                  {"appeared", st.appeared},
+                                  {"disappeared", st.disappeared},
+                                  {"fading_in", st.fading_in},
+                                  {"fading_out", st.fading_out},
+                                  {"subdivided_triangles", st.subdivided}});
+            strokes.push_back({{"frame", i}, {"layers", layers}});
+        }
         if (line_mesh) {
             // The lines as strokes over the pattern: rasterised on a transparent canvas, then
             // blended over the frame.
@@ -183,7 +224,14 @@ int run_render(const RenderOptions& o, const Common& common) {
         progress.advance();
     }
     progress.finish();
-    if (!o.report.empty())
+    if (!o.report.empty() && painterly)
+        write_file_atomic(o.report, nlohmann::json({{"mesh", o.mesh},
+                                                    {"style", o.style},
+                                                    {"size", {width, height}},
+                                                    {"frames", strokes}})
+                                            .dump(2) +
+                                        "\n");
+    else if (!o.report.empty())
         write_file_atomic(o.report, nlohmann::json({{"mesh", o.mesh},
                                                     {"style", o.style},
                                                     {"size", {width, height}},
@@ -218,8 +266,9 @@ int run_render(const RenderOptions& o, const Common& common) {
 
 Verb add_render(CLI::App& app, Common& common) {
     auto o = std::make_shared<RenderOptions>();
-    CLI::App* sub = app.add_subcommand(
-        "render", "Render a mesh with toon, Lambert or X-Toon shading (headless OpenGL 4.5)");
+    CLI::App* sub = app.add_subcommand("render",
+                                       "Render a mesh: toon, Lambert, X-Toon, dynamic patterns or "
+                                       "painterly (headless OpenGL 4.5)");
     sub->add_option("mesh", o->mesh,
                     "Mesh file (OBJ, PLY, STL, OFF, glTF/GLB, FBX, DAE, … or the npm bunny's "
                     "index.js), or builtin:sphere|torus|cube|pair|terrain[:CELLS]")
@@ -237,7 +286,10 @@ Verb add_render(CLI::App& app, Common& common) {
         "Keep edges sharper than this many degrees hard (0: smooth normals everywhere)");
     sub->add_option("--report", o->report,
                     "Dynamic patterns: the measured sliding per frame and object, beside a "
-                    "screen-fixed pattern and a fit without scale (.json)");
+                    "screen-fixed pattern and a fit without scale; painterly: the strokes per "
+                    "frame and layer, those appearing and disappearing (.json)");
+    sub->add_option("--light-orbit", o->light_orbit,
+                    "Turn the lights this many degrees about the up axis over the frames");
     sub->add_option("--samples", o->samples,
                     "Antialiasing samples (1, 2, 4, 8, 16; default from style)");
     add_common(*sub, common);

@@ -23,6 +23,7 @@ add_library(depict
   image/draw.cpp
   mesh/mesh.cpp
   mesh/io.cpp
+  mesh/particles.cpp
   mesh/procedural.cpp
   mesh/abstract_shapes.cpp
   mesh/curvature.cpp
@@ -57,6 +58,7 @@ add_library(depict
   render/lines/lines.cpp
   render/patterns/pattern_frame.cpp
   render/patterns/pattern_renderer.cpp
+  render/painterly/painterly.cpp
   simplify/epsilon_line.cpp
   simplify/cluster.cpp
   simplify/simplify.cpp

@@ -103,6 +103,9 @@ int Program::location(const char* name) {
 
 void Program::set(const char* name, int v) { glProgramUniform1i(id_, location(name), v); }
 void Program::set(const char* name, float v) { glProgramUniform1f(id_, location(name), v); }
+void Program::set(const char* name, const glm::ivec2& v) {
+    glProgramUniform2i(id_, location(name), v.x, v.y);
+}
 void Program::set(const char* name, const glm::vec2& v) {
     glProgramUniform2fv(id_, location(name), 1, glm::value_ptr(v));
 }

@@ -211,17 +211,19 @@ Style parse_style(const std::string& text, const std::string& file) {
     StyleReader r = s.reader();
     r.only_keys({"name", "description", "renderer", "shading", "background", "lights", "samples",
                  "toon", "lambert", "texture", "detail", "shape", "blend", "opacity", "layers",
-                 "pattern"});
+                 "pattern", "painterly"});
     if (r.has("renderer") && r.has("shading"))
         r.fail("shading", "give renderer or shading, not both");
-    const std::initializer_list<const char*> renderers = {"toon",     "lambert",  "xtoon",
-                                                          "halftone", "hatching", "paper"};
+    const std::initializer_list<const char*> renderers = {
+        "toon", "lambert", "xtoon", "halftone", "hatching", "paper", "painterly"};
     s.shading = r.has("renderer") ? r.choice("renderer", "toon", renderers)
                                   : r.choice("shading", "toon", renderers);
     const bool patterned =
         s.shading == "halftone" || s.shading == "hatching" || s.shading == "paper";
     if (!patterned && r.has("pattern"))
         r.fail("pattern", "only the halftone, hatching and paper renderers take this");
+    if (s.shading != "painterly" && r.has("painterly"))
+        r.fail("painterly", "only the painterly renderer takes this");
     if (s.shading != "xtoon")
         for (const char* k : {"texture", "detail", "shape", "blend", "opacity", "layers"})
             if (r.has(k))

@@ -1,0 +1,268 @@
+#include "depict/mesh/particles.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <deque>
+#include <glm/geometric.hpp>
+
+#include "depict/core/check.h"
+#include "depict/core/error.h"
+
+namespace depict::mesh {
+namespace {
+
+std::uint64_t splitmix(std::uint64_t x) {
+    x += 0x9e3779b97f4a7c15ull;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    return x ^ (x >> 31);
+}
+
+//! Two uniform numbers in [0, 1) from a hash.
+glm::vec2 unit2(std::uint64_t h) {
+    return glm::vec2(static_cast<float>(h & 0xffffffu) / 16777216.0f,
+                     static_cast<float>((h >> 24) & 0xffffffu) / 16777216.0f);
+}
+
+//! The centroid moved toward the corners by up to `jitter` (a point of the triangle).
+glm::vec3 jittered_centroid(std::uint64_t h, float jitter) {
+    const glm::vec2 r = unit2(h) * 2.0f - 1.0f;
+    glm::vec3 b(1.0f / 3.0f);
+    b.x += jitter * r.x / 3.0f;
+    b.y += jitter * r.y / 3.0f;
+    b.z = 1.0f - b.x - b.y;
+    return b;
+}
+
+constexpr int kMaxSubdivision = 12;
+constexpr int kMaxOctreeLevel = 48;
+
+}  // namespace
+
+ParticleTree::ParticleTree(const TriangleMesh& mesh, std::uint64_t seed, float jitter, int object)
+    : positions_(mesh.positions), normals_(mesh.normals), triangles_(mesh.triangles) {
+    tri_object_.resize(triangles_.size(), 0);
+    for (std::size_t t = 0; t < triangles_.size(); ++t)
+        tri_object_[t] =
+            triangles_[t].x < mesh.vertex_object.size() ? mesh.vertex_object[triangles_[t].x] : 0;
+    bary_.resize(triangles_.size());
+    particles_.resize(triangles_.size());
+    std::vector<std::uint32_t> items;
+    for (std::uint32_t t = 0; t < triangles_.size(); ++t) {
+        bary_[t] = jittered_centroid(splitmix(seed ^ splitmix(t + 1)), jitter);
+        particles_[t] = at(t, bary_[t], static_cast<std::uint64_t>(t) + 1);
+        if (object < 0 || tri_object_[t] == static_cast<std::uint32_t>(object)) items.push_back(t);
+    }
+    if (items.empty()) throw InputError("painterly: no triangles to place particles on");
+    glm::vec3 lo = particles_[items[0]].position, hi = lo;
+    for (std::uint32_t t : items) {
+        lo = glm::min(lo, particles_[t].position);
+        hi = glm::max(hi, particles_[t].position);
+    }
+    // A cube around the particles, so cells stay cubes.
+    const glm::vec3 c = 0.5f * (lo + hi);
+    const float h = 0.5f * std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, 1e-6f}) * 1.001f;
+    nodes_.reserve(2 * items.size());
+    nodes_.emplace_back();
+    build(0, items, 0, items.size(), c - glm::vec3(h), c + glm::vec3(h), 1);
+}
+
+Anchor ParticleTree::at(std::uint32_t tri, glm::vec3 b, std::uint64_t id) const {
+    const glm::uvec3 t = triangles_[tri];
+    Anchor a;
+    a.id = id;
+    a.object = tri_object_[tri];
+    a.position = b.x * positions_[t.x] + b.y * positions_[t.y] + b.z * positions_[t.z];
+    glm::vec3 n(0.0f);
+    if (normals_.size() == positions_.size())
+        n = b.x * normals_[t.x] + b.y * normals_[t.y] + b.z * normals_[t.z];
+    if (glm::length(n) < 1e-12f)
+        n = glm::cross(positions_[t.y] - positions_[t.x], positions_[t.z] - positions_[t.x]);
+    const float len = glm::length(n);
+    a.normal = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+    return a;
+}
+
+void ParticleTree::build(std::uint32_t node, std::vector<std::uint32_t>& items, std::size_t begin,
+                         std::size_t end, glm::vec3 cell_lo, glm::vec3 cell_hi, int level) {
+    depth_ = std::max(depth_, level);
+    const std::size_t n = end - begin;
+    if (n == 1) {
+        const std::uint32_t t = items[begin];
+        const glm::uvec3 tri = triangles_[t];
+        Node& leaf = nodes_[node];
+        leaf.particle = t;
+        leaf.lo = glm::min(positions_[tri.x], glm::min(positions_[tri.y], positions_[tri.z]));
+        leaf.hi = glm::max(positions_[tri.x], glm::max(positions_[tri.y], positions_[tri.z]));
+        return;
+    }
+    const glm::vec3 mid = 0.5f * (cell_lo + cell_hi);
+    // The octants (or, for particles that coincide past the deepest level, one leaf each).
+    std::array<std::size_t, 9> bounds{};
+    std::vector<std::pair<glm::vec3, glm::vec3>> cells;
+    std::vector<std::pair<std::size_t, std::size_t>> ranges;
+    if (level >= kMaxOctreeLevel) {
+        for (std::size_t i = begin; i < end; ++i) {
+            ranges.emplace_back(i, i + 1);
+            cells.emplace_back(cell_lo, cell_hi);
+        }
+    } else {
+        auto octant = [&](std::uint32_t t) {
+            const glm::vec3 p = particles_[t].position;
+            return (p.x >= mid.x ? 1 : 0) + (p.y >= mid.y ? 2 : 0) + (p.z >= mid.z ? 4 : 0);
+        };
+        std::stable_sort(items.begin() + static_cast<std::ptrdiff_t>(begin),
+                         items.begin() + static_cast<std::ptrdiff_t>(end),
+                         [&](std::uint32_t a, std::uint32_t b) { return octant(a) < octant(b); });
+        std::size_t i = begin;
+        for (int o = 0; o < 8; ++o) {
+            const std::size_t start = i;
+            while (i < end && octant(items[i]) == o) ++i;
+            bounds[static_cast<std::size_t>(o)] = start;
+            if (i == start) continue;
+            glm::vec3 lo = cell_lo, hi = cell_hi;
+            for (int a = 0; a < 3; ++a) {
+                if (o & (1 << a))
+                    lo[a] = mid[a];
+                else
+                    hi[a] = mid[a];
+            }
+            ranges.emplace_back(start, i);
+            cells.emplace_back(lo, hi);
+        }
+    }
+    const auto first = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.resize(nodes_.size() + ranges.size());
+    nodes_[node].first_child = first;
+    nodes_[node].child_count = static_cast<std::uint32_t>(ranges.size());
+    for (std::size_t c = 0; c < ranges.size(); ++c)
+        build(first + static_cast<std::uint32_t>(c), items, ranges[c].first, ranges[c].second,
+              cells[c].first, cells[c].second, level + 1);
+    // The child particle closest to the cell's centre; the box of the whole subtree.
+    Node& me = nodes_[node];
+    float best = INFINITY;
+    me.lo = glm::vec3(INFINITY);
+    me.hi = glm::vec3(-INFINITY);
+    for (std::uint32_t c = first; c < first + me.child_count; ++c) {
+        const Node& ch = nodes_[c];
+        const float d = glm::length(particles_[ch.particle].position - mid);
+        if (d < best) {
+            best = d;
+            me.particle = ch.particle;
+        }
+        me.lo = glm::min(me.lo, ch.lo);
+        me.hi = glm::max(me.hi, ch.hi);
+    }
+}
+
+//! What the cut needs of the camera.
+struct ParticleTree::View {
+    glm::mat4 vp;
+    float focal_px, half_w, half_h, margin, min_size;
+};
+
+namespace {
+
+//! The projection of a sphere (centre, radius) for the cut: its diameter in pixels at its
+//! centre's depth, and whether it is worth refining (in front of the eye and on screen).
+struct SphereView {
+    float diameter = 0.0f;
+    bool visible = false;
+};
+
+SphereView view_sphere(const glm::mat4& vp, float focal_px, float half_w, float half_h,
+                       float margin, glm::vec3 c, float r) {
+    SphereView v;
+    const glm::vec4 clip = vp * glm::vec4(c, 1.0f);
+    if (clip.w + r <= 1e-6f) return v;  // wholly behind the eye
+    if (clip.w <= r) {                  // the eye is in (or at) the sphere: refine
+        v.diameter = INFINITY;
+        v.visible = true;
+        return v;
+    }
+    v.diameter = 2.0f * r * focal_px / clip.w;
+    const float x = clip.x / clip.w * half_w, y = clip.y / clip.w * half_h;
+    const float reach = 0.5f * v.diameter + margin;
+    v.visible = std::abs(x) <= half_w + reach && std::abs(y) <= half_h + reach;
+    return v;
+}
+
+}  // namespace
+
+void ParticleTree::select(const glm::mat4& vp, int width, int height, float min_size,
+                          std::vector<Anchor>& out, SelectionStats* stats, float margin) const {
+    DEPICT_CHECK(min_size > 0.0f);
+    out.clear();
+    SelectionStats st;
+    View v;
+    v.vp = vp;
+    v.half_w = 0.5f * static_cast<float>(width);
+    v.half_h = 0.5f * static_cast<float>(height);
+    // |row 1 of P·V| = P[1][1] for a rigid view: the focal length in half-heights.
+    v.focal_px = glm::length(glm::vec3(vp[0][1], vp[1][1], vp[2][1])) * v.half_h;
+    v.margin = margin;
+    v.min_size = min_size;
+    auto in_front = [&](const Anchor& a) { return (vp * glm::vec4(a.position, 1.0f)).w > 0.0f; };
+    std::deque<std::uint32_t> queue;
+    auto consider = [&](std::uint32_t id, bool emit) {
+        const Node& nd = nodes_[id];
+        ++st.visited;
+        if (emit && in_front(particles_[nd.particle])) out.push_back(particles_[nd.particle]);
+        const SphereView sv =
+            view_sphere(vp, v.focal_px, v.half_w, v.half_h, margin, 0.5f * (nd.lo + nd.hi),
+                        0.5f * glm::length(nd.hi - nd.lo));
+        if (!sv.visible || !(sv.diameter > min_size)) return;
+        if (nd.child_count > 0) {
+            queue.push_back(id);
+        } else {
+            // A single triangle still too large for one stroke: subdivided at run time.
+            const glm::vec3 corners[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+            subdivide(v, nd.particle, corners, 1, 0, out, st);
+        }
+    };
+    consider(0, true);
+    while (!queue.empty()) {
+        const std::uint32_t id = queue.front();
+        queue.pop_front();
+        const Node& nd = nodes_[id];
+        for (std::uint32_t c = nd.first_child; c < nd.first_child + nd.child_count; ++c)
+            consider(c, nodes_[c].particle != nd.particle);  // the parent's particle: once
+    }
+    st.selected = out.size();
+    if (stats) *stats = st;
+}
+
+void ParticleTree::subdivide(const View& v, std::uint32_t tri, const glm::vec3 bary[3],
+                             std::uint64_t path, int level, std::vector<Anchor>& out,
+                             SelectionStats& st) const {
+    if (level >= kMaxSubdivision) return;
+    ++st.subdivided;
+    const glm::vec3 m01 = 0.5f * (bary[0] + bary[1]), m12 = 0.5f * (bary[1] + bary[2]),
+                    m20 = 0.5f * (bary[2] + bary[0]);
+    const glm::vec3 kids[4][3] = {
+        {bary[0], m01, m20}, {m01, bary[1], m12}, {m20, m12, bary[2]}, {m01, m12, m20}};
+    const glm::uvec3 t = triangles_[tri];
+    auto world = [&](glm::vec3 b) {
+        return b.x * positions_[t.x] + b.y * positions_[t.y] + b.z * positions_[t.z];
+    };
+    for (int k = 0; k < 4; ++k) {
+        const std::uint64_t child = path * 4 + static_cast<std::uint64_t>(k);
+        // The middle child keeps its parent's particle (the same centroid); the others get one.
+        if (k < 3) {
+            const glm::vec3 j =
+                jittered_centroid(splitmix(child ^ (static_cast<std::uint64_t>(tri) << 20)), 0.2f);
+            const glm::vec3 b = j.x * kids[k][0] + j.y * kids[k][1] + j.z * kids[k][2];
+            const Anchor a = at(tri, b, (static_cast<std::uint64_t>(tri) + 1) | (child << 32));
+            if ((v.vp * glm::vec4(a.position, 1.0f)).w > 0.0f) out.push_back(a);
+        }
+        const glm::vec3 p0 = world(kids[k][0]), p1 = world(kids[k][1]), p2 = world(kids[k][2]);
+        const glm::vec3 lo = glm::min(p0, glm::min(p1, p2)), hi = glm::max(p0, glm::max(p1, p2));
+        const SphereView sv = view_sphere(v.vp, v.focal_px, v.half_w, v.half_h, v.margin,
+                                          0.5f * (lo + hi), 0.5f * glm::length(hi - lo));
+        if (sv.visible && sv.diameter > v.min_size)
+            subdivide(v, tri, kids[k], child, level + 1, out, st);
+    }
+}
+
+}  // namespace depict::mesh

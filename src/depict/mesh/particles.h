@@ -1,0 +1,77 @@
+#pragma once
+//! \file The particles of painterly rendering (thesis ch. 3.4): one particle per triangle,
+//! slightly jittered, in an octree refined until one particle per leaf; each inner node takes
+//! the child particle closest to its cell's centre and every cell is refitted to its subtree's
+//! bounding box. Each frame a level-order traversal cuts the tree where the projected size of a
+//! subtree falls under k·ε, and triangles still too large are subdivided on the fly, so the
+//! strokes cover the picture at any zoom. Particle ids are stable from frame to frame.
+
+#include <cstdint>
+#include <glm/mat4x4.hpp>
+#include <vector>
+
+#include "depict/mesh/mesh.h"
+
+namespace depict::mesh {
+
+//! \brief A particle chosen for this frame: where a stroke is anchored.
+struct Anchor {
+    //! Stable id: triangle + 1 in the low 32 bits; a runtime subdivision adds its path (2 bits a
+    //! level under a leading 1) in the high bits.
+    std::uint64_t id = 0;
+    glm::vec3 position{0.0f}, normal{0.0f, 0.0f, 1.0f};
+    std::uint32_t object = 0;
+};
+
+struct SelectionStats {
+    std::size_t visited = 0, selected = 0, subdivided = 0;
+};
+
+class ParticleTree {
+  public:
+    //! \brief Build the tree over the triangles of `object` (−1: all); `jitter` moves each
+    //! particle from its triangle's centroid by up to this fraction toward the corners
+    //! (barycentric), seeded by `seed`. Ids use the mesh's own triangle numbers, so the trees of
+    //! several objects of one mesh never share an id. \throw InputError when there is no
+    //! triangle.
+    explicit ParticleTree(const TriangleMesh& mesh, std::uint64_t seed = 1, float jitter = 0.2f,
+                          int object = -1);
+
+    //! \brief The anchors for a camera: `view_proj` world to clip, a width×height picture,
+    //! `min_size` = k·ε in pixels. A node's children are visited when its subtree's projected
+    //! size (the diameter of its box's bounding sphere at the centre's depth) exceeds min_size;
+    //! a leaf that does is subdivided (its triangle split 4 ways, recursively, at most 12
+    //! levels). Nodes wholly behind the eye or off screen (by more than `margin` pixels) are not
+    //! refined. `out` is cleared; ids are unique.
+    void select(const glm::mat4& view_proj, int width, int height, float min_size,
+                std::vector<Anchor>& out, SelectionStats* stats = nullptr,
+                float margin = 32.0f) const;
+
+    std::size_t particle_count() const { return particles_.size(); }
+    std::size_t node_count() const { return nodes_.size(); }
+    //! \brief The depth of the tree (1 for a single leaf).
+    int depth() const { return depth_; }
+
+  private:
+    struct Node {
+        glm::vec3 lo{0.0f}, hi{0.0f};  //!< the subtree's bounding box (its triangles)
+        std::uint32_t particle = 0;    //!< index into particles_
+        std::uint32_t first_child = 0, child_count = 0;
+    };
+    void build(std::uint32_t node, std::vector<std::uint32_t>& items, std::size_t begin,
+               std::size_t end, glm::vec3 cell_lo, glm::vec3 cell_hi, int level);
+    struct View;
+    void subdivide(const View& v, std::uint32_t tri, const glm::vec3 bary[3], std::uint64_t path,
+                   int level, std::vector<Anchor>& out, SelectionStats& st) const;
+    Anchor at(std::uint32_t tri, glm::vec3 bary, std::uint64_t id) const;
+
+    std::vector<glm::vec3> positions_, normals_;
+    std::vector<glm::uvec3> triangles_;
+    std::vector<std::uint32_t> tri_object_;
+    std::vector<glm::vec3> bary_;  //!< each triangle's particle, barycentric
+    std::vector<Anchor> particles_;
+    std::vector<Node> nodes_;
+    int depth_ = 0;
+};
+
+}  // namespace depict::mesh
