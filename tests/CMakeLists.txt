@@ -52,6 +52,7 @@ depict_test_runner(depict_tests ""
   drawing/drawing_test.cpp
   drawing/svg_test.cpp
   simplify/simplify_test.cpp
+  mesh/particles_test.cpp
   palette/palette_test.cpp
   palette/recolor_test.cpp
   geom/pattern_geom_test.cpp
@@ -67,6 +68,7 @@ depict_test_runner(depict_gl_tests "gl"
   render/toon_test.cpp
   render/xtoon_test.cpp
   render/pattern_render_test.cpp
+  render/painterly_test.cpp
   cli/render_cli_test.cpp
 )
 depict_test_runner(depict_data_tests "data"

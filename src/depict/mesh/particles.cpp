@@ -36,6 +36,11 @@ glm::vec3 jittered_centroid(std::uint64_t h, float jitter) {
 }
 
 constexpr int kMaxSubdivision = 12;
+
+//! A node's refinement factor in [½, 1], log-uniform, from a hash.
+float threshold_factor(std::uint64_t h) {
+    return std::exp2(-static_cast<float>(h & 0xffffffu) / 16777216.0f);
+}
 constexpr int kMaxOctreeLevel = 48;
 
 }  // namespace
@@ -93,6 +98,7 @@ void ParticleTree::build(std::uint32_t node, std::vector<std::uint32_t>& items, 
         const glm::uvec3 tri = triangles_[t];
         Node& leaf = nodes_[node];
         leaf.particle = t;
+        leaf.threshold = threshold_factor(splitmix(0x5eed0000ull + node));
         leaf.lo = glm::min(positions_[tri.x], glm::min(positions_[tri.y], positions_[tri.z]));
         leaf.hi = glm::max(positions_[tri.x], glm::max(positions_[tri.y], positions_[tri.z]));
         return;
@@ -141,6 +147,7 @@ void ParticleTree::build(std::uint32_t node, std::vector<std::uint32_t>& items, 
               cells[c].first, cells[c].second, level + 1);
     // The child particle closest to the cell's centre; the box of the whole subtree.
     Node& me = nodes_[node];
+    me.threshold = threshold_factor(splitmix(0x5eed0000ull + node));
     float best = INFINITY;
     me.lo = glm::vec3(INFINITY);
     me.hi = glm::vec3(-INFINITY);
@@ -212,7 +219,7 @@ void ParticleTree::select(const glm::mat4& vp, int width, int height, float min_
         const SphereView sv =
             view_sphere(vp, v.focal_px, v.half_w, v.half_h, margin, 0.5f * (nd.lo + nd.hi),
                         0.5f * glm::length(nd.hi - nd.lo));
-        if (!sv.visible || !(sv.diameter > min_size)) return;
+        if (!sv.visible || !(sv.diameter > min_size * nd.threshold)) return;
         if (nd.child_count > 0) {
             queue.push_back(id);
         } else {
@@ -260,7 +267,8 @@ void ParticleTree::subdivide(const View& v, std::uint32_t tri, const glm::vec3 b
         const glm::vec3 lo = glm::min(p0, glm::min(p1, p2)), hi = glm::max(p0, glm::max(p1, p2));
         const SphereView sv = view_sphere(v.vp, v.focal_px, v.half_w, v.half_h, v.margin,
                                           0.5f * (lo + hi), 0.5f * glm::length(hi - lo));
-        if (sv.visible && sv.diameter > v.min_size)
+        const float f = threshold_factor(splitmix(child * 0x9e3779b97f4a7c15ull + tri));
+        if (sv.visible && sv.diameter > v.min_size * f)
             subdivide(v, tri, kids[k], child, level + 1, out, st);
     }
 }

@@ -39,7 +39,11 @@ class ParticleTree {
 
     //! \brief The anchors for a camera: `view_proj` world to clip, a width×height picture,
     //! `min_size` = k·ε in pixels. A node's children are visited when its subtree's projected
-    //! size (the diameter of its box's bounding sphere at the centre's depth) exceeds min_size;
+    //! size (the diameter of its box's bounding sphere at the centre's depth) exceeds min_size
+    //! times the node's own factor, drawn once in [½, 1] (log-uniform) — so on an evenly
+    //! tessellated surface the nodes of one level do not all refine at the same zoom, and the
+    //! density of anchors in the picture changes smoothly, while every node still refines once
+    //! it exceeds min_size (the coverage guarantee);
     //! a leaf that does is subdivided (its triangle split 4 ways, recursively, at most 12
     //! levels). Nodes wholly behind the eye or off screen (by more than `margin` pixels) are not
     //! refined. `out` is cleared; ids are unique.
@@ -57,6 +61,7 @@ class ParticleTree {
         glm::vec3 lo{0.0f}, hi{0.0f};  //!< the subtree's bounding box (its triangles)
         std::uint32_t particle = 0;    //!< index into particles_
         std::uint32_t first_child = 0, child_count = 0;
+        float threshold = 1.0f;  //!< this node's share of min_size, in [½, 1]
     };
     void build(std::uint32_t node, std::vector<std::uint32_t>& items, std::size_t begin,
                std::size_t end, glm::vec3 cell_lo, glm::vec3 cell_hi, int level);
