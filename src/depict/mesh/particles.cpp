@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <deque>
 #include <glm/geometric.hpp>
 
 #include "depict/core/check.h"
+#include "depict/core/parallel.h"
 #include "depict/core/error.h"
 
 namespace depict::mesh {
@@ -71,6 +71,9 @@ ParticleTree::ParticleTree(const TriangleMesh& mesh, std::uint64_t seed, float j
     nodes_.reserve(2 * items.size());
     nodes_.emplace_back();
     build(0, items, 0, items.size(), c - glm::vec3(h), c + glm::vec3(h), 1);
+    // Each node's particle beside it in memory, so the cut reads both in order.
+    node_particles_.reserve(nodes_.size());
+    for (const Node& n : nodes_) node_particles_.push_back(particles_[n.particle]);
 }
 
 Anchor ParticleTree::at(std::uint32_t tri, glm::vec3 b, std::uint64_t id) const {
@@ -101,6 +104,9 @@ void ParticleTree::build(std::uint32_t node, std::vector<std::uint32_t>& items, 
         leaf.threshold = threshold_factor(splitmix(0x5eed0000ull + node));
         leaf.lo = glm::min(positions_[tri.x], glm::min(positions_[tri.y], positions_[tri.z]));
         leaf.hi = glm::max(positions_[tri.x], glm::max(positions_[tri.y], positions_[tri.z]));
+        // Its corners, stored in the order the cut visits leaves (for cache-friendly reads).
+        leaf.first_child = static_cast<std::uint32_t>(corners_.size());
+        corners_.insert(corners_.end(), {positions_[tri.x], positions_[tri.y], positions_[tri.z]});
         return;
     }
     const glm::vec3 mid = 0.5f * (cell_lo + cell_hi);
@@ -138,10 +144,11 @@ void ParticleTree::build(std::uint32_t node, std::vector<std::uint32_t>& items, 
             cells.emplace_back(lo, hi);
         }
     }
+    DEPICT_CHECK(ranges.size() <= 0xffff);  // the coinciding particles of one deepest cell
     const auto first = static_cast<std::uint32_t>(nodes_.size());
     nodes_.resize(nodes_.size() + ranges.size());
     nodes_[node].first_child = first;
-    nodes_[node].child_count = static_cast<std::uint32_t>(ranges.size());
+    nodes_[node].child_count = static_cast<std::uint16_t>(ranges.size());
     for (std::size_t c = 0; c < ranges.size(); ++c)
         build(first + static_cast<std::uint32_t>(c), items, ranges[c].first, ranges[c].second,
               cells[c].first, cells[c].second, level + 1);
@@ -161,6 +168,8 @@ void ParticleTree::build(std::uint32_t node, std::vector<std::uint32_t>& items, 
         me.lo = glm::min(me.lo, ch.lo);
         me.hi = glm::max(me.hi, ch.hi);
     }
+    for (std::uint32_t c = first; c < first + me.child_count; ++c)
+        nodes_[c].parents_particle = nodes_[c].particle == me.particle ? 1 : 0;
 }
 
 //! What the cut needs of the camera.
@@ -195,13 +204,67 @@ SphereView view_sphere(const glm::mat4& vp, float focal_px, float half_w, float 
     return v;
 }
 
+//! A triangle's projection for the cut: its longest edge in pixels (every point of it is that
+//! close to a particle inside it), exact where the box's sphere over-estimates foreshortened
+//! and elongated triangles.
+SphereView view_triangle(const glm::mat4& vp, float half_w, float half_h, float margin,
+                         const glm::vec3* p) {
+    SphereView v;
+    glm::vec2 q[3];
+    int behind = 0;
+    for (int i = 0; i < 3; ++i) {
+        const glm::vec4 c = vp * glm::vec4(p[i], 1.0f);
+        if (c.w <= 1e-6f) {
+            ++behind;
+            continue;
+        }
+        q[i] = glm::vec2(c.x / c.w * half_w, c.y / c.w * half_h);
+    }
+    if (behind == 3) return v;
+    if (behind > 0) {  // crossing the eye's plane: refine
+        v.diameter = INFINITY;
+        v.visible = true;
+        return v;
+    }
+    v.diameter = std::max({glm::length(q[0] - q[1]), glm::length(q[1] - q[2]),
+                           glm::length(q[2] - q[0])});
+    const glm::vec2 lo = glm::min(q[0], glm::min(q[1], q[2])),
+                    hi = glm::max(q[0], glm::max(q[1], q[2]));
+    v.visible = hi.x >= -half_w - margin && lo.x <= half_w + margin &&
+                hi.y >= -half_h - margin && lo.y <= half_h + margin;
+    return v;
+}
+
 }  // namespace
+
+void ParticleTree::visit(const View& v, std::uint32_t id, std::vector<Anchor>& out,
+                         std::vector<std::uint32_t>& pending, SelectionStats& st) const {
+    const Node& nd = nodes_[id];
+    ++st.visited;
+    if (!nd.parents_particle) {
+        const Anchor& a = node_particles_[id];
+        if ((v.vp * glm::vec4(a.position, 1.0f)).w > 0.0f) out.push_back(a);
+    }
+    const SphereView sv =
+        nd.child_count == 0
+            ? view_triangle(v.vp, v.half_w, v.half_h, v.margin, &corners_[nd.first_child])
+            : view_sphere(v.vp, v.focal_px, v.half_w, v.half_h, v.margin, 0.5f * (nd.lo + nd.hi),
+                          0.5f * glm::length(nd.hi - nd.lo));
+    if (!sv.visible || !(sv.diameter > v.min_size * nd.threshold)) return;
+    if (nd.child_count > 0) {
+        for (std::uint32_t c = nd.first_child + nd.child_count; c-- > nd.first_child;)
+            pending.push_back(c);
+    } else {
+        // A single triangle still too large for one stroke: subdivided at run time.
+        const glm::vec3 corners[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+        subdivide(v, nd.particle, corners, 1, 0, out, st);
+    }
+}
 
 void ParticleTree::select(const glm::mat4& vp, int width, int height, float min_size,
                           std::vector<Anchor>& out, SelectionStats* stats, float margin) const {
     DEPICT_CHECK(min_size > 0.0f);
     out.clear();
-    SelectionStats st;
     View v;
     v.vp = vp;
     v.half_w = 0.5f * static_cast<float>(width);
@@ -210,31 +273,36 @@ void ParticleTree::select(const glm::mat4& vp, int width, int height, float min_
     v.focal_px = glm::length(glm::vec3(vp[0][1], vp[1][1], vp[2][1])) * v.half_h;
     v.margin = margin;
     v.min_size = min_size;
-    auto in_front = [&](const Anchor& a) { return (vp * glm::vec4(a.position, 1.0f)).w > 0.0f; };
-    std::deque<std::uint32_t> queue;
-    auto consider = [&](std::uint32_t id, bool emit) {
-        const Node& nd = nodes_[id];
-        ++st.visited;
-        if (emit && in_front(particles_[nd.particle])) out.push_back(particles_[nd.particle]);
-        const SphereView sv =
-            view_sphere(vp, v.focal_px, v.half_w, v.half_h, margin, 0.5f * (nd.lo + nd.hi),
-                        0.5f * glm::length(nd.hi - nd.lo));
-        if (!sv.visible || !(sv.diameter > min_size * nd.threshold)) return;
-        if (nd.child_count > 0) {
-            queue.push_back(id);
-        } else {
-            // A single triangle still too large for one stroke: subdivided at run time.
-            const glm::vec3 corners[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-            subdivide(v, nd.particle, corners, 1, 0, out, st);
+    // The cut keeps a node by a test of its own (its projected size against its threshold), so
+    // the nodes kept do not depend on the order of the visit: the top of the tree level by
+    // level until there are enough subtrees to share, then each subtree depth first (the order
+    // the nodes are stored in), in parallel, the pieces joined in order — the same anchors,
+    // in the same order, whatever the number of threads.
+    SelectionStats st;
+    std::vector<std::uint32_t> level = {0u}, next, kids;
+    while (!level.empty() && level.size() < 256) {
+        next.clear();
+        for (std::uint32_t id : level) {
+            kids.clear();
+            visit(v, id, out, kids, st);
+            next.insert(next.end(), kids.rbegin(), kids.rend());
         }
-    };
-    consider(0, true);
-    while (!queue.empty()) {
-        const std::uint32_t id = queue.front();
-        queue.pop_front();
-        const Node& nd = nodes_[id];
-        for (std::uint32_t c = nd.first_child; c < nd.first_child + nd.child_count; ++c)
-            consider(c, nodes_[c].particle != nd.particle);  // the parent's particle: once
+        std::swap(level, next);
+    }
+    std::vector<std::vector<Anchor>> pieces(level.size());
+    std::vector<SelectionStats> piece_stats(level.size());
+    parallel_for(0, level.size(), [&](std::size_t i) {
+        std::vector<std::uint32_t> stack = {level[i]};
+        while (!stack.empty()) {
+            const std::uint32_t id = stack.back();
+            stack.pop_back();
+            visit(v, id, pieces[i], stack, piece_stats[i]);
+        }
+    });
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        out.insert(out.end(), pieces[i].begin(), pieces[i].end());
+        st.visited += piece_stats[i].visited;
+        st.subdivided += piece_stats[i].subdivided;
     }
     st.selected = out.size();
     if (stats) *stats = st;
@@ -263,10 +331,8 @@ void ParticleTree::subdivide(const View& v, std::uint32_t tri, const glm::vec3 b
             const Anchor a = at(tri, b, (static_cast<std::uint64_t>(tri) + 1) | (child << 32));
             if ((v.vp * glm::vec4(a.position, 1.0f)).w > 0.0f) out.push_back(a);
         }
-        const glm::vec3 p0 = world(kids[k][0]), p1 = world(kids[k][1]), p2 = world(kids[k][2]);
-        const glm::vec3 lo = glm::min(p0, glm::min(p1, p2)), hi = glm::max(p0, glm::max(p1, p2));
-        const SphereView sv = view_sphere(v.vp, v.focal_px, v.half_w, v.half_h, v.margin,
-                                          0.5f * (lo + hi), 0.5f * glm::length(hi - lo));
+        const glm::vec3 p[3] = {world(kids[k][0]), world(kids[k][1]), world(kids[k][2])};
+        const SphereView sv = view_triangle(v.vp, v.half_w, v.half_h, v.margin, p);
         const float f = threshold_factor(splitmix(child * 0x9e3779b97f4a7c15ull + tri));
         if (sv.visible && sv.diameter > v.min_size * f)
             subdivide(v, tri, kids[k], child, level + 1, out, st);

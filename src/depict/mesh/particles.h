@@ -39,14 +39,16 @@ class ParticleTree {
 
     //! \brief The anchors for a camera: `view_proj` world to clip, a width×height picture,
     //! `min_size` = k·ε in pixels. A node's children are visited when its subtree's projected
-    //! size (the diameter of its box's bounding sphere at the centre's depth) exceeds min_size
+    //! size (for an inner node the diameter of its box's bounding sphere at the centre's depth;
+    //! for a triangle its longest edge on the screen) exceeds min_size
     //! times the node's own factor, drawn once in [½, 1] (log-uniform) — so on an evenly
     //! tessellated surface the nodes of one level do not all refine at the same zoom, and the
     //! density of anchors in the picture changes smoothly, while every node still refines once
     //! it exceeds min_size (the coverage guarantee);
     //! a leaf that does is subdivided (its triangle split 4 ways, recursively, at most 12
     //! levels). Nodes wholly behind the eye or off screen (by more than `margin` pixels) are not
-    //! refined. `out` is cleared; ids are unique.
+    //! refined. `out` is cleared; ids are unique. Runs on several threads; the result does not
+    //! depend on how many.
     void select(const glm::mat4& view_proj, int width, int height, float min_size,
                 std::vector<Anchor>& out, SelectionStats* stats = nullptr,
                 float margin = 32.0f) const;
@@ -60,12 +62,18 @@ class ParticleTree {
     struct Node {
         glm::vec3 lo{0.0f}, hi{0.0f};  //!< the subtree's bounding box (its triangles)
         std::uint32_t particle = 0;    //!< index into particles_
-        std::uint32_t first_child = 0, child_count = 0;
+        std::uint32_t first_child = 0;  //!< a leaf: the index of its corners in corners_
+        std::uint16_t child_count = 0;
+        std::uint16_t parents_particle = 0;  //!< 1: the parent took this node's particle
         float threshold = 1.0f;  //!< this node's share of min_size, in [½, 1]
     };
     void build(std::uint32_t node, std::vector<std::uint32_t>& items, std::size_t begin,
                std::size_t end, glm::vec3 cell_lo, glm::vec3 cell_hi, int level);
     struct View;
+    //! One node of the cut: emit its particle (unless its parent has it), and queue its
+    //! children on `pending` (or subdivide its triangle) when it is too large on the screen.
+    void visit(const View& v, std::uint32_t id, std::vector<Anchor>& out,
+               std::vector<std::uint32_t>& pending, SelectionStats& st) const;
     void subdivide(const View& v, std::uint32_t tri, const glm::vec3 bary[3], std::uint64_t path,
                    int level, std::vector<Anchor>& out, SelectionStats& st) const;
     Anchor at(std::uint32_t tri, glm::vec3 bary, std::uint64_t id) const;
@@ -76,6 +84,8 @@ class ParticleTree {
     std::vector<glm::vec3> bary_;  //!< each triangle's particle, barycentric
     std::vector<Anchor> particles_;
     std::vector<Node> nodes_;
+    std::vector<Anchor> node_particles_;  //!< particles_[nodes_[i].particle], in node order
+    std::vector<glm::vec3> corners_;  //!< the leaves' triangles, three corners each, in order
     int depth_ = 0;
 };
 
