@@ -226,6 +226,27 @@ std::string sliding_summary(const std::string& report) {
     return out;
 }
 
+// A painterly --report in a sentence: strokes per frame, those appearing and disappearing.
+std::string stroke_summary(const std::string& report) {
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(read_file(report));
+    } catch (const std::exception&) {
+        return "";
+    }
+    std::string out = " Strokes per frame (drawn, +appearing, −disappearing):";
+    for (const auto& f : j["frames"]) {
+        std::size_t drawn = 0, in = 0, gone = 0;
+        for (const auto& l : f["layers"]) {
+            drawn += l["strokes"].get<std::size_t>();
+            in += l["appeared"].get<std::size_t>();
+            gone += l["disappeared"].get<std::size_t>();
+        }
+        out += fmt::format(" {}: {} +{} −{};", f["frame"].get<int>(), drawn, in, gone);
+    }
+    return out;
+}
+
 int run_demo(const DemoOptions& o, const Common& common) {
     auto t0 = std::chrono::steady_clock::now();
     parse_size(o.size);
@@ -270,6 +291,7 @@ int run_demo(const DemoOptions& o, const Common& common) {
         bool shown = true;  // false: it writes an input of a later step
         std::vector<std::pair<std::string, std::string>> also;  // more (title, image) it writes
         std::string sliding_report;  // a render --report to summarise in the note
+        std::string stroke_report;   // a painterly render --report to summarise in the note
     };
     std::vector<Section> sections = {
         {"toon",
@@ -392,6 +414,16 @@ int run_demo(const DemoOptions& o, const Common& common) {
          "Sequences: an orbit, a zoom (the dots keep their size: the LOD morph), and an engine "
          "of 33 objects, each with its own frame. The sliding reports (--report) measure, per "
          "frame, how far the pattern slides over the surface beside a screen-fixed pattern.",
+         {},
+         ""},
+        {"painterly",
+         "Painterly rendering (thesis ch. 3)",
+         "Strokes anchored on particles of a per-object octree cut at k·ε each frame (the "
+         "density follows the view), their colour and depth from G-buffers blurred at the "
+         "painting scale ε, grown from the anchor until the colour (ΔE in Lab) or the depth "
+         "changes too much, kept by a fuzzy visibility test, aged in and out, drawn back to "
+         "front with a brush. The stroke reports (--report) count the strokes per frame and "
+         "those appearing and disappearing. The variants' styles are in styles/.",
          {},
          ""},
     };
@@ -857,6 +889,111 @@ int run_demo(const DemoOptions& o, const Common& common) {
                5);
     jobs.back().sliding_report = out("pair_turn_hatching_sliding.json");
 
+    // Painterly rendering: the variants as style files beside the presets.
+    {
+        const std::size_t P = 15;
+        auto paint_style = [&](const std::string& name, nlohmann::json painterly,
+                               const std::string& background = "#efe6d2") {
+            const fs::path f = dir / "styles" / ("painterly-" + name + ".json");
+            write_text(f, nlohmann::json(
+                              {{"renderer", "painterly"},
+                               {"background", background},
+                               {"lights", {{{"direction", {-0.5, 0.6, 0.6}}, {"space", "camera"}}}},
+                               {"painterly", painterly}})
+                                  .dump(2) +
+                              "\n");
+            return f.string();
+        };
+        render_job(P, "Fig. 3.1: the painterly preset", bunny, "bunny_painterly.png",
+                   {"--style", "painterly"});
+        render_job(P, "Two layers: a broad wash, then pencil along the curvature", wuson,
+                   "wuson_painterly_layers.png",
+                   {"--style", "painterly-layers", "--view", "1,-0.3,0.2"});
+        render_job(P, "Fig. 3.6: zooming in ×3, new strokes keep the density", bunny,
+                   "painterly_zoom.png",
+                   {"--style", "painterly", "--frames", "4", "--camera-path", "zoom:3", "--report",
+                    out("painterly_zoom_strokes.json")},
+                   "", 4);
+        jobs.back().stroke_report = out("painterly_zoom_strokes.json");
+        const nlohmann::json base = {{"epsilon", 10},
+                                     {"k", 2},
+                                     {"shading", "warm"},
+                                     {"length", 60},
+                                     {"angle", 30},
+                                     {"brush", "round"},
+                                     {"jitter", {{"color", 4}, {"size", 0.2}, {"angle", 6}}}};
+        for (auto [name, color, depth] :
+             {std::tuple{"none", false, false}, std::tuple{"depth", false, true},
+              std::tuple{"color", true, false}, std::tuple{"both", true, true}}) {
+            nlohmann::json pj = base;
+            pj["color_threshold"] = color ? nlohmann::json(12) : nlohmann::json(false);
+            pj["depth_threshold"] = depth ? nlohmann::json(0.04) : nlohmann::json(false);
+            const std::string st = paint_style(std::string("cutoff-") + name, pj);
+            render_job(P, std::string("Fig. 3.8: cut-off on ") + name, bunny,
+                       std::string("painterly_cutoff_") + name + ".png", {"--style", st});
+        }
+        render_job(P, "Fig. 3.10: the light moves, the strokes follow the lighting", bunny,
+                   "painterly_light.png",
+                   {"--style", "painterly", "--frames", "3", "--light-orbit", "150"}, "", 3);
+        const std::string bent = paint_style("bent", {{"epsilon", 8},
+                                                      {"k", 2},
+                                                      {"shading", "dusk"},
+                                                      {"length", 36},
+                                                      {"orientation", "silhouette"},
+                                                      {"bending", 60},
+                                                      {"brush", "paint"}});
+        const std::string dots =
+            paint_style("short", {{"epsilon", 10},
+                                  {"k", 2},
+                                  {"shading", "dusk"},
+                                  {"length", 12},
+                                  {"thickness_from", "curvature"},
+                                  {"brush", "round"},
+                                  {"jitter", {{"color", 8}, {"size", 0.3}, {"angle", 20}}}});
+        const std::string diagonal = paint_style("diagonal", {{"epsilon", 8},
+                                                              {"k", 2.5},
+                                                              {"shading", "dusk"},
+                                                              {"length", 70},
+                                                              {"angle", 40},
+                                                              {"brush", "pencil"},
+                                                              {"color_threshold", 25}});
+        render_job(P, "Fig. 3.11: bent strokes along the silhouettes", wuson, "painterly_bent.png",
+                   {"--style", bent, "--view", "1,-0.3,0.2"});
+        render_job(P, "Fig. 3.11: short strokes, thinner where the curvature is high", wuson,
+                   "painterly_short.png", {"--style", dots, "--view", "1,-0.3,0.2"});
+        render_job(P, "Fig. 3.11: long diagonal strokes", wuson, "painterly_diagonal.png",
+                   {"--style", diagonal, "--view", "1,-0.3,0.2"});
+        for (const char* brush : {"pencil", "paint", "wash"}) {
+            const std::string st =
+                paint_style(std::string("brush-") + brush, {{"epsilon", 12},
+                                                            {"k", 2},
+                                                            {"shading", "dusk"},
+                                                            {"length", 36},
+                                                            {"orientation", "curvature"},
+                                                            {"brush", brush}});
+            render_job(P, std::string("Fig. 3.12: the ") + brush + " brush", bunny,
+                       std::string("painterly_brush_") + brush + ".png", {"--style", st});
+        }
+        for (auto [name, amount] : {std::pair{"jitter-1", 1.0}, std::pair{"jitter-2", 2.0}}) {
+            const std::string st = paint_style(
+                name, {{"epsilon", 14},
+                       {"k", 2},
+                       {"shading", "dusk"},
+                       {"length", 30},
+                       {"brush", "paint"},
+                       {"jitter",
+                        {{"color", 7 * amount}, {"size", 0.15 * amount}, {"angle", 10 * amount}}}});
+            render_job(P, std::string("Fig. 3.13: jitter ×") + (amount > 1 ? "2" : "1"),
+                       "builtin:pair", std::string("painterly_") + name + ".png",
+                       {"--style", st, "--view", "0,-0.3,-1"});
+        }
+        render_job(P, "An orbit: strokes age in and out", bunny, "painterly_orbit.png",
+                   {"--style", "painterly", "--frames", "8", "--camera-path", "orbit:40",
+                    "--report", out("painterly_orbit_strokes.json")},
+                   "", 8);
+        jobs.back().stroke_report = out("painterly_orbit_strokes.json");
+    }
+
     render_job(8, "xtoon-motion", bunny, "xtoon_motion.png",
                {"--style", "xtoon-motion", "--frames", "4", "--camera-path", "orbit:40"},
                "Frame 0 has no previous frame: full detail.", 4);
@@ -872,6 +1009,7 @@ int run_demo(const DemoOptions& o, const Common& common) {
         if (rc != 0) throw InputError("demo step failed: " + command_line(j.args));
         std::string note = j.note;
         if (!j.sliding_report.empty()) note += sliding_summary(j.sliding_report);
+        if (!j.stroke_report.empty()) note += stroke_summary(j.stroke_report);
         if (j.shown) {
             auto& items = sections[j.section].items;
             if (j.frames == 1) {

@@ -94,7 +94,8 @@ TEST(Style, BuiltinNames) {
         // The message lists the presets, in alphabetical order.
         const std::string w = e.what();
         EXPECT_NE(
-            w.find("not a built-in style (halftone, hatching, hatching-highlight, ink, lambert"),
+            w.find(
+                "not a built-in style (dusk, halftone, hatching, hatching-highlight, ink, lambert"),
             std::string::npos)
             << w;
     }
