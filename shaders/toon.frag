@@ -1,11 +1,12 @@
 #version 450 core
-// Lambert and classic toon shading, evaluated per fragment (thesis ch. 2.1: the tone n·l
+// Lambert, Phong and classic toon shading, evaluated per fragment (thesis ch. 2.1: the tone n·l
 // indexes a 1D toon texture; Lake et al. 2000).
 
 #include "common/lighting.glsl"
 
 // TOON_SHADING is set when the program is built (render/toon/toon_renderer.cpp): 1 for toon,
-// 0 for Lambert; a compile-time switch, since software rasterisers run both sides of branches.
+// 0 for Lambert, 2 for Phong (Lambert and the highlight (r·v)^shininess, r the light reflected
+// about n); a compile-time switch, since software rasterisers run both sides of branches.
 #ifndef TOON_SHADING
 #define TOON_SHADING 1
 #endif
@@ -17,20 +18,27 @@ flat in uint v_object;
 uniform sampler2D u_ramp;     // 1D toon texture (N x 1), x = tone in [0, 1]
 uniform vec4 u_base_color;    // Lambert albedo, linear RGB + alpha
 uniform float u_ambient;      // Lambert ambient term
+uniform float u_specular;     // Phong: the highlight's strength
+uniform float u_shininess;    // Phong: its exponent
 
 layout(location = 0) out vec4 o_color;
 
 void main() {
     vec3 n = shading_normal(v_normal);
-#if TOON_SHADING
+#if TOON_SHADING == 1
     // The key light alone sets the tone; the ramp carries the colours.
     float tone = clamp(dot(n, light_direction(0, v_position)), 0.0, 1.0);
     o_color = texture(u_ramp, vec2(tone, 0.5));
 #else
     vec3 c = u_ambient * u_base_color.rgb;
-    for (int i = 0; i < u_light_count; ++i)
-        c += max(dot(n, light_direction(i, v_position)), 0.0) * u_light_color[i].rgb *
-             u_base_color.rgb;
+    for (int i = 0; i < u_light_count; ++i) {
+        vec3 l = light_direction(i, v_position);
+        c += max(dot(n, l), 0.0) * u_light_color[i].rgb * u_base_color.rgb;
+#if TOON_SHADING == 2
+        vec3 r = reflect(-l, n);
+        c += dot(n, l) > 0.0 ? u_specular * pow(max(dot(r, normalize(-v_position)), 0.0), u_shininess) * u_light_color[i].rgb : vec3(0.0);
+#endif
+    }
     o_color = vec4(c, u_base_color.a);
 #endif
 }

@@ -909,6 +909,16 @@ int run_demo(const DemoOptions& o, const Common& common) {
         render_job(P, "Two layers: a broad wash, then pencil along the curvature", wuson,
                    "wuson_painterly_layers.png",
                    {"--style", "painterly-layers", "--view", "1,-0.3,0.2"});
+        const std::string phong =
+            paint_style("phong", {{"epsilon", 9},
+                                  {"k", 2},
+                                  {"shading", "phong"},
+                                  {"length", 26},
+                                  {"orientation", "curvature"},
+                                  {"brush", "paint"},
+                                  {"jitter", {{"color", 6}, {"size", 0.2}, {"angle", 8}}}});
+        render_job(P, "Colour from Phong shading: the highlight stays a highlight", "builtin:torus",
+                   "painterly_phong.png", {"--style", phong, "--view", "0,-0.7,-1"});
         render_job(P, "Fig. 3.6: zooming in ×3, new strokes keep the density", bunny,
                    "painterly_zoom.png",
                    {"--style", "painterly", "--frames", "4", "--camera-path", "zoom:3", "--report",

@@ -8,6 +8,7 @@
 #include <glm/trigonometric.hpp>
 #include <optional>
 
+#include "depict/core/error.h"
 #include "depict/gl/context.h"
 #include "depict/image/io.h"
 #include "depict/mesh/procedural.h"
@@ -77,6 +78,46 @@ TEST(ToonRenderer, LambertBrightestPixelFacesTheLight) {
             ++checked;
         }
     EXPECT_GT(checked, 500);
+}
+
+TEST(ToonRenderer, PhongIsLambertPlusTheHighlightOfTheReflectedLight) {
+    // Everywhere on the analytic sphere: albedo (ambient + n·l) + specular (r·v)^shininess,
+    // r the light reflected about n and v toward the eye; the highlight peaks where r = v.
+    gl::headless_context();
+    SphereScene sc;
+    const glm::vec3 L = glm::normalize(glm::vec3(-0.5f, 0.6f, 0.62f));
+    scene::Style style = style_with("phong", L);
+    const ToonShading shading = toon_shading_from_style(style);
+    ASSERT_EQ(shading.mode, ToonShading::Mode::Phong);
+    gl::MeshBuffer gpu(sc.mesh);
+    ToonRenderer r;
+    const image::Image img = r.render(gpu, sc.cam, style, shading, W, H);
+    const float t = std::tan(glm::radians(sc.cam.fov_y_deg) / 2);
+    int checked = 0;
+    for (int y = 0; y < H; y += 3)
+        for (int x = 0; x < W; x += 3) {
+            auto n = sc.normal_at(x, y);
+            if (!n || n->z < 0.3f) continue;
+            const glm::vec3 v = -glm::normalize(glm::vec3(((x + 0.5f) / W * 2 - 1) * t * sc.aspect,
+                                                          (1 - (y + 0.5f) / H * 2) * t, -1.0f));
+            const float nl = glm::dot(*n, L);
+            const float spec =
+                nl > 0
+                    ? shading.specular * std::pow(std::max(0.0f, glm::dot(glm::reflect(-L, *n), v)),
+                                                  shading.shininess)
+                    : 0.0f;
+            const float expect =
+                shading.base_color.g * (shading.ambient + std::max(0.0f, nl)) + spec;
+            ASSERT_NEAR(img.at(x, y).g, expect, 0.02f + 0.05f * spec) << x << "," << y;
+            ++checked;
+        }
+    EXPECT_GT(checked, 500);
+    EXPECT_THROW(toon_shading_from_style(scene::parse_style(
+                     R"({"shading": "phong", "phong": {"shininess": 0}})", "t.json")),
+                 InputError);
+    EXPECT_THROW(toon_shading_from_style(
+                     scene::parse_style(R"({"shading": "lambert", "phong": {}})", "t.json")),
+                 InputError);
 }
 
 TEST(ToonRenderer, SilhouetteIsACircleOfTheProjectedRadius) {

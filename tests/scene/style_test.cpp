@@ -95,7 +95,7 @@ TEST(Style, BuiltinNames) {
         const std::string w = e.what();
         EXPECT_NE(
             w.find(
-                "not a built-in style (dusk, halftone, hatching, hatching-highlight, ink, lambert"),
+                "not a built-in style (dusk, halftone, hatching, hatching-highlight, ink, lambert, painterly"),
             std::string::npos)
             << w;
     }

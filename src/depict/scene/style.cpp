@@ -210,12 +210,12 @@ Style parse_style(const std::string& text, const std::string& file) {
     if (!s.doc.is_object()) throw InputError(file, 0, "a style document must be a JSON object");
     StyleReader r = s.reader();
     r.only_keys({"name", "description", "renderer", "shading", "background", "lights", "samples",
-                 "toon", "lambert", "texture", "detail", "shape", "blend", "opacity", "layers",
+                 "toon", "lambert", "phong", "texture", "detail", "shape", "blend", "opacity", "layers",
                  "pattern", "painterly"});
     if (r.has("renderer") && r.has("shading"))
         r.fail("shading", "give renderer or shading, not both");
     const std::initializer_list<const char*> renderers = {
-        "toon", "lambert", "xtoon", "halftone", "hatching", "paper", "painterly"};
+        "toon", "lambert", "phong", "xtoon", "halftone", "hatching", "paper", "painterly"};
     s.shading = r.has("renderer") ? r.choice("renderer", "toon", renderers)
                                   : r.choice("shading", "toon", renderers);
     const bool patterned =

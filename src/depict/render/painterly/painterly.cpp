@@ -53,9 +53,9 @@ PainterlyLayer parse_layer(const scene::StyleReader& r) {
             r.fail(r.path_of("shading"), e.what());
         }
         const std::string& s = l.shading_style.shading;
-        if (s != "toon" && s != "lambert" && s != "xtoon")
+        if (s != "toon" && s != "lambert" && s != "phong" && s != "xtoon")
             r.fail(r.path_of("shading"),
-                   "the colour must come from a toon, lambert or xtoon style, not " + s);
+                   "the colour must come from a toon, lambert, phong or xtoon style, not " + s);
     }
     l.length = static_cast<float>(r.number("length", 30.0, 1.0, 4096.0));
     l.thickness = static_cast<float>(r.number("thickness", 1.0, 0.05, 1.0));

@@ -16,7 +16,7 @@
 //!   "aging_frames": 8, "particle_jitter": 0.2,
 //!   "layers": [{ …a layer… }, …] } } — or the layer's keys directly in "painterly" for one.
 //! A layer: "epsilon" (px, 10), "k" (1), "shading" ("lambert"; any style name or file whose
-//! renderer is toon, lambert or xtoon), "length" (px, 30), "thickness" (fraction of ε, 1),
+//! renderer is toon, lambert, phong or xtoon), "length" (px, 30), "thickness" (fraction of ε, 1),
 //! "thickness_from": "global"|"slant"|"curvature", "thickness_weight" (1), "orientation":
 //! "global"|"silhouette"|"curvature", "angle" (degrees, 45), "rotation" (degrees), "bending"
 //! (degrees the stroke turns over its length), "color_threshold" (ΔE, 15, or false),

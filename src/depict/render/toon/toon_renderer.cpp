@@ -18,13 +18,26 @@ const image::Image& ToonShading::default_ramp() {
 
 ToonShading toon_shading_from_style(const scene::Style& style) {
     ToonShading s;
-    s.mode = style.shading == "lambert" ? ToonShading::Mode::Lambert : ToonShading::Mode::Toon;
+    s.mode = style.shading == "lambert" ? ToonShading::Mode::Lambert
+             : style.shading == "phong" ? ToonShading::Mode::Phong
+                                        : ToonShading::Mode::Toon;
     scene::StyleReader root = style.reader();
+    if (s.mode != ToonShading::Mode::Phong && root.has("phong"))
+        root.fail("phong", "only the phong renderer takes this");
 
-    scene::StyleReader lam = root.child("lambert");
-    lam.only_keys({"color", "ambient"});
-    s.base_color = lam.color("color", lam.color_at(nlohmann::json("#cbbba0"), "lambert.color"));
+    const bool phong = s.mode == ToonShading::Mode::Phong;
+    scene::StyleReader lam = root.child(phong ? "phong" : "lambert");
+    if (phong)
+        lam.only_keys({"color", "ambient", "specular", "shininess"});
+    else
+        lam.only_keys({"color", "ambient"});
+    s.base_color =
+        lam.color("color", lam.color_at(nlohmann::json("#cbbba0"), lam.path_of("color")));
     s.ambient = static_cast<float>(lam.number("ambient", 0.1, 0.0, 1.0));
+    if (phong) {
+        s.specular = static_cast<float>(lam.number("specular", 0.5, 0.0, 4.0));
+        s.shininess = static_cast<float>(lam.number("shininess", 32.0, 1.0, 1000.0));
+    }
 
     scene::StyleReader toon = root.child("toon");
     toon.only_keys({"ramp", "thresholds", "smooth", "texture"});
@@ -53,7 +66,9 @@ ToonRenderer::ToonRenderer()
     : toon_program_({"mesh.vert", "toon.frag"}, gl::embedded_shader_sources(),
                     "#define TOON_SHADING 1\n"),
       lambert_program_({"mesh.vert", "toon.frag"}, gl::embedded_shader_sources(),
-                       "#define TOON_SHADING 0\n") {}
+                       "#define TOON_SHADING 0\n"),
+      phong_program_({"mesh.vert", "toon.frag"}, gl::embedded_shader_sources(),
+                     "#define TOON_SHADING 2\n") {}
 
 image::Image ToonRenderer::render(const gl::MeshBuffer& mesh, const scene::Camera& cam,
                                   const scene::Style& style, const ToonShading& shading, int width,
@@ -67,13 +82,16 @@ void ToonRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
                         int height) {
     frame_.begin(width, height, style.samples, style.background);
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    gl::Program& program =
-        shading.mode == ToonShading::Mode::Toon ? toon_program_ : lambert_program_;
+    gl::Program& program = shading.mode == ToonShading::Mode::Toon    ? toon_program_
+                           : shading.mode == ToonShading::Mode::Phong ? phong_program_
+                                                                      : lambert_program_;
     program.use();
     set_view_and_lights(program, cam, style, aspect);
     poses_.bind(program);
     program.set("u_base_color", shading.base_color);
     program.set("u_ambient", shading.ambient);
+    program.set("u_specular", shading.specular);
+    program.set("u_shininess", shading.shininess);
     const image::Image& ramp = shading.ramp.empty() ? ToonShading::default_ramp() : shading.ramp;
     gl::upload_image(ramp_, ramp);
     ramp_->bind(0);

@@ -16,10 +16,12 @@ namespace depict::render {
 
 //! \brief Parameters of the `toon` and `lambert` sections of a style document.
 struct ToonShading {
-    enum class Mode { Lambert, Toon } mode = Mode::Toon;
+    enum class Mode { Lambert, Toon, Phong } mode = Mode::Toon;
     image::Image ramp;                             //!< 1D toon texture (N×1), linear RGBA
     glm::vec4 base_color{0.8f, 0.8f, 0.8f, 1.0f};  //!< Lambert albedo, linear
     float ambient = 0.1f;                          //!< Lambert ambient term in [0, 1]
+    float specular = 0.5f;    //!< Phong: the highlight's strength, [0, 4]
+    float shininess = 32.0f;  //!< Phong: the exponent of (r·v), [1, 1000]
 
     //! \brief The default cel ramp: three bands of one hue.
     static const image::Image& default_ramp();
@@ -28,6 +30,8 @@ struct ToonShading {
 //! \brief Read the shading parameters from a style: `shading`, and the sections
 //!   "toon":    {"ramp": [colours], "thresholds": [...], "smooth": 0, "texture": "file.png"}
 //!   "lambert": {"color": "#rrggbb", "ambient": 0.1}
+//!   "phong":   {"color": "#rrggbb", "ambient": 0.1, "specular": 0.5, "shininess": 32} — Lambert
+//!              plus Phong's highlight (r·v)^shininess, r the light reflected about n
 //! \throw InputError with the JSON path of a bad value.
 ToonShading toon_shading_from_style(const scene::Style& style);
 
@@ -50,7 +54,7 @@ class ToonRenderer {
     ObjectPoses& poses() { return poses_; }
 
   private:
-    gl::Program toon_program_, lambert_program_;
+    gl::Program toon_program_, lambert_program_, phong_program_;
     FrameTargets frame_;
     ObjectPoses poses_;
     std::unique_ptr<gl::Texture2D> ramp_;  //!< reused: re-creating textures stalls the pipeline
