@@ -108,6 +108,34 @@ TEST(ParticleTree, ZoomingInAddsParticlesBySubdivision) {
     for (double x : density) EXPECT_NEAR(x / density[0], 1.0, 0.5);
 }
 
+TEST(ParticleTree, TheAnchorBudgetBoundsTheWork) {
+    // An eye close to a large plane, 1-pixel strokes: its triangles split 11 levels deep, about
+    // 10^5 anchors on the screen. The budget stops
+    // the refinement, says so, and the anchors stay within it (and the same on every run).
+    TriangleMesh m;
+    m.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+    m.normals.assign(4, glm::vec3(0, 0, 1));
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    m.vertex_object.assign(4, 0);
+    m.object_names = {"plane"};
+    const ParticleTree t(m, 1);
+    scene::Camera cam;
+    cam.eye = {0, 0, 0.5f};
+    cam.target = {0, 0, 0};
+    cam.near_plane = 0.001f;
+    std::vector<Anchor> a, b;
+    SelectionStats st;
+    t.select(view_proj(cam), W, H, 1.0f, a, &st, 32.0f, 10000);
+    EXPECT_TRUE(st.truncated);
+    EXPECT_LE(a.size(), 10000u);
+    EXPECT_GT(a.size(), 1000u);
+    t.select(view_proj(cam), W, H, 1.0f, b, nullptr, 32.0f, 10000);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i].id, b[i].id);
+    t.select(view_proj(cam), W, H, 40.0f, a, &st);
+    EXPECT_FALSE(st.truncated);
+}
+
 TEST(ParticleTree, IdsAreStableAcrossNearbyViews) {
     const TriangleMesh m = make_sphere(1.0f, 32, 64);
     const ParticleTree t(m, 1);

@@ -6,8 +6,8 @@
 #include <glm/geometric.hpp>
 
 #include "depict/core/check.h"
-#include "depict/core/parallel.h"
 #include "depict/core/error.h"
+#include "depict/core/parallel.h"
 
 namespace depict::mesh {
 namespace {
@@ -176,6 +176,7 @@ void ParticleTree::build(std::uint32_t node, std::vector<std::uint32_t>& items, 
 struct ParticleTree::View {
     glm::mat4 vp;
     float focal_px, half_w, half_h, margin, min_size;
+    std::size_t budget;  //!< the most anchors one share of the tree may add
 };
 
 namespace {
@@ -226,12 +227,12 @@ SphereView view_triangle(const glm::mat4& vp, float half_w, float half_h, float 
         v.visible = true;
         return v;
     }
-    v.diameter = std::max({glm::length(q[0] - q[1]), glm::length(q[1] - q[2]),
-                           glm::length(q[2] - q[0])});
+    v.diameter =
+        std::max({glm::length(q[0] - q[1]), glm::length(q[1] - q[2]), glm::length(q[2] - q[0])});
     const glm::vec2 lo = glm::min(q[0], glm::min(q[1], q[2])),
                     hi = glm::max(q[0], glm::max(q[1], q[2]));
-    v.visible = hi.x >= -half_w - margin && lo.x <= half_w + margin &&
-                hi.y >= -half_h - margin && lo.y <= half_h + margin;
+    v.visible = hi.x >= -half_w - margin && lo.x <= half_w + margin && hi.y >= -half_h - margin &&
+                lo.y <= half_h + margin;
     return v;
 }
 
@@ -241,6 +242,10 @@ void ParticleTree::visit(const View& v, std::uint32_t id, std::vector<Anchor>& o
                          std::vector<std::uint32_t>& pending, SelectionStats& st) const {
     const Node& nd = nodes_[id];
     ++st.visited;
+    if (out.size() >= v.budget) {
+        st.truncated = true;
+        return;
+    }
     if (!nd.parents_particle) {
         const Anchor& a = node_particles_[id];
         if ((v.vp * glm::vec4(a.position, 1.0f)).w > 0.0f) out.push_back(a);
@@ -262,7 +267,8 @@ void ParticleTree::visit(const View& v, std::uint32_t id, std::vector<Anchor>& o
 }
 
 void ParticleTree::select(const glm::mat4& vp, int width, int height, float min_size,
-                          std::vector<Anchor>& out, SelectionStats* stats, float margin) const {
+                          std::vector<Anchor>& out, SelectionStats* stats, float margin,
+                          std::size_t max_anchors) const {
     DEPICT_CHECK(min_size > 0.0f);
     out.clear();
     View v;
@@ -273,6 +279,7 @@ void ParticleTree::select(const glm::mat4& vp, int width, int height, float min_
     v.focal_px = glm::length(glm::vec3(vp[0][1], vp[1][1], vp[2][1])) * v.half_h;
     v.margin = margin;
     v.min_size = min_size;
+    v.budget = max_anchors;
     // The cut keeps a node by a test of its own (its projected size against its threshold), so
     // the nodes kept do not depend on the order of the visit: the top of the tree level by
     // level until there are enough subtrees to share, then each subtree depth first (the order
@@ -291,18 +298,23 @@ void ParticleTree::select(const glm::mat4& vp, int width, int height, float min_
     }
     std::vector<std::vector<Anchor>> pieces(level.size());
     std::vector<SelectionStats> piece_stats(level.size());
+    View share = v;  // each subtree its part of what the top of the tree left
+    share.budget = level.empty()
+                       ? 0
+                       : (max_anchors > out.size() ? max_anchors - out.size() : 0) / level.size();
     parallel_for(0, level.size(), [&](std::size_t i) {
         std::vector<std::uint32_t> stack = {level[i]};
         while (!stack.empty()) {
             const std::uint32_t id = stack.back();
             stack.pop_back();
-            visit(v, id, pieces[i], stack, piece_stats[i]);
+            visit(share, id, pieces[i], stack, piece_stats[i]);
         }
     });
     for (std::size_t i = 0; i < pieces.size(); ++i) {
         out.insert(out.end(), pieces[i].begin(), pieces[i].end());
         st.visited += piece_stats[i].visited;
         st.subdivided += piece_stats[i].subdivided;
+        st.truncated = st.truncated || piece_stats[i].truncated;
     }
     st.selected = out.size();
     if (stats) *stats = st;
@@ -312,6 +324,10 @@ void ParticleTree::subdivide(const View& v, std::uint32_t tri, const glm::vec3 b
                              std::uint64_t path, int level, std::vector<Anchor>& out,
                              SelectionStats& st) const {
     if (level >= kMaxSubdivision) return;
+    if (out.size() >= v.budget) {
+        st.truncated = true;
+        return;
+    }
     ++st.subdivided;
     const glm::vec3 m01 = 0.5f * (bary[0] + bary[1]), m12 = 0.5f * (bary[1] + bary[2]),
                     m20 = 0.5f * (bary[2] + bary[0]);
@@ -329,6 +345,10 @@ void ParticleTree::subdivide(const View& v, std::uint32_t tri, const glm::vec3 b
                 jittered_centroid(splitmix(child ^ (static_cast<std::uint64_t>(tri) << 20)), 0.2f);
             const glm::vec3 b = j.x * kids[k][0] + j.y * kids[k][1] + j.z * kids[k][2];
             const Anchor a = at(tri, b, (static_cast<std::uint64_t>(tri) + 1) | (child << 32));
+            if (out.size() >= v.budget) {
+                st.truncated = true;
+                return;
+            }
             if ((v.vp * glm::vec4(a.position, 1.0f)).w > 0.0f) out.push_back(a);
         }
         const glm::vec3 p[3] = {world(kids[k][0]), world(kids[k][1]), world(kids[k][2])};

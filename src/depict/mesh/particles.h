@@ -25,6 +25,8 @@ struct Anchor {
 
 struct SelectionStats {
     std::size_t visited = 0, selected = 0, subdivided = 0;
+    //! The anchor budget ran out: refinement stopped early in some part of the tree.
+    bool truncated = false;
 };
 
 class ParticleTree {
@@ -49,9 +51,13 @@ class ParticleTree {
     //! levels). Nodes wholly behind the eye or off screen (by more than `margin` pixels) are not
     //! refined. `out` is cleared; ids are unique. Runs on several threads; the result does not
     //! depend on how many.
+    //! `max_anchors` bounds the work (a camera an inch from a large triangle would otherwise
+    //! split it 4¹² ways): each share of the tree gets its part of the budget and stops
+    //! refining when it is spent (SelectionStats::truncated), so the result stays the same
+    //! whatever the threads.
     void select(const glm::mat4& view_proj, int width, int height, float min_size,
-                std::vector<Anchor>& out, SelectionStats* stats = nullptr,
-                float margin = 32.0f) const;
+                std::vector<Anchor>& out, SelectionStats* stats = nullptr, float margin = 32.0f,
+                std::size_t max_anchors = 8u << 20) const;
 
     std::size_t particle_count() const { return particles_.size(); }
     std::size_t node_count() const { return nodes_.size(); }
@@ -60,16 +66,16 @@ class ParticleTree {
 
   private:
     struct Node {
-        glm::vec3 lo{0.0f}, hi{0.0f};  //!< the subtree's bounding box (its triangles)
-        std::uint32_t particle = 0;    //!< index into particles_
+        glm::vec3 lo{0.0f}, hi{0.0f};   //!< the subtree's bounding box (its triangles)
+        std::uint32_t particle = 0;     //!< index into particles_
         std::uint32_t first_child = 0;  //!< a leaf: the index of its corners in corners_
         std::uint16_t child_count = 0;
         std::uint16_t parents_particle = 0;  //!< 1: the parent took this node's particle
-        float threshold = 1.0f;  //!< this node's share of min_size, in [½, 1]
+        float threshold = 1.0f;              //!< this node's share of min_size, in [½, 1]
     };
     void build(std::uint32_t node, std::vector<std::uint32_t>& items, std::size_t begin,
                std::size_t end, glm::vec3 cell_lo, glm::vec3 cell_hi, int level);
-    struct View;
+    struct View;  // the camera and the budget of one share of the tree
     //! One node of the cut: emit its particle (unless its parent has it), and queue its
     //! children on `pending` (or subdivide its triangle) when it is too large on the screen.
     void visit(const View& v, std::uint32_t id, std::vector<Anchor>& out,
@@ -85,7 +91,7 @@ class ParticleTree {
     std::vector<Anchor> particles_;
     std::vector<Node> nodes_;
     std::vector<Anchor> node_particles_;  //!< particles_[nodes_[i].particle], in node order
-    std::vector<glm::vec3> corners_;  //!< the leaves' triangles, three corners each, in order
+    std::vector<glm::vec3> corners_;      //!< the leaves' triangles, three corners each, in order
     int depth_ = 0;
 };
 

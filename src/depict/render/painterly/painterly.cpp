@@ -1,6 +1,7 @@
 #include "depict/render/painterly/painterly.h"
 
 #include <epoxy/gl.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +23,8 @@ namespace depict::render {
 namespace {
 
 constexpr int kSegments = 8;
-constexpr std::size_t kFloatsPerStroke = 16;  // StrokeOut: four vec4
+constexpr std::size_t kFloatsPerStroke = 16;   // StrokeOut: four vec4
+constexpr std::size_t kMaxAnchors = 4u << 20;  // per layer, object and frame
 
 const std::initializer_list<const char*> kLayerKeys = {
     "epsilon",          "k",           "shading", "length",   "thickness", "thickness_from",
@@ -380,8 +382,13 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
         if (!trees_[k]) continue;
         mesh::SelectionStats ss;
         trees_[k]->select(k < models_.size() ? vp * models_[k] : vp, width, height,
-                          pl.k * pl.epsilon, scratch_, &ss);
+                          pl.k * pl.epsilon, scratch_, &ss, 32.0f, kMaxAnchors);
         st.subdivided += ss.subdivided;
+        if (ss.truncated)
+            throw InputError(fmt::format(
+                "painterly: layer {} asks for more than {} strokes in this frame (epsilon {} px, "
+                "k {}); raise epsilon or k, or render smaller",
+                index, kMaxAnchors, pl.epsilon, pl.k));
         candidates.insert(candidates.end(), scratch_.begin(), scratch_.end());
     }
     st.anchors = candidates.size();
