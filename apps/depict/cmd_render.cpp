@@ -91,7 +91,10 @@ int run_render(const RenderOptions& o, const Common& common) {
         paint_style = render::painterly_from_style(style);
     else
         shading = render::toon_shading_from_style(style);
-    scene::CameraPath path = o.camera.camera_path();
+    // A moving light with no camera path: the camera stays still (no default orbit).
+    scene::CameraPath path = o.camera.path.empty() && o.light_orbit != 0.0f
+                                 ? scene::CameraPath{}
+                                 : o.camera.camera_path();
     if (!(o.crease >= 0.0f && o.crease <= 180.0f))
         throw InputError("--crease-angle must be in [0, 180] degrees");
     mesh::TriangleMesh m = mesh::load_mesh(o.mesh);
@@ -289,7 +292,8 @@ Verb add_render(CLI::App& app, Common& common) {
                     "screen-fixed pattern and a fit without scale; painterly: the strokes per "
                     "frame and layer, those appearing and disappearing (.json)");
     sub->add_option("--light-orbit", o->light_orbit,
-                    "Turn the lights this many degrees about the up axis over the frames");
+                    "Turn the lights this many degrees about the up axis over the frames (the "
+                    "camera stays still unless --camera-path moves it)");
     sub->add_option("--samples", o->samples,
                     "Antialiasing samples (1, 2, 4, 8, 16; default from style)");
     add_common(*sub, common);

@@ -5,6 +5,7 @@
 // complete, nothing appears or goes at full opacity), determinism, style errors.
 #include "depict/render/painterly/painterly.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -106,8 +107,13 @@ TEST(Painterly, DensityStaysWithinTwentyPercentOverA4xZoom) {
     }
     double mean = 0;
     for (double d : density) mean += d / density.size();
-    for (std::size_t i = 0; i < density.size(); ++i)
+    double lo = 1e9, hi = 0;
+    for (std::size_t i = 0; i < density.size(); ++i) {
         EXPECT_NEAR(density[i] / mean, 1.0, 0.2) << "zoom step " << i;
+        lo = std::min(lo, density[i] / mean);
+        hi = std::max(hi, density[i] / mean);
+    }
+    RecordProperty("density_spread", fmt::format("{:.3f} to {:.3f} of the mean", lo, hi));
 }
 
 // A plane at z = 0 whose left half (x < 0) faces the light and right half turns from it: a
@@ -269,6 +275,25 @@ TEST(Painterly, AgingIsMonotonicAndComplete) {
     EXPECT_GT(appeared, 20);
     EXPECT_GT(went, 20);
     EXPECT_GT(full, 100);
+}
+
+TEST(Painterly, AMovingLightRecoloursTheStrokesWithoutAddingOrRemovingAny) {
+    // Fig. 3.10: the light moves, the strokes keep their anchors (none appears or goes) and
+    // take the new lighting's colours.
+    gl::headless_context();
+    constexpr int W = 200, H = 150;
+    const mesh::TriangleMesh m = mesh::make_sphere(1.0f, 24, 48);
+    const scene::Camera cam = looking_down_z(4.0f);
+    scene::Style st = style(R"({"epsilon": 8, "length": 20, "shading": "dusk"})");
+    PainterlyRenderer r(m, painterly_from_style(st));
+    const image::Image a = r.render(cam, st, W, H, false);
+    const std::size_t drawn = r.stats()[0].drawn;
+    st.lights[0].vector = glm::normalize(glm::vec3(0.8f, -0.2f, 0.5f));
+    const image::Image b = r.render(cam, st, W, H, true);
+    EXPECT_EQ(r.stats()[0].appeared, 0u);
+    EXPECT_EQ(r.stats()[0].disappeared, 0u);
+    EXPECT_EQ(r.stats()[0].drawn, drawn);
+    EXPECT_GT(test::fraction_different(a, b, 0.05f), 0.2);
 }
 
 TEST(Painterly, SameSeedSameImageAndLayers) {

@@ -296,7 +296,7 @@ image::Image PainterlyRenderer::render(const scene::Camera& cam, const scene::St
     gpu_->draw();
     gl::check_error("painterly G-buffers");
     for (std::size_t i = 0; i < layers_.size(); ++i)
-        paint_layer(i, cam, vp, width, height, continuing);
+        paint_layer(i, cam, style, vp, width, height, continuing);
     // The strokes, layer over layer, back to front within each.
     frame_.begin(width, height, style.samples, style.background);
     glDisable(GL_DEPTH_TEST);
@@ -337,7 +337,8 @@ image::Image PainterlyRenderer::render(const scene::Camera& cam, const scene::St
 }
 
 void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
-                                    const glm::mat4& vp, int width, int height, bool continuing) {
+                                    const scene::Style& style, const glm::mat4& vp, int width,
+                                    int height, bool continuing) {
     Layer& layer = *layers_[index];
     const PainterlyLayer& pl = style_.layers[index];
     PainterlyStats& st = stats_[index];
@@ -345,6 +346,7 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
     // 1. Colour from the layer's shading, lit by the painterly style's lights.
     scene::Style sh = pl.shading_style;
     sh.samples = 1;
+    sh.lights = style.lights;
     unsigned color_tex = 0;
     if (layer.xtoon) {
         layer.xtoon->draw(cam, sh, layer.xtoon_style, width, height);

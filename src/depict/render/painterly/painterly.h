@@ -128,8 +128,8 @@ class PainterlyRenderer {
         std::vector<float> last;  //!< its last visible output (16 floats)
     };
     struct Layer;
-    void paint_layer(std::size_t index, const scene::Camera& cam, const glm::mat4& vp, int width,
-                     int height, bool continuing);
+    void paint_layer(std::size_t index, const scene::Camera& cam, const scene::Style& style,
+                     const glm::mat4& vp, int width, int height, bool continuing);
 
     PainterlyStyle style_;
     std::uint64_t seed_;
