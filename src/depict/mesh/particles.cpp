@@ -45,21 +45,30 @@ constexpr int kMaxOctreeLevel = 48;
 
 }  // namespace
 
-ParticleTree::ParticleTree(const TriangleMesh& mesh, std::uint64_t seed, float jitter, int object)
-    : positions_(mesh.positions), normals_(mesh.normals), triangles_(mesh.triangles) {
-    tri_object_.resize(triangles_.size(), 0);
-    for (std::size_t t = 0; t < triangles_.size(); ++t)
-        tri_object_[t] =
-            triangles_[t].x < mesh.vertex_object.size() ? mesh.vertex_object[triangles_[t].x] : 0;
-    bary_.resize(triangles_.size());
-    particles_.resize(triangles_.size());
-    std::vector<std::uint32_t> items;
-    for (std::uint32_t t = 0; t < triangles_.size(); ++t) {
-        bary_[t] = jittered_centroid(splitmix(seed ^ splitmix(t + 1)), jitter);
-        particles_[t] = at(t, bary_[t], static_cast<std::uint64_t>(t) + 1);
-        if (object < 0 || tri_object_[t] == static_cast<std::uint32_t>(object)) items.push_back(t);
+ParticleTree::ParticleTree(const TriangleMesh& mesh, std::uint64_t seed, float jitter, int object) {
+    // The object's triangles only, each with its corners and normals (so the trees of a mesh
+    // of many objects cost what their objects do), numbered locally; ids keep the mesh's.
+    const bool normals = mesh.normals.size() == mesh.positions.size();
+    for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+        const glm::uvec3 tri = mesh.triangles[t];
+        const std::uint32_t obj = tri.x < mesh.vertex_object.size() ? mesh.vertex_object[tri.x] : 0;
+        if (object >= 0 && obj != static_cast<std::uint32_t>(object)) continue;
+        global_.push_back(t);
+        tri_object_.push_back(obj);
+        for (unsigned k = 0; k < 3; ++k) {
+            positions_.push_back(mesh.positions[tri[static_cast<int>(k)]]);
+            normals_.push_back(normals ? mesh.normals[tri[static_cast<int>(k)]] : glm::vec3(0.0f));
+        }
     }
-    if (items.empty()) throw InputError("painterly: no triangles to place particles on");
+    if (global_.empty()) throw InputError("painterly: no triangles to place particles on");
+    const auto n = static_cast<std::uint32_t>(global_.size());
+    particles_.resize(n);
+    std::vector<std::uint32_t> items(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const std::uint64_t id = static_cast<std::uint64_t>(global_[i]) + 1;
+        particles_[i] = at(i, jittered_centroid(splitmix(seed ^ splitmix(id)), jitter), id);
+        items[i] = i;
+    }
     glm::vec3 lo = particles_[items[0]].position, hi = lo;
     for (std::uint32_t t : items) {
         lo = glm::min(lo, particles_[t].position);
@@ -73,20 +82,18 @@ ParticleTree::ParticleTree(const TriangleMesh& mesh, std::uint64_t seed, float j
     build(0, items, 0, items.size(), c - glm::vec3(h), c + glm::vec3(h), 1);
     // Each node's particle beside it in memory, so the cut reads both in order.
     node_particles_.reserve(nodes_.size());
-    for (const Node& n : nodes_) node_particles_.push_back(particles_[n.particle]);
+    for (const Node& nd : nodes_) node_particles_.push_back(particles_[nd.particle]);
 }
 
 Anchor ParticleTree::at(std::uint32_t tri, glm::vec3 b, std::uint64_t id) const {
-    const glm::uvec3 t = triangles_[tri];
+    const glm::vec3* p = &positions_[3 * static_cast<std::size_t>(tri)];
+    const glm::vec3* nv = &normals_[3 * static_cast<std::size_t>(tri)];
     Anchor a;
     a.id = id;
     a.object = tri_object_[tri];
-    a.position = b.x * positions_[t.x] + b.y * positions_[t.y] + b.z * positions_[t.z];
-    glm::vec3 n(0.0f);
-    if (normals_.size() == positions_.size())
-        n = b.x * normals_[t.x] + b.y * normals_[t.y] + b.z * normals_[t.z];
-    if (glm::length(n) < 1e-12f)
-        n = glm::cross(positions_[t.y] - positions_[t.x], positions_[t.z] - positions_[t.x]);
+    a.position = b.x * p[0] + b.y * p[1] + b.z * p[2];
+    glm::vec3 n = b.x * nv[0] + b.y * nv[1] + b.z * nv[2];
+    if (glm::length(n) < 1e-12f) n = glm::cross(p[1] - p[0], p[2] - p[0]);
     const float len = glm::length(n);
     a.normal = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
     return a;
@@ -98,15 +105,15 @@ void ParticleTree::build(std::uint32_t node, std::vector<std::uint32_t>& items, 
     const std::size_t n = end - begin;
     if (n == 1) {
         const std::uint32_t t = items[begin];
-        const glm::uvec3 tri = triangles_[t];
+        const glm::vec3* p = &positions_[3 * static_cast<std::size_t>(t)];
         Node& leaf = nodes_[node];
         leaf.particle = t;
         leaf.threshold = threshold_factor(splitmix(0x5eed0000ull + node));
-        leaf.lo = glm::min(positions_[tri.x], glm::min(positions_[tri.y], positions_[tri.z]));
-        leaf.hi = glm::max(positions_[tri.x], glm::max(positions_[tri.y], positions_[tri.z]));
+        leaf.lo = glm::min(p[0], glm::min(p[1], p[2]));
+        leaf.hi = glm::max(p[0], glm::max(p[1], p[2]));
         // Its corners, stored in the order the cut visits leaves (for cache-friendly reads).
         leaf.first_child = static_cast<std::uint32_t>(corners_.size());
-        corners_.insert(corners_.end(), {positions_[tri.x], positions_[tri.y], positions_[tri.z]});
+        corners_.insert(corners_.end(), {p[0], p[1], p[2]});
         return;
     }
     const glm::vec3 mid = 0.5f * (cell_lo + cell_hi);
@@ -333,18 +340,16 @@ void ParticleTree::subdivide(const View& v, std::uint32_t tri, const glm::vec3 b
                     m20 = 0.5f * (bary[2] + bary[0]);
     const glm::vec3 kids[4][3] = {
         {bary[0], m01, m20}, {m01, bary[1], m12}, {m20, m12, bary[2]}, {m01, m12, m20}};
-    const glm::uvec3 t = triangles_[tri];
-    auto world = [&](glm::vec3 b) {
-        return b.x * positions_[t.x] + b.y * positions_[t.y] + b.z * positions_[t.z];
-    };
+    const glm::vec3* corner = &positions_[3 * static_cast<std::size_t>(tri)];
+    const std::uint64_t global = global_[tri];
+    auto world = [&](glm::vec3 b) { return b.x * corner[0] + b.y * corner[1] + b.z * corner[2]; };
     for (int k = 0; k < 4; ++k) {
         const std::uint64_t child = path * 4 + static_cast<std::uint64_t>(k);
         // The middle child keeps its parent's particle (the same centroid); the others get one.
         if (k < 3) {
-            const glm::vec3 j =
-                jittered_centroid(splitmix(child ^ (static_cast<std::uint64_t>(tri) << 20)), 0.2f);
+            const glm::vec3 j = jittered_centroid(splitmix(child ^ (global << 20)), 0.2f);
             const glm::vec3 b = j.x * kids[k][0] + j.y * kids[k][1] + j.z * kids[k][2];
-            const Anchor a = at(tri, b, (static_cast<std::uint64_t>(tri) + 1) | (child << 32));
+            const Anchor a = at(tri, b, (global + 1) | (child << 32));
             if (out.size() >= v.budget) {
                 st.truncated = true;
                 return;
@@ -353,7 +358,7 @@ void ParticleTree::subdivide(const View& v, std::uint32_t tri, const glm::vec3 b
         }
         const glm::vec3 p[3] = {world(kids[k][0]), world(kids[k][1]), world(kids[k][2])};
         const SphereView sv = view_triangle(v.vp, v.half_w, v.half_h, v.margin, p);
-        const float f = threshold_factor(splitmix(child * 0x9e3779b97f4a7c15ull + tri));
+        const float f = threshold_factor(splitmix(child * 0x9e3779b97f4a7c15ull + global));
         if (sv.visible && sv.diameter > v.min_size * f)
             subdivide(v, tri, kids[k], child, level + 1, out, st);
     }

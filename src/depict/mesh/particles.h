@@ -84,10 +84,10 @@ class ParticleTree {
                    int level, std::vector<Anchor>& out, SelectionStats& st) const;
     Anchor at(std::uint32_t tri, glm::vec3 bary, std::uint64_t id) const;
 
+    // Per triangle of the tree (local numbers): its number in the mesh, object, corners and
+    // corner normals (three each).
+    std::vector<std::uint32_t> global_, tri_object_;
     std::vector<glm::vec3> positions_, normals_;
-    std::vector<glm::uvec3> triangles_;
-    std::vector<std::uint32_t> tri_object_;
-    std::vector<glm::vec3> bary_;  //!< each triangle's particle, barycentric
     std::vector<Anchor> particles_;
     std::vector<Node> nodes_;
     std::vector<Anchor> node_particles_;  //!< particles_[nodes_[i].particle], in node order
