@@ -16,6 +16,7 @@
 
 #include "depict/core/error.h"
 #include "depict/gl/context.h"
+#include "depict/image/io.h"
 #include "depict/mesh/procedural.h"
 #include "depict/render/toon/toon_renderer.h"
 #include "helpers.h"
@@ -294,6 +295,35 @@ TEST(Painterly, AMovingLightRecoloursTheStrokesWithoutAddingOrRemovingAny) {
     EXPECT_EQ(r.stats()[0].disappeared, 0u);
     EXPECT_EQ(r.stats()[0].drawn, drawn);
     EXPECT_GT(test::fraction_different(a, b, 0.05f), 0.2);
+}
+
+TEST(Painterly, APictureBrushPaintsWithItsAlpha) {
+    // A brush from a PNG: its alpha where it has transparency, else its darkness. A clear brush
+    // paints nothing; a black opaque one (darkness 1) paints fully; a white one nothing.
+    gl::headless_context();
+    constexpr int W = 160, H = 120;
+    test::TempDir dir;
+    const mesh::TriangleMesh m = mesh::make_sphere(1.0f, 16, 32);
+    const scene::Camera cam = looking_down_z(4.0f);
+    int n = 0;
+    auto painted = [&](glm::vec4 texel) {
+        image::Image brush(8, 4);
+        for (auto& p : brush.pixels()) p = texel;
+        const std::string file = (dir / ("brush" + std::to_string(n++) + ".png")).string();
+        image::write_png(file, brush);
+        const scene::Style st = style(R"({"epsilon": 8, "k": 0.5, "length": 16, "end_fade": 0,
+            "jitter": {"color": 0, "size": 0, "angle": 0}, "color_threshold": false,
+            "depth_threshold": false, "visibility": false, "brush": ")" +
+                                      file + "\"}");
+        PainterlyRenderer r(m, painterly_from_style(st));
+        const image::Image img = r.render(cam, st, W, H, false);
+        double a = 0;
+        for (const auto& p : img.pixels()) a = std::max<double>(a, p.a);
+        return a;
+    };
+    EXPECT_LT(painted(glm::vec4(0.0f, 0.0f, 0.0f, 0.0f)), 0.01);
+    EXPECT_GT(painted(glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)), 0.99);
+    EXPECT_LT(painted(glm::vec4(1.0f, 1.0f, 1.0f, 1.0f)), 0.01);
 }
 
 TEST(Painterly, SameSeedSameImageAndLayers) {
