@@ -46,8 +46,19 @@ int run(int argc, char** argv) {
     if (std::sscanf(size.c_str(), "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || w > 16384 || h > 16384)
         throw InputError("--size: expected WIDTHxHEIGHT, got '" + size + "'");
 
-    std::vector<std::string> styles = scene::builtin_style_names();
+    // The viewer draws with the toon renderer: toon, Lambert and Phong styles (keys 1-9 cycle
+    // through those presets); the others are rendered by `depict render`.
+    auto shown_here = [](const scene::Style& s) {
+        return s.shading == "toon" || s.shading == "lambert" || s.shading == "phong";
+    };
+    std::vector<std::string> styles;
+    for (const auto& name : scene::builtin_style_names())
+        if (shown_here(scene::load_style(name))) styles.push_back(name);
     scene::Style style = scene::load_style(style_name);
+    if (!shown_here(style))
+        throw InputError(style_name, 0,
+                         "depict-view shows toon, lambert and phong styles; render a " +
+                             style.shading + " style with `depict render`");
     render::ToonShading shading = render::toon_shading_from_style(style);
     mesh::TriangleMesh m = mesh::load_mesh(mesh_path);
 
