@@ -126,24 +126,31 @@ struct SphereView {
 };
 
 TEST(XToonDetail, SilhouetteMapMatchesTheFormulaAtEveryPixel) {
+    // A whole exponent (multiplications in the shader) and fractional ones, plain and inverted
+    // (x^r folded into the texture on the CPU): the same formula at every pixel.
     gl::headless_context();
     SphereView sv;
-    DetailMap d;
-    d.kind = DetailMapKind::Silhouette;
-    d.r = 2.0f;
-    XToonStyle xs = one_layer(d);
-    XToonRenderer r;
-    r.set_mesh(sv.mesh, xs);
-    image::Image img = r.render(sv.cam, plain_style(), xs, W, H);
-    int checked = 0;
-    for (int y = 0; y < H; y += 2)
-        for (int x = 0; x < W; x += 2) {
-            glm::vec3 n, p;
-            if (!sv.hit(x, y, n, p) || glm::dot(n, glm::normalize(-p)) < 0.2f) continue;
-            ASSERT_NEAR(img.at(x, y).r, detail_value(d, p, n, {0, 0, 1}), 0.02f) << x << "," << y;
-            ++checked;
-        }
-    EXPECT_GT(checked, 300);
+    for (auto [exponent, invert] :
+         {std::pair{2.0f, false}, std::pair{2.5f, false}, std::pair{7.3f, true}}) {
+        DetailMap d;
+        d.kind = DetailMapKind::Silhouette;
+        d.r = exponent;
+        d.invert = invert;
+        XToonStyle xs = one_layer(d);
+        XToonRenderer r;
+        r.set_mesh(sv.mesh, xs);
+        image::Image img = r.render(sv.cam, plain_style(), xs, W, H);
+        int checked = 0;
+        for (int y = 0; y < H; y += 2)
+            for (int x = 0; x < W; x += 2) {
+                glm::vec3 n, p;
+                if (!sv.hit(x, y, n, p) || glm::dot(n, glm::normalize(-p)) < 0.2f) continue;
+                ASSERT_NEAR(img.at(x, y).r, detail_value(d, p, n, {0, 0, 1}), 0.02f)
+                    << x << "," << y << " r = " << exponent;
+                ++checked;
+            }
+        EXPECT_GT(checked, 300);
+    }
 }
 
 TEST(XToonDetail, HighlightPeaksWhereTheViewIsTheReflectedLight) {

@@ -273,6 +273,38 @@ int exponent_code(const DetailMap& d) {
                                                    : 0.0f;
     return e >= 1.0f && e <= 4.0f && e == std::floor(e) ? static_cast<int>(e) : 0;
 }
+// A silhouette or highlight map whose exponent is not a whole 1-4: x^e is folded into the
+// layer's texture (folded_texture) instead of a pow per fragment.
+bool folded(const DetailMap& d) {
+    return (d.kind == DetailMapKind::Silhouette || d.kind == DetailMapKind::Highlight) &&
+           exponent_code(d) == 0;
+}
+
+// The texture resampled along the detail axis so that looking it up at the base value x (n·v,
+// v·r, clamped to [0, 1]) gives what the original gives at D = x^e (or 1 − x^e when the map is
+// inverted): texel row j, at x = 1 − (j + ½)/rows, holds the original bilinearly sampled at
+// v = 1 − D(x); the first row holds x = 1 itself (what the lookup's clamp returns for x within
+// half a texel of 1), so the peak of a highlight stays 1. 1024 rows keep the interpolation
+// error of a steep x^40 within 0.02, and far less away from the peak.
+image::Image folded_texture(const image::Image& tex, const DetailMap& d) {
+    const int rows = std::max(1024, tex.height());
+    const float e = d.kind == DetailMapKind::Silhouette ? d.r : d.s;
+    image::Image out(tex.width(), rows);
+    for (int j = 0; j < rows; ++j) {
+        const float x =
+            j == 0 ? 1.0f : 1.0f - (static_cast<float>(j) + 0.5f) / static_cast<float>(rows);
+        float D = std::clamp(std::pow(std::max(x, 0.0f), e), 0.0f, 1.0f);
+        if (d.invert) D = 1.0f - D;
+        // Row coordinate in the original (texel centres at (i + ½)/height), clamped at its ends.
+        const float y = std::clamp((1.0f - D) * static_cast<float>(tex.height()) - 0.5f, 0.0f,
+                                   static_cast<float>(tex.height() - 1));
+        const int y0 = static_cast<int>(std::floor(y)), y1 = std::min(y0 + 1, tex.height() - 1);
+        const float f = y - static_cast<float>(y0);
+        for (int i = 0; i < tex.width(); ++i)
+            out.at(i, j) = (1.0f - f) * tex.at(i, y0) + f * tex.at(i, y1);
+    }
+    return out;
+}
 }  // namespace
 
 XToonRenderer::XToonRenderer() {
@@ -297,7 +329,8 @@ gl::Program& XToonRenderer::program_for(const XToonStyle& xs) {
             "XT_BLEND{0} {4}\n"
             "#define XT_EXP{0} {5}\n#define XT_LEXP{0} {6}\n",
             i, map, local, l && shaped(*l) ? 1 : 0, l ? static_cast<int>(l->blend) : 0,
-            l ? exponent_code(l->detail) : 0, l ? exponent_code(l->local) : 0);
+            l ? (folded(l->detail) ? 1 : exponent_code(l->detail)) : 0,
+            l ? exponent_code(l->local) : 0);
     }
     d += fmt::format(
         "#define XT_NEEDS_ATTRIBUTE {}\n#define XT_NEEDS_MOTION {}\n#define XT_NEEDS_IMAGE {}\n",
@@ -318,7 +351,8 @@ void XToonRenderer::set_style(const XToonStyle& xs) {
     textures_.clear();
     images_.clear();
     for (const auto& l : xs.layers) {
-        textures_.push_back(std::make_unique<gl::Texture2D>(l.texture));
+        textures_.push_back(std::make_unique<gl::Texture2D>(
+            folded(l.detail) ? folded_texture(l.texture, l.detail) : l.texture));
         const DetailMap* im = l.detail.kind == DetailMapKind::Image  ? &l.detail
                               : l.local.kind == DetailMapKind::Image ? &l.local
                                                                      : nullptr;
@@ -393,7 +427,8 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
     // Automatic parameters come from the framed model: its bounding sphere seen by the camera.
     const float radius = radius_;
     const float dist = glm::length(center_ - cam.eye);
-    auto set_detail = [&](const std::string& name, const DetailMap& d) {
+    // `fold`: the map's exponent and inversion are in the layer's texture (folded_texture).
+    auto set_detail = [&](const std::string& name, const DetailMap& d, bool fold) {
         float zmin = d.zmin, r = d.r, zc = 0.0f, vmax = d.max;
         glm::vec4 k(0.0f);
         int linear_near = 0;
@@ -446,15 +481,15 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
         program.set((name + ".r").c_str(), d.kind == DetailMapKind::Silhouette ? d.r : r);
         program.set((name + ".s").c_str(), d.s);
         program.set((name + ".vmax").c_str(), vmax);
-        program.set((name + ".invert").c_str(), d.invert ? 1 : 0);
+        program.set((name + ".invert").c_str(), d.invert && !fold ? 1 : 0);
     };
     if (textures_.size() != xs.layers.size())
         throw InternalError("XToonRenderer: call set_style after changing the layers");
     for (std::size_t i = 0; i < xs.layers.size(); ++i) {
         const XToonLayer& l = xs.layers[i];
         const std::string p = "u_layers[" + std::to_string(i) + "]";
-        set_detail(p + ".detail", l.detail);
-        set_detail(p + ".local", l.local);
+        set_detail(p + ".detail", l.detail, folded(l.detail));
+        set_detail(p + ".local", l.local, false);
         program.set((p + ".shape_weight").c_str(), shaped(l) ? l.shape_weight : 0.0f);
         program.set((p + ".opacity").c_str(), l.opacity);
         textures_[i]->bind(static_cast<unsigned>(i));
