@@ -9,6 +9,7 @@
 // than a ΔE threshold or the blurred depth by more than a depth threshold.
 
 #include "common/lab.glsl"
+#include "common/stroke.glsl"
 
 layout(local_size_x = 64) in;
 
@@ -16,12 +17,6 @@ struct StrokeIn {
     vec4 anchor;  // x, y (pixels, y up), eye depth, unused
     vec4 rand;    // jitter of L, a, b and size, each in [−1, 1]
     vec4 rand2;   // jitter of the angle in [−1, 1], the brush's noise seed, unused, unused
-};
-struct StrokeOut {
-    vec4 frame;   // x, y, direction x, y
-    vec4 shape;   // thickness, length backward, length forward (both marched), curvature (1/px)
-    vec4 color;   // linear RGB, visible (1 or 0)
-    vec4 extra;   // eye depth, full length, noise seed, unused
 };
 layout(std430, binding = 0) readonly buffer Inputs { StrokeIn strokes_in[]; };
 layout(std430, binding = 1) writeonly buffer Outputs { StrokeOut strokes_out[]; };
@@ -48,11 +43,6 @@ uniform float u_color_threshold;  // ΔE (< 0: no colour cut-off)
 uniform float u_depth_threshold;  // eye units (< 0: no depth cut-off)
 uniform float u_visibility;       // eye units (< 0: no visibility test)
 
-vec2 backbone(vec2 origin, vec2 dir, float kappa, float s) {
-    vec2 nrm = vec2(-dir.y, dir.x);
-    if (abs(kappa * s) < 1e-4) return origin + dir * s;
-    return origin + dir * (sin(kappa * s) / kappa) + nrm * ((1.0 - cos(kappa * s)) / kappa);
-}
 
 // The blurred colour (the surface's only) and depth at a pixel position.
 vec4 blurred_at(vec2 p) {

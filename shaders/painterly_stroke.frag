@@ -20,12 +20,10 @@ uniform float u_end_fade;   // 1: the ends fade over their caps; 0: hard ends
 
 layout(location = 0) out vec4 o_color;
 
-float hash(vec2 p) { return fract(sin(dot(p, vec2(127.1, 311.7))) * 43758.5453); }
-float noise(vec2 p) {
-    vec2 i = floor(p), f = fract(p);
-    vec2 w = f * f * (3.0 - 2.0 * f);
-    return mix(mix(hash(i), hash(i + vec2(1, 0)), w.x), mix(hash(i + vec2(0, 1)), hash(i + vec2(1, 1)), w.x), w.y);
-}
+#include "common/noise.glsl"
+
+// Not periodic: a period far beyond any stroke.
+float noise(vec2 p) { return value_noise(p, 65536.0); }
 
 void main() {
     float across = v_uv.y;  // 0 … 1

@@ -8,12 +8,8 @@
 #define SEGMENTS 8
 #endif
 
-struct StrokeOut {
-    vec4 frame;  // x, y, direction x, y
-    vec4 shape;  // thickness, length backward, length forward, curvature
-    vec4 color;  // linear RGB, visible
-    vec4 extra;  // eye depth, full length, noise seed, unused
-};
+#include "common/stroke.glsl"
+
 layout(std430, binding = 1) readonly buffer Outputs { StrokeOut strokes[]; };
 // Per drawn stroke, back to front: its index in strokes[] and its age in [0, 1].
 layout(std430, binding = 2) readonly buffer Order { vec2 order[]; };
@@ -28,11 +24,6 @@ flat out float v_cap;     // the cap length (pixels)
 flat out vec4 v_color;    // premultiplied later: rgb, alpha
 flat out float v_seed;
 
-vec2 backbone(vec2 origin, vec2 dir, float kappa, float s) {
-    vec2 nrm = vec2(-dir.y, dir.x);
-    if (abs(kappa * s) < 1e-4) return origin + dir * s;
-    return origin + dir * (sin(kappa * s) / kappa) + nrm * ((1.0 - cos(kappa * s)) / kappa);
-}
 vec2 tangent(vec2 dir, float kappa, float s) {
     float a = kappa * s;
     return normalize(dir * cos(a) + vec2(-dir.y, dir.x) * sin(a));

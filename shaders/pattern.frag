@@ -5,6 +5,7 @@
 // ch. 4.3.3 and a virtual back light near silhouettes.
 
 #include "common/lighting.glsl"
+#include "common/noise.glsl"
 
 // PATTERN_KIND: 0 halftone, 1 hatching, 2 paper (set when the program is built).
 #ifndef PATTERN_KIND
@@ -48,15 +49,7 @@ layout(location = 0) out vec4 o_color;
 
 float luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
 
-// Value noise and its fractal sum: the procedural paper grain, periodic with period 1 in uv.
-float hash(vec2 p) { return fract(sin(dot(p, vec2(127.1, 311.7))) * 43758.5453); }
-float value_noise(vec2 p, float period) {
-    vec2 i = floor(p), f = fract(p);
-    vec2 w = f * f * (3.0 - 2.0 * f);
-    float a = hash(mod(i, period)), b = hash(mod(i + vec2(1, 0), period));
-    float c = hash(mod(i + vec2(0, 1), period)), d = hash(mod(i + vec2(1, 1), period));
-    return mix(mix(a, b, w.x), mix(c, d, w.x), w.y);
-}
+// The fractal sum of value noise: the procedural paper grain, periodic with period 1 in uv.
 float paper_grain(vec2 uv) {
     float h = 0.0, amp = 0.5, freq = 8.0;
     for (int k = 0; k < 4; ++k) {

@@ -95,10 +95,10 @@ std::vector<glm::mat4> ObjectAnimation::at_frame(int i, int n) const {
     return motion.at(scene::CameraPath::frame_time(i, n), centres, radius);
 }
 
-scene::CameraPath CameraOptions::camera_path() const {
-    // Several frames and no motion at all asked for: the camera turns round the model.
+scene::CameraPath CameraOptions::camera_path(bool other_motion) const {
+    // Several frames and nothing else moving: the camera turns round the model.
     return scene::CameraPath::parse(
-        path.empty() && frames > 1 && object_motion.empty() ? "orbit:360" : path);
+        path.empty() && frames > 1 && object_motion.empty() && !other_motion ? "orbit:360" : path);
 }
 
 scene::Camera CameraOptions::base(const mesh::TriangleMesh& mesh, float aspect) const {

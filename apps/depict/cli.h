@@ -84,9 +84,9 @@ struct CameraOptions {
     void validate() const;
     //! \brief --object-motion for `mesh`. \throw InputError for an object it does not have.
     ObjectAnimation object_animation(const mesh::TriangleMesh& mesh) const;
-    //! \brief The camera path (orbit:360 by default when there are several frames and no
-    //! --object-motion).
-    scene::CameraPath camera_path() const;
+    //! \brief The camera path: orbit:360 by default when there are several frames and nothing
+    //! else moves (no --object-motion, and `other_motion` false: e.g. a moving light).
+    scene::CameraPath camera_path(bool other_motion = false) const;
     //! \brief The camera at time 0: framing `mesh` from --view (or the default direction).
     scene::Camera base(const mesh::TriangleMesh& mesh, float aspect) const;
 };

@@ -91,10 +91,8 @@ int run_render(const RenderOptions& o, const Common& common) {
         paint_style = render::painterly_from_style(style);
     else
         shading = render::toon_shading_from_style(style);
-    // A moving light with no camera path: the camera stays still (no default orbit).
-    scene::CameraPath path = o.camera.path.empty() && o.light_orbit != 0.0f
-                                 ? scene::CameraPath{}
-                                 : o.camera.camera_path();
+    // A moving light is motion enough: no default orbit.
+    scene::CameraPath path = o.camera.camera_path(o.light_orbit != 0.0f);
     if (!(o.crease >= 0.0f && o.crease <= 180.0f))
         throw InputError("--crease-angle must be in [0, 180] degrees");
     mesh::TriangleMesh m = mesh::load_mesh(o.mesh);

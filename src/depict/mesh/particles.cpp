@@ -83,6 +83,7 @@ ParticleTree::ParticleTree(const TriangleMesh& mesh, std::uint64_t seed, float j
     // Each node's particle beside it in memory, so the cut reads both in order.
     node_particles_.reserve(nodes_.size());
     for (const Node& nd : nodes_) node_particles_.push_back(particles_[nd.particle]);
+    std::vector<Anchor>().swap(particles_);  // only the build needs them by triangle
 }
 
 Anchor ParticleTree::at(std::uint32_t tri, glm::vec3 b, std::uint64_t id) const {

@@ -59,7 +59,7 @@ class ParticleTree {
                 std::vector<Anchor>& out, SelectionStats* stats = nullptr, float margin = 32.0f,
                 std::size_t max_anchors = 8u << 20) const;
 
-    std::size_t particle_count() const { return particles_.size(); }
+    std::size_t particle_count() const { return global_.size(); }
     std::size_t node_count() const { return nodes_.size(); }
     //! \brief The depth of the tree (1 for a single leaf).
     int depth() const { return depth_; }
@@ -67,7 +67,7 @@ class ParticleTree {
   private:
     struct Node {
         glm::vec3 lo{0.0f}, hi{0.0f};   //!< the subtree's bounding box (its triangles)
-        std::uint32_t particle = 0;     //!< index into particles_
+        std::uint32_t particle = 0;     //!< the triangle (local number) whose particle it has
         std::uint32_t first_child = 0;  //!< a leaf: the index of its corners in corners_
         std::uint16_t child_count = 0;
         std::uint16_t parents_particle = 0;  //!< 1: the parent took this node's particle
@@ -88,7 +88,7 @@ class ParticleTree {
     // corner normals (three each).
     std::vector<std::uint32_t> global_, tri_object_;
     std::vector<glm::vec3> positions_, normals_;
-    std::vector<Anchor> particles_;
+    std::vector<Anchor> particles_;  //!< per triangle, while building (node_particles_ after)
     std::vector<Node> nodes_;
     std::vector<Anchor> node_particles_;  //!< particles_[nodes_[i].particle], in node order
     std::vector<glm::vec3> corners_;      //!< the leaves' triangles, three corners each, in order

@@ -176,7 +176,6 @@ PainterlyRenderer::PainterlyRenderer(const mesh::TriangleMesh& mesh, const Paint
                                      std::uint64_t seed)
     : style_(ps),
       seed_(seed),
-      mesh_copy_(mesh),
       gbuffer_program_({"painterly_gbuffer.vert", "painterly_gbuffer.frag"},
                        gl::embedded_shader_sources()),
       blur_program_({"painterly_blur.comp"}, gl::embedded_shader_sources()),
@@ -221,7 +220,7 @@ PainterlyRenderer::PainterlyRenderer(const mesh::TriangleMesh& mesh, const Paint
         if (l.shading_style.shading == "xtoon") {
             layer->xtoon = std::make_unique<XToonRenderer>();
             layer->xtoon_style = xtoon_from_style(l.shading_style);
-            layer->xtoon->set_mesh(mesh_copy_, layer->xtoon_style);
+            layer->xtoon->set_mesh(mesh, layer->xtoon_style);
         } else {
             layer->toon = std::make_unique<ToonRenderer>();
             layer->toon_shading = toon_shading_from_style(l.shading_style);
@@ -260,15 +259,21 @@ void PainterlyRenderer::set_object_models(const std::vector<glm::mat4>& models) 
 std::size_t PainterlyRenderer::select_anchors(const scene::Camera& cam, int width, int height,
                                               float min_size) {
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    const glm::mat4 vp = cam.projection(aspect) * cam.view();
+    const std::vector<glm::mat4> object_vp =
+        object_view_projections(cam.projection(aspect) * cam.view());
     std::size_t n = 0;
     for (std::size_t k = 0; k < trees_.size(); ++k) {
         if (!trees_[k]) continue;
-        const glm::mat4 m = k < models_.size() ? vp * models_[k] : vp;
-        trees_[k]->select(m, width, height, min_size, scratch_);
+        trees_[k]->select(object_vp[k], width, height, min_size, scratch_);
         n += scratch_.size();
     }
     return n;
+}
+
+std::vector<glm::mat4> PainterlyRenderer::object_view_projections(const glm::mat4& vp) const {
+    std::vector<glm::mat4> out(std::max(trees_.size(), models_.size()), vp);
+    for (std::size_t k = 0; k < models_.size(); ++k) out[k] = vp * models_[k];
+    return out;
 }
 
 image::Image PainterlyRenderer::render(const scene::Camera& cam, const scene::Style& style,
@@ -296,7 +301,7 @@ image::Image PainterlyRenderer::render(const scene::Camera& cam, const scene::St
     gpu_->draw();
     gl::check_error("painterly G-buffers");
     for (std::size_t i = 0; i < layers_.size(); ++i)
-        paint_layer(i, cam, style, vp, width, height, continuing);
+        paint_layer(i, cam, style, object_view_projections(vp), width, height, continuing);
     // The strokes, layer over layer, back to front within each.
     frame_.begin(width, height, style.samples, style.background);
     glDisable(GL_DEPTH_TEST);
@@ -337,8 +342,9 @@ image::Image PainterlyRenderer::render(const scene::Camera& cam, const scene::St
 }
 
 void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
-                                    const scene::Style& style, const glm::mat4& vp, int width,
-                                    int height, bool continuing) {
+                                    const scene::Style& style,
+                                    const std::vector<glm::mat4>& object_vp, int width, int height,
+                                    bool continuing) {
     Layer& layer = *layers_[index];
     const PainterlyLayer& pl = style_.layers[index];
     PainterlyStats& st = stats_[index];
@@ -383,8 +389,8 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
     for (std::size_t k = 0; k < trees_.size(); ++k) {
         if (!trees_[k]) continue;
         mesh::SelectionStats ss;
-        trees_[k]->select(k < models_.size() ? vp * models_[k] : vp, width, height,
-                          pl.k * pl.epsilon, scratch_, &ss, 32.0f, kMaxAnchors);
+        trees_[k]->select(object_vp[k], width, height, pl.k * pl.epsilon, scratch_, &ss, 32.0f,
+                          kMaxAnchors);
         st.subdivided += ss.subdivided;
         if (ss.truncated)
             throw InputError(fmt::format(
@@ -410,8 +416,8 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
     std::vector<glm::vec4> in(3 * candidates.size());
     for (std::size_t i = 0; i < candidates.size(); ++i) {
         const mesh::Anchor& a = candidates[i];
-        const glm::mat4 m = a.object < models_.size() ? vp * models_[a.object] : vp;
-        const glm::vec4 clip = m * glm::vec4(a.position, 1.0f);
+        const glm::vec4 clip = object_vp[std::min<std::size_t>(a.object, object_vp.size() - 1)] *
+                               glm::vec4(a.position, 1.0f);
         glm::vec2 px(-1e6f);
         if (clip.w > 0.0f)
             px = glm::vec2((clip.x / clip.w * 0.5f + 0.5f) * width,
@@ -472,7 +478,12 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
     // wanted grows younger toward 0 and goes. Nothing appears or goes at full opacity, except
     // on a first frame, painted at full age.
     const float step = 1.0f / static_cast<float>(style_.aging_frames);
-    std::vector<std::pair<float, std::size_t>> drawn;  // (depth, candidate)
+    struct Drawn {
+        float depth;
+        std::size_t candidate;
+        float age;
+    };
+    std::vector<Drawn> drawn;
     auto& records = records_[index];
     records.clear();
     for (std::size_t i = 0; i < candidates.size(); ++i) {
@@ -481,6 +492,7 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
         const bool visible = out[11] > 0.5f;
         const bool wanted = i < selected_count && visible;
         auto it = layer.states.find(a.id);
+        const StrokeState* state = nullptr;
         if (wanted) {
             if (it == layer.states.end()) {
                 it = layer.states.emplace(a.id, StrokeState{}).first;
@@ -492,6 +504,7 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
             s.anchor = a;
             s.age = std::min(1.0f, s.age + (continuing ? step : 1.0f));
             s.last.assign(out, out + kFloatsPerStroke);
+            state = &s;
         } else if (it != layer.states.end()) {
             StrokeState& s = it->second;
             if (s.age >= 1.0f) ++st.disappeared;  // it begins to go
@@ -505,12 +518,13 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
             std::copy(s.last.begin(), s.last.end(), out);
             out[0] = x;
             out[1] = y;
+            state = &s;
         } else {
             continue;
         }
-        const StrokeState& s = layer.states.at(a.id);
+        const StrokeState& s = *state;
         if (s.age < 1.0f) (s.wanted ? st.fading_in : st.fading_out) += 1;
-        drawn.emplace_back(out[12], i);
+        drawn.push_back({out[12], i, s.age});
         StrokeRecord rec;
         rec.id = a.id;
         rec.anchor = glm::vec2(out[0], out[1]);
@@ -527,13 +541,12 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
         records.push_back(rec);
     }
     // Back to front (ties by id, so the order is the same on every run).
-    std::sort(drawn.begin(), drawn.end(), [&](const auto& a, const auto& b) {
-        if (a.first != b.first) return a.first > b.first;
-        return candidates[a.second].id < candidates[b.second].id;
+    std::sort(drawn.begin(), drawn.end(), [&](const Drawn& a, const Drawn& b) {
+        if (a.depth != b.depth) return a.depth > b.depth;
+        return candidates[a.candidate].id < candidates[b.candidate].id;
     });
     layer.order.clear();
-    for (const auto& [depth, i] : drawn)
-        layer.order.emplace_back(static_cast<float>(i), layer.states.at(candidates[i].id).age);
+    for (const Drawn& d : drawn) layer.order.emplace_back(static_cast<float>(d.candidate), d.age);
     st.drawn = layer.order.size();
 }
 

@@ -128,8 +128,12 @@ class PainterlyRenderer {
         std::vector<float> last;  //!< its last visible output (16 floats)
     };
     struct Layer;
+    //! `object_vp`: per object, the camera's projection × view × the object's model.
     void paint_layer(std::size_t index, const scene::Camera& cam, const scene::Style& style,
-                     const glm::mat4& vp, int width, int height, bool continuing);
+                     const std::vector<glm::mat4>& object_vp, int width, int height,
+                     bool continuing);
+    //! Per object (at least one per tree), vp × its model matrix (vp when it does not move).
+    std::vector<glm::mat4> object_view_projections(const glm::mat4& vp) const;
 
     PainterlyStyle style_;
     std::uint64_t seed_;
@@ -138,8 +142,6 @@ class PainterlyRenderer {
     std::vector<std::unique_ptr<mesh::ParticleTree>> trees_;  //!< per object (null: none)
     std::vector<glm::mat4> models_;
     std::unique_ptr<gl::MeshBuffer> gpu_;
-    const mesh::TriangleMesh* mesh_ = nullptr;
-    mesh::TriangleMesh mesh_copy_;
     gl::Program gbuffer_program_, blur_program_, march_program_;
     std::map<int, gl::Program> stroke_programs_;  //!< by brush
     std::unique_ptr<gl::Framebuffer> gbuffer_;

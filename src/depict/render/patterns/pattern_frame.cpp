@@ -164,11 +164,20 @@ SampleMatch match_samples(const std::vector<SurfaceSample>& samples, std::uint32
                     mc = cur.projection(aspect) * cur.view();
     const glm::mat4 identity(1.0f);
     const bool moving = prev_model != identity || cur_model != identity;
-    auto placed = [](const SurfaceSample& s, const glm::mat4& model) {
+    auto placed = [moving](const SurfaceSample& s, const glm::mat4& model) {
+        if (!moving) return s;
         SurfaceSample o = s;
         o.position = glm::vec3(model * glm::vec4(s.position, 1.0f));
         o.normal = glm::mat3(model) * s.normal;  // rigid or uniformly scaled: the sign suffices
         return o;
+    };
+    // n·v (or n·v / distance²) of a placed sample seen from `eye`.
+    auto weight = [weights](const SurfaceSample& q, glm::vec3 eye) {
+        const glm::vec3 to_eye = eye - q.position;
+        const float d2 = glm::dot(to_eye, to_eye);
+        const float facing = std::max(
+            0.0f, glm::dot(glm::normalize(q.normal), to_eye) / std::sqrt(std::max(d2, 1e-20f)));
+        return static_cast<double>(weights == SampleWeights::Facing ? facing : facing / d2);
     };
     const double mx = 0.5 * (relax - 1.0) * width, my = 0.5 * (relax - 1.0) * height;
     auto inside = [&](const Projected& q) {
@@ -177,26 +186,15 @@ SampleMatch match_samples(const std::vector<SurfaceSample>& samples, std::uint32
     };
     for (const auto& smp : samples) {
         if (smp.object != object) continue;
-        const Projected p = moving ? project(placed(smp, prev_model), prev, mp, width, height)
-                                   : project(smp, prev, mp, width, height);
-        const Projected c = moving ? project(placed(smp, cur_model), cur, mc, width, height)
-                                   : project(smp, cur, mc, width, height);
+        const SurfaceSample sp = placed(smp, prev_model), sc = placed(smp, cur_model);
+        const Projected p = project(sp, prev, mp, width, height);
+        const Projected c = project(sc, cur, mc, width, height);
         if (p.front && c.front && p.in_frustum && c.in_frustum) {
             m.strict.prev.push_back(p.pixel);
             m.strict.cur.push_back(c.pixel);
-            if (weights != SampleWeights::None) {
-                // n·v (and / distance²) in each frame, averaged.
-                double w = 0;
-                for (int f = 0; f < 2; ++f) {
-                    const SurfaceSample q = placed(smp, f == 0 ? prev_model : cur_model);
-                    const glm::vec3 to_eye = (f == 0 ? prev : cur).eye - q.position;
-                    const float d2 = glm::dot(to_eye, to_eye);
-                    const float facing = std::max(0.0f, glm::dot(glm::normalize(q.normal), to_eye) /
-                                                            std::sqrt(std::max(d2, 1e-20f)));
-                    w += 0.5 * (weights == SampleWeights::Facing ? facing : facing / d2);
-                }
-                m.strict.weight.push_back(w);
-            }
+            // The mean over the two frames.
+            if (weights != SampleWeights::None)
+                m.strict.weight.push_back(0.5 * (weight(sp, prev.eye) + weight(sc, cur.eye)));
         }
         if (inside(p) && inside(c)) {
             m.relaxed.prev.push_back(p.pixel);

@@ -213,8 +213,10 @@ image::Image halftone_lut() {
 }  // namespace
 
 PatternRenderer::PatternRenderer(PatternKind kind) : kind_(kind) {
-    if (kind == PatternKind::Halftone)
-        halftone_lut_ = std::make_unique<gl::Texture2D>(halftone_lut());
+    if (kind == PatternKind::Halftone) {
+        static const image::Image lut = halftone_lut();  // the screen's: the same for all
+        halftone_lut_ = std::make_unique<gl::Texture2D>(lut);
+    }
     program_for(false, false);  // the common one, compiled now (shader errors show up here)
 }
 
@@ -272,8 +274,13 @@ void PatternRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
     set_view_and_lights(program, cam, style, aspect);
     poses_.bind(program);
     const image::Image& ramp = ps.tone.ramp.empty() ? ToonShading::default_ramp() : ps.tone.ramp;
-    tone_table(ramp, ps, tone_);
-    gl::upload_image(ramp_, tone_);
+    // The table depends on the ramp, the gamma and the back light only: made again (and
+    // uploaded) when one of them changes, not every frame.
+    if (!ramp_ || !tone_key_.same(ramp, ps)) {
+        tone_table(ramp, ps, tone_);
+        gl::upload_image(ramp_, tone_);
+        tone_key_ = ToneKey{ramp, ps.tone_gamma, ps.backlight_power, ps.backlight_strength};
+    }
     ramp_->bind(0);
     program.set("u_ramp", 0);
     const bool textured = !ps.paper_texture.empty();

@@ -113,6 +113,17 @@ class PatternRenderer {
     FrameTargets frame_;
     std::unique_ptr<gl::Texture2D> ramp_, grain_, halftone_lut_;
     image::Image tone_;  //!< the tone per ramp texel (uploaded as ramp_)
+    //! What tone_ was made from: the ramp and the style's gamma and back light.
+    struct ToneKey {
+        image::Image ramp;
+        float gamma = 0, power = 0, strength = 0;
+        bool same(const image::Image& r, const PatternStyle& ps) const {
+            return ramp.width() == r.width() && ramp.height() == r.height() &&
+                   ramp.pixels() == r.pixels() && gamma == ps.tone_gamma &&
+                   power == ps.backlight_power && strength == ps.backlight_strength;
+        }
+    };
+    ToneKey tone_key_;
     const image::Image* grain_source_ = nullptr;
     unsigned frames_buffer_ = 0;  //!< the per-object frames (shader storage buffer)
 };
