@@ -183,29 +183,29 @@ Section color_section() {
 }
 
 // "Sliding per frame, mean pixels, tracked / screen-fixed: …" from a render --report.
-std::string sliding_summary(const std::string& report) {
-    nlohmann::json j;
+// A render --report, or null when it cannot be read (the note then goes without it).
+nlohmann::json read_report(const std::string& report) {
     try {
-        j = nlohmann::json::parse(read_file(report));
+        return nlohmann::json::parse(read_file(report));
     } catch (const std::exception&) {
-        return "";
+        return nullptr;
     }
+}
+
+std::string sliding_summary(const std::string& report) {
+    const nlohmann::json j = read_report(report);
+    if (j.is_null()) return "";
     std::string out =
         " Sliding per frame (mean pixels, over the parts when there are many; pattern as "
         "tracked / fixed on the screen):";
     for (const auto& f : j["frames"]) {
-        if (f["objects"].size() == 1) {
-            const auto& o = f["objects"][0];
-            out += fmt::format(" {}: {:.1f} / {:.1f};", f["frame"].get<int>(),
-                               o["tracked"]["mean"].get<double>(),
-                               o["shower_door"]["mean"].get<double>());
-            continue;
-        }
         if (f["objects"].size() <= 3) {
-            // A few objects: each on its own.
+            // A few objects: each on its own (named when there are several).
+            const bool named = f["objects"].size() > 1;
             out += fmt::format(" {}:", f["frame"].get<int>());
             for (const auto& o : f["objects"])
-                out += fmt::format(" {} {:.1f} / {:.1f}", o.value("name", std::string("object")),
+                out += fmt::format(" {}{:.1f} / {:.1f}",
+                                   named ? o.value("name", std::string("object")) + " " : "",
                                    o["tracked"]["mean"].get<double>(),
                                    o["shower_door"]["mean"].get<double>());
             out += ";";
@@ -228,12 +228,8 @@ std::string sliding_summary(const std::string& report) {
 
 // A painterly --report in a sentence: strokes per frame, those appearing and disappearing.
 std::string stroke_summary(const std::string& report) {
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(read_file(report));
-    } catch (const std::exception&) {
-        return "";
-    }
+    const nlohmann::json j = read_report(report);
+    if (j.is_null()) return "";
     std::string out = " Strokes per frame (drawn, +appearing, −disappearing):";
     for (const auto& f : j["frames"]) {
         std::size_t drawn = 0, in = 0, gone = 0;

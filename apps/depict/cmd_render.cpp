@@ -125,7 +125,9 @@ int run_render(const RenderOptions& o, const Common& common) {
     if (patterned && pstyle.line_kinds != 0) {
         line_options.kinds = pstyle.line_kinds;
         line_options.stroke_width = pstyle.line_width;
-        line_mesh = std::make_unique<render::lines::LineMesh>(m, line_options);
+        line_mesh = std::make_unique<render::lines::LineMesh>(
+            objects.empty() ? m : mesh::posed(m, objects.at_frame(0, o.camera.frames)),
+            line_options);
     }
     if (painterly) {
         painter = std::make_unique<render::PainterlyRenderer>(m, paint_style, common.seed);
@@ -201,7 +203,7 @@ int run_render(const RenderOptions& o, const Common& common) {
             // The lines as strokes over the pattern: rasterised on a transparent canvas, then
             // blended over the frame.
             // Objects moving on their own: the lines of the mesh as posed in this frame.
-            if (!objects.empty())
+            if (!objects.empty() && i > 0)
                 line_mesh =
                     std::make_unique<render::lines::LineMesh>(mesh::posed(m, models), line_options);
             drawing::Drawing d = render::lines::extract_lines(

@@ -28,6 +28,17 @@ glm::vec2 to_pixels(const glm::mat4& vp, glm::vec3 p) {
     return glm::vec2((c.x / c.w * 0.5f + 0.5f) * W, (c.y / c.w * 0.5f + 0.5f) * H);
 }
 
+// Two triangles: the square [−1, 1]² at z = 0, facing +z.
+TriangleMesh square() {
+    TriangleMesh m;
+    m.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+    m.normals.assign(4, glm::vec3(0, 0, 1));
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    m.vertex_object.assign(4, 0);
+    m.object_names = {"plane"};
+    return m;
+}
+
 TEST(ParticleTree, OneParticlePerTriangleAndUniqueIds) {
     const TriangleMesh m = make_sphere(1.0f, 24, 48);
     const ParticleTree t(m, 3);
@@ -73,12 +84,7 @@ TEST(ParticleTree, EveryVertexIsWithinTheCutSizeOfAnAnchor) {
 TEST(ParticleTree, ZoomingInAddsParticlesBySubdivision) {
     // Two triangles: far away one or two anchors; zoomed in the triangles are split at run time
     // and the count grows with the projected area (×4 per ×2 zoom, within the cut's slack).
-    TriangleMesh m;
-    m.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
-    m.normals.assign(4, glm::vec3(0, 0, 1));
-    m.triangles = {{0, 1, 2}, {0, 2, 3}};
-    m.vertex_object.assign(4, 0);
-    m.object_names = {"plane"};
+    const TriangleMesh m = square();
     const ParticleTree t(m, 1);
     scene::Camera cam;
     cam.eye = {0, 0, 200};  // the plane spans about 5 pixels
@@ -112,12 +118,7 @@ TEST(ParticleTree, TheAnchorBudgetBoundsTheWork) {
     // An eye close to a large plane, 1-pixel strokes: its triangles split 11 levels deep, about
     // 10^5 anchors on the screen. The budget stops
     // the refinement, says so, and the anchors stay within it (and the same on every run).
-    TriangleMesh m;
-    m.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
-    m.normals.assign(4, glm::vec3(0, 0, 1));
-    m.triangles = {{0, 1, 2}, {0, 2, 3}};
-    m.vertex_object.assign(4, 0);
-    m.object_names = {"plane"};
+    const TriangleMesh m = square();
     const ParticleTree t(m, 1);
     scene::Camera cam;
     cam.eye = {0, 0, 0.5f};

@@ -11,22 +11,25 @@
 #include "depict/core/file.h"
 
 namespace depict::scene {
+float parse_number(const std::string& token, const std::string& context) {
+    try {
+        std::size_t used = 0;
+        const float v = std::stof(token, &used);
+        if (used != token.size() || !std::isfinite(v)) throw std::invalid_argument(token);
+        return v;
+    } catch (const std::exception&) {
+        throw InputError(context + ": '" + token + "' is not a number");
+    }
+}
+
 namespace {
 
 std::vector<float> parse_numbers(const std::string& args, const std::string& part) {
     std::vector<float> out;
     std::stringstream ss(args);
     std::string tok;
-    while (std::getline(ss, tok, ',')) {
-        try {
-            std::size_t used = 0;
-            float v = std::stof(tok, &used);
-            if (used != tok.size() || !std::isfinite(v)) throw std::invalid_argument(tok);
-            out.push_back(v);
-        } catch (const std::exception&) {
-            throw InputError("camera path '" + part + "': '" + tok + "' is not a number");
-        }
-    }
+    while (std::getline(ss, tok, ','))
+        out.push_back(parse_number(tok, "camera path '" + part + "'"));
     return out;
 }
 

@@ -31,6 +31,10 @@ struct CameraMove {
     std::vector<CameraKey> keys;
 };
 
+//! \brief A finite number written as the whole of `token`; \throw InputError "`context`: 'TOKEN'
+//! is not a number" otherwise (context names the part of a description being read).
+float parse_number(const std::string& token, const std::string& context);
+
 class CameraPath {
   public:
     CameraPath() = default;

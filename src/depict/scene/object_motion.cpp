@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "depict/core/error.h"
+#include "depict/scene/camera_path.h"
 
 namespace depict::scene {
 namespace {
@@ -20,14 +21,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 }
 
 float number(const std::string& tok, const std::string& part) {
-    try {
-        std::size_t used = 0;
-        const float v = std::stof(tok, &used);
-        if (used != tok.size() || !std::isfinite(v)) throw std::invalid_argument(tok);
-        return v;
-    } catch (const std::exception&) {
-        throw InputError("object motion '" + part + "': '" + tok + "' is not a number");
-    }
+    return parse_number(tok, "object motion '" + part + "'");
 }
 
 }  // namespace

@@ -256,20 +256,6 @@ void PainterlyRenderer::set_object_models(const std::vector<glm::mat4>& models) 
     }
 }
 
-std::size_t PainterlyRenderer::select_anchors(const scene::Camera& cam, int width, int height,
-                                              float min_size) {
-    const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    const std::vector<glm::mat4> object_vp =
-        object_view_projections(cam.projection(aspect) * cam.view());
-    std::size_t n = 0;
-    for (std::size_t k = 0; k < trees_.size(); ++k) {
-        if (!trees_[k]) continue;
-        trees_[k]->select(object_vp[k], width, height, min_size, scratch_);
-        n += scratch_.size();
-    }
-    return n;
-}
-
 std::vector<glm::mat4> PainterlyRenderer::object_view_projections(const glm::mat4& vp) const {
     std::vector<glm::mat4> out(std::max(trees_.size(), models_.size()), vp);
     for (std::size_t k = 0; k < models_.size(); ++k) out[k] = vp * models_[k];

@@ -117,8 +117,6 @@ class PainterlyRenderer {
 
     const std::vector<PainterlyStats>& stats() const { return stats_; }
     const std::vector<StrokeRecord>& strokes(std::size_t layer) const { return records_[layer]; }
-    //! \brief The anchor selection alone (for benchmarks): every object's cut for `cam`.
-    std::size_t select_anchors(const scene::Camera& cam, int width, int height, float min_size);
 
   private:
     struct StrokeState {

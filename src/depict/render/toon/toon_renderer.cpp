@@ -2,6 +2,8 @@
 
 #include <epoxy/gl.h>
 
+#include <string>
+
 #include "depict/core/error.h"
 #include "depict/gl/context.h"
 #include "depict/gl/shader_source.h"
@@ -62,13 +64,20 @@ ToonShading toon_shading_from_style(const scene::Style& style) {
     return s;
 }
 
-ToonRenderer::ToonRenderer()
-    : toon_program_({"mesh.vert", "toon.frag"}, gl::embedded_shader_sources(),
-                    "#define TOON_SHADING 1\n"),
-      lambert_program_({"mesh.vert", "toon.frag"}, gl::embedded_shader_sources(),
-                       "#define TOON_SHADING 0\n"),
-      phong_program_({"mesh.vert", "toon.frag"}, gl::embedded_shader_sources(),
-                     "#define TOON_SHADING 2\n") {}
+ToonRenderer::ToonRenderer() { program_for(ToonShading::Mode::Toon); }
+
+gl::Program& ToonRenderer::program_for(ToonShading::Mode mode) {
+    // TOON_SHADING in toon.frag: 0 Lambert, 1 toon, 2 Phong — the Mode's own numbers.
+    const int code = static_cast<int>(mode);
+    auto it = programs_.find(code);
+    if (it == programs_.end())
+        it = programs_
+                 .emplace(code,
+                          gl::Program({"mesh.vert", "toon.frag"}, gl::embedded_shader_sources(),
+                                      "#define TOON_SHADING " + std::to_string(code) + "\n"))
+                 .first;
+    return it->second;
+}
 
 image::Image ToonRenderer::render(const gl::MeshBuffer& mesh, const scene::Camera& cam,
                                   const scene::Style& style, const ToonShading& shading, int width,
@@ -82,9 +91,7 @@ void ToonRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
                         int height) {
     frame_.begin(width, height, style.samples, style.background);
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    gl::Program& program = shading.mode == ToonShading::Mode::Toon    ? toon_program_
-                           : shading.mode == ToonShading::Mode::Phong ? phong_program_
-                                                                      : lambert_program_;
+    gl::Program& program = program_for(shading.mode);
     program.use();
     set_view_and_lights(program, cam, style, aspect);
     poses_.bind(program);

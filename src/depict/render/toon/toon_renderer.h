@@ -1,6 +1,7 @@
 #pragma once
 //! \file The first renderer: Lambert and classic toon shading of a mesh, per fragment.
 
+#include <map>
 #include <memory>
 
 #include "depict/gl/framebuffer.h"
@@ -16,12 +17,12 @@ namespace depict::render {
 
 //! \brief Parameters of the `toon` and `lambert` sections of a style document.
 struct ToonShading {
-    enum class Mode { Lambert, Toon, Phong } mode = Mode::Toon;
+    enum class Mode { Lambert = 0, Toon = 1, Phong = 2 } mode = Mode::Toon;  //!< toon.frag's codes
     image::Image ramp;                             //!< 1D toon texture (N×1), linear RGBA
     glm::vec4 base_color{0.8f, 0.8f, 0.8f, 1.0f};  //!< Lambert albedo, linear
     float ambient = 0.1f;                          //!< Lambert ambient term in [0, 1]
-    float specular = 0.5f;    //!< Phong: the highlight's strength, [0, 4]
-    float shininess = 32.0f;  //!< Phong: the exponent of (r·v), [1, 1000]
+    float specular = 0.5f;                         //!< Phong: the highlight's strength, [0, 4]
+    float shininess = 32.0f;                       //!< Phong: the exponent of (r·v), [1, 1000]
 
     //! \brief The default cel ramp: three bands of one hue.
     static const image::Image& default_ramp();
@@ -37,7 +38,8 @@ ToonShading toon_shading_from_style(const scene::Style& style);
 
 class ToonRenderer {
   public:
-    //! \brief Compile the program; a GL context must be current.
+    //! \brief Compile the toon program (the others when first drawn); a GL context must be
+    //! current.
     ToonRenderer();
 
     //! \brief Render `mesh` seen by `cam` into a width×height image (linear RGBA).
@@ -54,7 +56,9 @@ class ToonRenderer {
     ObjectPoses& poses() { return poses_; }
 
   private:
-    gl::Program toon_program_, lambert_program_, phong_program_;
+    //! The program of a mode, compiled when first needed (toon's in the constructor).
+    gl::Program& program_for(ToonShading::Mode mode);
+    std::map<int, gl::Program> programs_;
     FrameTargets frame_;
     ObjectPoses poses_;
     std::unique_ptr<gl::Texture2D> ramp_;  //!< reused: re-creating textures stalls the pipeline
