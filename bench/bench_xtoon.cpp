@@ -1,6 +1,7 @@
 // X-Toon against plain toon shading (thesis Table 2.1: 1.18-1.21x; target here <= 1.05x for
 // every detail map but motion): the same model, resolution and MSAA, one pass each, toon first,
-// then every X-Toon mode; the "ratio" counter is the frame time over toon's in this run.
+// then every X-Toon mode; the "ratio" counter is the median over iterations of the X-Toon
+// frame's time over the toon frame's drawn just before it.
 //   10K:  the largest parts of assimp-testmodels' 2CylinderEngine up to ~10K (a mechanical part)
 //   50K:  a torus of 51,200 triangles
 //   200K: the 200,978-triangle terrain
@@ -14,6 +15,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <map>
 #include <memory>
+#include <vector>
 
 #include "depict/gl/context.h"
 #include "depict/mesh/io.h"
@@ -93,6 +95,7 @@ void BM_Frame(benchmark::State& state) {
     toon.draw(gpu, cam, toon_style, sh, w, h);
     glFinish();
     double t_toon = 0, t_x = 0;
+    std::vector<double> ratios;  // per iteration: the median shrugs off the machine's bursts
     for (auto _ : state) {
         auto t0 = std::chrono::steady_clock::now();
         toon.draw(gpu, cam, toon_style, sh, w, h);
@@ -103,14 +106,19 @@ void BM_Frame(benchmark::State& state) {
             glFinish();
         }
         auto t2 = std::chrono::steady_clock::now();
-        t_toon += std::chrono::duration<double, std::milli>(t1 - t0).count();
-        t_x += std::chrono::duration<double, std::milli>(t2 - t1).count();
+        const double a = std::chrono::duration<double, std::milli>(t1 - t0).count(),
+                     b = std::chrono::duration<double, std::milli>(t2 - t1).count();
+        t_toon += a;
+        t_x += b;
+        ratios.push_back(b / a);
     }
     const double n = static_cast<double>(state.iterations());
     state.counters["toon_fps"] = 1000.0 * n / t_toon;
     if (mode >= 0) {
         state.counters["xtoon_fps"] = 1000.0 * n / t_x;
-        state.counters["ratio"] = t_x / t_toon;
+        std::nth_element(ratios.begin(), ratios.begin() + static_cast<long>(ratios.size() / 2),
+                         ratios.end());
+        state.counters["ratio"] = ratios[ratios.size() / 2];
     }
     state.counters["triangles"] = static_cast<double>(m->triangle_count());
     state.SetLabel(std::string(which == 0   ? "engine10K "
@@ -125,6 +133,6 @@ void modes(benchmark::internal::Benchmark* b) {
             for (int mode = 0; mode < static_cast<int>(std::size(kModes)); ++mode)
                 b->Args({which, res, mode});
 }
-BENCHMARK(BM_Frame)->Apply(modes)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
+BENCHMARK(BM_Frame)->Apply(modes)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 }  // namespace

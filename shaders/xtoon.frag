@@ -4,9 +4,11 @@
 // Texture convention: texture(tex, vec2(tone, 1 − D)); row 0 of the image is D = 1.
 //
 // Specialised per style (render/toon/xtoon.cpp): XT_LAYERS, and for each layer i XT_MAPi,
-// XT_LOCALi (detail map kinds), XT_EXPi, XT_LEXPi (whole exponents 1-4, or 0), XT_SHAPEi (0/1),
-// XT_BLENDi; the branches they decide fold away
-// at compile time, which keeps X-Toon within a few percent of plain toon shading.
+// XT_LOCALi (detail map kinds), XT_EXPi, XT_LEXPi (whole exponents 1-4, or 0), XT_FOLDi (0: the
+// map's formula; 1, 2: folded into the texture, looked up at its proxy), XT_SHAPEi (0 none, 1
+// blended here by a local weight, 2 blended per vertex by the global weight), XT_BLENDi; the
+// branches they decide fold away at compile time, which keeps X-Toon within a few percent of
+// plain toon shading.
 
 #include "common/lighting.glsl"
 #include "common/detail.glsl"
@@ -17,6 +19,7 @@
 #define XT_EXP0 0
 #define XT_LOCAL0 0
 #define XT_LEXP0 0
+#define XT_FOLD0 0
 #define XT_SHAPE0 0
 #define XT_BLEND0 0
 #define XT_NEEDS_ATTRIBUTE 0
@@ -56,6 +59,7 @@ struct Layer {
     Detail local;        // shape weight = weight · (1 − D_local) when a local map is set
     float shape_weight;  // blend toward the abstracted normals, [0, 1]
     float opacity;
+    vec2 fold;           // folded map: texture row = fold.x · proxy + fold.y
 };
 
 uniform Layer u_layers[4];
@@ -70,14 +74,16 @@ vec3 g_rgb = vec3(0.0);  // premultiplied
 float g_alpha = 0.0;
 vec3 texture_colour0;     // layer 0's colour, straight (the whole answer with one layer)
 
-void layer(const int i, const int map, const int exponent, const int local_map,
-           const int local_exponent, const bool shaped, vec3 shape_n, const int blend) {
+void layer(const int i, const int map, const int exponent, const int fold, const int local_map,
+           const int local_exponent, const int shape, vec3 shape_n, const int blend) {
     float image_d = 1.0;
 #if XT_NEEDS_IMAGE
     image_d = texture(u_image[i], vec2(gl_FragCoord.x / u_viewport.x, 1.0 - gl_FragCoord.y / u_viewport.y)).r;
 #endif
     vec3 n = g_n_mesh;
-    if (shaped) {
+    if (shape == 2) {  // blended per vertex (xtoon.vert)
+        n = shading_normal(shape_n);
+    } else if (shape == 1) {
         float w = u_layers[i].shape_weight;
         if (local_map != MAP_NONE)
             w *= 1.0 - detail_value(local_map, local_exponent, u_layers[i].local, g_p, g_n_mesh, g_l,
@@ -87,8 +93,10 @@ void layer(const int i, const int map, const int exponent, const int local_map,
         n = dot(m, m) > 1e-8 ? normalize(m) : n_abs;
     }
     float tone = clamp(dot(n, g_l), 0.0, 1.0);
-    float D = detail_value(map, exponent, u_layers[i].detail, g_p, n, g_l, v_attribute, v_motion, image_d);
-    vec4 c = texture(u_texture[i], vec2(tone, 1.0 - D));
+    float row = fold != 0 ? detail_proxy(map, fold, g_p, n, g_l) * u_layers[i].fold.x + u_layers[i].fold.y
+                          : 1.0 - detail_value(map, exponent, u_layers[i].detail, g_p, n, g_l,
+                                               v_attribute, v_motion, image_d);
+    vec4 c = texture(u_texture[i], vec2(tone, row));
     float a = c.a * u_layers[i].opacity;
     if (i == 0) {  // over nothing: straight colour and its coverage
         texture_colour0 = c.rgb;
@@ -114,29 +122,29 @@ void main() {
     g_n_mesh = shading_normal(v_normal);
     g_l = light_direction(0, g_p);
 #if XT_SHAPE0
-    layer(0, XT_MAP0, XT_EXP0, XT_LOCAL0, XT_LEXP0, true, v_shape0, XT_BLEND0);
+    layer(0, XT_MAP0, XT_EXP0, XT_FOLD0, XT_LOCAL0, XT_LEXP0, XT_SHAPE0, v_shape0, XT_BLEND0);
 #else
-    layer(0, XT_MAP0, XT_EXP0, XT_LOCAL0, XT_LEXP0, false, g_n_mesh, XT_BLEND0);
+    layer(0, XT_MAP0, XT_EXP0, XT_FOLD0, XT_LOCAL0, XT_LEXP0, 0, g_n_mesh, XT_BLEND0);
 #endif
 #if XT_LAYERS > 1
 #if XT_SHAPE1
-    layer(1, XT_MAP1, XT_EXP1, XT_LOCAL1, XT_LEXP1, true, v_shape1, XT_BLEND1);
+    layer(1, XT_MAP1, XT_EXP1, XT_FOLD1, XT_LOCAL1, XT_LEXP1, XT_SHAPE1, v_shape1, XT_BLEND1);
 #else
-    layer(1, XT_MAP1, XT_EXP1, XT_LOCAL1, XT_LEXP1, false, g_n_mesh, XT_BLEND1);
+    layer(1, XT_MAP1, XT_EXP1, XT_FOLD1, XT_LOCAL1, XT_LEXP1, 0, g_n_mesh, XT_BLEND1);
 #endif
 #endif
 #if XT_LAYERS > 2
 #if XT_SHAPE2
-    layer(2, XT_MAP2, XT_EXP2, XT_LOCAL2, XT_LEXP2, true, v_shape2, XT_BLEND2);
+    layer(2, XT_MAP2, XT_EXP2, XT_FOLD2, XT_LOCAL2, XT_LEXP2, XT_SHAPE2, v_shape2, XT_BLEND2);
 #else
-    layer(2, XT_MAP2, XT_EXP2, XT_LOCAL2, XT_LEXP2, false, g_n_mesh, XT_BLEND2);
+    layer(2, XT_MAP2, XT_EXP2, XT_FOLD2, XT_LOCAL2, XT_LEXP2, 0, g_n_mesh, XT_BLEND2);
 #endif
 #endif
 #if XT_LAYERS > 3
 #if XT_SHAPE3
-    layer(3, XT_MAP3, XT_EXP3, XT_LOCAL3, XT_LEXP3, true, v_shape3, XT_BLEND3);
+    layer(3, XT_MAP3, XT_EXP3, XT_FOLD3, XT_LOCAL3, XT_LEXP3, XT_SHAPE3, v_shape3, XT_BLEND3);
 #else
-    layer(3, XT_MAP3, XT_EXP3, XT_LOCAL3, XT_LEXP3, false, g_n_mesh, XT_BLEND3);
+    layer(3, XT_MAP3, XT_EXP3, XT_FOLD3, XT_LOCAL3, XT_LEXP3, 0, g_n_mesh, XT_BLEND3);
 #endif
 #endif
 #if XT_LAYERS == 1

@@ -3,7 +3,9 @@
 // (thesis §2.3), a per-vertex attribute (curvature or a user map), and the screen-space motion
 // of the vertex since the previous frame in pixels (§2.4, Fig. 2.4). Compiled per style with
 // XT_SHAPE0..3, XT_NEEDS_ATTRIBUTE, XT_NEEDS_MOTION (render/toon/xtoon.cpp), so a style pays
-// only for the varyings it uses.
+// only for the varyings it uses. A layer shaped by its global weight alone (XT_SHAPEi 2) gets
+// its normal blended here, once per vertex: one varying and one normalisation per fragment,
+// as for the mesh's own normals.
 
 #include "common/objects.glsl"
 
@@ -30,6 +32,7 @@ uniform mat3 u_normal_matrix;
 uniform mat4 u_projection;
 uniform mat4 u_prev_view_projection;  // last frame's world-to-clip (this frame's without one)
 uniform vec2 u_viewport;
+uniform float u_shape_weight[4];  // XT_SHAPEi == 2: the layer's global blend weight
 
 out vec3 v_position;
 out vec3 v_normal;
@@ -53,6 +56,14 @@ out float v_motion;
 vec2 to_pixels(vec4 clip) { return (clip.xy / clip.w * 0.5 + 0.5) * u_viewport; }
 #endif
 
+// The mesh normal n blended toward the abstracted normal a by w (both unit first, as the thesis
+// blends directions); where they cancel, the abstracted normal.
+vec3 blended(vec3 n, vec3 a, float w) {
+    vec3 m = mix(normalize(n), normalize(a), w);
+    return dot(m, m) > 1e-8 ? m : a;
+}
+vec3 shape_normal(int shape, vec3 n, vec3 a, float w) { return shape == 2 ? blended(n, a, w) : a; }
+
 void main() {
     mat4 model = object_model(a_object);
     mat3 nm = u_normal_matrix * mat3(model);  // rigid motions and uniform scales
@@ -60,16 +71,16 @@ void main() {
     v_position = p.xyz;
     v_normal = nm * a_normal;
 #if XT_SHAPE0
-    v_shape0 = nm * a_shape0;
+    v_shape0 = shape_normal(XT_SHAPE0, v_normal, nm * a_shape0, u_shape_weight[0]);
 #endif
 #if XT_SHAPE1
-    v_shape1 = nm * a_shape1;
+    v_shape1 = shape_normal(XT_SHAPE1, v_normal, nm * a_shape1, u_shape_weight[1]);
 #endif
 #if XT_SHAPE2
-    v_shape2 = nm * a_shape2;
+    v_shape2 = shape_normal(XT_SHAPE2, v_normal, nm * a_shape2, u_shape_weight[2]);
 #endif
 #if XT_SHAPE3
-    v_shape3 = nm * a_shape3;
+    v_shape3 = shape_normal(XT_SHAPE3, v_normal, nm * a_shape3, u_shape_weight[3]);
 #endif
 #if XT_NEEDS_ATTRIBUTE
     v_attribute = a_attribute;

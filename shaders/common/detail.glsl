@@ -16,7 +16,7 @@ struct Detail {
     int linear_near; // focus: zc − r zmin ≤ 0, the near side falls off linearly to the eye
     float r;         // silhouette: the exponent
     float s;         // highlight: shininess
-    float vmax;      // motion: pixels at which D reaches 0; attribute: value at which D is 1
+    float scale;     // motion: 1 / (pixels at which D reaches 0); attribute: 1 / (value at D = 1)
     int invert;      // 1: D -> 1 − D
 };
 
@@ -28,6 +28,18 @@ float power(float x, float e, int exponent) {
     if (exponent == 3) return x * x * x;
     if (exponent == 4) { float x2 = x * x; return x2 * x2; }
     return pow(x, e);
+}
+
+// A folded map (xtoon.cpp fold_plan): the cheap quantity whose function the map is — depth
+// along the focal axis, the squared distance to the eye (`fold` 1) or the distance (2), |n·v|,
+// v·r — for the layer's texture resampled along it on the CPU, so no logarithm or power is
+// evaluated per fragment.
+float detail_proxy(int map, int fold, vec3 p, vec3 n, vec3 l) {
+    if (map == MAP_DEPTH) return -p.z;
+    if (map == MAP_FOCUS) return fold == 1 ? dot(p, p) : length(p);
+    if (map == MAP_SILHOUETTE) return abs(dot(n, p)) * inversesqrt(dot(p, p));
+    if (map == MAP_HIGHLIGHT) return -dot(p, reflect(-l, n)) * inversesqrt(dot(p, p));
+    return 0.0;
 }
 
 // `map` is a compile-time constant in X-Toon's specialised shaders, so only one branch remains.
@@ -50,9 +62,9 @@ float detail_value(int map, int exponent, Detail d, vec3 p, vec3 n, vec3 l, floa
         vec3 r = reflect(-l, n);
         D = power(max(-dot(p, r) * inversesqrt(dot(p, p)), 0.0), d.s, exponent);
     } else if (map == MAP_MOTION) {
-        D = 1.0 - motion / d.vmax;
+        D = 1.0 - motion * d.scale;
     } else if (map == MAP_ATTRIBUTE) {
-        D = attr / d.vmax;
+        D = attr * d.scale;
     } else if (map == MAP_IMAGE) {
         D = image_d;
     }

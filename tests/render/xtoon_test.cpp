@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
+#include <string>
 
 #include "depict/core/error.h"
 #include "depict/gl/context.h"
@@ -20,11 +22,11 @@ namespace {
 
 constexpr int W = 160, H = 120;
 
-image::Image probe_texture() {
-    image::Image t(64, 64);
-    for (int y = 0; y < 64; ++y)
+image::Image probe_texture(int rows = 64) {
+    image::Image t(64, rows);
+    for (int y = 0; y < rows; ++y)
         for (int x = 0; x < 64; ++x)
-            t.at(x, y) = glm::vec4(1.0f - (y + 0.5f) / 64.0f, (x + 0.5f) / 64.0f, 0, 1);
+            t.at(x, y) = glm::vec4(1.0f - (y + 0.5f) / rows, (x + 0.5f) / 64.0f, 0, 1);
     return t;
 }
 
@@ -107,6 +109,103 @@ TEST(XToonDetail, FocusIsOneAtTheFocusDepthAndFallsOffBothWays) {
     EXPECT_NEAR(centre_detail(plane_at(7.0f, 10), origin_camera(), one_layer(p)), 1.0f, 0.01f);
 }
 
+// A ground plane y = −1 from z = −near to −far before the origin camera: depth and distance
+// vary over the whole picture, so every pixel checks the map (folded into the texture or not)
+// against the formula.
+mesh::TriangleMesh ground(float near, float far) {
+    mesh::TriangleMesh m;
+    m.object_names = {"ground"};
+    m.positions = {{-far, -1, -near}, {far, -1, -near}, {far, -1, -far}, {-far, -1, -far}};
+    m.triangles = {{0, 2, 1}, {0, 3, 2}};
+    m.vertex_object.assign(4, 0);
+    mesh::compute_vertex_normals(m);
+    return m;
+}
+
+// The largest |D − formula| over the ground's pixels, and how many were checked. The probe has
+// 256 rows, so its clamp at the end rows is within 1/512 of D.
+std::pair<float, int> ground_error(const DetailMap& d, float zc, const scene::Camera& cam,
+                                   const mesh::TriangleMesh& m) {
+    XToonStyle xs = one_layer(d);
+    xs.layers[0].texture = probe_texture(256);
+    XToonRenderer r;
+    r.set_mesh(m, xs);
+    image::Image img = r.render(cam, plain_style(), xs, W, H);
+    const float t = std::tan(glm::radians(cam.fov_y_deg) / 2), a = float(W) / H;
+    float worst = 0;
+    int checked = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            if (img.at(x, y).a < 1.0f) continue;
+            glm::vec3 dir(((x + 0.5f) / W * 2 - 1) * t * a, (1 - (y + 0.5f) / H * 2) * t, -1);
+            if (dir.y > -1e-3f) continue;
+            glm::vec3 p = dir * (-1.0f / dir.y);
+            worst = std::max(worst, std::abs(img.at(x, y).r -
+                                             detail_value(d, p, {0, 1, 0}, {0, 0, 1}, 0, 0, zc)));
+            ++checked;
+        }
+    return {worst, checked};
+}
+
+TEST(XToonDetail, DepthMatchesTheFormulaAtEveryPixel) {
+    // zmin = 2, r = 4 folds the logarithm into the texture; r = 10^4 is too steep for its rows
+    // and stays the formula per fragment: both give the formula.
+    gl::headless_context();
+    const mesh::TriangleMesh m = ground(1.0f, 60.0f);
+    for (float r : {4.0f, 1e4f}) {
+        for (bool invert : {false, true}) {
+            DetailMap d;
+            d.kind = DetailMapKind::Depth;
+            d.zmin = 2.0f;
+            d.r = r;
+            d.invert = invert;
+            auto [worst, checked] = ground_error(d, 0, origin_camera(), m);
+            EXPECT_LT(worst, 0.005f) << "r = " << r << " invert " << invert;
+            EXPECT_GT(checked, 3000);
+        }
+    }
+}
+
+TEST(XToonDetail, FocusMatchesTheFormulaAtEveryPixel) {
+    // The near side logarithmic (zmax− = zc − r zmin > 0) and linear to the eye (< 0).
+    gl::headless_context();
+    const mesh::TriangleMesh m = ground(1.0f, 60.0f);
+    const glm::vec3 focus(0, -1, -6);
+    for (auto [zmin, r] : {std::pair{0.5f, 4.0f}, std::pair{2.0f, 4.0f}, std::pair{1.0f, 1.5f}}) {
+        DetailMap d;
+        d.kind = DetailMapKind::Focus;
+        d.zmin = zmin;
+        d.r = r;
+        d.focus = focus;
+        auto [worst, checked] = ground_error(d, glm::length(focus), origin_camera(), m);
+        EXPECT_LT(worst, 0.005f) << "zmin = " << zmin << " r = " << r;
+        EXPECT_GT(checked, 3000);
+    }
+}
+
+TEST(XToonDetail, AutomaticDepthRangeFollowsTheCamera) {
+    // The automatic range comes from the model's bounding sphere seen from the eye, so a
+    // moving camera changes it, and the renderer remakes its folded texture.
+    gl::headless_context();
+    const mesh::TriangleMesh m = plane_at(10.0f, 1.0f);
+    DetailMap d;
+    d.kind = DetailMapKind::Depth;
+    const XToonStyle xs = one_layer(d);
+    XToonRenderer r;
+    r.set_mesh(m, xs);
+    const float radius = m.bounding_radius();
+    for (float eye_z : {0.0f, -7.0f, -4.0f}) {
+        scene::Camera cam = origin_camera();
+        cam.eye.z = eye_z;
+        cam.target.z = eye_z - 1;
+        const float dist = 10.0f + eye_z, zmin = std::max(dist - radius, 1e-3f * radius);
+        const float range = std::max((dist + radius) / zmin, 1.001f);
+        const float expect = 1.0f - std::log(dist / zmin) / std::log(range);
+        EXPECT_NEAR(r.render(cam, plain_style(), xs, W, H).at(W / 2, H / 2).r, expect, 0.01f)
+            << "eye at z = " << eye_z;
+    }
+}
+
 struct SphereView {
     mesh::TriangleMesh mesh = mesh::make_sphere(1.0f, 96, 192);
     scene::Camera cam;
@@ -125,31 +224,62 @@ struct SphereView {
     }
 };
 
+// Renders the map on the sphere lit from L and checks every other pixel facing the eye
+// (n·v ≥ 0.2) against the formula, within allowance(n, p).
+void expect_sphere_matches(const DetailMap& d, const glm::vec3& L,
+                           const std::function<float(glm::vec3, glm::vec3)>& allowance) {
+    SphereView sv;
+    XToonStyle xs = one_layer(d);
+    scene::Style style = plain_style();
+    style.lights[0].vector = L;
+    XToonRenderer r;
+    r.set_mesh(sv.mesh, xs);
+    image::Image img = r.render(sv.cam, style, xs, W, H);
+    int checked = 0;
+    for (int y = 0; y < H; y += 2)
+        for (int x = 0; x < W; x += 2) {
+            glm::vec3 n, p;
+            if (!sv.hit(x, y, n, p) || glm::dot(n, glm::normalize(-p)) < 0.2f) continue;
+            ASSERT_NEAR(img.at(x, y).r, detail_value(d, p, n, L), allowance(n, p)) << x << "," << y;
+            ++checked;
+        }
+    EXPECT_GT(checked, 300);
+}
+
 TEST(XToonDetail, SilhouetteMapMatchesTheFormulaAtEveryPixel) {
     // A whole exponent (multiplications in the shader) and fractional ones, plain and inverted
     // (x^r folded into the texture on the CPU): the same formula at every pixel.
     gl::headless_context();
-    SphereView sv;
     for (auto [exponent, invert] :
          {std::pair{2.0f, false}, std::pair{2.5f, false}, std::pair{7.3f, true}}) {
+        SCOPED_TRACE("r = " + std::to_string(exponent));
         DetailMap d;
         d.kind = DetailMapKind::Silhouette;
         d.r = exponent;
         d.invert = invert;
-        XToonStyle xs = one_layer(d);
-        XToonRenderer r;
-        r.set_mesh(sv.mesh, xs);
-        image::Image img = r.render(sv.cam, plain_style(), xs, W, H);
-        int checked = 0;
-        for (int y = 0; y < H; y += 2)
-            for (int x = 0; x < W; x += 2) {
-                glm::vec3 n, p;
-                if (!sv.hit(x, y, n, p) || glm::dot(n, glm::normalize(-p)) < 0.2f) continue;
-                ASSERT_NEAR(img.at(x, y).r, detail_value(d, p, n, {0, 0, 1}), 0.02f)
-                    << x << "," << y << " r = " << exponent;
-                ++checked;
-            }
-        EXPECT_GT(checked, 300);
+        expect_sphere_matches(d, {0, 0, 1}, [](glm::vec3, glm::vec3) { return 0.02f; });
+    }
+}
+
+TEST(XToonDetail, HighlightMatchesTheFormulaAtEveryPixel) {
+    // Whole (multiplications) and fractional shininess (folded into the texture over the range
+    // where x^s is above 1/4096), plain and inverted.
+    gl::headless_context();
+    const glm::vec3 L = glm::normalize(glm::vec3(0.3f, 0.4f, 0.85f));
+    for (auto [shininess, invert] :
+         {std::pair{3.0f, false}, std::pair{12.5f, false}, std::pair{60.0f, true}}) {
+        SCOPED_TRACE("s = " + std::to_string(shininess));
+        DetailMap d;
+        d.kind = DetailMapKind::Highlight;
+        d.s = shininess;
+        d.invert = invert;
+        // The mesh's interpolated normals differ from the analytic sphere's by ~1e-3 rad,
+        // which moves a steep x^s by up to 2e-3 s x^(s−1): allowed on top of the texture's.
+        const float s = shininess;
+        expect_sphere_matches(d, L, [&](glm::vec3 n, glm::vec3 p) {
+            const float x = std::max(glm::dot(glm::reflect(-L, n), glm::normalize(-p)), 0.0f);
+            return 0.015f + 2e-3f * s * std::pow(x, s - 1);
+        });
     }
 }
 

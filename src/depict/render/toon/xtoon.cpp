@@ -273,29 +273,131 @@ int exponent_code(const DetailMap& d) {
                                                    : 0.0f;
     return e >= 1.0f && e <= 4.0f && e == std::floor(e) ? static_cast<int>(e) : 0;
 }
-// A silhouette or highlight map whose exponent is not a whole 1-4: x^e is folded into the
-// layer's texture (folded_texture) instead of a pow per fragment.
-bool folded(const DetailMap& d) {
-    return (d.kind == DetailMapKind::Silhouette || d.kind == DetailMapKind::Highlight) &&
-           exponent_code(d) == 0;
+// [SECTION] Folding a detail map into its texture
+// Depth, focus, and silhouette or highlight with a fractional exponent are functions of one
+// cheap quantity per fragment, the proxy x (depth along the focal axis, distance to the eye,
+// |n·v|, v·r; detail_proxy in detail.glsl). Their layer's texture is resampled along x on the
+// CPU: row j holds the texture at D(x_j) for x_j evenly spaced over [lo, hi], where D varies,
+// and the fragment looks the texture up at a row linear in x. No logarithm or power per
+// fragment, a third of X-Toon's cost on a software rasteriser; the texture's clamp at its
+// edges is the map's clamp.
+
+}  // namespace
+
+// A map's parameters with the automatic ones resolved for this frame.
+struct ResolvedDetail {
+    DetailMap d;
+    float zc = 0.0f;      // focus: distance of the focus point to the eye
+    glm::vec4 k{0.0f};    // the formulas' constants (detail.glsl Detail::k)
+    int linear_near = 0;  // focus: the near side falls off linearly to the eye
+    float scale = 1.0f;   // motion, attribute: 1 / the value at which D reaches its end
+};
+
+namespace {
+
+struct FoldPlan {
+    int proxy = 1;               // detail_proxy's `fold`: focus 1 squared distance, 2 distance
+    float lo = 0.0f, hi = 1.0f;  // proxy range sampled; outside it the end rows hold
+    std::vector<float> D;        // D at the rows' proxies x_j = lo + (hi − lo) j / (rows − 1)
+    // Texture row coordinate (texel centres at (j + ½) / rows) as a · x + b.
+    glm::vec2 lookup() const {
+        const float n = static_cast<float>(D.size()), span = (n - 1.0f) / (hi - lo);
+        return {span / n, (0.5f - lo * span) / n};
+    }
+};
+
+// D as a function of the proxy: the reference formulas (detail_value) at a view-space point,
+// normal and light chosen so the proxy is x.
+float detail_of_proxy(const ResolvedDetail& r, int proxy, float x) {
+    const glm::vec3 v(0, 0, 1);
+    switch (r.d.kind) {
+        case DetailMapKind::Depth:
+            return detail_value(r.d, -x * v, v, v);
+        case DetailMapKind::Focus:
+            return detail_value(r.d, -(proxy == 1 ? std::sqrt(std::max(x, 0.0f)) : x) * v, v, v, 0,
+                                0, r.zc);
+        case DetailMapKind::Silhouette: {  // n·v = x
+            const float c = std::clamp(x, 0.0f, 1.0f), s = std::sqrt(1.0f - c * c);
+            return detail_value(r.d, -v, {0, s, c}, v);
+        }
+        case DetailMapKind::Highlight: {  // n = v, the light reflected to (0, s, c): v·r = x
+            const float c = std::clamp(x, 0.0f, 1.0f), s = std::sqrt(1.0f - c * c);
+            return detail_value(r.d, -v, v, {0, -s, c});
+        }
+        default:
+            return 1.0f;
+    }
 }
 
-// The texture resampled along the detail axis so that looking it up at the base value x (n·v,
-// v·r, clamped to [0, 1]) gives what the original gives at D = x^e (or 1 − x^e when the map is
-// inverted): texel row j, at x = 1 − (j + ½)/rows, holds the original bilinearly sampled at
-// v = 1 − D(x); the first row holds x = 1 itself (what the lookup's clamp returns for x within
-// half a texel of 1), so the peak of a highlight stays 1. 1024 rows keep the interpolation
-// error of a steep x^40 within 0.02, and far less away from the peak.
-image::Image folded_texture(const image::Image& tex, const DetailMap& d) {
-    const int rows = std::max(1024, tex.height());
-    const float e = d.kind == DetailMapKind::Silhouette ? d.r : d.s;
+// The rows a map needs, or none when it cannot be folded (it stays a formula per fragment):
+// the fewest rows (a power of two, 64 to 2048) for which linear interpolation between rows
+// stays within 1e-3 of the formula at every row's midpoint, and no row steps D by more than
+// one row of the texture (texture_rows of them), so a stepped texture keeps its steps sharp.
+std::optional<FoldPlan> fold_plan(const ResolvedDetail& r, int texture_rows, int proxy = 1) {
+    FoldPlan plan;
+    plan.proxy = proxy;
+    const DetailMap& d = r.d;
+    switch (d.kind) {
+        case DetailMapKind::Depth:
+            plan.lo = d.zmin, plan.hi = d.r * d.zmin;
+            break;
+        case DetailMapKind::Focus: {
+            // The squared distance first (no square root per fragment); where that needs too
+            // many rows (D ∝ z near the eye is steep in z²), the distance.
+            const float lo = r.linear_near ? 0.0f : r.zc - d.r * d.zmin, hi = r.zc + d.r * d.zmin;
+            plan.lo = proxy == 1 ? lo * lo : lo;
+            plan.hi = proxy == 1 ? hi * hi : hi;
+            break;
+        }
+        case DetailMapKind::Silhouette:
+        case DetailMapKind::Highlight: {
+            const float e = d.kind == DetailMapKind::Silhouette ? d.r : d.s;
+            if (exponent_code(d) != 0 || e <= 0.0f) return std::nullopt;  // multiplications
+            // Below x = 4096^(−1/e), x^e < 1/4096: the end row's value.
+            plan.lo = e > 1.0f ? std::pow(4096.0f, -1.0f / e) : 0.0f;
+            plan.hi = 1.0f;
+            break;
+        }
+        default:
+            return std::nullopt;
+    }
+    const auto retry = [&]() -> std::optional<FoldPlan> {
+        if (d.kind == DetailMapKind::Focus && proxy == 1) return fold_plan(r, texture_rows, 2);
+        return std::nullopt;
+    };
+    if (!(plan.hi > plan.lo) || !std::isfinite(plan.hi)) return retry();
+    // One row of the texture in D (at most 1/256: finer textures are smooth), and a quarter of
+    // it as the interpolation tolerance.
+    const float step_limit =
+        texture_rows > 1 ? std::max(1.0f / static_cast<float>(texture_rows - 1), 1.0f / 256.0f)
+                         : 1.0f;
+    const float tolerance = std::clamp(0.25f * step_limit, 1e-3f, 4e-3f);
+    for (int rows = 64; rows <= 2048; rows *= 2) {
+        const float dx = (plan.hi - plan.lo) / static_cast<float>(rows - 1);
+        plan.D.resize(static_cast<std::size_t>(rows));
+        for (int j = 0; j < rows; ++j)
+            plan.D[static_cast<std::size_t>(j)] =
+                detail_of_proxy(r, proxy, plan.lo + dx * static_cast<float>(j));
+        bool fine = true;
+        for (int j = 0; j + 1 < rows && fine; ++j) {
+            const float a = plan.D[static_cast<std::size_t>(j)],
+                        b = plan.D[static_cast<std::size_t>(j + 1)];
+            const float mid =
+                detail_of_proxy(r, proxy, plan.lo + dx * (static_cast<float>(j) + 0.5f));
+            fine = std::abs(mid - 0.5f * (a + b)) <= tolerance && std::abs(b - a) <= step_limit;
+        }
+        if (fine) return plan;
+    }
+    return retry();
+}
+
+// The texture resampled along the proxy: row j holds the original bilinearly sampled at
+// v = 1 − D_j (texel centres at (i + ½)/height, clamped at its ends).
+image::Image folded_texture(const image::Image& tex, const FoldPlan& plan) {
+    const int rows = static_cast<int>(plan.D.size());
     image::Image out(tex.width(), rows);
     for (int j = 0; j < rows; ++j) {
-        const float x =
-            j == 0 ? 1.0f : 1.0f - (static_cast<float>(j) + 0.5f) / static_cast<float>(rows);
-        float D = std::clamp(std::pow(std::max(x, 0.0f), e), 0.0f, 1.0f);
-        if (d.invert) D = 1.0f - D;
-        // Row coordinate in the original (texel centres at (i + ½)/height), clamped at its ends.
+        const float D = plan.D[static_cast<std::size_t>(j)];
         const float y = std::clamp((1.0f - D) * static_cast<float>(tex.height()) - 0.5f, 0.0f,
                                    static_cast<float>(tex.height() - 1));
         const int y0 = static_cast<int>(std::floor(y)), y1 = std::min(y0 + 1, tex.height() - 1);
@@ -312,7 +414,7 @@ XToonRenderer::XToonRenderer() {
     blank_ = std::make_unique<gl::Texture2D>(white);
 }
 
-gl::Program& XToonRenderer::program_for(const XToonStyle& xs) {
+gl::Program& XToonRenderer::program_for(const XToonStyle& xs, const std::vector<int>& folds) {
     bool attribute = false, motion = false, image = false;
     std::string d = fmt::format("#define XT_LAYERS {}\n", xs.layers.size());
     for (std::size_t i = 0; i < 4; ++i) {
@@ -324,13 +426,14 @@ gl::Program& XToonRenderer::program_for(const XToonStyle& xs) {
             motion = motion || c == 5;
             image = image || c == 7;
         }
+        // Shape: 1 blended per fragment (by a local weight), 2 per vertex (the global weight).
+        const int shape = !l || !shaped(*l) ? 0 : l->local.kind == DetailMapKind::None ? 2 : 1;
         d += fmt::format(
             "#define XT_MAP{0} {1}\n#define XT_LOCAL{0} {2}\n#define XT_SHAPE{0} {3}\n#define "
-            "XT_BLEND{0} {4}\n"
-            "#define XT_EXP{0} {5}\n#define XT_LEXP{0} {6}\n",
-            i, map, local, l && shaped(*l) ? 1 : 0, l ? static_cast<int>(l->blend) : 0,
-            l ? (folded(l->detail) ? 1 : exponent_code(l->detail)) : 0,
-            l ? exponent_code(l->local) : 0);
+            "XT_BLEND{0} {4}\n#define XT_EXP{0} {5}\n#define XT_LEXP{0} {6}\n#define XT_FOLD{0} "
+            "{7}\n",
+            i, map, local, shape, l ? static_cast<int>(l->blend) : 0,
+            l ? exponent_code(l->detail) : 0, l ? exponent_code(l->local) : 0, l ? folds[i] : 0);
     }
     d += fmt::format(
         "#define XT_NEEDS_ATTRIBUTE {}\n#define XT_NEEDS_MOTION {}\n#define XT_NEEDS_IMAGE {}\n",
@@ -347,12 +450,15 @@ gl::Program& XToonRenderer::program_for(const XToonStyle& xs) {
 void XToonRenderer::set_style(const XToonStyle& xs) {
     if (xs.layers.empty() || xs.layers.size() > 4) throw InputError("X-Toon needs 1 to 4 layers");
     // Uploaded once here, not per frame: replacing a texture the previous frame still reads
-    // makes the driver wait for it.
+    // makes the driver wait for it. Folded textures are made in draw, when the frame's
+    // parameters are known, and remade only when the fold changes.
     textures_.clear();
     images_.clear();
+    folded_.clear();
+    folded_.resize(xs.layers.size());
+    fold_rows_.assign(xs.layers.size(), {});
     for (const auto& l : xs.layers) {
-        textures_.push_back(std::make_unique<gl::Texture2D>(
-            folded(l.detail) ? folded_texture(l.texture, l.detail) : l.texture));
+        textures_.push_back(std::make_unique<gl::Texture2D>(l.texture));
         const DetailMap* im = l.detail.kind == DetailMapKind::Image  ? &l.detail
                               : l.local.kind == DetailMapKind::Image ? &l.local
                                                                      : nullptr;
@@ -405,9 +511,87 @@ image::Image XToonRenderer::render(const scene::Camera& cam, const scene::Style&
     return frame_.resolved().read(0);
 }
 
+ResolvedDetail XToonRenderer::resolve(const DetailMap& d, const scene::Camera& cam, int width,
+                                      int height) const {
+    // Automatic parameters come from the framed model: its bounding sphere seen by the camera.
+    ResolvedDetail out;
+    out.d = d;
+    const float radius = radius_;
+    const float dist = glm::length(center_ - cam.eye);
+    float& zmin = out.d.zmin;
+    float& r = out.d.r;
+    switch (d.kind) {
+        case DetailMapKind::Depth:
+            if (zmin <= 0) zmin = std::max(dist - radius, 1e-3f * radius);
+            if (r <= 1) r = std::max((dist + radius) / zmin, 1.001f);
+            // D = 1 − log(z / zmin) / log(r) = k.x + k.y log2(z)
+            out.k = glm::vec4(1.0f + std::log2(zmin) / std::log2(r), -1.0f / std::log2(r), 0, 0);
+            break;
+        case DetailMapKind::Focus: {
+            glm::vec3 f =
+                d.focus         ? *d.focus
+                : d.focus_pixel ? pick_surface(mesh_copy_, cam, width, height, *d.focus_pixel)
+                : d.focus_uv    ? pick_surface(mesh_copy_, cam, width, height,
+                                               glm::min(*d.focus_uv * glm::vec2(width, height),
+                                                        glm::vec2(width - 1, height - 1)))
+                                : center_;
+            out.zc = glm::length(f - cam.eye);
+            if (zmin <= 0) zmin = 0.1f * radius;
+            if (r <= 1) r = 6.0f;
+            const float zmin_m = out.zc - zmin, zmax_m = out.zc - r * zmin;
+            const float zmin_p = out.zc + zmin, zmax_p = out.zc + r * zmin;
+            if (zmax_m > 0 && zmin_m > 0) {
+                // near: 1 − log(z / zmin−) / log(zmax− / zmin−)
+                float den = std::log2(zmax_m / zmin_m);
+                out.k.x = 1.0f + std::log2(zmin_m) / den;
+                out.k.y = -1.0f / den;
+            } else {
+                out.linear_near = 1;  // D = z / zmin−, 0 at the eye, 1 at zmin−
+                out.k.x = 1.0f / std::max(zmin_m, 1e-6f);
+            }
+            // far: log(z / zmax+) / log(zmin+ / zmax+)
+            float den = std::log2(zmin_p / zmax_p);
+            out.k.z = -std::log2(zmax_p) / den;
+            out.k.w = 1.0f / den;
+            break;
+        }
+        case DetailMapKind::Motion:
+            out.scale = 1.0f / d.max;
+            break;
+        case DetailMapKind::Curvature:
+        case DetailMapKind::Vertex:
+            out.d.max = d.max > 0 ? d.max : attribute_max_;
+            out.scale = 1.0f / out.d.max;
+            break;
+        default:
+            break;
+    }
+    return out;
+}
+
 void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, const XToonStyle& xs,
                          int width, int height, const glm::mat4* prev) {
     if (!gpu_) throw InternalError("XToonRenderer::draw before set_mesh");
+    if (textures_.size() != xs.layers.size())
+        throw InternalError("XToonRenderer: call set_style after changing the layers");
+    // This frame's parameters, and which maps fold into their texture.
+    std::vector<ResolvedDetail> details, locals;
+    std::vector<std::optional<FoldPlan>> plans;
+    std::vector<int> folds;  // detail_proxy's `fold` per layer, 0: the formula
+    for (const XToonLayer& l : xs.layers) {
+        details.push_back(resolve(l.detail, cam, width, height));
+        locals.push_back(resolve(l.local, cam, width, height));
+        plans.push_back(fold_plan(details.back(), l.texture.height()));
+        folds.push_back(plans.back() ? plans.back()->proxy : 0);
+    }
+    for (std::size_t i = 0; i < xs.layers.size(); ++i) {
+        if (!plans[i] || (folded_[i] && fold_rows_[i] == plans[i]->D)) continue;
+        // A new texture, not one rewritten under the previous frame still reading it.
+        folded_[i] =
+            std::make_unique<gl::Texture2D>(folded_texture(xs.layers[i].texture, *plans[i]));
+        fold_rows_[i] = plans[i]->D;
+    }
+
     frame_.begin(width, height, style.samples, style.background);
     // Textures with alpha (fuzzy fading, aerial perspective) show the background through; when
     // the composite is opaque (set_style) blending, costly on software rasterisers, stays off.
@@ -417,82 +601,33 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
     }
 
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    gl::Program& program = program_for(xs);
+    gl::Program& program = program_for(xs, folds);
     program.use();
     set_view_and_lights(program, cam, style, aspect);
     poses_.bind(program);
     program.set("u_prev_view_projection", prev ? *prev : cam.projection(aspect) * cam.view());
     program.set("u_viewport", glm::vec2(width, height));
 
-    // Automatic parameters come from the framed model: its bounding sphere seen by the camera.
-    const float radius = radius_;
-    const float dist = glm::length(center_ - cam.eye);
-    // `fold`: the map's exponent and inversion are in the layer's texture (folded_texture).
-    auto set_detail = [&](const std::string& name, const DetailMap& d, bool fold) {
-        float zmin = d.zmin, r = d.r, zc = 0.0f, vmax = d.max;
-        glm::vec4 k(0.0f);
-        int linear_near = 0;
-        switch (d.kind) {
-            case DetailMapKind::Depth: {
-                if (zmin <= 0) zmin = std::max(dist - radius, 1e-3f * radius);
-                if (r <= 1) r = std::max((dist + radius) / zmin, 1.001f);
-                // D = 1 − log(z / zmin) / log(r) = k.x + k.y log2(z)
-                k = glm::vec4(1.0f + std::log2(zmin) / std::log2(r), -1.0f / std::log2(r), 0, 0);
-                break;
-            }
-            case DetailMapKind::Focus: {
-                glm::vec3 f =
-                    d.focus         ? *d.focus
-                    : d.focus_pixel ? pick_surface(mesh_copy_, cam, width, height, *d.focus_pixel)
-                    : d.focus_uv    ? pick_surface(mesh_copy_, cam, width, height,
-                                                   glm::min(*d.focus_uv * glm::vec2(width, height),
-                                                            glm::vec2(width - 1, height - 1)))
-                                    : center_;
-                zc = glm::length(f - cam.eye);
-                if (zmin <= 0) zmin = 0.1f * radius;
-                if (r <= 1) r = 6.0f;
-                const float zmin_m = zc - zmin, zmax_m = zc - r * zmin;
-                const float zmin_p = zc + zmin, zmax_p = zc + r * zmin;
-                if (zmax_m > 0 && zmin_m > 0) {
-                    // near: 1 − log(z / zmin−) / log(zmax− / zmin−)
-                    float den = std::log2(zmax_m / zmin_m);
-                    k.x = 1.0f + std::log2(zmin_m) / den;
-                    k.y = -1.0f / den;
-                } else {
-                    linear_near = 1;  // D = z / zmin−, 0 at the eye, 1 at zmin−
-                    k.x = 1.0f / std::max(zmin_m, 1e-6f);
-                }
-                // far: log(z / zmax+) / log(zmin+ / zmax+)
-                float den = std::log2(zmin_p / zmax_p);
-                k.z = -std::log2(zmax_p) / den;
-                k.w = 1.0f / den;
-                break;
-            }
-            case DetailMapKind::Curvature:
-            case DetailMapKind::Vertex:
-                if (vmax <= 0) vmax = attribute_max_;
-                break;
-            default:
-                break;
-        }
-        program.set((name + ".k").c_str(), k);
-        program.set((name + ".zc").c_str(), zc);
-        program.set((name + ".linear_near").c_str(), linear_near);
-        program.set((name + ".r").c_str(), d.kind == DetailMapKind::Silhouette ? d.r : r);
-        program.set((name + ".s").c_str(), d.s);
-        program.set((name + ".vmax").c_str(), vmax);
-        program.set((name + ".invert").c_str(), d.invert && !fold ? 1 : 0);
+    auto set_detail = [&](const std::string& name, const ResolvedDetail& r) {
+        program.set((name + ".k").c_str(), r.k);
+        program.set((name + ".zc").c_str(), r.zc);
+        program.set((name + ".linear_near").c_str(), r.linear_near);
+        program.set((name + ".r").c_str(), r.d.r);
+        program.set((name + ".s").c_str(), r.d.s);
+        program.set((name + ".scale").c_str(), r.scale);
+        program.set((name + ".invert").c_str(), r.d.invert ? 1 : 0);
     };
-    if (textures_.size() != xs.layers.size())
-        throw InternalError("XToonRenderer: call set_style after changing the layers");
     for (std::size_t i = 0; i < xs.layers.size(); ++i) {
         const XToonLayer& l = xs.layers[i];
         const std::string p = "u_layers[" + std::to_string(i) + "]";
-        set_detail(p + ".detail", l.detail, folded(l.detail));
-        set_detail(p + ".local", l.local, false);
-        program.set((p + ".shape_weight").c_str(), shaped(l) ? l.shape_weight : 0.0f);
+        set_detail(p + ".detail", details[i]);
+        set_detail(p + ".local", locals[i]);
+        const float weight = shaped(l) ? l.shape_weight : 0.0f;
+        program.set((p + ".shape_weight").c_str(), weight);
+        program.set(("u_shape_weight[" + std::to_string(i) + "]").c_str(), weight);
         program.set((p + ".opacity").c_str(), l.opacity);
-        textures_[i]->bind(static_cast<unsigned>(i));
+        program.set((p + ".fold").c_str(), plans[i] ? plans[i]->lookup() : glm::vec2(0.0f));
+        (plans[i] ? *folded_[i] : *textures_[i]).bind(static_cast<unsigned>(i));
         program.set(("u_texture[" + std::to_string(i) + "]").c_str(), static_cast<int>(i));
         (images_[i] ? *images_[i] : *blank_).bind(static_cast<unsigned>(4 + i));
         program.set(("u_image[" + std::to_string(i) + "]").c_str(), static_cast<int>(4 + i));

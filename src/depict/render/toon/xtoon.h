@@ -85,6 +85,8 @@ float detail_value(const DetailMap& d, const glm::vec3& p_view, const glm::vec3&
                    const glm::vec3& l_view, float attribute = 0.0f, float motion = 0.0f,
                    float zc = 0.0f);
 
+struct ResolvedDetail;
+
 class XToonRenderer {
   public:
     //! \brief Compile the program; a GL context must be current.
@@ -111,8 +113,12 @@ class XToonRenderer {
 
   private:
     ObjectPoses poses_;
-    //! The program specialised for a style's layers (compiled once per distinct signature).
-    gl::Program& program_for(const XToonStyle& xs);
+    //! The program specialised for a style's layers and which of their maps are folded into
+    //! their texture this frame (compiled once per distinct signature).
+    gl::Program& program_for(const XToonStyle& xs, const std::vector<int>& folds);
+    //! A map's automatic parameters resolved for this frame and camera.
+    ResolvedDetail resolve(const DetailMap& d, const scene::Camera& cam, int width,
+                           int height) const;
     std::map<std::string, gl::Program> programs_;
     std::unique_ptr<gl::MeshBuffer> gpu_;
     const mesh::TriangleMesh* mesh_ = nullptr;
@@ -122,6 +128,10 @@ class XToonRenderer {
     float attribute_max_ = 1.0f;
     FrameTargets frame_;
     std::vector<std::unique_ptr<gl::Texture2D>> textures_, images_;
+    //! Per layer: its texture folded along its map's proxy, and the D of the rows it was made
+    //! for (remade only when those change, e.g. an automatic depth range under a moving camera).
+    std::vector<std::unique_ptr<gl::Texture2D>> folded_;
+    std::vector<std::vector<float>> fold_rows_;
     std::unique_ptr<gl::Texture2D> blank_;
     bool opaque_ = true;
 };
