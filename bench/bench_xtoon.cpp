@@ -96,6 +96,7 @@ void BM_Frame(benchmark::State& state) {
     glFinish();
     double t_toon = 0, t_x = 0;
     std::vector<double> ratios;  // per iteration: the median shrugs off the machine's bursts
+    double min_toon = 1e30, min_x = 1e30;  // noise only ever adds time: the quietest frames
     for (auto _ : state) {
         auto t0 = std::chrono::steady_clock::now();
         toon.draw(gpu, cam, toon_style, sh, w, h);
@@ -111,6 +112,8 @@ void BM_Frame(benchmark::State& state) {
         t_toon += a;
         t_x += b;
         ratios.push_back(b / a);
+        min_toon = std::min(min_toon, a);
+        min_x = std::min(min_x, b);
     }
     const double n = static_cast<double>(state.iterations());
     state.counters["toon_fps"] = 1000.0 * n / t_toon;
@@ -119,6 +122,7 @@ void BM_Frame(benchmark::State& state) {
         std::nth_element(ratios.begin(), ratios.begin() + static_cast<long>(ratios.size() / 2),
                          ratios.end());
         state.counters["ratio"] = ratios[ratios.size() / 2];
+        state.counters["min_ratio"] = min_x / min_toon;
     }
     state.counters["triangles"] = static_cast<double>(m->triangle_count());
     state.SetLabel(std::string(which == 0   ? "engine10K "

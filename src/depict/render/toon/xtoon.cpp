@@ -273,15 +273,6 @@ int exponent_code(const DetailMap& d) {
                                                    : 0.0f;
     return e >= 1.0f && e <= 4.0f && e == std::floor(e) ? static_cast<int>(e) : 0;
 }
-// [SECTION] Folding a detail map into its texture
-// Depth, focus, and silhouette or highlight with a fractional exponent are functions of one
-// cheap quantity per fragment, the proxy x (depth along the focal axis, distance to the eye,
-// |n·v|, v·r; detail_proxy in detail.glsl). Their layer's texture is resampled along x on the
-// CPU: row j holds the texture at D(x_j) for x_j evenly spaced over [lo, hi], where D varies,
-// and the fragment looks the texture up at a row linear in x. No logarithm or power per
-// fragment, a third of X-Toon's cost on a software rasteriser; the texture's clamp at its
-// edges is the map's clamp.
-
 }  // namespace
 
 // A map's parameters with the automatic ones resolved for this frame.
@@ -294,6 +285,14 @@ struct ResolvedDetail {
 };
 
 namespace {
+// [SECTION] Folding a detail map into its texture
+// Depth, focus, and silhouette or highlight with a fractional exponent are functions of one
+// cheap quantity per fragment, the proxy x (depth along the focal axis, distance to the eye or
+// its square, |n·v|, v·r; detail_proxy in detail.glsl). Their layer's texture is resampled
+// along x on the CPU: row j holds the texture at D(x_j) for x_j evenly spaced over [lo, hi],
+// where D varies, and the fragment looks the texture up at a row linear in x. No logarithm or
+// power per fragment (on llvmpipe a log2 alone costs about 9 % of a toon frame); the texture's
+// clamp at its edges is the map's clamp.
 
 struct FoldPlan {
     int proxy = 1;               // detail_proxy's `fold`: focus 1 squared distance, 2 distance
@@ -331,8 +330,9 @@ float detail_of_proxy(const ResolvedDetail& r, int proxy, float x) {
 
 // The rows a map needs, or none when it cannot be folded (it stays a formula per fragment):
 // the fewest rows (a power of two, 64 to 2048) for which linear interpolation between rows
-// stays within 1e-3 of the formula at every row's midpoint, and no row steps D by more than
-// one row of the texture (texture_rows of them), so a stepped texture keeps its steps sharp.
+// stays within a quarter of a texture row (1e-3 to 4e-3 in D) of the formula at every row's
+// midpoint, and no row steps D by more than one row of the texture (texture_rows of them), so
+// a stepped texture keeps its steps sharp.
 std::optional<FoldPlan> fold_plan(const ResolvedDetail& r, int texture_rows, int proxy = 1) {
     FoldPlan plan;
     plan.proxy = proxy;
@@ -454,9 +454,8 @@ void XToonRenderer::set_style(const XToonStyle& xs) {
     // parameters are known, and remade only when the fold changes.
     textures_.clear();
     images_.clear();
-    folded_.clear();
-    folded_.resize(xs.layers.size());
-    fold_rows_.assign(xs.layers.size(), {});
+    folds_.clear();
+    folds_.resize(xs.layers.size());
     for (const auto& l : xs.layers) {
         textures_.push_back(std::make_unique<gl::Texture2D>(l.texture));
         const DetailMap* im = l.detail.kind == DetailMapKind::Image  ? &l.detail
@@ -574,22 +573,39 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
     if (!gpu_) throw InternalError("XToonRenderer::draw before set_mesh");
     if (textures_.size() != xs.layers.size())
         throw InternalError("XToonRenderer: call set_style after changing the layers");
-    // This frame's parameters, and which maps fold into their texture.
+    // This frame's parameters, and which maps fold into their texture: planned again only
+    // when the parameters change, the texture remade only when its rows do.
     std::vector<ResolvedDetail> details, locals;
-    std::vector<std::optional<FoldPlan>> plans;
     std::vector<int> folds;  // detail_proxy's `fold` per layer, 0: the formula
-    for (const XToonLayer& l : xs.layers) {
+    for (std::size_t i = 0; i < xs.layers.size(); ++i) {
+        const XToonLayer& l = xs.layers[i];
         details.push_back(resolve(l.detail, cam, width, height));
         locals.push_back(resolve(l.local, cam, width, height));
-        plans.push_back(fold_plan(details.back(), l.texture.height()));
-        folds.push_back(plans.back() ? plans.back()->proxy : 0);
-    }
-    for (std::size_t i = 0; i < xs.layers.size(); ++i) {
-        if (!plans[i] || (folded_[i] && fold_rows_[i] == plans[i]->D)) continue;
-        // A new texture, not one rewritten under the previous frame still reading it.
-        folded_[i] =
-            std::make_unique<gl::Texture2D>(folded_texture(xs.layers[i].texture, *plans[i]));
-        fold_rows_[i] = plans[i]->D;
+        const ResolvedDetail& r = details.back();
+        const std::array<float, 8> key = {static_cast<float>(r.d.kind),
+                                          r.d.zmin,
+                                          r.d.r,
+                                          r.d.s,
+                                          r.zc,
+                                          r.d.invert ? 1.0f : 0.0f,
+                                          static_cast<float>(r.linear_near),
+                                          static_cast<float>(l.texture.height())};
+        Fold& f = folds_[i];
+        if (!f.planned || f.key != key) {
+            const std::optional<FoldPlan> plan = fold_plan(r, l.texture.height());
+            f.planned = true;
+            f.key = key;
+            f.proxy = plan ? plan->proxy : 0;
+            if (plan) {
+                f.lookup = plan->lookup();
+                if (!f.texture || f.rows != plan->D) {
+                    // A new texture, not one rewritten under the previous frame still reading it.
+                    f.texture = std::make_unique<gl::Texture2D>(folded_texture(l.texture, *plan));
+                    f.rows = plan->D;
+                }
+            }
+        }
+        folds.push_back(f.proxy);
     }
 
     frame_.begin(width, height, style.samples, style.background);
@@ -626,8 +642,8 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
         program.set((p + ".shape_weight").c_str(), weight);
         program.set(("u_shape_weight[" + std::to_string(i) + "]").c_str(), weight);
         program.set((p + ".opacity").c_str(), l.opacity);
-        program.set((p + ".fold").c_str(), plans[i] ? plans[i]->lookup() : glm::vec2(0.0f));
-        (plans[i] ? *folded_[i] : *textures_[i]).bind(static_cast<unsigned>(i));
+        program.set((p + ".fold").c_str(), folds[i] ? folds_[i].lookup : glm::vec2(0.0f));
+        (folds[i] ? *folds_[i].texture : *textures_[i]).bind(static_cast<unsigned>(i));
         program.set(("u_texture[" + std::to_string(i) + "]").c_str(), static_cast<int>(i));
         (images_[i] ? *images_[i] : *blank_).bind(static_cast<unsigned>(4 + i));
         program.set(("u_image[" + std::to_string(i) + "]").c_str(), static_cast<int>(4 + i));

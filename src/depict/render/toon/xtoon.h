@@ -128,10 +128,18 @@ class XToonRenderer {
     float attribute_max_ = 1.0f;
     FrameTargets frame_;
     std::vector<std::unique_ptr<gl::Texture2D>> textures_, images_;
-    //! Per layer: its texture folded along its map's proxy, and the D of the rows it was made
-    //! for (remade only when those change, e.g. an automatic depth range under a moving camera).
-    std::vector<std::unique_ptr<gl::Texture2D>> folded_;
-    std::vector<std::vector<float>> fold_rows_;
+    //! Per layer: its map folded into its texture along the map's proxy (xtoon.cpp), for the
+    //! parameters in `key`; planned again when they change (an automatic depth range under a
+    //! moving camera), the texture remade only when its rows' D change.
+    struct Fold {
+        bool planned = false;
+        std::array<float, 8> key{};
+        int proxy = 0;  //!< detail_proxy's `fold`; 0: not folded, the formula per fragment
+        glm::vec2 lookup{0.0f};
+        std::vector<float> rows;
+        std::unique_ptr<gl::Texture2D> texture;
+    };
+    std::vector<Fold> folds_;
     std::unique_ptr<gl::Texture2D> blank_;
     bool opaque_ = true;
 };
