@@ -5,7 +5,8 @@
 //
 // Specialised per style (render/toon/xtoon.cpp): XT_LAYERS, and for each layer i XT_MAPi,
 // XT_LOCALi (detail map kinds), XT_EXPi, XT_LEXPi (whole exponents 1-4, or 0), XT_FOLDi (0: the
-// map's formula; 1, 2: folded into the texture, looked up at its proxy), XT_SHAPEi (0 none, 1
+// map's formula; 1, 2: folded into the texture, looked up at its proxy; 3: a row linear in the
+// motion or attribute value), XT_SHAPEi (0 none, 1
 // blended here by a local weight, 2 blended per vertex by the global weight), XT_BLENDi; the
 // branches they decide fold away at compile time, which keeps X-Toon within a few percent of
 // plain toon shading.
@@ -93,7 +94,7 @@ void layer(const int i, const int map, const int exponent, const int fold, const
         n = dot(m, m) > 1e-8 ? normalize(m) : n_abs;
     }
     float tone = clamp(dot(n, g_l), 0.0, 1.0);
-    float row = fold != 0 ? detail_proxy(map, fold, g_p, n, g_l) * u_layers[i].fold.x + u_layers[i].fold.y
+    float row = fold != 0 ? detail_proxy(map, fold, g_p, n, g_l, v_attribute, v_motion) * u_layers[i].fold.x + u_layers[i].fold.y
                           : 1.0 - detail_value(map, exponent, u_layers[i].detail, g_p, n, g_l,
                                                v_attribute, v_motion, image_d);
     vec4 c = texture(u_texture[i], vec2(tone, row));

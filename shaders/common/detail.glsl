@@ -33,12 +33,15 @@ float power(float x, float e, int exponent) {
 // A folded map (xtoon.cpp fold_plan): the cheap quantity whose function the map is — depth
 // along the focal axis, the squared distance to the eye (`fold` 1) or the distance (2), |n·v|,
 // v·r — for the layer's texture resampled along it on the CPU, so no logarithm or power is
-// evaluated per fragment.
-float detail_proxy(int map, int fold, vec3 p, vec3 n, vec3 l) {
+// evaluated per fragment. Motion and attribute maps are linear in their value (`fold` 3): the
+// original texture's row is linear in it, and the texture's clamp is the map's.
+float detail_proxy(int map, int fold, vec3 p, vec3 n, vec3 l, float attr, float motion) {
     if (map == MAP_DEPTH) return -p.z;
     if (map == MAP_FOCUS) return fold == 1 ? dot(p, p) : length(p);
     if (map == MAP_SILHOUETTE) return abs(dot(n, p)) * inversesqrt(dot(p, p));
     if (map == MAP_HIGHLIGHT) return -dot(p, reflect(-l, n)) * inversesqrt(dot(p, p));
+    if (map == MAP_MOTION) return motion;
+    if (map == MAP_ATTRIBUTE) return attr;
     return 0.0;
 }
 

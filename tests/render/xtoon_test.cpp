@@ -321,6 +321,28 @@ TEST(XToonDetail, MotionDetailFromPixelsMoved) {
     EXPECT_NEAR(centre_detail(plane_at(3.0f, 10), cam, one_layer(d), nullptr), 1.0f, 0.01f);
 }
 
+TEST(XToonDetail, VertexAttributeMapIsItsValueOverMaxClamped) {
+    // The map is linear in the interpolated attribute, so its texture row is too; the
+    // texture's clamp at its end rows is the map's clamp to [0, 1].
+    gl::headless_context();
+    mesh::TriangleMesh m = plane_at(3.0f, 1.0f);
+    m.attribute = {0.2f, 0.6f, 1.0f, 0.6f};  // 0.6 at the centre, on the diagonal 0–2
+    struct Case {
+        float max;
+        bool invert;
+        float expect;
+    };
+    for (const Case& c : {Case{0.8f, false, 0.75f}, Case{0.8f, true, 0.25f},
+                          Case{0.5f, false, 1.0f - 0.5f / 64}, Case{0.5f, true, 0.5f / 64}}) {
+        DetailMap d;
+        d.kind = DetailMapKind::Vertex;
+        d.max = c.max;
+        d.invert = c.invert;
+        EXPECT_NEAR(centre_detail(m, origin_camera(), one_layer(d)), c.expect, 0.01f)
+            << "max " << c.max << " invert " << c.invert;
+    }
+}
+
 TEST(XToonDetail, MotionFollowsObjectsMovingOnTheirOwn) {
     // A still camera; the plane (at depth 3) moved so it appears 10 pixels to the right since
     // the previous frame: the motion map sees 10 pixels from the objects' own model matrices.

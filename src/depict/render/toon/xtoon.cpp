@@ -605,7 +605,18 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
                 }
             }
         }
-        folds.push_back(f.proxy);
+        if (f.proxy == 0 && r.d.kind == DetailMapKind::Motion) {
+            // D = 1 − m·scale, the row 1 − D = m·scale (inverted: 1 − m·scale)
+            folds_[i].lookup = r.d.invert ? glm::vec2(-r.scale, 1.0f) : glm::vec2(r.scale, 0.0f);
+            folds.push_back(3);
+        } else if (f.proxy == 0 &&
+                   (r.d.kind == DetailMapKind::Curvature || r.d.kind == DetailMapKind::Vertex)) {
+            // D = a·scale, the row 1 − a·scale (inverted: a·scale)
+            folds_[i].lookup = r.d.invert ? glm::vec2(r.scale, 0.0f) : glm::vec2(-r.scale, 1.0f);
+            folds.push_back(3);
+        } else {
+            folds.push_back(f.proxy);
+        }
     }
 
     frame_.begin(width, height, style.samples, style.background);
@@ -643,7 +654,8 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
         program.set(("u_shape_weight[" + std::to_string(i) + "]").c_str(), weight);
         program.set((p + ".opacity").c_str(), l.opacity);
         program.set((p + ".fold").c_str(), folds[i] ? folds_[i].lookup : glm::vec2(0.0f));
-        (folds[i] ? *folds_[i].texture : *textures_[i]).bind(static_cast<unsigned>(i));
+        (folds[i] == 1 || folds[i] == 2 ? *folds_[i].texture : *textures_[i])
+            .bind(static_cast<unsigned>(i));
         program.set(("u_texture[" + std::to_string(i) + "]").c_str(), static_cast<int>(i));
         (images_[i] ? *images_[i] : *blank_).bind(static_cast<unsigned>(4 + i));
         program.set(("u_image[" + std::to_string(i) + "]").c_str(), static_cast<int>(4 + i));
