@@ -329,11 +329,12 @@ float detail_of_proxy(const ResolvedDetail& r, int proxy, float x) {
 }
 
 // The rows a map needs, or none when it cannot be folded (it stays a formula per fragment):
-// the fewest rows (a power of two, 64 to 2048) for which linear interpolation between rows
-// stays within a quarter of a texture row (1e-3 to 4e-3 in D) of the formula at every row's
-// midpoint, and no row steps D by more than one row of the texture (texture_rows of them), so
-// a stepped texture keeps its steps sharp.
-std::optional<FoldPlan> fold_plan(const ResolvedDetail& r, int texture_rows, int proxy = 1) {
+// the fewest rows (a power of two, 64 to 2048, and 2^20 texels in all) for which linear
+// interpolation between rows stays within a quarter of a texture row (1e-3 to 4e-3 in D) of the
+// formula at every row's midpoint, and no row steps D by more than one row of the texture
+// (texture_rows of them), so a stepped texture keeps its steps sharp.
+std::optional<FoldPlan> fold_plan(const ResolvedDetail& r, int texture_rows, int texture_columns,
+                                  int proxy = 1) {
     FoldPlan plan;
     plan.proxy = proxy;
     const DetailMap& d = r.d;
@@ -362,7 +363,8 @@ std::optional<FoldPlan> fold_plan(const ResolvedDetail& r, int texture_rows, int
             return std::nullopt;
     }
     const auto retry = [&]() -> std::optional<FoldPlan> {
-        if (d.kind == DetailMapKind::Focus && proxy == 1) return fold_plan(r, texture_rows, 2);
+        if (d.kind == DetailMapKind::Focus && proxy == 1)
+            return fold_plan(r, texture_rows, texture_columns, 2);
         return std::nullopt;
     };
     if (!(plan.hi > plan.lo) || !std::isfinite(plan.hi)) return retry();
@@ -372,7 +374,9 @@ std::optional<FoldPlan> fold_plan(const ResolvedDetail& r, int texture_rows, int
         texture_rows > 1 ? std::max(1.0f / static_cast<float>(texture_rows - 1), 1.0f / 256.0f)
                          : 1.0f;
     const float tolerance = std::clamp(0.25f * step_limit, 1e-3f, 4e-3f);
-    for (int rows = 64; rows <= 2048; rows *= 2) {
+    // At most 2048 rows, and 2^20 texels (16 MB) for a wide texture.
+    const int max_rows = std::min(2048, (1 << 20) / std::max(texture_columns, 1));
+    for (int rows = 64; rows <= max_rows; rows *= 2) {
         const float dx = (plan.hi - plan.lo) / static_cast<float>(rows - 1);
         plan.D.resize(static_cast<std::size_t>(rows));
         for (int j = 0; j < rows; ++j)
@@ -592,7 +596,8 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
                                           static_cast<float>(l.texture.height())};
         Fold& f = folds_[i];
         if (!f.planned || f.key != key) {
-            const std::optional<FoldPlan> plan = fold_plan(r, l.texture.height());
+            const std::optional<FoldPlan> plan =
+                fold_plan(r, l.texture.height(), l.texture.width());
             f.planned = true;
             f.key = key;
             f.proxy = plan ? plan->proxy : 0;
