@@ -204,10 +204,9 @@ std::string sliding_summary(const std::string& report) {
             const bool named = f["objects"].size() > 1;
             out += fmt::format(" {}:", f["frame"].get<int>());
             for (const auto& o : f["objects"])
-                out += fmt::format(" {}{:.1f} / {:.1f}",
-                                   named ? o.value("name", std::string("object")) + " " : "",
-                                   o["tracked"]["mean"].get<double>(),
-                                   o["shower_door"]["mean"].get<double>());
+                out += fmt::format(
+                    " {}{:.1f} / {:.1f}", named ? o.value("name", std::string("object")) + " " : "",
+                    o["tracked"]["mean"].get<double>(), o["shower_door"]["mean"].get<double>());
             out += ";";
             continue;
         }
@@ -838,52 +837,46 @@ int run_demo(const DemoOptions& o, const Common& common) {
     render_job(14, "hatching (cross-hatching in the darks)", bunny, "bunny_hatching.png",
                {"--style", "hatching"});
     render_job(14, "paper", wuson, "wuson_paper.png", {"--style", "paper", "--view", "1,-0.3,0.2"});
-    render_job(14, "Halftone on an orbit", bunny, "halftone_orbit.png",
-               {"--style", "halftone", "--frames", "4", "--camera-path", "orbit:24", "--report",
-                out("halftone_orbit_sliding.json")},
-               "The report: render/halftone_orbit_sliding.json.", 4);
-    jobs.back().sliding_report = out("halftone_orbit_sliding.json");
-    render_job(14, "Halftone on a zoom ×3: the dots stay the same size", bunny, "halftone_zoom.png",
-               {"--style", "halftone", "--frames", "4", "--camera-path", "zoom:3", "--report",
-                out("halftone_zoom_sliding.json")},
-               "", 4);
-    jobs.back().sliding_report = out("halftone_zoom_sliding.json");
+    // A sequence with its measured sliding (--report NAME_sliding.json), summarised in the note.
+    auto sliding_job = [&](const std::string& title, const std::string& mesh,
+                           const std::string& name, std::vector<std::string> extra,
+                           const std::string& note, int frames) {
+        const std::string report = out(name.substr(0, name.size() - 4) + "_sliding.json");
+        extra.insert(extra.end(), {"--report", report});
+        render_job(14, title, mesh, name, extra, note, frames);
+        jobs.back().sliding_report = report;
+    };
+    sliding_job("Halftone on an orbit", bunny, "halftone_orbit.png",
+                {"--style", "halftone", "--frames", "4", "--camera-path", "orbit:24"},
+                "The report: render/halftone_orbit_sliding.json.", 4);
+    sliding_job("Halftone on a zoom ×3: the dots stay the same size", bunny, "halftone_zoom.png",
+                {"--style", "halftone", "--frames", "4", "--camera-path", "zoom:3"}, "", 4);
     if (!engine.empty())
-        render_job(
-            14, "Hatching on the engine's parts turning: one pattern frame each", engine,
-            "engine_hatching.png",
-            {"--style", "hatching", "--view", "-1,-0.6,-0.8", "--crease-angle", "40", "--frames",
-             "3", "--camera-path", "orbit:20", "--report", out("engine_hatching_sliding.json")},
-            "", 3);
-    if (!engine.empty()) jobs.back().sliding_report = out("engine_hatching_sliding.json");
+        sliding_job("Hatching on the engine's parts turning: one pattern frame each", engine,
+                    "engine_hatching.png",
+                    {"--style", "hatching", "--view", "-1,-0.6,-0.8", "--crease-angle", "40",
+                     "--frames", "3", "--camera-path", "orbit:20"},
+                    "", 3);
     render_job(14, "Fig. 4.2(b): highlight hatching, a light ink on a dark ground", bunny,
                "bunny_hatching_highlight.png", {"--style", "hatching-highlight"},
                "The light is put where the picture should be dark (the thesis' trick).");
-    render_job(14, "Fig. 4.3: hatching on a zoom ×4, the strokes keep their thickness", bunny,
-               "hatching_zoom.png",
-               {"--style", "hatching", "--frames", "5", "--camera-path", "zoom:4", "--report",
-                out("hatching_zoom_sliding.json")},
-               "", 5);
-    jobs.back().sliding_report = out("hatching_zoom_sliding.json");
-    render_job(14,
-               "Two objects moving differently: the torus rolls and slides right, the sphere "
-               "rises and grows",
-               "builtin:pair", "pair_halftone.png",
-               {"--style", "halftone", "--view", "0,0,-1", "--frames", "5", "--object-motion",
-                "0:spin:90,z+0:move:0.25,0,0+1:move:-0.15,0.08,0+1:scale:1.4", "--report",
-                out("pair_halftone_sliding.json")},
-               "One pattern frame per object (--object-motion).", 5);
-    jobs.back().sliding_report = out("pair_halftone_sliding.json");
-    render_job(14,
-               "Fig. 4.4, the bad case: the torus turns about a vertical axis in the image "
-               "plane",
-               "builtin:pair", "pair_turn_hatching.png",
-               {"--style", "hatching", "--view", "0,0,-1", "--frames", "5", "--object-motion",
-                "0:spin:60,y", "--report", out("pair_turn_hatching_sliding.json")},
-               "A 2D similarity cannot follow this motion: the pattern swims (the sliding "
-               "figures say how much); the sphere stays still.",
-               5);
-    jobs.back().sliding_report = out("pair_turn_hatching_sliding.json");
+    sliding_job("Fig. 4.3: hatching on a zoom ×4, the strokes keep their thickness", bunny,
+                "hatching_zoom.png",
+                {"--style", "hatching", "--frames", "5", "--camera-path", "zoom:4"}, "", 5);
+    sliding_job(
+        "Two objects moving differently: the torus rolls and slides right, the sphere "
+        "rises and grows",
+        "builtin:pair", "pair_halftone.png",
+        {"--style", "halftone", "--view", "0,0,-1", "--frames", "5", "--object-motion",
+         "0:spin:90,z+0:move:0.25,0,0+1:move:-0.15,0.08,0+1:scale:1.4"},
+        "One pattern frame per object (--object-motion).", 5);
+    sliding_job("Fig. 4.4, the bad case: the torus turns about a vertical axis in the image plane",
+                "builtin:pair", "pair_turn_hatching.png",
+                {"--style", "hatching", "--view", "0,0,-1", "--frames", "5", "--object-motion",
+                 "0:spin:60,y"},
+                "A 2D similarity cannot follow this motion: the pattern swims (the sliding "
+                "figures say how much); the sphere stays still.",
+                5);
 
     // Painterly rendering: the variants as style files beside the presets.
     {

@@ -411,6 +411,20 @@ image::Image folded_texture(const image::Image& tex, const FoldPlan& plan) {
     }
     return out;
 }
+
+// Motion and attribute maps are linear in their value, so the original texture's row is too
+// (detail_proxy's `fold` 3); the texture's clamp is the map's.
+std::optional<glm::vec2> linear_row(const ResolvedDetail& r) {
+    switch (r.d.kind) {
+        case DetailMapKind::Motion:  // D = 1 − m·scale, the row 1 − D = m·scale
+            return r.d.invert ? glm::vec2(-r.scale, 1.0f) : glm::vec2(r.scale, 0.0f);
+        case DetailMapKind::Curvature:
+        case DetailMapKind::Vertex:  // D = a·scale, the row 1 − a·scale
+            return r.d.invert ? glm::vec2(r.scale, 0.0f) : glm::vec2(-r.scale, 1.0f);
+        default:
+            return std::nullopt;
+    }
+}
 }  // namespace
 
 XToonRenderer::XToonRenderer() {
@@ -572,6 +586,31 @@ ResolvedDetail XToonRenderer::resolve(const DetailMap& d, const scene::Camera& c
     return out;
 }
 
+const XToonRenderer::Fold& XToonRenderer::fold_for(std::size_t i, const XToonLayer& l,
+                                                   const ResolvedDetail& r) {
+    const std::array<float, 8> key = {static_cast<float>(r.d.kind),
+                                      r.d.zmin,
+                                      r.d.r,
+                                      r.d.s,
+                                      r.zc,
+                                      r.d.invert ? 1.0f : 0.0f,
+                                      static_cast<float>(r.linear_near),
+                                      static_cast<float>(l.texture.height())};
+    Fold& f = folds_[i];
+    if (f.key == key) return f;  // a fresh Fold's zero key is no map's that folds
+    const std::optional<FoldPlan> plan = fold_plan(r, l.texture.height(), l.texture.width());
+    f.key = key;
+    f.proxy = plan ? plan->proxy : 0;
+    if (!plan) return f;
+    f.lookup = plan->lookup();
+    if (!f.texture || f.rows != plan->D) {
+        // A new texture, not one rewritten under the previous frame still reading it.
+        f.texture = std::make_unique<gl::Texture2D>(folded_texture(l.texture, *plan));
+        f.rows = plan->D;
+    }
+    return f;
+}
+
 void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, const XToonStyle& xs,
                          int width, int height, const glm::mat4* prev) {
     if (!gpu_) throw InternalError("XToonRenderer::draw before set_mesh");
@@ -580,47 +619,22 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
     // This frame's parameters, and which maps fold into their texture: planned again only
     // when the parameters change, the texture remade only when its rows do.
     std::vector<ResolvedDetail> details, locals;
-    std::vector<int> folds;  // detail_proxy's `fold` per layer, 0: the formula
+    std::vector<int> folds;          // detail_proxy's `fold` per layer, 0: the formula
+    std::vector<glm::vec2> lookups;  // the texture row as lookup.x · proxy + lookup.y
     for (std::size_t i = 0; i < xs.layers.size(); ++i) {
         const XToonLayer& l = xs.layers[i];
         details.push_back(resolve(l.detail, cam, width, height));
         locals.push_back(resolve(l.local, cam, width, height));
         const ResolvedDetail& r = details.back();
-        const std::array<float, 8> key = {static_cast<float>(r.d.kind),
-                                          r.d.zmin,
-                                          r.d.r,
-                                          r.d.s,
-                                          r.zc,
-                                          r.d.invert ? 1.0f : 0.0f,
-                                          static_cast<float>(r.linear_near),
-                                          static_cast<float>(l.texture.height())};
-        Fold& f = folds_[i];
-        if (!f.planned || f.key != key) {
-            const std::optional<FoldPlan> plan =
-                fold_plan(r, l.texture.height(), l.texture.width());
-            f.planned = true;
-            f.key = key;
-            f.proxy = plan ? plan->proxy : 0;
-            if (plan) {
-                f.lookup = plan->lookup();
-                if (!f.texture || f.rows != plan->D) {
-                    // A new texture, not one rewritten under the previous frame still reading it.
-                    f.texture = std::make_unique<gl::Texture2D>(folded_texture(l.texture, *plan));
-                    f.rows = plan->D;
-                }
-            }
-        }
-        if (f.proxy == 0 && r.d.kind == DetailMapKind::Motion) {
-            // D = 1 − m·scale, the row 1 − D = m·scale (inverted: 1 − m·scale)
-            folds_[i].lookup = r.d.invert ? glm::vec2(-r.scale, 1.0f) : glm::vec2(r.scale, 0.0f);
-            folds.push_back(3);
-        } else if (f.proxy == 0 &&
-                   (r.d.kind == DetailMapKind::Curvature || r.d.kind == DetailMapKind::Vertex)) {
-            // D = a·scale, the row 1 − a·scale (inverted: a·scale)
-            folds_[i].lookup = r.d.invert ? glm::vec2(r.scale, 0.0f) : glm::vec2(-r.scale, 1.0f);
-            folds.push_back(3);
-        } else {
+        if (const Fold& f = fold_for(i, l, r); f.proxy != 0) {
             folds.push_back(f.proxy);
+            lookups.push_back(f.lookup);
+        } else if (const std::optional<glm::vec2> row = linear_row(r)) {
+            folds.push_back(3);
+            lookups.push_back(*row);
+        } else {
+            folds.push_back(0);
+            lookups.emplace_back(0.0f);
         }
     }
 
@@ -658,9 +672,8 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
         program.set((p + ".shape_weight").c_str(), weight);
         program.set(("u_shape_weight[" + std::to_string(i) + "]").c_str(), weight);
         program.set((p + ".opacity").c_str(), l.opacity);
-        program.set((p + ".fold").c_str(), folds[i] ? folds_[i].lookup : glm::vec2(0.0f));
-        (folds[i] == 1 || folds[i] == 2 ? *folds_[i].texture : *textures_[i])
-            .bind(static_cast<unsigned>(i));
+        program.set((p + ".fold").c_str(), lookups[i]);
+        (folds_[i].proxy != 0 ? *folds_[i].texture : *textures_[i]).bind(static_cast<unsigned>(i));
         program.set(("u_texture[" + std::to_string(i) + "]").c_str(), static_cast<int>(i));
         (images_[i] ? *images_[i] : *blank_).bind(static_cast<unsigned>(4 + i));
         program.set(("u_image[" + std::to_string(i) + "]").c_str(), static_cast<int>(4 + i));

@@ -132,7 +132,6 @@ class XToonRenderer {
     //! parameters in `key`; planned again when they change (an automatic depth range under a
     //! moving camera), the texture remade only when its rows' D change.
     struct Fold {
-        bool planned = false;
         std::array<float, 8> key{};
         int proxy = 0;  //!< detail_proxy's `fold`; 0: not folded, the formula per fragment
         glm::vec2 lookup{0.0f};
@@ -140,6 +139,8 @@ class XToonRenderer {
         std::unique_ptr<gl::Texture2D> texture;
     };
     std::vector<Fold> folds_;
+    //! Layer i's fold for this frame's parameters, planned again only when they change.
+    const Fold& fold_for(std::size_t i, const XToonLayer& l, const ResolvedDetail& r);
     std::unique_ptr<gl::Texture2D> blank_;
     bool opaque_ = true;
 };
