@@ -1,5 +1,6 @@
-// depict render MESH -o OUT.png: toon, Lambert, X-Toon or dynamic-pattern renderings of a
-// mesh, one frame or an animation along a camera path, objects moving on their own.
+// depict render MESH -o OUT.png: toon, Lambert, Phong, X-Toon, dynamic-pattern or painterly
+// renderings of a mesh, one frame or an animation along a camera path, objects moving on their
+// own.
 #include <fmt/format.h>
 
 #include <chrono>
@@ -227,21 +228,17 @@ int run_render(const RenderOptions& o, const Common& common) {
         progress.advance();
     }
     progress.finish();
-    if (!o.report.empty() && painterly)
-        write_file_atomic(o.report, nlohmann::json({{"mesh", o.mesh},
-                                                    {"style", o.style},
-                                                    {"size", {width, height}},
-                                                    {"frames", strokes}})
-                                            .dump(2) +
-                                        "\n");
-    else if (!o.report.empty())
-        write_file_atomic(o.report, nlohmann::json({{"mesh", o.mesh},
-                                                    {"style", o.style},
-                                                    {"size", {width, height}},
-                                                    {"surface_samples", animator->sample_count()},
-                                                    {"frames", sliding}})
-                                            .dump(2) +
-                                        "\n");
+    if (!o.report.empty()) {
+        // Painterly: the strokes per frame and layer; patterns: the sliding per frame and object.
+        nlohmann::json report = {{"mesh", o.mesh}, {"style", o.style}, {"size", {width, height}}};
+        if (painterly) {
+            report["frames"] = strokes;
+        } else {
+            report["surface_samples"] = animator->sample_count();
+            report["frames"] = sliding;
+        }
+        write_file_atomic(o.report, report.dump(2) + "\n");
+    }
     double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (common.json) {
         print_json({{"verb", "render"},
