@@ -1,7 +1,7 @@
 // X-Toon against plain toon shading (thesis Table 2.1: 1.18-1.21x; target here <= 1.05x for
 // every detail map but motion): the same model, resolution and MSAA, one pass each, toon first,
-// then every X-Toon mode; the "ratio" counter is the median over iterations of the X-Toon
-// frame's time over the toon frame's drawn just before it.
+// then every X-Toon mode, and a control (toon against toon); the "ratio" counter is the median
+// over iterations of the X-Toon frame's time over the toon frame's drawn just before it.
 //   10K:  the largest parts of assimp-testmodels' 2CylinderEngine up to ~10K (a mechanical part)
 //   50K:  a torus of 51,200 triangles
 //   200K: the 200,978-triangle terrain
@@ -61,6 +61,9 @@ const char* kModes[] = {
     R"({"renderer": "xtoon", "layers": [{"texture": "receding", "detail": {"map": "depth"}},
         {"texture": "plastic", "detail": {"map": "highlight"}, "blend": "screen"}]})",
 };
+// The control: toon against a second toon renderer, the same frame twice. Its ratio is what
+// the method reads when nothing differs (1 up to the machine's noise).
+const int kControl = static_cast<int>(std::size(kModes));
 const char* kModeNames[] = {"none",      "depth",  "focus",           "silhouette", "highlight",
                             "curvature", "motion", "depth+ellipsoid", "2 layers"};
 
@@ -86,7 +89,9 @@ void BM_Frame(benchmark::State& state) {
     scene::Style style;
     render::XToonStyle xs;
     render::XToonRenderer xt;
-    if (mode >= 0) {
+    render::ToonRenderer toon2;
+    const bool control = mode == kControl;
+    if (mode >= 0 && !control) {
         style = scene::parse_style(kModes[mode], "bench");
         xs = render::xtoon_from_style(style);
         xt.set_mesh(*m, xs);
@@ -102,7 +107,10 @@ void BM_Frame(benchmark::State& state) {
         toon.draw(gpu, cam, toon_style, sh, w, h);
         glFinish();
         auto t1 = std::chrono::steady_clock::now();
-        if (mode >= 0) {
+        if (control) {
+            toon2.draw(gpu, cam, toon_style, sh, w, h);
+            glFinish();
+        } else if (mode >= 0) {
             xt.draw(cam, style, xs, w, h, &prev);
             glFinish();
         }
@@ -128,14 +136,16 @@ void BM_Frame(benchmark::State& state) {
     state.SetLabel(std::string(which == 0   ? "engine10K "
                                : which == 1 ? "torus50K "
                                             : "terrain200K ") +
-                   (res == 0 ? "640x480 " : "1280x960 ") + (mode < 0 ? "toon" : kModeNames[mode]));
+                   (res == 0 ? "640x480 " : "1280x960 ") +
+                   (mode < 0  ? "toon"
+                    : control ? "toon again"
+                              : kModeNames[mode]));
 }
 
 void modes(benchmark::internal::Benchmark* b) {
     for (int which = 0; which < 3; ++which)
         for (int res = 0; res < 2; ++res)
-            for (int mode = 0; mode < static_cast<int>(std::size(kModes)); ++mode)
-                b->Args({which, res, mode});
+            for (int mode = 0; mode <= kControl; ++mode) b->Args({which, res, mode});
 }
 BENCHMARK(BM_Frame)->Apply(modes)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 

@@ -64,23 +64,26 @@ vec3 blended(vec3 n, vec3 a, float w) {
 }
 vec3 shape_normal(int shape, vec3 n, vec3 a, float w) { return shape == 2 ? blended(n, a, w) : a; }
 
+// A model-space normal in view space, as mesh.vert transforms it (a matrix-vector product each,
+// not a matrix product per vertex); rigid motions and uniform scales.
+vec3 normal_to_view(mat4 model, vec3 n) { return u_normal_matrix * (mat3(model) * n); }
+
 void main() {
     mat4 model = object_model(a_object);
-    mat3 nm = u_normal_matrix * mat3(model);  // rigid motions and uniform scales
     vec4 p = u_model_view * (model * vec4(a_position, 1.0));
     v_position = p.xyz;
-    v_normal = nm * a_normal;
+    v_normal = normal_to_view(model, a_normal);
 #if XT_SHAPE0
-    v_shape0 = shape_normal(XT_SHAPE0, v_normal, nm * a_shape0, u_shape_weight[0]);
+    v_shape0 = shape_normal(XT_SHAPE0, v_normal, normal_to_view(model, a_shape0), u_shape_weight[0]);
 #endif
 #if XT_SHAPE1
-    v_shape1 = shape_normal(XT_SHAPE1, v_normal, nm * a_shape1, u_shape_weight[1]);
+    v_shape1 = shape_normal(XT_SHAPE1, v_normal, normal_to_view(model, a_shape1), u_shape_weight[1]);
 #endif
 #if XT_SHAPE2
-    v_shape2 = shape_normal(XT_SHAPE2, v_normal, nm * a_shape2, u_shape_weight[2]);
+    v_shape2 = shape_normal(XT_SHAPE2, v_normal, normal_to_view(model, a_shape2), u_shape_weight[2]);
 #endif
 #if XT_SHAPE3
-    v_shape3 = shape_normal(XT_SHAPE3, v_normal, nm * a_shape3, u_shape_weight[3]);
+    v_shape3 = shape_normal(XT_SHAPE3, v_normal, normal_to_view(model, a_shape3), u_shape_weight[3]);
 #endif
 #if XT_NEEDS_ATTRIBUTE
     v_attribute = a_attribute;
