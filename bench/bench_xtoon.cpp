@@ -1,7 +1,7 @@
 // X-Toon against plain toon shading (thesis Table 2.1: 1.18-1.21x; target here <= 1.05x for
 // every detail map but motion): the same model, resolution and MSAA, one pass each, toon first,
 // then every X-Toon mode, and a control (toon against toon); the "ratio" counter is the median
-// over iterations of the X-Toon frame's time over the toon frame's drawn just before it.
+// over iterations of the X-Toon frame's time over the toon frame's drawn next to it.
 //   10K:  the largest parts of assimp-testmodels' 2CylinderEngine up to ~10K (a mechanical part)
 //   50K:  a torus of 51,200 triangles
 //   200K: the 200,978-triangle terrain
@@ -67,7 +67,7 @@ const int kControl = static_cast<int>(std::size(kModes));
 const char* kModeNames[] = {"none",      "depth",  "focus",           "silhouette", "highlight",
                             "curvature", "motion", "depth+ellipsoid", "2 layers"};
 
-// Each iteration draws a toon frame and an X-Toon frame alternately and times both: the ratio
+// Each iteration draws a toon frame and an X-Toon frame, in turn first, and times both: the ratio
 // comes from the same stretch of time, so machine noise (two shared cores here) cancels.
 void BM_Frame(benchmark::State& state) {
     const int which = static_cast<int>(state.range(0)), res = static_cast<int>(state.range(1));
@@ -84,7 +84,7 @@ void BM_Frame(benchmark::State& state) {
                      cam.projection(float(w) / h) * cam.view();
     scene::Style toon_style = scene::load_style("toon");
     render::ToonShading sh = render::toon_shading_from_style(toon_style);
-    gl::MeshBuffer gpu(*m);
+    gl::MeshBuffer gpu(*m), gpu2(*m);  // the control's second renderer has its own, as X-Toon
     render::ToonRenderer toon;
     scene::Style style;
     render::XToonStyle xs;
@@ -102,21 +102,33 @@ void BM_Frame(benchmark::State& state) {
     double t_toon = 0, t_x = 0;
     std::vector<double> ratios;  // per iteration: the median shrugs off the machine's bursts
     double min_toon = 1e30, min_x = 1e30;  // noise only ever adds time: the quietest frames
-    for (auto _ : state) {
-        auto t0 = std::chrono::steady_clock::now();
-        toon.draw(gpu, cam, toon_style, sh, w, h);
+    // Timed frames; the order alternates by iteration, so neither renderer always draws
+    // into caches the other just filled.
+    const auto timed = [](const auto& draw) {
+        const auto t0 = std::chrono::steady_clock::now();
+        draw();
         glFinish();
-        auto t1 = std::chrono::steady_clock::now();
-        if (control) {
-            toon2.draw(gpu, cam, toon_style, sh, w, h);
-            glFinish();
-        } else if (mode >= 0) {
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+            .count();
+    };
+    const auto draw_toon = [&] { toon.draw(gpu, cam, toon_style, sh, w, h); };
+    const auto draw_other = [&] {
+        if (control)
+            toon2.draw(gpu2, cam, toon_style, sh, w, h);
+        else if (mode >= 0)
             xt.draw(cam, style, xs, w, h, &prev);
-            glFinish();
+    };
+    bool toon_first = true;
+    for (auto _ : state) {
+        double a = 0, b = 0;
+        if (toon_first) {
+            a = timed(draw_toon);
+            b = timed(draw_other);
+        } else {
+            b = timed(draw_other);
+            a = timed(draw_toon);
         }
-        auto t2 = std::chrono::steady_clock::now();
-        const double a = std::chrono::duration<double, std::milli>(t1 - t0).count(),
-                     b = std::chrono::duration<double, std::milli>(t2 - t1).count();
+        toon_first = !toon_first;
         t_toon += a;
         t_x += b;
         ratios.push_back(b / a);

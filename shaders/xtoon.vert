@@ -74,16 +74,20 @@ void main() {
     v_position = p.xyz;
     v_normal = normal_to_view(model, a_normal);
 #if XT_SHAPE0
-    v_shape0 = shape_normal(XT_SHAPE0, v_normal, normal_to_view(model, a_shape0), u_shape_weight[0]);
+    v_shape0 = shape_normal(XT_SHAPE0, v_normal, normal_to_view(model, a_shape0),
+                            u_shape_weight[0]);
 #endif
 #if XT_SHAPE1
-    v_shape1 = shape_normal(XT_SHAPE1, v_normal, normal_to_view(model, a_shape1), u_shape_weight[1]);
+    v_shape1 = shape_normal(XT_SHAPE1, v_normal, normal_to_view(model, a_shape1),
+                            u_shape_weight[1]);
 #endif
 #if XT_SHAPE2
-    v_shape2 = shape_normal(XT_SHAPE2, v_normal, normal_to_view(model, a_shape2), u_shape_weight[2]);
+    v_shape2 = shape_normal(XT_SHAPE2, v_normal, normal_to_view(model, a_shape2),
+                            u_shape_weight[2]);
 #endif
 #if XT_SHAPE3
-    v_shape3 = shape_normal(XT_SHAPE3, v_normal, normal_to_view(model, a_shape3), u_shape_weight[3]);
+    v_shape3 = shape_normal(XT_SHAPE3, v_normal, normal_to_view(model, a_shape3),
+                            u_shape_weight[3]);
 #endif
 #if XT_NEEDS_ATTRIBUTE
     v_attribute = a_attribute;
