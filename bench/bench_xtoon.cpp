@@ -71,7 +71,7 @@ const char* kModeNames[] = {"none",      "depth",  "focus",           "silhouett
 // comes from the same stretch of time, so machine noise (two shared cores here) cancels.
 void BM_Frame(benchmark::State& state) {
     const int which = static_cast<int>(state.range(0)), res = static_cast<int>(state.range(1));
-    const int mode = static_cast<int>(state.range(2));  // -1: toon alone
+    const int mode = static_cast<int>(state.range(2));  // kModes' index, or kControl
     const int w = res == 0 ? 640 : 1280, h = res == 0 ? 480 : 960;
     const mesh::TriangleMesh* m = model(which);
     if (!m) {
@@ -91,14 +91,11 @@ void BM_Frame(benchmark::State& state) {
     render::XToonRenderer xt;
     render::ToonRenderer toon2;
     const bool control = mode == kControl;
-    if (mode >= 0 && !control) {
+    if (!control) {
         style = scene::parse_style(kModes[mode], "bench");
         xs = render::xtoon_from_style(style);
         xt.set_mesh(*m, xs);
-        xt.draw(cam, style, xs, w, h, &prev);
     }
-    toon.draw(gpu, cam, toon_style, sh, w, h);
-    glFinish();
     double t_toon = 0, t_x = 0;
     std::vector<double> ratios;  // per iteration: the median shrugs off the machine's bursts
     double min_toon = 1e30, min_x = 1e30;  // noise only ever adds time: the quietest frames
@@ -115,9 +112,11 @@ void BM_Frame(benchmark::State& state) {
     const auto draw_other = [&] {
         if (control)
             toon2.draw(gpu2, cam, toon_style, sh, w, h);
-        else if (mode >= 0)
+        else
             xt.draw(cam, style, xs, w, h, &prev);
     };
+    timed(draw_toon);  // untimed first frames: programs compiled, textures folded
+    timed(draw_other);
     bool toon_first = true;
     for (auto _ : state) {
         double a = 0, b = 0;
@@ -137,21 +136,17 @@ void BM_Frame(benchmark::State& state) {
     }
     const double n = static_cast<double>(state.iterations());
     state.counters["toon_fps"] = 1000.0 * n / t_toon;
-    if (mode >= 0) {
-        state.counters["xtoon_fps"] = 1000.0 * n / t_x;
-        std::nth_element(ratios.begin(), ratios.begin() + static_cast<long>(ratios.size() / 2),
-                         ratios.end());
-        state.counters["ratio"] = ratios[ratios.size() / 2];
-        state.counters["min_ratio"] = min_x / min_toon;
-    }
+    state.counters["xtoon_fps"] = 1000.0 * n / t_x;
+    std::nth_element(ratios.begin(), ratios.begin() + static_cast<long>(ratios.size() / 2),
+                     ratios.end());
+    state.counters["ratio"] = ratios[ratios.size() / 2];
+    state.counters["min_ratio"] = min_x / min_toon;
     state.counters["triangles"] = static_cast<double>(m->triangle_count());
     state.SetLabel(std::string(which == 0   ? "engine10K "
                                : which == 1 ? "torus50K "
                                             : "terrain200K ") +
                    (res == 0 ? "640x480 " : "1280x960 ") +
-                   (mode < 0  ? "toon"
-                    : control ? "toon again"
-                              : kModeNames[mode]));
+                   (control ? "toon again" : kModeNames[mode]));
 }
 
 void modes(benchmark::internal::Benchmark* b) {

@@ -6,10 +6,9 @@
 // Specialised per style (render/toon/xtoon.cpp): XT_LAYERS, and for each layer i XT_MAPi,
 // XT_LOCALi (detail map kinds), XT_EXPi, XT_LEXPi (whole exponents 1-4, or 0), XT_FOLDi (0: the
 // map's formula; 1, 2: folded into the texture, looked up at its proxy; 3: a row linear in the
-// motion or attribute value), XT_SHAPEi (0 none, 1
-// blended here by a local weight, 2 blended per vertex by the global weight), XT_BLENDi; the
-// branches they decide fold away at compile time, which keeps X-Toon within a few percent of
-// plain toon shading.
+// motion or attribute value), XT_SHAPEi (0 none, 1 blended here by a local weight, 2 blended
+// per vertex by the global weight), XT_BLENDi; the branches they decide fold away at compile
+// time, which keeps X-Toon within a few percent of plain toon shading.
 
 #include "common/lighting.glsl"
 #include "common/detail.glsl"
@@ -79,7 +78,8 @@ void layer(const int i, const int map, const int exponent, const int fold, const
            const int local_exponent, const int shape, vec3 shape_n, const int blend) {
     float image_d = 1.0;
 #if XT_NEEDS_IMAGE
-    image_d = texture(u_image[i], vec2(gl_FragCoord.x / u_viewport.x, 1.0 - gl_FragCoord.y / u_viewport.y)).r;
+    image_d = texture(u_image[i], vec2(gl_FragCoord.x / u_viewport.x,
+                                       1.0 - gl_FragCoord.y / u_viewport.y)).r;
 #endif
     vec3 n = g_n_mesh;
     if (shape == 2) {  // blended per vertex (xtoon.vert)
@@ -87,16 +87,19 @@ void layer(const int i, const int map, const int exponent, const int fold, const
     } else if (shape == 1) {
         float w = u_layers[i].shape_weight;
         if (local_map != MAP_NONE)
-            w *= 1.0 - detail_value(local_map, local_exponent, u_layers[i].local, g_p, g_n_mesh, g_l,
-                                    v_attribute, v_motion, image_d);
+            w *= 1.0 - detail_value(local_map, local_exponent, u_layers[i].local, g_p, g_n_mesh,
+                                    g_l, v_attribute, v_motion, image_d);
         vec3 n_abs = shading_normal(shape_n);
         vec3 m = mix(g_n_mesh, n_abs, w);
         n = dot(m, m) > 1e-8 ? normalize(m) : n_abs;
     }
     float tone = clamp(dot(n, g_l), 0.0, 1.0);
-    float row = fold != 0 ? detail_proxy(map, fold, g_p, n, g_l, v_attribute, v_motion) * u_layers[i].fold.x + u_layers[i].fold.y
-                          : 1.0 - detail_value(map, exponent, u_layers[i].detail, g_p, n, g_l,
-                                               v_attribute, v_motion, image_d);
+    // The texture row: linear in the map's proxy when folded, else 1 − D from the formula.
+    vec2 fold_row = u_layers[i].fold;
+    float row = fold != 0
+        ? detail_proxy(map, fold, g_p, n, g_l, v_attribute, v_motion) * fold_row.x + fold_row.y
+        : 1.0 - detail_value(map, exponent, u_layers[i].detail, g_p, n, g_l, v_attribute,
+                             v_motion, image_d);
     vec4 c = texture(u_texture[i], vec2(tone, row));
     float a = c.a * u_layers[i].opacity;
     if (i == 0) {  // over nothing: straight colour and its coverage

@@ -30,11 +30,13 @@ float power(float x, float e, int exponent) {
     return pow(x, e);
 }
 
-// A folded map (xtoon.cpp fold_plan): the cheap quantity whose function the map is — depth
-// along the focal axis, the squared distance to the eye (`fold` 1) or the distance (2), |n·v|,
-// v·r — for the layer's texture resampled along it on the CPU, so no logarithm or power is
-// evaluated per fragment. Motion and attribute maps are linear in their value (`fold` 3): the
-// original texture's row is linear in it, and the texture's clamp is the map's.
+// The quantity each map is a function of — depth along the focal axis, the squared distance to
+// the eye (`fold` 1) or the distance (2), |n·v| and v·r with v = −p/|p| (the dot product scaled
+// instead of the vector normalised), the motion or attribute value. detail_value applies the
+// map's formula to it; a folded map (xtoon.cpp fold_plan) instead looks up the layer's texture,
+// resampled along it on the CPU, so no logarithm or power is evaluated per fragment. Motion and
+// attribute maps are linear in their value (`fold` 3): the original texture's row is linear in
+// it, and the texture's clamp is the map's.
 float detail_proxy(int map, int fold, vec3 p, vec3 n, vec3 l, float attr, float motion) {
     if (map == MAP_DEPTH) return -p.z;
     if (map == MAP_FOCUS) return fold == 1 ? dot(p, p) : length(p);
@@ -48,26 +50,24 @@ float detail_proxy(int map, int fold, vec3 p, vec3 n, vec3 l, float attr, float 
 // `map` is a compile-time constant in X-Toon's specialised shaders, so only one branch remains.
 float detail_value(int map, int exponent, Detail d, vec3 p, vec3 n, vec3 l, float attr,
                    float motion, float image_d) {
-    float D = 1.0;
     if (map == MAP_NONE) return 1.0;
+    float x = detail_proxy(map, 1, p, n, l, attr, motion);
+    float D = 1.0;
     if (map == MAP_DEPTH) {
-        D = d.k.x + d.k.y * log2(max(-p.z, 1e-6));
+        D = d.k.x + d.k.y * log2(max(x, 1e-6));
     } else if (map == MAP_FOCUS) {
-        // log2(|p|) = log2(|p|²) / 2, and |p| < zc ⇔ |p|² < zc²: no square root.
-        float z2 = dot(p, p);
-        float lz = 0.5 * log2(z2);
-        D = z2 < d.zc * d.zc ? (d.linear_near == 1 ? d.k.x * sqrt(z2) : d.k.x + d.k.y * lz)
-                             : d.k.z + d.k.w * lz;
+        // x = |p|²: log2(|p|) = log2(x) / 2, and |p| < zc ⇔ x < zc²: no square root.
+        float lz = 0.5 * log2(x);
+        D = x < d.zc * d.zc ? (d.linear_near == 1 ? d.k.x * sqrt(x) : d.k.x + d.k.y * lz)
+                            : d.k.z + d.k.w * lz;
     } else if (map == MAP_SILHOUETTE) {
-        // n·v with v = −p/|p|, scaling the dot product instead of normalising the vector.
-        D = power(abs(dot(n, p)) * inversesqrt(dot(p, p)), d.r, exponent);
+        D = power(x, d.r, exponent);
     } else if (map == MAP_HIGHLIGHT) {
-        vec3 r = reflect(-l, n);
-        D = power(max(-dot(p, r) * inversesqrt(dot(p, p)), 0.0), d.s, exponent);
+        D = power(max(x, 0.0), d.s, exponent);
     } else if (map == MAP_MOTION) {
-        D = 1.0 - motion * d.scale;
+        D = 1.0 - x * d.scale;
     } else if (map == MAP_ATTRIBUTE) {
-        D = attr * d.scale;
+        D = x * d.scale;
     } else if (map == MAP_IMAGE) {
         D = image_d;
     }

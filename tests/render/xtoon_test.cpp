@@ -109,6 +109,12 @@ TEST(XToonDetail, FocusIsOneAtTheFocusDepthAndFallsOffBothWays) {
     EXPECT_NEAR(centre_detail(plane_at(7.0f, 10), origin_camera(), one_layer(p)), 1.0f, 0.01f);
 }
 
+// The view-space direction through pixel (x, y)'s centre of a W × H picture (z = −1).
+glm::vec3 view_ray(const scene::Camera& cam, int x, int y) {
+    const float t = std::tan(glm::radians(cam.fov_y_deg) / 2), a = float(W) / H;
+    return {((x + 0.5f) / W * 2 - 1) * t * a, (1 - (y + 0.5f) / H * 2) * t, -1};
+}
+
 // A ground plane y = −1 from z = −near to −far before the origin camera: depth and distance
 // vary over the whole picture, so every pixel checks the map (folded into the texture or not)
 // against the formula.
@@ -131,13 +137,12 @@ std::pair<float, int> ground_error(const DetailMap& d, float zc, const scene::Ca
     XToonRenderer r;
     r.set_mesh(m, xs);
     image::Image img = r.render(cam, plain_style(), xs, W, H);
-    const float t = std::tan(glm::radians(cam.fov_y_deg) / 2), a = float(W) / H;
     float worst = 0;
     int checked = 0;
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
             if (img.at(x, y).a < 1.0f) continue;
-            glm::vec3 dir(((x + 0.5f) / W * 2 - 1) * t * a, (1 - (y + 0.5f) / H * 2) * t, -1);
+            const glm::vec3 dir = view_ray(cam, x, y);
             if (dir.y > -1e-3f) continue;
             glm::vec3 p = dir * (-1.0f / dir.y);
             worst = std::max(worst, std::abs(img.at(x, y).r -
@@ -212,9 +217,7 @@ struct SphereView {
     SphereView() { cam = scene::frame_model(mesh, float(W) / H, glm::vec3(0, 0, -1), 35.0f, 1.2f); }
     // View-space normal and position under pixel (x, y).
     bool hit(int x, int y, glm::vec3& n, glm::vec3& p) const {
-        float t = std::tan(glm::radians(cam.fov_y_deg) / 2), a = float(W) / H;
-        glm::vec3 dir = glm::normalize(
-            glm::vec3(((x + 0.5f) / W * 2 - 1) * t * a, (1 - (y + 0.5f) / H * 2) * t, -1));
+        glm::vec3 dir = glm::normalize(view_ray(cam, x, y));
         glm::vec3 c(0, 0, -glm::length(cam.eye - cam.target));
         float b = glm::dot(dir, c), disc = b * b - (glm::dot(c, c) - 1);
         if (disc < 0) return false;
@@ -223,6 +226,15 @@ struct SphereView {
         return true;
     }
 };
+
+// A silhouette map of exponent e (its r) or a highlight map of shininess e (its s).
+DetailMap exponent_map(DetailMapKind kind, float e, bool invert) {
+    DetailMap d;
+    d.kind = kind;
+    (kind == DetailMapKind::Silhouette ? d.r : d.s) = e;
+    d.invert = invert;
+    return d;
+}
 
 // Renders the map on the sphere lit from L and checks every other pixel facing the eye
 // (n·v ≥ 0.2) against the formula, within allowance(n, p).
@@ -253,10 +265,7 @@ TEST(XToonDetail, SilhouetteMapMatchesTheFormulaAtEveryPixel) {
     for (auto [exponent, invert] :
          {std::pair{2.0f, false}, std::pair{2.5f, false}, std::pair{7.3f, true}}) {
         SCOPED_TRACE("r = " + std::to_string(exponent));
-        DetailMap d;
-        d.kind = DetailMapKind::Silhouette;
-        d.r = exponent;
-        d.invert = invert;
+        const DetailMap d = exponent_map(DetailMapKind::Silhouette, exponent, invert);
         expect_sphere_matches(d, {0, 0, 1}, [](glm::vec3, glm::vec3) { return 0.02f; });
     }
 }
@@ -269,10 +278,7 @@ TEST(XToonDetail, HighlightMatchesTheFormulaAtEveryPixel) {
     for (auto [shininess, invert] :
          {std::pair{3.0f, false}, std::pair{12.5f, false}, std::pair{60.0f, true}}) {
         SCOPED_TRACE("s = " + std::to_string(shininess));
-        DetailMap d;
-        d.kind = DetailMapKind::Highlight;
-        d.s = shininess;
-        d.invert = invert;
+        const DetailMap d = exponent_map(DetailMapKind::Highlight, shininess, invert);
         // The mesh's interpolated normals differ from the analytic sphere's by ~1e-3 rad,
         // which moves a steep x^s by up to 2e-3 s x^(s−1): allowed on top of the texture's.
         const float s = shininess;
