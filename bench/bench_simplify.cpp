@@ -9,6 +9,7 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "depict/core/rng.h"
@@ -19,7 +20,11 @@ namespace {
 using namespace depict;
 namespace fs = std::filesystem;
 
-fs::path sketches() { return fs::path(DEPICT_SOURCE_DIR) / "../shared/data/sketches"; }
+// The real sketches: $DEPICT_SKETCHES, else shared/ beside the source tree.
+fs::path sketches() {
+    const char* e = std::getenv("DEPICT_SKETCHES");
+    return e && *e ? fs::path(e) : fs::path(DEPICT_SOURCE_DIR) / "../shared/data/sketches";
+}
 
 // n strokes in bundles of five over-drawn strokes (a sketchy line drawn five times, each a
 // little off and shifted along it), the bundles spread at a constant density.

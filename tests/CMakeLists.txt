@@ -4,6 +4,7 @@ include(GoogleTest)
 add_library(depict_test_helpers STATIC helpers.cpp)
 target_link_libraries(depict_test_helpers PUBLIC depict GTest::gtest)
 target_compile_definitions(depict_test_helpers PRIVATE
+  DEPICT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DEPICT_CLI_PATH="$<TARGET_FILE:depict_cli>")
 target_include_directories(depict_test_helpers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -81,6 +82,18 @@ depict_test_runner(depict_data_tests "data"
   palette/palette_data_test.cpp
   synth/synth_data_test.cpp
 )
+
+# The fuzz targets' seeds and kept regression inputs (tests/fuzz_corpus/<target>/regress_*),
+# replayed through the same harnesses without libFuzzer: each must end without a crash, an
+# uncaught exception or a hang (the time limit).
+foreach(name image style positions_cells scap svg simplify palette synth)
+  add_executable(replay_${name} ${PROJECT_SOURCE_DIR}/fuzz/fuzz_${name}.cpp
+                                ${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp)
+  target_link_libraries(replay_${name} PRIVATE depict depict_warnings)
+  add_test(NAME FuzzReplay.${name}
+    COMMAND replay_${name} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_corpus/${name})
+  set_tests_properties(FuzzReplay.${name} PROPERTIES TIMEOUT 120)
+endforeach()
 
 # The viewer validates its inputs before it opens a window: no display needed for bad input.
 if(TARGET depict_view)

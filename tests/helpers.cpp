@@ -5,6 +5,9 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
 #include <cstdlib>
 #include <fstream>
 #include <glm/common.hpp>
@@ -33,10 +36,26 @@ fs::path data_file(const std::string& rel) {
     return {};
 }
 
+fs::path sketches_dir() {
+    auto has_sketch = [](const fs::path& dir) {
+        std::error_code ec;
+        if (!fs::is_directory(dir, ec)) return false;
+        for (const auto& e : fs::directory_iterator(dir, ec))
+            if (e.path().extension() == ".scap") return true;
+        return false;
+    };
+    if (const char* e = std::getenv("DEPICT_SKETCHES"); e && *e)
+        return has_sketch(e) ? fs::path(e) : fs::path();
+    const fs::path beside = fs::path(DEPICT_SOURCE_DIR) / "../shared/data/sketches";
+    return has_sketch(beside) ? beside.lexically_normal() : fs::path();
+}
+
 TempDir::TempDir() {
     std::string tmpl = (fs::temp_directory_path() / "depict-test-XXXXXX").string();
-    char* made = mkdtemp(tmpl.data());
-    path_ = made ? fs::path(made) : fs::temp_directory_path();
+    if (!mkdtemp(tmpl.data()))
+        throw std::runtime_error("TempDir: mkdtemp failed for " + tmpl + ": " +
+                                 std::strerror(errno));
+    path_ = tmpl;
 }
 TempDir::~TempDir() {
     std::error_code ec;

@@ -30,7 +30,20 @@ std::filesystem::path data_file(const std::string& relative);
 
 bool in_ci();
 
-//! A fresh empty folder for one test, removed afterwards.
+//! The folder of real hand-drawn sketches (.scap with the artists' clusters): $DEPICT_SKETCHES,
+//! else shared/data/sketches beside the source tree (there beside CI's clone, not beside a
+//! user's). Returns "" when neither holds a sketch.
+std::filesystem::path sketches_dir();
+
+//! Skip the test (never fail it, CI included) when the real sketches are not there.
+#define DEPICT_REQUIRE_SKETCHES(var)                                                      \
+    const std::filesystem::path var = ::depict::test::sketches_dir();                     \
+    if (var.empty())                                                                      \
+        GTEST_SKIP() << "the real sketches are not here: set DEPICT_SKETCHES to a folder " \
+                        "of .scap files (CI has them in ../shared/data/sketches)";
+
+//! A fresh empty folder for one test, removed afterwards. Throws when none can be made (it
+//! never falls back to a shared folder, which its destructor would then delete).
 class TempDir {
   public:
     TempDir();

@@ -472,8 +472,11 @@ int run_demo(const DemoOptions& o, const Common& common) {
     for (const char* st :
          {"xtoon-shade", "xtoon-smoothed", "xtoon-ellipsoid", "xtoon-cylinder", "xtoon-sphere"})
         render_job(7, st, wuson, std::string(st) + ".png", {"--style", st, "--view", "1,-0.3,0.2"});
-    // Sketches next to the source tree (shared/ beside the clone), when there.
-    const fs::path sketches = fs::path(DEPICT_SOURCE_DIR) / "../shared/data/sketches";
+    // The real sketches, when there: $DEPICT_SKETCHES, else shared/ beside the source tree.
+    const char* sketches_env = std::getenv("DEPICT_SKETCHES");
+    const fs::path sketches = sketches_env && *sketches_env
+                                  ? fs::path(sketches_env)
+                                  : fs::path(DEPICT_SOURCE_DIR) / "../shared/data/sketches";
     fs::create_directories(dir / "drawings", ec);
     for (const char* name : {"Bunny04", "hand1", "house", "Flower03"}) {
         fs::path scap = sketches / (std::string(name) + "_SA_cluster.scap");

@@ -29,7 +29,7 @@ struct SimplifyCli {
                                        attribute = "color", lod, clusters, report,
                                        significance = "nature", categories;
     std::vector<std::string> eps_for, strategy_for;
-    float eps = 0.0f, color_range = 50.0f, sketch_weight = 2.0f;
+    float eps = 0.0f, color_range = 50.0f, sketch_weight = 2.0f, junction_turn = 20.0f;
     bool width_from_hull = false;
     int smooth = 0;
     CLI::Option* eps_option = nullptr;
@@ -62,6 +62,7 @@ simplify::SimplifyOptions options_from(const SimplifyCli& o) {
     if (!(o.color_range > 0.0f)) throw InputError("--color-range must be > 0");
     so.color_range = o.color_range;
     so.width_from_hull = o.width_from_hull;
+    so.junction_turn = o.junction_turn;
     if (o.smooth < 0 || o.smooth > 100) throw InputError("--smooth must be in [0, 100]");
     so.smooth = o.smooth;
     so.significance = simplify::parse_significance(o.significance);
@@ -182,31 +183,29 @@ int run_simplify(const SimplifyCli& o, const Common& common, bool over) {
 
     nlohmann::json reports = nlohmann::json::array();
     Progress progress(over ? "oversketch" : "simplify", levels.size());
-    drawing::Drawing current = in;
-    simplify::SimplifyResult first;
-    for (std::size_t i = 0; i < levels.size(); ++i) {
-        so.eps = levels[i];
-        const auto ts = std::chrono::steady_clock::now();
-        simplify::SimplifyResult r =
-            over ? simplify::oversketch(current, sketch, so, o.sketch_weight)
-                 : simplify::simplify(current, so);
-        const double secs =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+    auto ts = std::chrono::steady_clock::now();
+    // Each level: its picture or SVG, its report, and for the first the clusters.
+    auto level_done = [&](std::size_t i, const drawing::Drawing& level_in,
+                          const simplify::SimplifyResult& r) {
+        const auto now = std::chrono::steady_clock::now();
+        const double secs = std::chrono::duration<double>(now - ts).count();
         write_drawing(outputs[i], r.drawing);
-        drawing::Drawing level_in = current;
-        if (over)
-            for (const auto& s : sketch.strokes) level_in.strokes.push_back(s);
         nlohmann::json rep = report_of(level_in, r, levels[i], secs, !over && i == 0);
         rep["output"] = outputs[i];
         reports.push_back(rep);
-        if (i == 0) {
-            first = r;
-            if (!o.clusters.empty())
-                write_drawing(o.clusters, simplify::color_by_cluster(level_in, r.stroke_cluster));
-        }
-        current = r.drawing;  // the next level starts from this one (ch. 7.4, Fig. 7.11)
-        for (auto& s : current.strokes) s.cluster = -1;
+        if (i == 0 && !o.clusters.empty())
+            write_drawing(o.clusters, simplify::color_by_cluster(level_in, r.stroke_cluster));
         progress.advance();
+        ts = std::chrono::steady_clock::now();
+    };
+    if (over) {
+        so.eps = levels[0];
+        drawing::Drawing level_in = in;
+        for (const auto& s : sketch.strokes) level_in.strokes.push_back(s);
+        level_done(0, level_in, simplify::oversketch(in, sketch, so, o.sketch_weight));
+    } else {
+        // Each level from the previous one (ch. 7.4, Fig. 7.11), lists and priorities kept.
+        simplify::simplify_levels(in, levels, so, level_done);
     }
     progress.finish();
     nlohmann::json report = {
@@ -262,6 +261,10 @@ void add_shared(CLI::App* sub, SimplifyCli& o) {
         ->capture_default_str();
     sub->add_option("--color-range", o.color_range,
                     "ΔE76 at which colours count as completely different")
+        ->capture_default_str();
+    sub->add_option("--junction-turn", o.junction_turn,
+                    "Lines that meet end to end merge when the second turns by at most this "
+                    "(degrees; 180: every end-to-end path, as the thesis)")
         ->capture_default_str();
     sub->add_flag("--width-from-hull", o.width_from_hull,
                   "Draw each new line as wide as its cluster's mean hull thickness");

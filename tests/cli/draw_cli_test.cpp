@@ -3,7 +3,10 @@
 // untouched.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "depict/drawing/svg.h"
@@ -159,45 +162,122 @@ TEST(CliLines, BadInputsExitWith2WriteNothingAndKeepInputs) {
 namespace depict {
 namespace {
 
+// A drawing made for the test, so it runs without the shared sketches: two groups 80 apart,
+// each of six gently curved strokes at offsets 0, 1, 6, 7, 18 and 19 (canvas units) across
+// the line, each shifted a little along it. Their known structure: at ε = 4 the pairs 1 apart
+// merge (3 lines a group), at ε = 8 also the pairs 6 apart (0, 1, 6, 7 together; 18, 19 stay
+// 11 away: 2 lines), at ε = 16 the rest (15 apart: 1 line). The data-cluster ids are the
+// ε = 8 grouping, so the adjusted Rand index at ε = 8 is 1 when the clustering is right.
+std::string layered_drawing_svg() {
+    std::string svg =
+        "<svg xmlns='http://www.w3.org/2000/svg' width='300' height='200' "
+        "viewBox='0 0 300 200'>\n";
+    int truth = 0;
+    for (float y0 : {40.0f, 120.0f}) {
+        const float offsets[] = {0, 1, 6, 7, 18, 19};
+        for (int k = 0; k < 6; ++k) {
+            const float shift = (k % 2 == 0 ? -3.0f : 3.0f);
+            std::string d;
+            for (float x = 20; x <= 260.0f + 0.5f; x += 5.0f) {
+                const float y = y0 + offsets[k] + 4.0f * std::sin((x + shift) / 40.0f);
+                d += (d.empty() ? "M" : " L") + std::to_string(x + shift) + " " + std::to_string(y);
+            }
+            svg += "<path d='" + d + "' stroke='black' stroke-width='1' fill='none' data-cluster='" +
+                   std::to_string(truth + (k < 4 ? 0 : 1)) + "'/>\n";
+        }
+        truth += 2;
+    }
+    return svg + "</svg>\n";
+}
+
 TEST(CliSimplify, SvgReportClustersLodAndOversketch) {
     test::TempDir dir;
-    const fs::path sketch =
-        fs::path(DEPICT_SOURCE_DIR) / "../shared/data/sketches/house_SA_cluster.scap";
+    const fs::path sketch = dir / "layers.svg";
+    test::write_text(sketch, layered_drawing_svg());
+    const std::string original = test::read_text(sketch);
     auto r = test::run_cli({"simplify", sketch.string(), "-o", (dir / "s.svg").string(),
                             "--epsilon", "8", "--clusters", (dir / "c.svg").string(), "--report",
                             (dir / "r.json").string(), "--width-from-hull"});
     ASSERT_EQ(r.code, 0) << r.err;
     const auto report = nlohmann::json::parse(test::read_text(dir / "r.json"));
     const auto& level = report["levels"][0];
-    EXPECT_LT(level["output_lines"].get<int>(), level["input_lines"].get<int>());
-    EXPECT_GT(level["adjusted_rand_index"].get<double>(), 0.2);
-    EXPECT_EQ(level["output_line_input_ids"].size(), level["output_lines"].get<std::size_t>());
-    EXPECT_LT(level["length_out"].get<double>(), level["length_in"].get<double>());
+    EXPECT_EQ(level["input_lines"].get<int>(), 12);
+    EXPECT_EQ(level["output_lines"].get<int>(), 4);  // the data-cluster groups
+    EXPECT_NEAR(level["adjusted_rand_index"].get<double>(), 1.0, 1e-9);
+    EXPECT_NEAR(level["purity"].get<double>(), 1.0, 1e-9);
+    // Each output line lists the input ids of one group: 0-3, 4-5, 6-9, 10-11.
+    std::set<std::vector<int>> groups;
+    for (const auto& ids : level["output_line_input_ids"]) {
+        std::vector<int> v = ids.get<std::vector<int>>();
+        std::sort(v.begin(), v.end());
+        groups.insert(v);
+    }
+    EXPECT_EQ(groups, (std::set<std::vector<int>>{{0, 1, 2, 3}, {4, 5}, {6, 7, 8, 9}, {10, 11}}));
+    EXPECT_LT(level["length_out"].get<double>(), level["length_in"].get<double>() / 2.5);
     drawing::Drawing out = drawing::read_svg(dir / "s.svg");
-    EXPECT_EQ(out.strokes.size(), level["output_lines"].get<std::size_t>());
-    EXPECT_EQ(drawing::read_svg(dir / "c.svg").strokes.size(),
-              level["input_lines"].get<std::size_t>());
-    // A level-of-detail series: each level from the previous one, fewer lines each time.
+    ASSERT_EQ(out.strokes.size(), 4u);
+    // --width-from-hull: the groups of four are about 7 thick (offsets 0 to 7), the pairs 1.
+    std::vector<float> widths;
+    for (const auto& s : out.strokes) widths.push_back(s.samples[s.samples.size() / 2].width);
+    std::sort(widths.begin(), widths.end());
+    EXPECT_LT(widths[1], 2.5f);
+    EXPECT_GT(widths[2], 5.0f);
+    EXPECT_LT(widths[3], 8.0f);
+    // --clusters: the input again, each stroke with its cluster.
+    drawing::Drawing clusters = drawing::read_svg(dir / "c.svg");
+    ASSERT_EQ(clusters.strokes.size(), 12u);
+    for (int g = 0; g < 2; ++g) {
+        EXPECT_EQ(clusters.strokes[6 * g].cluster, clusters.strokes[6 * g + 3].cluster);
+        EXPECT_EQ(clusters.strokes[6 * g + 4].cluster, clusters.strokes[6 * g + 5].cluster);
+        EXPECT_NE(clusters.strokes[6 * g].cluster, clusters.strokes[6 * g + 4].cluster);
+    }
+    // A level-of-detail series, each level from the previous one: 6, 4 and 2 lines.
     auto lod = test::run_cli({"simplify", sketch.string(), "-o", (dir / "lod.svg").string(),
                               "--lod", "4,8,16", "--json"});
     ASSERT_EQ(lod.code, 0) << lod.err;
-    std::size_t prev = 1u << 30;
-    for (const char* f : {"lod_0000.svg", "lod_0001.svg", "lod_0002.svg"}) {
-        const std::size_t n = drawing::read_svg(dir / f).strokes.size();
-        EXPECT_LE(n, prev) << f;
-        prev = n;
-    }
-    // Over-sketching the simplified drawing with the first few strokes again.
-    auto os = test::run_cli({"oversketch", (dir / "s.svg").string(), (dir / "s.svg").string(), "-o",
-                             (dir / "o.svg").string(), "-e", "8"});
+    std::vector<std::size_t> counts;
+    for (const char* f : {"lod_0000.svg", "lod_0001.svg", "lod_0002.svg"})
+        counts.push_back(drawing::read_svg(dir / f).strokes.size());
+    EXPECT_EQ(counts, (std::vector<std::size_t>{6, 4, 2}));
+    // Over-sketching: a new stroke along the lower line of the first group merges into it; one
+    // far from every line stays a line of its own.
+    test::write_text(dir / "new.svg",
+                     "<svg xmlns='http://www.w3.org/2000/svg' width='300' height='200'>"
+                     "<path d='M60 59 L200 59' stroke='black' fill='none'/>"
+                     "<path d='M60 190 L200 190' stroke='black' fill='none'/></svg>");
+    auto os = test::run_cli({"oversketch", (dir / "s.svg").string(), (dir / "new.svg").string(),
+                             "-o", (dir / "o.svg").string(), "-e", "8"});
     ASSERT_EQ(os.code, 0) << os.err;
-    EXPECT_LE(drawing::read_svg(dir / "o.svg").strokes.size(), 2 * out.strokes.size());
-    // Same command, same bytes.
+    EXPECT_EQ(drawing::read_svg(dir / "o.svg").strokes.size(), out.strokes.size() + 1);
+    // Same command, same bytes; the input untouched.
     for (const char* f : {"a.svg", "b.svg"})
         ASSERT_EQ(
             test::run_cli({"simplify", sketch.string(), "-o", (dir / f).string(), "-e", "6"}).code,
             0);
     EXPECT_EQ(test::read_text(dir / "a.svg"), test::read_text(dir / "b.svg"));
+    EXPECT_EQ(test::read_text(sketch), original);
+}
+
+TEST(CliSimplify, LevelsOfDetailKeepTheUsersLists) {
+    // Lines A, B, A 4 apart (A and B two user lists): one pass at ε = 10 merges the A lines and
+    // keeps B; the series 2, 10 must give the same 2 lines at its second level.
+    test::TempDir dir;
+    test::write_text(dir / "aba.svg",
+                     "<svg xmlns='http://www.w3.org/2000/svg' width='300' height='200'>"
+                     "<path d='M20 100 L280 100' stroke='black' fill='none'/>"
+                     "<path d='M20 104 L280 104' stroke='black' fill='none'/>"
+                     "<path d='M60 108 L200 108' stroke='black' fill='none'/></svg>");
+    test::write_text(dir / "lists.json", R"({"categories": {"A": [0, 2], "B": [1]}})");
+    const std::string in = (dir / "aba.svg").string();
+    auto one = test::run_cli({"simplify", in, "-o", (dir / "one.svg").string(), "-e", "10",
+                              "--categories", (dir / "lists.json").string()});
+    ASSERT_EQ(one.code, 0) << one.err;
+    EXPECT_EQ(drawing::read_svg(dir / "one.svg").strokes.size(), 2u);
+    auto lod = test::run_cli({"simplify", in, "-o", (dir / "lod.svg").string(), "--lod", "2,10",
+                              "--categories", (dir / "lists.json").string()});
+    ASSERT_EQ(lod.code, 0) << lod.err;
+    EXPECT_EQ(drawing::read_svg(dir / "lod_0000.svg").strokes.size(), 3u);
+    EXPECT_EQ(drawing::read_svg(dir / "lod_0001.svg").strokes.size(), 2u);
 }
 
 TEST(CliSimplify, BadInputsExitWith2AndWriteNothing) {
@@ -225,6 +305,10 @@ TEST(CliSimplify, BadInputsExitWith2AndWriteNothing) {
              Case{{"simplify", one, "-o", out, "-e", "5", "--attribute", "smell"}, "--attribute"},
              Case{{"simplify", one, "-o", out, "--lod", "8,4"}, "--lod"},
              Case{{"simplify", one, "-o", out, "-e", "5", "--epsilon-for", "x"}, "--epsilon-for"},
+             Case{{"simplify", one, "-o", out, "-e", "5", "--junction-turn", "-5"},
+                  "--junction-turn"},
+             Case{{"simplify", one, "-o", out, "-e", "5", "--junction-turn", "nan"},
+                  "--junction-turn"},
              Case{{"simplify", one, "-o", (dir / "o.txt").string(), "-e", "5"}, ".svg or .png"},
              Case{{"simplify", one, "-o", one, "-e", "5"}, "refusing to overwrite an input"},
              Case{{"simplify", (dir / "none.svg").string(), "-o", out, "-e", "5"}, "no such file"},

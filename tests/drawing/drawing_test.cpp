@@ -19,7 +19,6 @@ namespace depict::drawing {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path sketches() { return fs::path(DEPICT_SOURCE_DIR) / "../shared/data/sketches"; }
 
 TEST(Scap, ParsesStrokesWidthsAndClusters) {
     Drawing d = parse_scap(
@@ -70,10 +69,9 @@ TEST(Scap, BadInputsNameTheLine) {
 }
 
 TEST(Scap, AllRealSketchesLoadWithEveryStroke) {
-    // shared/ lies beside the clone, in CI too; elsewhere this test has nothing to read.
-    if (!fs::exists(sketches())) GTEST_SKIP() << "no shared/data/sketches beside the source tree";
+    DEPICT_REQUIRE_SKETCHES(sketches);
     int files = 0;
-    for (const auto& e : fs::directory_iterator(sketches())) {
+    for (const auto& e : fs::directory_iterator(sketches)) {
         if (e.path().extension() != ".scap") continue;
         Drawing d = read_scap(e.path());
         // Independent count: the '{' … '}' blocks of the file holding at least one sample line

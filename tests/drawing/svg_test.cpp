@@ -102,9 +102,30 @@ TEST(SvgPath, ArcIsOnItsCircleAndSweepPicksTheSide) {
     // Radii too small are scaled up to just reach: a half circle of radius 5.
     auto tiny = svg::flatten_path("M0 0 A1 1 0 0 1 10 0", {}, 0.01);
     for (auto p : tiny[0].points) EXPECT_NEAR(glm::length(p - glm::dvec2(5, 0)), 5.0, 1e-9);
-    // Rotated ellipse arc: points satisfy the rotated ellipse equation.
+    // Rotated ellipse arc: points satisfy the rotated ellipse equation, with the centre from
+    // the endpoint parametrisation of SVG 1.1 (appendix F.6.5), written out here.
     auto el = svg::flatten_path("M0 0 A20 10 30 0 1 15 10", {}, 0.01);
     ASSERT_GT(el[0].points.size(), 4u);
+    {
+        const double rx = 20, ry = 10, phi = 30.0 * kPi / 180, cp = std::cos(phi),
+                     sp = std::sin(phi);
+        const glm::dvec2 p1(0, 0), p2(15, 10), h = (p1 - p2) / 2.0;
+        const glm::dvec2 q(cp * h.x + sp * h.y, -sp * h.x + cp * h.y);  // x1', y1'
+        ASSERT_LT(q.x * q.x / (rx * rx) + q.y * q.y / (ry * ry), 1.0);  // radii large enough
+        const double num = rx * rx * ry * ry - rx * rx * q.y * q.y - ry * ry * q.x * q.x;
+        const double den = rx * rx * q.y * q.y + ry * ry * q.x * q.x;
+        const double k = std::sqrt(num / den);  // + : large-arc ≠ sweep (0 ≠ 1)
+        const glm::dvec2 cq(k * rx * q.y / ry, -k * ry * q.x / rx);
+        const glm::dvec2 c = glm::dvec2(cp * cq.x - sp * cq.y, sp * cq.x + cp * cq.y) +
+                             (p1 + p2) / 2.0;
+        for (glm::dvec2 p : el[0].points) {
+            const glm::dvec2 d = p - c;
+            const double u = cp * d.x + sp * d.y, v = -sp * d.x + cp * d.y;
+            EXPECT_NEAR(u * u / (rx * rx) + v * v / (ry * ry), 1.0, 1e-9) << p.x << "," << p.y;
+        }
+        EXPECT_NEAR(glm::length(el[0].points.front() - p1), 0.0, 1e-9);
+        EXPECT_NEAR(glm::length(el[0].points.back() - p2), 0.0, 1e-9);
+    }
 }
 
 glm::dvec2 cubic(glm::dvec2 p0, glm::dvec2 p1, glm::dvec2 p2, glm::dvec2 p3, double t) {
@@ -426,7 +447,7 @@ TEST(SvgRoundTrip, OutlineStyleGivesTheSameDrawing) {
 }
 
 TEST(SvgRoundTrip, RealSketchesSurvive) {
-    auto dir = std::filesystem::path(DEPICT_SOURCE_DIR) / "../shared/data/sketches";
+    DEPICT_REQUIRE_SKETCHES(dir);
     int n = 0;
     for (const auto& e : std::filesystem::directory_iterator(dir)) {
         if (e.path().extension() != ".scap" || n >= 6) continue;

@@ -5,14 +5,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <glm/geometric.hpp>
 
 #include "depict/core/error.h"
 #include "depict/core/rng.h"
 #include "depict/drawing/scap.h"
 #include "depict/geom/hausdorff.h"
+#include "helpers.h"
 
 namespace depict::simplify {
 namespace {
@@ -47,8 +50,6 @@ std::vector<vec2> positions(const drawing::Stroke& s) {
     for (const auto& q : s.samples) p.push_back(q.position);
     return p;
 }
-
-fs::path sketches() { return fs::path(DEPICT_SOURCE_DIR) / "../shared/data/sketches"; }
 
 std::vector<int> truth_of(const drawing::Drawing& d) {
     std::vector<int> t;
@@ -111,9 +112,10 @@ void expect_coverage(const drawing::Drawing& d, const SimplifyResult& r, float e
 }
 
 TEST(Simplify, RealSketchesKeepTheCoverageAndMorphologicalProperties) {
+    DEPICT_REQUIRE_SKETCHES(sketches);
     for (const char* name : {"Bunny04", "house", "hand1"}) {
         drawing::Drawing d =
-            drawing::read_scap(sketches() / (std::string(name) + "_SA_cluster.scap"));
+            drawing::read_scap(sketches / (std::string(name) + "_SA_cluster.scap"));
         for (float eps : {5.0f, 12.0f}) {
             SimplifyOptions o;
             o.eps = eps;
@@ -130,7 +132,8 @@ TEST(Simplify, RealSketchesKeepTheCoverageAndMorphologicalProperties) {
 TEST(Cluster, RootsPartitionTheInputLines) {
     // Every input ε-line ends in exactly one cluster, on every real sketch (a node merged with
     // itself once made members double until memory ran out).
-    for (const auto& e : fs::directory_iterator(sketches())) {
+    DEPICT_REQUIRE_SKETCHES(sketches);
+    for (const auto& e : fs::directory_iterator(sketches)) {
         if (e.path().extension() != ".scap") continue;
         drawing::Drawing d = drawing::read_scap(e.path());
         std::vector<int> all(d.strokes.size());
@@ -150,7 +153,8 @@ TEST(Cluster, RootsPartitionTheInputLines) {
 }
 
 TEST(Simplify, SimilarityInvariance) {
-    drawing::Drawing d = drawing::read_scap(sketches() / "house_SA_cluster.scap");
+    DEPICT_REQUIRE_SKETCHES(sketches);
+    drawing::Drawing d = drawing::read_scap(sketches / "house_SA_cluster.scap");
     SimplifyOptions o;
     o.eps = 9.0f;
     const std::vector<int> base = simplify(d, o).stroke_cluster;
@@ -190,6 +194,178 @@ TEST(Simplify, ForksAreNotMergedIntoAFoldedLine) {
     SimplifyResult ry = simplify(y, o);
     EXPECT_GE(ry.drawing.strokes.size(), 2u);
     for (const auto& s : ry.drawing.strokes) EXPECT_FALSE(folds(positions(s), s.closed, o.eps));
+}
+
+// The height of a polyline at abscissa x (the first crossing), or NaN.
+float y_at(const drawing::Stroke& s, float x) {
+    for (std::size_t i = 1; i < s.samples.size(); ++i) {
+        const vec2 a = s.samples[i - 1].position, b = s.samples[i].position;
+        if ((a.x - x) * (b.x - x) <= 0.0f && a.x != b.x)
+            return a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x);
+    }
+    return NAN;
+}
+
+std::pair<float, float> x_extent(const drawing::Stroke& s) {
+    float lo = 1e30f, hi = -1e30f;
+    for (const auto& q : s.samples) lo = std::min(lo, q.position.x), hi = std::max(hi, q.position.x);
+    return {lo, hi};
+}
+
+TEST(Simplify, LinesThatMeetEndToEndMerge) {
+    // Fig. 7.4b's good continuation: a stroke broken in two, the pieces end to end with a gap
+    // below ε, is one line (the zone maps to one sample of each line; the orientation that
+    // makes it a path is the only one that can be taken).
+    SimplifyOptions o;
+    o.eps = 10;
+    for (float gap : {0.0f, 2.0f, 5.0f, 8.0f}) {
+        drawing::Drawing d =
+            drawing_of({segment({20, 100}, {100, 100}), segment({100 + gap, 100}, {200, 100})},
+                       300, 200);
+        SimplifyResult r = simplify(d, o);
+        ASSERT_EQ(r.drawing.strokes.size(), 1u) << "gap " << gap;
+        const auto [lo, hi] = x_extent(r.drawing.strokes[0]);
+        EXPECT_NEAR(lo, 20.0f, 0.5f) << "gap " << gap;
+        EXPECT_NEAR(hi, 200.0f, 0.5f) << "gap " << gap;
+        // Drawn the other way round, or the second piece reversed: the same.
+        std::swap(d.strokes[0], d.strokes[1]);
+        EXPECT_EQ(simplify(d, o).drawing.strokes.size(), 1u) << "gap " << gap;
+        std::reverse(d.strokes[0].samples.begin(), d.strokes[0].samples.end());
+        EXPECT_EQ(simplify(d, o).drawing.strokes.size(), 1u) << "gap " << gap;
+    }
+    // Gently curved: an arc of radius 150 broken in two, the same gaps along it.
+    auto arc = [](float t0, float t1) {
+        std::vector<vec2> p;
+        for (int i = 0; i <= 40; ++i)
+            p.push_back(vec2(150, 250) + 150.0f * vec2(std::cos(t0 + (t1 - t0) * i / 40.0f),
+                                                       -std::sin(t0 + (t1 - t0) * i / 40.0f)));
+        return line_stroke(p);
+    };
+    for (float gap : {0.0f, 2.0f, 5.0f, 8.0f}) {
+        const float t = gap / 150.0f;  // the gap as an angle on the circle
+        SimplifyResult r =
+            simplify(drawing_of({arc(0.6f, 1.5f), arc(1.5f + t, 2.4f)}, 300, 300), o);
+        EXPECT_EQ(r.drawing.strokes.size(), 1u) << "arc gap " << gap;
+    }
+    // A gap of ε or more: nothing closer than ε, two lines.
+    for (float gap : {10.5f, 15.0f}) {
+        drawing::Drawing d =
+            drawing_of({segment({20, 100}, {100, 100}), segment({100 + gap, 100}, {200, 100})},
+                       300, 200);
+        EXPECT_EQ(simplify(d, o).drawing.strokes.size(), 2u) << "gap " << gap;
+    }
+    // A sharp corner at the junction (60° between the two pieces): along the zone the lines
+    // run back toward each other, a fork: two lines.
+    const vec2 corner(100, 100), back = corner + 80.0f * vec2(-std::cos(kPi / 3), -std::sin(kPi / 3));
+    for (const auto& second : {segment(corner, back), segment(back, corner)}) {
+        SimplifyResult r = simplify(drawing_of({segment({20, 100}, corner), second}, 300, 200), o);
+        EXPECT_EQ(r.drawing.strokes.size(), 2u);
+    }
+}
+
+TEST(Simplify, EndToEndJoinsFollowGoodContinuation) {
+    // Pieces meeting end to end join when the second turns by at most junction_turn (20° by
+    // default): a 10° bend joins, a right angle (an L, a corner of the drawing) does not,
+    // unless every end-to-end path is taken (180°, the thesis' definition alone).
+    auto pieces = [](float turn_deg) {
+        const float a = turn_deg * kPi / 180.0f;
+        const vec2 c(150, 100);
+        return drawing_of({segment({50, 100}, c), segment(c, c + 80.0f * vec2(std::cos(a), std::sin(a)))},
+                          300, 300);
+    };
+    SimplifyOptions o;
+    o.eps = 10;
+    EXPECT_EQ(simplify(pieces(10), o).drawing.strokes.size(), 1u);
+    EXPECT_EQ(simplify(pieces(90), o).drawing.strokes.size(), 2u);
+    o.junction_turn = 180;
+    EXPECT_EQ(simplify(pieces(90), o).drawing.strokes.size(), 1u);
+    o.junction_turn = 5;
+    EXPECT_EQ(simplify(pieces(10), o).drawing.strokes.size(), 2u);
+    for (float bad : {-1.0f, 181.0f, NAN}) {
+        o.junction_turn = bad;
+        EXPECT_THROW(simplify(pieces(10), o), InputError) << bad;
+    }
+}
+
+TEST(Simplify, AContainedLineMovesTheNewLineByItsWeight) {
+    // A sketch from x = 40 to 160 at y = 106 over a line at y = 100 from 20 to 280: inside the
+    // path the new line lies at the weighted mean, 100 + 6 W / (1 + W) (ch. 7.2.1, "in the
+    // middle of the path"; the sketch counts W times), and it keeps the line's extent.
+    drawing::Drawing base = drawing_of({segment({20, 100}, {280, 100}, 60)}, 300, 200);
+    drawing::Drawing sketch = drawing_of({segment({40, 106}, {160, 106}, 30)}, 300, 200);
+    SimplifyOptions o;
+    o.eps = 10;
+    for (float w : {1.0f, 5.0f}) {
+        SimplifyResult r = oversketch(base, sketch, o, w);
+        ASSERT_EQ(r.drawing.strokes.size(), 1u) << "W " << w;
+        const drawing::Stroke& l = r.drawing.strokes[0];
+        const float expected = 100.0f + 6.0f * w / (1.0f + w);
+        for (float x : {70.0f, 100.0f, 130.0f}) EXPECT_NEAR(y_at(l, x), expected, 0.5f) << w;
+        // Away from the sketch the line is the old one.
+        EXPECT_NEAR(y_at(l, 240.0f), 100.0f, 1e-3f);
+        const auto [lo, hi] = x_extent(l);
+        EXPECT_NEAR(lo, 20.0f, 0.5f);
+        EXPECT_NEAR(hi, 280.0f, 0.5f);
+    }
+    // Plain simplification weighs both lines alike: the middle, 103.
+    drawing::Drawing both = base;
+    both.strokes.push_back(sketch.strokes[0]);
+    both.strokes[1].id = 1;
+    SimplifyResult r = simplify(both, o);
+    ASSERT_EQ(r.drawing.strokes.size(), 1u);
+    EXPECT_NEAR(y_at(r.drawing.strokes[0], 100.0f), 103.0f, 0.5f);
+    // A longer sketch over a shorter line: the new line covers both, blended where both are.
+    drawing::Drawing shorter = drawing_of({segment({100, 100}, {200, 100}, 30)}, 300, 200);
+    drawing::Drawing longer = drawing_of({segment({20, 106}, {280, 106}, 60)}, 300, 200);
+    SimplifyResult c = oversketch(shorter, longer, o, 2.0f);
+    ASSERT_EQ(c.drawing.strokes.size(), 1u);
+    const auto [lo, hi] = x_extent(c.drawing.strokes[0]);
+    EXPECT_NEAR(lo, 20.0f, 0.5f);
+    EXPECT_NEAR(hi, 280.0f, 0.5f);
+    EXPECT_NEAR(y_at(c.drawing.strokes[0], 150.0f), 100.0f + 6.0f * 2.0f / 3.0f, 0.5f);
+    EXPECT_NEAR(y_at(c.drawing.strokes[0], 40.0f), 106.0f, 1e-3f);
+}
+
+TEST(Simplify, LevelsOfDetailKeepTheUsersListsAndPriorities) {
+    // Lines A, B, A, 4 apart, A and B in two user lists: at ε = 10 the two A lines merge and B
+    // stays apart. As a series (ε = 2, then 10), level 2 starts from level 1's lines and must
+    // keep their lists: the same 2 lines.
+    drawing::Drawing d =
+        drawing_of({segment({20, 100}, {280, 100}, 60), segment({20, 104}, {280, 104}, 60),
+                    segment({60, 108}, {200, 108}, 30)},
+                   300, 200);
+    SimplifyOptions o;
+    o.eps = 10;
+    o.category_by = CategoryBy::List;
+    o.category_list = {{0, "A"}, {1, "B"}, {2, "A"}};
+    ASSERT_EQ(simplify(d, o).drawing.strokes.size(), 2u);
+    std::vector<SimplifyResult> levels = simplify_levels(d, {2.0f, 10.0f}, o);
+    ASSERT_EQ(levels.size(), 2u);
+    EXPECT_EQ(levels[0].drawing.strokes.size(), 3u);
+    ASSERT_EQ(levels[1].drawing.strokes.size(), 2u);
+    // Every output line of every level is in the list of its input strokes.
+    for (const SimplifyResult& r : levels) {
+        std::map<std::string, int> per_list;
+        for (const auto& s : r.drawing.strokes) {
+            auto it = r.category_list.find(s.id);
+            ASSERT_NE(it, r.category_list.end()) << "line " << s.id;
+            ++per_list[it->second];
+        }
+        EXPECT_EQ(per_list["B"], 1);
+    }
+    // Priorities steer the longest strategy at every level: the short A line, marked, is the
+    // one kept (140 long), not the long one (260).
+    o.strategy = Strategy::Longest;
+    o.significance = Significance::Priority;
+    o.priority = {{2, 10.0f}};
+    levels = simplify_levels(d, {2.0f, 10.0f}, o);
+    ASSERT_EQ(levels[1].drawing.strokes.size(), 2u);
+    std::vector<float> lengths;
+    for (const auto& s : levels[1].drawing.strokes) lengths.push_back(s.arc_length());
+    std::sort(lengths.begin(), lengths.end());
+    EXPECT_NEAR(lengths[0], 140.0f, 2.0f);  // A: the marked line
+    EXPECT_NEAR(lengths[1], 260.0f, 2.0f);  // B
+    EXPECT_THROW(simplify_levels(d, {10.0f, 2.0f}, o), InputError);
 }
 
 TEST(Simplify, HatchingFartherThanEpsilonStaysApart) {
@@ -308,9 +484,10 @@ TEST(Simplify, OversketchMergesOnlyThroughTheNewStroke) {
 
 TEST(Simplify, AgreesWithTheArtistsClustersOnRealSketches) {
     // Chance agreement is ARI 0; every stroke alone or all strokes together score 0 too.
+    DEPICT_REQUIRE_SKETCHES(sketches);
     for (const char* name : {"Bunny04", "house", "Flower03"}) {
         drawing::Drawing d =
-            drawing::read_scap(sketches() / (std::string(name) + "_SA_cluster.scap"));
+            drawing::read_scap(sketches / (std::string(name) + "_SA_cluster.scap"));
         double best = -1;
         for (float eps : {4.0f, 8.0f, 12.0f, 16.0f}) {
             SimplifyOptions o;

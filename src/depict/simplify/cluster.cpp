@@ -5,6 +5,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <tuple>
 #include <unordered_map>
@@ -104,6 +105,7 @@ EpsLine reversed(const EpsLine& l) {
     std::reverse(r.hull_neg.begin(), r.hull_neg.end());
     std::reverse(r.lab.begin(), r.lab.end());
     std::reverse(r.width.begin(), r.width.end());
+    std::reverse(r.weight.begin(), r.weight.end());
     std::swap(r.hull_pos, r.hull_neg);  // the normal flips with the direction
     return r;
 }
@@ -112,7 +114,7 @@ EpsLine rotated(const EpsLine& l, int start) {
     EpsLine r = l;
     r.grid_cache.reset();
     auto rot = [&](auto& v) { std::rotate(v.begin(), v.begin() + start, v.end()); };
-    rot(r.p), rot(r.hull_pos), rot(r.hull_neg), rot(r.lab), rot(r.width);
+    rot(r.p), rot(r.hull_pos), rot(r.hull_neg), rot(r.lab), rot(r.width), rot(r.weight);
     return r;
 }
 
@@ -120,7 +122,8 @@ EpsLine rotated(const EpsLine& l, int start) {
 struct Portion {
     std::vector<vec2> p;
     std::vector<glm::vec3> lab;
-    std::vector<float> width;
+    std::vector<float> width, weight;
+    void pop_back() { p.pop_back(), lab.pop_back(), width.pop_back(), weight.pop_back(); }
 };
 Portion resample_portion(const EpsLine& l, int b, int e, int k) {
     std::vector<float> a{0.0f};
@@ -133,6 +136,7 @@ Portion resample_portion(const EpsLine& l, int b, int e, int k) {
         j = std::clamp<std::size_t>(j, 1, std::max<std::size_t>(a.size() - 1, 1));
         if (a.size() == 1) {
             out.p.push_back(l.p[b]), out.lab.push_back(l.lab[b]), out.width.push_back(l.width[b]);
+            out.weight.push_back(l.weight[b]);
             continue;
         }
         const float seg = a[j] - a[j - 1];
@@ -141,6 +145,7 @@ Portion resample_portion(const EpsLine& l, int b, int e, int k) {
         out.p.push_back(glm::mix(l.p[i0], l.p[i1], u));
         out.lab.push_back(glm::mix(l.lab[i0], l.lab[i1], u));
         out.width.push_back(glm::mix(l.width[i0], l.width[i1], u));
+        out.weight.push_back(glm::mix(l.weight[i0], l.weight[i1], u));
     }
     return out;
 }
@@ -177,25 +182,45 @@ struct Builder {
         verbatim.push_back(1);
         for (int i = b; i <= e; ++i) {
             line.p.push_back(l.p[i]), line.lab.push_back(l.lab[i]),
-                line.width.push_back(l.width[i]);
+                line.width.push_back(l.width[i]), line.weight.push_back(l.weight[i]);
             attr_err.push_back(0.0f);
             const bool near = (zone_before && i - b < far) || (zone_after && e - i < far);
             part.push_back(id), src.push_back(near ? nullptr : &l), src_index.push_back(i);
         }
     }
-    // Interpolate from weight w0 (of b) at the start to w1 at the end.
-    void blend(const Portion& a, const Portion& b, float w0, float w1, const ClusterOptions& o) {
+    // Interpolate inside a path, from a towards b (the weight of b in the mix), the
+    // portions resampled alike. Where a zone end is taken by the line that goes on past it,
+    // the mix starts (ends) at that line: `start` / `end` is 0 for a, 1 for b; elsewhere, and
+    // inside, the new line lies at the weighted mean of the lines present there, b's weight
+    // over the sum (ch. 7.2.1: "in the middle of the path"; an over-sketched stroke counts its
+    // sketch weight). From a to b (0 → 1: one line hands over to the other, Fig. 7.4b) the mix
+    // runs over the whole zone; into and out of the mean it takes `ramp` of the zone at each
+    // end, so a line contained in the other pulls the new line along all its length.
+    void blend(const Portion& a, const Portion& b, std::optional<float> start,
+               std::optional<float> end, float ramp, const ClusterOptions& o) {
         const std::size_t k = a.p.size();
         const int id = static_cast<int>(verbatim.size());
         verbatim.push_back(0);
+        auto smooth = [](float u) {
+            u = std::clamp(u, 0.0f, 1.0f);
+            return u * u * (3.0f - 2.0f * u);
+        };
+        const bool handover = start && end && *start != *end;
         for (std::size_t s = 0; s < k; ++s) {
             part.push_back(id), src.push_back(nullptr), src_index.push_back(-1);
             const float u = k > 1 ? static_cast<float>(s) / static_cast<float>(k - 1) : 0.5f;
-            const float sm = u * u * (3.0f - 2.0f * u);
-            const float w = w0 + (w1 - w0) * sm;
+            const float sum = a.weight[s] + b.weight[s];
+            float w = sum > 0.0f ? b.weight[s] / sum : 0.5f;
+            if (handover) {
+                w = *start + (*end - *start) * smooth(u);
+            } else {
+                if (start) w += (*start - w) * (1.0f - smooth(u / ramp));
+                if (end) w += (*end - w) * (1.0f - smooth((1.0f - u) / ramp));
+            }
             line.p.push_back(glm::mix(a.p[s], b.p[s], w));
             line.lab.push_back(glm::mix(a.lab[s], b.lab[s], w));
             line.width.push_back(glm::mix(a.width[s], b.width[s], w));
+            line.weight.push_back(sum);
             attr_err.push_back(attribute_distance(o, a.lab[s], a.width[s], b.lab[s], b.width[s]));
         }
     }
@@ -291,6 +316,24 @@ void build_hull(EpsLine& l, const Builder& from, const EpsLine& a, const EpsLine
     }
 }
 
+// Lines that meet end to end (the zone one sample of each): A's direction over the ε of arc
+// before its zone end and B's over the ε after its zone start, when they turn by no more than
+// `max_turn` (degrees), B continues A (good continuation, ch. 7.2.2 and Fig. 7.7).
+bool continues(const EpsLine& a, int a0, int a1, const EpsLine& b, int b0, int b1,
+               float max_turn) {
+    if (max_turn >= 180.0f) return true;
+    const int reach = static_cast<int>(std::ceil(1.0f / kStep));
+    const int m = static_cast<int>(b.size());
+    const vec2 da = a.p[static_cast<std::size_t>(a1)] -
+                    a.p[static_cast<std::size_t>(std::max(0, a0 - reach))];
+    const vec2 db = b.p[static_cast<std::size_t>(std::min(m - 1, b1 + reach))] -
+                    b.p[static_cast<std::size_t>(b0)];
+    const float la = glm::length(da), lb = glm::length(db);
+    if (la <= 0.0f || lb <= 0.0f) return true;  // a dot continues anything
+    const float cos_turn = glm::dot(da, db) / (la * lb);
+    return cos_turn >= std::cos(max_turn * 3.14159265358979f / 180.0f);
+}
+
 }  // namespace
 
 std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, const ClusterOptions& o,
@@ -331,7 +374,11 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
     Builder out;
     const int far =
         static_cast<int>(std::ceil(1.6f / kStep));  // 1.6 ε of arc from a zone: hull copied
-    const float wa = A0.weight, wb = B0.weight, mid = wb / (wa + wb);
+    // Into and out of the weighted mean over 2 ε of the zone's arc (at most half of it each).
+    auto ramp = [&](int k) {
+        return std::min(0.5f, 2.0f / (kStep * static_cast<float>(std::max(k - 1, 1))));
+    };
+    const std::optional<float> from_a = 0.0f, from_b = 1.0f, mean = std::nullopt;
     bool closed = false;
     // A and B: the two lines as merged (B reversed or rotated to run along A), copied only
     // when they change.
@@ -355,14 +402,12 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
         }
         const int k = std::max(n, m);
         EpsLine Ac = (*pa), Bc = (*pb);  // close the loops for resampling
-        Ac.p.push_back((*pa).p[0]), Ac.lab.push_back((*pa).lab[0]),
-            Ac.width.push_back((*pa).width[0]);
-        Bc.p.push_back((*pb).p[0]), Bc.lab.push_back((*pb).lab[0]),
-            Bc.width.push_back((*pb).width[0]);
+        for (EpsLine* c : {&Ac, &Bc})
+            c->p.push_back(c->p[0]), c->lab.push_back(c->lab[0]),
+                c->width.push_back(c->width[0]), c->weight.push_back(c->weight[0]);
         Portion qa = resample_portion(Ac, 0, n, k + 1), qb = resample_portion(Bc, 0, m, k + 1);
-        qa.p.pop_back(), qa.lab.pop_back(), qa.width.pop_back();
-        qb.p.pop_back(), qb.lab.pop_back(), qb.width.pop_back();
-        out.blend(qa, qb, mid, mid, o);
+        qa.pop_back(), qb.pop_back();
+        out.blend(qa, qb, mean, mean, ramp(k), o);
         closed = true;
     } else if (A0.closed) {
         // An open line inside a loop: B covered entirely, A's overlap one arc of it.
@@ -381,8 +426,8 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
             b_store = reversed(*pb), pb = &b_store;
         out.take((*pa), 0, a0 - 1, false, true, far);
         const int k = zone_samples((*pa), a0, a1, (*pb), 0, m - 1, step);
-        out.blend(resample_portion((*pa), a0, a1, k), resample_portion((*pb), 0, m - 1, k), 0.0f,
-                  0.0f, o);
+        out.blend(resample_portion((*pa), a0, a1, k), resample_portion((*pb), 0, m - 1, k), from_a,
+                  from_a, ramp(k), o);
         out.take((*pa), a1 + 1, n - 1, true, false, far);
         closed = true;
     } else if (ra.size() == 2 && rb.size() == 2) {
@@ -400,33 +445,44 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
         if (a_s >= a_e || b_s >= b_e) return std::nullopt;
         out.take((*pa), a_s + 1, a_e - 1, true, true, far);
         int k = zone_samples((*pa), a_e, n - 1, (*pb), 0, b_s, step);
-        out.blend(resample_portion((*pa), a_e, n - 1, k), resample_portion((*pb), 0, b_s, k), 0.0f,
-                  1.0f, o);
+        out.blend(resample_portion((*pa), a_e, n - 1, k), resample_portion((*pb), 0, b_s, k), from_a,
+                  from_b, ramp(k), o);
         out.take((*pb), b_s + 1, b_e - 1, true, true, far);
         k = zone_samples((*pb), b_e, m - 1, (*pa), 0, a_s, step);
-        out.blend(resample_portion((*pb), b_e, m - 1, k), resample_portion((*pa), 0, a_s, k), 0.0f,
-                  1.0f, o);
+        out.blend(resample_portion((*pb), b_e, m - 1, k), resample_portion((*pa), 0, a_s, k), from_a,
+                  from_b, ramp(k), o);
         closed = true;
     } else {
         // Open lines, one path (Fig. 7.4b).
         if (ra.size() != 1 || rb.size() != 1) return std::nullopt;
         int a0 = ra[0].first, a1 = ra[0].second, b0 = rb[0].first, b1 = rb[0].second;
-        // B's direction along the zone: where A's zone ends map to on B.
+        // B's direction along the zone: where the ends of A's zone map to on B, else where
+        // the ends of B's zone map to on A. When both collapse to one sample of the other line
+        // (lines that meet end to end, Fig. 7.4b's good continuation, or a corner of 90° or
+        // more), only one orientation makes the zone a path: take it.
+        auto fork = [&](int b_first, int b_last) {
+            return (a0 > 0 && b_first > 0) || (a1 < n - 1 && b_last < m - 1);
+        };
         const int ja = ia[static_cast<std::size_t>(a0)], jb = ia[static_cast<std::size_t>(a1)];
-        if (ja > jb || (ja == jb && m > 1 && ib[0] > ib[static_cast<std::size_t>(m - 1)])) {
+        const int ka = ib[static_cast<std::size_t>(b0)], kb = ib[static_cast<std::size_t>(b1)];
+        const bool junction = ja == jb && ka == kb;
+        const bool flip = ja != jb   ? ja > jb
+                          : ka != kb ? ka > kb
+                                     : fork(b0, b1) && !fork(m - 1 - b1, m - 1 - b0);
+        if (flip) {
             b_store = reversed(B0), pb = &b_store;
             std::tie(b0, b1) = std::make_pair(m - 1 - b1, m - 1 - b0);
         }
         // A path: at each end of the zone, at least one line ends there.
+        if (fork(b0, b1)) return std::nullopt;
+        if (junction && !continues(*pa, a0, a1, *pb, b0, b1, o.junction_turn)) return std::nullopt;
         const bool a_before = a0 > 0, b_before = b0 > 0, a_after = a1 < n - 1, b_after = b1 < m - 1;
-        if ((a_before && b_before) || (a_after && b_after)) return std::nullopt;  // a fork
         if (a_before) out.take((*pa), 0, a0 - 1, false, true, far);
         if (b_before) out.take((*pb), 0, b0 - 1, false, true, far);
-        const float w0 = a_before ? 0.0f : b_before ? 1.0f : mid;
-        const float w1 = a_after ? 0.0f : b_after ? 1.0f : mid;
         const int k = zone_samples((*pa), a0, a1, (*pb), b0, b1, step);
-        out.blend(resample_portion((*pa), a0, a1, k), resample_portion((*pb), b0, b1, k), w0, w1,
-                  o);
+        out.blend(resample_portion((*pa), a0, a1, k), resample_portion((*pb), b0, b1, k),
+                  a_before ? from_a : b_before ? from_b : mean,
+                  a_after ? from_a : b_after ? from_b : mean, ramp(k), o);
         if (a_after) out.take((*pa), a1 + 1, n - 1, true, false, far);
         if (b_after) out.take((*pb), b1 + 1, m - 1, true, false, far);
     }
@@ -446,7 +502,6 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
     ea /= static_cast<float>(out.attr_err.size());
     const float err = 1.0f - (1.0f - es) * (1.0f - ea);
     if (!(err < 1.0f)) return std::nullopt;
-    l.weight = wa + wb;
     l.alpha = a_in.alpha;
     l.set = std::max(a_in.set, b_in.set);
     l.members = a_in.members;

@@ -25,6 +25,10 @@ struct ClusterOptions {
     float color_range = 50.0f;
     //! Attribute::Custom: the distance to use (values are clamped to [0, 1]).
     AttributeDistance custom;
+    //! Lines that meet end to end (their zone one point of each, Fig. 7.4b) merge only when
+    //! the second turns from the first by at most this much (degrees): good continuation, as
+    //! the thesis favours it. 180 takes every such path, as the thesis' definition alone.
+    float junction_turn = 20.0f;
     //! Over-sketching: edges only between ε-lines of different sets (ch. 7.4, Fig. 7.12).
     bool between_sets_only = false;
 };

@@ -179,6 +179,7 @@ std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vect
                 attr_at(k, w, c);
                 l.p.push_back(p[k]);
                 l.width.push_back(w);
+                l.weight.push_back(1.0f);
                 l.lab.push_back(glm::vec3(
                     color::srgb_to_lab(color::linear_to_srgb(color::dvec3(glm::vec3(c))))));
                 if (k == b) l.alpha = c.a;

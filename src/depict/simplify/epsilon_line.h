@@ -26,7 +26,9 @@ struct EpsLine {
     std::vector<float> width;                   //!< stroke width per sample
     float alpha = 1.0f;                         //!< opacity of the first input line
     bool closed = false;
-    float weight = 1.0f;           //!< how many input lines it stands for (or user weights)
+    //! Per sample: the weight of the input lines present there (each input line counts 1,
+    //! an over-sketched stroke its sketch weight); the blends inside a path follow it.
+    std::vector<float> weight;
     int set = 0;                   //!< over-sketching: 0 the drawing, 1 the new stroke
     std::vector<int> members;      //!< indices of the input ε-lines it represents
     int stroke = -1;               //!< input ε-lines: index of the drawing stroke it comes from

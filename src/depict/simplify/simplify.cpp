@@ -50,14 +50,15 @@ void laplacian(std::vector<glm::vec2>& p, bool closed, int passes) {
 }
 
 // Cluster one category and draw its new lines.
-void simplify_category(const drawing::Drawing& d, const std::vector<int>& strokes, float eps,
-                       Strategy strategy, const SimplifyOptions& o, SimplifyResult& r,
-                       const std::vector<int>* sets, float sketch_weight) {
+void simplify_category(const drawing::Drawing& d, const std::string& category,
+                       const std::vector<int>& strokes, float eps, Strategy strategy,
+                       const SimplifyOptions& o, SimplifyResult& r, const std::vector<int>* sets,
+                       float sketch_weight) {
     std::vector<EpsLine> lines = to_epsilon_lines(d, strokes, eps);
     if (sets)
         for (auto& l : lines) {
             l.set = (*sets)[static_cast<std::size_t>(l.stroke)];
-            if (l.set == 1) l.weight = sketch_weight;
+            if (l.set == 1) std::fill(l.weight.begin(), l.weight.end(), sketch_weight);
         }
     r.eps_lines += lines.size();
     ClusterOptions co;
@@ -66,6 +67,7 @@ void simplify_category(const drawing::Drawing& d, const std::vector<int>& stroke
     co.color_range = o.color_range;
     co.custom = o.custom;
     co.between_sets_only = sets != nullptr;
+    co.junction_turn = o.junction_turn;
     Clustering c = cluster(lines, co);
     r.merges += c.merges;
     r.pairs_tested += c.pairs_tested;
@@ -85,13 +87,16 @@ void simplify_category(const drawing::Drawing& d, const std::vector<int>& stroke
             auto& lp = longest_piece[in.stroke];
             if (len > lp.first || lp.second < 0) lp = {len, cluster_id};
             const drawing::Stroke& src = d.strokes[static_cast<std::size_t>(in.stroke)];
+            const auto given = o.priority.find(src.id);
+            if (given != o.priority.end()) {
+                auto [it, fresh] = r.priority.emplace(cluster_id, given->second);
+                if (!fresh) it->second = std::max(it->second, given->second);
+            }
             float rank = 0.0f;
             if (o.significance == Significance::Nature)
                 rank = static_cast<float>(nature_priority(src.nature));
-            if (o.significance == Significance::Priority) {
-                auto it = o.priority.find(src.id);
-                rank = it != o.priority.end() ? it->second : 0.0f;
-            }
+            if (o.significance == Significance::Priority)
+                rank = given != o.priority.end() ? given->second : 0.0f;
             if (rank > best_rank || (rank == best_rank && len > best_len))
                 best = &in, best_rank = rank, best_len = len;
         }
@@ -99,6 +104,8 @@ void simplify_category(const drawing::Drawing& d, const std::vector<int>& stroke
         members_strokes.erase(std::unique(members_strokes.begin(), members_strokes.end()),
                               members_strokes.end());
         r.cluster_strokes.push_back(members_strokes);
+        if (o.category_by == CategoryBy::List && !category.empty())
+            r.category_list[cluster_id] = category;
         const EpsLine& shape = strategy == Strategy::Average ? g : *best;
         std::vector<glm::vec2> p = shape.p;
         laplacian(p, shape.closed, o.smooth);
@@ -146,6 +153,9 @@ SimplifyResult run(const drawing::Drawing& d, const SimplifyOptions& o,
                              std::to_string(diag) + ")");
     };
     check_eps(o.eps, "ε (--epsilon)");
+    if (!(o.junction_turn >= 0.0f && o.junction_turn <= 180.0f))
+        throw InputError("the junction turn (--junction-turn) must be in [0, 180] degrees, got " +
+                         std::to_string(o.junction_turn));
     for (const auto& [cat, e] : o.eps_for) check_eps(e, "ε for category '" + cat + "'");
     SimplifyResult r;
     r.drawing.width = d.width, r.drawing.height = d.height;
@@ -163,7 +173,7 @@ SimplifyResult run(const drawing::Drawing& d, const SimplifyOptions& o,
     for (const auto& cat : order) {
         auto e = o.eps_for.find(cat);
         auto st = o.strategy_for.find(cat);
-        simplify_category(d, members[cat], e != o.eps_for.end() ? e->second : o.eps,
+        simplify_category(d, cat, members[cat], e != o.eps_for.end() ? e->second : o.eps,
                           st != o.strategy_for.end() ? st->second : o.strategy, o, r, sets,
                           sketch_weight);
     }
@@ -224,6 +234,29 @@ std::string category_of(const drawing::Stroke& s, CategoryBy by,
 
 SimplifyResult simplify(const drawing::Drawing& d, const SimplifyOptions& o) {
     return run(d, o, nullptr, 1.0f);
+}
+
+std::vector<SimplifyResult> simplify_levels(const drawing::Drawing& d, const std::vector<float>& eps,
+                                            const SimplifyOptions& o, const LevelDone& done) {
+    for (std::size_t i = 1; i < eps.size(); ++i)
+        if (!(eps[i] > eps[i - 1]))
+            throw InputError("level-of-detail scales must increase, got " +
+                             std::to_string(eps[i - 1]) + " then " + std::to_string(eps[i]));
+    std::vector<SimplifyResult> levels;
+    drawing::Drawing current = d;
+    SimplifyOptions level = o;
+    for (std::size_t i = 0; i < eps.size(); ++i) {
+        level.eps = eps[i];
+        levels.push_back(simplify(current, level));
+        const SimplifyResult& r = levels.back();
+        if (done) done(i, current, r);
+        // The next level starts from this one's lines, with their lists and priorities.
+        current = r.drawing;
+        for (auto& s : current.strokes) s.cluster = -1;
+        level.category_list = r.category_list;
+        level.priority = r.priority;
+    }
+    return levels;
 }
 
 SimplifyResult oversketch(const drawing::Drawing& base, const drawing::Drawing& sketch,

@@ -5,6 +5,7 @@
 //! happens within categories (layer, colour, nature), each with its own ε and strategy;
 //! level-of-detail series and over-sketching build on it.
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -38,6 +39,9 @@ struct SimplifyOptions {
     CategoryBy category_by = CategoryBy::None;
     Attribute attribute = Attribute::Color;
     float color_range = 50.0f;     //!< ΔE76 counted as a full attribute error
+    //! Lines meeting end to end merge when the second turns by at most this (degrees,
+    //! ClusterOptions::junction_turn).
+    float junction_turn = 20.0f;
     AttributeDistance custom;      //!< Attribute::Custom
     bool width_from_hull = false;  //!< each new line as wide as its group's mean hull thickness
     int smooth = 0;                //!< Laplacian smoothing passes on the new lines
@@ -54,6 +58,11 @@ struct SimplifyResult {
     std::vector<std::vector<int>> cluster_strokes;  //!< per cluster: input stroke indices
     std::size_t eps_lines = 0, merges = 0, pairs_tested = 0;
     double length_in = 0.0, length_out = 0.0;
+    //! The output strokes' user lists (by their id, the cluster index): each line's category
+    //! under CategoryBy::List and the highest priority among its input strokes, so the lines
+    //! keep both when simplified again (simplify_levels).
+    std::map<int, std::string> category_list;
+    std::map<int, float> priority;
 };
 
 //! \brief The category of a stroke under `by` ("" for CategoryBy::None; for List, the
@@ -64,6 +73,18 @@ std::string category_of(const drawing::Stroke& s, CategoryBy by,
 //! \brief Simplify `d` at the scale ε. \throw InputError for an empty drawing, ε ≤ 0 or ε
 //! larger than the drawing's diagonal.
 SimplifyResult simplify(const drawing::Drawing& d, const SimplifyOptions& o);
+
+//! \brief Called after each level of simplify_levels with the level's index, its input and
+//! its result.
+using LevelDone = std::function<void(std::size_t level, const drawing::Drawing& input,
+                                     const SimplifyResult& result)>;
+
+//! \brief A level-of-detail series (ch. 7.4, Fig. 7.11): level i simplifies level i − 1's
+//! lines at scale `eps[i]` (increasing). Every new line carries its layer, nature and colour,
+//! and its user list and priority (SimplifyResult::category_list, priority), so categories
+//! hold at every level. \throw InputError as simplify(), or when the scales do not increase.
+std::vector<SimplifyResult> simplify_levels(const drawing::Drawing& d, const std::vector<float>& eps,
+                                            const SimplifyOptions& o, const LevelDone& done = {});
 
 //! \brief Over-sketching (ch. 7.4, Fig. 7.12): the strokes of `sketch` are clustered with the
 //! lines of `base`, edges only between the two sets, the sketch weighted `sketch_weight` times.
