@@ -1,6 +1,7 @@
 // End-to-end tests of `depict color` and the CLI's general behaviour (help, version, usage).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -40,9 +41,26 @@ TEST(CliColor, DeltaWithNegativePositionalsWithAndWithoutDashes) {
 TEST(CliColor, DeltaMetricsAndHexInputs) {
     auto e76 = run_cli({"color", "delta", "--metric", "cie76", "50", "0", "0", "53", "4", "0"});
     EXPECT_EQ(e76.out, "5\n");
-    auto hex = run_cli({"color", "delta", "--metric", "din99o", "#ff0000", "#ee1111"});
+    // DIN99o (DIN 6176), written out here from the standard: red against green, from their
+    // published CIELAB (D65) coordinates, and the same two colours given as hex.
+    auto din99o = [](double L, double a, double b) {
+        const double c26 = std::cos(26.0 * M_PI / 180), s26 = std::sin(26.0 * M_PI / 180);
+        const double e = a * c26 + b * s26, f = 0.83 * (b * c26 - a * s26);
+        const double g = std::hypot(e, f), c = std::log(1 + 0.075 * g) / 0.0435;
+        const double h = std::atan2(f, e) + 26.0 * M_PI / 180;
+        return std::array<double, 3>{303.67 * std::log(1 + 0.0039 * L), c * std::cos(h),
+                                     c * std::sin(h)};
+    };
+    const auto red = din99o(53.2408, 80.0925, 67.2032), green = din99o(87.7347, -86.1827, 83.1793);
+    const double expected =
+        std::hypot(red[0] - green[0], std::hypot(red[1] - green[1], red[2] - green[2]));
+    auto lab = run_cli({"color", "delta", "--metric", "din99o", "53.2408", "80.0925", "67.2032",
+                        "87.7347", "-86.1827", "83.1793"});
+    ASSERT_EQ(lab.code, 0) << lab.err;
+    EXPECT_NEAR(std::stod(lab.out), expected, 1e-9);
+    auto hex = run_cli({"color", "delta", "--metric", "din99o", "#ff0000", "#00ff00"});
     ASSERT_EQ(hex.code, 0) << hex.err;
-    EXPECT_GT(std::stod(hex.out), 0.0);
+    EXPECT_NEAR(std::stod(hex.out), expected, 2e-3);  // the published Lab has 4 decimals
     auto same = run_cli({"color", "delta", "#336699", "#336699"});
     EXPECT_EQ(same.out, "0\n");
     auto terms = run_cli({"color", "delta", "--terms", "50", "0", "0", "50", "-1", "2"});
@@ -66,6 +84,9 @@ TEST(CliColor, ConvertBetweenSpaces) {
     EXPECT_EQ(numbers(two.out).size(), 6u);
     auto lch = run_cli({"color", "convert", "--from", "lab", "--to", "lch", "50", "0", "-10"});
     v = numbers(lch.out);
+    ASSERT_EQ(v.size(), 3u) << lch.out;
+    EXPECT_NEAR(v[0], 50, 1e-9);
+    EXPECT_NEAR(v[1], 10, 1e-9);
     EXPECT_NEAR(v[2], 270, 1e-9);
     auto gamut = run_cli({"color", "convert", "--from", "lab", "--to", "srgb", "50", "120", "0"});
     EXPECT_EQ(gamut.code, 0);

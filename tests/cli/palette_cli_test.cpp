@@ -36,7 +36,12 @@ TEST(CliPalette, WritesEveryFormatAndPicture) {
     const image::Image flag = image::read_image(dir / "flag.png");
     EXPECT_LT(test::fraction_different(seg, flag, 1.0f / 255.0f), 1e-9);
     EXPECT_GT(image::read_image(dir / "sw.png").width(), 100);
-    EXPECT_EQ(image::read_image(dir / "sc.png").height(), 416);
+    // The scatter: three square panels (L–a, L–b, a–b) of scatter_image's default 400 px side,
+    // 8 px apart and from the border.
+    const int panel = 400, gap = 8;
+    const image::Image sc = image::read_image(dir / "sc.png");
+    EXPECT_EQ(sc.width(), 3 * panel + 4 * gap);
+    EXPECT_EQ(sc.height(), panel + 2 * gap);
     for (const char* ext : {"gpl", "css"}) {
         const auto o = test::run_cli({"palette", (dir / "flag.png").string(), "-o",
                                       (dir / (std::string("p.") + ext)).string(), "-q"});
@@ -156,7 +161,38 @@ TEST(CliRecolor, EditToAndLike) {
     r = test::run_cli({"recolor", flag, "-o", (dir / "e.png").string(), "--edit", "1:lightness=-20",
                        "--target-palette", (dir / "t.json").string(), "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_TRUE(fs::exists(dir / "t.json"));
+    // The edited prototype (the first) is 20 darker in the palette's space (DIN99b, its
+    // "mean"), the others as they were; in the picture its band darkens (CIELAB L by more
+    // than 10) and the others keep their colour.
+    const auto t = nlohmann::json::parse(test::read_text(dir / "t.json"));
+    ASSERT_EQ(t["prototypes"].size(), p["prototypes"].size());
+    const auto original = nlohmann::json::parse(test::read_text(dir / "p.json"));
+    for (std::size_t k = 0; k < t["prototypes"].size(); ++k) {
+        const auto& before = original["prototypes"][k];
+        const auto& after = t["prototypes"][k];
+        const double dl = after["mean"][0].get<double>() - before["mean"][0].get<double>();
+        EXPECT_NEAR(dl, k == 0 ? -20.0 : 0.0, 1e-6) << "prototype " << k + 1;
+        if (k != 0) {
+            EXPECT_EQ(after["hex"], before["hex"]) << "prototype " << k + 1;
+        }
+    }
+    const image::Image edited = image::read_image(dir / "e.png");
+    const std::string first = original["prototypes"][0]["hex"];
+    int moved = 0;
+    for (int band = 0; band < 3; ++band) {
+        const int x = 20 * band + 10;
+        const std::string was = hex(image::read_image(dir / "flag.png"), x, 15);
+        const glm::dvec3 lab_was = color::srgb_to_lab(color::parse_hex(was));
+        const glm::dvec3 lab_now =
+            color::srgb_to_lab(color::linear_to_srgb(glm::dvec3(glm::vec3(edited.at(x, 15)))));
+        if (was == first) {
+            ++moved;
+            EXPECT_LT(lab_now.x, lab_was.x - 10.0) << was;
+        } else {
+            EXPECT_EQ(hex(edited, x, 15), was);
+        }
+    }
+    EXPECT_EQ(moved, 1);
     // --like: a flag of other colours; lightness ranks pair the bands.
     image::write_png(dir / "other.png",
                      test::bands_image({"#101040", "#f0e000", "#30a030"}, 20, 30));

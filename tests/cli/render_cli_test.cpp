@@ -2,11 +2,16 @@
 // exits with code 2, names the problem, writes nothing and leaves its inputs untouched.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <glm/vector_relational.hpp>
+#include <nlohmann/json.hpp>
+#include <vector>
 
 #include "depict/drawing/svg.h"
 #include "depict/image/image.h"
 #include "depict/image/io.h"
+#include "depict/mesh/procedural.h"
 #include "helpers.h"
 
 namespace depict {
@@ -22,7 +27,11 @@ TEST(CliRender, WritesAPngOfTheRequestedSize) {
     image::Image img = image::read_image(dir / "t.png");
     EXPECT_EQ(img.width(), 96);
     EXPECT_EQ(img.height(), 64);
-    EXPECT_NE(r.out.find("\"triangles\": 9216"), std::string::npos) << r.out;
+    // builtin:torus is make_torus() with its default 96 ring × 48 tube segments
+    // (mesh/procedural.h): two triangles a quad.
+    const std::size_t triangles = mesh::make_torus().triangles.size();
+    EXPECT_EQ(triangles, 2u * 96u * 48u);
+    EXPECT_EQ(nlohmann::json::parse(r.out)["triangles"].get<std::size_t>(), triangles) << r.out;
     // The model is there: the centre column has pixels that are not background.
     int fg = 0;
     for (int y = 0; y < 64; ++y) fg += img.at(20, y) != glm::vec4(1.0f);
@@ -50,8 +59,19 @@ TEST(CliRender, SameCommandSameBytes) {
     EXPECT_EQ(test::read_text(dir / "a.png"), test::read_text(dir / "b.png"));
 }
 
+// Pixels of `img` not equal to the background `bg`.
+std::vector<glm::vec4> foreground(const image::Image& img, glm::vec4 bg = glm::vec4(1.0f)) {
+    std::vector<glm::vec4> out;
+    for (std::size_t i = 0; i < img.pixel_count(); ++i)
+        if (glm::any(glm::greaterThan(glm::abs(img.data()[i] - bg), glm::vec4(1.0f / 255))))
+            out.push_back(img.data()[i]);
+    return out;
+}
+
 TEST(CliRender, StyleFileWithRampAndTexture) {
     test::TempDir dir;
+    // A 4-texel toon texture, black, red, green, blue from dark to lit: the sphere shows those
+    // colours (the tone picks the texel), in bands, and nothing else but their blends.
     image::Image tex(4, 1);
     tex.at(0, 0) = glm::vec4(0, 0, 0, 1);
     tex.at(1, 0) = glm::vec4(1, 0, 0, 1);
@@ -62,12 +82,38 @@ TEST(CliRender, StyleFileWithRampAndTexture) {
     auto r = run_cli({"render", "builtin:sphere", "--style", (dir / "tex.json").string(), "-o",
                       (dir / "out.png").string(), "--size", "64x48"});
     ASSERT_EQ(r.code, 0) << r.err;
+    const std::vector<glm::vec4> px = foreground(image::read_image(dir / "out.png"));
+    ASSERT_GT(px.size(), 500u);  // the sphere fills about half of the picture
+    int red = 0, green = 0, blue = 0;
+    for (glm::vec4 c : px) {
+        red += c.r > 0.9f && c.g < 0.1f && c.b < 0.1f;
+        green += c.g > 0.9f && c.r < 0.1f && c.b < 0.1f;
+        blue += c.b > 0.9f && c.r < 0.1f && c.g < 0.1f;
+        // Only texels and the blends of neighbours: never all three channels lit.
+        EXPECT_LT(std::min({c.r, c.g, c.b}), 0.05f) << c.r << " " << c.g << " " << c.b;
+    }
+    EXPECT_GT(red, 20);
+    EXPECT_GT(green, 20);
+    EXPECT_GT(blue, 20);
+    // A black-to-white ramp: every pixel a grey, from black (unlit) to near white (lit).
     test::write_text(dir / "ramp.json",
-                     R"({"toon": {"ramp": ["#000000", "#ffffff"], "smooth": 0.1}})");
-    EXPECT_EQ(run_cli({"render", "builtin:sphere", "--style", (dir / "ramp.json").string(), "-o",
+                     R"({"toon": {"ramp": ["#000000", "#ffffff"], "smooth": 0.1}, "samples": 1,
+                        "background": "#ff0000"})");
+    ASSERT_EQ(run_cli({"render", "builtin:sphere", "--style", (dir / "ramp.json").string(), "-o",
                        (dir / "out2.png").string(), "--size", "64x48"})
                   .code,
               0);
+    const std::vector<glm::vec4> grey =
+        foreground(image::read_image(dir / "out2.png"), glm::vec4(1, 0, 0, 1));
+    ASSERT_GT(grey.size(), 500u);
+    float lo = 1, hi = 0;
+    for (glm::vec4 c : grey) {
+        EXPECT_NEAR(c.r, c.g, 1.0f / 255) << c.r << " " << c.g << " " << c.b;
+        EXPECT_NEAR(c.g, c.b, 1.0f / 255);
+        lo = std::min(lo, c.g), hi = std::max(hi, c.g);
+    }
+    EXPECT_LT(lo, 0.02f);
+    EXPECT_GT(hi, 0.9f);
 }
 
 TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
@@ -204,32 +250,63 @@ TEST(CliToonTexture, BuiltinAndSpecFileAndBadInputs) {
     EXPECT_FALSE(std::filesystem::exists(dir / "m.png"));
 }
 
+// Fraction of pixels that are background in one picture and not in the other: how far two
+// renders of one mesh disagree about where the model is.
+double coverage_difference(const image::Image& a, const image::Image& b, glm::vec4 bg) {
+    std::size_t differ = 0;
+    auto is_bg = [&](glm::vec4 c) {
+        return glm::all(glm::lessThanEqual(glm::abs(c - bg), glm::vec4(1.0f / 255)));
+    };
+    for (std::size_t i = 0; i < a.pixel_count(); ++i)
+        differ += is_bg(a.data()[i]) != is_bg(b.data()[i]);
+    return static_cast<double>(differ) / static_cast<double>(a.pixel_count());
+}
+
 TEST(CliXToon, TheIssueExampleWorksAsWritten) {
     test::TempDir dir;
-    test::write_text(dir / "xtoon.json",
-                     R"({"renderer": "xtoon", "texture": "data/toon/receding.png",
-        "detail": {"map": "depth", "zmin": 2.0, "r": 4.0},
-        "shape": {"abstraction": "ellipsoid", "weight": 0.5}})");
-    auto r = test::run_cli({"render", "builtin:torus", "--style", (dir / "xtoon.json").string(),
-                            "-o", (dir / "x.png").string(), "--size", "80x60"});
-    ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(image::read_image(dir / "x.png").width(), 80);
+    const std::string with = R"("detail": {"map": "depth", "zmin": 2.0, "r": 4.0},)";
+    for (const std::string& detail : {with, std::string()})
+        test::write_text(dir / (detail.empty() ? "plain.json" : "xtoon.json"),
+                         R"({"renderer": "xtoon", "texture": "data/toon/receding.png", )" +
+                             detail + R"( "shape": {"abstraction": "ellipsoid", "weight": 0.5}})");
+    for (const char* name : {"xtoon", "plain"}) {
+        auto r = test::run_cli({"render", "builtin:torus", "--style",
+                                (dir / (std::string(name) + ".json")).string(), "-o",
+                                (dir / (std::string(name) + ".png")).string(), "--size", "80x60"});
+        ASSERT_EQ(r.code, 0) << r.err;
+    }
+    const image::Image x = image::read_image(dir / "xtoon.png"),
+                       plain = image::read_image(dir / "plain.png");
+    EXPECT_EQ(x.width(), 80);
+    // The depth map changes the shading, not where the torus is.
+    EXPECT_GT(test::fraction_different(x, plain, 0.05f), 0.05);
+    EXPECT_LT(coverage_difference(x, plain, glm::vec4(1.0f)), 0.01);
 }
 
 TEST(CliXToon, EveryPresetRenders) {
+    // Every xtoon-*.json under data/styles (listed from the source tree, so a new preset is
+    // tested too) renders a shaded sphere that differs from plain toon shading.
     test::TempDir dir;
+    ASSERT_EQ(test::run_cli({"render", "builtin:sphere", "-o", (dir / "toon.png").string(),
+                             "--size", "48x36"})
+                  .code,
+              0);
+    const image::Image toon = image::read_image(dir / "toon.png");
     int n = 0;
-    for (const char* st :
-         {"xtoon-loa", "xtoon-aerial-ramp", "xtoon-aerial-pink", "xtoon-aerial-fade",
-          "xtoon-dof-blur", "xtoon-dof-fade", "xtoon-silhouette", "xtoon-fuzzy", "xtoon-backlight",
-          "xtoon-plastic", "xtoon-metal", "xtoon-shade", "xtoon-smoothed", "xtoon-ellipsoid",
-          "xtoon-cylinder", "xtoon-sphere", "xtoon-motion", "xtoon-layers"}) {
-        auto r = test::run_cli({"render", "builtin:sphere", "--style", st, "-o",
-                                (dir / (std::string(st) + ".png")).string(), "--size", "48x36"});
-        EXPECT_EQ(r.code, 0) << st << ": " << r.err;
+    for (const auto& e :
+         std::filesystem::directory_iterator(std::filesystem::path(DEPICT_SOURCE_DIR) / "data/styles")) {
+        const std::string st = e.path().stem().string();
+        if (e.path().extension() != ".json" || st.rfind("xtoon-", 0) != 0) continue;
         ++n;
+        const fs::path out = dir / (st + ".png");
+        auto r = test::run_cli({"render", "builtin:sphere", "--style", st, "-o", out.string(),
+                                "--size", "48x36"});
+        ASSERT_EQ(r.code, 0) << st << ": " << r.err;
+        const image::Image img = image::read_image(out);
+        EXPECT_GT(foreground(img, img.at(0, 0)).size(), 300u) << st;  // a sphere, not a flat fill
+        EXPECT_GT(test::fraction_different(img, toon, 0.02f), 0.02) << st;
     }
-    EXPECT_EQ(n, 18);
+    EXPECT_GE(n, 18);
 }
 
 TEST(CliXToon, MotionMapChangesWithTheCameraPath) {
@@ -286,10 +363,20 @@ TEST(CliXToon, DocsExamplesRender) {
             mesh = "/usr/share/assimp/models/OBJ/cube_with_vertexcolors.obj";
             if (!std::filesystem::exists(mesh)) continue;
         }
-        auto r = test::run_cli({"render", mesh, "--style", e.path().string(), "-o",
-                                (dir / (e.path().stem().string() + ".png")).string(), "--size",
-                                "48x36"});
-        EXPECT_EQ(r.code, 0) << e.path() << ": " << r.err;
+        const fs::path out = dir / (e.path().stem().string() + ".png");
+        auto r = test::run_cli(
+            {"render", mesh, "--style", e.path().string(), "-o", out.string(), "--size", "48x36"});
+        ASSERT_EQ(r.code, 0) << e.path() << ": " << r.err;
+        // A shaded model: some pixels away from the background, several tones among them.
+        const image::Image img = image::read_image(out);
+        const std::vector<glm::vec4> px = foreground(img, img.at(0, 0));
+        EXPECT_GT(px.size(), 100u) << e.path();
+        float lo = 1, hi = 0;
+        for (glm::vec4 c : px) {
+            const float l = (c.r + c.g + c.b) / 3;
+            lo = std::min(lo, l), hi = std::max(hi, l);
+        }
+        EXPECT_GT(hi - lo, 0.1f) << e.path();
         ++n;
     }
     EXPECT_GE(n, 9);

@@ -43,10 +43,11 @@ TEST(Progress, SilentWhenStderrIsNotATerminalOrQuiet) {
 TEST(Progress, CountsFromParallelLoops) {
     Progress::set_forced(0);
     Progress p("parallel", 10000);
-    parallel_for(0, 10000, [&](std::size_t) { p.advance(); });
+    parallel_for(0, 10000, [&](std::size_t i) { p.advance(i % 2 + 1); });
+    // Every call counted, none lost to a race: 5000 ones and 5000 twos.
+    EXPECT_EQ(p.done(), 15000u);
     p.finish();
     Progress::set_forced(-1);
-    SUCCEED();
 }
 
 TEST(Log, QuietSuppressesInfoButNotErrorsOfTheCaller) {

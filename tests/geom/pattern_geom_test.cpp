@@ -3,6 +3,8 @@
 // Voronoi tessellation).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <glm/geometric.hpp>
 
@@ -68,8 +70,26 @@ TEST(Delaunay, TrianglesHaveEmptyCircumcircles) {
         for (std::size_t k = 0; k < p.size(); ++k)
             ASSERT_GE(glm::length(p[k] - o), r * (1 - 1e-6)) << "point " << k << " inside";
     }
-    // Euler: a triangulation of n points with h on the hull has 2n − 2 − h triangles.
-    EXPECT_LE(t.triangles.size(), 2 * p.size() - 5);
+    // Euler: a triangulation of n points with h on the hull has 2n − 2 − h triangles. h from
+    // a monotone chain written here (random points: none collinear).
+    std::vector<glm::dvec2> sorted = p;
+    std::sort(sorted.begin(), sorted.end(),
+              [](glm::dvec2 a, glm::dvec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    auto cross = [](glm::dvec2 o, glm::dvec2 a, glm::dvec2 b) {
+        return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+    };
+    std::vector<glm::dvec2> hull;
+    for (int pass = 0; pass < 2; ++pass) {
+        const std::size_t base = hull.size();
+        for (glm::dvec2 q : sorted) {
+            while (hull.size() >= base + 2 && cross(hull[hull.size() - 2], hull.back(), q) <= 0)
+                hull.pop_back();
+            hull.push_back(q);
+        }
+        hull.pop_back();  // the last point starts the other chain
+        std::reverse(sorted.begin(), sorted.end());
+    }
+    EXPECT_EQ(t.triangles.size(), 2 * p.size() - 2 - hull.size());
 }
 
 TEST(Delaunay, UnskewedEdgesDropFlatTriangles) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 namespace depict::image {
 namespace {
@@ -41,7 +42,13 @@ TEST(Draw, BlendingIsOverInLinearLight) {
     EXPECT_NEAR(img.at(0, 0).r, 0.25f, 1e-6);
     EXPECT_NEAR(img.at(0, 0).b, 0.75f, 1e-6);
     EXPECT_NEAR(img.at(0, 0).a, 1.0f, 1e-6);
-    blend_pixel(img, 5, 5, glm::vec4(1));  // outside: ignored
+    const glm::vec4 before = img.at(0, 0);
+    for (auto [x, y] : {std::pair{5, 5}, std::pair{-1, 0}, std::pair{0, -1}, std::pair{1, 0},
+                        std::pair{0, 1}})
+        blend_pixel(img, x, y, glm::vec4(1));  // outside: ignored, the image unchanged
+    EXPECT_EQ(img.at(0, 0), before);
+    EXPECT_EQ(img.width(), 1);
+    EXPECT_EQ(img.height(), 1);
 }
 
 }  // namespace

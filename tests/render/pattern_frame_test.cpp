@@ -125,7 +125,8 @@ TEST(PatternFrame, FrameUpdateAndUv) {
 
 TEST(PatternFrame, LodFoldKeepsThePeriodInRangeOver16xZoom) {
     const double period = 8.0;  // pixels at scale 1
-    double prev_t = 0;
+    double prev_t = 0, prev_folded = 1;
+    int wraps = 0;
     for (int k = 0; k <= 400; ++k) {
         const double s = std::pow(16.0, k / 400.0);
         const LodBlend b = lod_blend(s);
@@ -137,9 +138,18 @@ TEST(PatternFrame, LodFoldKeepsThePeriodInRangeOver16xZoom) {
         EXPECT_LT(b.folded * period, 2 * period);
         EXPECT_GE(b.t, 0.0);
         EXPECT_LE(b.t, 1.0);
-        prev_t = b.t;
+        // The blend only grows within an octave, and wraps from the coarser layer alone (t = 1)
+        // to the finer alone (t = 0), so the picture does not jump when the scale doubles.
+        if (b.folded >= prev_folded) {
+            EXPECT_GE(b.t, prev_t) << "s = " << s;
+        } else {
+            ++wraps;
+            EXPECT_EQ(prev_t, 1.0) << "s = " << s;
+            EXPECT_EQ(b.t, 0.0) << "s = " << s;
+        }
+        prev_t = b.t, prev_folded = b.folded;
     }
-    (void)prev_t;
+    EXPECT_EQ(wraps, 4);  // 16× is four octaves
     EXPECT_DOUBLE_EQ(lod_blend(1.0).t, 0.0);
     EXPECT_DOUBLE_EQ(lod_blend(1.9).t, 1.0);
     EXPECT_NEAR(lod_blend(1.5).t, 0.5, 1e-12);

@@ -203,23 +203,63 @@ TEST(ToonRenderer, SameInputsSameBytes) {
     EXPECT_EQ(a, b);
 }
 
-// Golden image made by the project (`make golden` sets DEPICT_UPDATE_GOLDEN=1), compared with a
-// tolerance: a few antialiased edge pixels may differ between drivers.
-TEST(GoldenToon, TorusMatchesTheGoldenImage) {
+// The golden torus: the toon preset on make_torus() seen from (0, −0.7, −1), 200 × 150.
+image::Image golden_torus(const scene::Style& style, float turn_deg = 0.0f) {
     gl::headless_context();
     mesh::TriangleMesh m = mesh::make_torus();
-    scene::Style style = scene::load_style("toon");
     scene::Camera cam = scene::frame_model(m, 4.0f / 3.0f, glm::vec3(0, -0.7f, -1));
+    // Turn the camera about the vertical axis through its target.
+    const float a = glm::radians(turn_deg);
+    const glm::vec3 d = cam.eye - cam.target;
+    cam.eye = cam.target + glm::vec3(std::cos(a) * d.x + std::sin(a) * d.z, d.y,
+                                     -std::sin(a) * d.x + std::cos(a) * d.z);
     gl::MeshBuffer gpu(m);
     ToonRenderer r;
-    image::Image img = r.render(gpu, cam, style, toon_shading_from_style(style), 200, 150);
+    return r.render(gpu, cam, style, toon_shading_from_style(style), 200, 150);
+}
+
+// The comparison with the golden image: at most 20 pixels of 30 000 (0.07 %) may differ by
+// more than 1/255 in a channel — room for a few antialiased edge pixels of another driver,
+// none for a band boundary that moved (the controls below move 167, 191 and 298 on llvmpipe).
+constexpr int kGoldenSlackPixels = 20;
+int pixels_off(const image::Image& a, const image::Image& b) {
+    return static_cast<int>(std::lround(test::fraction_different(a, b, 1.0f / 255.0f) *
+                                        static_cast<double>(a.pixel_count())));
+}
+
+// Golden image made by the project (`make golden` sets DEPICT_UPDATE_GOLDEN=1).
+TEST(GoldenToon, TorusMatchesTheGoldenImage) {
+    const scene::Style style = scene::load_style("toon");
+    const image::Image img = golden_torus(style);
     const std::string golden = std::string(DEPICT_SOURCE_DIR) + "/tests/golden/torus_toon.png";
     if (const char* u = std::getenv("DEPICT_UPDATE_GOLDEN"); u && std::string(u) == "1") {
         image::write_png(golden, img);
         GTEST_SKIP() << "golden image updated: " << golden;
     }
-    image::Image ref = image::read_image(golden);
-    EXPECT_LT(test::fraction_different(img, ref, 0.02f), 0.01);
+    const image::Image ref = image::read_image(golden);
+    ASSERT_EQ(img.width(), ref.width());
+    ASSERT_EQ(img.height(), ref.height());
+    EXPECT_LE(pixels_off(img, ref), kGoldenSlackPixels);
+}
+
+// Failing controls: the comparison above catches a camera turned by 2°, the light by 1° and
+// the band thresholds moved by 0.01.
+TEST(GoldenToon, SmallChangesFailTheComparison) {
+    const std::string golden = std::string(DEPICT_SOURCE_DIR) + "/tests/golden/torus_toon.png";
+    const image::Image ref = image::read_image(golden);
+    const scene::Style style = scene::load_style("toon");
+    EXPECT_GT(pixels_off(golden_torus(style, 2.0f), ref), kGoldenSlackPixels) << "camera 2°";
+    scene::Style lit = style;
+    const glm::vec3 l = lit.lights[0].vector;
+    const float a = glm::radians(1.0f);
+    lit.lights[0].vector = {std::cos(a) * l.x - std::sin(a) * l.y,
+                            std::sin(a) * l.x + std::cos(a) * l.y, l.z};
+    EXPECT_GT(pixels_off(golden_torus(lit), ref), kGoldenSlackPixels) << "light 1°";
+    const scene::Style bands = scene::parse_style(
+        R"({"shading": "toon", "background": "#ffffff",
+            "toon": {"ramp": ["#2e3a59", "#7486b0", "#dde4f0"], "thresholds": [0.31, 0.66]}})",
+        "");
+    EXPECT_GT(pixels_off(golden_torus(bands), ref), kGoldenSlackPixels) << "thresholds + 0.01";
 }
 
 }  // namespace

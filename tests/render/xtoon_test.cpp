@@ -22,6 +22,42 @@ namespace {
 
 constexpr int W = 160, H = 120;
 
+// The thesis' detail maps (ch. 2.2), written out here from its text and docs/xtoon.md, so the
+// renderer is checked against them and not against its own code. D is clamped to [0, 1] and
+// inverted (1 − D) when the map says so.
+namespace thesis {
+float finish(float D, bool invert) {
+    D = std::min(std::max(D, 0.0f), 1.0f);
+    return invert ? 1.0f - D : D;
+}
+// §2.2.1, LOA: D = 1 − log(z / zmin) / log(zmax / zmin), zmax = r zmin; z along the focal axis.
+float depth(float z, float zmin, float r) {
+    return 1.0f - std::log(z / zmin) / std::log(r * zmin / zmin);
+}
+// §2.2.1, depth of field around zc (z the distance to the eye), zmin± = zc ± zmin and
+// zmax± = zc ± r zmin. The thesis assumes zmax− > 0; where it is not, docs/xtoon.md has the
+// near side fall linearly from 1 at zmin− to 0 at the eye: D = z / zmin−.
+float focus(float z, float zc, float zmin, float r) {
+    const float zmin_m = zc - zmin, zmax_m = zc - r * zmin;
+    const float zmin_p = zc + zmin, zmax_p = zc + r * zmin;
+    if (z < zc)
+        return zmax_m > 0 ? 1.0f - std::log(z / zmin_m) / std::log(zmax_m / zmin_m) : z / zmin_m;
+    return std::log(z / zmax_p) / std::log(zmin_p / zmax_p);
+}
+// §2.2.2: near-silhouette D = |n · v|^r.
+float near_silhouette(glm::vec3 n, glm::vec3 v, float r) {
+    return std::pow(std::abs(n.x * v.x + n.y * v.y + n.z * v.z), r);
+}
+// §2.2.2: the Phong highlight D = (v · r)^s, r = 2 (n · l) n − l the mirrored light; taken as 0
+// where v · r < 0 (the thesis' |v · r| would light a second highlight opposite the first).
+float highlight(glm::vec3 n, glm::vec3 v, glm::vec3 l, float s) {
+    const float nl = n.x * l.x + n.y * l.y + n.z * l.z;
+    const glm::vec3 r = 2.0f * nl * n - l;
+    const float vr = v.x * r.x + v.y * r.y + v.z * r.z;
+    return vr > 0 ? std::pow(vr, s) : 0.0f;
+}
+}  // namespace thesis
+
 image::Image probe_texture(int rows = 64) {
     image::Image t(64, rows);
     for (int y = 0; y < rows; ++y)
@@ -95,13 +131,15 @@ TEST(XToonDetail, FocusIsOneAtTheFocusDepthAndFallsOffBothWays) {
     d.r = 4.0f;
     d.focus = glm::vec3(0, 0, -6);
     EXPECT_NEAR(centre_detail(plane_at(6.0f, 10), origin_camera(), one_layer(d)), 1.0f, 0.01f);
+    // zmin− = 5.5, zmax− = 4, zmin+ = 6.5, zmax+ = 8: D = 1 at 5.5 to 6.5, 0 at 4 and 8.
     for (float z : {3.0f, 4.5f, 7.0f, 8.5f}) {
-        float expect = detail_value(d, {0, 0, -z}, {0, 0, 1}, {0, 0, 1}, 0, 0, 6.0f);
+        const float expect = thesis::finish(thesis::focus(z, 6.0f, 0.5f, 4.0f), false);
         EXPECT_NEAR(centre_detail(plane_at(z, 20), origin_camera(), one_layer(d)), expect, 0.01f)
             << z;
     }
-    EXPECT_NEAR(detail_value(d, {0, 0, -8.0f}, {0, 0, 1}, {0, 0, 1}, 0, 0, 6.0f), 0.0f,
-                1e-6f);  // zc + r zmin
+    EXPECT_NEAR(centre_detail(plane_at(4.0f, 20), origin_camera(), one_layer(d)), 0.0f, 0.01f);
+    EXPECT_NEAR(centre_detail(plane_at(8.0f, 20), origin_camera(), one_layer(d)), 0.0f, 0.01f);
+    EXPECT_NEAR(centre_detail(plane_at(5.75f, 20), origin_camera(), one_layer(d)), 1.0f, 0.01f);
     // The depth under a picked pixel: the centre of the plane.
     DetailMap p = d;
     p.focus.reset();
@@ -130,6 +168,14 @@ mesh::TriangleMesh ground(float near, float far) {
 
 // The largest |D − formula| over the ground's pixels, and how many were checked. The probe has
 // 256 rows, so its clamp at the end rows is within 1/512 of D.
+// The formula of the map at view-space point p: depth along the focal axis, focus by
+// distance to the eye.
+float ground_formula(const DetailMap& d, glm::vec3 p, float zc) {
+    const float D = d.kind == DetailMapKind::Depth ? thesis::depth(-p.z, d.zmin, d.r)
+                                                   : thesis::focus(glm::length(p), zc, d.zmin, d.r);
+    return thesis::finish(D, d.invert);
+}
+
 std::pair<float, int> ground_error(const DetailMap& d, float zc, const scene::Camera& cam,
                                    const mesh::TriangleMesh& m) {
     XToonStyle xs = one_layer(d);
@@ -145,8 +191,7 @@ std::pair<float, int> ground_error(const DetailMap& d, float zc, const scene::Ca
             const glm::vec3 dir = view_ray(cam, x, y);
             if (dir.y > -1e-3f) continue;
             glm::vec3 p = dir * (-1.0f / dir.y);
-            worst = std::max(worst, std::abs(img.at(x, y).r -
-                                             detail_value(d, p, {0, 1, 0}, {0, 0, 1}, 0, 0, zc)));
+            worst = std::max(worst, std::abs(img.at(x, y).r - ground_formula(d, p, zc)));
             ++checked;
         }
     return {worst, checked};
@@ -203,12 +248,19 @@ TEST(XToonDetail, AutomaticDepthRangeFollowsTheCamera) {
         scene::Camera cam = origin_camera();
         cam.eye.z = eye_z;
         cam.target.z = eye_z - 1;
-        const float dist = 10.0f + eye_z, zmin = std::max(dist - radius, 1e-3f * radius);
-        const float range = std::max((dist + radius) / zmin, 1.001f);
-        const float expect = 1.0f - std::log(dist / zmin) / std::log(range);
-        EXPECT_NEAR(r.render(cam, plain_style(), xs, W, H).at(W / 2, H / 2).r, expect, 0.01f)
+        // The sphere's front and back seen from the eye: zmin = d − radius, r zmin = d + radius.
+        const float dist = 10.0f + eye_z, zmin = dist - radius, r_auto = (dist + radius) / zmin;
+        ASSERT_GT(zmin, 0.0f);
+        EXPECT_NEAR(r.render(cam, plain_style(), xs, W, H).at(W / 2, H / 2).r,
+                    thesis::finish(thesis::depth(dist, zmin, r_auto), false), 0.01f)
             << "eye at z = " << eye_z;
     }
+    // The eye inside the bounding sphere (no front to start from): still a detail in [0, 1].
+    scene::Camera inside = origin_camera();
+    inside.eye.z = -9.5f;
+    inside.target.z = -10.5f;
+    const float D = r.render(inside, plain_style(), xs, W, H).at(W / 2, H / 2).r;
+    EXPECT_TRUE(D >= 0.0f && D <= 1.0f) << D;
 }
 
 struct SphereView {
@@ -252,7 +304,12 @@ void expect_sphere_matches(const DetailMap& d, const glm::vec3& L,
         for (int x = 0; x < W; x += 2) {
             glm::vec3 n, p;
             if (!sv.hit(x, y, n, p) || glm::dot(n, glm::normalize(-p)) < 0.2f) continue;
-            ASSERT_NEAR(img.at(x, y).r, detail_value(d, p, n, L), allowance(n, p)) << x << "," << y;
+            const glm::vec3 v = glm::normalize(-p);
+            const float D = d.kind == DetailMapKind::Silhouette
+                                ? thesis::near_silhouette(n, v, d.r)
+                                : thesis::highlight(n, v, glm::normalize(L), d.s);
+            ASSERT_NEAR(img.at(x, y).r, thesis::finish(D, d.invert), allowance(n, p))
+                << x << "," << y;
             ++checked;
         }
     EXPECT_GT(checked, 300);

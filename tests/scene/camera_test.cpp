@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/matrix.hpp>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -31,6 +32,17 @@ TEST(Camera, LookingStraightDownStillHasAValidView) {
     glm::mat4 v = c.view();
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) ASSERT_TRUE(std::isfinite(v[i][j]));
+    // A rigid motion (orthonormal rotation part) that puts the eye at the origin and the
+    // target 5 ahead on −z: the up vector parallel to the view did not degenerate it.
+    const glm::mat3 rot(v);
+    const glm::mat3 should_be_identity = glm::transpose(rot) * rot;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            EXPECT_NEAR(should_be_identity[i][j], i == j ? 1.0f : 0.0f, 1e-5f) << i << "," << j;
+    EXPECT_NEAR(glm::determinant(rot), 1.0f, 1e-5f);
+    const glm::vec4 eye = v * glm::vec4(c.eye, 1.0f), target = v * glm::vec4(c.target, 1.0f);
+    EXPECT_NEAR(glm::length(glm::vec3(eye)), 0.0f, 1e-5f);
+    EXPECT_NEAR(glm::length(glm::vec3(target) - glm::vec3(0, 0, -5)), 0.0f, 1e-5f);
 }
 
 // The framed sphere's silhouette is a circle of the analytic projected radius, inside the view.

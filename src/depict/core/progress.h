@@ -22,6 +22,8 @@ class Progress {
     //! \brief Complete the bar and move to a new line (called by the destructor too).
     void finish();
     bool enabled() const { return enabled_; }
+    //! \brief The units of work advanced so far.
+    std::size_t done() const { return done_.load(); }
 
     //! \brief Force the bar on or off regardless of the terminal (tests, `--progress`).
     static void set_forced(int mode);  // -1 auto, 0 off, 1 on
