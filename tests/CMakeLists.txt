@@ -102,11 +102,13 @@ if(TARGET depict_view)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
 
-# The viewer opens a real window: run it under a virtual X server when there is one.
+# The viewer opens a real window: run it under a virtual X server when there is one. Its
+# screenshot is the same engine's picture: byte for byte what `depict render` writes for the
+# same mesh, style and size.
 find_program(XVFB_RUN xvfb-run)
 if(TARGET depict_view AND XVFB_RUN)
   add_test(NAME Viewer.ScreenshotUnderXvfb
-    COMMAND sh -c "rm -f view_test.png && ${XVFB_RUN} -a -s '-screen 0 640x480x24' $<TARGET_FILE:depict_view> builtin:torus --size 64x48 --style warm --screenshot view_test.png && test -s view_test.png"
+    COMMAND sh -c "rm -f view_test.png view_render.png && ${XVFB_RUN} -a -s '-screen 0 640x480x24' $<TARGET_FILE:depict_view> builtin:torus --size 64x48 --style warm --screenshot view_test.png && $<TARGET_FILE:depict_cli> render builtin:torus --size 64x48 --style warm -o view_render.png -q && cmp view_test.png view_render.png"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(Viewer.ScreenshotUnderXvfb PROPERTIES LABELS gl TIMEOUT 120)
 endif()
