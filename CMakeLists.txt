@@ -15,6 +15,16 @@ option(DEPICT_BUILD_BENCH "Build the Google Benchmark programs" OFF)
 option(DEPICT_BUILD_VIEWER "Build the interactive GLFW viewer (depict-view)" ON)
 option(DEPICT_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(DEPICT_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(DEPICT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer"
+       OFF)
+
+# The sanitizer build (`make sanitize`, run by CI): every target, the library included, so a
+# report points into depict's code; undefined behaviour stops the program (no recovery).
+if(DEPICT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 

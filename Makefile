@@ -4,6 +4,7 @@
 #   make bench  build and run the benchmarks (with peers where installed)
 #   make fuzz   build the libFuzzer targets with clang and run each for a while
 #   make golden regenerate the golden images under tests/golden/
+#   make sanitize  build with AddressSanitizer + UBSan (build-sanitize/) and run the tests
 
 BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
@@ -12,7 +13,7 @@ GALLERY ?= out/gallery
 FUZZ_SECONDS ?= 60
 export DEPICT_TEST_DATA ?= $(HOME)/.cache/depict/test-data
 
-.PHONY: all deps data configure build run test bench fuzz golden clean
+.PHONY: all deps data configure build run test bench fuzz golden sanitize clean
 
 all: build
 
@@ -49,8 +50,24 @@ fuzz: deps
 	cmake --build $(BUILD)-fuzz -j $(JOBS)
 	bash fuzz/run.sh $(BUILD)-fuzz $(FUZZ_SECONDS)
 
+# The tests under AddressSanitizer + UndefinedBehaviorSanitizer, at -O1 without debug info (a
+# third of the compile time of -O2 -g; reports still name functions and files). Leak checking
+# is off for the gl label: Mesa's llvmpipe keeps allocations until exit that LeakSanitizer
+# reports as leaks (docs/testing.md).
+SANITIZE_TARGETS ?= depict_cli depict_tests depict_gl_tests depict_data_tests \
+  $(foreach t,image style positions_cells scap svg simplify palette synth mesh motion,replay_$(t))
+sanitize: data
+	cmake -S . -B $(BUILD)-sanitize -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 \
+	  -DCMAKE_C_FLAGS=-O1 -DDEPICT_SANITIZE=ON -DDEPICT_BUILD_VIEWER=OFF \
+	  $(if $(CI),-DDEPICT_WERROR=ON)
+	cmake --build $(BUILD)-sanitize -j $(JOBS) --target $(SANITIZE_TARGETS)
+	cd $(BUILD)-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -LE gl
+	cd $(BUILD)-sanitize && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L gl
+
 golden: build
 	DEPICT_UPDATE_GOLDEN=1 $(BUILD)/tests/depict_gl_tests --gtest_filter='Golden*'
 
 clean:
-	rm -rf $(BUILD) $(BUILD)-fuzz out
+	rm -rf $(BUILD) $(BUILD)-fuzz $(BUILD)-sanitize out

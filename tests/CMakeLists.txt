@@ -71,6 +71,8 @@ depict_test_runner(depict_gl_tests "gl"
   render/pattern_render_test.cpp
   render/painterly_test.cpp
   cli/render_cli_test.cpp
+  cli/threads_test.cpp
+  cli/torture_test.cpp
 )
 depict_test_runner(depict_data_tests "data"
   color/ciede2000_data_test.cpp
@@ -86,7 +88,7 @@ depict_test_runner(depict_data_tests "data"
 # The fuzz targets' seeds and kept regression inputs (tests/fuzz_corpus/<target>/regress_*),
 # replayed through the same harnesses without libFuzzer: each must end without a crash, an
 # uncaught exception or a hang (the time limit).
-foreach(name image style positions_cells scap svg simplify palette synth)
+foreach(name image style positions_cells scap svg simplify palette synth mesh motion)
   add_executable(replay_${name} ${PROJECT_SOURCE_DIR}/fuzz/fuzz_${name}.cpp
                                 ${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp)
   target_link_libraries(replay_${name} PRIVATE depict depict_warnings)

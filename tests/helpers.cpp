@@ -81,7 +81,6 @@ std::string read_text(const fs::path& p) {
     return ss.str();
 }
 
-namespace {
 std::uint32_t crc32(const std::string& data) {
     static std::array<std::uint32_t, 256> table = [] {
         std::array<std::uint32_t, 256> t{};
@@ -96,6 +95,7 @@ std::uint32_t crc32(const std::string& data) {
     for (unsigned char b : data) c = table[(c ^ b) & 0xFF] ^ (c >> 8);
     return c ^ 0xFFFFFFFFu;
 }
+namespace {
 void put32(std::string& s, std::uint32_t v) {
     for (int i = 3; i >= 0; --i) s += static_cast<char>((v >> (8 * i)) & 0xFF);
 }

@@ -60,6 +60,9 @@ void write_text(const std::filesystem::path& p, const std::string& text);
 int count_files(const std::filesystem::path& dir);
 std::string read_text(const std::filesystem::path& p);
 
+//! CRC-32 (ISO 3309, as PNG chunks use it), written here independently of zlib.
+std::uint32_t crc32(const std::string& data);
+
 //! A minimal PNG encoder written independently of stb (stored deflate blocks), so the reader
 //! can be tested on 16-bit and grey files that stb cannot write. `samples` holds
 //! width*height*channels values (8 or 16 bit).

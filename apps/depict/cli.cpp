@@ -8,6 +8,8 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
+#include <tbb/global_control.h>
 
 #include "depict/core/error.h"
 #include "depict/core/file.h"
@@ -52,6 +54,30 @@ glm::vec3 parse_view(const std::string& s) {
         !(glm::length(v) > 0.0f) || !std::isfinite(glm::length(v)))
         throw InputError("--view: expected X,Y,Z (a direction toward the model), got '" + s + "'");
     return v;
+}
+
+void MeshInputOptions::add_to(CLI::App& sub) {
+    sub.add_option("--max-triangles", max_triangles,
+                   "Largest mesh accepted (triangles); a larger file is refused before it is "
+                   "copied")
+        ->capture_default_str();
+    sub.add_option("--mesh-timeout", limits.seconds_per_100mb,
+                   "Seconds the mesh reader may take per 100 MB of file; past it the file is "
+                   "refused as not readable")
+        ->capture_default_str();
+}
+
+mesh::MeshLimits MeshInputOptions::checked() const {
+    if (max_triangles < 1)
+        throw InputError("--max-triangles must be at least 1, got " +
+                         std::to_string(max_triangles));
+    mesh::MeshLimits l = limits;
+    l.max_triangles = static_cast<std::size_t>(max_triangles);
+    if (!(limits.seconds_per_100mb > 0.0) || !std::isfinite(limits.seconds_per_100mb) ||
+        limits.seconds_per_100mb > 86400.0)
+        throw InputError("--mesh-timeout must be in (0, 86400] seconds, got " +
+                         std::to_string(limits.seconds_per_100mb));
+    return l;
 }
 
 void CameraOptions::add_to(CLI::App& sub) {
@@ -157,6 +183,9 @@ void add_common(CLI::App& sub, Common& common, bool with_seed) {
     sub.add_flag("-v,--verbose", common.verbose, "Print details of the work");
     sub.add_flag("--json", common.json, "Print a machine-readable report on stdout");
     if (with_seed) sub.add_option("--seed", common.seed, "Random seed (same seed, same bytes)");
+    sub.add_option("--threads", common.threads,
+                   "Worker threads (0: all); the output is the same bytes whatever the number")
+        ->capture_default_str();
 }
 
 void print_json(const nlohmann::json& report) { std::cout << report.dump(2) << std::endl; }
@@ -209,6 +238,13 @@ int run(const std::vector<std::string>& args) {
                    : common.verbose ? log::Level::Verbose
                                     : log::Level::Normal);
     try {
+        if (common.threads < 0 || common.threads > 1024)
+            throw InputError("--threads must be in [0, 1024], got " +
+                             std::to_string(common.threads));
+        std::optional<tbb::global_control> threads;
+        if (common.threads > 0)
+            threads.emplace(tbb::global_control::max_allowed_parallelism,
+                            static_cast<std::size_t>(common.threads));
         for (auto& v : verbs)
             if (v.sub->parsed()) return v.run();
         std::cout << app.help();

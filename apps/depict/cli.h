@@ -13,6 +13,7 @@
 
 #include "depict/drawing/raster.h"
 #include "depict/drawing/svg.h"
+#include "depict/mesh/io.h"
 #include "depict/mesh/mesh.h"
 #include "depict/scene/camera.h"
 #include "depict/scene/camera_path.h"
@@ -24,6 +25,7 @@ namespace depict::cli {
 struct Common {
     bool quiet = false, verbose = false, json = false;
     std::uint64_t seed = 1;
+    int threads = 0;  //!< worker threads (0: all the machine has); results do not depend on it
 };
 
 //! \brief A verb adds its sub-command to `app` and returns the function that runs it after
@@ -89,6 +91,15 @@ struct CameraOptions {
     scene::CameraPath camera_path(bool other_motion = false) const;
     //! \brief The camera at time 0: framing `mesh` from --view (or the default direction).
     scene::Camera base(const mesh::TriangleMesh& mesh, float aspect) const;
+};
+
+//! \brief What reading the input mesh may cost (render, lines): --max-triangles, --mesh-timeout.
+struct MeshInputOptions {
+    mesh::MeshLimits limits;
+    long long max_triangles = static_cast<long long>(mesh::MeshLimits{}.max_triangles);
+    void add_to(CLI::App& sub);
+    //! \brief The limits, checked. \throw InputError for a value out of range.
+    mesh::MeshLimits checked() const;
 };
 
 //! \brief \throw InputError when `path`'s folder does not exist.

@@ -1,5 +1,6 @@
 // depict analyze REF.svg|REF.scap --scale E -o OUT.svg|OUT.png: the elements of a stroke
 // pattern and their neighbourhoods drawn over it (thesis ch. 8.1, Fig. 8.1b), to choose ε by eye.
+#include <cmath>
 #include <fmt/format.h>
 
 #include <memory>
@@ -32,7 +33,8 @@ int run_analyze(const AnalyzeCmd& c, const Common& common) {
     o.scale = c.scale;
     o.fit = parse_fit(c.fit);
     o.dimension = c.dimension;
-    if (!(c.scale > 0)) throw InputError("--scale must be > 0");
+    if (!(c.scale > 0) || !std::isfinite(c.scale))
+        throw InputError("--scale (-e) must be > 0, got " + std::to_string(c.scale));
     if (c.dimension != 1 && c.dimension != 2) throw InputError("--dimension must be 1 or 2");
     const drawing::Drawing d = read_drawing_input(c.input);
     check_not_input(c.output);

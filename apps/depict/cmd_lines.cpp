@@ -25,6 +25,7 @@ namespace {
 struct LinesOptions {
     std::string mesh, output, size = "800x600", kinds = "all", hidden = "drop";
     CameraOptions camera;
+    MeshInputOptions mesh_input;
     float crease = 40.0f, suggestive = 1.0f, width = 1.5f;
 };
 
@@ -49,7 +50,7 @@ int run_lines(const LinesOptions& o, const Common& common) {
     lo.stroke_width = o.width;
     scene::CameraPath path = o.camera.camera_path();
     if (!o.camera.view.empty()) parse_view(o.camera.view);  // a bad --view fails before loading
-    mesh::TriangleMesh m = mesh::load_mesh(o.mesh);
+    mesh::TriangleMesh m = mesh::load_mesh(o.mesh, o.mesh_input.checked());
     const ObjectAnimation objects = o.camera.object_animation(m);
     for (int i = 0; i < o.camera.frames; ++i) check_not_input(frame_path(out, i, o.camera.frames));
 
@@ -138,6 +139,7 @@ Verb add_lines(CLI::App& app, Common& common) {
                     "drop hidden lines, or keep them (grey, in layers hidden/OBJECT)")
         ->capture_default_str();
     o->camera.add_to(*sub);
+    o->mesh_input.add_to(*sub);
     sub->add_option("--crease-angle", o->crease, "Edges sharper than this (degrees) are creases")
         ->capture_default_str();
     sub->add_option("--suggestive-threshold", o->suggestive,

@@ -48,7 +48,7 @@ int run_palette(const PaletteCmd& c, const Common& common) {
     if (!c.segmentation.empty()) image::write_png(c.segmentation, palette::segmentation_image(ex));
     if (!c.scatter.empty()) image::write_png(c.scatter, palette::scatter_image(ex));
     if (common.json) {
-        print_json(palette::extraction_json(ex, c.input));
+        print_json(palette::extraction_json(ex, c.input, true));
         return 0;
     }
     log::info(

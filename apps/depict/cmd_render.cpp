@@ -32,6 +32,7 @@ namespace {
 struct RenderOptions {
     std::string mesh, output, style = "toon", size = "800x600";
     CameraOptions camera;
+    MeshInputOptions mesh_input;
     int samples = 0;
     float crease = 0.0f;
     std::string report;        //!< dynamic patterns: the measured sliding per frame (.json)
@@ -96,7 +97,7 @@ int run_render(const RenderOptions& o, const Common& common) {
     scene::CameraPath path = o.camera.camera_path(o.light_orbit != 0.0f);
     if (!(o.crease >= 0.0f && o.crease <= 180.0f))
         throw InputError("--crease-angle must be in [0, 180] degrees");
-    mesh::TriangleMesh m = mesh::load_mesh(o.mesh);
+    mesh::TriangleMesh m = mesh::load_mesh(o.mesh, o.mesh_input.checked());
     if (o.crease > 0.0f) {
         std::size_t added = mesh::split_creases(m, o.crease);
         mesh::compute_vertex_normals(m);
@@ -281,6 +282,7 @@ Verb add_render(CLI::App& app, Common& common) {
         ->capture_default_str();
     sub->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     o->camera.add_to(*sub);
+    o->mesh_input.add_to(*sub);
     sub->add_option(
         "--crease-angle", o->crease,
         "Keep edges sharper than this many degrees hard (0: smooth normals everywhere)");

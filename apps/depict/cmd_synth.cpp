@@ -1,5 +1,6 @@
 // depict synth REF.svg -o OUT.svg --scale E (--path PATH.svg | --region REGION.svg | --rect WxH):
 // fill a path or a region with a stroke pattern like the reference (thesis ch. 8.2).
+#include <cmath>
 #include <fmt/format.h>
 
 #include <chrono>
@@ -38,7 +39,8 @@ int run_synth(const SynthCmd& c, const Common& common) {
     const int targets =
         (c.path.empty() ? 0 : 1) + (c.region.empty() ? 0 : 1) + (c.rect.empty() ? 0 : 1);
     if (targets != 1) throw InputError("give exactly one of --path, --region or --rect");
-    if (!(c.scale > 0)) throw InputError("--scale must be > 0");
+    if (!(c.scale > 0) || !std::isfinite(c.scale))
+        throw InputError("--scale (-e) must be > 0, got " + std::to_string(c.scale));
     synth::AnalysisOptions ao;
     ao.scale = c.scale;
     ao.fit = c.fit == "outline" ? synth::Fit::Outline : synth::Fit::Skeleton;

@@ -14,6 +14,7 @@ add_library(depict
   core/log.cpp
   core/progress.cpp
   core/memory.cpp
+  core/isolate.cpp
   color/spaces.cpp
   color/difference.cpp
   color/terms.cpp

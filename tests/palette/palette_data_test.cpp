@@ -86,8 +86,6 @@ void check_picture(const std::string& rel) {
         ex.mean_delta_e, ex.mean_delta_e2000);
     // Deterministic: same bytes.
     auto a = extraction_json(ex, "x"), b = extraction_json(extract_palette(img, o), "x");
-    a["statistics"].erase("seconds");
-    b["statistics"].erase("seconds");
     EXPECT_EQ(a.dump(), b.dump());
 }
 

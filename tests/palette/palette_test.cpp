@@ -251,8 +251,6 @@ TEST(Palette, DeterministicAndDownscaledPastTheLimit) {
     PaletteOptions o;
     auto a = extraction_json(extract_palette(img, o), "x");
     auto b = extraction_json(extract_palette(img, o), "x");
-    a["statistics"].erase("seconds");
-    b["statistics"].erase("seconds");
     EXPECT_EQ(a.dump(), b.dump());
     o.max_pixels = 1000;
     const Extraction small = extract_palette(img, o);

@@ -3,7 +3,11 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <functional>
@@ -11,6 +15,7 @@
 
 #include "depict/core/error.h"
 #include "depict/core/file.h"
+#include "depict/core/isolate.h"
 #include "depict/core/log.h"
 #include "depict/mesh/procedural.h"
 
@@ -26,6 +31,14 @@ int line_of(const std::string& text, std::size_t pos) {
            static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
 }
 
+// The size limit, checked before a mesh is copied anywhere.
+void check_triangles(std::size_t n, std::size_t limit, const std::string& name) {
+    if (n > limit)
+        throw InputError(name, 0,
+                         "too large: " + std::to_string(n) + " triangles, more than the " +
+                             std::to_string(limit) + " allowed (--max-triangles)");
+}
+
 TriangleMesh finish(TriangleMesh m, const std::string& name) {
     validate(m, name);
     std::size_t dropped = weld(m);
@@ -36,8 +49,8 @@ TriangleMesh finish(TriangleMesh m, const std::string& name) {
 }
 
 // Through the file system, not from memory: glTF buffers, OBJ materials and other side files are
-// found next to the main file.
-TriangleMesh load_with_assimp(const fs::path& path) {
+// found next to the main file. Runs in the reading child (import_isolated): the raw mesh only.
+TriangleMesh import_with_assimp(const fs::path& path, std::size_t max_triangles) {
     const std::string name = path.string();
     Assimp::Importer importer;
     // Points and lines are removed: depict renders surfaces.
@@ -53,12 +66,23 @@ TriangleMesh load_with_assimp(const fs::path& path) {
     }
     if (!scene->mRootNode || scene->mNumMeshes == 0)
         throw InputError(name, 0, "empty mesh: the file holds no triangle geometry");
+    // The size before any copy: instances of a mesh count each time a node uses it.
+    std::size_t total = 0;
+    std::function<void(const aiNode*)> count = [&](const aiNode* node) {
+        for (unsigned i = 0; i < node->mNumMeshes; ++i)
+            if (node->mMeshes[i] < scene->mNumMeshes)
+                total += scene->mMeshes[node->mMeshes[i]]->mNumFaces;
+        for (unsigned c = 0; c < node->mNumChildren; ++c) count(node->mChildren[c]);
+    };
+    count(scene->mRootNode);
+    check_triangles(total, max_triangles, name);
 
     TriangleMesh out;
     std::function<void(const aiNode*, const aiMatrix4x4&)> visit = [&](const aiNode* node,
                                                                        const aiMatrix4x4& parent) {
         aiMatrix4x4 xf = parent * node->mTransformation;
         for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+            if (node->mMeshes[i] >= scene->mNumMeshes) continue;
             const aiMesh* m = scene->mMeshes[node->mMeshes[i]];
             if (!(m->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
             auto obj = static_cast<std::uint32_t>(out.object_names.size());
@@ -89,7 +113,99 @@ TriangleMesh load_with_assimp(const fs::path& path) {
         for (unsigned c = 0; c < node->mNumChildren; ++c) visit(node->mChildren[c], xf);
     };
     visit(scene->mRootNode, aiMatrix4x4());
-    return finish(std::move(out), name);
+    return out;
+}
+
+std::string serialize(const TriangleMesh& m) {
+    ByteWriter w;
+    w.u64(m.positions.size());
+    w.bytes(m.positions.data(), m.positions.size() * sizeof(glm::vec3));
+    w.u64(m.triangles.size());
+    w.bytes(m.triangles.data(), m.triangles.size() * sizeof(glm::uvec3));
+    w.u64(m.vertex_object.size());
+    w.bytes(m.vertex_object.data(), m.vertex_object.size() * sizeof(std::uint32_t));
+    w.u64(m.attribute.size());
+    w.bytes(m.attribute.data(), m.attribute.size() * sizeof(float));
+    w.u64(m.object_names.size());
+    for (const auto& n : m.object_names) w.str(n);
+    return w.take();
+}
+
+// Every count is checked against the bytes received before anything is allocated.
+TriangleMesh deserialize(const std::string& bytes, const std::string& name) {
+    TriangleMesh m;
+    try {
+        ByteReader r(bytes);
+        r.array(m.positions, r.u64());
+        r.array(m.triangles, r.u64());
+        r.array(m.vertex_object, r.u64());
+        r.array(m.attribute, r.u64());
+        const auto objects = r.u64();
+        if (objects > bytes.size() / 8) throw std::runtime_error("bad object count");
+        for (unsigned long long i = 0; i < objects; ++i) m.object_names.push_back(r.str());
+        if (!r.done()) throw std::runtime_error("trailing bytes");
+    } catch (const std::runtime_error& e) {
+        throw InputError(name, 0, std::string("not a readable mesh: ") + e.what());
+    }
+    if (m.vertex_object.size() != m.positions.size() ||
+        (!m.attribute.empty() && m.attribute.size() != m.positions.size()))
+        throw InputError(name, 0, "not a readable mesh: inconsistent vertex data");
+    for (std::uint32_t o : m.vertex_object)
+        if (o >= m.object_names.size())
+            throw InputError(name, 0, "not a readable mesh: bad object id");
+    return m;
+}
+
+std::size_t default_memory_limit() {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+    return 0;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(memory_sanitizer)
+    return 0;
+#endif
+#endif
+    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+    const std::size_t physical =
+        pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page)
+                              : std::size_t{8} << 30;
+    return std::max<std::size_t>(physical / 4 * 3, std::size_t{2} << 30);
+}
+
+// assimp in a child process under the limits: its loops, aborts and memory blow-ups on damaged
+// files (PLY readers spinning on a truncated ASCII file, a triangulation assertion) end there.
+TriangleMesh import_isolated(const fs::path& path, std::uintmax_t size, const MeshLimits& lim) {
+    const std::string name = path.string();
+    IsolateLimits il;
+    il.seconds = lim.seconds_per_100mb *
+                 std::max(1.0, std::ceil(static_cast<double>(size) / 100e6));
+    il.bytes = lim.memory_bytes;
+    if (il.bytes == 0) il.bytes = default_memory_limit();
+#if defined(__SANITIZE_ADDRESS__)
+    il.bytes = 0;
+#endif
+    std::string bytes;
+    try {
+        bytes = run_isolated(
+            [&] {
+                try {
+                    return std::string(1, 'M') + serialize(import_with_assimp(path, lim.max_triangles));
+                } catch (const InputError& e) {
+                    return std::string(1, 'I') + e.reason();
+                }
+            },
+            il);
+    } catch (const IsolateError& e) {
+        std::string why = e.what();
+        if (e.kind() == IsolateError::Kind::Timeout)
+            why = "reading " + why + " (the limit for a file of " + std::to_string(size) +
+                  " bytes: " + std::to_string(static_cast<int>(lim.seconds_per_100mb)) +
+                  " s per 100 MB)";
+        throw InputError(name, 0, "not a readable mesh: " + why);
+    }
+    if (bytes.empty()) throw InputError(name, 0, "not a readable mesh: no result");
+    if (bytes[0] == 'I') throw InputError(name, 0, bytes.substr(1));
+    return deserialize(bytes.substr(1), name);
 }
 
 bool looks_like_positions_cells(const std::string& text) {
@@ -163,7 +279,7 @@ TriangleMesh parse_positions_cells(const std::string& text, const std::string& n
     return finish(std::move(m), name);
 }
 
-TriangleMesh load_mesh(const std::string& spec) {
+TriangleMesh load_mesh(const std::string& spec, const MeshLimits& limits) {
     if (spec.rfind("builtin:", 0) == 0) return builtin_mesh(spec.substr(8));
     fs::path path(spec);
     std::string ext = path.extension().string();
@@ -174,15 +290,20 @@ TriangleMesh load_mesh(const std::string& spec) {
     if (ext == ".js" || ext == ".json" || ext.empty()) {
         std::string bytes = read_file(path);
         if (bytes.empty()) throw InputError(spec, 0, "empty file (0 bytes), not a mesh");
-        if (ext != "" || looks_like_positions_cells(bytes))
-            return parse_positions_cells(bytes, spec);
+        if (ext != "" || looks_like_positions_cells(bytes)) {
+            TriangleMesh m = parse_positions_cells(bytes, spec);
+            check_triangles(m.triangles.size(), limits.max_triangles, spec);
+            return m;
+        }
     } else if (ec) {
         read_file(path);  // throws the right error for a missing file or a folder
     } else if (size == 0) {
         throw InputError(spec, 0, "empty file (0 bytes), not a mesh");
     }
     protect_input(path);
-    return load_with_assimp(path);
+    TriangleMesh m = import_isolated(path, ec ? 0 : size, limits);
+    check_triangles(m.triangles.size(), limits.max_triangles, spec);
+    return finish(std::move(m), spec);
 }
 
 }  // namespace depict::mesh

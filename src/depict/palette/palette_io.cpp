@@ -79,7 +79,7 @@ json palette_json(const Palette& p) {
             {"prototypes", protos}};
 }
 
-json extraction_json(const Extraction& ex, const std::string& input) {
+json extraction_json(const Extraction& ex, const std::string& input, bool timings) {
     json j = palette_json(ex.palette);
     const auto& o = ex.options;
     j["input"] = input;
@@ -108,13 +108,13 @@ json extraction_json(const Extraction& ex, const std::string& input) {
                        {"prototypes", ex.palette.prototypes.size()},
                        {"mean_delta_e", ex.mean_delta_e},
                        {"mean_delta_e2000", ex.mean_delta_e2000},
-                       {"mean_shift_iterations", ex.segmentation.mean_iterations},
-                       {"seconds",
-                        {{"features", ex.seconds_features},
-                         {"segment", ex.seconds_segment},
-                         {"denoise", ex.seconds_denoise},
-                         {"cluster", ex.seconds_cluster},
-                         {"pca", ex.seconds_pca}}}};
+                       {"mean_shift_iterations", ex.segmentation.mean_iterations}};
+    if (timings)
+        j["statistics"]["seconds"] = {{"features", ex.seconds_features},
+                                      {"segment", ex.seconds_segment},
+                                      {"denoise", ex.seconds_denoise},
+                                      {"cluster", ex.seconds_cluster},
+                                      {"pca", ex.seconds_pca}};
     return j;
 }
 

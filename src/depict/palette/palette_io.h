@@ -18,8 +18,11 @@ namespace depict::palette {
 
 nlohmann::json prototype_json(const Prototype& p);
 nlohmann::json palette_json(const Palette& p);
-//! \brief The palette JSON plus the parameters and statistics of the extraction.
-nlohmann::json extraction_json(const Extraction& ex, const std::string& input);
+//! \brief The palette JSON plus the parameters and statistics of the extraction; `timings`
+//! adds the seconds each stage took (the --json report; never the palette file, whose bytes
+//! depend only on the inputs).
+nlohmann::json extraction_json(const Extraction& ex, const std::string& input,
+                               bool timings = false);
 
 //! \brief GIMP palette text, `name` in its header.
 std::string palette_gpl(const Palette& p, const std::string& name);
