@@ -28,6 +28,25 @@ std::string hatch_svg(int n, bool one_element = false) {
     return s + "</svg>";
 }
 
+TEST(CliSynth, CoincidentElementCentresDoNotInflateTheDensity) {
+    // Two elements whose centres nearly coincide (two close lines across a curve): their spacing
+    // says almost nothing about the pattern's density. Each element's share is at least ε², so
+    // a 100 × 80 target holds at most 8000 / 9 elements of at most 2 strokes (it asked for
+    // 143 000 elements and ran for a minute).
+    test::TempDir dir;
+    test::write_text(dir / "ref.svg",
+                     "<svg xmlns='http://www.w3.org/2000/svg' width='100' height='80' "
+                     "viewBox='0 0 100 80'><path d='M10 10 L90 70' stroke='black' fill='none'/>"
+                     "<path d='M10 12 L90 72' stroke='black' fill='none'/>"
+                     "<path d='M20 60 C40 10 60 10 80 60' stroke='black' fill='none'/></svg>");
+    auto r = test::run_cli({"synth", (dir / "ref.svg").string(), "-e", "3", "--rect", "100x80",
+                            "-o", (dir / "o.svg").string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto strokes = drawing::read_svg(dir / "o.svg").strokes.size();
+    EXPECT_GT(strokes, 0u);
+    EXPECT_LE(strokes, 2u * 8000u / 9u);
+}
+
 TEST(CliSynth, AnalyzeAndSynthesiseIn1DAnd2D) {
     test::TempDir dir;
     test::write_text(dir / "ref.svg", hatch_svg(6));

@@ -118,7 +118,13 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
         out.target_area = target.region.area();
         if (!(out.target_area > 0)) throw InputError("the target region has no area");
     }
-    const double per_element = ref.area / static_cast<double>(nref);
+    // Each element's share of the reference, at least ε (1D) or ε² (2D): elements are told
+    // apart at the scale ε, so a denser estimate only comes from elements whose centres
+    // coincide (a line inside a curve, crossing strokes), and would ask for thousands of times
+    // more elements than the reference has (2 such elements asked for 143 000 in 100 × 80).
+    const double eps = ref.options.scale;
+    const double per_element = std::max(ref.area / static_cast<double>(nref),
+                                        target.dimension == 1 ? eps : eps * eps);
     const double want = out.target_area / per_element;
     const int n = static_cast<int>(std::lround(want));
     if (n < 1)
