@@ -1,5 +1,17 @@
 #include "depict/core/isolate.h"
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define DEPICT_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define DEPICT_SANITIZED 1
+#endif
+#endif
+
+#ifdef DEPICT_SANITIZED
+#include <sanitizer/common_interface_defs.h>
+#endif
+
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -17,7 +29,17 @@ namespace depict {
 namespace {
 
 // Status bytes the child writes first.
-constexpr char kOk = 'K', kFailed = 'E', kNoMemory = 'M';
+constexpr char kOk = 'K', kFailed = 'E', kNoMemory = 'M', kSanitizer = 'S';
+
+#ifdef DEPICT_SANITIZED
+// A sanitizer report in the child is a bug in depict's code, not a damaged input: the child
+// says so before it dies, and the parent turns it into an InternalError, not an InputError.
+int g_child_fd = -1;
+void on_sanitizer_death() {
+    const char status = kSanitizer;
+    if (g_child_fd >= 0) (void)!::write(g_child_fd, &status, 1);
+}
+#endif
 
 // Everything, or give up (the parent went away: nothing more to do).
 void write_all(int fd, const char* p, std::size_t n) {
@@ -31,10 +53,15 @@ void write_all(int fd, const char* p, std::size_t n) {
 
 [[noreturn]] void child(int fd, const std::function<std::string()>& work,
                         const IsolateLimits& limits) {
+#ifdef DEPICT_SANITIZED
+    g_child_fd = fd;
+    __sanitizer_set_death_callback(&on_sanitizer_death);  // its report stays on stderr
+#else
     // The work's own diagnostics (a library's assertion text) would only repeat, less clearly,
     // the error the parent reports.
     const int null = ::open("/dev/null", O_WRONLY);
     if (null >= 0) ::dup2(null, 2), ::close(null);
+#endif
     if (limits.bytes > 0) {
         rlimit r{};
         r.rlim_cur = r.rlim_max = limits.bytes;
@@ -115,6 +142,8 @@ std::string run_isolated(const std::function<std::string()>& work, const Isolate
     if (WIFSIGNALED(status))
         throw IsolateError(IsolateError::Kind::Crashed,
                            "the reader crashed: " + signal_name(WTERMSIG(status)));
+    if (!got.empty() && got[0] == kSanitizer)
+        throw InternalError("a sanitizer stopped the isolated work (its report is above)");
     if (got.empty())
         throw IsolateError(IsolateError::Kind::Crashed, "the reader ended without a result");
     const char kind = got[0];
@@ -125,6 +154,14 @@ std::string run_isolated(const std::function<std::string()>& work, const Isolate
                            "ran out of memory (limit " +
                                std::to_string(limits.bytes >> 20) + " MiB)");
     throw IsolateError(IsolateError::Kind::Failed, got);
+}
+
+bool sanitized_build() {
+#ifdef DEPICT_SANITIZED
+    return true;
+#else
+    return false;
+#endif
 }
 
 void ByteWriter::u64(unsigned long long v) {

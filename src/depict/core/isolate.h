@@ -35,6 +35,10 @@ class IsolateError : public Error {
 //! time limit (plus the time to read what the child sent).
 std::string run_isolated(const std::function<std::string()>& work, const IsolateLimits& limits);
 
+//! \brief True in a sanitizer build (AddressSanitizer, ThreadSanitizer), whose shadow memory
+//! needs more address space than a memory limit would leave.
+bool sanitized_build();
+
 //! \brief A binary writer and reader for what crosses the pipe: little-endian sizes and raw
 //! arrays. The reader checks every count against the bytes left before it allocates.
 class ByteWriter {

@@ -157,14 +157,7 @@ TriangleMesh deserialize(const std::string& bytes, const std::string& name) {
 }
 
 std::size_t default_memory_limit() {
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-    return 0;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
-    __has_feature(memory_sanitizer)
-    return 0;
-#endif
-#endif
+    if (sanitized_build()) return 0;
     const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
     const std::size_t physical =
         pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page)
@@ -180,10 +173,7 @@ TriangleMesh import_isolated(const fs::path& path, std::uintmax_t size, const Me
     il.seconds = lim.seconds_per_100mb *
                  std::max(1.0, std::ceil(static_cast<double>(size) / 100e6));
     il.bytes = lim.memory_bytes;
-    if (il.bytes == 0) il.bytes = default_memory_limit();
-#if defined(__SANITIZE_ADDRESS__)
-    il.bytes = 0;
-#endif
+    if (il.bytes == 0 || sanitized_build()) il.bytes = default_memory_limit();
     std::string bytes;
     try {
         bytes = run_isolated(
