@@ -194,6 +194,20 @@ double fraction_different(const image::Image& a, const image::Image& b, float to
     return static_cast<double>(bad) / static_cast<double>(a.pixel_count());
 }
 
+std::string hatch_svg(int n, bool one_element) {
+    std::string s =
+        "<svg xmlns='http://www.w3.org/2000/svg' width='200' height='200' viewBox='0 0 200 200'>";
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const double cx = 10 + x * 16 + (y % 2) * 8, cy = 10 + y * 14;
+            s += "<path d='M" + std::to_string(cx - 4) + "," + std::to_string(cy - 3) + " L" +
+                 std::to_string(cx + 4) + "," + std::to_string(cy + 3) +
+                 "' stroke='black' fill='none'/>";
+            if (one_element) return s + "</svg>";
+        }
+    return s + "</svg>";
+}
+
 image::Image bands_image(const std::vector<std::string>& colors, int w, int h) {
     image::Image img(w * static_cast<int>(colors.size()), h);
     for (int x = 0; x < img.width(); ++x) {

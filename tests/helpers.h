@@ -76,6 +76,10 @@ struct CliResult {
 //! Run the depict binary with `args` (no shell interpretation of the arguments).
 CliResult run_cli(const std::vector<std::string>& args);
 
+//! A hatching sample: n × n short diagonal strokes on a staggered grid (16 apart across,
+//! 14 down) in a 200 × 200 SVG; `one_element` stops after the first stroke.
+std::string hatch_svg(int n, bool one_element = false);
+
 //! Vertical bands of the given sRGB colours (#rrggbb), `w` pixels wide each, `h` high.
 image::Image bands_image(const std::vector<std::string>& colors, int w, int h);
 

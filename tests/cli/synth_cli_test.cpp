@@ -14,19 +14,6 @@ namespace depict {
 namespace {
 namespace fs = std::filesystem;
 
-std::string hatch_svg(int n, bool one_element = false) {
-    std::string s =
-        "<svg xmlns='http://www.w3.org/2000/svg' width='200' height='200' viewBox='0 0 200 200'>";
-    for (int y = 0; y < n; ++y)
-        for (int x = 0; x < n; ++x) {
-            const double cx = 10 + x * 16 + (y % 2) * 8, cy = 10 + y * 14;
-            s += "<path d='M" + std::to_string(cx - 4) + "," + std::to_string(cy - 3) + " L" +
-                 std::to_string(cx + 4) + "," + std::to_string(cy + 3) +
-                 "' stroke='black' fill='none'/>";
-            if (one_element) return s + "</svg>";
-        }
-    return s + "</svg>";
-}
 
 TEST(CliSynth, CoincidentElementCentresDoNotInflateTheDensity) {
     // Two elements whose centres nearly coincide (two close lines across a curve): their spacing
@@ -49,7 +36,7 @@ TEST(CliSynth, CoincidentElementCentresDoNotInflateTheDensity) {
 
 TEST(CliSynth, AnalyzeAndSynthesiseIn1DAnd2D) {
     test::TempDir dir;
-    test::write_text(dir / "ref.svg", hatch_svg(6));
+    test::write_text(dir / "ref.svg", test::hatch_svg(6));
     auto a = test::run_cli({"analyze", (dir / "ref.svg").string(), "-e", "3", "-o",
                             (dir / "an.svg").string(), "--json"});
     ASSERT_EQ(a.code, 0) << a.err;
@@ -96,8 +83,8 @@ TEST(CliSynth, AnalyzeAndSynthesiseIn1DAnd2D) {
 
 TEST(CliSynth, BadInputsExitWith2AndWriteNothing) {
     test::TempDir dir;
-    test::write_text(dir / "ref.svg", hatch_svg(5));
-    test::write_text(dir / "one.svg", hatch_svg(5, true));
+    test::write_text(dir / "ref.svg", test::hatch_svg(5));
+    test::write_text(dir / "one.svg", test::hatch_svg(5, true));
     test::write_text(dir / "empty.svg",
                      "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'/>");
     test::write_text(dir / "bad.svg", "<svg><path d='M0 0 L'");

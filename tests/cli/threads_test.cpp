@@ -94,16 +94,7 @@ TEST(Threads, SimplifyAnalyzeAndSynthAreTheSameOnOneThreadAndOnAll) {
                        "-e", "6", "--report", (dir / "r{T}.json").string()},
                       {"s{T}.svg"});
     // A hatching sample, analysed and synthesised in a rectangle.
-    std::string hatch =
-        "<svg xmlns='http://www.w3.org/2000/svg' width='200' height='200' viewBox='0 0 200 200'>";
-    for (int y = 0; y < 8; ++y)
-        for (int x = 0; x < 8; ++x) {
-            const double cx = 10 + x * 16 + (y % 2) * 8, cy = 10 + y * 14;
-            hatch += "<path d='M" + std::to_string(cx - 4) + "," + std::to_string(cy - 3) + " L" +
-                     std::to_string(cx + 4) + "," + std::to_string(cy + 3) +
-                     "' stroke='black' fill='none'/>";
-        }
-    test::write_text(dir / "ref.svg", hatch + "</svg>");
+    test::write_text(dir / "ref.svg", test::hatch_svg(8));
     expect_same_bytes(dir,
                       {"analyze", (dir / "ref.svg").string(), "-e", "3", "-o",
                        (dir / "a{T}.svg").string()},

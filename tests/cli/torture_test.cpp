@@ -139,6 +139,12 @@ Outcome run_timed(const std::vector<std::string>& args) {
     return o;
 }
 
+// Everything in `dir` but the input (what a successful run wrote).
+void remove_all_but(const fs::path& dir, const fs::path& keep) {
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.path() != keep) fs::remove_all(e.path());
+}
+
 // The hang detector: far above any of these commands' time (a mesh reader's limit is 10 s).
 constexpr double kBoundSeconds = 60.0;
 
@@ -154,8 +160,7 @@ TEST(CliTorture, DamagedInputsEndWithExit2AndNothingWritten) {
             test::write_text(in, v.valid);
             const auto ok = test::run_cli(v.args(in, dir.path()));
             ASSERT_EQ(ok.code, 0) << ok.err;
-            for (const auto& e : fs::directory_iterator(dir.path()))
-                if (e.path() != fs::path(in)) fs::remove_all(e.path());
+            remove_all_but(dir.path(), in);
             for (std::size_t cut : {v.valid.size() / 3, v.valid.size() / 2, v.valid.size() * 2 / 3})
                 cases.push_back({"truncated at " + std::to_string(cut), v.valid.substr(0, cut)});
         }
@@ -170,8 +175,7 @@ TEST(CliTorture, DamagedInputsEndWithExit2AndNothingWritten) {
             const Outcome o = run_timed(v.args(in, dir.path()));
             // A truncated file may still be a valid (smaller) input: then it must work.
             if (o.r.code == 0 && what.rfind("truncated", 0) == 0) {
-                for (const auto& e : fs::directory_iterator(dir.path()))
-                    if (e.path() != fs::path(in)) fs::remove_all(e.path());
+                remove_all_but(dir.path(), in);
                 continue;
             }
             EXPECT_EQ(o.r.code, 2) << what << ": " << o.r.err;
