@@ -147,6 +147,8 @@ Palette parse_palette_json(const std::string& text, const std::string& name) {
         j = json::parse(text);
     } catch (const json::parse_error& e) {
         throw InputError(name, 0, std::string("not JSON: ") + e.what());
+    } catch (const json::exception& e) {  // e.g. a number too large for a double
+        throw InputError(name, 0, std::string("not readable JSON: ") + e.what());
     }
     Reader rd{name};
     if (!j.is_object()) rd.fail("$", "must be an object");
