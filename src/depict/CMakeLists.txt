@@ -33,6 +33,7 @@ add_library(depict
   scene/object_motion.cpp
   scene/light.cpp
   scene/style.cpp
+  scene/style_schema.cpp
   gl/context.cpp
   gl/shader_source.cpp
   gl/program.cpp
@@ -52,6 +53,7 @@ add_library(depict
   drawing/svg_read.cpp
   drawing/svg_write.cpp
   render/frame.cpp
+  render/style_renderer.cpp
   render/toon/toon_ramp.cpp
   render/toon/toon_renderer.cpp
   render/toon/toon_texture.cpp

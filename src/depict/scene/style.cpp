@@ -7,14 +7,26 @@
 #include <glm/geometric.hpp>
 
 #include "depict/color/spaces.h"
+#include "depict/core/check.h"
 #include "depict/core/error.h"
 #include "depict/core/file.h"
+#include "depict/scene/style_schema.h"
 
 namespace depict::scene {
 using nlohmann::json;
 
 StyleReader::StyleReader(const json* j, std::string path, std::string file)
-    : j_(j), path_(std::move(path)), file_(std::move(file)) {}
+    : j_(j), path_(std::move(path)), file_(std::move(file)), schema_(schema_path_of(path_)) {}
+
+StyleReader::StyleReader(const json* j, std::string path, std::string file, std::string schema)
+    : j_(j), path_(std::move(path)), file_(std::move(file)), schema_(std::move(schema)) {}
+
+const ParamSpec& StyleReader::spec(const char* key) const {
+    const std::string at = schema_.empty() ? key : schema_ + "." + key;
+    const ParamSpec* s = find_param(at);
+    DEPICT_CHECK_MSG(s != nullptr, "the style schema does not describe " + at);
+    return *s;
+}
 
 std::string StyleReader::path_of(const std::string& key) const {
     return path_.empty() ? key : path_ + "." + key;
@@ -32,31 +44,50 @@ const json* StyleReader::find(const char* key) const {
 
 bool StyleReader::has(const char* key) const { return find(key) != nullptr; }
 
-double StyleReader::number(const char* key, double def, double lo, double hi) const {
+double StyleReader::number(const char* key) const {
+    const ParamSpec& s = spec(key);
+    DEPICT_CHECK_MSG(s.def.is_number(), "no default in the schema for " + s.path);
+    return number(key, s.def.get<double>());
+}
+
+double StyleReader::number(const char* key, double def) const {
+    const ParamSpec& s = spec(key);
+    DEPICT_CHECK(s.type == ParamType::Number || s.type == ParamType::NumberOrPair);
     const json* v = find(key);
     if (!v) return def;
-    if (!v->is_number()) fail(path_of(key), "must be a number, got " + v->dump());
+    if (s.or_false && v->is_boolean() && !v->get<bool>()) return def;  // the caller asks first
+    if (!v->is_number())
+        fail(path_of(key), std::string("must be a number") + (s.or_false ? " or false" : "") +
+                               ", got " + v->dump());
     double x = v->get<double>();
-    if (!std::isfinite(x) || x < lo || x > hi) {
-        fail(path_of(key), fmt::format("must be in [{}, {}], got {}", lo, hi, v->dump()));
-    }
+    if (!std::isfinite(x) || (s.lo_open ? !(x > s.lo) : x < s.lo) || x > s.hi)
+        fail(path_of(key), fmt::format("must be in {}, got {}", describe_range(s), v->dump()));
     return x;
 }
 
-int StyleReader::integer(const char* key, int def, int lo, int hi) const {
+int StyleReader::integer(const char* key) const {
+    const ParamSpec& s = spec(key);
+    DEPICT_CHECK_MSG(s.def.is_number_integer(), "no default in the schema for " + s.path);
+    return integer(key, s.def.get<int>());
+}
+
+int StyleReader::integer(const char* key, int def) const {
+    const ParamSpec& s = spec(key);
+    DEPICT_CHECK(s.type == ParamType::Integer);
     const json* v = find(key);
     if (!v) return def;
     if (!v->is_number_integer()) fail(path_of(key), "must be an integer, got " + v->dump());
     long long x = v->get<long long>();
-    if (x < lo || x > hi)
-        fail(path_of(key), "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                               "], got " + v->dump());
+    if (static_cast<double>(x) < s.lo || static_cast<double>(x) > s.hi)
+        fail(path_of(key), fmt::format("must be in [{}, {}], got {}", s.lo, s.hi, v->dump()));
     return static_cast<int>(x);
 }
 
-bool StyleReader::boolean(const char* key, bool def) const {
+bool StyleReader::boolean(const char* key) const {
+    const ParamSpec& s = spec(key);
+    DEPICT_CHECK(s.type == ParamType::Boolean && s.def.is_boolean());
     const json* v = find(key);
-    if (!v) return def;
+    if (!v) return s.def.get<bool>();
     if (!v->is_boolean()) fail(path_of(key), "must be true or false, got " + v->dump());
     return v->get<bool>();
 }
@@ -68,13 +99,14 @@ std::string StyleReader::string(const char* key, const std::string& def) const {
     return v->get<std::string>();
 }
 
-std::string StyleReader::choice(const char* key, const std::string& def,
-                                std::initializer_list<const char*> allowed) const {
-    std::string s = string(key, def);
+std::string StyleReader::choice(const char* key) const {
+    const ParamSpec& sp = spec(key);
+    DEPICT_CHECK(sp.type == ParamType::Choice || sp.type == ParamType::Tones);
+    const std::string s = string(key, sp.def.is_string() ? sp.def.get<std::string>() : "");
     std::string list;
-    for (const char* a : allowed) {
+    for (const auto& a : sp.choices) {
         if (s == a) return s;
-        list += std::string(list.empty() ? "" : ", ") + a;
+        list += (list.empty() ? "" : ", ") + a;
     }
     fail(path_of(key), "must be one of " + list + ", got \"" + s + "\"");
 }
@@ -113,7 +145,15 @@ glm::vec4 StyleReader::color_at(const json& v, const std::string& path) const {
     fail(path, "not a colour: " + v.dump() + " (use \"#rrggbb\" or [r, g, b] in 0-1 sRGB)");
 }
 
+glm::vec4 StyleReader::color(const char* key) const {
+    const ParamSpec& s = spec(key);
+    DEPICT_CHECK(s.type == ParamType::Color && !s.def.is_null());
+    const json* v = find(key);
+    return color_at(v ? *v : s.def, path_of(key));
+}
+
 glm::vec4 StyleReader::color(const char* key, const glm::vec4& def) const {
+    DEPICT_CHECK(spec(key).type == ParamType::Color);
     const json* v = find(key);
     return v ? color_at(*v, path_of(key)) : def;
 }
@@ -135,9 +175,32 @@ glm::vec3 StyleReader::vec3(const char* key, const glm::vec3& def) const {
 StyleReader StyleReader::child(const char* key) const {
     static const json empty = json::object();
     const json* v = find(key);
-    if (!v) return StyleReader(&empty, path_of(key), file_);
+    const std::string schema = schema_.empty() ? key : schema_ + "." + key;
+    if (!v) return StyleReader(&empty, path_of(key), file_, schema);
     if (!v->is_object()) fail(path_of(key), "must be an object, got " + v->dump());
-    return StyleReader(v, path_of(key), file_);
+    return StyleReader(v, path_of(key), file_, schema);
+}
+
+StyleReader StyleReader::element(const char* key, std::size_t i) const {
+    const json& a = array(key);
+    DEPICT_CHECK(i < a.size());
+    const std::string p = path_of(key) + "[" + std::to_string(i) + "]";
+    if (!a[i].is_object()) fail(p, "must be an object, got " + a[i].dump());
+    return StyleReader(&a[i], p, file_, (schema_.empty() ? key : schema_ + "." + key) + "[]");
+}
+
+void StyleReader::only_schema_keys() const {
+    if (!j_ || !j_->is_object()) return;
+    const std::vector<const ParamSpec*> specs = params_in(schema_);
+    for (auto it = j_->begin(); it != j_->end(); ++it) {
+        const bool ok = std::any_of(specs.begin(), specs.end(),
+                                    [&](const ParamSpec* s) { return s->key() == it.key(); });
+        if (!ok) {
+            std::string list;
+            for (const ParamSpec* s : specs) list += (list.empty() ? "" : ", ") + s->key();
+            fail(path_of(it.key()), "unknown key (valid here: " + list + ")");
+        }
+    }
 }
 
 const json& StyleReader::array(const char* key) const {
@@ -170,12 +233,11 @@ std::filesystem::path StyleReader::resolve(const std::string& p) const {
 namespace {
 
 Light parse_light(const StyleReader& r) {
-    r.only_keys({"type", "direction", "position", "space", "color", "intensity"});
+    r.only_schema_keys();
     Light l;
-    std::string type = r.choice("type", "directional", {"directional", "point"});
+    std::string type = r.choice("type");
     l.type = type == "point" ? Light::Type::Point : Light::Type::Directional;
-    l.space = r.choice("space", "camera", {"camera", "world"}) == "world" ? Light::Space::World
-                                                                          : Light::Space::Camera;
+    l.space = r.choice("space") == "world" ? Light::Space::World : Light::Space::Camera;
     if (l.type == Light::Type::Directional) {
         l.vector = r.vec3("direction", l.vector);
         if (!(glm::length(l.vector) > 0.0f)) r.fail(r.path_of("direction"), "must not be zero");
@@ -183,8 +245,8 @@ Light parse_light(const StyleReader& r) {
         if (!r.has("position")) r.fail(r.path_of("position"), "a point light needs a position");
         l.vector = r.vec3("position", glm::vec3(0.0f));
     }
-    l.color = glm::vec3(r.color("color", glm::vec4(1.0f)));
-    l.intensity = static_cast<float>(r.number("intensity", 1.0, 0.0, 1000.0));
+    l.color = glm::vec3(r.color("color"));
+    l.intensity = static_cast<float>(r.number("intensity"));
     return l;
 }
 
@@ -209,15 +271,10 @@ Style parse_style(const std::string& text, const std::string& file) {
     }
     if (!s.doc.is_object()) throw InputError(file, 0, "a style document must be a JSON object");
     StyleReader r = s.reader();
-    r.only_keys({"name", "description", "renderer", "shading", "background", "lights", "samples",
-                 "toon", "lambert", "phong", "texture", "detail", "shape", "blend", "opacity", "layers",
-                 "pattern", "painterly"});
+    r.only_schema_keys();
     if (r.has("renderer") && r.has("shading"))
         r.fail("shading", "give renderer or shading, not both");
-    const std::initializer_list<const char*> renderers = {
-        "toon", "lambert", "phong", "xtoon", "halftone", "hatching", "paper", "painterly"};
-    s.shading = r.has("renderer") ? r.choice("renderer", "toon", renderers)
-                                  : r.choice("shading", "toon", renderers);
+    s.shading = r.has("shading") ? r.choice("shading") : r.choice("renderer");
     const bool patterned =
         s.shading == "halftone" || s.shading == "hatching" || s.shading == "paper";
     if (!patterned && r.has("pattern"))
@@ -228,18 +285,15 @@ Style parse_style(const std::string& text, const std::string& file) {
         for (const char* k : {"texture", "detail", "shape", "blend", "opacity", "layers"})
             if (r.has(k))
                 r.fail(k, "only the xtoon renderer takes this (set \"renderer\": \"xtoon\")");
-    s.background = r.color("background", s.background);
-    s.samples = r.integer("samples", 4, 1, 16);
+    s.background = r.color("background");
+    s.samples = r.integer("samples");
     if (s.samples & (s.samples - 1)) r.fail("samples", "must be 1, 2, 4, 8 or 16");
     if (r.has("lights")) {
         const json& lights = r.array("lights");
         if (lights.empty()) r.fail("lights", "needs at least one light");
         s.lights.clear();
-        for (std::size_t i = 0; i < lights.size(); ++i) {
-            std::string p = "lights[" + std::to_string(i) + "]";
-            if (!lights[i].is_object()) r.fail(p, "must be an object");
-            s.lights.push_back(parse_light(StyleReader(&lights[i], p, file)));
-        }
+        for (std::size_t i = 0; i < lights.size(); ++i)
+            s.lights.push_back(parse_light(r.element("lights", i)));
     }
     return s;
 }

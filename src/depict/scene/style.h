@@ -16,40 +16,56 @@
 #include <vector>
 
 #include "depict/scene/light.h"
+#include "depict/scene/style_schema.h"
 
 namespace depict::scene {
 
-//! \brief Reads one JSON object, tracking its path for error messages.
+//! \brief Reads one JSON object, tracking its path for error messages. Its values are read by
+//! key; the type, range and default of each key come from the style schema (style_schema.h),
+//! found from the reader's schema path (its JSON path with indices as `[]`). Asking for a key
+//! the schema does not describe is a bug in depict (DEPICT_CHECK).
 class StyleReader {
   public:
     StyleReader(const nlohmann::json* j, std::string path, std::string file);
+    //! \brief A reader whose schema path is `schema` (a toon texture file: "toon_texture").
+    StyleReader(const nlohmann::json* j, std::string path, std::string file, std::string schema);
 
     bool has(const char* key) const;
     //! \brief The raw value of `key`, or nullptr when absent.
     const nlohmann::json* find(const char* key) const;
-    //! \brief A number in [lo, hi]; `def` when absent.
-    double number(const char* key, double def, double lo, double hi) const;
-    int integer(const char* key, int def, int lo, int hi) const;
-    bool boolean(const char* key, bool def) const;
-    //! \brief One of `allowed`; `def` when absent.
-    std::string choice(const char* key, const std::string& def,
-                       std::initializer_list<const char*> allowed) const;
+    //! \brief A number in the schema's range; the schema's default (or `def`) when absent.
+    double number(const char* key) const;
+    double number(const char* key, double def) const;
+    int integer(const char* key) const;
+    int integer(const char* key, int def) const;
+    bool boolean(const char* key) const;
+    //! \brief One of the schema's choices; its default when absent (none: the key is required).
+    std::string choice(const char* key) const;
     std::string string(const char* key, const std::string& def) const;
     //! \brief A colour: "#rrggbb", "#rrggbbaa", "transparent", or [r, g, b(, a)] in sRGB 0–1.
-    //! Returned in linear RGB with straight alpha.
+    //! Returned in linear RGB with straight alpha; the schema's default (or `def`) when absent.
+    glm::vec4 color(const char* key) const;
     glm::vec4 color(const char* key, const glm::vec4& def) const;
     glm::vec4 color_at(const nlohmann::json& v, const std::string& path) const;
     glm::vec3 vec3(const char* key, const glm::vec3& def) const;
     //! \brief The sub-object `key` (an empty object when absent).
     StyleReader child(const char* key) const;
+    //! \brief Element i of the array `key` (which must exist); fails unless it is an object.
+    StyleReader element(const char* key, std::size_t i) const;
     //! \brief The array `key` (empty when absent). \throw InputError if it is not an array.
     const nlohmann::json& array(const char* key) const;
-    //! \brief Fail on any key not in `allowed`.
+    //! \brief Fail on any key the schema does not list in this group.
+    void only_schema_keys() const;
+    //! \brief Fail on any key not in `allowed` (a subset of the schema's, for this case).
     void only_keys(std::initializer_list<const char*> allowed) const;
+    //! \brief The schema's description of `key` here. \throw InternalError when it has none.
+    const ParamSpec& spec(const char* key) const;
 
     std::string path_of(const std::string& key) const;
     //! \brief This object's own JSON path ("" at the root).
     const std::string& path() const { return path_; }
+    //! \brief This object's schema path ("painterly.layers[]").
+    const std::string& schema() const { return schema_; }
     [[noreturn]] void fail(const std::string& path, const std::string& reason) const;
     const std::string& file() const { return file_; }
     //! \brief Resolve a path written in the document relative to the document's folder.
@@ -57,7 +73,7 @@ class StyleReader {
 
   private:
     const nlohmann::json* j_;
-    std::string path_, file_;
+    std::string path_, file_, schema_;
 };
 
 struct Style {

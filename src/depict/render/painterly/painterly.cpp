@@ -18,6 +18,7 @@
 #include "depict/mesh/curvature.h"
 #include "depict/render/toon/toon_renderer.h"
 #include "depict/render/toon/xtoon.h"
+#include "depict/scene/style_schema.h"
 
 namespace depict::render {
 namespace {
@@ -26,26 +27,22 @@ constexpr int kSegments = 8;
 constexpr std::size_t kFloatsPerStroke = 16;   // StrokeOut: four vec4
 constexpr std::size_t kMaxAnchors = 4u << 20;  // per layer, object and frame
 
-const std::initializer_list<const char*> kLayerKeys = {
-    "epsilon",          "k",           "shading", "length",   "thickness", "thickness_from",
-    "thickness_weight", "orientation", "angle",   "rotation", "bending",   "color_threshold",
-    "depth_threshold",  "visibility",  "jitter",  "brush",    "end_fade",  "opacity"};
-
-//! A threshold: a number in [lo, hi], or false for none (−1).
-float threshold(const scene::StyleReader& r, const char* key, double def, double lo, double hi) {
+//! A threshold: a number in the schema's range, or false for none (−1).
+float threshold(const scene::StyleReader& r, const char* key) {
     const nlohmann::json* v = r.find(key);
     if (v && v->is_boolean()) {
         if (v->get<bool>()) r.fail(r.path_of(key), "must be a number or false");
         return -1.0f;
     }
-    return static_cast<float>(r.number(key, def, lo, hi));
+    return static_cast<float>(r.number(key));
 }
+
 
 PainterlyLayer parse_layer(const scene::StyleReader& r) {
     PainterlyLayer l;
-    l.epsilon = static_cast<float>(r.number("epsilon", 10.0, 1.0, 256.0));
-    l.k = static_cast<float>(r.number("k", 1.0, 0.1, 8.0));
-    l.shading = r.string("shading", "lambert");
+    l.epsilon = static_cast<float>(r.number("epsilon"));
+    l.k = static_cast<float>(r.number("k"));
+    l.shading = r.string("shading", r.spec("shading").def.get<std::string>());
     {
         const auto names = scene::builtin_style_names();
         const bool preset = std::find(names.begin(), names.end(), l.shading) != names.end();
@@ -59,29 +56,29 @@ PainterlyLayer parse_layer(const scene::StyleReader& r) {
             r.fail(r.path_of("shading"),
                    "the colour must come from a toon, lambert, phong or xtoon style, not " + s);
     }
-    l.length = static_cast<float>(r.number("length", 30.0, 1.0, 4096.0));
-    l.thickness = static_cast<float>(r.number("thickness", 1.0, 0.05, 1.0));
-    const std::string tf = r.choice("thickness_from", "global", {"global", "slant", "curvature"});
+    l.length = static_cast<float>(r.number("length"));
+    l.thickness = static_cast<float>(r.number("thickness"));
+    const std::string tf = r.choice("thickness_from");
     l.thickness_from = tf == "slant"       ? StrokeThickness::Slant
                        : tf == "curvature" ? StrokeThickness::Curvature
                                            : StrokeThickness::Global;
-    l.thickness_weight = static_cast<float>(r.number("thickness_weight", 1.0, 0.0, 1.0));
-    const std::string o = r.choice("orientation", "global", {"global", "silhouette", "curvature"});
+    l.thickness_weight = static_cast<float>(r.number("thickness_weight"));
+    const std::string o = r.choice("orientation");
     l.orientation = o == "silhouette"  ? StrokeOrientation::Silhouette
                     : o == "curvature" ? StrokeOrientation::Curvature
                                        : StrokeOrientation::Global;
-    l.angle_deg = static_cast<float>(r.number("angle", 45.0, -360.0, 360.0));
-    l.rotation_deg = static_cast<float>(r.number("rotation", 0.0, -360.0, 360.0));
-    l.bending_deg = static_cast<float>(r.number("bending", 0.0, -360.0, 360.0));
-    l.color_threshold = threshold(r, "color_threshold", 15.0, 0.0, 400.0);
-    l.depth_threshold = threshold(r, "depth_threshold", 0.08, 0.0, 100.0);
-    l.visibility = threshold(r, "visibility", 0.03, 0.0, 100.0);
+    l.angle_deg = static_cast<float>(r.number("angle"));
+    l.rotation_deg = static_cast<float>(r.number("rotation"));
+    l.bending_deg = static_cast<float>(r.number("bending"));
+    l.color_threshold = threshold(r, "color_threshold");
+    l.depth_threshold = threshold(r, "depth_threshold");
+    l.visibility = threshold(r, "visibility");
     const scene::StyleReader j = r.child("jitter");
-    j.only_keys({"color", "size", "angle"});
-    l.jitter_color = static_cast<float>(j.number("color", 4.0, 0.0, 100.0));
-    l.jitter_size = static_cast<float>(j.number("size", 0.15, 0.0, 0.9));
-    l.jitter_angle_deg = static_cast<float>(j.number("angle", 8.0, 0.0, 180.0));
-    const std::string b = r.string("brush", "round");
+    j.only_schema_keys();
+    l.jitter_color = static_cast<float>(j.number("color"));
+    l.jitter_size = static_cast<float>(j.number("size"));
+    l.jitter_angle_deg = static_cast<float>(j.number("angle"));
+    const std::string b = r.string("brush", r.spec("brush").def.get<std::string>());
     if (b == "square")
         l.brush = Brush::Square;
     else if (b == "round")
@@ -110,8 +107,8 @@ PainterlyLayer parse_layer(const scene::StyleReader& r) {
             for (auto& p : l.brush_image.pixels())
                 p.a = 1.0f - std::clamp(0.2126f * p.r + 0.7152f * p.g + 0.0722f * p.b, 0.0f, 1.0f);
     }
-    l.end_fade = static_cast<float>(r.number("end_fade", 1.0, 0.0, 1.0));
-    l.opacity = static_cast<float>(r.number("opacity", 1.0, 0.0, 1.0));
+    l.end_fade = static_cast<float>(r.number("end_fade"));
+    l.opacity = static_cast<float>(r.number("opacity"));
     return l;
 }
 
@@ -122,36 +119,28 @@ bool is_painterly_renderer(const std::string& shading) { return shading == "pain
 PainterlyStyle painterly_from_style(const scene::Style& style) {
     PainterlyStyle ps;
     const scene::StyleReader r = style.reader().child("painterly");
-    std::vector<const char*> keys = {"aging_frames", "particle_jitter", "layers"};
     const bool layered = r.has("layers");
     if (layered) {
-        for (const char* k : kLayerKeys)
-            if (r.has(k))
-                r.fail(r.path_of(k), "give the layers' keys inside \"layers\", not beside it");
-        r.only_keys({"aging_frames", "particle_jitter", "layers"});
+        // The layers' keys go inside "layers": beside it only painterly's own.
+        for (const auto& [key, value] : style.doc["painterly"].items()) {
+            (void)value;
+            if (key == "aging_frames" || key == "particle_jitter" || key == "layers") continue;
+            if (scene::find_param("painterly.layers[]." + key))
+                r.fail(r.path_of(key), "give the layers' keys inside \"layers\", not beside it");
+            r.fail(r.path_of(key), "unknown key (valid here: aging_frames, particle_jitter, layers)");
+        }
     } else {
-        // One layer: its keys directly in "painterly".
-        const nlohmann::json* j =
-            style.doc.contains("painterly") ? &style.doc["painterly"] : nullptr;
-        if (j && j->is_object())
-            for (const auto& [key, value] : j->items()) {
-                (void)value;
-                bool known = key == "aging_frames" || key == "particle_jitter";
-                for (const char* k : kLayerKeys) known = known || key == k;
-                if (!known) r.fail(r.path_of(key), "unknown key");
-            }
+        r.only_schema_keys();  // one layer: its keys directly in "painterly"
     }
-    ps.aging_frames = r.integer("aging_frames", 8, 1, 1000);
-    ps.particle_jitter = static_cast<float>(r.number("particle_jitter", 0.2, 0.0, 0.9));
+    ps.aging_frames = r.integer("aging_frames");
+    ps.particle_jitter = static_cast<float>(r.number("particle_jitter"));
     if (layered) {
         const nlohmann::json& arr = r.array("layers");
         if (arr.empty()) r.fail(r.path_of("layers"), "needs at least one layer");
         if (arr.size() > 8) r.fail(r.path_of("layers"), "at most 8 layers");
         for (std::size_t i = 0; i < arr.size(); ++i) {
-            const std::string path = r.path_of("layers") + "[" + std::to_string(i) + "]";
-            if (!arr[i].is_object()) r.fail(path, "a layer must be an object");
-            const scene::StyleReader lr(&arr[i], path, r.file());
-            lr.only_keys(kLayerKeys);
+            const scene::StyleReader lr = r.element("layers", i);
+            lr.only_schema_keys();
             ps.layers.push_back(parse_layer(lr));
         }
     } else {

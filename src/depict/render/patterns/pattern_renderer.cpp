@@ -30,36 +30,36 @@ PatternStyle pattern_from_style(const scene::Style& style) {
     tone_style.shading = "toon";
     p.tone = toon_shading_from_style(tone_style);
     const scene::StyleReader r = style.reader().child("pattern");
-    r.only_keys({"period", "angle", "ink", "paper", "edge", "layers", "paper_contrast",
-                 "tone_gamma", "backlight", "lod", "samples", "tracking", "weights", "lines",
-                 "texture"});
-    p.period = static_cast<float>(r.number("period", 8.0, 1.0, 512.0));
-    p.angle_deg = static_cast<float>(r.number("angle", 0.0, -360.0, 360.0));
+    r.only_schema_keys();
+    p.period = static_cast<float>(r.number("period"));
+    p.angle_deg = static_cast<float>(r.number("angle"));
     p.ink = r.color("ink", p.ink);
     p.paper = r.color("paper", style.background.a > 0 ? style.background : p.paper);
-    p.edge = static_cast<float>(r.number("edge", 0.1, 0.001, 0.5));
-    p.layers = r.integer("layers", 1, 1, 2);
+    p.edge = static_cast<float>(r.number("edge"));
+    p.layers = r.integer("layers");
     // Paper: how much the grain moves the ink (default 0.5); halftone and hatching: the paper
     // effect on their marks, in [0, 1] (default 0, none).
-    p.paper_contrast = p.kind == PatternKind::Paper
-                           ? static_cast<float>(r.number("paper_contrast", 0.5, 0.0, 2.0))
-                           : static_cast<float>(r.number("paper_contrast", 0.0, 0.0, 1.0));
-    p.tone_gamma = static_cast<float>(r.number("tone_gamma", 1.0, 0.1, 10.0));
+    p.paper_contrast = static_cast<float>(
+        r.number("paper_contrast", p.kind == PatternKind::Paper ? 0.5 : 0.0));
+    if (p.kind != PatternKind::Paper && p.paper_contrast > 1.0f)
+        r.fail(r.path_of("paper_contrast"),
+               fmt::format("must be in [0, 1] for {}, got {}", style.shading, p.paper_contrast));
+    p.tone_gamma = static_cast<float>(r.number("tone_gamma"));
     const scene::StyleReader b = r.child("backlight");
-    b.only_keys({"power", "strength"});
-    p.backlight_power = static_cast<float>(b.number("power", 3.0, 0.1, 64.0));
-    p.backlight_strength = static_cast<float>(b.number("strength", 0.8, 0.0, 1.0));
+    b.only_schema_keys();
+    p.backlight_power = static_cast<float>(b.number("power"));
+    p.backlight_strength = static_cast<float>(b.number("strength"));
     const scene::StyleReader l = r.child("lod");
-    l.only_keys({"s0", "s1"});
-    p.lod_s0 = l.number("s0", 1.3, 1.0, 2.0);
-    p.lod_s1 = l.number("s1", 1.7, 1.0, 2.0);
+    l.only_schema_keys();
+    p.lod_s0 = l.number("s0");
+    p.lod_s1 = l.number("s1");
     if (!(p.lod_s0 < p.lod_s1)) l.fail(l.path_of("s1"), "must be greater than s0");
-    p.samples = r.integer("samples", 300, 3, 100000);
-    const std::string t = r.choice("tracking", "similarity", {"similarity", "no-scale", "screen"});
+    p.samples = r.integer("samples");
+    const std::string t = r.choice("tracking");
     p.tracking = t == "screen"     ? Tracking::Screen
                  : t == "no-scale" ? Tracking::NoScale
                                    : Tracking::Similarity;
-    const std::string w = r.choice("weights", "none", {"none", "facing", "projected-area"});
+    const std::string w = r.choice("weights");
     p.weights = w == "facing"           ? SampleWeights::Facing
                 : w == "projected-area" ? SampleWeights::ProjectedArea
                                         : SampleWeights::None;
@@ -76,13 +76,14 @@ PatternStyle pattern_from_style(const scene::Style& style) {
     }
     if (r.has("lines")) {
         const scene::StyleReader ln = r.child("lines");
-        ln.only_keys({"kinds", "width", "color"});
+        ln.only_schema_keys();
         try {
-            p.line_kinds = lines::parse_kinds(ln.string("kinds", "silhouette"));
+            p.line_kinds =
+                lines::parse_kinds(ln.string("kinds", ln.spec("kinds").def.get<std::string>()));
         } catch (const InputError& e) {
             ln.fail(ln.path_of("kinds"), e.reason());
         }
-        p.line_width = static_cast<float>(ln.number("width", 1.5, 0.1, 64.0));
+        p.line_width = static_cast<float>(ln.number("width"));
         p.line_color = ln.color("color", p.line_color);
     }
     return p;

@@ -70,7 +70,7 @@ image::Image ramp_from_style(const scene::StyleReader& r, int resolution) {
                                                 " colours, got " +
                                                 std::to_string(thresholds.size()));
     }
-    float smooth = static_cast<float>(r.number("smooth", 0.0, 0.0, 1.0));
+    float smooth = static_cast<float>(r.number("smooth"));
     return make_banded_ramp(colors, thresholds, smooth, resolution);
 }
 

@@ -29,20 +29,16 @@ ToonShading toon_shading_from_style(const scene::Style& style) {
 
     const bool phong = s.mode == ToonShading::Mode::Phong;
     scene::StyleReader lam = root.child(phong ? "phong" : "lambert");
-    if (phong)
-        lam.only_keys({"color", "ambient", "specular", "shininess"});
-    else
-        lam.only_keys({"color", "ambient"});
-    s.base_color =
-        lam.color("color", lam.color_at(nlohmann::json("#cbbba0"), lam.path_of("color")));
-    s.ambient = static_cast<float>(lam.number("ambient", 0.1, 0.0, 1.0));
+    lam.only_schema_keys();
+    s.base_color = lam.color("color");
+    s.ambient = static_cast<float>(lam.number("ambient"));
     if (phong) {
-        s.specular = static_cast<float>(lam.number("specular", 0.5, 0.0, 4.0));
-        s.shininess = static_cast<float>(lam.number("shininess", 32.0, 1.0, 1000.0));
+        s.specular = static_cast<float>(lam.number("specular"));
+        s.shininess = static_cast<float>(lam.number("shininess"));
     }
 
     scene::StyleReader toon = root.child("toon");
-    toon.only_keys({"ramp", "thresholds", "smooth", "texture"});
+    toon.only_schema_keys();
     if (toon.has("texture")) {
         if (toon.has("ramp"))
             toon.fail(toon.path_of("texture"), "give either a texture or a ramp, not both");

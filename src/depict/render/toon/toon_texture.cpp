@@ -52,7 +52,7 @@ Pair pair_at(const scene::StyleReader& r, const char* key, float def) {
     if (!v) return {def, def};
     // A number, or [at dark tones, at light tones].
     if (v->is_number()) {
-        float x = static_cast<float>(r.number(key, def, 0.0, 1.0));
+        float x = static_cast<float>(r.number(key, def));
         return {x, x};
     }
     const json& a = r.array(key);
@@ -65,21 +65,19 @@ Pair pair_at(const scene::StyleReader& r, const char* key, float def) {
 }
 
 image::Image ramp_from(const scene::StyleReader& r, int width) {
-    r.only_keys({"ramp", "thresholds", "smooth"});
+    r.only_schema_keys();
     return ramp_from_style(r, width);
 }
 
 Operator read_operator(const scene::StyleReader& r, int width) {
     Operator o;
-    o.op = r.choice("op", "",
-                    {"blur", "shift", "ramps", "desaturate", "hue", "contrast", "tint", "alpha"});
-    r.only_keys({"op", "amount", "tones", "feather", "from", "to", "color", "lighten", "ramps",
-                 "transition"});
-    o.amount = static_cast<float>(r.number("amount", 1.0, 0.0, 1.0));
-    o.feather = static_cast<float>(r.number("feather", 0.1, 0.0, 1.0));
+    o.op = r.choice("op");
+    r.only_schema_keys();
+    o.amount = static_cast<float>(r.number("amount"));
+    o.feather = static_cast<float>(r.number("feather"));
     if (const json* tv = r.find("tones")) {
         if (tv->is_string()) {
-            std::string name = r.choice("tones", "all", {"dark", "middle", "light", "all"});
+            std::string name = r.choice("tones");
             if (name == "dark")
                 o.lo = 0.0f, o.hi = 0.33f;
             else if (name == "middle")
@@ -96,18 +94,19 @@ Operator read_operator(const scene::StyleReader& r, int width) {
             o.hi = (*t)[1].get<float>();
         }
     }
-    o.from = pair_at(r, "from", 1.0f);
-    o.to = pair_at(r, "to", 0.0f);
-    o.color = r.color("color", glm::vec4(1.0f));
-    o.lighten = static_cast<float>(r.number("lighten", 0.0, 0.0, 1.0));
-    o.transition = r.choice("transition", "smooth", {"linear", "smooth", "stepped"});
+    o.from = pair_at(r, "from", r.spec("from").def.get<float>());
+    o.to = pair_at(r, "to", r.spec("to").def.get<float>());
+    o.color = r.color("color");
+    o.lighten = static_cast<float>(r.number("lighten"));
+    o.transition = r.choice("transition");
     if (o.op == "ramps") {
         const json& rs = r.array("ramps");
         if (rs.size() < 2) r.fail(r.path_of("ramps"), "needs at least two ramps");
         for (std::size_t i = 0; i < rs.size(); ++i) {
-            std::string p = r.path_of("ramps") + "[" + std::to_string(i) + "]";
-            if (!rs[i].is_object()) r.fail(p, "must be an object {\"ramp\": [...]}");
-            o.ramps.push_back(ramp_from(scene::StyleReader(&rs[i], p, r.file()), width));
+            if (!rs[i].is_object())
+                r.fail(r.path_of("ramps") + "[" + std::to_string(i) + "]",
+                       "must be an object {\"ramp\": [...]}");
+            o.ramps.push_back(ramp_from(r.element("ramps", i), width));
         }
     } else if (r.has("ramps")) {
         r.fail(r.path_of("ramps"), "only the ramps operator takes ramps");
@@ -188,9 +187,9 @@ void apply(const Operator& o, std::vector<glm::vec4>& row, float D, const glm::v
 }  // namespace
 
 image::Image build_toon_texture(const scene::StyleReader& r) {
-    r.only_keys({"name", "description", "width", "height", "base", "operators"});
-    const int width = r.integer("width", 256, 2, 4096);
-    const int height = r.integer("height", 64, 1, 4096);
+    r.only_schema_keys();
+    const int width = r.integer("width");
+    const int height = r.integer("height");
     image::Image base;
     const json* b = r.find("base");
     if (!b) r.fail(r.path_of("base"), "a texture needs a base ramp");
@@ -207,11 +206,8 @@ image::Image build_toon_texture(const scene::StyleReader& r) {
     }
     std::vector<Operator> ops;
     const json& list = r.array("operators");
-    for (std::size_t i = 0; i < list.size(); ++i) {
-        std::string p = r.path_of("operators") + "[" + std::to_string(i) + "]";
-        if (!list[i].is_object()) r.fail(p, "must be an object");
-        ops.push_back(read_operator(scene::StyleReader(&list[i], p, r.file()), width));
-    }
+    for (std::size_t i = 0; i < list.size(); ++i)
+        ops.push_back(read_operator(r.element("operators", i), width));
     glm::vec4 mean(0.0f);
     for (int x = 0; x < width; ++x) mean += base.at(x, 0);
     mean /= static_cast<float>(width);
@@ -235,7 +231,7 @@ image::Image build_toon_texture_file(const std::string& text, const std::string&
         throw InputError(file, 0, std::string("malformed JSON: ") + e.what());
     }
     if (!doc.is_object()) throw InputError(file, 0, "a toon texture spec must be a JSON object");
-    return build_toon_texture(scene::StyleReader(&doc, "", file));
+    return build_toon_texture(scene::StyleReader(&doc, "", file, "toon_texture"));
 }
 
 image::Image load_toon_texture(const std::string& name, const scene::StyleReader& at) {

@@ -20,12 +20,14 @@ using nlohmann::json;
 // [SECTION] Style
 namespace {
 
+// A number > `above` (the schema's upper bound); `def` when absent (0: automatic).
 float positive(const scene::StyleReader& r, const char* key, float def, float above) {
     const json* v = r.find(key);
     if (!v) return def;
+    const double hi = r.spec(key).hi;
     if (!v->is_number()) r.fail(r.path_of(key), "must be a number, got " + v->dump());
     double x = v->get<double>();
-    if (!std::isfinite(x) || !(x > above) || x > 1e9)
+    if (!std::isfinite(x) || !(x > above) || x > hi)
         r.fail(r.path_of(key), fmt::format("must be > {}, got {}", above, v->dump()));
     return static_cast<float>(x);
 }
@@ -33,12 +35,9 @@ float positive(const scene::StyleReader& r, const char* key, float def, float ab
 DetailMap read_detail(const scene::StyleReader& r) {
     DetailMap d;
     if (!r.find("map") && r.path().empty()) return d;
-    std::string map = r.choice("map", "none",
-                               {"none", "depth", "focus", "silhouette", "highlight", "motion",
-                                "curvature", "vertex", "image"});
-    r.only_keys({"map", "zmin", "r", "focus", "focus_pixel", "focus_uv", "s", "max_pixels", "max",
-                 "invert", "image"});
-    d.invert = r.boolean("invert", false);
+    std::string map = r.choice("map");
+    r.only_schema_keys();
+    d.invert = r.boolean("invert");
     auto no = [&](std::initializer_list<const char*> keys) {
         for (const char* k : keys)
             if (r.has(k)) r.fail(r.path_of(k), "does not apply to the " + map + " map");
@@ -67,15 +66,15 @@ DetailMap read_detail(const scene::StyleReader& r) {
         }
     } else if (map == "silhouette") {
         d.kind = DetailMapKind::Silhouette;
-        d.r = static_cast<float>(r.number("r", 1.0, 0.0, 1000.0));
+        d.r = static_cast<float>(r.number("r", 1.0));
         no({"zmin", "focus", "focus_pixel", "focus_uv", "s", "max_pixels", "max", "image"});
     } else if (map == "highlight") {
         d.kind = DetailMapKind::Highlight;
-        d.s = static_cast<float>(r.number("s", 20.0, 1.0, 10000.0));
+        d.s = static_cast<float>(r.number("s"));
         no({"zmin", "r", "focus", "focus_pixel", "focus_uv", "max_pixels", "max", "image"});
     } else if (map == "motion") {
         d.kind = DetailMapKind::Motion;
-        d.max = positive(r, "max_pixels", 20.0f, 0.0f);
+        d.max = positive(r, "max_pixels", r.spec("max_pixels").def.get<float>(), 0.0f);
         no({"zmin", "r", "focus", "focus_pixel", "focus_uv", "s", "max", "image"});
     } else if (map == "curvature" || map == "vertex") {
         d.kind = map == "curvature" ? DetailMapKind::Curvature : DetailMapKind::Vertex;
@@ -110,27 +109,23 @@ XToonLayer read_layer(const scene::StyleReader& r) {
                    "must be a file, a built-in name or a texture spec object");
         }
     } else {
-        layer.texture = load_toon_texture("blur", r);
+        layer.texture = load_toon_texture(r.spec("texture").def.get<std::string>(), r);
     }
     if (r.has("detail")) layer.detail = read_detail(r.child("detail"));
     scene::StyleReader shape = r.child("shape");
-    shape.only_keys({"abstraction", "weight", "iterations", "strength", "local"});
-    try {
-        layer.abstraction = mesh::parse_abstraction(shape.string("abstraction", "none"));
-    } catch (const InputError& e) {
-        shape.fail(shape.path_of("abstraction"), e.what());
-    }
+    shape.only_schema_keys();
+    layer.abstraction = mesh::parse_abstraction(shape.choice("abstraction"));
     layer.shape_weight = static_cast<float>(
-        shape.number("weight", layer.abstraction == mesh::Abstraction::None ? 0.0 : 1.0, 0.0, 1.0));
-    layer.smooth_iterations = shape.integer("iterations", 20, 0, 10000);
-    layer.smooth_strength = static_cast<float>(shape.number("strength", 0.5, 0.0, 1.0));
+        shape.number("weight", layer.abstraction == mesh::Abstraction::None ? 0.0 : 1.0));
+    layer.smooth_iterations = shape.integer("iterations");
+    layer.smooth_strength = static_cast<float>(shape.number("strength"));
     if (shape.has("local")) layer.local = read_detail(shape.child("local"));
-    std::string blend = r.choice("blend", "normal", {"normal", "multiply", "screen", "add"});
+    std::string blend = r.choice("blend");
     layer.blend = blend == "multiply" ? BlendMode::Multiply
                   : blend == "screen" ? BlendMode::Screen
                   : blend == "add"    ? BlendMode::Add
                                       : BlendMode::Normal;
-    layer.opacity = static_cast<float>(r.number("opacity", 1.0, 0.0, 1.0));
+    layer.opacity = static_cast<float>(r.number("opacity"));
     return layer;
 }
 
@@ -152,10 +147,8 @@ XToonStyle xtoon_from_style(const scene::Style& style) {
         const json& layers = root.array("layers");
         if (layers.empty() || layers.size() > 4) root.fail("layers", "needs 1 to 4 layers");
         for (std::size_t i = 0; i < layers.size(); ++i) {
-            std::string p = "layers[" + std::to_string(i) + "]";
-            if (!layers[i].is_object()) root.fail(p, "must be an object");
-            scene::StyleReader lr(&layers[i], p, style.file);
-            lr.only_keys({"name", "texture", "detail", "shape", "blend", "opacity"});
+            const scene::StyleReader lr = root.element("layers", i);
+            lr.only_schema_keys();
             xs.layers.push_back(read_layer(lr));
         }
     } else {
