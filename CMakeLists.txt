@@ -12,7 +12,7 @@ endif()
 
 option(DEPICT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DEPICT_BUILD_BENCH "Build the Google Benchmark programs" OFF)
-option(DEPICT_BUILD_VIEWER "Build the interactive GLFW viewer (depict-view)" ON)
+option(DEPICT_BUILD_VIEWER "Build the studio (depict studio, alias depict-view; GLFW + Dear ImGui)" ON)
 option(DEPICT_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(DEPICT_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(DEPICT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer"
@@ -58,6 +58,8 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(GLFW IMPORTED_TARGET glfw3)
+# The studio: Dear ImGui from Debian (libimgui-dev 1.86, with its GLFW and OpenGL 3 backends).
+pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
 
 include(EmbedFiles)
 

@@ -11,8 +11,9 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # OpenGL 4.5 core, headless through EGL on Mesa (llvmpipe without a GPU), windowed through GLFW
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgles-dev libglfw3-dev
-  # a virtual X server for the viewer's test
-  xvfb xauth
+  # the studio's panel (Dear ImGui with its GLFW and OpenGL backends), and a virtual X server
+  # for its tests
+  libimgui-dev xvfb xauth
   # maths, meshes, images, drawings, documents, CLI
   libglm-dev libeigen3-dev libassimp-dev libstb-dev zlib1g-dev libcairo2-dev libpugixml-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev libtbb-dev libboost-dev

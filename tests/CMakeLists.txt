@@ -44,6 +44,7 @@ depict_test_runner(depict_tests ""
   scene/camera_path_test.cpp
   scene/object_motion_test.cpp
   scene/style_test.cpp
+  scene/style_schema_test.cpp
   render/toon_texture_test.cpp
   render/lines_test.cpp
   render/pattern_frame_test.cpp
@@ -73,6 +74,7 @@ depict_test_runner(depict_gl_tests "gl"
   cli/render_cli_test.cpp
   cli/threads_test.cpp
   cli/torture_test.cpp
+  cli/studio_test.cpp
 )
 depict_test_runner(depict_data_tests "data"
   color/ciede2000_data_test.cpp

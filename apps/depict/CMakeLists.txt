@@ -1,5 +1,5 @@
-add_executable(depict_cli
-  main.cpp
+# The verbs as a library, so that `depict` and its alias `depict-view` (the studio) share them.
+add_library(depict_cli_lib STATIC
   cli.cpp
   cmd_color.cpp
   cmd_render.cpp
@@ -11,17 +11,32 @@ add_executable(depict_cli
   cmd_recolor.cpp
   cmd_analyze.cpp
   cmd_synth.cpp
+  cmd_styles.cpp
   palette_args.cpp
   cmd_demo.cpp
 )
-set_target_properties(depict_cli PROPERTIES OUTPUT_NAME depict)
-target_link_libraries(depict_cli PRIVATE depict depict_warnings CLI11::CLI11)
+target_link_libraries(depict_cli_lib PUBLIC depict depict_warnings CLI11::CLI11)
 # The demo finds the sketches of shared/data next to the source tree.
-target_compile_definitions(depict_cli PRIVATE DEPICT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(depict_cli_lib PRIVATE DEPICT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-if(DEPICT_BUILD_VIEWER AND GLFW_FOUND)
-  add_executable(depict_view view.cpp)
+if(DEPICT_BUILD_VIEWER AND GLFW_FOUND AND IMGUI_FOUND)
+  target_sources(depict_cli_lib PRIVATE
+    studio/studio.cpp studio/session.cpp studio/script.cpp studio/watch.cpp studio/panel.cpp)
+  target_link_libraries(depict_cli_lib PUBLIC PkgConfig::GLFW PkgConfig::IMGUI PkgConfig::EPOXY
+                        ${CMAKE_DL_LIBS})
+  set(DEPICT_HAVE_STUDIO ON PARENT_SCOPE)
+  set(DEPICT_HAVE_STUDIO ON)
+else()
+  target_sources(depict_cli_lib PRIVATE studio/unavailable.cpp)
+  message(STATUS "depict studio: not built (needs GLFW and libimgui-dev)")
+endif()
+
+add_executable(depict_cli main.cpp)
+set_target_properties(depict_cli PROPERTIES OUTPUT_NAME depict)
+target_link_libraries(depict_cli PRIVATE depict_cli_lib depict_warnings)
+
+if(DEPICT_HAVE_STUDIO)
+  add_executable(depict_view view_main.cpp)
   set_target_properties(depict_view PROPERTIES OUTPUT_NAME depict-view)
-  target_link_libraries(depict_view PRIVATE depict depict_warnings CLI11::CLI11 PkgConfig::GLFW
-                        PkgConfig::EPOXY)
+  target_link_libraries(depict_view PRIVATE depict_cli_lib depict_warnings)
 endif()

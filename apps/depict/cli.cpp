@@ -16,6 +16,7 @@
 #include "depict/core/log.h"
 #include "depict/drawing/scap.h"
 #include "depict/image/io.h"
+#include "depict/scene/style.h"
 
 namespace depict::cli {
 
@@ -178,6 +179,12 @@ void write_drawing(const std::string& path, const drawing::Drawing& d, drawing::
         image::write_png(path, drawing::rasterize(d, raster));
 }
 
+std::string style_option_help() {
+    std::string presets;
+    for (const auto& n : scene::builtin_style_names()) presets += (presets.empty() ? "" : ", ") + n;
+    return "A built-in style (" + presets + ") or a style JSON file";
+}
+
 void add_common(CLI::App& sub, Common& common, bool with_seed) {
     sub.add_flag("-q,--quiet", common.quiet, "Print nothing but errors");
     sub.add_flag("-v,--verbose", common.verbose, "Print details of the work");
@@ -217,7 +224,8 @@ int run(const std::vector<std::string>& args) {
         add_color(app, common),      add_render(app, common),  add_toon_texture(app, common),
         add_draw(app, common),       add_lines(app, common),   add_simplify(app, common),
         add_oversketch(app, common), add_palette(app, common), add_recolor(app, common),
-        add_analyze(app, common),    add_synth(app, common),   add_demo(app, common)};
+        add_analyze(app, common),    add_synth(app, common),   add_styles(app, common),
+        add_studio(app, common),     add_demo(app, common)};
 
     clear_protected_inputs();
     try {

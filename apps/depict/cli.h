@@ -48,6 +48,9 @@ Verb add_palette(CLI::App& app, Common& common);
 Verb add_recolor(CLI::App& app, Common& common);
 Verb add_analyze(CLI::App& app, Common& common);
 Verb add_synth(CLI::App& app, Common& common);
+Verb add_styles(CLI::App& app, Common& common);
+//! \brief `depict studio` (studio/studio.cpp; without GLFW and Dear ImGui, a verb that says so).
+Verb add_studio(CLI::App& app, Common& common);
 
 //! \brief Run the command line `args` (without the program name). Returns the exit code:
 //! 0 ok, 2 bad input or usage, 1 internal error. Prints errors as
@@ -125,6 +128,9 @@ void write_drawing(const std::string& path, const drawing::Drawing& d,
 
 //! \brief Add --quiet, --verbose, --json, --seed to a sub-command.
 void add_common(CLI::App& sub, Common& common, bool with_seed = false);
+
+//! \brief "A built-in style (toon, lambert, …) or a style JSON file": --style's help.
+std::string style_option_help();
 
 //! \brief Print the machine-readable report on stdout.
 void print_json(const nlohmann::json& report);

@@ -15,14 +15,9 @@
 #include "depict/core/log.h"
 #include "depict/core/progress.h"
 #include "depict/gl/context.h"
-#include "depict/image/draw.h"
 #include "depict/image/io.h"
 #include "depict/mesh/io.h"
-#include "depict/render/lines/lines.h"
-#include "depict/render/painterly/painterly.h"
-#include "depict/render/patterns/pattern_renderer.h"
-#include "depict/render/toon/toon_renderer.h"
-#include "depict/render/toon/xtoon.h"
+#include "depict/render/style_renderer.h"
 #include "depict/scene/camera_path.h"
 
 namespace depict::cli {
@@ -72,7 +67,6 @@ int run_render(const RenderOptions& o, const Common& common) {
             throw InputError("--samples must be 1, 2, 4, 8 or 16");
         style.samples = o.samples;
     }
-    const bool xtoon = style.shading == "xtoon";
     const bool patterned = render::is_pattern_renderer(style.shading);
     const bool painterly = render::is_painterly_renderer(style.shading);
     if (!o.report.empty() && !patterned && !painterly)
@@ -81,18 +75,7 @@ int run_render(const RenderOptions& o, const Common& common) {
             "needs a halftone, hatching, paper or painterly style");
     if (!(std::abs(o.light_orbit) <= 36000.0f))
         throw InputError("--light-orbit must be a number of degrees in [-36000, 36000]");
-    render::ToonShading shading;
-    render::XToonStyle xstyle;
-    render::PatternStyle pstyle;
-    render::PainterlyStyle paint_style;
-    if (xtoon)
-        xstyle = render::xtoon_from_style(style);
-    else if (patterned)
-        pstyle = render::pattern_from_style(style);
-    else if (painterly)
-        paint_style = render::painterly_from_style(style);
-    else
-        shading = render::toon_shading_from_style(style);
+    render::check_style(style);  // before reading the mesh: a bad style costs nothing
     // A moving light is motion enough: no default orbit.
     scene::CameraPath path = o.camera.camera_path(o.light_orbit != 0.0f);
     if (!(o.crease >= 0.0f && o.crease <= 180.0f))
@@ -115,114 +98,41 @@ int run_render(const RenderOptions& o, const Common& common) {
     const float radius = m.bounding_radius();
 
     gl::Context& ctx = gl::headless_context();
-    std::unique_ptr<gl::MeshBuffer> gpu;
-    std::unique_ptr<render::ToonRenderer> toon;
-    std::unique_ptr<render::XToonRenderer> xrenderer;
-    std::unique_ptr<render::PatternRenderer> prenderer;
-    std::unique_ptr<render::PatternAnimator> animator;
-    std::unique_ptr<render::PainterlyRenderer> painter;
-    std::unique_ptr<render::lines::LineMesh> line_mesh;
-    render::lines::LineOptions line_options;
-    render::lines::LineWorkspace line_workspace;
-    if (patterned && pstyle.line_kinds != 0) {
-        line_options.kinds = pstyle.line_kinds;
-        line_options.stroke_width = pstyle.line_width;
-        line_mesh = std::make_unique<render::lines::LineMesh>(
-            objects.empty() ? m : mesh::posed(m, objects.at_frame(0, o.camera.frames)),
-            line_options);
-    }
-    if (painterly) {
-        painter = std::make_unique<render::PainterlyRenderer>(m, paint_style, common.seed);
-    } else if (patterned) {
-        gpu = std::make_unique<gl::MeshBuffer>(m);
-        prenderer = std::make_unique<render::PatternRenderer>(pstyle.kind);
-        animator = std::make_unique<render::PatternAnimator>(
-            m, pstyle, path.at(base, scene::CameraPath::frame_time(0, o.camera.frames), radius),
-            width, height, common.seed, objects.at_frame(0, o.camera.frames));
-    } else if (xtoon) {
-        xrenderer = std::make_unique<render::XToonRenderer>();
-        xrenderer->set_mesh(m, xstyle);
-    } else {
-        gpu = std::make_unique<gl::MeshBuffer>(m);
-        toon = std::make_unique<render::ToonRenderer>();
-    }
-    glm::mat4 prev_view_projection(1.0f);
+    render::StyleRenderer renderer(m, style, common.seed, width, height);
     Progress progress("render " + fs::path(o.mesh).filename().string(),
                       static_cast<std::size_t>(o.camera.frames));
     nlohmann::json outputs = nlohmann::json::array();
     nlohmann::json sliding = nlohmann::json::array();
     nlohmann::json strokes = nlohmann::json::array();  // painterly: per frame and layer
-    scene::Camera prev_cam;
-    std::vector<glm::mat4> prev_models;
     for (int i = 0; i < o.camera.frames; ++i) {
-        scene::Camera cam =
-            path.at(base, scene::CameraPath::frame_time(i, o.camera.frames), radius);
-        const std::vector<glm::mat4> models = objects.at_frame(i, o.camera.frames);
-        if (!objects.empty()) {
-            // Each object placed by its own model matrix (the previous frame's too, for the
-            // motion detail map).
-            const std::vector<glm::mat4>& before = i > 0 ? prev_models : models;
-            if (toon) toon->poses().set(models, before);
-            if (xrenderer) xrenderer->poses().set(models, before);
-            if (prenderer) prenderer->poses().set(models, before);
-            if (painter) painter->set_object_models(models);
-        }
-        const scene::Style frame_style = with_lights_turned(
-            style, o.light_orbit * scene::CameraPath::frame_time(i, o.camera.frames));
-        // The motion map compares with the previous frame (none before the first).
-        const glm::mat4 view_projection = cam.projection(aspect) * cam.view();
-        if (patterned && i > 0) {
-            const auto step = animator->advance(prev_cam, cam, prev_models, models);
+        const float t = scene::CameraPath::frame_time(i, o.camera.frames);
+        const scene::Camera cam = path.at(base, t, radius);
+        const scene::Style frame_style = with_lights_turned(style, o.light_orbit * t);
+        image::Image img = renderer.frame(cam, objects.at_frame(i, o.camera.frames), frame_style);
+        const render::FrameStats& st = renderer.stats();
+        if (st.tracked) {
             nlohmann::json objs = nlohmann::json::array();
-            for (std::size_t k = 0; k < step.tracked.size(); ++k)
+            for (std::size_t k = 0; k < st.step.tracked.size(); ++k)
                 objs.push_back({{"object", k},
                                 {"name", k < m.object_names.size() ? m.object_names[k] : ""},
-                                {"samples_used", step.used[k]},
-                                {"tracked", sliding_json(step.tracked[k])},
-                                {"shower_door", sliding_json(step.screen[k])},
-                                {"no_scale", sliding_json(step.no_scale[k])}});
+                                {"samples_used", st.step.used[k]},
+                                {"tracked", sliding_json(st.step.tracked[k])},
+                                {"shower_door", sliding_json(st.step.screen[k])},
+                                {"no_scale", sliding_json(st.step.no_scale[k])}});
             sliding.push_back({{"frame", i}, {"objects", objs}});
         }
-        image::Image img = painter     ? painter->render(cam, frame_style, width, height, i > 0)
-                           : patterned ? prenderer->render(*gpu, cam, frame_style, pstyle,
-                                                           animator->frames(), width, height)
-                           : xtoon     ? xrenderer->render(cam, frame_style, xstyle, width, height,
-                                                       i > 0 ? &prev_view_projection : nullptr)
-                                   : toon->render(*gpu, cam, frame_style, shading, width, height);
-        if (painter) {
+        if (painterly) {
             nlohmann::json layers = nlohmann::json::array();
-            for (const auto& st : painter->stats())
-                layers.push_back({{"anchors", st.anchors},
-                                  {"strokes", st.drawn},
-                                  {"appeared", st.appeared},
-                                  {"disappeared", st.disappeared},
-                                  {"fading_in", st.fading_in},
-                                  {"fading_out", st.fading_out},
-                                  {"subdivided_triangles", st.subdivided}});
+            for (const auto& ls : st.painterly)
+                layers.push_back({{"anchors", ls.anchors},
+                                  {"strokes", ls.drawn},
+                                  {"appeared", ls.appeared},
+                                  {"disappeared", ls.disappeared},
+                                  {"fading_in", ls.fading_in},
+                                  {"fading_out", ls.fading_out},
+                                  {"subdivided_triangles", ls.subdivided}});
             strokes.push_back({{"frame", i}, {"layers", layers}});
         }
-        if (line_mesh) {
-            // The lines as strokes over the pattern: rasterised on a transparent canvas, then
-            // blended over the frame.
-            // Objects moving on their own: the lines of the mesh as posed in this frame.
-            if (!objects.empty() && i > 0)
-                line_mesh =
-                    std::make_unique<render::lines::LineMesh>(mesh::posed(m, models), line_options);
-            drawing::Drawing d = render::lines::extract_lines(
-                *line_mesh, cam, width, height, line_options, nullptr, &line_workspace);
-            for (auto& st : d.strokes)
-                for (auto& p : st.samples) p.color = pstyle.line_color;
-            drawing::RasterOptions ro;
-            ro.width = width;
-            ro.height = height;
-            ro.background = glm::vec4(0.0f);
-            const image::Image lines = drawing::rasterize(d, ro);
-            log::verbose("{} line strokes over the pattern", d.strokes.size());
-            image::composite_over(img, lines);
-        }
-        prev_view_projection = view_projection;
-        prev_cam = cam;
-        prev_models = models;
         std::string p = frame_path(out, i, o.camera.frames);
         image::write_png(p, img);
         outputs.push_back(p);
@@ -235,7 +145,7 @@ int run_render(const RenderOptions& o, const Common& common) {
         if (painterly) {
             report["frames"] = strokes;
         } else {
-            report["surface_samples"] = animator->sample_count();
+            report["surface_samples"] = renderer.surface_samples();
             report["frames"] = sliding;
         }
         write_file_atomic(o.report, report.dump(2) + "\n");
@@ -276,9 +186,7 @@ Verb add_render(CLI::App& app, Common& common) {
         ->required();
     sub->add_option("-o,--output", o->output, "Output PNG (OUT_0000.png … when --frames > 1)")
         ->required();
-    std::string presets;
-    for (const auto& n : scene::builtin_style_names()) presets += (presets.empty() ? "" : ", ") + n;
-    sub->add_option("--style", o->style, "A built-in style (" + presets + ") or a style JSON file")
+    sub->add_option("--style", o->style, style_option_help())
         ->capture_default_str();
     sub->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     o->camera.add_to(*sub);

@@ -1,5 +1,7 @@
 #include "depict/core/file.h"
 
+#include <algorithm>
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -42,6 +44,18 @@ std::string read_file(const fs::path& path, std::uintmax_t max_bytes) {
 void protect_input(const fs::path& path) {
     std::lock_guard lock(g_inputs_mutex);
     g_inputs.push_back(path);
+}
+
+void release_input(const fs::path& path) {
+    std::lock_guard lock(g_inputs_mutex);
+    std::error_code ec;
+    const fs::path target = fs::weakly_canonical(path, ec);
+    g_inputs.erase(std::remove_if(g_inputs.begin(), g_inputs.end(),
+                                  [&](const fs::path& in) {
+                                      std::error_code e2;
+                                      return fs::weakly_canonical(in, e2) == target;
+                                  }),
+                   g_inputs.end());
 }
 
 void clear_protected_inputs() {

@@ -20,6 +20,9 @@ std::string read_file(const std::filesystem::path& path,
 
 //! \brief Remember that `path` is an input of this run: write_file_atomic refuses to replace it.
 void protect_input(const std::filesystem::path& path);
+//! \brief Let outputs replace `path` again: a deliberate save over the file being edited (the
+//! studio's "save style" over the style it loaded).
+void release_input(const std::filesystem::path& path);
 //! \brief Forget all protected inputs (tests, and each CLI invocation).
 void clear_protected_inputs();
 //! \brief \throw InputError if `target` is a protected input (checked before long work, so a

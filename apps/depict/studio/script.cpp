@@ -1,0 +1,113 @@
+#include "script.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <sstream>
+
+#include "depict/core/error.h"
+
+namespace depict::studio {
+namespace {
+
+std::string trim(const std::string& s) {
+    const auto a = s.find_first_not_of(" \t\r");
+    if (a == std::string::npos) return "";
+    return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
+}
+
+bool is_count(const std::string& s, long lo, long hi) {
+    char* end = nullptr;
+    const long v = std::strtol(s.c_str(), &end, 10);
+    return !s.empty() && *end == '\0' && v >= lo && v <= hi;
+}
+
+Command parse_line(const std::string& raw, const std::string& source, int line) {
+    Command c;
+    c.source = source;
+    c.line = line;
+    const std::string text = trim(raw);
+    std::istringstream in(text);
+    in >> c.name;
+    auto fail = [&](const std::string& why) -> Command {
+        throw InputError(source, line, "'" + text + "': " + why);
+    };
+    if (c.name == "set") {
+        std::string path;
+        in >> path;
+        std::string value;
+        std::getline(in, value);
+        value = trim(value);
+        if (path.empty() || value.empty()) return fail("expected set PATH VALUE");
+        c.args = {path, value};
+        return c;
+    }
+    for (std::string a; in >> a;) c.args.push_back(a);
+    // name → (fewest, most) arguments
+    static const std::map<std::string, std::pair<std::size_t, std::size_t>> arity = {
+        {"unset", {1, 1}},      {"renderer", {1, 1}},   {"load-style", {1, 1}}, {"save-style", {1, 1}},
+        {"camera", {1, 16}},    {"light", {1, 1}},      {"frame", {1, 1}},
+        {"play", {0, 0}},       {"pause", {0, 0}},      {"step", {0, 1}},
+        {"wait-frames", {1, 1}}, {"wait-reload", {0, 1}}, {"screenshot", {1, 2}},
+        {"record", {2, 2}},     {"report", {1, 1}},     {"bench", {2, 2}},
+        {"quit", {0, 0}}};
+    auto it = arity.find(c.name);
+    if (it == arity.end())
+        return fail("unknown command (set, unset, renderer, load-style, save-style, camera, light, frame, "
+                    "play, pause, step, wait-frames, wait-reload, screenshot, record, report, "
+                    "bench, quit)");
+    if (c.args.size() < it->second.first || c.args.size() > it->second.second)
+        return fail("wrong number of arguments");
+    if (c.name == "frame" && !is_count(c.args[0], 0, 100000)) return fail("N must be a frame number");
+    if ((c.name == "wait-frames" || c.name == "step") && !c.args.empty() &&
+        !is_count(c.args[0], 1, 100000))
+        return fail("N must be in [1, 100000]");
+    if (c.name == "wait-reload" && !c.args.empty() && !is_count(c.args[0], 1, 600000))
+        return fail("MS must be in [1, 600000]");
+    if (c.name == "bench" && !is_count(c.args[0], 1, 100000))
+        return fail("N must be in [1, 100000]");
+    if ((c.name == "record" && !is_count(c.args[1], 1, 100000)))
+        return fail("N must be in [1, 100000]");
+    if (c.name == "screenshot" && c.args.size() == 2 && c.args[1] != "ui")
+        return fail("expected screenshot F.png [ui]");
+    if (c.name == "light") {
+        float v[3];
+        char tail = 0;
+        if (std::sscanf(c.args[0].c_str(), "%f,%f,%f%c", &v[0], &v[1], &v[2], &tail) != 3 ||
+            !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+            return fail("expected light X,Y,Z");
+    }
+    return c;
+}
+
+}  // namespace
+
+std::vector<Command> parse_script(const std::string& text, const std::string& source) {
+    std::vector<Command> out;
+    std::istringstream in(text);
+    std::string raw;
+    int line = 0;
+    while (std::getline(in, raw)) {
+        ++line;
+        const std::string t = trim(raw);
+        if (t.empty() || t[0] == '#') continue;
+        out.push_back(parse_line(t, source, line));
+    }
+    return out;
+}
+
+std::vector<Command> parse_exec(const std::string& text) {
+    std::vector<Command> out;
+    std::size_t from = 0;
+    int n = 0;
+    while (from <= text.size()) {
+        const auto semi = std::min(text.find(';', from), text.size());
+        const std::string t = trim(text.substr(from, semi - from));
+        ++n;
+        if (!t.empty()) out.push_back(parse_line(t, "--exec", n));
+        from = semi + 1;
+    }
+    return out;
+}
+
+}  // namespace depict::studio

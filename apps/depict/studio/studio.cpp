@@ -1,0 +1,586 @@
+// depict studio MESH [--style S]: one window drawing with every renderer, the style edited
+// live from a panel generated from the style schema, hot-reloaded from its file, the camera
+// driven by the mouse or along --camera-path, and every action also a script command.
+// epoxy before GLFW, and GLFW without its own GL header.
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <fmt/format.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <memory>
+
+#include "../cli.h"
+#include "depict/core/error.h"
+#include "depict/core/file.h"
+#include "depict/core/log.h"
+#include "depict/gl/context.h"
+#include "depict/image/io.h"
+#include "depict/mesh/io.h"
+#include "panel.h"
+#include "script.h"
+#include "session.h"
+#include "watch.h"
+
+namespace depict::cli {
+namespace fs = std::filesystem;
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr float kPanelWidth = 400.0f;
+
+struct StudioOptions {
+    std::string mesh, style = "toon", size = "800x600", window, script, exec;
+    CameraOptions camera;
+    MeshInputOptions mesh_input;
+    int samples = 0;
+    float crease = 0.0f;
+};
+
+// The picture as an 8-bit sRGB texture (the same encoding as the PNG the CLI writes).
+class PictureTexture {
+  public:
+    ~PictureTexture() {
+        if (id_) glDeleteTextures(1, &id_);
+    }
+    void upload(const image::Image& img) {
+        const int w = img.width(), h = img.height();
+        bytes_.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+        for (std::size_t i = 0; i < img.pixels().size(); ++i) {
+            const glm::vec4& p = img.pixels()[i];
+            bytes_[4 * i + 0] = image::linear_to_srgb8(p.r);
+            bytes_[4 * i + 1] = image::linear_to_srgb8(p.g);
+            bytes_[4 * i + 2] = image::linear_to_srgb8(p.b);
+            bytes_[4 * i + 3] =
+                static_cast<unsigned char>(std::lround(std::clamp(p.a, 0.0f, 1.0f) * 255.0f));
+        }
+        if (!id_ || w != w_ || h != h_) {
+            if (id_) glDeleteTextures(1, &id_);
+            glCreateTextures(GL_TEXTURE_2D, 1, &id_);
+            glTextureStorage2D(id_, 1, GL_RGBA8, w, h);
+            glTextureParameteri(id_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+            glTextureParameteri(id_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+            w_ = w;
+            h_ = h;
+        }
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTextureSubImage2D(id_, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, bytes_.data());
+    }
+    unsigned id() const { return id_; }
+
+  private:
+    unsigned id_ = 0;
+    int w_ = 0, h_ = 0;
+    std::vector<unsigned char> bytes_;
+};
+
+// The window's pixels as an image (a screenshot with the UI).
+image::Image read_window(int w, int h) {
+    std::vector<unsigned char> px(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_BACK);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    image::Image img(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const unsigned char* p = &px[(static_cast<std::size_t>(h - 1 - y) * w + x) * 4];
+            img.at(x, y) = glm::vec4(image::srgb8_to_linear(p[0]), image::srgb8_to_linear(p[1]),
+                                     image::srgb8_to_linear(p[2]), 1.0f);
+        }
+    return img;
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+// Runs the script one command at a time; commands that need frames to pass (wait-frames,
+// wait-reload, screenshot with the UI, record, bench) hold the script until they are done.
+struct ScriptRunner {
+    std::vector<studio::Command> commands;
+    std::size_t next = 0;
+    int wait_frames = 0;
+    int reloads_before = -1;
+    Clock::time_point reload_deadline;
+    std::string ui_shot;
+    std::string record_prefix;
+    int record_left = 0, record_index = 0;
+    std::string bench_out;
+    int bench_left = 0;
+    std::vector<double> bench_engine, bench_frame, bench_gpu;
+    bool quit = false;
+    bool done() const { return next >= commands.size(); }
+};
+
+json figures(const studio::Session& s, double frame_ms) {
+    const render::FrameStats& st = s.stats();
+    json layers = json::array();
+    for (const auto& l : st.painterly)
+        layers.push_back({{"strokes", l.drawn}, {"anchors", l.anchors},
+                          {"appeared", l.appeared}, {"disappeared", l.disappeared}});
+    json sliding = json::array();
+    if (st.tracked)
+        for (std::size_t k = 0; k < st.step.tracked.size(); ++k)
+            sliding.push_back({{"object", k},
+                               {"tracked_mean", st.step.tracked[k].mean},
+                               {"shower_door_mean", st.step.screen[k].mean}});
+    return {{"renderer", s.style().shading},
+            {"frame", s.frame()},
+            {"frames", s.frames()},
+            {"size", {s.width(), s.height()}},
+            {"triangles", s.triangles()},
+            {"render_cpu_ms", s.cpu_ms},
+            {"render_gpu_ms", s.gpu_ms},
+            {"window_frame_ms", frame_ms},
+            {"draws", s.draws},
+            {"painterly_layers", layers},
+            {"sliding", sliding},
+            {"line_strokes", st.line_strokes},
+            {"error", s.error()},
+            {"style_revision", s.style_revision()},
+            {"reloads", s.reloads()},
+            {"style_file", s.style_file()},
+            {"camera",
+             {{"yaw", s.offsets().yaw},
+              {"pitch", s.offsets().pitch},
+              {"dolly", s.offsets().dolly},
+              {"roll", s.offsets().roll}}},
+            {"style", s.document()}};
+}
+
+// One command; false: it holds the script (call again next frame).
+bool execute(studio::Session& s, ScriptRunner& r, const studio::Command& c, double frame_ms) {
+    auto fail = [&](const std::string& why) { throw InputError(c.source, c.line, why); };
+    auto warn_if = [&](bool ok) {
+        if (!ok) log::warn("{}: {}", c.where(), s.error());
+    };
+    const std::string& n = c.name;
+    if (n == "set") {
+        json value;
+        try {
+            value = json::parse(c.args[1]);
+        } catch (const json::exception&) {
+            value = c.args[1];  // a bare word: a string
+        }
+        warn_if(s.set(c.args[0], value));
+    } else if (n == "unset") {
+        warn_if(s.unset(c.args[0]));
+    } else if (n == "renderer") {
+        warn_if(s.switch_renderer(c.args[0]));
+    } else if (n == "load-style") {
+        warn_if(s.load_style(c.args[0]));
+    } else if (n == "save-style") {
+        try {
+            s.save_style(c.args[0]);
+        } catch (const Error& e) {
+            fail(e.what());
+        }
+    } else if (n == "camera") {
+        for (const auto& m : c.args) {
+            try {
+                s.camera(m);
+            } catch (const InputError& e) {
+                fail(e.what());
+            }
+        }
+    } else if (n == "light") {
+        glm::vec3 d;
+        std::sscanf(c.args[0].c_str(), "%f,%f,%f", &d.x, &d.y, &d.z);
+        warn_if(s.light(d));
+    } else if (n == "frame") {
+        const int f = std::stoi(c.args[0]);
+        if (f >= s.frames())
+            fail(fmt::format("frame {}: the shot has {} frame(s) (--frames)", f, s.frames()));
+        s.go_to(f);
+    } else if (n == "play") {
+        s.playing = true;
+    } else if (n == "pause") {
+        s.playing = false;
+    } else if (n == "step") {
+        const int k = c.args.empty() ? 1 : std::stoi(c.args[0]);
+        for (int i = 0; i < k; ++i) {
+            s.step();
+            if (i + 1 < k) s.picture();  // each frame drawn: strokes age, patterns track
+        }
+    } else if (n == "wait-frames") {
+        if (r.wait_frames == 0) {
+            r.wait_frames = std::stoi(c.args[0]);
+            return false;
+        }
+        return --r.wait_frames == 0;
+    } else if (n == "wait-reload") {
+        if (r.reloads_before < 0) {
+            r.reloads_before = s.reloads();
+            r.reload_deadline =
+                Clock::now() + std::chrono::milliseconds(c.args.empty() ? 5000 : std::stoi(c.args[0]));
+            return false;
+        }
+        if (s.reloads() > r.reloads_before) {
+            r.reloads_before = -1;
+            return true;
+        }
+        if (Clock::now() > r.reload_deadline)
+            throw Error(c.where() + ": wait-reload: the style file did not change in time");
+        return false;
+    } else if (n == "screenshot") {
+        const std::string& out = c.args[0];
+        if (fs::path(out).extension() != ".png") fail(out + ": a screenshot is a .png file");
+        check_output_folder(out);
+        if (c.args.size() == 2) {
+            if (r.ui_shot.empty()) {
+                r.ui_shot = out;  // taken after this frame's UI is drawn
+                return false;
+            }
+            return false;  // still pending
+        }
+        image::write_png(out, s.picture());
+        log::info("saved {}", out);
+    } else if (n == "record") {
+        if (r.record_left == 0 && r.record_prefix.empty()) {
+            check_output_folder(c.args[0] + "_0000.png");
+            r.record_prefix = c.args[0];
+            r.record_left = std::stoi(c.args[1]);
+            r.record_index = 0;
+        }
+        image::write_png(fmt::format("{}_{:04d}.png", r.record_prefix, r.record_index++),
+                         s.picture());
+        if (--r.record_left > 0) {
+            s.step();
+            return false;
+        }
+        r.record_prefix.clear();
+    } else if (n == "report") {
+        check_output(c.args[0], {".json"}, "report");
+        check_not_input(c.args[0]);
+        write_file_atomic(c.args[0], figures(s, frame_ms).dump(2) + "\n");
+    } else if (n == "bench") {
+        if (r.bench_left == 0 && r.bench_out.empty()) {
+            check_output(c.args[1], {".json"}, "bench");
+            r.bench_out = c.args[1];
+            r.bench_left = std::stoi(c.args[0]) + 1;  // the first frame builds the renderer
+            r.bench_engine.clear();
+            r.bench_frame.clear();
+            r.bench_gpu.clear();
+            s.camera("orbit:0");  // a redraw of the same view, continuing the sequence
+            return false;
+        }
+        if (r.bench_left-- <= std::stoi(c.args[0])) {
+            r.bench_engine.push_back(s.cpu_ms);
+            r.bench_frame.push_back(frame_ms);
+            r.bench_gpu.push_back(s.gpu_ms);
+        }
+        if (r.bench_left > 0) {
+            s.camera("orbit:0");
+            return false;
+        }
+        const double engine = median(r.bench_engine), frame = median(r.bench_frame);
+        write_file_atomic(r.bench_out,
+                          json({{"renderer", s.style().shading},
+                                {"size", {s.width(), s.height()}},
+                                {"frames", r.bench_engine.size()},
+                                {"engine_ms_median", engine},
+                                {"gpu_ms_median", median(r.bench_gpu)},
+                                {"studio_frame_ms_median", frame},
+                                {"ratio", engine > 0 ? frame / engine : 0.0}})
+                                  .dump(2) +
+                              "\n");
+        r.bench_out.clear();
+    } else if (n == "quit") {
+        r.quit = true;
+    }
+    return true;
+}
+
+int run_studio(const StudioOptions& o, const Common& common) {
+    auto [width, height] = parse_size(o.size);
+    o.camera.validate();
+    int win_w = width + static_cast<int>(kPanelWidth), win_h = std::max(height, 720);
+    if (!o.window.empty()) std::tie(win_w, win_h) = parse_size(o.window, "--window");
+
+    // Every input checked before the window opens: the script, the style, the mesh.
+    std::vector<studio::Command> commands;
+    if (!o.script.empty()) commands = studio::parse_script(read_file(o.script, 1 << 20), o.script);
+    for (auto& c : studio::parse_exec(o.exec)) commands.push_back(std::move(c));
+    scene::Style style = scene::load_style(o.style);
+    if (o.samples > 0) {
+        if (o.samples > 16 || (o.samples & (o.samples - 1)))
+            throw InputError("--samples must be 1, 2, 4, 8 or 16");
+        style.samples = o.samples;
+        style.doc["samples"] = o.samples;
+    }
+    render::check_style(style);
+    if (!(o.crease >= 0.0f && o.crease <= 180.0f))
+        throw InputError("--crease-angle must be in [0, 180] degrees");
+    mesh::TriangleMesh m = mesh::load_mesh(o.mesh, o.mesh_input.checked());
+    if (o.crease > 0.0f) {
+        mesh::split_creases(m, o.crease);
+        mesh::compute_vertex_normals(m);
+    }
+    studio::SessionSetup setup;
+    setup.mesh_name = o.mesh;
+    setup.style_source = o.style;
+    setup.width = width;
+    setup.height = height;
+    setup.seed = common.seed;
+    setup.frames = o.camera.frames;
+    setup.path = o.camera.camera_path();
+    setup.objects = o.camera.object_animation(m);
+    setup.base = o.camera.base(m, static_cast<float>(width) / static_cast<float>(height));
+
+    std::unique_ptr<gl::Context> ctx;
+    try {
+        ctx = gl::Context::create_window(win_w, win_h, "depict studio — " + o.mesh);
+    } catch (const GlError& e) {
+        throw GlError(std::string(e.what()) +
+                      ": depict studio needs a display (set DISPLAY, or run it under xvfb-run); "
+                      "depict render draws the same pictures without one");
+    }
+    GLFWwindow* win = ctx->window();
+    glfwSwapInterval(commands.empty() ? 1 : 0);  // a script runs as fast as it can
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // the studio writes nothing it was not asked to
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(win, true);
+    ImGui_ImplOpenGL3_Init("#version 410");
+    struct ImGuiGuard {
+        ~ImGuiGuard() {
+            ImGui_ImplOpenGL3_Shutdown();
+            ImGui_ImplGlfw_Shutdown();
+            ImGui::DestroyContext();
+        }
+    } imgui_guard;
+
+    studio::Session session(std::move(m), std::move(style), std::move(setup));
+    studio::PanelState panel;
+    studio::FolderWatch watch;
+    watch.set_files(session.watched_files());
+    int watched_revision = session.style_revision();
+    PictureTexture texture;
+    int uploaded = -1;
+    ScriptRunner script;
+    script.commands = std::move(commands);
+    double frame_ms = 0.0;
+    bool show_ui = true;
+    std::string shot_name = "studio.png";
+    std::string record_name = "studio_frames";
+    int record_frames = 24;
+
+    while (!script.quit && !glfwWindowShouldClose(win)) {
+        const auto t0 = Clock::now();
+        if (script.done() && !session.playing && !session.dirty())
+            glfwWaitEventsTimeout(0.05);  // idle: wake for the watcher
+        else
+            glfwPollEvents();
+
+        // Hot reload: the style file or a file it names changed on disk.
+        if (watch.changed()) session.reload();
+        if (session.style_revision() != watched_revision) {
+            watch.set_files(session.watched_files());
+            watched_revision = session.style_revision();
+        }
+
+        // The script: as many commands as run without waiting.
+        while (!script.done() && !script.quit) {
+            const studio::Command& c = script.commands[script.next];
+            bool finished = false;
+            try {
+                finished = execute(session, script, c, frame_ms);
+            } catch (const InputError& e) {
+                const std::string what = e.what();
+                if (what.rfind(c.where(), 0) == 0) throw;
+                throw InputError(c.source, c.line, c.name + ": " + what);
+            }
+            if (!finished) break;
+            ++script.next;
+        }
+
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+
+        // The mouse on the picture: orbit, pan (right or middle), dolly (wheel), roll (shift),
+        // the key light (ctrl).
+        if (!io.WantCaptureMouse) {
+            const ImVec2 d = io.MouseDelta;
+            if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f) && (d.x != 0 || d.y != 0)) {
+                if (io.KeyCtrl) {
+                    glm::vec3 l = session.style().lights.front().vector;
+                    const glm::mat4 rot =
+                        glm::rotate(glm::mat4(1.0f), glm::radians(d.x * 0.5f), glm::vec3(0, 1, 0)) *
+                        glm::rotate(glm::mat4(1.0f), glm::radians(d.y * 0.5f), glm::vec3(1, 0, 0));
+                    l = glm::vec3(rot * glm::vec4(l, 0.0f));
+                    session.light(l);
+                } else if (io.KeyShift) {
+                    session.camera(fmt::format("roll:{}", d.x * 0.3f));
+                } else {
+                    session.camera(fmt::format("orbit:{},{}", -d.x * 0.4f, d.y * 0.4f));
+                }
+            }
+            if ((ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f) ||
+                 ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.0f)) &&
+                (d.x != 0 || d.y != 0)) {
+                const float k = 2.0f / static_cast<float>(session.height());
+                session.camera(fmt::format("pan:{},{}", -d.x * k, d.y * k));
+            }
+            if (io.MouseWheel != 0.0f)
+                session.camera(fmt::format("dolly:{}", io.MouseWheel > 0 ? 0.9f : 1.1f));
+        }
+        if (!io.WantCaptureKeyboard) {
+            if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false))
+                session.playing = !session.playing;
+            if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) session.camera("reset");
+            if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) session.step();
+            if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) session.go_to(session.frame() - 1);
+            if (ImGui::IsKeyPressed(GLFW_KEY_U, false)) show_ui = !show_ui;
+            if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) glfwSetWindowShouldClose(win, 1);
+        }
+        if (session.playing) session.step();
+
+        // The picture: drawn by the engine when anything changed, shown fitted in the area
+        // left of the panel.
+        const image::Image& pic = session.picture();
+        if (session.draws != uploaded) {
+            texture.upload(pic);
+            uploaded = session.draws;
+        }
+        int fw = 0, fh = 0;
+        glfwGetFramebufferSize(win, &fw, &fh);
+        const float area_w = static_cast<float>(fw) - (show_ui ? kPanelWidth : 0.0f);
+        const float scale = std::min(area_w / static_cast<float>(pic.width()),
+                                     static_cast<float>(fh) / static_cast<float>(pic.height()));
+        const float iw = static_cast<float>(pic.width()) * std::max(scale, 0.01f);
+        const float ih = static_cast<float>(pic.height()) * std::max(scale, 0.01f);
+        const ImVec2 p0((area_w - iw) * 0.5f, (static_cast<float>(fh) - ih) * 0.5f);
+        ImGui::GetBackgroundDrawList()->AddImage(
+            reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture.id())), p0,
+            ImVec2(p0.x + iw, p0.y + ih));
+
+        if (show_ui) {
+            ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fw) - kPanelWidth, 0));
+            ImGui::SetNextWindowSize(ImVec2(kPanelWidth, static_cast<float>(fh)));
+            ImGui::Begin("depict studio", nullptr,
+                         ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                             ImGuiWindowFlags_NoCollapse);
+            if (ImGui::CollapsingHeader("Style", ImGuiTreeNodeFlags_DefaultOpen))
+                studio::style_panel(session, panel);
+            if (ImGui::CollapsingHeader("Camera and light")) {
+                const auto& off = session.offsets();
+                ImGui::Text("orbit %.1f, %.1f  dolly %.2f  roll %.1f", off.yaw, off.pitch,
+                            off.dolly, off.roll);
+                ImGui::TextDisabled("drag: orbit, right drag: pan, wheel: dolly,\n"
+                                    "shift drag: roll, ctrl drag: the key light");
+                if (ImGui::Button("reset view")) session.camera("reset");
+                glm::vec3 l = session.style().lights.front().vector;
+                if (ImGui::DragFloat3("key light", &l.x, 0.01f)) session.light(l);
+            }
+            if (ImGui::CollapsingHeader("Timeline", ImGuiTreeNodeFlags_DefaultOpen)) {
+                if (ImGui::Button(session.playing ? "pause" : "play"))
+                    session.playing = !session.playing;
+                ImGui::SameLine();
+                if (ImGui::Button("step")) session.step();
+                int f = session.frame();
+                if (session.frames() > 1 &&
+                    ImGui::SliderInt("frame", &f, 0, session.frames() - 1))
+                    session.go_to(f);
+                ImGui::Text("frame %d of %d", session.frame(), session.frames());
+            }
+            if (ImGui::CollapsingHeader("Figures", ImGuiTreeNodeFlags_DefaultOpen)) {
+                ImGui::Text("render: %.2f ms CPU", session.cpu_ms);
+                if (session.gpu_ms >= 0) {
+                    ImGui::SameLine();
+                    ImGui::Text(", %.2f ms GPU", session.gpu_ms);
+                }
+                ImGui::Text("window frame: %.2f ms", frame_ms);
+                ImGui::Text("%zu triangles, %dx%d", session.triangles(), session.width(),
+                            session.height());
+                const auto& st = session.stats();
+                for (std::size_t i = 0; i < st.painterly.size(); ++i)
+                    ImGui::Text("layer %zu: %zu strokes (+%zu, -%zu)", i, st.painterly[i].drawn,
+                                st.painterly[i].appeared, st.painterly[i].disappeared);
+                if (st.tracked)
+                    for (std::size_t k = 0; k < st.step.tracked.size(); ++k)
+                        ImGui::Text("object %zu sliding: %.3f px (shower door %.3f)", k,
+                                    st.step.tracked[k].mean, st.step.screen[k].mean);
+                if (st.line_strokes) ImGui::Text("%zu line strokes", st.line_strokes);
+            }
+            if (ImGui::CollapsingHeader("Capture")) {
+                ImGui::SetNextItemWidth(200);
+                ImGui::InputText("##shot", &shot_name);
+                ImGui::SameLine();
+                if (ImGui::Button("screenshot"))
+                    script.commands.push_back({"ui", 0, "screenshot", {shot_name}});
+                ImGui::SameLine();
+                if (ImGui::Button("with UI"))
+                    script.commands.push_back({"ui", 0, "screenshot", {shot_name, "ui"}});
+                ImGui::SetNextItemWidth(200);
+                ImGui::InputText("##record", &record_name);
+                ImGui::SameLine();
+                ImGui::SetNextItemWidth(60);
+                ImGui::InputInt("##n", &record_frames, 0);
+                record_frames = std::clamp(record_frames, 1, 100000);
+                ImGui::SameLine();
+                if (ImGui::Button("record"))
+                    script.commands.push_back(
+                        {"ui", 0, "record", {record_name, std::to_string(record_frames)}});
+            }
+            ImGui::End();
+        }
+        ImGui::Render();
+        glViewport(0, 0, fw, fh);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glClearColor(0.12f, 0.12f, 0.13f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        if (!script.ui_shot.empty()) {
+            image::write_png(script.ui_shot, read_window(fw, fh));
+            log::info("saved {}", script.ui_shot);
+            script.ui_shot.clear();
+            ++script.next;  // the screenshot command is done
+        }
+        glfwSwapBuffers(win);
+        frame_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    }
+    return 0;
+}
+
+}  // namespace
+
+Verb add_studio(CLI::App& app, Common& common) {
+    auto o = std::make_shared<StudioOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "studio",
+        "Design a style live: every renderer in a window, its style edited from a panel, "
+        "hot-reloaded from its file, scriptable (GLFW + Dear ImGui; needs a display)");
+    sub->add_option("mesh", o->mesh, "Mesh file or builtin:sphere|torus|cube|pair|terrain")
+        ->required();
+    sub->add_option("--style", o->style, style_option_help())
+        ->capture_default_str();
+    sub->add_option("--size", o->size, "Picture size WIDTHxHEIGHT (as depict render --size)")
+        ->capture_default_str();
+    sub->add_option("--window", o->window, "Window size WIDTHxHEIGHT (default: picture + panel)");
+    o->camera.add_to(*sub);
+    o->mesh_input.add_to(*sub);
+    sub->add_option("--crease-angle", o->crease, "As depict render --crease-angle");
+    sub->add_option("--samples", o->samples, "Antialiasing samples (1, 2, 4, 8, 16)");
+    sub->add_option("--script", o->script, "Run the studio commands in this file");
+    sub->add_option("--exec", o->exec, "Run these studio commands, separated by ';'");
+    add_common(*sub, common, true);
+    return {sub, [o, &common]() { return run_studio(*o, common); }};
+}
+
+}  // namespace depict::cli

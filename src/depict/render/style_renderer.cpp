@@ -1,0 +1,159 @@
+#include "depict/render/style_renderer.h"
+
+#include <glm/mat4x4.hpp>
+
+#include "depict/core/log.h"
+#include "depict/drawing/raster.h"
+#include "depict/gl/mesh_buffer.h"
+#include "depict/image/draw.h"
+#include "depict/render/lines/lines.h"
+#include "depict/render/toon/toon_renderer.h"
+#include "depict/render/toon/xtoon.h"
+
+namespace depict::render {
+
+void check_style(const scene::Style& style) {
+    if (style.shading == "xtoon")
+        xtoon_from_style(style);
+    else if (is_pattern_renderer(style.shading))
+        pattern_from_style(style);
+    else if (is_painterly_renderer(style.shading))
+        painterly_from_style(style);
+    else
+        toon_shading_from_style(style);
+}
+
+struct StyleRenderer::Impl {
+    const mesh::TriangleMesh& mesh;
+    std::uint64_t seed;
+    bool xtoon = false, patterned = false, painterly = false;
+    ToonShading shading;
+    XToonStyle xstyle;
+    PatternStyle pstyle;
+    PainterlyStyle paint_style;
+    std::unique_ptr<gl::MeshBuffer> gpu;
+    std::unique_ptr<ToonRenderer> toon;
+    std::unique_ptr<XToonRenderer> xrenderer;
+    std::unique_ptr<PatternRenderer> prenderer;
+    std::unique_ptr<PatternAnimator> animator;  // made at the first frame (it starts there)
+    std::unique_ptr<PainterlyRenderer> painter;
+    std::unique_ptr<lines::LineMesh> line_mesh;
+    lines::LineOptions line_options;
+    lines::LineWorkspace line_workspace;
+    glm::mat4 prev_view_projection{1.0f};
+    scene::Camera prev_cam;
+    std::vector<glm::mat4> prev_models;
+
+    Impl(const mesh::TriangleMesh& m, std::uint64_t s) : mesh(m), seed(s) {}
+};
+
+StyleRenderer::StyleRenderer(const mesh::TriangleMesh& mesh, const scene::Style& style,
+                             std::uint64_t seed, int width, int height)
+    : impl_(std::make_unique<Impl>(mesh, seed)), style_(style), width_(width), height_(height) {
+    Impl& d = *impl_;
+    d.xtoon = style.shading == "xtoon";
+    d.patterned = is_pattern_renderer(style.shading);
+    d.painterly = is_painterly_renderer(style.shading);
+    if (d.xtoon)
+        d.xstyle = xtoon_from_style(style);
+    else if (d.patterned)
+        d.pstyle = pattern_from_style(style);
+    else if (d.painterly)
+        d.paint_style = painterly_from_style(style);
+    else
+        d.shading = toon_shading_from_style(style);
+    if (d.painterly) {
+        d.painter = std::make_unique<PainterlyRenderer>(mesh, d.paint_style, seed);
+    } else if (d.patterned) {
+        d.gpu = std::make_unique<gl::MeshBuffer>(mesh);
+        d.prenderer = std::make_unique<PatternRenderer>(d.pstyle.kind);
+        if (d.pstyle.line_kinds != 0) {
+            d.line_options.kinds = d.pstyle.line_kinds;
+            d.line_options.stroke_width = d.pstyle.line_width;
+        }
+    } else if (d.xtoon) {
+        d.xrenderer = std::make_unique<XToonRenderer>();
+        d.xrenderer->set_mesh(mesh, d.xstyle);
+    } else {
+        d.gpu = std::make_unique<gl::MeshBuffer>(mesh);
+        d.toon = std::make_unique<ToonRenderer>();
+    }
+}
+
+StyleRenderer::~StyleRenderer() = default;
+
+void StyleRenderer::restart() {
+    frames_ = 0;
+    stats_ = {};
+    if (impl_->painterly)  // strokes are born anew: a fresh painter, as for a new run
+        impl_->painter = std::make_unique<PainterlyRenderer>(impl_->mesh, impl_->paint_style,
+                                                             impl_->seed);
+}
+
+std::size_t StyleRenderer::surface_samples() const {
+    return impl_->animator ? impl_->animator->sample_count() : 0;
+}
+
+image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<glm::mat4>& models,
+                                  const scene::Style& frame_style) {
+    Impl& d = *impl_;
+    const bool first = frames_ == 0;
+    const float aspect = static_cast<float>(width_) / static_cast<float>(height_);
+    stats_ = {};
+    if (d.patterned && first) {
+        d.animator = std::make_unique<PatternAnimator>(d.mesh, d.pstyle, cam, width_, height_,
+                                                       d.seed, models);
+        if (d.pstyle.line_kinds != 0)
+            d.line_mesh = std::make_unique<lines::LineMesh>(
+                models.empty() ? d.mesh : mesh::posed(d.mesh, models), d.line_options);
+    }
+    if (!models.empty()) {
+        // Each object placed by its own model matrix (the previous frame's too, for the
+        // motion detail map).
+        const std::vector<glm::mat4>& before = first ? models : d.prev_models;
+        if (d.toon) d.toon->poses().set(models, before);
+        if (d.xrenderer) d.xrenderer->poses().set(models, before);
+        if (d.prenderer) d.prenderer->poses().set(models, before);
+        if (d.painter) d.painter->set_object_models(models);
+    }
+    const glm::mat4 view_projection = cam.projection(aspect) * cam.view();
+    if (d.patterned && !first) {
+        stats_.step = d.animator->advance(d.prev_cam, cam, d.prev_models, models);
+        stats_.tracked = true;
+    }
+    image::Image img =
+        d.painter     ? d.painter->render(cam, frame_style, width_, height_, !first)
+        : d.patterned ? d.prenderer->render(*d.gpu, cam, frame_style, d.pstyle,
+                                            d.animator->frames(), width_, height_)
+        : d.xtoon     ? d.xrenderer->render(cam, frame_style, d.xstyle, width_, height_,
+                                            first ? nullptr : &d.prev_view_projection)
+                      : d.toon->render(*d.gpu, cam, frame_style, d.shading, width_, height_);
+    if (d.painter) stats_.painterly = d.painter->stats();
+    if (d.line_mesh) {
+        // The lines as strokes over the pattern: rasterised on a transparent canvas, then
+        // blended over the frame; objects moving on their own: the lines of the mesh as posed
+        // in this frame.
+        if (!models.empty() && !first)
+            d.line_mesh = std::make_unique<lines::LineMesh>(mesh::posed(d.mesh, models),
+                                                            d.line_options);
+        drawing::Drawing lines_drawn = lines::extract_lines(*d.line_mesh, cam, width_, height_,
+                                                            d.line_options, nullptr,
+                                                            &d.line_workspace);
+        for (auto& st : lines_drawn.strokes)
+            for (auto& p : st.samples) p.color = d.pstyle.line_color;
+        drawing::RasterOptions ro;
+        ro.width = width_;
+        ro.height = height_;
+        ro.background = glm::vec4(0.0f);
+        image::composite_over(img, drawing::rasterize(lines_drawn, ro));
+        stats_.line_strokes = lines_drawn.strokes.size();
+        log::verbose("{} line strokes over the pattern", lines_drawn.strokes.size());
+    }
+    d.prev_view_projection = view_projection;
+    d.prev_cam = cam;
+    d.prev_models = models;
+    ++frames_;
+    return img;
+}
+
+}  // namespace depict::render

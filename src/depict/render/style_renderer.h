@@ -1,0 +1,67 @@
+#pragma once
+//! \file Every renderer behind one call, as `depict render`, the studio and the Python package
+//! draw: the style picks toon / Lambert / Phong, X-Toon, a dynamic pattern (halftone, hatching,
+//! paper, with mesh lines over it when the style asks) or painterly; frames follow each other
+//! (painterly strokes age, patterns track the motion, X-Toon's motion map compares with the
+//! previous frame), and restart() makes the next frame a first frame again.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "depict/image/image.h"
+#include "depict/mesh/mesh.h"
+#include "depict/render/painterly/painterly.h"
+#include "depict/render/patterns/pattern_renderer.h"
+#include "depict/scene/camera.h"
+#include "depict/scene/style.h"
+
+namespace depict::render {
+
+//! \brief What the last frame measured.
+struct FrameStats {
+    std::vector<PainterlyStats> painterly;  //!< painterly: per layer
+    bool tracked = false;                   //!< patterns after the first frame: `step` is set
+    PatternAnimator::Step step;             //!< patterns: the sliding per object
+    std::size_t line_strokes = 0;           //!< mesh lines drawn over a pattern
+};
+
+//! \brief \throw InputError when `style`'s renderer rejects it (no GL needed).
+void check_style(const scene::Style& style);
+
+class StyleRenderer {
+  public:
+    //! \brief Parse the style and set its renderer up for `mesh` at width×height (needs a GL
+    //! context current). \throw InputError for a bad style.
+    StyleRenderer(const mesh::TriangleMesh& mesh, const scene::Style& style, std::uint64_t seed,
+                  int width, int height);
+    ~StyleRenderer();
+    StyleRenderer(const StyleRenderer&) = delete;
+    StyleRenderer& operator=(const StyleRenderer&) = delete;
+
+    //! \brief The next frame: seen by `cam`, the objects at `models` (empty: where the mesh has
+    //! them), lit by `frame_style`'s lights (the style given at construction with its lights
+    //! moved, or the style itself).
+    image::Image frame(const scene::Camera& cam, const std::vector<glm::mat4>& models,
+                       const scene::Style& frame_style);
+    //! \brief The next frame is a first frame: strokes born anew, pattern tracking from here.
+    void restart();
+    //! \brief Frames since construction or restart().
+    int frames_drawn() const { return frames_; }
+    const FrameStats& stats() const { return stats_; }
+    const scene::Style& style() const { return style_; }
+    int width() const { return width_; }
+    int height() const { return height_; }
+    //! \brief Patterns: the surface samples tracked (0 otherwise, or before the first frame).
+    std::size_t surface_samples() const;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+    scene::Style style_;
+    int width_, height_, frames_ = 0;
+    FrameStats stats_;
+};
+
+}  // namespace depict::render

@@ -1,0 +1,263 @@
+// depict studio under a virtual X server (xvfb-run, Mesa's llvmpipe): its pictures are
+// `depict render`'s, byte for byte, for every renderer and frame; an edit through the panel's
+// code path (`set`) changes the picture and saves a style the CLI renders identically; hot
+// reload follows renames, in-place writes, bad files and textures; bad inputs end with exit 2.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "depict/image/io.h"
+#include "helpers.h"
+
+namespace depict {
+namespace {
+namespace fs = std::filesystem;
+using test::TempDir;
+
+bool have_xvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
+
+#define REQUIRE_XVFB() \
+    if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh)"
+
+struct Child {
+    pid_t pid = -1;
+    fs::path out, err;
+};
+
+// `depict studio ARGS` in a fresh virtual X server, started in `dir`; without `display`, with
+// no display at all.
+Child spawn_studio(const fs::path& dir, const std::vector<std::string>& args, bool display = true) {
+    Child c;
+    c.out = dir / "studio.out";
+    c.err = dir / "studio.err";
+    c.pid = fork();
+    if (c.pid == 0) {
+        if (chdir(dir.c_str()) != 0) _exit(126);
+        FILE* o = std::freopen(c.out.c_str(), "w", stdout);
+        FILE* e = std::freopen(c.err.c_str(), "w", stderr);
+        (void)o, (void)e;
+        std::vector<std::string> all;
+        if (display) all = {"xvfb-run", "-a", "-s", "-screen 0 1280x800x24"};
+        all.push_back(DEPICT_CLI_PATH);
+        all.push_back("studio");
+        all.insert(all.end(), args.begin(), args.end());
+        if (!display) unsetenv("DISPLAY"), unsetenv("WAYLAND_DISPLAY");
+        std::vector<char*> argv;
+        for (auto& a : all) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        execvp(argv[0], argv.data());
+        _exit(127);
+    }
+    return c;
+}
+
+test::CliResult wait_for(const Child& c) {
+    test::CliResult r;
+    int status = 0;
+    waitpid(c.pid, &status, 0);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.out = test::read_text(c.out);
+    r.err = test::read_text(c.err);
+    return r;
+}
+
+test::CliResult run_studio(const fs::path& dir, const std::vector<std::string>& args,
+                           bool display = true) {
+    return wait_for(spawn_studio(dir, args, display));
+}
+
+bool same_bytes(const fs::path& a, const fs::path& b) {
+    return fs::exists(a) && fs::exists(b) && test::read_text(a) == test::read_text(b);
+}
+
+// Wait (at most 60 s) for a file the studio writes.
+bool appears(const fs::path& p) {
+    for (int i = 0; i < 600 && !fs::exists(p); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    return fs::exists(p);
+}
+
+// Every renderer family, including the stateful ones at a later frame (strokes aged, pattern
+// tracked, the motion map against the frame before): the studio's screenshot is the file
+// `depict render` writes for that style, mesh, size and frame.
+TEST(Studio, ScreenshotsAreDepictRendersFramesForEveryRenderer) {
+    REQUIRE_XVFB();
+    TempDir dir;
+    const std::vector<std::string> styles = {"warm",      "lambert",    "phong",
+                                             "xtoon-dof-blur", "xtoon-layers", "xtoon-motion",
+                                             "halftone",  "hatching-highlight", "paper",
+                                             "painterly", "painterly-layers"};
+    std::string exec;
+    for (const auto& s : styles) exec += "load-style " + s + "; screenshot " + s + ".png; ";
+    exec += "quit";
+    // A short move, so that frame 2 differs from frame 0 and the state carried matters.
+    const std::string path = "orbit:30,-10+dolly:0.9";
+    const auto r = run_studio(dir.path(), {"builtin:torus", "--size", "96x72", "--frames", "3",
+                                           "--camera-path", path, "--exec", "frame 2; " + exec});
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (const auto& s : styles) {
+        const auto c = test::run_cli({"render", "builtin:torus", "--size", "96x72", "--frames", "3",
+                                      "--camera-path", path, "--style", s, "-o", (dir / ("cli_" + s + ".png")).string(),
+                                      "-q"});
+        ASSERT_EQ(c.code, 0) << c.err;
+        EXPECT_TRUE(same_bytes(dir / (s + ".png"), dir / ("cli_" + s + "_0002.png")))
+            << s << ": the studio's frame 2 is not depict render's";
+    }
+    // Scrubbing back replays from frame 0: frame 1 after frame 2 is the CLI's frame 1.
+    const auto back = run_studio(dir.path(), {"builtin:torus", "--size", "96x72", "--frames", "3",
+                                              "--camera-path", path, "--style", "painterly", "--exec",
+                                              "frame 2; screenshot two.png; frame 1; "
+                                              "screenshot one.png; quit"});
+    ASSERT_EQ(back.code, 0) << back.err;
+    EXPECT_TRUE(same_bytes(dir / "one.png", dir / "cli_painterly_0001.png"));
+    EXPECT_FALSE(same_bytes(dir / "one.png", dir / "two.png"));
+}
+
+TEST(Studio, SetChangesThePictureAndSaveStyleRoundTripsThroughTheCli) {
+    REQUIRE_XVFB();
+    TempDir dir;
+    test::write_text(dir / "edit.txt",
+                     "# the panel's code path, as a script\n"
+                     "screenshot before.png\n"
+                     "set pattern.period 4.5\n"
+                     "set toon.ramp [\"#101040\", \"#8080c0\", \"#f0f0ff\"]\n"
+                     "set lights[0].direction [0.5, 0.6, 0.7]\n"
+                     "screenshot after.png\n"
+                     "save-style saved.json\n"
+                     "report report.json\n"
+                     "quit\n");
+    const auto r = run_studio(dir.path(), {"builtin:sphere", "--size", "120x90", "--style",
+                                           "halftone", "--script", "edit.txt"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_FALSE(same_bytes(dir / "before.png", dir / "after.png"));
+    const auto c = test::run_cli({"render", "builtin:sphere", "--size", "120x90", "--style",
+                                  (dir / "saved.json").string(), "-o",
+                                  (dir / "cli.png").string(), "-q"});
+    ASSERT_EQ(c.code, 0) << c.err;
+    EXPECT_TRUE(same_bytes(dir / "after.png", dir / "cli.png"));
+    const auto saved = nlohmann::json::parse(test::read_text(dir / "saved.json"));
+    EXPECT_EQ(saved["pattern"]["period"], 4.5);
+    EXPECT_EQ(saved["toon"]["ramp"].size(), 3u);
+    const auto report = nlohmann::json::parse(test::read_text(dir / "report.json"));
+    EXPECT_EQ(report["error"], "");
+    EXPECT_EQ(report["renderer"], "halftone");
+}
+
+// A bad value through `set` keeps the last good style and says why, naming the JSON path.
+TEST(Studio, ABadSetKeepsTheLastGoodPictureAndReportsTheError) {
+    REQUIRE_XVFB();
+    TempDir dir;
+    const auto r = run_studio(
+        dir.path(), {"builtin:torus", "--size", "64x48", "--style", "warm", "--exec",
+                     "screenshot a.png; set lambert.ambient 7; screenshot b.png; report r.json; "
+                     "set nonsense.key 1; report r2.json; quit"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(same_bytes(dir / "a.png", dir / "b.png"));
+    const std::string e = nlohmann::json::parse(test::read_text(dir / "r.json"))["error"];
+    EXPECT_NE(e.find("lambert.ambient: must be in [0, 1], got 7"), std::string::npos) << e;
+    const std::string e2 = nlohmann::json::parse(test::read_text(dir / "r2.json"))["error"];
+    EXPECT_NE(e2.find("nonsense.key: not a style parameter"), std::string::npos) << e2;
+    EXPECT_NE(r.err.find("--exec:"), std::string::npos) << "a script's failed set is warned about";
+}
+
+// Hot reload: a save by rename, a half-written file (kept out, its error shown), an in-place
+// write, and a texture the style names.
+TEST(Studio, HotReloadFollowsRenamesInPlaceWritesErrorsAndTextures) {
+    REQUIRE_XVFB();
+    TempDir dir;
+    auto style_with = [](const std::string& ramp) {
+        return "{\"renderer\": \"toon\", \"toon\": {\"ramp\": " + ramp + "}}\n";
+    };
+    test::write_text(dir / "s.json", style_with("[\"#000000\", \"#ffffff\"]"));
+    test::write_text(dir / "run.txt",
+                     "screenshot 0.png\nwait-reload 20000\nscreenshot 1.png\n"
+                     "wait-reload 20000\nscreenshot 2.png\nreport bad.json\n"
+                     "wait-reload 20000\nscreenshot 3.png\n"
+                     "wait-reload 20000\nscreenshot 4.png\nquit\n");
+    const Child c = spawn_studio(dir.path(), {"builtin:sphere", "--size", "64x48", "--style",
+                                              "s.json", "--script", "run.txt"});
+    ASSERT_TRUE(appears(dir / "0.png"));
+    // 1: an editor's save: a new file renamed over the old one.
+    test::write_text(dir / "s.json.tmp", style_with("[\"#400000\", \"#ff8080\"]"));
+    fs::rename(dir / "s.json.tmp", dir / "s.json");
+    ASSERT_TRUE(appears(dir / "1.png"));
+    // 2: half a file, in place: the last good style stays, the error is shown.
+    test::write_text(dir / "s.json", "{\"renderer\": \"toon\", \"toon\": {\"ramp\": [\"#4");
+    ASSERT_TRUE(appears(dir / "bad.json"));
+    // 3: in place again, valid, now naming a texture.
+    test::write_text(dir / "ramp.png", image::encode_png(test::bands_image({"#002200", "#22ff22"}, 4, 1)));
+    test::write_text(dir / "s.json", "{\"renderer\": \"toon\", \"toon\": {\"texture\": \"ramp.png\"}}\n");
+    ASSERT_TRUE(appears(dir / "3.png"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    // 4: the texture changes, the style file does not.
+    test::write_text(dir / "ramp2.png", image::encode_png(test::bands_image({"#000044", "#8888ff"}, 4, 1)));
+    fs::rename(dir / "ramp2.png", dir / "ramp.png");
+    const auto r = wait_for(c);
+    ASSERT_EQ(r.code, 0) << r.err;
+
+    auto render = [&](const std::string& name) {
+        const auto cli = test::run_cli({"render", "builtin:sphere", "--size", "64x48", "--style",
+                                        (dir / "s.json").string(), "-o", (dir / name).string(), "-q"});
+        EXPECT_EQ(cli.code, 0) << cli.err;
+    };
+    EXPECT_FALSE(same_bytes(dir / "0.png", dir / "1.png")) << "the rename was not picked up";
+    EXPECT_TRUE(same_bytes(dir / "1.png", dir / "2.png")) << "a bad file replaced the picture";
+    const std::string e = nlohmann::json::parse(test::read_text(dir / "bad.json"))["error"];
+    EXPECT_NE(e.find("s.json"), std::string::npos) << e;
+    EXPECT_NE(e.find("malformed JSON"), std::string::npos) << e;
+    EXPECT_FALSE(same_bytes(dir / "2.png", dir / "3.png"));
+    render("cli4.png");
+    EXPECT_TRUE(same_bytes(dir / "4.png", dir / "cli4.png")) << "the texture change was missed";
+    EXPECT_FALSE(same_bytes(dir / "3.png", dir / "4.png"));
+}
+
+TEST(Studio, BadInputsEndWithExit2BeforeAnyWindow) {
+    TempDir dir;
+    // No display is needed to refuse these: they are checked before the window opens.
+    auto r = run_studio(dir.path(), {"/no/such/mesh.obj"}, false);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("/no/such/mesh.obj"), std::string::npos) << r.err;
+    r = run_studio(dir.path(), {"builtin:sphere", "--style", "no-such-style"}, false);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("no-such-style"), std::string::npos) << r.err;
+    test::write_text(dir / "bad.txt", "screenshot a.png\n\n# fine so far\nzoom-in 3\nquit\n");
+    r = run_studio(dir.path(), {"builtin:sphere", "--script", "bad.txt"}, false);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("bad.txt:4:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("unknown command"), std::string::npos) << r.err;
+    r = run_studio(dir.path(), {"builtin:sphere", "--exec", "frame 1; wait-frames x"}, false);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--exec:2:"), std::string::npos) << r.err;
+    r = run_studio(dir.path(), {"builtin:sphere", "--size", "0x10"}, false);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(test::count_files(dir.path()), 3) << "only the two logs and bad.txt";
+    // No display at all: a clear error, not a crash.
+    r = run_studio(dir.path(), {"builtin:sphere", "--exec", "quit"}, false);
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_NE(r.err.find("needs a display"), std::string::npos) << r.err;
+}
+
+TEST(Studio, CommandsThatFailAtRunTimeNameTheirLine) {
+    REQUIRE_XVFB();
+    TempDir dir;
+    auto r = run_studio(dir.path(), {"builtin:sphere", "--size", "32x24", "--exec",
+                                     "screenshot no/such/folder/a.png; quit"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("no/such/folder"), std::string::npos) << r.err;
+    r = run_studio(dir.path(), {"builtin:sphere", "--size", "32x24", "--exec", "frame 5; quit"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--exec:1: frame 5"), std::string::npos) << r.err;
+    r = run_studio(dir.path(), {"builtin:sphere", "--size", "32x24", "--exec",
+                                "camera spin:3; quit"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--exec:1"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace depict
