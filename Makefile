@@ -42,6 +42,7 @@ bench: deps data
 	cmake --build $(BUILD) -j $(JOBS) --target depict_bench palette_score depict_cli
 	$(BUILD)/bench/depict_bench --benchmark_counters_tabular=true
 	bash bench/palette_quality.sh $(BUILD)
+	bash bench/studio_frame.sh $(BUILD)
 
 fuzz: deps
 	bash scripts/install-deps.sh --fuzz

@@ -133,6 +133,55 @@ nav a{color:#9cf;margin-right:14px}
     return h;
 }
 
+// The studio's own screenshots (`screenshot F ui`). It needs a display: the one there is, or a
+// virtual one from xvfb-run; with neither, the section says so and shows nothing.
+Section studio_section(const fs::path& dir, const std::string& mesh) {
+    Section s{"studio",
+              "The studio: styles designed live",
+              "<code style=\"display:inline\">depict studio</code> draws with every renderer in "
+              "one window; the panel is generated from the style schema, the style file is "
+              "hot-reloaded, and every action is a script command (docs/studio.md). These are "
+              "its own screenshots, panel included, taken under a virtual X server; the picture in "
+              "each is byte for byte what depict render writes for the same style and frame.",
+              {},
+              ""};
+    std::string prefix;
+    if (!std::getenv("DISPLAY")) {
+        if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) {
+            s.intro += " <i>Not shown here: this machine has no display and no xvfb-run.</i>";
+            return s;
+        }
+        prefix = "xvfb-run -a -s '-screen 0 1600x1000x24' ";
+    }
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) return s;
+    const std::vector<std::tuple<std::string, std::string, std::string>> shots = {
+        {"xtoon-dof-blur", "X-Toon depth of field: the detail map's group open", "frame 3"},
+        {"painterly-layers", "Painterly, two layers, frame 3 of an orbit: strokes ageing",
+         "frame 3"},
+        {"halftone", "Dynamic halftone, the pattern's group open", "frame 3"}};
+    for (const auto& [style, title, before] : shots) {
+        const std::string image = "studio_" + style + ".png";
+        const std::vector<std::string> args = {
+            "studio", mesh, "--style", style, "--size", "640x480", "--window", "1040x720",
+            "--frames", "8", "--camera-path", "orbit:60", "--quiet", "--exec",
+            // The figures (frame times) are left out: the gallery's bytes do not depend on the
+            // machine's speed.
+            before + "; show figures off; screenshot " + (dir / image).string() + " ui; quit"};
+        std::string cmd = prefix + shell_quote(self.string());
+        for (const auto& a : args) cmd += " " + shell_quote(a);
+        if (std::system((cmd + " >/dev/null 2>&1").c_str()) != 0 || !fs::exists(dir / image)) {
+            log::warn("demo: the studio could not take its screenshot of {}", style);
+            continue;
+        }
+        std::vector<std::string> shown = args;
+        shown.back() = before + "; show figures off; screenshot " + image + " ui; quit";
+        s.items.push_back({title, image, command_line(shown), "", {}});
+    }
+    return s;
+}
+
 // Colour-difference table: Sharma, Wu & Dalal (2005) pairs and a few sRGB pairs, every metric.
 Section color_section() {
     Section s{"color",
@@ -1036,6 +1085,7 @@ int run_demo(const DemoOptions& o, const Common& common) {
         progress.advance();
     }
     progress.finish();
+    sections.push_back(studio_section(dir, "builtin:torus"));
     sections.push_back(color_section());
 
     double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

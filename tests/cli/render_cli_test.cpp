@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <glm/vector_relational.hpp>
 #include <nlohmann/json.hpp>
@@ -36,6 +37,42 @@ TEST(CliRender, WritesAPngOfTheRequestedSize) {
     int fg = 0;
     for (int y = 0; y < 64; ++y) fg += img.at(20, y) != glm::vec4(1.0f);
     EXPECT_GT(fg, 3);
+}
+
+// "lines" draws the mesh's lines over any renderer: on a sphere the silhouette is a circle,
+// so every line pixel lies in one thin ring about the sphere's centre (the frame's centre).
+TEST(CliRender, LinesOverAnyRendererRingTheSphere) {
+    test::TempDir dir;
+    for (const std::string renderer : {"toon", "xtoon", "painterly"}) {
+        test::write_text(dir / "s.json", "{\"renderer\": \"" + renderer +
+                                             "\", \"background\": \"#ffffff\", \"lines\": "
+                                             "{\"kinds\": \"silhouette\", \"width\": 2, "
+                                             "\"color\": \"#ff0000\"}}");
+        auto r = run_cli({"render", "builtin:sphere", "--view", "0,0,-1", "--size", "120x120",
+                          "--style", (dir / "s.json").string(), "-o", (dir / "l.png").string()});
+        ASSERT_EQ(r.code, 0) << renderer << ": " << r.err;
+        const image::Image img = image::read_image(dir / "l.png");
+        float lo = 1e9f, hi = 0;
+        int red = 0;
+        for (int y = 0; y < img.height(); ++y)
+            for (int x = 0; x < img.width(); ++x) {
+                const glm::vec4 p = img.at(x, y);
+                if (!(p.r > 0.6f && p.g < 0.15f && p.b < 0.15f)) continue;
+                ++red;
+                const float d = std::hypot(x + 0.5f - 60.0f, y + 0.5f - 60.0f);
+                lo = std::min(lo, d);
+                hi = std::max(hi, d);
+            }
+        EXPECT_GT(red, 150) << renderer << ": the ring is drawn all round";
+        EXPECT_LT(hi - lo, 4.0f) << renderer << ": line pixels between " << lo << " and " << hi;
+        EXPECT_GT(lo, 30.0f) << renderer;
+    }
+    test::write_text(dir / "bad.json", R"({"renderer": "halftone", "lines": {"width": 2},
+        "pattern": {"lines": {"width": 1}}})");
+    auto r = run_cli({"render", "builtin:sphere", "--style", (dir / "bad.json").string(), "-o",
+                      (dir / "b.png").string()});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("lines: give lines or pattern.lines"), std::string::npos) << r.err;
 }
 
 TEST(CliRender, FramesAlongACameraPathAreNumbered) {

@@ -100,27 +100,37 @@ void field(Session& session, const ParamSpec& s, const json* v, const std::strin
     switch (s.type) {
         case ParamType::Number: {
             const bool off = v && v->is_boolean();
-            if (s.def.is_null() || s.or_false) {
-                // Absent (automatic), or false for or_false: a checkbox turns it on.
-                bool on = v && !off;
+            if (s.or_false) {
+                // On (its value, or the default when absent) or false: off.
+                bool on = !off;
+                if (ImGui::Checkbox("##on", &on)) on ? session.unset(path) : session.set(path, false);
+                tooltip(s);
+                ImGui::SameLine();
+                if (!on) {
+                    ImGui::TextDisabled("%s: off", name);
+                    tooltip(s);
+                    break;
+                }
+            } else if (s.def.is_null()) {
+                // Absent: automatic (it depends on the scene); a checkbox sets a value.
+                bool on = v != nullptr;
                 if (ImGui::Checkbox("##on", &on)) {
                     if (on)
-                        session.set(path, s.def.is_null() ? json(s.lo_open ? s.lo + 1 : s.lo) : s.def);
-                    else if (s.or_false)
-                        session.set(path, false);
+                        session.set(path, s.lo_open ? s.lo + 1 : s.lo);
                     else
                         session.unset(path);
                 }
                 tooltip(s);
                 ImGui::SameLine();
                 if (!on) {
-                    ImGui::TextDisabled("%s: %s", name, off ? "off" : "automatic");
+                    ImGui::TextDisabled("%s: automatic", name);
                     tooltip(s);
                     break;
                 }
             }
             float x = static_cast<float>(v && v->is_number() ? v->get<double>()
-                                                             : s.def.get<double>());
+                                         : s.def.is_number()  ? s.def.get<double>()
+                                                              : s.lo);
             const float lo = static_cast<float>(s.lo), hi = static_cast<float>(s.hi);
             const bool changed =
                 s.hi - s.lo <= 1000.0
@@ -321,7 +331,11 @@ void member(Session& session, const ParamSpec& s, const json* node, const std::s
     const std::string path = join(prefix, key);
     const json* v = node && node->is_object() && node->contains(key) ? &(*node)[key] : nullptr;
     if (s.type == ParamType::Object || (s.type == ParamType::File && v && v->is_object())) {
-        if (ImGui::TreeNode(path.c_str(), "%s", key.c_str())) {
+        // The renderer's own sections start open (painterly, pattern, detail, …).
+        const ImGuiTreeNodeFlags open = depth == 0 && !s.renderers.empty()
+                                            ? ImGuiTreeNodeFlags_DefaultOpen
+                                            : 0;
+        if (ImGui::TreeNodeEx(path.c_str(), open, "%s", key.c_str())) {
             tooltip(s);
             group(session, scene::schema_path_of(path), v, path, depth + 1);
             ImGui::TreePop();
@@ -330,16 +344,20 @@ void member(Session& session, const ParamSpec& s, const json* node, const std::s
         }
     } else if (s.type == ParamType::List) {
         const std::size_t n = v && v->is_array() ? v->size() : 0;
-        if (ImGui::TreeNode(path.c_str(), "%s (%zu)", key.c_str(), n)) {
+        const ImGuiTreeNodeFlags open = !s.renderers.empty() || depth > 0
+                                            ? ImGuiTreeNodeFlags_DefaultOpen
+                                            : 0;
+        if (ImGui::TreeNodeEx(path.c_str(), open, "%s (%zu)", key.c_str(), n)) {
             tooltip(s);
             for (std::size_t i = 0; i < n; ++i) {
                 const std::string item = path + "[" + std::to_string(i) + "]";
-                const bool open = ImGui::TreeNode(item.c_str(), "%s", item.c_str());
+                const bool item_open = ImGui::TreeNodeEx(item.c_str(), i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0,
+                                                    "%s", item.c_str());
                 ImGui::SameLine();
                 ImGui::PushID(item.c_str());
                 if (ImGui::SmallButton("remove")) session.unset(item);
                 ImGui::PopID();
-                if (open) {
+                if (item_open) {
                     group(session, scene::schema_path_of(item), &(*v)[i], item, depth + 1);
                     ImGui::TreePop();
                 }
@@ -401,7 +419,9 @@ void style_panel(Session& session, PanelState& state) {
         ImGui::PopStyleColor();
     }
     ImGui::Separator();
+    ImGui::PushItemWidth(-170.0f);  // room for the parameter names
     group(session, "", &doc, "", 0);
+    ImGui::PopItemWidth();
     ImGui::Separator();
     ImGui::SetNextItemWidth(180);
     ImGui::InputText("##save", &state.save_as);

@@ -1,5 +1,6 @@
 #include "script.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -50,12 +51,13 @@ Command parse_line(const std::string& raw, const std::string& source, int line) 
         {"play", {0, 0}},       {"pause", {0, 0}},      {"step", {0, 1}},
         {"wait-frames", {1, 1}}, {"wait-reload", {0, 1}}, {"screenshot", {1, 2}},
         {"record", {2, 2}},     {"report", {1, 1}},     {"bench", {2, 2}},
+        {"show", {2, 2}},
         {"quit", {0, 0}}};
     auto it = arity.find(c.name);
     if (it == arity.end())
         return fail("unknown command (set, unset, renderer, load-style, save-style, camera, light, frame, "
                     "play, pause, step, wait-frames, wait-reload, screenshot, record, report, "
-                    "bench, quit)");
+                    "bench, show, quit)");
     if (c.args.size() < it->second.first || c.args.size() > it->second.second)
         return fail("wrong number of arguments");
     if (c.name == "frame" && !is_count(c.args[0], 0, 100000)) return fail("N must be a frame number");
@@ -64,6 +66,13 @@ Command parse_line(const std::string& raw, const std::string& source, int line) 
         return fail("N must be in [1, 100000]");
     if (c.name == "wait-reload" && !c.args.empty() && !is_count(c.args[0], 1, 600000))
         return fail("MS must be in [1, 600000]");
+    if (c.name == "show") {
+        static const std::vector<std::string> parts = {"ui",       "style",   "camera",
+                                                       "timeline", "figures", "capture"};
+        if (std::find(parts.begin(), parts.end(), c.args[0]) == parts.end() ||
+            (c.args[1] != "on" && c.args[1] != "off"))
+            return fail("expected show ui|style|camera|timeline|figures|capture on|off");
+    }
     if (c.name == "bench" && !is_count(c.args[0], 1, 100000))
         return fail("N must be in [1, 100000]");
     if ((c.name == "record" && !is_count(c.args[1], 1, 100000)))

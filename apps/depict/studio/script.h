@@ -17,6 +17,8 @@
 //!   record PREFIX N     N frames from here along the timeline: PREFIX_0000.png …
 //!   report F.json       the live figures, the style's last error, the frame
 //!   bench N F.json      N redraws: the engine's frame time beside the whole window frame's
+//!   show PART on|off    the panel (ui) or one of its sections: style, camera, timeline,
+//!                       figures, capture
 //!   quit
 //!
 //! Blank lines and lines starting with # are skipped; `--exec "a; b"` separates commands by ';'.

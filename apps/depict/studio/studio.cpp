@@ -16,6 +16,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <map>
 #include <memory>
 
 #include "../cli.h"
@@ -120,6 +121,9 @@ struct ScriptRunner {
     std::string bench_out;
     int bench_left = 0;
     std::vector<double> bench_engine, bench_frame, bench_gpu;
+    std::map<std::string, bool> shown = {{"ui", true},       {"style", true},   {"camera", false},
+                                         {"timeline", true}, {"figures", true}, {"capture", false}};
+    std::map<std::string, bool> changed;  // sections whose open state a command set
     bool quit = false;
     bool done() const { return next >= commands.size(); }
 };
@@ -297,6 +301,9 @@ bool execute(studio::Session& s, ScriptRunner& r, const studio::Command& c, doub
                                   .dump(2) +
                               "\n");
         r.bench_out.clear();
+    } else if (n == "show") {
+        r.shown[c.args[0]] = c.args[1] == "on";
+        r.changed[c.args[0]] = true;
     } else if (n == "quit") {
         r.quit = true;
     }
@@ -375,7 +382,6 @@ int run_studio(const StudioOptions& o, const Common& common) {
     ScriptRunner script;
     script.commands = std::move(commands);
     double frame_ms = 0.0;
-    bool show_ui = true;
     std::string shot_name = "studio.png";
     std::string record_name = "studio_frames";
     int record_frames = 24;
@@ -446,7 +452,7 @@ int run_studio(const StudioOptions& o, const Common& common) {
             if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) session.camera("reset");
             if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) session.step();
             if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) session.go_to(session.frame() - 1);
-            if (ImGui::IsKeyPressed(GLFW_KEY_U, false)) show_ui = !show_ui;
+            if (ImGui::IsKeyPressed(GLFW_KEY_U, false)) script.shown["ui"] = !script.shown["ui"];
             if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) glfwSetWindowShouldClose(win, 1);
         }
         if (session.playing) session.step();
@@ -460,6 +466,7 @@ int run_studio(const StudioOptions& o, const Common& common) {
         }
         int fw = 0, fh = 0;
         glfwGetFramebufferSize(win, &fw, &fh);
+        const bool show_ui = script.shown["ui"];
         const float area_w = static_cast<float>(fw) - (show_ui ? kPanelWidth : 0.0f);
         const float scale = std::min(area_w / static_cast<float>(pic.width()),
                                      static_cast<float>(fh) / static_cast<float>(pic.height()));
@@ -470,15 +477,23 @@ int run_studio(const StudioOptions& o, const Common& common) {
             reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture.id())), p0,
             ImVec2(p0.x + iw, p0.y + ih));
 
+        // A section opens or closes by the mouse, or by `show SECTION on|off`.
+        auto header = [&](const char* label, const char* part) {
+            if (script.changed[part]) {
+                ImGui::SetNextItemOpen(script.shown[part]);
+                script.changed[part] = false;
+            }
+            return ImGui::CollapsingHeader(label, script.shown[part] ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+        };
         if (show_ui) {
             ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fw) - kPanelWidth, 0));
             ImGui::SetNextWindowSize(ImVec2(kPanelWidth, static_cast<float>(fh)));
             ImGui::Begin("depict studio", nullptr,
                          ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                              ImGuiWindowFlags_NoCollapse);
-            if (ImGui::CollapsingHeader("Style", ImGuiTreeNodeFlags_DefaultOpen))
+            if (header("Style", "style"))
                 studio::style_panel(session, panel);
-            if (ImGui::CollapsingHeader("Camera and light")) {
+            if (header("Camera and light", "camera")) {
                 const auto& off = session.offsets();
                 ImGui::Text("orbit %.1f, %.1f  dolly %.2f  roll %.1f", off.yaw, off.pitch,
                             off.dolly, off.roll);
@@ -488,7 +503,7 @@ int run_studio(const StudioOptions& o, const Common& common) {
                 glm::vec3 l = session.style().lights.front().vector;
                 if (ImGui::DragFloat3("key light", &l.x, 0.01f)) session.light(l);
             }
-            if (ImGui::CollapsingHeader("Timeline", ImGuiTreeNodeFlags_DefaultOpen)) {
+            if (header("Timeline", "timeline")) {
                 if (ImGui::Button(session.playing ? "pause" : "play"))
                     session.playing = !session.playing;
                 ImGui::SameLine();
@@ -499,7 +514,7 @@ int run_studio(const StudioOptions& o, const Common& common) {
                     session.go_to(f);
                 ImGui::Text("frame %d of %d", session.frame(), session.frames());
             }
-            if (ImGui::CollapsingHeader("Figures", ImGuiTreeNodeFlags_DefaultOpen)) {
+            if (header("Figures", "figures")) {
                 ImGui::Text("render: %.2f ms CPU", session.cpu_ms);
                 if (session.gpu_ms >= 0) {
                     ImGui::SameLine();
@@ -518,7 +533,7 @@ int run_studio(const StudioOptions& o, const Common& common) {
                                     st.step.tracked[k].mean, st.step.screen[k].mean);
                 if (st.line_strokes) ImGui::Text("%zu line strokes", st.line_strokes);
             }
-            if (ImGui::CollapsingHeader("Capture")) {
+            if (header("Capture", "capture")) {
                 ImGui::SetNextItemWidth(200);
                 ImGui::InputText("##shot", &shot_name);
                 ImGui::SameLine();

@@ -2,6 +2,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "depict/core/error.h"
 #include "depict/core/log.h"
 #include "depict/drawing/raster.h"
 #include "depict/gl/mesh_buffer.h"
@@ -12,15 +13,57 @@
 
 namespace depict::render {
 
+namespace {
+
+// The style's "lines" group (any renderer), or the older "pattern.lines" of the patterns.
+struct LineStyle {
+    lines::LineOptions options;
+    glm::vec4 color{0.02f, 0.02f, 0.02f, 1.0f};
+    bool on = false;
+};
+
+LineStyle line_style_from(const scene::Style& style, const PatternStyle* pattern) {
+    LineStyle ls;
+    const scene::StyleReader root = style.reader();
+    if (pattern && pattern->line_kinds != 0) {
+        if (root.has("lines")) root.fail("lines", "give lines or pattern.lines, not both");
+        ls.on = true;
+        ls.options.kinds = pattern->line_kinds;
+        ls.options.stroke_width = pattern->line_width;
+        ls.color = pattern->line_color;
+        return ls;
+    }
+    if (!root.has("lines")) return ls;
+    const scene::StyleReader ln = root.child("lines");
+    ln.only_schema_keys();
+    try {
+        ls.options.kinds = lines::parse_kinds(ln.string("kinds", ln.spec("kinds").def.get<std::string>()));
+    } catch (const InputError& e) {
+        ln.fail(ln.path_of("kinds"), e.reason());
+    }
+    ls.options.stroke_width = static_cast<float>(ln.number("width"));
+    ls.options.crease_angle_deg = static_cast<float>(ln.number("crease_angle"));
+    ls.options.suggestive_threshold = static_cast<float>(ln.number("suggestive_threshold"));
+    ls.color = ln.color("color", ls.color);
+    ls.on = true;
+    return ls;
+}
+
+}  // namespace
+
 void check_style(const scene::Style& style) {
     if (style.shading == "xtoon")
         xtoon_from_style(style);
-    else if (is_pattern_renderer(style.shading))
-        pattern_from_style(style);
     else if (is_painterly_renderer(style.shading))
         painterly_from_style(style);
-    else
+    else if (!is_pattern_renderer(style.shading))
         toon_shading_from_style(style);
+    if (is_pattern_renderer(style.shading)) {
+        const PatternStyle p = pattern_from_style(style);
+        line_style_from(style, &p);
+    } else {
+        line_style_from(style, nullptr);
+    }
 }
 
 struct StyleRenderer::Impl {
@@ -38,7 +81,7 @@ struct StyleRenderer::Impl {
     std::unique_ptr<PatternAnimator> animator;  // made at the first frame (it starts there)
     std::unique_ptr<PainterlyRenderer> painter;
     std::unique_ptr<lines::LineMesh> line_mesh;
-    lines::LineOptions line_options;
+    LineStyle line_style;
     lines::LineWorkspace line_workspace;
     glm::mat4 prev_view_projection{1.0f};
     scene::Camera prev_cam;
@@ -67,10 +110,6 @@ StyleRenderer::StyleRenderer(const mesh::TriangleMesh& mesh, const scene::Style&
     } else if (d.patterned) {
         d.gpu = std::make_unique<gl::MeshBuffer>(mesh);
         d.prenderer = std::make_unique<PatternRenderer>(d.pstyle.kind);
-        if (d.pstyle.line_kinds != 0) {
-            d.line_options.kinds = d.pstyle.line_kinds;
-            d.line_options.stroke_width = d.pstyle.line_width;
-        }
     } else if (d.xtoon) {
         d.xrenderer = std::make_unique<XToonRenderer>();
         d.xrenderer->set_mesh(mesh, d.xstyle);
@@ -78,6 +117,7 @@ StyleRenderer::StyleRenderer(const mesh::TriangleMesh& mesh, const scene::Style&
         d.gpu = std::make_unique<gl::MeshBuffer>(mesh);
         d.toon = std::make_unique<ToonRenderer>();
     }
+    d.line_style = line_style_from(style, d.patterned ? &d.pstyle : nullptr);
 }
 
 StyleRenderer::~StyleRenderer() = default;
@@ -100,13 +140,12 @@ image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<gl
     const bool first = frames_ == 0;
     const float aspect = static_cast<float>(width_) / static_cast<float>(height_);
     stats_ = {};
-    if (d.patterned && first) {
+    if (d.patterned && first)
         d.animator = std::make_unique<PatternAnimator>(d.mesh, d.pstyle, cam, width_, height_,
                                                        d.seed, models);
-        if (d.pstyle.line_kinds != 0)
-            d.line_mesh = std::make_unique<lines::LineMesh>(
-                models.empty() ? d.mesh : mesh::posed(d.mesh, models), d.line_options);
-    }
+    if (d.line_style.on && (first || !d.line_mesh))
+        d.line_mesh = std::make_unique<lines::LineMesh>(
+            models.empty() ? d.mesh : mesh::posed(d.mesh, models), d.line_style.options);
     if (!models.empty()) {
         // Each object placed by its own model matrix (the previous frame's too, for the
         // motion detail map).
@@ -130,24 +169,24 @@ image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<gl
                       : d.toon->render(*d.gpu, cam, frame_style, d.shading, width_, height_);
     if (d.painter) stats_.painterly = d.painter->stats();
     if (d.line_mesh) {
-        // The lines as strokes over the pattern: rasterised on a transparent canvas, then
+        // The lines as strokes over the picture: rasterised on a transparent canvas, then
         // blended over the frame; objects moving on their own: the lines of the mesh as posed
         // in this frame.
         if (!models.empty() && !first)
             d.line_mesh = std::make_unique<lines::LineMesh>(mesh::posed(d.mesh, models),
-                                                            d.line_options);
+                                                            d.line_style.options);
         drawing::Drawing lines_drawn = lines::extract_lines(*d.line_mesh, cam, width_, height_,
-                                                            d.line_options, nullptr,
+                                                            d.line_style.options, nullptr,
                                                             &d.line_workspace);
         for (auto& st : lines_drawn.strokes)
-            for (auto& p : st.samples) p.color = d.pstyle.line_color;
+            for (auto& p : st.samples) p.color = d.line_style.color;
         drawing::RasterOptions ro;
         ro.width = width_;
         ro.height = height_;
         ro.background = glm::vec4(0.0f);
         image::composite_over(img, drawing::rasterize(lines_drawn, ro));
         stats_.line_strokes = lines_drawn.strokes.size();
-        log::verbose("{} line strokes over the pattern", lines_drawn.strokes.size());
+        log::verbose("{} line strokes over the picture", lines_drawn.strokes.size());
     }
     d.prev_view_projection = view_projection;
     d.prev_cam = cam;

@@ -99,6 +99,17 @@ std::vector<ParamSpec> build() {
     b.color("lights[].color", "#ffffff", "the light's colour");
     b.number("lights[].intensity", 1, 0, 1000, "the light's strength");
 
+    // Mesh lines over any renderer
+    b.group("lines", "mesh lines drawn over the picture, whatever the renderer (docs/lines.md)");
+    b.add("lines.kinds", ParamType::Flags, "which lines").choices = {"silhouette", "crease", "border",
+                                                                      "suggestive", "all"};
+    b.specs.back().def = "silhouette";
+    b.number("lines.width", 1.5, 0.1, 64, "their width in pixels");
+    b.color("lines.color", nullptr, "their colour (near black)");
+    b.number("lines.crease_angle", 40, 0, 180, "the dihedral angle above which an edge is a crease");
+    b.number("lines.suggestive_threshold", 1, 0, 1000,
+             "the least D_w κ_r of a suggestive contour, in 1/radius² (larger: fewer)");
+
     // Toon, Lambert, Phong (the tone of the dynamic patterns is a toon shading too)
     b.group("toon", "the toon ramp: tone n·l through a 1D texture",
             "toon halftone hatching paper");
