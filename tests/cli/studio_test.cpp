@@ -22,7 +22,18 @@ using test::TempDir;
 
 bool have_xvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
 
-#define REQUIRE_XVFB() \
+#ifdef DEPICT_HAVE_STUDIO
+constexpr bool kStudioBuilt = true;
+#else
+constexpr bool kStudioBuilt = false;
+#endif
+
+#define REQUIRE_STUDIO()                                                                  \
+    if (!kStudioBuilt)                                                                    \
+    GTEST_SKIP() << "this build has no studio (it needs GLFW and libimgui-dev)"
+
+#define REQUIRE_XVFB()                                                                    \
+    REQUIRE_STUDIO();                                                                     \
     if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh)"
 
 struct Child {
@@ -117,6 +128,15 @@ TEST(Studio, ScreenshotsAreDepictRendersFramesForEveryRenderer) {
     ASSERT_EQ(back.code, 0) << back.err;
     EXPECT_TRUE(same_bytes(dir / "one.png", dir / "cli_painterly_0001.png"));
     EXPECT_FALSE(same_bytes(dir / "one.png", dir / "two.png"));
+    // Recording plays the timeline from the current frame: the CLI's sequence, file by file.
+    const auto rec = run_studio(dir.path(), {"builtin:torus", "--size", "96x72", "--frames", "3",
+                                             "--camera-path", path, "--style", "halftone",
+                                             "--exec", "record rec 3; quit"});
+    ASSERT_EQ(rec.code, 0) << rec.err;
+    for (int i = 0; i < 3; ++i) {
+        const std::string n = "_000" + std::to_string(i) + ".png";
+        EXPECT_TRUE(same_bytes(dir / ("rec" + n), dir / ("cli_halftone" + n))) << "frame " << i;
+    }
 }
 
 TEST(Studio, SetChangesThePictureAndSaveStyleRoundTripsThroughTheCli) {
@@ -218,6 +238,7 @@ TEST(Studio, HotReloadFollowsRenamesInPlaceWritesErrorsAndTextures) {
 }
 
 TEST(Studio, BadInputsEndWithExit2BeforeAnyWindow) {
+    REQUIRE_STUDIO();
     TempDir dir;
     // No display is needed to refuse these: they are checked before the window opens.
     auto r = run_studio(dir.path(), {"/no/such/mesh.obj"}, false);
