@@ -1,6 +1,7 @@
 #include "cli.h"
 
 #include <fmt/format.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
 #include <cstdio>
@@ -9,7 +10,6 @@
 #include <limits>
 #include <memory>
 #include <optional>
-#include <tbb/global_control.h>
 
 #include "depict/core/error.h"
 #include "depict/core/file.h"

@@ -186,8 +186,7 @@ Verb add_render(CLI::App& app, Common& common) {
         ->required();
     sub->add_option("-o,--output", o->output, "Output PNG (OUT_0000.png … when --frames > 1)")
         ->required();
-    sub->add_option("--style", o->style, style_option_help())
-        ->capture_default_str();
+    sub->add_option("--style", o->style, style_option_help())->capture_default_str();
     sub->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     o->camera.add_to(*sub);
     o->mesh_input.add_to(*sub);

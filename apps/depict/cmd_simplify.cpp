@@ -131,21 +131,8 @@ std::vector<float> parse_lod(const std::string& s) {
 
 nlohmann::json report_of(const drawing::Drawing& in, const simplify::SimplifyResult& r, float eps,
                          double seconds, bool ground_truth) {
-    nlohmann::json lines = nlohmann::json::array();
-    for (const auto& members : r.cluster_strokes) {
-        nlohmann::json ids = nlohmann::json::array();
-        for (int i : members) ids.push_back(in.strokes[static_cast<std::size_t>(i)].id);
-        lines.push_back(ids);
-    }
-    nlohmann::json j = {{"epsilon", eps},
-                        {"input_lines", in.strokes.size()},
-                        {"epsilon_lines", r.eps_lines},
-                        {"output_lines", r.drawing.strokes.size()},
-                        {"merges", r.merges},
-                        {"length_in", r.length_in},
-                        {"length_out", r.length_out},
-                        {"seconds", seconds},
-                        {"output_line_input_ids", lines}};
+    nlohmann::json j = simplify::summary_json(in, r, eps);
+    j["seconds"] = seconds;
     // Ground truth (.scap cluster ids): how close the clusters come to the artist's.
     bool truth = ground_truth && !in.strokes.empty();
     for (const auto& s : in.strokes) truth = truth && s.cluster >= 0;

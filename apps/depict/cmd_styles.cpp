@@ -39,8 +39,11 @@ int run_styles(const StylesOptions& o, const Common& common) {
         render::check_style(s);
         const std::string name = s.doc.value("name", o.style);
         if (common.json)
-            print_json({{"verb", "styles"}, {"style", o.style}, {"name", name},
-                        {"renderer", s.shading}, {"valid", true}});
+            print_json({{"verb", "styles"},
+                        {"style", o.style},
+                        {"name", name},
+                        {"renderer", s.shading},
+                        {"valid", true}});
         else
             log::info("{}: a valid {} style", o.style, s.shading);
         return 0;

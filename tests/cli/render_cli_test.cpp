@@ -304,8 +304,8 @@ TEST(CliXToon, TheIssueExampleWorksAsWritten) {
     const std::string with = R"("detail": {"map": "depth", "zmin": 2.0, "r": 4.0},)";
     for (const std::string& detail : {with, std::string()})
         test::write_text(dir / (detail.empty() ? "plain.json" : "xtoon.json"),
-                         R"({"renderer": "xtoon", "texture": "data/toon/receding.png", )" +
-                             detail + R"( "shape": {"abstraction": "ellipsoid", "weight": 0.5}})");
+                         R"({"renderer": "xtoon", "texture": "data/toon/receding.png", )" + detail +
+                             R"( "shape": {"abstraction": "ellipsoid", "weight": 0.5}})");
     for (const char* name : {"xtoon", "plain"}) {
         auto r = test::run_cli({"render", "builtin:torus", "--style",
                                 (dir / (std::string(name) + ".json")).string(), "-o",
@@ -330,14 +330,14 @@ TEST(CliXToon, EveryPresetRenders) {
               0);
     const image::Image toon = image::read_image(dir / "toon.png");
     int n = 0;
-    for (const auto& e :
-         std::filesystem::directory_iterator(std::filesystem::path(DEPICT_SOURCE_DIR) / "data/styles")) {
+    for (const auto& e : std::filesystem::directory_iterator(
+             std::filesystem::path(DEPICT_SOURCE_DIR) / "data/styles")) {
         const std::string st = e.path().stem().string();
         if (e.path().extension() != ".json" || st.rfind("xtoon-", 0) != 0) continue;
         ++n;
         const fs::path out = dir / (st + ".png");
-        auto r = test::run_cli({"render", "builtin:sphere", "--style", st, "-o", out.string(),
-                                "--size", "48x36"});
+        auto r = test::run_cli(
+            {"render", "builtin:sphere", "--style", st, "-o", out.string(), "--size", "48x36"});
         ASSERT_EQ(r.code, 0) << st << ": " << r.err;
         const image::Image img = image::read_image(out);
         EXPECT_GT(foreground(img, img.at(0, 0)).size(), 300u) << st;  // a sphere, not a flat fill

@@ -28,12 +28,11 @@ constexpr bool kStudioBuilt = true;
 constexpr bool kStudioBuilt = false;
 #endif
 
-#define REQUIRE_STUDIO()                                                                  \
-    if (!kStudioBuilt)                                                                    \
-    GTEST_SKIP() << "this build has no studio (it needs GLFW and libimgui-dev)"
+#define REQUIRE_STUDIO() \
+    if (!kStudioBuilt) GTEST_SKIP() << "this build has no studio (it needs GLFW and libimgui-dev)"
 
-#define REQUIRE_XVFB()                                                                    \
-    REQUIRE_STUDIO();                                                                     \
+#define REQUIRE_XVFB() \
+    REQUIRE_STUDIO();  \
     if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh)"
 
 struct Child {
@@ -100,10 +99,10 @@ bool appears(const fs::path& p) {
 TEST(Studio, ScreenshotsAreDepictRendersFramesForEveryRenderer) {
     REQUIRE_XVFB();
     TempDir dir;
-    const std::vector<std::string> styles = {"warm",      "lambert",    "phong",
-                                             "xtoon-dof-blur", "xtoon-layers", "xtoon-motion",
-                                             "halftone",  "hatching-highlight", "paper",
-                                             "painterly", "painterly-layers"};
+    const std::vector<std::string> styles = {
+        "warm",         "lambert",      "phong",           "xtoon-dof-blur",
+        "xtoon-layers", "xtoon-motion", "halftone",        "hatching-highlight",
+        "paper",        "painterly",    "painterly-layers"};
     std::string exec;
     for (const auto& s : styles) exec += "load-style " + s + "; screenshot " + s + ".png; ";
     exec += "quit";
@@ -114,24 +113,25 @@ TEST(Studio, ScreenshotsAreDepictRendersFramesForEveryRenderer) {
     ASSERT_EQ(r.code, 0) << r.err;
     for (const auto& s : styles) {
         const auto c = test::run_cli({"render", "builtin:torus", "--size", "96x72", "--frames", "3",
-                                      "--camera-path", path, "--style", s, "-o", (dir / ("cli_" + s + ".png")).string(),
-                                      "-q"});
+                                      "--camera-path", path, "--style", s, "-o",
+                                      (dir / ("cli_" + s + ".png")).string(), "-q"});
         ASSERT_EQ(c.code, 0) << c.err;
         EXPECT_TRUE(same_bytes(dir / (s + ".png"), dir / ("cli_" + s + "_0002.png")))
             << s << ": the studio's frame 2 is not depict render's";
     }
     // Scrubbing back replays from frame 0: frame 1 after frame 2 is the CLI's frame 1.
-    const auto back = run_studio(dir.path(), {"builtin:torus", "--size", "96x72", "--frames", "3",
-                                              "--camera-path", path, "--style", "painterly", "--exec",
-                                              "frame 2; screenshot two.png; frame 1; "
-                                              "screenshot one.png; quit"});
+    const auto back =
+        run_studio(dir.path(), {"builtin:torus", "--size", "96x72", "--frames", "3",
+                                "--camera-path", path, "--style", "painterly", "--exec",
+                                "frame 2; screenshot two.png; frame 1; "
+                                "screenshot one.png; quit"});
     ASSERT_EQ(back.code, 0) << back.err;
     EXPECT_TRUE(same_bytes(dir / "one.png", dir / "cli_painterly_0001.png"));
     EXPECT_FALSE(same_bytes(dir / "one.png", dir / "two.png"));
     // Recording plays the timeline from the current frame: the CLI's sequence, file by file.
-    const auto rec = run_studio(dir.path(), {"builtin:torus", "--size", "96x72", "--frames", "3",
-                                             "--camera-path", path, "--style", "halftone",
-                                             "--exec", "record rec 3; quit"});
+    const auto rec = run_studio(
+        dir.path(), {"builtin:torus", "--size", "96x72", "--frames", "3", "--camera-path", path,
+                     "--style", "halftone", "--exec", "record rec 3; quit"});
     ASSERT_EQ(rec.code, 0) << rec.err;
     for (int i = 0; i < 3; ++i) {
         const std::string n = "_000" + std::to_string(i) + ".png";
@@ -156,9 +156,9 @@ TEST(Studio, SetChangesThePictureAndSaveStyleRoundTripsThroughTheCli) {
                                            "halftone", "--script", "edit.txt"});
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_FALSE(same_bytes(dir / "before.png", dir / "after.png"));
-    const auto c = test::run_cli({"render", "builtin:sphere", "--size", "120x90", "--style",
-                                  (dir / "saved.json").string(), "-o",
-                                  (dir / "cli.png").string(), "-q"});
+    const auto c =
+        test::run_cli({"render", "builtin:sphere", "--size", "120x90", "--style",
+                       (dir / "saved.json").string(), "-o", (dir / "cli.png").string(), "-q"});
     ASSERT_EQ(c.code, 0) << c.err;
     EXPECT_TRUE(same_bytes(dir / "after.png", dir / "cli.png"));
     const auto saved = nlohmann::json::parse(test::read_text(dir / "saved.json"));
@@ -211,19 +211,23 @@ TEST(Studio, HotReloadFollowsRenamesInPlaceWritesErrorsAndTextures) {
     test::write_text(dir / "s.json", "{\"renderer\": \"toon\", \"toon\": {\"ramp\": [\"#4");
     ASSERT_TRUE(appears(dir / "bad.json"));
     // 3: in place again, valid, now naming a texture.
-    test::write_text(dir / "ramp.png", image::encode_png(test::bands_image({"#002200", "#22ff22"}, 4, 1)));
-    test::write_text(dir / "s.json", "{\"renderer\": \"toon\", \"toon\": {\"texture\": \"ramp.png\"}}\n");
+    test::write_text(dir / "ramp.png",
+                     image::encode_png(test::bands_image({"#002200", "#22ff22"}, 4, 1)));
+    test::write_text(dir / "s.json",
+                     "{\"renderer\": \"toon\", \"toon\": {\"texture\": \"ramp.png\"}}\n");
     ASSERT_TRUE(appears(dir / "3.png"));
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
     // 4: the texture changes, the style file does not.
-    test::write_text(dir / "ramp2.png", image::encode_png(test::bands_image({"#000044", "#8888ff"}, 4, 1)));
+    test::write_text(dir / "ramp2.png",
+                     image::encode_png(test::bands_image({"#000044", "#8888ff"}, 4, 1)));
     fs::rename(dir / "ramp2.png", dir / "ramp.png");
     const auto r = wait_for(c);
     ASSERT_EQ(r.code, 0) << r.err;
 
     auto render = [&](const std::string& name) {
-        const auto cli = test::run_cli({"render", "builtin:sphere", "--size", "64x48", "--style",
-                                        (dir / "s.json").string(), "-o", (dir / name).string(), "-q"});
+        const auto cli =
+            test::run_cli({"render", "builtin:sphere", "--size", "64x48", "--style",
+                           (dir / "s.json").string(), "-o", (dir / name).string(), "-q"});
         EXPECT_EQ(cli.code, 0) << cli.err;
     };
     EXPECT_FALSE(same_bytes(dir / "0.png", dir / "1.png")) << "the rename was not picked up";
@@ -235,6 +239,71 @@ TEST(Studio, HotReloadFollowsRenamesInPlaceWritesErrorsAndTextures) {
     render("cli4.png");
     EXPECT_TRUE(same_bytes(dir / "4.png", dir / "cli4.png")) << "the texture change was missed";
     EXPECT_FALSE(same_bytes(dir / "3.png", dir / "4.png"));
+}
+
+// The canvas: a scripted session's saved files are the batch verbs' for the same inputs and
+// parameters (simplify at ε, a level of a --lod series, oversketch of the same stroke), undo and
+// redo return exactly to earlier drawings, and a refused action changes nothing.
+TEST(Studio, CanvasSessionSavesWhatTheBatchVerbsWrite) {
+    REQUIRE_XVFB();
+    TempDir dir;
+    test::write_text(dir / "in.svg", test::hatch_svg(6));
+    const std::string stroke = "20,30 60,40 110,52";
+    test::write_text(dir / "run.txt",
+                     "epsilon 10\nsave a.svg\nsave a.png\n"
+                     "lod 5,10,20\nlevel 2\nsave lod.svg\nlod off\n"
+                     "stroke " +
+                         stroke +
+                         "\nsave-drawing over.svg\n"
+                         "undo\nsave-drawing undone.svg\nredo\nsave-drawing redone.svg\n"
+                         "undo\nepsilon 0\nsave b.svg\nsave-report r.json\nquit\n");
+    const auto r = run_studio(dir.path(), {"in.svg", "--script", "run.txt"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("run.txt:15:"), std::string::npos) << "the refused epsilon is warned";
+    auto cli = [&](std::vector<std::string> args) {
+        const auto c = test::run_cli(args);
+        EXPECT_EQ(c.code, 0) << c.err;
+    };
+    const std::string in = (dir / "in.svg").string();
+    cli({"simplify", in, "-e", "10", "-o", (dir / "cli.svg").string(), "-q"});
+    cli({"simplify", in, "-e", "10", "-o", (dir / "cli.png").string(), "-q"});
+    cli({"simplify", in, "--lod", "5,10,20", "-o", (dir / "cli_lod.svg").string(), "-q"});
+    test::write_text(dir / "stroke.svg",
+                     "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"200\" height=\"200\" "
+                     "viewBox=\"0 0 200 200\">\n<path d=\"M 20 30 L 60 40 L 110 52\" fill=\"none\" "
+                     "stroke=\"#000000\" stroke-width=\"2\"/>\n</svg>\n");
+    cli({"oversketch", in, (dir / "stroke.svg").string(), "-e", "10", "-o",
+         (dir / "cli_over.svg").string(), "-q"});
+    cli({"draw", in, "-o", (dir / "cli_in.svg").string(), "-q"});
+    EXPECT_TRUE(same_bytes(dir / "a.svg", dir / "cli.svg"));
+    EXPECT_TRUE(same_bytes(dir / "a.png", dir / "cli.png"));
+    EXPECT_TRUE(same_bytes(dir / "lod.svg", dir / "cli_lod_0002.svg"));
+    EXPECT_TRUE(same_bytes(dir / "over.svg", dir / "cli_over.svg"));
+    EXPECT_TRUE(same_bytes(dir / "undone.svg", dir / "cli_in.svg"));
+    EXPECT_TRUE(same_bytes(dir / "redone.svg", dir / "over.svg"));
+    EXPECT_TRUE(same_bytes(dir / "b.svg", dir / "a.svg")) << "a refused ε changed the result";
+    const auto rep = nlohmann::json::parse(test::read_text(dir / "r.json"));
+    EXPECT_NE(rep["error"].get<std::string>().find("epsilon must be > 0"), std::string::npos);
+    EXPECT_EQ(rep["epsilon"], 10.0);
+}
+
+// The 3D view's lines go to the canvas as a drawing, to simplify there.
+TEST(Studio, LinesFromThe3DViewGoToTheCanvas) {
+    REQUIRE_XVFB();
+    TempDir dir;
+    const auto r =
+        run_studio(dir.path(), {"builtin:torus", "--size", "200x150", "--exec",
+                                "send-lines silhouette,crease; save-drawing l.svg; "
+                                "epsilon 6; save s.svg; mode 3d; screenshot t.png; quit"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto l = test::run_cli({"simplify", (dir / "l.svg").string(), "-e", "6", "-o",
+                                  (dir / "cli.svg").string(), "--json"});
+    ASSERT_EQ(l.code, 0) << l.err;
+    EXPECT_TRUE(same_bytes(dir / "s.svg", dir / "cli.svg"));
+    const auto j = nlohmann::json::parse(l.out);
+    EXPECT_GE(j["levels"][0]["input_lines"].get<int>(), 2)
+        << "the torus has outer and inner silhouettes";
+    EXPECT_TRUE(fs::exists(dir / "t.png"));
 }
 
 TEST(Studio, BadInputsEndWithExit2BeforeAnyWindow) {
@@ -274,8 +343,8 @@ TEST(Studio, CommandsThatFailAtRunTimeNameTheirLine) {
     r = run_studio(dir.path(), {"builtin:sphere", "--size", "32x24", "--exec", "frame 5; quit"});
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("--exec:1: frame 5"), std::string::npos) << r.err;
-    r = run_studio(dir.path(), {"builtin:sphere", "--size", "32x24", "--exec",
-                                "camera spin:3; quit"});
+    r = run_studio(dir.path(),
+                   {"builtin:sphere", "--size", "32x24", "--exec", "camera spin:3; quit"});
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("--exec:1"), std::string::npos) << r.err;
 }

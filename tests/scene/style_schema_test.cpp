@@ -66,7 +66,8 @@ TEST(StyleSchema, GroupsThatAreLikeOthersTakeTheirKeys) {
     std::set<std::string> keys;
     for (const ParamSpec* p : params_in("layers[]")) keys.insert(p->key());
     EXPECT_TRUE(keys.count("name") && keys.count("detail") && keys.count("opacity"));
-    EXPECT_TRUE(keys.count("renderer") == 0 && keys.count("lights") == 0 && keys.count("layers") == 0)
+    EXPECT_TRUE(keys.count("renderer") == 0 && keys.count("lights") == 0 &&
+                keys.count("layers") == 0)
         << "layers hold layer keys only";
 }
 
@@ -79,7 +80,8 @@ json document_setting(const ParamSpec& s, const std::string& renderer, const jso
     std::size_t from = 0;
     while (true) {
         const std::size_t dot = path.find('.', from);
-        std::string key = path.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+        std::string key =
+            path.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
         const bool list = key.size() > 2 && key.substr(key.size() - 2) == "[]";
         if (list) key.resize(key.size() - 2);
         if (dot == std::string::npos) {
@@ -128,7 +130,8 @@ TEST(StyleSchema, ReadersEnforceTheRangesItStates) {
                                          s.path.substr(s.path.find("[]") + 2);
         EXPECT_EQ(error_reading(document_setting(s, renderer, s.def)), "") << s.path;
         if (!s.lo_open && s.path != "pattern.lod.s1") {  // s1 must also exceed s0
-            const json lo = s.type == ParamType::Integer ? json(static_cast<int>(s.lo)) : json(s.lo);
+            const json lo =
+                s.type == ParamType::Integer ? json(static_cast<int>(s.lo)) : json(s.lo);
             EXPECT_EQ(error_reading(document_setting(s, renderer, lo)), "") << s.path;
         }
         const json over = s.type == ParamType::Integer ? json(static_cast<long long>(s.hi) + 1)
@@ -141,13 +144,14 @@ TEST(StyleSchema, ReadersEnforceTheRangesItStates) {
 }
 
 TEST(StyleSchema, UnknownKeysListTheSchemasKeys) {
-    const std::string e = error_reading({{"renderer", "painterly"},
-                                         {"painterly", {{"layers", {{{"brsh", "round"}}}}}}});
+    const std::string e = error_reading(
+        {{"renderer", "painterly"}, {"painterly", {{"layers", {{{"brsh", "round"}}}}}}});
     EXPECT_NE(e.find("painterly.layers[0].brsh: unknown key"), std::string::npos) << e;
     EXPECT_NE(e.find("brush"), std::string::npos) << e;
-    EXPECT_NE(error_reading({{"renderer", "xtoon"}, {"shape", {{"local", {{"zmin", 1}, {"mapp", 1}}}}}})
-                  .find("shape.local.mapp: unknown key"),
-              std::string::npos);
+    EXPECT_NE(
+        error_reading({{"renderer", "xtoon"}, {"shape", {{"local", {{"zmin", 1}, {"mapp", 1}}}}}})
+            .find("shape.local.mapp: unknown key"),
+        std::string::npos);
 }
 
 TEST(StyleSchema, EveryPresetReadsAndNamesItsRenderer) {

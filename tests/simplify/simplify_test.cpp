@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <map>
 #include <glm/geometric.hpp>
+#include <map>
 
 #include "depict/core/error.h"
 #include "depict/core/rng.h"
@@ -152,6 +152,25 @@ TEST(Cluster, RootsPartitionTheInputLines) {
     }
 }
 
+// Found by fuzz_simplify: one point millions of units away made a three-sample stroke minutes
+// of work at a small ε. The work is bounded by the ε-line samples, refused before any is made.
+TEST(Simplify, TooMuchLineForTheScaleIsAnInputError) {
+    drawing::Drawing d;
+    d.width = d.height = 200;
+    d.strokes.push_back(line_stroke({{100, 50}, {5021180, 8}, {20, 180}}));
+    simplify::SimplifyOptions o;
+    o.eps = 9;
+    try {
+        simplify::simplify(d, o);
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("over the limit"), std::string::npos) << e.what();
+    }
+    // The same length at a scale whose samples fit the limit is simplified.
+    o.eps = 10042360.0f / (0.3f * 900000.0f);
+    EXPECT_NO_THROW(simplify::simplify(d, o));
+}
+
 TEST(Simplify, SimilarityInvariance) {
     DEPICT_REQUIRE_SKETCHES(sketches);
     drawing::Drawing d = drawing::read_scap(sketches / "house_SA_cluster.scap");
@@ -208,7 +227,8 @@ float y_at(const drawing::Stroke& s, float x) {
 
 std::pair<float, float> x_extent(const drawing::Stroke& s) {
     float lo = 1e30f, hi = -1e30f;
-    for (const auto& q : s.samples) lo = std::min(lo, q.position.x), hi = std::max(hi, q.position.x);
+    for (const auto& q : s.samples)
+        lo = std::min(lo, q.position.x), hi = std::max(hi, q.position.x);
     return {lo, hi};
 }
 
@@ -219,9 +239,8 @@ TEST(Simplify, LinesThatMeetEndToEndMerge) {
     SimplifyOptions o;
     o.eps = 10;
     for (float gap : {0.0f, 2.0f, 5.0f, 8.0f}) {
-        drawing::Drawing d =
-            drawing_of({segment({20, 100}, {100, 100}), segment({100 + gap, 100}, {200, 100})},
-                       300, 200);
+        drawing::Drawing d = drawing_of(
+            {segment({20, 100}, {100, 100}), segment({100 + gap, 100}, {200, 100})}, 300, 200);
         SimplifyResult r = simplify(d, o);
         ASSERT_EQ(r.drawing.strokes.size(), 1u) << "gap " << gap;
         const auto [lo, hi] = x_extent(r.drawing.strokes[0]);
@@ -249,14 +268,14 @@ TEST(Simplify, LinesThatMeetEndToEndMerge) {
     }
     // A gap of ε or more: nothing closer than ε, two lines.
     for (float gap : {10.5f, 15.0f}) {
-        drawing::Drawing d =
-            drawing_of({segment({20, 100}, {100, 100}), segment({100 + gap, 100}, {200, 100})},
-                       300, 200);
+        drawing::Drawing d = drawing_of(
+            {segment({20, 100}, {100, 100}), segment({100 + gap, 100}, {200, 100})}, 300, 200);
         EXPECT_EQ(simplify(d, o).drawing.strokes.size(), 2u) << "gap " << gap;
     }
     // A sharp corner at the junction (60° between the two pieces): along the zone the lines
     // run back toward each other, a fork: two lines.
-    const vec2 corner(100, 100), back = corner + 80.0f * vec2(-std::cos(kPi / 3), -std::sin(kPi / 3));
+    const vec2 corner(100, 100),
+        back = corner + 80.0f * vec2(-std::cos(kPi / 3), -std::sin(kPi / 3));
     for (const auto& second : {segment(corner, back), segment(back, corner)}) {
         SimplifyResult r = simplify(drawing_of({segment({20, 100}, corner), second}, 300, 200), o);
         EXPECT_EQ(r.drawing.strokes.size(), 2u);
@@ -270,8 +289,9 @@ TEST(Simplify, EndToEndJoinsFollowGoodContinuation) {
     auto pieces = [](float turn_deg) {
         const float a = turn_deg * kPi / 180.0f;
         const vec2 c(150, 100);
-        return drawing_of({segment({50, 100}, c), segment(c, c + 80.0f * vec2(std::cos(a), std::sin(a)))},
-                          300, 300);
+        return drawing_of(
+            {segment({50, 100}, c), segment(c, c + 80.0f * vec2(std::cos(a), std::sin(a)))}, 300,
+            300);
     };
     SimplifyOptions o;
     o.eps = 10;

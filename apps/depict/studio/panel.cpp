@@ -76,16 +76,16 @@ std::vector<std::string> builtins_of(const ParamSpec& s) {
 // Files a file parameter may name, beside the style (or in the working folder).
 std::vector<std::string> files_beside(const Session& session, const ParamSpec& s) {
     std::vector<std::string> out;
-    const fs::path folder = session.style_file().empty()
-                                ? fs::path(".")
-                                : fs::path(session.style_file()).parent_path();
+    const fs::path folder =
+        session.style_file().empty() ? fs::path(".") : fs::path(session.style_file()).parent_path();
     const bool styles = !s.choices.empty() && s.choices[0] == "<styles>";
     std::error_code ec;
     for (fs::directory_iterator it(folder.empty() ? "." : folder, ec), end; !ec && it != end;
          it.increment(ec)) {
         const std::string ext = it->path().extension().string();
         if (!it->is_regular_file(ec)) continue;
-        if (ext == ".png" || ext == ".PNG" || ((styles || s.like == "toon_texture") && ext == ".json"))
+        if (ext == ".png" || ext == ".PNG" ||
+            ((styles || s.like == "toon_texture") && ext == ".json"))
             out.push_back(it->path().filename().string());
         if (out.size() > 200) break;
     }
@@ -103,7 +103,8 @@ void field(Session& session, const ParamSpec& s, const json* v, const std::strin
             if (s.or_false) {
                 // On (its value, or the default when absent) or false: off.
                 bool on = !off;
-                if (ImGui::Checkbox("##on", &on)) on ? session.unset(path) : session.set(path, false);
+                if (ImGui::Checkbox("##on", &on))
+                    on ? session.unset(path) : session.set(path, false);
                 tooltip(s);
                 ImGui::SameLine();
                 if (!on) {
@@ -129,8 +130,8 @@ void field(Session& session, const ParamSpec& s, const json* v, const std::strin
                 }
             }
             float x = static_cast<float>(v && v->is_number() ? v->get<double>()
-                                         : s.def.is_number()  ? s.def.get<double>()
-                                                              : s.lo);
+                                         : s.def.is_number() ? s.def.get<double>()
+                                                             : s.lo);
             const float lo = static_cast<float>(s.lo), hi = static_cast<float>(s.hi);
             const bool changed =
                 s.hi - s.lo <= 1000.0
@@ -181,8 +182,8 @@ void field(Session& session, const ParamSpec& s, const json* v, const std::strin
             break;
         }
         case ParamType::Flags: {
-            std::string now = v && v->is_string() ? v->get<std::string>()
-                                                  : s.def.get<std::string>();
+            std::string now =
+                v && v->is_string() ? v->get<std::string>() : s.def.get<std::string>();
             ImGui::TextUnformatted(name);
             tooltip(s);
             for (const auto& c : s.choices) {
@@ -191,8 +192,9 @@ void field(Session& session, const ParamSpec& s, const json* v, const std::strin
                 if (ImGui::Checkbox(c.c_str(), &on)) {
                     std::string next;
                     for (const auto& d : s.choices) {
-                        bool keep = d == c ? on
-                                           : ("," + now + ",").find("," + d + ",") != std::string::npos;
+                        bool keep =
+                            d == c ? on
+                                   : ("," + now + ",").find("," + d + ",") != std::string::npos;
                         if (keep) next += (next.empty() ? "" : ",") + d;
                     }
                     if (next.empty()) next = s.def.get<std::string>();
@@ -203,14 +205,16 @@ void field(Session& session, const ParamSpec& s, const json* v, const std::strin
         }
         case ParamType::Text: {
             std::string t = v && v->is_string() ? v->get<std::string>() : "";
-            if (ImGui::InputText(name, &t, ImGuiInputTextFlags_EnterReturnsTrue)) session.set(path, t);
+            if (ImGui::InputText(name, &t, ImGuiInputTextFlags_EnterReturnsTrue))
+                session.set(path, t);
             tooltip(s);
             break;
         }
         case ParamType::Color: {
             float c[4];
             srgb_of(session, v, s.def, c);
-            if (ImGui::ColorEdit4(name, c, ImGuiColorEditFlags_AlphaBar)) session.set(path, hex_of(c));
+            if (ImGui::ColorEdit4(name, c, ImGuiColorEditFlags_AlphaBar))
+                session.set(path, hex_of(c));
             tooltip(s);
             break;
         }
@@ -220,10 +224,11 @@ void field(Session& session, const ParamSpec& s, const json* v, const std::strin
             float x[3] = {0, 0, 0};
             const json& val = v ? *v : s.def;
             for (int i = 0; i < n; ++i)
-                if (val.is_array() && val.size() > static_cast<std::size_t>(i) && val[i].is_number())
+                if (val.is_array() && val.size() > static_cast<std::size_t>(i) &&
+                    val[i].is_number())
                     x[i] = val[i].get<float>();
-            const bool changed = n == 2 ? ImGui::DragFloat2(name, x, 0.01f)
-                                        : ImGui::DragFloat3(name, x, 0.01f);
+            const bool changed =
+                n == 2 ? ImGui::DragFloat2(name, x, 0.01f) : ImGui::DragFloat3(name, x, 0.01f);
             if (changed) session.set(path, n == 2 ? json{x[0], x[1]} : json{x[0], x[1], x[2]});
             tooltip(s);
             if (v) {
@@ -288,7 +293,8 @@ void field(Session& session, const ParamSpec& s, const json* v, const std::strin
             json list = v && v->is_array() ? *v : json::array();
             if (s.type == ParamType::NumberOrPair && !(v && v->is_array())) {
                 float x = v && v->is_number() ? v->get<float>() : s.def.get<float>();
-                if (ImGui::SliderFloat(name, &x, 0.0f, static_cast<float>(s.hi))) session.set(path, x);
+                if (ImGui::SliderFloat(name, &x, 0.0f, static_cast<float>(s.hi)))
+                    session.set(path, x);
                 tooltip(s);
                 break;
             }
@@ -307,7 +313,8 @@ void field(Session& session, const ParamSpec& s, const json* v, const std::strin
             }
             ImGui::SameLine();
             if (ImGui::SmallButton("+")) {
-                list.push_back(list.empty() ? 0.5 : std::min(0.99, list.back().get<double>() + 0.1));
+                list.push_back(list.empty() ? 0.5
+                                            : std::min(0.99, list.back().get<double>() + 0.1));
                 session.set(path, list);
             }
             if (v) {
@@ -332,9 +339,8 @@ void member(Session& session, const ParamSpec& s, const json* node, const std::s
     const json* v = node && node->is_object() && node->contains(key) ? &(*node)[key] : nullptr;
     if (s.type == ParamType::Object || (s.type == ParamType::File && v && v->is_object())) {
         // The renderer's own sections start open (painterly, pattern, detail, …).
-        const ImGuiTreeNodeFlags open = depth == 0 && !s.renderers.empty()
-                                            ? ImGuiTreeNodeFlags_DefaultOpen
-                                            : 0;
+        const ImGuiTreeNodeFlags open =
+            depth == 0 && !s.renderers.empty() ? ImGuiTreeNodeFlags_DefaultOpen : 0;
         if (ImGui::TreeNodeEx(path.c_str(), open, "%s", key.c_str())) {
             tooltip(s);
             group(session, scene::schema_path_of(path), v, path, depth + 1);
@@ -344,15 +350,14 @@ void member(Session& session, const ParamSpec& s, const json* node, const std::s
         }
     } else if (s.type == ParamType::List) {
         const std::size_t n = v && v->is_array() ? v->size() : 0;
-        const ImGuiTreeNodeFlags open = !s.renderers.empty() || depth > 0
-                                            ? ImGuiTreeNodeFlags_DefaultOpen
-                                            : 0;
+        const ImGuiTreeNodeFlags open =
+            !s.renderers.empty() || depth > 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0;
         if (ImGui::TreeNodeEx(path.c_str(), open, "%s (%zu)", key.c_str(), n)) {
             tooltip(s);
             for (std::size_t i = 0; i < n; ++i) {
                 const std::string item = path + "[" + std::to_string(i) + "]";
-                const bool item_open = ImGui::TreeNodeEx(item.c_str(), i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0,
-                                                    "%s", item.c_str());
+                const bool item_open = ImGui::TreeNodeEx(
+                    item.c_str(), i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0, "%s", item.c_str());
                 ImGui::SameLine();
                 ImGui::PushID(item.c_str());
                 if (ImGui::SmallButton("remove")) session.unset(item);
@@ -399,8 +404,8 @@ void group(Session& session, const std::string& schema_group, const json* node,
 void style_panel(Session& session, PanelState& state) {
     const json& doc = session.document();
     // Presets, the renderer.
-    const std::string title = doc.value("name", session.style_file().empty() ? "(style)"
-                                                                             : session.style_file());
+    const std::string title =
+        doc.value("name", session.style_file().empty() ? "(style)" : session.style_file());
     if (ImGui::BeginCombo("preset", title.c_str())) {
         for (const auto& n : scene::builtin_style_names())
             if (ImGui::Selectable(n.c_str(), n == title)) session.load_style(n);

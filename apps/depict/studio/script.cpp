@@ -46,21 +46,28 @@ Command parse_line(const std::string& raw, const std::string& source, int line) 
     for (std::string a; in >> a;) c.args.push_back(a);
     // name → (fewest, most) arguments
     static const std::map<std::string, std::pair<std::size_t, std::size_t>> arity = {
-        {"unset", {1, 1}},      {"renderer", {1, 1}},   {"load-style", {1, 1}}, {"save-style", {1, 1}},
-        {"camera", {1, 16}},    {"light", {1, 1}},      {"frame", {1, 1}},
-        {"play", {0, 0}},       {"pause", {0, 0}},      {"step", {0, 1}},
-        {"wait-frames", {1, 1}}, {"wait-reload", {0, 1}}, {"screenshot", {1, 2}},
-        {"record", {2, 2}},     {"report", {1, 1}},     {"bench", {2, 2}},
-        {"show", {2, 2}},
-        {"quit", {0, 0}}};
+        {"unset", {1, 1}},      {"renderer", {1, 1}},     {"load-style", {1, 1}},
+        {"save-style", {1, 1}}, {"camera", {1, 16}},      {"light", {1, 1}},
+        {"frame", {1, 1}},      {"play", {0, 0}},         {"pause", {0, 0}},
+        {"step", {0, 1}},       {"wait-frames", {1, 1}},  {"wait-reload", {0, 1}},
+        {"screenshot", {1, 2}}, {"record", {2, 2}},       {"report", {1, 1}},
+        {"bench", {2, 2}},      {"show", {2, 2}},         {"load", {1, 1}},
+        {"epsilon", {1, 1}},    {"option", {2, 2}},       {"lod", {1, 1}},
+        {"level", {1, 1}},      {"stroke", {2, 100000}},  {"undo", {0, 0}},
+        {"redo", {0, 0}},       {"color-by", {1, 1}},     {"view", {1, 1}},
+        {"save", {1, 1}},       {"save-drawing", {1, 1}}, {"save-report", {1, 1}},
+        {"send-lines", {0, 1}}, {"mode", {1, 1}},         {"quit", {0, 0}}};
     auto it = arity.find(c.name);
     if (it == arity.end())
-        return fail("unknown command (set, unset, renderer, load-style, save-style, camera, light, frame, "
-                    "play, pause, step, wait-frames, wait-reload, screenshot, record, report, "
-                    "bench, show, quit)");
+        return fail(
+            "unknown command (set, unset, renderer, load-style, save-style, camera, light, frame, "
+            "play, pause, step, wait-frames, wait-reload, screenshot, record, report, "
+            "bench, show, quit; the canvas: load, epsilon, option, lod, level, stroke, undo, "
+            "redo, color-by, view, save, save-drawing, save-report, send-lines, mode)");
     if (c.args.size() < it->second.first || c.args.size() > it->second.second)
         return fail("wrong number of arguments");
-    if (c.name == "frame" && !is_count(c.args[0], 0, 100000)) return fail("N must be a frame number");
+    if (c.name == "frame" && !is_count(c.args[0], 0, 100000))
+        return fail("N must be a frame number");
     if ((c.name == "wait-frames" || c.name == "step") && !c.args.empty() &&
         !is_count(c.args[0], 1, 100000))
         return fail("N must be in [1, 100000]");
@@ -73,6 +80,16 @@ Command parse_line(const std::string& raw, const std::string& source, int line) 
             (c.args[1] != "on" && c.args[1] != "off"))
             return fail("expected show ui|style|camera|timeline|figures|capture on|off");
     }
+    auto one_of = [&](std::initializer_list<const char*> values) {
+        for (const char* v : values)
+            if (c.args[0] == v) return true;
+        return false;
+    };
+    if (c.name == "color-by" && !one_of({"cluster", "category", "nature", "none"}))
+        return fail("expected color-by cluster|category|nature|none");
+    if (c.name == "view" && !one_of({"side", "overlay", "input", "result"}))
+        return fail("expected view side|overlay|input|result");
+    if (c.name == "mode" && !one_of({"3d", "canvas"})) return fail("expected mode 3d|canvas");
     if (c.name == "bench" && !is_count(c.args[0], 1, 100000))
         return fail("N must be in [1, 100000]");
     if ((c.name == "record" && !is_count(c.args[1], 1, 100000)))

@@ -21,6 +21,20 @@
 //!                       figures, capture
 //!   quit
 //!
+//! The canvas (a drawing opened, or the 3D view's lines sent to it):
+//!   load F              a drawing (.svg, .scap, .jhf)
+//!   epsilon E           the scale ε (simplified again at once)
+//!   option NAME VALUE   strategy, attribute, category-by, significance, junction-turn,
+//!                       color-range, smooth, sketch-weight (as depict simplify's options)
+//!   lod E1,E2,… | off   a level-of-detail series;  level K  the level shown
+//!   stroke X,Y X,Y …    over-sketch a stroke (merged at ε, as depict oversketch)
+//!   undo | redo
+//!   color-by cluster|category|nature|none;  view side|overlay|input|result
+//!   save F.svg|.png     the simplified drawing;  save-drawing F.svg  the drawing itself
+//!   save-report F.json
+//!   send-lines [KINDS]  the 3D view's lines (silhouette,crease,…) into the canvas
+//!   mode 3d|canvas
+//!
 //! Blank lines and lines starting with # are skipped; `--exec "a; b"` separates commands by ';'.
 
 #include <string>

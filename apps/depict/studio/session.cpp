@@ -4,12 +4,13 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <functional>
 #include <cmath>
+#include <functional>
 
 #include "depict/core/error.h"
 #include "depict/core/file.h"
 #include "depict/core/log.h"
+#include "depict/render/lines/lines.h"
 #include "depict/scene/style_schema.h"
 
 namespace depict::studio {
@@ -29,12 +30,15 @@ json::json_pointer pointer_of(const std::string& path_in) {
     for (std::size_t i = 0; i < path.size(); ++i) {
         const char c = path[i];
         if (c == '.') {
-            if (!key.empty()) flush();
-            else if (i == 0 || path[i - 1] != ']') throw InputError("'" + path_in + "': an empty key");
+            if (!key.empty())
+                flush();
+            else if (i == 0 || path[i - 1] != ']')
+                throw InputError("'" + path_in + "': an empty key");
         } else if (c == '[') {
             if (!key.empty()) flush();
             const auto close = path.find(']', i);
-            const std::string index = path.substr(i + 1, close == std::string::npos ? 0 : close - i - 1);
+            const std::string index =
+                path.substr(i + 1, close == std::string::npos ? 0 : close - i - 1);
             if (close == std::string::npos || index.empty() ||
                 index.find_first_not_of("0123456789") != std::string::npos || index.size() > 4)
                 throw InputError("'" + path_in + "': an index must be [N]");
@@ -174,7 +178,7 @@ std::vector<fs::path> Session::watched_files() const {
     // Every file-valued parameter that names a file (not a built-in) beside the style.
     const scene::StyleReader root = style_.reader();
     std::function<void(const json&, const std::string&)> walk = [&](const json& j,
-                                                                     const std::string& path) {
+                                                                    const std::string& path) {
         if (j.is_object()) {
             for (const auto& [k, v] : j.items()) walk(v, path.empty() ? k : path + "." + k);
         } else if (j.is_array()) {
@@ -220,8 +224,8 @@ void Session::camera(const std::string& move) {
         }
         auto need = [&](std::size_t lo, std::size_t hi) {
             if (v.size() < lo || v.size() > hi)
-                throw InputError(fmt::format("camera {}: {} takes {} to {} numbers", move, name,
-                                             lo, hi));
+                throw InputError(
+                    fmt::format("camera {}: {} takes {} to {} numbers", move, name, lo, hi));
         };
         if (name == "orbit") {
             need(1, 2);
@@ -275,6 +279,14 @@ scene::Camera Session::camera_at(int i) const {
     return setup_.path.at(b, scene::CameraPath::frame_time(i, setup_.frames), radius);
 }
 
+drawing::Drawing Session::lines_drawing(unsigned kinds) const {
+    render::lines::LineOptions lo;
+    lo.kinds = kinds;
+    const std::vector<glm::mat4> models = setup_.objects.at_frame(frame_, setup_.frames);
+    const render::lines::LineMesh lm(models.empty() ? mesh_ : mesh::posed(mesh_, models), lo);
+    return render::lines::extract_lines(lm, camera_at(frame_), setup_.width, setup_.height, lo);
+}
+
 // [SECTION] Timeline
 void Session::go_to(int i) {
     i = std::clamp(i, 0, setup_.frames - 1);
@@ -311,7 +323,8 @@ void Session::draw_frame(int i) {
         glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &ns);
         gpu_ms = static_cast<double>(ns) * 1e-6;
     }
-    cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    cpu_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     ++draws;
 }
 

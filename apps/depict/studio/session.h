@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../cli.h"
+#include "depict/drawing/drawing.h"
 #include "depict/image/image.h"
 #include "depict/mesh/mesh.h"
 #include "depict/render/style_renderer.h"
@@ -80,6 +81,10 @@ class Session {
     //! \brief The key light's direction (camera space).
     bool light(const glm::vec3& direction);
 
+    //! \brief The mesh's lines seen from the current camera and frame, as a drawing of the
+    //! picture's size (strokes in categories per object, with their nature).
+    drawing::Drawing lines_drawing(unsigned kinds) const;
+
     // [SECTION] Timeline
     int frame() const { return frame_; }
     int frames() const { return setup_.frames; }
@@ -121,10 +126,10 @@ class Session {
     CameraOffsets offsets_;
     image::Image picture_;
     int frame_ = 0;
-    int drawn_ = -1;         // the frame the renderer's state is at (-1: none yet)
-    bool in_step_ = false;   // the renderer's state is the CLI's sequence 0..drawn_
+    int drawn_ = -1;        // the frame the renderer's state is at (-1: none yet)
+    bool in_step_ = false;  // the renderer's state is the CLI's sequence 0..drawn_
     bool dirty_ = true;
-    bool live_ = false;      // the next draw continues the sequence with a moved camera
+    bool live_ = false;  // the next draw continues the sequence with a moved camera
     int revision_ = 0, reloads_ = 0;
     unsigned query_ = 0;
 };

@@ -20,12 +20,15 @@
 #include <memory>
 
 #include "../cli.h"
+#include "canvas.h"
+#include "canvas_view.h"
 #include "depict/core/error.h"
 #include "depict/core/file.h"
 #include "depict/core/log.h"
 #include "depict/gl/context.h"
 #include "depict/image/io.h"
 #include "depict/mesh/io.h"
+#include "depict/render/lines/lines.h"
 #include "panel.h"
 #include "script.h"
 #include "session.h"
@@ -122,7 +125,8 @@ struct ScriptRunner {
     int bench_left = 0;
     std::vector<double> bench_engine, bench_frame, bench_gpu;
     std::map<std::string, bool> shown = {{"ui", true},       {"style", true},   {"camera", false},
-                                         {"timeline", true}, {"figures", true}, {"capture", false}};
+                                         {"timeline", true}, {"figures", true}, {"capture", false},
+                                         {"canvas", true}};
     std::map<std::string, bool> changed;  // sections whose open state a command set
     bool quit = false;
     bool done() const { return next >= commands.size(); }
@@ -132,8 +136,10 @@ json figures(const studio::Session& s, double frame_ms) {
     const render::FrameStats& st = s.stats();
     json layers = json::array();
     for (const auto& l : st.painterly)
-        layers.push_back({{"strokes", l.drawn}, {"anchors", l.anchors},
-                          {"appeared", l.appeared}, {"disappeared", l.disappeared}});
+        layers.push_back({{"strokes", l.drawn},
+                          {"anchors", l.anchors},
+                          {"appeared", l.appeared},
+                          {"disappeared", l.disappeared}});
     json sliding = json::array();
     if (st.tracked)
         for (std::size_t k = 0; k < st.step.tracked.size(); ++k)
@@ -165,7 +171,103 @@ json figures(const studio::Session& s, double frame_ms) {
 }
 
 // One command; false: it holds the script (call again next frame).
-bool execute(studio::Session& s, ScriptRunner& r, const studio::Command& c, double frame_ms) {
+// What the window holds: a 3D scene (a mesh opened), a canvas (a drawing opened, or lines sent
+// from the scene), or both; which one is shown.
+struct Views {
+    std::unique_ptr<studio::Session> scene;
+    std::unique_ptr<studio::Canvas> canvas;
+    studio::CanvasView canvas_view;
+    bool canvas_shown = false;
+};
+
+bool execute_scene(studio::Session& s, ScriptRunner& r, const studio::Command& c, double frame_ms);
+
+// One command; false: it holds the script (call again next frame).
+bool execute(Views& v, ScriptRunner& r, const studio::Command& c, double frame_ms) {
+    auto fail = [&](const std::string& why) { throw InputError(c.source, c.line, why); };
+    const std::string& n = c.name;
+    if (n == "wait-frames") {
+        if (r.wait_frames == 0) {
+            r.wait_frames = std::stoi(c.args[0]);
+            return false;
+        }
+        return --r.wait_frames == 0;
+    }
+    if (n == "show") {
+        r.shown[c.args[0]] = c.args[1] == "on";
+        r.changed[c.args[0]] = true;
+        return true;
+    }
+    if (n == "quit") {
+        r.quit = true;
+        return true;
+    }
+    if (n == "mode") {
+        const bool canvas = c.args[0] == "canvas";
+        if (canvas && !v.canvas)
+            fail("mode canvas: no drawing yet (open one, load one or send-lines)");
+        if (!canvas && !v.scene) fail("mode 3d: no 3D scene (open a mesh)");
+        v.canvas_shown = canvas;
+        return true;
+    }
+    if (n == "send-lines") {
+        if (!v.scene) fail("send-lines: no 3D scene (open a mesh)");
+        unsigned kinds =
+            render::lines::kSilhouette | render::lines::kCrease | render::lines::kBorder;
+        if (!c.args.empty()) {
+            try {
+                kinds = render::lines::parse_kinds(c.args[0]);
+            } catch (const InputError& e) {
+                fail(e.what());
+            }
+        }
+        drawing::Drawing d = v.scene->lines_drawing(kinds);
+        if (v.canvas)
+            v.canvas->replace(std::move(d), "lines from the 3D view");
+        else
+            v.canvas = std::make_unique<studio::Canvas>(std::move(d), "lines from the 3D view");
+        v.canvas_shown = true;
+        return true;
+    }
+    if (studio::is_canvas_command(n)) {
+        if (!v.canvas && n == "load")
+            v.canvas = std::make_unique<studio::Canvas>(studio::Canvas::read(c.args[0]), c.args[0]);
+        else if (!v.canvas)
+            fail(n + ": no drawing yet (open one, load one or send-lines)");
+        else
+            studio::execute_canvas(*v.canvas, v.canvas_view, c);
+        v.canvas_shown = true;
+        return true;
+    }
+    if (v.canvas_shown && (n == "screenshot" && c.args.size() == 1)) {
+        // The canvas's picture: its simplified drawing as depict simplify -o X.png draws it.
+        const std::string& out = c.args[0];
+        if (std::filesystem::path(out).extension() != ".png")
+            fail(out + ": a screenshot is a .png file");
+        check_output_folder(out);
+        v.canvas->save(out);
+        return true;
+    }
+    if (v.canvas_shown && n == "report") {
+        check_output(c.args[0], {".json"}, "report");
+        check_not_input(c.args[0]);
+        json j = v.canvas->report();
+        j["window_frame_ms"] = frame_ms;
+        write_file_atomic(c.args[0], j.dump(2) + "\n");
+        return true;
+    }
+    if (n == "screenshot" && c.args.size() == 2) {
+        if (std::filesystem::path(c.args[0]).extension() != ".png")
+            fail(c.args[0] + ": a screenshot is a .png file");
+        check_output_folder(c.args[0]);
+        if (r.ui_shot.empty()) r.ui_shot = c.args[0];  // taken after this frame's UI is drawn
+        return false;
+    }
+    if (!v.scene) fail(n + ": no 3D scene here (open a mesh)");
+    return execute_scene(*v.scene, r, c, frame_ms);
+}
+
+bool execute_scene(studio::Session& s, ScriptRunner& r, const studio::Command& c, double frame_ms) {
     auto fail = [&](const std::string& why) { throw InputError(c.source, c.line, why); };
     auto warn_if = [&](bool ok) {
         if (!ok) log::warn("{}: {}", c.where(), s.error());
@@ -218,17 +320,11 @@ bool execute(studio::Session& s, ScriptRunner& r, const studio::Command& c, doub
             s.step();
             if (i + 1 < k) s.picture();  // each frame drawn: strokes age, patterns track
         }
-    } else if (n == "wait-frames") {
-        if (r.wait_frames == 0) {
-            r.wait_frames = std::stoi(c.args[0]);
-            return false;
-        }
-        return --r.wait_frames == 0;
     } else if (n == "wait-reload") {
         if (r.reloads_before < 0) {
             r.reloads_before = s.reloads();
-            r.reload_deadline =
-                Clock::now() + std::chrono::milliseconds(c.args.empty() ? 5000 : std::stoi(c.args[0]));
+            r.reload_deadline = Clock::now() + std::chrono::milliseconds(
+                                                   c.args.empty() ? 5000 : std::stoi(c.args[0]));
             return false;
         }
         if (s.reloads() > r.reloads_before) {
@@ -242,13 +338,6 @@ bool execute(studio::Session& s, ScriptRunner& r, const studio::Command& c, doub
         const std::string& out = c.args[0];
         if (fs::path(out).extension() != ".png") fail(out + ": a screenshot is a .png file");
         check_output_folder(out);
-        if (c.args.size() == 2) {
-            if (r.ui_shot.empty()) {
-                r.ui_shot = out;  // taken after this frame's UI is drawn
-                return false;
-            }
-            return false;  // still pending
-        }
         image::write_png(out, s.picture());
         log::info("saved {}", out);
     } else if (n == "record") {
@@ -290,22 +379,16 @@ bool execute(studio::Session& s, ScriptRunner& r, const studio::Command& c, doub
             return false;
         }
         const double engine = median(r.bench_engine), frame = median(r.bench_frame);
-        write_file_atomic(r.bench_out,
-                          json({{"renderer", s.style().shading},
-                                {"size", {s.width(), s.height()}},
-                                {"frames", r.bench_engine.size()},
-                                {"engine_ms_median", engine},
-                                {"gpu_ms_median", median(r.bench_gpu)},
-                                {"studio_frame_ms_median", frame},
-                                {"ratio", engine > 0 ? frame / engine : 0.0}})
-                                  .dump(2) +
-                              "\n");
+        write_file_atomic(r.bench_out, json({{"renderer", s.style().shading},
+                                             {"size", {s.width(), s.height()}},
+                                             {"frames", r.bench_engine.size()},
+                                             {"engine_ms_median", engine},
+                                             {"gpu_ms_median", median(r.bench_gpu)},
+                                             {"studio_frame_ms_median", frame},
+                                             {"ratio", engine > 0 ? frame / engine : 0.0}})
+                                               .dump(2) +
+                                           "\n");
         r.bench_out.clear();
-    } else if (n == "show") {
-        r.shown[c.args[0]] = c.args[1] == "on";
-        r.changed[c.args[0]] = true;
-    } else if (n == "quit") {
-        r.quit = true;
     }
     return true;
 }
@@ -320,31 +403,41 @@ int run_studio(const StudioOptions& o, const Common& common) {
     std::vector<studio::Command> commands;
     if (!o.script.empty()) commands = studio::parse_script(read_file(o.script, 1 << 20), o.script);
     for (auto& c : studio::parse_exec(o.exec)) commands.push_back(std::move(c));
-    scene::Style style = scene::load_style(o.style);
-    if (o.samples > 0) {
-        if (o.samples > 16 || (o.samples & (o.samples - 1)))
-            throw InputError("--samples must be 1, 2, 4, 8 or 16");
-        style.samples = o.samples;
-        style.doc["samples"] = o.samples;
+    // A drawing opens the canvas; a mesh, the 3D view.
+    Views views;
+    const std::string ext = fs::path(o.mesh).extension().string();
+    if (ext == ".svg" || ext == ".scap" || ext == ".jhf") {
+        views.canvas = std::make_unique<studio::Canvas>(studio::Canvas::read(o.mesh), o.mesh);
+        views.canvas_shown = true;
+    } else {
+        scene::Style style = scene::load_style(o.style);
+        if (o.samples > 0) {
+            if (o.samples > 16 || (o.samples & (o.samples - 1)))
+                throw InputError("--samples must be 1, 2, 4, 8 or 16");
+            style.samples = o.samples;
+            style.doc["samples"] = o.samples;
+        }
+        render::check_style(style);
+        if (!(o.crease >= 0.0f && o.crease <= 180.0f))
+            throw InputError("--crease-angle must be in [0, 180] degrees");
+        mesh::TriangleMesh m = mesh::load_mesh(o.mesh, o.mesh_input.checked());
+        if (o.crease > 0.0f) {
+            mesh::split_creases(m, o.crease);
+            mesh::compute_vertex_normals(m);
+        }
+        studio::SessionSetup setup;
+        setup.mesh_name = o.mesh;
+        setup.style_source = o.style;
+        setup.width = width;
+        setup.height = height;
+        setup.seed = common.seed;
+        setup.frames = o.camera.frames;
+        setup.path = o.camera.camera_path();
+        setup.objects = o.camera.object_animation(m);
+        setup.base = o.camera.base(m, static_cast<float>(width) / static_cast<float>(height));
+        views.scene =
+            std::make_unique<studio::Session>(std::move(m), std::move(style), std::move(setup));
     }
-    render::check_style(style);
-    if (!(o.crease >= 0.0f && o.crease <= 180.0f))
-        throw InputError("--crease-angle must be in [0, 180] degrees");
-    mesh::TriangleMesh m = mesh::load_mesh(o.mesh, o.mesh_input.checked());
-    if (o.crease > 0.0f) {
-        mesh::split_creases(m, o.crease);
-        mesh::compute_vertex_normals(m);
-    }
-    studio::SessionSetup setup;
-    setup.mesh_name = o.mesh;
-    setup.style_source = o.style;
-    setup.width = width;
-    setup.height = height;
-    setup.seed = common.seed;
-    setup.frames = o.camera.frames;
-    setup.path = o.camera.camera_path();
-    setup.objects = o.camera.object_animation(m);
-    setup.base = o.camera.base(m, static_cast<float>(width) / static_cast<float>(height));
 
     std::unique_ptr<gl::Context> ctx;
     try {
@@ -354,6 +447,11 @@ int run_studio(const StudioOptions& o, const Common& common) {
                       ": depict studio needs a display (set DISPLAY, or run it under xvfb-run); "
                       "depict render draws the same pictures without one");
     }
+    // The scene's GL objects go before the context does, however the studio ends.
+    struct SceneGuard {
+        Views& views;
+        ~SceneGuard() { views.scene.reset(); }
+    } scene_guard{views};
     GLFWwindow* win = ctx->window();
     glfwSwapInterval(commands.empty() ? 1 : 0);  // a script runs as fast as it can
 
@@ -372,11 +470,11 @@ int run_studio(const StudioOptions& o, const Common& common) {
         }
     } imgui_guard;
 
-    studio::Session session(std::move(m), std::move(style), std::move(setup));
+    studio::Session* const scene = views.scene.get();
     studio::PanelState panel;
     studio::FolderWatch watch;
-    watch.set_files(session.watched_files());
-    int watched_revision = session.style_revision();
+    if (scene) watch.set_files(scene->watched_files());
+    int watched_revision = scene ? scene->style_revision() : 0;
     PictureTexture texture;
     int uploaded = -1;
     ScriptRunner script;
@@ -388,16 +486,18 @@ int run_studio(const StudioOptions& o, const Common& common) {
 
     while (!script.quit && !glfwWindowShouldClose(win)) {
         const auto t0 = Clock::now();
-        if (script.done() && !session.playing && !session.dirty())
+        if (script.done() && !(scene && (scene->playing || scene->dirty())))
             glfwWaitEventsTimeout(0.05);  // idle: wake for the watcher
         else
             glfwPollEvents();
 
         // Hot reload: the style file or a file it names changed on disk.
-        if (watch.changed()) session.reload();
-        if (session.style_revision() != watched_revision) {
-            watch.set_files(session.watched_files());
-            watched_revision = session.style_revision();
+        if (scene) {
+            if (watch.changed()) scene->reload();
+            if (scene->style_revision() != watched_revision) {
+                watch.set_files(scene->watched_files());
+                watched_revision = scene->style_revision();
+            }
         }
 
         // The script: as many commands as run without waiting.
@@ -405,7 +505,7 @@ int run_studio(const StudioOptions& o, const Common& common) {
             const studio::Command& c = script.commands[script.next];
             bool finished = false;
             try {
-                finished = execute(session, script, c, frame_ms);
+                finished = execute(views, script, c, frame_ms);
             } catch (const InputError& e) {
                 const std::string what = e.what();
                 if (what.rfind(c.where(), 0) == 0) throw;
@@ -421,7 +521,9 @@ int run_studio(const StudioOptions& o, const Common& common) {
 
         // The mouse on the picture: orbit, pan (right or middle), dolly (wheel), roll (shift),
         // the key light (ctrl).
-        if (!io.WantCaptureMouse) {
+        const bool on_canvas = views.canvas_shown && views.canvas;
+        if (!io.WantCaptureMouse && scene && !on_canvas) {
+            studio::Session& session = *scene;
             const ImVec2 d = io.MouseDelta;
             if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f) && (d.x != 0 || d.y != 0)) {
                 if (io.KeyCtrl) {
@@ -447,35 +549,46 @@ int run_studio(const StudioOptions& o, const Common& common) {
                 session.camera(fmt::format("dolly:{}", io.MouseWheel > 0 ? 0.9f : 1.1f));
         }
         if (!io.WantCaptureKeyboard) {
-            if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false))
-                session.playing = !session.playing;
-            if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) session.camera("reset");
-            if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) session.step();
-            if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) session.go_to(session.frame() - 1);
+            if (scene && !on_canvas) {
+                if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false))
+                    scene->playing = !scene->playing;
+                if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) scene->camera("reset");
+                if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) scene->step();
+                if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) scene->go_to(scene->frame() - 1);
+            }
+            if (on_canvas && io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false))
+                io.KeyShift ? views.canvas->redo() : views.canvas->undo();
             if (ImGui::IsKeyPressed(GLFW_KEY_U, false)) script.shown["ui"] = !script.shown["ui"];
             if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) glfwSetWindowShouldClose(win, 1);
         }
-        if (session.playing) session.step();
+        if (scene && scene->playing) scene->step();
 
-        // The picture: drawn by the engine when anything changed, shown fitted in the area
-        // left of the panel.
-        const image::Image& pic = session.picture();
-        if (session.draws != uploaded) {
-            texture.upload(pic);
-            uploaded = session.draws;
-        }
         int fw = 0, fh = 0;
         glfwGetFramebufferSize(win, &fw, &fh);
         const bool show_ui = script.shown["ui"];
         const float area_w = static_cast<float>(fw) - (show_ui ? kPanelWidth : 0.0f);
-        const float scale = std::min(area_w / static_cast<float>(pic.width()),
-                                     static_cast<float>(fh) / static_cast<float>(pic.height()));
-        const float iw = static_cast<float>(pic.width()) * std::max(scale, 0.01f);
-        const float ih = static_cast<float>(pic.height()) * std::max(scale, 0.01f);
-        const ImVec2 p0((area_w - iw) * 0.5f, (static_cast<float>(fh) - ih) * 0.5f);
-        ImGui::GetBackgroundDrawList()->AddImage(
-            reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture.id())), p0,
-            ImVec2(p0.x + iw, p0.y + ih));
+        if (on_canvas) {
+            // The drawing and its simplification, drawn as strokes.
+            studio::draw_canvas(*views.canvas, views.canvas_view, ImGui::GetBackgroundDrawList(),
+                                ImVec2(0, 0), ImVec2(area_w, static_cast<float>(fh)),
+                                !io.WantCaptureMouse);
+        } else if (scene) {
+            // The picture: drawn by the engine when anything changed, shown fitted in the
+            // area left of the panel.
+            const image::Image& pic = scene->picture();
+            if (scene->draws != uploaded) {
+                texture.upload(pic);
+                uploaded = scene->draws;
+            }
+            const float scale = std::min(area_w / static_cast<float>(pic.width()),
+                                         static_cast<float>(fh) / static_cast<float>(pic.height()));
+            const float iw = static_cast<float>(pic.width()) * std::max(scale, 0.01f);
+            const float ih = static_cast<float>(pic.height()) * std::max(scale, 0.01f);
+            const ImVec2 p0((area_w - iw) * 0.5f, (static_cast<float>(fh) - ih) * 0.5f);
+            ImGui::GetBackgroundDrawList()->AddImage(
+                reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture.id())), p0,
+                ImVec2(p0.x + iw, p0.y + ih));
+        }
 
         // A section opens or closes by the mouse, or by `show SECTION on|off`.
         auto header = [&](const char* label, const char* part) {
@@ -483,75 +596,90 @@ int run_studio(const StudioOptions& o, const Common& common) {
                 ImGui::SetNextItemOpen(script.shown[part]);
                 script.changed[part] = false;
             }
-            return ImGui::CollapsingHeader(label, script.shown[part] ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+            return ImGui::CollapsingHeader(label,
+                                           script.shown[part] ? ImGuiTreeNodeFlags_DefaultOpen : 0);
         };
         if (show_ui) {
             ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fw) - kPanelWidth, 0));
             ImGui::SetNextWindowSize(ImVec2(kPanelWidth, static_cast<float>(fh)));
-            ImGui::Begin("depict studio", nullptr,
-                         ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                             ImGuiWindowFlags_NoCollapse);
-            if (header("Style", "style"))
-                studio::style_panel(session, panel);
-            if (header("Camera and light", "camera")) {
-                const auto& off = session.offsets();
-                ImGui::Text("orbit %.1f, %.1f  dolly %.2f  roll %.1f", off.yaw, off.pitch,
-                            off.dolly, off.roll);
-                ImGui::TextDisabled("drag: orbit, right drag: pan, wheel: dolly,\n"
-                                    "shift drag: roll, ctrl drag: the key light");
-                if (ImGui::Button("reset view")) session.camera("reset");
-                glm::vec3 l = session.style().lights.front().vector;
-                if (ImGui::DragFloat3("key light", &l.x, 0.01f)) session.light(l);
-            }
-            if (header("Timeline", "timeline")) {
-                if (ImGui::Button(session.playing ? "pause" : "play"))
-                    session.playing = !session.playing;
+            ImGui::Begin(
+                "depict studio", nullptr,
+                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+            if (scene && views.canvas) {
+                // Both: the 3D view or the canvas.
+                if (ImGui::RadioButton("3D view", !views.canvas_shown)) views.canvas_shown = false;
                 ImGui::SameLine();
-                if (ImGui::Button("step")) session.step();
-                int f = session.frame();
-                if (session.frames() > 1 &&
-                    ImGui::SliderInt("frame", &f, 0, session.frames() - 1))
-                    session.go_to(f);
-                ImGui::Text("frame %d of %d", session.frame(), session.frames());
+                if (ImGui::RadioButton("canvas", views.canvas_shown)) views.canvas_shown = true;
             }
-            if (header("Figures", "figures")) {
-                ImGui::Text("render: %.2f ms CPU", session.cpu_ms);
-                if (session.gpu_ms >= 0) {
-                    ImGui::SameLine();
-                    ImGui::Text(", %.2f ms GPU", session.gpu_ms);
+            if (scene && ImGui::Button("send lines to canvas")) {
+                script.commands.push_back({"ui", 0, "send-lines", {}});
+            }
+            if (on_canvas && header("Canvas", "canvas"))
+                studio::canvas_panel(*views.canvas, views.canvas_view);
+            if (scene && !on_canvas) {
+                studio::Session& session = *scene;  // the 3D view's sections
+                if (header("Style", "style")) studio::style_panel(session, panel);
+                if (header("Camera and light", "camera")) {
+                    const auto& off = session.offsets();
+                    ImGui::Text("orbit %.1f, %.1f  dolly %.2f  roll %.1f", off.yaw, off.pitch,
+                                off.dolly, off.roll);
+                    ImGui::TextDisabled(
+                        "drag: orbit, right drag: pan, wheel: dolly,\n"
+                        "shift drag: roll, ctrl drag: the key light");
+                    if (ImGui::Button("reset view")) session.camera("reset");
+                    glm::vec3 l = session.style().lights.front().vector;
+                    if (ImGui::DragFloat3("key light", &l.x, 0.01f)) session.light(l);
                 }
-                ImGui::Text("window frame: %.2f ms", frame_ms);
-                ImGui::Text("%zu triangles, %dx%d", session.triangles(), session.width(),
-                            session.height());
-                const auto& st = session.stats();
-                for (std::size_t i = 0; i < st.painterly.size(); ++i)
-                    ImGui::Text("layer %zu: %zu strokes (+%zu, -%zu)", i, st.painterly[i].drawn,
-                                st.painterly[i].appeared, st.painterly[i].disappeared);
-                if (st.tracked)
-                    for (std::size_t k = 0; k < st.step.tracked.size(); ++k)
-                        ImGui::Text("object %zu sliding: %.3f px (shower door %.3f)", k,
-                                    st.step.tracked[k].mean, st.step.screen[k].mean);
-                if (st.line_strokes) ImGui::Text("%zu line strokes", st.line_strokes);
-            }
-            if (header("Capture", "capture")) {
-                ImGui::SetNextItemWidth(200);
-                ImGui::InputText("##shot", &shot_name);
-                ImGui::SameLine();
-                if (ImGui::Button("screenshot"))
-                    script.commands.push_back({"ui", 0, "screenshot", {shot_name}});
-                ImGui::SameLine();
-                if (ImGui::Button("with UI"))
-                    script.commands.push_back({"ui", 0, "screenshot", {shot_name, "ui"}});
-                ImGui::SetNextItemWidth(200);
-                ImGui::InputText("##record", &record_name);
-                ImGui::SameLine();
-                ImGui::SetNextItemWidth(60);
-                ImGui::InputInt("##n", &record_frames, 0);
-                record_frames = std::clamp(record_frames, 1, 100000);
-                ImGui::SameLine();
-                if (ImGui::Button("record"))
-                    script.commands.push_back(
-                        {"ui", 0, "record", {record_name, std::to_string(record_frames)}});
+                if (header("Timeline", "timeline")) {
+                    if (ImGui::Button(session.playing ? "pause" : "play"))
+                        session.playing = !session.playing;
+                    ImGui::SameLine();
+                    if (ImGui::Button("step")) session.step();
+                    int f = session.frame();
+                    if (session.frames() > 1 &&
+                        ImGui::SliderInt("frame", &f, 0, session.frames() - 1))
+                        session.go_to(f);
+                    ImGui::Text("frame %d of %d", session.frame(), session.frames());
+                }
+                if (header("Figures", "figures")) {
+                    ImGui::Text("render: %.2f ms CPU", session.cpu_ms);
+                    if (session.gpu_ms >= 0) {
+                        ImGui::SameLine();
+                        ImGui::Text(", %.2f ms GPU", session.gpu_ms);
+                    }
+                    ImGui::Text("window frame: %.2f ms", frame_ms);
+                    ImGui::Text("%zu triangles, %dx%d", session.triangles(), session.width(),
+                                session.height());
+                    const auto& st = session.stats();
+                    for (std::size_t i = 0; i < st.painterly.size(); ++i)
+                        ImGui::Text("layer %zu: %zu strokes (+%zu, -%zu)", i, st.painterly[i].drawn,
+                                    st.painterly[i].appeared, st.painterly[i].disappeared);
+                    if (st.tracked)
+                        for (std::size_t k = 0; k < st.step.tracked.size(); ++k)
+                            ImGui::Text("object %zu sliding: %.3f px (shower door %.3f)", k,
+                                        st.step.tracked[k].mean, st.step.screen[k].mean);
+                    if (st.line_strokes) ImGui::Text("%zu line strokes", st.line_strokes);
+                }
+                if (header("Capture", "capture")) {
+                    ImGui::SetNextItemWidth(200);
+                    ImGui::InputText("##shot", &shot_name);
+                    ImGui::SameLine();
+                    if (ImGui::Button("screenshot"))
+                        script.commands.push_back({"ui", 0, "screenshot", {shot_name}});
+                    ImGui::SameLine();
+                    if (ImGui::Button("with UI"))
+                        script.commands.push_back({"ui", 0, "screenshot", {shot_name, "ui"}});
+                    ImGui::SetNextItemWidth(200);
+                    ImGui::InputText("##record", &record_name);
+                    ImGui::SameLine();
+                    ImGui::SetNextItemWidth(60);
+                    ImGui::InputInt("##n", &record_frames, 0);
+                    record_frames = std::clamp(record_frames, 1, 100000);
+                    ImGui::SameLine();
+                    if (ImGui::Button("record"))
+                        script.commands.push_back(
+                            {"ui", 0, "record", {record_name, std::to_string(record_frames)}});
+                }
             }
             ImGui::End();
         }
@@ -581,10 +709,11 @@ Verb add_studio(CLI::App& app, Common& common) {
         "studio",
         "Design a style live: every renderer in a window, its style edited from a panel, "
         "hot-reloaded from its file, scriptable (GLFW + Dear ImGui; needs a display)");
-    sub->add_option("mesh", o->mesh, "Mesh file or builtin:sphere|torus|cube|pair|terrain")
+    sub->add_option("input", o->mesh,
+                    "A mesh (as depict render reads, or builtin:sphere|torus|cube|pair|terrain) "
+                    "for the 3D view, or a drawing (.svg, .scap, .jhf) for the canvas")
         ->required();
-    sub->add_option("--style", o->style, style_option_help())
-        ->capture_default_str();
+    sub->add_option("--style", o->style, style_option_help())->capture_default_str();
     sub->add_option("--size", o->size, "Picture size WIDTHxHEIGHT (as depict render --size)")
         ->capture_default_str();
     sub->add_option("--window", o->window, "Window size WIDTHxHEIGHT (default: picture + panel)");

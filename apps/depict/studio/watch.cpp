@@ -34,9 +34,8 @@ void FolderWatch::set_files(const std::vector<fs::path>& files) {
         folders.insert(fs::path(name).parent_path().string());
     }
     for (const auto& folder : folders) {
-        const int wd = inotify_add_watch(fd_, folder.c_str(),
-                                         IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE | IN_MODIFY |
-                                             IN_ATTRIB);
+        const int wd = inotify_add_watch(
+            fd_, folder.c_str(), IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE | IN_MODIFY | IN_ATTRIB);
         if (wd >= 0) folders_[wd] = folder;
     }
 }

@@ -37,7 +37,8 @@ LineStyle line_style_from(const scene::Style& style, const PatternStyle* pattern
     const scene::StyleReader ln = root.child("lines");
     ln.only_schema_keys();
     try {
-        ls.options.kinds = lines::parse_kinds(ln.string("kinds", ln.spec("kinds").def.get<std::string>()));
+        ls.options.kinds =
+            lines::parse_kinds(ln.string("kinds", ln.spec("kinds").def.get<std::string>()));
     } catch (const InputError& e) {
         ln.fail(ln.path_of("kinds"), e.reason());
     }
@@ -126,8 +127,8 @@ void StyleRenderer::restart() {
     frames_ = 0;
     stats_ = {};
     if (impl_->painterly)  // strokes are born anew: a fresh painter, as for a new run
-        impl_->painter = std::make_unique<PainterlyRenderer>(impl_->mesh, impl_->paint_style,
-                                                             impl_->seed);
+        impl_->painter =
+            std::make_unique<PainterlyRenderer>(impl_->mesh, impl_->paint_style, impl_->seed);
 }
 
 std::size_t StyleRenderer::surface_samples() const {
@@ -160,13 +161,13 @@ image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<gl
         stats_.step = d.animator->advance(d.prev_cam, cam, d.prev_models, models);
         stats_.tracked = true;
     }
-    image::Image img =
-        d.painter     ? d.painter->render(cam, frame_style, width_, height_, !first)
-        : d.patterned ? d.prenderer->render(*d.gpu, cam, frame_style, d.pstyle,
-                                            d.animator->frames(), width_, height_)
-        : d.xtoon     ? d.xrenderer->render(cam, frame_style, d.xstyle, width_, height_,
-                                            first ? nullptr : &d.prev_view_projection)
-                      : d.toon->render(*d.gpu, cam, frame_style, d.shading, width_, height_);
+    image::Image img = d.painter     ? d.painter->render(cam, frame_style, width_, height_, !first)
+                       : d.patterned ? d.prenderer->render(*d.gpu, cam, frame_style, d.pstyle,
+                                                           d.animator->frames(), width_, height_)
+                       : d.xtoon
+                           ? d.xrenderer->render(cam, frame_style, d.xstyle, width_, height_,
+                                                 first ? nullptr : &d.prev_view_projection)
+                           : d.toon->render(*d.gpu, cam, frame_style, d.shading, width_, height_);
     if (d.painter) stats_.painterly = d.painter->stats();
     if (d.line_mesh) {
         // The lines as strokes over the picture: rasterised on a transparent canvas, then
@@ -175,9 +176,8 @@ image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<gl
         if (!models.empty() && !first)
             d.line_mesh = std::make_unique<lines::LineMesh>(mesh::posed(d.mesh, models),
                                                             d.line_style.options);
-        drawing::Drawing lines_drawn = lines::extract_lines(*d.line_mesh, cam, width_, height_,
-                                                            d.line_style.options, nullptr,
-                                                            &d.line_workspace);
+        drawing::Drawing lines_drawn = lines::extract_lines(
+            *d.line_mesh, cam, width_, height_, d.line_style.options, nullptr, &d.line_workspace);
         for (auto& st : lines_drawn.strokes)
             for (auto& p : st.samples) p.color = d.line_style.color;
         drawing::RasterOptions ro;

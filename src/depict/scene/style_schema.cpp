@@ -87,9 +87,10 @@ std::vector<ParamSpec> build() {
              "the renderer (`shading` is the older name of this key; give one of them)");
     b.choice("shading", nullptr, renderers, "the older name of `renderer`");
     b.color("background", "#ffffff", "the colour behind the model");
-    b.integer("samples", 4, 1, 16, "MSAA samples: 1, 2, 4, 8 or 16").choices = {"1", "2", "4",
-                                                                              "8", "16"};
-    b.list("lights", 0, "the lights; toon shading uses the first (the key light), others sum up to 8");
+    b.integer("samples", 4, 1, 16, "MSAA samples: 1, 2, 4, 8 or 16").choices = {"1", "2", "4", "8",
+                                                                                "16"};
+    b.list("lights", 0,
+           "the lights; toon shading uses the first (the key light), others sum up to 8");
     b.choice("lights[].type", "directional", {"directional", "point"}, "the kind of light");
     b.add("lights[].direction", ParamType::Vec3, "toward a directional light").def =
         json::array({-0.4, 0.6, 0.7});
@@ -101,21 +102,24 @@ std::vector<ParamSpec> build() {
 
     // Mesh lines over any renderer
     b.group("lines", "mesh lines drawn over the picture, whatever the renderer (docs/lines.md)");
-    b.add("lines.kinds", ParamType::Flags, "which lines").choices = {"silhouette", "crease", "border",
-                                                                      "suggestive", "all"};
+    b.add("lines.kinds", ParamType::Flags, "which lines").choices = {"silhouette", "crease",
+                                                                     "border", "suggestive", "all"};
     b.specs.back().def = "silhouette";
     b.number("lines.width", 1.5, 0.1, 64, "their width in pixels");
     b.color("lines.color", nullptr, "their colour (near black)");
-    b.number("lines.crease_angle", 40, 0, 180, "the dihedral angle above which an edge is a crease");
+    b.number("lines.crease_angle", 40, 0, 180,
+             "the dihedral angle above which an edge is a crease");
     b.number("lines.suggestive_threshold", 1, 0, 1000,
              "the least D_w κ_r of a suggestive contour, in 1/radius² (larger: fewer)");
 
     // Toon, Lambert, Phong (the tone of the dynamic patterns is a toon shading too)
-    b.group("toon", "the toon ramp: tone n·l through a 1D texture",
-            "toon halftone hatching paper");
-    b.add("toon.ramp", ParamType::ColorList, "the colours, darkest tone first (default: the toon preset's three blues)").hi = 64;
+    b.group("toon", "the toon ramp: tone n·l through a 1D texture", "toon halftone hatching paper");
+    b.add("toon.ramp", ParamType::ColorList,
+          "the colours, darkest tone first (default: the toon preset's three blues)")
+        .hi = 64;
     b.add("toon.thresholds", ParamType::NumberList,
-          "tone n·l where each band starts: increasing, one fewer than the colours (default: equally spaced)")
+          "tone n·l where each band starts: increasing, one fewer than the colours (default: "
+          "equally spaced)")
         .hi = 1;
     b.number("toon.smooth", 0, 0, 1, "width in tone of the blend across each threshold");
     b.file("toon.texture", nullptr, {}, "a PNG whose top row is the ramp, instead of `ramp`");
@@ -129,45 +133,59 @@ std::vector<ParamSpec> build() {
     b.number("phong.shininess", 32, 1, 1000, "the highlight's exponent (larger: smaller)");
 
     // X-Toon (ch. 2): `layers` holds 1 to 4 layers, or the root holds one layer's keys
-    const std::vector<std::string> maps = {"none",   "depth",     "focus",  "silhouette", "highlight",
-                                           "motion", "curvature", "vertex", "image"};
+    const std::vector<std::string> maps = {"none",       "depth",     "focus",
+                                           "silhouette", "highlight", "motion",
+                                           "curvature",  "vertex",    "image"};
     b.list("layers", 4, "X-Toon layers, painted in order (or one layer's keys at the root)")
         .renderers = "xtoon";
     b.add("layers[].name", ParamType::Text, "the layer's name");
     b.file("layers[].texture", "blur", {"<toon textures>"},
-           "the 2D toon texture (tone across, detail down): a built-in, a PNG, a spec file, or an inline spec object (toon_texture)")
+           "the 2D toon texture (tone across, detail down): a built-in, a PNG, a spec file, or an "
+           "inline spec object (toon_texture)")
         .like = "toon_texture";
     b.group("layers[].detail", "the detail map D that picks the texture's row");
-    b.choice("layers[].detail.map", "none", maps, "what D follows (docs/xtoon.md has each formula)");
+    b.choice("layers[].detail.map", "none", maps,
+             "what D follows (docs/xtoon.md has each formula)");
     b.add("layers[].detail.invert", ParamType::Boolean, "use 1 − D").def = false;
     b.above("layers[].detail.zmin", nullptr, 0, 1e9,
-            "depth, focus: the nearest depth (automatic: the model's bounding sphere; focus: 0.1 × radius)");
+            "depth, focus: the nearest depth (automatic: the model's bounding sphere; focus: 0.1 × "
+            "radius)");
     b.number("layers[].detail.r", nullptr, 0, 1e9,
-             "depth, focus: far / near ratio, > 1 (automatic; focus 6); silhouette: the exponent of |n·v|, ≥ 0 (1)");
-    b.add("layers[].detail.focus", ParamType::Vec3, "focus: the world point in focus (default: the bounding-box centre)");
-    auto& fp = b.add("layers[].detail.focus_pixel", ParamType::Vec2, "focus: the pixel [x, y] whose surface is in focus");
+             "depth, focus: far / near ratio, > 1 (automatic; focus 6); silhouette: the exponent "
+             "of |n·v|, ≥ 0 (1)");
+    b.add("layers[].detail.focus", ParamType::Vec3,
+          "focus: the world point in focus (default: the bounding-box centre)");
+    auto& fp = b.add("layers[].detail.focus_pixel", ParamType::Vec2,
+                     "focus: the pixel [x, y] whose surface is in focus");
     fp.hi = 1e6;
-    auto& fu = b.add("layers[].detail.focus_uv", ParamType::Vec2, "focus: [u, v] in the frame, 0, 0 the top left");
+    auto& fu = b.add("layers[].detail.focus_uv", ParamType::Vec2,
+                     "focus: [u, v] in the frame, 0, 0 the top left");
     fu.hi = 1;
     b.number("layers[].detail.s", 20, 1, 10000, "highlight: the exponent of max(v·r, 0)");
-    b.above("layers[].detail.max_pixels", 20, 0, 1e9, "motion: the motion in pixels that gives D = 0");
-    b.above("layers[].detail.max", nullptr, 0, 1e9, "curvature, vertex: the value that gives D = 1 (the 90th percentile)");
-    b.file("layers[].detail.image", nullptr, {}, "image: a PNG whose red channel is D, stretched to the frame");
+    b.above("layers[].detail.max_pixels", 20, 0, 1e9,
+            "motion: the motion in pixels that gives D = 0");
+    b.above("layers[].detail.max", nullptr, 0, 1e9,
+            "curvature, vertex: the value that gives D = 1 (the 90th percentile)");
+    b.file("layers[].detail.image", nullptr, {},
+           "image: a PNG whose red channel is D, stretched to the frame");
     b.group("layers[].shape", "shape detail: normals blended toward an abstract shape (ch. 2.3)");
     b.choice("layers[].shape.abstraction", "none",
              {"none", "smoothed", "ellipsoid", "ellipsoid-pca", "cylinder", "sphere"},
              "the abstract shape");
-    b.number("layers[].shape.weight", nullptr, 0, 1, "how far toward it (1 with an abstraction, else 0)");
+    b.number("layers[].shape.weight", nullptr, 0, 1,
+             "how far toward it (1 with an abstraction, else 0)");
     b.integer("layers[].shape.iterations", 20, 0, 10000, "smoothed: Laplacian smoothing steps");
     b.number("layers[].shape.strength", 0.5, 0, 1, "smoothed: the step size");
-    b.group("layers[].shape.local", "a detail map weighting the shape per pixel (the keys of detail)")
+    b.group("layers[].shape.local",
+            "a detail map weighting the shape per pixel (the keys of detail)")
         .like = "layers[].detail";
     b.choice("layers[].blend", "normal", {"normal", "multiply", "screen", "add"},
              "how a layer goes over those below it");
     b.number("layers[].opacity", 1, 0, 1, "the layer's opacity");
 
     // Toon textures (data/toon/*.json, `depict toon-texture`, or inline as `texture`)
-    b.group("toon_texture", "a toon texture spec: a base ramp and operators down the detail axis", "xtoon");
+    b.group("toon_texture", "a toon texture spec: a base ramp and operators down the detail axis",
+            "xtoon");
     b.add("toon_texture.name", ParamType::Text, "the texture's name");
     b.add("toon_texture.description", ParamType::Text, "a sentence about it");
     b.integer("toon_texture.width", 256, 2, 4096, "texels across (tone)");
@@ -209,7 +227,8 @@ std::vector<ParamSpec> build() {
     b.number("pattern.edge", 0.1, 0.001, 0.5, "the marks' soft edge, in periods");
     b.integer("pattern.layers", 1, 1, 2, "hatching: 2 adds cross-hatching in the dark tones");
     b.number("pattern.paper_contrast", nullptr, 0, 2,
-             "paper: how much the grain moves the ink, in [0, 2] (0.5); halftone, hatching: the paper effect, in [0, 1] (0)");
+             "paper: how much the grain moves the ink, in [0, 2] (0.5); halftone, hatching: the "
+             "paper effect, in [0, 1] (0)");
     b.number("pattern.tone_gamma", 1, 0.1, 10, "tone^gamma before the marks");
     b.group("pattern.backlight", "light from behind the silhouettes");
     b.number("pattern.backlight.power", 3, 0.1, 64, "how close to the silhouette");
@@ -235,8 +254,10 @@ std::vector<ParamSpec> build() {
         "painterly.layers[]";
     b.integer("painterly.aging_frames", 8, 1, 1000, "frames a stroke takes to appear or vanish");
     b.number("painterly.particle_jitter", 0.2, 0, 0.9, "how far particles move off the grid");
-    b.list("painterly.layers", 8, "1 to 8 layers, painted in order (or one layer's keys in painterly itself)");
-    b.number("painterly.layers[].epsilon", 10, 1, 256, "the painting scale ε: pixels between strokes");
+    b.list("painterly.layers", 8,
+           "1 to 8 layers, painted in order (or one layer's keys in painterly itself)");
+    b.number("painterly.layers[].epsilon", 10, 1, 256,
+             "the painting scale ε: pixels between strokes");
     b.number("painterly.layers[].k", 1, 0.1, 8, "the density's growth with depth");
     b.file("painterly.layers[].shading", "lambert", {"<styles>"},
            "the style that colours the strokes (toon, lambert, phong or xtoon)");
@@ -372,9 +393,8 @@ std::vector<const ParamSpec*> params_in(const std::string& path) {
         if (s.parent() == group) out.push_back(&s);
     if (const auto like = like_of(group))
         for (const ParamSpec* s : params_in(*like)) {
-            const bool shadowed = std::any_of(out.begin(), out.end(), [&](const ParamSpec* o) {
-                return o->key() == s->key();
-            });
+            const bool shadowed = std::any_of(
+                out.begin(), out.end(), [&](const ParamSpec* o) { return o->key() == s->key(); });
             if (!shadowed) out.push_back(s);
         }
     return out;
@@ -404,22 +424,38 @@ const std::vector<std::string>& renderer_names() {
 
 const char* to_string(ParamType t) {
     switch (t) {
-        case ParamType::Number: return "number";
-        case ParamType::Integer: return "integer";
-        case ParamType::Boolean: return "boolean";
-        case ParamType::Choice: return "choice";
-        case ParamType::Text: return "text";
-        case ParamType::Color: return "colour";
-        case ParamType::Vec2: return "[x, y]";
-        case ParamType::Vec3: return "[x, y, z]";
-        case ParamType::File: return "file";
-        case ParamType::ColorList: return "colours";
-        case ParamType::NumberList: return "numbers";
-        case ParamType::NumberOrPair: return "number or pair";
-        case ParamType::Tones: return "tones";
-        case ParamType::Flags: return "flags";
-        case ParamType::Object: return "group";
-        case ParamType::List: return "list";
+        case ParamType::Number:
+            return "number";
+        case ParamType::Integer:
+            return "integer";
+        case ParamType::Boolean:
+            return "boolean";
+        case ParamType::Choice:
+            return "choice";
+        case ParamType::Text:
+            return "text";
+        case ParamType::Color:
+            return "colour";
+        case ParamType::Vec2:
+            return "[x, y]";
+        case ParamType::Vec3:
+            return "[x, y, z]";
+        case ParamType::File:
+            return "file";
+        case ParamType::ColorList:
+            return "colours";
+        case ParamType::NumberList:
+            return "numbers";
+        case ParamType::NumberOrPair:
+            return "number or pair";
+        case ParamType::Tones:
+            return "tones";
+        case ParamType::Flags:
+            return "flags";
+        case ParamType::Object:
+            return "group";
+        case ParamType::List:
+            return "list";
     }
     return "?";
 }
@@ -490,8 +526,9 @@ std::string style_schema_markdown() {
             const std::string title = s.path == "name"     ? "Common keys"
                                       : s.path == "layers" ? "X-Toon layers (`renderer: xtoon`)"
                                                            : "`" + s.path + "`: " + s.doc;
-            out += "\n## " + title + "\n\n| key | type | default | range / values | |\n"
-                                     "|---|---|---|---|---|\n";
+            out += "\n## " + title +
+                   "\n\n| key | type | default | range / values | |\n"
+                   "|---|---|---|---|---|\n";
             if (s.type == ParamType::Object) continue;
         }
         std::string def = s.def.is_null() ? "—" : "`" + s.def.dump() + "`";
@@ -506,8 +543,11 @@ std::string style_schema_markdown() {
 json style_schema_json() {
     json out = json::array();
     for (const auto& s : style_schema()) {
-        json j = {{"path", s.path}, {"type", to_string(s.type)}, {"doc", s.doc},
-                  {"default", s.def}, {"range", describe_range(s)}};
+        json j = {{"path", s.path},
+                  {"type", to_string(s.type)},
+                  {"doc", s.doc},
+                  {"default", s.def},
+                  {"range", describe_range(s)}};
         if (s.type == ParamType::Number || s.type == ParamType::Integer) {
             j["min"] = s.lo;
             j["max"] = s.hi;

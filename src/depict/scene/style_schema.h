@@ -18,35 +18,36 @@
 namespace depict::scene {
 
 enum class ParamType {
-    Number,       //!< a number in [lo, hi] (lo excluded when lo_open); or false when or_false
-    Integer,      //!< an integer in [lo, hi]
-    Boolean,      //!< true or false
-    Choice,       //!< one of `choices`
-    Text,         //!< free text (names, descriptions)
-    Color,        //!< "#rrggbb", "#rrggbbaa", "transparent" or [r, g, b(, a)] in sRGB 0–1
-    Vec2,         //!< [x, y] (each in [lo, hi])
-    Vec3,         //!< [x, y, z], finite
-    File,         //!< a file relative to the style's folder, or one of `choices` (built-ins)
-    ColorList,    //!< 1 to hi colours
-    NumberList,   //!< increasing numbers in (lo, hi)
-    NumberOrPair, //!< a number in [lo, hi] or [at dark tones, at light tones]
-    Tones,        //!< one of `choices` or [lo, hi] in [0, 1]
-    Flags,        //!< a comma-separated list of `choices`
-    Object,       //!< a group of parameters
-    List,         //!< an array of groups (at most hi)
+    Number,        //!< a number in [lo, hi] (lo excluded when lo_open); or false when or_false
+    Integer,       //!< an integer in [lo, hi]
+    Boolean,       //!< true or false
+    Choice,        //!< one of `choices`
+    Text,          //!< free text (names, descriptions)
+    Color,         //!< "#rrggbb", "#rrggbbaa", "transparent" or [r, g, b(, a)] in sRGB 0–1
+    Vec2,          //!< [x, y] (each in [lo, hi])
+    Vec3,          //!< [x, y, z], finite
+    File,          //!< a file relative to the style's folder, or one of `choices` (built-ins)
+    ColorList,     //!< 1 to hi colours
+    NumberList,    //!< increasing numbers in (lo, hi)
+    NumberOrPair,  //!< a number in [lo, hi] or [at dark tones, at light tones]
+    Tones,         //!< one of `choices` or [lo, hi] in [0, 1]
+    Flags,         //!< a comma-separated list of `choices`
+    Object,        //!< a group of parameters
+    List,          //!< an array of groups (at most hi)
 };
 
 struct ParamSpec {
-    std::string path;   //!< "painterly.layers[].epsilon"
+    std::string path;  //!< "painterly.layers[].epsilon"
     ParamType type = ParamType::Number;
     double lo = 0.0, hi = 0.0;
     bool lo_open = false;   //!< Number: lo itself is not allowed
     bool or_false = false;  //!< Number: `false` turns the feature off
     nlohmann::json def;     //!< the default; null when it depends on the scene (see doc) or none
     std::vector<std::string> choices;
-    std::string like;       //!< Object/List/File: whose keys this group (a list: its items) takes
-    std::string renderers;  //!< space-separated renderers that read it ("" any; groups' children inherit)
-    std::string doc;        //!< one line
+    std::string like;  //!< Object/List/File: whose keys this group (a list: its items) takes
+    std::string
+        renderers;    //!< space-separated renderers that read it ("" any; groups' children inherit)
+    std::string doc;  //!< one line
     //! \brief The key (last component, without "[]").
     std::string key() const;
     //! \brief The group's path ("" for the root).

@@ -1,5 +1,7 @@
 #include "depict/simplify/simplify.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <glm/common.hpp>
@@ -157,6 +159,18 @@ SimplifyResult run(const drawing::Drawing& d, const SimplifyOptions& o,
         throw InputError("the junction turn (--junction-turn) must be in [0, 180] degrees, got " +
                          std::to_string(o.junction_turn));
     for (const auto& [cat, e] : o.eps_for) check_eps(e, "ε for category '" + cat + "'");
+    // The work grows with the ε-lines' samples (one every kStep·ε of length): a few long
+    // strokes at a fine ε would take minutes. Refused before any is made.
+    float finest = o.eps;
+    for (const auto& [cat, e] : o.eps_for) finest = std::min(finest, e);
+    double length = 0.0;
+    for (const auto& s : d.strokes) length += s.arc_length();
+    const double eps_samples = length / (static_cast<double>(kStep) * finest);
+    if (eps_samples > static_cast<double>(kMaxEpsSamples))
+        throw InputError(fmt::format(
+            "the drawing is {:.4g} units of line: {:.3g} samples at ε = {}, over the limit of {}; "
+            "simplify it at a larger ε",
+            length, eps_samples, finest, kMaxEpsSamples));
     SimplifyResult r;
     r.drawing.width = d.width, r.drawing.height = d.height;
     r.stroke_cluster.assign(d.strokes.size(), -1);
@@ -236,8 +250,9 @@ SimplifyResult simplify(const drawing::Drawing& d, const SimplifyOptions& o) {
     return run(d, o, nullptr, 1.0f);
 }
 
-std::vector<SimplifyResult> simplify_levels(const drawing::Drawing& d, const std::vector<float>& eps,
-                                            const SimplifyOptions& o, const LevelDone& done) {
+std::vector<SimplifyResult> simplify_levels(const drawing::Drawing& d,
+                                            const std::vector<float>& eps, const SimplifyOptions& o,
+                                            const LevelDone& done) {
     for (std::size_t i = 1; i < eps.size(); ++i)
         if (!(eps[i] > eps[i - 1]))
             throw InputError("level-of-detail scales must increase, got " +
@@ -315,6 +330,23 @@ double purity(const std::vector<int>& predicted, const std::vector<int>& truth) 
         sum += best;
     }
     return sum / static_cast<double>(predicted.size());
+}
+
+nlohmann::json summary_json(const drawing::Drawing& in, const SimplifyResult& r, float eps) {
+    nlohmann::json lines = nlohmann::json::array();
+    for (const auto& members : r.cluster_strokes) {
+        nlohmann::json ids = nlohmann::json::array();
+        for (int i : members) ids.push_back(in.strokes[static_cast<std::size_t>(i)].id);
+        lines.push_back(ids);
+    }
+    return {{"epsilon", eps},
+            {"input_lines", in.strokes.size()},
+            {"epsilon_lines", r.eps_lines},
+            {"output_lines", r.drawing.strokes.size()},
+            {"merges", r.merges},
+            {"length_in", r.length_in},
+            {"length_out", r.length_out},
+            {"output_line_input_ids", lines}};
 }
 
 }  // namespace depict::simplify

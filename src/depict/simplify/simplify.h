@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -70,8 +71,12 @@ struct SimplifyResult {
 std::string category_of(const drawing::Stroke& s, CategoryBy by,
                         const std::map<int, std::string>& list = {});
 
-//! \brief Simplify `d` at the scale ε. \throw InputError for an empty drawing, ε ≤ 0 or ε
-//! larger than the drawing's diagonal.
+//! \brief Most ε-line samples a simplification makes (the strokes' total length over 0.3·ε):
+//! about 5 s of work on one core. More is an InputError before any work.
+constexpr std::size_t kMaxEpsSamples = 1'000'000;
+
+//! \brief Simplify `d` at the scale ε. \throw InputError for an empty drawing, ε ≤ 0, ε
+//! larger than the drawing's diagonal, or more than kMaxEpsSamples ε-line samples.
 SimplifyResult simplify(const drawing::Drawing& d, const SimplifyOptions& o);
 
 //! \brief Called after each level of simplify_levels with the level's index, its input and
@@ -94,6 +99,10 @@ SimplifyResult oversketch(const drawing::Drawing& base, const drawing::Drawing& 
 //! \brief The input drawing with each stroke coloured by its cluster (Fig. 7.1 left).
 drawing::Drawing color_by_cluster(const drawing::Drawing& d,
                                   const std::vector<int>& stroke_cluster);
+
+//! \brief What a simplification did, as `depict simplify --report` and the studio's canvas
+//! write it: ε, line counts, merges, lengths, and per output line the ids of its input strokes.
+nlohmann::json summary_json(const drawing::Drawing& input, const SimplifyResult& r, float eps);
 
 //! \brief Adjusted Rand index of two labellings of the same items (Hubert & Arabie 1985).
 double adjusted_rand_index(const std::vector<int>& a, const std::vector<int>& b);

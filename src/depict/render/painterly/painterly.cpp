@@ -37,7 +37,6 @@ float threshold(const scene::StyleReader& r, const char* key) {
     return static_cast<float>(r.number(key));
 }
 
-
 PainterlyLayer parse_layer(const scene::StyleReader& r) {
     PainterlyLayer l;
     l.epsilon = static_cast<float>(r.number("epsilon"));
@@ -127,7 +126,8 @@ PainterlyStyle painterly_from_style(const scene::Style& style) {
             if (key == "aging_frames" || key == "particle_jitter" || key == "layers") continue;
             if (scene::find_param("painterly.layers[]." + key))
                 r.fail(r.path_of(key), "give the layers' keys inside \"layers\", not beside it");
-            r.fail(r.path_of(key), "unknown key (valid here: aging_frames, particle_jitter, layers)");
+            r.fail(r.path_of(key),
+                   "unknown key (valid here: aging_frames, particle_jitter, layers)");
         }
     } else {
         r.only_schema_keys();  // one layer: its keys directly in "painterly"

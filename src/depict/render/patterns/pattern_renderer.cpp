@@ -39,8 +39,8 @@ PatternStyle pattern_from_style(const scene::Style& style) {
     p.layers = r.integer("layers");
     // Paper: how much the grain moves the ink (default 0.5); halftone and hatching: the paper
     // effect on their marks, in [0, 1] (default 0, none).
-    p.paper_contrast = static_cast<float>(
-        r.number("paper_contrast", p.kind == PatternKind::Paper ? 0.5 : 0.0));
+    p.paper_contrast =
+        static_cast<float>(r.number("paper_contrast", p.kind == PatternKind::Paper ? 0.5 : 0.0));
     if (p.kind != PatternKind::Paper && p.paper_contrast > 1.0f)
         r.fail(r.path_of("paper_contrast"),
                fmt::format("must be in [0, 1] for {}, got {}", style.shading, p.paper_contrast));

@@ -1,0 +1,247 @@
+#include "canvas.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "depict/core/error.h"
+#include "depict/core/file.h"
+#include "depict/drawing/hershey.h"
+#include "depict/drawing/raster.h"
+#include "depict/drawing/scap.h"
+#include "depict/drawing/svg.h"
+#include "depict/image/io.h"
+
+namespace depict::studio {
+namespace fs = std::filesystem;
+
+std::string stroke_svg(const std::vector<glm::vec2>& points, float width, float w, float h) {
+    std::string d;
+    for (std::size_t i = 0; i < points.size(); ++i)
+        d += fmt::format("{}{} {}", i == 0 ? "M " : " L ", points[i].x, points[i].y);
+    return fmt::format(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} "
+        "{}\">\n<path d=\"{}\" fill=\"none\" stroke=\"#000000\" stroke-width=\"{}\"/>\n</svg>\n",
+        w, h, w, h, d, width);
+}
+
+drawing::Drawing Canvas::read(const std::string& path) {
+    const std::string ext = fs::path(path).extension().string();
+    if (ext == ".svg") return drawing::read_svg(path);
+    if (ext == ".scap") return drawing::read_scap(path);
+    if (ext == ".jhf") {
+        // A font: its printable glyphs, laid out in lines of 16.
+        std::string text;
+        for (int c = 33; c < 127; ++c) {
+            text += static_cast<char>(c);
+            if ((c - 32) % 16 == 0) text += '\n';
+        }
+        return drawing::layout_text(drawing::read_jhf(path), text, 32.0f);
+    }
+    throw InputError(path, 0, "unsupported drawing format '" + ext + "' (reads .svg, .scap, .jhf)");
+}
+
+Canvas::Canvas(drawing::Drawing d, std::string name)
+    : drawing_(std::move(d)), name_(std::move(name)) {
+    options_.eps = eps_;
+}
+
+bool Canvas::fail(const std::string& why) {
+    error_ = why;
+    ++revision;
+    return false;
+}
+
+void Canvas::changed() {
+    error_.clear();
+    stale_ = true;
+    ++revision;
+}
+
+bool Canvas::set_epsilon(float eps) {
+    if (!(eps > 0.0f) || !std::isfinite(eps))
+        return fail(fmt::format("epsilon must be > 0, got {}", eps));
+    const drawing::Bounds2 b = drawing_.bounds();
+    const float diagonal = std::hypot(b.max.x - b.min.x, b.max.y - b.min.y);
+    if (!drawing_.strokes.empty() && eps > std::max(diagonal, 1.0f))
+        return fail(
+            fmt::format("epsilon {} is larger than the drawing ({:.1f} across)", eps, diagonal));
+    eps_ = eps;
+    options_.eps = eps;
+    changed();
+    return true;
+}
+
+bool Canvas::set_option(const std::string& name, const std::string& value) {
+    simplify::SimplifyOptions o = options_;
+    float w = sketch_weight_;
+    try {
+        if (name == "strategy")
+            o.strategy = simplify::parse_strategy(value);
+        else if (name == "attribute")
+            o.attribute = simplify::parse_attribute(value);
+        else if (name == "category-by")
+            o.category_by = simplify::parse_category_by(value);
+        else if (name == "significance")
+            o.significance = simplify::parse_significance(value);
+        else {
+            std::size_t used = 0;
+            const float x = std::stof(value, &used);
+            if (used != value.size() || !std::isfinite(x))
+                throw InputError("'" + value + "' is not a number");
+            if (name == "junction-turn") {
+                if (!(x >= 0 && x <= 180)) throw InputError("must be in [0, 180]");
+                o.junction_turn = x;
+            } else if (name == "color-range") {
+                if (!(x > 0)) throw InputError("must be > 0");
+                o.color_range = x;
+            } else if (name == "smooth") {
+                if (!(x >= 0 && x <= 100) || x != std::floor(x))
+                    throw InputError("must be an integer in [0, 100]");
+                o.smooth = static_cast<int>(x);
+            } else if (name == "sketch-weight") {
+                if (!(x > 0 && x <= 1000)) throw InputError("must be in (0, 1000]");
+                w = x;
+            } else {
+                throw InputError(
+                    "unknown option (strategy, attribute, category-by, significance, "
+                    "junction-turn, color-range, smooth, sketch-weight)");
+            }
+        }
+    } catch (const InputError& e) {
+        return fail(name + ": " + e.what());
+    } catch (const std::exception&) {
+        return fail(name + ": '" + value + "' is not a number");
+    }
+    options_ = o;
+    sketch_weight_ = w;
+    changed();
+    return true;
+}
+
+bool Canvas::set_lod(const std::vector<float>& scales) {
+    for (std::size_t i = 0; i < scales.size(); ++i)
+        if (!(scales[i] > 0.0f) || (i > 0 && !(scales[i] > scales[i - 1])))
+            return fail("lod: the scales must be positive and increase");
+    lod_ = scales;
+    level_ = lod_.empty() ? 0 : std::min<int>(level_, static_cast<int>(lod_.size()) - 1);
+    changed();
+    return true;
+}
+
+bool Canvas::set_level(int level) {
+    const int n = lod_.empty() ? 1 : static_cast<int>(lod_.size());
+    if (level < 0 || level >= n)
+        return fail(fmt::format("level {}: there are {} level(s)", level, n));
+    level_ = level;
+    ++revision;
+    return true;
+}
+
+bool Canvas::stroke(const std::vector<glm::vec2>& points, float width) {
+    if (points.size() < 2) return fail("a stroke needs at least two points");
+    for (const auto& p : points)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::abs(p.x) > 1e7f ||
+            std::abs(p.y) > 1e7f)
+            return fail("a stroke's points must be finite canvas coordinates");
+    try {
+        // The stroke as the SVG a user would give `depict oversketch`, read by the same reader.
+        const drawing::Drawing sketch = drawing::parse_svg(
+            stroke_svg(points, width, drawing_.width, drawing_.height), "stroke");
+        simplify::SimplifyOptions o = options_;
+        o.eps = eps_;
+        drawing::Drawing merged = simplify::oversketch(drawing_, sketch, o, sketch_weight_).drawing;
+        undo_.push_back(std::move(drawing_));
+        redo_.clear();
+        drawing_ = std::move(merged);
+    } catch (const InputError& e) {
+        return fail(std::string("stroke: ") + e.what());
+    }
+    changed();
+    return true;
+}
+
+void Canvas::replace(drawing::Drawing d, std::string name) {
+    undo_.push_back(std::move(drawing_));
+    redo_.clear();
+    drawing_ = std::move(d);
+    name_ = std::move(name);
+    changed();
+}
+
+bool Canvas::undo() {
+    if (undo_.empty()) return fail("nothing to undo");
+    redo_.push_back(std::move(drawing_));
+    drawing_ = std::move(undo_.back());
+    undo_.pop_back();
+    changed();
+    return true;
+}
+
+bool Canvas::redo() {
+    if (redo_.empty()) return fail("nothing to redo");
+    undo_.push_back(std::move(drawing_));
+    drawing_ = std::move(redo_.back());
+    redo_.pop_back();
+    changed();
+    return true;
+}
+
+const simplify::SimplifyResult& Canvas::result() {
+    static const simplify::SimplifyResult none;
+    if (stale_) {
+        stale_ = false;
+        results_.clear();
+        if (drawing_.strokes.empty()) return none;
+        const auto t0 = std::chrono::steady_clock::now();
+        try {
+            // The levels as depict simplify computes them: each from the previous.
+            results_ = simplify::simplify_levels(
+                drawing_, lod_.empty() ? std::vector<float>{eps_} : lod_, options_);
+        } catch (const InputError& e) {
+            error_ = e.what();
+        }
+        simplify_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+    }
+    if (results_.empty()) return none;
+    return results_[static_cast<std::size_t>(
+        std::min<int>(level_, static_cast<int>(results_.size()) - 1))];
+}
+
+nlohmann::json Canvas::report() {
+    const simplify::SimplifyResult& r = result();
+    const drawing::Drawing& in = level_ == 0 || results_.size() < 2
+                                     ? drawing_
+                                     : results_[static_cast<std::size_t>(level_ - 1)].drawing;
+    nlohmann::json j =
+        simplify::summary_json(in, r, lod_.empty() ? eps_ : lod_[static_cast<std::size_t>(level_)]);
+    j["drawing_strokes"] = drawing_.strokes.size();
+    j["simplify_ms"] = simplify_ms;
+    j["error"] = error_;
+    return j;
+}
+
+void Canvas::save(const std::string& path) {
+    const std::string ext = fs::path(path).extension().string();
+    if (ext != ".svg" && ext != ".png")
+        throw InputError(path, 0, "the result is saved as .svg or .png");
+    const simplify::SimplifyResult& r = result();
+    if (r.drawing.strokes.empty())
+        throw InputError(path, 0,
+                         "nothing to save: " + (error_.empty() ? "the drawing is empty" : error_));
+    if (ext == ".svg")
+        write_file_atomic(path, drawing::write_svg(r.drawing));
+    else
+        image::write_png(path, drawing::rasterize(r.drawing));
+}
+
+void Canvas::save_drawing(const std::string& path) {
+    if (fs::path(path).extension() != ".svg")
+        throw InputError(path, 0, "the drawing is saved as .svg");
+    write_file_atomic(path, drawing::write_svg(drawing_));
+}
+
+}  // namespace depict::studio

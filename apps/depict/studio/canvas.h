@@ -1,0 +1,82 @@
+#pragma once
+//! \file The studio's 2D canvas without its window: a drawing, simplified live at a scale ε
+//! (thesis ch. 7) by the same library call as `depict simplify`, over-sketched stroke by stroke
+//! as `depict oversketch` merges (ch. 7.4), with undo and redo. Every action is a script
+//! command (script.h) and a panel widget, so a test replays a session and compares its saved
+//! files with the batch verbs'.
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "depict/drawing/drawing.h"
+#include "depict/simplify/simplify.h"
+
+namespace depict::studio {
+
+class Canvas {
+  public:
+    //! \brief A drawing read from .svg, .scap or a Hershey .jhf font (its glyphs laid out).
+    //! \throw InputError naming the file.
+    static drawing::Drawing read(const std::string& path);
+    Canvas(drawing::Drawing d, std::string name);
+
+    // [SECTION] Parameters: false (and error()) for a bad value, nothing changed
+    bool set_epsilon(float eps);
+    bool set_option(const std::string& name, const std::string& value);
+    //! \brief A level-of-detail series (increasing scales), or empty: one level at ε.
+    bool set_lod(const std::vector<float>& scales);
+    bool set_level(int level);
+    float epsilon() const { return eps_; }
+    const simplify::SimplifyOptions& options() const { return options_; }
+    float sketch_weight() const { return sketch_weight_; }
+    const std::vector<float>& lod() const { return lod_; }
+    int level() const { return level_; }
+
+    // [SECTION] Editing
+    //! \brief Over-sketch: merge a stroke drawn through `points` (canvas units, a black SVG
+    //! path of `width`) into the drawing at ε, as `depict oversketch` does.
+    bool stroke(const std::vector<glm::vec2>& points, float width = 2.0f);
+    //! \brief Replace the drawing (a new file, lines sent from the 3D view); undoable.
+    void replace(drawing::Drawing d, std::string name);
+    bool undo();
+    bool redo();
+    bool can_undo() const { return !undo_.empty(); }
+    bool can_redo() const { return !redo_.empty(); }
+
+    // [SECTION] Results
+    const drawing::Drawing& drawing() const { return drawing_; }
+    //! \brief The simplified drawing at the current level (computed when needed).
+    const simplify::SimplifyResult& result();
+    //! \brief The report `depict simplify --report` writes for this level (seconds left out).
+    nlohmann::json report();
+    //! \brief Write the result (.svg, or .png rasterised as `depict simplify -o X.png`).
+    void save(const std::string& path);
+    //! \brief Write the drawing itself (after over-sketching) as SVG.
+    void save_drawing(const std::string& path);
+    const std::string& error() const { return error_; }
+    const std::string& name() const { return name_; }
+    double simplify_ms = 0;  //!< the last simplification's time
+    int revision = 0;        //!< each change counts one
+
+  private:
+    bool fail(const std::string& why);
+    void changed();
+
+    drawing::Drawing drawing_;
+    std::string name_, error_;
+    float eps_ = 8.0f, sketch_weight_ = 2.0f;
+    simplify::SimplifyOptions options_;
+    std::vector<float> lod_;
+    int level_ = 0;
+    std::vector<drawing::Drawing> undo_, redo_;
+    std::vector<simplify::SimplifyResult> results_;
+    bool stale_ = true;
+};
+
+//! \brief The SVG a canvas stroke is: one black path through `points`, `width` wide, on a
+//! `w`×`h` canvas (what a test writes to give `depict oversketch` the same stroke).
+std::string stroke_svg(const std::vector<glm::vec2>& points, float width, float w, float h);
+
+}  // namespace depict::studio
