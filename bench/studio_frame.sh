@@ -39,3 +39,22 @@ print(f"{sys.argv[5]:<16} {b['engine_ms_median']:10.2f} {b['studio_frame_ms_medi
 PY
 done
 echo "ratio = studio / engine (the studio's cost over the engine's frame); render_ms includes mesh loading and PNG writing"
+
+# The canvas stays live (issue: the studio for drawings): re-simplifying the largest real sketch
+# after an ε slider move, and merging one over-sketched stroke into it (target: ≤ 100 ms each).
+SKETCHES="${DEPICT_SKETCHES:-$(cd "$(dirname "$0")/../.." && pwd)/shared/data/sketches}"
+sketch=$(ls -S "$SKETCHES"/*.scap 2>/dev/null | head -1 || true)
+if [ -n "$sketch" ]; then
+  "${RUN[@]}" "$DEPICT" studio "$sketch" -q --exec \
+    "epsilon 6; save-report $work/a.json; epsilon 7; save-report $work/b.json; epsilon 8; save-report $work/c.json; stroke 100,100 160,120 220,130 300,160; save-report $work/d.json; quit"
+  python3 - "$work" "$sketch" <<'PY'
+import json, sys, os
+w = sys.argv[1]
+r = [json.load(open(f"{w}/{n}.json")) for n in "abcd"]
+print(f"canvas on {os.path.basename(sys.argv[2])} ({r[0]['input_lines']} strokes): "
+      f"simplify after a slider move {r[1]['simplify_ms']:.1f} / {r[2]['simplify_ms']:.1f} ms, "
+      f"one over-sketched stroke merged in {r[3]['stroke_ms']:.1f} ms")
+PY
+else
+  echo "canvas: no real sketches (DEPICT_SKETCHES); skipped"
+fi

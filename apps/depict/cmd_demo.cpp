@@ -160,12 +160,15 @@ Section studio_section(const fs::path& dir, const std::string& mesh) {
         {"xtoon-dof-blur", "X-Toon depth of field: the detail map's group open", "frame 3"},
         {"painterly-layers", "Painterly, two layers, frame 3 of an orbit: strokes ageing",
          "frame 3"},
-        {"halftone", "Dynamic halftone, the pattern's group open", "frame 3"}};
+        {"halftone", "Dynamic halftone, the pattern's group open", "frame 3"},
+        {"", "The canvas: the torus's lines sent from the 3D view, simplified at ε = 4",
+         "send-lines silhouette,crease,suggestive; epsilon 4"}};
     for (const auto& [style, title, before] : shots) {
-        const std::string image = "studio_" + style + ".png";
+        const std::string image = "studio_" + (style.empty() ? "canvas" : style) + ".png";
         const std::vector<std::string> args = {
-            "studio", mesh, "--style", style, "--size", "640x480", "--window", "1040x720",
-            "--frames", "8", "--camera-path", "orbit:60", "--quiet", "--exec",
+            "studio", mesh, "--style", style.empty() ? "toon" : style, "--size", "640x480",
+            "--window", style.empty() ? "1200x640" : "1040x720", "--frames", "8",
+            "--camera-path", "orbit:60", "--quiet", "--exec",
             // The figures (frame times) are left out: the gallery's bytes do not depend on the
             // machine's speed.
             before + "; show figures off; screenshot " + (dir / image).string() + " ui; quit"};

@@ -151,7 +151,10 @@ bool Canvas::stroke(const std::vector<glm::vec2>& points, float width) {
             stroke_svg(points, width, drawing_.width, drawing_.height), "stroke");
         simplify::SimplifyOptions o = options_;
         o.eps = eps_;
+        const auto t0 = std::chrono::steady_clock::now();
         drawing::Drawing merged = simplify::oversketch(drawing_, sketch, o, sketch_weight_).drawing;
+        stroke_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                        .count();
         undo_.push_back(std::move(drawing_));
         redo_.clear();
         drawing_ = std::move(merged);
@@ -188,27 +191,54 @@ bool Canvas::redo() {
     return true;
 }
 
-const simplify::SimplifyResult& Canvas::result() {
-    static const simplify::SimplifyResult none;
-    if (stale_) {
-        stale_ = false;
-        results_.clear();
-        if (drawing_.strokes.empty()) return none;
+std::function<Canvas::Outcome()> Canvas::job() const {
+    // Copies: the worker never touches the canvas.
+    return [d = drawing_, levels = lod_.empty() ? std::vector<float>{eps_} : lod_, o = options_]() {
+        Outcome out;
+        if (d.strokes.empty()) return out;
         const auto t0 = std::chrono::steady_clock::now();
         try {
             // The levels as depict simplify computes them: each from the previous.
-            results_ = simplify::simplify_levels(
-                drawing_, lod_.empty() ? std::vector<float>{eps_} : lod_, options_);
+            out.results = simplify::simplify_levels(d, levels, o);
         } catch (const InputError& e) {
-            error_ = e.what();
+            out.error = e.what();
         }
-        simplify_ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                .count();
-    }
+        out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                     .count();
+        return out;
+    };
+}
+
+void Canvas::take(Outcome o) {
+    results_ = std::move(o.results);
+    simplify_ms = o.ms;
+    if (!o.error.empty()) error_ = o.error;
+}
+
+const simplify::SimplifyResult& Canvas::at_level() const {
+    static const simplify::SimplifyResult none;
     if (results_.empty()) return none;
     return results_[static_cast<std::size_t>(
         std::min<int>(level_, static_cast<int>(results_.size()) - 1))];
+}
+
+const simplify::SimplifyResult& Canvas::result() {
+    if (job_.valid()) take(job_.get());  // a running job: its result is for an older state
+    if (stale_) {
+        stale_ = false;
+        take(job()());
+    }
+    return at_level();
+}
+
+const simplify::SimplifyResult& Canvas::shown() {
+    if (job_.valid() && job_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
+        take(job_.get());
+    if (stale_ && !job_.valid()) {
+        stale_ = false;
+        job_ = std::async(std::launch::async, job());
+    }
+    return at_level();
 }
 
 nlohmann::json Canvas::report() {
@@ -220,6 +250,7 @@ nlohmann::json Canvas::report() {
         simplify::summary_json(in, r, lod_.empty() ? eps_ : lod_[static_cast<std::size_t>(level_)]);
     j["drawing_strokes"] = drawing_.strokes.size();
     j["simplify_ms"] = simplify_ms;
+    j["stroke_ms"] = stroke_ms;
     j["error"] = error_;
     return j;
 }

@@ -6,6 +6,8 @@
 //! files with the batch verbs'.
 
 #include <filesystem>
+#include <functional>
+#include <future>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -47,8 +49,16 @@ class Canvas {
 
     // [SECTION] Results
     const drawing::Drawing& drawing() const { return drawing_; }
-    //! \brief The simplified drawing at the current level (computed when needed).
+    //! \brief The simplified drawing at the current level (computed now when needed: the
+    //! scripts' and the saves' view).
     const simplify::SimplifyResult& result();
+    //! \brief The window's view: the latest finished result, never waiting. A change starts the
+    //! simplification on a worker thread; the picture keeps the previous result until it ends.
+    const simplify::SimplifyResult& shown();
+    //! \brief Whether a simplification is running on the worker.
+    bool busy() const { return job_.valid(); }
+    //! \brief Whether the shown result is the current one (nothing left to simplify).
+    bool settled() const { return !stale_ && !job_.valid(); }
     //! \brief The report `depict simplify --report` writes for this level (seconds left out).
     nlohmann::json report();
     //! \brief Write the result (.svg, or .png rasterised as `depict simplify -o X.png`).
@@ -58,6 +68,7 @@ class Canvas {
     const std::string& error() const { return error_; }
     const std::string& name() const { return name_; }
     double simplify_ms = 0;  //!< the last simplification's time
+    double stroke_ms = 0;    //!< the last over-sketched stroke's merge time
     int revision = 0;        //!< each change counts one
 
   private:
@@ -71,8 +82,19 @@ class Canvas {
     std::vector<float> lod_;
     int level_ = 0;
     std::vector<drawing::Drawing> undo_, redo_;
+    struct Outcome {
+        std::vector<simplify::SimplifyResult> results;
+        std::string error;
+        double ms = 0;
+    };
+    //! Simplify a copy of the drawing at the current options (on any thread).
+    std::function<Outcome()> job() const;
+    void take(Outcome o);
+    const simplify::SimplifyResult& at_level() const;
+
     std::vector<simplify::SimplifyResult> results_;
     bool stale_ = true;
+    std::future<Outcome> job_;
 };
 
 //! \brief The SVG a canvas stroke is: one black path through `points`, `width` wide, on a

@@ -107,7 +107,7 @@ void execute_canvas(Canvas& cv, CanvasView& view, const Command& c) {
 void draw_canvas(Canvas& cv, CanvasView& v, ImDrawList* list, ImVec2 a0, ImVec2 a1,
                  bool mouse_free) {
     const drawing::Drawing& in = cv.drawing();
-    const simplify::SimplifyResult& r = cv.result();
+    const simplify::SimplifyResult& r = cv.shown();
     const bool side = v.layout == "side";
     const float panes = side ? 2.0f : 1.0f;
     const float pane_w = (a1.x - a0.x) / panes, pane_h = a1.y - a0.y;
@@ -186,8 +186,9 @@ void draw_canvas(Canvas& cv, CanvasView& v, ImDrawList* list, ImVec2 a0, ImVec2 
     }
 }
 
-void canvas_panel(Canvas& cv, CanvasView& v) {
-    ImGui::Text("%s: %zu strokes", cv.name().c_str(), cv.drawing().strokes.size());
+void canvas_panel(Canvas& cv, CanvasView& v, bool timings) {
+    ImGui::Text("%s: %zu strokes", std::filesystem::path(cv.name()).filename().c_str(),
+                cv.drawing().strokes.size());
     float eps = cv.epsilon();
     if (ImGui::SliderFloat("epsilon", &eps, 0.5f, 100.0f, "%.2f", ImGuiSliderFlags_Logarithmic))
         cv.set_epsilon(eps);
@@ -251,9 +252,13 @@ void canvas_panel(Canvas& cv, CanvasView& v) {
     ImGui::BeginDisabled(!cv.can_redo());
     if (ImGui::Button("redo")) cv.redo();
     ImGui::EndDisabled();
-    const auto& r = cv.result();
-    ImGui::Text("%zu lines -> %zu (%.1f ms)", cv.drawing().strokes.size(), r.drawing.strokes.size(),
-                cv.simplify_ms);
+    const auto& r = cv.shown();
+    if (timings)
+        ImGui::Text("%zu lines -> %zu (%.1f ms)%s", cv.drawing().strokes.size(),
+                    r.drawing.strokes.size(), cv.simplify_ms, cv.busy() ? ", simplifying..." : "");
+    else
+        ImGui::Text("%zu lines -> %zu%s", cv.drawing().strokes.size(), r.drawing.strokes.size(),
+                    cv.busy() ? ", simplifying..." : "");
     if (!cv.error().empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.35f, 0.3f, 1.0f));
         ImGui::TextWrapped("%s", cv.error().c_str());

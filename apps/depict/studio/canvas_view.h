@@ -35,6 +35,8 @@ void execute_canvas(Canvas& canvas, CanvasView& view, const Command& c);
 //! draws a stroke (merged on release), right or middle drag pans, the wheel zooms.
 void draw_canvas(Canvas& canvas, CanvasView& view, ImDrawList* list, ImVec2 area_min,
                  ImVec2 area_max, bool mouse_free);
-void canvas_panel(Canvas& canvas, CanvasView& view);
+//! \brief The canvas's controls; `timings`: show the simplification's time (off for
+//! screenshots whose bytes must not depend on the machine).
+void canvas_panel(Canvas& canvas, CanvasView& view, bool timings);
 
 }  // namespace depict::studio

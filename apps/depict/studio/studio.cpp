@@ -260,7 +260,9 @@ bool execute(Views& v, ScriptRunner& r, const studio::Command& c, double frame_m
         if (std::filesystem::path(c.args[0]).extension() != ".png")
             fail(c.args[0] + ": a screenshot is a .png file");
         check_output_folder(c.args[0]);
-        if (r.ui_shot.empty()) r.ui_shot = c.args[0];  // taken after this frame's UI is drawn
+        // Taken after this frame's UI is drawn, once the canvas shows its current result.
+        if (r.ui_shot.empty() && !(v.canvas_shown && v.canvas && !v.canvas->settled()))
+            r.ui_shot = c.args[0];
         return false;
     }
     if (!v.scene) fail(n + ": no 3D scene here (open a mesh)");
@@ -615,7 +617,7 @@ int run_studio(const StudioOptions& o, const Common& common) {
                 script.commands.push_back({"ui", 0, "send-lines", {}});
             }
             if (on_canvas && header("Canvas", "canvas"))
-                studio::canvas_panel(*views.canvas, views.canvas_view);
+                studio::canvas_panel(*views.canvas, views.canvas_view, script.shown["figures"]);
             if (scene && !on_canvas) {
                 studio::Session& session = *scene;  // the 3D view's sections
                 if (header("Style", "style")) studio::style_panel(session, panel);
