@@ -59,7 +59,7 @@ SANITIZE_TARGETS ?= depict_cli depict_tests depict_gl_tests depict_data_tests \
   $(foreach t,image style positions_cells scap svg simplify palette synth mesh motion,replay_$(t))
 sanitize: data
 	cmake -S . -B $(BUILD)-sanitize -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 \
-	  -DCMAKE_C_FLAGS=-O1 -DDEPICT_SANITIZE=ON \
+	  -DCMAKE_C_FLAGS=-O1 -DDEPICT_SANITIZE=ON -DDEPICT_BUILD_VIEWER=ON \
 	  $(if $(CI),-DDEPICT_WERROR=ON)
 	cmake --build $(BUILD)-sanitize -j $(JOBS) --target $(SANITIZE_TARGETS)
 	cd $(BUILD)-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
