@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <glm/vector_relational.hpp>
 #include <nlohmann/json.hpp>
@@ -73,6 +74,20 @@ TEST(CliRender, LinesOverAnyRendererRingTheSphere) {
                       (dir / "b.png").string()});
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("lines: give lines or pattern.lines"), std::string::npos) << r.err;
+}
+
+// No EGL device at all (glvnd pointed at no vendor library): a clear error naming what was
+// tried and what to install, exit code 1, nothing written; never a crash.
+TEST(CliRender, NoEglDeviceIsAClearErrorNotACrash) {
+    test::TempDir dir;
+    setenv("__EGL_VENDOR_LIBRARY_FILENAMES", "/nonexistent/egl_vendor.json", 1);
+    const auto r = run_cli({"render", "builtin:sphere", "-o", (dir / "x.png").string()});
+    unsetenv("__EGL_VENDOR_LIBRARY_FILENAMES");
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_NE(r.err.find("could not create a headless OpenGL 4.5 context"), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("libegl-mesa0"), std::string::npos) << r.err;
+    EXPECT_EQ(test::count_files(dir.path()), 0);
 }
 
 TEST(CliRender, FramesAlongACameraPathAreNumbered) {
