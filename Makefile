@@ -43,6 +43,8 @@ bench: deps data
 	$(BUILD)/bench/depict_bench --benchmark_counters_tabular=true
 	bash bench/palette_quality.sh $(BUILD)
 	bash bench/studio_frame.sh $(BUILD)
+	cmake --build $(BUILD) -j $(JOBS) --target depict_python
+	PYTHONPATH=$(BUILD)/python /usr/bin/python3 bench/python_bench.py
 
 fuzz: deps
 	bash scripts/install-deps.sh --fuzz

@@ -58,3 +58,18 @@ PY
 else
   echo "canvas: no real sketches (DEPICT_SKETCHES); skipped"
 fi
+
+# The palette tool keeps the window live (issue: the studio for drawings and pictures): a
+# 1-megapixel picture's palette recomputed after a slider move runs off the UI thread; the
+# window's frame times meanwhile (target: ≥ 30 fps, frames ≤ 33 ms) and the recomputation's.
+"$DEPICT" render builtin:pair --style warm --size 1155x866 -o "$work/mp.png" -q
+"${RUN[@]}" "$DEPICT" studio "$work/mp.png" -q --exec \
+  "palette tolerance 4; wait-frames 2; palette tolerance 5; wait-frames 400; report $work/p.json; quit"
+python3 - "$work/p.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+fps = 1000 / r["busy_frame_ms_mean"] if r["busy_frame_ms_mean"] else float("inf")
+print(f"palette tool, 1 MP picture: recomputed in {r['recompute_ms']:.0f} ms; "
+      f"{r['busy_frames']} window frames meanwhile, mean {r['busy_frame_ms_mean']:.1f} ms "
+      f"({fps:.0f} fps), p95 {r['busy_frame_ms_p95']:.1f} ms, max {r['busy_frame_ms_max']:.1f} ms")
+PY

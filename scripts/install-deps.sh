@@ -17,8 +17,12 @@ PACKAGES=(
   # maths, meshes, images, drawings, documents, CLI
   libglm-dev libeigen3-dev libassimp-dev libstb-dev zlib1g-dev libcairo2-dev libpugixml-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev libtbb-dev libboost-dev
-  # demo and test inputs: meshes in many formats
-  assimp-testmodels
+  # the Python package (pybind11 over the library, numpy arrays in and out), its tests, and an
+  # ordinary install into a user's virtual environment (pip, offline, no build isolation)
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-pip python3-venv python3-setuptools
+  python3-wheel python3-tqdm
+  # demo and test inputs: meshes in many formats; skimage, the colour peer of a data test
+  assimp-testmodels python3-skimage
 )
 # npm fetches the Stanford bunny package; a machine whose Node.js already ships npm keeps it
 # (Debian's npm conflicts with the nodejs packages that bundle their own).
@@ -26,13 +30,13 @@ if ! command -v npm >/dev/null 2>&1; then
   PACKAGES+=(npm)
 fi
 
-# Extras: --bench adds OpenCV (the peer the benchmarks compare against; bench/ only) and the npm
-# palette peers colorthief and node-vibrant (into $DEPICT_NPM_PEERS, default
+# Extras: --bench adds OpenCV and scikit-learn (peers the benchmarks compare against; bench/ only)
+# and the npm palette peers colorthief and node-vibrant (into $DEPICT_NPM_PEERS, default
 # ~/.cache/depict/npm-peers, never into the clone), --fuzz adds clang with libFuzzer.
 BENCH=0
 for arg in "$@"; do
   case "$arg" in
-    --bench) PACKAGES+=(libopencv-imgcodecs-dev libopencv-imgproc-dev libopencv-core-dev); BENCH=1 ;;
+    --bench) PACKAGES+=(libopencv-imgcodecs-dev libopencv-imgproc-dev libopencv-core-dev python3-sklearn); BENCH=1 ;;
     --fuzz) PACKAGES+=(clang libclang-rt-dev) ;;
     *) echo "install-deps: unknown option $arg (valid: --bench, --fuzz)" >&2; exit 2 ;;
   esac

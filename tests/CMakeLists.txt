@@ -119,3 +119,19 @@ if(TARGET depict_view AND XVFB_RUN)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(Viewer.ScreenshotUnderXvfb PROPERTIES LABELS gl TIMEOUT 120)
 endif()
+
+# The Python package (tests/python, pytest): each file one CTest test, run with the interpreter
+# the package was built for, importing it from the build tree; DEPICT_CLI is the built depict
+# the tests compare with. Label python; the render tests need GL too.
+if(DEPICT_HAVE_PYTHON)
+  foreach(name color image styles render drawing palette docs)
+    add_test(NAME Python.${name}
+      COMMAND ${DEPICT_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(Python.${name} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;DEPICT_CLI=$<TARGET_FILE:depict_cli>;PYTHONDONTWRITEBYTECODE=1"
+      LABELS python TIMEOUT 600)
+  endforeach()
+  set_tests_properties(Python.render Python.docs PROPERTIES LABELS "python;gl")
+endif()

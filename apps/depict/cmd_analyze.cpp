@@ -1,8 +1,8 @@
 // depict analyze REF.svg|REF.scap --scale E -o OUT.svg|OUT.png: the elements of a stroke
 // pattern and their neighbourhoods drawn over it (thesis ch. 8.1, Fig. 8.1b), to choose ε by eye.
-#include <cmath>
 #include <fmt/format.h>
 
+#include <cmath>
 #include <memory>
 
 #include "cli.h"
@@ -40,25 +40,14 @@ int run_analyze(const AnalyzeCmd& c, const Common& common) {
     check_not_input(c.output);
     const synth::Analysis a = synth::analyze(d, o);
     write_drawing(c.output, synth::analysis_drawing(a));
-    const auto st = synth::reference_statistics(a);
     if (common.json) {
-        nlohmann::json els = nlohmann::json::array();
-        for (const auto& e : a.elements)
-            els.push_back({{"strokes", e.strokes},
-                           {"centre", {e.box.centre.x, e.box.centre.y}},
-                           {"angle", e.box.angle()},
-                           {"length", e.box.length()},
-                           {"thickness", e.box.thickness()}});
-        print_json({{"verb", "analyze"},
-                    {"input", c.input},
-                    {"output", c.output},
-                    {"scale", c.scale},
-                    {"strokes", d.strokes.size()},
-                    {"elements", els},
-                    {"mean_length", a.mean_length},
-                    {"mean_spacing", a.mean_spacing},
-                    {"area", a.area},
-                    {"alternation", st.alternation}});
+        nlohmann::json report = synth::analysis_report(a);
+        report["verb"] = "analyze";
+        report["input"] = c.input;
+        report["output"] = c.output;
+        report["scale"] = c.scale;
+        report["strokes"] = d.strokes.size();
+        print_json(report);
     } else {
         log::info(
             "{}: {} strokes, {} elements at ε = {} (mean length {:.3g}, spacing {:.3g}); "

@@ -167,8 +167,8 @@ Section studio_section(const fs::path& dir, const std::string& mesh) {
         const std::string image = "studio_" + (style.empty() ? "canvas" : style) + ".png";
         const std::vector<std::string> args = {
             "studio", mesh, "--style", style.empty() ? "toon" : style, "--size", "640x480",
-            "--window", style.empty() ? "1200x640" : "1040x720", "--frames", "8",
-            "--camera-path", "orbit:60", "--quiet", "--exec",
+            "--window", style.empty() ? "1200x640" : "1040x720", "--frames", "8", "--camera-path",
+            "orbit:60", "--quiet", "--exec",
             // The figures (frame times) are left out: the gallery's bytes do not depend on the
             // machine's speed.
             before + "; show figures off; screenshot " + (dir / image).string() + " ui; quit"};
@@ -182,6 +182,71 @@ Section studio_section(const fs::path& dir, const std::string& mesh) {
         shown.back() = before + "; show figures off; screenshot " + image + " ui; quit";
         s.items.push_back({title, image, command_line(shown), "", {}});
     }
+    // The palette tool on a rendering of the gallery's (its input, made here first).
+    const std::string input = "studio_palette_input.png";
+    if (run({"render", "builtin:pair", "--style", "warm", "--size", "480x360", "-o",
+             (dir / input).string(), "--quiet"}) == 0) {
+        const std::string image = "studio_palette.png";
+        const std::string edits = "palette max-colors 5; edit 1 hue +160; edit 2 chroma 1.5";
+        const std::vector<std::string> args = {
+            "studio", (dir / input).string(), "--window", "1200x560", "--quiet", "--exec",
+            edits + "; show figures off; screenshot " + (dir / image).string() + " ui; quit"};
+        std::string cmd = prefix + shell_quote(self.string());
+        for (const auto& a : args) cmd += " " + shell_quote(a);
+        if (std::system((cmd + " >/dev/null 2>&1").c_str()) == 0 && fs::exists(dir / image)) {
+            std::vector<std::string> shown = args;
+            shown[1] = input;
+            shown.back() = edits + "; show figures off; screenshot " + image + " ui; quit";
+            s.items.push_back({"The palette tool: a rendering's palette edited, recoloured live",
+                               image, command_line(shown), "", {}});
+        } else {
+            log::warn("demo: the studio could not take its screenshot of the palette tool");
+        }
+    }
+    return s;
+}
+
+// Pictures made from Python (python/examples/gallery.py through the package of this build):
+// each card shows the Python code that made it. Without the package, the section says so.
+Section python_section(const fs::path& dir) {
+    Section s{"python",
+              "From Python",
+              "The same engine through <code style=\"display:inline\">import depict</code> "
+              "(docs/python.md): styles as dicts, numpy arrays in and out. Each picture was made "
+              "by the code under it (python/examples/gallery.py).",
+              {},
+              ""};
+#if defined(DEPICT_PYTHON_EXECUTABLE) && defined(DEPICT_PYTHON_DIR)
+    const fs::path script = fs::path(DEPICT_SOURCE_DIR) / "python/examples/gallery.py";
+    if (!fs::exists(fs::path(DEPICT_PYTHON_DIR) / "depict") || !fs::exists(script)) {
+        s.intro += " <i>Not shown here: the Python package was not built.</i>";
+        return s;
+    }
+    const fs::path listing = dir / "python_gallery.json";
+    const std::string cmd = "PYTHONPATH=" + shell_quote(DEPICT_PYTHON_DIR) + " " +
+                            shell_quote(DEPICT_PYTHON_EXECUTABLE) + " " +
+                            shell_quote(script.string()) + " " + shell_quote(dir.string()) + " > " +
+                            shell_quote(listing.string()) + " 2>/dev/null";
+    nlohmann::json items;
+    try {
+        if (std::system(cmd.c_str()) != 0) throw InputError("the gallery script failed");
+        items = nlohmann::json::parse(read_file(listing));
+        for (const auto& it : items)
+            s.items.push_back({it.at("title").get<std::string>(),
+                               it.at("image").get<std::string>(),
+                               it.at("code").get<std::string>(),
+                               "",
+                               {}});
+    } catch (const std::exception& e) {
+        log::warn("demo: the Python section could not be made ({})", e.what());
+        s.intro += " <i>Not shown here: python/examples/gallery.py failed on this machine.</i>";
+    }
+    std::error_code ec;
+    fs::remove(listing, ec);
+#else
+    (void)dir;
+    s.intro += " <i>Not shown here: this depict was built without the Python package.</i>";
+#endif
     return s;
 }
 
@@ -1089,6 +1154,7 @@ int run_demo(const DemoOptions& o, const Common& common) {
     }
     progress.finish();
     sections.push_back(studio_section(dir, "builtin:torus"));
+    sections.push_back(python_section(dir));
     sections.push_back(color_section());
 
     double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -86,13 +86,9 @@ int run_lines(const LinesOptions& o, const Common& common) {
         drawing::RasterOptions r;
         r.width = width, r.height = height;
         write_drawing(p, d, drawing::WidthStyle::Stroke, r);
-        frames.push_back({{"output", p},
-                          {"strokes", st.strokes},
-                          {"hidden_strokes", st.hidden_strokes},
-                          {"silhouette", st.by_kind[0]},
-                          {"crease", st.by_kind[1]},
-                          {"border", st.by_kind[2]},
-                          {"suggestive", st.by_kind[3]}});
+        nlohmann::json f = render::lines::stats_json(st);
+        f["output"] = p;
+        frames.push_back(f);
         progress.advance();
     }
     progress.finish();

@@ -2,7 +2,6 @@
 // picture through its palette (thesis ch. 11.5): association, edited or transferred prototypes.
 #include <fmt/format.h>
 
-#include <cctype>
 #include <filesystem>
 #include <memory>
 
@@ -50,76 +49,21 @@ int run_recolor(const RecolorCmd& c, const Common& common) {
     const image::Image img = image::read_image(c.input);
     palette::Palette from = c.palette.empty() ? extract_with_progress(img, po, "palette").palette
                                               : palette::read_palette(c.palette);
-    std::vector<palette::GaussianMap> maps;
-    palette::Palette target = from;
+    palette::RecolorPlan plan;
     if (!c.to.empty()) {
-        target = palette::read_palette(c.to);
-        if (target.space != from.space)
-            throw InputError(c.to, 0,
-                             fmt::format("space {} differs from the source palette's {}",
-                                         palette::palette_space_name(target.space),
-                                         palette::palette_space_name(from.space)));
-        if (target.prototypes.size() != from.prototypes.size())
-            throw InputError(c.to, 0,
-                             fmt::format("{} prototypes, the source palette has {} (one target "
-                                         "per source prototype, in the same order)",
-                                         target.prototypes.size(), from.prototypes.size()));
-        for (std::size_t i = 0; i < from.prototypes.size(); ++i)
-            maps.push_back(palette::axes_map(from.prototypes[i], target.prototypes[i], ro));
+        plan = palette::plan_to(from, palette::read_palette(c.to), ro, c.to);
     } else if (!c.edits.empty()) {
-        for (const auto& e : c.edits) {
-            // K:OP with K a prototype number (1-based) or a basic colour term (every prototype
-            // that term names).
-            const auto colon = e.find(':');
-            if (colon == std::string::npos || colon == 0)
-                throw InputError("--edit '" + e +
-                                 "': expected K:NAME=VALUE, K a prototype number "
-                                 "or a basic colour term");
-            const std::string sel = e.substr(0, colon);
-            std::vector<std::size_t> which;
-            if (std::isdigit(static_cast<unsigned char>(sel[0]))) {
-                int k = 0;
-                try {
-                    std::size_t used = 0;
-                    k = std::stoi(sel, &used);
-                    if (used != sel.size()) throw std::invalid_argument(sel);
-                } catch (const std::exception&) {
-                    throw InputError("--edit '" + e + "': '" + sel + "' is not a prototype number");
-                }
-                if (k < 1 || k > static_cast<int>(target.prototypes.size()))
-                    throw InputError(fmt::format("--edit '{}': prototype {} does not exist (1..{})",
-                                                 e, k, target.prototypes.size()));
-                which.push_back(static_cast<std::size_t>(k - 1));
-            } else {
-                color::BasicTerm term;
-                try {
-                    term = color::parse_term(sel);
-                } catch (const InputError& err) {
-                    throw InputError("--edit '" + e + "': " + err.reason());
-                }
-                for (std::size_t i = 0; i < target.prototypes.size(); ++i)
-                    if (from.prototypes[i].term == term) which.push_back(i);
-                if (which.empty()) log::warn("--edit '{}': no prototype is named {}", e, sel);
-            }
-            for (std::size_t i : which)
-                palette::apply_edit(target.prototypes[i], target.space, e.substr(colon + 1));
-        }
-        for (std::size_t i = 0; i < from.prototypes.size(); ++i)
-            maps.push_back(palette::axes_map(from.prototypes[i], target.prototypes[i], ro));
+        plan = palette::plan_edits(from, c.edits, ro);
     } else {
         const image::Image ref = image::read_image(c.like);
         const palette::Palette rp = extract_with_progress(ref, po, "reference palette").palette;
-        const auto partner = palette::match_prototypes(
-            from, rp, c.match == "share" ? palette::Matching::Share : palette::Matching::Nearest);
-        for (std::size_t i = 0; i < from.prototypes.size(); ++i) {
-            const auto& r = rp.prototypes[static_cast<std::size_t>(partner[i])];
-            maps.push_back(palette::transport_map(from.prototypes[i], r, ro));
-            auto& t = target.prototypes[i];
-            t.mean = r.mean;
-            t.covariance = r.covariance;
-            palette::refresh_prototype(t, target.space);
-        }
+        plan = palette::plan_like(
+            from, rp, c.match == "share" ? palette::Matching::Share : palette::Matching::Nearest,
+            ro);
     }
+    for (const auto& w : plan.warnings) log::warn("{}", w);
+    const auto& maps = plan.maps;
+    const auto& target = plan.target;
     check_not_input(c.output);
     if (!c.target_out.empty()) check_not_input(c.target_out);
     const image::Image out = palette::recolor(img, from, maps, ro);

@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <glm/trigonometric.hpp>
 #include <memory>
 
 #include "cli.h"
@@ -33,21 +32,6 @@ struct RenderOptions {
     std::string report;        //!< dynamic patterns: the measured sliding per frame (.json)
     float light_orbit = 0.0f;  //!< degrees the lights turn about the up axis over the frames
 };
-
-//! The style's lights turned by `deg` about the up axis (the camera's for camera-space lights,
-//! the world's for world-space ones).
-scene::Style with_lights_turned(scene::Style s, float deg) {
-    if (deg == 0.0f) return s;
-    const float a = glm::radians(deg), c = std::cos(a), sn = std::sin(a);
-    for (auto& l : s.lights)
-        l.vector = glm::vec3(c * l.vector.x + sn * l.vector.z, l.vector.y,
-                             -sn * l.vector.x + c * l.vector.z);
-    return s;
-}
-
-nlohmann::json sliding_json(const render::Sliding& s) {
-    return {{"mean", s.mean}, {"median", s.median}, {"p95", s.p95}, {"samples", s.samples}};
-}
 
 int run_render(const RenderOptions& o, const Common& common) {
     auto t0 = std::chrono::steady_clock::now();
@@ -107,32 +91,13 @@ int run_render(const RenderOptions& o, const Common& common) {
     for (int i = 0; i < o.camera.frames; ++i) {
         const float t = scene::CameraPath::frame_time(i, o.camera.frames);
         const scene::Camera cam = path.at(base, t, radius);
-        const scene::Style frame_style = with_lights_turned(style, o.light_orbit * t);
+        const scene::Style frame_style = scene::lights_turned(style, o.light_orbit * t);
         image::Image img = renderer.frame(cam, objects.at_frame(i, o.camera.frames), frame_style);
         const render::FrameStats& st = renderer.stats();
-        if (st.tracked) {
-            nlohmann::json objs = nlohmann::json::array();
-            for (std::size_t k = 0; k < st.step.tracked.size(); ++k)
-                objs.push_back({{"object", k},
-                                {"name", k < m.object_names.size() ? m.object_names[k] : ""},
-                                {"samples_used", st.step.used[k]},
-                                {"tracked", sliding_json(st.step.tracked[k])},
-                                {"shower_door", sliding_json(st.step.screen[k])},
-                                {"no_scale", sliding_json(st.step.no_scale[k])}});
-            sliding.push_back({{"frame", i}, {"objects", objs}});
-        }
-        if (painterly) {
-            nlohmann::json layers = nlohmann::json::array();
-            for (const auto& ls : st.painterly)
-                layers.push_back({{"anchors", ls.anchors},
-                                  {"strokes", ls.drawn},
-                                  {"appeared", ls.appeared},
-                                  {"disappeared", ls.disappeared},
-                                  {"fading_in", ls.fading_in},
-                                  {"fading_out", ls.fading_out},
-                                  {"subdivided_triangles", ls.subdivided}});
-            strokes.push_back({{"frame", i}, {"layers", layers}});
-        }
+        if (st.tracked)
+            sliding.push_back(
+                {{"frame", i}, {"objects", render::sliding_report(st, m.object_names)}});
+        if (painterly) strokes.push_back({{"frame", i}, {"layers", render::painterly_report(st)}});
         std::string p = frame_path(out, i, o.camera.frames);
         image::write_png(p, img);
         outputs.push_back(p);
@@ -202,7 +167,7 @@ Verb add_render(CLI::App& app, Common& common) {
                     "camera stays still unless --camera-path moves it)");
     sub->add_option("--samples", o->samples,
                     "Antialiasing samples (1, 2, 4, 8, 16; default from style)");
-    add_common(*sub, common);
+    add_common(*sub, common, /*with_seed=*/true);
     return {sub, [o, &common]() { return run_render(*o, common); }};
 }
 

@@ -131,18 +131,8 @@ std::vector<float> parse_lod(const std::string& s) {
 
 nlohmann::json report_of(const drawing::Drawing& in, const simplify::SimplifyResult& r, float eps,
                          double seconds, bool ground_truth) {
-    nlohmann::json j = simplify::summary_json(in, r, eps);
+    nlohmann::json j = simplify::summary_json(in, r, eps, ground_truth);
     j["seconds"] = seconds;
-    // Ground truth (.scap cluster ids): how close the clusters come to the artist's.
-    bool truth = ground_truth && !in.strokes.empty();
-    for (const auto& s : in.strokes) truth = truth && s.cluster >= 0;
-    if (truth) {
-        std::vector<int> t, p;
-        for (std::size_t i = 0; i < in.strokes.size(); ++i)
-            t.push_back(in.strokes[i].cluster), p.push_back(r.stroke_cluster[i]);
-        j["adjusted_rand_index"] = simplify::adjusted_rand_index(p, t);
-        j["purity"] = simplify::purity(p, t);
-    }
     return j;
 }
 

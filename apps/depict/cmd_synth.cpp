@@ -1,9 +1,9 @@
 // depict synth REF.svg -o OUT.svg --scale E (--path PATH.svg | --region REGION.svg | --rect WxH):
 // fill a path or a region with a stroke pattern like the reference (thesis ch. 8.2).
-#include <cmath>
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 
@@ -49,32 +49,11 @@ int run_synth(const SynthCmd& c, const Common& common) {
     synth::Target t;
     if (!c.rect.empty()) {
         const auto [w, h] = parse_size(c.rect, "--rect");
-        t.region = geom::Region::rectangle(0, 0, w, h);
-        t.width = static_cast<float>(w);
-        t.height = static_cast<float>(h);
+        t = synth::rect_target(w, h);
     } else if (!c.region.empty()) {
-        const drawing::Drawing r = read_shape(c.region);
-        for (const auto& s : r.strokes) {
-            std::vector<glm::dvec2> ring;
-            for (const auto& p : s.samples) ring.emplace_back(p.position);
-            if (ring.size() >= 3) t.region.rings.push_back(std::move(ring));
-        }
-        if (t.region.empty()) throw InputError(c.region, 0, "no closed shape to fill");
-        t.width = r.width;
-        t.height = r.height;
+        t = synth::region_target(read_shape(c.region), c.region);
     } else {
-        const drawing::Drawing p = read_shape(c.path);
-        for (const auto& s : p.strokes)
-            if (s.samples.size() >= 2) {
-                for (const auto& q : s.samples) t.path.emplace_back(q.position);
-                if (s.closed) t.path.push_back(t.path.front());
-                break;
-            }
-        if (t.path.size() < 2)
-            throw InputError(c.path, 0, "no path (a stroke of two points or more)");
-        t.dimension = 1;
-        t.width = p.width;
-        t.height = p.height;
+        t = synth::path_target(read_shape(c.path), c.path);
     }
     ao.dimension = t.dimension;
     synth::SynthesisOptions so;

@@ -306,6 +306,65 @@ TEST(Studio, LinesFromThe3DViewGoToTheCanvas) {
     EXPECT_TRUE(fs::exists(dir / "t.png"));
 }
 
+// The palette tool: a scripted session's files are the ones depict palette and depict recolor
+// write for the same picture, options and edits; undo and redo return exactly; refused actions
+// (an edit of a prototype that does not exist, a bad option, an unreadable picture to transfer
+// from) warn with their line and change nothing.
+TEST(Studio, PaletteSessionSavesWhatTheBatchVerbsWrite) {
+    REQUIRE_XVFB();
+    TempDir dir;
+    auto cli = [&](std::vector<std::string> args) {
+        args.push_back("-q");
+        const auto c = test::run_cli(args);
+        ASSERT_EQ(c.code, 0) << c.err;
+    };
+    const std::string pic = (dir / "pic.png").string(), ref = (dir / "ref.png").string();
+    cli({"render", "builtin:torus", "--style", "warm", "--size", "160x120", "-o", pic});
+    cli({"render", "builtin:pair", "--style", "dusk", "--size", "160x120", "-o", ref});
+    test::write_text(dir / "run.txt",
+                     "palette max-colors 5\nedit 1 hue +40\nsave-recolored one.png\n"
+                     "edit 2 lightness +10\n"
+                     "save-palette p.json\nsave-palette p.gpl\nsave-recolored r.png\n"
+                     "save-target t.json\nsave-swatch s.svg\nsave-segmentation g.png\n"
+                     "undo\nsave-recolored u.png\nredo\nsave-recolored re.png\n"
+                     "edit 99 hue +1\npalette tolerance -1\nsave-recolored same.png\n"
+                     "transfer ref.png\nsave-recolored like.png\ntransfer no-such.png\n"
+                     "save-recolored like2.png\ntransfer off\nsave-recolored back.png\n"
+                     "report rep.json\nquit\n");
+    const auto r = run_studio(dir.path(), {pic, "--script", "run.txt"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("run.txt:15:"), std::string::npos) << "edit 99: " << r.err;
+    EXPECT_NE(r.err.find("prototype 99 does not exist"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("run.txt:16:"), std::string::npos) << "tolerance -1: " << r.err;
+    EXPECT_NE(r.err.find("run.txt:20:"), std::string::npos) << "no-such.png: " << r.err;
+    const std::string d = dir.path().string() + "/";
+    cli({"palette", pic, "--max-colors", "5", "-o", d + "cp.json", "--swatch", d + "cs.svg",
+         "--segmentation", d + "cg.png"});
+    cli({"palette", pic, "--max-colors", "5", "-o", d + "cp.gpl"});
+    cli({"recolor", pic, "--max-colors", "5", "--edit", "1:hue=+40", "--edit",
+         "2:lightness=+10", "-o", d + "cr.png", "--target-palette", d + "ct.json"});
+    cli({"recolor", pic, "--max-colors", "5", "--edit", "1:hue=+40", "-o", d + "cu.png"});
+    cli({"recolor", pic, "--max-colors", "5", "--like", ref, "-o", d + "cl.png"});
+    cli({"recolor", pic, "--max-colors", "5", "--edit", "1:hue=+0", "-o", d + "c0.png"});
+    EXPECT_TRUE(same_bytes(dir / "p.json", dir / "cp.json"));
+    EXPECT_TRUE(same_bytes(dir / "p.gpl", dir / "cp.gpl"));
+    EXPECT_TRUE(same_bytes(dir / "s.svg", dir / "cs.svg"));
+    EXPECT_TRUE(same_bytes(dir / "g.png", dir / "cg.png"));
+    EXPECT_TRUE(same_bytes(dir / "r.png", dir / "cr.png"));
+    EXPECT_TRUE(same_bytes(dir / "t.json", dir / "ct.json"));
+    EXPECT_TRUE(same_bytes(dir / "one.png", dir / "cu.png"));
+    EXPECT_TRUE(same_bytes(dir / "u.png", dir / "cu.png")) << "undo returns to one edit";
+    EXPECT_TRUE(same_bytes(dir / "re.png", dir / "r.png")) << "redo returns to both";
+    EXPECT_TRUE(same_bytes(dir / "same.png", dir / "r.png")) << "a refused action changed it";
+    EXPECT_TRUE(same_bytes(dir / "like.png", dir / "cl.png"));
+    EXPECT_TRUE(same_bytes(dir / "like2.png", dir / "cl.png")) << "a refused transfer changed it";
+    EXPECT_TRUE(same_bytes(dir / "back.png", dir / "r.png")) << "transfer off: the edits again";
+    EXPECT_FALSE(same_bytes(dir / "r.png", dir / "c0.png")) << "the edits changed nothing";
+    const auto rep = nlohmann::json::parse(test::read_text(dir / "rep.json"));
+    EXPECT_EQ(rep["prototypes"], 5);
+    EXPECT_EQ(rep["edits"].size(), 2u);
+}
+
 TEST(Studio, BadInputsEndWithExit2BeforeAnyWindow) {
     REQUIRE_STUDIO();
     TempDir dir;
@@ -326,6 +385,14 @@ TEST(Studio, BadInputsEndWithExit2BeforeAnyWindow) {
     EXPECT_NE(r.err.find("--exec:2:"), std::string::npos) << r.err;
     r = run_studio(dir.path(), {"builtin:sphere", "--size", "0x10"}, false);
     EXPECT_EQ(r.code, 2);
+    test::write_text(dir / "junk.png", "not a picture");
+    r = run_studio(dir.path(), {"junk.png"}, false);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("junk.png"), std::string::npos) << r.err;
+    fs::remove(dir / "junk.png");
+    r = run_studio(dir.path(), {"builtin:sphere", "--exec", "palette-view nowhere"}, false);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("palette-view"), std::string::npos) << r.err;
     EXPECT_EQ(test::count_files(dir.path()), 3) << "only the two logs and bad.txt";
     // No display at all: a clear error, not a crash.
     r = run_studio(dir.path(), {"builtin:sphere", "--exec", "quit"}, false);

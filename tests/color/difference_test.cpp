@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "depict/core/error.h"
 #include "depict/core/rng.h"
@@ -49,6 +51,26 @@ TEST(Ciede2000, ParametricFactorsScaleTheirTerm) {
     auto t = ciede2000_terms({50, 10, 10}, {60, 10, 10});
     EXPECT_NEAR(t.dE, 10.0 / t.SL, 1e-12);
     EXPECT_NEAR(delta_e2000({50, 10, 10}, {60, 10, 10}, 2.0), 5.0 / t.SL, 1e-12);
+}
+
+// delta_e2000 takes a shorter road than ciede2000_terms (no hue angles but h̄′'s): the same
+// values, on random pairs, near pairs, greys and opposite hues (where it falls back).
+TEST(Ciede2000, ShortRoadEqualsTheTermsAsWritten) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> L(0, 100), ab(-110, 110), near(-0.5, 0.5);
+    auto check = [](const dvec3& a, const dvec3& b) {
+        const double slow = ciede2000_terms(a, b).dE, fast = delta_e2000(a, b);
+        EXPECT_NEAR(fast, slow, 1e-11 * std::max(1.0, slow))
+            << a.x << " " << a.y << " " << a.z << " / " << b.x << " " << b.y << " " << b.z;
+    };
+    for (int i = 0; i < 20000; ++i) {
+        const dvec3 a(L(rng), ab(rng), ab(rng));
+        check(a, dvec3(L(rng), ab(rng), ab(rng)));
+        check(a, a + dvec3(near(rng), near(rng), near(rng)));
+        check(a, dvec3(L(rng), -a.y, -a.z));  // opposite hues
+        check(dvec3(a.x, 0, 0), a);           // a grey
+        check(a, dvec3(L(rng), 1e-4 * a.y, 1e-4 * a.z));
+    }
 }
 
 TEST(DeltaE99, IsEuclideanInDin99) {

@@ -12,6 +12,7 @@
 #include "depict/core/error.h"
 #include "depict/core/file.h"
 #include "depict/core/log.h"
+#include "widgets.h"
 
 namespace depict::studio {
 
@@ -259,23 +260,9 @@ void canvas_panel(Canvas& cv, CanvasView& v, bool timings) {
     else
         ImGui::Text("%zu lines -> %zu%s", cv.drawing().strokes.size(), r.drawing.strokes.size(),
                     cv.busy() ? ", simplifying..." : "");
-    if (!cv.error().empty()) {
-        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.35f, 0.3f, 1.0f));
-        ImGui::TextWrapped("%s", cv.error().c_str());
-        ImGui::PopStyleColor();
-    }
-    ImGui::SetNextItemWidth(180);
-    ImGui::InputText("##saveas", &v.save_as);
-    ImGui::SameLine();
-    if (ImGui::Button("save")) {
-        try {
-            cv.save(v.save_as);
-            v.message = "saved " + v.save_as;
-        } catch (const Error& e) {
-            v.message = e.what();
-        }
-    }
-    if (!v.message.empty()) ImGui::TextWrapped("%s", v.message.c_str());
+    error_line(cv.error());
+    save_row(v.save_as, v.message, ".svg or .png: the simplified drawing",
+             [&](const std::string& path) { cv.save(path); });
 }
 
 }  // namespace depict::studio

@@ -46,24 +46,59 @@ Command parse_line(const std::string& raw, const std::string& source, int line) 
     for (std::string a; in >> a;) c.args.push_back(a);
     // name → (fewest, most) arguments
     static const std::map<std::string, std::pair<std::size_t, std::size_t>> arity = {
-        {"unset", {1, 1}},      {"renderer", {1, 1}},     {"load-style", {1, 1}},
-        {"save-style", {1, 1}}, {"camera", {1, 16}},      {"light", {1, 1}},
-        {"frame", {1, 1}},      {"play", {0, 0}},         {"pause", {0, 0}},
-        {"step", {0, 1}},       {"wait-frames", {1, 1}},  {"wait-reload", {0, 1}},
-        {"screenshot", {1, 2}}, {"record", {2, 2}},       {"report", {1, 1}},
-        {"bench", {2, 2}},      {"show", {2, 2}},         {"load", {1, 1}},
-        {"epsilon", {1, 1}},    {"option", {2, 2}},       {"lod", {1, 1}},
-        {"level", {1, 1}},      {"stroke", {2, 100000}},  {"undo", {0, 0}},
-        {"redo", {0, 0}},       {"color-by", {1, 1}},     {"view", {1, 1}},
-        {"save", {1, 1}},       {"save-drawing", {1, 1}}, {"save-report", {1, 1}},
-        {"send-lines", {0, 1}}, {"mode", {1, 1}},         {"quit", {0, 0}}};
+        {"unset", {1, 1}},
+        {"renderer", {1, 1}},
+        {"load-style", {1, 1}},
+        {"save-style", {1, 1}},
+        {"camera", {1, 16}},
+        {"light", {1, 1}},
+        {"frame", {1, 1}},
+        {"play", {0, 0}},
+        {"pause", {0, 0}},
+        {"step", {0, 1}},
+        {"wait-frames", {1, 1}},
+        {"wait-reload", {0, 1}},
+        {"screenshot", {1, 2}},
+        {"record", {2, 2}},
+        {"report", {1, 1}},
+        {"bench", {2, 2}},
+        {"show", {2, 2}},
+        {"load", {1, 1}},
+        {"epsilon", {1, 1}},
+        {"option", {2, 2}},
+        {"lod", {1, 1}},
+        {"level", {1, 1}},
+        {"stroke", {2, 100000}},
+        {"undo", {0, 0}},
+        {"redo", {0, 0}},
+        {"color-by", {1, 1}},
+        {"view", {1, 1}},
+        {"save", {1, 1}},
+        {"save-drawing", {1, 1}},
+        {"save-report", {1, 1}},
+        {"send-lines", {0, 1}},
+        {"mode", {1, 1}},
+        {"quit", {0, 0}},
+        {"picture", {1, 1}},
+        {"palette", {2, 2}},
+        {"edit", {3, 3}},
+        {"transfer", {1, 1}},
+        {"palette-view", {1, 1}},
+        {"save-palette", {1, 1}},
+        {"save-target", {1, 1}},
+        {"save-recolored", {1, 1}},
+        {"save-swatch", {1, 1}},
+        {"save-segmentation", {1, 1}},
+        {"save-scatter", {1, 1}}};
     auto it = arity.find(c.name);
     if (it == arity.end())
         return fail(
             "unknown command (set, unset, renderer, load-style, save-style, camera, light, frame, "
             "play, pause, step, wait-frames, wait-reload, screenshot, record, report, "
             "bench, show, quit; the canvas: load, epsilon, option, lod, level, stroke, undo, "
-            "redo, color-by, view, save, save-drawing, save-report, send-lines, mode)");
+            "redo, color-by, view, save, save-drawing, save-report, send-lines, mode; the "
+            "palette tool: picture, palette, edit, transfer, palette-view, save-palette, "
+            "save-target, save-recolored, save-swatch, save-segmentation, save-scatter)");
     if (c.args.size() < it->second.first || c.args.size() > it->second.second)
         return fail("wrong number of arguments");
     if (c.name == "frame" && !is_count(c.args[0], 0, 100000))
@@ -89,7 +124,11 @@ Command parse_line(const std::string& raw, const std::string& source, int line) 
         return fail("expected color-by cluster|category|nature|none");
     if (c.name == "view" && !one_of({"side", "overlay", "input", "result"}))
         return fail("expected view side|overlay|input|result");
-    if (c.name == "mode" && !one_of({"3d", "canvas"})) return fail("expected mode 3d|canvas");
+    if (c.name == "mode" && !one_of({"3d", "canvas", "palette"}))
+        return fail("expected mode 3d|canvas|palette");
+    if (c.name == "palette-view" &&
+        !one_of({"side", "picture", "recolored", "swatch", "segmentation", "scatter"}))
+        return fail("expected palette-view side|picture|recolored|swatch|segmentation|scatter");
     if (c.name == "bench" && !is_count(c.args[0], 1, 100000))
         return fail("N must be in [1, 100000]");
     if ((c.name == "record" && !is_count(c.args[1], 1, 100000)))

@@ -33,7 +33,11 @@
 //!   save F.svg|.png     the simplified drawing;  save-drawing F.svg  the drawing itself
 //!   save-report F.json
 //!   send-lines [KINDS]  the 3D view's lines (silhouette,crease,…) into the canvas
-//!   mode 3d|canvas
+//!   mode 3d|canvas|palette
+//!
+//! The palette tool (a picture opened): picture, palette, edit, transfer, palette-view,
+//! save-palette, save-target, save-recolored, save-swatch, save-segmentation, save-scatter
+//! (palette_view.h); undo and redo act on it while it is shown.
 //!
 //! Blank lines and lines starting with # are skipped; `--exec "a; b"` separates commands by ';'.
 

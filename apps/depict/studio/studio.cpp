@@ -29,7 +29,9 @@
 #include "depict/image/io.h"
 #include "depict/mesh/io.h"
 #include "depict/render/lines/lines.h"
+#include "palette_view.h"
 #include "panel.h"
+#include "picture_texture.h"
 #include "script.h"
 #include "session.h"
 #include "watch.h"
@@ -49,43 +51,6 @@ struct StudioOptions {
     MeshInputOptions mesh_input;
     int samples = 0;
     float crease = 0.0f;
-};
-
-// The picture as an 8-bit sRGB texture (the same encoding as the PNG the CLI writes).
-class PictureTexture {
-  public:
-    ~PictureTexture() {
-        if (id_) glDeleteTextures(1, &id_);
-    }
-    void upload(const image::Image& img) {
-        const int w = img.width(), h = img.height();
-        bytes_.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
-        for (std::size_t i = 0; i < img.pixels().size(); ++i) {
-            const glm::vec4& p = img.pixels()[i];
-            bytes_[4 * i + 0] = image::linear_to_srgb8(p.r);
-            bytes_[4 * i + 1] = image::linear_to_srgb8(p.g);
-            bytes_[4 * i + 2] = image::linear_to_srgb8(p.b);
-            bytes_[4 * i + 3] =
-                static_cast<unsigned char>(std::lround(std::clamp(p.a, 0.0f, 1.0f) * 255.0f));
-        }
-        if (!id_ || w != w_ || h != h_) {
-            if (id_) glDeleteTextures(1, &id_);
-            glCreateTextures(GL_TEXTURE_2D, 1, &id_);
-            glTextureStorage2D(id_, 1, GL_RGBA8, w, h);
-            glTextureParameteri(id_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-            glTextureParameteri(id_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-            w_ = w;
-            h_ = h;
-        }
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        glTextureSubImage2D(id_, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, bytes_.data());
-    }
-    unsigned id() const { return id_; }
-
-  private:
-    unsigned id_ = 0;
-    int w_ = 0, h_ = 0;
-    std::vector<unsigned char> bytes_;
 };
 
 // The window's pixels as an image (a screenshot with the UI).
@@ -178,6 +143,13 @@ struct Views {
     std::unique_ptr<studio::Canvas> canvas;
     studio::CanvasView canvas_view;
     bool canvas_shown = false;
+    std::unique_ptr<studio::PaletteTool> palette;  // a picture opened: the palette tool
+    studio::PaletteView palette_view;
+    bool palette_shown = false;
+    void show(const std::string& mode) {
+        canvas_shown = mode == "canvas";
+        palette_shown = mode == "palette";
+    }
 };
 
 bool execute_scene(studio::Session& s, ScriptRunner& r, const studio::Command& c, double frame_ms);
@@ -203,11 +175,28 @@ bool execute(Views& v, ScriptRunner& r, const studio::Command& c, double frame_m
         return true;
     }
     if (n == "mode") {
-        const bool canvas = c.args[0] == "canvas";
-        if (canvas && !v.canvas)
+        const std::string& m = c.args[0];
+        if (m == "canvas" && !v.canvas)
             fail("mode canvas: no drawing yet (open one, load one or send-lines)");
-        if (!canvas && !v.scene) fail("mode 3d: no 3D scene (open a mesh)");
-        v.canvas_shown = canvas;
+        if (m == "palette" && !v.palette) fail("mode palette: no picture yet (picture F)");
+        if (m == "3d" && !v.scene) fail("mode 3d: no 3D scene (open a mesh)");
+        v.show(m);
+        return true;
+    }
+    if (studio::is_palette_command(n) || (v.palette_shown && (n == "undo" || n == "redo"))) {
+        if (n == "picture") {
+            v.palette = std::make_unique<studio::PaletteTool>(studio::PaletteTool::read(c.args[0]),
+                                                              c.args[0]);
+            v.palette_view.uploaded = -1;
+        } else if (!v.palette) {
+            fail(n + ": no picture yet (open one, or picture F)");
+        } else if (n == "undo" || n == "redo") {
+            if (!(n == "undo" ? v.palette->undo() : v.palette->redo()))
+                log::warn("{}: {}", c.where(), v.palette->error());
+        } else {
+            studio::execute_palette(*v.palette, v.palette_view, c);
+        }
+        v.show("palette");
         return true;
     }
     if (n == "send-lines") {
@@ -226,7 +215,7 @@ bool execute(Views& v, ScriptRunner& r, const studio::Command& c, double frame_m
             v.canvas->replace(std::move(d), "lines from the 3D view");
         else
             v.canvas = std::make_unique<studio::Canvas>(std::move(d), "lines from the 3D view");
-        v.canvas_shown = true;
+        v.show("canvas");
         return true;
     }
     if (studio::is_canvas_command(n)) {
@@ -236,7 +225,38 @@ bool execute(Views& v, ScriptRunner& r, const studio::Command& c, double frame_m
             fail(n + ": no drawing yet (open one, load one or send-lines)");
         else
             studio::execute_canvas(*v.canvas, v.canvas_view, c);
-        v.canvas_shown = true;
+        v.show("canvas");
+        return true;
+    }
+    if (v.palette_shown && n == "screenshot" && c.args.size() == 1) {
+        // The palette tool's picture: the recoloured picture, as depict recolor writes it.
+        if (std::filesystem::path(c.args[0]).extension() != ".png")
+            fail(c.args[0] + ": a screenshot is a .png file");
+        check_output_folder(c.args[0]);
+        check_not_input(c.args[0]);
+        v.palette->save_recolored(c.args[0]);
+        return true;
+    }
+    if (v.palette_shown && n == "report") {
+        check_output(c.args[0], {".json"}, "report");
+        check_not_input(c.args[0]);
+        const auto& res = v.palette->result();
+        auto& ft = v.palette_view.busy_frame_ms;
+        std::vector<double> sorted = ft;
+        std::sort(sorted.begin(), sorted.end());
+        double mean = 0;
+        for (double x : ft) mean += x / static_cast<double>(ft.size());
+        json j = {{"picture", v.palette->name()},
+                  {"prototypes", res.extraction ? res.extraction->palette.prototypes.size() : 0},
+                  {"edits", v.palette->edits()},
+                  {"error", res.error},
+                  {"recompute_ms", res.ms},
+                  {"window_frame_ms", frame_ms},
+                  {"busy_frames", ft.size()},
+                  {"busy_frame_ms_mean", mean},
+                  {"busy_frame_ms_p95", sorted.empty() ? 0.0 : sorted[(sorted.size() * 95) / 100]},
+                  {"busy_frame_ms_max", sorted.empty() ? 0.0 : sorted.back()}};
+        write_file_atomic(c.args[0], j.dump(2) + "\n");
         return true;
     }
     if (v.canvas_shown && (n == "screenshot" && c.args.size() == 1)) {
@@ -261,7 +281,8 @@ bool execute(Views& v, ScriptRunner& r, const studio::Command& c, double frame_m
             fail(c.args[0] + ": a screenshot is a .png file");
         check_output_folder(c.args[0]);
         // Taken after this frame's UI is drawn, once the canvas shows its current result.
-        if (r.ui_shot.empty() && !(v.canvas_shown && v.canvas && !v.canvas->settled()))
+        if (r.ui_shot.empty() && !(v.canvas_shown && v.canvas && !v.canvas->settled()) &&
+            !(v.palette_shown && v.palette && !v.palette->settled()))
             r.ui_shot = c.args[0];
         return false;
     }
@@ -410,7 +431,11 @@ int run_studio(const StudioOptions& o, const Common& common) {
     const std::string ext = fs::path(o.mesh).extension().string();
     if (ext == ".svg" || ext == ".scap" || ext == ".jhf") {
         views.canvas = std::make_unique<studio::Canvas>(studio::Canvas::read(o.mesh), o.mesh);
-        views.canvas_shown = true;
+        views.show("canvas");
+    } else if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".PNG" || ext == ".JPG") {
+        views.palette =
+            std::make_unique<studio::PaletteTool>(studio::PaletteTool::read(o.mesh), o.mesh);
+        views.show("palette");
     } else {
         scene::Style style = scene::load_style(o.style);
         if (o.samples > 0) {
@@ -477,7 +502,7 @@ int run_studio(const StudioOptions& o, const Common& common) {
     studio::FolderWatch watch;
     if (scene) watch.set_files(scene->watched_files());
     int watched_revision = scene ? scene->style_revision() : 0;
-    PictureTexture texture;
+    studio::PictureTexture texture;
     int uploaded = -1;
     ScriptRunner script;
     script.commands = std::move(commands);
@@ -488,7 +513,9 @@ int run_studio(const StudioOptions& o, const Common& common) {
 
     while (!script.quit && !glfwWindowShouldClose(win)) {
         const auto t0 = Clock::now();
-        if (script.done() && !(scene && (scene->playing || scene->dirty())))
+        const bool working =
+            (views.palette && views.palette->busy()) || (views.canvas && views.canvas->busy());
+        if (script.done() && !working && !(scene && (scene->playing || scene->dirty())))
             glfwWaitEventsTimeout(0.05);  // idle: wake for the watcher
         else
             glfwPollEvents();
@@ -524,7 +551,8 @@ int run_studio(const StudioOptions& o, const Common& common) {
         // The mouse on the picture: orbit, pan (right or middle), dolly (wheel), roll (shift),
         // the key light (ctrl).
         const bool on_canvas = views.canvas_shown && views.canvas;
-        if (!io.WantCaptureMouse && scene && !on_canvas) {
+        const bool on_palette = views.palette_shown && views.palette;
+        if (!io.WantCaptureMouse && scene && !on_canvas && !on_palette) {
             studio::Session& session = *scene;
             const ImVec2 d = io.MouseDelta;
             if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f) && (d.x != 0 || d.y != 0)) {
@@ -551,7 +579,7 @@ int run_studio(const StudioOptions& o, const Common& common) {
                 session.camera(fmt::format("dolly:{}", io.MouseWheel > 0 ? 0.9f : 1.1f));
         }
         if (!io.WantCaptureKeyboard) {
-            if (scene && !on_canvas) {
+            if (scene && !on_canvas && !on_palette) {
                 if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false))
                     scene->playing = !scene->playing;
                 if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) scene->camera("reset");
@@ -560,6 +588,8 @@ int run_studio(const StudioOptions& o, const Common& common) {
             }
             if (on_canvas && io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false))
                 io.KeyShift ? views.canvas->redo() : views.canvas->undo();
+            if (on_palette && io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false))
+                io.KeyShift ? views.palette->redo() : views.palette->undo();
             if (ImGui::IsKeyPressed(GLFW_KEY_U, false)) script.shown["ui"] = !script.shown["ui"];
             if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) glfwSetWindowShouldClose(win, 1);
         }
@@ -569,7 +599,11 @@ int run_studio(const StudioOptions& o, const Common& common) {
         glfwGetFramebufferSize(win, &fw, &fh);
         const bool show_ui = script.shown["ui"];
         const float area_w = static_cast<float>(fw) - (show_ui ? kPanelWidth : 0.0f);
-        if (on_canvas) {
+        if (on_palette) {
+            // The picture and its recolouring (or the swatch, segmentation, scatter).
+            studio::draw_palette(*views.palette, views.palette_view, ImGui::GetBackgroundDrawList(),
+                                 ImVec2(0, 0), ImVec2(area_w, static_cast<float>(fh)));
+        } else if (on_canvas) {
             // The drawing and its simplification, drawn as strokes.
             studio::draw_canvas(*views.canvas, views.canvas_view, ImGui::GetBackgroundDrawList(),
                                 ImVec2(0, 0), ImVec2(area_w, static_cast<float>(fh)),
@@ -607,18 +641,27 @@ int run_studio(const StudioOptions& o, const Common& common) {
             ImGui::Begin(
                 "depict studio", nullptr,
                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-            if (scene && views.canvas) {
-                // Both: the 3D view or the canvas.
-                if (ImGui::RadioButton("3D view", !views.canvas_shown)) views.canvas_shown = false;
-                ImGui::SameLine();
-                if (ImGui::RadioButton("canvas", views.canvas_shown)) views.canvas_shown = true;
+            if ((scene ? 1 : 0) + (views.canvas ? 1 : 0) + (views.palette ? 1 : 0) > 1) {
+                // Several: which one is shown.
+                if (scene && ImGui::RadioButton("3D view", !on_canvas && !on_palette))
+                    views.show("3d");
+                if (views.canvas) {
+                    if (scene) ImGui::SameLine();
+                    if (ImGui::RadioButton("canvas", on_canvas)) views.show("canvas");
+                }
+                if (views.palette) {
+                    if (scene || views.canvas) ImGui::SameLine();
+                    if (ImGui::RadioButton("palette", on_palette)) views.show("palette");
+                }
             }
             if (scene && ImGui::Button("send lines to canvas")) {
                 script.commands.push_back({"ui", 0, "send-lines", {}});
             }
             if (on_canvas && header("Canvas", "canvas"))
                 studio::canvas_panel(*views.canvas, views.canvas_view, script.shown["figures"]);
-            if (scene && !on_canvas) {
+            if (on_palette && header("Palette", "canvas"))
+                studio::palette_panel(*views.palette, views.palette_view, script.shown["figures"]);
+            if (scene && !on_canvas && !on_palette) {
                 studio::Session& session = *scene;  // the 3D view's sections
                 if (header("Style", "style")) studio::style_panel(session, panel);
                 if (header("Camera and light", "camera")) {
@@ -699,6 +742,10 @@ int run_studio(const StudioOptions& o, const Common& common) {
         }
         glfwSwapBuffers(win);
         frame_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        // The palette being recomputed off this thread: how long the window's frames take
+        // meanwhile (the report's busy_frame_ms; the UI must stay live).
+        if (views.palette_shown && views.palette && views.palette->busy())
+            views.palette_view.busy_frame_ms.push_back(frame_ms);
     }
     return 0;
 }
@@ -713,7 +760,8 @@ Verb add_studio(CLI::App& app, Common& common) {
         "hot-reloaded from its file, scriptable (GLFW + Dear ImGui; needs a display)");
     sub->add_option("input", o->mesh,
                     "A mesh (as depict render reads, or builtin:sphere|torus|cube|pair|terrain) "
-                    "for the 3D view, or a drawing (.svg, .scap, .jhf) for the canvas")
+                    "for the 3D view, a drawing (.svg, .scap, .jhf) for the canvas, or a picture "
+                    "(.png, .jpg) for the palette tool")
         ->required();
     sub->add_option("--style", o->style, style_option_help())->capture_default_str();
     sub->add_option("--size", o->size, "Picture size WIDTHxHEIGHT (as depict render --size)")

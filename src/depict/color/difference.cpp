@@ -36,6 +36,19 @@ double delta_e94(const dvec3& lab1, const dvec3& lab2, Cie94Application app) {
     return std::sqrt(tL * tL + tC * tC + dH2 / (SH * SH));
 }
 
+// T of CIEDE2000 from cos h̄′ and sin h̄′ by the multiple-angle identities, instead of four
+// cosines: cos(kh − φ) = cos(kh) cos φ + sin(kh) sin φ.
+static double hue_weight(double c1, double s1) {
+    const double c2 = c1 * c1 - s1 * s1, s2 = 2.0 * s1 * c1;
+    const double c3 = c2 * c1 - s2 * s1, s3 = s2 * c1 + c2 * s1;
+    const double c4 = c2 * c2 - s2 * s2, s4 = 2.0 * s2 * c2;
+    constexpr double cos30 = 0.86602540378443865, sin30 = 0.5;
+    constexpr double cos6 = 0.99452189536827334, sin6 = 0.10452846326765347;
+    constexpr double cos63 = 0.45399049973954675, sin63 = 0.89100652418836787;
+    return 1.0 - 0.17 * (c1 * cos30 + s1 * sin30) + 0.24 * c2 + 0.32 * (c3 * cos6 - s3 * sin6) -
+           0.20 * (c4 * cos63 + s4 * sin63);
+}
+
 Ciede2000Terms ciede2000_terms(const dvec3& lab1, const dvec3& lab2, double kL, double kC,
                                double kH) {
     Ciede2000Terms t;
@@ -87,17 +100,7 @@ Ciede2000Terms ciede2000_terms(const dvec3& lab1, const dvec3& lab2, double kL, 
     else
         t.hbar_p = 0.5 * (hsum - 360.0);
     const double hb = t.hbar_p;
-    // T from one cosine and sine of h̄′ by the multiple-angle identities, instead of four
-    // cosines: cos(kh − φ) = cos(kh) cos φ + sin(kh) sin φ.
-    const double c1 = std::cos(hb * kDeg), s1 = std::sin(hb * kDeg);
-    const double c2 = c1 * c1 - s1 * s1, s2 = 2.0 * s1 * c1;
-    const double c3 = c2 * c1 - s2 * s1, s3 = s2 * c1 + c2 * s1;
-    const double c4 = c2 * c2 - s2 * s2, s4 = 2.0 * s2 * c2;
-    constexpr double cos30 = 0.86602540378443865, sin30 = 0.5;
-    constexpr double cos6 = 0.99452189536827334, sin6 = 0.10452846326765347;
-    constexpr double cos63 = 0.45399049973954675, sin63 = 0.89100652418836787;
-    t.T = 1.0 - 0.17 * (c1 * cos30 + s1 * sin30) + 0.24 * c2 + 0.32 * (c3 * cos6 - s3 * sin6) -
-          0.20 * (c4 * cos63 + s4 * sin63);
+    t.T = hue_weight(std::cos(hb * kDeg), std::sin(hb * kDeg));
     double x = (hb - 275.0) / 25.0;
     t.dtheta = 30.0 * std::exp(-x * x);
     double cb7 = pow7(t.Cbar_p);
@@ -112,8 +115,43 @@ Ciede2000Terms ciede2000_terms(const dvec3& lab1, const dvec3& lab2, double kL, 
     return t;
 }
 
+// ΔE2000 alone, without the hue angles h1′, h2′ (two atan2 calls, the costliest part): the
+// unit vectors u = (a′, b) / C′ give ΔH′ = ±√(C1′C2′) |u1 − u2| (the chord is 2 sin(Δh′/2)),
+// the sign that of u1 × u2, and h̄′ the direction of u1 + u2 (the mean on the shorter arc,
+// as the standard's case analysis chooses it). Where a C′ is 0 or the hues are nearly opposite
+// (the standard's tie rules decide there), the terms are computed as written.
 double delta_e2000(const dvec3& lab1, const dvec3& lab2, double kL, double kC, double kH) {
-    return ciede2000_terms(lab1, lab2, kL, kC, kH).dE;
+    const double L1 = lab1.x, a1 = lab1.y, b1 = lab1.z;
+    const double L2 = lab2.x, a2 = lab2.y, b2 = lab2.z;
+    const double Cbar = 0.5 * (std::sqrt(a1 * a1 + b1 * b1) + std::sqrt(a2 * a2 + b2 * b2));
+    const double c7 = pow7(Cbar);
+    const double G = 0.5 * (1.0 - std::sqrt(c7 / (c7 + k25pow7)));
+    const double a1p = (1.0 + G) * a1, a2p = (1.0 + G) * a2;
+    const double C1p = std::sqrt(a1p * a1p + b1 * b1), C2p = std::sqrt(a2p * a2p + b2 * b2);
+    const double cprod = C1p * C2p;
+    if (cprod == 0.0) return ciede2000_terms(lab1, lab2, kL, kC, kH).dE;
+    const double u1x = a1p / C1p, u1y = b1 / C1p, u2x = a2p / C2p, u2y = b2 / C2p;
+    const double mx = u1x + u2x, my = u1y + u2y, m = std::sqrt(mx * mx + my * my);
+    if (m < 1e-3) return ciede2000_terms(lab1, lab2, kL, kC, kH).dE;
+    const double dx = u2x - u1x, dy = u2y - u1y;
+    const double cross = u1x * u2y - u1y * u2x;
+    const double dHp = (cross < 0.0 ? -1.0 : 1.0) * std::sqrt(cprod) * std::sqrt(dx * dx + dy * dy);
+    const double dLp = L2 - L1, dCp = C2p - C1p;
+    const double Lbar_p = 0.5 * (L1 + L2), Cbar_p = 0.5 * (C1p + C2p);
+    const double T = hue_weight(mx / m, my / m);  // cos h̄′, sin h̄′
+    double hb = std::atan2(my, mx) / kDeg;
+    if (hb < 0) hb += 360.0;
+    const double x = (hb - 275.0) / 25.0;
+    const double dtheta = 30.0 * std::exp(-x * x);
+    const double cb7 = pow7(Cbar_p);
+    const double RC = 2.0 * std::sqrt(cb7 / (cb7 + k25pow7));
+    const double l50 = (Lbar_p - 50.0) * (Lbar_p - 50.0);
+    const double SL = 1.0 + 0.015 * l50 / std::sqrt(20.0 + l50);
+    const double SC = 1.0 + 0.045 * Cbar_p;
+    const double SH = 1.0 + 0.015 * Cbar_p * T;
+    const double RT = -std::sin(2.0 * dtheta * kDeg) * RC;
+    const double tl = dLp / (kL * SL), tc = dCp / (kC * SC), th = dHp / (kH * SH);
+    return std::sqrt(tl * tl + tc * tc + th * th + RT * tc * th);
 }
 
 double delta_e99(const dvec3& lab1, const dvec3& lab2, Din99Variant v, double kE, double kCH) {

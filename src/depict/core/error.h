@@ -55,4 +55,10 @@ class InternalError : public Error {
     explicit InternalError(const std::string& what) : Error(what) {}
 };
 
+//! \brief The caller asked for the work to stop (a progress observer said so: Ctrl-C in Python).
+class Cancelled : public Error {
+  public:
+    Cancelled() : Error("cancelled") {}
+};
+
 }  // namespace depict

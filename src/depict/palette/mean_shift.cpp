@@ -500,7 +500,7 @@ class ColorGrid {
 
 ColorClusters color_mean_shift(const std::vector<glm::dvec3>& points,
                                const std::vector<double>& weights, double bandwidth,
-                               const std::vector<int>* classes) {
+                               const std::vector<int>* classes, Progress* progress) {
     DEPICT_CHECK(points.size() == weights.size() && bandwidth > 0);
     ColorClusters out;
     const std::size_t n = points.size();
@@ -541,6 +541,7 @@ ColorClusters color_mean_shift(const std::vector<glm::dvec3>& points,
     parallel_for(
         0, m,
         [&](std::size_t i) {
+            if (progress) progress->advance(0);
             glm::dvec3 x = up[i];
             for (int it = 0; it < 200; ++it) {
                 glm::dvec3 sum(0);

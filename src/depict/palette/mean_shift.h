@@ -87,8 +87,11 @@ struct ColorClusters {
     std::vector<glm::dvec3> centre;     //!< per group: the converged mode of its seed
     std::vector<glm::dvec3> converged;  //!< per point
 };
+//! `progress` (optional) is advanced by 0 as the modes converge: the bar does not move, but its
+//! observer may stop the work (Progress::Scope).
 ColorClusters color_mean_shift(const std::vector<glm::dvec3>& points,
                                const std::vector<double>& weights, double bandwidth,
-                               const std::vector<int>* classes = nullptr);
+                               const std::vector<int>* classes = nullptr,
+                               Progress* progress = nullptr);
 
 }  // namespace depict::palette

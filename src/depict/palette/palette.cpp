@@ -28,7 +28,11 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void validate(const PaletteOptions& o) {
+glm::dvec3 clamp01(const glm::dvec3& v) { return glm::clamp(v, glm::dvec3(0), glm::dvec3(1)); }
+
+}  // namespace
+
+void validate_options(const PaletteOptions& o) {
     auto bad = [](const std::string& what) { throw InputError(what); };
     if (!(o.tolerance > 0 && o.tolerance <= 1000))
         bad(fmt::format("--tolerance must be in (0, 1000], got {}", o.tolerance));
@@ -49,10 +53,6 @@ void validate(const PaletteOptions& o) {
         bad("--background-tolerance must be in [0, 1000]");
     if (o.max_pixels < 1) bad("--max-pixels must be at least 1");
 }
-
-glm::dvec3 clamp01(const glm::dvec3& v) { return glm::clamp(v, glm::dvec3(0), glm::dvec3(1)); }
-
-}  // namespace
 
 color::Space parse_palette_space(const std::string& name) {
     std::string lower = name;
@@ -193,7 +193,7 @@ FeatureImage to_features(const image::Image& img, const PaletteOptions& o) {
 }
 
 Extraction extract_palette(const image::Image& input, const PaletteOptions& o, Progress* progress) {
-    validate(o);
+    validate_options(o);
     if (input.empty()) throw InputError("empty picture");
     Extraction ex;
     ex.options = o;
@@ -251,7 +251,8 @@ Extraction extract_palette(const image::Image& input, const PaletteOptions& o, P
     // the picture allows (a count can be skipped: merging is not one prototype at a time).
     double t = o.tolerance;
     auto run = [&](double tol) {
-        return color_mean_shift(modes, weights, tol, o.keep_terms_apart ? &terms : nullptr);
+        return color_mean_shift(modes, weights, tol, o.keep_terms_apart ? &terms : nullptr,
+                                progress);
     };
     ColorClusters clusters = run(t);
     const auto count_of = [](const ColorClusters& c) { return static_cast<int>(c.centre.size()); };

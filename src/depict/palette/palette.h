@@ -104,6 +104,9 @@ std::pair<int, int> analysed_size(int width, int height, long long max_pixels);
 //! \throw InputError when no pixel is left.
 FeatureImage to_features(const image::Image& img, const PaletteOptions& o);
 
+//! \brief \throw InputError for options out of range (the messages of depict palette).
+void validate_options(const PaletteOptions& o);
+
 //! \brief Run the four stages. \throw InputError for options out of range, a picture with no
 //! visible pixel, or one where no region is wide enough for σd (naming the remedy).
 Extraction extract_palette(const image::Image& img, const PaletteOptions& o,

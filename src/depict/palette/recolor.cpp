@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <numeric>
@@ -278,6 +279,87 @@ void apply_edit(Prototype& p, color::Space space, const std::string& op) {
     refresh_prototype(p, space);
     p.axes = axes;
     p.variances = var;
+}
+
+RecolorPlan plan_to(const Palette& from, const Palette& to, const RecolorOptions& o,
+                    const std::string& to_name) {
+    if (to.space != from.space)
+        throw InputError(to_name, 0,
+                         fmt::format("space {} differs from the source palette's {}",
+                                     palette_space_name(to.space), palette_space_name(from.space)));
+    if (to.prototypes.size() != from.prototypes.size())
+        throw InputError(to_name, 0,
+                         fmt::format("{} prototypes, the source palette has {} (one target "
+                                     "per source prototype, in the same order)",
+                                     to.prototypes.size(), from.prototypes.size()));
+    RecolorPlan plan;
+    plan.target = to;
+    for (std::size_t i = 0; i < from.prototypes.size(); ++i)
+        plan.maps.push_back(axes_map(from.prototypes[i], to.prototypes[i], o));
+    return plan;
+}
+
+RecolorPlan plan_edits(const Palette& from, const std::vector<std::string>& edits,
+                       const RecolorOptions& o) {
+    RecolorPlan plan;
+    plan.target = from;
+    Palette& target = plan.target;
+    for (const auto& e : edits) {
+        const auto colon = e.find(':');
+        if (colon == std::string::npos || colon == 0)
+            throw InputError("--edit '" + e +
+                             "': expected K:NAME=VALUE, K a prototype number "
+                             "or a basic colour term");
+        const std::string sel = e.substr(0, colon);
+        std::vector<std::size_t> which;
+        if (std::isdigit(static_cast<unsigned char>(sel[0]))) {
+            int k = 0;
+            try {
+                std::size_t used = 0;
+                k = std::stoi(sel, &used);
+                if (used != sel.size()) throw std::invalid_argument(sel);
+            } catch (const std::exception&) {
+                throw InputError("--edit '" + e + "': '" + sel + "' is not a prototype number");
+            }
+            if (k < 1 || k > static_cast<int>(target.prototypes.size()))
+                throw InputError(fmt::format("--edit '{}': prototype {} does not exist (1..{})", e,
+                                             k, target.prototypes.size()));
+            which.push_back(static_cast<std::size_t>(k - 1));
+        } else {
+            color::BasicTerm term;
+            try {
+                term = color::parse_term(sel);
+            } catch (const InputError& err) {
+                throw InputError("--edit '" + e + "': " + err.reason());
+            }
+            for (std::size_t i = 0; i < target.prototypes.size(); ++i)
+                if (from.prototypes[i].term == term) which.push_back(i);
+            if (which.empty())
+                plan.warnings.push_back(
+                    fmt::format("--edit '{}': no prototype is named {}", e, sel));
+        }
+        for (std::size_t i : which)
+            apply_edit(target.prototypes[i], target.space, e.substr(colon + 1));
+    }
+    for (std::size_t i = 0; i < from.prototypes.size(); ++i)
+        plan.maps.push_back(axes_map(from.prototypes[i], target.prototypes[i], o));
+    return plan;
+}
+
+RecolorPlan plan_like(const Palette& from, const Palette& reference, Matching m,
+                      const RecolorOptions& o) {
+    RecolorPlan plan;
+    plan.target = from;
+    const auto partner = match_prototypes(from, reference, m);
+    for (std::size_t i = 0; i < from.prototypes.size(); ++i) {
+        const auto& r = reference.prototypes[static_cast<std::size_t>(partner[i])];
+        plan.maps.push_back(transport_map(from.prototypes[i], r, o));
+        auto& t = plan.target.prototypes[i];
+        t.mean = r.mean;
+        t.covariance = r.covariance;
+        refresh_prototype(t, plan.target.space);
+    }
+    return plan;
 }
 
 }  // namespace depict::palette

@@ -62,4 +62,23 @@ image::Image recolor(const image::Image& img, const Palette& from,
 //! "shift=dL,da,db". \throw InputError naming the edit.
 void apply_edit(Prototype& p, color::Space space, const std::string& op);
 
+//! \brief A recolouring decided: the target palette and one map per source prototype, as
+//! `depict recolor`, the studio and the Python package build it.
+struct RecolorPlan {
+    Palette target;
+    std::vector<GaussianMap> maps;
+    std::vector<std::string> warnings;  //!< an edit whose term names no prototype
+};
+//! \brief Source prototype i to `to`'s prototype i (same space and count; `to_name` names it in
+//! errors). \throw InputError.
+RecolorPlan plan_to(const Palette& from, const Palette& to, const RecolorOptions& o,
+                    const std::string& to_name);
+//! \brief Edits "K:NAME=VALUE" with K a prototype number (1-based) or a basic colour term (every
+//! prototype that term names), applied to a copy of `from` (apply_edit). \throw InputError.
+RecolorPlan plan_edits(const Palette& from, const std::vector<std::string>& edits,
+                       const RecolorOptions& o);
+//! \brief Each source prototype transported onto its partner in `reference` (match_prototypes).
+RecolorPlan plan_like(const Palette& from, const Palette& reference, Matching m,
+                      const RecolorOptions& o);
+
 }  // namespace depict::palette

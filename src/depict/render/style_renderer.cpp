@@ -195,4 +195,36 @@ image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<gl
     return img;
 }
 
+namespace {
+nlohmann::json sliding_json(const Sliding& s) {
+    return {{"mean", s.mean}, {"median", s.median}, {"p95", s.p95}, {"samples", s.samples}};
+}
+}  // namespace
+
+nlohmann::json sliding_report(const FrameStats& st, const std::vector<std::string>& names) {
+    if (!st.tracked) return nullptr;
+    nlohmann::json objs = nlohmann::json::array();
+    for (std::size_t k = 0; k < st.step.tracked.size(); ++k)
+        objs.push_back({{"object", k},
+                        {"name", k < names.size() ? names[k] : ""},
+                        {"samples_used", st.step.used[k]},
+                        {"tracked", sliding_json(st.step.tracked[k])},
+                        {"shower_door", sliding_json(st.step.screen[k])},
+                        {"no_scale", sliding_json(st.step.no_scale[k])}});
+    return objs;
+}
+
+nlohmann::json painterly_report(const FrameStats& st) {
+    nlohmann::json layers = nlohmann::json::array();
+    for (const auto& ls : st.painterly)
+        layers.push_back({{"anchors", ls.anchors},
+                          {"strokes", ls.drawn},
+                          {"appeared", ls.appeared},
+                          {"disappeared", ls.disappeared},
+                          {"fading_in", ls.fading_in},
+                          {"fading_out", ls.fading_out},
+                          {"subdivided_triangles", ls.subdivided}});
+    return layers;
+}
+
 }  // namespace depict::render

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,12 @@ struct FrameStats {
     PatternAnimator::Step step;             //!< patterns: the sliding per object
     std::size_t line_strokes = 0;           //!< mesh lines drawn over a pattern
 };
+
+//! \brief The report of a frame, as `depict render --report` writes it: for patterns the
+//! sliding per object (tracked, shower door, no scale; `names` the mesh's object names), for
+//! painterly the strokes per layer (sliding_report is null before a pattern is tracked).
+nlohmann::json sliding_report(const FrameStats& st, const std::vector<std::string>& names);
+nlohmann::json painterly_report(const FrameStats& st);
 
 //! \brief \throw InputError when `style`'s renderer rejects it (no GL needed).
 void check_style(const scene::Style& style);

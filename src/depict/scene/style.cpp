@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "depict/color/spaces.h"
 #include "depict/core/check.h"
@@ -321,6 +322,15 @@ Style load_style(const std::string& name_or_file) {
         throw InputError(name_or_file, 0, "no such file, and not a built-in style (" + names + ")");
     }
     return parse_style(read_file(name_or_file, 1 << 24), name_or_file);
+}
+
+Style lights_turned(Style s, float deg) {
+    if (deg == 0.0f) return s;
+    const float a = glm::radians(deg), c = std::cos(a), sn = std::sin(a);
+    for (auto& l : s.lights)
+        l.vector = glm::vec3(c * l.vector.x + sn * l.vector.z, l.vector.y,
+                             -sn * l.vector.x + c * l.vector.z);
+    return s;
 }
 
 }  // namespace depict::scene

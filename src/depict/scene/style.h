@@ -96,6 +96,10 @@ Style parse_style(const std::string& text, const std::string& file);
 //! \throw InputError naming the presets when neither exists.
 Style load_style(const std::string& name_or_file);
 
+//! \brief `s` with its lights turned by `deg` degrees about the up axis (the camera's for
+//! camera-space lights, the world's for world-space ones): `depict render --light-orbit`.
+Style lights_turned(Style s, float deg);
+
 //! \brief The preset documents of data/styles/, by file name ("toon.json").
 const std::map<std::string, std::string>& builtin_style_documents();
 //! \brief Names of the presets ("toon", "lambert", …).

@@ -332,21 +332,32 @@ double purity(const std::vector<int>& predicted, const std::vector<int>& truth) 
     return sum / static_cast<double>(predicted.size());
 }
 
-nlohmann::json summary_json(const drawing::Drawing& in, const SimplifyResult& r, float eps) {
+nlohmann::json summary_json(const drawing::Drawing& in, const SimplifyResult& r, float eps,
+                            bool ground_truth) {
     nlohmann::json lines = nlohmann::json::array();
     for (const auto& members : r.cluster_strokes) {
         nlohmann::json ids = nlohmann::json::array();
         for (int i : members) ids.push_back(in.strokes[static_cast<std::size_t>(i)].id);
         lines.push_back(ids);
     }
-    return {{"epsilon", eps},
-            {"input_lines", in.strokes.size()},
-            {"epsilon_lines", r.eps_lines},
-            {"output_lines", r.drawing.strokes.size()},
-            {"merges", r.merges},
-            {"length_in", r.length_in},
-            {"length_out", r.length_out},
-            {"output_line_input_ids", lines}};
+    nlohmann::json j = {{"epsilon", eps},
+                        {"input_lines", in.strokes.size()},
+                        {"epsilon_lines", r.eps_lines},
+                        {"output_lines", r.drawing.strokes.size()},
+                        {"merges", r.merges},
+                        {"length_in", r.length_in},
+                        {"length_out", r.length_out},
+                        {"output_line_input_ids", lines}};
+    bool truth = ground_truth && !in.strokes.empty();
+    for (const auto& s : in.strokes) truth = truth && s.cluster >= 0;
+    if (truth) {
+        std::vector<int> t, p;
+        for (std::size_t i = 0; i < in.strokes.size(); ++i)
+            t.push_back(in.strokes[i].cluster), p.push_back(r.stroke_cluster[i]);
+        j["adjusted_rand_index"] = adjusted_rand_index(p, t);
+        j["purity"] = purity(p, t);
+    }
+    return j;
 }
 
 }  // namespace depict::simplify

@@ -102,7 +102,10 @@ drawing::Drawing color_by_cluster(const drawing::Drawing& d,
 
 //! \brief What a simplification did, as `depict simplify --report` and the studio's canvas
 //! write it: ε, line counts, merges, lengths, and per output line the ids of its input strokes.
-nlohmann::json summary_json(const drawing::Drawing& input, const SimplifyResult& r, float eps);
+//! With `ground_truth`, when every input stroke has a cluster id (.scap), also how close the
+//! clusters come to the artist's: adjusted_rand_index and purity.
+nlohmann::json summary_json(const drawing::Drawing& input, const SimplifyResult& r, float eps,
+                            bool ground_truth = false);
 
 //! \brief Adjusted Rand index of two labellings of the same items (Hubert & Arabie 1985).
 double adjusted_rand_index(const std::vector<int>& a, const std::vector<int>& b);

@@ -201,4 +201,19 @@ nlohmann::json compare_statistics(const PatternStatistics& ref, const PatternSta
     return {{"reference", summary(ref)}, {"result", summary(out)}, {"distances", d}};
 }
 
+nlohmann::json analysis_report(const Analysis& a) {
+    nlohmann::json els = nlohmann::json::array();
+    for (const auto& e : a.elements)
+        els.push_back({{"strokes", e.strokes},
+                       {"centre", {e.box.centre.x, e.box.centre.y}},
+                       {"angle", e.box.angle()},
+                       {"length", e.box.length()},
+                       {"thickness", e.box.thickness()}});
+    return {{"elements", els},
+            {"mean_length", a.mean_length},
+            {"mean_spacing", a.mean_spacing},
+            {"area", a.area},
+            {"alternation", reference_statistics(a).alternation}};
+}
+
 }  // namespace depict::synth

@@ -39,4 +39,8 @@ PatternStatistics result_statistics(const Analysis& ref, const Synthesis& s,
 nlohmann::json compare_statistics(const PatternStatistics& ref, const PatternStatistics& out,
                                   int dimension);
 
+//! \brief What an analysis found (`depict analyze --json`): per element its strokes, centre,
+//! angle, length and thickness; the mean length and spacing, the area, the colour alternation.
+nlohmann::json analysis_report(const Analysis& a);
+
 }  // namespace depict::synth

@@ -123,8 +123,8 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
     // coincide (a line inside a curve, crossing strokes), and would ask for thousands of times
     // more elements than the reference has (2 such elements asked for 143 000 in 100 × 80).
     const double eps = ref.options.scale;
-    const double per_element = std::max(ref.area / static_cast<double>(nref),
-                                        target.dimension == 1 ? eps : eps * eps);
+    const double per_element =
+        std::max(ref.area / static_cast<double>(nref), target.dimension == 1 ? eps : eps * eps);
     const double want = out.target_area / per_element;
     const int n = static_cast<int>(std::lround(want));
     if (n < 1)
@@ -427,6 +427,42 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
     out.colors = colors;
     out.turn = turn;
     return out;
+}
+
+Target rect_target(int width, int height) {
+    Target t;
+    t.region = geom::Region::rectangle(0, 0, width, height);
+    t.width = static_cast<float>(width);
+    t.height = static_cast<float>(height);
+    return t;
+}
+
+Target region_target(const drawing::Drawing& shape, const std::string& name) {
+    Target t;
+    for (const auto& s : shape.strokes) {
+        std::vector<glm::dvec2> ring;
+        for (const auto& p : s.samples) ring.emplace_back(p.position);
+        if (ring.size() >= 3) t.region.rings.push_back(std::move(ring));
+    }
+    if (t.region.empty()) throw InputError(name, 0, "no closed shape to fill");
+    t.width = shape.width;
+    t.height = shape.height;
+    return t;
+}
+
+Target path_target(const drawing::Drawing& shape, const std::string& name) {
+    Target t;
+    for (const auto& s : shape.strokes)
+        if (s.samples.size() >= 2) {
+            for (const auto& q : s.samples) t.path.emplace_back(q.position);
+            if (s.closed) t.path.push_back(t.path.front());
+            break;
+        }
+    if (t.path.size() < 2) throw InputError(name, 0, "no path (a stroke of two points or more)");
+    t.dimension = 1;
+    t.width = shape.width;
+    t.height = shape.height;
+    return t;
 }
 
 }  // namespace depict::synth

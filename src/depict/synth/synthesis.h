@@ -68,4 +68,12 @@ struct Synthesis {
 //! outside 1..5, a variation outside [0, 1], or a dimension that differs from the analysis'.
 Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisOptions& o);
 
+//! \brief Targets as `depict synth --rect/--region/--path` make them: a w×h rectangle; the
+//! closed shapes of `shape` (each stroke of three points or more a ring; `name` in errors); the
+//! first stroke of two points or more of `shape` as a path (closed strokes closed).
+//! \throw InputError when `shape` has no ring or no path.
+Target rect_target(int width, int height);
+Target region_target(const drawing::Drawing& shape, const std::string& name);
+Target path_target(const drawing::Drawing& shape, const std::string& name);
+
 }  // namespace depict::synth

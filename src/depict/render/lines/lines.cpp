@@ -623,4 +623,10 @@ drawing::Drawing extract_lines(const LineMesh& mesh, const scene::Camera& camera
     return e.run(stats);
 }
 
+nlohmann::json stats_json(const LineStats& st) {
+    return {{"strokes", st.strokes},       {"hidden_strokes", st.hidden_strokes},
+            {"silhouette", st.by_kind[0]}, {"crease", st.by_kind[1]},
+            {"border", st.by_kind[2]},     {"suggestive", st.by_kind[3]}};
+}
+
 }  // namespace depict::render::lines

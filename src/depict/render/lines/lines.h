@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -86,6 +87,10 @@ struct LineStats {
 
 //! \brief Buffers reused from frame to frame (depth and face-id buffers, per-vertex values,
 //! segments): pass one to extract_lines for animations. One per thread.
+//! \brief The counts of `depict lines --json` for a frame: strokes, hidden strokes, and the
+//! visible strokes of each kind.
+nlohmann::json stats_json(const LineStats& st);
+
 class LineWorkspace {
   public:
     LineWorkspace();

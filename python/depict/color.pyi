@@ -1,0 +1,9 @@
+# Type stubs of depict.color (C++: python/src/bind_color.cpp).
+import numpy as np
+import numpy.typing as npt
+
+def convert(values: npt.ArrayLike, source: str, target: str) -> npt.NDArray[np.float64]: ...
+def delta_e(a: npt.ArrayLike, b: npt.ArrayLike, metric: str = "ciede2000", *, kL: float = 1.0,
+            kC: float = 1.0, kH: float = 1.0, kE: float = 1.0, kCH: float = 1.0,
+            application: str = "graphic-arts") -> npt.NDArray[np.float64]: ...
+def space_names() -> list[str]: ...

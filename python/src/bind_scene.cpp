@@ -1,0 +1,390 @@
+// depict.Mesh, depict.render and depict.lines: meshes from files or arrays, rendered by every
+// renderer (render::StyleRenderer, as `depict render` and the studio) and their lines extracted
+// (as `depict lines`), with the CLI's camera options (cli::CameraOptions).
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+
+#include "../../apps/depict/cli.h"
+#include "bind.h"
+#include "depict/core/file.h"
+#include "depict/gl/context.h"
+#include "depict/image/filter.h"
+#include "depict/mesh/io.h"
+#include "depict/mesh/mesh.h"
+#include "depict/render/lines/lines.h"
+#include "depict/render/style_renderer.h"
+#include "depict/render/toon/toon_texture.h"
+#include "depict/scene/camera_path.h"
+#include "depict/scene/style.h"
+#include "depict/scene/style_schema.h"
+
+namespace depict::python {
+namespace {
+
+using mesh::TriangleMesh;
+
+TriangleMesh mesh_from_arrays(const py::object& vertices, const py::object& faces,
+                              const py::object& normals) {
+    auto v = as_doubles(vertices, "Mesh: vertices");
+    if (v.ndim() != 2 || v.shape(1) != 3)
+        throw InputError("Mesh: vertices must have shape (N, 3), got " + shape_of(v));
+    check_finite(v.data(), static_cast<std::size_t>(v.size()), "Mesh: vertices");
+    py::array fa = py::array::ensure(faces);
+    if (!fa || (fa.dtype().kind() != 'i' && fa.dtype().kind() != 'u'))
+        throw InputError("Mesh: faces must be an integer array of shape (M, 3)");
+    auto f = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(fa);
+    if (f.ndim() != 2 || f.shape(1) != 3)
+        throw InputError("Mesh: faces must have shape (M, 3), got " + shape_of(f));
+    TriangleMesh m;
+    const auto nv = static_cast<std::size_t>(v.shape(0));
+    for (std::size_t i = 0; i < nv; ++i)
+        m.positions.emplace_back(v.at(i, 0), v.at(i, 1), v.at(i, 2));
+    for (py::ssize_t i = 0; i < f.shape(0); ++i) {
+        glm::uvec3 t;
+        for (int k = 0; k < 3; ++k) {
+            const long long idx = f.at(i, k);
+            if (idx < 0 || static_cast<std::size_t>(idx) >= nv)
+                throw InputError(fmt::format("Mesh: face {} refers to vertex {}, outside 0..{}", i,
+                                             idx, nv == 0 ? 0 : nv - 1));
+            t[k] = static_cast<unsigned>(idx);
+        }
+        m.triangles.push_back(t);
+    }
+    m.vertex_object.assign(nv, 0);
+    m.object_names = {"mesh"};
+    if (!normals.is_none()) {
+        auto n = as_doubles(normals, "Mesh: normals");
+        if (n.ndim() != 2 || n.shape(0) != v.shape(0) || n.shape(1) != 3)
+            throw InputError("Mesh: normals must have the vertices' shape, got " + shape_of(n));
+        check_finite(n.data(), static_cast<std::size_t>(n.size()), "Mesh: normals");
+        for (std::size_t i = 0; i < nv; ++i)
+            m.normals.push_back(glm::normalize(glm::vec3(n.at(i, 0), n.at(i, 1), n.at(i, 2))));
+    } else {
+        m.normals.assign(nv, glm::vec3(0, 0, 1));
+        mesh::compute_vertex_normals(m);
+    }
+    mesh::validate(m, "Mesh");
+    return m;
+}
+
+template <class T, int N>
+py::array_t<T> rows(const std::vector<glm::vec<N, T>>& v) {
+    py::array_t<T> out({static_cast<py::ssize_t>(v.size()), static_cast<py::ssize_t>(N)});
+    T* o = out.mutable_data();
+    for (std::size_t i = 0; i < v.size(); ++i)
+        for (int k = 0; k < N; ++k)
+            o[static_cast<std::size_t>(N) * i + static_cast<std::size_t>(k)] = v[i][k];
+    return out;
+}
+
+const TriangleMesh& as_mesh(const py::object& o, std::unique_ptr<TriangleMesh>& keep) {
+    if (py::isinstance<TriangleMesh>(o)) return o.cast<const TriangleMesh&>();
+    if (py::isinstance<py::str>(o) || py::hasattr(o, "__fspath__")) {
+        const std::string path = py::str(py::module_::import("os").attr("fspath")(o));
+        py::gil_scoped_release release;
+        keep = std::make_unique<TriangleMesh>(mesh::load_mesh(path));
+        return *keep;
+    }
+    throw InputError("expected a depict.Mesh or a mesh file's path");
+}
+
+scene::Style as_style(const py::object& o) {
+    if (py::isinstance<py::str>(o) || py::hasattr(o, "__fspath__"))
+        return scene::load_style(py::str(py::module_::import("os").attr("fspath")(o)));
+    if (py::isinstance<py::dict>(o))
+        return scene::parse_style(from_python(o, "style").dump(2), "<style dict>");
+    throw InputError("style: expected a preset name, a style JSON file or a dict");
+}
+
+std::pair<int, int> as_size(const py::object& o) {
+    if (py::isinstance<py::str>(o)) return cli::parse_size(o.cast<std::string>());
+    std::pair<int, int> s;
+    try {
+        s = o.cast<std::pair<int, int>>();
+    } catch (const py::cast_error&) {
+        throw InputError("size: expected (width, height) or 'WxH'");
+    }
+    return cli::parse_size(std::to_string(s.first) + "x" + std::to_string(s.second), "size");
+}
+
+// The camera keywords: view (X,Y,Z toward the model), fov, path, object_motion.
+cli::CameraOptions camera_options(const py::object& camera, int frames) {
+    cli::CameraOptions c;
+    c.frames = frames;
+    if (!camera.is_none()) {
+        if (!py::isinstance<py::dict>(camera))
+            throw InputError(
+                "camera: expected a dict with view, fov, path and object_motion (any of them)");
+        for (auto [k, v] : camera.cast<py::dict>()) {
+            const std::string key = py::str(k);
+            if (key == "view") {
+                if (py::isinstance<py::str>(v)) {
+                    c.view = v.cast<std::string>();
+                } else {
+                    auto d = as_doubles(v, "camera view");
+                    if (d.size() != 3) throw InputError("camera view: expected three numbers");
+                    c.view = fmt::format("{},{},{}", static_cast<float>(d.data()[0]),
+                                         static_cast<float>(d.data()[1]),
+                                         static_cast<float>(d.data()[2]));
+                }
+                cli::parse_view(c.view);
+            } else if (key == "fov") {
+                c.fov = v.cast<float>();
+            } else if (key == "path") {
+                c.path = v.cast<std::string>();
+            } else if (key == "object_motion") {
+                c.object_motion = v.cast<std::string>();
+            } else {
+                throw InputError("camera: unknown key '" + key +
+                                 "' (view, fov, path, object_motion)");
+            }
+        }
+    }
+    c.validate();
+    return c;
+}
+
+py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
+                 const py::object& size_obj, const py::object& camera, int frames,
+                 std::uint64_t seed, int samples, float crease, float light_orbit,
+                 const py::object& progress) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const cli::CameraOptions cam_opts = camera_options(camera, frames);
+    const auto [width, height] = as_size(size_obj);
+    scene::Style style = as_style(style_obj);
+    if (samples > 0) {
+        if (samples > 16 || (samples & (samples - 1)))
+            throw InputError("samples must be 1, 2, 4, 8 or 16");
+        style.samples = samples;
+    }
+    if (!(std::abs(light_orbit) <= 36000.0f))
+        throw InputError("light_orbit must be a number of degrees in [-36000, 36000]");
+    if (!(crease >= 0.0f && crease <= 180.0f))
+        throw InputError("crease_angle must be in [0, 180] degrees");
+    render::check_style(style);
+    const scene::CameraPath path = cam_opts.camera_path(light_orbit != 0.0f);
+    std::unique_ptr<TriangleMesh> loaded;
+    const TriangleMesh& given = as_mesh(mesh_obj, loaded);
+    const bool painterly = render::is_painterly_renderer(style.shading);
+    std::vector<image::Image> images;
+    nlohmann::json stats = nlohmann::json::array();
+    std::string gl_renderer;
+    std::size_t triangles = 0;
+    run_long(progress, [&] {
+        TriangleMesh split;
+        const TriangleMesh* m = &given;
+        if (crease > 0.0f) {
+            split = given;
+            mesh::split_creases(split, crease);
+            mesh::compute_vertex_normals(split);
+            m = &split;
+        }
+        triangles = m->triangle_count();
+        const cli::ObjectAnimation objects = cam_opts.object_animation(*m);
+        const float aspect = static_cast<float>(width) / static_cast<float>(height);
+        const scene::Camera base = cam_opts.base(*m, aspect);
+        const float radius = m->bounding_radius();
+        gl::Context& ctx = gl::headless_context();
+        gl_renderer = ctx.renderer();
+        render::StyleRenderer renderer(*m, style, seed, width, height);
+        Progress bar("render", static_cast<std::size_t>(frames));
+        for (int i = 0; i < frames; ++i) {
+            const float t = scene::CameraPath::frame_time(i, frames);
+            const scene::Camera cam = path.at(base, t, radius);
+            images.push_back(renderer.frame(cam, objects.at_frame(i, frames),
+                                            scene::lights_turned(style, light_orbit * t)));
+            const render::FrameStats& st = renderer.stats();
+            nlohmann::json f = {{"frame", i}};
+            if (painterly) f["layers"] = render::painterly_report(st);
+            if (st.tracked) f["objects"] = render::sliding_report(st, m->object_names);
+            stats.push_back(f);
+            bar.advance();
+        }
+    });
+    nlohmann::json report = {
+        {"shading", style.shading},
+        {"size", {width, height}},
+        {"frames", stats},
+        {"triangles", triangles},
+        {"seed", seed},
+        {"gl_renderer", gl_renderer},
+        {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+    py::list out;
+    for (auto& img : images) out.append(py::cast(std::move(img)));
+    return py::make_tuple(out, to_python(report));
+}
+
+py::tuple lines(const py::object& mesh_obj, const py::object& size_obj, const py::object& camera,
+                int frames, const std::string& kinds, const std::string& hidden, float crease,
+                float suggestive, float width_px, const py::object& progress) {
+    const cli::CameraOptions cam_opts = camera_options(camera, frames);
+    if (hidden != "drop" && hidden != "keep")
+        throw InputError("hidden must be drop or keep, got '" + hidden + "'");
+    if (!(crease >= 0.0f && crease <= 180.0f))
+        throw InputError("crease_angle must be in [0, 180] degrees");
+    if (!(suggestive >= 0.0f && suggestive < 1e6f))
+        throw InputError("suggestive_threshold must be ≥ 0");
+    if (!(width_px > 0.0f && width_px < 1000.0f)) throw InputError("width must be in (0, 1000)");
+    const auto [width, height] = as_size(size_obj);
+    render::lines::LineOptions lo;
+    lo.kinds = render::lines::parse_kinds(kinds);
+    lo.keep_hidden = hidden == "keep";
+    lo.crease_angle_deg = crease;
+    lo.suggestive_threshold = suggestive;
+    lo.stroke_width = width_px;
+    const scene::CameraPath path = cam_opts.camera_path();
+    std::unique_ptr<TriangleMesh> loaded;
+    const TriangleMesh& m = as_mesh(mesh_obj, loaded);
+    std::vector<drawing::Drawing> out;
+    nlohmann::json stats = nlohmann::json::array();
+    run_long(progress, [&] {
+        const cli::ObjectAnimation objects = cam_opts.object_animation(m);
+        const float aspect = static_cast<float>(width) / static_cast<float>(height);
+        const scene::Camera base = cam_opts.base(m, aspect);
+        const float radius = m.bounding_radius();
+        auto lm = std::make_unique<render::lines::LineMesh>(
+            objects.empty() ? m : mesh::posed(m, objects.at_frame(0, frames)), lo);
+        render::lines::LineWorkspace workspace;
+        Progress bar("lines", static_cast<std::size_t>(frames));
+        for (int i = 0; i < frames; ++i) {
+            const scene::Camera cam =
+                path.at(base, scene::CameraPath::frame_time(i, frames), radius);
+            if (!objects.empty() && i > 0)
+                lm = std::make_unique<render::lines::LineMesh>(
+                    mesh::posed(m, objects.at_frame(i, frames)), lo);
+            render::lines::LineStats st;
+            out.push_back(
+                render::lines::extract_lines(*lm, cam, width, height, lo, &st, &workspace));
+            nlohmann::json f = render::lines::stats_json(st);
+            f["frame"] = i;
+            stats.push_back(f);
+            bar.advance();
+        }
+    });
+    py::list drawings;
+    for (auto& d : out) drawings.append(py::cast(std::move(d)));
+    return py::make_tuple(drawings, to_python({{"size", {width, height}}, {"frames", stats}}));
+}
+
+}  // namespace
+
+void bind_scene(py::module_& m) {
+    py::class_<TriangleMesh>(
+        m, "Mesh",
+        R"doc(A triangle mesh: welded positions, per-vertex normals, triangles, object ids.
+
+Mesh.load(path) reads OBJ, PLY, STL, OFF, glTF/GLB, FBX, DAE, … (assimp) or builtin:sphere,
+builtin:torus, builtin:cube, builtin:pair, builtin:terrain[:CELLS]; Mesh(vertices, faces)
+makes one from arrays (normals computed when not given).)doc")
+        .def(py::init(&mesh_from_arrays), py::arg("vertices"), py::arg("faces"),
+             py::arg("normals") = py::none(),
+             "A mesh from vertices (N×3), faces (M×3 vertex indices, counter-clockwise seen from "
+             "outside) and optional normals (N×3).")
+        .def_static(
+            "load",
+            [](const std::string& path, long long max_triangles, double timeout) {
+                if (max_triangles < 1) throw InputError("max_triangles must be at least 1");
+                if (!(timeout > 0.0 && timeout <= 86400.0))
+                    throw InputError("timeout must be in (0, 86400] seconds per 100 MB");
+                mesh::MeshLimits l;
+                l.max_triangles = static_cast<std::size_t>(max_triangles);
+                l.seconds_per_100mb = timeout;
+                py::gil_scoped_release release;
+                return mesh::load_mesh(path, l);
+            },
+            py::arg("path"), py::arg("max_triangles") = 50'000'000LL, py::arg("timeout") = 10.0,
+            "Read a mesh file or a builtin: shape (as depict render's --max-triangles and "
+            "--mesh-timeout bound it).")
+        .def_property_readonly(
+            "vertices", [](const TriangleMesh& t) { return rows(t.positions); },
+            "N×3 float32 positions (a copy).")
+        .def_property_readonly(
+            "normals", [](const TriangleMesh& t) { return rows(t.normals); },
+            "N×3 float32 unit normals (a copy).")
+        .def_property_readonly(
+            "faces", [](const TriangleMesh& t) { return rows(t.triangles); },
+            "M×3 uint32 vertex indices (a copy).")
+        .def_property_readonly(
+            "object_ids",
+            [](const TriangleMesh& t) {
+                return py::array_t<std::uint32_t>(t.vertex_object.size(), t.vertex_object.data());
+            },
+            "Per vertex, the object it belongs to.")
+        .def_readonly("object_names", &TriangleMesh::object_names)
+        .def_property_readonly("vertex_count", &TriangleMesh::vertex_count)
+        .def_property_readonly("triangle_count", &TriangleMesh::triangle_count)
+        .def_property_readonly("bounding_radius", &TriangleMesh::bounding_radius)
+        .def("__repr__", [](const TriangleMesh& t) {
+            return fmt::format("<depict.Mesh {} vertices, {} triangles, {} objects>",
+                               t.vertex_count(), t.triangle_count(), t.object_count());
+        });
+
+    m.def("render", &render, py::arg("mesh"), py::arg("style") = "toon", py::kw_only(),
+          py::arg("size") = py::make_tuple(800, 600), py::arg("camera") = py::none(),
+          py::arg("frames") = 1, py::arg("seed") = 1, py::arg("samples") = 0,
+          py::arg("crease_angle") = 0.0f, py::arg("light_orbit") = 0.0f,
+          py::arg("progress") = py::none(),
+          R"doc(Render a mesh with any of depict's renderers; returns (frames, report).
+
+mesh: a depict.Mesh or a mesh file's path. style: a preset name (toon, lambert, phong, xtoon-…,
+painterly, halftone, hatching, paper, …), a style JSON file or a dict (docs/style-reference.md).
+size: (width, height). camera: a dict of view (X, Y, Z toward the model), fov (degrees), path
+(orbit:DEG[,ELEV] pan:DX,DY zoom:F dolly:F roll:DEG keyframes:FILE.json, joined with '+'),
+object_motion (OBJECT:spin:DEG[,AXIS] …). frames: along the path (orbit:360 by default when
+several frames and nothing else moves). seed: same seed, same pixels. samples: antialiasing
+(0: the style's). crease_angle: keep sharper edges hard. light_orbit: degrees the lights turn.
+progress: callable(label, done, total) (depict.render shows a tqdm bar when tqdm is installed).
+
+frames is a list of depict.Image (the pixels `depict render` writes for the same arguments);
+report a dict (per frame: painterly strokes per layer, pattern sliding per object).)doc");
+    m.def(
+        "lines", &lines, py::arg("mesh"), py::kw_only(), py::arg("size") = py::make_tuple(800, 600),
+        py::arg("camera") = py::none(), py::arg("frames") = 1, py::arg("kinds") = "all",
+        py::arg("hidden") = "drop", py::arg("crease_angle") = 40.0f,
+        py::arg("suggestive_threshold") = 1.0f, py::arg("width") = 1.5f,
+        py::arg("progress") = py::none(),
+        R"doc(Extract a mesh's lines as drawings; returns (drawings, report), one drawing per frame.
+
+kinds: 'all' or a comma list of silhouette, crease, border, suggestive. hidden: 'drop' or 'keep'
+(hidden parts kept in category hidden/OBJECT). crease_angle: degrees. suggestive_threshold: the
+suggestive contours' curvature threshold. width: stroke width in pixels. size and camera as in
+depict.render. The drawings are those `depict lines` writes for the same arguments.)doc");
+    m.def("style_presets", &scene::builtin_style_names, "The built-in style names.");
+    m.def(
+        "style_schema", []() { return to_python(scene::style_schema_json()); },
+        "Every style parameter: name, type, range, default and doc line (depict styles "
+        "--schema), the description the JSON reader, the studio's panel and the docs use.");
+    m.def(
+        "load_style",
+        [](const py::object& style) {
+            const scene::Style s = as_style(style);
+            render::check_style(s);  // the renderer's own keys, as depict render checks them
+            return to_python(s.doc);
+        },
+        py::arg("style"),
+        "A style (preset name, JSON file or dict) read and checked, as its JSON document: "
+        "depict.InputError names the JSON path of a bad value.");
+    m.def(
+        "toon_texture",
+        [](const std::string& spec, const py::object& resize) {
+            const auto& builtin = render::builtin_toon_texture_specs();
+            const auto it = builtin.find(spec + ".json");
+            image::Image tex =
+                it != builtin.end() && !std::filesystem::exists(spec)
+                    ? render::build_toon_texture_file(it->second, "data/toon/" + it->first)
+                    : render::build_toon_texture_file(read_file(spec, 1 << 24), spec);
+            if (!resize.is_none()) {
+                const auto [w, h] = as_size(resize);
+                tex = image::resize(tex, w, h, image::ResampleFilter::Triangle);
+            }
+            return tex;
+        },
+        py::arg("spec"), py::kw_only(), py::arg("resize") = py::none(),
+        "A 2D X-Toon texture (x: tone, y: detail, top row D = 1) from a spec JSON file or a "
+        "built-in spec name, as depict toon-texture; resize=(width, height) resamples it.");
+}
+
+}  // namespace depict::python

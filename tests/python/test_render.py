@@ -1,0 +1,121 @@
+"""depict.Mesh, depict.render and depict.lines against depict render / depict lines: the same
+pixels and lines for the same arguments (these need an OpenGL context: llvmpipe in CI)."""
+
+import json
+import pathlib
+
+import numpy as np
+import pytest
+
+import depict
+from conftest import SOURCE_DIR, run_cli
+
+SIZE = (160, 120)
+
+
+def cli_frames(tmp_path, *args, frames=1):
+    out = tmp_path / "cli.png"
+    run_cli("render", *args, "-o", out, "--size", f"{SIZE[0]}x{SIZE[1]}", "--frames", frames)
+    if frames == 1:
+        return [out.read_bytes()]
+    return [(tmp_path / f"cli_{i:04d}.png").read_bytes() for i in range(frames)]
+
+
+@pytest.mark.parametrize("style", ["toon", "xtoon-dof-blur", "halftone"])
+def test_one_frame_is_the_cli_png(tmp_path, style):
+    frames, report = depict.render("builtin:torus", style, size=SIZE)
+    assert len(frames) == 1 and isinstance(frames[0], depict.Image)
+    assert (frames[0].width, frames[0].height) == SIZE
+    assert frames[0].to_png() == cli_frames(tmp_path, "builtin:torus", "--style", style)[0]
+    assert report["size"] == list(SIZE) and len(report["frames"]) == 1
+
+
+def test_painterly_sequence_with_a_camera_is_the_cli_sequence(tmp_path):
+    mesh = depict.Mesh.load("builtin:sphere")
+    frames, report = depict.render(mesh, "painterly", size=SIZE, frames=3, seed=7,
+                                   camera={"view": (0.2, -0.3, -1.0), "path": "orbit:40"})
+    cli = cli_frames(tmp_path, "builtin:sphere", "--style", "painterly", "--seed", 7,
+                     "--view", "0.2,-0.3,-1", "--camera-path", "orbit:40", frames=3)
+    assert [f.to_png() for f in frames] == cli
+    assert report["shading"] == "painterly"
+    assert all(f["layers"] and f["layers"][0]["strokes"] > 0 for f in report["frames"])
+
+
+def test_style_dict_is_the_style_file(tmp_path):
+    doc = json.loads((SOURCE_DIR / "data/styles/warm.json").read_text())
+    frames, _ = depict.render("builtin:cube", doc, size=SIZE)
+    assert frames[0].to_png() == cli_frames(tmp_path, "builtin:cube", "--style", "warm")[0]
+    # A changed parameter changes the picture (the dict is really read).
+    doc["background"] = "#000000"
+    dark, _ = depict.render("builtin:cube", doc, size=SIZE)
+    assert dark[0].to_numpy()[0, 0, 0] == 0
+    assert frames[0].to_numpy()[0, 0, 0] == 0xFA
+
+
+def test_mesh_from_arrays():
+    v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], dtype=np.float64)
+    f = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    m = depict.Mesh(v, f)
+    assert (m.vertex_count, m.triangle_count) == (4, 4)
+    np.testing.assert_array_equal(m.vertices, v.astype(np.float32))
+    np.testing.assert_array_equal(m.faces, f)
+    np.testing.assert_allclose(np.linalg.norm(m.normals, axis=1), 1.0, atol=1e-6)
+    frames, _ = depict.render(m, "lambert", size=(64, 48))
+    px = frames[0].to_numpy()
+    assert (px[:, :, :3] != px[0, 0, :3]).any()  # something was drawn over the background
+
+
+def test_loaded_mesh_is_the_file(tmp_path):
+    obj = tmp_path / "tri.obj"
+    obj.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n")
+    m = depict.Mesh.load(str(obj))
+    assert m.triangle_count == 4
+    frames, _ = depict.render(m, "toon", size=SIZE)
+    assert frames[0].to_png() == cli_frames(tmp_path, obj, "--style", "toon")[0]
+
+
+@pytest.mark.parametrize("vertices, faces, message", [
+    (np.zeros((3, 2)), [[0, 1, 2]], "shape"),
+    ([[0, 0, 0], [1, 0, 0], [0, np.nan, 0]], [[0, 1, 2]], "not finite"),
+    ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 1, 5]], "vertex 5"),
+    ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 1, -1]], "vertex -1"),
+    ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0.5, 1, 2]], "integer"),
+])
+def test_bad_mesh_arrays_are_input_errors(vertices, faces, message):
+    with pytest.raises(depict.InputError, match=message):
+        depict.Mesh(vertices, faces)
+
+
+def test_bad_render_arguments_are_input_errors(tmp_path):
+    with pytest.raises(depict.InputError, match="nope"):
+        depict.render("builtin:torus", "nope", size=SIZE)
+    with pytest.raises(depict.InputError, match="thresholds"):
+        depict.render("builtin:torus", {"shading": "toon", "toon": {"thresholds": "x"}})
+    with pytest.raises(depict.InputError, match="frames"):
+        depict.render("builtin:torus", frames=0)
+    with pytest.raises(depict.InputError, match="camera"):
+        depict.render("builtin:torus", camera={"zoom": 2})
+    with pytest.raises(depict.InputError, match="missing.obj"):
+        depict.render(str(tmp_path / "missing.obj"))
+    with pytest.raises(depict.InputError, match="size"):
+        depict.render("builtin:torus", size=(0, 10))
+
+
+def test_lines_are_the_cli_svg(tmp_path):
+    drawings, report = depict.lines("builtin:torus", size=SIZE, kinds="silhouette,crease")
+    out = tmp_path / "lines.svg"
+    run_cli("lines", "builtin:torus", "-o", out, "--size", f"{SIZE[0]}x{SIZE[1]}",
+            "--kinds", "silhouette,crease")
+    assert drawings[0].to_svg() == out.read_text()
+    assert report["frames"][0]["strokes"] == len(drawings[0]) > 0
+    assert {s.nature for s in drawings[0].strokes} <= {"silhouette", "crease"}
+
+
+def test_sphere_silhouette_radius():
+    # A sphere's silhouette is a circle round the frame's centre (the camera frames the sphere):
+    # every sample at one distance from it, the sphere filling the frame but for its margin.
+    drawings, _ = depict.lines("builtin:sphere", size=(400, 400), kinds="silhouette")
+    pts = np.concatenate([s.points for s in drawings[0].strokes])
+    r = np.linalg.norm(pts - [200, 200], axis=1)
+    assert r.std() / r.mean() < 0.01
+    assert 150 < r.mean() < 200
