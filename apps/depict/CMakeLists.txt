@@ -22,7 +22,8 @@ target_compile_definitions(depict_cli_lib PRIVATE DEPICT_SOURCE_DIR="${PROJECT_S
 if(DEPICT_BUILD_VIEWER AND GLFW_FOUND AND IMGUI_FOUND)
   target_sources(depict_cli_lib PRIVATE
     studio/studio.cpp studio/session.cpp studio/script.cpp studio/watch.cpp studio/panel.cpp
-    studio/canvas.cpp studio/canvas_view.cpp studio/palette_tool.cpp studio/palette_view.cpp)
+    studio/canvas.cpp studio/canvas_view.cpp studio/palette_tool.cpp studio/palette_view.cpp
+    studio/pattern_tool.cpp studio/pattern_view.cpp)
   target_link_libraries(depict_cli_lib PUBLIC PkgConfig::GLFW PkgConfig::IMGUI PkgConfig::EPOXY
                         ${CMAKE_DL_LIBS})
   set(DEPICT_HAVE_STUDIO ON PARENT_SCOPE)

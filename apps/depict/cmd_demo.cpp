@@ -182,27 +182,43 @@ Section studio_section(const fs::path& dir, const std::string& mesh) {
         shown.back() = before + "; show figures off; screenshot " + image + " ui; quit";
         s.items.push_back({title, image, command_line(shown), "", {}});
     }
-    // The palette tool on a rendering of the gallery's (its input, made here first).
-    const std::string input = "studio_palette_input.png";
-    if (run({"render", "builtin:pair", "--style", "warm", "--size", "480x360", "-o",
-             (dir / input).string(), "--quiet"}) == 0) {
-        const std::string image = "studio_palette.png";
-        const std::string edits = "palette max-colors 5; edit 1 hue +160; edit 2 chroma 1.5";
+    // The 2D tools, each on an input of the gallery's, driven by script commands.
+    auto tool_shot = [&](const std::string& input, const std::string& steps,
+                         const std::string& image, const std::string& title) {
         const std::vector<std::string> args = {
-            "studio", (dir / input).string(), "--window", "1200x560", "--quiet", "--exec",
-            edits + "; show figures off; screenshot " + (dir / image).string() + " ui; quit"};
+            "studio",
+            (dir / input).string(),
+            "--window",
+            "1200x560",
+            "--quiet",
+            "--exec",
+            steps + "; show figures off; screenshot " + (dir / image).string() + " ui; quit"};
         std::string cmd = prefix + shell_quote(self.string());
         for (const auto& a : args) cmd += " " + shell_quote(a);
-        if (std::system((cmd + " >/dev/null 2>&1").c_str()) == 0 && fs::exists(dir / image)) {
-            std::vector<std::string> shown = args;
-            shown[1] = input;
-            shown.back() = edits + "; show figures off; screenshot " + image + " ui; quit";
-            s.items.push_back({"The palette tool: a rendering's palette edited, recoloured live",
-                               image, command_line(shown), "", {}});
-        } else {
-            log::warn("demo: the studio could not take its screenshot of the palette tool");
+        if (std::system((cmd + " >/dev/null 2>&1").c_str()) != 0 || !fs::exists(dir / image)) {
+            log::warn("demo: the studio could not take its screenshot {}", image);
+            return;
         }
-    }
+        std::vector<std::string> shown = args;
+        shown[1] = input;
+        shown.back() = steps + "; show figures off; screenshot " + image + " ui; quit";
+        s.items.push_back({title, image, command_line(shown), "", {}});
+    };
+    // The pattern tool on the hatching reference the patterns section made: a region with a
+    // diamond hole filled by synthesis.
+    if (fs::exists(dir / "patterns/hatching.svg"))
+        tool_shot("patterns/hatching.svg",
+                  "mode pattern; pattern scale 3; pattern rings 3; region 5,5 135,5 135,125 5,125; "
+                  "region 70,30 110,65 70,100 30,65",
+                  "studio_pattern.png",
+                  "The pattern tool: the hatching's elements, a region with a hole filled like it");
+    // The palette tool on a rendering made here.
+    const std::string input = "studio_palette_input.png";
+    if (run({"render", "builtin:pair", "--style", "warm", "--size", "480x360", "-o",
+             (dir / input).string(), "--quiet"}) == 0)
+        tool_shot(input, "palette max-colors 5; edit 1 hue +160; edit 2 chroma 1.5",
+                  "studio_palette.png",
+                  "The palette tool: a rendering's palette edited, recoloured live");
     return s;
 }
 

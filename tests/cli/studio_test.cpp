@@ -365,6 +365,86 @@ TEST(Studio, PaletteSessionSavesWhatTheBatchVerbsWrite) {
     EXPECT_EQ(rep["edits"].size(), 2u);
 }
 
+// The pattern tool: a region with a hole, a path and a rectangle filled as depict synth fills
+// them; the analysis as depict analyze draws it; a reference drawn by hand analysed like the
+// same strokes in a file; undo/redo exact; refused changes warn and change nothing.
+TEST(Studio, PatternSessionSavesWhatTheBatchVerbsWrite) {
+    REQUIRE_XVFB();
+    TempDir dir;
+    std::string ref =
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"200\" height=\"150\" "
+        "viewBox=\"0 0 200 150\">\n";
+    for (int y = 10; y < 140; y += 20)
+        for (int x = 10; x < 190; x += 20)
+            ref += "<path d=\"M " + std::to_string(x) + " " + std::to_string(y) + " L " +
+                   std::to_string(x + 8) + " " + std::to_string(y + 3) +
+                   "\" fill=\"none\" stroke=\"#000000\" stroke-width=\"1.5\"/>\n";
+    test::write_text(dir / "ref.svg", ref + "</svg>\n");
+    const std::string head =
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"200\" height=\"150\" "
+        "viewBox=\"0 0 200 150\">\n<path d=\"";
+    test::write_text(dir / "region.svg", head +
+                                             "M 10 10 L 190 10 L 190 140 L 10 140 Z M 70 50 L 130 "
+                                             "50 L 130 100 L 70 100 Z\" fill=\"none\" "
+                                             "stroke=\"#000000\"/>\n</svg>\n");
+    test::write_text(dir / "path.svg", head +
+                                           "M 10 120 L 100 30 L 190 120\" fill=\"none\" "
+                                           "stroke=\"#000000\"/>\n</svg>\n");
+    test::write_text(
+        dir / "run.txt",
+        "reference ref.svg\npattern scale 6\npattern seed 3\n"
+        "region 10,10 190,10 190,140 10,140\nregion 70,50 130,50 130,100 70,100\n"
+        "save-pattern region.out.svg\nsave-analysis analysis.svg\n"
+        "pattern variation 0.4\nsave-pattern varied.svg\nundo\nsave-pattern undone.svg\n"
+        "redo\nsave-pattern redone.svg\nundo\n"
+        "region 0,0 50,50 100,100\npattern rings 9\nsave-pattern same.svg\n"
+        "path 10,120 100,30 190,120\npattern orient on\nsave-pattern path.out.svg\n"
+        "rect 300x120\nsave-pattern rect.out.svg\nsave-pattern-report r.json\n"
+        "quit\n");
+    const auto r = run_studio(dir.path(), {"builtin:sphere", "--size", "64x48", "--script",
+                                           "run.txt"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("run.txt:15:"), std::string::npos) << "a flat ring: " << r.err;
+    EXPECT_NE(r.err.find("run.txt:16:"), std::string::npos) << "rings 9: " << r.err;
+    auto cli = [&](std::vector<std::string> args) {
+        for (auto& a : args)
+            if (a.find(".svg") != std::string::npos) a = (dir / a).string();
+        args.push_back("-q");
+        const auto c = test::run_cli(args);
+        ASSERT_EQ(c.code, 0) << c.err;
+    };
+    cli({"synth", "ref.svg", "-e", "6", "--seed", "3", "--region", "region.svg", "-o", "c1.svg"});
+    cli({"synth", "ref.svg", "-e", "6", "--seed", "3", "--region", "region.svg", "--variation",
+         "0.4", "-o", "c2.svg"});
+    cli({"synth", "ref.svg", "-e", "6", "--seed", "3", "--path", "path.svg", "--orient", "-o",
+         "c3.svg"});
+    cli({"synth", "ref.svg", "-e", "6", "--seed", "3", "--rect", "300x120", "--orient", "-o",
+         "c4.svg"});
+    cli({"analyze", "ref.svg", "-e", "6", "-o", "ca.svg"});
+    EXPECT_TRUE(same_bytes(dir / "region.out.svg", dir / "c1.svg"));
+    EXPECT_TRUE(same_bytes(dir / "analysis.svg", dir / "ca.svg"));
+    EXPECT_TRUE(same_bytes(dir / "varied.svg", dir / "c2.svg"));
+    EXPECT_FALSE(same_bytes(dir / "varied.svg", dir / "c1.svg")) << "variation did nothing";
+    EXPECT_TRUE(same_bytes(dir / "undone.svg", dir / "c1.svg"));
+    EXPECT_TRUE(same_bytes(dir / "redone.svg", dir / "c2.svg"));
+    EXPECT_TRUE(same_bytes(dir / "same.svg", dir / "c1.svg")) << "a refused change changed it";
+    EXPECT_TRUE(same_bytes(dir / "path.out.svg", dir / "c3.svg"));
+    EXPECT_TRUE(same_bytes(dir / "rect.out.svg", dir / "c4.svg"));
+    const auto rep = nlohmann::json::parse(test::read_text(dir / "r.json"));
+    EXPECT_EQ(rep["analysis"]["elements"].size(), 63u);
+    EXPECT_EQ(rep["parameters"]["orient"], true);
+
+    // A reference drawn by hand: analysed as the same strokes saved to a file.
+    const auto h = run_studio(dir.path(), {"builtin:sphere", "--size", "64x48", "--exec",
+                                           "mode pattern; ref-stroke 10,10 30,12 50,10; ref-stroke "
+                                           "10,30 30,32 50,30; ref-stroke 10,50 30,52 50,50; "
+                                           "pattern scale 5; save-reference hand.svg; "
+                                           "save-analysis hand_a.svg; quit"});
+    ASSERT_EQ(h.code, 0) << h.err;
+    cli({"analyze", "hand.svg", "-e", "5", "-o", "hand_c.svg"});
+    EXPECT_TRUE(same_bytes(dir / "hand_a.svg", dir / "hand_c.svg"));
+}
+
 TEST(Studio, BadInputsEndWithExit2BeforeAnyWindow) {
     REQUIRE_STUDIO();
     TempDir dir;

@@ -12,6 +12,7 @@
 #include "depict/drawing/scap.h"
 #include "depict/drawing/svg.h"
 #include "depict/image/io.h"
+#include "worker.h"
 
 namespace depict::studio {
 namespace fs = std::filesystem;
@@ -236,7 +237,7 @@ const simplify::SimplifyResult& Canvas::shown() {
         take(job_.get());
     if (stale_ && !job_.valid()) {
         stale_ = false;
-        job_ = std::async(std::launch::async, job());
+        job_ = std::async(std::launch::async, [j = job()] { return leave_a_core(j); });
     }
     return at_level();
 }

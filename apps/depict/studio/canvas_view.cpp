@@ -33,14 +33,6 @@ float number(const std::string& s, const Command& c) {
     return x;
 }
 
-ImU32 im_color(const glm::vec4& linear) {
-    const glm::dvec3 s = color::linear_to_srgb(glm::dvec3(linear));
-    return IM_COL32(static_cast<int>(std::clamp(s.r, 0.0, 1.0) * 255),
-                    static_cast<int>(std::clamp(s.g, 0.0, 1.0) * 255),
-                    static_cast<int>(std::clamp(s.b, 0.0, 1.0) * 255),
-                    static_cast<int>(std::clamp(linear.a, 0.0f, 1.0f) * 255));
-}
-
 // A stroke's colour under the view's colouring.
 glm::vec4 color_of(const drawing::Stroke& s, const CanvasView& v, int cluster) {
     if (v.color_by == "cluster" && cluster >= 0) return drawing::id_color(cluster);
@@ -78,14 +70,7 @@ void execute_canvas(Canvas& cv, CanvasView& view, const Command& c) {
     } else if (n == "level") {
         warn_if(cv.set_level(static_cast<int>(number(c.args.at(0), c))));
     } else if (n == "stroke") {
-        std::vector<glm::vec2> pts;
-        for (const auto& a : c.args) {
-            const auto comma = a.find(',');
-            if (comma == std::string::npos)
-                throw InputError(c.source, c.line, "'" + a + "': a point is X,Y");
-            pts.emplace_back(number(a.substr(0, comma), c), number(a.substr(comma + 1), c));
-        }
-        warn_if(cv.stroke(pts, view.pen_width));
+        warn_if(cv.stroke(parse_points(c), view.pen_width));
     } else if (n == "undo") {
         warn_if(cv.undo());
     } else if (n == "redo") {
@@ -246,13 +231,7 @@ void canvas_panel(Canvas& cv, CanvasView& v, bool timings) {
             if (ImGui::Selectable(x, v.layout == x)) v.layout = x;
         ImGui::EndCombo();
     }
-    ImGui::BeginDisabled(!cv.can_undo());
-    if (ImGui::Button("undo")) cv.undo();
-    ImGui::EndDisabled();
-    ImGui::SameLine();
-    ImGui::BeginDisabled(!cv.can_redo());
-    if (ImGui::Button("redo")) cv.redo();
-    ImGui::EndDisabled();
+    undo_redo(cv);
     const auto& r = cv.shown();
     if (timings)
         ImGui::Text("%zu lines -> %zu (%.1f ms)%s", cv.drawing().strokes.size(),

@@ -11,6 +11,7 @@
 #include "depict/image/io.h"
 #include "depict/palette/palette_io.h"
 #include "depict/palette/pictures.h"
+#include "worker.h"
 
 namespace depict::studio {
 namespace fs = std::filesystem;
@@ -172,46 +173,48 @@ std::function<PaletteTool::Result()> PaletteTool::job() {
     // Everything the worker needs, copied or shared: the window goes on changing the tool.
     return [picture = picture_shared_, args = args_, edits = edits_, like = like_, cache = cache_,
             like_cache = like_cache_, done = &rows_done_, total = &rows_total_]() {
-        Result r;
-        const auto t0 = std::chrono::steady_clock::now();
-        try {
-            const palette::PaletteOptions o = args.options();
-            const std::string key = key_of(args);
-            if (cache->key != key || !cache->extraction) {
-                const int rows =
-                    palette::analysed_size(picture->width(), picture->height(), o.max_pixels)
-                        .second;
-                *done = 0;
-                *total = static_cast<std::size_t>(rows);
-                Progress::Scope scope(
-                    [done](const std::string&, std::size_t d, std::size_t) { *done = d; });
-                Progress bar("mean shift", static_cast<std::size_t>(rows));
-                cache->extraction = std::make_shared<const palette::Extraction>(
-                    palette::extract_palette(*picture, o, &bar));
-                cache->key = key;
-            }
-            r.extraction = cache->extraction;
-            const palette::Palette& from = r.extraction->palette;
-            const palette::RecolorOptions ro;
-            if (like) {
-                if (like_cache->key != key || !like_cache->extraction) {
-                    like_cache->extraction = std::make_shared<const palette::Extraction>(
-                        palette::extract_palette(*like, o));
-                    like_cache->key = key;
+        return leave_a_core([&] {
+            Result r;
+            const auto t0 = std::chrono::steady_clock::now();
+            try {
+                const palette::PaletteOptions o = args.options();
+                const std::string key = key_of(args);
+                if (cache->key != key || !cache->extraction) {
+                    const int rows =
+                        palette::analysed_size(picture->width(), picture->height(), o.max_pixels)
+                            .second;
+                    *done = 0;
+                    *total = static_cast<std::size_t>(rows);
+                    Progress::Scope scope(
+                        [done](const std::string&, std::size_t d, std::size_t) { *done = d; });
+                    Progress bar("mean shift", static_cast<std::size_t>(rows));
+                    cache->extraction = std::make_shared<const palette::Extraction>(
+                        palette::extract_palette(*picture, o, &bar));
+                    cache->key = key;
                 }
-                r.plan = palette::plan_like(from, like_cache->extraction->palette,
-                                            palette::Matching::Share, ro);
-            } else {
-                r.plan = palette::plan_edits(from, edits, ro);
+                r.extraction = cache->extraction;
+                const palette::Palette& from = r.extraction->palette;
+                const palette::RecolorOptions ro;
+                if (like) {
+                    if (like_cache->key != key || !like_cache->extraction) {
+                        like_cache->extraction = std::make_shared<const palette::Extraction>(
+                            palette::extract_palette(*like, o));
+                        like_cache->key = key;
+                    }
+                    r.plan = palette::plan_like(from, like_cache->extraction->palette,
+                                                palette::Matching::Share, ro);
+                } else {
+                    r.plan = palette::plan_edits(from, edits, ro);
+                }
+                r.recolored = palette::recolor(*picture, from, r.plan.maps, ro);
+            } catch (const Error& e) {
+                r = Result{};
+                r.error = e.what();
             }
-            r.recolored = palette::recolor(*picture, from, r.plan.maps, ro);
-        } catch (const Error& e) {
-            r = Result{};
-            r.error = e.what();
-        }
-        r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                   .count();
-        return r;
+            r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                       .count();
+            return r;
+        });
     };
 }
 

@@ -102,6 +102,8 @@ void draw_palette(PaletteTool& tool, PaletteView& view, ImDrawList* list, ImVec2
     if (fresh) {
         std::map<std::string, image::Image> made;
         for (const auto& w : wanted) {
+            // The picture itself never changes (a new one is a new tool): uploaded once.
+            if (w == "picture" && view.textures.count(w) && view.textures[w]) continue;
             const image::Image* img = picture_of(tool, r, w, made);
             if (!img || img->empty()) continue;
             auto& tex = view.textures[w];
@@ -222,13 +224,7 @@ void palette_panel(PaletteTool& tool, PaletteView& v, bool timings) {
             ImGui::TextWrapped("edits: %s", all.c_str());
         }
     }
-    ImGui::BeginDisabled(!tool.can_undo());
-    if (ImGui::Button("undo")) tool.undo();
-    ImGui::EndDisabled();
-    ImGui::SameLine();
-    ImGui::BeginDisabled(!tool.can_redo());
-    if (ImGui::Button("redo")) tool.redo();
-    ImGui::EndDisabled();
+    undo_redo(tool);
     ImGui::SetNextItemWidth(180);
     ImGui::InputText("##transfer", &v.transfer_path);
     ImGui::SameLine();

@@ -89,7 +89,18 @@ Command parse_line(const std::string& raw, const std::string& source, int line) 
         {"save-recolored", {1, 1}},
         {"save-swatch", {1, 1}},
         {"save-segmentation", {1, 1}},
-        {"save-scatter", {1, 1}}};
+        {"save-scatter", {1, 1}},
+        {"reference", {1, 1}},
+        {"ref-stroke", {2, 100000}},
+        {"pattern", {2, 2}},
+        {"region", {3, 100000}},
+        {"path", {2, 100000}},
+        {"rect", {1, 1}},
+        {"clear-target", {0, 0}},
+        {"save-pattern", {1, 1}},
+        {"save-analysis", {1, 1}},
+        {"save-pattern-report", {1, 1}},
+        {"save-reference", {1, 1}}};
     auto it = arity.find(c.name);
     if (it == arity.end())
         return fail(
@@ -98,7 +109,9 @@ Command parse_line(const std::string& raw, const std::string& source, int line) 
             "bench, show, quit; the canvas: load, epsilon, option, lod, level, stroke, undo, "
             "redo, color-by, view, save, save-drawing, save-report, send-lines, mode; the "
             "palette tool: picture, palette, edit, transfer, palette-view, save-palette, "
-            "save-target, save-recolored, save-swatch, save-segmentation, save-scatter)");
+            "save-target, save-recolored, save-swatch, save-segmentation, save-scatter; the "
+            "pattern tool: reference, ref-stroke, pattern, region, path, rect, clear-target, "
+            "save-pattern, save-analysis, save-pattern-report, save-reference)");
     if (c.args.size() < it->second.first || c.args.size() > it->second.second)
         return fail("wrong number of arguments");
     if (c.name == "frame" && !is_count(c.args[0], 0, 100000))
@@ -124,8 +137,8 @@ Command parse_line(const std::string& raw, const std::string& source, int line) 
         return fail("expected color-by cluster|category|nature|none");
     if (c.name == "view" && !one_of({"side", "overlay", "input", "result"}))
         return fail("expected view side|overlay|input|result");
-    if (c.name == "mode" && !one_of({"3d", "canvas", "palette"}))
-        return fail("expected mode 3d|canvas|palette");
+    if (c.name == "mode" && !one_of({"3d", "canvas", "palette", "pattern"}))
+        return fail("expected mode 3d|canvas|palette|pattern");
     if (c.name == "palette-view" &&
         !one_of({"side", "picture", "recolored", "swatch", "segmentation", "scatter"}))
         return fail("expected palette-view side|picture|recolored|swatch|segmentation|scatter");
@@ -146,6 +159,19 @@ Command parse_line(const std::string& raw, const std::string& source, int line) 
 }
 
 }  // namespace
+
+std::vector<glm::vec2> parse_points(const Command& c) {
+    std::vector<glm::vec2> pts;
+    for (const auto& a : c.args) {
+        float x = 0, y = 0;
+        char tail = 0;
+        if (std::sscanf(a.c_str(), "%f,%f%c", &x, &y, &tail) != 2 || !std::isfinite(x) ||
+            !std::isfinite(y))
+            throw InputError(c.source, c.line, "'" + a + "': a point is X,Y");
+        pts.emplace_back(x, y);
+    }
+    return pts;
+}
 
 std::vector<Command> parse_script(const std::string& text, const std::string& source) {
     std::vector<Command> out;

@@ -33,14 +33,18 @@
 //!   save F.svg|.png     the simplified drawing;  save-drawing F.svg  the drawing itself
 //!   save-report F.json
 //!   send-lines [KINDS]  the 3D view's lines (silhouette,crease,…) into the canvas
-//!   mode 3d|canvas|palette
+//!   mode 3d|canvas|palette|pattern
 //!
 //! The palette tool (a picture opened): picture, palette, edit, transfer, palette-view,
 //! save-palette, save-target, save-recolored, save-swatch, save-segmentation, save-scatter
 //! (palette_view.h); undo and redo act on it while it is shown.
+//! The pattern tool (mode pattern, or reference F): reference, ref-stroke, pattern, region,
+//! path, rect, clear-target, save-pattern, save-analysis, save-pattern-report, save-reference
+//! (pattern_view.h); undo and redo act on it while it is shown.
 //!
 //! Blank lines and lines starting with # are skipped; `--exec "a; b"` separates commands by ';'.
 
+#include <glm/vec2.hpp>
 #include <string>
 #include <vector>
 
@@ -53,6 +57,9 @@ struct Command {
     std::vector<std::string> args;  //!< set: {PATH, VALUE}, VALUE the rest of the line
     std::string where() const { return source + ":" + std::to_string(line); }
 };
+
+//! \brief The arguments X,Y X,Y … of `c` as points. \throw InputError naming its line.
+std::vector<glm::vec2> parse_points(const Command& c);
 
 //! \brief Parse and check every command (names, argument counts, numbers) before any runs.
 //! \throw InputError naming the source, the line and the reason.

@@ -31,6 +31,7 @@
 #include "depict/render/lines/lines.h"
 #include "palette_view.h"
 #include "panel.h"
+#include "pattern_view.h"
 #include "picture_texture.h"
 #include "script.h"
 #include "session.h"
@@ -146,9 +147,24 @@ struct Views {
     std::unique_ptr<studio::PaletteTool> palette;  // a picture opened: the palette tool
     studio::PaletteView palette_view;
     bool palette_shown = false;
+    std::unique_ptr<studio::PatternTool> pattern;  // stroke patterns by example
+    studio::PatternView pattern_view;
+    bool pattern_shown = false;
     void show(const std::string& mode) {
         canvas_shown = mode == "canvas";
         palette_shown = mode == "palette";
+        pattern_shown = mode == "pattern";
+    }
+    //! The pattern tool, opened on the canvas's drawing (or an empty reference to draw).
+    studio::PatternTool& pattern_tool() {
+        if (!pattern) {
+            drawing::Drawing d;
+            d.width = 400, d.height = 300;
+            std::string name = "a reference drawn here";
+            if (canvas) d = canvas->drawing(), name = canvas->name();
+            pattern = std::make_unique<studio::PatternTool>(std::move(d), name);
+        }
+        return *pattern;
     }
 };
 
@@ -180,7 +196,20 @@ bool execute(Views& v, ScriptRunner& r, const studio::Command& c, double frame_m
             fail("mode canvas: no drawing yet (open one, load one or send-lines)");
         if (m == "palette" && !v.palette) fail("mode palette: no picture yet (picture F)");
         if (m == "3d" && !v.scene) fail("mode 3d: no 3D scene (open a mesh)");
+        if (m == "pattern") v.pattern_tool();
         v.show(m);
+        return true;
+    }
+    if (studio::is_pattern_command(n) || (v.pattern_shown && (n == "undo" || n == "redo"))) {
+        if (n == "reference" && !v.pattern)
+            v.pattern =
+                std::make_unique<studio::PatternTool>(studio::Canvas::read(c.args[0]), c.args[0]);
+        else if (n == "undo" || n == "redo") {
+            studio::PatternTool& t = v.pattern_tool();
+            if (!(n == "undo" ? t.undo() : t.redo())) log::warn("{}: {}", c.where(), t.error());
+        } else
+            studio::execute_pattern(v.pattern_tool(), v.pattern_view, c);
+        v.show("pattern");
         return true;
     }
     if (studio::is_palette_command(n) || (v.palette_shown && (n == "undo" || n == "redo"))) {
@@ -188,6 +217,7 @@ bool execute(Views& v, ScriptRunner& r, const studio::Command& c, double frame_m
             v.palette = std::make_unique<studio::PaletteTool>(studio::PaletteTool::read(c.args[0]),
                                                               c.args[0]);
             v.palette_view.uploaded = -1;
+            v.palette_view.textures.clear();
         } else if (!v.palette) {
             fail(n + ": no picture yet (open one, or picture F)");
         } else if (n == "undo" || n == "redo") {
@@ -282,7 +312,8 @@ bool execute(Views& v, ScriptRunner& r, const studio::Command& c, double frame_m
         check_output_folder(c.args[0]);
         // Taken after this frame's UI is drawn, once the canvas shows its current result.
         if (r.ui_shot.empty() && !(v.canvas_shown && v.canvas && !v.canvas->settled()) &&
-            !(v.palette_shown && v.palette && !v.palette->settled()))
+            !(v.palette_shown && v.palette && !v.palette->settled()) &&
+            !(v.pattern_shown && v.pattern && !v.pattern->settled()))
             r.ui_shot = c.args[0];
         return false;
     }
@@ -513,8 +544,9 @@ int run_studio(const StudioOptions& o, const Common& common) {
 
     while (!script.quit && !glfwWindowShouldClose(win)) {
         const auto t0 = Clock::now();
-        const bool working =
-            (views.palette && views.palette->busy()) || (views.canvas && views.canvas->busy());
+        const bool working = (views.palette && views.palette->busy()) ||
+                             (views.canvas && views.canvas->busy()) ||
+                             (views.pattern && views.pattern->busy());
         if (script.done() && !working && !(scene && (scene->playing || scene->dirty())))
             glfwWaitEventsTimeout(0.05);  // idle: wake for the watcher
         else
@@ -552,7 +584,9 @@ int run_studio(const StudioOptions& o, const Common& common) {
         // the key light (ctrl).
         const bool on_canvas = views.canvas_shown && views.canvas;
         const bool on_palette = views.palette_shown && views.palette;
-        if (!io.WantCaptureMouse && scene && !on_canvas && !on_palette) {
+        const bool on_pattern = views.pattern_shown && views.pattern;
+        const bool on_tool = on_canvas || on_palette || on_pattern;  // a 2D tool, not the 3D view
+        if (!io.WantCaptureMouse && scene && !on_tool) {
             studio::Session& session = *scene;
             const ImVec2 d = io.MouseDelta;
             if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f) && (d.x != 0 || d.y != 0)) {
@@ -579,7 +613,7 @@ int run_studio(const StudioOptions& o, const Common& common) {
                 session.camera(fmt::format("dolly:{}", io.MouseWheel > 0 ? 0.9f : 1.1f));
         }
         if (!io.WantCaptureKeyboard) {
-            if (scene && !on_canvas && !on_palette) {
+            if (scene && !on_tool) {
                 if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false))
                     scene->playing = !scene->playing;
                 if (ImGui::IsKeyPressed(GLFW_KEY_R, false)) scene->camera("reset");
@@ -590,6 +624,8 @@ int run_studio(const StudioOptions& o, const Common& common) {
                 io.KeyShift ? views.canvas->redo() : views.canvas->undo();
             if (on_palette && io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false))
                 io.KeyShift ? views.palette->redo() : views.palette->undo();
+            if (on_pattern && io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false))
+                io.KeyShift ? views.pattern->redo() : views.pattern->undo();
             if (ImGui::IsKeyPressed(GLFW_KEY_U, false)) script.shown["ui"] = !script.shown["ui"];
             if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) glfwSetWindowShouldClose(win, 1);
         }
@@ -599,7 +635,12 @@ int run_studio(const StudioOptions& o, const Common& common) {
         glfwGetFramebufferSize(win, &fw, &fh);
         const bool show_ui = script.shown["ui"];
         const float area_w = static_cast<float>(fw) - (show_ui ? kPanelWidth : 0.0f);
-        if (on_palette) {
+        if (on_pattern) {
+            // The reference with its elements, the target with the synthesised pattern.
+            studio::draw_pattern(*views.pattern, views.pattern_view, ImGui::GetBackgroundDrawList(),
+                                 ImVec2(0, 0), ImVec2(area_w, static_cast<float>(fh)),
+                                 !io.WantCaptureMouse);
+        } else if (on_palette) {
             // The picture and its recolouring (or the swatch, segmentation, scatter).
             studio::draw_palette(*views.palette, views.palette_view, ImGui::GetBackgroundDrawList(),
                                  ImVec2(0, 0), ImVec2(area_w, static_cast<float>(fh)));
@@ -641,18 +682,22 @@ int run_studio(const StudioOptions& o, const Common& common) {
             ImGui::Begin(
                 "depict studio", nullptr,
                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-            if ((scene ? 1 : 0) + (views.canvas ? 1 : 0) + (views.palette ? 1 : 0) > 1) {
-                // Several: which one is shown.
-                if (scene && ImGui::RadioButton("3D view", !on_canvas && !on_palette))
-                    views.show("3d");
-                if (views.canvas) {
-                    if (scene) ImGui::SameLine();
-                    if (ImGui::RadioButton("canvas", on_canvas)) views.show("canvas");
-                }
-                if (views.palette) {
-                    if (scene || views.canvas) ImGui::SameLine();
-                    if (ImGui::RadioButton("palette", on_palette)) views.show("palette");
-                }
+            {
+                // What is shown: the 3D view, the canvas, the palette tool, the pattern tool
+                // (always there: it opens on the canvas's drawing, or an empty reference).
+                bool first = true;
+                auto radio = [&](const char* label, bool on, const char* mode) {
+                    if (!first) ImGui::SameLine();
+                    first = false;
+                    if (ImGui::RadioButton(label, on)) {
+                        if (std::string(mode) == "pattern") views.pattern_tool();
+                        views.show(mode);
+                    }
+                };
+                if (scene) radio("3D view", !on_tool, "3d");
+                if (views.canvas) radio("canvas", on_canvas, "canvas");
+                if (views.palette) radio("palette", on_palette, "palette");
+                radio("patterns", on_pattern, "pattern");
             }
             if (scene && ImGui::Button("send lines to canvas")) {
                 script.commands.push_back({"ui", 0, "send-lines", {}});
@@ -661,7 +706,9 @@ int run_studio(const StudioOptions& o, const Common& common) {
                 studio::canvas_panel(*views.canvas, views.canvas_view, script.shown["figures"]);
             if (on_palette && header("Palette", "canvas"))
                 studio::palette_panel(*views.palette, views.palette_view, script.shown["figures"]);
-            if (scene && !on_canvas && !on_palette) {
+            if (on_pattern && header("Stroke patterns", "canvas"))
+                studio::pattern_panel(*views.pattern, views.pattern_view, script.shown["figures"]);
+            if (scene && !on_tool) {
                 studio::Session& session = *scene;  // the 3D view's sections
                 if (header("Style", "style")) studio::style_panel(session, panel);
                 if (header("Camera and light", "camera")) {
