@@ -56,12 +56,14 @@ fuzz: deps
 # The tests under AddressSanitizer + UndefinedBehaviorSanitizer, at -O1 without debug info (a
 # third of the compile time of -O2 -g; reports still name functions and files). Leak checking
 # is off for the gl label: Mesa's llvmpipe keeps allocations until exit that LeakSanitizer
-# reports as leaks (docs/testing.md).
+# reports as leaks (docs/testing.md). The Python package is left out: an instrumented module
+# cannot load into an uninstrumented interpreter without preloading the runtime, and its C++ is
+# the library the other tests cover.
 SANITIZE_TARGETS ?= depict_cli depict_tests depict_gl_tests depict_data_tests \
   $(foreach t,image style positions_cells scap svg simplify palette synth mesh motion,replay_$(t))
 sanitize: data
 	cmake -S . -B $(BUILD)-sanitize -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 \
-	  -DCMAKE_C_FLAGS=-O1 -DDEPICT_SANITIZE=ON -DDEPICT_BUILD_VIEWER=ON \
+	  -DCMAKE_C_FLAGS=-O1 -DDEPICT_SANITIZE=ON -DDEPICT_BUILD_VIEWER=ON -DDEPICT_BUILD_PYTHON=OFF \
 	  $(if $(CI),-DDEPICT_WERROR=ON)
 	cmake --build $(BUILD)-sanitize -j $(JOBS) --target $(SANITIZE_TARGETS)
 	cd $(BUILD)-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
