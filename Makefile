@@ -59,8 +59,7 @@ fuzz: deps
 # reports as leaks (docs/testing.md). The Python package is left out: an instrumented module
 # cannot load into an uninstrumented interpreter without preloading the runtime, and its C++ is
 # the library the other tests cover.
-SANITIZE_TARGETS ?= depict_cli depict_tests depict_gl_tests depict_data_tests \
-  $(foreach t,image style positions_cells scap svg simplify palette synth mesh motion,replay_$(t))
+SANITIZE_TARGETS ?= depict_test_programs
 sanitize: data
 	cmake -S . -B $(BUILD)-sanitize -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 \
 	  -DCMAKE_C_FLAGS=-O1 -DDEPICT_SANITIZE=ON -DDEPICT_BUILD_VIEWER=ON -DDEPICT_BUILD_PYTHON=OFF \

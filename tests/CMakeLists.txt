@@ -135,3 +135,14 @@ if(DEPICT_HAVE_PYTHON)
   endforeach()
   set_tests_properties(Python.render Python.docs PROPERTIES LABELS "python;gl")
 endif()
+
+# Every program the tests run: `make sanitize` builds just these (the studio's alias included
+# when it is built, for the Viewer.* tests above).
+add_custom_target(depict_test_programs)
+add_dependencies(depict_test_programs depict_cli depict_tests depict_gl_tests depict_data_tests)
+foreach(name image style positions_cells scap svg simplify palette synth mesh motion)
+  add_dependencies(depict_test_programs replay_${name})
+endforeach()
+if(TARGET depict_view)
+  add_dependencies(depict_test_programs depict_view)
+endif()
