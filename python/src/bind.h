@@ -32,6 +32,11 @@ void bind_palette(py::module_& m);
 py::object to_python(const nlohmann::json& j);
 nlohmann::json from_python(const py::handle& o, const std::string& what);
 
+//! \brief A path argument (str or os.PathLike) as a string.
+std::string fspath(const py::handle& o);
+//! \brief Whether `o` is a path argument (str or os.PathLike).
+bool is_path(const py::handle& o);
+
 //! \brief The shape of `a` as "(2, 3)" for messages.
 std::string shape_of(const py::array& a);
 

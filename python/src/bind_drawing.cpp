@@ -94,10 +94,6 @@ py::array_t<float> sample_column(const Stroke& s, int cols, F get) {
     return out;
 }
 
-std::string fspath(const py::object& o) {
-    return py::str(py::module_::import("os").attr("fspath")(o));
-}
-
 Drawing read_drawing(const py::object& path_obj, const std::string& fills, double tolerance,
                      const py::object& text, float text_size) {
     const std::string path = fspath(path_obj);

@@ -44,8 +44,8 @@ py::array_t<double> mat_rows(const glm::dmat3& m) {  // rows: m[c][r] is column 
 const image::Image& as_image(const py::object& o, std::unique_ptr<image::Image>& keep,
                              std::string& name) {
     if (py::isinstance<image::Image>(o)) return o.cast<const image::Image&>();
-    if (py::isinstance<py::str>(o) || py::hasattr(o, "__fspath__")) {
-        name = py::str(py::module_::import("os").attr("fspath")(o));
+    if (is_path(o)) {
+        name = fspath(o);
         py::gil_scoped_release release;
         keep = std::make_unique<image::Image>(image::read_image(name));
         return *keep;

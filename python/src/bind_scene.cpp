@@ -82,8 +82,8 @@ py::array_t<T> rows(const std::vector<glm::vec<N, T>>& v) {
 
 const TriangleMesh& as_mesh(const py::object& o, std::unique_ptr<TriangleMesh>& keep) {
     if (py::isinstance<TriangleMesh>(o)) return o.cast<const TriangleMesh&>();
-    if (py::isinstance<py::str>(o) || py::hasattr(o, "__fspath__")) {
-        const std::string path = py::str(py::module_::import("os").attr("fspath")(o));
+    if (is_path(o)) {
+        const std::string path = fspath(o);
         py::gil_scoped_release release;
         keep = std::make_unique<TriangleMesh>(mesh::load_mesh(path));
         return *keep;
@@ -92,8 +92,7 @@ const TriangleMesh& as_mesh(const py::object& o, std::unique_ptr<TriangleMesh>& 
 }
 
 scene::Style as_style(const py::object& o) {
-    if (py::isinstance<py::str>(o) || py::hasattr(o, "__fspath__"))
-        return scene::load_style(py::str(py::module_::import("os").attr("fspath")(o)));
+    if (is_path(o)) return scene::load_style(fspath(o));
     if (py::isinstance<py::dict>(o))
         return scene::parse_style(from_python(o, "style").dump(2), "<style dict>");
     throw InputError("style: expected a preset name, a style JSON file or a dict");

@@ -22,6 +22,14 @@ nlohmann::json from_python(const py::handle& o, const std::string& what) {
     return nlohmann::json::parse(text);
 }
 
+std::string fspath(const py::handle& o) {
+    return py::str(py::module_::import("os").attr("fspath")(o));
+}
+
+bool is_path(const py::handle& o) {
+    return py::isinstance<py::str>(o) || py::hasattr(o, "__fspath__");
+}
+
 std::string shape_of(const py::array& a) {
     std::string s = "(";
     for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
