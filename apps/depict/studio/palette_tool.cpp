@@ -105,8 +105,7 @@ bool PaletteTool::set_option(const std::string& name, const std::string& value) 
     } catch (const std::exception&) {
         return fail(name + ": '" + value + "' is not a number");
     }
-    undo_.push_back(state());
-    redo_.clear();
+    history_.record(state());
     args_ = a;
     changed();
     return true;
@@ -124,8 +123,7 @@ bool PaletteTool::edit(const std::string& which, const std::string& name,
     } catch (const InputError& err) {
         return fail(err.what());
     }
-    undo_.push_back(state());
-    redo_.clear();
+    history_.record(state());
     edits_ = std::move(all);
     changed();
     return true;
@@ -140,8 +138,7 @@ bool PaletteTool::transfer(const std::string& path) {
             return fail(e.what());
         }
     }
-    undo_.push_back(state());
-    redo_.clear();
+    history_.record(state());
     like_ = std::move(like);
     like_name_ = path;
     like_cache_ = std::make_shared<Cache>();
@@ -149,21 +146,11 @@ bool PaletteTool::transfer(const std::string& path) {
     return true;
 }
 
-bool PaletteTool::undo() {
-    if (undo_.empty()) return fail("nothing to undo");
-    redo_.push_back(state());
-    restore(undo_.back());
-    undo_.pop_back();
-    like_cache_ = std::make_shared<Cache>();
-    changed();
-    return true;
-}
-
-bool PaletteTool::redo() {
-    if (redo_.empty()) return fail("nothing to redo");
-    undo_.push_back(state());
-    restore(redo_.back());
-    redo_.pop_back();
+bool PaletteTool::step(bool back) {
+    State s = state();
+    if (!(back ? history_.undo(s) : history_.redo(s)))
+        return fail(back ? "nothing to undo" : "nothing to redo");
+    restore(s);
     like_cache_ = std::make_shared<Cache>();
     changed();
     return true;

@@ -16,6 +16,7 @@
 #include "depict/image/image.h"
 #include "depict/palette/palette.h"
 #include "depict/palette/recolor.h"
+#include "history.h"
 
 namespace depict::studio {
 
@@ -42,10 +43,10 @@ class PaletteTool {
     //! \brief Take the colours of another picture (`depict recolor --like`); "" ends it.
     bool transfer(const std::string& path);
     const std::string& transfer_source() const { return like_name_; }
-    bool undo();
-    bool redo();
-    bool can_undo() const { return !undo_.empty(); }
-    bool can_redo() const { return !redo_.empty(); }
+    bool undo() { return step(true); }
+    bool redo() { return step(false); }
+    bool can_undo() const { return history_.can_undo(); }
+    bool can_redo() const { return history_.can_redo(); }
 
     // [SECTION] Results
     struct Result {
@@ -93,6 +94,7 @@ class PaletteTool {
     };
     State state() const;
     void restore(const State& s);
+    bool step(bool back);
     std::function<Result()> job();
     void take(Result r);
 
@@ -103,7 +105,7 @@ class PaletteTool {
     std::vector<std::string> edits_;
     std::string like_name_;
     std::shared_ptr<const image::Image> like_;
-    std::vector<State> undo_, redo_;
+    History<State> history_;
 
     // The extractions last made (the picture's and the reference's), by their options: an edit
     // only recolours.

@@ -27,8 +27,7 @@ bool PatternTool::fail(const std::string& why) {
 }
 
 void PatternTool::commit(State next) {
-    undo_.push_back(std::move(s_));
-    redo_.clear();
+    history_.record(std::move(s_));
     s_ = std::move(next);
     error_.clear();
     stale_ = true;
@@ -157,21 +156,9 @@ bool PatternTool::clear_target() {
     return true;
 }
 
-bool PatternTool::undo() {
-    if (undo_.empty()) return fail("nothing to undo");
-    redo_.push_back(std::move(s_));
-    s_ = std::move(undo_.back());
-    undo_.pop_back();
-    error_.clear();
-    stale_ = true;
-    return true;
-}
-
-bool PatternTool::redo() {
-    if (redo_.empty()) return fail("nothing to redo");
-    undo_.push_back(std::move(s_));
-    s_ = std::move(redo_.back());
-    redo_.pop_back();
+bool PatternTool::step(bool back) {
+    if (!(back ? history_.undo(s_) : history_.redo(s_)))
+        return fail(back ? "nothing to undo" : "nothing to redo");
     error_.clear();
     stale_ = true;
     return true;

@@ -14,6 +14,7 @@
 #include "depict/drawing/drawing.h"
 #include "depict/synth/analysis.h"
 #include "depict/synth/synthesis.h"
+#include "history.h"
 
 namespace depict::studio {
 
@@ -38,10 +39,10 @@ class PatternTool {
     //! \brief The target is a width×height rectangle.
     bool rect(int width, int height);
     bool clear_target();
-    bool undo();
-    bool redo();
-    bool can_undo() const { return !undo_.empty(); }
-    bool can_redo() const { return !redo_.empty(); }
+    bool undo() { return step(true); }
+    bool redo() { return step(false); }
+    bool can_undo() const { return history_.can_undo(); }
+    bool can_redo() const { return history_.can_redo(); }
 
     // [SECTION] Results
     struct Result {
@@ -97,12 +98,13 @@ class PatternTool {
     };
     bool fail(const std::string& why);
     void commit(State next);
+    bool step(bool back);
     static drawing::Drawing target_of(const State& s);
     static Result compute(const State& s);
     void take(Result r);
 
     State s_;
-    std::vector<State> undo_, redo_;
+    History<State> history_;
     std::string error_;
     std::optional<Result> result_;
     int serial_ = 0;
