@@ -37,6 +37,7 @@ uniform float u_angle;          // global angle (radians)
 uniform float u_rotation;       // added to every orientation (radians)
 uniform float u_bending;        // the tangent's turn over the full length (radians)
 uniform float u_jitter_color;   // ΔE
+uniform int u_visibility_only;  // 1: replaying a sequence's state; only the visibility is needed
 uniform float u_jitter_size;    // fraction
 uniform float u_jitter_angle;   // radians
 uniform float u_color_threshold;  // ΔE (< 0: no colour cut-off)
@@ -82,6 +83,11 @@ void main() {
     // Fuzzy visibility (Fig. 3.9): kept when its depth is near the depth under its anchor.
     bool visible = on_screen && g.x > 0.0 &&
                    (u_visibility < 0.0 || abs(si.anchor.z - g.x) <= u_visibility);
+    if (u_visibility_only != 0) {
+        so.color.a = visible ? 1.0 : 0.0;
+        strokes_out[i] = so;
+        return;
+    }
     vec3 n = g.yzw;
     // Orientation, and how much of the oriented vector the picture shows.
     float angle = u_angle, shown = 1.0;

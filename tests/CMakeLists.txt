@@ -74,6 +74,7 @@ depict_test_runner(depict_gl_tests "gl"
   render/xtoon_test.cpp
   render/pattern_render_test.cpp
   render/painterly_test.cpp
+  render/sequence_test.cpp
   cli/render_cli_test.cpp
   cli/threads_test.cpp
   cli/torture_test.cpp

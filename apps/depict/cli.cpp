@@ -133,6 +133,20 @@ scene::Camera CameraOptions::base(const mesh::TriangleMesh& mesh, float aspect) 
     return scene::frame_model(mesh, aspect, direction, fov);
 }
 
+scene::Shot CameraOptions::shot(const mesh::TriangleMesh& mesh, float aspect,
+                                float light_orbit_deg) const {
+    scene::Shot s;
+    s.frames = frames;
+    s.path = camera_path(light_orbit_deg != 0.0f);
+    s.base = base(mesh, aspect);
+    s.radius = mesh.bounding_radius();
+    const ObjectAnimation a = object_animation(mesh);
+    s.motion = a.motion;
+    s.centres = a.centres;
+    s.light_orbit_deg = light_orbit_deg;
+    return s;
+}
+
 void check_output_folder(const std::string& path) {
     const std::filesystem::path p(path);
     const std::filesystem::path dir =

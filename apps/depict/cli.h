@@ -18,6 +18,7 @@
 #include "depict/scene/camera.h"
 #include "depict/scene/camera_path.h"
 #include "depict/scene/object_motion.h"
+#include "depict/scene/shot.h"
 
 namespace depict::cli {
 
@@ -94,6 +95,10 @@ struct CameraOptions {
     scene::CameraPath camera_path(bool other_motion = false) const;
     //! \brief The camera at time 0: framing `mesh` from --view (or the default direction).
     scene::Camera base(const mesh::TriangleMesh& mesh, float aspect) const;
+    //! \brief The whole shot: the camera path from base(), the objects' motion, the lights
+    //! turning `light_orbit_deg` by the end. \throw InputError as object_animation.
+    scene::Shot shot(const mesh::TriangleMesh& mesh, float aspect,
+                     float light_orbit_deg = 0.0f) const;
 };
 
 //! \brief What reading the input mesh may cost (render, lines): --max-triangles, --mesh-timeout.

@@ -16,8 +16,8 @@
 #include "depict/gl/context.h"
 #include "depict/image/io.h"
 #include "depict/mesh/io.h"
+#include "depict/render/sequence.h"
 #include "depict/render/style_renderer.h"
-#include "depict/scene/camera_path.h"
 
 namespace depict::cli {
 namespace fs = std::filesystem;
@@ -31,6 +31,8 @@ struct RenderOptions {
     float crease = 0.0f;
     std::string report;        //!< dynamic patterns: the measured sliding per frame (.json)
     float light_orbit = 0.0f;  //!< degrees the lights turn about the up axis over the frames
+    std::string frame_range;   //!< "A:B": only those frames, as one run would make them
+    std::string save_state, load_state;
 };
 
 int run_render(const RenderOptions& o, const Common& common) {
@@ -60,10 +62,17 @@ int run_render(const RenderOptions& o, const Common& common) {
     if (!(std::abs(o.light_orbit) <= 36000.0f))
         throw InputError("--light-orbit must be a number of degrees in [-36000, 36000]");
     render::check_style(style);  // before reading the mesh: a bad style costs nothing
-    // A moving light is motion enough: no default orbit.
-    scene::CameraPath path = o.camera.camera_path(o.light_orbit != 0.0f);
     if (!(o.crease >= 0.0f && o.crease <= 180.0f))
         throw InputError("--crease-angle must be in [0, 180] degrees");
+    const render::FrameRange range =
+        o.frame_range.empty() ? render::FrameRange{0, o.camera.frames - 1}
+                              : render::FrameRange::parse(o.frame_range, o.camera.frames);
+    if (!o.load_state.empty()) {
+        if (!fs::is_regular_file(o.load_state))
+            throw InputError(o.load_state, 0, "--load-state: no such file");
+        protect_input(o.load_state);  // the state read is not replaced by the one saved
+    }
+    if (!o.save_state.empty()) check_output_folder(o.save_state);
     mesh::TriangleMesh m = mesh::load_mesh(o.mesh, o.mesh_input.checked());
     if (o.crease > 0.0f) {
         std::size_t added = mesh::split_creases(m, o.crease);
@@ -73,27 +82,37 @@ int run_render(const RenderOptions& o, const Common& common) {
     }
     log::verbose("{}: {} vertices, {} triangles, {} objects", o.mesh, m.vertex_count(),
                  m.triangle_count(), m.object_count());
-    const ObjectAnimation objects = o.camera.object_animation(m);
-    for (int i = 0; i < o.camera.frames; ++i) check_not_input(frame_path(out, i, o.camera.frames));
-    if (!o.report.empty()) check_not_input(o.report);
-
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    scene::Camera base = o.camera.base(m, aspect);
-    const float radius = m.bounding_radius();
+    // A moving light is motion enough: no default orbit.
+    scene::Shot shot = o.camera.shot(m, aspect, o.light_orbit);
+    for (int i = range.first; i <= range.last; ++i)
+        check_not_input(frame_path(out, i, o.camera.frames));
+    if (!o.report.empty()) check_not_input(o.report);
+    if (!o.save_state.empty()) check_not_input(o.save_state);
 
     gl::Context& ctx = gl::headless_context();
-    render::StyleRenderer renderer(m, style, common.seed, width, height);
+    render::SequenceRenderer sequence(m, style, common.seed, width, height, std::move(shot));
+    if (!o.load_state.empty()) {
+        sequence.load_state(o.load_state);
+        if (sequence.next_frame() > range.first)
+            throw InputError(o.load_state, 0,
+                             fmt::format("this state continues at frame {}, after the first "
+                                         "frame asked for, {}",
+                                         sequence.next_frame(), range.first));
+    }
+    const int replayed = range.first - sequence.next_frame();
     Progress progress("render " + fs::path(o.mesh).filename().string(),
-                      static_cast<std::size_t>(o.camera.frames));
+                      static_cast<std::size_t>(replayed + range.count()));
+    const auto r0 = std::chrono::steady_clock::now();
+    sequence.replay_to(range.first, &progress);
+    const double replay_secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
     nlohmann::json outputs = nlohmann::json::array();
     nlohmann::json sliding = nlohmann::json::array();
     nlohmann::json strokes = nlohmann::json::array();  // painterly: per frame and layer
-    for (int i = 0; i < o.camera.frames; ++i) {
-        const float t = scene::CameraPath::frame_time(i, o.camera.frames);
-        const scene::Camera cam = path.at(base, t, radius);
-        const scene::Style frame_style = scene::lights_turned(style, o.light_orbit * t);
-        image::Image img = renderer.frame(cam, objects.at_frame(i, o.camera.frames), frame_style);
-        const render::FrameStats& st = renderer.stats();
+    for (int i = range.first; i <= range.last; ++i) {
+        image::Image img = sequence.render_next();
+        const render::FrameStats& st = sequence.stats();
         if (st.tracked)
             sliding.push_back(
                 {{"frame", i}, {"objects", render::sliding_report(st, m.object_names)}});
@@ -104,35 +123,41 @@ int run_render(const RenderOptions& o, const Common& common) {
         progress.advance();
     }
     progress.finish();
+    if (!o.save_state.empty()) sequence.save_state(o.save_state);
     if (!o.report.empty()) {
         // Painterly: the strokes per frame and layer; patterns: the sliding per frame and object.
         nlohmann::json report = {{"mesh", o.mesh}, {"style", o.style}, {"size", {width, height}}};
         if (painterly) {
             report["frames"] = strokes;
         } else {
-            report["surface_samples"] = renderer.surface_samples();
+            report["surface_samples"] = sequence.renderer().surface_samples();
             report["frames"] = sliding;
         }
         write_file_atomic(o.report, report.dump(2) + "\n");
     }
     double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (common.json) {
-        print_json({{"verb", "render"},
-                    {"mesh", o.mesh},
-                    {"vertices", m.vertex_count()},
-                    {"triangles", m.triangle_count()},
-                    {"objects", m.object_count()},
-                    {"style", o.style},
-                    {"shading", style.shading},
-                    {"size", {width, height}},
-                    {"frames", o.camera.frames},
-                    {"outputs", outputs},
-                    {"gl_renderer", ctx.renderer()},
-                    {"gl_platform", ctx.platform()},
-                    {"seconds", secs}});
+        print_json(
+            {{"verb", "render"},
+             {"mesh", o.mesh},
+             {"vertices", m.vertex_count()},
+             {"triangles", m.triangle_count()},
+             {"objects", m.object_count()},
+             {"style", o.style},
+             {"shading", style.shading},
+             {"size", {width, height}},
+             {"frames", o.camera.frames},
+             {"frame_range", {range.first, range.last}},
+             {"replayed_frames", replayed},
+             {"replay_seconds", replay_secs},
+             {"outputs", outputs},
+             {"state", o.save_state.empty() ? nlohmann::json() : nlohmann::json(o.save_state)},
+             {"gl_renderer", ctx.renderer()},
+             {"gl_platform", ctx.platform()},
+             {"seconds", secs}});
     } else {
         log::info("wrote {}{} ({} triangles, {:.2f} s)", outputs.front().get<std::string>(),
-                  o.camera.frames > 1 ? fmt::format(" … {} frames", o.camera.frames) : "",
+                  range.count() > 1 ? fmt::format(" … {} frames", range.count()) : "",
                   m.triangle_count(), secs);
     }
     return 0;
@@ -165,6 +190,15 @@ Verb add_render(CLI::App& app, Common& common) {
     sub->add_option("--light-orbit", o->light_orbit,
                     "Turn the lights this many degrees about the up axis over the frames (the "
                     "camera stays still unless --camera-path moves it)");
+    sub->add_option("--frame-range", o->frame_range,
+                    "Only frames A:B (inclusive; A: or :B open-ended) of --frames, each the same "
+                    "bytes as in one run: the state before A is replayed without drawing");
+    sub->add_option("--save-state", o->save_state,
+                    "After the last frame, save the state the next frame needs (painterly "
+                    "strokes' ages, pattern frames, the motion map's camera) to this file");
+    sub->add_option("--load-state", o->load_state,
+                    "Continue from a state --save-state wrote (same mesh, style, seed, size and "
+                    "shot), replaying from its frame instead of frame 0");
     sub->add_option("--samples", o->samples,
                     "Antialiasing samples (1, 2, 4, 8, 16; default from style)");
     add_common(*sub, common, /*with_seed=*/true);

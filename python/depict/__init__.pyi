@@ -71,6 +71,8 @@ Style = Union[str, PathLike[str], dict[str, Any]]
 def render(mesh: Mesh | Path, style: Style = "toon", *, size: tuple[int, int] = (800, 600),
            camera: Camera | None = None, frames: int = 1, seed: int = 1, samples: int = 0,
            crease_angle: float = 0.0, light_orbit: float = 0.0,
+           frame_range: tuple[int, int] | str | None = None, load_state: Path | None = None,
+           save_state: Path | None = None,
            progress: Progress = None) -> tuple[list[Image], dict[str, Any]]: ...
 def lines(mesh: Mesh | Path, *, size: tuple[int, int] = (800, 600), camera: Camera | None = None,
           frames: int = 1, kinds: str = "all", hidden: Literal["drop", "keep"] = "drop",

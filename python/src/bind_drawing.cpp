@@ -96,6 +96,7 @@ py::array_t<float> sample_column(const Stroke& s, int cols, F get) {
 
 Drawing read_drawing(const py::object& path_obj, const std::string& fills, double tolerance,
                      const py::object& text, float text_size) {
+    const InputsScope inputs;  // this call's inputs, released when it returns
     const std::string path = fspath(path_obj);
     const std::string ext = std::filesystem::path(path).extension().string();
     if (fills != "skip" && fills != "outline")

@@ -5,6 +5,7 @@
 
 #include "bind.h"
 #include "depict/color/spaces.h"
+#include "depict/core/file.h"
 #include "depict/core/parallel.h"
 #include "depict/image/image.h"
 #include "depict/image/io.h"
@@ -159,6 +160,7 @@ Raises depict.InputError for another shape or dtype, or NaN.)doc")
         .def_static(
             "read",
             [](const std::string& path) {
+                const InputsScope inputs;
                 py::gil_scoped_release release;
                 return image::read_image(path);
             },

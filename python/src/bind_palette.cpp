@@ -84,6 +84,7 @@ cli::PaletteArgs palette_args(double tolerance, double sigma_d, double sigma_r,
         keep_terms_apart, background, background_tolerance, max_pixels
 
 PyPalette extract(const py::object& image, DEPICT_PALETTE_ARGS, const py::object& progress) {
+    const InputsScope inputs;  // this call's inputs, released when it returns
     const palette::PaletteOptions o = palette_args(DEPICT_PALETTE_PASS).options();
     std::unique_ptr<image::Image> keep;
     std::string name;
@@ -132,6 +133,7 @@ image::Image recolor(const py::object& image, const py::object& source_palette,
                      const std::string& association, const std::string& match, double softness,
                      double max_gain, double min_variance, DEPICT_PALETTE_ARGS,
                      const py::object& progress) {
+    const InputsScope inputs;  // this call's inputs, released when it returns
     const int sources =
         (to.is_none() ? 0 : 1) + (like.is_none() ? 0 : 1) + (edits.is_none() ? 0 : 1);
     if (sources != 1) throw InputError("give exactly one of to=, like= or edits=");

@@ -15,6 +15,7 @@
 #include "depict/mesh/io.h"
 #include "depict/mesh/mesh.h"
 #include "depict/render/lines/lines.h"
+#include "depict/render/sequence.h"
 #include "depict/render/style_renderer.h"
 #include "depict/render/toon/toon_texture.h"
 #include "depict/scene/camera_path.h"
@@ -146,10 +147,27 @@ cli::CameraOptions camera_options(const py::object& camera, int frames) {
     return c;
 }
 
+//! frame_range: None (every frame), "A:B" or a (first, last) pair, inclusive.
+render::FrameRange as_frame_range(const py::object& o, int frames) {
+    if (o.is_none()) return {0, frames - 1};
+    if (py::isinstance<py::str>(o))
+        return render::FrameRange::parse(o.cast<std::string>(), frames, "frame_range");
+    if (py::isinstance<py::tuple>(o) || py::isinstance<py::list>(o)) {
+        const py::sequence seq = o.cast<py::sequence>();
+        if (seq.size() == 2 && py::isinstance<py::int_>(seq[0]) && py::isinstance<py::int_>(seq[1]))
+            return render::FrameRange::parse(
+                fmt::format("{}:{}", seq[0].cast<long long>(), seq[1].cast<long long>()), frames,
+                "frame_range");
+    }
+    throw InputError("frame_range must be None, 'A:B' or a (first, last) pair of frame numbers");
+}
+
 py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
                  const py::object& size_obj, const py::object& camera, int frames,
                  std::uint64_t seed, int samples, float crease, float light_orbit,
-                 const py::object& progress) {
+                 const py::object& frame_range, const py::object& load_state,
+                 const py::object& save_state, const py::object& progress) {
+    const InputsScope inputs;  // this call's inputs, released when it returns
     const auto t0 = std::chrono::steady_clock::now();
     const cli::CameraOptions cam_opts = camera_options(camera, frames);
     const auto [width, height] = as_size(size_obj);
@@ -164,7 +182,17 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
     if (!(crease >= 0.0f && crease <= 180.0f))
         throw InputError("crease_angle must be in [0, 180] degrees");
     render::check_style(style);
-    const scene::CameraPath path = cam_opts.camera_path(light_orbit != 0.0f);
+    const render::FrameRange range = as_frame_range(frame_range, frames);
+    const std::string load_path = load_state.is_none() ? "" : fspath(load_state);
+    const std::string save_path = save_state.is_none() ? "" : fspath(save_state);
+    if (!load_path.empty() && !std::filesystem::is_regular_file(load_path))
+        throw InputError(load_path, 0, "load_state: no such file");
+    if (!save_path.empty()) {
+        cli::check_output_folder(save_path);
+        if (save_path == load_path)
+            throw InputError(save_path, 0, "save_state would overwrite load_state");
+    }
+    cam_opts.camera_path(light_orbit != 0.0f);  // a bad path fails before the mesh is read
     std::unique_ptr<TriangleMesh> loaded;
     const TriangleMesh& given = as_mesh(mesh_obj, loaded);
     const bool painterly = render::is_painterly_renderer(style.shading);
@@ -172,6 +200,8 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
     nlohmann::json stats = nlohmann::json::array();
     std::string gl_renderer;
     std::size_t triangles = 0;
+    int replayed = 0;
+    double replay_secs = 0;
     run_long(progress, [&] {
         TriangleMesh split;
         const TriangleMesh* m = &given;
@@ -182,31 +212,42 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
             m = &split;
         }
         triangles = m->triangle_count();
-        const cli::ObjectAnimation objects = cam_opts.object_animation(*m);
         const float aspect = static_cast<float>(width) / static_cast<float>(height);
-        const scene::Camera base = cam_opts.base(*m, aspect);
-        const float radius = m->bounding_radius();
         gl::Context& ctx = gl::headless_context();
         gl_renderer = ctx.renderer();
-        render::StyleRenderer renderer(*m, style, seed, width, height);
-        Progress bar("render", static_cast<std::size_t>(frames));
-        for (int i = 0; i < frames; ++i) {
-            const float t = scene::CameraPath::frame_time(i, frames);
-            const scene::Camera cam = path.at(base, t, radius);
-            images.push_back(renderer.frame(cam, objects.at_frame(i, frames),
-                                            scene::lights_turned(style, light_orbit * t)));
-            const render::FrameStats& st = renderer.stats();
+        render::SequenceRenderer sequence(*m, style, seed, width, height,
+                                          cam_opts.shot(*m, aspect, light_orbit));
+        if (!load_path.empty()) {
+            sequence.load_state(load_path);
+            if (sequence.next_frame() > range.first)
+                throw InputError(load_path, 0,
+                                 fmt::format("this state continues at frame {}, after the first "
+                                             "frame asked for, {}",
+                                             sequence.next_frame(), range.first));
+        }
+        replayed = range.first - sequence.next_frame();
+        Progress bar("render", static_cast<std::size_t>(replayed + range.count()));
+        const auto r0 = std::chrono::steady_clock::now();
+        sequence.replay_to(range.first, &bar);
+        replay_secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+        for (int i = range.first; i <= range.last; ++i) {
+            images.push_back(sequence.render_next());
+            const render::FrameStats& st = sequence.stats();
             nlohmann::json f = {{"frame", i}};
             if (painterly) f["layers"] = render::painterly_report(st);
             if (st.tracked) f["objects"] = render::sliding_report(st, m->object_names);
             stats.push_back(f);
             bar.advance();
         }
+        if (!save_path.empty()) sequence.save_state(save_path);
     });
     nlohmann::json report = {
         {"shading", style.shading},
         {"size", {width, height}},
         {"frames", stats},
+        {"frame_range", {range.first, range.last}},
+        {"replayed_frames", replayed},
+        {"replay_seconds", replay_secs},
         {"triangles", triangles},
         {"seed", seed},
         {"gl_renderer", gl_renderer},
@@ -219,6 +260,7 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
 py::tuple lines(const py::object& mesh_obj, const py::object& size_obj, const py::object& camera,
                 int frames, const std::string& kinds, const std::string& hidden, float crease,
                 float suggestive, float width_px, const py::object& progress) {
+    const InputsScope inputs;  // this call's inputs, released when it returns
     const cli::CameraOptions cam_opts = camera_options(camera, frames);
     if (hidden != "drop" && hidden != "keep")
         throw InputError("hidden must be drop or keep, got '" + hidden + "'");
@@ -285,6 +327,7 @@ makes one from arrays (normals computed when not given).)doc")
         .def_static(
             "load",
             [](const std::string& path, long long max_triangles, double timeout) {
+                const InputsScope inputs;
                 if (max_triangles < 1) throw InputError("max_triangles must be at least 1");
                 if (!(timeout > 0.0 && timeout <= 86400.0))
                     throw InputError("timeout must be in (0, 86400] seconds per 100 MB");
@@ -325,7 +368,8 @@ makes one from arrays (normals computed when not given).)doc")
           py::arg("size") = py::make_tuple(800, 600), py::arg("camera") = py::none(),
           py::arg("frames") = 1, py::arg("seed") = 1, py::arg("samples") = 0,
           py::arg("crease_angle") = 0.0f, py::arg("light_orbit") = 0.0f,
-          py::arg("progress") = py::none(),
+          py::arg("frame_range") = py::none(), py::arg("load_state") = py::none(),
+          py::arg("save_state") = py::none(), py::arg("progress") = py::none(),
           R"doc(Render a mesh with any of depict's renderers; returns (frames, report).
 
 mesh: a depict.Mesh or a mesh file's path. style: a preset name (toon, lambert, phong, xtoon-…,
@@ -335,6 +379,9 @@ size: (width, height). camera: a dict of view (X, Y, Z toward the model), fov (d
 object_motion (OBJECT:spin:DEG[,AXIS] …). frames: along the path (orbit:360 by default when
 several frames and nothing else moves). seed: same seed, same pixels. samples: antialiasing
 (0: the style's). crease_angle: keep sharper edges hard. light_orbit: degrees the lights turn.
+frame_range: only frames (first, last) or "A:B" of `frames`, each the same pixels as in one run
+(the state before is replayed without drawing); load_state / save_state: a checkpoint file to
+continue from / to write after the last frame (depict render's --load-state / --save-state).
 progress: callable(label, done, total) (depict.render shows a tqdm bar when tqdm is installed).
 
 frames is a list of depict.Image (the pixels `depict render` writes for the same arguments);
@@ -359,6 +406,7 @@ depict.render. The drawings are those `depict lines` writes for the same argumen
     m.def(
         "load_style",
         [](const py::object& style) {
+            const InputsScope inputs;
             const scene::Style s = as_style(style);
             render::check_style(s);  // the renderer's own keys, as depict render checks them
             return to_python(s.doc);
@@ -369,6 +417,7 @@ depict.render. The drawings are those `depict lines` writes for the same argumen
     m.def(
         "toon_texture",
         [](const std::string& spec, const py::object& resize) {
+            const InputsScope inputs;
             const auto& builtin = render::builtin_toon_texture_specs();
             const auto it = builtin.find(spec + ".json");
             image::Image tex =

@@ -31,6 +31,7 @@ add_library(depict
   scene/camera.cpp
   scene/camera_path.cpp
   scene/object_motion.cpp
+  scene/shot.cpp
   scene/light.cpp
   scene/style.cpp
   scene/style_schema.cpp
@@ -54,6 +55,7 @@ add_library(depict
   drawing/svg_write.cpp
   render/frame.cpp
   render/style_renderer.cpp
+  render/sequence.cpp
   render/toon/toon_ramp.cpp
   render/toon/toon_renderer.cpp
   render/toon/toon_texture.cpp

@@ -1,5 +1,6 @@
 // End-to-end tests of `depict render` and `depict demo`, bad inputs included: each bad input
 // exits with code 2, names the problem, writes nothing and leaves its inputs untouched.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -111,6 +112,53 @@ TEST(CliRender, SameCommandSameBytes) {
     EXPECT_EQ(test::read_text(dir / "a.png"), test::read_text(dir / "b.png"));
 }
 
+TEST(CliRender, FrameRangesAndCheckpointsGiveTheFramesOfOneRun) {
+    test::TempDir dir;
+    fs::create_directories(dir / "one");
+    fs::create_directories(dir / "shards");
+    const std::vector<std::string> shot = {
+        "builtin:torus", "--style",           "painterly", "--size", "96x72", "--frames", "10",
+        "--camera-path", "orbit:60+dolly:0.6"};
+    auto args = [&](std::vector<std::string> extra) {
+        std::vector<std::string> a = {"render"};
+        a.insert(a.end(), shot.begin(), shot.end());
+        a.insert(a.end(), extra.begin(), extra.end());
+        return a;
+    };
+    ASSERT_EQ(run_cli(args({"-o", (dir / "one/f.png").string()})).code, 0);
+    // 0:3 saving its state, 4:6 from that state saving another, 7:9 replayed from frame 0.
+    const std::string s1 = (dir / "s1.state").string(), s2 = (dir / "s2.state").string();
+    const std::string o = (dir / "shards/f.png").string();
+    auto r = run_cli(args({"-o", o, "--frame-range", "0:3", "--save-state", s1}));
+    ASSERT_EQ(r.code, 0) << r.err;
+    r = run_cli(
+        args({"-o", o, "--frame-range", "4:6", "--load-state", s1, "--save-state", s2, "--json"}));
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["replayed_frames"], 0);
+    r = run_cli(args({"-o", o, "--frame-range", "7:", "--json"}));
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["replayed_frames"], 7);
+    for (int i = 0; i < 10; ++i) {
+        const std::string f = fmt::format("f_{:04d}.png", i);
+        EXPECT_EQ(test::read_text(dir / "one" / f), test::read_text(dir / "shards" / f)) << f;
+    }
+    EXPECT_EQ(test::count_files(dir / "shards"), 10);
+    // A state from another shot is refused, nothing written.
+    fs::create_directories(dir / "other");
+    r = run_cli({"render", "builtin:torus", "--style", "painterly", "--size", "96x72", "--frames",
+                 "10", "-o", (dir / "other/f.png").string(), "--frame-range", "4:5", "--load-state",
+                 s1});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("another camera path"), std::string::npos) << r.err;
+    EXPECT_EQ(test::count_files(dir / "other"), 0);
+    // A state later than the range: refused.
+    r = run_cli(
+        args({"-o", (dir / "other/f.png").string(), "--frame-range", "2:5", "--load-state", s2}));
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("continues at frame 7"), std::string::npos) << r.err;
+    EXPECT_EQ(test::count_files(dir / "other"), 0);
+}
+
 // Pixels of `img` not equal to the background `bg`.
 std::vector<glm::vec4> foreground(const image::Image& img, glm::vec4 bg = glm::vec4(1.0f)) {
     std::vector<glm::vec4> out;
@@ -213,6 +261,21 @@ TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
           (dir / "precious.json").string()},
          "refusing to overwrite an input"},
         {{"render", "builtin:sphere"}, "--output"},
+        {{"render", "builtin:sphere", "-o", out, "--frames", "4", "--frame-range", "3:1"},
+         "ends before it begins"},
+        {{"render", "builtin:sphere", "-o", out, "--frames", "4", "--frame-range", "2:4"},
+         "goes past the last frame"},
+        {{"render", "builtin:sphere", "-o", out, "--frames", "4", "--frame-range", "x"},
+         "not a frame number"},
+        {{"render", "builtin:sphere", "-o", out, "--frames", "4", "--load-state",
+          (dir / "missing.state").string()},
+         "missing.state: --load-state: no such file"},
+        {{"render", "builtin:sphere", "-o", out, "--frames", "4", "--load-state",
+          (dir / "notes.txt").string()},
+         "not a depict render state"},
+        {{"render", "builtin:sphere", "-o", out, "--frames", "4", "--save-state",
+          (dir / "no/such/dir/s.state").string()},
+         "does not exist"},
     };
     const int before = test::count_files(dir.path());
     for (const auto& c : cases) {

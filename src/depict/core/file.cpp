@@ -62,6 +62,16 @@ void clear_protected_inputs() {
     g_inputs.clear();
 }
 
+InputsScope::InputsScope() {
+    std::lock_guard lock(g_inputs_mutex);
+    mark_ = g_inputs.size();
+}
+
+InputsScope::~InputsScope() {
+    std::lock_guard lock(g_inputs_mutex);
+    if (g_inputs.size() > mark_) g_inputs.resize(mark_);
+}
+
 void check_not_input(const fs::path& target) {
     std::lock_guard lock(g_inputs_mutex);
     for (const auto& in : g_inputs) {

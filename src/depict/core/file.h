@@ -25,6 +25,20 @@ void protect_input(const std::filesystem::path& path);
 void release_input(const std::filesystem::path& path);
 //! \brief Forget all protected inputs (tests, and each CLI invocation).
 void clear_protected_inputs();
+//! \brief Inputs protected while it lives: those protected after its construction are released
+//! at its end. A long-lived process (the Python package, a Dask worker) runs each call in one,
+//! so a file read by one call can be written by the next and the list does not grow. Scopes
+//! nest; concurrent scopes on several threads may release each other's inputs early.
+class InputsScope {
+  public:
+    InputsScope();
+    ~InputsScope();
+    InputsScope(const InputsScope&) = delete;
+    InputsScope& operator=(const InputsScope&) = delete;
+
+  private:
+    std::size_t mark_;
+};
 //! \brief \throw InputError if `target` is a protected input (checked before long work, so a
 //! command fails before writing anything).
 void check_not_input(const std::filesystem::path& target);

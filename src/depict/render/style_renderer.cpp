@@ -138,12 +138,7 @@ std::size_t StyleRenderer::surface_samples() const {
 image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<glm::mat4>& models,
                                   const scene::Style& frame_style) {
     Impl& d = *impl_;
-    const bool first = frames_ == 0;
-    const float aspect = static_cast<float>(width_) / static_cast<float>(height_);
-    stats_ = {};
-    if (d.patterned && first)
-        d.animator = std::make_unique<PatternAnimator>(d.mesh, d.pstyle, cam, width_, height_,
-                                                       d.seed, models);
+    const bool first = begin_frame(cam, models);
     if (d.line_style.on && (first || !d.line_mesh))
         d.line_mesh = std::make_unique<lines::LineMesh>(
             models.empty() ? d.mesh : mesh::posed(d.mesh, models), d.line_style.options);
@@ -156,7 +151,6 @@ image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<gl
         if (d.prenderer) d.prenderer->poses().set(models, before);
         if (d.painter) d.painter->set_object_models(models);
     }
-    const glm::mat4 view_projection = cam.projection(aspect) * cam.view();
     if (d.patterned && !first) {
         stats_.step = d.animator->advance(d.prev_cam, cam, d.prev_models, models);
         stats_.tracked = true;
@@ -188,11 +182,92 @@ image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<gl
         stats_.line_strokes = lines_drawn.strokes.size();
         log::verbose("{} line strokes over the picture", lines_drawn.strokes.size());
     }
-    d.prev_view_projection = view_projection;
+    end_frame(cam, models);
+    return img;
+}
+
+void StyleRenderer::replay(const scene::Camera& cam, const std::vector<glm::mat4>& models,
+                           const scene::Style& frame_style, bool exact) {
+    // What frame() does to the state, in the same order, without drawing: the lines carry
+    // nothing from frame to frame, the toon and X-Toon renderers only the previous camera and
+    // poses.
+    Impl& d = *impl_;
+    const bool first = begin_frame(cam, models);
+    if (d.painter) {
+        if (!models.empty()) d.painter->set_object_models(models);
+        d.painter->replay(cam, frame_style, width_, height_, !first, exact);
+    }
+    if (d.patterned && !first) d.animator->advance(d.prev_cam, cam, d.prev_models, models);
+    end_frame(cam, models);
+}
+
+bool StyleRenderer::begin_frame(const scene::Camera& cam, const std::vector<glm::mat4>& models) {
+    Impl& d = *impl_;
+    const bool first = frames_ == 0;
+    stats_ = {};
+    if (d.patterned && first)
+        d.animator = std::make_unique<PatternAnimator>(d.mesh, d.pstyle, cam, width_, height_,
+                                                       d.seed, models);
+    return first;
+}
+
+void StyleRenderer::end_frame(const scene::Camera& cam, const std::vector<glm::mat4>& models) {
+    Impl& d = *impl_;
+    const float aspect = static_cast<float>(width_) / static_cast<float>(height_);
+    d.prev_view_projection = cam.projection(aspect) * cam.view();
     d.prev_cam = cam;
     d.prev_models = models;
     ++frames_;
-    return img;
+}
+
+int StyleRenderer::exact_replay_frames() const {
+    // A stroke fading out is drawn as it last looked, at most aging_frames (+ 1 for rounding)
+    // frames ago.
+    return impl_->painterly ? impl_->paint_style.aging_frames + 2 : 0;
+}
+
+namespace {
+constexpr std::uint32_t kRendererStateMagic = 0x53545231;  // "STR1"
+}  // namespace
+
+void StyleRenderer::save_state(ByteWriter& out) const {
+    const Impl& d = *impl_;
+    out.put(kRendererStateMagic);
+    out.put<std::int32_t>(frames_);
+    out.put(d.prev_view_projection);
+    out.put(d.prev_cam);
+    out.put_all(d.prev_models);
+    out.put<std::uint8_t>(d.animator ? 1 : 0);
+    if (d.animator) out.put_all(d.animator->frames());
+    out.put<std::uint8_t>(d.painter ? 1 : 0);
+    if (d.painter) d.painter->save_state(out);
+}
+
+void StyleRenderer::load_state(ByteReader& in, const scene::Camera& first_cam,
+                               const std::vector<glm::mat4>& first_models) {
+    Impl& d = *impl_;
+    if (in.get<std::uint32_t>() != kRendererStateMagic) in.fail("not a render state");
+    const int frames = in.get<std::int32_t>();
+    if (frames < 0) in.fail("a negative frame count");
+    d.prev_view_projection = in.get<glm::mat4>();
+    d.prev_cam = in.get<scene::Camera>();
+    d.prev_models = in.get_all<glm::mat4>();
+    const bool tracked = in.get<std::uint8_t>() != 0;
+    if (tracked != (d.patterned && frames > 0)) in.fail("a state of another renderer");
+    if (tracked) {
+        d.animator = std::make_unique<PatternAnimator>(d.mesh, d.pstyle, first_cam, width_, height_,
+                                                       d.seed, first_models);
+        try {
+            d.animator->restore(in.get_all<PatternFrame>());
+        } catch (const InputError& e) {
+            in.fail(e.reason());
+        }
+    }
+    const bool painted = in.get<std::uint8_t>() != 0;
+    if (painted != d.painterly) in.fail("a state of another renderer");
+    if (d.painter) d.painter->load_state(in);
+    frames_ = frames;
+    stats_ = {};
 }
 
 namespace {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "depict/core/binary.h"
 #include "depict/image/image.h"
 #include "depict/mesh/mesh.h"
 #include "depict/render/painterly/painterly.h"
@@ -52,6 +53,20 @@ class StyleRenderer {
     //! moved, or the style itself).
     image::Image frame(const scene::Camera& cam, const std::vector<glm::mat4>& models,
                        const scene::Style& frame_style);
+    //! \brief The next frame's state without drawing it (replaying the frames before a shard of
+    //! a sequence): the pattern frames tracked, the strokes aged, the previous camera kept for
+    //! the motion map. `exact`: as frame() leaves it; false: enough for a frame at least
+    //! exact_replay_frames() before the next one drawn (painterly: visibility only).
+    void replay(const scene::Camera& cam, const std::vector<glm::mat4>& models,
+                const scene::Style& frame_style, bool exact = true);
+    //! \brief How many frames before a drawn frame a replay must be exact (0: any).
+    int exact_replay_frames() const;
+    //! \brief The state frames carry to the next (see the file comment) as bytes, and back.
+    //! load_state needs the first frame's camera and objects (the pattern samples are anchored
+    //! there). \throw InputError for a damaged state or one of another renderer.
+    void save_state(ByteWriter& out) const;
+    void load_state(ByteReader& in, const scene::Camera& first_cam,
+                    const std::vector<glm::mat4>& first_models);
     //! \brief The next frame is a first frame: strokes born anew, pattern tracking from here.
     void restart();
     //! \brief Frames since construction or restart().
@@ -64,6 +79,9 @@ class StyleRenderer {
     std::size_t surface_samples() const;
 
   private:
+    //! What frame() and replay() share: before (returns whether it is a first frame) and after.
+    bool begin_frame(const scene::Camera& cam, const std::vector<glm::mat4>& models);
+    void end_frame(const scene::Camera& cam, const std::vector<glm::mat4>& models);
     struct Impl;
     std::unique_ptr<Impl> impl_;
     scene::Style style_;

@@ -251,8 +251,8 @@ std::vector<glm::mat4> PainterlyRenderer::object_view_projections(const glm::mat
     return out;
 }
 
-image::Image PainterlyRenderer::render(const scene::Camera& cam, const scene::Style& style,
-                                       int width, int height, bool continuing) {
+void PainterlyRenderer::prepare(const scene::Camera& cam, const scene::Style& style, int width,
+                                int height, bool continuing, bool exact) {
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
     const glm::mat4 vp = cam.projection(aspect) * cam.view();
     // The attribute G-buffers, shared by the layers.
@@ -276,7 +276,73 @@ image::Image PainterlyRenderer::render(const scene::Camera& cam, const scene::St
     gpu_->draw();
     gl::check_error("painterly G-buffers");
     for (std::size_t i = 0; i < layers_.size(); ++i)
-        paint_layer(i, cam, style, object_view_projections(vp), width, height, continuing);
+        paint_layer(i, cam, style, object_view_projections(vp), width, height, continuing, exact);
+}
+
+void PainterlyRenderer::replay(const scene::Camera& cam, const scene::Style& style, int width,
+                               int height, bool continuing, bool exact) {
+    drawing_ = false;
+    prepare(cam, style, width, height, continuing, exact);
+    drawing_ = true;
+}
+
+namespace {
+constexpr std::uint32_t kStateMagic = 0x50544e31;  // "PNT1": a painterly state follows
+}  // namespace
+
+void PainterlyRenderer::save_state(ByteWriter& out) const {
+    out.put(kStateMagic);
+    out.put<std::uint64_t>(layers_.size());
+    for (const auto& layer : layers_) {
+        // By id, so the bytes do not depend on the hash map's order.
+        std::vector<std::uint64_t> ids;
+        ids.reserve(layer->states.size());
+        for (const auto& [id, s] : layer->states) ids.push_back(id);
+        std::sort(ids.begin(), ids.end());
+        out.put<std::uint64_t>(ids.size());
+        for (std::uint64_t id : ids) {
+            const StrokeState& s = layer->states.at(id);
+            out.put(id);
+            out.put(s.age);
+            out.put<std::uint8_t>(s.wanted ? 1 : 0);
+            out.put<std::uint8_t>(s.exact ? 1 : 0);
+            out.put(s.anchor.id);
+            out.put(s.anchor.position);
+            out.put(s.anchor.normal);
+            out.put(s.anchor.object);
+            out.put_all(s.last);
+        }
+    }
+}
+
+void PainterlyRenderer::load_state(ByteReader& in) {
+    if (in.get<std::uint32_t>() != kStateMagic) in.fail("not a painterly state");
+    if (in.get<std::uint64_t>() != layers_.size())
+        in.fail("a painterly state with another number of layers");
+    for (auto& layer : layers_) {
+        layer->states.clear();
+        const std::size_t n = in.get_count(48);
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto id = in.get<std::uint64_t>();
+            StrokeState s;
+            s.age = in.get<float>();
+            s.wanted = in.get<std::uint8_t>() != 0;
+            s.exact = in.get<std::uint8_t>() != 0;
+            s.anchor.id = in.get<std::uint64_t>();
+            s.anchor.position = in.get<glm::vec3>();
+            s.anchor.normal = in.get<glm::vec3>();
+            s.anchor.object = in.get<std::uint32_t>();
+            s.last = in.get_all<float>();
+            if (s.last.size() != kFloatsPerStroke || !(s.age > 0.0f && s.age <= 1.0f) ||
+                s.anchor.id != id || !layer->states.emplace(id, std::move(s)).second)
+                in.fail("a damaged painterly stroke state");
+        }
+    }
+}
+
+image::Image PainterlyRenderer::render(const scene::Camera& cam, const scene::Style& style,
+                                       int width, int height, bool continuing) {
+    prepare(cam, style, width, height, continuing, true);
     // The strokes, layer over layer, back to front within each.
     frame_.begin(width, height, style.samples, style.background);
     glDisable(GL_DEPTH_TEST);
@@ -319,7 +385,7 @@ image::Image PainterlyRenderer::render(const scene::Camera& cam, const scene::St
 void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
                                     const scene::Style& style,
                                     const std::vector<glm::mat4>& object_vp, int width, int height,
-                                    bool continuing) {
+                                    bool continuing, bool exact) {
     Layer& layer = *layers_[index];
     const PainterlyLayer& pl = style_.layers[index];
     PainterlyStats& st = stats_[index];
@@ -329,7 +395,9 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
     sh.samples = 1;
     sh.lights = style.lights;
     unsigned color_tex = 0;
-    if (layer.xtoon) {
+    if (!exact) {
+        // Replaying visibility only: no colour, no blur.
+    } else if (layer.xtoon) {
         layer.xtoon->draw(cam, sh, layer.xtoon_style, width, height);
         color_tex = layer.xtoon->target().texture(0);
     } else {
@@ -337,28 +405,31 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
         color_tex = layer.toon->target().texture(0);
     }
     // 2. Colour and depth blurred at the painting scale.
-    blur_program_.use();
-    glBindTextureUnit(0, color_tex);
-    glBindTextureUnit(1, gbuffer_->texture(0));
-    blur_program_.set("u_color", 0);
-    blur_program_.set("u_gbuffer", 1);
-    blur_program_.set("u_source_color", 2);
-    blur_program_.set("u_source_depth", 3);
-    blur_program_.set("u_far", glm::length(cam.eye - center_) + 10.0f * radius_);
-    blur_program_.set("u_radius", std::max(0, static_cast<int>(std::lround(0.5f * pl.epsilon))));
-    blur_program_.set("u_size", glm::ivec2(width, height));
-    blur_program_.set("u_pass", 0);
-    glBindImageTexture(0, blur_tmp_[0]->id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-    glBindImageTexture(1, blur_tmp_[1]->id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-    glDispatchCompute(static_cast<GLuint>((height + 63) / 64), 1, 1);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-    blur_program_.set("u_pass", 1);
-    blur_tmp_[0]->bind(2);
-    blur_tmp_[1]->bind(3);
-    glBindImageTexture(0, blurred_[0]->id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-    glBindImageTexture(1, blurred_[1]->id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-    glDispatchCompute(static_cast<GLuint>((width + 63) / 64), 1, 1);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    if (exact) {
+        blur_program_.use();
+        glBindTextureUnit(0, color_tex);
+        glBindTextureUnit(1, gbuffer_->texture(0));
+        blur_program_.set("u_color", 0);
+        blur_program_.set("u_gbuffer", 1);
+        blur_program_.set("u_source_color", 2);
+        blur_program_.set("u_source_depth", 3);
+        blur_program_.set("u_far", glm::length(cam.eye - center_) + 10.0f * radius_);
+        blur_program_.set("u_radius",
+                          std::max(0, static_cast<int>(std::lround(0.5f * pl.epsilon))));
+        blur_program_.set("u_size", glm::ivec2(width, height));
+        blur_program_.set("u_pass", 0);
+        glBindImageTexture(0, blur_tmp_[0]->id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        glBindImageTexture(1, blur_tmp_[1]->id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        glDispatchCompute(static_cast<GLuint>((height + 63) / 64), 1, 1);
+        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+        blur_program_.set("u_pass", 1);
+        blur_tmp_[0]->bind(2);
+        blur_tmp_[1]->bind(3);
+        glBindImageTexture(0, blurred_[0]->id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        glBindImageTexture(1, blurred_[1]->id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+        glDispatchCompute(static_cast<GLuint>((width + 63) / 64), 1, 1);
+        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    }
     // 3. The anchors: each object's cut, then the strokes still fading out.
     std::vector<mesh::Anchor> candidates;
     for (std::size_t k = 0; k < trees_.size(); ++k) {
@@ -442,6 +513,7 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
         march_program_.set("u_depth_threshold",
                            pl.depth_threshold < 0 ? -1.0f : pl.depth_threshold * radius_);
         march_program_.set("u_visibility", pl.visibility < 0 ? -1.0f : pl.visibility * radius_);
+        march_program_.set("u_visibility_only", exact ? 0 : 1);
         glDispatchCompute(static_cast<GLuint>((candidates.size() + 63) / 64), 1, 1);
         glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
         glGetNamedBufferSubData(buffers_[1], 0,
@@ -479,6 +551,7 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
             s.anchor = a;
             s.age = std::min(1.0f, s.age + (continuing ? step : 1.0f));
             s.last.assign(out, out + kFloatsPerStroke);
+            s.exact = exact;
             state = &s;
         } else if (it != layer.states.end()) {
             StrokeState& s = it->second;
@@ -488,7 +561,9 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
                 layer.states.erase(it);
                 continue;
             }
-            // Drawn as it last looked, where its anchor is now.
+            // Drawn as it last looked, where its anchor is now (a replay keeps the last
+            // aging_frames + 2 frames exact, so that look is never a visibility replay's).
+            DEPICT_CHECK(s.exact || !drawing_);
             const float x = out[0], y = out[1];
             std::copy(s.last.begin(), s.last.end(), out);
             out[0] = x;

@@ -31,6 +31,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "depict/core/binary.h"
 #include "depict/gl/framebuffer.h"
 #include "depict/gl/mesh_buffer.h"
 #include "depict/gl/program.h"
@@ -112,6 +113,17 @@ class PainterlyRenderer {
     //! strokes age in and out; false (a first frame or a still): every stroke at full age.
     image::Image render(const scene::Camera& cam, const scene::Style& style, int width, int height,
                         bool continuing);
+    //! \brief The state render() leaves (which strokes live, their ages and looks) without
+    //! painting: replaying the frames before a shard of a sequence. `exact`: the strokes' looks
+    //! as render() computes them; false: only which strokes are visible (cheaper: no shading,
+    //! no blur, no marching), enough for frames more than aging_frames + 1 before the next
+    //! painted one, whose looks are gone by then.
+    void replay(const scene::Camera& cam, const scene::Style& style, int width, int height,
+                bool continuing, bool exact);
+    //! \brief The strokes' state (ages, anchors, looks) as bytes, and back.
+    void save_state(ByteWriter& out) const;
+    //! \throw InputError for a state of another style (layer count) or a damaged one.
+    void load_state(ByteReader& in);
     //! \brief Objects moving on their own: set per frame (empty: none move).
     void set_object_models(const std::vector<glm::mat4>& models);
 
@@ -124,12 +136,16 @@ class PainterlyRenderer {
         bool wanted = false;
         mesh::Anchor anchor;
         std::vector<float> last;  //!< its last visible output (16 floats)
+        bool exact = true;        //!< `last` as render() computes it (not a visibility replay)
     };
     struct Layer;
     //! `object_vp`: per object, the camera's projection × view × the object's model.
     void paint_layer(std::size_t index, const scene::Camera& cam, const scene::Style& style,
                      const std::vector<glm::mat4>& object_vp, int width, int height,
-                     bool continuing);
+                     bool continuing, bool exact = true);
+    //! The G-buffers, then every layer's strokes (what render() and replay() share).
+    void prepare(const scene::Camera& cam, const scene::Style& style, int width, int height,
+                 bool continuing, bool exact);
     //! Per object (at least one per tree), vp × its model matrix (vp when it does not move).
     std::vector<glm::mat4> object_view_projections(const glm::mat4& vp) const;
 
@@ -152,6 +168,7 @@ class PainterlyRenderer {
     std::vector<PainterlyStats> stats_;
     std::vector<std::vector<StrokeRecord>> records_;
     std::vector<mesh::Anchor> scratch_;
+    bool drawing_ = true;  //!< false while replay() runs (fading strokes' looks unused)
 };
 
 bool is_painterly_renderer(const std::string& shading);

@@ -124,6 +124,13 @@ PatternAnimator::PatternAnimator(const mesh::TriangleMesh& m, const PatternStyle
     }
 }
 
+void PatternAnimator::restore(std::vector<PatternFrame> frames) {
+    if (frames.size() != frames_.size())
+        throw InputError("a pattern state for " + std::to_string(frames.size()) + " objects, not " +
+                         std::to_string(frames_.size()));
+    frames_ = std::move(frames);
+}
+
 PatternAnimator::Step PatternAnimator::advance(const scene::Camera& prev, const scene::Camera& cur,
                                                const std::vector<glm::mat4>& prev_models,
                                                const std::vector<glm::mat4>& cur_models) {

@@ -77,6 +77,8 @@ class PatternAnimator {
                  const std::vector<glm::mat4>& prev_models = {},
                  const std::vector<glm::mat4>& cur_models = {});
     const std::vector<PatternFrame>& frames() const { return frames_; }
+    //! \brief Put the frames where a saved state had them. \throw InputError (the count).
+    void restore(std::vector<PatternFrame> frames);
     std::size_t sample_count() const { return samples_.size(); }
 
   private:

@@ -1,0 +1,79 @@
+#pragma once
+//! \file A shot rendered as a sequence, whole or in shards: frames A..B of N come out byte for
+//! byte as the same frames of one run from frame 0, because the state frames carry (painterly
+//! strokes' ages, the pattern frames and their level of detail, the motion map's previous
+//! camera) is replayed without drawing from frame 0, or loaded from a checkpoint a run saved.
+//!
+//! A checkpoint (`depict render --save-state F`) is a small binary file: "depict-state\n", a
+//! format number, a JSON header (what it was made from: depict's version, the renderer, hashes
+//! of the mesh, the style and the shot, the seed, the size, the frame it continues at), the
+//! renderer's state, and an FNV-1a checksum of all before it. Loading one made from anything
+//! else is refused, naming what differs.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "depict/image/image.h"
+#include "depict/mesh/mesh.h"
+#include "depict/render/style_renderer.h"
+#include "depict/scene/shot.h"
+#include "depict/scene/style.h"
+
+namespace depict {
+class Progress;
+}
+
+namespace depict::render {
+
+//! \brief Frames first..last (inclusive) of a shot.
+struct FrameRange {
+    int first = 0, last = 0;
+    int count() const { return last - first + 1; }
+    //! \brief "A:B" (inclusive; either side may be left out: "A:" to the end, ":B" from 0) or
+    //! "A" alone, within frames 0..frames−1. \throw InputError naming `option`.
+    static FrameRange parse(const std::string& spec, int frames,
+                            const char* option = "--frame-range");
+};
+
+class SequenceRenderer {
+  public:
+    //! \brief The renderer for `style` (a GL context must be current) and the shot it follows.
+    //! \throw InputError for a bad style.
+    SequenceRenderer(const mesh::TriangleMesh& mesh, const scene::Style& style, std::uint64_t seed,
+                     int width, int height, scene::Shot shot);
+    ~SequenceRenderer();
+
+    //! \brief The frame render_next() draws.
+    int next_frame() const { return renderer_.frames_drawn(); }
+    //! \brief Replay the state up to `frame` (next_frame() ≤ frame ≤ the shot's frames) without
+    //! drawing, exact where a drawn frame needs it. `progress` (may be null) advances a unit per
+    //! frame replayed. \throw InputError for a frame before next_frame().
+    void replay_to(int frame, Progress* progress = nullptr);
+    //! \brief Draw frame next_frame(). \throw InputError past the shot's last frame.
+    image::Image render_next();
+    const FrameStats& stats() const { return renderer_.stats(); }
+    const StyleRenderer& renderer() const { return renderer_; }
+    const scene::Shot& shot() const { return shot_; }
+
+    //! \brief Write the state (continuing at next_frame()) to `path`, atomically.
+    void save_state(const std::string& path) const;
+    //! \brief Continue from a state `path` holds. \throw InputError for a file that is not one,
+    //! is damaged, or was made from another version, renderer, mesh, style, seed, size or shot.
+    void load_state(const std::string& path);
+
+  private:
+    nlohmann::json header() const;
+    const mesh::TriangleMesh& mesh_;
+    StyleRenderer renderer_;
+    scene::Style style_;
+    scene::Shot shot_;
+    std::uint64_t seed_, mesh_hash_, style_hash_, shot_hash_;
+};
+
+//! \brief A hash of the mesh's geometry and objects (what a render state depends on).
+std::uint64_t mesh_fingerprint(const mesh::TriangleMesh& mesh);
+//! \brief A hash of a style as the renderers read it (its document, samples and renderer).
+std::uint64_t style_fingerprint(const scene::Style& style);
+
+}  // namespace depict::render

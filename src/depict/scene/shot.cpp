@@ -1,0 +1,37 @@
+#include "depict/scene/shot.h"
+
+#include "depict/core/binary.h"
+
+namespace depict::scene {
+
+std::vector<glm::mat4> Shot::models(int i) const {
+    if (motion.empty()) return {};
+    return motion.at(time(i), centres, radius);
+}
+
+Style Shot::lights(const Style& style, int i) const {
+    return lights_turned(style, light_orbit_deg * time(i));
+}
+
+std::uint64_t Shot::fingerprint() const {
+    // What the frames show, not how it was described: two descriptions of the same motion
+    // (orbit:360 and keyframes along it) may share a fingerprint, which is what a render state
+    // needs.
+    Fnv1a h;
+    h.add(frames);
+    h.add(light_orbit_deg);
+    for (int i = 0; i < frames; ++i) {
+        const Camera c = camera(i);
+        h.add(c.eye);
+        h.add(c.target);
+        h.add(c.up);
+        h.add(c.fov_y_deg);
+        h.add(c.near_plane);
+        h.add(c.far_plane);
+        h.add(c.roll_deg);
+        h.add_all(models(i));
+    }
+    return h.value();
+}
+
+}  // namespace depict::scene

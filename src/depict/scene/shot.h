@@ -1,0 +1,38 @@
+#pragma once
+//! \file A shot: what an animation of `frames` frames shows at each of them — the camera along
+//! its path, the objects moving on their own, the lights turning — so that frame i is the same
+//! whoever renders it (`depict render`, a shard of a sequence on another machine, the studio,
+//! the Python package).
+
+#include <cstdint>
+#include <glm/mat4x4.hpp>
+#include <vector>
+
+#include "depict/scene/camera.h"
+#include "depict/scene/camera_path.h"
+#include "depict/scene/object_motion.h"
+#include "depict/scene/style.h"
+
+namespace depict::scene {
+
+struct Shot {
+    int frames = 1;
+    CameraPath path;
+    Camera base;          //!< the camera at time 0, before the path moves it
+    float radius = 1.0f;  //!< the framed model's bounding radius (pans, clip planes, moves)
+    ObjectMotion motion;
+    std::vector<glm::vec3> centres;  //!< per object, its bounding-box centre (motion pivots)
+    float light_orbit_deg = 0.0f;    //!< how far the lights turn about the up axis by the end
+
+    float time(int i) const { return CameraPath::frame_time(i, frames); }
+    Camera camera(int i) const { return path.at(base, time(i), radius); }
+    //! \brief The objects' model matrices at frame i (empty when nothing moves).
+    std::vector<glm::mat4> models(int i) const;
+    //! \brief `style` with its lights where they are at frame i.
+    Style lights(const Style& style, int i) const;
+    //! \brief A hash of every camera, model matrix and light turn of the shot's frames: two
+    //! shots with the same fingerprint show the same frames.
+    std::uint64_t fingerprint() const;
+};
+
+}  // namespace depict::scene
