@@ -21,6 +21,8 @@ PACKAGES=(
   # ordinary install into a user's virtual environment (pip, offline, no build isolation)
   python3-dev pybind11-dev python3-numpy python3-pytest python3-pip python3-venv python3-setuptools
   python3-wheel python3-tqdm
+  # batch work beyond one machine (depict.dask, depict batch): Dask distributed
+  python3-dask python3-distributed
   # demo and test inputs: meshes in many formats; skimage, the colour peer of a data test
   assimp-testmodels python3-skimage
 )

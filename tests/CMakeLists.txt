@@ -125,7 +125,7 @@ endif()
 # the package was built for, importing it from the build tree; DEPICT_CLI is the built depict
 # the tests compare with. Label python; the render tests need GL too.
 if(DEPICT_HAVE_PYTHON)
-  foreach(name color image styles render drawing palette docs)
+  foreach(name color image styles render drawing palette docs dask)
     add_test(NAME Python.${name}
       COMMAND ${DEPICT_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
               ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py
@@ -134,7 +134,7 @@ if(DEPICT_HAVE_PYTHON)
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;DEPICT_CLI=$<TARGET_FILE:depict_cli>;PYTHONDONTWRITEBYTECODE=1"
       LABELS python TIMEOUT 600)
   endforeach()
-  set_tests_properties(Python.render Python.docs PROPERTIES LABELS "python;gl")
+  set_tests_properties(Python.render Python.docs Python.dask PROPERTIES LABELS "python;gl")
 endif()
 
 # Every program the tests run: `make sanitize` builds just these (the studio's alias included

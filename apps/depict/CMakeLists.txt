@@ -12,6 +12,7 @@ add_library(depict_cli_lib STATIC
   cmd_analyze.cpp
   cmd_synth.cpp
   cmd_styles.cpp
+  cmd_batch.cpp
   palette_args.cpp
   cmd_demo.cpp
 )

@@ -239,7 +239,7 @@ int run(const std::vector<std::string>& args) {
         add_draw(app, common),       add_lines(app, common),   add_simplify(app, common),
         add_oversketch(app, common), add_palette(app, common), add_recolor(app, common),
         add_analyze(app, common),    add_synth(app, common),   add_styles(app, common),
-        add_studio(app, common),     add_demo(app, common)};
+        add_studio(app, common),     add_batch(app, common),   add_demo(app, common)};
 
     clear_protected_inputs();
     try {

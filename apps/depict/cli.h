@@ -50,6 +50,7 @@ Verb add_recolor(CLI::App& app, Common& common);
 Verb add_analyze(CLI::App& app, Common& common);
 Verb add_synth(CLI::App& app, Common& common);
 Verb add_styles(CLI::App& app, Common& common);
+Verb add_batch(CLI::App& app, Common& common);
 //! \brief `depict studio` (studio/studio.cpp; without GLFW and Dear ImGui, a verb that says so).
 Verb add_studio(CLI::App& app, Common& common);
 
