@@ -45,6 +45,7 @@ bench: deps data
 	bash bench/studio_frame.sh $(BUILD)
 	cmake --build $(BUILD) -j $(JOBS) --target depict_python
 	PYTHONPATH=$(BUILD)/python /usr/bin/python3 bench/python_bench.py
+	PYTHONPATH=$(BUILD)/python /usr/bin/python3 bench/dask_bench.py
 
 fuzz: deps
 	bash scripts/install-deps.sh --fuzz

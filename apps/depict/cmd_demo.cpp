@@ -222,6 +222,68 @@ Section studio_section(const fs::path& dir, const std::string& mesh) {
     return s;
 }
 
+// Shards of a sequence (docs/scale.md): a painterly orbit rendered whole and in three shards,
+// the second from the first's checkpoint, the third replayed from frame 0; the frames compared
+// byte for byte.
+Section scale_section(const fs::path& dir) {
+    Section s{"scale",
+              "Shards of a sequence, for many machines",
+              "A painterly animation carries state from frame to frame (strokes age in and out), "
+              "yet each shard of frames is byte for byte the same frames of one run: the state "
+              "before it is replayed without drawing, or loaded from a checkpoint "
+              "(docs/scale.md; <code style=\"display:inline\">depict batch</code> runs the "
+              "shards on a Dask cluster).",
+              {},
+              ""};
+    const fs::path d = dir / "scale";
+    std::error_code ec;
+    fs::remove_all(d, ec);
+    fs::create_directories(d / "one", ec);
+    fs::create_directories(d / "shards", ec);
+    const std::vector<std::string> shot = {
+        "render",  "builtin:torus", "--style", "painterly",     "--size",
+        "320x240", "--frames",      "12",      "--camera-path", "orbit:90+dolly:0.7"};
+    auto with = [&](const std::string& out, std::vector<std::string> extra) {
+        std::vector<std::string> a = shot;
+        a.push_back("-o");
+        a.push_back(out);
+        a.insert(a.end(), extra.begin(), extra.end());
+        return a;
+    };
+    const std::string one = (d / "one/f.png").string(), part = (d / "shards/f.png").string(),
+                      state = (d / "shards/s4.state").string();
+    const std::vector<std::vector<std::string>> shards = {
+        with(part, {"--frame-range", "0:3", "--save-state", state}),
+        with(part, {"--frame-range", "4:7", "--load-state", state}),
+        with(part, {"--frame-range", "8:11"})};
+    bool ok = run(with(one, {"--quiet"})) == 0;
+    for (auto a : shards) {
+        a.push_back("--quiet");
+        ok = ok && run(a) == 0;
+    }
+    if (!ok) {
+        log::warn("demo: the sharded sequence could not be rendered");
+        return s;
+    }
+    int same = 0;
+    std::vector<std::string> frames;
+    for (int i = 0; i < 12; ++i) {
+        const std::string f = fmt::format("f_{:04d}.png", i);
+        same += read_file(d / "one" / f) == read_file(d / "shards" / f) ? 1 : 0;
+        frames.push_back("scale/shards/" + f);
+    }
+    std::string commands;
+    for (auto a : shards) {
+        for (auto& x : a)  // the gallery's folder left out of the command shown
+            if (x.rfind(d.string(), 0) == 0) x = x.substr(d.string().size() + 1);
+        commands += (commands.empty() ? "" : "\n") + command_line(a);
+    }
+    s.items.push_back({"Frames 0–11 in three shards", frames.front(), commands,
+                       fmt::format("{} of 12 frames byte-identical to one run of all 12.", same),
+                       frames});
+    return s;
+}
+
 // Pictures made from Python (python/examples/gallery.py through the package of this build):
 // each card shows the Python code that made it. Without the package, the section says so.
 Section python_section(const fs::path& dir) {
@@ -1170,6 +1232,7 @@ int run_demo(const DemoOptions& o, const Common& common) {
     }
     progress.finish();
     sections.push_back(studio_section(dir, "builtin:torus"));
+    sections.push_back(scale_section(dir));
     sections.push_back(python_section(dir));
     sections.push_back(color_section());
 

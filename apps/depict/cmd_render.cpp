@@ -33,6 +33,7 @@ struct RenderOptions {
     float light_orbit = 0.0f;  //!< degrees the lights turn about the up axis over the frames
     std::string frame_range;   //!< "A:B": only those frames, as one run would make them
     std::string save_state, load_state;
+    bool state_only = false;  //!< replay to the range's first frame and save the state, no frames
 };
 
 int run_render(const RenderOptions& o, const Common& common) {
@@ -73,6 +74,11 @@ int run_render(const RenderOptions& o, const Common& common) {
         protect_input(o.load_state);  // the state read is not replaced by the one saved
     }
     if (!o.save_state.empty()) check_output_folder(o.save_state);
+    if (o.state_only && o.save_state.empty())
+        throw InputError(
+            "--state-only saves the state at the range's first frame: give --save-state");
+    if (o.state_only && !o.report.empty())
+        throw InputError("--state-only draws no frame: --report has nothing to measure");
     mesh::TriangleMesh m = mesh::load_mesh(o.mesh, o.mesh_input.checked());
     if (o.crease > 0.0f) {
         std::size_t added = mesh::split_creases(m, o.crease);
@@ -85,8 +91,9 @@ int run_render(const RenderOptions& o, const Common& common) {
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
     // A moving light is motion enough: no default orbit.
     scene::Shot shot = o.camera.shot(m, aspect, o.light_orbit);
-    for (int i = range.first; i <= range.last; ++i)
-        check_not_input(frame_path(out, i, o.camera.frames));
+    // --state-only: the state before the range's first frame, no frame drawn.
+    const int last = o.state_only ? range.first - 1 : range.last;
+    for (int i = range.first; i <= last; ++i) check_not_input(frame_path(out, i, o.camera.frames));
     if (!o.report.empty()) check_not_input(o.report);
     if (!o.save_state.empty()) check_not_input(o.save_state);
 
@@ -102,7 +109,7 @@ int run_render(const RenderOptions& o, const Common& common) {
     }
     const int replayed = range.first - sequence.next_frame();
     Progress progress("render " + fs::path(o.mesh).filename().string(),
-                      static_cast<std::size_t>(replayed + range.count()));
+                      static_cast<std::size_t>(replayed + last - range.first + 1));
     const auto r0 = std::chrono::steady_clock::now();
     sequence.replay_to(range.first, &progress);
     const double replay_secs =
@@ -110,7 +117,7 @@ int run_render(const RenderOptions& o, const Common& common) {
     nlohmann::json outputs = nlohmann::json::array();
     nlohmann::json sliding = nlohmann::json::array();
     nlohmann::json strokes = nlohmann::json::array();  // painterly: per frame and layer
-    for (int i = range.first; i <= range.last; ++i) {
+    for (int i = range.first; i <= last; ++i) {
         image::Image img = sequence.render_next();
         const render::FrameStats& st = sequence.stats();
         if (st.tracked)
@@ -156,9 +163,13 @@ int run_render(const RenderOptions& o, const Common& common) {
              {"gl_platform", ctx.platform()},
              {"seconds", secs}});
     } else {
-        log::info("wrote {}{} ({} triangles, {:.2f} s)", outputs.front().get<std::string>(),
-                  range.count() > 1 ? fmt::format(" … {} frames", range.count()) : "",
-                  m.triangle_count(), secs);
+        if (outputs.empty())
+            log::info("wrote {} (the state at frame {}, {:.2f} s)", o.save_state, range.first,
+                      secs);
+        else
+            log::info("wrote {}{} ({} triangles, {:.2f} s)", outputs.front().get<std::string>(),
+                      outputs.size() > 1 ? fmt::format(" … {} frames", outputs.size()) : "",
+                      m.triangle_count(), secs);
     }
     return 0;
 }
@@ -199,6 +210,9 @@ Verb add_render(CLI::App& app, Common& common) {
     sub->add_option("--load-state", o->load_state,
                     "Continue from a state --save-state wrote (same mesh, style, seed, size and "
                     "shot), replaying from its frame instead of frame 0");
+    sub->add_flag("--state-only", o->state_only,
+                  "Draw nothing: replay the state to the first frame of --frame-range and save it "
+                  "(--save-state), for shards that start there");
     sub->add_option("--samples", o->samples,
                     "Antialiasing samples (1, 2, 4, 8, 16; default from style)");
     add_common(*sub, common, /*with_seed=*/true);

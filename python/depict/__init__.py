@@ -40,6 +40,7 @@ from ._depict import (  # noqa: F401  (the public names)
     load_style,
     oversketch,
     set_log_level,
+    set_threads,
     style_presets,
     style_schema,
     synth,
@@ -51,7 +52,8 @@ _sys.modules[__name__ + ".color"] = color
 __all__ = [
     "Analysis", "Drawing", "Error", "GlError", "Image", "InputError", "IoError", "Mesh",
     "Palette", "Prototype", "Simplified", "Stroke", "analyze", "color", "lines", "oversketch",
-    "load_style", "palette", "read_image", "recolor", "render", "set_log_level", "simplify",
+    "load_style", "palette", "read_image", "recolor", "render", "set_log_level", "set_threads",
+    "simplify",
     "style_presets", "style_schema", "synth", "toon_texture", "__version__",
 ]
 

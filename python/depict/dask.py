@@ -105,6 +105,7 @@ class Item:
     input: str
     outputs: list[str]
     params: dict[str, Any] = field(default_factory=dict)
+    after: str | None = None  #: the key of an item whose outputs this one reads
 
     def complete(self) -> bool:
         return all(os.path.isfile(p) for p in self.outputs)
@@ -144,13 +145,18 @@ def _remove_temporaries(outputs: Iterable[str]) -> int:
     return removed
 
 
-def _run_task(kind: str, params: dict[str, Any], outputs: list[str]) -> dict[str, Any]:
-    """On a worker: run one item; never raises for a bad item (its record says why)."""
+def _run_task(kind: str, params: dict[str, Any], outputs: list[str],
+              after: dict[str, Any] | None = None) -> dict[str, Any]:
+    """On a worker: run one item; never raises for a bad item (its record says why). `after`:
+    the record of the item it waits for (Dask passes it once that one is done)."""
     import socket
 
     t0 = time.perf_counter()
     record: dict[str, Any] = {"worker": f"{socket.gethostname()}:{os.getpid()}"}
+    _use_the_workers_threads()
     try:
+        if after is not None and after.get("status") == "failed":
+            raise RuntimeError(f"{after.get('item')} failed: {after.get('error')}")
         record["figures"] = _TASKS[kind](params, outputs)
         record["status"] = "ok"
     except Exception as e:  # noqa: BLE001 - a bad item is recorded, not raised
@@ -162,11 +168,37 @@ def _run_task(kind: str, params: dict[str, Any], outputs: list[str]) -> dict[str
     return record
 
 
+_threads_set = False
+
+
+def _use_the_workers_threads() -> None:
+    """depict's parallel work on a worker uses that worker's threads (DEPICT_THREADS, else the
+    worker's nthreads), not every core of the machine: W one-thread workers on W cores then run
+    W items at a time without oversubscribing."""
+    global _threads_set
+    if _threads_set:
+        return
+    _threads_set = True
+    n = os.environ.get("DEPICT_THREADS")
+    if not n:
+        try:
+            from distributed import get_worker
+
+            n = get_worker().state.nthreads
+        except (ImportError, ValueError, AttributeError):
+            return  # not on a worker (a synchronous scheduler): leave depict as it is
+    import depict
+
+    depict.set_threads(int(n))
+
+
 def run(items: Sequence[Item], index: str | os.PathLike, *, client=None,
         scheduler: str | None = None, workers: int | None = None, security: Any = None,
-        progress: bool | None = None, retries: int = 2) -> list[dict[str, Any]]:
+        progress: bool | None = None, retries: int = 2,
+        chunk: int | None = None) -> list[dict[str, Any]]:
     """Run `items` (skipping those whose outputs are complete), appending a record per item to
-    the JSON-lines `index`; returns the records of this run, in the items' order."""
+    the JSON-lines `index`; returns the records of this run, in the items' order. `chunk`:
+    independent items per task (default: about eight tasks per thread of the cluster)."""
     keys = [it.key for it in items]
     if len(set(keys)) != len(keys):
         raise ValueError("two items of one job have the same key")
@@ -204,29 +236,56 @@ def run(items: Sequence[Item], index: str | os.PathLike, *, client=None,
         if pending:
             with _client_for(client, scheduler, workers, security) as c:
                 _say_where(c, len(pending), len(items))
-                futures = {}
-                for it in pending:
-                    f = c.submit(_run_task, it.kind, it.params, it.outputs, key=f"depict-{it.key}",
-                                 pure=False, retries=retries)
-                    futures[f] = it
+                futures: dict[Any, list[Item]] = {}
+                by_key = {}
+                waited = {it.after for it in pending if it.after}
+                chained = [it for it in pending if it.after or it.key in waited]
+                free = [it for it in pending if not (it.after or it.key in waited)]
+                for it in chained:  # one task each, after the one it waits for
+                    dep = by_key.get(it.after)
+                    f = c.submit(_run_task, it.kind, it.params, it.outputs, dep,
+                                 key=f"depict-{it.key}", pure=False, retries=retries)
+                    futures[f] = [it]
+                    by_key[it.key] = f
+                # Independent items in chunks, a few per thread of the cluster: the scheduler's
+                # cost is per task (milliseconds), and small items (a thumbnail's palette)
+                # would spend as long being scheduled as being run.
+                size = chunk or _chunk_size(len(free), sum(c.nthreads().values()))
+                for k in range(0, len(free), size):
+                    part = free[k:k + size]
+                    f = c.submit(_run_chunk, [(it.kind, it.params, it.outputs) for it in part],
+                                 key=f"depict-chunk-{part[0].key}-{len(part)}", pure=False,
+                                 retries=retries)
+                    futures[f] = part
                 from distributed import as_completed
 
                 bar = _bar(len(pending), progress)
                 try:
                     for f in as_completed(list(futures)):
-                        it = futures[f]
+                        its = futures[f]
                         if f.status == "finished":
-                            rec = f.result()
+                            recs = f.result()
+                            recs = recs if isinstance(recs, list) else [recs]
                         else:  # the task itself died (its workers killed more than `retries`)
-                            rec = {"status": "failed", "error": _future_error(f)}
-                        note(it, rec)
+                            recs = [{"status": "failed", "error": _future_error(f)}] * len(its)
+                        for it, rec in zip(its, recs):
+                            note(it, rec)
                         if bar:
-                            bar.update(1)
+                            bar.update(len(its))
                 finally:
                     if bar:
                         bar.close()
                     _remove_temporaries(all_outputs)
     return [records[k] for k in keys]
+
+
+def _chunk_size(items: int, threads: int) -> int:
+    """Items per task: about eight tasks per thread, at most 32 items a task."""
+    return max(1, min(32, items // max(1, 8 * threads)))
+
+
+def _run_chunk(parts: list[tuple[str, dict[str, Any], list[str]]]) -> list[dict[str, Any]]:
+    return [_run_task(kind, params, outputs) for kind, params, outputs in parts]
 
 
 def _future_error(f) -> str:
@@ -263,20 +322,30 @@ def _bar(total: int, progress: bool | None):
 # The tasks (run on the workers; each imports depict there)
 
 
-def _task_render(p: dict[str, Any], outputs: list[str]) -> dict[str, Any]:
+def _render_call(p: dict[str, Any], **extra):
     import depict
 
-    first, last = p["range"]
-    images, report = depict.render(
+    return depict.render(
         p["mesh"], p["style"], size=tuple(p["size"]), camera=p.get("camera"),
         frames=p["frames"], seed=p["seed"], samples=p["samples"],
         crease_angle=p["crease_angle"], light_orbit=p["light_orbit"],
-        frame_range=(first, last), progress=False)
+        frame_range=tuple(p["range"]), load_state=p.get("load_state"), progress=False, **extra)
+
+
+def _task_render(p: dict[str, Any], outputs: list[str]) -> dict[str, Any]:
+    images, report = _render_call(p)
     for img, path in zip(images, outputs):
         img.write(path)
-    return {"frames": [first, last], "replayed_frames": report["replayed_frames"],
+    return {"frames": p["range"], "replayed_frames": report["replayed_frames"],
             "replay_seconds": report["replay_seconds"], "render_seconds": report["seconds"],
             "gl_renderer": report["gl_renderer"]}
+
+
+def _task_state(p: dict[str, Any], outputs: list[str]) -> dict[str, Any]:
+    """The state before frame range[0], replayed from the previous checkpoint (or frame 0)."""
+    _, report = _render_call(p, save_state=outputs[0], state_only=True)
+    return {"frame": p["range"][0], "replayed_frames": report["replayed_frames"],
+            "replay_seconds": report["replay_seconds"]}
 
 
 def _task_palette(p: dict[str, Any], outputs: list[str]) -> dict[str, Any]:
@@ -314,7 +383,7 @@ def _task_lines(p: dict[str, Any], outputs: list[str]) -> dict[str, Any]:
 
 
 _TASKS: dict[str, Callable[[dict[str, Any], list[str]], dict[str, Any]]] = {
-    "render": _task_render, "palette": _task_palette, "simplify": _task_simplify,
+    "render": _task_render, "state": _task_state, "palette": _task_palette, "simplify": _task_simplify,
     "lines": _task_lines,
 }
 
@@ -351,13 +420,20 @@ def _key(kind: str, path: str) -> str:
 
 
 def render_sequence(mesh: str | os.PathLike, style: Any, frames: int, output: str | os.PathLike,
-                    *, shards: int | None = None, size: tuple[int, int] = (800, 600),
+                    *, shards: int | None = None, checkpoints: bool = True,
+                    size: tuple[int, int] = (800, 600),
                     camera: dict[str, Any] | None = None, seed: int = 1, samples: int = 0,
                     crease_angle: float = 0.0, light_orbit: float = 0.0,
                     index: str | os.PathLike | None = None, **where) -> list[dict[str, Any]]:
     """Render the `frames` frames of a shot (as depict.render / depict render with the same
     arguments) in `shards` contiguous shards (default: 2 per worker), one task each; writes
-    OUTPUT_0000.png … and the index (default OUTPUT's stem + ".index.jsonl")."""
+    OUTPUT_0000.png … and the index (default OUTPUT's stem + ".index.jsonl").
+
+    With `checkpoints` (the default) a chain of small tasks replays the state from one shard's
+    first frame to the next and saves it (OUTPUT's stem + ".state-NNNNNN", kept for re-runs),
+    each shard starting from its checkpoint as soon as it exists: the state is replayed once
+    over the sequence instead of once per shard from frame 0 (docs/scale.md). Without, every
+    shard replays from frame 0 by itself."""
     if not isinstance(frames, int) or frames < 1:
         raise ValueError("frames must be a positive integer")
     out = pathlib.Path(output)
@@ -370,15 +446,26 @@ def render_sequence(mesh: str | os.PathLike, style: Any, frames: int, output: st
     paths = frame_paths(out, frames)
     index = index or out.with_name(out.stem + ".index.jsonl")
 
+    common = {"mesh": mesh, "style": style, "frames": frames, "size": list(size),
+              "camera": camera, "seed": seed, "samples": samples, "crease_angle": crease_angle,
+              "light_orbit": light_orbit}
+    base = os.path.abspath(out)
+
     def items(n_shards):
-        its = []
+        its, state, state_key = [], None, None
         for first, last in shards_of(frames, n_shards):
-            its.append(Item(
-                key=f"render-{os.path.abspath(out)}-{first}-{last}", kind="render", input=mesh,
-                outputs=paths[first:last + 1],
-                params={"mesh": mesh, "style": style, "frames": frames, "range": [first, last],
-                        "size": list(size), "camera": camera, "seed": seed, "samples": samples,
-                        "crease_angle": crease_angle, "light_orbit": light_orbit}))
+            if checkpoints and first > 0:
+                # The state at `first`, from the previous checkpoint.
+                path = str(out.with_name(f"{out.stem}.state-{first:06d}"))
+                key = f"state-{base}-{first}"
+                its.append(Item(key, "state", mesh, [path],
+                                {**common, "range": [first, frames - 1], "load_state": state},
+                                after=state_key))
+                state, state_key = path, key
+            its.append(Item(f"render-{base}-{first}-{last}", "render", mesh,
+                            paths[first:last + 1],
+                            {**common, "range": [first, last], "load_state": state},
+                            after=state_key))
         return its
 
     with _client_for(where.pop("client", None), where.pop("scheduler", None),
@@ -435,7 +522,7 @@ def lines_all(meshes: Iterable[str | os.PathLike], out_dir: str | os.PathLike, *
     return run(its, index or os.path.join(out_dir, "index.jsonl"), **where)
 
 
-_WHERE = ("client", "scheduler", "workers", "security", "progress", "retries")
+_WHERE = ("client", "scheduler", "workers", "security", "progress", "retries", "chunk")
 
 
 # --------------------------------------------------------------------------------------------

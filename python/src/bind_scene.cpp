@@ -166,7 +166,7 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
                  const py::object& size_obj, const py::object& camera, int frames,
                  std::uint64_t seed, int samples, float crease, float light_orbit,
                  const py::object& frame_range, const py::object& load_state,
-                 const py::object& save_state, const py::object& progress) {
+                 const py::object& save_state, bool state_only, const py::object& progress) {
     const InputsScope inputs;  // this call's inputs, released when it returns
     const auto t0 = std::chrono::steady_clock::now();
     const cli::CameraOptions cam_opts = camera_options(camera, frames);
@@ -187,6 +187,9 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
     const std::string save_path = save_state.is_none() ? "" : fspath(save_state);
     if (!load_path.empty() && !std::filesystem::is_regular_file(load_path))
         throw InputError(load_path, 0, "load_state: no such file");
+    if (state_only && save_path.empty())
+        throw InputError(
+            "state_only saves the state at frame_range's first frame: give save_state");
     if (!save_path.empty()) {
         cli::check_output_folder(save_path);
         if (save_path == load_path)
@@ -226,11 +229,12 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
                                              sequence.next_frame(), range.first));
         }
         replayed = range.first - sequence.next_frame();
-        Progress bar("render", static_cast<std::size_t>(replayed + range.count()));
+        const int last = state_only ? range.first - 1 : range.last;
+        Progress bar("render", static_cast<std::size_t>(replayed + last - range.first + 1));
         const auto r0 = std::chrono::steady_clock::now();
         sequence.replay_to(range.first, &bar);
         replay_secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
-        for (int i = range.first; i <= range.last; ++i) {
+        for (int i = range.first; i <= last; ++i) {
             images.push_back(sequence.render_next());
             const render::FrameStats& st = sequence.stats();
             nlohmann::json f = {{"frame", i}};
@@ -369,7 +373,8 @@ makes one from arrays (normals computed when not given).)doc")
           py::arg("frames") = 1, py::arg("seed") = 1, py::arg("samples") = 0,
           py::arg("crease_angle") = 0.0f, py::arg("light_orbit") = 0.0f,
           py::arg("frame_range") = py::none(), py::arg("load_state") = py::none(),
-          py::arg("save_state") = py::none(), py::arg("progress") = py::none(),
+          py::arg("save_state") = py::none(), py::arg("state_only") = false,
+          py::arg("progress") = py::none(),
           R"doc(Render a mesh with any of depict's renderers; returns (frames, report).
 
 mesh: a depict.Mesh or a mesh file's path. style: a preset name (toon, lambert, phong, xtoon-…,
@@ -381,7 +386,8 @@ several frames and nothing else moves). seed: same seed, same pixels. samples: a
 (0: the style's). crease_angle: keep sharper edges hard. light_orbit: degrees the lights turn.
 frame_range: only frames (first, last) or "A:B" of `frames`, each the same pixels as in one run
 (the state before is replayed without drawing); load_state / save_state: a checkpoint file to
-continue from / to write after the last frame (depict render's --load-state / --save-state).
+continue from / to write after the last frame (depict render's --load-state / --save-state);
+state_only: draw nothing, save the state at frame_range's first frame (--state-only).
 progress: callable(label, done, total) (depict.render shows a tqdm bar when tqdm is installed).
 
 frames is a list of depict.Image (the pixels `depict render` writes for the same arguments);

@@ -1,6 +1,11 @@
 // depict._depict: the library's Python face (the package depict re-exports it, python/depict/).
 #include <cmath>
 
+#include <tbb/global_control.h>
+
+#include <memory>
+#include <string>
+
 #include "bind.h"
 #include "depict/core/log.h"
 #include "depict/core/progress.h"
@@ -133,6 +138,22 @@ PYBIND11_MODULE(_depict, m) {
                                          level + "'");
         },
         py::arg("level"), "Set what depict prints on stderr: 'quiet', 'normal' or 'verbose'.");
+    m.def(
+        "set_threads",
+        [](int n) {
+            // One control for the process (tbb::global_control), as the CLI's --threads.
+            static std::unique_ptr<tbb::global_control> control;
+            if (n < 0 || n > 1024)
+                throw depict::InputError("threads must be in [0, 1024], got " +
+                                         std::to_string(n));
+            control.reset();
+            if (n > 0)
+                control = std::make_unique<tbb::global_control>(
+                    tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(n));
+        },
+        py::arg("n"),
+        "Use at most n threads in depict's parallel work (0: every core, the default); a Dask "
+        "worker sets its own thread count (depict.dask).");
     depict::Progress::set_forced(0);
     m.def("_set_default_progress", &set_default_progress, py::arg("factory"),
           "The factory progress=None calls for each long call (depict/__init__.py: a tqdm bar).");

@@ -138,6 +138,16 @@ TEST(CliRender, FrameRangesAndCheckpointsGiveTheFramesOfOneRun) {
     r = run_cli(args({"-o", o, "--frame-range", "7:", "--json"}));
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(nlohmann::json::parse(r.out)["replayed_frames"], 7);
+    // --state-only: the state at frame 8 and no frame; frames 8: from it are the same again.
+    fs::create_directories(dir / "again");
+    const std::string s8 = (dir / "s8.state").string(), a = (dir / "again/f.png").string();
+    r = run_cli(args({"-o", a, "--frame-range", "8:", "--state-only", "--save-state", s8}));
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(test::count_files(dir / "again"), 0);
+    r = run_cli(args({"-o", a, "--frame-range", "8:", "--load-state", s8}));
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (const char* f : {"f_0008.png", "f_0009.png"})
+        EXPECT_EQ(test::read_text(dir / "one" / f), test::read_text(dir / "again" / f)) << f;
     for (int i = 0; i < 10; ++i) {
         const std::string f = fmt::format("f_{:04d}.png", i);
         EXPECT_EQ(test::read_text(dir / "one" / f), test::read_text(dir / "shards" / f)) << f;
@@ -276,6 +286,8 @@ TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
         {{"render", "builtin:sphere", "-o", out, "--frames", "4", "--save-state",
           (dir / "no/such/dir/s.state").string()},
          "does not exist"},
+        {{"render", "builtin:sphere", "-o", out, "--frames", "4", "--state-only"},
+         "--state-only saves the state"},
     };
     const int before = test::count_files(dir.path());
     for (const auto& c : cases) {

@@ -67,22 +67,36 @@ def test_three_shards_give_the_bytes_of_one_run(tmp_path, client, name):
     want = sequential(tmp_path, "one", [*args, "--size", "160x120", "--frames", frames])
     out = tmp_path / "shards"
     out.mkdir()
-    recs = dd.render_sequence(args[0], args[2], frames, out / "f.png", shards=3, size=(160, 120),
-                              camera=camera_of(args), client=client, progress=False)
-    assert [r["status"] for r in recs] == ["ok"] * 3, recs
-    assert [r["figures"]["frames"] for r in recs] == [[0, 3], [4, 7], [8, 11]]
-    assert [r["figures"]["replayed_frames"] for r in recs] == [0, 4, 8]
-    got = {p.name: p.read_bytes() for p in sorted(out.glob("f_*.png"))}
-    assert sorted(got) == sorted(want)
-    for f in want:
-        assert got[f] == want[f], f"{name}: {f} differs from the sequential run"
-    index = [json.loads(line) for line in (out / "f.index.jsonl").read_text().splitlines()]
-    assert len(index) == 3 and all(r["status"] == "ok" for r in index)
-    # Done already: a re-run skips every shard.
-    again = dd.render_sequence(args[0], args[2], frames, out / "f.png", shards=3,
-                               size=(160, 120), camera=camera_of(args), client=client,
-                               progress=False)
-    assert [r["status"] for r in again] == ["skipped"] * 3
+    # Each shard replaying from frame 0 by itself, then through a chain of checkpoints.
+    for checkpoints in (False, True):
+        out = tmp_path / f"shards-{checkpoints}"
+        out.mkdir()
+        recs = dd.render_sequence(args[0], args[2], frames, out / "f.png", shards=3,
+                                  checkpoints=checkpoints, size=(160, 120),
+                                  camera=camera_of(args), client=client, progress=False)
+        assert all(r["status"] == "ok" for r in recs), recs
+        shards = [r for r in recs if r["kind"] == "render"]
+        states = [r for r in recs if r["kind"] == "state"]
+        assert [r["figures"]["frames"] for r in shards] == [[0, 3], [4, 7], [8, 11]]
+        if checkpoints:  # each shard from its checkpoint; the chain replays 4 frames a link
+            assert [r["figures"]["replayed_frames"] for r in shards] == [0, 0, 0]
+            assert [r["figures"]["replayed_frames"] for r in states] == [4, 4]
+            assert sorted(p.name for p in out.glob("f.state-*")) == [
+                "f.state-000004", "f.state-000008"]
+        else:
+            assert [r["figures"]["replayed_frames"] for r in shards] == [0, 4, 8]
+            assert states == []
+        got = {p.name: p.read_bytes() for p in sorted(out.glob("f_*.png"))}
+        assert sorted(got) == sorted(want)
+        for f in want:
+            assert got[f] == want[f], f"{name}: {f} differs from the sequential run"
+        index = [json.loads(x) for x in (out / "f.index.jsonl").read_text().splitlines()]
+        assert len(index) == len(recs) and all(r["status"] == "ok" for r in index)
+        # Done already: a re-run skips every task.
+        again = dd.render_sequence(args[0], args[2], frames, out / "f.png", shards=3,
+                                   checkpoints=checkpoints, size=(160, 120),
+                                   camera=camera_of(args), client=client, progress=False)
+        assert {r["status"] for r in again} == {"skipped"}
 
 
 def test_a_worker_killed_mid_task_is_replaced_and_the_frames_are_complete(tmp_path):
@@ -118,7 +132,8 @@ def test_a_worker_killed_mid_task_is_replaced_and_the_frames_are_complete(tmp_pa
         after = c.run(os.getpid)  # the nanny started a new worker process
         assert pids[victim] not in after.values() and len(after) == 2
     recs = result["recs"]
-    assert [r["status"] for r in recs] == ["ok"] * 4, recs
+    assert all(r["status"] == "ok" for r in recs), recs
+    assert len([r for r in recs if r["kind"] == "render"]) == 4
     got = {p.name: p.read_bytes() for p in sorted(out.glob("f_*.png"))}
     assert sorted(got) == sorted(want)
     assert all(got[f] == want[f] for f in want)
@@ -266,7 +281,7 @@ def test_a_render_manifest_through_depict_batch(tmp_path):
         "job": "render", "mesh": "builtin:torus", "style": "hatching", "frames": 6,
         "output": "out/f.png", "shards": 2, "size": [120, 90], "camera": {"path": "orbit:60"}}))
     r = run_cli("batch", tmp_path / "job.json", "--workers", "2", "--no-progress")
-    assert json.loads(r.stdout.strip().splitlines()[-1])["ok"] == 2
+    assert json.loads(r.stdout.strip().splitlines()[-1])["ok"] == 3  # 2 shards, 1 checkpoint
     want = sequential(tmp_path, "one", ["builtin:torus", "--style", "hatching", "--size",
                                         "120x90", "--frames", 6, "--camera-path", "orbit:60"])
     for f, data in want.items():

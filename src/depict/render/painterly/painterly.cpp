@@ -273,7 +273,14 @@ void PainterlyRenderer::prepare(const scene::Camera& cam, const scene::Style& st
     gbuffer_program_.use();
     set_view_and_lights(gbuffer_program_, cam, style, aspect);
     poses_.bind(gbuffer_program_);
+    if (!exact) {  // visibility only: the depth (target 0's x) is all the replay reads
+        glColorMaski(0, GL_TRUE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glColorMaski(2, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    }
     gpu_->draw();
+    if (!exact)
+        for (GLuint i = 0; i < 3; ++i) glColorMaski(i, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl::check_error("painterly G-buffers");
     for (std::size_t i = 0; i < layers_.size(); ++i)
         paint_layer(i, cam, style, object_view_projections(vp), width, height, continuing, exact);
@@ -468,9 +475,10 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
         if (clip.w > 0.0f)
             px = glm::vec2((clip.x / clip.w * 0.5f + 0.5f) * width,
                            (clip.y / clip.w * 0.5f + 0.5f) * height);
+        in[3 * i] = glm::vec4(px, clip.w, 0.0f);
+        if (!exact) continue;  // visibility only: no jitter
         Rng rng(seed_ ^ (a.id * 0x9e3779b97f4a7c15ull), index + 1);
         auto sym = [&] { return static_cast<float>(rng.uniform(-1.0, 1.0)); };
-        in[3 * i] = glm::vec4(px, clip.w, 0.0f);
         const float j0 = sym(), j1 = sym(), j2 = sym(), j3 = sym();
         in[3 * i + 1] = glm::vec4(j0, j1, j2, j3);
         const float j4 = sym();
@@ -574,6 +582,7 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
         }
         const StrokeState& s = *state;
         if (s.age < 1.0f) (s.wanted ? st.fading_in : st.fading_out) += 1;
+        if (!drawing_) continue;  // a replay: the state is all it needs
         drawn.push_back({out[12], i, s.age});
         StrokeRecord rec;
         rec.id = a.id;
@@ -591,11 +600,12 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
         records.push_back(rec);
     }
     // Back to front (ties by id, so the order is the same on every run).
+    layer.order.clear();
+    if (!drawing_) return;
     std::sort(drawn.begin(), drawn.end(), [&](const Drawn& a, const Drawn& b) {
         if (a.depth != b.depth) return a.depth > b.depth;
         return candidates[a.candidate].id < candidates[b.candidate].id;
     });
-    layer.order.clear();
     for (const Drawn& d : drawn) layer.order.emplace_back(static_cast<float>(d.candidate), d.age);
     st.drawn = layer.order.size();
 }
