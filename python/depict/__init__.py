@@ -37,6 +37,7 @@ from ._depict import (  # noqa: F401  (the public names)
     __version__,
     analyze,
     color,
+    exact_replay_frames,
     load_style,
     oversketch,
     set_log_level,
@@ -51,10 +52,10 @@ _sys.modules[__name__ + ".color"] = color
 
 __all__ = [
     "Analysis", "Drawing", "Error", "GlError", "Image", "InputError", "IoError", "Mesh",
-    "Palette", "Prototype", "Simplified", "Stroke", "analyze", "color", "lines", "oversketch",
-    "load_style", "palette", "read_image", "recolor", "render", "set_log_level", "set_threads",
-    "simplify",
-    "style_presets", "style_schema", "synth", "toon_texture", "__version__",
+    "Palette", "Prototype", "Simplified", "Stroke", "analyze", "color", "exact_replay_frames",
+    "lines", "oversketch", "load_style", "palette", "read_image", "recolor", "render",
+    "set_log_level", "set_threads", "simplify", "style_presets", "style_schema", "synth",
+    "toon_texture", "__version__",
 ]
 
 

@@ -342,8 +342,10 @@ def _task_render(p: dict[str, Any], outputs: list[str]) -> dict[str, Any]:
 
 
 def _task_state(p: dict[str, Any], outputs: list[str]) -> dict[str, Any]:
-    """The state before frame range[0], replayed from the previous checkpoint (or frame 0)."""
-    _, report = _render_call(p, save_state=outputs[0], state_only=True)
+    """The state at frame range[0], replayed from the previous checkpoint (or frame 0) for
+    visibility only: the shard that loads it replays the exact tail itself, so the chain (the
+    sequence's critical path) never pays for it."""
+    _, report = _render_call(p, save_state=outputs[0], state_only="replay")
     return {"frame": p["range"][0], "replayed_frames": report["replayed_frames"],
             "replay_seconds": report["replay_seconds"]}
 
@@ -450,16 +452,20 @@ def render_sequence(mesh: str | os.PathLike, style: Any, frames: int, output: st
               "camera": camera, "seed": seed, "samples": samples, "crease_angle": crease_angle,
               "light_orbit": light_orbit}
     base = os.path.abspath(out)
+    import depict
+
+    margin = depict.exact_replay_frames(style)  # the shard replays these frames exactly itself
 
     def items(n_shards):
-        its, state, state_key = [], None, None
+        its, state, state_key, at = [], None, None, 0
         for first, last in shards_of(frames, n_shards):
-            if checkpoints and first > 0:
-                # The state at `first`, from the previous checkpoint.
-                path = str(out.with_name(f"{out.stem}.state-{first:06d}"))
-                key = f"state-{base}-{first}"
+            if checkpoints and first - margin > at:
+                # The state `margin` frames before the shard, from the previous checkpoint.
+                at = first - margin
+                path = str(out.with_name(f"{out.stem}.state-{at:06d}"))
+                key = f"state-{base}-{at}"
                 its.append(Item(key, "state", mesh, [path],
-                                {**common, "range": [first, frames - 1], "load_state": state},
+                                {**common, "range": [at, frames - 1], "load_state": state},
                                 after=state_key))
                 state, state_key = path, key
             its.append(Item(f"render-{base}-{first}-{last}", "render", mesh,

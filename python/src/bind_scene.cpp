@@ -166,7 +166,8 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
                  const py::object& size_obj, const py::object& camera, int frames,
                  std::uint64_t seed, int samples, float crease, float light_orbit,
                  const py::object& frame_range, const py::object& load_state,
-                 const py::object& save_state, bool state_only, const py::object& progress) {
+                 const py::object& save_state, const py::object& state_only_obj,
+                 const py::object& progress) {
     const InputsScope inputs;  // this call's inputs, released when it returns
     const auto t0 = std::chrono::steady_clock::now();
     const cli::CameraOptions cam_opts = camera_options(camera, frames);
@@ -187,6 +188,19 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
     const std::string save_path = save_state.is_none() ? "" : fspath(save_state);
     if (!load_path.empty() && !std::filesystem::is_regular_file(load_path))
         throw InputError(load_path, 0, "load_state: no such file");
+    // state_only: True (the state at frame_range's first frame, ready to draw from), "replay"
+    // (a state to continue a replay from: no exact tail, cheaper), False.
+    bool state_only = false, exact_tail = true;
+    if (py::isinstance<py::str>(state_only_obj)) {
+        if (state_only_obj.cast<std::string>() != "replay")
+            throw InputError("state_only must be True, False or 'replay'");
+        state_only = true;
+        exact_tail = false;
+    } else if (py::isinstance<py::bool_>(state_only_obj)) {
+        state_only = state_only_obj.cast<bool>();
+    } else {
+        throw InputError("state_only must be True, False or 'replay'");
+    }
     if (state_only && save_path.empty())
         throw InputError(
             "state_only saves the state at frame_range's first frame: give save_state");
@@ -232,7 +246,7 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
         const int last = state_only ? range.first - 1 : range.last;
         Progress bar("render", static_cast<std::size_t>(replayed + last - range.first + 1));
         const auto r0 = std::chrono::steady_clock::now();
-        sequence.replay_to(range.first, &bar);
+        sequence.replay_to(range.first, &bar, exact_tail);
         replay_secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
         for (int i = range.first; i <= last; ++i) {
             images.push_back(sequence.render_next());
@@ -373,7 +387,7 @@ makes one from arrays (normals computed when not given).)doc")
           py::arg("frames") = 1, py::arg("seed") = 1, py::arg("samples") = 0,
           py::arg("crease_angle") = 0.0f, py::arg("light_orbit") = 0.0f,
           py::arg("frame_range") = py::none(), py::arg("load_state") = py::none(),
-          py::arg("save_state") = py::none(), py::arg("state_only") = false,
+          py::arg("save_state") = py::none(), py::arg("state_only") = py::bool_(false),
           py::arg("progress") = py::none(),
           R"doc(Render a mesh with any of depict's renderers; returns (frames, report).
 
@@ -387,7 +401,9 @@ several frames and nothing else moves). seed: same seed, same pixels. samples: a
 frame_range: only frames (first, last) or "A:B" of `frames`, each the same pixels as in one run
 (the state before is replayed without drawing); load_state / save_state: a checkpoint file to
 continue from / to write after the last frame (depict render's --load-state / --save-state);
-state_only: draw nothing, save the state at frame_range's first frame (--state-only).
+state_only: draw nothing, save the state at frame_range's first frame (--state-only); 'replay':
+the same without the exact looks of the last exact_replay_frames(style) frames (cheaper: a
+state to continue replaying from; frames can be drawn from that many frames later).
 progress: callable(label, done, total) (depict.render shows a tqdm bar when tqdm is installed).
 
 frames is a list of depict.Image (the pixels `depict render` writes for the same arguments);
@@ -404,6 +420,13 @@ kinds: 'all' or a comma list of silhouette, crease, border, suggestive. hidden: 
 (hidden parts kept in category hidden/OBJECT). crease_angle: degrees. suggestive_threshold: the
 suggestive contours' curvature threshold. width: stroke width in pixels. size and camera as in
 depict.render. The drawings are those `depict lines` writes for the same arguments.)doc");
+    m.def(
+        "exact_replay_frames",
+        [](const py::object& style) { return render::exact_replay_frames(as_style(style)); },
+        py::arg("style"),
+        "How many frames before a drawn frame its state must be replayed exactly (painterly: "
+        "aging_frames + 2; other renderers 0): a state saved with state_only='replay' at F can "
+        "be drawn from at F + this.");
     m.def("style_presets", &scene::builtin_style_names, "The built-in style names.");
     m.def(
         "style_schema", []() { return to_python(scene::style_schema_json()); },

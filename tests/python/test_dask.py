@@ -63,7 +63,7 @@ def camera_of(args):
 @pytest.mark.parametrize("name", sorted(SHOTS))
 def test_three_shards_give_the_bytes_of_one_run(tmp_path, client, name):
     args = SHOTS[name]
-    frames = 12
+    frames = 30 if name == "painterly" else 12  # painterly: past its 10 exact frames a shard
     want = sequential(tmp_path, "one", [*args, "--size", "160x120", "--frames", frames])
     out = tmp_path / "shards"
     out.mkdir()
@@ -77,14 +77,23 @@ def test_three_shards_give_the_bytes_of_one_run(tmp_path, client, name):
         assert all(r["status"] == "ok" for r in recs), recs
         shards = [r for r in recs if r["kind"] == "render"]
         states = [r for r in recs if r["kind"] == "state"]
-        assert [r["figures"]["frames"] for r in shards] == [[0, 3], [4, 7], [8, 11]]
-        if checkpoints:  # each shard from its checkpoint; the chain replays 4 frames a link
+        assert [r["figures"]["frames"] for r in shards] == [
+            [a, b] for a, b in dd.shards_of(frames, 3)]
+        margin = depict.exact_replay_frames(args[2])  # replayed exactly by the shard itself
+        assert margin == (10 if name == "painterly" else 0)
+        if checkpoints and margin == 0:  # each shard from its checkpoint, 4 frames a link
             assert [r["figures"]["replayed_frames"] for r in shards] == [0, 0, 0]
             assert [r["figures"]["replayed_frames"] for r in states] == [4, 4]
             assert sorted(p.name for p in out.glob("f.state-*")) == [
                 "f.state-000004", "f.state-000008"]
+        elif checkpoints:  # painterly: a shard replays the 10 frames before it exactly itself;
+            # the second starts at 10 (from frame 0), the third from a state saved at 20 − 10
+            assert [r["figures"]["replayed_frames"] for r in shards] == [0, 10, 10]
+            assert [r["figures"]["replayed_frames"] for r in states] == [10]
+            assert sorted(p.name for p in out.glob("f.state-*")) == ["f.state-000010"]
         else:
-            assert [r["figures"]["replayed_frames"] for r in shards] == [0, 4, 8]
+            assert [r["figures"]["replayed_frames"] for r in shards] == [
+                a for a, _ in dd.shards_of(frames, 3)]
             assert states == []
         got = {p.name: p.read_bytes() for p in sorted(out.glob("f_*.png"))}
         assert sorted(got) == sorted(want)

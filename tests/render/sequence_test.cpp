@@ -157,6 +157,35 @@ TEST(SequenceState, ACheckpointFromAnythingElseIsRefused) {
     EXPECT_THROW(same.replay_to(2), InputError);  // a sequence only goes forward
 }
 
+TEST(SequenceState, AReplayStateIsDrawnFromAfterItsExactTail) {
+    // A state saved without its exact tail (what depict.dask's checkpoint chain saves): drawing
+    // at once is refused; replaying the exact tail first gives the frames of one run.
+    gl::headless_context();
+    test::TempDir dir;
+    const mesh::TriangleMesh torus = mesh::builtin_mesh("torus");
+    const scene::Style paint = scene::load_style("painterly");
+    const scene::Shot shot = shot_of(torus, "orbit:120+dolly:0.6");
+    const int margin = exact_replay_frames(paint);
+    ASSERT_EQ(margin, 10);  // the preset's aging_frames (8) + 2
+    EXPECT_EQ(exact_replay_frames(scene::load_style("halftone")), 0);
+    const std::vector<image::Image> whole = one_run(torus, paint, shot);
+    const std::string state = (dir / "r.state").string();
+    {
+        SequenceRenderer seq(torus, paint, 7, kW, kH, shot);
+        seq.replay_to(4, nullptr, /*exact_tail=*/false);
+        seq.save_state(state);
+    }
+    SequenceRenderer too_soon(torus, paint, 7, kW, kH, shot);
+    too_soon.load_state(state);
+    EXPECT_THROW(too_soon.render_next(), InputError);
+    EXPECT_THROW(too_soon.replay_to(4 + margin - 1), InputError);
+    SequenceRenderer later(torus, paint, 7, kW, kH, shot);
+    later.load_state(state);
+    later.replay_to(4 + margin);
+    for (int i = 4 + margin; i < kFrames; ++i)
+        ASSERT_EQ(later.render_next().pixels(), whole[i].pixels()) << "frame " << i;
+}
+
 TEST(FrameRange, ParsesInclusiveRangesWithinTheFrames) {
     EXPECT_EQ(FrameRange::parse("3:7", 10).first, 3);
     EXPECT_EQ(FrameRange::parse("3:7", 10).last, 7);

@@ -84,14 +84,21 @@ SequenceRenderer::SequenceRenderer(const mesh::TriangleMesh& mesh, const scene::
 
 SequenceRenderer::~SequenceRenderer() = default;
 
-void SequenceRenderer::replay_to(int frame, Progress* progress) {
+void SequenceRenderer::replay_to(int frame, Progress* progress, bool exact_tail) {
     if (frame < next_frame())
         throw InputError(
             fmt::format("the state is at frame {}, after frame {}: a sequence only goes forward",
                         next_frame(), frame));
     if (frame > shot_.frames)
         throw InputError(fmt::format("frame {} is past the shot's {} frames", frame, shot_.frames));
-    const int exact_from = frame - renderer_.exact_replay_frames();
+    const int margin = renderer_.exact_replay_frames();
+    if (exact_tail && inexact_at_ >= 0 && frame < inexact_at_ + margin)
+        throw InputError(fmt::format(
+            "the state was saved at frame {} for a replay to continue from (without the last {} "
+            "frames' looks): draw from frame {} on, or save it with its exact tail",
+            inexact_at_, margin, inexact_at_ + margin));
+    const int exact_from = exact_tail ? frame - margin : frame;
+    if (!exact_tail && margin > 0 && next_frame() < frame) inexact_at_ = frame;
     while (next_frame() < frame) {
         const int i = next_frame();
         renderer_.replay(shot_.camera(i), shot_.models(i), shot_.lights(style_, i),
@@ -104,6 +111,11 @@ image::Image SequenceRenderer::render_next() {
     const int i = next_frame();
     if (i >= shot_.frames)
         throw InputError(fmt::format("frame {} is past the shot's {} frames", i, shot_.frames));
+    if (inexact_at_ >= 0 && i < inexact_at_ + renderer_.exact_replay_frames())
+        throw InputError(
+            fmt::format("frame {} is too close to the state replayed without its "
+                        "exact tail at frame {}",
+                        i, inexact_at_));
     return renderer_.frame(shot_.camera(i), shot_.models(i), shot_.lights(style_, i));
 }
 
@@ -116,7 +128,8 @@ nlohmann::json SequenceRenderer::header() const {
             {"seed", std::to_string(seed_)},
             {"size", {renderer_.width(), renderer_.height()}},
             {"frames", shot_.frames},
-            {"next_frame", next_frame()}};
+            {"next_frame", next_frame()},
+            {"inexact_at", inexact_at_}};
 }
 
 void SequenceRenderer::save_state(const std::string& path) const {
@@ -177,7 +190,11 @@ void SequenceRenderer::load_state(const std::string& path) {
     const nlohmann::json next = head.value("next_frame", nlohmann::json());
     if (!next.is_number_integer() || next.get<int>() < 1 || next.get<int>() > shot_.frames)
         throw InputError(path, 0, "a render state without a valid next frame");
+    const nlohmann::json inexact = head.value("inexact_at", nlohmann::json(-1));
+    if (!inexact.is_number_integer() || inexact.get<int>() > next.get<int>())
+        throw InputError(path, 0, "a render state with a damaged header (inexact_at)");
     renderer_.load_state(in, shot_.camera(0), shot_.models(0));
+    inexact_at_ = inexact.get<int>();
     if (!in.done()) in.fail("bytes after the render state");
     if (next_frame() != next.get<int>())
         in.fail("a render state whose frame count differs from its header");

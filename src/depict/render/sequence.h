@@ -47,9 +47,12 @@ class SequenceRenderer {
     //! \brief The frame render_next() draws.
     int next_frame() const { return renderer_.frames_drawn(); }
     //! \brief Replay the state up to `frame` (next_frame() ≤ frame ≤ the shot's frames) without
-    //! drawing, exact where a drawn frame needs it. `progress` (may be null) advances a unit per
-    //! frame replayed. \throw InputError for a frame before next_frame().
-    void replay_to(int frame, Progress* progress = nullptr);
+    //! drawing, exact where a drawn frame needs it (`exact_tail`; false: visibility only, a
+    //! state to continue a replay from, whose frames can be drawn from exact_replay_frames()
+    //! frames on). `progress` (may be null) advances a unit per frame replayed.
+    //! \throw InputError for a frame before next_frame(), or one to draw too soon after a
+    //! state saved without its exact tail.
+    void replay_to(int frame, Progress* progress = nullptr, bool exact_tail = true);
     //! \brief Draw frame next_frame(). \throw InputError past the shot's last frame.
     image::Image render_next();
     const FrameStats& stats() const { return renderer_.stats(); }
@@ -69,6 +72,7 @@ class SequenceRenderer {
     scene::Style style_;
     scene::Shot shot_;
     std::uint64_t seed_, mesh_hash_, style_hash_, shot_hash_;
+    int inexact_at_ = -1;  //!< the frame of a state replayed without its exact tail (-1: none)
 };
 
 //! \brief A hash of the mesh's geometry and objects (what a render state depends on).

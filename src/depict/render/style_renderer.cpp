@@ -221,9 +221,13 @@ void StyleRenderer::end_frame(const scene::Camera& cam, const std::vector<glm::m
 }
 
 int StyleRenderer::exact_replay_frames() const {
+    return impl_->painterly ? impl_->paint_style.aging_frames + 2 : 0;
+}
+
+int exact_replay_frames(const scene::Style& style) {
     // A stroke fading out is drawn as it last looked, at most aging_frames (+ 1 for rounding)
     // frames ago.
-    return impl_->painterly ? impl_->paint_style.aging_frames + 2 : 0;
+    return is_painterly_renderer(style.shading) ? painterly_from_style(style).aging_frames + 2 : 0;
 }
 
 namespace {

@@ -37,6 +37,9 @@ nlohmann::json painterly_report(const FrameStats& st);
 
 //! \brief \throw InputError when `style`'s renderer rejects it (no GL needed).
 void check_style(const scene::Style& style);
+//! \brief How many frames before a drawn frame a replay must be exact for `style` (painterly:
+//! aging_frames + 2, since a stroke fading out is drawn as it last looked; others 0).
+int exact_replay_frames(const scene::Style& style);
 
 class StyleRenderer {
   public:
