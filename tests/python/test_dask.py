@@ -330,6 +330,21 @@ def test_the_local_cluster_listens_on_localhost_only(client):
         assert ip in loopback, f"port {port} listens beyond this machine ({ip})"
 
 
+def test_a_running_scheduler_by_its_address(tmp_path, client):
+    src = tmp_path / "in"
+    src.mkdir()
+    paths = pictures(src, 4)
+    out = tmp_path / "out"
+    out.mkdir()
+    recs = dd.palettes(paths, out, scheduler=client.scheduler.address, progress=False,
+                       max_colors=4)
+    assert [r["status"] for r in recs] == ["ok"] * 4
+    workers = set(client.scheduler_info()["workers"])
+    assert {r["worker"].split(":")[1] for r in recs} <= {
+        str(pid) for pid in client.run(os.getpid).values()}
+    assert workers  # the tasks ran on the cluster's workers, not in this process
+
+
 def test_shards_cover_the_frames_once():
     for frames in (1, 2, 7, 100):
         for shards in (1, 3, 8, 200):

@@ -8,8 +8,10 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 
+#include "depict/core/binary.h"
 #include "depict/core/error.h"
 #include "depict/gl/context.h"
 #include "depict/image/io.h"
@@ -149,6 +151,22 @@ TEST(SequenceState, ACheckpointFromAnythingElseIsRefused) {
         EXPECT_THROW(same.load_state((dir / "bad.state").string()), InputError) << at;
         test::write_text(dir / "short.state", bytes.substr(0, at));
         EXPECT_THROW(same.load_state((dir / "short.state").string()), InputError) << at;
+    }
+    // Another version of depict: the header says so (its checksum made anew, as a real file of
+    // that version would have it).
+    {
+        std::string other = bytes;
+        const std::string mine = std::string("\"depict\":\"") + DEPICT_VERSION + "\"";
+        const std::size_t at = other.find(mine);
+        ASSERT_NE(at, std::string::npos);
+        other.replace(at + 10, std::string(DEPICT_VERSION).size(),
+                      std::string(std::string(DEPICT_VERSION).size(), '9'));
+        Fnv1a h;
+        h.add(other.data(), other.size() - 8);
+        const std::uint64_t sum = h.value();
+        std::memcpy(other.data() + other.size() - 8, &sum, 8);
+        test::write_text(dir / "version.state", other);
+        refused(same, (dir / "version.state").string(), "another version of depict");
     }
     test::write_text(dir / "text.state", "depict-state\nnot really");
     refused(same, (dir / "text.state").string(), "text.state");
