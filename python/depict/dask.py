@@ -644,6 +644,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--workers", type=int, help="LocalCluster worker processes (default: cores)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
     a = ap.parse_args(argv)
+    try:
+        import distributed  # noqa: F401
+    except ImportError:
+        print("depict: error: depict batch needs Dask distributed (Debian: python3-distributed; "
+              "scripts/install-deps.sh installs it)", file=sys.stderr)
+        return 1
     if a.workers is not None and a.workers < 1:
         print("depict: error: --workers must be at least 1", file=sys.stderr)
         return 2

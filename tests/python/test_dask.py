@@ -9,7 +9,6 @@ import os
 import pathlib
 import signal
 import subprocess
-import sys
 import threading
 import time
 
@@ -17,9 +16,15 @@ import numpy as np
 import pytest
 
 import depict
-from conftest import cli_path, run_cli
+from conftest import cli_path, in_ci, run_cli
 
-distributed = pytest.importorskip("distributed", reason="Dask distributed is not installed")
+try:
+    import distributed  # noqa: F401
+except ImportError:  # scripts/install-deps.sh installs python3-distributed: CI must have it
+    if in_ci():
+        raise
+    pytest.skip("Dask distributed is not installed (python3-distributed)",
+                allow_module_level=True)
 import depict.dask as dd  # noqa: E402
 
 
