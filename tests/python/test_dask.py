@@ -143,6 +143,7 @@ def test_a_worker_killed_mid_task_is_replaced_and_the_frames_are_complete(tmp_pa
         os.kill(pids[victim], signal.SIGKILL)
         t.join(300)
         assert not t.is_alive()
+        c.wait_for_workers(2, timeout=120)
         after = c.run(os.getpid)  # the nanny started a new worker process
         assert pids[victim] not in after.values() and len(after) == 2
     recs = result["recs"]
