@@ -10,6 +10,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <ostream>
 
 #include "depict/core/binary.h"
 #include "depict/core/error.h"
@@ -51,6 +52,9 @@ struct Case {
     const char* path;
     const char* motion;
 };
+
+// In test names and failures: the style (not the bytes of the struct).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.style << " on " << c.mesh; }
 
 class ShardedSequence : public ::testing::TestWithParam<Case> {};
 
