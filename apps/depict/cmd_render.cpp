@@ -99,21 +99,10 @@ int run_render(const RenderOptions& o, const Common& common) {
 
     gl::Context& ctx = gl::headless_context();
     render::SequenceRenderer sequence(m, style, common.seed, width, height, std::move(shot));
-    if (!o.load_state.empty()) {
-        sequence.load_state(o.load_state);
-        if (sequence.next_frame() > range.first)
-            throw InputError(o.load_state, 0,
-                             fmt::format("this state continues at frame {}, after the first "
-                                         "frame asked for, {}",
-                                         sequence.next_frame(), range.first));
-    }
-    const int replayed = range.first - sequence.next_frame();
+    const int replayed = sequence.start_at(range.first, o.load_state);
     Progress progress("render " + fs::path(o.mesh).filename().string(),
                       static_cast<std::size_t>(replayed + last - range.first + 1));
-    const auto r0 = std::chrono::steady_clock::now();
-    sequence.replay_to(range.first, &progress);
-    const double replay_secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+    const double replay_secs = sequence.replay_to(range.first, &progress);
     nlohmann::json outputs = nlohmann::json::array();
     nlohmann::json sliding = nlohmann::json::array();
     nlohmann::json strokes = nlohmann::json::array();  // painterly: per frame and layer

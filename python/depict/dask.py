@@ -111,17 +111,6 @@ class Item:
         return all(os.path.isfile(p) for p in self.outputs)
 
 
-def _write_atomic(path: str, data: bytes) -> None:
-    """Write through a temporary file beside `path` and a rename (as depict's C++ writers)."""
-    d, name = os.path.split(os.path.abspath(path))
-    tmp = os.path.join(d, f".{name}{_TEMP_MARK}{os.getpid()}")
-    with open(tmp, "wb") as f:
-        f.write(data)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
-
-
 def _remove_temporaries(outputs: Iterable[str]) -> int:
     """Remove what an interrupted atomic write of these outputs left (a killed worker): the
     temporary files .NAME.tmp-* beside each output. Returns how many."""
@@ -355,7 +344,7 @@ def _task_palette(p: dict[str, Any], outputs: list[str]) -> dict[str, Any]:
 
     pal = depict.palette(p["image"], progress=False, **p["options"])
     if len(outputs) > 1:
-        _write_atomic(outputs[1], pal.swatch().to_png())
+        pal.swatch().write(outputs[1])  # atomic, as every depict writer
     pal.write(outputs[0])
     return {"colors": [q.hex for q in pal.prototypes],
             "shares": [round(q.share, 6) for q in pal.prototypes]}

@@ -234,20 +234,10 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
         gl_renderer = ctx.renderer();
         render::SequenceRenderer sequence(*m, style, seed, width, height,
                                           cam_opts.shot(*m, aspect, light_orbit));
-        if (!load_path.empty()) {
-            sequence.load_state(load_path);
-            if (sequence.next_frame() > range.first)
-                throw InputError(load_path, 0,
-                                 fmt::format("this state continues at frame {}, after the first "
-                                             "frame asked for, {}",
-                                             sequence.next_frame(), range.first));
-        }
-        replayed = range.first - sequence.next_frame();
+        replayed = sequence.start_at(range.first, load_path);
         const int last = state_only ? range.first - 1 : range.last;
         Progress bar("render", static_cast<std::size_t>(replayed + last - range.first + 1));
-        const auto r0 = std::chrono::steady_clock::now();
-        sequence.replay_to(range.first, &bar, exact_tail);
-        replay_secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+        replay_secs = sequence.replay_to(range.first, &bar, exact_tail);
         for (int i = range.first; i <= last; ++i) {
             images.push_back(sequence.render_next());
             const render::FrameStats& st = sequence.stats();

@@ -46,6 +46,14 @@ std::vector<image::Image> one_run(const mesh::TriangleMesh& m, const scene::Styl
     return out;
 }
 
+// A checkpoint of `shot` (seed 7) at `frame`, replayed from frame 0.
+void save_state_at(const mesh::TriangleMesh& m, const scene::Style& st, const scene::Shot& shot,
+                   int frame, const std::string& path, bool exact_tail = true) {
+    SequenceRenderer seq(m, st, 7, kW, kH, shot);
+    seq.replay_to(frame, nullptr, exact_tail);
+    seq.save_state(path);
+}
+
 struct Case {
     const char* style;
     const char* mesh;
@@ -119,11 +127,7 @@ TEST(SequenceState, ACheckpointFromAnythingElseIsRefused) {
     const scene::Style paint = scene::load_style("painterly");
     const scene::Shot shot = shot_of(torus, "orbit:90");
     const std::string state = (dir / "a.state").string();
-    {
-        SequenceRenderer seq(torus, paint, 7, kW, kH, shot);
-        seq.replay_to(4);
-        seq.save_state(state);
-    }
+    save_state_at(torus, paint, shot, 4, state);
     auto refused = [&](SequenceRenderer& seq, const std::string& path, const std::string& why) {
         try {
             seq.load_state(path);
@@ -192,11 +196,7 @@ TEST(SequenceState, AReplayStateIsDrawnFromAfterItsExactTail) {
     EXPECT_EQ(exact_replay_frames(scene::load_style("halftone")), 0);
     const std::vector<image::Image> whole = one_run(torus, paint, shot);
     const std::string state = (dir / "r.state").string();
-    {
-        SequenceRenderer seq(torus, paint, 7, kW, kH, shot);
-        seq.replay_to(4, nullptr, /*exact_tail=*/false);
-        seq.save_state(state);
-    }
+    save_state_at(torus, paint, shot, 4, state, /*exact_tail=*/false);
     SequenceRenderer too_soon(torus, paint, 7, kW, kH, shot);
     too_soon.load_state(state);
     EXPECT_THROW(too_soon.render_next(), InputError);

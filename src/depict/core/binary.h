@@ -85,10 +85,8 @@ class ByteReader {
     }
     template <class T>
     std::vector<T> get_all() {
-        const auto n = get<std::uint64_t>();
-        if (n > (data_.size() - at_) / sizeof(T)) fail("a count larger than the file");
-        std::vector<T> v(static_cast<std::size_t>(n));
-        if (n) std::memcpy(v.data(), data_.data() + at_, v.size() * sizeof(T));
+        std::vector<T> v(get_count(sizeof(T)));
+        if (!v.empty()) std::memcpy(v.data(), data_.data() + at_, v.size() * sizeof(T));
         at_ += v.size() * sizeof(T);
         return v;
     }

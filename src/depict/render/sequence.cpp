@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 
@@ -77,26 +78,41 @@ SequenceRenderer::SequenceRenderer(const mesh::TriangleMesh& mesh, const scene::
       renderer_(mesh, style, seed, width, height),
       style_(style),
       shot_(std::move(shot)),
-      seed_(seed),
-      mesh_hash_(mesh_fingerprint(mesh)),
-      style_hash_(style_fingerprint(style)),
-      shot_hash_(shot_.fingerprint()) {}
+      seed_(seed) {}
 
 SequenceRenderer::~SequenceRenderer() = default;
 
-void SequenceRenderer::replay_to(int frame, Progress* progress, bool exact_tail) {
+int SequenceRenderer::start_at(int first, const std::string& state) {
+    if (!state.empty()) {
+        load_state(state);
+        if (next_frame() > first)
+            throw InputError(state, 0,
+                             fmt::format("this state continues at frame {}, after the first "
+                                         "frame asked for, {}",
+                                         next_frame(), first));
+    }
+    return first - next_frame();
+}
+
+void SequenceRenderer::check_drawable(int frame) const {
+    const int margin = renderer_.exact_replay_frames();
+    if (inexact_at_ >= 0 && frame < inexact_at_ + margin)
+        throw InputError(fmt::format(
+            "the state was saved at frame {} for a replay to continue from (without the last {} "
+            "frames' looks): draw from frame {} on, or save it with its exact tail",
+            inexact_at_, margin, inexact_at_ + margin));
+}
+
+double SequenceRenderer::replay_to(int frame, Progress* progress, bool exact_tail) {
+    const auto t0 = std::chrono::steady_clock::now();
     if (frame < next_frame())
         throw InputError(
             fmt::format("the state is at frame {}, after frame {}: a sequence only goes forward",
                         next_frame(), frame));
     if (frame > shot_.frames)
         throw InputError(fmt::format("frame {} is past the shot's {} frames", frame, shot_.frames));
+    if (exact_tail) check_drawable(frame);  // before the replay's work, not after it
     const int margin = renderer_.exact_replay_frames();
-    if (exact_tail && inexact_at_ >= 0 && frame < inexact_at_ + margin)
-        throw InputError(fmt::format(
-            "the state was saved at frame {} for a replay to continue from (without the last {} "
-            "frames' looks): draw from frame {} on, or save it with its exact tail",
-            inexact_at_, margin, inexact_at_ + margin));
     const int exact_from = exact_tail ? frame - margin : frame;
     if (!exact_tail && margin > 0 && next_frame() < frame) inexact_at_ = frame;
     while (next_frame() < frame) {
@@ -105,26 +121,24 @@ void SequenceRenderer::replay_to(int frame, Progress* progress, bool exact_tail)
                          i >= exact_from);
         if (progress) progress->advance();
     }
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 image::Image SequenceRenderer::render_next() {
     const int i = next_frame();
     if (i >= shot_.frames)
         throw InputError(fmt::format("frame {} is past the shot's {} frames", i, shot_.frames));
-    if (inexact_at_ >= 0 && i < inexact_at_ + renderer_.exact_replay_frames())
-        throw InputError(
-            fmt::format("frame {} is too close to the state replayed without its "
-                        "exact tail at frame {}",
-                        i, inexact_at_));
+    check_drawable(i);
     return renderer_.frame(shot_.camera(i), shot_.models(i), shot_.lights(style_, i));
 }
 
 nlohmann::json SequenceRenderer::header() const {
     return {{"depict", DEPICT_VERSION},
             {"renderer", style_.shading},
-            {"mesh", hex(mesh_hash_)},
-            {"style", hex(style_hash_)},
-            {"shot", hex(shot_hash_)},
+            // Hashed here, when a state is saved or loaded, not for every render.
+            {"mesh", hex(mesh_fingerprint(mesh_))},
+            {"style", hex(style_fingerprint(style_))},
+            {"shot", hex(shot_.fingerprint())},
             {"seed", std::to_string(seed_)},
             {"size", {renderer_.width(), renderer_.height()}},
             {"frames", shot_.frames},

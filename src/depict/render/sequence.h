@@ -49,10 +49,15 @@ class SequenceRenderer {
     //! \brief Replay the state up to `frame` (next_frame() ≤ frame ≤ the shot's frames) without
     //! drawing, exact where a drawn frame needs it (`exact_tail`; false: visibility only, a
     //! state to continue a replay from, whose frames can be drawn from exact_replay_frames()
-    //! frames on). `progress` (may be null) advances a unit per frame replayed.
+    //! frames on). `progress` (may be null) advances a unit per frame replayed. Returns the
+    //! seconds it took.
     //! \throw InputError for a frame before next_frame(), or one to draw too soon after a
     //! state saved without its exact tail.
-    void replay_to(int frame, Progress* progress = nullptr, bool exact_tail = true);
+    double replay_to(int frame, Progress* progress = nullptr, bool exact_tail = true);
+    //! \brief Get ready to draw from frame `first`: continue from the checkpoint `state` when
+    //! one is given ("" for frame 0). Returns how many frames replay_to(first) will replay.
+    //! \throw InputError as load_state, or for a state past `first`.
+    int start_at(int first, const std::string& state);
     //! \brief Draw frame next_frame(). \throw InputError past the shot's last frame.
     image::Image render_next();
     const FrameStats& stats() const { return renderer_.stats(); }
@@ -71,7 +76,9 @@ class SequenceRenderer {
     StyleRenderer renderer_;
     scene::Style style_;
     scene::Shot shot_;
-    std::uint64_t seed_, mesh_hash_, style_hash_, shot_hash_;
+    //! \throw InputError when `frame` needs looks a replay without its exact tail left out.
+    void check_drawable(int frame) const;
+    std::uint64_t seed_;
     int inexact_at_ = -1;  //!< the frame of a state replayed without its exact tail (-1: none)
 };
 
