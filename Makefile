@@ -4,6 +4,7 @@
 #   make bench  build and run the benchmarks (with peers where installed)
 #   make fuzz   build the libFuzzer targets with clang and run each for a while
 #   make golden regenerate the golden images under tests/golden/
+#   make docs-images  regenerate docs/images from the gallery items that name them
 #   make sanitize  build with AddressSanitizer + UBSan (build-sanitize/) and run the tests
 
 BUILD ?= build
@@ -13,7 +14,7 @@ GALLERY ?= out/gallery
 FUZZ_SECONDS ?= 60
 export DEPICT_TEST_DATA ?= $(HOME)/.cache/depict/test-data
 
-.PHONY: all deps data configure build run test bench fuzz golden sanitize clean
+.PHONY: all deps data configure build run test bench fuzz golden docs-images sanitize clean
 
 all: build
 
@@ -70,6 +71,11 @@ sanitize: data
 	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -LE gl
 	cd $(BUILD)-sanitize && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -L gl
+
+# Each picture under docs/images is an output of a gallery item (its "docs" in data/gallery);
+# the test Gallery.DocsPictures fails when one differs from what its item makes now.
+docs-images: build data
+	$(BUILD)/apps/depict/depict demo -o $(GALLERY) --docs docs/images
 
 golden: build
 	DEPICT_UPDATE_GOLDEN=1 $(BUILD)/tests/depict_gl_tests --gtest_filter='Golden*'

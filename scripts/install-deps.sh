@@ -25,6 +25,8 @@ PACKAGES=(
   python3-dask python3-distributed
   # demo and test inputs: meshes in many formats; skimage, the colour peer of a data test
   assimp-testmodels python3-skimage
+  # the gallery opened in a real browser by a test (tests/browser/check_page.py, headless)
+  chromium
 )
 # npm fetches the Stanford bunny package; a machine whose Node.js already ships npm keeps it
 # (Debian's npm conflicts with the nodejs packages that bundle their own).

@@ -78,6 +78,7 @@ depict_test_runner(depict_gl_tests "gl"
   cli/render_cli_test.cpp
   cli/threads_test.cpp
   cli/torture_test.cpp
+  cli/demo_cli_test.cpp
   cli/studio_test.cpp
 )
 depict_test_runner(depict_data_tests "data"
@@ -135,6 +136,25 @@ if(DEPICT_HAVE_PYTHON)
       LABELS python TIMEOUT 600)
   endforeach()
   set_tests_properties(Python.render Python.docs Python.dask PROPERTIES LABELS "python;gl")
+endif()
+
+# The gallery as a reader sees it (docs/demo.md): made whole at its default size, each picture
+# under docs/images compared with the gallery item that names it, then the page opened in
+# headless Chromium (every image and animation frame loads, no dead local link, no console
+# error; a full-page screenshot beside it). Left out of the sanitizer build: it is the same
+# code as CliDemo.* there, at four times the pixels.
+if(NOT DEPICT_SANITIZE)
+  add_test(NAME Gallery.DocsPictures
+    COMMAND $<TARGET_FILE:depict_cli> demo -o ${CMAKE_CURRENT_BINARY_DIR}/gallery
+            --docs-check ${PROJECT_SOURCE_DIR}/docs/images)
+  set_tests_properties(Gallery.DocsPictures PROPERTIES LABELS gl TIMEOUT 900
+                       FIXTURES_SETUP gallery)
+  find_program(DEPICT_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  add_test(NAME Gallery.Browser
+    COMMAND ${DEPICT_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_page.py
+            ${CMAKE_CURRENT_BINARY_DIR}/gallery/index.html)
+  set_tests_properties(Gallery.Browser PROPERTIES FIXTURES_REQUIRED gallery
+                       SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 
 # Every program the tests run: `make sanitize` builds just these (the studio's alias included

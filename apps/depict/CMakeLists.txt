@@ -15,9 +15,12 @@ add_library(depict_cli_lib STATIC
   cmd_batch.cpp
   palette_args.cpp
   cmd_demo.cpp
+  gallery.cpp
+  gallery_page.cpp
 )
 target_link_libraries(depict_cli_lib PUBLIC depict depict_warnings CLI11::CLI11)
-# The demo finds the sketches of shared/data next to the source tree.
+# The demo reads its sections from data/gallery and the sketches of shared/data next to the
+# source tree.
 target_compile_definitions(depict_cli_lib PRIVATE DEPICT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(DEPICT_BUILD_VIEWER AND GLFW_FOUND AND IMGUI_FOUND)
