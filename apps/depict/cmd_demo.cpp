@@ -156,8 +156,14 @@ class Runner {
 
     // Runs `it`; false when it was left out (an input missing, no display for a window).
     bool run_item(const gallery::Item& it, gallery::PageSection& ps, int& need_display) {
+        // Left out: its docs pictures are not checked, and the files of the gallery it names
+        // are not made, so a later item that reads one is left out too.
         auto leave_out = [&] {
             for (const auto& [name, out] : it.docs) docs_left_out_.insert(name);
+            for (const auto& c : it.commands)
+                for (const auto& a : c)
+                    if (auto v = vars_.expand(a); v && v->rfind(dir_.string() + "/", 0) == 0)
+                        not_made_.insert(*v);
             return false;
         };
         std::vector<std::vector<std::string>> commands;
@@ -165,7 +171,7 @@ class Runner {
             std::vector<std::string> args;
             for (const auto& a : c) {
                 auto v = vars_.expand(a);
-                if (!v || missing_input(*v)) return leave_out();
+                if (!v || missing_input(*v) || not_made_.count(*v)) return leave_out();
                 args.push_back(*v);
             }
             commands.push_back(args);
@@ -306,6 +312,7 @@ class Runner {
     std::string window_prefix_;
     std::map<std::string, fs::path> docs_;
     std::set<std::string> docs_left_out_;
+    std::set<std::string> not_made_;  //!< files of the gallery that left-out items would make
 };
 
 // How far two pictures are apart: the mean absolute channel difference and the share of pixels
