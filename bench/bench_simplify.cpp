@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <thread>
 
 #include "depict/core/rng.h"
 #include "depict/drawing/scap.h"
@@ -86,6 +87,27 @@ void BM_SimplifySketch(benchmark::State& state) {
     state.counters["clusters"] = static_cast<double>(out);
 }
 
+// The largest real sketch (ring, 395 strokes, the canvas's worst case) at ε = 7 on 1 thread and
+// on all the machine has: the pairs of each merge round are tested in parallel.
+void BM_SimplifyRingThreads(benchmark::State& state) {
+    const int threads = state.range(0) > 0 ? static_cast<int>(state.range(0))
+                                           : static_cast<int>(std::thread::hardware_concurrency());
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                              static_cast<std::size_t>(std::max(threads, 1)));
+    const fs::path p = sketches() / "ring_SA_cluster.scap";
+    if (!fs::exists(p)) {
+        state.SkipWithError("shared/data/sketches missing");
+        return;
+    }
+    const drawing::Drawing d = drawing::read_scap(p);
+    simplify::SimplifyOptions o;
+    o.eps = 7.0f;
+    std::size_t out = 0;
+    for (auto _ : state) out = simplify::simplify(d, o).drawing.strokes.size();
+    state.counters["threads"] = threads;
+    state.counters["clusters"] = static_cast<double>(out);
+}
+
 void BM_SimplifyAllSketches(benchmark::State& state) {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     std::vector<drawing::Drawing> all;
@@ -115,6 +137,7 @@ BENCHMARK(BM_SimplifyUniform)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 BENCHMARK(BM_SimplifySketch)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimplifyRingThreads)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_SimplifyAllSketches)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

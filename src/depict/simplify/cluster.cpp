@@ -10,6 +10,8 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "depict/core/parallel.h"
+
 namespace depict::simplify {
 namespace {
 using glm::vec2;
@@ -319,13 +321,12 @@ void build_hull(EpsLine& l, const Builder& from, const EpsLine& a, const EpsLine
 // Lines that meet end to end (the zone one sample of each): A's direction over the ε of arc
 // before its zone end and B's over the ε after its zone start, when they turn by no more than
 // `max_turn` (degrees), B continues A (good continuation, ch. 7.2.2 and Fig. 7.7).
-bool continues(const EpsLine& a, int a0, int a1, const EpsLine& b, int b0, int b1,
-               float max_turn) {
+bool continues(const EpsLine& a, int a0, int a1, const EpsLine& b, int b0, int b1, float max_turn) {
     if (max_turn >= 180.0f) return true;
     const int reach = static_cast<int>(std::ceil(1.0f / kStep));
     const int m = static_cast<int>(b.size());
-    const vec2 da = a.p[static_cast<std::size_t>(a1)] -
-                    a.p[static_cast<std::size_t>(std::max(0, a0 - reach))];
+    const vec2 da =
+        a.p[static_cast<std::size_t>(a1)] - a.p[static_cast<std::size_t>(std::max(0, a0 - reach))];
     const vec2 db = b.p[static_cast<std::size_t>(std::min(m - 1, b1 + reach))] -
                     b.p[static_cast<std::size_t>(b0)];
     const float la = glm::length(da), lb = glm::length(db);
@@ -403,8 +404,8 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
         const int k = std::max(n, m);
         EpsLine Ac = (*pa), Bc = (*pb);  // close the loops for resampling
         for (EpsLine* c : {&Ac, &Bc})
-            c->p.push_back(c->p[0]), c->lab.push_back(c->lab[0]),
-                c->width.push_back(c->width[0]), c->weight.push_back(c->weight[0]);
+            c->p.push_back(c->p[0]), c->lab.push_back(c->lab[0]), c->width.push_back(c->width[0]),
+                c->weight.push_back(c->weight[0]);
         Portion qa = resample_portion(Ac, 0, n, k + 1), qb = resample_portion(Bc, 0, m, k + 1);
         qa.pop_back(), qb.pop_back();
         out.blend(qa, qb, mean, mean, ramp(k), o);
@@ -445,12 +446,12 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
         if (a_s >= a_e || b_s >= b_e) return std::nullopt;
         out.take((*pa), a_s + 1, a_e - 1, true, true, far);
         int k = zone_samples((*pa), a_e, n - 1, (*pb), 0, b_s, step);
-        out.blend(resample_portion((*pa), a_e, n - 1, k), resample_portion((*pb), 0, b_s, k), from_a,
-                  from_b, ramp(k), o);
+        out.blend(resample_portion((*pa), a_e, n - 1, k), resample_portion((*pb), 0, b_s, k),
+                  from_a, from_b, ramp(k), o);
         out.take((*pb), b_s + 1, b_e - 1, true, true, far);
         k = zone_samples((*pb), b_e, m - 1, (*pa), 0, a_s, step);
-        out.blend(resample_portion((*pb), b_e, m - 1, k), resample_portion((*pa), 0, a_s, k), from_a,
-                  from_b, ramp(k), o);
+        out.blend(resample_portion((*pb), b_e, m - 1, k), resample_portion((*pa), 0, a_s, k),
+                  from_a, from_b, ramp(k), o);
         closed = true;
     } else {
         // Open lines, one path (Fig. 7.4b).
@@ -481,8 +482,13 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
         if (b_before) out.take((*pb), 0, b0 - 1, false, true, far);
         const int k = zone_samples((*pa), a0, a1, (*pb), b0, b1, step);
         out.blend(resample_portion((*pa), a0, a1, k), resample_portion((*pb), b0, b1, k),
-                  a_before ? from_a : b_before ? from_b : mean,
-                  a_after ? from_a : b_after ? from_b : mean, ramp(k), o);
+                  a_before   ? from_a
+                  : b_before ? from_b
+                             : mean,
+                  a_after   ? from_a
+                  : b_after ? from_b
+                            : mean,
+                  ramp(k), o);
         if (a_after) out.take((*pa), a1 + 1, n - 1, true, false, far);
         if (b_after) out.take((*pb), b1 + 1, m - 1, true, false, far);
     }
@@ -527,18 +533,38 @@ Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
     };
     std::priority_queue<Edge, std::vector<Edge>, std::greater<Edge>> queue;
     std::vector<EpsLine> results;
-    auto try_pair = [&](int i, int j) {
+    // Pairs (i, j) tested in a batch: merge_pair on each in parallel (they only read the
+    // nodes), then the ε-groups queued in the batch's order, so that the result is the same
+    // bytes whatever the threads.
+    std::vector<std::pair<int, int>> batch;
+    auto candidate = [&](int i, int j) {
         if (o.between_sets_only && c.nodes[i].set == c.nodes[j].set) return;
         const EpsLine &a = c.nodes[i], &b = c.nodes[j];
         if (a.lo.x > b.hi.x + o.eps || b.lo.x > a.hi.x + o.eps || a.lo.y > b.hi.y + o.eps ||
             b.lo.y > a.hi.y + o.eps)
             return;
-        ++c.pairs_tested;
-        float err = 0.0f;
-        if (auto r = merge_pair(a, b, o, &err)) {
-            results.push_back(std::move(*r));
-            queue.push({err, std::min(i, j), std::max(i, j), results.size() - 1});
-        }
+        batch.emplace_back(i, j);
+    };
+    std::vector<std::optional<EpsLine>> tested;
+    std::vector<float> errors;
+    auto test_batch = [&] {
+        // The nodes' sample grids are made here, once: merge_pair only reads them.
+        const float cell = std::max(o.eps, 1e-6f);
+        for (const auto& [i, j] : batch) grid_of(c.nodes[i], cell), grid_of(c.nodes[j], cell);
+        tested.assign(batch.size(), std::nullopt);
+        errors.assign(batch.size(), 0.0f);
+        parallel_for(0, batch.size(), [&](std::size_t k) {
+            tested[k] =
+                merge_pair(c.nodes[batch[k].first], c.nodes[batch[k].second], o, &errors[k]);
+        });
+        c.pairs_tested += batch.size();
+        for (std::size_t k = 0; k < batch.size(); ++k)
+            if (tested[k]) {
+                results.push_back(std::move(*tested[k]));
+                const auto [i, j] = batch[k];
+                queue.push({errors[k], std::min(i, j), std::max(i, j), results.size() - 1});
+            }
+        batch.clear();
     };
     // Candidate pairs from a coarse grid of the nodes' boxes (grown by ε/2 each, so boxes
     // within ε of each other share a cell): near-linear in the number of lines.
@@ -586,7 +612,8 @@ Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
         return found;
     };
     for (int i = 0; i < static_cast<int>(c.nodes.size()); ++i)
-        for (int j : neighbours_then_insert(i)) try_pair(j, i);
+        for (int j : neighbours_then_insert(i)) candidate(j, i);
+    test_batch();
     while (!queue.empty()) {
         Edge e = queue.top();
         queue.pop();
@@ -602,7 +629,8 @@ Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
         ++c.merges;
         const int id = static_cast<int>(c.nodes.size()) - 1;
         // Only edges at the merged nodes change (ch. 7.3.3).
-        for (int j : neighbours_then_insert(id)) try_pair(j, id);
+        for (int j : neighbours_then_insert(id)) candidate(j, id);
+        test_batch();
     }
     for (std::size_t i = 0; i < c.nodes.size(); ++i)
         if (alive[i]) c.roots.push_back(static_cast<int>(i));
