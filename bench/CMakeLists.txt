@@ -38,8 +38,10 @@ target_compile_definitions(depict_bench PRIVATE DEPICT_SOURCE_DIR="${PROJECT_SOU
 
 # How well a palette describes a picture (mean CIEDE2000 to the nearest colour), for
 # palette_quality.sh's comparison with the npm peers.
-add_executable(palette_score palette_score.cpp)
-target_link_libraries(palette_score PRIVATE depict depict_warnings)
+if(NOT TARGET palette_score)  # the tests build it too (Data.PaletteQuality)
+  add_executable(palette_score palette_score.cpp)
+  target_link_libraries(palette_score PRIVATE depict depict_warnings)
+endif()
 if(OpenCV_FOUND)
   target_link_libraries(depict_bench PRIVATE ${OpenCV_LIBS})
   target_include_directories(depict_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

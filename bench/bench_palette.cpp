@@ -78,6 +78,26 @@ void BM_Palette(benchmark::State& state) {
 }
 BENCHMARK(BM_Palette)->Arg(512)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// --max-colors 12 on the 2048² picture: fitted (1) beside the raised tolerance alone (0), the
+// fit's own time as a counter.
+void BM_PaletteMaxColors(benchmark::State& state) {
+    const image::Image& img = picture(static_cast<int>(state.range(0)));
+    if (!need_picture(state, img)) return;
+    palette::PaletteOptions o;
+    o.max_colors = 12;
+    o.fit_max_colors = state.range(1) != 0;
+    palette::Extraction ex;
+    for (auto _ : state) ex = palette::extract_palette(img, o);
+    state.counters["ms_fit"] = 1e3 * ex.seconds_fit;
+    state.counters["colours"] = static_cast<double>(ex.palette.prototypes.size());
+    state.counters["mean_de2000"] = ex.mean_delta_e2000;
+}
+BENCHMARK(BM_PaletteMaxColors)
+    ->Args({2048, 0})
+    ->Args({2048, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 void BM_Segment(benchmark::State& state) {
     const image::Image& img = picture(static_cast<int>(state.range(0)));
     if (!need_picture(state, img)) return;

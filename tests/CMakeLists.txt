@@ -138,6 +138,20 @@ if(DEPICT_HAVE_PYTHON)
   set_tests_properties(Python.render Python.docs Python.dask PROPERTIES LABELS "python;gl")
 endif()
 
+# Palettes at a given size beside the npm peers (bench/palette_quality.sh --check): depict's
+# mean CIEDE2000 from every pixel to its nearest colour is no worse than colorthief's and
+# node-vibrant's on each picture of the test data at N = 5, 8, 12. Skipped where the peers
+# (scripts/install-deps.sh --bench) or the pictures are missing; left out of the sanitizer build
+# (the palette code is the one PaletteData.* run there).
+add_executable(palette_score ${PROJECT_SOURCE_DIR}/bench/palette_score.cpp)
+target_link_libraries(palette_score PRIVATE depict depict_warnings)
+if(NOT DEPICT_SANITIZE)
+  add_test(NAME Data.PaletteQuality
+    COMMAND bash ${PROJECT_SOURCE_DIR}/bench/palette_quality.sh ${CMAKE_BINARY_DIR} --check)
+  set_tests_properties(Data.PaletteQuality PROPERTIES LABELS data SKIP_RETURN_CODE 77
+    TIMEOUT 600 ENVIRONMENT "PALETTE_SCORE=$<TARGET_FILE:palette_score>")
+endif()
+
 # The gallery as a reader sees it (docs/demo.md): made whole at its default size, each picture
 # under docs/images compared with the gallery item that names it, then the page opened in
 # headless Chromium (every image and animation frame loads, no dead local link, no console
@@ -160,7 +174,8 @@ endif()
 # Every program the tests run: `make sanitize` builds just these (the studio's alias included
 # when it is built, for the Viewer.* tests above).
 add_custom_target(depict_test_programs)
-add_dependencies(depict_test_programs depict_cli depict_tests depict_gl_tests depict_data_tests)
+add_dependencies(depict_test_programs depict_cli depict_tests depict_gl_tests depict_data_tests
+                 palette_score)
 foreach(name image style positions_cells scap svg simplify palette synth mesh motion)
   add_dependencies(depict_test_programs replay_${name})
 endforeach()

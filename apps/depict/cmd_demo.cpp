@@ -331,7 +331,10 @@ std::optional<std::pair<double, double>> difference(const image::Image& a, const
 }
 
 // --docs-check DIR: every picture there is an output of an item, within the tolerance.
-int check_docs(const Runner& r, const fs::path& docs, const Common& common) {
+// `named`: the pictures some item of the whole gallery names (one of a section not run is not
+// checked).
+int check_docs(const Runner& r, const fs::path& docs, const std::set<std::string>& named,
+               const Common& common) {
     int bad = 0, same = 0, skipped = 0;
     for (const auto& e : fs::directory_iterator(docs)) {
         if (!e.is_regular_file() || e.path().extension() != ".png") continue;
@@ -341,6 +344,10 @@ int check_docs(const Runner& r, const fs::path& docs, const Common& common) {
             if (r.docs_left_out().count(name)) {
                 ++skipped;
                 log::warn("docs picture {}: its gallery item was left out (input missing)", name);
+                continue;
+            }
+            if (named.count(name)) {
+                ++skipped;  // its section was not asked for (--section)
                 continue;
             }
             ++bad;
@@ -365,8 +372,9 @@ int check_docs(const Runner& r, const fs::path& docs, const Common& common) {
         }
     }
     if (!common.quiet)
-        std::printf("docs pictures: %d as their gallery items make them, %d differ, %d left out\n",
-                    same, bad, skipped);
+        std::printf(
+            "docs pictures: %d as their gallery items make them, %d differ, %d not made here\n",
+            same, bad, skipped);
     return bad == 0 ? 0 : 1;
 }
 
@@ -424,7 +432,11 @@ int run_demo(const DemoOptions& o, const Common& common) {
     const fs::path index = dir / "index.html";
     write_file_atomic(index, gallery::page(pages, DEPICT_SOURCE_DIR,
                                            gallery::machine_description() + ", " + when, secs));
-    const int rc = o.docs_check.empty() ? 0 : check_docs(runner, o.docs_check, common);
+    std::set<std::string> named;
+    for (const auto& s : g.sections)
+        for (const auto& it : s.items)
+            for (const auto& [name, out] : it.docs) named.insert(name);
+    const int rc = o.docs_check.empty() ? 0 : check_docs(runner, o.docs_check, named, common);
     if (common.json) {
         nlohmann::json imgs = nlohmann::json::array();
         for (const auto& s : pages)

@@ -31,7 +31,11 @@ void PaletteArgs::add_to(CLI::App& sub) {
                    "Touching pixels form a region when their modes are within this fraction of σr")
         ->capture_default_str();
     sub.add_option("--max-colors", max_colors,
-                   "Raise the tolerance until at most N prototypes remain (0: off)")
+                   "N colours (0: as many as the tolerance gives; see --max-colors-by)")
+        ->capture_default_str();
+    sub.add_option("--max-colors-by", max_colors_by,
+                   "How --max-colors gets its N: fit (the N colours that stand best for the "
+                   "picture) or tolerance (raise t until at most N prototypes remain, the thesis)")
         ->capture_default_str();
     sub.add_flag("--keep-terms-apart", keep_terms_apart,
                  "Never merge modes named by different basic colour terms");
@@ -67,6 +71,9 @@ palette::PaletteOptions PaletteArgs::options() const {
         throw InputError("--speedup must be none or trajectory, got '" + speedup + "'");
     o.max_colors = max_colors;
     if (max_colors < 0) throw InputError("--max-colors must be ≥ 0");
+    if (max_colors_by != "fit" && max_colors_by != "tolerance")
+        throw InputError("--max-colors-by must be fit or tolerance, got '" + max_colors_by + "'");
+    o.fit_max_colors = max_colors_by == "fit";
     o.keep_terms_apart = keep_terms_apart;
     if (background != "alpha") o.background = color::parse_hex(background);
     o.background_tolerance = background_tolerance;

@@ -12,6 +12,7 @@ struct PaletteArgs {
     double tolerance = 3, sigma_d = 3, sigma_r = 3, merge_fraction = 0.5;
     double background_tolerance = 3;
     std::string metric = "din99b", kernel = "flat", speedup = "none", background = "alpha";
+    std::string max_colors_by = "fit";  //!< fit or tolerance
     int max_colors = 0;
     bool keep_terms_apart = false;
     long long max_pixels = 2048LL * 2048LL;

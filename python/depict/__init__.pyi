@@ -238,6 +238,7 @@ ImageLike = Union[Image, ArrayLike, Path]
 def palette(image: ImageLike, *, tolerance: float = 3.0, sigma_d: float = 3.0,
             sigma_r: float = 3.0, metric: str = "din99b", kernel: str = "flat",
             speedup: str = "none", merge_fraction: float = 0.5, max_colors: int = 0,
+            max_colors_by: Literal["fit", "tolerance"] = "fit",
             keep_terms_apart: bool = False, background: str = "alpha",
             background_tolerance: float = 3.0, max_pixels: int = 4194304,
             progress: Progress = None) -> Palette: ...
@@ -248,6 +249,7 @@ def recolor(image: ImageLike, palette: Palette | None = None, *,
             max_gain: float = 4.0, min_variance: float = 1.0, tolerance: float = 3.0,
             sigma_d: float = 3.0, sigma_r: float = 3.0, metric: str = "din99b",
             kernel: str = "flat", speedup: str = "none", merge_fraction: float = 0.5,
-            max_colors: int = 0, keep_terms_apart: bool = False, background: str = "alpha",
+            max_colors: int = 0, max_colors_by: Literal["fit", "tolerance"] = "fit",
+            keep_terms_apart: bool = False, background: str = "alpha",
             background_tolerance: float = 3.0, max_pixels: int = 4194304,
             progress: Progress = None) -> Image: ...

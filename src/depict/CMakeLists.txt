@@ -69,6 +69,7 @@ add_library(depict
   simplify/simplify.cpp
   palette/mean_shift.cpp
   palette/palette.cpp
+  palette/fit.cpp
   palette/palette_io.cpp
   palette/pictures.cpp
   palette/recolor.cpp

@@ -111,6 +111,8 @@ TEST(CliPalette, BadInputsExitWith2AndWriteNothing) {
         {{"palette", flag, "-o", out, "--sigma-d", "0"}, "--sigma-d"},
         {{"palette", flag, "-o", out, "--metric", "ciede2000"}, "--metric"},
         {{"palette", flag, "-o", out, "--kernel", "gauss"}, "--kernel"},
+        {{"palette", flag, "-o", out, "--max-colors", "3", "--max-colors-by", "median"},
+         "--max-colors-by must be fit or tolerance"},
         {{"palette", flag, "-o", (dir / "out.txt").string()}, ".json"},
         {{"palette", flag, "--swatch", (dir / "sw.jpg").string()}, "--swatch"},
         {{"palette", flag, "-o", (dir / "no/such/dir/p.json").string()}, "no/such/dir"},

@@ -217,6 +217,88 @@ TEST(Palette, MaxColorsRaisesTheTolerance) {
     EXPECT_TRUE(ex.max_colors_reached);
 }
 
+// The mean CIEDE2000 from every pixel of `img` to its nearest colour of `ex`, computed here
+// from the sRGB the palette writes (as bench/palette_score does).
+double mean_de2000_to_nearest(const image::Image& img, const Extraction& ex) {
+    double sum = 0;
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) {
+            const glm::vec4 p = img.at(x, y);
+            const glm::dvec3 lab =
+                color::convert(glm::dvec3(p.r, p.g, p.b), color::Space::Linear, color::Space::Lab);
+            double best = 1e300;
+            for (const auto& q : ex.palette.prototypes)
+                best = std::min(best, color::delta_e2000(lab, color::srgb_to_lab(q.srgb)));
+            sum += best;
+        }
+    return sum / (static_cast<double>(img.width()) * img.height());
+}
+
+TEST(Palette, MaxColorsFitsTheColoursThatStandForThePicture) {
+    // A red field, a green stripe, and a 2-pixel blue stripe that no region of interest holds
+    // (σd = 3): the thesis' prototypes leave it out; three colours fitted to the picture take
+    // it, each exactly, with its share of the pixels.
+    image::Image img(60, 40, lin("#c03030"));
+    for (int y = 0; y < 40; ++y) {
+        for (int x = 10; x < 12; ++x) img.at(x, y) = lin("#3030c0");
+        for (int x = 30; x < 35; ++x) img.at(x, y) = lin("#30c030");
+    }
+    PaletteOptions o;
+    o.max_colors = 3;
+    o.fit_max_colors = false;
+    const Extraction thesis = extract_palette(img, o);
+    ASSERT_EQ(thesis.palette.prototypes.size(), 2u);
+    o.fit_max_colors = true;
+    const Extraction fit = extract_palette(img, o);
+    ASSERT_EQ(fit.palette.prototypes.size(), 3u);
+    const std::vector<std::pair<std::string, double>> expect = {
+        {"#c03030", (60.0 - 7) / 60}, {"#30c030", 5.0 / 60}, {"#3030c0", 2.0 / 60}};
+    for (std::size_t k = 0; k < 3; ++k) {
+        const Prototype& p = fit.palette.prototypes[k];  // most pixels first
+        EXPECT_LT(glm::distance(p.mean, in_space(expect[k].first, o.space)), 0.01) << k;
+        EXPECT_NEAR(p.share, expect[k].second, 1e-9) << k;
+        EXPECT_LT(p.variances.x, 1e-6) << k;  // flat colours: no spread
+    }
+    EXPECT_EQ(color::term_name(fit.palette.prototypes[2].term), "blue");
+    EXPECT_LT(mean_de2000_to_nearest(img, fit), 0.01);
+    EXPECT_GT(mean_de2000_to_nearest(img, thesis), 0.5);
+    EXPECT_NEAR(fit.mean_delta_e2000, mean_de2000_to_nearest(img, fit), 0.01);
+    // Every pixel painted with its nearest colour.
+    for (std::size_t i = 0; i < fit.pixel_prototype.size(); ++i) {
+        const int x = static_cast<int>(i % 60);
+        const int want = x >= 10 && x < 12 ? 2 : x >= 30 && x < 35 ? 1 : 0;
+        ASSERT_EQ(fit.pixel_prototype[i], want) << i;
+    }
+}
+
+TEST(Palette, MaxColorsFitIsNeverWorseThanThePrototypes) {
+    // Smooth ramps and noise: whatever the picture, the fitted palette's mean ΔE2000 to the
+    // nearest colour is at most the raised tolerance's.
+    Rng rng(3);
+    image::Image img(64, 48);
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) {
+            const float u = static_cast<float>(x) / 63.0f, v = static_cast<float>(y) / 47.0f;
+            const float n = static_cast<float>(rng.uniform(-0.03, 0.03));
+            img.at(x, y) = glm::vec4(glm::clamp(glm::vec3(u * u + n, v * (1 - u) + n, 0.3f + n),
+                                                glm::vec3(0), glm::vec3(1)),
+                                     1.0f);
+        }
+    for (int n : {2, 4, 7}) {
+        PaletteOptions o;
+        o.max_colors = n;
+        o.fit_max_colors = false;
+        const double thesis = mean_de2000_to_nearest(img, extract_palette(img, o));
+        o.fit_max_colors = true;
+        const Extraction fit = extract_palette(img, o);
+        EXPECT_LE(fit.palette.prototypes.size(), static_cast<std::size_t>(n));
+        EXPECT_LE(mean_de2000_to_nearest(img, fit), thesis + 1e-9) << n;
+        double shares = 0;
+        for (const auto& p : fit.palette.prototypes) shares += p.share;
+        EXPECT_NEAR(shares, 1.0, 1e-9);
+    }
+}
+
 TEST(Palette, KeepTermsApartRefusesMixedPrototypes) {
     // Walk from the red to the orange centroid and take two colours either side of the point
     // where the dominant term changes.

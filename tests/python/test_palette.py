@@ -58,11 +58,29 @@ def test_recolor_is_depict_recolor(tmp_path, chelsea):
         depict.recolor(str(chelsea), pal)
 
 
+def test_max_colors_by_tolerance_is_depict_palette_and_no_better_than_the_fit(tmp_path, chelsea):
+    out = tmp_path / "t.json"
+    run_cli("palette", chelsea, "-o", out, "--max-colors", 6, "--max-colors-by", "tolerance")
+    thesis = depict.palette(chelsea, max_colors=6, max_colors_by="tolerance")
+    assert thesis.to_json() == out.read_text()
+    fit = depict.palette(chelsea, max_colors=6)
+    # The mean CIEDE2000 from every pixel to its nearest colour, computed here with numpy.
+    px = depict.read_image(chelsea).to_numpy("float32")[:, :, :3]
+    lab = depict.color.convert(px, "srgb", "lab")
+    def score(pal):
+        cols = depict.color.convert(np.array([p.srgb for p in pal.prototypes]), "srgb", "lab")
+        d = depict.color.delta_e(lab[:, :, None, :], cols[None, None, :, :], metric="ciede2000")
+        return d.min(axis=2).mean()
+    assert len(fit) == 6
+    assert score(fit) < score(thesis)
+
+
 @pytest.mark.parametrize("kwargs, flag", [
     (dict(kernel="box"), "--kernel"),
     (dict(speedup="warp"), "--speedup"),
     (dict(metric="ciede2000"), "--metric"),
     (dict(max_colors=-1), "--max-colors"),
+    (dict(max_colors_by="median"), "--max-colors-by"),
 ])
 def test_bad_options_give_the_cli_message(chelsea, kwargs, flag):
     (key, value), = kwargs.items()

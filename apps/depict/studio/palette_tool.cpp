@@ -20,9 +20,10 @@ namespace {
 
 // The options as one string: the cache's key (same options, same extraction).
 std::string key_of(const cli::PaletteArgs& a) {
-    return fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", a.tolerance, a.sigma_d, a.sigma_r,
+    return fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", a.tolerance, a.sigma_d, a.sigma_r,
                        a.metric, a.kernel, a.speedup, a.merge_fraction, a.max_colors,
-                       a.keep_terms_apart, a.background, a.background_tolerance, a.max_pixels);
+                       a.max_colors_by, a.keep_terms_apart, a.background, a.background_tolerance,
+                       a.max_pixels);
 }
 
 double number(const std::string& s) {
@@ -82,6 +83,8 @@ bool PaletteTool::set_option(const std::string& name, const std::string& value) 
             a.max_colors = static_cast<int>(number(value));
         else if (name == "max-pixels")
             a.max_pixels = static_cast<long long>(number(value));
+        else if (name == "max-colors-by")
+            a.max_colors_by = value;
         else if (name == "metric")
             a.metric = value;
         else if (name == "kernel")
@@ -96,7 +99,7 @@ bool PaletteTool::set_option(const std::string& name, const std::string& value) 
         } else {
             return fail("unknown palette option '" + name +
                         "' (tolerance, sigma-d, sigma-r, metric, kernel, speedup, "
-                        "merge-fraction, max-colors, keep-terms-apart, background, "
+                        "merge-fraction, max-colors, max-colors-by, keep-terms-apart, background, "
                         "background-tolerance, max-pixels)");
         }
         palette::validate_options(a.options());  // the verb's checks and messages

@@ -445,6 +445,11 @@ Extraction extract_palette(const image::Image& input, const PaletteOptions& o, P
                                       : 0.0;
     }
     ex.seconds_pca = seconds_since(t0);
+    if (o.max_colors > 0 && o.fit_max_colors) {
+        t0 = std::chrono::steady_clock::now();
+        fit_palette_size(ex, o.max_colors, o);
+        ex.seconds_fit = seconds_since(t0);
+    }
     return ex;
 }
 

@@ -43,11 +43,14 @@ glm::dvec3 space_to_linear(const glm::dvec3& v, color::Space s);
 
 struct PaletteOptions {
     color::Space space = color::Space::Din99b;
-    double tolerance = 3.0;         //!< t, the colour-space bandwidth of stage 3
-    MeanShiftOptions mean_shift;    //!< σd, σr, kernel, … of stage 1 (σd also sets stage 2)
-    int max_colors = 0;             //!< > 0: raise t until at most this many prototypes remain
-    bool keep_terms_apart = false;  //!< never merge modes whose basic colour terms differ
-    double alpha_threshold = 0.5;   //!< pixels less opaque than this are background
+    double tolerance = 3.0;       //!< t, the colour-space bandwidth of stage 3
+    MeanShiftOptions mean_shift;  //!< σd, σr, kernel, … of stage 1 (σd also sets stage 2)
+    int max_colors = 0;           //!< > 0: raise t until at most this many prototypes remain
+    //! With max_colors: then complete and refine them to the N colours that stand best for the
+    //! picture (fit_palette_size); false keeps the prototypes of the raised t (the thesis').
+    bool fit_max_colors = true;
+    bool keep_terms_apart = false;           //!< never merge modes whose basic colour terms differ
+    double alpha_threshold = 0.5;            //!< pixels less opaque than this are background
     std::optional<glm::dvec3> background;    //!< sRGB colour to ignore too
     double background_tolerance = 3.0;       //!< ΔE around `background` that is ignored
     long long max_pixels = 2048LL * 2048LL;  //!< larger pictures are downscaled first
@@ -93,7 +96,7 @@ struct Extraction {
     double mean_delta_e2000 =
         0;  //!< the same in CIEDE2000 (over about 2^16 pixels, regular stride)
     double seconds_features = 0, seconds_segment = 0, seconds_denoise = 0, seconds_cluster = 0,
-           seconds_pca = 0;
+           seconds_pca = 0, seconds_fit = 0;
 };
 
 //! \brief The size a width×height picture is analysed at: itself, or scaled down (aspect kept)
@@ -111,6 +114,16 @@ void validate_options(const PaletteOptions& o);
 //! visible pixel, or one where no region is wide enough for σd (naming the remedy).
 Extraction extract_palette(const image::Image& img, const PaletteOptions& o,
                            Progress* progress = nullptr);
+
+//! \brief The palette at a given size n (--max-colors): the prototypes completed to n colours
+//! (each time the picture's colour farthest from the palette, weighted by its pixels) and
+//! refined by weighted k-means in the palette space over a histogram of the visible pixels'
+//! colours (bins of 1 unit; about 2^18 pixels at a regular stride in large pictures), kept when
+//! that lowers the mean CIEDE2000 from the pixels to their nearest colour. Each prototype's
+//! statistics, share and term then come from the visible pixels nearest to it, every pixel is
+//! painted with its nearest prototype, and mean_delta_e2000 is that mean. Returns false (nothing
+//! changed) when the prototypes were already the better palette.
+bool fit_palette_size(Extraction& ex, int n, const PaletteOptions& o);
 
 //! \brief Prototype from the pixels' colours (in `space`): mean, covariance, axes, terms.
 Prototype make_prototype(const glm::dvec3& sum, const glm::dmat3& sum_outer, long long count,

@@ -92,6 +92,7 @@ json extraction_json(const Extraction& ex, const std::string& input, bool timing
                        {"speedup", o.mean_shift.speedup == Speedup::None ? "none" : "trajectory"},
                        {"merge_fraction", o.mean_shift.merge_fraction},
                        {"max_colors", o.max_colors},
+                       {"max_colors_by", o.fit_max_colors ? "fit" : "tolerance"},
                        {"max_colors_reached", ex.max_colors_reached},
                        {"keep_terms_apart", o.keep_terms_apart},
                        {"max_pixels", o.max_pixels}};
@@ -110,11 +111,10 @@ json extraction_json(const Extraction& ex, const std::string& input, bool timing
                        {"mean_delta_e2000", ex.mean_delta_e2000},
                        {"mean_shift_iterations", ex.segmentation.mean_iterations}};
     if (timings)
-        j["statistics"]["seconds"] = {{"features", ex.seconds_features},
-                                      {"segment", ex.seconds_segment},
-                                      {"denoise", ex.seconds_denoise},
-                                      {"cluster", ex.seconds_cluster},
-                                      {"pca", ex.seconds_pca}};
+        j["statistics"]["seconds"] = {
+            {"features", ex.seconds_features}, {"segment", ex.seconds_segment},
+            {"denoise", ex.seconds_denoise},   {"cluster", ex.seconds_cluster},
+            {"pca", ex.seconds_pca},           {"fit", ex.seconds_fit}};
     return j;
 }
 
