@@ -27,6 +27,10 @@ PACKAGES=(
   assimp-testmodels python3-skimage
   # the gallery opened in a real browser by a test (tests/browser/check_page.py, headless)
   chromium
+  # production outputs (depict render --passes, --depth 16, -o .exr/.mp4): OpenEXR for the
+  # multi-layer passes, libpng for 16-bit PNG, the ffmpeg program to encode video; oiiotool
+  # (OpenImageIO) reads the EXR files back in the tests, as an independent reader
+  libopenexr-dev libpng-dev ffmpeg openimageio-tools
 )
 # npm fetches the Stanford bunny package; a machine whose Node.js already ships npm keeps it
 # (Debian's npm conflicts with the nodejs packages that bundle their own).

@@ -19,6 +19,8 @@ uniform sampler2D u_brush;  // BRUSH 5: alpha in .a
 uniform float u_end_fade;   // 1: the ends fade over their caps; 0: hard ends
 
 layout(location = 0) out vec4 o_color;
+// Passes (render --passes): the layer being drawn alone, over nothing (a second target).
+layout(location = 1) out vec4 o_layer;
 
 #include "common/noise.glsl"
 
@@ -58,4 +60,5 @@ void main() {
 #endif
     float alpha = clamp(a * ends, 0.0, 1.0) * v_color.a;
     o_color = vec4(v_color.rgb * shade * alpha, alpha);
+    o_layer = o_color;
 }

@@ -46,6 +46,12 @@ uniform sampler2D u_halftone_lut;  // halftone morph: the two layers' thresholds
                                    // and transition y (render/patterns/pattern_renderer.cpp)
 
 layout(location = 0) out vec4 o_color;
+// Passes (render/passes.h), where the frame has the targets (render --passes): the paper under
+// the marks and the marks alone, premultiplied (marks over surface gives o_color), and the tone
+// reference the marks follow (grey).
+layout(location = 1) out vec4 o_surface;
+layout(location = 2) out vec4 o_marks;
+layout(location = 3) out vec4 o_tone;
 
 float luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
 
@@ -158,5 +164,9 @@ void main() {
     // Hatching and paper: alpha blending (the mean ink is the same in both layers).
     ink = mix(marks(uv, gx, gy, tone), marks(2.0 * uv, 2.0 * gx, 2.0 * gy, tone), t);
 #endif
-    o_color = vec4(mix(u_paper.rgb, u_ink.rgb, ink * u_ink.a), 1.0);
+    float cover = ink * u_ink.a;
+    o_color = vec4(mix(u_paper.rgb, u_ink.rgb, cover), 1.0);
+    o_surface = vec4(u_paper.rgb, 1.0);
+    o_marks = vec4(u_ink.rgb * cover, cover);
+    o_tone = vec4(vec3(tone), 1.0);
 }

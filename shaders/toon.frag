@@ -22,6 +22,9 @@ uniform float u_specular;     // Phong: the highlight's strength
 uniform float u_shininess;    // Phong: its exponent
 
 layout(location = 0) out vec4 o_color;
+// Passes (render/passes.h): the same colour over nothing, premultiplied — written only where the
+// frame has a second target (render --passes), discarded otherwise.
+layout(location = 1) out vec4 o_surface;
 
 void main() {
     vec3 n = shading_normal(v_normal);
@@ -41,4 +44,5 @@ void main() {
     }
     o_color = vec4(c, u_base_color.a);
 #endif
+    o_surface = vec4(o_color.rgb * o_color.a, o_color.a);
 }

@@ -68,6 +68,16 @@ uniform sampler2D u_image[4];    // screen-space detail images (MAP_IMAGE)
 uniform vec2 u_viewport;
 
 layout(location = 0) out vec4 o_color;
+// Passes (render/passes.h), where the frame has the targets (render --passes): the same colour
+// blended over nothing (premultiplied), and with XT_PASSES each layer's detail value D.
+layout(location = 1) out vec4 o_surface;
+#ifndef XT_PASSES
+#define XT_PASSES 0
+#endif
+#if XT_PASSES
+layout(location = 2) out vec4 o_detail;
+vec4 g_detail = vec4(0.0);
+#endif
 
 vec3 g_p, g_n_mesh, g_l;
 vec3 g_rgb = vec3(0.0);  // premultiplied
@@ -100,6 +110,10 @@ void layer(const int i, const int map, const int exponent, const int fold, const
         ? detail_proxy(map, fold, g_p, n, g_l, v_attribute, v_motion) * fold_row.x + fold_row.y
         : 1.0 - detail_value(map, exponent, u_layers[i].detail, g_p, n, g_l, v_attribute,
                              v_motion, image_d);
+#if XT_PASSES
+    g_detail[i] = detail_value(map, exponent, u_layers[i].detail, g_p, n, g_l, v_attribute,
+                               v_motion, image_d);
+#endif
     vec4 c = texture(u_texture[i], vec2(tone, row));
     float a = c.a * u_layers[i].opacity;
     if (i == 0) {  // over nothing: straight colour and its coverage
@@ -155,5 +169,9 @@ void main() {
     o_color = vec4(texture_colour0, g_alpha);
 #else
     o_color = g_alpha > 0.0 ? vec4(g_rgb / g_alpha, g_alpha) : vec4(0.0);
+#endif
+    o_surface = o_color;
+#if XT_PASSES
+    o_detail = g_detail;
 #endif
 }

@@ -75,7 +75,10 @@ depict_test_runner(depict_gl_tests "gl"
   render/pattern_render_test.cpp
   render/painterly_test.cpp
   render/sequence_test.cpp
+  render/passes_test.cpp
+  render/timing_test.cpp
   cli/render_cli_test.cpp
+  cli/render_outputs_test.cpp
   cli/threads_test.cpp
   cli/torture_test.cpp
   cli/demo_cli_test.cpp

@@ -6,15 +6,16 @@
 
 #include <array>
 #include <cerrno>
-#include <cstring>
-#include <stdexcept>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <glm/common.hpp>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 
 #include "depict/color/spaces.h"
+#include "depict/scene/camera.h"
 
 namespace depict::test {
 namespace fs = std::filesystem;
@@ -192,6 +193,38 @@ double fraction_different(const image::Image& a, const image::Image& b, float to
         if (std::max(std::max(d.r, d.g), std::max(d.b, d.a)) > tol) ++bad;
     }
     return static_cast<double>(bad) / static_cast<double>(a.pixel_count());
+}
+
+std::string capture(const std::string& command, int* code) {
+    std::string out;
+    FILE* f = popen(command.c_str(), "r");
+    if (!f) {
+        if (code) *code = -1;
+        return out;
+    }
+    char buf[4096];
+    std::size_t n = 0;
+    while ((n = fread(buf, 1, sizeof buf, f)) > 0) out.append(buf, n);
+    const int status = pclose(f);
+    if (code) *code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return out;
+}
+
+scene::Shot shot_along(const mesh::TriangleMesh& m, const std::string& path, int frames, int width,
+                       int height, const std::string& motion) {
+    scene::Shot s;
+    s.frames = frames;
+    s.path = scene::CameraPath::parse(path);
+    s.base = scene::frame_model(m, static_cast<float>(width) / static_cast<float>(height),
+                                glm::vec3(-0.35f, -0.35f, -1.0f), 35.0f);
+    s.radius = m.bounding_radius();
+    s.motion = scene::ObjectMotion::parse(motion, m.object_count());
+    for (const auto& b : mesh::object_bounds(m)) s.centres.push_back(b.center());
+    return s;
+}
+
+bool have_program(const std::string& name) {
+    return std::system(("command -v " + name + " >/dev/null 2>&1").c_str()) == 0;
 }
 
 std::string hatch_svg(int n, bool one_element) {

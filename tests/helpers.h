@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "depict/image/image.h"
+#include "depict/mesh/mesh.h"
+#include "depict/scene/shot.h"
 
 namespace depict::test {
 
@@ -36,9 +38,9 @@ bool in_ci();
 std::filesystem::path sketches_dir();
 
 //! Skip the test (never fail it, CI included) when the real sketches are not there.
-#define DEPICT_REQUIRE_SKETCHES(var)                                                      \
-    const std::filesystem::path var = ::depict::test::sketches_dir();                     \
-    if (var.empty())                                                                      \
+#define DEPICT_REQUIRE_SKETCHES(var)                                                       \
+    const std::filesystem::path var = ::depict::test::sketches_dir();                      \
+    if (var.empty())                                                                       \
         GTEST_SKIP() << "the real sketches are not here: set DEPICT_SKETCHES to a folder " \
                         "of .scap files (CI has them in ../shared/data/sketches)";
 
@@ -75,6 +77,16 @@ struct CliResult {
 };
 //! Run the depict binary with `args` (no shell interpretation of the arguments).
 CliResult run_cli(const std::vector<std::string>& args);
+//! \brief Run a shell command line, its standard output captured (a peer tool: oiiotool,
+//! ffprobe). `code` gets its exit status.
+std::string capture(const std::string& command, int* code = nullptr);
+//! \brief Whether a program is on PATH.
+bool have_program(const std::string& name);
+//! \brief A shot of `frames` frames along the camera path `path` (scene/camera_path.h), the
+//! objects moving by `motion` (scene/object_motion.h), framed for a width×height picture as
+//! `depict render` frames it.
+scene::Shot shot_along(const mesh::TriangleMesh& m, const std::string& path, int frames, int width,
+                       int height, const std::string& motion = "");
 
 //! A hatching sample: n × n short diagonal strokes on a staggered grid (16 apart across,
 //! 14 down) in a 200 × 200 SVG; `one_element` stops after the first stroke.

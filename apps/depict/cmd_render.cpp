@@ -15,7 +15,9 @@
 #include "depict/core/progress.h"
 #include "depict/gl/context.h"
 #include "depict/image/io.h"
+#include "depict/image/video.h"
 #include "depict/mesh/io.h"
+#include "depict/render/passes.h"
 #include "depict/render/sequence.h"
 #include "depict/render/style_renderer.h"
 
@@ -34,14 +36,53 @@ struct RenderOptions {
     std::string frame_range;   //!< "A:B": only those frames, as one run would make them
     std::string save_state, load_state;
     bool state_only = false;  //!< replay to the range's first frame and save the state, no frames
+    std::string passes;       //!< the passes to write beside (or into, EXR) each frame
+    int bit_depth = 8;        //!< PNG: 8 or 16 bits a channel
+    double fps = 24.0;        //!< video
+    int quality = 80;         //!< video
+    std::string on = "1";     //!< stop-motion timing: re-lay the marks every N frames, or auto
 };
+
+// What -o names: frames as PNG or EXR files, or one video file.
+enum class OutputKind { Png, Exr, Video };
+
+OutputKind output_kind(const std::string& output) {
+    std::string ext = fs::path(output).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".png") return OutputKind::Png;
+    if (ext == ".exr") return OutputKind::Exr;
+    if (image::is_video_path(output)) return OutputKind::Video;
+    throw InputError(output, 0,
+                     "output must be a .png or .exr file (a frame each) or a .mp4, .webm, .gif "
+                     "or .apng video");
+}
 
 int run_render(const RenderOptions& o, const Common& common) {
     auto t0 = std::chrono::steady_clock::now();
     fs::path out(o.output);
-    std::string ext = out.extension().string();
-    if (ext != ".png" && ext != ".PNG") throw InputError(o.output, 0, "output must be a .png file");
+    const OutputKind kind = output_kind(o.output);
+    if (o.bit_depth != 8 && o.bit_depth != 16)
+        throw InputError("--bit-depth must be 8 or 16 (bits a channel of a PNG)");
+    if (o.bit_depth != 8 && kind != OutputKind::Png)
+        throw InputError("--bit-depth is for PNG output (EXR is half float, video 8-bit)");
+    if (kind == OutputKind::Video && !o.passes.empty())
+        throw InputError(
+            "--passes writes files per frame: give -o a .exr (one multi-layer file a frame) or "
+            ".png (a PNG a pass) name");
+    if (kind == OutputKind::Video && (o.state_only))
+        throw InputError("--state-only draws no frame: there is no video to encode");
+    image::VideoOptions video;
+    video.fps = o.fps;
+    video.quality = o.quality;
+    if (!(o.fps > 0.0 && o.fps <= 240.0))
+        throw InputError("--fps must be in (0, 240] frames per second");
+    if (o.quality < 0 || o.quality > 100) throw InputError("--quality must be in [0, 100]");
+    if (kind == OutputKind::Video && !image::have_ffmpeg())
+        throw InputError(o.output, 0,
+                         "writing video needs the ffmpeg program (Debian package ffmpeg; "
+                         "scripts/install-deps.sh installs it)");
     o.camera.validate();
+    const render::Timing timing = render::Timing::parse(o.on);
     auto [width, height] = parse_size(o.size);
     check_output_folder(o.output);
     check_output(o.report, {".json"}, "--report");
@@ -63,6 +104,9 @@ int run_render(const RenderOptions& o, const Common& common) {
     if (!(std::abs(o.light_orbit) <= 36000.0f))
         throw InputError("--light-orbit must be a number of degrees in [-36000, 36000]");
     render::check_style(style);  // before reading the mesh: a bad style costs nothing
+    const std::vector<std::string> passes =
+        o.passes.empty() ? std::vector<std::string>{}
+                         : render::select_passes(o.passes, render::pass_names(style));
     if (!(o.crease >= 0.0f && o.crease <= 180.0f))
         throw InputError("--crease-angle must be in [0, 180] degrees");
     const render::FrameRange range =
@@ -93,12 +137,33 @@ int run_render(const RenderOptions& o, const Common& common) {
     scene::Shot shot = o.camera.shot(m, aspect, o.light_orbit);
     // --state-only: the state before the range's first frame, no frame drawn.
     const int last = o.state_only ? range.first - 1 : range.last;
-    for (int i = range.first; i <= last; ++i) check_not_input(frame_path(out, i, o.camera.frames));
+    // A video is one file; frames are a file each (and a PNG a pass beside them).
+    const int frame_files = kind == OutputKind::Video ? 1 : o.camera.frames;
+    if (kind == OutputKind::Video)
+        check_not_input(out);
+    else
+        for (int i = range.first; i <= last; ++i) {
+            const std::string p = frame_path(out, i, frame_files);
+            check_not_input(p);
+            if (kind == OutputKind::Png)
+                for (const std::string& name : passes)
+                    check_not_input(render::pass_png_path(p, name));
+        }
     if (!o.report.empty()) check_not_input(o.report);
     if (!o.save_state.empty()) check_not_input(o.save_state);
 
+    // On twos: a state is saved before a key frame (a held frame needs its key's marks).
+    const std::vector<bool> keys = render::key_frames(shot, m, timing, width, height);
+    const int saved_at = last + 1;
+    if (!o.save_state.empty() && saved_at < o.camera.frames &&
+        !keys[static_cast<std::size_t>(saved_at)])
+        throw InputError(o.save_state, 0,
+                         fmt::format("--save-state: frame {} holds the marks of an earlier key "
+                                     "frame (--on {}): end the range before a key frame",
+                                     saved_at, timing.describe()));
     gl::Context& ctx = gl::headless_context();
-    render::SequenceRenderer sequence(m, style, common.seed, width, height, std::move(shot));
+    render::SequenceRenderer sequence(m, style, common.seed, width, height, std::move(shot),
+                                      timing);
     const int replayed = sequence.start_at(range.first, o.load_state);
     Progress progress("render " + fs::path(o.mesh).filename().string(),
                       static_cast<std::size_t>(replayed + last - range.first + 1));
@@ -106,23 +171,53 @@ int run_render(const RenderOptions& o, const Common& common) {
     nlohmann::json outputs = nlohmann::json::array();
     nlohmann::json sliding = nlohmann::json::array();
     nlohmann::json strokes = nlohmann::json::array();  // painterly: per frame and layer
+    nlohmann::json pass_files = nlohmann::json::array();
+    std::unique_ptr<image::VideoWriter> encoder;
+    if (kind == OutputKind::Video && last >= range.first)
+        encoder = std::make_unique<image::VideoWriter>(out, width, height, video);
+    render::FramePasses frame_passes;
     for (int i = range.first; i <= last; ++i) {
-        image::Image img = sequence.render_next();
+        image::Image img = sequence.render_next(passes.empty() ? nullptr : &frame_passes);
         const render::FrameStats& st = sequence.stats();
+        // On twos a held frame re-lays nothing: its marks are the key frame's.
         if (st.tracked)
             sliding.push_back(
                 {{"frame", i}, {"objects", render::sliding_report(st, m.object_names)}});
-        if (painterly) strokes.push_back({{"frame", i}, {"layers", render::painterly_report(st)}});
-        std::string p = frame_path(out, i, o.camera.frames);
-        image::write_png(p, img);
-        outputs.push_back(p);
+        else if (patterned && st.held)
+            sliding.push_back({{"frame", i}, {"held", true}});
+        if (painterly)
+            strokes.push_back(
+                {{"frame", i}, {"held", st.held}, {"layers", render::painterly_report(st)}});
+        if (encoder) {
+            encoder->add(img);
+        } else {
+            std::string p = frame_path(out, i, frame_files);
+            if (kind == OutputKind::Exr) {
+                render::write_exr_frame(p, img, frame_passes, passes);
+            } else {
+                image::write_png(p, img, o.bit_depth);
+                if (!passes.empty())
+                    for (const std::string& f :
+                         render::write_png_passes(p, frame_passes, passes, o.bit_depth,
+                                                  sequence.shot().camera(i).far_plane))
+                        pass_files.push_back(f);
+            }
+            outputs.push_back(p);
+        }
         progress.advance();
+    }
+    if (encoder) {
+        encoder->finish();
+        outputs.push_back(out.string());
     }
     progress.finish();
     if (!o.save_state.empty()) sequence.save_state(o.save_state);
     if (!o.report.empty()) {
         // Painterly: the strokes per frame and layer; patterns: the sliding per frame and object.
-        nlohmann::json report = {{"mesh", o.mesh}, {"style", o.style}, {"size", {width, height}}};
+        nlohmann::json report = {{"mesh", o.mesh},
+                                 {"style", o.style},
+                                 {"size", {width, height}},
+                                 {"on", timing.describe()}};
         if (painterly) {
             report["frames"] = strokes;
         } else {
@@ -132,6 +227,9 @@ int run_render(const RenderOptions& o, const Common& common) {
         write_file_atomic(o.report, report.dump(2) + "\n");
     }
     double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    nlohmann::json key_list = nlohmann::json::array();
+    for (std::size_t i = 0; i < keys.size(); ++i)
+        if (keys[i]) key_list.push_back(i);
     if (common.json) {
         print_json(
             {{"verb", "render"},
@@ -147,6 +245,10 @@ int run_render(const RenderOptions& o, const Common& common) {
              {"replayed_frames", replayed},
              {"replay_seconds", replay_secs},
              {"outputs", outputs},
+             {"passes", passes},
+             {"on", timing.describe()},
+             {"key_frames", key_list},
+             {"pass_files", pass_files},
              {"state", o.save_state.empty() ? nlohmann::json() : nlohmann::json(o.save_state)},
              {"gl_renderer", ctx.renderer()},
              {"gl_platform", ctx.platform()},
@@ -174,8 +276,23 @@ Verb add_render(CLI::App& app, Common& common) {
                     "Mesh file (OBJ, PLY, STL, OFF, glTF/GLB, FBX, DAE, … or the npm bunny's "
                     "index.js), or builtin:sphere|torus|cube|pair|terrain[:CELLS]")
         ->required();
-    sub->add_option("-o,--output", o->output, "Output PNG (OUT_0000.png … when --frames > 1)")
+    sub->add_option("-o,--output", o->output,
+                    "Output: .png or .exr (OUT_0000.png … when --frames > 1; EXR: linear half "
+                    "float, premultiplied), or the whole sequence as a .mp4, .webm, .gif or "
+                    ".apng video (encoded by ffmpeg)")
         ->required();
+    sub->add_option("--passes", o->passes,
+                    "Also write the frame's passes for compositing: all, or names and groups "
+                    "separated by commas — surface, marks, strokes (strokes1 …), lines "
+                    "(lines_silhouette …), depth, normal, object, motion, tone, highlight, "
+                    "detail; color, data. Into the .exr as layers, or beside the .png as "
+                    "OUT.NAME.png (docs/render.md)");
+    sub->add_option("--bit-depth", o->bit_depth, "PNG bits a channel: 8 or 16")
+        ->capture_default_str();
+    sub->add_option("--fps", o->fps, "Video: frames per second")->capture_default_str();
+    sub->add_option("--quality", o->quality,
+                    "Video: 0–100, the encoder's constant quality (MP4, WebM)")
+        ->capture_default_str();
     sub->add_option("--style", o->style, style_option_help())->capture_default_str();
     sub->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     o->camera.add_to(*sub);
@@ -202,6 +319,12 @@ Verb add_render(CLI::App& app, Common& common) {
     sub->add_flag("--state-only", o->state_only,
                   "Draw nothing: replay the state to the first frame of --frame-range and save it "
                   "(--save-state), for shards that start there");
+    sub->add_option("--on", o->on,
+                    "Stop-motion timing: the camera and objects move every frame but the marks "
+                    "(painterly strokes, pattern frames, lines, the X-Toon motion map) are "
+                    "re-laid every N frames (1–8) and held between; auto: re-laid once the "
+                    "surface has slipped 3 pixels, held at most 4 frames")
+        ->capture_default_str();
     sub->add_option("--samples", o->samples,
                     "Antialiasing samples (1, 2, 4, 8, 16; default from style)");
     add_common(*sub, common, /*with_seed=*/true);

@@ -20,6 +20,8 @@ add_library(depict
   color/terms.cpp
   image/image.cpp
   image/io.cpp
+  image/exr.cpp
+  image/video.cpp
   image/filter.cpp
   image/draw.cpp
   mesh/mesh.cpp
@@ -56,6 +58,7 @@ add_library(depict
   render/frame.cpp
   render/style_renderer.cpp
   render/sequence.cpp
+  render/passes.cpp
   render/toon/toon_ramp.cpp
   render/toon/toon_renderer.cpp
   render/toon/toon_texture.cpp
@@ -86,7 +89,7 @@ target_compile_definitions(depict PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL
 target_link_libraries(depict
   PUBLIC fmt::fmt TBB::tbb glm::glm Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE depict_warnings pugixml::pugixml assimp::assimp ZLIB::ZLIB PkgConfig::EPOXY PkgConfig::EGL PkgConfig::STB
-          Threads::Threads PkgConfig::CAIRO)
+          Threads::Threads PkgConfig::CAIRO OpenEXR::OpenEXR)
 if(GLFW_FOUND)
   target_link_libraries(depict PRIVATE PkgConfig::GLFW)
   target_compile_definitions(depict PRIVATE DEPICT_HAVE_GLFW=1)

@@ -27,15 +27,7 @@ constexpr int kW = 160, kH = 120, kFrames = 18;
 
 scene::Shot shot_of(const mesh::TriangleMesh& m, const std::string& path,
                     const std::string& motion = "") {
-    scene::Shot s;
-    s.frames = kFrames;
-    s.path = scene::CameraPath::parse(path);
-    s.base =
-        scene::frame_model(m, static_cast<float>(kW) / kH, glm::vec3(-0.35f, -0.35f, -1.0f), 35.0f);
-    s.radius = m.bounding_radius();
-    s.motion = scene::ObjectMotion::parse(motion, m.object_count());
-    for (const auto& b : mesh::object_bounds(m)) s.centres.push_back(b.center());
-    return s;
+    return test::shot_along(m, path, kFrames, kW, kH, motion);
 }
 
 std::vector<image::Image> one_run(const mesh::TriangleMesh& m, const scene::Style& st,

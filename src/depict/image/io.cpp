@@ -239,37 +239,13 @@ void filter_row(const unsigned char* row, const unsigned char* prev, std::size_t
 
 }  // namespace
 
-std::string encode_png(const Image& img) {
-    if (img.empty()) throw InputError("cannot write an empty image");
-    const std::size_t n = img.pixel_count();
-    const auto w = static_cast<std::size_t>(img.width());
-    const auto h = static_cast<std::size_t>(img.height());
-    auto alpha8 = [](float a) {
-        return static_cast<unsigned char>(
-            std::lround(std::clamp(std::isnan(a) ? 0.0f : a, 0.0f, 1.0f) * 255.0f));
-    };
-    // RGB when every pixel is opaque (a quarter smaller), RGBA otherwise.
-    bool opaque = true;
-    for (std::size_t i = 0; i < n && opaque; ++i) opaque = alpha8(img.data()[i].a) == 255;
-    const int bpp = opaque ? 3 : 4;
-    const auto ub = static_cast<std::size_t>(bpp);
-    std::vector<unsigned char> px(ub * n);
-    const auto& cells = encode_cells();
-    const auto& thr = encode_thresholds();
-    parallel_for(
-        0, h,
-        [&](std::size_t y) {
-            for (std::size_t i = y * w; i < (y + 1) * w; ++i) {
-                const glm::vec4& p = img.data()[i];
-                unsigned char* o = px.data() + ub * i;
-                o[0] = encode_srgb8(p.r, cells, thr);
-                o[1] = encode_srgb8(p.g, cells, thr);
-                o[2] = encode_srgb8(p.b, cells, thr);
-                if (!opaque) o[3] = alpha8(p.a);
-            }
-        },
-        8);
-    const std::size_t stride = w * static_cast<std::size_t>(bpp);
+namespace {
+
+// The filtered, deflated rows of `px` (h rows of `stride` bytes, `bpp` bytes a pixel) in PNG
+// chunks: IHDR with `bits` and `color_type`, sRGB when the samples are sRGB-encoded.
+std::string assemble_png(const std::vector<unsigned char>& px, std::size_t w, std::size_t h,
+                         int bpp, int bits, int color_type, bool srgb_chunk) {
+    const std::size_t stride = px.size() / h;
     std::vector<unsigned char> filtered(h * (stride + 1));
     parallel_for(
         0, h,
@@ -298,20 +274,99 @@ std::string encode_png(const Image& img) {
         ihdr[i] = static_cast<unsigned char>((w >> (24 - 8 * i)) & 0xFF);
         ihdr[4 + i] = static_cast<unsigned char>((h >> (24 - 8 * i)) & 0xFF);
     }
-    ihdr[8] = 8;                         // bits per channel
-    ihdr[9] = opaque ? 2 : 6;            // colour type: RGB or RGBA
-    ihdr[10] = ihdr[11] = ihdr[12] = 0;  // deflate, adaptive filtering, no interlace
+    ihdr[8] = static_cast<unsigned char>(bits);        // bits per channel
+    ihdr[9] = static_cast<unsigned char>(color_type);  // 0 grey, 2 RGB, 4 grey+alpha, 6 RGBA
+    ihdr[10] = ihdr[11] = ihdr[12] = 0;                // deflate, adaptive filtering, no interlace
     put_chunk(png, "IHDR", ihdr, 13);
-    // sRGB chunk: the pixels are sRGB-encoded (rendering intent: perceptual).
-    const unsigned char srgb = 0;
-    put_chunk(png, "sRGB", &srgb, 1);
+    if (srgb_chunk) {
+        // sRGB chunk: the pixels are sRGB-encoded (rendering intent: perceptual).
+        const unsigned char srgb = 0;
+        put_chunk(png, "sRGB", &srgb, 1);
+    }
     put_chunk(png, "IDAT", z.data(), zsize);
     put_chunk(png, "IEND", nullptr, 0);
     return png;
 }
 
-void write_png(const std::filesystem::path& path, const Image& img) {
-    write_file_atomic(path, encode_png(img));
+float clamp01(float v) { return std::clamp(std::isnan(v) ? 0.0f : v, 0.0f, 1.0f); }
+
+}  // namespace
+
+std::string encode_png(const Image& img) {
+    if (img.empty()) throw InputError("cannot write an empty image");
+    const std::size_t n = img.pixel_count();
+    const auto w = static_cast<std::size_t>(img.width());
+    const auto h = static_cast<std::size_t>(img.height());
+    auto alpha8 = [](float a) {
+        return static_cast<unsigned char>(std::lround(clamp01(a) * 255.0f));
+    };
+    // RGB when every pixel is opaque (a quarter smaller), RGBA otherwise.
+    bool opaque = true;
+    for (std::size_t i = 0; i < n && opaque; ++i) opaque = alpha8(img.data()[i].a) == 255;
+    const int bpp = opaque ? 3 : 4;
+    const auto ub = static_cast<std::size_t>(bpp);
+    std::vector<unsigned char> px(ub * n);
+    const auto& cells = encode_cells();
+    const auto& thr = encode_thresholds();
+    parallel_for(
+        0, h,
+        [&](std::size_t y) {
+            for (std::size_t i = y * w; i < (y + 1) * w; ++i) {
+                const glm::vec4& p = img.data()[i];
+                unsigned char* o = px.data() + ub * i;
+                o[0] = encode_srgb8(p.r, cells, thr);
+                o[1] = encode_srgb8(p.g, cells, thr);
+                o[2] = encode_srgb8(p.b, cells, thr);
+                if (!opaque) o[3] = alpha8(p.a);
+            }
+        },
+        8);
+    return assemble_png(px, w, h, bpp, 8, opaque ? 2 : 6, true);
+}
+
+std::string encode_png16(const Image& img, int channels, bool srgb) {
+    if (img.empty()) throw InputError("cannot write an empty image");
+    if (channels != 1 && channels != 2 && channels != 3 && channels != 4)
+        throw InputError("a PNG has 1, 2, 3 or 4 channels");
+    const std::size_t n = img.pixel_count();
+    const auto w = static_cast<std::size_t>(img.width());
+    const auto h = static_cast<std::size_t>(img.height());
+    const auto nc = static_cast<std::size_t>(channels);
+    std::vector<unsigned char> px(2 * nc * n);
+    auto put16 = [](unsigned char* o, float v) {  // big-endian, as PNG stores 16-bit samples
+        const auto q = static_cast<unsigned>(std::lround(clamp01(v) * 65535.0f));
+        o[0] = static_cast<unsigned char>(q >> 8);
+        o[1] = static_cast<unsigned char>(q & 0xFF);
+    };
+    auto code = [srgb](float v) {
+        return srgb ? static_cast<float>(color::linear_to_srgb(static_cast<double>(clamp01(v))))
+                    : v;
+    };
+    parallel_for(
+        0, h,
+        [&](std::size_t y) {
+            for (std::size_t i = y * w; i < (y + 1) * w; ++i) {
+                const glm::vec4& p = img.data()[i];
+                unsigned char* o = px.data() + 2 * nc * i;
+                if (channels <= 2) {
+                    put16(o, code(p.r));
+                    if (channels == 2) put16(o + 2, p.a);
+                } else {
+                    put16(o, code(p.r));
+                    put16(o + 2, code(p.g));
+                    put16(o + 4, code(p.b));
+                    if (channels == 4) put16(o + 6, p.a);
+                }
+            }
+        },
+        8);
+    const int type = channels == 1 ? 0 : channels == 2 ? 4 : channels == 3 ? 2 : 6;
+    return assemble_png(px, w, h, 2 * channels, 16, type, srgb);
+}
+
+void write_png(const std::filesystem::path& path, const Image& img, int bits) {
+    if (bits != 8 && bits != 16) throw InputError("a PNG is written with 8 or 16 bits");
+    write_file_atomic(path, bits == 8 ? encode_png(img) : encode_png16(img, 4, true));
 }
 
 }  // namespace depict::image

@@ -1,6 +1,7 @@
 #pragma once
 //! \file Image files: PNG and JPEG in (8 or 16 bits, grey, grey+alpha, RGB, RGBA, through
-//! stb_image), PNG out (8-bit sRGB RGBA). Pixels are converted between sRGB and linear light.
+//! stb_image), PNG out (8- or 16-bit sRGB RGBA, 16-bit data). Pixels are converted between sRGB and
+//! linear light.
 
 #include <filesystem>
 #include <string>
@@ -23,8 +24,13 @@ Image decode_image(std::string_view bytes, const std::string& name);
 
 //! \brief Encode as an 8-bit sRGB RGBA PNG (deterministic bytes for the same image).
 std::string encode_png(const Image& img);
-//! \brief Write a PNG atomically (core/file.h). \throw InputError / IoError.
-void write_png(const std::filesystem::path& path, const Image& img);
+//! \brief Encode with 16 bits a channel: `channels` 1 (grey: red), 2 (grey + alpha), 3 (RGB) or
+//! 4 (RGBA, straight alpha); `srgb`: the colour channels sRGB-encoded and the file says so
+//! (an sRGB chunk), else the values as they are, clamped to [0, 1] (data such as depth).
+std::string encode_png16(const Image& img, int channels = 4, bool srgb = true);
+//! \brief Write a PNG (8-bit sRGB, or 16-bit sRGB RGBA with `bits` 16) atomically
+//! (core/file.h). \throw InputError / IoError.
+void write_png(const std::filesystem::path& path, const Image& img, int bits = 8);
 
 //! \brief Linear [0, 1] → 8-bit sRGB code, correctly rounded.
 unsigned char linear_to_srgb8(float v);

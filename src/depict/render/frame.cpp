@@ -11,21 +11,22 @@ namespace depict::render {
 
 gl::Framebuffer& FrameTargets::begin(int width, int height, int samples,
                                      const glm::vec4& background) {
+    const auto targets = static_cast<std::size_t>(1 + extra_);
     if (!resolved_ || resolved_->width() != width || resolved_->height() != height ||
-        samples_ != samples) {
+        samples_ != samples || resolved_->target_count() != targets) {
         samples_ = samples;
         msaa_.reset();
         // Half floats: linear light with 10 mantissa bits is finer than any 8-bit sRGB step, and
         // halves the memory traffic of the multisampled target.
-        resolved_ =
-            std::make_unique<gl::Framebuffer>(width, height, std::vector<unsigned>{GL_RGBA16F});
+        const std::vector<unsigned> formats(targets, GL_RGBA16F);
+        resolved_ = std::make_unique<gl::Framebuffer>(width, height, formats);
         if (samples > 1)
-            msaa_ = std::make_unique<gl::Framebuffer>(
-                width, height, std::vector<unsigned>{GL_RGBA16F}, true, samples);
+            msaa_ = std::make_unique<gl::Framebuffer>(width, height, formats, true, samples);
     }
     gl::Framebuffer& target = msaa_ ? *msaa_ : *resolved_;
     target.bind();
     target.clear(0, background);
+    for (int i = 1; i < 1 + extra_; ++i) target.clear(i, glm::vec4(0.0f));
     target.clear_depth();
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -37,6 +38,17 @@ gl::Framebuffer& FrameTargets::begin(int width, int height, int samples,
 void FrameTargets::end() {
     if (msaa_) msaa_->resolve(*resolved_);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void FrameTargets::set_extra_targets(int count) { extra_ = std::max(0, count); }
+
+image::Image FrameTargets::read_and_clear(int index) {
+    if (msaa_) msaa_->resolve(*resolved_);
+    image::Image img = resolved_->read(index);
+    gl::Framebuffer& target = msaa_ ? *msaa_ : *resolved_;
+    target.clear(index, glm::vec4(0.0f));
+    target.bind();
+    return img;
 }
 
 void set_view_and_lights(gl::Program& program, const scene::Camera& cam, const scene::Style& style,

@@ -22,10 +22,17 @@ class FrameTargets {
     void end();
     //! \brief The single-sampled RGBA16F target holding the last frame.
     gl::Framebuffer& resolved() { return *resolved_; }
+    //! \brief Passes (render/passes.h): `count` more RGBA16F targets after the picture's, for
+    //! the shaders' outputs 1, 2, …, cleared to transparent black (0: none, as by default).
+    void set_extra_targets(int count);
+    int extra_targets() const { return extra_; }
+    //! \brief Between begin() and end(): resolve and read target `index`, clear it to
+    //! transparent black and bind the frame again (a layer drawn alone, then the next).
+    image::Image read_and_clear(int index);
 
   private:
     std::unique_ptr<gl::Framebuffer> msaa_, resolved_;
-    int samples_ = 0;
+    int samples_ = 0, extra_ = 0;
 };
 
 //! \brief Objects moving on their own (scene/object_motion.h) for programs that include

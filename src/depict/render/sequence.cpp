@@ -16,7 +16,7 @@ namespace depict::render {
 namespace {
 
 constexpr std::string_view kMagic = "depict-state\n";
-constexpr std::uint32_t kFormat = 1;
+constexpr std::uint32_t kFormat = 2;  // 2: the frame before a key frame (on twos)
 
 std::string hex(std::uint64_t h) { return fmt::format("{:016x}", h); }
 
@@ -72,13 +72,85 @@ std::uint64_t style_fingerprint(const scene::Style& s) {
     return h.value();
 }
 
+Timing Timing::parse(const std::string& spec, const char* option) {
+    Timing t;
+    if (spec == "auto") {
+        t.automatic = true;
+        return t;
+    }
+    if (spec.size() != 1 || spec[0] < '1' || spec[0] > '8')
+        throw InputError(
+            fmt::format("{}: '{}' is not a timing: 1 … 8 (re-lay the marks every N frames) or auto",
+                        option, spec));
+    t.on = spec[0] - '0';
+    return t;
+}
+
+std::string Timing::describe() const { return automatic ? "auto" : std::to_string(on); }
+
+std::vector<bool> key_frames(const scene::Shot& shot, const mesh::TriangleMesh& mesh,
+                             const Timing& timing, int width, int height) {
+    std::vector<bool> keys(static_cast<std::size_t>(std::max(shot.frames, 0)), false);
+    if (keys.empty()) return keys;
+    if (!timing.automatic) {
+        for (std::size_t i = 0; i < keys.size(); ++i) keys[i] = i % timing.on == 0;
+        return keys;
+    }
+    // The corners of each object's bounding box, where the frame's camera and poses put them
+    // on screen.
+    const std::vector<mesh::Bounds> bounds = mesh::object_bounds(mesh);
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    auto screen = [&](int i) {
+        const scene::Camera cam = shot.camera(i);
+        const glm::mat4 vp = cam.projection(aspect) * cam.view();
+        const std::vector<glm::mat4> models = shot.models(i);
+        std::vector<glm::vec2> pts;
+        for (std::size_t k = 0; k < bounds.size(); ++k) {
+            const glm::mat4 m = k < models.size() ? models[k] : glm::mat4(1.0f);
+            for (int c = 0; c < 8; ++c) {
+                const glm::vec3 p((c & 1) ? bounds[k].max.x : bounds[k].min.x,
+                                  (c & 2) ? bounds[k].max.y : bounds[k].min.y,
+                                  (c & 4) ? bounds[k].max.z : bounds[k].min.z);
+                const glm::vec4 q = vp * (m * glm::vec4(p, 1.0f));
+                const float w = std::max(std::abs(q.w), 1e-6f);
+                pts.emplace_back(0.5f * q.x / w * static_cast<float>(width),
+                                 0.5f * q.y / w * static_cast<float>(height));
+            }
+        }
+        return pts;
+    };
+    keys[0] = true;
+    std::vector<glm::vec2> at_key = screen(0);
+    int key = 0;
+    for (int i = 1; i < shot.frames; ++i) {
+        const std::vector<glm::vec2> now = screen(i);
+        float slip = 0.0f;
+        for (std::size_t k = 0; k < now.size(); ++k)
+            slip = std::max(slip, glm::length(now[k] - at_key[k]));
+        if (slip > timing.slip_px || i - key >= timing.max_hold) {
+            keys[static_cast<std::size_t>(i)] = true;
+            key = i;
+            at_key = now;
+        }
+    }
+    return keys;
+}
+
 SequenceRenderer::SequenceRenderer(const mesh::TriangleMesh& mesh, const scene::Style& style,
-                                   std::uint64_t seed, int width, int height, scene::Shot shot)
+                                   std::uint64_t seed, int width, int height, scene::Shot shot,
+                                   Timing timing)
     : mesh_(mesh),
       renderer_(mesh, style, seed, width, height),
       style_(style),
       shot_(std::move(shot)),
-      seed_(seed) {}
+      seed_(seed),
+      timing_(timing),
+      keys_(key_frames(shot_, mesh, timing, width, height)) {}
+
+int SequenceRenderer::key_of(int i) const {
+    while (i > 0 && !keys_[static_cast<std::size_t>(i)]) --i;
+    return i;
+}
 
 SequenceRenderer::~SequenceRenderer() = default;
 
@@ -112,24 +184,39 @@ double SequenceRenderer::replay_to(int frame, Progress* progress, bool exact_tai
     if (frame > shot_.frames)
         throw InputError(fmt::format("frame {} is past the shot's {} frames", frame, shot_.frames));
     if (exact_tail) check_drawable(frame);  // before the replay's work, not after it
+    // On twos: a held frame shows what its key frame laid, so the key frame is drawn (its
+    // marks kept, the picture dropped) rather than replayed.
+    const int held_from =
+        frame < shot_.frames && !keys_[static_cast<std::size_t>(frame)] ? key_of(frame) : -1;
+    if (held_from >= 0 && held_from < next_frame())
+        throw InputError(fmt::format(
+            "frame {} holds the marks of key frame {} (--on {}), which this state is past: "
+            "start at a key frame",
+            frame, held_from, timing_.describe()));
     const int margin = renderer_.exact_replay_frames();
-    const int exact_from = exact_tail ? frame - margin : frame;
+    const int drawn = held_from >= 0 ? held_from : frame;
+    const int exact_from = exact_tail ? drawn - margin : frame;
     if (!exact_tail && margin > 0 && next_frame() < frame) inexact_at_ = frame;
     while (next_frame() < frame) {
         const int i = next_frame();
-        renderer_.replay(shot_.camera(i), shot_.models(i), shot_.lights(style_, i),
-                         i >= exact_from);
+        if (i == held_from)
+            renderer_.frame(shot_.camera(i), shot_.models(i), shot_.lights(style_, i), nullptr,
+                            true);
+        else
+            renderer_.replay(shot_.camera(i), shot_.models(i), shot_.lights(style_, i),
+                             i >= exact_from, keys_[static_cast<std::size_t>(i)]);
         if (progress) progress->advance();
     }
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-image::Image SequenceRenderer::render_next() {
+image::Image SequenceRenderer::render_next(FramePasses* passes) {
     const int i = next_frame();
     if (i >= shot_.frames)
         throw InputError(fmt::format("frame {} is past the shot's {} frames", i, shot_.frames));
     check_drawable(i);
-    return renderer_.frame(shot_.camera(i), shot_.models(i), shot_.lights(style_, i));
+    return renderer_.frame(shot_.camera(i), shot_.models(i), shot_.lights(style_, i), passes,
+                           keys_[static_cast<std::size_t>(i)]);
 }
 
 nlohmann::json SequenceRenderer::header() const {
@@ -143,10 +230,17 @@ nlohmann::json SequenceRenderer::header() const {
             {"size", {renderer_.width(), renderer_.height()}},
             {"frames", shot_.frames},
             {"next_frame", next_frame()},
+            {"on", timing_.describe()},
             {"inexact_at", inexact_at_}};
 }
 
 void SequenceRenderer::save_state(const std::string& path) const {
+    const int next = next_frame();
+    if (next < shot_.frames && !keys_[static_cast<std::size_t>(next)])
+        throw InputError(path, 0,
+                         fmt::format("frame {} holds the marks of key frame {} (--on {}): a "
+                                     "state is saved before a key frame",
+                                     next, key_of(next), timing_.describe()));
     ByteWriter body;
     renderer_.save_state(body);
     const std::string head = header().dump();
@@ -193,6 +287,7 @@ void SequenceRenderer::load_state(const std::string& path) {
         {"seed", "another --seed"},
         {"size", "another --size"},
         {"frames", "another --frames"},
+        {"on", "another --on"},
         {"shot", "another camera path, object motion or light orbit"}};
     for (const auto& [key, what] : checks) {
         if (!head.contains(key) || head[key] != want[key])

@@ -36,12 +36,31 @@ struct FrameRange {
                             const char* option = "--frame-range");
 };
 
+//! \brief Stop-motion timing (thesis ch. 5.2, "on 2", "on 4"): the camera and the objects move
+//! every frame, but the marks (painterly strokes, pattern frames, lines, the X-Toon motion map)
+//! are re-laid only on key frames and held in between, as animators draw.
+struct Timing {
+    int on = 1;              //!< re-lay every `on` frames (1: every frame, today's output)
+    bool automatic = false;  //!< on auto: re-lay once the surface slipped `slip_px` since the key
+    float slip_px = 3.0f;    //!< on auto: how far (pixels) the held marks may fall behind
+    int max_hold = 4;        //!< on auto: held at most this many frames (on 4 at the slowest)
+    //! \brief "1" … "8" or "auto". \throw InputError naming `option`.
+    static Timing parse(const std::string& spec, const char* option = "--on");
+    std::string describe() const;  //!< "1", "2", …, "auto"
+};
+
+//! \brief Which frames of `shot` re-lay the marks under `timing` (frame 0 always), the mesh
+//! seen at width×height: on N every Nth; on auto when a corner of an object's bounding box has
+//! moved more than slip_px on screen since the last key frame, or after max_hold frames.
+std::vector<bool> key_frames(const scene::Shot& shot, const mesh::TriangleMesh& mesh,
+                             const Timing& timing, int width, int height);
+
 class SequenceRenderer {
   public:
     //! \brief The renderer for `style` (a GL context must be current) and the shot it follows.
     //! \throw InputError for a bad style.
     SequenceRenderer(const mesh::TriangleMesh& mesh, const scene::Style& style, std::uint64_t seed,
-                     int width, int height, scene::Shot shot);
+                     int width, int height, scene::Shot shot, Timing timing = {});
     ~SequenceRenderer();
 
     //! \brief The frame render_next() draws.
@@ -58,11 +77,15 @@ class SequenceRenderer {
     //! one is given ("" for frame 0). Returns how many frames replay_to(first) will replay.
     //! \throw InputError as load_state, or for a state past `first`.
     int start_at(int first, const std::string& state);
-    //! \brief Draw frame next_frame(). \throw InputError past the shot's last frame.
-    image::Image render_next();
+    //! \brief Draw frame next_frame(), and its passes when `passes` is given.
+    //! \throw InputError past the shot's last frame.
+    image::Image render_next(FramePasses* passes = nullptr);
     const FrameStats& stats() const { return renderer_.stats(); }
     const StyleRenderer& renderer() const { return renderer_; }
     const scene::Shot& shot() const { return shot_; }
+    //! \brief Whether frame i re-lays the marks (key_frames()).
+    bool is_key(int i) const { return keys_.at(static_cast<std::size_t>(i)); }
+    const Timing& timing() const { return timing_; }
 
     //! \brief Write the state (continuing at next_frame()) to `path`, atomically.
     void save_state(const std::string& path) const;
@@ -79,7 +102,11 @@ class SequenceRenderer {
     //! \throw InputError when `frame` needs looks a replay without its exact tail left out.
     void check_drawable(int frame) const;
     std::uint64_t seed_;
+    Timing timing_;
+    std::vector<bool> keys_;
     int inexact_at_ = -1;  //!< the frame of a state replayed without its exact tail (-1: none)
+    //! The key frame whose marks frame i holds (i itself when it is one).
+    int key_of(int i) const;
 };
 
 //! \brief A hash of the mesh's geometry and objects (what a render state depends on).

@@ -50,6 +50,16 @@ LineStyle line_style_from(const scene::Style& style, const PatternStyle* pattern
     return ls;
 }
 
+// The line kinds and the nature of their strokes, in the order of their passes.
+const std::vector<std::pair<unsigned, drawing::Nature>>& line_natures() {
+    static const std::vector<std::pair<unsigned, drawing::Nature>> n = {
+        {lines::kSilhouette, drawing::Nature::Silhouette},
+        {lines::kCrease, drawing::Nature::Crease},
+        {lines::kBorder, drawing::Nature::Border},
+        {lines::kSuggestive, drawing::Nature::Suggestive}};
+    return n;
+}
+
 }  // namespace
 
 void check_style(const scene::Style& style) {
@@ -87,6 +97,29 @@ struct StyleRenderer::Impl {
     glm::mat4 prev_view_projection{1.0f};
     scene::Camera prev_cam;
     std::vector<glm::mat4> prev_models;
+    std::unique_ptr<DataPassRenderer> data;  // made at the first frame with passes
+    bool passes_on = false;
+    // The frame just before (the previous key frame's are prev_*): the data passes' motion.
+    glm::mat4 last_view_projection{1.0f};
+    std::vector<glm::mat4> last_models;
+    // On twos: what the last key frame laid, held over the frames after it.
+    struct Held {
+        bool valid = false;
+        image::Image painting, lines;
+        std::vector<image::Image> stroke_layers, nature_lines;
+        std::vector<PainterlyStats> painterly;
+        std::size_t line_strokes = 0;
+    } held;
+    //! The renderers draw their passes beside the picture (or stop: plain frames cost nothing).
+    void set_passes(bool on) {
+        if (on == passes_on) return;
+        passes_on = on;
+        if (toon) toon->set_passes(on);
+        if (xrenderer) xrenderer->set_passes(on);
+        if (prenderer) prenderer->set_passes(on);
+        if (on && !gpu) gpu = std::make_unique<gl::MeshBuffer>(mesh);
+        if (on && !data) data = std::make_unique<DataPassRenderer>();
+    }
 
     Impl(const mesh::TriangleMesh& m, std::uint64_t s) : mesh(m), seed(s) {}
 };
@@ -135,10 +168,41 @@ std::size_t StyleRenderer::surface_samples() const {
     return impl_->animator ? impl_->animator->sample_count() : 0;
 }
 
+std::vector<std::string> pass_names(const scene::Style& style) {
+    check_style(style);
+    std::vector<std::string> names;
+    const bool patterned = is_pattern_renderer(style.shading);
+    if (is_painterly_renderer(style.shading)) {
+        const std::size_t layers = painterly_from_style(style).layers.size();
+        for (std::size_t i = 1; i <= layers; ++i) names.push_back("strokes" + std::to_string(i));
+    } else {
+        names.push_back("surface");
+        if (patterned) names.push_back("marks");
+    }
+    PatternStyle ps;
+    if (patterned) ps = pattern_from_style(style);
+    const LineStyle ls = line_style_from(style, patterned ? &ps : nullptr);
+    if (ls.on)
+        for (const auto& [kind, nature] : line_natures())
+            if (ls.options.kinds & kind) names.push_back("lines_" + drawing::nature_name(nature));
+    for (const char* n : {"depth", "normal", "object", "motion", "tone", "highlight"})
+        names.emplace_back(n);
+    if (style.shading == "xtoon") names.emplace_back("detail");
+    return names;
+}
+
+std::vector<PatternFrame> StyleRenderer::pattern_frames() const {
+    return impl_->animator ? impl_->animator->frames() : std::vector<PatternFrame>{};
+}
+
 image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<glm::mat4>& models,
-                                  const scene::Style& frame_style) {
+                                  const scene::Style& frame_style, FramePasses* passes,
+                                  bool relay) {
     Impl& d = *impl_;
     const bool first = begin_frame(cam, models);
+    relay = relay || first || !d.held.valid;
+    stats_.held = !relay;
+    d.set_passes(passes != nullptr);
     if (d.line_style.on && (first || !d.line_mesh))
         d.line_mesh = std::make_unique<lines::LineMesh>(
             models.empty() ? d.mesh : mesh::posed(d.mesh, models), d.line_style.options);
@@ -151,19 +215,65 @@ image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<gl
         if (d.prenderer) d.prenderer->poses().set(models, before);
         if (d.painter) d.painter->set_object_models(models);
     }
-    if (d.patterned && !first) {
+    if (d.patterned && !first && relay) {
         stats_.step = d.animator->advance(d.prev_cam, cam, d.prev_models, models);
         stats_.tracked = true;
     }
-    image::Image img = d.painter     ? d.painter->render(cam, frame_style, width_, height_, !first)
+    std::vector<image::Image> stroke_layers;
+    const bool held_painting = d.painter && !relay;
+    if (held_painting && passes && d.held.stroke_layers.empty())
+        throw InputError("a held painterly frame's passes need its key frame drawn with passes");
+    if (held_painting) stroke_layers = d.held.stroke_layers;
+    image::Image img = held_painting ? d.held.painting
+                       : d.painter   ? d.painter->render(cam, frame_style, width_, height_, !first,
+                                                       passes ? &stroke_layers : nullptr)
                        : d.patterned ? d.prenderer->render(*d.gpu, cam, frame_style, d.pstyle,
                                                            d.animator->frames(), width_, height_)
                        : d.xtoon
                            ? d.xrenderer->render(cam, frame_style, d.xstyle, width_, height_,
                                                  first ? nullptr : &d.prev_view_projection)
                            : d.toon->render(*d.gpu, cam, frame_style, d.shading, width_, height_);
-    if (d.painter) stats_.painterly = d.painter->stats();
-    if (d.line_mesh) {
+    if (d.painter) stats_.painterly = held_painting ? d.held.painterly : d.painter->stats();
+    if (d.painter && relay) {
+        d.held.painting = img;
+        d.held.painterly = stats_.painterly;
+        d.held.stroke_layers = passes ? stroke_layers : std::vector<image::Image>{};
+    }
+    std::vector<Pass> data_passes;
+    if (passes) {
+        // The colour passes bottom to top, from the draw that made the picture.
+        passes->background = frame_style.background;
+        passes->passes.clear();
+        auto color = [&](std::string name, image::Image im) {
+            passes->passes.push_back({std::move(name), {"R", "G", "B", "A"}, std::move(im), true});
+        };
+        if (d.toon) color("surface", d.toon->surface_pass());
+        if (d.xrenderer) color("surface", d.xrenderer->pass_image(1));
+        if (d.prenderer) {
+            color("surface", d.prenderer->pass_image(1));
+            color("marks", d.prenderer->pass_image(2));
+        }
+        for (std::size_t i = 0; i < stroke_layers.size(); ++i)
+            color("strokes" + std::to_string(i + 1), std::move(stroke_layers[i]));
+        // The data passes: one more draw, with this frame's and the previous frame's poses.
+        const float aspect = static_cast<float>(width_) / static_cast<float>(height_);
+        const glm::mat4 vp_now = cam.projection(aspect) * cam.view();
+        const float shininess =
+            d.toon && d.shading.mode == ToonShading::Mode::Phong ? d.shading.shininess : 30.0f;
+        d.data->render(*d.gpu, cam, frame_style, models, first ? models : d.last_models,
+                       first ? vp_now : d.last_view_projection, shininess, width_, height_,
+                       data_passes);
+        if (d.prenderer)  // the patterns' tone: the tone reference their marks follow
+            for (Pass& p : data_passes)
+                if (p.name == "tone") p.image = d.prenderer->pass_image(3);
+        if (d.xrenderer) {
+            Pass detail{"detail", {}, d.xrenderer->pass_image(2), false, false};
+            for (std::size_t i = 0; i < d.xstyle.layers.size() && i < 4; ++i)
+                detail.channels.push_back("D" + std::to_string(i + 1));
+            data_passes.push_back(std::move(detail));
+        }
+    }
+    if (d.line_mesh && relay) {
         // The lines as strokes over the picture: rasterised on a transparent canvas, then
         // blended over the frame; objects moving on their own: the lines of the mesh as posed
         // in this frame.
@@ -178,27 +288,60 @@ image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<gl
         ro.width = width_;
         ro.height = height_;
         ro.background = glm::vec4(0.0f);
-        image::composite_over(img, drawing::rasterize(lines_drawn, ro));
-        stats_.line_strokes = lines_drawn.strokes.size();
+        d.held.lines = drawing::rasterize(lines_drawn, ro);
+        d.held.line_strokes = lines_drawn.strokes.size();
+        d.held.nature_lines.clear();
+        if (passes)  // a pass per nature the style draws (empty when none is seen)
+            for (const auto& [kind, nature] : line_natures()) {
+                if (!(d.line_style.options.kinds & kind)) continue;
+                drawing::Drawing one;
+                one.width = lines_drawn.width;
+                one.height = lines_drawn.height;
+                for (const auto& st : lines_drawn.strokes)
+                    if (st.nature == nature) one.strokes.push_back(st);
+                d.held.nature_lines.push_back(premultiplied(drawing::rasterize(one, ro)));
+            }
         log::verbose("{} line strokes over the picture", lines_drawn.strokes.size());
     }
-    end_frame(cam, models);
+    if (d.line_mesh) {
+        image::composite_over(img, d.held.lines);
+        stats_.line_strokes = d.held.line_strokes;
+        if (passes) {
+            if (d.held.nature_lines.empty())
+                throw InputError("a held frame's line passes need its key frame drawn with passes");
+            std::size_t k = 0;
+            for (const auto& [kind, nature] : line_natures())
+                if (d.line_style.options.kinds & kind)
+                    passes->passes.push_back({"lines_" + drawing::nature_name(nature),
+                                              {"R", "G", "B", "A"},
+                                              d.held.nature_lines[k++],
+                                              true});
+        }
+    }
+    if (passes)
+        for (Pass& p : data_passes) passes->passes.push_back(std::move(p));
+    if (relay) d.held.valid = true;
+    end_frame(cam, models, relay);
     return img;
 }
 
 void StyleRenderer::replay(const scene::Camera& cam, const std::vector<glm::mat4>& models,
-                           const scene::Style& frame_style, bool exact) {
+                           const scene::Style& frame_style, bool exact, bool relay) {
     // What frame() does to the state, in the same order, without drawing: the lines carry
     // nothing from frame to frame, the toon and X-Toon renderers only the previous camera and
     // poses.
     Impl& d = *impl_;
     const bool first = begin_frame(cam, models);
-    if (d.painter) {
+    relay = relay || first;
+    // A replayed key frame lays no marks to hold: a held frame after it must draw it first
+    // (SequenceRenderer draws the key frame before a held frame it starts at).
+    if (relay) d.held.valid = false;
+    if (d.painter && relay) {
         if (!models.empty()) d.painter->set_object_models(models);
         d.painter->replay(cam, frame_style, width_, height_, !first, exact);
     }
-    if (d.patterned && !first) d.animator->advance(d.prev_cam, cam, d.prev_models, models);
-    end_frame(cam, models);
+    if (d.patterned && !first && relay) d.animator->advance(d.prev_cam, cam, d.prev_models, models);
+    end_frame(cam, models, relay);
 }
 
 bool StyleRenderer::begin_frame(const scene::Camera& cam, const std::vector<glm::mat4>& models) {
@@ -211,12 +354,17 @@ bool StyleRenderer::begin_frame(const scene::Camera& cam, const std::vector<glm:
     return first;
 }
 
-void StyleRenderer::end_frame(const scene::Camera& cam, const std::vector<glm::mat4>& models) {
+void StyleRenderer::end_frame(const scene::Camera& cam, const std::vector<glm::mat4>& models,
+                              bool relay) {
     Impl& d = *impl_;
     const float aspect = static_cast<float>(width_) / static_cast<float>(height_);
-    d.prev_view_projection = cam.projection(aspect) * cam.view();
-    d.prev_cam = cam;
-    d.prev_models = models;
+    d.last_view_projection = cam.projection(aspect) * cam.view();
+    d.last_models = models;
+    if (relay) {  // on twos: the marks move on from key frame to key frame
+        d.prev_view_projection = d.last_view_projection;
+        d.prev_cam = cam;
+        d.prev_models = models;
+    }
     ++frames_;
 }
 
@@ -241,6 +389,8 @@ void StyleRenderer::save_state(ByteWriter& out) const {
     out.put(d.prev_view_projection);
     out.put(d.prev_cam);
     out.put_all(d.prev_models);
+    out.put(d.last_view_projection);
+    out.put_all(d.last_models);
     out.put<std::uint8_t>(d.animator ? 1 : 0);
     if (d.animator) out.put_all(d.animator->frames());
     out.put<std::uint8_t>(d.painter ? 1 : 0);
@@ -256,6 +406,9 @@ void StyleRenderer::load_state(ByteReader& in, const scene::Camera& first_cam,
     d.prev_view_projection = in.get<glm::mat4>();
     d.prev_cam = in.get<scene::Camera>();
     d.prev_models = in.get_all<glm::mat4>();
+    d.last_view_projection = in.get<glm::mat4>();
+    d.last_models = in.get_all<glm::mat4>();
+    d.held.valid = false;
     const bool tracked = in.get<std::uint8_t>() != 0;
     if (tracked != (d.patterned && frames > 0)) in.fail("a state of another renderer");
     if (tracked) {

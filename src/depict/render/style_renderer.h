@@ -15,6 +15,7 @@
 #include "depict/image/image.h"
 #include "depict/mesh/mesh.h"
 #include "depict/render/painterly/painterly.h"
+#include "depict/render/passes.h"
 #include "depict/render/patterns/pattern_renderer.h"
 #include "depict/scene/camera.h"
 #include "depict/scene/style.h"
@@ -27,6 +28,7 @@ struct FrameStats {
     bool tracked = false;                   //!< patterns after the first frame: `step` is set
     PatternAnimator::Step step;             //!< patterns: the sliding per object
     std::size_t line_strokes = 0;           //!< mesh lines drawn over a pattern
+    bool held = false;  //!< on twos: the marks of the last key frame, held (not re-laid)
 };
 
 //! \brief The report of a frame, as `depict render --report` writes it: for patterns the
@@ -37,6 +39,10 @@ nlohmann::json painterly_report(const FrameStats& st);
 
 //! \brief \throw InputError when `style`'s renderer rejects it (no GL needed).
 void check_style(const scene::Style& style);
+//! \brief The passes (render/passes.h) `style`'s renderer makes, in their order: the colour
+//! passes bottom to top (surface, marks, strokes1…, lines_K for each nature the style draws),
+//! then the data passes. No GL needed. \throw InputError for a bad style.
+std::vector<std::string> pass_names(const scene::Style& style);
 //! \brief How many frames before a drawn frame a replay must be exact for `style` (painterly:
 //! aging_frames + 2, since a stroke fading out is drawn as it last looked; others 0).
 int exact_replay_frames(const scene::Style& style);
@@ -53,15 +59,20 @@ class StyleRenderer {
 
     //! \brief The next frame: seen by `cam`, the objects at `models` (empty: where the mesh has
     //! them), lit by `frame_style`'s lights (the style given at construction with its lights
-    //! moved, or the style itself).
+    //! moved, or the style itself). `passes`: the frame's passes too (every one of
+    //! pass_names(); the picture returned is the same as without). `relay` false (on twos,
+    //! render/sequence.h): the marks of the last frame drawn with `relay` held — painterly
+    //! strokes, pattern frames, lines, the X-Toon motion map's previous camera — while the
+    //! shading under them follows `cam` and `models` (a first frame always re-lays them).
     image::Image frame(const scene::Camera& cam, const std::vector<glm::mat4>& models,
-                       const scene::Style& frame_style);
+                       const scene::Style& frame_style, FramePasses* passes = nullptr,
+                       bool relay = true);
     //! \brief The next frame's state without drawing it (replaying the frames before a shard of
     //! a sequence): the pattern frames tracked, the strokes aged, the previous camera kept for
     //! the motion map. `exact`: as frame() leaves it; false: enough for a frame at least
     //! exact_replay_frames() before the next one drawn (painterly: visibility only).
     void replay(const scene::Camera& cam, const std::vector<glm::mat4>& models,
-                const scene::Style& frame_style, bool exact = true);
+                const scene::Style& frame_style, bool exact = true, bool relay = true);
     //! \brief How many frames before a drawn frame a replay must be exact (0: any).
     int exact_replay_frames() const;
     //! \brief The state frames carry to the next (see the file comment) as bytes, and back.
@@ -80,11 +91,13 @@ class StyleRenderer {
     int height() const { return height_; }
     //! \brief Patterns: the surface samples tracked (0 otherwise, or before the first frame).
     std::size_t surface_samples() const;
+    //! \brief Patterns: each object's pattern frame, as the last frame laid it (empty otherwise).
+    std::vector<PatternFrame> pattern_frames() const;
 
   private:
     //! What frame() and replay() share: before (returns whether it is a first frame) and after.
     bool begin_frame(const scene::Camera& cam, const std::vector<glm::mat4>& models);
-    void end_frame(const scene::Camera& cam, const std::vector<glm::mat4>& models);
+    void end_frame(const scene::Camera& cam, const std::vector<glm::mat4>& models, bool relay);
     struct Impl;
     std::unique_ptr<Impl> impl_;
     scene::Style style_;

@@ -348,8 +348,10 @@ void PainterlyRenderer::load_state(ByteReader& in) {
 }
 
 image::Image PainterlyRenderer::render(const scene::Camera& cam, const scene::Style& style,
-                                       int width, int height, bool continuing) {
+                                       int width, int height, bool continuing,
+                                       std::vector<image::Image>* layers) {
     prepare(cam, style, width, height, continuing, true);
+    frame_.set_extra_targets(layers ? 1 : 0);
     // The strokes, layer over layer, back to front within each.
     frame_.begin(width, height, style.samples, style.background);
     glDisable(GL_DEPTH_TEST);
@@ -358,7 +360,10 @@ image::Image PainterlyRenderer::render(const scene::Camera& cam, const scene::St
     glBindVertexArray(vao_);
     for (std::size_t i = 0; i < layers_.size(); ++i) {
         Layer& layer = *layers_[i];
-        if (layer.order.empty()) continue;
+        if (layer.order.empty()) {
+            if (layers) layers->emplace_back(width, height, glm::vec4(0.0f));
+            continue;
+        }
         const PainterlyLayer& pl = style_.layers[i];
         gl::Program& prog = stroke_programs_.at(static_cast<int>(pl.brush));
         prog.use();
@@ -377,6 +382,8 @@ image::Image PainterlyRenderer::render(const scene::Camera& cam, const scene::St
         prog.set("u_brush", 0);
         glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 2 * (kSegments + 1),
                               static_cast<GLsizei>(layer.order.size()));
+        // The layer alone (the second target, cleared after each layer), for its pass.
+        if (layers) layers->push_back(frame_.read_and_clear(1));
     }
     glBindVertexArray(0);
     glDisable(GL_BLEND);

@@ -111,8 +111,10 @@ class PainterlyRenderer {
 
     //! \brief Paint a frame. `continuing`: this frame follows the last one of an animation, so
     //! strokes age in and out; false (a first frame or a still): every stroke at full age.
+    //! `layers` (passes, render/passes.h): each layer's strokes alone over nothing as well
+    //! (premultiplied), one image per layer.
     image::Image render(const scene::Camera& cam, const scene::Style& style, int width, int height,
-                        bool continuing);
+                        bool continuing, std::vector<image::Image>* layers = nullptr);
     //! \brief The state render() leaves (which strokes live, their ages and looks) without
     //! painting: replaying the frames before a shard of a sequence. `exact`: the strokes' looks
     //! as render() computes them; false: only which strokes are visible (cheaper: no shading,

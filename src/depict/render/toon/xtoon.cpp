@@ -447,8 +447,9 @@ gl::Program& XToonRenderer::program_for(const XToonStyle& xs, const std::vector<
             l ? exponent_code(l->detail) : 0, l ? exponent_code(l->local) : 0, l ? folds[i] : 0);
     }
     d += fmt::format(
-        "#define XT_NEEDS_ATTRIBUTE {}\n#define XT_NEEDS_MOTION {}\n#define XT_NEEDS_IMAGE {}\n",
-        attribute ? 1 : 0, motion ? 1 : 0, image ? 1 : 0);
+        "#define XT_NEEDS_ATTRIBUTE {}\n#define XT_NEEDS_MOTION {}\n#define XT_NEEDS_IMAGE {}\n"
+        "#define XT_PASSES {}\n",
+        attribute ? 1 : 0, motion ? 1 : 0, image ? 1 : 0, passes_ ? 1 : 0);
     auto it = programs_.find(d);
     if (it == programs_.end())
         it = programs_

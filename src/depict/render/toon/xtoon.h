@@ -110,6 +110,14 @@ class XToonRenderer {
     //! \brief Objects moving on their own: set per frame with the previous frame's models
     //! too (the motion map follows them); empty: none move.
     ObjectPoses& poses() { return poses_; }
+    //! \brief Passes (render/passes.h): draw beside the picture the surface over nothing (1,
+    //! premultiplied) and each layer's detail value D (2: D of layer k in channel k);
+    //! pass_image(k) reads the last frame's.
+    void set_passes(bool on) {
+        passes_ = on;
+        frame_.set_extra_targets(on ? 2 : 0);
+    }
+    image::Image pass_image(int k) { return frame_.resolved().read(k); }
 
   private:
     ObjectPoses poses_;
@@ -127,6 +135,7 @@ class XToonRenderer {
     float radius_ = 1.0f;     //!< bounding radius, likewise (computed once, not per frame)
     float attribute_max_ = 1.0f;
     FrameTargets frame_;
+    bool passes_ = false;
     std::vector<std::unique_ptr<gl::Texture2D>> textures_, images_;
     //! Per layer: its map folded into its texture along the map's proxy (xtoon.cpp), for the
     //! parameters in `key`; planned again when they change (an automatic depth range under a

@@ -1,0 +1,226 @@
+#include "depict/render/passes.h"
+
+#include <epoxy/gl.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <set>
+
+#include "depict/core/error.h"
+#include "depict/core/file.h"
+#include "depict/gl/context.h"
+#include "depict/gl/framebuffer.h"
+#include "depict/gl/mesh_buffer.h"
+#include "depict/gl/program.h"
+#include "depict/gl/shader_source.h"
+#include "depict/image/exr.h"
+#include "depict/image/io.h"
+#include "depict/render/frame.h"
+
+namespace depict::render {
+
+const Pass* FramePasses::find(const std::string& name) const {
+    for (const Pass& p : passes)
+        if (p.name == name) return &p;
+    return nullptr;
+}
+
+image::Image FramePasses::composite() const {
+    int w = 0, h = 0;
+    for (const Pass& p : passes)
+        if (p.color) {
+            w = p.image.width();
+            h = p.image.height();
+            break;
+        }
+    if (w == 0) throw InputError("no colour pass to composite");
+    const glm::vec4 bg(glm::vec3(background) * background.a, background.a);
+    image::Image out(w, h, bg);
+    for (const Pass& p : passes) {
+        if (!p.color) continue;
+        const glm::vec4* src = p.image.data();
+        glm::vec4* dst = out.data();
+        for (std::size_t i = 0; i < out.pixel_count(); ++i)
+            dst[i] = src[i] + dst[i] * (1.0f - src[i].a);
+    }
+    for (glm::vec4& px : out.pixels())
+        if (px.a > 0.0f) px = glm::vec4(glm::vec3(px) / px.a, px.a);
+    return out;
+}
+
+image::Image premultiplied(const image::Image& img) {
+    image::Image out = img;
+    for (glm::vec4& p : out.pixels()) p = glm::vec4(glm::vec3(p) * p.a, p.a);
+    return out;
+}
+
+std::vector<std::string> select_passes(const std::string& spec,
+                                       const std::vector<std::string>& available) {
+    static const std::set<std::string> known = {
+        "surface", "marks", "strokes",   "lines",  "depth", "normal", "object",
+        "motion",  "tone",  "highlight", "detail", "color", "data",   "all"};
+    auto is_color = [](const std::string& n) {
+        return n == "surface" || n == "marks" || n.rfind("strokes", 0) == 0 ||
+               n.rfind("lines_", 0) == 0;
+    };
+    std::set<std::string> chosen;
+    std::size_t start = 0;
+    bool any = false;
+    while (start <= spec.size()) {
+        std::size_t comma = spec.find(',', start);
+        if (comma == std::string::npos) comma = spec.size();
+        std::string name = spec.substr(start, comma - start);
+        start = comma + 1;
+        if (name.empty()) {
+            if (comma == spec.size() && any) break;
+            throw InputError("--passes: an empty name in '" + spec + "'");
+        }
+        any = true;
+        std::vector<std::string> matched;
+        for (const std::string& a : available) {
+            const bool match = name == "all" || a == name || (name == "color" && is_color(a)) ||
+                               (name == "data" && !is_color(a)) ||
+                               (name == "strokes" && a.rfind("strokes", 0) == 0 && a.size() > 7) ||
+                               (name == "lines" && a.rfind("lines_", 0) == 0);
+            if (match) matched.push_back(a);
+        }
+        if (matched.empty()) {
+            std::string list;
+            for (const std::string& a : available) list += (list.empty() ? "" : ", ") + a;
+            const bool a_known = known.count(name) > 0 || name.rfind("strokes", 0) == 0 ||
+                                 name.rfind("lines_", 0) == 0;
+            throw InputError(a_known ? "--passes: this style's renderer makes no '" + name +
+                                           "' pass (it makes " + list + ")"
+                                     : "--passes: unknown pass '" + name + "' (this style makes " +
+                                           list + "; groups: all, color, data, strokes, lines)");
+        }
+        chosen.insert(matched.begin(), matched.end());
+    }
+    std::vector<std::string> out;
+    for (const std::string& a : available)
+        if (chosen.count(a)) out.push_back(a);
+    return out;
+}
+
+void write_exr_frame(const std::filesystem::path& path, const image::Image& picture,
+                     const FramePasses& passes, const std::vector<std::string>& chosen) {
+    const image::Image beauty = premultiplied(picture);
+    std::vector<image::ExrLayer> layers = {{"", {"R", "G", "B", "A"}, &beauty, false}};
+    std::string order;
+    for (const std::string& name : chosen) {
+        const Pass* p = passes.find(name);
+        if (!p) throw InputError("no pass '" + name + "' in this frame");
+        layers.push_back({p->name, p->channels, &p->image, p->full_float});
+        if (p->color) order += (order.empty() ? "" : ", ") + p->name;
+    }
+    const glm::vec4& bg = passes.background;
+    image::write_exr(path, layers,
+                     {{"depict/background", fmt::format("{} {} {} {}", bg.r, bg.g, bg.b, bg.a)},
+                      {"depict/composite",
+                       order.empty() ? "" : "over depict/background, bottom to top: " + order},
+                      {"depict/version", DEPICT_VERSION}});
+}
+
+std::filesystem::path pass_png_path(const std::filesystem::path& path, const std::string& name) {
+    return path.parent_path() / (path.stem().string() + "." + name + ".png");
+}
+
+std::vector<std::string> write_png_passes(const std::filesystem::path& path,
+                                          const FramePasses& passes,
+                                          const std::vector<std::string>& chosen, int bits,
+                                          float far) {
+    std::vector<std::string> written;
+    for (const std::string& name : chosen) {
+        const Pass* p = passes.find(name);
+        if (!p) throw InputError("no pass '" + name + "' in this frame");
+        const std::filesystem::path file = pass_png_path(path, name);
+        if (p->color) {
+            image::Image straight = p->image;
+            for (glm::vec4& px : straight.pixels())
+                px = px.a > 0.0f ? glm::vec4(glm::vec3(px) / px.a, px.a) : glm::vec4(0.0f);
+            image::write_png(file, straight, bits);
+        } else {
+            image::Image v = p->image;
+            int channels = static_cast<int>(p->channels.size());
+            for (glm::vec4& px : v.pixels()) {
+                if (name == "depth") px = glm::vec4(std::min(px.r / far, 1.0f));
+                if (name == "normal") px = glm::vec4(glm::vec3(px) * 0.5f + 0.5f, 1.0f);
+                if (name == "object") px = glm::vec4(px.r / 65535.0f);
+                if (name == "motion")
+                    px = glm::vec4(0.5f + px.r / 1024.0f, 0.5f + px.g / 1024.0f, 0.5f, 1.0f);
+            }
+            if (channels == 2) channels = 3;  // motion as RGB (blue ½)
+            write_file_atomic(file, image::encode_png16(v, channels, false));
+        }
+        written.push_back(file.string());
+    }
+    return written;
+}
+
+struct DataPassRenderer::Impl {
+    gl::Program program{{"passes.vert", "passes.frag"}, gl::embedded_shader_sources()};
+    std::unique_ptr<gl::Framebuffer> target;
+    ObjectPoses poses;
+};
+
+DataPassRenderer::DataPassRenderer() : impl_(std::make_unique<Impl>()) {}
+DataPassRenderer::~DataPassRenderer() = default;
+
+void DataPassRenderer::render(const gl::MeshBuffer& mesh, const scene::Camera& cam,
+                              const scene::Style& style, const std::vector<glm::mat4>& models,
+                              const std::vector<glm::mat4>& prev_models,
+                              const glm::mat4& prev_view_projection, float shininess, int width,
+                              int height, std::vector<Pass>& out) {
+    Impl& d = *impl_;
+    if (!d.target || d.target->width() != width || d.target->height() != height)
+        d.target = std::make_unique<gl::Framebuffer>(
+            width, height, std::vector<unsigned>{GL_RGBA16F, GL_RGBA32F, GL_RGBA16F});
+    d.target->bind();
+    d.target->clear(0, glm::vec4(0.0f));
+    d.target->clear(1, glm::vec4(1e10f, 0.0f, 0.0f, 0.0f));
+    d.target->clear(2, glm::vec4(0.0f));
+    d.target->clear_depth();
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glDisable(GL_MULTISAMPLE);
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    d.program.use();
+    set_view_and_lights(d.program, cam, style, aspect);
+    if (models.empty())
+        d.poses.clear();
+    else
+        d.poses.set(models, prev_models.size() == models.size() ? prev_models : models);
+    d.poses.bind(d.program);
+    d.program.set("u_prev_view_projection", prev_view_projection);
+    d.program.set("u_viewport", glm::vec2(width, height));
+    d.program.set("u_shininess", shininess);
+    mesh.draw();
+    gl::check_error("drawing the data passes");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+
+    const image::Image normal = d.target->read(0), data = d.target->read(1),
+                       motion = d.target->read(2);
+    const std::size_t n = normal.pixel_count();
+    auto channel = [&](const image::Image& src, int c, bool grey) {
+        image::Image img(width, height, glm::vec4(0.0f));
+        for (std::size_t i = 0; i < n; ++i) {
+            const float v = src.data()[i][c];
+            img.data()[i] = grey ? glm::vec4(v, v, v, 1.0f) : glm::vec4(v, 0.0f, 0.0f, 1.0f);
+        }
+        return img;
+    };
+    image::Image nrm = normal;
+    for (glm::vec4& p : nrm.pixels()) p.a = 1.0f;
+    image::Image mot = motion;
+    for (glm::vec4& p : mot.pixels()) p = glm::vec4(p.x, p.y, 0.0f, 1.0f);
+    out.push_back({"depth", {"Z"}, channel(data, 0, false), false, true});
+    out.push_back({"normal", {"X", "Y", "Z"}, std::move(nrm), false, false});
+    out.push_back({"object", {"id"}, channel(data, 1, false), false, true});
+    out.push_back({"motion", {"X", "Y"}, std::move(mot), false, false});
+    out.push_back({"tone", {"Y"}, channel(data, 2, true), false, false});
+    out.push_back({"highlight", {"Y"}, channel(data, 3, true), false, false});
+}
+
+}  // namespace depict::render
