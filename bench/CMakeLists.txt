@@ -11,6 +11,8 @@
 #                 quality against colorthief and node-vibrant is palette_quality.sh's
 #   synth:        stroke-pattern synthesis, 2D 1 000 and 10 000 elements (3 rings), 1D 100 (5 rings)
 #   patterns:     the dynamic-pattern similarity fit (500 samples) and a whole object fit
+#   outputs:      a 1080p frame with every pass beside it without; EXR / PNG writing of the
+#                 passes; MP4 encoding of 100 frames at 720p through ffmpeg
 #   painterly:    anchor selection (200K triangles) vs projecting every particle; painted frames
 #                 at 800×600 (strokes per second) beside a toon frame
 find_package(benchmark REQUIRED)
@@ -29,7 +31,7 @@ else()
   message(STATUS "bench: OpenCV not found (scripts/install-deps.sh --bench), PNG peer skipped")
 endif()
 
-add_executable(depict_bench bench_main.cpp bench_painterly.cpp bench_toon.cpp bench_xtoon.cpp bench_image_io.cpp bench_color.cpp
+add_executable(depict_bench bench_main.cpp bench_outputs.cpp bench_painterly.cpp bench_toon.cpp bench_xtoon.cpp bench_image_io.cpp bench_color.cpp
   bench_svg.cpp bench_lines.cpp bench_simplify.cpp bench_palette.cpp bench_synth.cpp
   bench_patterns.cpp)
 target_link_libraries(depict_bench PRIVATE depict depict_warnings benchmark::benchmark

@@ -15,6 +15,7 @@
 #include "depict/core/log.h"
 #include "depict/core/progress.h"
 #include "depict/image/io.h"
+#include "depict/image/video.h"
 #include "depict/scene/style.h"
 #include "gallery.h"
 
@@ -215,24 +216,42 @@ class Runner {
         if (!it.identical.empty()) note += identical(it);
         const std::string image = *vars_.expand(it.image);
         if (it.frames == 1) {
-            ps.cards.push_back({title, image, command, note, it.figure, {}});
+            ps.cards.push_back({title, image, command, note, it.figure, {}, ""});
         } else {
             // The sequence played, then its frames one by one.
             std::vector<std::string> frames;
             for (int i = 0; i < it.frames; ++i) frames.push_back(frame_path(image, i, it.frames));
             ps.cards.push_back({fmt::format("{} (animated, {} frames)", title, it.frames),
-                                frames.front(), command, note, it.figure, frames});
+                                frames.front(), command, note, it.figure, frames,
+                                sequence_video(image, frames)});
             for (int i = 0; i < it.frames; ++i)
                 ps.cards.push_back({fmt::format("{}, frame {} of {}", title, i, it.frames),
                                     frames[static_cast<std::size_t>(i)],
                                     command,
                                     "",
                                     "",
-                                    {}});
+                                    {},
+                                    ""});
         }
         for (const auto& a : it.also)
-            ps.cards.push_back({shown(a.title), *vars_.expand(a.image), command, "", "", {}});
+            ps.cards.push_back({shown(a.title), *vars_.expand(a.image), command, "", "", {}, ""});
         return true;
+    }
+
+    // A sequence's frames as a WebM video beside them (STEM.webm, 4 frames a second up to 8
+    // frames, else 12), the gallery's path of it; "" without ffmpeg (the frames cycle then).
+    std::string sequence_video(const std::string& image, const std::vector<std::string>& frames) {
+        if (!image::have_ffmpeg()) return "";
+        const fs::path rel = fs::path(image).replace_extension(".webm");
+        image::Image first = image::read_image(dir_ / frames.front());
+        image::VideoOptions vo;
+        vo.fps = frames.size() <= 8 ? 4.0 : 12.0;
+        image::VideoWriter video(dir_ / rel, first.width(), first.height(), vo);
+        video.add(first);
+        for (std::size_t i = 1; i < frames.size(); ++i)
+            video.add(image::read_image(dir_ / frames[i]));
+        video.finish();
+        return rel.string();
     }
 
     // " N of M frames byte-identical." for the files of two folders of the gallery.
@@ -290,7 +309,8 @@ class Runner {
                                     it.at("code").get<std::string>(),
                                     "",
                                     "",
-                                    {}});
+                                    {},
+                                    ""});
         } catch (const std::exception& e) {
             log::warn("demo: the Python section could not be made ({})", e.what());
             ps.remark += " <i>Not shown here: " + fs::path(script).filename().string() +

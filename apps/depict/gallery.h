@@ -93,6 +93,7 @@ class Variables {
 struct Card {
     std::string title, image, command, note, figure;
     std::vector<std::string> frames;  //!< an animation: the image cycles through these
+    std::string video;                //!< the animation as a video (WebM), shown instead when made
 };
 //! \brief A section as shown: its cards, and what the run adds to its introduction.
 struct PageSection {

@@ -104,7 +104,7 @@ header p{margin:4px 0 0;color:#bbb;font-size:13px}
 main{padding:8px 32px 40px}section{margin-top:28px}h2{border-bottom:2px solid #ccc;padding-bottom:4px}
 .refs{font-size:13px;color:#555;margin:-6px 0 8px}.refs a{color:#2a5db0}
 .grid{display:flex;flex-wrap:wrap;gap:18px}.card{background:#fff;border-radius:8px;padding:10px;
-box-shadow:0 1px 3px rgba(0,0,0,.15);width:340px}.card img{width:100%;border-radius:4px;
+box-shadow:0 1px 3px rgba(0,0,0,.15);width:340px}.card img,.card video{width:100%;border-radius:4px;
 background:repeating-conic-gradient(#ddd 0 25%,#fff 0 50%) 0 0/16px 16px}
 .card h3{font-size:15px;margin:8px 0 4px}.fig{font-size:12px;color:#666}
 .cmd{position:relative}.cmd code{display:block;font-size:12px;background:#f0f0f0;
@@ -163,12 +163,20 @@ std::string page(const std::vector<PageSection>& sections, const std::string& so
             for (const auto& c : ps.cards) {
                 std::string frames;
                 for (const auto& f : c.frames) frames += (frames.empty() ? "" : "|") + f;
-                h += "<div class=\"card\"><a href=\"" + html_escape(c.image) + "\"><img src=\"" +
-                     html_escape(c.image) + "\" alt=\"" + html_escape(c.title) + "\"" +
-                     (frames.empty()
-                          ? ""
-                          : " class=\"anim\" data-frames=\"" + html_escape(frames) + "\"") +
-                     "></a><h3>" + html_escape(c.title) + "</h3>";
+                if (!c.video.empty())  // the sequence as a video, its first frame the poster
+                    h += "<div class=\"card\"><a href=\"" + html_escape(c.video) +
+                         "\"><video src=\"" + html_escape(c.video) + "\" poster=\"" +
+                         html_escape(c.image) +
+                         "\" autoplay loop muted playsinline></video></a><h3>" +
+                         html_escape(c.title) + "</h3>";
+                else
+                    h += "<div class=\"card\"><a href=\"" + html_escape(c.image) +
+                         "\"><img src=\"" + html_escape(c.image) + "\" alt=\"" +
+                         html_escape(c.title) + "\"" +
+                         (frames.empty()
+                              ? ""
+                              : " class=\"anim\" data-frames=\"" + html_escape(frames) + "\"") +
+                         "></a><h3>" + html_escape(c.title) + "</h3>";
                 if (!c.figure.empty())
                     h += "<div class=\"fig\">Thesis " + html_escape(c.figure) + "</div>";
                 if (!c.note.empty()) h += "<p>" + html_escape(c.note) + "</p>";

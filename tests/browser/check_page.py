@@ -41,7 +41,16 @@ PAGE_CHECK = r"""
   const frameResults = await Promise.all(frames.map(f => new Promise(r => {
       const i = new Image(); i.onload = () => r(i.naturalWidth > 0 ? null : f);
       i.onerror = () => r(f); i.src = f; })));
+  // Videos (the gallery's sequences): each decodes its first frame at a size.
+  const videos = Array.from(document.querySelectorAll('video'));
+  const videoResults = await Promise.all(videos.map(v => new Promise(r => {
+      const ok = () => r(v.videoWidth > 0 && v.videoHeight > 0 ? null : v.getAttribute('src'));
+      if (v.readyState >= 2) return ok();
+      v.addEventListener('loadeddata', ok);
+      v.addEventListener('error', () => r(v.getAttribute('src')));
+      setTimeout(() => r(v.getAttribute('src') + ' (timed out)'), 15000); })));
   return JSON.stringify({
+    videos: videos.length, broken_videos: videoResults.filter(x => x),
     images: imgs.length, broken: broken, frames: frames.length,
     broken_frames: frameResults.filter(x => x),
     links: Array.from(document.querySelectorAll('a[href]')).map(a => a.href),
@@ -199,12 +208,14 @@ def main():
         u = urllib.parse.urlparse(href)
         if u.scheme == "file" and not os.path.exists(urllib.request.url2pathname(u.path)):
             dead_links.append(href)
-    print(f"{page}: {report['images']} images, {report['frames']} animation frames, "
+    print(f"{page}: {report['images']} images, {report['videos']} videos, "
+          f"{report['frames']} animation frames, "
           f"{len(report['links'])} links, {report['commands']} commands with "
           f"{report['copy_buttons']} copy buttons; screenshot {shot} "
           f"({report['width']}x{height})")
     problems = ([f"image does not load: {s}" for s in report["broken"]] +
                 [f"animation frame does not load: {s}" for s in report["broken_frames"]] +
+                [f"video does not play: {s}" for s in report["broken_videos"]] +
                 [f"link to a missing file: {s}" for s in dead_links] + errors)
     if report["images"] == 0:
         problems.append("the page shows no image")

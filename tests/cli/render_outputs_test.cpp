@@ -119,6 +119,39 @@ TEST(CliRenderOutputs, ExrLayersReadBackByOiiotool) {
               std::string::npos);
 }
 
+// The recipe of docs/render.md run by oiiotool: background, surface, marks, lines, each "over"
+// the last, gives the frame's beauty back within the tolerance of the passes' test (2 codes of
+// 8-bit sRGB: under 0.01 in linear light); without the marks it does not.
+TEST(CliRenderOutputs, DocumentedRecipeRebuildsThePicture) {
+    NEED_PROGRAM("oiiotool");
+    test::TempDir dir;
+    const std::string f = (dir / "h.exr").string();
+    ASSERT_EQ(run_cli({"render", "builtin:torus", "--style", "hatching", "--size", "160x120",
+                       "--passes", "all", "-o", f})
+                  .code,
+              0);
+    auto layer = [&](const std::string& name) {
+        return " '" + f + "' --ch R=" + name + ".R,G=" + name + ".G,B=" + name + ".B,A=" + name +
+               ".A";
+    };
+    auto max_error = [&](const std::string& ops) {
+        const std::string rebuilt = (dir / "rebuilt.exr").string();
+        int rc = 0;
+        test::capture("oiiotool" + ops + " -o '" + rebuilt + "' 2>&1", &rc);
+        EXPECT_EQ(rc, 0);
+        const std::string diff =
+            test::capture("oiiotool '" + f + "' --ch R,G,B,A '" + rebuilt + "' --diff 2>&1");
+        const std::size_t at = diff.find("Max error  = ");
+        return at == std::string::npos ? 1e9 : std::stod(diff.substr(at + 13));
+    };
+    const std::string base =
+        layer("surface") + " --pattern constant:color=1,1,1,1 160x120 4 --swap --over";
+    EXPECT_LT(max_error(base + layer("marks") + " --swap --over" + layer("lines_silhouette") +
+                        " --swap --over"),
+              0.01);
+    EXPECT_GT(max_error(base + layer("lines_silhouette") + " --swap --over"), 0.5);
+}
+
 TEST(CliRenderOutputs, SixteenBitPngAndSameBytes) {
     test::TempDir dir;
     const std::string a = (dir / "a.png").string(), b = (dir / "b.png").string(),

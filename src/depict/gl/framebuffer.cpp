@@ -114,8 +114,14 @@ const std::array<float, 65536>& half_table() {
 }  // namespace
 
 image::Image Framebuffer::read(int index) const {
+    image::Image img;
+    read_into(index, img);
+    return img;
+}
+
+void Framebuffer::read_into(int index, image::Image& img) const {
     if (samples_ > 1) throw GlError("read: resolve a multisampled framebuffer first");
-    image::Image img(width_, height_);
+    if (img.width() != width_ || img.height() != height_) img = image::Image(width_, height_);
     const auto w = static_cast<std::size_t>(width_);
     const auto h = static_cast<std::size_t>(height_);
     glNamedFramebufferReadBuffer(fbo_, static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + index));
@@ -124,7 +130,8 @@ image::Image Framebuffer::read(int index) const {
     // Read in the target's own format (drivers convert formats slowly, llvmpipe very slowly),
     // then convert and flip: OpenGL's rows go bottom-up, Image is top-down.
     if (formats_[static_cast<std::size_t>(index)] == GL_RGBA16F) {
-        std::vector<std::uint16_t> rows(4 * w * h);
+        std::vector<std::uint16_t>& rows = staging16_;
+        rows.resize(4 * w * h);
         glReadPixels(0, 0, width_, height_, GL_RGBA, GL_HALF_FLOAT, rows.data());
         glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
         check_error("reading a framebuffer back");
@@ -138,15 +145,17 @@ image::Image Framebuffer::read(int index) const {
                     dst[x] = glm::vec4(t[src[0]], t[src[1]], t[src[2]], t[src[3]]);
             },
             16);
-        return img;
+        return;
     }
-    std::vector<glm::vec4> rows(w * h);
+    std::vector<glm::vec4>& rows = staging32_;
+    rows.resize(w * h);
     glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, rows.data());
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     check_error("reading a framebuffer back");
-    for (std::size_t y = 0; y < h; ++y)
-        std::copy_n(rows.data() + (h - 1 - y) * w, w, img.data() + y * w);
-    return img;
+    parallel_for(
+        0, h,
+        [&](std::size_t y) { std::copy_n(rows.data() + (h - 1 - y) * w, w, img.data() + y * w); },
+        16);
 }
 
 std::vector<float> Framebuffer::read_depth() const {

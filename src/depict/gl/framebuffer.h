@@ -2,6 +2,7 @@
 //! \file Framebuffers with several colour targets (the G-buffer) and a depth buffer,
 //! optionally multisampled, with readback to Image.
 
+#include <cstdint>
 #include <vector>
 
 #include "depict/gl/texture.h"
@@ -29,6 +30,9 @@ class Framebuffer {
     void resolve(Framebuffer& dst) const;
     //! \brief Read colour target `index` into an image (top row first, y down).
     image::Image read(int index = 0) const;
+    //! \brief The same into `img`, reusing its pixels when it has the size (no allocation:
+    //! frame after frame of large pictures).
+    void read_into(int index, image::Image& img) const;
     //! \brief Read the depth buffer (window depth in [0, 1], top row first). Single-sampled only.
     std::vector<float> read_depth() const;
 
@@ -45,6 +49,9 @@ class Framebuffer {
     unsigned fbo_ = 0, depth_ = 0;
     std::vector<unsigned> colors_;
     std::vector<unsigned> formats_;
+    // Readback staging, kept between reads (a large picture's pages are not zeroed anew).
+    mutable std::vector<std::uint16_t> staging16_;
+    mutable std::vector<glm::vec4> staging32_;
 };
 
 }  // namespace depict::gl

@@ -8,12 +8,16 @@
 #include <ImfOutputFile.h>
 #include <ImfStandardAttributes.h>
 #include <ImfStringAttribute.h>
+#include <ImfThreading.h>
 
+#include <algorithm>
 #include <cstring>
 #include <set>
+#include <thread>
 
 #include "depict/core/error.h"
 #include "depict/core/file.h"
+#include "depict/core/parallel.h"
 
 namespace depict::image {
 namespace {
@@ -24,7 +28,10 @@ class MemoryOut : public Imf::OStream {
     MemoryOut() : Imf::OStream("memory") {}
     void write(const char c[], int n) override {
         const std::size_t end = pos_ + static_cast<std::size_t>(n);
-        if (end > bytes_.size()) bytes_.resize(end);
+        if (end > bytes_.size()) {
+            if (end > bytes_.capacity()) bytes_.reserve(std::max(end, 2 * bytes_.capacity()));
+            bytes_.resize(end);
+        }
         std::memcpy(bytes_.data() + pos_, c, static_cast<std::size_t>(n));
         pos_ = end;
     }
@@ -45,21 +52,26 @@ std::string encode_exr(const std::vector<ExrLayer>& layers,
         throw InputError("an EXR file needs at least one layer");
     const int w = layers.front().image->width(), h = layers.front().image->height();
     Imf::Header header(w, h);
+    // ZIP (lossless, what every reader takes) at zlib's fastest level: a third of the time of
+    // the default level for files a tenth larger.
     header.compression() = Imf::ZIP_COMPRESSION;
+    header.zipCompressionLevel() = 1;
     Imf::addChromaticities(header, Imf::Chromaticities());  // Rec. 709 primaries, D65
     for (const auto& [key, value] : extra) header.insert(key, Imf::StringAttribute(value));
 
-    // The channels as planes (EXR stores each channel apart), half or float.
-    std::set<std::string> names;
-    std::vector<std::vector<half>> halves;
-    std::vector<std::vector<float>> floats;
+    // The channels as planes (EXR slices must have the file's type): half floats converted on
+    // every core into one buffer kept between calls (a frame after another: no new pages).
     struct Plane {
-        std::string name;
+        const Image* image;
+        int c;
         bool full;
-        std::size_t index;
+        std::size_t offset;  // bytes into the buffer
     };
+    std::set<std::string> names;
     std::vector<Plane> planes;
+    std::vector<std::string> plane_names;
     const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+    std::size_t bytes = 0;
     for (const ExrLayer& l : layers) {
         if (!l.image || l.image->width() != w || l.image->height() != h)
             throw InputError("EXR layer '" + l.name + "' is not the size of the others");
@@ -68,32 +80,51 @@ std::string encode_exr(const std::vector<ExrLayer>& layers,
         for (std::size_t c = 0; c < l.channels.size(); ++c) {
             const std::string name = l.name.empty() ? l.channels[c] : l.name + "." + l.channels[c];
             if (!names.insert(name).second) throw InputError("EXR channel '" + name + "' twice");
-            const glm::vec4* px = l.image->data();
-            if (l.full_float) {
-                std::vector<float> v(n);
-                for (std::size_t i = 0; i < n; ++i) v[i] = px[i][static_cast<int>(c)];
-                planes.push_back({name, true, floats.size()});
-                floats.push_back(std::move(v));
-            } else {
-                std::vector<half> v(n);
-                for (std::size_t i = 0; i < n; ++i) v[i] = half(px[i][static_cast<int>(c)]);
-                planes.push_back({name, false, halves.size()});
-                halves.push_back(std::move(v));
-            }
+            planes.push_back({l.image, static_cast<int>(c), l.full_float, bytes});
+            plane_names.push_back(name);
+            bytes += n * (l.full_float ? sizeof(float) : sizeof(half));
+            bytes = (bytes + 15) & ~std::size_t{15};
         }
     }
+    thread_local std::vector<char> kept;
+    if (kept.size() < bytes) kept.resize(bytes);
+    char* const buffer = kept.data();  // this thread's (the workers below have their own)
+    parallel_for(
+        0, static_cast<std::size_t>(h),
+        [&](std::size_t y) {
+            const std::size_t from = y * static_cast<std::size_t>(w),
+                              to = from + static_cast<std::size_t>(w);
+            for (const Plane& p : planes) {
+                const glm::vec4* px = p.image->data();
+                if (p.full) {
+                    auto* dst = reinterpret_cast<float*>(buffer + p.offset);
+                    for (std::size_t i = from; i < to; ++i) dst[i] = px[i][p.c];
+                } else {
+                    auto* dst = reinterpret_cast<half*>(buffer + p.offset);
+                    for (std::size_t i = from; i < to; ++i) dst[i] = half(px[i][p.c]);
+                }
+            }
+        },
+        16);
     Imf::FrameBuffer fb;
-    for (const Plane& p : planes) {
-        header.channels().insert(p.name, Imf::Channel(p.full ? Imf::FLOAT : Imf::HALF));
-        char* base = p.full ? reinterpret_cast<char*>(floats[p.index].data())
-                            : reinterpret_cast<char*>(halves[p.index].data());
+    for (std::size_t k = 0; k < planes.size(); ++k) {
+        const Plane& p = planes[k];
+        const Imf::PixelType type = p.full ? Imf::FLOAT : Imf::HALF;
         const std::size_t size = p.full ? sizeof(float) : sizeof(half);
-        fb.insert(p.name, Imf::Slice(p.full ? Imf::FLOAT : Imf::HALF, base, size,
-                                     size * static_cast<std::size_t>(w)));
+        header.channels().insert(plane_names[k], Imf::Channel(type));
+        fb.insert(plane_names[k],
+                  Imf::Slice(type, buffer + p.offset, size, size * static_cast<std::size_t>(w)));
     }
     MemoryOut out;
     try {
-        Imf::OutputFile file(out, header, 1);  // one thread: the same bytes every time
+        // Blocks compressed on every core: each block alone, written in order, so the bytes do
+        // not depend on the threads.
+        static const int threads = [] {
+            const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+            Imf::setGlobalThreadCount(cores);
+            return cores;
+        }();
+        Imf::OutputFile file(out, header, threads);
         file.setFrameBuffer(fb);
         file.writePixels(h);
     } catch (const std::exception& e) {

@@ -42,13 +42,12 @@ void FrameTargets::end() {
 
 void FrameTargets::set_extra_targets(int count) { extra_ = std::max(0, count); }
 
-image::Image FrameTargets::read_and_clear(int index) {
+void FrameTargets::read_and_clear(int index, image::Image& into) {
     if (msaa_) msaa_->resolve(*resolved_);
-    image::Image img = resolved_->read(index);
+    resolved_->read_into(index, into);
     gl::Framebuffer& target = msaa_ ? *msaa_ : *resolved_;
     target.clear(index, glm::vec4(0.0f));
     target.bind();
-    return img;
 }
 
 void set_view_and_lights(gl::Program& program, const scene::Camera& cam, const scene::Style& style,

@@ -26,9 +26,9 @@ class FrameTargets {
     //! the shaders' outputs 1, 2, …, cleared to transparent black (0: none, as by default).
     void set_extra_targets(int count);
     int extra_targets() const { return extra_; }
-    //! \brief Between begin() and end(): resolve and read target `index`, clear it to
-    //! transparent black and bind the frame again (a layer drawn alone, then the next).
-    image::Image read_and_clear(int index);
+    //! \brief Between begin() and end(): resolve and read target `index` into `into`, clear it
+    //! to transparent black and bind the frame again (a layer drawn alone, then the next).
+    void read_and_clear(int index, image::Image& into);
 
   private:
     std::unique_ptr<gl::Framebuffer> msaa_, resolved_;

@@ -8,6 +8,7 @@
 
 #include "depict/core/error.h"
 #include "depict/core/file.h"
+#include "depict/core/parallel.h"
 #include "depict/gl/context.h"
 #include "depict/gl/framebuffer.h"
 #include "depict/gl/mesh_buffer.h"
@@ -161,6 +162,7 @@ struct DataPassRenderer::Impl {
     gl::Program program{{"passes.vert", "passes.frag"}, gl::embedded_shader_sources()};
     std::unique_ptr<gl::Framebuffer> target;
     ObjectPoses poses;
+    image::Image data;  // the data target read back, kept between frames
 };
 
 DataPassRenderer::DataPassRenderer() : impl_(std::make_unique<Impl>()) {}
@@ -170,7 +172,7 @@ void DataPassRenderer::render(const gl::MeshBuffer& mesh, const scene::Camera& c
                               const scene::Style& style, const std::vector<glm::mat4>& models,
                               const std::vector<glm::mat4>& prev_models,
                               const glm::mat4& prev_view_projection, float shininess, int width,
-                              int height, std::vector<Pass>& out) {
+                              int height, FramePasses& out, std::size_t& slot) {
     Impl& d = *impl_;
     if (!d.target || d.target->width() != width || d.target->height() != height)
         d.target = std::make_unique<gl::Framebuffer>(
@@ -200,27 +202,59 @@ void DataPassRenderer::render(const gl::MeshBuffer& mesh, const scene::Camera& c
     gl::check_error("drawing the data passes");
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
-    const image::Image normal = d.target->read(0), data = d.target->read(1),
-                       motion = d.target->read(2);
-    const std::size_t n = normal.pixel_count();
-    auto channel = [&](const image::Image& src, int c, bool grey) {
-        image::Image img(width, height, glm::vec4(0.0f));
-        for (std::size_t i = 0; i < n; ++i) {
-            const float v = src.data()[i][c];
-            img.data()[i] = grey ? glm::vec4(v, v, v, 1.0f) : glm::vec4(v, 0.0f, 0.0f, 1.0f);
-        }
-        return img;
-    };
-    image::Image nrm = normal;
-    for (glm::vec4& p : nrm.pixels()) p.a = 1.0f;
-    image::Image mot = motion;
-    for (glm::vec4& p : mot.pixels()) p = glm::vec4(p.x, p.y, 0.0f, 1.0f);
-    out.push_back({"depth", {"Z"}, channel(data, 0, false), false, true});
-    out.push_back({"normal", {"X", "Y", "Z"}, std::move(nrm), false, false});
-    out.push_back({"object", {"id"}, channel(data, 1, false), false, true});
-    out.push_back({"motion", {"X", "Y"}, std::move(mot), false, false});
-    out.push_back({"tone", {"Y"}, channel(data, 2, true), false, false});
-    out.push_back({"highlight", {"Y"}, channel(data, 3, true), false, false});
+    // Straight into the slots: the normal and motion targets are their passes (alpha and blue
+    // set), the data target split into depth, object, tone and highlight.
+    // (The slots made first, in their order: a slot made later may move the vector.)
+    const std::size_t at = slot;
+    out.slot(slot++, "depth", {"Z"}, false, true);
+    out.slot(slot++, "normal", {"X", "Y", "Z"}, false);
+    out.slot(slot++, "object", {"id"}, false, true);
+    out.slot(slot++, "motion", {"X", "Y"}, false);
+    out.slot(slot++, "tone", {"Y"}, false);
+    out.slot(slot++, "highlight", {"Y"}, false);
+    Pass& normal = out.passes[at + 1];
+    Pass& motion = out.passes[at + 3];
+    d.target->read_into(0, normal.image);
+    d.target->read_into(2, motion.image);
+    d.target->read_into(1, d.data);
+    Pass* split[4] = {&out.passes[at], &out.passes[at + 2], &out.passes[at + 4],
+                      &out.passes[at + 5]};
+    for (Pass* p : split)
+        if (p->image.width() != width || p->image.height() != height)
+            p->image = image::Image(width, height);
+    const auto w = static_cast<std::size_t>(width);
+    parallel_for(
+        0, static_cast<std::size_t>(height),
+        [&](std::size_t y) {
+            for (std::size_t i = y * w; i < (y + 1) * w; ++i) {
+                const glm::vec4 v = d.data.data()[i];
+                split[0]->image.data()[i] = glm::vec4(v.x, 0.0f, 0.0f, 1.0f);
+                split[1]->image.data()[i] = glm::vec4(v.y, 0.0f, 0.0f, 1.0f);
+                split[2]->image.data()[i] = glm::vec4(v.z, v.z, v.z, 1.0f);
+                split[3]->image.data()[i] = glm::vec4(v.w, v.w, v.w, 1.0f);
+                normal.image.data()[i].a = 1.0f;
+                motion.image.data()[i].z = 0.0f;
+                motion.image.data()[i].a = 1.0f;
+            }
+        },
+        16);
+}
+
+Pass& FramePasses::slot(std::size_t k, const std::string& name,
+                        const std::vector<std::string>& channels, bool color, bool full_float) {
+    if (k < passes.size() && passes[k].name == name) {
+        Pass& p = passes[k];
+        p.channels = channels;
+        p.color = color;
+        p.full_float = full_float;
+        return p;
+    }
+    Pass p{name, channels, {}, color, full_float};
+    if (k < passes.size())
+        passes[k] = std::move(p);
+    else
+        passes.push_back(std::move(p));
+    return passes[k];
 }
 
 }  // namespace depict::render

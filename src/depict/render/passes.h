@@ -48,6 +48,10 @@ struct FramePasses {
     glm::vec4 background{0.0f};  //!< under the colour passes (straight alpha)
     std::vector<Pass> passes;    //!< the colour passes bottom to top, then the data passes
     const Pass* find(const std::string& name) const;
+    //! \brief Pass k of a frame being filled: the last frame's pass k when it has this name
+    //! (its pixels reused, frame after frame), else a new one put there.
+    Pass& slot(std::size_t k, const std::string& name, const std::vector<std::string>& channels,
+               bool color, bool full_float = false);
     //! \brief The colour passes composited over the background (straight alpha, as Image).
     image::Image composite() const;
 };
@@ -65,13 +69,14 @@ class DataPassRenderer {
     ~DataPassRenderer();
     DataPassRenderer(const DataPassRenderer&) = delete;
     DataPassRenderer& operator=(const DataPassRenderer&) = delete;
-    //! \brief Append depth, normal, object, motion, tone and highlight to `out`. `models` and
+    //! \brief Fill depth, normal, object, motion, tone and highlight into `out`'s slots from
+    //! `slot` on (advanced past them), at the size of the passes before them. `models` and
     //! `prev_models`: the objects' poses now and in the previous frame (empty: as the mesh has
     //! them); `prev_view_projection`: the previous frame's world-to-clip matrix.
     void render(const gl::MeshBuffer& mesh, const scene::Camera& cam, const scene::Style& style,
                 const std::vector<glm::mat4>& models, const std::vector<glm::mat4>& prev_models,
                 const glm::mat4& prev_view_projection, float shininess, int width, int height,
-                std::vector<Pass>& out);
+                FramePasses& out, std::size_t& slot);
 
   private:
     struct Impl;

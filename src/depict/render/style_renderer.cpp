@@ -219,14 +219,12 @@ image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<gl
         stats_.step = d.animator->advance(d.prev_cam, cam, d.prev_models, models);
         stats_.tracked = true;
     }
-    std::vector<image::Image> stroke_layers;
     const bool held_painting = d.painter && !relay;
     if (held_painting && passes && d.held.stroke_layers.empty())
         throw InputError("a held painterly frame's passes need its key frame drawn with passes");
-    if (held_painting) stroke_layers = d.held.stroke_layers;
     image::Image img = held_painting ? d.held.painting
                        : d.painter   ? d.painter->render(cam, frame_style, width_, height_, !first,
-                                                       passes ? &stroke_layers : nullptr)
+                                                       passes ? &d.held.stroke_layers : nullptr)
                        : d.patterned ? d.prenderer->render(*d.gpu, cam, frame_style, d.pstyle,
                                                            d.animator->frames(), width_, height_)
                        : d.xtoon
@@ -237,41 +235,24 @@ image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<gl
     if (d.painter && relay) {
         d.held.painting = img;
         d.held.painterly = stats_.painterly;
-        d.held.stroke_layers = passes ? stroke_layers : std::vector<image::Image>{};
+        if (!passes) d.held.stroke_layers.clear();
     }
-    std::vector<Pass> data_passes;
+    // The passes fill the slots of the last frame's (their pixels reused: no allocation).
+    std::size_t slot = 0;
+    const std::vector<std::string> rgba = {"R", "G", "B", "A"};
     if (passes) {
         // The colour passes bottom to top, from the draw that made the picture.
         passes->background = frame_style.background;
-        passes->passes.clear();
-        auto color = [&](std::string name, image::Image im) {
-            passes->passes.push_back({std::move(name), {"R", "G", "B", "A"}, std::move(im), true});
-        };
-        if (d.toon) color("surface", d.toon->surface_pass());
-        if (d.xrenderer) color("surface", d.xrenderer->pass_image(1));
+        if (d.toon) d.toon->read_pass(1, passes->slot(slot++, "surface", rgba, true).image);
+        if (d.xrenderer)
+            d.xrenderer->read_pass(1, passes->slot(slot++, "surface", rgba, true).image);
         if (d.prenderer) {
-            color("surface", d.prenderer->pass_image(1));
-            color("marks", d.prenderer->pass_image(2));
+            d.prenderer->read_pass(1, passes->slot(slot++, "surface", rgba, true).image);
+            d.prenderer->read_pass(2, passes->slot(slot++, "marks", rgba, true).image);
         }
-        for (std::size_t i = 0; i < stroke_layers.size(); ++i)
-            color("strokes" + std::to_string(i + 1), std::move(stroke_layers[i]));
-        // The data passes: one more draw, with this frame's and the previous frame's poses.
-        const float aspect = static_cast<float>(width_) / static_cast<float>(height_);
-        const glm::mat4 vp_now = cam.projection(aspect) * cam.view();
-        const float shininess =
-            d.toon && d.shading.mode == ToonShading::Mode::Phong ? d.shading.shininess : 30.0f;
-        d.data->render(*d.gpu, cam, frame_style, models, first ? models : d.last_models,
-                       first ? vp_now : d.last_view_projection, shininess, width_, height_,
-                       data_passes);
-        if (d.prenderer)  // the patterns' tone: the tone reference their marks follow
-            for (Pass& p : data_passes)
-                if (p.name == "tone") p.image = d.prenderer->pass_image(3);
-        if (d.xrenderer) {
-            Pass detail{"detail", {}, d.xrenderer->pass_image(2), false, false};
-            for (std::size_t i = 0; i < d.xstyle.layers.size() && i < 4; ++i)
-                detail.channels.push_back("D" + std::to_string(i + 1));
-            data_passes.push_back(std::move(detail));
-        }
+        for (std::size_t i = 0; i < d.held.stroke_layers.size(); ++i)
+            passes->slot(slot++, "strokes" + std::to_string(i + 1), rgba, true).image =
+                d.held.stroke_layers[i];
     }
     if (d.line_mesh && relay) {
         // The lines as strokes over the picture: rasterised on a transparent canvas, then
@@ -312,14 +293,31 @@ image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<gl
             std::size_t k = 0;
             for (const auto& [kind, nature] : line_natures())
                 if (d.line_style.options.kinds & kind)
-                    passes->passes.push_back({"lines_" + drawing::nature_name(nature),
-                                              {"R", "G", "B", "A"},
-                                              d.held.nature_lines[k++],
-                                              true});
+                    passes->slot(slot++, "lines_" + drawing::nature_name(nature), rgba, true)
+                        .image = d.held.nature_lines[k++];
         }
     }
-    if (passes)
-        for (Pass& p : data_passes) passes->passes.push_back(std::move(p));
+    if (passes) {
+        // The data passes: one more draw, with this frame's and the previous frame's poses.
+        const float aspect = static_cast<float>(width_) / static_cast<float>(height_);
+        const glm::mat4 vp_now = cam.projection(aspect) * cam.view();
+        const float shininess =
+            d.toon && d.shading.mode == ToonShading::Mode::Phong ? d.shading.shininess : 30.0f;
+        d.data->render(*d.gpu, cam, frame_style, models, first ? models : d.last_models,
+                       first ? vp_now : d.last_view_projection, shininess, width_, height_, *passes,
+                       slot);
+        if (d.prenderer)  // the patterns' tone: the tone reference their marks follow
+            for (Pass& p : passes->passes)
+                if (p.name == "tone") d.prenderer->read_pass(3, p.image);
+        if (d.xrenderer) {
+            std::vector<std::string> layers;
+            for (std::size_t i = 0; i < d.xstyle.layers.size() && i < 4; ++i)
+                layers.push_back("D" + std::to_string(i + 1));
+            d.xrenderer->read_pass(2, passes->slot(slot++, "detail", layers, false).image);
+        }
+        passes->passes.erase(passes->passes.begin() + static_cast<std::ptrdiff_t>(slot),
+                             passes->passes.end());
+    }
     if (relay) d.held.valid = true;
     end_frame(cam, models, relay);
     return img;

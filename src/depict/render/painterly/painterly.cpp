@@ -352,6 +352,7 @@ image::Image PainterlyRenderer::render(const scene::Camera& cam, const scene::St
                                        std::vector<image::Image>* layers) {
     prepare(cam, style, width, height, continuing, true);
     frame_.set_extra_targets(layers ? 1 : 0);
+    if (layers) layers->resize(layers_.size());  // the images of the last frame reused
     // The strokes, layer over layer, back to front within each.
     frame_.begin(width, height, style.samples, style.background);
     glDisable(GL_DEPTH_TEST);
@@ -361,7 +362,7 @@ image::Image PainterlyRenderer::render(const scene::Camera& cam, const scene::St
     for (std::size_t i = 0; i < layers_.size(); ++i) {
         Layer& layer = *layers_[i];
         if (layer.order.empty()) {
-            if (layers) layers->emplace_back(width, height, glm::vec4(0.0f));
+            if (layers) (*layers)[i] = image::Image(width, height, glm::vec4(0.0f));
             continue;
         }
         const PainterlyLayer& pl = style_.layers[i];
@@ -383,7 +384,7 @@ image::Image PainterlyRenderer::render(const scene::Camera& cam, const scene::St
         glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 2 * (kSegments + 1),
                               static_cast<GLsizei>(layer.order.size()));
         // The layer alone (the second target, cleared after each layer), for its pass.
-        if (layers) layers->push_back(frame_.read_and_clear(1));
+        if (layers) frame_.read_and_clear(1, (*layers)[i]);
     }
     glBindVertexArray(0);
     glDisable(GL_BLEND);

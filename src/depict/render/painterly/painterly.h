@@ -112,7 +112,7 @@ class PainterlyRenderer {
     //! \brief Paint a frame. `continuing`: this frame follows the last one of an animation, so
     //! strokes age in and out; false (a first frame or a still): every stroke at full age.
     //! `layers` (passes, render/passes.h): each layer's strokes alone over nothing as well
-    //! (premultiplied), one image per layer.
+    //! (premultiplied), one image per layer (those it holds reused).
     image::Image render(const scene::Camera& cam, const scene::Style& style, int width, int height,
                         bool continuing, std::vector<image::Image>* layers = nullptr);
     //! \brief The state render() leaves (which strokes live, their ages and looks) without

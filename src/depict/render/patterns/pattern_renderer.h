@@ -105,9 +105,9 @@ class PatternRenderer {
     //! \brief Objects moving on their own: set per frame (empty: none move).
     ObjectPoses& poses() { return poses_; }
     //! \brief Passes (render/passes.h): draw beside the picture the paper (1), the marks (2),
-    //! both premultiplied, and the tone reference (3); pass_image(k) reads the last frame's.
+    //! both premultiplied, and the tone reference (3); read_pass(k, …) reads the last frame's.
     void set_passes(bool on) { frame_.set_extra_targets(on ? 3 : 0); }
-    image::Image pass_image(int k) { return frame_.resolved().read(k); }
+    void read_pass(int k, image::Image& into) { frame_.resolved().read_into(k, into); }
 
   private:
     //! The program for one layer (no object in a level-of-detail transition) or two, with the

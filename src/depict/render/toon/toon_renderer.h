@@ -55,9 +55,9 @@ class ToonRenderer {
     //! \brief Objects moving on their own: set per frame (empty: none move).
     ObjectPoses& poses() { return poses_; }
     //! \brief Passes (render/passes.h): draw the surface over nothing beside the picture;
-    //! surface_pass() reads the last frame's (premultiplied).
+    //! read_pass(1, …) reads the last frame's (premultiplied).
     void set_passes(bool on) { frame_.set_extra_targets(on ? 1 : 0); }
-    image::Image surface_pass() { return frame_.resolved().read(1); }
+    void read_pass(int k, image::Image& into) { frame_.resolved().read_into(k, into); }
 
   private:
     //! The program of a mode, compiled when first needed (toon's in the constructor).

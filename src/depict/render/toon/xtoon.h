@@ -112,12 +112,12 @@ class XToonRenderer {
     ObjectPoses& poses() { return poses_; }
     //! \brief Passes (render/passes.h): draw beside the picture the surface over nothing (1,
     //! premultiplied) and each layer's detail value D (2: D of layer k in channel k);
-    //! pass_image(k) reads the last frame's.
+    //! read_pass(k, …) reads the last frame's.
     void set_passes(bool on) {
         passes_ = on;
         frame_.set_extra_targets(on ? 2 : 0);
     }
-    image::Image pass_image(int k) { return frame_.resolved().read(k); }
+    void read_pass(int k, image::Image& into) { frame_.resolved().read_into(k, into); }
 
   private:
     ObjectPoses poses_;
