@@ -73,7 +73,8 @@ def render(mesh: Mesh | Path, style: Style = "toon", *, size: tuple[int, int] = 
            crease_angle: float = 0.0, light_orbit: float = 0.0,
            frame_range: tuple[int, int] | str | None = None, load_state: Path | None = None,
            save_state: Path | None = None,
-           state_only: bool | Literal["replay"] = False,
+           state_only: bool | Literal["replay"] = False, passes: str | None = None,
+           on: int | Literal["auto"] = 1,
            progress: Progress = None) -> tuple[list[Image], dict[str, Any]]: ...
 def lines(mesh: Mesh | Path, *, size: tuple[int, int] = (800, 600), camera: Camera | None = None,
           frames: int = 1, kinds: str = "all", hidden: Literal["drop", "keep"] = "drop",

@@ -167,6 +167,7 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
                  std::uint64_t seed, int samples, float crease, float light_orbit,
                  const py::object& frame_range, const py::object& load_state,
                  const py::object& save_state, const py::object& state_only_obj,
+                 const py::object& passes_obj, const py::object& on_obj,
                  const py::object& progress) {
     const InputsScope inputs;  // this call's inputs, released when it returns
     const auto t0 = std::chrono::steady_clock::now();
@@ -183,6 +184,12 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
     if (!(crease >= 0.0f && crease <= 180.0f))
         throw InputError("crease_angle must be in [0, 180] degrees");
     render::check_style(style);
+    // passes: None, or "all" / names and groups as depict render --passes; on: 1 … 8 or "auto".
+    const std::vector<std::string> pass_list =
+        passes_obj.is_none() ? std::vector<std::string>{}
+                             : render::select_passes(py::str(passes_obj).cast<std::string>(),
+                                                     render::pass_names(style));
+    const render::Timing timing = render::Timing::parse(py::str(on_obj).cast<std::string>(), "on");
     const render::FrameRange range = as_frame_range(frame_range, frames);
     const std::string load_path = load_state.is_none() ? "" : fspath(load_state);
     const std::string save_path = save_state.is_none() ? "" : fspath(save_state);
@@ -214,6 +221,8 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
     const TriangleMesh& given = as_mesh(mesh_obj, loaded);
     const bool painterly = render::is_painterly_renderer(style.shading);
     std::vector<image::Image> images;
+    std::vector<render::FramePasses> frame_passes;
+    std::vector<int> keys;
     nlohmann::json stats = nlohmann::json::array();
     std::string gl_renderer;
     std::size_t triangles = 0;
@@ -233,15 +242,19 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
         gl::Context& ctx = gl::headless_context();
         gl_renderer = ctx.renderer();
         render::SequenceRenderer sequence(*m, style, seed, width, height,
-                                          cam_opts.shot(*m, aspect, light_orbit));
+                                          cam_opts.shot(*m, aspect, light_orbit), timing);
+        for (int i = 0; i < frames; ++i)
+            if (sequence.is_key(i)) keys.push_back(i);
         replayed = sequence.start_at(range.first, load_path);
         const int last = state_only ? range.first - 1 : range.last;
         Progress bar("render", static_cast<std::size_t>(replayed + last - range.first + 1));
         replay_secs = sequence.replay_to(range.first, &bar, exact_tail);
         for (int i = range.first; i <= last; ++i) {
-            images.push_back(sequence.render_next());
+            if (!pass_list.empty()) frame_passes.emplace_back();
+            images.push_back(
+                sequence.render_next(pass_list.empty() ? nullptr : &frame_passes.back()));
             const render::FrameStats& st = sequence.stats();
-            nlohmann::json f = {{"frame", i}};
+            nlohmann::json f = {{"frame", i}, {"held", st.held}};
             if (painterly) f["layers"] = render::painterly_report(st);
             if (st.tracked) f["objects"] = render::sliding_report(st, m->object_names);
             stats.push_back(f);
@@ -259,10 +272,38 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
         {"triangles", triangles},
         {"seed", seed},
         {"gl_renderer", gl_renderer},
+        {"on", timing.describe()},
+        {"key_frames", keys},
         {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
     py::list out;
     for (auto& img : images) out.append(py::cast(std::move(img)));
-    return py::make_tuple(out, to_python(report));
+    py::dict rep = to_python(report).cast<py::dict>();
+    if (!pass_list.empty()) {
+        // Per frame: pass name → float32 array H × W × channels (colour premultiplied, linear).
+        py::list all;
+        for (const render::FramePasses& fp : frame_passes) {
+            py::dict d;
+            for (const std::string& name : pass_list) {
+                const render::Pass* p = fp.find(name);
+                const auto c = static_cast<py::ssize_t>(p->channels.size());
+                py::array_t<float> a(
+                    {static_cast<py::ssize_t>(height), static_cast<py::ssize_t>(width), c});
+                float* dst = a.mutable_data();
+                const glm::vec4* src = p->image.data();
+                for (std::size_t i = 0; i < p->image.pixel_count(); ++i)
+                    for (py::ssize_t k = 0; k < c; ++k)
+                        dst[static_cast<std::size_t>(c) * i + static_cast<std::size_t>(k)] =
+                            src[i][static_cast<int>(k)];
+                d[py::str(name)] = a;
+            }
+            all.append(d);
+        }
+        rep["passes"] = all;
+        rep["background"] =
+            py::make_tuple(frame_passes.front().background.r, frame_passes.front().background.g,
+                           frame_passes.front().background.b, frame_passes.front().background.a);
+    }
+    return py::make_tuple(out, rep);
 }
 
 py::tuple lines(const py::object& mesh_obj, const py::object& size_obj, const py::object& camera,
@@ -378,7 +419,7 @@ makes one from arrays (normals computed when not given).)doc")
           py::arg("crease_angle") = 0.0f, py::arg("light_orbit") = 0.0f,
           py::arg("frame_range") = py::none(), py::arg("load_state") = py::none(),
           py::arg("save_state") = py::none(), py::arg("state_only") = py::bool_(false),
-          py::arg("progress") = py::none(),
+          py::arg("passes") = py::none(), py::arg("on") = 1, py::arg("progress") = py::none(),
           R"doc(Render a mesh with any of depict's renderers; returns (frames, report).
 
 mesh: a depict.Mesh or a mesh file's path. style: a preset name (toon, lambert, phong, xtoon-…,
@@ -394,6 +435,11 @@ continue from / to write after the last frame (depict render's --load-state / --
 state_only: draw nothing, save the state at frame_range's first frame (--state-only); 'replay':
 the same without the exact looks of the last exact_replay_frames(style) frames (cheaper: a
 state to continue replaying from; frames can be drawn from that many frames later).
+passes: None, "all" or names and groups (surface, marks, strokes, lines, depth, normal, object,
+motion, tone, highlight, detail; color, data) as depict render --passes: report["passes"] is then
+per frame a dict of float32 arrays H × W × channels (colour passes premultiplied, linear; over
+report["background"] in order they give the frame). on: stop-motion timing, 1 … 8 or "auto"
+(--on): the marks re-laid every N frames, report["key_frames"] lists those frames.
 progress: callable(label, done, total) (depict.render shows a tqdm bar when tqdm is installed).
 
 frames is a list of depict.Image (the pixels `depict render` writes for the same arguments);

@@ -41,6 +41,38 @@ def test_painterly_sequence_with_a_camera_is_the_cli_sequence(tmp_path):
     assert all(f["layers"] and f["layers"][0]["strokes"] > 0 for f in report["frames"])
 
 
+def test_passes_composite_to_the_cli_frame(tmp_path):
+    """The passes of render --passes from Python: the frame is the CLI's PNG (passes change
+    nothing), and the colour passes over the background give it back (2 codes of 8-bit sRGB)."""
+    frames, report = depict.render("builtin:torus", "hatching", size=SIZE, passes="all")
+    assert frames[0].to_png() == cli_frames(tmp_path, "builtin:torus", "--style", "hatching")[0]
+    passes = report["passes"][0]
+    assert list(passes) == ["surface", "marks", "lines_silhouette", "depth", "normal", "object",
+                            "motion", "tone", "highlight"]
+    assert passes["normal"].shape == (SIZE[1], SIZE[0], 3)
+    assert passes["depth"].shape == (SIZE[1], SIZE[0], 1)
+    bg = np.array(report["background"], dtype=np.float32)
+    out = np.broadcast_to(bg[:3] * bg[3], (SIZE[1], SIZE[0], 3)).copy()
+    for name in ("surface", "marks", "lines_silhouette"):
+        p = passes[name]
+        out = p[..., :3] + out * (1.0 - p[..., 3:4])
+    picture = frames[0].to_numpy()[..., :3].astype(np.float64)  # 8-bit sRGB codes
+    srgb = np.where(out <= 0.0031308, 12.92 * out, 1.055 * np.power(np.maximum(out, 0), 1 / 2.4) - 0.055)
+    assert np.max(np.abs(np.round(srgb * 255) - picture)) <= 2
+
+
+def test_on_twos_holds_the_painting():
+    frames, report = depict.render("builtin:torus", "painterly", size=SIZE, frames=4, on=2,
+                                   camera={"path": "orbit:60"})
+    assert report["key_frames"] == [0, 2]
+    assert [f["held"] for f in report["frames"]] == [False, True, False, True]
+    assert frames[0].to_png() == frames[1].to_png() != frames[2].to_png() == frames[3].to_png()
+    with pytest.raises(depict.InputError, match="not a timing"):
+        depict.render("builtin:torus", on=0)
+    with pytest.raises(depict.InputError, match="unknown pass"):
+        depict.render("builtin:torus", passes="shadow")
+
+
 def test_style_dict_is_the_style_file(tmp_path):
     doc = json.loads((SOURCE_DIR / "data/styles/warm.json").read_text())
     frames, _ = depict.render("builtin:cube", doc, size=SIZE)
