@@ -323,7 +323,8 @@ Verb add_render(CLI::App& app, Common& common) {
                     "Stop-motion timing: the camera and objects move every frame but the marks "
                     "(painterly strokes, pattern frames, lines, the X-Toon motion map) are "
                     "re-laid every N frames (1–8) and held between; auto: re-laid once the "
-                    "surface has slipped 3 pixels, held at most 4 frames")
+                    "surface has slipped 3 pixels, held at most 4 frames; a list for the shots "
+                    "of a sequence, each later one with its first frame: 2,1@48,auto@96")
         ->capture_default_str();
     sub->add_option("--samples", o->samples,
                     "Antialiasing samples (1, 2, 4, 8, 16; default from style)");

@@ -48,6 +48,22 @@ TEST(Timing, ParseAndKeys) {
         EXPECT_LE(longest, 4) << path;
         return n;
     };
+    // A list for the shots of a sequence: each shot's first frame a key frame.
+    const scene::Shot ten = shot_of(m, "orbit:90", 10);
+    auto list = [&](const char* spec) {
+        std::vector<int> out;
+        const std::vector<bool> k = key_frames(ten, m, Timing::parse(spec), kW, kH);
+        for (std::size_t i = 0; i < k.size(); ++i)
+            if (k[i]) out.push_back(static_cast<int>(i));
+        return out;
+    };
+    EXPECT_EQ(list("2,1@5"), (std::vector<int>{0, 2, 4, 5, 6, 7, 8, 9}));
+    EXPECT_EQ(list("3,2@4"), (std::vector<int>{0, 3, 4, 6, 8}));
+    EXPECT_EQ(list("4,auto@5,4@8").front(), 0);
+    EXPECT_EQ(Timing::parse("2,1@5,auto@7").describe(), "2,1@5,auto@7");
+    for (const char* bad : {"2,1", "2,1@0", "2,1@5,3@4", "2,9@3", "2,1@x", "2,"})
+        EXPECT_THROW(Timing::parse(bad), InputError) << bad;
+    EXPECT_THROW(key_frames(ten, m, Timing::parse("2,1@10"), kW, kH), InputError);
     const int slow = keys("orbit:5"), fast = keys("orbit:120");
     EXPECT_EQ(slow, 6);   // 24 frames held 4 each: the slip stays under 3 pixels
     EXPECT_EQ(fast, 24);  // every frame: the surface slips more than 3 pixels a frame

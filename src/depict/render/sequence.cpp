@@ -73,31 +73,68 @@ std::uint64_t style_fingerprint(const scene::Style& s) {
 }
 
 Timing Timing::parse(const std::string& spec, const char* option) {
+    auto one = [&](const std::string& item, int& on, bool& automatic) {
+        if (item == "auto") {
+            automatic = true;
+            return;
+        }
+        if (item.size() != 1 || item[0] < '1' || item[0] > '8')
+            throw InputError(fmt::format(
+                "{}: '{}' is not a timing: 1 … 8 (re-lay the marks every N frames), auto, or a "
+                "list for the shots of a sequence such as 2,1@48",
+                option, item));
+        on = item[0] - '0';
+    };
     Timing t;
-    if (spec == "auto") {
-        t.automatic = true;
-        return t;
+    std::size_t start = 0;
+    bool first = true;
+    while (true) {
+        std::size_t comma = spec.find(',', start);
+        const std::string item =
+            spec.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        if (first) {
+            one(item, t.on, t.automatic);
+            first = false;
+        } else {
+            const std::size_t at = item.find('@');
+            if (at == std::string::npos)
+                throw InputError(
+                    fmt::format("{}: '{}' in '{}' needs the frame its shot starts at: TIMING@FRAME",
+                                option, item, spec));
+            Change c;
+            one(item.substr(0, at), c.on, c.automatic);
+            c.from = parse_frame(item.substr(at + 1), option, spec);
+            const int before = t.changes.empty() ? 0 : t.changes.back().from;
+            if (c.from <= before)
+                throw InputError(fmt::format(
+                    "{}: the shots of '{}' must start at increasing frames after 0", option, spec));
+            t.changes.push_back(c);
+        }
+        if (comma == std::string::npos) break;
+        start = comma + 1;
     }
-    if (spec.size() != 1 || spec[0] < '1' || spec[0] > '8')
-        throw InputError(
-            fmt::format("{}: '{}' is not a timing: 1 … 8 (re-lay the marks every N frames) or auto",
-                        option, spec));
-    t.on = spec[0] - '0';
     return t;
 }
 
-std::string Timing::describe() const { return automatic ? "auto" : std::to_string(on); }
+std::string Timing::describe() const {
+    std::string s = automatic ? "auto" : std::to_string(on);
+    for (const Change& c : changes)
+        s += fmt::format(",{}@{}", c.automatic ? "auto" : std::to_string(c.on), c.from);
+    return s;
+}
 
 std::vector<bool> key_frames(const scene::Shot& shot, const mesh::TriangleMesh& mesh,
                              const Timing& timing, int width, int height) {
     std::vector<bool> keys(static_cast<std::size_t>(std::max(shot.frames, 0)), false);
     if (keys.empty()) return keys;
-    if (!timing.automatic) {
-        for (std::size_t i = 0; i < keys.size(); ++i) keys[i] = i % timing.on == 0;
-        return keys;
-    }
+    for (const Timing::Change& c : timing.changes)
+        if (c.from >= shot.frames)
+            throw InputError(
+                fmt::format("--on '{}': a shot starting at frame {}, past the last "
+                            "frame, {}",
+                            timing.describe(), c.from, shot.frames - 1));
     // The corners of each object's bounding box, where the frame's camera and poses put them
-    // on screen.
+    // on screen (on auto).
     const std::vector<mesh::Bounds> bounds = mesh::object_bounds(mesh);
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
     auto screen = [&](int i) {
@@ -119,18 +156,32 @@ std::vector<bool> key_frames(const scene::Shot& shot, const mesh::TriangleMesh& 
         }
         return pts;
     };
-    keys[0] = true;
-    std::vector<glm::vec2> at_key = screen(0);
+    Timing::Change now{0, timing.on, timing.automatic};
+    std::size_t next = 0;  // the next change
+    std::vector<glm::vec2> at_key;
     int key = 0;
-    for (int i = 1; i < shot.frames; ++i) {
-        const std::vector<glm::vec2> now = screen(i);
-        float slip = 0.0f;
-        for (std::size_t k = 0; k < now.size(); ++k)
-            slip = std::max(slip, glm::length(now[k] - at_key[k]));
-        if (slip > timing.slip_px || i - key >= timing.max_hold) {
+    for (int i = 0; i < shot.frames; ++i) {
+        bool starts = i == 0;
+        if (next < timing.changes.size() && timing.changes[next].from == i) {
+            now = timing.changes[next++];
+            starts = true;
+        }
+        bool is_key = starts;
+        if (!is_key && !now.automatic) is_key = (i - now.from) % now.on == 0;
+        std::vector<glm::vec2> pts;
+        if (now.automatic) {
+            pts = screen(i);
+            if (!is_key) {
+                float slip = 0.0f;
+                for (std::size_t k = 0; k < pts.size() && k < at_key.size(); ++k)
+                    slip = std::max(slip, glm::length(pts[k] - at_key[k]));
+                is_key = slip > timing.slip_px || i - key >= timing.max_hold;
+            }
+        }
+        if (is_key) {
             keys[static_cast<std::size_t>(i)] = true;
             key = i;
-            at_key = now;
+            at_key = std::move(pts);
         }
     }
     return keys;

@@ -44,9 +44,17 @@ struct Timing {
     bool automatic = false;  //!< on auto: re-lay once the surface slipped `slip_px` since the key
     float slip_px = 3.0f;    //!< on auto: how far (pixels) the held marks may fall behind
     int max_hold = 4;        //!< on auto: held at most this many frames (on 4 at the slowest)
-    //! \brief "1" … "8" or "auto". \throw InputError naming `option`.
+    //! A timing from a later frame on (the shots of a sequence): the frame it starts at is a
+    //! key frame; in order of `from`.
+    struct Change {
+        int from = 0, on = 1;
+        bool automatic = false;
+    };
+    std::vector<Change> changes;
+    //! \brief "1" … "8", "auto", or a list of them for the shots of a sequence, each after the
+    //! first with the frame it starts at: "2,1@48,auto@96". \throw InputError naming `option`.
     static Timing parse(const std::string& spec, const char* option = "--on");
-    std::string describe() const;  //!< "1", "2", …, "auto"
+    std::string describe() const;  //!< the spec, normalised: "1", "2", "auto", "2,1@48"
 };
 
 //! \brief Which frames of `shot` re-lay the marks under `timing` (frame 0 always), the mesh
