@@ -145,6 +145,14 @@ TEST(Timing, ShardsOnTwosAreTheFramesOfOneRun) {
                 ASSERT_TRUE(seq.render_next().pixels() == whole[i].pixels())
                     << style << ": frame " << i << " of the shard from " << first;
         }
+        // The same with passes: a held frame's strokes come from its key frame, drawn first.
+        {
+            SequenceRenderer seq(m, st, 5, kW, kH, shot, Timing::parse("3"));
+            seq.replay_to(4);
+            FramePasses p;
+            ASSERT_TRUE(seq.render_next(&p).pixels() == whole[4].pixels()) << style;
+            EXPECT_FALSE(p.passes.empty());
+        }
         // A state is saved before a key frame only.
         test::TempDir dir;
         SequenceRenderer seq(m, st, 5, kW, kH, shot, Timing::parse("3"));

@@ -95,6 +95,19 @@ unsigned char linear_to_srgb8(float v) {
     return encode_srgb8(v, encode_cells(), encode_thresholds());
 }
 
+void to_srgb8_rgba(const Image& img, unsigned char* out) {
+    const auto& cells = encode_cells();
+    const auto& thr = encode_thresholds();
+    const glm::vec4* px = img.data();
+    for (std::size_t i = 0; i < img.pixel_count(); ++i, out += 4) {
+        out[0] = encode_srgb8(px[i].r, cells, thr);
+        out[1] = encode_srgb8(px[i].g, cells, thr);
+        out[2] = encode_srgb8(px[i].b, cells, thr);
+        const float a = px[i].a >= 0.0f ? std::min(px[i].a, 1.0f) : 0.0f;  // NaN: 0
+        out[3] = static_cast<unsigned char>(a * 255.0f + 0.5f);
+    }
+}
+
 Image decode_image(std::string_view bytes, const std::string& name) {
     if (bytes.empty()) throw InputError(name, 0, "empty file (0 bytes), not an image");
     if (!is_png(bytes) && !is_jpeg(bytes))

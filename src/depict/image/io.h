@@ -34,6 +34,9 @@ void write_png(const std::filesystem::path& path, const Image& img, int bits = 8
 
 //! \brief Linear [0, 1] → 8-bit sRGB code, correctly rounded.
 unsigned char linear_to_srgb8(float v);
+//! \brief Every pixel as 8-bit sRGB RGBA bytes into `out` (4 a pixel, alpha linear), the
+//! codes of linear_to_srgb8 with its tables looked up once (a video's frames).
+void to_srgb8_rgba(const Image& img, unsigned char* out);
 //! \brief 8-bit sRGB code → linear light.
 float srgb8_to_linear(unsigned char v);
 

@@ -158,16 +158,10 @@ void VideoWriter::stop() {
 void VideoWriter::add(const Image& frame) {
     if (frame.width() != width_ || frame.height() != height_)
         throw InputError("video: every frame must be the first one's size");
-    std::vector<unsigned char> row(4 * static_cast<std::size_t>(width_) *
-                                   static_cast<std::size_t>(height_));
-    const glm::vec4* px = frame.data();
-    for (std::size_t i = 0; i < frame.pixel_count(); ++i) {
-        row[4 * i] = linear_to_srgb8(px[i].r);
-        row[4 * i + 1] = linear_to_srgb8(px[i].g);
-        row[4 * i + 2] = linear_to_srgb8(px[i].b);
-        row[4 * i + 3] = static_cast<unsigned char>(
-            std::lround(std::clamp(std::isnan(px[i].a) ? 0.0f : px[i].a, 0.0f, 1.0f) * 255.0f));
-    }
+    // On this thread (ffmpeg has the other cores), into a buffer kept from frame to frame.
+    std::vector<unsigned char>& row = bytes_;
+    row.resize(4 * frame.pixel_count());
+    to_srgb8_rgba(frame, row.data());
     if (!pipe_ || std::fwrite(row.data(), 1, row.size(), pipe_) != row.size())
         throw IoError(
             fmt::format("video {}: ffmpeg stopped taking frames: {}", path_.string(), said(log_)));

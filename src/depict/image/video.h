@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "depict/image/image.h"
 
@@ -44,6 +45,7 @@ class VideoWriter {
     std::filesystem::path path_, temp_, log_;
     int width_, height_, frames_ = 0;
     std::FILE* pipe_ = nullptr;
+    std::vector<unsigned char> bytes_;  //!< the frame being sent, kept between frames
     int pid_ = -1;
 };
 

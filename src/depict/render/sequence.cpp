@@ -250,10 +250,12 @@ double SequenceRenderer::replay_to(int frame, Progress* progress, bool exact_tai
     if (!exact_tail && margin > 0 && next_frame() < frame) inexact_at_ = frame;
     while (next_frame() < frame) {
         const int i = next_frame();
-        if (i == held_from)
-            renderer_.frame(shot_.camera(i), shot_.models(i), shot_.lights(style_, i), nullptr,
+        if (i == held_from) {
+            // With its passes: the held frames after it may be asked for theirs.
+            FramePasses passes;
+            renderer_.frame(shot_.camera(i), shot_.models(i), shot_.lights(style_, i), &passes,
                             true);
-        else
+        } else
             renderer_.replay(shot_.camera(i), shot_.models(i), shot_.lights(style_, i),
                              i >= exact_from, keys_[static_cast<std::size_t>(i)]);
         if (progress) progress->advance();
