@@ -74,13 +74,8 @@ int run_render(const RenderOptions& o, const Common& common) {
     image::VideoOptions video;
     video.fps = o.fps;
     video.quality = o.quality;
-    if (!(o.fps > 0.0 && o.fps <= 240.0))
-        throw InputError("--fps must be in (0, 240] frames per second");
-    if (o.quality < 0 || o.quality > 100) throw InputError("--quality must be in [0, 100]");
-    if (kind == OutputKind::Video && !image::have_ffmpeg())
-        throw InputError(o.output, 0,
-                         "writing video needs the ffmpeg program (Debian package ffmpeg; "
-                         "scripts/install-deps.sh installs it)");
+    video.check();
+    if (kind == OutputKind::Video) image::require_ffmpeg(out);
     o.camera.validate();
     const render::Timing timing = render::Timing::parse(o.on);
     auto [width, height] = parse_size(o.size);

@@ -18,6 +18,17 @@ void blend_pixel(Image& img, int x, int y, const glm::vec4& color, float coverag
     d = glm::vec4(rgb, out_a);
 }
 
+Image premultiplied(const Image& img) {
+    Image out = img;
+    for (glm::vec4& p : out.pixels()) p = glm::vec4(glm::vec3(p) * p.a, p.a);
+    return out;
+}
+
+void unpremultiply(Image& img) {
+    for (glm::vec4& p : img.pixels())
+        if (p.a > 0.0f) p = glm::vec4(glm::vec3(p) / p.a, p.a);
+}
+
 void composite_over(Image& dst, const Image& src) {
     for (int y = 0; y < std::min(dst.height(), src.height()); ++y)
         for (int x = 0; x < std::min(dst.width(), src.width()); ++x)

@@ -17,6 +17,10 @@ namespace depict::image {
 void blend_pixel(Image& img, int x, int y, const glm::vec4& color, float coverage = 1.0f);
 //! \brief Blend every pixel of `src` over `dst` (same size).
 void composite_over(Image& dst, const Image& src);
+//! \brief A straight-alpha picture premultiplied by its alpha (a compositing layer).
+Image premultiplied(const Image& img);
+//! \brief Premultiplied colour back to straight alpha, in place (pixels of alpha 0 kept).
+void unpremultiply(Image& img);
 //! \brief Disc of centre `c` and radius `r` (pixel centres at integer + 0.5).
 void fill_disc(Image& img, glm::vec2 c, float r, const glm::vec4& color);
 //! \brief Axis-aligned rectangle [x0, x1) × [y0, y1) in pixel units.

@@ -56,18 +56,26 @@ bool have_ffmpeg() {
     return false;
 }
 
+void VideoOptions::check() const {
+    if (!(fps > 0.0 && fps <= 240.0))
+        throw InputError("--fps must be in (0, 240] frames per second");
+    if (quality < 0 || quality > 100) throw InputError("--quality must be in [0, 100]");
+}
+
+void require_ffmpeg(const fs::path& path) {
+    if (!have_ffmpeg())
+        throw InputError(path.string(), 0,
+                         "writing video needs the ffmpeg program (Debian package ffmpeg; "
+                         "scripts/install-deps.sh installs it)");
+}
+
 VideoWriter::VideoWriter(const fs::path& path, int width, int height, VideoOptions o)
     : path_(path), width_(width), height_(height) {
     const std::string ext = lower_ext(path);
     if (!is_video_path(path))
         throw InputError(path.string(), 0, "not a video file (.mp4, .webm, .gif or .apng)");
-    if (!(o.fps > 0.0 && o.fps <= 240.0))
-        throw InputError("--fps must be in (0, 240] frames per second");
-    if (o.quality < 0 || o.quality > 100) throw InputError("--quality must be in [0, 100]");
-    if (!have_ffmpeg())
-        throw InputError(path.string(), 0,
-                         "writing video needs the ffmpeg program (Debian package ffmpeg; "
-                         "scripts/install-deps.sh installs it)");
+    o.check();
+    require_ffmpeg(path);
     const std::string tag = fmt::format(".{}.tmp-{}", path.filename().string(), ::getpid());
     temp_ = path.parent_path() / (tag + ext);
     log_ = path.parent_path() / (tag + ".log");

@@ -23,7 +23,11 @@ bool have_ffmpeg();
 struct VideoOptions {
     double fps = 24.0;  //!< frames per second, (0, 240]
     int quality = 80;   //!< 0–100: the encoder's constant-quality setting (MP4, WebM)
+    //! \brief \throw InputError for options out of range (before any frame is drawn).
+    void check() const;
 };
+//! \brief \throw InputError naming `path` when the ffmpeg program is not installed.
+void require_ffmpeg(const std::filesystem::path& path);
 
 class VideoWriter {
   public:

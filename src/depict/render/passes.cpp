@@ -14,6 +14,7 @@
 #include "depict/gl/mesh_buffer.h"
 #include "depict/gl/program.h"
 #include "depict/gl/shader_source.h"
+#include "depict/image/draw.h"
 #include "depict/image/exr.h"
 #include "depict/image/io.h"
 #include "depict/render/frame.h"
@@ -44,14 +45,7 @@ image::Image FramePasses::composite() const {
         for (std::size_t i = 0; i < out.pixel_count(); ++i)
             dst[i] = src[i] + dst[i] * (1.0f - src[i].a);
     }
-    for (glm::vec4& px : out.pixels())
-        if (px.a > 0.0f) px = glm::vec4(glm::vec3(px) / px.a, px.a);
-    return out;
-}
-
-image::Image premultiplied(const image::Image& img) {
-    image::Image out = img;
-    for (glm::vec4& p : out.pixels()) p = glm::vec4(glm::vec3(p) * p.a, p.a);
+    image::unpremultiply(out);
     return out;
 }
 
@@ -105,7 +99,7 @@ std::vector<std::string> select_passes(const std::string& spec,
 
 void write_exr_frame(const std::filesystem::path& path, const image::Image& picture,
                      const FramePasses& passes, const std::vector<std::string>& chosen) {
-    const image::Image beauty = premultiplied(picture);
+    const image::Image beauty = image::premultiplied(picture);
     std::vector<image::ExrLayer> layers = {{"", {"R", "G", "B", "A"}, &beauty, false}};
     std::string order;
     for (const std::string& name : chosen) {
@@ -137,8 +131,9 @@ std::vector<std::string> write_png_passes(const std::filesystem::path& path,
         const std::filesystem::path file = pass_png_path(path, name);
         if (p->color) {
             image::Image straight = p->image;
+            image::unpremultiply(straight);
             for (glm::vec4& px : straight.pixels())
-                px = px.a > 0.0f ? glm::vec4(glm::vec3(px) / px.a, px.a) : glm::vec4(0.0f);
+                if (!(px.a > 0.0f)) px = glm::vec4(0.0f);  // nothing where nothing covers
             image::write_png(file, straight, bits);
         } else {
             image::Image v = p->image;

@@ -83,9 +83,6 @@ class DataPassRenderer {
     std::unique_ptr<Impl> impl_;
 };
 
-//! \brief A straight-alpha picture premultiplied (a colour pass).
-image::Image premultiplied(const image::Image& img);
-
 //! \brief Write a frame as one multi-layer OpenEXR file (image/exr.h), atomically: the picture
 //! as R, G, B, A (premultiplied, linear) and the passes `chosen` as NAME.CHANNEL, with the
 //! attributes depict/background and depict/composite (the recipe: the colour passes in order).

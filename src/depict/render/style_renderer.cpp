@@ -280,7 +280,7 @@ image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<gl
                 one.height = lines_drawn.height;
                 for (const auto& st : lines_drawn.strokes)
                     if (st.nature == nature) one.strokes.push_back(st);
-                d.held.nature_lines.push_back(premultiplied(drawing::rasterize(one, ro)));
+                d.held.nature_lines.push_back(image::premultiplied(drawing::rasterize(one, ro)));
             }
         log::verbose("{} line strokes over the picture", lines_drawn.strokes.size());
     }

@@ -14,6 +14,7 @@
 #include "depict/core/rng.h"
 #include "depict/gl/context.h"
 #include "depict/gl/shader_source.h"
+#include "depict/image/draw.h"
 #include "depict/image/io.h"
 #include "depict/mesh/curvature.h"
 #include "depict/render/toon/toon_renderer.h"
@@ -392,8 +393,7 @@ image::Image PainterlyRenderer::render(const scene::Camera& cam, const scene::St
     frame_.end();
     image::Image img = frame_.resolved().read(0);
     // Premultiplied to straight alpha (a transparent background).
-    for (auto& p : img.pixels())
-        if (p.a > 0.0f && p.a < 1.0f) p = glm::vec4(glm::vec3(p) / p.a, p.a);
+    image::unpremultiply(img);
     return img;
 }
 
