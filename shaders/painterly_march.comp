@@ -3,7 +3,8 @@
 // its anchor from the G-buffers (orientation from a global angle, the projected normal or the
 // projected principal curvature direction; thickness global, from slant or from Gaussian
 // curvature, never above ε; length shrinking to the thickness where the projected vector
-// vanishes; per-stroke jitter of Lab colour, size and angle), the fuzzy visibility test against
+// vanishes; per-stroke jitter of Lab colour, size, angle, length, thickness, bending and the
+// wiggle's amplitude, each changing only its attribute), the fuzzy visibility test against
 // the depth under the anchor, and true stroke marching: the backbone grown from the anchor in
 // both directions, along its bend, until the blurred colour differs from the anchor's by more
 // than a ΔE threshold or the blurred depth by more than a depth threshold.
@@ -16,7 +17,9 @@ layout(local_size_x = 64) in;
 struct StrokeIn {
     vec4 anchor;  // x, y (pixels, y up), eye depth, unused
     vec4 rand;    // jitter of L, a, b and size, each in [−1, 1]
-    vec4 rand2;   // jitter of the angle in [−1, 1], the brush's noise seed, unused, unused
+    vec4 rand2;   // jitter of the angle in [−1, 1], the brush's noise seed (its fraction the
+                  // wiggle's phase), unused, unused
+    vec4 rand3;   // jitter of length, thickness, bending and wiggle, each in [−1, 1]
 };
 layout(std430, binding = 0) readonly buffer Inputs { StrokeIn strokes_in[]; };
 layout(std430, binding = 1) writeonly buffer Outputs { StrokeOut strokes_out[]; };
@@ -41,6 +44,11 @@ uniform float u_jitter_color;   // ΔE
 uniform int u_visibility_only;  // 1: replaying a sequence's state; only the visibility is needed
 uniform float u_jitter_size;    // fraction
 uniform float u_jitter_angle;   // radians
+uniform float u_jitter_length;  // fraction
+uniform float u_jitter_thickness;  // fraction
+uniform float u_jitter_bending;    // radians
+uniform float u_wiggle;         // the wiggle's amplitude (thicknesses)
+uniform float u_jitter_wiggle;  // thicknesses
 uniform float u_color_threshold;  // ΔE (< 0: no colour cut-off)
 uniform float u_depth_threshold;  // eye units (< 0: no depth cut-off)
 uniform float u_visibility;       // eye units (< 0: no visibility test)
@@ -118,10 +126,15 @@ void main() {
         float k = u_thickness_mode == 2 ? abs(c.w) : c.z;  // Gaussian, or the magnitude
         t *= mix(1.0, 1.0 - clamp(k, 0.0, 1.0), u_thickness_weight);
     }
+    // Jitter: size scales length and thickness together, the others one attribute each.
     float size = 1.0 + u_jitter_size * si.rand.w;
-    float thickness = clamp(t * size, 0.05, 1.0) * u_epsilon;
-    float full = max(thickness, mix(thickness, u_length * size, shown));
-    float kappa = u_bending / max(full, 1.0);
+    float thickness =
+        clamp(t * size * (1.0 + u_jitter_thickness * si.rand3.y), 0.05, 1.0) * u_epsilon;
+    float len = u_length * size * (1.0 + u_jitter_length * si.rand3.x);
+    float full = max(thickness, mix(thickness, len, shown));
+    // The bending is the turn over the full length, whatever that length.
+    float kappa = (u_bending + u_jitter_bending * si.rand3.z) / max(full, 1.0);
+    float wiggle = max(0.0, u_wiggle + u_jitter_wiggle * si.rand3.w) * thickness;
     // The reference under the anchor, and the colour with its Lab jitter.
     vec4 ref = blurred_at(p);
     vec3 lab = linear_to_lab(ref.rgb);
@@ -134,5 +147,6 @@ void main() {
     so.shape = vec4(thickness, back, fwd, kappa);
     so.color = vec4(max(color, vec3(0.0)), visible ? 1.0 : 0.0);
     so.extra.y = full;
+    so.extra.w = wiggle;
     strokes_out[i] = so;
 }

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <glm/geometric.hpp>
@@ -169,6 +170,141 @@ TEST(Painterly, SlantThicknessUsesTheTrueViewVector) {
     ASSERT_GT(strokes, 200);
     ASSERT_GT(edge, 10);     // strokes where n·v and n.z differ by 30 %
     EXPECT_LT(worst, 0.03);  // within the pixel under the anchor
+}
+
+// A plane facing the camera, lit evenly: every stroke has the same attributes without jitter.
+mesh::TriangleMesh facing_plane(float half) {
+    mesh::TriangleMesh m;
+    m.positions = {{-half, -half, 0}, {half, -half, 0}, {half, half, 0}, {-half, half, 0}};
+    m.normals.assign(4, glm::vec3(0, 0, 1));
+    m.triangles = {{0, 1, 2}, {0, 2, 3}};
+    return m;
+}
+
+std::map<std::uint64_t, StrokeRecord> strokes_by_id(const mesh::TriangleMesh& m,
+                                                    const scene::Camera& cam,
+                                                    const std::string& layer, int w, int h) {
+    const scene::Style st = style(layer);
+    PainterlyRenderer r(m, painterly_from_style(st));
+    r.render(cam, st, w, h, false);
+    std::map<std::uint64_t, StrokeRecord> out;
+    for (const StrokeRecord& s : r.strokes(0))
+        if (s.visible) out[s.id] = s;
+    return out;
+}
+
+TEST(Painterly, EachJitterChangesOnlyItsAttribute) {
+    // Ch. 3.3.2: length, orientation, thickness, bending and wiggling are each jittered per
+    // stroke. Against the same strokes without jitter (same ids), an amount of one changes that
+    // attribute for most strokes, within its range, and leaves every other as it was. The
+    // bending is a turn over the full length: with the length jittered the curvature changes,
+    // the turn (curvature × length) does not; the wiggle is measured in thicknesses.
+    gl::headless_context();
+    constexpr int W = 240, H = 180;
+    const mesh::TriangleMesh m = facing_plane(3.0f);
+    const scene::Camera cam = looking_down_z(5.0f);
+    const std::string base =
+        R"({"epsilon": 10, "length": 30, "thickness": 0.5, "angle": 20, "bending": 40, )"
+        R"("wiggle": 0.5, "color_threshold": false, "depth_threshold": false, )"
+        R"("brush": "square", "end_fade": 0, "jitter": {"color": 0, "size": 0, "angle": 0)";
+    const auto plain = strokes_by_id(m, cam, base + "}}", W, H);
+    ASSERT_GT(plain.size(), 100u);
+    struct Case {
+        const char* key;
+        double amount;
+        int changed;  // which attribute: 0 length, 1 thickness, 2 direction, 3 turn, 4 wiggle,
+                      // 5 colour
+    };
+    const Case cases[] = {{"length", 0.5, 0}, {"thickness", 0.5, 1}, {"angle", 20, 2},
+                          {"bending", 30, 3}, {"wiggle", 0.4, 4},    {"color", 10, 5}};
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.key);
+        const auto jittered =
+            strokes_by_id(m, cam, base + fmt::format(R"(, "{}": {}}}}})", c.key, c.amount), W, H);
+        ASSERT_EQ(jittered.size(), plain.size());  // jitter moves no anchor
+        int changed[6] = {0, 0, 0, 0, 0, 0};
+        double worst[6] = {0, 0, 0, 0, 0, 0};  // the largest relative change
+        for (const auto& [id, p] : plain) {
+            ASSERT_TRUE(jittered.count(id));
+            const StrokeRecord& q = jittered.at(id);
+            const double turn_p = p.curvature * p.length, turn_q = q.curvature * q.length;
+            const double d[6] = {
+                std::abs(q.length / p.length - 1.0),
+                std::abs(q.thickness / p.thickness - 1.0),
+                std::acos(std::clamp(double(glm::dot(p.direction, q.direction)), -1.0, 1.0)),
+                std::abs(turn_q - turn_p),
+                std::abs((q.wiggle / q.thickness) / (p.wiggle / p.thickness) - 1.0),
+                glm::length(q.color - p.color)};
+            for (int a = 0; a < 6; ++a) {
+                changed[a] += d[a] > 1e-3;
+                worst[a] = std::max(worst[a], d[a]);
+            }
+            EXPECT_NEAR(glm::length(q.anchor - p.anchor), 0.0, 1e-4);
+        }
+        const int n = static_cast<int>(plain.size());
+        for (int a = 0; a < 6; ++a) {
+            if (a == c.changed) {
+                EXPECT_GT(changed[a], n * 8 / 10) << "attribute " << a;
+            } else {
+                EXPECT_EQ(changed[a], 0) << "attribute " << a << " changed by up to " << worst[a];
+            }
+        }
+        // Within the amount: relative for length, thickness and wiggle (the wiggle in
+        // thicknesses, its amount over the base 0.5), angles in radians.
+        const double range[6] = {
+            c.amount,       c.amount, glm::radians(c.amount), glm::radians(c.amount),
+            c.amount / 0.5, 1.0};
+        if (c.changed < 5) EXPECT_LE(worst[c.changed], range[c.changed] + 1e-3);
+    }
+}
+
+TEST(Painterly, AWigglingStrokeLeavesItsStraightBand) {
+    // A few long horizontal strokes (one particle per triangle: a coarse plane, k·ε larger than
+    // its triangles, so nothing is subdivided). Without wiggle every painted pixel lies within
+    // half a thickness of some stroke's backbone line; with a wiggle of one thickness the
+    // strokes swing out to about 1.5 thicknesses from it, and never farther.
+    gl::headless_context();
+    constexpr int W = 320, H = 240;
+    const mesh::TriangleMesh m = facing_plane(1.0f);
+    const scene::Camera cam = looking_down_z(5.0f);
+    for (double wiggle : {0.0, 1.0}) {
+        SCOPED_TRACE(wiggle);
+        const scene::Style st = style(
+            fmt::format(R"({{"epsilon": 12, "k": 8, "length": 120, "thickness": 1, "angle": 0, )"
+                        R"("wiggle": {}, "wiggle_waves": 2, "color_threshold": false, )"
+                        R"("depth_threshold": false, "visibility": false, "brush": "square", )"
+                        R"("end_fade": 0, "jitter": {{"color": 0, "size": 0, "angle": 0}}}})",
+                        wiggle));
+        PainterlyRenderer r(m, painterly_from_style(st));
+        const image::Image img = r.render(cam, st, W, H, false);
+        const auto& strokes = r.strokes(0);
+        ASSERT_FALSE(strokes.empty());
+        const float t = strokes[0].thickness;
+        double farthest = 0;
+        int painted = 0;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                if (img.at(x, y).a < 0.5f) continue;
+                ++painted;
+                const glm::vec2 p(x + 0.5f, H - (y + 0.5f));  // y up, as the records
+                double nearest = 1e9;
+                for (const StrokeRecord& s : strokes) {
+                    const glm::vec2 d = p - s.anchor;
+                    const float along = glm::dot(d, s.direction);
+                    if (along < -(s.back + t) || along > s.forward + t) continue;
+                    nearest = std::min(nearest,
+                                       double(std::abs(d.x * s.direction.y - d.y * s.direction.x)));
+                }
+                farthest = std::max(farthest, nearest);
+            }
+        ASSERT_GT(painted, 500);
+        if (wiggle == 0.0) {
+            EXPECT_LE(farthest, 0.5 * t + 1.0);
+        } else {
+            EXPECT_GT(farthest, 1.2 * t);
+            EXPECT_LE(farthest, 1.5 * t + 1.0);
+        }
+    }
 }
 
 TEST(Painterly, ColourCutOffStopsStrokesAtAColourEdge) {

@@ -297,6 +297,9 @@ std::vector<ParamSpec> build() {
     b.number("painterly.layers[].angle", 45, -360, 360, "global orientation, degrees");
     b.number("painterly.layers[].rotation", 0, -360, 360, "added to the orientation, degrees");
     b.number("painterly.layers[].bending", 0, -360, 360, "curve along the stroke, degrees");
+    b.number("painterly.layers[].wiggle", 0, 0, 2,
+             "a sideways wave along the stroke, its amplitude in thicknesses");
+    b.number("painterly.layers[].wiggle_waves", 1.5, 0.25, 8, "waves over the stroke's length");
     b.number("painterly.layers[].color_threshold", 15, 0, 400,
              "ΔE at which a stroke stops (false: never)")
         .or_false = true;
@@ -308,8 +311,13 @@ std::vector<ParamSpec> build() {
         .or_false = true;
     b.group("painterly.layers[].jitter", "per-stroke randomness");
     b.number("painterly.layers[].jitter.color", 4, 0, 100, "ΔE");
-    b.number("painterly.layers[].jitter.size", 0.15, 0, 0.9, "relative");
-    b.number("painterly.layers[].jitter.angle", 8, 0, 180, "degrees");
+    b.number("painterly.layers[].jitter.size", 0.15, 0, 0.9,
+             "length and thickness together, relative");
+    b.number("painterly.layers[].jitter.angle", 8, 0, 180, "orientation, degrees");
+    b.number("painterly.layers[].jitter.length", 0, 0, 0.9, "length alone, relative");
+    b.number("painterly.layers[].jitter.thickness", 0, 0, 0.9, "thickness alone, relative");
+    b.number("painterly.layers[].jitter.bending", 0, 0, 360, "the turn along the stroke, degrees");
+    b.number("painterly.layers[].jitter.wiggle", 0, 0, 2, "the wiggle's amplitude, thicknesses");
     b.file("painterly.layers[].brush", "round", {"square", "round", "pencil", "paint", "wash"},
            "the brush: a built-in or a .png picture (its alpha, or its darkness)");
     b.number("painterly.layers[].end_fade", 1, 0, 1, "how the stroke fades at its ends");

@@ -24,7 +24,9 @@
 namespace depict::render {
 namespace {
 
-constexpr int kSegments = 8;
+constexpr int kSegments = 8;                   //!< quads along a stroke
+constexpr int kWiggleSegments = 32;            //!< along a wiggling one
+constexpr std::size_t kVec4PerInput = 4;       //!< StrokeIn: four vec4
 constexpr std::size_t kFloatsPerStroke = 16;   // StrokeOut: four vec4
 constexpr std::size_t kMaxAnchors = 4u << 20;  // per layer, object and frame
 
@@ -59,6 +61,8 @@ PainterlyLayer parse_layer(const scene::StyleReader& r) {
     l.angle_deg = static_cast<float>(r.number("angle"));
     l.rotation_deg = static_cast<float>(r.number("rotation"));
     l.bending_deg = static_cast<float>(r.number("bending"));
+    l.wiggle = static_cast<float>(r.number("wiggle"));
+    l.wiggle_waves = static_cast<float>(r.number("wiggle_waves"));
     l.color_threshold = threshold(r, "color_threshold");
     l.depth_threshold = threshold(r, "depth_threshold");
     l.visibility = threshold(r, "visibility");
@@ -67,6 +71,10 @@ PainterlyLayer parse_layer(const scene::StyleReader& r) {
     l.jitter_color = static_cast<float>(j.number("color"));
     l.jitter_size = static_cast<float>(j.number("size"));
     l.jitter_angle_deg = static_cast<float>(j.number("angle"));
+    l.jitter_length = static_cast<float>(j.number("length"));
+    l.jitter_thickness = static_cast<float>(j.number("thickness"));
+    l.jitter_bending_deg = static_cast<float>(j.number("bending"));
+    l.jitter_wiggle = static_cast<float>(j.number("wiggle"));
     const std::string b = r.string("brush", r.spec("brush").def.get<std::string>());
     if (b == "square")
         l.brush = Brush::Square;
@@ -208,11 +216,10 @@ PainterlyRenderer::PainterlyRenderer(const mesh::TriangleMesh& mesh, const Paint
             layer->brush = std::make_unique<gl::Texture2D>(l.brush_image);
         const int b = static_cast<int>(l.brush);
         if (!stroke_programs_.count(b))
-            stroke_programs_.emplace(
-                b, gl::Program({"painterly_stroke.vert", "painterly_stroke.frag"},
-                               gl::embedded_shader_sources(),
-                               "#define BRUSH " + std::to_string(b) + "\n#define SEGMENTS " +
-                                   std::to_string(kSegments) + "\n"));
+            stroke_programs_.emplace(b,
+                                     gl::Program({"painterly_stroke.vert", "painterly_stroke.frag"},
+                                                 gl::embedded_shader_sources(),
+                                                 "#define BRUSH " + std::to_string(b) + "\n"));
         layers_.push_back(std::move(layer));
     }
     stats_.resize(layers_.size());
@@ -369,9 +376,13 @@ image::Image PainterlyRenderer::render(const scene::Camera& cam, const scene::St
         prog.set("u_viewport", glm::vec2(width, height));
         prog.set("u_opacity", pl.opacity);
         prog.set("u_end_fade", pl.end_fade);
+        const bool wiggles = pl.wiggle > 0.0f || pl.jitter_wiggle > 0.0f;
+        const int segments = wiggles ? kWiggleSegments : kSegments;
+        prog.set("u_segments", segments);
+        prog.set("u_wiggle_waves", pl.wiggle_waves);
         if (layer.brush) layer.brush->bind(0);
         prog.set("u_brush", 0);
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 2 * (kSegments + 1),
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 2 * (segments + 1),
                               static_cast<GLsizei>(layer.order.size()));
         // The layer alone (the second target, cleared after each layer), for its pass.
         if (layers) frame_.read_and_clear(1, (*layers)[i]);
@@ -463,7 +474,7 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
     }
     const std::size_t selected_count = st.anchors;
     // 4. The strokes' inputs: the anchor in pixels (y up) and its eye depth, the jitter.
-    std::vector<glm::vec4> in(3 * candidates.size());
+    std::vector<glm::vec4> in(kVec4PerInput * candidates.size());
     for (std::size_t i = 0; i < candidates.size(); ++i) {
         const mesh::Anchor& a = candidates[i];
         const glm::vec4 clip = object_vp[std::min<std::size_t>(a.object, object_vp.size() - 1)] *
@@ -472,14 +483,19 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
         if (clip.w > 0.0f)
             px = glm::vec2((clip.x / clip.w * 0.5f + 0.5f) * width,
                            (clip.y / clip.w * 0.5f + 0.5f) * height);
-        in[3 * i] = glm::vec4(px, clip.w, 0.0f);
+        glm::vec4* si = &in[kVec4PerInput * i];
+        si[0] = glm::vec4(px, clip.w, 0.0f);
         if (!exact) continue;  // visibility only: no jitter
+        // One stream per stroke id and layer: each attribute its own draws, in a fixed order
+        // (the later ones drawn after the first, so adding them changed no earlier stroke).
         Rng rng(seed_ ^ (a.id * 0x9e3779b97f4a7c15ull), index + 1);
         auto sym = [&] { return static_cast<float>(rng.uniform(-1.0, 1.0)); };
         const float j0 = sym(), j1 = sym(), j2 = sym(), j3 = sym();
-        in[3 * i + 1] = glm::vec4(j0, j1, j2, j3);
+        si[1] = glm::vec4(j0, j1, j2, j3);
         const float j4 = sym();
-        in[3 * i + 2] = glm::vec4(j4, static_cast<float>(rng.uniform(0.0, 100.0)), 0.0f, 0.0f);
+        si[2] = glm::vec4(j4, static_cast<float>(rng.uniform(0.0, 100.0)), 0.0f, 0.0f);
+        const float j5 = sym(), j6 = sym(), j7 = sym(), j8 = sym();
+        si[3] = glm::vec4(j5, j6, j7, j8);
     }
     // 5. Attributes, visibility and marching on the GPU.
     layer.outputs.assign(kFloatsPerStroke * candidates.size(), 0.0f);
@@ -516,6 +532,11 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
         march_program_.set("u_jitter_color", pl.jitter_color);
         march_program_.set("u_jitter_size", pl.jitter_size);
         march_program_.set("u_jitter_angle", glm::radians(pl.jitter_angle_deg));
+        march_program_.set("u_jitter_length", pl.jitter_length);
+        march_program_.set("u_jitter_thickness", pl.jitter_thickness);
+        march_program_.set("u_jitter_bending", glm::radians(pl.jitter_bending_deg));
+        march_program_.set("u_wiggle", pl.wiggle);
+        march_program_.set("u_jitter_wiggle", pl.jitter_wiggle);
         march_program_.set("u_color_threshold", pl.color_threshold);
         march_program_.set("u_depth_threshold",
                            pl.depth_threshold < 0 ? -1.0f : pl.depth_threshold * radius_);
@@ -594,6 +615,8 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
         rec.color = glm::vec3(out[8], out[9], out[10]);
         rec.visible = visible;
         rec.depth = out[12];
+        rec.length = out[13];
+        rec.wiggle = out[15];
         rec.age = s.age;
         rec.object = a.object;
         records.push_back(rec);

@@ -19,9 +19,12 @@
 //! renderer is toon, lambert, phong or xtoon), "length" (px, 30), "thickness" (fraction of ε, 1),
 //! "thickness_from": "global"|"slant"|"curvature"|"curvature_magnitude", "thickness_weight" (1),
 //! "orientation": "global"|"silhouette"|"curvature", "angle" (degrees, 45), "rotation" (degrees),
-//! "bending" (degrees the stroke turns over its length), "color_threshold" (ΔE, 15, or false),
-//! "depth_threshold" (fraction of the model's radius, 0.08, or false), "visibility" (fraction
-//! of the radius, 0.03, or false), "jitter": {"color" ΔE, "size", "angle" degrees}, "brush":
+//! "bending" (degrees the stroke turns over its length), "wiggle" (a sideways sine wave along
+//! the stroke, amplitude in thicknesses, 0), "wiggle_waves" (1.5), "color_threshold" (ΔE, 15, or
+//! false), "depth_threshold" (fraction of the model's radius, 0.08, or false), "visibility"
+//! (fraction of the radius, 0.03, or false), "jitter": {"color" ΔE, "size", "angle" degrees,
+//! "length", "thickness", "bending" degrees, "wiggle" thicknesses} (each per stroke, seeded by its
+//! id, and changing only its attribute; "size" scales length and thickness together), "brush":
 //! "square"|"round"|"pencil"|"paint"|"wash"|"FILE.png", "end_fade" (0–1), "opacity" (0–1).
 
 #include <cstdint>
@@ -63,10 +66,14 @@ struct PainterlyLayer {
     float thickness_weight = 1.0f;
     StrokeOrientation orientation = StrokeOrientation::Global;
     float angle_deg = 45.0f, rotation_deg = 0.0f, bending_deg = 0.0f;
+    float wiggle = 0.0f;            //!< a sideways sine wave's amplitude, in thicknesses
+    float wiggle_waves = 1.5f;      //!< its waves over the stroke's full length
     float color_threshold = 15.0f;  //!< ΔE; < 0: no colour cut-off
     float depth_threshold = 0.08f;  //!< fraction of the model's radius; < 0: none
     float visibility = 0.03f;       //!< fraction of the model's radius; < 0: no test
     float jitter_color = 4.0f, jitter_size = 0.15f, jitter_angle_deg = 8.0f;
+    float jitter_length = 0.0f, jitter_thickness = 0.0f, jitter_bending_deg = 0.0f,
+          jitter_wiggle = 0.0f;
     Brush brush = Brush::Round;
     image::Image brush_image;  //!< Brush::Picture: alpha (or darkness) across × along
     float end_fade = 1.0f, opacity = 1.0f;
@@ -97,6 +104,8 @@ struct StrokeRecord {
     std::uint64_t id = 0;
     glm::vec2 anchor{0.0f}, direction{1.0f, 0.0f};
     float thickness = 0, back = 0, forward = 0, curvature = 0, depth = 0, age = 0;
+    float length = 0;  //!< the full length before marching (caps included)
+    float wiggle = 0;  //!< the sideways wave's amplitude (pixels)
     glm::vec3 color{0.0f};
     bool visible = false;
     std::uint32_t object = 0;
