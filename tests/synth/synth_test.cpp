@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "depict/color/spaces.h"
 #include "depict/core/error.h"
@@ -139,6 +140,79 @@ TEST(Synth, SmoothGradientIsKeptAlongThePath) {
     const auto ref = reference_statistics(a), out = result_statistics(a, s);
     EXPECT_GT(ref.trend_angle, 0.95);
     EXPECT_GT(out.trend_angle, 0.8) << "the orientation keeps turning the same way";
+}
+
+// 1D: `n` hatches square to their chain, 12 apart along it, swinging ±2 across it in turn —
+// along a straight line, or along a semicircle of the same length.
+drawing::Drawing square_hatches(int n, bool semicircle) {
+    drawing::Drawing d;
+    d.width = d.height = 300;
+    const double step = 12, radius = step * (n - 1) / M_PI;
+    for (int i = 0; i < n; ++i) {
+        const double swing = i % 2 ? 2.0 : -2.0;
+        if (semicircle) {  // from the left over the top, the hatches radial
+            const double t = M_PI - M_PI * i / (n - 1);
+            const glm::dvec2 radial(std::cos(t), std::sin(t));
+            d.strokes.push_back(hatch(glm::dvec2(150, 100) + (radius + swing) * radial, t, 10));
+        } else {
+            d.strokes.push_back(hatch({40 + i * step, 150 + swing}, M_PI / 2, 10));
+        }
+    }
+    return d;
+}
+
+TEST(Synth, ACurvedOneDimensionalReferenceKeepsItsNeighbourOffsets) {
+    // Ch. 8: 1D neighbourhoods follow the reference's own chain. Hatches square to a semicircle,
+    // swinging across it, synthesised along a straight path (oriented, full variation) give the
+    // same result as the same hatches drawn along a straight line: elements square to the path,
+    // and each element's offset across the path the same within half a unit (the semicircle's
+    // bend is not taken for a swing). Seen in one global frame instead, the semicircle's hatches
+    // would be copied at every angle and its bend would push them all to one side.
+    const int n = 17;
+    const Analysis line = analyze(square_hatches(n, false), {3.0, Fit::Skeleton, 1});
+    const Analysis curve = analyze(square_hatches(n, true), {3.0, Fit::Skeleton, 1});
+    ASSERT_EQ(line.elements.size(), static_cast<std::size_t>(n));
+    ASSERT_EQ(curve.elements.size(), static_cast<std::size_t>(n));
+    // The chain follows the curve: consecutive elements along it are neighbours in the drawing.
+    for (std::size_t k = 0; k + 1 < curve.chain.size(); ++k)
+        EXPECT_EQ(std::abs(curve.chain[k] - curve.chain[k + 1]), 1);
+    // A loop too: 24 hatches round a circle, chained round it (sorted along one axis, the two
+    // halves would interleave).
+    drawing::Drawing loop;
+    for (int i = 0; i < 24; ++i) {
+        const double t = 2 * M_PI * i / 24;
+        loop.strokes.push_back(
+            hatch(glm::dvec2(100, 100) + 50.0 * glm::dvec2(std::cos(t), std::sin(t)), t, 6));
+    }
+    const Analysis round = analyze(loop, {2.0, Fit::Skeleton, 1});
+    ASSERT_EQ(round.chain.size(), 24u);
+    for (std::size_t k = 0; k + 1 < round.chain.size(); ++k) {
+        const int step = std::abs(round.chain[k] - round.chain[k + 1]);
+        EXPECT_TRUE(step == 1 || step == 23) << k;
+    }
+    Target t;
+    t.dimension = 1;
+    t.path = {{0, 100}, {line.area, 100}};
+    SynthesisOptions o;
+    o.orient = true;
+    o.variation = 1.0;
+    o.seed = 7;
+    const Synthesis a = synthesize(line, t, o), b = synthesize(curve, t, o);
+    ASSERT_EQ(a.seeds.size(), b.seeds.size());
+    ASSERT_GT(a.seeds.size(), 12u);
+    double worst_offset = 0, worst_angle = 0, swing = 0;
+    for (std::size_t i = 0; i < a.boxes.size(); ++i) {
+        const double ya = a.boxes[i].centre.y - 100, yb = b.boxes[i].centre.y - 100;
+        worst_offset = std::max(worst_offset, std::abs(ya - yb));
+        swing = std::max(swing, std::abs(ya));
+        for (const Synthesis* s : {&a, &b}) {
+            const glm::dvec2 u = s->boxes[i].axis;
+            worst_angle = std::max(worst_angle, std::abs(std::abs(u.y) - 1.0));  // square: |y| = 1
+        }
+    }
+    EXPECT_GT(swing, 0.5) << "variation moves elements across the path";
+    EXPECT_LT(worst_offset, 0.5);
+    EXPECT_LT(worst_angle, 1.0 - std::cos(glm::radians(5.0)));
 }
 
 TEST(Synth, AlternatingColoursAlternate) {

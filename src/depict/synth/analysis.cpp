@@ -96,6 +96,168 @@ std::pair<double, double> hull_area_perimeter(std::vector<glm::dvec2> p) {
     return {0.5 * std::abs(area), per};
 }
 
+// 1D: the order of a chain through the centres, following the drawing's own curve (a
+// semicircle, a loop, a spiral) rather than one axis: the longest path of their Euclidean
+// minimum spanning tree, then each centre off it inserted where it lengthens the chain least
+// (cheapest insertion, nearest centres first). Oriented so that it runs along the principal
+// axis of the centres (first to last), so a straight chain runs as the axis does.
+std::vector<int> chain_order(const std::vector<glm::dvec2>& c) {
+    const std::size_t n = c.size();
+    auto dist = [&](std::size_t i, std::size_t j) { return glm::length(c[i] - c[j]); };
+    // Prim's algorithm, O(n²): a reference has tens to thousands of elements.
+    std::vector<int> parent(n, -1);
+    std::vector<double> best(n, 1e300);
+    std::vector<char> in(n, 0);
+    std::vector<std::vector<int>> tree(n);
+    best[0] = 0;
+    for (std::size_t step = 0; step < n; ++step) {
+        std::size_t u = n;
+        for (std::size_t i = 0; i < n; ++i)
+            if (!in[i] && (u == n || best[i] < best[u])) u = i;
+        in[u] = 1;
+        if (parent[u] >= 0) {
+            tree[u].push_back(parent[u]);
+            tree[static_cast<std::size_t>(parent[u])].push_back(static_cast<int>(u));
+        }
+        for (std::size_t i = 0; i < n; ++i)
+            if (!in[i] && dist(u, i) < best[i]) {
+                best[i] = dist(u, i);
+                parent[i] = static_cast<int>(u);
+            }
+    }
+    // The tree's longest path: the farthest node from any, then the farthest from that.
+    auto farthest = [&](int from, std::vector<int>& via) {
+        std::vector<double> d(n, -1.0);
+        via.assign(n, -1);
+        std::vector<int> stack = {from};
+        d[static_cast<std::size_t>(from)] = 0;
+        int far = from;
+        while (!stack.empty()) {
+            const int u = stack.back();
+            stack.pop_back();
+            const auto uu = static_cast<std::size_t>(u);
+            if (d[uu] > d[static_cast<std::size_t>(far)] ||
+                (d[uu] == d[static_cast<std::size_t>(far)] && u < far))
+                far = u;
+            for (int v : tree[uu])
+                if (d[static_cast<std::size_t>(v)] < 0) {
+                    d[static_cast<std::size_t>(v)] = d[uu] + dist(uu, static_cast<std::size_t>(v));
+                    via[static_cast<std::size_t>(v)] = u;
+                    stack.push_back(v);
+                }
+        }
+        return far;
+    };
+    std::vector<int> via;
+    const int end0 = farthest(0, via);
+    const int end1 = farthest(end0, via);
+    std::vector<int> chain;
+    for (int v = end1; v >= 0; v = via[static_cast<std::size_t>(v)]) chain.push_back(v);
+    // The rest, nearest to the chain first, each where it adds the least length.
+    std::vector<char> on(n, 0);
+    for (int v : chain) on[static_cast<std::size_t>(v)] = 1;
+    std::vector<std::pair<double, int>> rest;
+    for (std::size_t i = 0; i < n; ++i)
+        if (!on[i]) {
+            double d = 1e300;
+            for (int v : chain) d = std::min(d, dist(i, static_cast<std::size_t>(v)));
+            rest.emplace_back(d, static_cast<int>(i));
+        }
+    std::sort(rest.begin(), rest.end());
+    for (const auto& [d0, x] : rest) {
+        const auto xx = static_cast<std::size_t>(x);
+        std::size_t at = 0;
+        double cost = dist(xx, static_cast<std::size_t>(chain.front()));
+        for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+            const auto p = static_cast<std::size_t>(chain[k]),
+                       q = static_cast<std::size_t>(chain[k + 1]);
+            const double cst = dist(p, xx) + dist(xx, q) - dist(p, q);
+            if (cst < cost) {
+                cost = cst;
+                at = k + 1;
+            }
+        }
+        if (dist(xx, static_cast<std::size_t>(chain.back())) < cost) at = chain.size();
+        chain.insert(chain.begin() + static_cast<std::ptrdiff_t>(at), x);
+    }
+    const glm::dvec2 axis = geom::fit_box(c).axis;
+    const glm::dvec2 run =
+        c[static_cast<std::size_t>(chain.back())] - c[static_cast<std::size_t>(chain.front())];
+    if (glm::dot(run, axis) < 0) std::reverse(chain.begin(), chain.end());
+    return chain;
+}
+
+// 1D: per element, the unit tangent of its chain there, from its chain neighbours (the chord
+// from the previous to the next: on evenly spaced points of a circle, the tangent itself; on a
+// zigzag, its two ends at the same swing). At either end the turn of the tangents inside the
+// chain is carried on — t₀ = 2·dir(c₂ − c₀) − t₂ as angles, both chords over two steps, so a
+// swing does not tilt it — and with fewer than four elements the chord of the whole chain.
+std::vector<glm::dvec2> chain_tangents(const std::vector<glm::dvec2>& c,
+                                       const std::vector<int>& chain) {
+    std::vector<glm::dvec2> t(c.size(), glm::dvec2(1.0, 0.0));
+    const std::size_t n = chain.size();
+    auto at = [&](std::size_t k) { return c[static_cast<std::size_t>(chain[k])]; };
+    auto unit = [](glm::dvec2 d, glm::dvec2 fallback) {
+        const double l = glm::length(d);
+        return l > 0 ? d / l : fallback;
+    };
+    const glm::dvec2 whole = unit(at(n - 1) - at(0), glm::dvec2(1.0, 0.0));
+    for (std::size_t k = 0; k < n; ++k)
+        t[static_cast<std::size_t>(chain[k])] =
+            n < 4 || k == 0 || k + 1 == n ? whole : unit(at(k + 1) - at(k - 1), whole);
+    if (n >= 4) {
+        auto angle = [](glm::dvec2 u) { return std::atan2(u.y, u.x); };
+        auto extrapolate = [&](glm::dvec2 chord, glm::dvec2 inner) {
+            double turn = angle(inner) - angle(chord);
+            turn = std::remainder(turn, 2.0 * M_PI);
+            const double a = angle(chord) - turn;
+            return glm::dvec2(std::cos(a), std::sin(a));
+        };
+        t[static_cast<std::size_t>(chain[0])] =
+            extrapolate(unit(at(2) - at(0), whole), t[static_cast<std::size_t>(chain[2])]);
+        t[static_cast<std::size_t>(chain[n - 1])] = extrapolate(
+            unit(at(n - 1) - at(n - 3), whole), t[static_cast<std::size_t>(chain[n - 3])]);
+    }
+    return t;
+}
+
+// 1D: each element's shift S in its chain frame (along, across), without the chain's own bend:
+// on a curve, every S leans toward the outside by about κ·d²/2, which is the curve, not the
+// pattern. That lean is the local mean of the across parts, weighted 1/8, 1/4, 1/4, 1/4, 1/8
+// over the element and two neighbours each way (zero for an alternation, so a zigzag keeps
+// its swing), taken out. The chain's two ends have none: their "barycentre" is their one
+// neighbour, so S would be a whole spacing, not a variation, and would move the seeds that copy
+// them by half a spacing along the path.
+std::vector<glm::dvec2> chain_shifts(const Analysis& a) {
+    const std::size_t n = a.chain.size();
+    std::vector<glm::dvec2> local(n, glm::dvec2(0.0));
+    std::vector<char> interior(n, 0);
+    for (std::size_t k = 0; k < n; ++k) {
+        const auto e = static_cast<std::size_t>(a.chain[k]);
+        const glm::dvec2 t = a.chain_tangent[e], nrm(-t.y, t.x);
+        local[k] = {glm::dot(a.shift[e], t), glm::dot(a.shift[e], nrm)};
+        interior[k] = a.neighbours[e].size() == 2;
+    }
+    static constexpr double kWeights[5] = {0.125, 0.25, 0.25, 0.25, 0.125};
+    std::vector<glm::dvec2> out(a.elements.size(), glm::dvec2(0.0));
+    for (std::size_t k = 0; k < n; ++k) {
+        glm::dvec2 v(0.0);
+        if (interior[k]) {
+            v = local[k];
+            double sum = 0, w = 0;
+            for (int d = -2; d <= 2; ++d) {
+                const std::ptrdiff_t j = static_cast<std::ptrdiff_t>(k) + d;
+                if (j < 0 || j >= static_cast<std::ptrdiff_t>(n)) continue;
+                if (!interior[static_cast<std::size_t>(j)]) continue;
+                sum += kWeights[d + 2] * local[static_cast<std::size_t>(j)].y;
+                w += kWeights[d + 2];
+            }
+            if (w > 0) v.y -= sum / w;
+        }
+        out[static_cast<std::size_t>(a.chain[k])] = v;
+    }
+    return out;
+}
 }  // namespace
 
 std::vector<glm::dvec2> fit_points(const drawing::Stroke& s, Fit fit) {
@@ -186,19 +348,14 @@ Analysis analyze(const drawing::Drawing& d, const AnalysisOptions& o) {
     for (std::size_t i = 0; i < n; ++i) c[i] = a.elements[i].box.centre;
     a.neighbours.assign(n, {});
     if (o.dimension == 1) {
-        // The chain: order along the principal axis of the centres.
+        a.chain = chain_order(c);
+        for (std::size_t k = 0; k + 1 < n; ++k) {
+            a.neighbours[static_cast<std::size_t>(a.chain[k])].push_back(a.chain[k + 1]);
+            a.neighbours[static_cast<std::size_t>(a.chain[k + 1])].push_back(a.chain[k]);
+        }
+        a.chain_tangent = chain_tangents(c, a.chain);
         const geom::Box spread = geom::fit_box(c);
         a.chain_direction = spread.axis;
-        std::vector<int> order(n);
-        std::iota(order.begin(), order.end(), 0);
-        std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
-            return glm::dot(c[static_cast<std::size_t>(x)], spread.axis) <
-                   glm::dot(c[static_cast<std::size_t>(y)], spread.axis);
-        });
-        for (std::size_t k = 0; k + 1 < n; ++k) {
-            a.neighbours[static_cast<std::size_t>(order[k])].push_back(order[k + 1]);
-            a.neighbours[static_cast<std::size_t>(order[k + 1])].push_back(order[k]);
-        }
     } else {
         const auto tri = geom::delaunay(c);
         auto edges = geom::unskewed_edges(c, tri, 2.0 * M_PI / 3.0);
@@ -229,6 +386,7 @@ Analysis analyze(const drawing::Drawing& d, const AnalysisOptions& o) {
         spacing += dist;
         links += 1;
     }
+    if (o.dimension == 1) a.chain_shift = chain_shifts(a);
     a.mean_length = len / static_cast<double>(n);
     a.mean_spacing = links > 0 ? spacing / links : a.mean_length;
     if (o.dimension == 1) {

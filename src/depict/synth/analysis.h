@@ -9,10 +9,12 @@
 //!    boxes < ε) or continue each other (for any of the four axis configurations: every corner of
 //!    one within ε/2 of the other's axis line, and a gap < ε between their projections on it).
 //!    A merged element is refitted to all its strokes' points.
-//!  - Distribution: 1D, a chain of the elements ordered along the principal axis of their
-//!    centres; 2D, the Delaunay triangulation of the centres keeping the edges of triangles
-//!    with no angle above 2π/3. Per element the shift vector S = centre − barycentre of its
-//!    neighbours.
+//!  - Distribution: 1D, a chain of the elements following the drawing's own curve (the longest
+//!    path of the centres' minimum spanning tree, the others inserted where they lengthen it
+//!    least; run along the centres' principal axis), each element with the chain's tangent as
+//!    its local frame, so curved and looping references work; 2D, the Delaunay triangulation of the
+//!    centres keeping the edges of triangles with no angle above 2π/3. Per element the shift vector
+//!    S = centre − barycentre of its neighbours.
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -50,10 +52,14 @@ struct Analysis {
     std::vector<std::vector<int>> neighbours;  //!< per element, sorted
     std::vector<glm::dvec2> shift;             //!< S_ref per element (0 without neighbours)
     std::vector<double> neighbourhood_area;    //!< area of each element's neighbourhood
-    glm::dvec2 chain_direction{1.0, 0.0};      //!< 1D: the unit direction of the chain
-    double mean_length = 0;                    //!< L, the mean element length
-    double mean_spacing = 0;                   //!< mean distance between neighbours
-    double area = 0;                           //!< 2D: the area the elements cover; 1D: length
+    glm::dvec2 chain_direction{1.0, 0.0};      //!< 1D: the centres' principal axis
+    std::vector<int> chain;                    //!< 1D: the elements in chain order
+    std::vector<glm::dvec2> chain_tangent;     //!< 1D: per element, the chain's unit tangent
+    //! 1D: per element, S in its chain frame (along, across), the chain's own bend taken out.
+    std::vector<glm::dvec2> chain_shift;
+    double mean_length = 0;   //!< L, the mean element length
+    double mean_spacing = 0;  //!< mean distance between neighbours
+    double area = 0;          //!< 2D: the area the elements cover; 1D: length
 };
 
 //! \brief Points an element is fitted to, for one stroke.

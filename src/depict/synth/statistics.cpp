@@ -139,7 +139,11 @@ PatternStatistics reference_statistics(const Analysis& a, double sigma_col) {
     for (const auto& e : a.elements) {
         boxes.push_back(e.box);
         colors.push_back(e.color);
-        if (a.options.dimension == 1) along.push_back(glm::dot(e.box.centre, a.chain_direction));
+    }
+    if (a.options.dimension == 1) {  // the rank along the chain (its own curve)
+        along.assign(a.elements.size(), 0.0);
+        for (std::size_t k = 0; k < a.chain.size(); ++k)
+            along[static_cast<std::size_t>(a.chain[k])] = static_cast<double>(k);
     }
     return common(boxes, colors, a.neighbours, a.area, reference_axis(a), along, sigma_col);
 }

@@ -31,22 +31,23 @@ struct Measures {
     }
 };
 
-Measures measures_of(const Analysis& a) {
+// `boxes`: the reference's, each in the frame its comparisons use.
+Measures measures_of(const Analysis& a, const std::vector<geom::Box>& boxes) {
     Measures m;
     m.n = a.elements.size();
     const std::size_t nn = m.n * m.n;
     for (auto* v : {&m.shape, &m.par, &m.ov, &m.sup, &m.col}) v->assign(nn, 0.0f);
     parallel_for(0, m.n, [&](std::size_t i) {
-        const auto& x = a.elements[i];
+        const geom::Box& x = boxes[i];
         for (std::size_t j = 0; j < m.n; ++j) {
-            const auto& y = a.elements[j];
+            const geom::Box& y = boxes[j];
             const std::size_t k = i * m.n + j;
-            m.shape[k] = static_cast<float>(geom::centred_hausdorff(x.box, y.box));
-            m.par[k] = static_cast<float>(geom::axis_angle(x.box, y.box));
-            const double la = std::max(x.box.length(), 1e-9), lb = std::max(y.box.length(), 1e-9);
+            m.shape[k] = static_cast<float>(geom::centred_hausdorff(x, y));
+            m.par[k] = static_cast<float>(geom::axis_angle(x, y));
+            const double la = std::max(x.length(), 1e-9), lb = std::max(y.length(), 1e-9);
             m.ov[k] = static_cast<float>(std::max(la / lb, lb / la));
-            m.sup[k] = static_cast<float>(std::abs(x.box.thickness() - y.box.thickness()));
-            m.col[k] = d_rgb(x.color, y.color);
+            m.sup[k] = static_cast<float>(std::abs(x.thickness() - y.thickness()));
+            m.col[k] = d_rgb(a.elements[i].color, a.elements[j].color);
         }
     });
     return m;
@@ -143,12 +144,26 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
     if (nt == 0) throw InputError("no element fits in the target");
     out.neighbours = link(out.seeds, target.dimension);
 
-    // Local frames: canvas axes in 2D; along the chain (reference) or the path (target) in 1D.
-    std::vector<Frame> tframe(nt);
-    if (target.dimension == 1)
+    // Local frames: canvas axes in 2D; in 1D along the chain at each reference element (its own
+    // curve) and along the path at each seed.
+    std::vector<Frame> tframe(nt), rframe(nref);
+    if (target.dimension == 1) {
         for (std::size_t i = 0; i < nt; ++i) tframe[i].along = tangents[i];
-    Frame rframe;
-    if (target.dimension == 1) rframe.along = ref.chain_direction;
+        for (std::size_t r = 0; r < nref; ++r) rframe[r].along = ref.chain_tangent[r];
+    }
+    // 1D with orient: elements are compared, exchanged and copied in their frames (an element
+    // square to a curved reference stays square to the path); otherwise as drawn.
+    const bool oriented = target.dimension == 1 && o.orient;
+    auto angle_of = [](glm::dvec2 u) { return std::atan2(u.y, u.x); };
+    std::vector<double> ref_angle(nref, 0.0), path_angle(nt, 0.0);
+    std::vector<geom::Box> rbox(nref);
+    for (std::size_t r = 0; r < nref; ++r) {
+        if (oriented) ref_angle[r] = angle_of(rframe[r].along);
+        rbox[r] = ref.elements[r].box;
+        rbox[r].axis = rotate(rbox[r].axis, -ref_angle[r]);
+    }
+    if (oriented)
+        for (std::size_t i = 0; i < nt; ++i) path_angle[i] = angle_of(tangents[i]);
 
     // Reference neighbourhoods (offsets in the local frame), for every ring count up to o.rings.
     std::vector<std::vector<int>> rring(nref);
@@ -156,10 +171,10 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
     for (std::size_t r = 0; r < nref; ++r) {
         rring[r] = ring_neighbourhood(ref.neighbours, static_cast<int>(r), o.rings);
         for (int j : rring[r])
-            roff[r].push_back(rframe.local(ref.elements[static_cast<std::size_t>(j)].box.centre -
-                                           ref.elements[r].box.centre));
+            roff[r].push_back(rframe[r].local(ref.elements[static_cast<std::size_t>(j)].box.centre -
+                                              ref.elements[r].box.centre));
     }
-    const Measures m = measures_of(ref);
+    const Measures m = measures_of(ref, rbox);
     const double L = ref.mean_length;
     const double s_shape = o.sigma_shape * L, s_sup = o.sigma_sup * L;
 
@@ -294,11 +309,9 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
 
     // Copy each chosen element's strokes to its seed.
     std::vector<double> turn(nt, 0.0);
-    if (target.dimension == 1 && o.orient) {
-        const double base = std::atan2(rframe.along.y, rframe.along.x);
+    if (oriented)
         for (std::size_t i = 0; i < nt; ++i)
-            turn[i] = std::atan2(tangents[i].y, tangents[i].x) - base;
-    }
+            turn[i] = path_angle[i] - ref_angle[static_cast<std::size_t>(out.source[i])];
     out.element_strokes.assign(nt, {});
     std::vector<geom::Box> boxes(nt);
     std::vector<glm::vec3> colors(nt);
@@ -324,10 +337,12 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
     if (o.variation > 0) {
         auto similar = [&](int param, std::size_t i) {
             std::vector<int> c;
+            geom::Box here = boxes[i];  // in its frame, as the reference's are
+            here.axis = rotate(here.axis, -path_angle[i]);
             for (std::size_t r = 0; r < nref; ++r) {
-                const auto& b = ref.elements[r].box;
+                const auto& b = rbox[r];
                 const bool ok =
-                    param == 0 ? geom::axis_angle(b, boxes[i]) < o.sigma_par
+                    param == 0 ? geom::axis_angle(b, here) < o.sigma_par
                     : param == 1
                         ? std::max(b.length() / std::max(boxes[i].length(), 1e-9),
                                    boxes[i].length() / std::max(b.length(), 1e-9)) < o.sigma_ov
@@ -345,7 +360,8 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
                 const std::size_t pick = std::min(
                     c.size() - 1,
                     static_cast<std::size_t>(rng.uniform() * static_cast<double>(c.size())));
-                const Element& donor = ref.elements[static_cast<std::size_t>(c[pick])];
+                const auto donor_index = static_cast<std::size_t>(c[pick]);
+                const Element& donor = ref.elements[donor_index];
                 geom::Box& b = boxes[i];
                 const glm::dvec2 ctr = b.centre;
                 auto each = [&](auto&& fn) {
@@ -354,7 +370,8 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
                             fn(p);
                 };
                 if (param == 0) {  // orientation: turn about the centre to the donor's angle
-                    double da = (donor.box.angle() + turn[i]) - b.angle();
+                    double da =
+                        (donor.box.angle() + path_angle[i] - ref_angle[donor_index]) - b.angle();
                     while (da > M_PI / 2) da -= M_PI;
                     while (da < -M_PI / 2) da += M_PI;
                     each([&](drawing::Sample& p) {
@@ -404,7 +421,7 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
             if (!(a_ref > 0)) continue;
             glm::dvec2 s_ref = ref.shift[src];
             if (target.dimension == 1) {  // the shift in the chain's frame, then the path's
-                const glm::dvec2 l = rframe.local(s_ref);
+                const glm::dvec2 l = ref.chain_shift[src];
                 const glm::dvec2 u = tframe[i].along, v(-u.y, u.x);
                 s_ref = l.x * u + l.y * v;
             }

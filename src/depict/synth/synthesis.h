@@ -8,19 +8,22 @@
 //!    nearest the reference's centre, so smooth variations extend both ways). For each seed, its
 //!    already synthesised neighbours within `rings` graph steps are compared with the rings of
 //!    every reference element: pairs of mutually nearest neighbours (offsets in the local frame:
-//!    canvas axes in 2D, (along, across) the chain or path in 1D), then the measures — shape
+//!    canvas axes in 2D; in 1D (along, across) the reference's chain at each element — its own
+//!    curve — and the path at each seed), then the measures — shape
 //!    (symmetric Hausdorff of the centred boxes), parallelism (axis angle), overlap (ratio of
-//!    lengths), superimposition (difference of thicknesses), colour (sRGB distance / √3) —
+//!    lengths), superimposition (difference of thicknesses), colour (d_RGB against σcol) —
 //!    averaged over the pairs. A reference element is a candidate when
 //!    col ∧ (shape ∨ (par ∧ ov ∧ sup)) against the thresholds; one candidate is drawn with the
 //!    seeded generator, or, when none passes, the one with the smallest normalised error (colour
 //!    over its threshold plus the better of shape and geometry over theirs).
-//!  - The chosen element's strokes are copied to the seed (1D with `orient`: turned with the
-//!    path's tangent), keeping their colours and widths.
+//!  - The chosen element's strokes are copied to the seed (1D with `orient`: turned from its
+//!    chain tangent to the path's, and compared and exchanged in those frames, so an element
+//!    square to a curved reference stays square to the path), keeping their colours and widths.
 //!  - Variation V ∈ [0, 1] (ch. 8.2.3): each parameter (orientation, length, thickness, colour)
 //!    of each element is, with probability V, exchanged for the value of a similar reference
 //!    element; then elements with at least k neighbours (2 in 1D, 4 in 2D) move to their
-//!    neighbours' barycentre plus V · S_tar, S_tar = S_ref · A(E_tar) / (n · A(E_ref)).
+//!    neighbours' barycentre plus V · S_tar, S_tar = S_ref · A(E_tar) / (n · A(E_ref)) (in 1D,
+//!    S_ref in the chain's frame without the chain's own bend, turned into the path's).
 
 #include <cstdint>
 #include <vector>
