@@ -1,6 +1,8 @@
-// depict color convert | delta: check colours by hand; the palette work builds on the same code.
+// depict color convert | delta | name: check colours by hand; the palette work builds on the
+// same code.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <iostream>
@@ -9,6 +11,7 @@
 #include "cli.h"
 #include "depict/color/difference.h"
 #include "depict/color/spaces.h"
+#include "depict/color/terms.h"
 #include "depict/core/error.h"
 #include "depict/core/log.h"
 
@@ -147,6 +150,52 @@ int run_delta(const ColorOptions& o, const Common& common) {
     return 0;
 }
 
+// The basic colour term of each colour and its fuzzy memberships (ch. 11.2.3, 12.1), largest
+// first; with two colours also Seaborn's similarity S of the pair.
+int run_name(const ColorOptions& o, const Common& common) {
+    const color::Space from = color::parse_space(o.from);
+    const auto colors = parse_colors(o.values, from);
+    nlohmann::json report = nlohmann::json::array();
+    std::vector<color::TermMemberships> all;
+    for (const auto& c : colors) {
+        const color::dvec3 lab = color::convert(c, from, color::Space::Lab);
+        const color::TermMemberships mu = color::term_memberships(lab);
+        all.push_back(mu);
+        std::vector<int> order(color::kBasicTermCount);
+        for (int i = 0; i < color::kBasicTermCount; ++i) order[static_cast<std::size_t>(i)] = i;
+        std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+            return mu[static_cast<std::size_t>(a)] > mu[static_cast<std::size_t>(b)];
+        });
+        const std::string hex = color::to_hex(color::convert(c, from, color::Space::Srgb));
+        const std::string term = color::term_name(color::dominant_term(mu));
+        if (common.json) {
+            nlohmann::json m = nlohmann::json::object();
+            for (int i : order)
+                m[color::term_name(static_cast<color::BasicTerm>(i))] =
+                    mu[static_cast<std::size_t>(i)];
+            report.push_back({{"hex", hex}, {"term", term}, {"memberships", m}});
+        } else {
+            std::string line = hex + " " + term;
+            for (int k = 0; k < 3; ++k) {
+                const int i = order[static_cast<std::size_t>(k)];
+                line +=
+                    fmt::format(" {}={:.3f}", color::term_name(static_cast<color::BasicTerm>(i)),
+                                mu[static_cast<std::size_t>(i)]);
+            }
+            std::cout << line << "\n";
+        }
+    }
+    if (all.size() == 2) {
+        const double s = color::term_similarity(all[0], all[1]);
+        if (common.json)
+            report = {{"colors", report}, {"similarity", s}};
+        else
+            std::cout << fmt::format("similarity {:.4f}", s) << "\n";
+    }
+    if (common.json) print_json(report);
+    return 0;
+}
+
 }  // namespace
 
 Verb add_color(CLI::App& app, Common& common) {
@@ -182,8 +231,20 @@ Verb add_color(CLI::App& app, Common& common) {
     delta->add_option("values", o->values, "Two colours")->required();
     add_common(*delta, common);
 
-    return {color, [o, conv, &common]() {
-                return conv->parsed() ? run_convert(*o, common) : run_delta(*o, common);
+    CLI::App* name = color->add_subcommand(
+        "name",
+        "The basic colour term of each colour (black, white, grey, red, green, yellow, blue, "
+        "brown, orange, pink, purple) and its three largest fuzzy memberships; for two colours "
+        "also their term similarity S (Seaborn et al. 1999) in [0, 1].");
+    name->add_option("--from", o->from, "Space of the input values (default: srgb)")
+        ->default_val("srgb");
+    name->add_option("values", o->values, "Colours: #rrggbb, or three numbers each")->required();
+    add_common(*name, common);
+
+    return {color, [o, conv, name, &common]() {
+                if (conv->parsed()) return run_convert(*o, common);
+                if (name->parsed()) return run_name(*o, common);
+                return run_delta(*o, common);
             }};
 }
 

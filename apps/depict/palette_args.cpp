@@ -38,7 +38,11 @@ void PaletteArgs::add_to(CLI::App& sub) {
                    "picture) or tolerance (raise t until at most N prototypes remain, the thesis)")
         ->capture_default_str();
     sub.add_flag("--keep-terms-apart", keep_terms_apart,
-                 "Never merge modes named by different basic colour terms");
+                 "Never merge modes of different basic colour terms: modes merge only when their "
+                 "term similarity S (fuzzy, Seaborn et al.) is at least --term-similarity");
+    sub.add_option("--term-similarity", term_similarity,
+                   "With --keep-terms-apart: the S in [0, 1] at which two modes may merge")
+        ->capture_default_str();
     sub.add_option("--background", background,
                    "Pixels to ignore: 'alpha' (transparent ones) or a colour #rrggbb as well")
         ->capture_default_str();
@@ -75,6 +79,7 @@ palette::PaletteOptions PaletteArgs::options() const {
         throw InputError("--max-colors-by must be fit or tolerance, got '" + max_colors_by + "'");
     o.fit_max_colors = max_colors_by == "fit";
     o.keep_terms_apart = keep_terms_apart;
+    o.term_similarity = term_similarity;
     if (background != "alpha") o.background = color::parse_hex(background);
     o.background_tolerance = background_tolerance;
     o.max_pixels = max_pixels;

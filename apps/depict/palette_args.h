@@ -15,6 +15,7 @@ struct PaletteArgs {
     std::string max_colors_by = "fit";  //!< fit or tolerance
     int max_colors = 0;
     bool keep_terms_apart = false;
+    double term_similarity = 0.5;
     long long max_pixels = 2048LL * 2048LL;
 
     void add_to(CLI::App& sub);

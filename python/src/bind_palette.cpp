@@ -64,26 +64,29 @@ cli::PaletteArgs palette_args(double tolerance, double sigma_d, double sigma_r,
                               const std::string& metric, const std::string& kernel,
                               const std::string& speedup, double merge_fraction, int max_colors,
                               const std::string& max_colors_by, bool keep_terms_apart,
-                              const std::string& background, double background_tolerance,
-                              long long max_pixels) {
+                              double term_similarity, const std::string& background,
+                              double background_tolerance, long long max_pixels) {
     cli::PaletteArgs a;
     a.tolerance = tolerance, a.sigma_d = sigma_d, a.sigma_r = sigma_r;
     a.metric = metric, a.kernel = kernel, a.speedup = speedup;
     a.merge_fraction = merge_fraction, a.max_colors = max_colors;
     a.max_colors_by = max_colors_by;
-    a.keep_terms_apart = keep_terms_apart, a.background = background;
-    a.background_tolerance = background_tolerance, a.max_pixels = max_pixels;
+    a.keep_terms_apart = keep_terms_apart, a.term_similarity = term_similarity;
+    a.background = background, a.background_tolerance = background_tolerance,
+    a.max_pixels = max_pixels;
     return a;
 }
 
-#define DEPICT_PALETTE_ARGS                                                           \
-    double tolerance, double sigma_d, double sigma_r, const std::string &metric,      \
-        const std::string &kernel, const std::string &speedup, double merge_fraction, \
-        int max_colors, const std::string &max_colors_by, bool keep_terms_apart,      \
-        const std::string &background, double background_tolerance, long long max_pixels
-#define DEPICT_PALETTE_PASS                                                           \
-    tolerance, sigma_d, sigma_r, metric, kernel, speedup, merge_fraction, max_colors, \
-        max_colors_by, keep_terms_apart, background, background_tolerance, max_pixels
+#define DEPICT_PALETTE_ARGS                                                                 \
+    double tolerance, double sigma_d, double sigma_r, const std::string &metric,            \
+        const std::string &kernel, const std::string &speedup, double merge_fraction,       \
+        int max_colors, const std::string &max_colors_by, bool keep_terms_apart,            \
+        double term_similarity, const std::string &background, double background_tolerance, \
+        long long max_pixels
+#define DEPICT_PALETTE_PASS                                                                 \
+    tolerance, sigma_d, sigma_r, metric, kernel, speedup, merge_fraction, max_colors,       \
+        max_colors_by, keep_terms_apart, term_similarity, background, background_tolerance, \
+        max_pixels
 
 PyPalette extract(const py::object& image, DEPICT_PALETTE_ARGS, const py::object& progress) {
     const InputsScope inputs;  // this call's inputs, released when it returns
@@ -318,7 +321,8 @@ Jupyter shows the swatch and a table.)doc")
         py::arg("metric") = d.metric, py::arg("kernel") = d.kernel, py::arg("speedup") = d.speedup,
         py::arg("merge_fraction") = d.merge_fraction, py::arg("max_colors") = d.max_colors,
         py::arg("max_colors_by") = d.max_colors_by,
-        py::arg("keep_terms_apart") = d.keep_terms_apart, py::arg("background") = d.background,
+        py::arg("keep_terms_apart") = d.keep_terms_apart,
+        py::arg("term_similarity") = d.term_similarity, py::arg("background") = d.background,
         py::arg("background_tolerance") = d.background_tolerance,
         py::arg("max_pixels") = d.max_pixels, py::arg("progress") = py::none(),
         R"doc(Extract a picture's colour palette (thesis ch. 11.3): mean-shift regions, then prototypes.
@@ -329,7 +333,8 @@ sigma_d: spatial bandwidth and smallest region width (pixels); sigma_r: range ba
 metric: 'din99b' (default), 'lab', 'din99', 'din99c', 'din99d', 'din99o'. kernel: 'flat' or
 'epanechnikov'. speedup: 'none' or 'trajectory'. max_colors: N colours; max_colors_by: 'fit'
 (the N that stand best for the picture) or 'tolerance' (raise t until at most N remain).
-keep_terms_apart: never merge modes of different basic colour terms. background: 'alpha' or
+keep_terms_apart: never merge modes of different basic colour terms (modes merge only when
+their fuzzy term similarity S reaches term_similarity, 0.5). background: 'alpha' or
 '#rrggbb' to ignore (within background_tolerance ΔE). max_pixels: larger pictures are
 downscaled first. progress: callable(label, done, total); Ctrl-C stops the work.
 The same options and messages as depict palette; returns a depict.Palette.)doc");
@@ -342,7 +347,8 @@ The same options and messages as depict palette; returns a depict.Palette.)doc")
           py::arg("kernel") = d.kernel, py::arg("speedup") = d.speedup,
           py::arg("merge_fraction") = d.merge_fraction, py::arg("max_colors") = d.max_colors,
           py::arg("max_colors_by") = d.max_colors_by,
-          py::arg("keep_terms_apart") = d.keep_terms_apart, py::arg("background") = d.background,
+          py::arg("keep_terms_apart") = d.keep_terms_apart,
+          py::arg("term_similarity") = d.term_similarity, py::arg("background") = d.background,
           py::arg("background_tolerance") = d.background_tolerance,
           py::arg("max_pixels") = d.max_pixels, py::arg("progress") = py::none(),
           R"doc(Recolour a picture through its palette (thesis ch. 11.5); returns a depict.Image.

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "depict/image/io.h"
@@ -93,6 +94,28 @@ TEST(CliColor, ConvertBetweenSpaces) {
     EXPECT_NE(gamut.err.find("outside the sRGB gamut"), std::string::npos);
 }
 
+TEST(CliColor, NameGivesTheBasicTermAndTheSimilarityOfTwo) {
+    // The survey's green and an olive: both green (the olive is a dark yellow-green; a
+    // one-centroid model called it brown); the two centroids of green and brown are unlike.
+    auto r = run_cli({"color", "name", "#15b01a", "#324610"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out.rfind("#15b01a green green=1.000", 0), 0u) << r.out;
+    EXPECT_NE(r.out.find("\n#324610 green green="), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("similarity "), std::string::npos);
+    auto far = run_cli({"color", "name", "--json", "#15b01a", "#653700"});
+    ASSERT_EQ(far.code, 0) << far.err;
+    const auto j = nlohmann::json::parse(far.out);
+    EXPECT_EQ(j["colors"][1]["term"], "brown");
+    EXPECT_NEAR(j["similarity"].get<double>(), 0.0, 1e-9);  // two centroids: S = 0
+    double sum = 0;
+    for (const auto& [k, v] : j["colors"][0]["memberships"].items()) sum += v.get<double>();
+    EXPECT_NEAR(sum, 1.0, 1e-9);
+    // Lab input: the grey axis is grey.
+    auto lab = run_cli({"color", "name", "--from", "lab", "60", "0", "0"});
+    ASSERT_EQ(lab.code, 0) << lab.err;
+    EXPECT_NE(lab.out.find(" grey grey="), std::string::npos) << lab.out;
+}
+
 TEST(CliColor, BadInputsExitWithCode2AndAClearMessage) {
     struct Case {
         std::vector<std::string> args;
@@ -111,6 +134,9 @@ TEST(CliColor, BadInputsExitWithCode2AndAClearMessage) {
         {{"color", "delta", "50", "0", "0"}, "exactly two colours"},
         {{"color", "delta", "--kl", "0", "50", "0", "0", "50", "0", "0"}, "must be > 0"},
         {{"color", "convert", "--to", "lab", "1", "2", "3"}, "--from"},
+        {{"color", "name", "#12345"}, "not a hex colour"},
+        {{"color", "name", "--from", "lab", "50", "0"}, "come in threes"},
+        {{"color", "name", "--from", "hsv", "1", "2", "3"}, "unknown colour space 'hsv'"},
         {{"color"}, "subcommand"},
         {{"frobnicate"}, "frobnicate"},
     };

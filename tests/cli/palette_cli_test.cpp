@@ -109,6 +109,8 @@ TEST(CliPalette, BadInputsExitWith2AndWriteNothing) {
         {{"palette", flag, "-o", out, "--tolerance", "0"}, "--tolerance"},
         {{"palette", flag, "-o", out, "--tolerance", "-2"}, "--tolerance"},
         {{"palette", flag, "-o", out, "--sigma-d", "0"}, "--sigma-d"},
+        {{"palette", flag, "-o", out, "--keep-terms-apart", "--term-similarity", "1.5"},
+         "--term-similarity must be in [0, 1]"},
         {{"palette", flag, "-o", out, "--metric", "ciede2000"}, "--metric"},
         {{"palette", flag, "-o", out, "--kernel", "gauss"}, "--kernel"},
         {{"palette", flag, "-o", out, "--max-colors", "3", "--max-colors-by", "median"},

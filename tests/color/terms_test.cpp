@@ -46,6 +46,29 @@ TEST(ColorTerms, CanonicalCssColoursGetTheirTerm) {
         EXPECT_EQ(term_name(dominant_term(srgb_to_lab(parse_hex(hex)))), term_name(term)) << hex;
 }
 
+TEST(ColorTerms, DarkShadesKeepTheirTerm) {
+    // Olives and dark greens are green, not brown; a dark red is red and a navy blue, blue —
+    // the shades a one-centroid-per-term model gave to a neighbour (its names in the comments).
+    // The hues: #324610 and #3c4d03 (the survey's "dark olive green") are yellow-greens of
+    // lightness 27–30 (CIELAB hue 110–115°, brown's centroid is at 70°).
+    const std::pair<const char*, BasicTerm> cases[] = {
+        {"#324610", BasicTerm::Green},  // was brown
+        {"#3c4d03", BasicTerm::Green},  // was brown
+        {"#556b2f", BasicTerm::Green},  // CSS darkolivegreen
+        {"#645403", BasicTerm::Brown},  // the survey's "olive brown" stays brown
+        {"#800000", BasicTerm::Red},    // CSS maroon, was brown
+        {"#000080", BasicTerm::Blue},   // CSS navy, was purple
+        {"#006400", BasicTerm::Green},  // CSS darkgreen
+    };
+    for (const auto& [hex, term] : cases)
+        EXPECT_EQ(term_name(dominant_term(srgb_to_lab(parse_hex(hex)))), term_name(term)) << hex;
+    // Every prototype names its own term with full membership.
+    for (const TermPrototype& p : term_prototypes()) {
+        const auto mu = term_memberships(srgb_to_lab(parse_hex(p.hex)));
+        EXPECT_NEAR(mu[static_cast<std::size_t>(p.term)], 1.0, 1e-9) << p.survey_name;
+    }
+}
+
 TEST(ColorTerms, SimilarityIsOneForEqualColoursAndLowAcrossTerms) {
     const auto red = term_memberships(srgb_to_lab(parse_hex("#e50000")));
     const auto blue = term_memberships(srgb_to_lab(parse_hex("#0343df")));

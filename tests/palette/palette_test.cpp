@@ -299,9 +299,12 @@ TEST(Palette, MaxColorsFitIsNeverWorseThanThePrototypes) {
     }
 }
 
-TEST(Palette, KeepTermsApartRefusesMixedPrototypes) {
-    // Walk from the red to the orange centroid and take two colours either side of the point
-    // where the dominant term changes.
+TEST(Palette, KeepTermsApartUsesTheFuzzySimilarity) {
+    // Ch. 11.5: the term similarity S constrains the clustering, not hard dominant-term
+    // classes. Walk from the red to the orange centroid: two colours just either side of the
+    // point where the dominant term changes are alike (S ≥ 0.5) and merge though their terms
+    // differ; the two centroids (S low) never merge, at any tolerance; a stricter
+    // --term-similarity splits the close pair too.
     const glm::dvec3 red = color::srgb_to_lab(color::parse_hex("#e50000"));
     const glm::dvec3 orange = color::srgb_to_lab(color::parse_hex("#f97306"));
     double cut = 0;
@@ -311,18 +314,29 @@ TEST(Palette, KeepTermsApartRefusesMixedPrototypes) {
             break;
         }
     ASSERT_GT(cut, 0.0);
-    auto hex_at = [&](double s) {
-        return color::to_hex(color::lab_to_srgb(glm::mix(red, orange, std::clamp(s, 0.0, 1.0))));
+    auto lab_at = [&](double s) { return glm::mix(red, orange, std::clamp(s, 0.0, 1.0)); };
+    auto hex_at = [&](double s) { return color::to_hex(color::lab_to_srgb(lab_at(s))); };
+    auto similarity = [&](double s1, double s2) {
+        return color::term_similarity(color::term_memberships(lab_at(s1)),
+                                      color::term_memberships(lab_at(s2)));
     };
-    const std::string h1 = hex_at(cut - 0.08), h2 = hex_at(cut + 0.08);
-    image::Image img = test::bands_image({h1.c_str(), h2.c_str()}, 20, 20);
-    PaletteOptions o;
-    o.tolerance = 30;
-    EXPECT_EQ(extract_palette(img, o).palette.prototypes.size(), 1u);
-    o.keep_terms_apart = true;
-    const Extraction ex = extract_palette(img, o);
-    ASSERT_EQ(ex.palette.prototypes.size(), 2u);
-    EXPECT_NE(ex.palette.prototypes[0].term, ex.palette.prototypes[1].term);
+    const double close1 = cut - 0.06, close2 = cut + 0.06;  // apart in stage 1 (σr)
+    ASSERT_NE(color::dominant_term(lab_at(close1)), color::dominant_term(lab_at(close2)));
+    ASSERT_GE(similarity(close1, close2), 0.5);
+    ASSERT_LT(similarity(0.0, 1.0), 0.5);
+    auto count = [&](double s1, double s2, bool apart, double min_s) {
+        const std::string h1 = hex_at(s1), h2 = hex_at(s2);
+        image::Image img = test::bands_image({h1.c_str(), h2.c_str()}, 20, 20);
+        PaletteOptions o;
+        o.tolerance = 60;
+        o.keep_terms_apart = apart;
+        o.term_similarity = min_s;
+        return extract_palette(img, o).palette.prototypes.size();
+    };
+    EXPECT_EQ(count(0.0, 1.0, false, 0.5), 1u);  // the tolerance alone merges them
+    EXPECT_EQ(count(0.0, 1.0, true, 0.5), 2u);
+    EXPECT_EQ(count(close1, close2, true, 0.5), 1u) << "hard term classes would split them";
+    EXPECT_EQ(count(close1, close2, true, 0.999), 2u);
 }
 
 TEST(Palette, DeterministicAndDownscaledPastTheLimit) {

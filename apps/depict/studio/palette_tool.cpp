@@ -20,10 +20,10 @@ namespace {
 
 // The options as one string: the cache's key (same options, same extraction).
 std::string key_of(const cli::PaletteArgs& a) {
-    return fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", a.tolerance, a.sigma_d, a.sigma_r,
-                       a.metric, a.kernel, a.speedup, a.merge_fraction, a.max_colors,
-                       a.max_colors_by, a.keep_terms_apart, a.background, a.background_tolerance,
-                       a.max_pixels);
+    return fmt::format("{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}|{}", a.tolerance, a.sigma_d,
+                       a.sigma_r, a.metric, a.kernel, a.speedup, a.merge_fraction, a.max_colors,
+                       a.max_colors_by, a.keep_terms_apart, a.term_similarity, a.background,
+                       a.background_tolerance, a.max_pixels);
 }
 
 double number(const std::string& s) {
@@ -96,11 +96,13 @@ bool PaletteTool::set_option(const std::string& name, const std::string& value) 
         else if (name == "keep-terms-apart") {
             if (value != "on" && value != "off") return fail("keep-terms-apart: on or off");
             a.keep_terms_apart = value == "on";
+        } else if (name == "term-similarity") {
+            a.term_similarity = number(value);
         } else {
             return fail("unknown palette option '" + name +
                         "' (tolerance, sigma-d, sigma-r, metric, kernel, speedup, "
-                        "merge-fraction, max-colors, max-colors-by, keep-terms-apart, background, "
-                        "background-tolerance, max-pixels)");
+                        "merge-fraction, max-colors, max-colors-by, keep-terms-apart, "
+                        "term-similarity, background, background-tolerance, max-pixels)");
         }
         palette::validate_options(a.options());  // the verb's checks and messages
     } catch (const InputError& e) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <vector>
 
 #include "depict/core/error.h"
 
@@ -22,12 +23,33 @@ constexpr TermData kTerms[kBasicTermCount] = {
     {BasicTerm::Purple, "purple", "#7e1e9c"},
 };
 
-// Centroids in DIN99o, computed once.
-const std::array<dvec3, kBasicTermCount>& centroids() {
-    static const std::array<dvec3, kBasicTermCount> c = [] {
-        std::array<dvec3, kBasicTermCount> out{};
-        for (int i = 0; i < kBasicTermCount; ++i)
-            out[i] = lab_to_din99(srgb_to_lab(parse_hex(kTerms[i].hex)), Din99Variant::Din99o);
+// The survey's colours for "dark X" and "light X" beside each term's own: a term spans a range
+// of lightness (a dark green is green, though nearer in DIN99o to brown's centroid than to
+// green's), so each term is the nearest of its prototypes.
+constexpr TermPrototype kPrototypes[] = {
+    {BasicTerm::Black, "black", "#000000"},         {BasicTerm::White, "white", "#ffffff"},
+    {BasicTerm::Grey, "grey", "#929591"},           {BasicTerm::Grey, "dark grey", "#363737"},
+    {BasicTerm::Grey, "light grey", "#d8dcd6"},     {BasicTerm::Red, "red", "#e50000"},
+    {BasicTerm::Red, "dark red", "#840000"},        {BasicTerm::Red, "light red", "#ff474c"},
+    {BasicTerm::Green, "green", "#15b01a"},         {BasicTerm::Green, "dark green", "#033500"},
+    {BasicTerm::Green, "light green", "#96f97b"},   {BasicTerm::Yellow, "yellow", "#ffff14"},
+    {BasicTerm::Yellow, "dark yellow", "#d5b60a"},  {BasicTerm::Yellow, "light yellow", "#fffe7a"},
+    {BasicTerm::Blue, "blue", "#0343df"},           {BasicTerm::Blue, "dark blue", "#00035b"},
+    {BasicTerm::Blue, "light blue", "#95d0fc"},     {BasicTerm::Brown, "brown", "#653700"},
+    {BasicTerm::Brown, "dark brown", "#341c02"},    {BasicTerm::Brown, "light brown", "#ad8150"},
+    {BasicTerm::Orange, "orange", "#f97306"},       {BasicTerm::Orange, "dark orange", "#c65102"},
+    {BasicTerm::Orange, "light orange", "#fdaa48"}, {BasicTerm::Pink, "pink", "#ff81c0"},
+    {BasicTerm::Pink, "dark pink", "#cb416b"},      {BasicTerm::Pink, "light pink", "#ffd1df"},
+    {BasicTerm::Purple, "purple", "#7e1e9c"},       {BasicTerm::Purple, "dark purple", "#35063e"},
+    {BasicTerm::Purple, "light purple", "#bf77f6"},
+};
+
+// The prototypes in DIN99o, computed once.
+const std::vector<dvec3>& prototypes_din99o() {
+    static const std::vector<dvec3> c = [] {
+        std::vector<dvec3> out;
+        for (const auto& p : kPrototypes)
+            out.push_back(lab_to_din99(srgb_to_lab(parse_hex(p.hex)), Din99Variant::Din99o));
         return out;
     }();
     return c;
@@ -51,24 +73,31 @@ BasicTerm parse_term(std::string_view name) {
                      "pink, purple)");
 }
 
+std::span<const TermPrototype> term_prototypes() { return kPrototypes; }
+
 TermMemberships term_memberships(const dvec3& lab) {
     const dvec3 p = lab_to_din99(lab, Din99Variant::Din99o);
-    const auto& c = centroids();
+    const auto& c = prototypes_din99o();
     TermMemberships mu{};
-    std::array<double, kBasicTermCount> d2{};
-    for (int i = 0; i < kBasicTermCount; ++i) {
-        const dvec3 d = p - c[i];
-        d2[i] = d.x * d.x + d.y * d.y + d.z * d.z;
-        if (d2[i] < 1e-18) {  // on a centroid: full membership
+    // Per term, the squared distance to its nearest prototype.
+    std::array<double, kBasicTermCount> d2;
+    d2.fill(1e300);
+    for (std::size_t k = 0; k < c.size(); ++k) {
+        const dvec3 d = p - c[k];
+        const auto t = static_cast<std::size_t>(kPrototypes[k].term);
+        d2[t] = std::min(d2[t], d.x * d.x + d.y * d.y + d.z * d.z);
+    }
+    for (int i = 0; i < kBasicTermCount; ++i)
+        if (d2[static_cast<std::size_t>(i)] < 1e-18) {  // on a prototype: full membership
             mu.fill(0.0);
-            mu[i] = 1.0;
+            mu[static_cast<std::size_t>(i)] = 1.0;
             return mu;
         }
-    }
     // Fuzzy C-means with m = 2: μi = (1/di²) / Σj (1/dj²).
     double sum = 0;
-    for (int i = 0; i < kBasicTermCount; ++i) sum += 1.0 / d2[i];
-    for (int i = 0; i < kBasicTermCount; ++i) mu[i] = (1.0 / d2[i]) / sum;
+    for (int i = 0; i < kBasicTermCount; ++i) sum += 1.0 / d2[static_cast<std::size_t>(i)];
+    for (int i = 0; i < kBasicTermCount; ++i)
+        mu[static_cast<std::size_t>(i)] = (1.0 / d2[static_cast<std::size_t>(i)]) / sum;
     return mu;
 }
 

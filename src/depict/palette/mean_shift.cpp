@@ -500,41 +500,46 @@ class ColorGrid {
 
 ColorClusters color_mean_shift(const std::vector<glm::dvec3>& points,
                                const std::vector<double>& weights, double bandwidth,
-                               const std::vector<int>* classes, Progress* progress) {
+                               const TermConstraint* terms, Progress* progress) {
     DEPICT_CHECK(points.size() == weights.size() && bandwidth > 0);
     ColorClusters out;
     const std::size_t n = points.size();
     out.converged.resize(n);
     out.group.assign(n, -1);
     if (n == 0) return out;
-    // Identical points (same colour and class) are one point with their weights added: exact,
-    // and it spares the work for pictures with repeated content.
+    DEPICT_CHECK(!terms || terms->memberships.size() == n);
+    // Identical points (same colour, so same memberships) are one point with their weights
+    // added: exact, and it spares the work for pictures with repeated content.
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), 0);
-    auto cls = [&](std::size_t i) { return classes ? (*classes)[i] : 0; };
     auto key_less = [&](std::size_t a, std::size_t b) {
-        if (cls(a) != cls(b)) return cls(a) < cls(b);
         if (points[a].x != points[b].x) return points[a].x < points[b].x;
         if (points[a].y != points[b].y) return points[a].y < points[b].y;
         if (points[a].z != points[b].z) return points[a].z < points[b].z;
         return a < b;
     };
     std::sort(order.begin(), order.end(), key_less);
-    std::vector<glm::dvec3> up;  // unique points
-    std::vector<double> uw;      // their summed weights
-    std::vector<int> uc;         // their class
+    std::vector<glm::dvec3> up;              // unique points
+    std::vector<double> uw;                  // their summed weights
+    std::vector<color::TermMemberships> um;  // their memberships, when terms constrain
     std::vector<std::size_t> unique_of(n);
     for (std::size_t k = 0; k < n; ++k) {
         const std::size_t i = order[k];
-        if (k == 0 || points[i] != up.back() || cls(i) != uc.back()) {
+        if (k == 0 || points[i] != up.back()) {
             up.push_back(points[i]);
             uw.push_back(0.0);
-            uc.push_back(cls(i));
+            if (terms) um.push_back(terms->memberships[i]);
         }
         uw.back() += weights[i];
         unique_of[i] = up.size() - 1;
     }
     const std::size_t m = up.size();
+    // Two points may share a kernel or a group only when their term similarity S (Seaborn et
+    // al.'s fuzzy intersection) reaches the threshold: pairs, not classes, so two colours on
+    // either side of a term boundary (S near 1) still merge.
+    auto alike = [&](std::size_t a, std::size_t b) {
+        return !terms || color::term_similarity(um[a], um[b]) >= terms->min_similarity;
+    };
     const double h2 = bandwidth * bandwidth;
     const ColorGrid grid(up, bandwidth);
     std::vector<glm::dvec3> uconv(m);
@@ -548,7 +553,7 @@ ColorClusters color_mean_shift(const std::vector<glm::dvec3>& points,
                 double w = 0;
                 grid.near(x, [&](int j) {
                     const glm::dvec3 d = up[static_cast<std::size_t>(j)] - x;
-                    if (glm::dot(d, d) <= h2 && uc[static_cast<std::size_t>(j)] == uc[i]) {
+                    if (glm::dot(d, d) <= h2 && alike(static_cast<std::size_t>(j), i)) {
                         sum += uw[static_cast<std::size_t>(j)] * up[static_cast<std::size_t>(j)];
                         w += uw[static_cast<std::size_t>(j)];
                     }
@@ -579,7 +584,7 @@ ColorClusters color_mean_shift(const std::vector<glm::dvec3>& points,
         ugroup[s] = g;
         cgrid.near(uconv[s], [&](int j) {
             const std::size_t u = static_cast<std::size_t>(j);
-            if (ugroup[u] >= 0 || uc[u] != uc[s]) return;
+            if (ugroup[u] >= 0 || !alike(u, s)) return;
             const glm::dvec3 d = uconv[u] - uconv[s];
             if (glm::dot(d, d) <= g2) ugroup[u] = g;
         });

@@ -16,6 +16,7 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
+#include "depict/color/terms.h"
 #include "depict/core/memory.h"
 
 namespace depict {
@@ -80,18 +81,22 @@ int denoise(Segmentation& s, double sigma_d);
 //! \brief Stage 3: weighted mean shift of points in colour space with a flat kernel of radius
 //! `bandwidth`, then grouping: in decreasing weight, each point not yet grouped starts a group
 //! and gathers the others whose converged position lies within bandwidth/2 of its own.
-//! `same_class(i, j)`, when given, restricts both the kernel and the grouping to points of the
-//! same class (used to keep basic colour terms apart). Returns the group of each point.
+//! `terms`, when given, restricts both the kernel and the grouping to pairs of points whose
+//! basic-colour-term similarity S reaches its threshold (keeping colour terms apart, ch. 11.5:
+//! fuzzy, not by hard term classes). Returns the group of each point.
 struct ColorClusters {
     std::vector<int> group;             //!< per point
     std::vector<glm::dvec3> centre;     //!< per group: the converged mode of its seed
     std::vector<glm::dvec3> converged;  //!< per point
 };
+struct TermConstraint {
+    std::vector<color::TermMemberships> memberships;  //!< per point
+    double min_similarity = 0.5;                      //!< S at which two points may merge
+};
 //! `progress` (optional) is advanced by 0 as the modes converge: the bar does not move, but its
 //! observer may stop the work (Progress::Scope).
 ColorClusters color_mean_shift(const std::vector<glm::dvec3>& points,
                                const std::vector<double>& weights, double bandwidth,
-                               const std::vector<int>* classes = nullptr,
-                               Progress* progress = nullptr);
+                               const TermConstraint* terms = nullptr, Progress* progress = nullptr);
 
 }  // namespace depict::palette

@@ -52,6 +52,8 @@ void validate_options(const PaletteOptions& o) {
     if (!(o.background_tolerance >= 0 && o.background_tolerance <= 1000))
         bad("--background-tolerance must be in [0, 1000]");
     if (o.max_pixels < 1) bad("--max-pixels must be at least 1");
+    if (!(o.term_similarity >= 0 && o.term_similarity <= 1))
+        bad(fmt::format("--term-similarity must be in [0, 1], got {}", o.term_similarity));
 }
 
 color::Space parse_palette_space(const std::string& name) {
@@ -238,13 +240,13 @@ Extraction extract_palette(const image::Image& input, const PaletteOptions& o, P
         if (seg.region_kept[r]) kept.push_back(r);
     std::vector<glm::dvec3> modes(kept.size());
     std::vector<double> weights(kept.size());
-    std::vector<int> terms;  // the modes' basic colour terms, only when they are kept apart
+    TermConstraint terms;  // the modes' term memberships, only when terms are kept apart
+    terms.min_similarity = o.term_similarity;
     for (std::size_t k = 0; k < kept.size(); ++k) {
         modes[k] = seg.region_mode[kept[k]];
         weights[k] = seg.region_size[kept[k]];
         if (o.keep_terms_apart)
-            terms.push_back(
-                static_cast<int>(color::dominant_term(space_to_lab(modes[k], o.space))));
+            terms.memberships.push_back(color::term_memberships(space_to_lab(modes[k], o.space)));
     }
     // --max-colors: grow t by 10 % until at most N prototypes remain, then bisect between the
     // last t with too many and the first with few enough, so the count comes as close to N as

@@ -49,7 +49,9 @@ struct PaletteOptions {
     //! With max_colors: then complete and refine them to the N colours that stand best for the
     //! picture (fit_palette_size); false keeps the prototypes of the raised t (the thesis').
     bool fit_max_colors = true;
-    bool keep_terms_apart = false;           //!< never merge modes whose basic colour terms differ
+    //! Never merge modes whose basic-colour-term similarity S is below term_similarity.
+    bool keep_terms_apart = false;
+    double term_similarity = 0.5;            //!< S in [0, 1]
     double alpha_threshold = 0.5;            //!< pixels less opaque than this are background
     std::optional<glm::dvec3> background;    //!< sRGB colour to ignore too
     double background_tolerance = 3.0;       //!< ΔE around `background` that is ignored

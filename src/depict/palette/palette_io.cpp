@@ -97,6 +97,7 @@ json extraction_json(const Extraction& ex, const std::string& input, bool timing
                        {"keep_terms_apart", o.keep_terms_apart},
                        {"max_pixels", o.max_pixels}};
     if (o.background) j["parameters"]["background"] = color::to_hex(*o.background);
+    if (o.keep_terms_apart) j["parameters"]["term_similarity"] = o.term_similarity;
     j["statistics"] = {{"input_size", {ex.input_width, ex.input_height}},
                        {"analysed_size", {ex.features.width, ex.features.height}},
                        {"visible_pixels", ex.valid_pixels},
