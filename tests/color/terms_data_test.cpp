@@ -43,7 +43,8 @@ TEST(ColorTermsData, CssNamedColoursAreNamedByTheirLastWord) {
     // CSS4_COLORS) whose names end in a basic term — "darkolivegreen", "midnightblue",
     // "saddlebrown" — named by that term. The model is built on another source (the xkcd
     // survey); some CSS names are poor colour names ("aliceblue" is nearly white, "orangered"
-    // red-orange), so the bar is a share: at least 78 % (the single-centroid model named 68 %).
+    // red-orange), so the bar is a share: at least 78 % (61 of 77 are named so, 79 %; the
+    // single-centroid model named 52, 68 %).
     DEPICT_REQUIRE_DATA(file, "deb/usr/lib/python3/dist-packages/matplotlib/_color_data.py");
     const std::string text = test::read_text(file);
     std::string css = text.substr(text.find("CSS4_COLORS"));

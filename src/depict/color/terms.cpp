@@ -25,23 +25,24 @@ constexpr TermData kTerms[kBasicTermCount] = {
 
 // The survey's colours for "dark X" and "light X" beside each term's own: a term spans a range
 // of lightness (a dark green is green, though nearer in DIN99o to brown's centroid than to
-// green's), so each term is the nearest of its prototypes.
+// green's), so each term is the nearest of its prototypes. Not "light red": in English a light
+// red is pink, a basic term of its own (Berlin & Kay), and the survey's "light red" (#ff474c,
+// a coral) took the salmon oranges of skin and fabric from orange.
 constexpr TermPrototype kPrototypes[] = {
     {BasicTerm::Black, "black", "#000000"},         {BasicTerm::White, "white", "#ffffff"},
     {BasicTerm::Grey, "grey", "#929591"},           {BasicTerm::Grey, "dark grey", "#363737"},
     {BasicTerm::Grey, "light grey", "#d8dcd6"},     {BasicTerm::Red, "red", "#e50000"},
-    {BasicTerm::Red, "dark red", "#840000"},        {BasicTerm::Red, "light red", "#ff474c"},
-    {BasicTerm::Green, "green", "#15b01a"},         {BasicTerm::Green, "dark green", "#033500"},
-    {BasicTerm::Green, "light green", "#96f97b"},   {BasicTerm::Yellow, "yellow", "#ffff14"},
-    {BasicTerm::Yellow, "dark yellow", "#d5b60a"},  {BasicTerm::Yellow, "light yellow", "#fffe7a"},
-    {BasicTerm::Blue, "blue", "#0343df"},           {BasicTerm::Blue, "dark blue", "#00035b"},
-    {BasicTerm::Blue, "light blue", "#95d0fc"},     {BasicTerm::Brown, "brown", "#653700"},
-    {BasicTerm::Brown, "dark brown", "#341c02"},    {BasicTerm::Brown, "light brown", "#ad8150"},
-    {BasicTerm::Orange, "orange", "#f97306"},       {BasicTerm::Orange, "dark orange", "#c65102"},
-    {BasicTerm::Orange, "light orange", "#fdaa48"}, {BasicTerm::Pink, "pink", "#ff81c0"},
-    {BasicTerm::Pink, "dark pink", "#cb416b"},      {BasicTerm::Pink, "light pink", "#ffd1df"},
-    {BasicTerm::Purple, "purple", "#7e1e9c"},       {BasicTerm::Purple, "dark purple", "#35063e"},
-    {BasicTerm::Purple, "light purple", "#bf77f6"},
+    {BasicTerm::Red, "dark red", "#840000"},        {BasicTerm::Green, "green", "#15b01a"},
+    {BasicTerm::Green, "dark green", "#033500"},    {BasicTerm::Green, "light green", "#96f97b"},
+    {BasicTerm::Yellow, "yellow", "#ffff14"},       {BasicTerm::Yellow, "dark yellow", "#d5b60a"},
+    {BasicTerm::Yellow, "light yellow", "#fffe7a"}, {BasicTerm::Blue, "blue", "#0343df"},
+    {BasicTerm::Blue, "dark blue", "#00035b"},      {BasicTerm::Blue, "light blue", "#95d0fc"},
+    {BasicTerm::Brown, "brown", "#653700"},         {BasicTerm::Brown, "dark brown", "#341c02"},
+    {BasicTerm::Brown, "light brown", "#ad8150"},   {BasicTerm::Orange, "orange", "#f97306"},
+    {BasicTerm::Orange, "dark orange", "#c65102"},  {BasicTerm::Orange, "light orange", "#fdaa48"},
+    {BasicTerm::Pink, "pink", "#ff81c0"},           {BasicTerm::Pink, "dark pink", "#cb416b"},
+    {BasicTerm::Pink, "light pink", "#ffd1df"},     {BasicTerm::Purple, "purple", "#7e1e9c"},
+    {BasicTerm::Purple, "dark purple", "#35063e"},  {BasicTerm::Purple, "light purple", "#bf77f6"},
 };
 
 // The prototypes in DIN99o, computed once.

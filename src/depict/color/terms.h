@@ -8,7 +8,8 @@
 //! prototypes are the mean sRGB colours that the participants of the xkcd colour survey
 //! (R. Munroe, 2010, about 222 000 sessions; the results as distributed in matplotlib's
 //! XKCD_COLORS, Debian package python3-matplotlib) gave each of the eleven English basic terms
-//! (the term's centroid) and, for the nine that have them, "dark X" and "light X": a term spans
+//! (the term's centroid) and "dark X" and "light X" for the eight chromatic terms and grey (not
+//! "light red": a light red is pink, a basic term of its own): a term spans
 //! a range of lightness, and with one centroid a term's dark shades fell to a neighbour (dark
 //! greens and olives were "brown", dark reds "brown", dark blues "purple"). The `data` tests
 //! check the table against that file and the naming against a held-out reference, the CSS
