@@ -18,6 +18,7 @@
 #include "depict/drawing/scap.h"
 #include "depict/drawing/svg.h"
 #include "depict/image/io.h"
+#include "depict/simplify/scale.h"
 #include "depict/simplify/simplify.h"
 
 namespace depict::cli {
@@ -29,7 +30,10 @@ struct SimplifyCli {
                                        attribute = "color", lod, clusters, report,
                                        significance = "nature", categories;
     std::vector<std::string> eps_for, strategy_for;
-    float eps = 0.0f, color_range = 50.0f, sketch_weight = 2.0f, junction_turn = 20.0f;
+    std::string eps = "auto";  // a number, or auto (simplify::auto_scale)
+    float color_range = 50.0f, sketch_weight = 2.0f, junction_turn = 20.0f,
+          corner_angle = simplify::SimplifyOptions{}.corner_angle,
+          overlap_turn = simplify::SimplifyOptions{}.overlap_turn;
     bool width_from_hull = false;
     int smooth = 0;
     CLI::Option* eps_option = nullptr;
@@ -55,7 +59,6 @@ void parse_pairs(const std::vector<std::string>& items, const char* option, F se
 
 simplify::SimplifyOptions options_from(const SimplifyCli& o) {
     simplify::SimplifyOptions so;
-    so.eps = o.eps;
     so.strategy = simplify::parse_strategy(o.strategy);
     so.category_by = simplify::parse_category_by(o.category_by);
     so.attribute = simplify::parse_attribute(o.attribute);
@@ -63,6 +66,8 @@ simplify::SimplifyOptions options_from(const SimplifyCli& o) {
     so.color_range = o.color_range;
     so.width_from_hull = o.width_from_hull;
     so.junction_turn = o.junction_turn;
+    so.corner_angle = o.corner_angle;
+    so.overlap_turn = o.overlap_turn;
     if (o.smooth < 0 || o.smooth > 100) throw InputError("--smooth must be in [0, 100]");
     so.smooth = o.smooth;
     so.significance = simplify::parse_significance(o.significance);
@@ -143,13 +148,36 @@ int run_simplify(const SimplifyCli& o, const Common& common, bool over) {
     if (!o.report.empty() && fs::path(o.report).extension() != ".json")
         throw InputError(o.report, 0, "--report must be a .json file");
     simplify::SimplifyOptions so = options_from(o);
-    if (o.lod.empty() && o.eps_option->count() == 0)
-        throw InputError("--epsilon is required (or --lod)");
-    std::vector<float> levels = o.lod.empty() ? std::vector<float>{o.eps} : parse_lod(o.lod);
+    if (!o.lod.empty() && o.eps_option->count() > 0)
+        throw InputError("give either --epsilon or --lod, not both");
+    const bool automatic = o.lod.empty() && o.eps == "auto";
+    std::vector<float> levels;
+    if (!o.lod.empty()) {
+        levels = parse_lod(o.lod);
+    } else if (!automatic) {
+        std::size_t used = 0;
+        float e = 0.0f;
+        try {
+            e = std::stof(o.eps, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != o.eps.size())
+            throw InputError("--epsilon: '" + o.eps + "' is not a number (or auto)");
+        levels = {e};
+    }
     if (over && levels.size() > 1) throw InputError("oversketch takes one --epsilon, not --lod");
     drawing::Drawing in = read_drawing(o.input);
     drawing::Drawing sketch;
     if (over) sketch = read_drawing(o.sketch);
+    // The automatic scale of everything that will be clustered (with the new strokes).
+    simplify::AutoScale scale;
+    if (automatic) {
+        drawing::Drawing all = in;
+        for (const auto& s : sketch.strokes) all.strokes.push_back(s);
+        scale = simplify::auto_scale(all);
+        levels = {scale.epsilon};
+    }
     std::vector<std::string> outputs;
     for (std::size_t i = 0; i < levels.size(); ++i)
         outputs.push_back(
@@ -169,6 +197,7 @@ int run_simplify(const SimplifyCli& o, const Common& common, bool over) {
         write_drawing(outputs[i], r.drawing);
         nlohmann::json rep = report_of(level_in, r, levels[i], secs, !over && i == 0);
         rep["output"] = outputs[i];
+        if (automatic) rep["epsilon_auto"] = simplify::auto_scale_json(scale);
         reports.push_back(rep);
         if (i == 0 && !o.clusters.empty())
             write_drawing(o.clusters, simplify::color_by_cluster(level_in, r.stroke_cluster));
@@ -197,9 +226,9 @@ int run_simplify(const SimplifyCli& o, const Common& common, bool over) {
     } else {
         for (const auto& r : reports)
             log::info(
-                "wrote {} (ε = {}: {} lines → {}{})", r["output"].get<std::string>(),
-                r["epsilon"].get<float>(), r["input_lines"].get<std::size_t>(),
-                r["output_lines"].get<std::size_t>(),
+                "wrote {} (ε = {}{}: {} lines → {}{})", r["output"].get<std::string>(),
+                r["epsilon"].get<float>(), r.contains("epsilon_auto") ? ", automatic" : "",
+                r["input_lines"].get<std::size_t>(), r["output_lines"].get<std::size_t>(),
                 r.contains("adjusted_rand_index")
                     ? fmt::format(", adjusted Rand index {:.3f} against the artist's clusters",
                                   r["adjusted_rand_index"].get<double>())
@@ -212,10 +241,13 @@ void add_shared(CLI::App* sub, SimplifyCli& o) {
     sub->add_option("-o,--output", o.output,
                     "Output .svg (or .png); OUT_0000.svg … for several --lod levels")
         ->required();
-    o.eps_option = sub->add_option(
-        "--epsilon,-e", o.eps,
-        "The scale ε: lines closer than ε may merge (canvas units); required unless "
-        "--lod gives the scales");
+    o.eps_option =
+        sub->add_option(
+               "--epsilon,-e", o.eps,
+               "The scale ε: lines closer than ε may merge (canvas units), or auto: "
+               "from the drawing's size and the spacing of its near-parallel strokes (the default; "
+               "docs/simplify.md)")
+            ->capture_default_str();
     sub->add_option("--strategy", o.strategy,
                     "New line per cluster: average (interpolates the cluster's lines) or longest "
                     "(its most significant line: nature priority, then length)")
@@ -242,6 +274,18 @@ void add_shared(CLI::App* sub, SimplifyCli& o) {
     sub->add_option("--junction-turn", o.junction_turn,
                     "Lines that meet end to end merge when the second turns by at most this "
                     "(degrees; 180: every end-to-end path, as the thesis)")
+        ->capture_default_str();
+    sub->add_option("--overlap-turn", o.overlap_turn,
+                    "Lines overlapping end to end merge when they run within this many degrees "
+                    "of each other at the ends of the overlap (180: every such path, as the "
+                    "thesis)")
+        ->capture_default_str();
+    sub->add_option(
+           "--corner-angle", o.corner_angle,
+           "Cut the input lines where they turn by more than this over 1.2 ε of arc "
+           "(degrees; 85 by default, chosen on the shared sketches), so an outline's sides "
+           "cluster apart; 180 keeps every corner, "
+           "as the thesis")
         ->capture_default_str();
     sub->add_flag("--width-from-hull", o.width_from_hull,
                   "Draw each new line as wide as its cluster's mean hull thickness");

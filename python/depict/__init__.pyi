@@ -150,8 +150,9 @@ class Simplified:
     def clusters(self) -> Drawing: ...
 
 @overload
-def simplify(drawing: Drawing, epsilon: float, *, strategy: str = ..., category_by: str = ...,
-             attribute: str = ..., color_range: float = ..., junction_turn: float = ...,
+def simplify(drawing: Drawing, epsilon: float | Literal["auto"] = "auto", *, strategy: str = ...,
+             category_by: str = ..., attribute: str = ..., color_range: float = ...,
+             junction_turn: float = ..., overlap_turn: float = ..., corner_angle: float = ...,
              width_from_hull: bool = ..., smooth: int = ..., significance: str = ...,
              epsilon_for: dict[str, float] | None = ..., strategy_for: dict[str, str] | None = ...,
              categories: dict[str, list[int]] | None = ..., priority: dict[int, float] | None = ...,
@@ -159,14 +160,16 @@ def simplify(drawing: Drawing, epsilon: float, *, strategy: str = ..., category_
 @overload
 def simplify(drawing: Drawing, epsilon: Iterable[float], *, strategy: str = ...,
              category_by: str = ..., attribute: str = ..., color_range: float = ...,
-             junction_turn: float = ..., width_from_hull: bool = ..., smooth: int = ...,
+             junction_turn: float = ..., overlap_turn: float = ..., corner_angle: float = ...,
+             width_from_hull: bool = ..., smooth: int = ...,
              significance: str = ..., epsilon_for: dict[str, float] | None = ...,
              strategy_for: dict[str, str] | None = ...,
              categories: dict[str, list[int]] | None = ..., priority: dict[int, float] | None = ...,
              progress: Progress = None) -> list[Simplified]: ...
 def oversketch(base: Drawing, sketch: Drawing, epsilon: float, *, sketch_weight: float = 2.0,
                strategy: str = ..., category_by: str = ..., attribute: str = ...,
-               color_range: float = ..., junction_turn: float = ..., width_from_hull: bool = ...,
+               color_range: float = ..., junction_turn: float = ..., overlap_turn: float = ...,
+               corner_angle: float = ..., width_from_hull: bool = ...,
                smooth: int = ..., significance: str = ...,
                epsilon_for: dict[str, float] | None = ..., strategy_for: dict[str, str] | None = ...,
                categories: dict[str, list[int]] | None = ...,

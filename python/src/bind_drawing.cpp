@@ -14,6 +14,7 @@
 #include "depict/drawing/raster.h"
 #include "depict/drawing/scap.h"
 #include "depict/drawing/svg.h"
+#include "depict/simplify/scale.h"
 #include "depict/simplify/simplify.h"
 #include "depict/synth/analysis.h"
 #include "depict/synth/statistics.h"
@@ -149,9 +150,10 @@ drawing::RasterOptions raster_options(const py::object& size, const std::string&
 // The keywords of `depict simplify`, shared by simplify and oversketch.
 simplify::SimplifyOptions simplify_options(
     float eps, const std::string& strategy, const std::string& category_by,
-    const std::string& attribute, float color_range, float junction_turn, bool width_from_hull,
-    int smooth, const std::string& significance, const py::object& eps_for,
-    const py::object& strategy_for, const py::object& categories, const py::object& priority) {
+    const std::string& attribute, float color_range, float junction_turn, float overlap_turn,
+    float corner_angle, bool width_from_hull, int smooth, const std::string& significance,
+    const py::object& eps_for, const py::object& strategy_for, const py::object& categories,
+    const py::object& priority) {
     simplify::SimplifyOptions so;
     so.eps = eps;
     so.strategy = simplify::parse_strategy(strategy);
@@ -161,6 +163,8 @@ simplify::SimplifyOptions simplify_options(
     so.color_range = color_range;
     so.width_from_hull = width_from_hull;
     so.junction_turn = junction_turn;
+    so.overlap_turn = overlap_turn;
+    so.corner_angle = corner_angle;
     if (smooth < 0 || smooth > 100) throw InputError("smooth must be in [0, 100]");
     so.smooth = smooth;
     so.significance = simplify::parse_significance(significance);
@@ -194,9 +198,11 @@ struct Simplified {
     float eps = 0;
     double seconds = 0;
     bool ground_truth = false;
+    nlohmann::json epsilon_auto;  //!< how an automatic ε was chosen (null: ε was given)
     nlohmann::json report() const {
         nlohmann::json j = simplify::summary_json(input, result, eps, ground_truth);
         j["seconds"] = seconds;
+        if (!epsilon_auto.is_null()) j["epsilon_auto"] = epsilon_auto;
         return j;
     }
 };
@@ -210,20 +216,31 @@ Simplified make_simplified(Drawing in, simplify::SimplifyResult r, float eps, do
     return s;
 }
 
-#define DEPICT_SIMPLIFY_ARGS                                                                   \
-    const std::string &strategy, const std::string &category_by, const std::string &attribute, \
-        float color_range, float junction_turn, bool width_from_hull, int smooth,              \
-        const std::string &significance, const py::object &eps_for,                            \
-        const py::object &strategy_for, const py::object &categories, const py::object &priority
-#define DEPICT_SIMPLIFY_PASS                                                               \
-    strategy, category_by, attribute, color_range, junction_turn, width_from_hull, smooth, \
-        significance, eps_for, strategy_for, categories, priority
+#define DEPICT_SIMPLIFY_ARGS                                                                     \
+    const std::string &strategy, const std::string &category_by, const std::string &attribute,   \
+        float color_range, float junction_turn, float overlap_turn, float corner_angle,          \
+        bool width_from_hull, int smooth, const std::string &significance,                       \
+        const py::object &eps_for, const py::object &strategy_for, const py::object &categories, \
+        const py::object &priority
+#define DEPICT_SIMPLIFY_PASS                                                                  \
+    strategy, category_by, attribute, color_range, junction_turn, overlap_turn, corner_angle, \
+        width_from_hull, smooth, significance, eps_for, strategy_for, categories, priority
 
 py::object simplify_fn(const Drawing& d, const py::object& epsilon, DEPICT_SIMPLIFY_ARGS,
                        const py::object& progress) {
-    const bool series = !py::isinstance<py::float_>(epsilon) && !py::isinstance<py::int_>(epsilon);
+    const bool automatic = py::isinstance<py::str>(epsilon);
+    const bool series =
+        !automatic && !py::isinstance<py::float_>(epsilon) && !py::isinstance<py::int_>(epsilon);
     std::vector<float> levels;
-    if (series) {
+    nlohmann::json how;
+    if (automatic) {
+        if (epsilon.cast<std::string>() != "auto")
+            throw InputError("epsilon: '" + epsilon.cast<std::string>() +
+                             "' is not a scale (a number, a list of numbers, or 'auto')");
+        const simplify::AutoScale a = simplify::auto_scale(d);
+        levels.push_back(a.epsilon);
+        how = simplify::auto_scale_json(a);
+    } else if (series) {
         for (auto e : epsilon) levels.push_back(e.cast<float>());
         if (levels.empty()) throw InputError("epsilon: an empty list of scales");
         for (std::size_t i = 1; i < levels.size(); ++i)
@@ -241,6 +258,7 @@ py::object simplify_fn(const Drawing& d, const py::object& epsilon, DEPICT_SIMPL
             const auto t1 = std::chrono::steady_clock::now();
             out.push_back(make_simplified(d, std::move(r), levels[0],
                                           std::chrono::duration<double>(t1 - t0).count(), true));
+            out.back().epsilon_auto = how;
             return;
         }
         Progress bar("simplify", levels.size());
@@ -514,18 +532,23 @@ change a drawing with append() or by building a new one.)doc")
                                s.result.drawing.strokes.size());
         });
 
-    m.def("simplify", &simplify_fn, py::arg("drawing"), py::arg("epsilon"), py::kw_only(),
+    m.def("simplify", &simplify_fn, py::arg("drawing"), py::arg("epsilon") = "auto", py::kw_only(),
           py::arg("strategy") = "average", py::arg("category_by") = "none",
           py::arg("attribute") = "color", py::arg("color_range") = 50.0f,
-          py::arg("junction_turn") = 20.0f, py::arg("width_from_hull") = false,
-          py::arg("smooth") = 0, py::arg("significance") = "nature",
-          py::arg("epsilon_for") = py::none(), py::arg("strategy_for") = py::none(),
-          py::arg("categories") = py::none(), py::arg("priority") = py::none(),
-          py::arg("progress") = py::none(),
+          py::arg("junction_turn") = 20.0f,
+          py::arg("overlap_turn") = simplify::SimplifyOptions{}.overlap_turn,
+          py::arg("corner_angle") = simplify::SimplifyOptions{}.corner_angle,
+          py::arg("width_from_hull") = false, py::arg("smooth") = 0,
+          py::arg("significance") = "nature", py::arg("epsilon_for") = py::none(),
+          py::arg("strategy_for") = py::none(), py::arg("categories") = py::none(),
+          py::arg("priority") = py::none(), py::arg("progress") = py::none(),
           R"doc(Simplify a line drawing by geometric clustering at scale epsilon (thesis ch. 7).
 
-epsilon: a scale in canvas units, or an increasing list of scales (a level-of-detail series,
-each level from the previous one; returns a list). strategy: 'average' or 'longest'.
+epsilon: a scale in canvas units, 'auto' (the default: chosen from the drawing's spacing of
+near-parallel strokes, as `depict simplify`; .report['epsilon_auto'] says how), or an
+increasing list of scales (a level-of-detail series, each level from the previous one;
+returns a list). corner_angle: cut lines at turns sharper than this (degrees; 180 keeps them);
+overlap_turn: lines overlapping end to end merge only when they run within this of each other. strategy: 'average' or 'longest'.
 category_by: 'none', 'layer', 'color', 'nature' (or categories={NAME: [stroke ids]}).
 attribute: 'color', 'width', 'none', …; epsilon_for / strategy_for: per category.
 Returns depict.Simplified: .drawing, .stroke_cluster, .report, .clusters() — what
@@ -534,6 +557,8 @@ Returns depict.Simplified: .drawing, .stroke_cluster, .report, .clusters() — w
           py::kw_only(), py::arg("sketch_weight") = 2.0f, py::arg("strategy") = "average",
           py::arg("category_by") = "none", py::arg("attribute") = "color",
           py::arg("color_range") = 50.0f, py::arg("junction_turn") = 20.0f,
+          py::arg("overlap_turn") = simplify::SimplifyOptions{}.overlap_turn,
+          py::arg("corner_angle") = simplify::SimplifyOptions{}.corner_angle,
           py::arg("width_from_hull") = false, py::arg("smooth") = 0,
           py::arg("significance") = "nature", py::arg("epsilon_for") = py::none(),
           py::arg("strategy_for") = py::none(), py::arg("categories") = py::none(),

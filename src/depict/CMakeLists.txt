@@ -70,6 +70,7 @@ add_library(depict
   simplify/epsilon_line.cpp
   simplify/cluster.cpp
   simplify/simplify.cpp
+  simplify/scale.cpp
   palette/mean_shift.cpp
   palette/palette.cpp
   palette/fit.cpp

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "depict/drawing/svg.h"
 #include "depict/image/image.h"
@@ -182,7 +182,8 @@ std::string layered_drawing_svg() {
                 const float y = y0 + offsets[k] + 4.0f * std::sin((x + shift) / 40.0f);
                 d += (d.empty() ? "M" : " L") + std::to_string(x + shift) + " " + std::to_string(y);
             }
-            svg += "<path d='" + d + "' stroke='black' stroke-width='1' fill='none' data-cluster='" +
+            svg += "<path d='" + d +
+                   "' stroke='black' stroke-width='1' fill='none' data-cluster='" +
                    std::to_string(truth + (k < 4 ? 0 : 1)) + "'/>\n";
         }
         truth += 2;
@@ -298,7 +299,12 @@ TEST(CliSimplify, BadInputsExitWith2AndWriteNothing) {
              Case{{"simplify", one, "-o", out, "-e", "0"}, "must be > 0"},
              Case{{"simplify", one, "-o", out, "-e", "-1"}, "must be > 0"},
              Case{{"simplify", one, "-o", out, "-e", "5000"}, "larger than the drawing"},
-             Case{{"simplify", one, "-o", out}, "--epsilon is required"},
+             Case{{"simplify", one, "-o", out, "-e", "8px"}, "is not a number (or auto)"},
+             Case{{"simplify", one, "-o", out, "-e", "fine"}, "is not a number (or auto)"},
+             Case{{"simplify", one, "-o", out, "-e", "5", "--lod", "4,8"}, "not both"},
+             Case{{"simplify", one, "-o", out, "--corner-angle", "0"}, "--corner-angle"},
+             Case{{"simplify", one, "-o", out, "--corner-angle", "200"}, "--corner-angle"},
+             Case{{"simplify", one, "-o", out, "--overlap-turn", "-1"}, "--overlap-turn"},
              Case{{"simplify", one, "-o", out, "-e", "5", "--strategy", "median"}, "strategy"},
              Case{{"simplify", one, "-o", out, "-e", "5", "--category-by", "mood"},
                   "--category-by"},

@@ -95,6 +95,26 @@ def test_simplify_is_depict_simplify(tmp_path):
     assert len(r.clusters()) == len(d)
 
 
+def test_automatic_scale_is_depict_simplify_without_epsilon(tmp_path):
+    d = ring_drawing()
+    src = tmp_path / "ring.svg"
+    d.write(str(src))
+    d = depict.Drawing.read(str(src))
+    r = depict.simplify(d, corner_angle=60, overlap_turn=45)  # epsilon="auto"
+    out, rep = tmp_path / "s.svg", tmp_path / "s.json"
+    run_cli("simplify", src, "-o", out, "--corner-angle", 60, "--overlap-turn", 45, "--report", rep)
+    assert r.drawing.to_svg() == out.read_text()
+    cli = json.loads(rep.read_text())["levels"][0]
+    mine = dict(r.report)
+    assert mine["epsilon_auto"] == cli["epsilon_auto"]
+    assert mine["epsilon"] == cli["epsilon"] > 0
+    assert cli["epsilon_auto"]["spacing"] > 0
+    with pytest.raises(depict.InputError, match="auto"):
+        depict.simplify(d, "fine")
+    with pytest.raises(depict.InputError, match="corner"):
+        depict.simplify(d, 10.0, corner_angle=0)
+
+
 def test_lod_series_is_depict_simplify_lod(tmp_path):
     d = ring_drawing()
     src = tmp_path / "ring.svg"

@@ -15,6 +15,7 @@
 #include "depict/core/rng.h"
 #include "depict/drawing/scap.h"
 #include "depict/geom/hausdorff.h"
+#include "depict/simplify/scale.h"
 #include "helpers.h"
 
 namespace depict::simplify {
@@ -307,6 +308,103 @@ TEST(Simplify, EndToEndJoinsFollowGoodContinuation) {
     }
 }
 
+// A polyline through `corners`, sampled every 2 units, shifted by `off` (an over-drawn copy).
+drawing::Stroke polyline(std::vector<vec2> corners, vec2 off = {0, 0}, bool closed = false) {
+    std::vector<vec2> pts;
+    if (closed) corners.push_back(corners.front());
+    for (std::size_t i = 0; i + 1 < corners.size(); ++i) {
+        const int n = std::max(1, int(glm::distance(corners[i], corners[i + 1]) / 2.0f));
+        for (int k = 0; k < n; ++k)
+            pts.push_back(glm::mix(corners[i], corners[i + 1], float(k) / n) + off);
+    }
+    if (!closed) pts.push_back(corners.back() + off);
+    return line_stroke(pts, {0, 0, 0, 1}, closed);
+}
+
+// The largest distance from the line's samples to the segment a–b.
+float off_segment(const drawing::Stroke& s, vec2 a, vec2 b) {
+    float worst = 0.0f;
+    for (const auto& q : s.samples) {
+        const float t =
+            std::clamp(glm::dot(q.position - a, b - a) / glm::dot(b - a, b - a), 0.0f, 1.0f);
+        worst = std::max(worst, glm::distance(q.position, glm::mix(a, b, t)));
+    }
+    return worst;
+}
+
+TEST(Simplify, CornersSplitOutlinesIntoTheirSides) {
+    // Shapes drawn over twice (the copy 3 units off): each side of an L, a V at 30° and a
+    // square is its own line, made of both copies of that side; a smooth S stays one line.
+    SimplifyOptions o;
+    o.eps = 10;
+    auto sides_of = [&](const std::vector<vec2>& c, bool closed) {
+        return simplify(drawing_of({polyline(c, {0, 0}, closed), polyline(c, {3, -2}, closed)}), o);
+    };
+    const std::vector<vec2> el = {{60, 60}, {60, 220}, {240, 220}};
+    const float v = 15.0f * kPi / 180.0f;
+    const std::vector<vec2> vee = {{60 + 200 * std::cos(v), 150 - 200 * std::sin(v)},
+                                   {60, 150},
+                                   {60 + 200 * std::cos(v), 150 + 200 * std::sin(v)}};
+    const std::vector<vec2> square = {{80, 40}, {280, 40}, {280, 240}, {80, 240}};
+    for (const auto& [shape, closed] :
+         {std::pair{el, false}, std::pair{vee, false}, std::pair{square, true}}) {
+        SimplifyResult r = sides_of(shape, closed);
+        const std::size_t sides = closed ? shape.size() : shape.size() - 1;
+        ASSERT_EQ(r.drawing.strokes.size(), sides) << shape.size() << " corners";
+        for (std::size_t i = 0; i < sides; ++i) {
+            // Each output line follows one side (within ε, drawn from both copies) …
+            const vec2 a = shape[i], b = shape[(i + 1) % shape.size()];
+            float best = 1e9f;
+            std::size_t which = 0;
+            for (std::size_t k = 0; k < sides; ++k) {
+                const float e =
+                    off_segment(r.drawing.strokes[k], a + vec2(1.5f, -1), b + vec2(1.5f, -1));
+                if (e < best) best = e, which = k;
+            }
+            EXPECT_LT(best, 0.5f * o.eps) << "side " << i;
+            EXPECT_EQ(r.cluster_strokes[which], (std::vector<int>{0, 1})) << "side " << i;
+        }
+    }
+    // The thesis' behaviour: corners kept, a shape drawn twice is one line.
+    o.corner_angle = 180;
+    EXPECT_EQ(sides_of(el, false).drawing.strokes.size(), 1u);
+    o.corner_angle = SimplifyOptions{}.corner_angle;
+    // An S of radius 4 ε turns 26° between chords 1.8 ε apart: no corner, one line.
+    std::vector<vec2> ess;
+    for (int i = 0; i <= 120; ++i) {
+        const float t = kPi * i / 60.0f;  // two half circles
+        ess.push_back(i <= 60
+                          ? vec2(150, 110) + 40.0f * vec2(std::sin(t), -std::cos(t))
+                          : vec2(150, 190) + 40.0f * vec2(-std::sin(t - kPi), -std::cos(t - kPi)));
+    }
+    drawing::Stroke s1 = line_stroke(ess), s2 = s1;
+    for (auto& q : s2.samples) q.position += vec2(3, -2);
+    EXPECT_EQ(simplify(drawing_of({s1, s2}), o).drawing.strokes.size(), 1u);
+    for (float bad : {0.0f, -5.0f, 181.0f, NAN}) {
+        o.corner_angle = bad;
+        EXPECT_THROW(simplify(drawing_of({s1}), o), InputError) << bad;
+    }
+}
+
+TEST(Simplify, JunctionsAreNotContinuations) {
+    // A T and an X, each stroke drawn twice: the bar and the stem (the two diagonals) are two
+    // lines, never one through the junction.
+    SimplifyOptions o;
+    o.eps = 10;
+    const std::vector<std::vector<vec2>> tee = {{{40, 80}, {260, 80}}, {{150, 80}, {150, 260}}};
+    const std::vector<std::vector<vec2>> ex = {{{40, 40}, {260, 260}}, {{40, 260}, {260, 40}}};
+    for (const auto& shape : {tee, ex}) {
+        std::vector<drawing::Stroke> strokes;
+        for (const auto& c : shape)
+            strokes.push_back(polyline(c)), strokes.push_back(polyline(c, {2, 3}));
+        SimplifyResult r = simplify(drawing_of(strokes), o);
+        ASSERT_EQ(r.drawing.strokes.size(), 2u);
+        EXPECT_EQ(r.stroke_cluster[0], r.stroke_cluster[1]);
+        EXPECT_EQ(r.stroke_cluster[2], r.stroke_cluster[3]);
+        EXPECT_NE(r.stroke_cluster[0], r.stroke_cluster[2]);
+    }
+}
+
 TEST(Simplify, AContainedLineMovesTheNewLineByItsWeight) {
     // A sketch from x = 40 to 160 at y = 106 over a line at y = 100 from 20 to 280: inside the
     // path the new line lies at the weighted mean, 100 + 6 W / (1 + W) (ch. 7.2.1, "in the
@@ -516,6 +614,164 @@ TEST(Simplify, AgreesWithTheArtistsClustersOnRealSketches) {
         }
         EXPECT_GT(best, 0.4) << name;
     }
+}
+
+// The arc length of a stroke (round the loop when closed).
+float length_of(const drawing::Stroke& s) {
+    float l = 0.0f;
+    for (std::size_t i = 1; i < s.samples.size(); ++i)
+        l += glm::distance(s.samples[i - 1].position, s.samples[i].position);
+    if (s.closed && s.samples.size() > 1)
+        l += glm::distance(s.samples.back().position, s.samples.front().position);
+    return l;
+}
+
+// The largest turn of a line between its chords of ε before and after any point (the line
+// resampled every ε / 4 of arc; cyclic on closed lines), in degrees.
+float largest_turn(const drawing::Stroke& s, float eps) {
+    std::vector<vec2> p = positions(s);
+    if (s.closed && !p.empty()) p.push_back(p.front());
+    std::vector<vec2> q;
+    float carry = 0.0f;
+    for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+        const float seg = glm::distance(p[i], p[i + 1]);
+        if (!(seg > 0.0f)) continue;
+        float t = q.empty() ? 0.0f : eps / 4 - carry;
+        for (; t < seg; t += eps / 4) q.push_back(glm::mix(p[i], p[i + 1], t / seg));
+        carry = seg - (t - eps / 4);
+    }
+    const long n = static_cast<long>(q.size());
+    float worst = 0.0f;
+    for (long i = 0; i < n; ++i) {
+        if (!s.closed && (i < 4 || i + 4 >= n)) continue;
+        const vec2 a = q[static_cast<std::size_t>((i - 4 + n) % n)],
+                   b = q[static_cast<std::size_t>((i + 4) % n)];
+        const vec2 u = q[static_cast<std::size_t>(i)] - a, v = b - q[static_cast<std::size_t>(i)];
+        if (glm::length(u) <= 0.0f || glm::length(v) <= 0.0f) continue;
+        worst = std::max(worst, std::acos(std::clamp(glm::dot(glm::normalize(u), glm::normalize(v)),
+                                                     -1.0f, 1.0f)) *
+                                    180.0f / kPi);
+    }
+    return worst;
+}
+
+TEST(Simplify, FittedLinesTurnBoundedlyOnRealSketches) {
+    // Corners sharper than the corner angle (85°) are cut before clustering and the new lines
+    // average their members, so no new line turns by much more than it between chords of ε:
+    // at most 105° (the margin: the cut measures chords of 1.2 ε). Lines whose points are all
+    // within 2 ε of each other are dots at the scale and not measured (a loop that small is
+    // a circle of radius under ε, which turns more than that between chords of ε), nor loops
+    // shorter than 6 ε, too short for the corner test (4 chords of 1.2 ε and their gaps).
+    DEPICT_REQUIRE_SKETCHES(sketches);
+    int measured = 0;
+    for (const auto& e : fs::directory_iterator(sketches)) {
+        if (e.path().extension() != ".scap") continue;
+        const drawing::Drawing d = drawing::read_scap(e.path());
+        for (float eps : {4.0f, 8.0f, 12.0f}) {
+            SimplifyOptions o;
+            o.eps = eps;
+            const SimplifyResult r = simplify(d, o);
+            for (const auto& s : r.drawing.strokes) {
+                // Its diameter (the box's diagonal bounds it: ≥ diagonal / √2).
+                const drawing::Bounds2 b = s.bounds();
+                float diameter = glm::distance(b.min, b.max) / std::sqrt(2.0f);
+                if (diameter < 2 * eps)
+                    for (const auto& x : s.samples)
+                        for (const auto& y : s.samples)
+                            diameter = std::max(diameter, glm::distance(x.position, y.position));
+                if (diameter < 2 * eps) continue;
+                if (s.closed && length_of(s) < 6 * eps) continue;
+                ++measured;
+                ASSERT_LE(largest_turn(s, eps), 105.0f) << e.path().filename() << " at ε = " << eps;
+            }
+        }
+    }
+    EXPECT_GT(measured, 1000);
+}
+
+TEST(AutoScale, IsTheSpacingOfNearParallelStrokes) {
+    // Three parallel lines 4 apart, a crossing one (never parallel to them) and an oblique one
+    // far off: every paired sample's nearest parallel neighbour is 4 away, the spacing.
+    drawing::Drawing d =
+        drawing_of({segment({20, 100}, {380, 100}, 90), segment({20, 104}, {380, 104}, 90),
+                    segment({20, 108}, {380, 108}, 90), segment({200, 20}, {200, 96}, 40),
+                    segment({20, 250}, {120, 290}, 40)});
+    const AutoScale a = auto_scale(d);
+    EXPECT_NEAR(a.spacing, 4.0f, 0.01f);
+    EXPECT_NEAR(a.diameter, std::hypot(360.0f, 150.0f), 1e-3f);  // (380, 100) to (20, 250)
+    EXPECT_NEAR(a.epsilon,
+                kAutoScaleFactor * std::pow(a.diameter, kAutoScaleSizeWeight) *
+                    std::pow(4.0f, 1.0f - kAutoScaleSizeWeight),
+                0.01f);
+    EXPECT_GT(a.paired, a.samples / 2);
+    EXPECT_LT(a.paired, a.samples);  // the crossing and the far lines have no parallel neighbour
+    // Similarity: turned, moved and scaled ×2, ε ×2.
+    drawing::Drawing m = d;
+    const float c = std::cos(0.7f), s = std::sin(0.7f);
+    for (auto& st : m.strokes)
+        for (auto& q : st.samples)
+            q.position = 2.0f * vec2(c * q.position.x - s * q.position.y,
+                                     s * q.position.x + c * q.position.y) +
+                         vec2(500, -30);
+    EXPECT_NEAR(auto_scale(m).epsilon / a.epsilon, 2.0f, 0.02f);
+    // One stroke alone has no neighbour: its spacing is the sampling step, a thousandth of
+    // its extent, so ε = factor · 500 · 1000^(size weight − 1).
+    const AutoScale one = auto_scale(drawing_of({segment({0, 0}, {300, 400})}));
+    EXPECT_EQ(one.paired, 0u);
+    EXPECT_NEAR(one.spacing, 0.5f, 1e-4f);
+    EXPECT_NEAR(one.epsilon,
+                kAutoScaleFactor * 500.0f * std::pow(1000.0f, kAutoScaleSizeWeight - 1.0f), 1e-3f);
+    // Nothing to measure: an error, not a guess.
+    EXPECT_THROW(auto_scale(drawing_of({})), InputError);
+    EXPECT_THROW(auto_scale(drawing_of({line_stroke({{5, 5}, {5, 5}})})), InputError);
+}
+
+TEST(AutoScale, IsSimilarityInvariantOnRealSketches) {
+    DEPICT_REQUIRE_SKETCHES(sketches);
+    for (const char* name : {"house", "Bunny04", "LbkSmart03"}) {
+        drawing::Drawing d =
+            drawing::read_scap(sketches / (std::string(name) + "_SA_cluster.scap"));
+        const float e = auto_scale(d).epsilon;
+        for (auto& st : d.strokes)
+            for (auto& q : st.samples) q.position = 2.0f * q.position + vec2(13, 7);
+        EXPECT_NEAR(auto_scale(d).epsilon / e, 2.0f, 0.04f) << name;
+    }
+}
+
+TEST(AutoScale, AgreesWithTheArtistsBetterThanAFixedScale) {
+    // On the real sketches, the automatic ε against a fixed ε of 8 (what a user would guess
+    // without it: the scale of the docs' examples) and against each drawing's best ε of a grid:
+    // the median agreement is higher than at 8, and most drawings are within 0.1 of their best.
+    DEPICT_REQUIRE_SKETCHES(sketches);
+    std::vector<double> at_auto, at_8;
+    int near_best = 0, drawings = 0;
+    for (const auto& e : fs::directory_iterator(sketches)) {
+        if (e.path().extension() != ".scap") continue;
+        const drawing::Drawing d = drawing::read_scap(e.path());
+        const std::vector<int> truth = truth_of(d);
+        auto ari = [&](float eps) {
+            SimplifyOptions o;
+            o.eps = eps;
+            return adjusted_rand_index(simplify(d, o).stroke_cluster, truth);
+        };
+        const double a = ari(auto_scale(d).epsilon);
+        double best = a;
+        for (float eps : {4.0f, 6.0f, 8.0f, 10.0f, 12.0f, 16.0f, 20.0f}) {
+            const double v = ari(eps);
+            best = std::max(best, v);
+            if (eps == 8.0f) at_8.push_back(v);
+        }
+        at_auto.push_back(a);
+        near_best += a >= best - 0.1;
+        ++drawings;
+    }
+    ASSERT_GT(drawings, 20);
+    auto median = [](std::vector<double> v) {
+        std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+        return v[v.size() / 2];
+    };
+    EXPECT_GT(median(at_auto), median(at_8) + 0.05);
+    EXPECT_GE(near_best, drawings * 2 / 3) << near_best << " of " << drawings;
 }
 
 TEST(Simplify, BadAndDegenerateInputs) {

@@ -12,6 +12,7 @@
 #include "depict/drawing/scap.h"
 #include "depict/drawing/svg.h"
 #include "depict/image/io.h"
+#include "depict/simplify/scale.h"
 #include "worker.h"
 
 namespace depict::studio {
@@ -74,6 +75,14 @@ bool Canvas::set_epsilon(float eps) {
     return true;
 }
 
+bool Canvas::set_epsilon_auto() {
+    try {
+        return set_epsilon(simplify::auto_scale(drawing_).epsilon);
+    } catch (const InputError& e) {
+        return fail(std::string("epsilon auto: ") + e.what());
+    }
+}
+
 bool Canvas::set_option(const std::string& name, const std::string& value) {
     simplify::SimplifyOptions o = options_;
     float w = sketch_weight_;
@@ -94,6 +103,12 @@ bool Canvas::set_option(const std::string& name, const std::string& value) {
             if (name == "junction-turn") {
                 if (!(x >= 0 && x <= 180)) throw InputError("must be in [0, 180]");
                 o.junction_turn = x;
+            } else if (name == "overlap-turn") {
+                if (!(x >= 0 && x <= 180)) throw InputError("must be in [0, 180]");
+                o.overlap_turn = x;
+            } else if (name == "corner-angle") {
+                if (!(x > 0 && x <= 180)) throw InputError("must be in (0, 180]");
+                o.corner_angle = x;
             } else if (name == "color-range") {
                 if (!(x > 0)) throw InputError("must be > 0");
                 o.color_range = x;
@@ -107,7 +122,8 @@ bool Canvas::set_option(const std::string& name, const std::string& value) {
             } else {
                 throw InputError(
                     "unknown option (strategy, attribute, category-by, significance, "
-                    "junction-turn, color-range, smooth, sketch-weight)");
+                    "junction-turn, overlap-turn, corner-angle, color-range, smooth, "
+                    "sketch-weight)");
             }
         }
     } catch (const InputError& e) {

@@ -26,6 +26,8 @@ class Canvas {
 
     // [SECTION] Parameters: false (and error()) for a bad value, nothing changed
     bool set_epsilon(float eps);
+    //! ε chosen from the drawing (simplify::auto_scale, as `depict simplify --epsilon auto`).
+    bool set_epsilon_auto();
     bool set_option(const std::string& name, const std::string& value);
     //! \brief A level-of-detail series (increasing scales), or empty: one level at ε.
     bool set_lod(const std::vector<float>& scales);

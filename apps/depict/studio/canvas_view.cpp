@@ -52,7 +52,8 @@ void execute_canvas(Canvas& cv, CanvasView& view, const Command& c) {
     if (n == "load") {
         cv.replace(Canvas::read(c.args.at(0)), c.args.at(0));
     } else if (n == "epsilon") {
-        warn_if(cv.set_epsilon(number(c.args.at(0), c)));
+        warn_if(c.args.at(0) == "auto" ? cv.set_epsilon_auto()
+                                       : cv.set_epsilon(number(c.args.at(0), c)));
     } else if (n == "option") {
         warn_if(cv.set_option(c.args.at(0), c.args.at(1)));
     } else if (n == "lod") {
@@ -179,6 +180,11 @@ void canvas_panel(Canvas& cv, CanvasView& v, bool timings) {
     if (ImGui::SliderFloat("epsilon", &eps, 0.5f, 100.0f, "%.2f", ImGuiSliderFlags_Logarithmic))
         cv.set_epsilon(eps);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("the scale ε: lines closer than ε may merge");
+    ImGui::SameLine();
+    if (ImGui::Button("auto")) cv.set_epsilon_auto();
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "ε from the drawing: its size and the spacing of its near-parallel strokes");
     auto combo = [&](const char* label, const char* option, std::vector<std::string> values,
                      const std::string& now) {
         if (ImGui::BeginCombo(label, now.c_str())) {
@@ -202,6 +208,12 @@ void canvas_panel(Canvas& cv, CanvasView& v, bool timings) {
     float turn = o.junction_turn;
     if (ImGui::SliderFloat("junction turn", &turn, 0.0f, 180.0f, "%.0f°"))
         cv.set_option("junction-turn", fmt::format("{}", turn));
+    float overlap = o.overlap_turn;
+    if (ImGui::SliderFloat("overlap turn", &overlap, 0.0f, 180.0f, "%.0f°"))
+        cv.set_option("overlap-turn", fmt::format("{}", overlap));
+    float corner = o.corner_angle;
+    if (ImGui::SliderFloat("corner angle", &corner, 1.0f, 180.0f, "%.0f°"))
+        cv.set_option("corner-angle", fmt::format("{}", corner));
     float weight = cv.sketch_weight();
     if (ImGui::SliderFloat("sketch weight", &weight, 0.1f, 10.0f, "%.1f"))
         cv.set_option("sketch-weight", fmt::format("{}", weight));

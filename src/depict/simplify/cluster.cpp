@@ -335,6 +335,21 @@ bool continues(const EpsLine& a, int a0, int a1, const EpsLine& b, int b0, int b
     return cos_turn >= std::cos(max_turn * 3.14159265358979f / 180.0f);
 }
 
+// The turn (degrees) between a's tangent over [i0, i1] and b's over [j0, j1] (index ranges
+// clamped to the lines); 0 when either chord is a point.
+float turn_between(const EpsLine& a, int i0, int i1, const EpsLine& b, int j0, int j1) {
+    auto chord = [](const EpsLine& l, int from, int to) {
+        const int last = static_cast<int>(l.size()) - 1;
+        return l.p[static_cast<std::size_t>(std::clamp(to, 0, last))] -
+               l.p[static_cast<std::size_t>(std::clamp(from, 0, last))];
+    };
+    const vec2 da = chord(a, i0, i1), db = chord(b, j0, j1);
+    const float la = glm::length(da), lb = glm::length(db);
+    if (la <= 0.0f || lb <= 0.0f) return 0.0f;
+    return std::acos(std::clamp(glm::dot(da, db) / (la * lb), -1.0f, 1.0f)) * 180.0f /
+           3.14159265358979f;
+}
+
 }  // namespace
 
 std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, const ClusterOptions& o,
@@ -478,6 +493,19 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
         if (fork(b0, b1)) return std::nullopt;
         if (junction && !continues(*pa, a0, a1, *pb, b0, b1, o.junction_turn)) return std::nullopt;
         const bool a_before = a0 > 0, b_before = b0 > 0, a_after = a1 < n - 1, b_after = b1 < m - 1;
+        // End to end with an overlap: where the zone begins, the line that starts there runs
+        // along the one that goes on before it; where it ends, likewise.
+        if (!junction && o.overlap_turn < 180.0f && a_before != b_before && a_after != b_after &&
+            a_before != a_after) {
+            const int reach = static_cast<int>(std::ceil(1.0f / kStep));
+            const EpsLine& first = a_before ? *pa : *pb;   // goes on before the zone, ends in it
+            const EpsLine& second = a_before ? *pb : *pa;  // starts in the zone, goes on after
+            const int f0 = a_before ? a0 : b0, f1 = a_before ? a1 : b1;
+            const int s0 = a_before ? b0 : a0, s1 = a_before ? b1 : a1;
+            if (turn_between(first, f0 - reach, f0, second, s0, s0 + reach) > o.overlap_turn ||
+                turn_between(first, f1 - reach, f1, second, s1, s1 + reach) > o.overlap_turn)
+                return std::nullopt;
+        }
         if (a_before) out.take((*pa), 0, a0 - 1, false, true, far);
         if (b_before) out.take((*pb), 0, b0 - 1, false, true, far);
         const int k = zone_samples((*pa), a0, a1, (*pb), b0, b1, step);

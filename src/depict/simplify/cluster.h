@@ -29,6 +29,11 @@ struct ClusterOptions {
     //! the second turns from the first by at most this much (degrees): good continuation, as
     //! the thesis favours it. 180 takes every such path, as the thesis' definition alone.
     float junction_turn = 20.0f;
+    //! Lines that overlap end to end (one goes on before the zone, the other after it) merge
+    //! only when, at each end of the zone, the line that starts or ends there runs within this
+    //! many degrees of the other (their tangents over 1.2 ε): a stroke that continues another
+    //! does, two sides meeting at a corner do not. 180 takes every such path, as the thesis.
+    float overlap_turn = 180.0f;
     //! Over-sketching: edges only between ε-lines of different sets (ch. 7.4, Fig. 7.12).
     bool between_sets_only = false;
 };

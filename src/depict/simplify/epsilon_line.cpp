@@ -100,8 +100,44 @@ bool folds(const std::vector<glm::vec2>& p, bool closed, float eps, const std::v
     return false;
 }
 
+std::vector<char> corners(const std::vector<glm::vec2>& p, bool closed, float angle_deg) {
+    const std::size_t n = p.size();
+    std::vector<char> out(n, 0);
+    // Chords of 1.2 ε (k = 4 samples of kStep · ε) ending one sample before i and starting one
+    // after it: a corner lies within a step of its nearest sample, so each chord stays on its
+    // own side and a square corner measures 90° wherever the samples fall.
+    const auto k = static_cast<long>(std::ceil(1.0f / kStep));
+    const long nn = static_cast<long>(n);
+    if (!(angle_deg < 180.0f) || nn < 2 * k + 3 || (closed && nn < 4 * k + 4)) return out;
+    const float limit = angle_deg * 3.14159265358979f / 180.0f;
+    auto at = [&](long i) { return p[static_cast<std::size_t>(((i % nn) + nn) % nn)]; };
+    std::vector<float> turn(n, 0.0f);
+    for (long i = closed ? 0 : k + 1; i < (closed ? nn : nn - k - 1); ++i) {
+        const glm::vec2 a = at(i - 1) - at(i - 1 - k), b = at(i + 1 + k) - at(i + 1);
+        const float la = glm::length(a), lb = glm::length(b);
+        if (la <= 0.0f || lb <= 0.0f) continue;
+        turn[static_cast<std::size_t>(i)] =
+            std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0f, 1.0f));
+    }
+    // The sharpest turn within k samples (the first of equals) is the corner.
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!(turn[i] > limit)) continue;
+        bool peak = true;
+        for (long off = -k; off <= k && peak; ++off) {
+            if (off == 0) continue;
+            const long j = static_cast<long>(i) + off;
+            if (!closed && (j < 0 || j >= static_cast<long>(n))) continue;
+            const auto jj =
+                static_cast<std::size_t>((j + static_cast<long>(n)) % static_cast<long>(n));
+            peak = turn[jj] < turn[i] || (turn[jj] == turn[i] && off > 0);
+        }
+        out[i] = peak ? 1 : 0;
+    }
+    return out;
+}
+
 std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vector<int>& which,
-                                      float eps) {
+                                      float eps, float corner_angle) {
     const float step = eps * kStep;
     std::vector<EpsLine> out;
     for (int si : which) {
@@ -141,19 +177,38 @@ std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vect
             const std::size_t jj = std::min(j, pts.size() - 1);
             w = src_w[jj], c = src_c[jj];
         };
-        // Split where the line comes back within ε of its own past (the fold test, walked).
-        std::vector<std::pair<std::size_t, std::size_t>> pieces;  // [begin, end)
+        // Corners: where the line turns by more than corner_angle between chords of 1.2 ε of
+        // arc on each side, the sharpest turn of its neighbourhood (an L, a square's corner; an
+        // arc of radius r turns 1.2 ε / r there: at 60°, only bends tighter than r = 1.15 ε).
+        if (closed && folds(p, true, eps))
+            closed = false;  // a folded loop is cut like an open line
+        const std::vector<char> corner = corners(p, closed, corner_angle);
+        // Pieces as runs of sample indices; a corner sample ends one piece and starts the next.
+        std::vector<std::vector<std::size_t>> pieces;
+        std::vector<std::size_t> order(p.size());
+        for (std::size_t k = 0; k < p.size(); ++k) order[k] = k;
         if (closed) {
-            if (folds(p, true, eps))
-                closed = false;  // a folded loop is cut like an open line
-            else
-                pieces.push_back({0, p.size()});
-        }
-        if (!closed) {
+            const auto first = std::find(corner.begin(), corner.end(), 1);
+            if (first == corner.end()) {
+                pieces.push_back(order);
+            } else {
+                // Opened at its first corner, all the way round to it again.
+                const std::size_t c0 = static_cast<std::size_t>(first - corner.begin());
+                std::rotate(order.begin(), order.begin() + static_cast<long>(c0), order.end());
+                order.push_back(c0);
+                closed = false;
+                std::vector<std::size_t> cur;
+                for (std::size_t k = 0; k < order.size(); ++k) {
+                    cur.push_back(order[k]);
+                    if (k > 0 && corner[order[k]]) pieces.push_back(cur), cur = {order[k]};
+                }
+            }
+        } else {
             // Walk the line; cut at the first sample that comes back within ε of an earlier
-            // sample of the current piece more than 1.5 ε of arc behind it.
+            // sample of the current piece more than 1.5 ε of arc behind it, and at corners.
             SampleGrid g(p, eps);
             std::size_t begin = 0;
+            std::vector<std::size_t> cur;
             for (std::size_t i = 0; i < p.size(); ++i) {
                 bool bad = false;
                 g.near(p[i], 1, [&](int j) {
@@ -162,18 +217,18 @@ std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vect
                         qa[i] - qa[jj] > 1.5f * eps)
                         bad = true;
                 });
-                if (bad) {
-                    pieces.push_back({begin, i});
-                    begin = i;
-                }
+                if (bad) pieces.push_back(cur), cur.clear(), begin = i;
+                cur.push_back(i);
+                if (corner[i] && i > begin && i + 1 < p.size())
+                    pieces.push_back(cur), cur = {i}, begin = i;
             }
-            pieces.push_back({begin, p.size()});
+            pieces.push_back(cur);
         }
-        for (auto [b, e] : pieces) {
+        for (const auto& piece : pieces) {
             EpsLine l;
             l.closed = closed;
             l.stroke = si;
-            for (std::size_t k = b; k < e; ++k) {
+            for (std::size_t k : piece) {
                 float w;
                 glm::vec4 c;
                 attr_at(k, w, c);
@@ -182,7 +237,7 @@ std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vect
                 l.weight.push_back(1.0f);
                 l.lab.push_back(glm::vec3(
                     color::srgb_to_lab(color::linear_to_srgb(color::dvec3(glm::vec3(c))))));
-                if (k == b) l.alpha = c.a;
+                if (k == piece.front()) l.alpha = c.a;
             }
             l.hull_pos = l.p, l.hull_neg = l.p;
             l.members = {static_cast<int>(out.size())};

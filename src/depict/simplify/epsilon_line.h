@@ -98,11 +98,19 @@ const SampleGrid& grid_of(const EpsLine& l, float cell);
 bool folds(const std::vector<glm::vec2>& p, bool closed, float eps,
            const std::vector<int>* part = nullptr, const std::vector<char>* verbatim = nullptr);
 
+//! \brief The corners of a regularly sampled line (step kStep · ε): samples where the chords
+//! of 1.2 ε of arc before and after (from the samples next to it) turn by more than
+//! `angle_deg`, each the sharpest turn within 1.2 ε of it. None when angle_deg ≥ 180; none
+//! within 1.5 ε of an open line's ends.
+std::vector<char> corners(const std::vector<glm::vec2>& p, bool closed, float angle_deg);
+
 //! \brief Resample the strokes of `d` listed in `which` regularly (Catmull-Rom, step kStep · ε)
 //! and split them into ε-lines where they fold (ch. 7.3.1: follow the line and cut it as soon
-//! as it comes back within ε of itself). Lines whose ends are closer than ε and that do not
-//! fold are closed (ch. 7.2.4). Zero-length strokes become one-sample ε-lines.
+//! as it comes back within ε of itself) and at corners sharper than `corner_angle` degrees
+//! (corners(); 180 keeps them, as the thesis). Lines whose ends are closer than ε and that do
+//! not fold are closed (ch. 7.2.4); a closed line with corners is cut at each. Zero-length
+//! strokes become one-sample ε-lines.
 std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vector<int>& which,
-                                      float eps);
+                                      float eps, float corner_angle = 180.0f);
 
 }  // namespace depict::simplify

@@ -56,7 +56,7 @@ void simplify_category(const drawing::Drawing& d, const std::string& category,
                        const std::vector<int>& strokes, float eps, Strategy strategy,
                        const SimplifyOptions& o, SimplifyResult& r, const std::vector<int>* sets,
                        float sketch_weight) {
-    std::vector<EpsLine> lines = to_epsilon_lines(d, strokes, eps);
+    std::vector<EpsLine> lines = to_epsilon_lines(d, strokes, eps, o.corner_angle);
     if (sets)
         for (auto& l : lines) {
             l.set = (*sets)[static_cast<std::size_t>(l.stroke)];
@@ -70,6 +70,7 @@ void simplify_category(const drawing::Drawing& d, const std::string& category,
     co.custom = o.custom;
     co.between_sets_only = sets != nullptr;
     co.junction_turn = o.junction_turn;
+    co.overlap_turn = o.overlap_turn;
     Clustering c = cluster(lines, co);
     r.merges += c.merges;
     r.pairs_tested += c.pairs_tested;
@@ -158,6 +159,12 @@ SimplifyResult run(const drawing::Drawing& d, const SimplifyOptions& o,
     if (!(o.junction_turn >= 0.0f && o.junction_turn <= 180.0f))
         throw InputError("the junction turn (--junction-turn) must be in [0, 180] degrees, got " +
                          std::to_string(o.junction_turn));
+    if (!(o.overlap_turn >= 0.0f && o.overlap_turn <= 180.0f))
+        throw InputError("the overlap turn (--overlap-turn) must be in [0, 180] degrees, got " +
+                         std::to_string(o.overlap_turn));
+    if (!(o.corner_angle > 0.0f && o.corner_angle <= 180.0f))
+        throw InputError("the corner angle (--corner-angle) must be in (0, 180] degrees, got " +
+                         std::to_string(o.corner_angle));
     for (const auto& [cat, e] : o.eps_for) check_eps(e, "ε for category '" + cat + "'");
     // The work grows with the ε-lines' samples (one every kStep·ε of length): a few long
     // strokes at a fine ε would take minutes. Refused before any is made.

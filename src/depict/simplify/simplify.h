@@ -39,10 +39,17 @@ struct SimplifyOptions {
     Strategy strategy = Strategy::Average;
     CategoryBy category_by = CategoryBy::None;
     Attribute attribute = Attribute::Color;
-    float color_range = 50.0f;     //!< ΔE76 counted as a full attribute error
+    float color_range = 50.0f;  //!< ΔE76 counted as a full attribute error
     //! Lines meeting end to end merge when the second turns by at most this (degrees,
     //! ClusterOptions::junction_turn).
     float junction_turn = 20.0f;
+    //! Lines overlapping end to end merge when they run within this many degrees of each other
+    //! at the ends of their overlap (ClusterOptions::overlap_turn).
+    float overlap_turn = 60.0f;
+    //! Input lines are cut where they turn by more than this over 1.2 ε of arc (degrees,
+    //! corners() in epsilon_line.h), so an outline's sides cluster apart; 180 keeps every
+    //! corner, as the thesis.
+    float corner_angle = 85.0f;
     AttributeDistance custom;      //!< Attribute::Custom
     bool width_from_hull = false;  //!< each new line as wide as its group's mean hull thickness
     int smooth = 0;                //!< Laplacian smoothing passes on the new lines
@@ -88,8 +95,9 @@ using LevelDone = std::function<void(std::size_t level, const drawing::Drawing& 
 //! lines at scale `eps[i]` (increasing). Every new line carries its layer, nature and colour,
 //! and its user list and priority (SimplifyResult::category_list, priority), so categories
 //! hold at every level. \throw InputError as simplify(), or when the scales do not increase.
-std::vector<SimplifyResult> simplify_levels(const drawing::Drawing& d, const std::vector<float>& eps,
-                                            const SimplifyOptions& o, const LevelDone& done = {});
+std::vector<SimplifyResult> simplify_levels(const drawing::Drawing& d,
+                                            const std::vector<float>& eps, const SimplifyOptions& o,
+                                            const LevelDone& done = {});
 
 //! \brief Over-sketching (ch. 7.4, Fig. 7.12): the strokes of `sketch` are clustered with the
 //! lines of `base`, edges only between the two sets, the sketch weighted `sketch_weight` times.
