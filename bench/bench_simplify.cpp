@@ -4,17 +4,21 @@
 //   Uniform/N: N strokes in over-drawn bundles of five at a constant density (the area grows
 //              with N), ε = 6.
 //   Sketch:    the largest real sketch (LbkSmart03, 476 strokes), ε = 8.
-//   AllSketches: the 54 sketches of shared/data/sketches, ε = 8, one pass.
+//   AllSketches/0: the shared sketches at ε = 8 merged as the thesis (corners kept, every
+//              end-to-end overlap taken), one pass; /1 with the default cues; /2 with the
+//              default cues at the automatic ε (simplify/scale.h), its measure included.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <thread>
 
 #include "depict/core/rng.h"
 #include "depict/drawing/scap.h"
+#include "depict/simplify/scale.h"
 #include "depict/simplify/simplify.h"
 
 namespace {
@@ -55,6 +59,16 @@ drawing::Drawing uniform(int n, std::uint64_t seed) {
     return d;
 }
 
+// A shared sketch, or nothing (and the benchmark skipped) where they are not here.
+std::optional<drawing::Drawing> load_sketch(benchmark::State& state, const char* name) {
+    const fs::path p = sketches() / name;
+    if (!fs::exists(p)) {
+        state.SkipWithError("shared/data/sketches missing");
+        return std::nullopt;
+    }
+    return drawing::read_scap(p);
+}
+
 void BM_SimplifyUniform(benchmark::State& state) {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     const drawing::Drawing d = uniform(static_cast<int>(state.range(0)), 7);
@@ -73,12 +87,9 @@ void BM_SimplifyUniform(benchmark::State& state) {
 
 void BM_SimplifySketch(benchmark::State& state) {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-    const fs::path p = sketches() / "LbkSmart03_SA_cluster.scap";
-    if (!fs::exists(p)) {
-        state.SkipWithError("shared/data/sketches missing");
-        return;
-    }
-    const drawing::Drawing d = drawing::read_scap(p);
+    const auto sketch = load_sketch(state, "LbkSmart03_SA_cluster.scap");
+    if (!sketch) return;
+    const drawing::Drawing& d = *sketch;
     simplify::SimplifyOptions o;
     o.eps = 8.0f;
     std::size_t out = 0;
@@ -94,12 +105,9 @@ void BM_SimplifyRingThreads(benchmark::State& state) {
                                            : static_cast<int>(std::thread::hardware_concurrency());
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                               static_cast<std::size_t>(std::max(threads, 1)));
-    const fs::path p = sketches() / "ring_SA_cluster.scap";
-    if (!fs::exists(p)) {
-        state.SkipWithError("shared/data/sketches missing");
-        return;
-    }
-    const drawing::Drawing d = drawing::read_scap(p);
+    const auto sketch = load_sketch(state, "ring_SA_cluster.scap");
+    if (!sketch) return;
+    const drawing::Drawing& d = *sketch;
     simplify::SimplifyOptions o;
     o.eps = 7.0f;
     std::size_t out = 0;
@@ -122,9 +130,12 @@ void BM_SimplifyAllSketches(benchmark::State& state) {
     for (const auto& d : all) strokes += d.strokes.size();
     simplify::SimplifyOptions o;
     o.eps = 8.0f;
+    if (state.range(0) == 0) o.corner_angle = 180.0f, o.overlap_turn = 180.0f;
     for (auto _ : state)
-        for (const auto& d : all)
+        for (const auto& d : all) {
+            if (state.range(0) == 2) o.eps = simplify::auto_scale(d).epsilon;
             benchmark::DoNotOptimize(simplify::simplify(d, o).drawing.strokes.data());
+        }
     state.counters["drawings"] = static_cast<double>(all.size());
     state.counters["strokes"] = static_cast<double>(strokes);
 }
@@ -138,6 +149,11 @@ BENCHMARK(BM_SimplifyUniform)
     ->MinTime(2.0);
 BENCHMARK(BM_SimplifySketch)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimplifyRingThreads)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_SimplifyAllSketches)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_SimplifyAllSketches)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace

@@ -136,13 +136,19 @@ TEST(Palette, DiscTestKeepsRegionsAsWideAsSigmaD) {
     EXPECT_FALSE(s.region_kept[1]);
 }
 
-TEST(Palette, RegionsThinnerThanSigmaDAreDropped) {
-    // A red field with a 2-pixel blue stripe (dropped at σd = 3) and a 5-pixel green stripe.
+// A 60×40 red field with a 2-pixel blue stripe at x = 10 and a 5-pixel green one at x = 30.
+image::Image striped_field() {
     image::Image img(60, 40, lin("#c03030"));
     for (int y = 0; y < 40; ++y) {
         for (int x = 10; x < 12; ++x) img.at(x, y) = lin("#3030c0");
         for (int x = 30; x < 35; ++x) img.at(x, y) = lin("#30c030");
     }
+    return img;
+}
+
+TEST(Palette, RegionsThinnerThanSigmaDAreDropped) {
+    // A red field with a 2-pixel blue stripe (dropped at σd = 3) and a 5-pixel green stripe.
+    const image::Image img = striped_field();
     PaletteOptions o;
     const Extraction ex = extract_palette(img, o);
     ASSERT_EQ(ex.palette.prototypes.size(), 2u);
@@ -238,11 +244,7 @@ TEST(Palette, MaxColorsFitsTheColoursThatStandForThePicture) {
     // A red field, a green stripe, and a 2-pixel blue stripe that no region of interest holds
     // (σd = 3): the thesis' prototypes leave it out; three colours fitted to the picture take
     // it, each exactly, with its share of the pixels.
-    image::Image img(60, 40, lin("#c03030"));
-    for (int y = 0; y < 40; ++y) {
-        for (int x = 10; x < 12; ++x) img.at(x, y) = lin("#3030c0");
-        for (int x = 30; x < 35; ++x) img.at(x, y) = lin("#30c030");
-    }
+    const image::Image img = striped_field();
     PaletteOptions o;
     o.max_colors = 3;
     o.fit_max_colors = false;

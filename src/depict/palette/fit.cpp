@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <utility>
 
 #include "depict/color/difference.h"
 #include "depict/core/parallel.h"
@@ -90,6 +91,19 @@ double mean_de2000(const Samples& s, const std::vector<glm::dvec3>& centres, col
     return w > 0 ? std::accumulate(part.begin(), part.end(), 0.0) / w : 0.0;
 }
 
+// The sample farthest from the colour `own(i)` stands for it (squared distance × weight; ties
+// to the lower index): {its index, that distance}, or {0, −1} without samples.
+template <class Own>
+std::pair<std::size_t, double> farthest(const Samples& s, Own own) {
+    std::pair<std::size_t, double> best{0, -1.0};
+    for (std::size_t i = 0; i < s.color.size(); ++i) {
+        const glm::dvec3 d = s.color[i] - own(i);
+        const double dd = glm::dot(d, d) * s.weight[i];
+        if (dd > best.second) best = {i, dd};
+    }
+    return best;
+}
+
 // Weighted k-means (Lloyd) from `centres`; an empty cluster restarts at the sample farthest
 // from its centre. Deterministic: fixed sample order, ties to the lower index.
 void lloyd(const Samples& s, std::vector<glm::dvec3>& centres) {
@@ -113,12 +127,9 @@ void lloyd(const Samples& s, std::vector<glm::dvec3>& centres) {
                 centres[k] = sum[k] / w[k];
                 continue;
             }
-            double far = -1;
-            for (std::size_t i = 0; i < s.color.size(); ++i) {
-                const glm::dvec3 d = s.color[i] - centres[static_cast<std::size_t>(assign[i])];
-                const double dd = glm::dot(d, d) * s.weight[i];
-                if (dd > far) far = dd, centres[k] = s.color[i];
-            }
+            const auto [pick, far] = farthest(
+                s, [&](std::size_t i) { return centres[static_cast<std::size_t>(assign[i])]; });
+            if (far >= 0) centres[k] = s.color[pick];
         }
     }
 }
@@ -134,14 +145,9 @@ bool fit_palette_size(Extraction& ex, int n, const PaletteOptions& o) {
     for (const auto& p : ex.palette.prototypes) start.push_back(p.mean);
     // Completed to N: each time the sample farthest (weighted) from its nearest colour.
     while (static_cast<int>(start.size()) < n && start.size() < s.color.size()) {
-        double far = 0;
-        std::size_t pick = 0;
-        for (std::size_t i = 0; i < s.color.size(); ++i) {
-            const glm::dvec3 d =
-                s.color[i] - start[static_cast<std::size_t>(nearest(start, s.color[i]))];
-            const double dd = glm::dot(d, d) * s.weight[i];
-            if (dd > far) far = dd, pick = i;
-        }
+        const auto [pick, far] = farthest(s, [&](std::size_t i) {
+            return start[static_cast<std::size_t>(nearest(start, s.color[i]))];
+        });
         if (far <= 0) break;
         start.push_back(s.color[pick]);
     }

@@ -212,6 +212,18 @@ const json& StyleReader::array(const char* key) const {
     return *v;
 }
 
+std::vector<StyleReader> StyleReader::elements(const char* key, std::size_t most) const {
+    const json& arr = array(key);
+    if (arr.empty()) fail(path_of(key), "needs at least one layer");
+    if (arr.size() > most) fail(path_of(key), fmt::format("at most {} layers", most));
+    std::vector<StyleReader> out;
+    for (std::size_t i = 0; i < arr.size(); ++i) {
+        out.push_back(element(key, i));
+        out.back().only_schema_keys();
+    }
+    return out;
+}
+
 void StyleReader::only_keys(std::initializer_list<const char*> allowed) const {
     if (!j_ || !j_->is_object()) return;
     for (auto it = j_->begin(); it != j_->end(); ++it) {

@@ -54,6 +54,10 @@ class StyleReader {
     StyleReader element(const char* key, std::size_t i) const;
     //! \brief The array `key` (empty when absent). \throw InputError if it is not an array.
     const nlohmann::json& array(const char* key) const;
+    //! \brief Readers of the 1 to `most` elements of the array `key` ("layers" of a list
+    //! group), each checked against the schema's keys. \throw InputError when it is not an
+    //! array, is empty or is longer.
+    std::vector<StyleReader> elements(const char* key, std::size_t most) const;
     //! \brief Fail on any key the schema does not list in this group.
     void only_schema_keys() const;
     //! \brief Fail on any key not in `allowed` (a subset of the schema's, for this case).

@@ -133,14 +133,8 @@ PainterlyStyle painterly_from_style(const scene::Style& style) {
     ps.aging_frames = r.integer("aging_frames");
     ps.particle_jitter = static_cast<float>(r.number("particle_jitter"));
     if (layered) {
-        const nlohmann::json& arr = r.array("layers");
-        if (arr.empty()) r.fail(r.path_of("layers"), "needs at least one layer");
-        if (arr.size() > 8) r.fail(r.path_of("layers"), "at most 8 layers");
-        for (std::size_t i = 0; i < arr.size(); ++i) {
-            const scene::StyleReader lr = r.element("layers", i);
-            lr.only_schema_keys();
+        for (const scene::StyleReader& lr : r.elements("layers", 8))
             ps.layers.push_back(parse_layer(lr));
-        }
     } else {
         ps.layers.push_back(parse_layer(r));
     }

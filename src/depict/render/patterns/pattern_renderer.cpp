@@ -42,12 +42,7 @@ PatternStyle pattern_from_style(const scene::Style& style) {
             r.fail(r.path_of("hatching"), "only the hatching renderer takes this");
         if (r.has("layers"))
             r.fail(r.path_of("layers"), "give either layers or hatching, not both");
-        const nlohmann::json& arr = r.array("hatching");
-        if (arr.empty()) r.fail(r.path_of("hatching"), "needs at least one layer");
-        if (arr.size() > 8) r.fail(r.path_of("hatching"), "at most 8 layers");
-        for (std::size_t i = 0; i < arr.size(); ++i) {
-            const scene::StyleReader lr = r.element("hatching", i);
-            lr.only_schema_keys();
+        for (const scene::StyleReader& lr : r.elements("hatching", 8)) {
             HatchLayer h;
             h.angle_deg = static_cast<float>(lr.number("angle"));
             h.spacing = static_cast<float>(lr.number("spacing"));
