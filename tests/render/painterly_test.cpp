@@ -254,7 +254,9 @@ TEST(Painterly, EachJitterChangesOnlyItsAttribute) {
         const double range[6] = {
             c.amount,       c.amount, glm::radians(c.amount), glm::radians(c.amount),
             c.amount / 0.5, 1.0};
-        if (c.changed < 5) EXPECT_LE(worst[c.changed], range[c.changed] + 1e-3);
+        if (c.changed < 5) {
+            EXPECT_LE(worst[c.changed], range[c.changed] + 1e-3);
+        }
     }
 }
 
