@@ -15,6 +15,7 @@
 #include "depict/core/rng.h"
 #include "depict/drawing/scap.h"
 #include "depict/geom/hausdorff.h"
+#include "depict/geom/polyline.h"
 #include "depict/simplify/scale.h"
 #include "helpers.h"
 
@@ -631,15 +632,7 @@ float length_of(const drawing::Stroke& s) {
 float largest_turn(const drawing::Stroke& s, float eps) {
     std::vector<vec2> p = positions(s);
     if (s.closed && !p.empty()) p.push_back(p.front());
-    std::vector<vec2> q;
-    float carry = 0.0f;
-    for (std::size_t i = 0; i + 1 < p.size(); ++i) {
-        const float seg = glm::distance(p[i], p[i + 1]);
-        if (!(seg > 0.0f)) continue;
-        float t = q.empty() ? 0.0f : eps / 4 - carry;
-        for (; t < seg; t += eps / 4) q.push_back(glm::mix(p[i], p[i + 1], t / seg));
-        carry = seg - (t - eps / 4);
-    }
+    const std::vector<vec2> q = geom::resample(p, eps / 4);
     const long n = static_cast<long>(q.size());
     float worst = 0.0f;
     for (long i = 0; i < n; ++i) {

@@ -318,23 +318,6 @@ void build_hull(EpsLine& l, const Builder& from, const EpsLine& a, const EpsLine
     }
 }
 
-// Lines that meet end to end (the zone one sample of each): A's direction over the ε of arc
-// before its zone end and B's over the ε after its zone start, when they turn by no more than
-// `max_turn` (degrees), B continues A (good continuation, ch. 7.2.2 and Fig. 7.7).
-bool continues(const EpsLine& a, int a0, int a1, const EpsLine& b, int b0, int b1, float max_turn) {
-    if (max_turn >= 180.0f) return true;
-    const int reach = static_cast<int>(std::ceil(1.0f / kStep));
-    const int m = static_cast<int>(b.size());
-    const vec2 da =
-        a.p[static_cast<std::size_t>(a1)] - a.p[static_cast<std::size_t>(std::max(0, a0 - reach))];
-    const vec2 db = b.p[static_cast<std::size_t>(std::min(m - 1, b1 + reach))] -
-                    b.p[static_cast<std::size_t>(b0)];
-    const float la = glm::length(da), lb = glm::length(db);
-    if (la <= 0.0f || lb <= 0.0f) return true;  // a dot continues anything
-    const float cos_turn = glm::dot(da, db) / (la * lb);
-    return cos_turn >= std::cos(max_turn * 3.14159265358979f / 180.0f);
-}
-
 // The turn (degrees) between a's tangent over [i0, i1] and b's over [j0, j1] (index ranges
 // clamped to the lines); 0 when either chord is a point.
 float turn_between(const EpsLine& a, int i0, int i1, const EpsLine& b, int j0, int j1) {
@@ -348,6 +331,15 @@ float turn_between(const EpsLine& a, int i0, int i1, const EpsLine& b, int j0, i
     if (la <= 0.0f || lb <= 0.0f) return 0.0f;
     return std::acos(std::clamp(glm::dot(da, db) / (la * lb), -1.0f, 1.0f)) * 180.0f /
            3.14159265358979f;
+}
+
+// Lines that meet end to end (the zone one sample of each): A's direction over the ε of arc
+// before its zone end and B's over the ε after its zone start, when they turn by no more than
+// `max_turn` (degrees), B continues A (good continuation, ch. 7.2.2 and Fig. 7.7).
+bool continues(const EpsLine& a, int a0, int a1, const EpsLine& b, int b0, int b1, float max_turn) {
+    if (max_turn >= 180.0f) return true;
+    const int reach = static_cast<int>(std::ceil(1.0f / kStep));
+    return turn_between(a, a0 - reach, a1, b, b0, b1 + reach) <= max_turn;
 }
 
 }  // namespace

@@ -114,7 +114,7 @@ AutoScale auto_scale(const drawing::Drawing& d) {
         for (std::size_t q = 0, i = 0; q < n && budget > 0; ++q, i = (i + stride) % n) {
             float best = reach * reach;
             bool found = false;
-            for (int r = 0; r <= rings; ++r) {
+            for (int r = 1; r <= rings; ++r) {  // r = 1 holds the sample's own cell
                 grid.near(p[i], r, [&](int j) {
                     --budget;
                     const auto jj = static_cast<std::size_t>(j);
