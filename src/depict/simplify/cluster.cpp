@@ -77,6 +77,41 @@ void nearest(const EpsLine& a, const EpsLine& b, const IndexGrid& gb, float eps,
     }
 }
 
+// nearest() both ways at once: the pairs of samples whose centres are closer than ε are the
+// same set seen from either line, and the hull distance is symmetric, so one walk over a's
+// samples gives, for each sample of a and of b, what nearest(a, b) and nearest(b, a) give
+// (the same ties: the lowest index among equal distances).
+void nearest_both(const EpsLine& a, const EpsLine& b, const IndexGrid& gb, float eps,
+                  std::vector<float>& da, std::vector<int>& ia, std::vector<float>& db,
+                  std::vector<int>& ib) {
+    const float eps2 = eps * eps;
+    da.assign(a.size(), kInf), ia.assign(a.size(), -1);
+    db.assign(b.size(), kInf), ib.assign(b.size(), -1);
+    const vec2 lo = b.lo - vec2(eps), hi = b.hi + vec2(eps);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const vec2 q = a.p[i];
+        if (q.x < lo.x || q.y < lo.y || q.x > hi.x || q.y > hi.y) continue;
+        float best = kInf;
+        int arg = -1;
+        gb.grid.near(q, 1, [&](int j) {
+            const auto jj = static_cast<std::size_t>(j);
+            if (d2(q, b.p[jj]) >= eps2) return;
+            const float d = hull_distance2(a, i, b, jj);
+            if (d < best || (d == best && j < arg)) best = d, arg = j;
+            // i ascends: a later i never wins a tie at j.
+            if (d < db[jj]) db[jj] = d, ib[jj] = static_cast<int>(i);
+        });
+        if (best < eps2) da[i] = std::sqrt(best), ia[i] = arg;
+    }
+    for (std::size_t j = 0; j < b.size(); ++j) {
+        if (db[j] < eps2) {
+            db[j] = std::sqrt(db[j]);
+        } else {
+            db[j] = kInf, ib[j] = -1;
+        }
+    }
+}
+
 // Runs of consecutive overlapping samples, [begin, end] inclusive; on a closed line a run may
 // wrap around (then begin > end).
 std::vector<std::pair<int, int>> runs(const std::vector<char>& on, bool closed) {
@@ -247,6 +282,18 @@ void build_hull(EpsLine& l, const Builder& from, const EpsLine& a, const EpsLine
     l.hull_pos.resize(n), l.hull_neg.resize(n);
     const float ra = hull_radius(a), rb = hull_radius(b);
     const float limit = 1.25f * eps;  // an intersection farther than ε makes the group too thick
+    // Every hull segment of a sample lies within its line's hull radius plus its longest step
+    // of that sample's centre; so a sample whose centre is farther than that from the normal
+    // through c (its strip, limit long each way) has no segment that crosses it there. The
+    // margin keeps every crossing the exact test takes.
+    auto strip_of = [&](const EpsLine& m, float r) {
+        float gap = 0.0f;
+        for (std::size_t i = 0; i + 1 < m.size(); ++i)
+            gap = std::max(gap, glm::distance(m.p[i], m.p[i + 1]));
+        if (m.closed && m.size() > 2) gap = std::max(gap, glm::distance(m.p.back(), m.p[0]));
+        return (r + gap) * 1.001f + 1e-4f * eps;
+    };
+    const float sa = strip_of(a, ra), sb = strip_of(b, rb);
     for (std::size_t k = 0; k < n; ++k) {
         const std::size_t k0 = k > 0 ? k - 1 : (l.closed ? n - 1 : k);
         const std::size_t k1 = k + 1 < n ? k + 1 : (l.closed ? 0 : k);
@@ -265,9 +312,16 @@ void build_hull(EpsLine& l, const Builder& from, const EpsLine& a, const EpsLine
         float tmin = 0.0f, tmax = 0.0f;
         bool hit = false;
         // Each hull boundary segment of m near c: both sides, the end caps, the closing pair.
-        auto segments = [&](const EpsLine& m, const IndexGrid& g, float r, auto&& f) {
+        // `strip` > 0: only the samples within the strip of the normal through c.
+        auto segments = [&](const EpsLine& m, const IndexGrid& g, float r, float strip, auto&& f) {
             const int sz = static_cast<int>(m.size());
             g.near(c, r, [&](int i) {
+                if (strip > 0.0f) {
+                    const vec2 w = m.p[static_cast<std::size_t>(i)] - c;
+                    if (std::abs(glm::dot(w, t)) > strip ||
+                        std::abs(glm::dot(w, nrm)) > limit + strip)
+                        return;
+                }
                 if (i + 1 < sz) {
                     f(m.hull_pos[i], m.hull_pos[i + 1]);
                     f(m.hull_neg[i], m.hull_neg[i + 1]);
@@ -279,7 +333,14 @@ void build_hull(EpsLine& l, const Builder& from, const EpsLine& a, const EpsLine
                     f(m.hull_pos[i], m.hull_neg[i]);
             });
         };
+        // A crossing lies within `limit` of c along the normal, so a segment whose box is
+        // farther than that from c on either axis has none (the margin keeps every crossing
+        // the exact test below would take).
+        const float reach = limit * 1.001f;
         auto intersect = [&](vec2 p, vec2 q) {
+            if (std::max(p.x, q.x) < c.x - reach || std::min(p.x, q.x) > c.x + reach ||
+                std::max(p.y, q.y) < c.y - reach || std::min(p.y, q.y) > c.y + reach)
+                return;
             const vec2 d = q - p;
             const float den = nrm.x * d.y - nrm.y * d.x;
             if (std::abs(den) <= 1e-12f) return;
@@ -291,8 +352,8 @@ void build_hull(EpsLine& l, const Builder& from, const EpsLine& a, const EpsLine
                 hit = true;
             }
         };
-        segments(a, ga, limit + ra, intersect);
-        segments(b, gb, limit + rb, intersect);
+        segments(a, ga, limit + ra, sa, intersect);
+        segments(b, gb, limit + rb, sb, intersect);
         if (!hit) {
             // Fig. 7.7: project each hull's closest point onto the normal.
             for (int side = 0; side < 2; ++side) {
@@ -307,9 +368,9 @@ void build_hull(EpsLine& l, const Builder& from, const EpsLine& a, const EpsLine
                     if (dist < best) best = dist, tbest = glm::dot(q2 - c, nrm);
                 };
                 if (side == 0)
-                    segments(a, ga, limit + ra, closest);
+                    segments(a, ga, limit + ra, 0.0f, closest);
                 else
-                    segments(b, gb, limit + rb, closest);
+                    segments(b, gb, limit + rb, 0.0f, closest);
                 if (best < kInf) tmin = std::min(tmin, tbest), tmax = std::max(tmax, tbest);
             }
         }
@@ -370,8 +431,7 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
     // Scratch reused from call to call (one set per thread).
     thread_local std::vector<float> da, db;
     thread_local std::vector<int> ia, ib;
-    nearest(A0, B0, gb0, eps, da, ia);
-    nearest(B0, A0, ga0, eps, db, ib);
+    nearest_both(A0, B0, gb0, eps, da, ia, db, ib);
     thread_local std::vector<char> oa, ob;
     oa.assign(static_cast<std::size_t>(n), 0), ob.assign(static_cast<std::size_t>(m), 0);
     for (int i = 0; i < n; ++i) oa[i] = da[i] < eps;

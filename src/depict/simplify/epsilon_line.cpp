@@ -82,16 +82,30 @@ bool folds(const std::vector<glm::vec2>& p, bool closed, float eps, const std::v
     if (total <= 1.5f * eps) return false;
     SampleGrid g(p, eps);
     const float eps2 = eps * eps;
+    // The verbatim part with the most samples is not walked: its pairs with itself never
+    // count, and its pairs with the other samples are found from their side.
+    int skip = -1;
+    if (part) {
+        std::vector<std::size_t> count(verbatim->size(), 0);
+        for (int q : *part) ++count[static_cast<std::size_t>(q)];
+        std::size_t most = 0;
+        for (std::size_t q = 0; q < count.size(); ++q)
+            if ((*verbatim)[q] && count[q] > most) most = count[q], skip = static_cast<int>(q);
+    }
+    auto skipped = [&](std::size_t i) { return part && (*part)[i] == skip; };
     for (std::size_t i = 0; i < p.size(); ++i) {
+        if (skipped(i)) continue;
         bool bad = false;
         g.near(p[i], 1, [&](int j) {
-            if (bad || j <= static_cast<int>(i)) return;  // each pair once
-            if (part && (*part)[i] == (*part)[static_cast<std::size_t>(j)] &&
+            const auto jj = static_cast<std::size_t>(j);
+            // Each pair once: from the lower index, or from this side of a skipped sample.
+            if (bad || jj == i || (jj < i && !skipped(jj))) return;
+            if (part && (*part)[i] == (*part)[jj] &&
                 (*verbatim)[static_cast<std::size_t>((*part)[i])])
                 return;
-            const glm::vec2 d = p[static_cast<std::size_t>(j)] - p[i];
+            const glm::vec2 d = p[jj] - p[i];
             if (glm::dot(d, d) >= eps2) return;
-            float s = a[static_cast<std::size_t>(j)] - a[i];
+            float s = std::abs(a[jj] - a[i]);
             if (closed) s = std::min(s, total - s);
             bad = s > 1.5f * eps;
         });
