@@ -4,12 +4,17 @@
 //   Uniform/N: N strokes in over-drawn bundles of five at a constant density (the area grows
 //              with N), ε = 6.
 //   Sketch:    the largest real sketch (LbkSmart03, 476 strokes), ε = 8.
+//   RingSliderMove/0,1: ε moved from 7 to 7.7 on ring: simplified again / the preview that
+//              reuses the previous level (simplify::coarsen; target ≤ 15 ms).
+//   SliderMoveAllSketches: the preview's error and time over the shared sketches.
 //   AllSketches/0: the shared sketches at ε = 8 merged as the thesis (corners kept, every
 //              end-to-end overlap taken), one pass; /1 with the default cues; /2 with the
 //              default cues at the automatic ε (simplify/scale.h), its measure included.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -69,6 +74,16 @@ std::optional<drawing::Drawing> load_sketch(benchmark::State& state, const char*
     return drawing::read_scap(p);
 }
 
+// Every shared sketch, or none (and the benchmark skipped) where they are not here.
+std::vector<drawing::Drawing> load_sketches(benchmark::State& state) {
+    std::vector<drawing::Drawing> all;
+    if (fs::is_directory(sketches()))
+        for (const auto& e : fs::directory_iterator(sketches()))
+            if (e.path().extension() == ".scap") all.push_back(drawing::read_scap(e.path()));
+    if (all.empty()) state.SkipWithError("shared/data/sketches missing");
+    return all;
+}
+
 void BM_SimplifyUniform(benchmark::State& state) {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     const drawing::Drawing d = uniform(static_cast<int>(state.range(0)), 7);
@@ -116,16 +131,67 @@ void BM_SimplifyRingThreads(benchmark::State& state) {
     state.counters["clusters"] = static_cast<double>(out);
 }
 
+// The slider moved from ε = 7 to 7.7 on ring (1 thread): /0 simplifies the strokes again,
+// /1 reuses the previous level's work (simplify::coarsen, the canvas's preview). Counters:
+// how close the preview's clusters come to the exact ones (adjusted Rand index, 1 = the same)
+// and to the artist's (beside the exact result's).
+void BM_SimplifyRingSliderMove(benchmark::State& state) {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    const auto sketch = load_sketch(state, "ring_SA_cluster.scap");
+    if (!sketch) return;
+    const drawing::Drawing& d = *sketch;
+    simplify::SimplifyOptions o;
+    o.eps = 7.0f;
+    const simplify::SimplifyResult before = simplify::simplify(d, o);
+    o.eps = 7.7f;
+    const simplify::SimplifyResult exact = simplify::simplify(d, o);
+    simplify::SimplifyResult r;
+    for (auto _ : state)
+        r = state.range(0) == 0 ? simplify::simplify(d, o) : simplify::coarsen(d, before, o);
+    std::vector<int> truth;
+    for (const auto& s : d.strokes) truth.push_back(s.cluster);
+    state.counters["ari_vs_exact"] =
+        simplify::adjusted_rand_index(r.stroke_cluster, exact.stroke_cluster);
+    state.counters["ari_vs_artist"] = simplify::adjusted_rand_index(r.stroke_cluster, truth);
+    state.counters["lines"] = static_cast<double>(r.drawing.strokes.size());
+}
+
+// The preview's error on every shared sketch: ε moved from the automatic scale to 1.1 times it;
+// the median adjusted Rand index between the preview's clusters and the exact ones, and both
+// times summed (1 thread).
+void BM_SimplifySliderMoveAllSketches(benchmark::State& state) {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    const std::vector<drawing::Drawing> all = load_sketches(state);
+    if (all.empty()) return;
+    std::vector<double> ari;
+    double exact_ms = 0.0, preview_ms = 0.0;
+    for (auto _ : state)
+        for (const auto& d : all) {
+            simplify::SimplifyOptions o;
+            o.eps = simplify::auto_scale(d).epsilon;
+            const simplify::SimplifyResult before = simplify::simplify(d, o);
+            o.eps *= 1.1f;
+            auto t0 = std::chrono::steady_clock::now();
+            const simplify::SimplifyResult exact = simplify::simplify(d, o);
+            auto t1 = std::chrono::steady_clock::now();
+            const simplify::SimplifyResult preview = simplify::coarsen(d, before, o);
+            auto t2 = std::chrono::steady_clock::now();
+            exact_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+            preview_ms += std::chrono::duration<double, std::milli>(t2 - t1).count();
+            ari.push_back(
+                simplify::adjusted_rand_index(preview.stroke_cluster, exact.stroke_cluster));
+        }
+    std::sort(ari.begin(), ari.end());
+    state.counters["median_ari_vs_exact"] = ari[ari.size() / 2];
+    state.counters["min_ari_vs_exact"] = ari.front();
+    state.counters["exact_ms"] = exact_ms;
+    state.counters["preview_ms"] = preview_ms;
+}
+
 void BM_SimplifyAllSketches(benchmark::State& state) {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-    std::vector<drawing::Drawing> all;
-    if (fs::is_directory(sketches()))
-        for (const auto& e : fs::directory_iterator(sketches()))
-            if (e.path().extension() == ".scap") all.push_back(drawing::read_scap(e.path()));
-    if (all.empty()) {
-        state.SkipWithError("shared/data/sketches missing");
-        return;
-    }
+    const std::vector<drawing::Drawing> all = load_sketches(state);
+    if (all.empty()) return;
     std::size_t strokes = 0;
     for (const auto& d : all) strokes += d.strokes.size();
     simplify::SimplifyOptions o;
@@ -149,6 +215,8 @@ BENCHMARK(BM_SimplifyUniform)
     ->MinTime(2.0);
 BENCHMARK(BM_SimplifySketch)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimplifyRingThreads)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_SimplifyRingSliderMove)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimplifySliderMoveAllSketches)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SimplifyAllSketches)
     ->Arg(0)
     ->Arg(1)

@@ -6,7 +6,7 @@ returns is what the matching verb writes for the same arguments (the tests check
 Representation (3D scene -> picture)
     Mesh, render (toon, Lambert, Phong, X-Toon, painterly, halftone / hatching / paper), lines
 Acquisition (picture -> style)
-    Drawing, Stroke, simplify, oversketch, analyze, synth, palette, recolor, Palette
+    Drawing, Stroke, simplify, coarsen, oversketch, analyze, synth, palette, recolor, Palette
 Colour
     depict.color.convert, depict.color.delta_e over numpy arrays of shape (..., 3)
 Pictures
@@ -36,6 +36,7 @@ from ._depict import (  # noqa: F401  (the public names)
     Stroke,
     __version__,
     analyze,
+    coarsen,
     color,
     exact_replay_frames,
     load_style,
@@ -52,7 +53,8 @@ _sys.modules[__name__ + ".color"] = color
 
 __all__ = [
     "Analysis", "Drawing", "Error", "GlError", "Image", "InputError", "IoError", "Mesh",
-    "Palette", "Prototype", "Simplified", "Stroke", "analyze", "color", "exact_replay_frames",
+    "Palette", "Prototype", "Simplified", "Stroke", "analyze", "coarsen", "color",
+    "exact_replay_frames",
     "lines", "oversketch", "load_style", "palette", "read_image", "recolor", "render",
     "set_log_level", "set_threads", "simplify", "style_presets", "style_schema", "synth",
     "toon_texture", "__version__",

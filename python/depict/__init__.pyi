@@ -175,6 +175,14 @@ def oversketch(base: Drawing, sketch: Drawing, epsilon: float, *, sketch_weight:
                categories: dict[str, list[int]] | None = ...,
                priority: dict[int, float] | None = ...) -> Simplified: ...
 
+def coarsen(previous: Simplified, epsilon: float, *, strategy: str = ...,
+            category_by: str = ..., attribute: str = ..., color_range: float = ...,
+            junction_turn: float = ..., overlap_turn: float = ..., corner_angle: float = ...,
+            width_from_hull: bool = ..., smooth: int = ..., significance: str = ...,
+            epsilon_for: dict[str, float] | None = ..., strategy_for: dict[str, str] | None = ...,
+            categories: dict[str, list[int]] | None = ...,
+            priority: dict[int, float] | None = ...) -> Simplified: ...
+
 class Analysis:
     @property
     def report(self) -> dict[str, Any]: ...

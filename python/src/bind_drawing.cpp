@@ -222,6 +222,16 @@ Simplified make_simplified(Drawing in, simplify::SimplifyResult r, float eps, do
         bool width_from_hull, int smooth, const std::string &significance,                       \
         const py::object &eps_for, const py::object &strategy_for, const py::object &categories, \
         const py::object &priority
+// Their Python keywords and defaults (the CLI's).
+#define DEPICT_SIMPLIFY_KEYWORDS                                                                   \
+    py::arg("strategy") = "average", py::arg("category_by") = "none",                              \
+    py::arg("attribute") = "color", py::arg("color_range") = 50.0f,                                \
+    py::arg("junction_turn") = 20.0f,                                                              \
+    py::arg("overlap_turn") = simplify::SimplifyOptions{}.overlap_turn,                            \
+    py::arg("corner_angle") = simplify::SimplifyOptions{}.corner_angle,                            \
+    py::arg("width_from_hull") = false, py::arg("smooth") = 0, py::arg("significance") = "nature", \
+    py::arg("epsilon_for") = py::none(), py::arg("strategy_for") = py::none(),                     \
+    py::arg("categories") = py::none(), py::arg("priority") = py::none()
 #define DEPICT_SIMPLIFY_PASS                                                                  \
     strategy, category_by, attribute, color_range, junction_turn, overlap_turn, corner_angle, \
         width_from_hull, smooth, significance, eps_for, strategy_for, categories, priority
@@ -291,6 +301,20 @@ Simplified oversketch_fn(const Drawing& base, const Drawing& sketch, float eps, 
     return make_simplified(
         std::move(level_in), r, eps,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), false);
+}
+
+Simplified coarsen_fn(const Simplified& previous, float eps, DEPICT_SIMPLIFY_ARGS) {
+    if (!(eps > previous.eps))
+        throw InputError("epsilon: coarsen goes to a larger scale than the previous one (" +
+                         std::to_string(previous.eps) + ")");
+    simplify::SimplifyOptions so = simplify_options(eps, DEPICT_SIMPLIFY_PASS);
+    py::gil_scoped_release release;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto r = simplify::coarsen(previous.input, previous.result, so);
+    return make_simplified(
+        previous.input, std::move(r), eps,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+        previous.ground_truth);
 }
 
 synth::Fit parse_fit(const std::string& f) {
@@ -533,15 +557,7 @@ change a drawing with append() or by building a new one.)doc")
         });
 
     m.def("simplify", &simplify_fn, py::arg("drawing"), py::arg("epsilon") = "auto", py::kw_only(),
-          py::arg("strategy") = "average", py::arg("category_by") = "none",
-          py::arg("attribute") = "color", py::arg("color_range") = 50.0f,
-          py::arg("junction_turn") = 20.0f,
-          py::arg("overlap_turn") = simplify::SimplifyOptions{}.overlap_turn,
-          py::arg("corner_angle") = simplify::SimplifyOptions{}.corner_angle,
-          py::arg("width_from_hull") = false, py::arg("smooth") = 0,
-          py::arg("significance") = "nature", py::arg("epsilon_for") = py::none(),
-          py::arg("strategy_for") = py::none(), py::arg("categories") = py::none(),
-          py::arg("priority") = py::none(), py::arg("progress") = py::none(),
+          DEPICT_SIMPLIFY_KEYWORDS, py::arg("progress") = py::none(),
           R"doc(Simplify a line drawing by geometric clustering at scale epsilon (thesis ch. 7).
 
 epsilon: a scale in canvas units, 'auto' (the default: chosen from the drawing's spacing of
@@ -554,17 +570,17 @@ attribute: 'color', 'width', 'none', …; epsilon_for / strategy_for: per catego
 Returns depict.Simplified: .drawing, .stroke_cluster, .report, .clusters() — what
 `depict simplify` writes for the same arguments.)doc");
     m.def("oversketch", &oversketch_fn, py::arg("base"), py::arg("sketch"), py::arg("epsilon"),
-          py::kw_only(), py::arg("sketch_weight") = 2.0f, py::arg("strategy") = "average",
-          py::arg("category_by") = "none", py::arg("attribute") = "color",
-          py::arg("color_range") = 50.0f, py::arg("junction_turn") = 20.0f,
-          py::arg("overlap_turn") = simplify::SimplifyOptions{}.overlap_turn,
-          py::arg("corner_angle") = simplify::SimplifyOptions{}.corner_angle,
-          py::arg("width_from_hull") = false, py::arg("smooth") = 0,
-          py::arg("significance") = "nature", py::arg("epsilon_for") = py::none(),
-          py::arg("strategy_for") = py::none(), py::arg("categories") = py::none(),
-          py::arg("priority") = py::none(),
+          py::kw_only(), py::arg("sketch_weight") = 2.0f, DEPICT_SIMPLIFY_KEYWORDS,
           "Merge the strokes of `sketch` into `base` at epsilon, the new strokes weighing "
           "sketch_weight (ch. 7.4, depict oversketch). Returns depict.Simplified.");
+
+    m.def("coarsen", &coarsen_fn, py::arg("previous"), py::arg("epsilon"), py::kw_only(),
+          DEPICT_SIMPLIFY_KEYWORDS,
+          R"doc(The previous level's work reused: `previous` (a depict.Simplified) simplified again
+at the larger epsilon, as a level-of-detail series goes from one level to the next, its clusters
+given in the original strokes. An approximation of depict.simplify(previous's input, epsilon) that
+clusters tens of lines instead of hundreds of strokes (the studio canvas's preview while the
+exact result is computed). Returns depict.Simplified.)doc");
 
     // The benchmark of the call overhead (bench/python_bench.py): the same simplify, n times in
     // C++, the mean seconds per call.

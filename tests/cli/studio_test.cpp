@@ -305,6 +305,36 @@ TEST(Studio, CanvasAutomaticScaleAndCuesAreTheVerbs) {
     EXPECT_TRUE(same_bytes(dir / "b.svg", dir / "a.svg")) << "a refused angle changed the result";
 }
 
+// The live canvas: while ε grows the window shows a preview (the finer result simplified
+// again), then the exact result, which is depict simplify's bytes; going back to a scale seen
+// before takes the result kept for it, the same bytes again; the preview is an option.
+TEST(Studio, CanvasPreviewsThenSettlesOnTheVerbsResult) {
+    REQUIRE_XVFB();
+    TempDir dir;
+    test::write_text(dir / "in.svg", test::hatch_svg(6));
+    const auto r = run_studio(
+        dir.path(), {"in.svg", "--exec",
+                     "epsilon 4; wait-frames 30; epsilon 9; wait-frames 30; save a.svg; "
+                     "report a.json; epsilon 4; wait-frames 3; save b.svg; report b.json; "
+                     "option preview off; epsilon 12; wait-frames 30; save c.svg; "
+                     "option preview sometimes; quit"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("preview"), std::string::npos) << "the refused value is warned";
+    auto cli = [&](const char* eps, const char* out) {
+        const auto c = test::run_cli(
+            {"simplify", (dir / "in.svg").string(), "-e", eps, "-o", (dir / out).string(), "-q"});
+        EXPECT_EQ(c.code, 0) << c.err;
+    };
+    cli("9", "cli9.svg"), cli("4", "cli4.svg"), cli("12", "cli12.svg");
+    EXPECT_TRUE(same_bytes(dir / "a.svg", dir / "cli9.svg"));
+    EXPECT_TRUE(same_bytes(dir / "b.svg", dir / "cli4.svg"));
+    EXPECT_TRUE(same_bytes(dir / "c.svg", dir / "cli12.svg"));
+    const auto a = nlohmann::json::parse(test::read_text(dir / "a.json"));
+    EXPECT_GT(a["latency_ms"].get<double>(), 0.0) << "the live result was on screen";
+    const auto b = nlohmann::json::parse(test::read_text(dir / "b.json"));
+    EXPECT_EQ(b["epsilon"], 4.0);
+}
+
 // The 3D view's lines go to the canvas as a drawing, to simplify there.
 TEST(Studio, LinesFromThe3DViewGoToTheCanvas) {
     REQUIRE_XVFB();

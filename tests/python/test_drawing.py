@@ -131,6 +131,22 @@ def test_lod_series_is_depict_simplify_lod(tmp_path):
         depict.simplify(d, [12.0, 4.0])
 
 
+def test_coarsen_is_the_next_level_of_depict_simplify_lod(tmp_path):
+    d = ring_drawing()
+    src = tmp_path / "ring.svg"
+    d.write(str(src))
+    d = depict.Drawing.read(str(src))
+    fine = depict.simplify(d, 4.0)
+    coarse = depict.coarsen(fine, 12.0)
+    run_cli("simplify", src, "-o", tmp_path / "l.svg", "--lod", "4,12")
+    assert coarse.drawing.to_svg() == (tmp_path / "l_0001.svg").read_text()
+    # Clusters in the original strokes: each stroke's fine line, then that line's coarse one.
+    assert len(coarse.stroke_cluster) == len(d)
+    assert len(coarse.drawing) <= len(fine.drawing)
+    with pytest.raises(depict.InputError, match="larger scale"):
+        depict.coarsen(fine, 2.0)
+
+
 def test_real_sketch_against_the_artists_clusters(tmp_path):
     scap = sorted(sketches_dir().glob("*.scap"))[0]
     d = depict.Drawing.read(str(scap))

@@ -487,6 +487,54 @@ TEST(Simplify, LevelsOfDetailKeepTheUsersListsAndPriorities) {
     EXPECT_THROW(simplify_levels(d, {10.0f, 2.0f}, o), InputError);
 }
 
+// The studio's preview (coarsen): the previous result simplified again is the next level of a
+// level-of-detail series, its clusters given in the input's strokes.
+TEST(Simplify, CoarsenIsTheNextLevelOfDetailInTheInputsStrokes) {
+    // Twelve bundles of three over-drawn strokes, 5 apart, and lone strokes between.
+    Rng rng(11);
+    std::vector<drawing::Stroke> strokes;
+    for (int b = 0; b < 12; ++b) {
+        const vec2 at(40.0f + 60.0f * static_cast<float>(b % 4), 40.0f + 70.0f * (b / 4));
+        const float a = static_cast<float>(rng.uniform(0.0, kPi));
+        const vec2 dir(std::cos(a), std::sin(a)), nrm(-dir.y, dir.x);
+        for (int k = 0; k < 3; ++k) {
+            const vec2 off = static_cast<float>(rng.uniform(-1.5, 1.5)) * nrm;
+            strokes.push_back(segment(at - 20.0f * dir + off, at + 20.0f * dir + off, 20));
+        }
+        if (b % 3 == 0) strokes.push_back(segment(at + 5.0f * nrm, at + 5.0f * nrm + 15.0f * dir));
+    }
+    const drawing::Drawing d = drawing_of(strokes, 300, 260);
+    SimplifyOptions o;
+    o.eps = 3.0f;
+    const SimplifyResult prev = simplify(d, o);
+    o.eps = 7.0f;
+    const SimplifyResult c = coarsen(d, prev, o);
+    const std::vector<SimplifyResult> levels = simplify_levels(d, {3.0f, 7.0f}, o);
+    ASSERT_EQ(c.drawing.strokes.size(), levels[1].drawing.strokes.size());
+    EXPECT_LT(c.drawing.strokes.size(), prev.drawing.strokes.size()) << "nothing merged at 7";
+    for (std::size_t i = 0; i < c.drawing.strokes.size(); ++i)
+        EXPECT_EQ(positions(c.drawing.strokes[i]), positions(levels[1].drawing.strokes[i])) << i;
+    ASSERT_EQ(c.stroke_cluster.size(), d.strokes.size());
+    std::vector<int> covered(d.strokes.size(), 0);
+    for (std::size_t k = 0; k < c.cluster_strokes.size(); ++k) {
+        EXPECT_TRUE(std::is_sorted(c.cluster_strokes[k].begin(), c.cluster_strokes[k].end()));
+        for (int s : c.cluster_strokes[k]) ++covered[static_cast<std::size_t>(s)];
+    }
+    for (std::size_t s = 0; s < d.strokes.size(); ++s) {
+        // Through the previous level: the input stroke's line, then that line's cluster.
+        const int line = prev.stroke_cluster[s];
+        ASSERT_GE(line, 0);
+        EXPECT_EQ(c.stroke_cluster[s], levels[1].stroke_cluster[static_cast<std::size_t>(line)]);
+        const auto& members = c.cluster_strokes[static_cast<std::size_t>(c.stroke_cluster[s])];
+        EXPECT_TRUE(std::binary_search(members.begin(), members.end(), static_cast<int>(s)));
+        EXPECT_GE(covered[s], 1) << "stroke " << s << " in no cluster";
+    }
+    // A previous result of another drawing is refused.
+    drawing::Drawing other = d;
+    other.strokes.pop_back();
+    EXPECT_THROW(coarsen(other, prev, o), InputError);
+}
+
 TEST(Simplify, HatchingFartherThanEpsilonStaysApart) {
     std::vector<drawing::Stroke> close, apart;
     for (int i = 0; i < 8; ++i) {

@@ -13,7 +13,6 @@
 #include "depict/drawing/svg.h"
 #include "depict/image/io.h"
 #include "depict/simplify/scale.h"
-#include "worker.h"
 
 namespace depict::studio {
 namespace fs = std::filesystem;
@@ -55,10 +54,15 @@ bool Canvas::fail(const std::string& why) {
     return false;
 }
 
-void Canvas::changed() {
+void Canvas::changed(bool only_epsilon) {
+    changed_at_ = std::chrono::steady_clock::now();
     error_.clear();
     stale_ = true;
     ++revision;
+    if (!only_epsilon) {
+        cache_.clear();
+        ++generation_;
+    }
 }
 
 bool Canvas::set_epsilon(float eps) {
@@ -71,7 +75,7 @@ bool Canvas::set_epsilon(float eps) {
             fmt::format("epsilon {} is larger than the drawing ({:.1f} across)", eps, diagonal));
     eps_ = eps;
     options_.eps = eps;
-    changed();
+    changed(true);
     return true;
 }
 
@@ -95,7 +99,13 @@ bool Canvas::set_option(const std::string& name, const std::string& value) {
             o.category_by = simplify::parse_category_by(value);
         else if (name == "significance")
             o.significance = simplify::parse_significance(value);
-        else {
+        else if (name == "preview") {
+            if (value != "on" && value != "off") throw InputError("expected on or off");
+            // How results are shown, not what they are: nothing to recompute.
+            preview_ = value == "on";
+            ++revision;
+            return true;
+        } else {
             std::size_t used = 0;
             const float x = std::stof(value, &used);
             if (used != value.size() || !std::isfinite(x))
@@ -123,7 +133,7 @@ bool Canvas::set_option(const std::string& name, const std::string& value) {
                 throw InputError(
                     "unknown option (strategy, attribute, category-by, significance, "
                     "junction-turn, overlap-turn, corner-angle, color-range, smooth, "
-                    "sketch-weight)");
+                    "sketch-weight, preview)");
             }
         }
     } catch (const InputError& e) {
@@ -175,6 +185,7 @@ bool Canvas::stroke(const std::vector<glm::vec2>& points, float width) {
         undo_.push_back(std::move(drawing_));
         redo_.clear();
         drawing_ = std::move(merged);
+        ++drawing_revision;
     } catch (const InputError& e) {
         return fail(std::string("stroke: ") + e.what());
     }
@@ -187,6 +198,7 @@ void Canvas::replace(drawing::Drawing d, std::string name) {
     redo_.clear();
     drawing_ = std::move(d);
     name_ = std::move(name);
+    ++drawing_revision;
     changed();
 }
 
@@ -195,6 +207,7 @@ bool Canvas::undo() {
     redo_.push_back(std::move(drawing_));
     drawing_ = std::move(undo_.back());
     undo_.pop_back();
+    ++drawing_revision;
     changed();
     return true;
 }
@@ -204,15 +217,35 @@ bool Canvas::redo() {
     undo_.push_back(std::move(drawing_));
     drawing_ = std::move(redo_.back());
     redo_.pop_back();
+    ++drawing_revision;
     changed();
     return true;
 }
 
-std::function<Canvas::Outcome()> Canvas::job() const {
+std::function<Canvas::Outcome()> Canvas::job(std::shared_ptr<Preview> preview,
+                                             const simplify::SimplifyResult* from) const {
     // Copies: the worker never touches the canvas.
-    return [d = drawing_, levels = lod_.empty() ? std::vector<float>{eps_} : lod_, o = options_]() {
+    std::optional<simplify::SimplifyResult> base;
+    if (preview && from) base = *from;
+    return [d = drawing_, levels = lod_.empty() ? std::vector<float>{eps_} : lod_, o = options_,
+            single = lod_.empty(), generation = generation_, preview, base]() {
         Outcome out;
+        out.eps = single ? levels[0] : 0.0f, out.generation = generation;
         if (d.strokes.empty()) return out;
+        if (preview && base) {
+            Outcome p = out;
+            const auto t0 = std::chrono::steady_clock::now();
+            try {
+                p.results.push_back(simplify::coarsen(d, *base, o));
+                p.ms =
+                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                        .count();
+                const std::lock_guard<std::mutex> lock(preview->m);
+                preview->ready = std::move(p);
+            } catch (const InputError&) {
+                // No preview; the exact result follows (and reports any error).
+            }
+        }
         const auto t0 = std::chrono::steady_clock::now();
         try {
             // The levels as depict simplify computes them: each from the previous.
@@ -227,9 +260,30 @@ std::function<Canvas::Outcome()> Canvas::job() const {
 }
 
 void Canvas::take(Outcome o) {
+    if (o.error.empty() && o.eps > 0.0f && o.generation == generation_) {
+        cache_[o.eps] = o;
+        // Kept: the 32 scales nearest the current one.
+        while (cache_.size() > 32) {
+            auto lo = cache_.begin(), hi = std::prev(cache_.end());
+            cache_.erase(std::abs(lo->first - eps_) > std::abs(hi->first - eps_) ? lo : hi);
+        }
+    }
     results_ = std::move(o.results);
     simplify_ms = o.ms;
+    preview_shown_ = false;
+    ++shown_revision;
     if (!o.error.empty()) error_ = o.error;
+}
+
+bool Canvas::from_cache() {
+    if (!lod_.empty()) return false;
+    const auto it = cache_.find(eps_);
+    if (it == cache_.end()) return false;
+    results_ = it->second.results;
+    simplify_ms = it->second.ms;
+    preview_shown_ = false;
+    ++shown_revision;
+    return true;
 }
 
 const simplify::SimplifyResult& Canvas::at_level() const {
@@ -241,19 +295,61 @@ const simplify::SimplifyResult& Canvas::at_level() const {
 
 const simplify::SimplifyResult& Canvas::result() {
     if (job_.valid()) take(job_.get());  // a running job: its result is for an older state
+    if (preview_job_) {
+        const std::lock_guard<std::mutex> lock(preview_job_->m);
+        if (preview_job_->ready) preview_ms = preview_job_->ready->ms;
+    }
+    preview_job_.reset();
     if (stale_) {
         stale_ = false;
-        take(job()());
+        if (!from_cache()) take(job()());
     }
     return at_level();
 }
 
 const simplify::SimplifyResult& Canvas::shown() {
-    if (job_.valid() && job_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
+    auto since_change = [&] {
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                         changed_at_)
+            .count();
+    };
+    if (job_.valid() && job_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
         take(job_.get());
+        preview_job_.reset();
+        if (!stale_) latency_ms = since_change();
+    }
+    if (job_.valid() && preview_job_) {
+        std::optional<Outcome> p;
+        {
+            const std::lock_guard<std::mutex> lock(preview_job_->m);
+            p.swap(preview_job_->ready);
+        }
+        if (p) {
+            results_ = std::move(p->results);
+            preview_ms = p->ms;
+            preview_latency_ms = since_change();
+            preview_shown_ = true;
+            ++shown_revision;
+        }
+    }
     if (stale_ && !job_.valid()) {
         stale_ = false;
-        job_ = std::async(std::launch::async, [j = job()] { return leave_a_core(j); });
+        if (from_cache()) {
+            latency_ms = since_change();
+            return at_level();
+        }
+        // A preview from the nearest finer exact result, when ε grew past one.
+        const simplify::SimplifyResult* from = nullptr;
+        if (preview_ && lod_.empty()) {
+            const auto it = cache_.lower_bound(eps_);
+            if (it != cache_.begin() && !std::prev(it)->second.results.empty())
+                from = &std::prev(it)->second.results[0];
+        }
+        preview_job_ = from ? std::make_shared<Preview>() : nullptr;
+        // The whole machine: a re-simplification is short, and its latency is what the user
+        // waits for; the window shares the cores for that long (the palette and pattern tools,
+        // whose work lasts seconds, leave it a core: worker.h).
+        job_ = std::async(std::launch::async, job(preview_job_, from));
     }
     return at_level();
 }
@@ -268,6 +364,9 @@ nlohmann::json Canvas::report() {
     j["drawing_strokes"] = drawing_.strokes.size();
     j["simplify_ms"] = simplify_ms;
     j["stroke_ms"] = stroke_ms;
+    j["preview_ms"] = preview_ms;
+    j["latency_ms"] = latency_ms;
+    j["preview_latency_ms"] = preview_latency_ms;
     j["error"] = error_;
     return j;
 }

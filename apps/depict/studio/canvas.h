@@ -5,10 +5,15 @@
 //! command (script.h) and a panel widget, so a test replays a session and compares its saved
 //! files with the batch verbs'.
 
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <future>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +64,11 @@ class Canvas {
     const simplify::SimplifyResult& shown();
     //! \brief Whether a simplification is running on the worker.
     bool busy() const { return job_.valid(); }
+    //! \brief Whether shown() is a preview: while the exact result at a larger ε is computed,
+    //! the window shows the nearest finer result simplified again (simplify::coarsen), which
+    //! takes a few milliseconds. `option preview off` turns it off.
+    bool showing_preview() const { return preview_shown_; }
+    bool preview() const { return preview_; }
     //! \brief Whether the shown result is the current one (nothing left to simplify).
     bool settled() const { return !stale_ && !job_.valid(); }
     //! \brief The report `depict simplify --report` writes for this level (seconds left out).
@@ -70,12 +80,20 @@ class Canvas {
     const std::string& error() const { return error_; }
     const std::string& name() const { return name_; }
     double simplify_ms = 0;  //!< the last simplification's time
-    double stroke_ms = 0;    //!< the last over-sketched stroke's merge time
-    int revision = 0;        //!< each change counts one
+    double preview_ms = 0;   //!< the last preview's time
+    //! From the last change to its exact result on screen (shown(): what a user waits for);
+    //! and to its preview, when one was shown.
+    double latency_ms = 0, preview_latency_ms = 0;
+    double stroke_ms = 0;      //!< the last over-sketched stroke's merge time
+    int revision = 0;          //!< each change counts one
+    int shown_revision = 0;    //!< each new result shown (exact, kept or preview) counts one
+    int drawing_revision = 0;  //!< each change of the drawing itself counts one
 
   private:
     bool fail(const std::string& why);
-    void changed();
+    //! Something changed: the result is stale; unless only ε changed, the results kept for
+    //! other scales are too.
+    void changed(bool only_epsilon = false);
 
     drawing::Drawing drawing_;
     std::string name_, error_;
@@ -88,15 +106,33 @@ class Canvas {
         std::vector<simplify::SimplifyResult> results;
         std::string error;
         double ms = 0;
+        float eps = 0.0f;    //!< the scale of a single-level result (0 for a series)
+        int generation = 0;  //!< the drawing and options it was computed for
     };
-    //! Simplify a copy of the drawing at the current options (on any thread).
-    std::function<Outcome()> job() const;
+    //! A preview handed from the worker to the window while the exact result is computed.
+    struct Preview {
+        std::mutex m;
+        std::optional<Outcome> ready;
+    };
+    //! Simplify a copy of the drawing at the current options (on any thread); with `preview`,
+    //! first the preview from `from` (a finer exact result), handed over through it.
+    std::function<Outcome()> job(std::shared_ptr<Preview> preview = {},
+                                 const simplify::SimplifyResult* from = nullptr) const;
     void take(Outcome o);
+    //! The exact result at the current ε kept from earlier, if any (single level only).
+    bool from_cache();
     const simplify::SimplifyResult& at_level() const;
 
     std::vector<simplify::SimplifyResult> results_;
     bool stale_ = true;
     std::future<Outcome> job_;
+    std::shared_ptr<Preview> preview_job_;
+    bool preview_ = true, preview_shown_ = false;
+    //! Exact single-level results by ε for the current drawing and options (generation_),
+    //! so moving the slider back is instant and a larger ε has a finer result to preview from.
+    std::map<float, Outcome> cache_;
+    int generation_ = 0;
+    std::chrono::steady_clock::time_point changed_at_ = std::chrono::steady_clock::now();
 };
 
 //! \brief The SVG a canvas stroke is: one black path through `points`, `width` wide, on a

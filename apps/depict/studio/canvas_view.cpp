@@ -12,6 +12,7 @@
 #include "depict/core/error.h"
 #include "depict/core/file.h"
 #include "depict/core/log.h"
+#include "depict/drawing/raster.h"
 #include "widgets.h"
 
 namespace depict::studio {
@@ -112,38 +113,57 @@ void draw_canvas(Canvas& cv, CanvasView& v, ImDrawList* list, ImVec2 a0, ImVec2 
                 cw * 0.5f,
             (s.y - v.pan.y - a0.y - pane_h * 0.5f) / scale + ch * 0.5f);
     };
-    auto paper = [&](int pane) {
-        list->AddRectFilled(to_screen({0, 0}, pane), to_screen({cw, ch}, pane),
-                            IM_COL32(250, 248, 242, 255));
-    };
-    std::vector<ImVec2> pts;
-    auto stroke = [&](const drawing::Stroke& s, int pane, ImU32 col) {
-        pts.clear();
-        float width = 0;
-        for (const auto& p : s.samples) {
-            pts.push_back(to_screen(p.position, pane));
-            width += p.width;
-        }
-        if (pts.size() < 2) return;
-        width = std::max(1.0f, width / static_cast<float>(s.samples.size()) * scale);
-        list->AddPolyline(pts.data(), static_cast<int>(pts.size()), col,
-                          s.closed ? ImDrawFlags_Closed : ImDrawFlags_None, width);
-    };
-    const bool show_in = v.layout != "result", show_out = v.layout != "input";
-    const int out_pane = side ? 1 : 0;
-    paper(0);
-    if (side) paper(1);
-    if (show_in)
-        for (std::size_t i = 0; i < in.strokes.size(); ++i) {
-            const int cluster = i < r.stroke_cluster.size() ? r.stroke_cluster[i] : -1;
-            glm::vec4 col = color_of(in.strokes[i], v, cluster);
-            if (v.layout == "overlay") col.a *= 0.3f;
-            stroke(in.strokes[i], 0, im_color(col));
-        }
-    if (show_out)
-        for (std::size_t i = 0; i < r.drawing.strokes.size(); ++i)
-            stroke(r.drawing.strokes[i], out_pane,
-                   im_color(color_of(r.drawing.strokes[i], v, static_cast<int>(i))));
+    // The paper and the strokes are drawn into a picture when what they show changes, and
+    // each frame draws that picture: one quad instead of thousands of antialiased lines (on
+    // llvmpipe those took 30–65 ms a frame on a 400-stroke sketch, cores that the
+    // simplification running meanwhile needs).
+    const int pw = std::max(1, static_cast<int>(a1.x - a0.x)),
+              ph = std::max(1, static_cast<int>(a1.y - a0.y));
+    const CanvasView::Drawn key{
+        cv.drawing_revision, cv.shown_revision, v.layout, v.color_by, v.zoom, v.pan, pw, ph};
+    if (!(key == v.drawn)) {
+        ImDrawList pic(ImGui::GetDrawListSharedData());
+        pic._ResetForNewFrame();
+        pic.PushTextureID(ImGui::GetIO().Fonts->TexID);
+        pic.PushClipRect(a0, a1);
+        auto paper = [&](int pane) {
+            pic.AddRectFilled(to_screen({0, 0}, pane), to_screen({cw, ch}, pane),
+                              IM_COL32(250, 248, 242, 255));
+        };
+        std::vector<ImVec2> pts;
+        auto stroke = [&](const drawing::Stroke& s, int pane, ImU32 col) {
+            pts.clear();
+            float width = 0;
+            for (const auto& p : s.samples) {
+                pts.push_back(to_screen(p.position, pane));
+                width += p.width;
+            }
+            if (pts.size() < 2) return;
+            width = std::max(1.0f, width / static_cast<float>(s.samples.size()) * scale);
+            pic.AddPolyline(pts.data(), static_cast<int>(pts.size()), col,
+                            s.closed ? ImDrawFlags_Closed : ImDrawFlags_None, width);
+        };
+        const bool show_in = v.layout != "result", show_out = v.layout != "input";
+        const int out_pane = side ? 1 : 0;
+        paper(0);
+        if (side) paper(1);
+        if (show_in)
+            for (std::size_t i = 0; i < in.strokes.size(); ++i) {
+                const int cluster = i < r.stroke_cluster.size() ? r.stroke_cluster[i] : -1;
+                glm::vec4 col = color_of(in.strokes[i], v, cluster);
+                if (v.layout == "overlay") col.a *= 0.3f;
+                stroke(in.strokes[i], 0, im_color(col));
+            }
+        if (show_out)
+            for (std::size_t i = 0; i < r.drawing.strokes.size(); ++i)
+                stroke(r.drawing.strokes[i], out_pane,
+                       im_color(color_of(r.drawing.strokes[i], v, static_cast<int>(i))));
+        v.picture.render(pic, a0, pw, ph, kWindowBackground);
+        v.drawn = key;
+    }
+    list->AddImage(v.picture.im_id(), a0,
+                   ImVec2(a0.x + static_cast<float>(pw), a0.y + static_cast<float>(ph)),
+                   ImVec2(0, 1), ImVec2(1, 0));
 
     // The mouse: left drag draws (in the input's pane), right or middle drag pans, wheel zooms.
     const ImGuiIO& io = ImGui::GetIO();
@@ -166,7 +186,7 @@ void draw_canvas(Canvas& cv, CanvasView& v, ImDrawList* list, ImVec2 a0, ImVec2 
         v.pen.clear();
     }
     if (v.pen.size() >= 2) {
-        pts.clear();
+        std::vector<ImVec2> pts;
         for (const auto& p : v.pen) pts.push_back(to_screen(p, 0));
         list->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(200, 40, 40, 255),
                           ImDrawFlags_None, std::max(1.0f, v.pen_width * scale));
@@ -217,6 +237,11 @@ void canvas_panel(Canvas& cv, CanvasView& v, bool timings) {
     float weight = cv.sketch_weight();
     if (ImGui::SliderFloat("sketch weight", &weight, 0.1f, 10.0f, "%.1f"))
         cv.set_option("sketch-weight", fmt::format("{}", weight));
+    bool preview = cv.preview();
+    if (ImGui::Checkbox("preview", &preview)) cv.set_option("preview", preview ? "on" : "off");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "while ε grows, show the finer result simplified again until the exact one is ready");
     // The level-of-detail series: ε, 2ε, 4ε, 8ε; its level as a second slider.
     bool lod = !cv.lod().empty();
     if (ImGui::Checkbox("levels of detail", &lod)) {
@@ -245,12 +270,16 @@ void canvas_panel(Canvas& cv, CanvasView& v, bool timings) {
     }
     undo_redo(cv);
     const auto& r = cv.shown();
+    const char* state = cv.showing_preview() ? ", preview, simplifying..."
+                        : cv.busy()          ? ", simplifying..."
+                                             : "";
     if (timings)
         ImGui::Text("%zu lines -> %zu (%.1f ms)%s", cv.drawing().strokes.size(),
-                    r.drawing.strokes.size(), cv.simplify_ms, cv.busy() ? ", simplifying..." : "");
+                    r.drawing.strokes.size(), cv.showing_preview() ? cv.preview_ms : cv.simplify_ms,
+                    state);
     else
         ImGui::Text("%zu lines -> %zu%s", cv.drawing().strokes.size(), r.drawing.strokes.size(),
-                    cv.busy() ? ", simplifying..." : "");
+                    state);
     error_line(cv.error());
     save_row(v.save_as, v.message, ".svg or .png: the simplified drawing",
              [&](const std::string& path) { cv.save(path); });

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "canvas.h"
+#include "draw_list_texture.h"
 #include "script.h"
 
 namespace depict::studio {
@@ -22,6 +23,20 @@ struct CanvasView {
     std::vector<glm::vec2> pen;  //!< the stroke being drawn (canvas units)
     std::string save_as = "simplified.svg";
     std::string message;
+    //! The window's frame times while a simplification ran on the worker (the report's
+    //! busy_frame_ms: the window must stay live).
+    std::vector<double> busy_frame_ms;
+    //! What the canvas's picture shows: it is drawn again when any of it changes.
+    struct Drawn {
+        int drawing = -1, shown = -1;
+        std::string layout, color_by;
+        float zoom = 0.0f;
+        glm::vec2 pan{0.0f};
+        int width = 0, height = 0;
+        bool operator==(const Drawn&) const = default;
+    };
+    Drawn drawn;
+    DrawListTexture picture;  //!< the paper and the strokes of the input and the result
 };
 
 //! \brief Whether `name` is a canvas command (load, epsilon, option, lod, level, stroke,

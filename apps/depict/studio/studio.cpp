@@ -36,6 +36,7 @@
 #include "script.h"
 #include "session.h"
 #include "watch.h"
+#include "widgets.h"
 
 namespace depict::cli {
 namespace fs = std::filesystem;
@@ -97,6 +98,18 @@ struct ScriptRunner {
     bool quit = false;
     bool done() const { return next >= commands.size(); }
 };
+
+// The window's frame times while a tool worked off its thread: count, mean, p95, max.
+void add_busy_frames(json& j, const std::vector<double>& frames) {
+    std::vector<double> sorted = frames;
+    std::sort(sorted.begin(), sorted.end());
+    double mean = 0;
+    for (double x : sorted) mean += x / static_cast<double>(sorted.size());
+    j["busy_frames"] = sorted.size();
+    j["busy_frame_ms_mean"] = mean;
+    j["busy_frame_ms_p95"] = sorted.empty() ? 0.0 : sorted[(sorted.size() * 95) / 100];
+    j["busy_frame_ms_max"] = sorted.empty() ? 0.0 : sorted.back();
+}
 
 json figures(const studio::Session& s, double frame_ms) {
     const render::FrameStats& st = s.stats();
@@ -271,21 +284,13 @@ bool execute(Views& v, ScriptRunner& r, const studio::Command& c, double frame_m
         check_output(c.args[0], {".json"}, "report");
         check_not_input(c.args[0]);
         const auto& res = v.palette->result();
-        auto& ft = v.palette_view.busy_frame_ms;
-        std::vector<double> sorted = ft;
-        std::sort(sorted.begin(), sorted.end());
-        double mean = 0;
-        for (double x : ft) mean += x / static_cast<double>(ft.size());
         json j = {{"picture", v.palette->name()},
                   {"prototypes", res.extraction ? res.extraction->palette.prototypes.size() : 0},
                   {"edits", v.palette->edits()},
                   {"error", res.error},
                   {"recompute_ms", res.ms},
-                  {"window_frame_ms", frame_ms},
-                  {"busy_frames", ft.size()},
-                  {"busy_frame_ms_mean", mean},
-                  {"busy_frame_ms_p95", sorted.empty() ? 0.0 : sorted[(sorted.size() * 95) / 100]},
-                  {"busy_frame_ms_max", sorted.empty() ? 0.0 : sorted.back()}};
+                  {"window_frame_ms", frame_ms}};
+        add_busy_frames(j, v.palette_view.busy_frame_ms);
         write_file_atomic(c.args[0], j.dump(2) + "\n");
         return true;
     }
@@ -303,6 +308,7 @@ bool execute(Views& v, ScriptRunner& r, const studio::Command& c, double frame_m
         check_not_input(c.args[0]);
         json j = v.canvas->report();
         j["window_frame_ms"] = frame_ms;
+        add_busy_frames(j, v.canvas_view.busy_frame_ms);
         write_file_atomic(c.args[0], j.dump(2) + "\n");
         return true;
     }
@@ -505,11 +511,15 @@ int run_studio(const StudioOptions& o, const Common& common) {
                       ": depict studio needs a display (set DISPLAY, or run it under xvfb-run); "
                       "depict render draws the same pictures without one");
     }
-    // The scene's GL objects go before the context does, however the studio ends.
-    struct SceneGuard {
+    // The views' GL objects go before the context does, however the studio ends.
+    struct ViewsGuard {
         Views& views;
-        ~SceneGuard() { views.scene.reset(); }
-    } scene_guard{views};
+        ~ViewsGuard() {
+            views.scene.reset();
+            views.canvas_view.picture.release();
+            views.palette_view.textures.clear();
+        }
+    } views_guard{views};
     GLFWwindow* win = ctx->window();
     glfwSwapInterval(commands.empty() ? 1 : 0);  // a script runs as fast as it can
 
@@ -542,15 +552,27 @@ int run_studio(const StudioOptions& o, const Common& common) {
     std::string record_name = "studio_frames";
     int record_frames = 24;
 
+    auto last_frame = Clock::now();
     while (!script.quit && !glfwWindowShouldClose(win)) {
         const auto t0 = Clock::now();
         const bool working = (views.palette && views.palette->busy()) ||
                              (views.canvas && views.canvas->busy()) ||
                              (views.pattern && views.pattern->busy());
-        if (script.done() && !working && !(scene && (scene->playing || scene->dirty())))
+        const bool animating = scene && (scene->playing || scene->dirty());
+        if (script.done() && !working && !animating) {
             glfwWaitEventsTimeout(0.05);  // idle: wake for the watcher
-        else
+        } else if (working && !animating) {
+            // A tool works off this thread: at most 60 frames a second (at once on input), so
+            // the window leaves the cores to the work.
+            const double left = 1.0 / 60.0 - std::chrono::duration<double>(t0 - last_frame).count();
+            if (left > 0.0)
+                glfwWaitEventsTimeout(left);
+            else
+                glfwPollEvents();
+        } else {
             glfwPollEvents();
+        }
+        last_frame = Clock::now();
 
         // Hot reload: the style file or a file it names changed on disk.
         if (scene) {
@@ -778,7 +800,8 @@ int run_studio(const StudioOptions& o, const Common& common) {
         ImGui::Render();
         glViewport(0, 0, fw, fh);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        glClearColor(0.12f, 0.12f, 0.13f, 1.0f);
+        glClearColor(studio::kWindowBackground.x, studio::kWindowBackground.y,
+                     studio::kWindowBackground.z, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         if (!script.ui_shot.empty()) {
@@ -793,6 +816,8 @@ int run_studio(const StudioOptions& o, const Common& common) {
         // meanwhile (the report's busy_frame_ms; the UI must stay live).
         if (views.palette_shown && views.palette && views.palette->busy())
             views.palette_view.busy_frame_ms.push_back(frame_ms);
+        if (views.canvas_shown && views.canvas && views.canvas->busy())
+            views.canvas_view.busy_frame_ms.push_back(frame_ms);
     }
     return 0;
 }

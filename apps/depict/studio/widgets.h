@@ -14,6 +14,9 @@
 
 namespace depict::studio {
 
+//! \brief The window's clear colour, under every view.
+inline const ImVec4 kWindowBackground{0.12f, 0.12f, 0.13f, 1.0f};
+
 //! \brief A linear RGBA colour as Dear ImGui's packed sRGB.
 inline ImU32 im_color(const glm::vec4& linear) {
     const glm::dvec3 s = color::linear_to_srgb(glm::dvec3(linear));

@@ -23,8 +23,14 @@ struct IndexGrid {
     // Every sample whose centre is within r of q (and some farther).
     template <class F>
     void near(vec2 q, float r, F f) const {
-        grid.near(q, std::max(1, static_cast<int>(std::ceil(r / grid.cell()))), f);
+        grid.near(q, reach(r), f);
     }
+    // near(), only the samples whose centres are inside the box [lo, hi] (and some others).
+    template <class F>
+    void near_in(vec2 q, float r, vec2 lo, vec2 hi, F f) const {
+        grid.near_in(q, reach(r), lo, hi, f);
+    }
+    int reach(float r) const { return std::max(1, static_cast<int>(std::ceil(r / grid.cell()))); }
     const SampleGrid& grid;
 };
 
@@ -211,6 +217,10 @@ struct Builder {
     // ε of arc from every zone, where the other line's hull cannot reach its normal), or null.
     std::vector<const EpsLine*> src;
     std::vector<int> src_index;
+    void reserve(std::size_t k) {
+        line.p.reserve(k), line.lab.reserve(k), line.width.reserve(k), line.weight.reserve(k);
+        attr_err.reserve(k), part.reserve(k), src.reserve(k), src_index.reserve(k);
+    }
     // Copy samples b..e (inclusive; nothing when e < b) of l. `zone_before` / `zone_after`: a
     // zone touches this part before b / after e.
     void take(const EpsLine& l, int b, int e, bool zone_before, bool zone_after, int far) {
@@ -315,7 +325,7 @@ void build_hull(EpsLine& l, const Builder& from, const EpsLine& a, const EpsLine
         // `strip` > 0: only the samples within the strip of the normal through c.
         auto segments = [&](const EpsLine& m, const IndexGrid& g, float r, float strip, auto&& f) {
             const int sz = static_cast<int>(m.size());
-            g.near(c, r, [&](int i) {
+            auto each = [&](int i) {
                 if (strip > 0.0f) {
                     const vec2 w = m.p[static_cast<std::size_t>(i)] - c;
                     if (std::abs(glm::dot(w, t)) > strip ||
@@ -331,7 +341,15 @@ void build_hull(EpsLine& l, const Builder& from, const EpsLine& a, const EpsLine
                 }
                 if ((!m.closed && (i == 0 || i == sz - 1)) || sz == 1)
                     f(m.hull_pos[i], m.hull_neg[i]);
-            });
+            };
+            if (strip > 0.0f) {
+                // Only the cells the strip's box overlaps (with a margin for rounding).
+                const vec2 half = ((limit + strip) * glm::abs(nrm) + strip * glm::abs(t)) * 1.001f +
+                                  vec2(1e-4f * eps);
+                g.near_in(c, r, c - half, c + half, each);
+            } else {
+                g.near(c, r, each);
+            }
         };
         // A crossing lies within `limit` of c along the normal, so a segment whose box is
         // farther than that from c on either axis has none (the margin keeps every crossing
@@ -440,6 +458,7 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
     if (ra.empty() || rb.empty()) return std::nullopt;
 
     Builder out;
+    out.reserve(static_cast<std::size_t>(n + m + 2));
     const int far =
         static_cast<int>(std::ceil(1.6f / kStep));  // 1.6 ε of arc from a zone: hull copied
     // Into and out of the weighted mean over 2 ε of the zone's arc (at most half of it each).

@@ -53,9 +53,27 @@ class SampleGrid {
     template <class F>
     void near(glm::vec2 q, int reach, F f) const {
         const long long cx = cell_coord(q.x - origin_.x), cy = cell_coord(q.y - origin_.y);
+        visit(cx - reach, cx + reach, cy - reach, cy + reach, f);
+    }
+    //! \brief near(), only the cells that overlap the box [lo, hi] (finite): every point
+    //! within reach · cell of q and inside the box, and some others.
+    template <class F>
+    void near_in(glm::vec2 q, int reach, glm::vec2 lo, glm::vec2 hi, F f) const {
+        const long long cx = cell_coord(q.x - origin_.x), cy = cell_coord(q.y - origin_.y);
+        visit(std::max(cx - reach, cell_coord(lo.x - origin_.x)),
+              std::min(cx + reach, cell_coord(hi.x - origin_.x)),
+              std::max(cy - reach, cell_coord(lo.y - origin_.y)),
+              std::min(cy + reach, cell_coord(hi.y - origin_.y)), f);
+    }
+    float cell() const { return cell_; }
+
+  private:
+    // Every point in the cells [x0, x1] × [y0, y1].
+    template <class F>
+    void visit(long long x0, long long x1, long long y0, long long y1, F& f) const {
         if (dense_) {
-            const long long x0 = std::max(cx - reach, 0LL), x1 = std::min(cx + reach, nx_ - 1);
-            const long long y0 = std::max(cy - reach, 0LL), y1 = std::min(cy + reach, ny_ - 1);
+            x0 = std::max(x0, 0LL), x1 = std::min(x1, nx_ - 1);
+            y0 = std::max(y0, 0LL), y1 = std::min(y1, ny_ - 1);
             for (long long y = y0; y <= y1; ++y)
                 for (long long x = x0; x <= x1; ++x) {
                     const std::size_t c = static_cast<std::size_t>(y * nx_ + x);
@@ -64,16 +82,13 @@ class SampleGrid {
                 }
             return;
         }
-        for (long long y = cy - reach; y <= cy + reach; ++y)
-            for (long long x = cx - reach; x <= cx + reach; ++x) {
+        for (long long y = y0; y <= y1; ++y)
+            for (long long x = x0; x <= x1; ++x) {
                 const unsigned long long k = key(x, y);
                 auto lo = std::lower_bound(entries_.begin(), entries_.end(), std::make_pair(k, 0));
                 for (auto it = lo; it != entries_.end() && it->first == k; ++it) f(it->second);
             }
     }
-    float cell() const { return cell_; }
-
-  private:
     long long cell_coord(float v) const { return static_cast<long long>(std::floor(v / cell_)); }
     static unsigned long long key(long long x, long long y) {
         return (static_cast<unsigned long long>(x) * 0x9E3779B97F4A7C15ull) ^

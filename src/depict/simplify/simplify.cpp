@@ -281,6 +281,37 @@ std::vector<SimplifyResult> simplify_levels(const drawing::Drawing& d,
     return levels;
 }
 
+SimplifyResult coarsen(const drawing::Drawing& input, const SimplifyResult& previous,
+                       const SimplifyOptions& o) {
+    if (previous.stroke_cluster.size() != input.strokes.size() ||
+        previous.cluster_strokes.size() != previous.drawing.strokes.size())
+        throw InputError("the previous simplification is not of this drawing");
+    drawing::Drawing lines = previous.drawing;
+    for (auto& s : lines.strokes) s.cluster = -1;
+    SimplifyOptions level = o;
+    level.category_list = previous.category_list;
+    level.priority = previous.priority;
+    SimplifyResult r = simplify(lines, level);
+    // Clusters of the previous lines → clusters of the input strokes.
+    std::vector<int> line_cluster = std::move(r.stroke_cluster);
+    r.stroke_cluster.assign(input.strokes.size(), -1);
+    for (std::size_t s = 0; s < input.strokes.size(); ++s) {
+        const int line = previous.stroke_cluster[s];
+        if (line >= 0 && static_cast<std::size_t>(line) < line_cluster.size())
+            r.stroke_cluster[s] = line_cluster[static_cast<std::size_t>(line)];
+    }
+    for (auto& members : r.cluster_strokes) {
+        std::vector<int> strokes;
+        for (int line : members)
+            for (int s : previous.cluster_strokes[static_cast<std::size_t>(line)])
+                strokes.push_back(s);
+        std::sort(strokes.begin(), strokes.end());
+        members = std::move(strokes);
+    }
+    r.length_in = previous.length_in;
+    return r;
+}
+
 SimplifyResult oversketch(const drawing::Drawing& base, const drawing::Drawing& sketch,
                           const SimplifyOptions& o, float sketch_weight) {
     if (!(sketch_weight > 0.0f)) throw InputError("the sketch weight must be > 0");

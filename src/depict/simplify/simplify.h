@@ -99,6 +99,17 @@ std::vector<SimplifyResult> simplify_levels(const drawing::Drawing& d,
                                             const std::vector<float>& eps, const SimplifyOptions& o,
                                             const LevelDone& done = {});
 
+//! \brief The previous level's work reused: `previous` (a simplification of `input`, at a
+//! scale below o.eps) simplified again at o.eps, as a level-of-detail series goes from one
+//! level to the next, its clusters given in `input`'s strokes (stroke_cluster and
+//! cluster_strokes composed through the previous level). An approximation of simplify(input,
+//! o): lines merged at the smaller scale stay merged, and the new lines are fitted to the
+//! previous ones rather than to the strokes; tens of lines are clustered instead of hundreds
+//! of strokes, so it is a live preview while the exact result is computed (the studio's
+//! canvas). \throw InputError as simplify(), or when `previous` does not describe `input`.
+SimplifyResult coarsen(const drawing::Drawing& input, const SimplifyResult& previous,
+                       const SimplifyOptions& o);
+
 //! \brief Over-sketching (ch. 7.4, Fig. 7.12): the strokes of `sketch` are clustered with the
 //! lines of `base`, edges only between the two sets, the sketch weighted `sketch_weight` times.
 SimplifyResult oversketch(const drawing::Drawing& base, const drawing::Drawing& sketch,
