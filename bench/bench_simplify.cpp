@@ -1,6 +1,7 @@
-// Line-drawing simplification (thesis ch. 7). Targets: ≤ 100 ms for 500 strokes on one core,
-// near-linear growth at uniform density (500 → 5 000 strokes: ratio ≤ 12), all 54 shared
-// sketches in under 10 s. The thesis reports seconds to a minute for 357–531 lines.
+// Line-drawing simplification (thesis ch. 7). Targets (live use): ≤ 30 ms for 500 strokes on one
+// core, near-linear growth at uniform density (500 → 5 000 strokes: ratio ≤ 10.5), a slider move
+// of 10 % ≤ 15 ms reusing the previous level, all shared sketches in under 10 s. The thesis
+// reports seconds to a minute for 357–531 lines.
 //   Uniform/N: N strokes in over-drawn bundles of five at a constant density (the area grows
 //              with N), ε = 6.
 //   Sketch:    the largest real sketch (LbkSmart03, 476 strokes), ε = 8.

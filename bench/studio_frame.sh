@@ -40,21 +40,35 @@ PY
 done
 echo "ratio = studio / engine (the studio's cost over the engine's frame); render_ms includes mesh loading and PNG writing"
 
-# The canvas stays live (issue: the studio for drawings): re-simplifying the largest real sketch
-# after an ε slider move, and merging one over-sketched stroke into it (target: ≤ 100 ms each).
+# The canvas stays live (issue: the studio for drawings): the largest real sketch, ε moved by a
+# slider (6 → 7 → 7.7 → 8.5) as a user does: from the change to the exact result on screen
+# (latency, the window running meanwhile), to the preview that reuses the previous level
+# (simplify::coarsen), and the window's frames meanwhile; then the same moves with the preview
+# off; and one over-sketched stroke merged (target: ≤ 100 ms each).
 SKETCHES="${DEPICT_SKETCHES:-$(cd "$(dirname "$0")/../.." && pwd)/shared/data/sketches}"
 sketch=$(ls -S "$SKETCHES"/*.scap 2>/dev/null | head -1 || true)
 if [ -n "$sketch" ]; then
-  "${RUN[@]}" "$DEPICT" studio "$sketch" -q --exec \
-    "epsilon 6; save-report $work/a.json; epsilon 7; save-report $work/b.json; epsilon 8; save-report $work/c.json; stroke 100,100 160,120 220,130 300,160; save-report $work/d.json; quit"
-  python3 - "$work" "$sketch" <<'PY'
+  for preview in on off; do
+    "${RUN[@]}" "$DEPICT" studio "$sketch" -q --exec \
+      "option preview $preview; epsilon 6; wait-frames 60; report $work/a.json; epsilon 7; wait-frames 60; report $work/b.json; epsilon 7.7; wait-frames 60; report $work/c.json; epsilon 8.5; wait-frames 60; report $work/d.json; wait-frames 30; report $work/i.json; stroke 100,100 160,120 220,130 300,160; save-report $work/s.json; quit"
+    python3 - "$work" "$sketch" "$preview" <<'PY'
 import json, sys, os
-w = sys.argv[1]
-r = [json.load(open(f"{w}/{n}.json")) for n in "abcd"]
-print(f"canvas on {os.path.basename(sys.argv[2])} ({r[0]['input_lines']} strokes): "
-      f"simplify after a slider move {r[1]['simplify_ms']:.1f} / {r[2]['simplify_ms']:.1f} ms, "
-      f"one over-sketched stroke merged in {r[3]['stroke_ms']:.1f} ms")
+w, preview = sys.argv[1], sys.argv[3]
+r = [json.load(open(f"{w}/{n}.json")) for n in "bcd"]
+idle = json.load(open(f"{w}/i.json"))
+s = json.load(open(f"{w}/s.json"))
+lat = " / ".join(f"{x['latency_ms']:.0f}" for x in r)
+job = " / ".join(f"{x['simplify_ms']:.0f}" for x in r)
+line = (f"canvas on {os.path.basename(sys.argv[2])} ({r[0]['input_lines']} strokes), preview {preview}: "
+        f"exact result on screen {lat} ms after the move (simplification {job} ms)")
+if preview == "on":
+    line += ", preview on screen " + " / ".join(f"{x['preview_latency_ms']:.0f}" for x in r) + " ms"
+line += (f"; frames while working: {idle['busy_frames']}, mean {idle['busy_frame_ms_mean']:.1f} ms, "
+         f"p95 {idle['busy_frame_ms_p95']:.1f} ms; idle frame {idle['window_frame_ms']:.1f} ms; "
+         f"one over-sketched stroke merged in {s['stroke_ms']:.1f} ms")
+print(line)
 PY
+  done
 else
   echo "canvas: no real sketches (DEPICT_SKETCHES); skipped"
 fi
