@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "depict/color/spaces.h"
+#include "depict/core/parallel.h"
 #include "depict/geom/polyline.h"
 
 namespace depict::simplify {
@@ -153,8 +154,11 @@ std::vector<char> corners(const std::vector<glm::vec2>& p, bool closed, float an
 std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vector<int>& which,
                                       float eps, float corner_angle) {
     const float step = eps * kStep;
-    std::vector<EpsLine> out;
-    for (int si : which) {
+    // Each stroke on its own (in parallel), its ε-lines then put in the strokes' order.
+    std::vector<std::vector<EpsLine>> per_stroke(which.size());
+    parallel_for(0, which.size(), [&](std::size_t n) {
+        const int si = which[n];
+        std::vector<EpsLine>& out = per_stroke[n];
         const drawing::Stroke& s = d.strokes[static_cast<std::size_t>(si)];
         // Distinct points, then a centripetal Catmull-Rom through them, then a regular step.
         std::vector<glm::vec2> pts;
@@ -163,7 +167,7 @@ std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vect
         for (const auto& q : s.samples)
             if (pts.empty() || glm::distance(pts.back(), q.position) > 1e-6f * (1.0f + eps))
                 pts.push_back(q.position), src_w.push_back(q.width), src_c.push_back(q.color);
-        if (pts.empty()) continue;
+        if (pts.empty()) return;
         bool closed = s.closed && pts.size() > 2;
         if (closed)
             pts.push_back(pts.front()), src_w.push_back(src_w.front()),
@@ -238,6 +242,9 @@ std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vect
             }
             pieces.push_back(cur);
         }
+        // A stroke's samples mostly share one colour: its CIELAB is computed once per change.
+        glm::vec4 last_c(-1.0f);
+        glm::vec3 last_lab(0.0f);
         for (const auto& piece : pieces) {
             EpsLine l;
             l.closed = closed;
@@ -249,16 +256,25 @@ std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vect
                 l.p.push_back(p[k]);
                 l.width.push_back(w);
                 l.weight.push_back(1.0f);
-                l.lab.push_back(glm::vec3(
-                    color::srgb_to_lab(color::linear_to_srgb(color::dvec3(glm::vec3(c))))));
+                if (glm::vec3(c) != glm::vec3(last_c)) {
+                    last_lab = glm::vec3(
+                        color::srgb_to_lab(color::linear_to_srgb(color::dvec3(glm::vec3(c)))));
+                    last_c = c;
+                }
+                l.lab.push_back(last_lab);
                 if (k == piece.front()) l.alpha = c.a;
             }
             l.hull_pos = l.p, l.hull_neg = l.p;
-            l.members = {static_cast<int>(out.size())};
             l.update_bounds();
             out.push_back(std::move(l));
         }
-    }
+    });
+    std::vector<EpsLine> out;
+    for (auto& lines : per_stroke)
+        for (auto& l : lines) {
+            l.members = {static_cast<int>(out.size())};
+            out.push_back(std::move(l));
+        }
     return out;
 }
 
