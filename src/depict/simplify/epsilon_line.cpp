@@ -4,6 +4,7 @@
 #include <cmath>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <limits>
 
 #include "depict/color/spaces.h"
 #include "depict/core/parallel.h"
@@ -81,7 +82,6 @@ bool folds(const std::vector<glm::vec2>& p, bool closed, float eps, const std::v
     const float total = a.back() + (closed ? glm::distance(p.back(), p.front()) : 0.0f);
     // Only a line longer than 1.5 ε can come back within ε of itself.
     if (total <= 1.5f * eps) return false;
-    SampleGrid g(p, eps);
     const float eps2 = eps * eps;
     // The verbatim part with the most samples is not walked: its pairs with itself never
     // count, and its pairs with the other samples are found from their side.
@@ -94,11 +94,26 @@ bool folds(const std::vector<glm::vec2>& p, bool closed, float eps, const std::v
             if ((*verbatim)[q] && count[q] > most) most = count[q], skip = static_cast<int>(q);
     }
     auto skipped = [&](std::size_t i) { return part && (*part)[i] == skip; };
+    // The grid holds only the samples that can be within ε of a walked one: those inside the
+    // walked samples' box grown by ε (all of them when nothing is skipped).
+    std::vector<std::size_t> index;
+    std::vector<glm::vec2> kept;
+    if (skip >= 0) {
+        glm::vec2 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (!skipped(i)) lo = glm::min(lo, p[i]), hi = glm::max(hi, p[i]);
+        lo -= glm::vec2(1.01f * eps), hi += glm::vec2(1.01f * eps);
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (p[i].x >= lo.x && p[i].y >= lo.y && p[i].x <= hi.x && p[i].y <= hi.y)
+                index.push_back(i), kept.push_back(p[i]);
+    }
+    const SampleGrid g(skip >= 0 ? kept : p, eps);
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (skipped(i)) continue;
         bool bad = false;
         g.near(p[i], 1, [&](int j) {
-            const auto jj = static_cast<std::size_t>(j);
+            const auto jj =
+                skip >= 0 ? index[static_cast<std::size_t>(j)] : static_cast<std::size_t>(j);
             // Each pair once: from the lower index, or from this side of a skipped sample.
             if (bad || jj == i || (jj < i && !skipped(jj))) return;
             if (part && (*part)[i] == (*part)[jj] &&
