@@ -16,6 +16,11 @@
 
 namespace depict::studio {
 namespace fs = std::filesystem;
+namespace {
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
 
 std::string stroke_svg(const std::vector<glm::vec2>& points, float width, float w, float h) {
     std::string d;
@@ -54,15 +59,16 @@ bool Canvas::fail(const std::string& why) {
     return false;
 }
 
-void Canvas::changed(bool only_epsilon) {
+void Canvas::changed(Change what) {
     changed_at_ = std::chrono::steady_clock::now();
     error_.clear();
     stale_ = true;
     ++revision;
-    if (!only_epsilon) {
+    if (what != Change::Epsilon) {
         cache_.clear();
         ++generation_;
     }
+    if (what == Change::Drawing) ++drawing_revision;
 }
 
 bool Canvas::set_epsilon(float eps) {
@@ -75,7 +81,7 @@ bool Canvas::set_epsilon(float eps) {
             fmt::format("epsilon {} is larger than the drawing ({:.1f} across)", eps, diagonal));
     eps_ = eps;
     options_.eps = eps;
-    changed(true);
+    changed(Change::Epsilon);
     return true;
 }
 
@@ -143,7 +149,7 @@ bool Canvas::set_option(const std::string& name, const std::string& value) {
     }
     options_ = o;
     sketch_weight_ = w;
-    changed();
+    changed(Change::Options);
     return true;
 }
 
@@ -153,7 +159,7 @@ bool Canvas::set_lod(const std::vector<float>& scales) {
             return fail("lod: the scales must be positive and increase");
     lod_ = scales;
     level_ = lod_.empty() ? 0 : std::min<int>(level_, static_cast<int>(lod_.size()) - 1);
-    changed();
+    changed(Change::Options);
     return true;
 }
 
@@ -180,16 +186,14 @@ bool Canvas::stroke(const std::vector<glm::vec2>& points, float width) {
         o.eps = eps_;
         const auto t0 = std::chrono::steady_clock::now();
         drawing::Drawing merged = simplify::oversketch(drawing_, sketch, o, sketch_weight_).drawing;
-        stroke_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                        .count();
+        stroke_ms = ms_since(t0);
         undo_.push_back(std::move(drawing_));
         redo_.clear();
         drawing_ = std::move(merged);
-        ++drawing_revision;
     } catch (const InputError& e) {
         return fail(std::string("stroke: ") + e.what());
     }
-    changed();
+    changed(Change::Drawing);
     return true;
 }
 
@@ -198,8 +202,7 @@ void Canvas::replace(drawing::Drawing d, std::string name) {
     redo_.clear();
     drawing_ = std::move(d);
     name_ = std::move(name);
-    ++drawing_revision;
-    changed();
+    changed(Change::Drawing);
 }
 
 bool Canvas::undo() {
@@ -207,8 +210,7 @@ bool Canvas::undo() {
     redo_.push_back(std::move(drawing_));
     drawing_ = std::move(undo_.back());
     undo_.pop_back();
-    ++drawing_revision;
-    changed();
+    changed(Change::Drawing);
     return true;
 }
 
@@ -217,8 +219,7 @@ bool Canvas::redo() {
     undo_.push_back(std::move(drawing_));
     drawing_ = std::move(redo_.back());
     redo_.pop_back();
-    ++drawing_revision;
-    changed();
+    changed(Change::Drawing);
     return true;
 }
 
@@ -232,14 +233,12 @@ std::function<Canvas::Outcome()> Canvas::job(std::shared_ptr<Preview> preview,
         Outcome out;
         out.eps = single ? levels[0] : 0.0f, out.generation = generation;
         if (d.strokes.empty()) return out;
-        if (preview && base) {
+        if (base) {  // only with a preview slot
             Outcome p = out;
             const auto t0 = std::chrono::steady_clock::now();
             try {
                 p.results.push_back(simplify::coarsen(d, *base, o));
-                p.ms =
-                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                        .count();
+                p.ms = ms_since(t0);
                 const std::lock_guard<std::mutex> lock(preview->m);
                 preview->ready = std::move(p);
             } catch (const InputError&) {
@@ -253,8 +252,7 @@ std::function<Canvas::Outcome()> Canvas::job(std::shared_ptr<Preview> preview,
         } catch (const InputError& e) {
             out.error = e.what();
         }
-        out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                     .count();
+        out.ms = ms_since(t0);
         return out;
     };
 }
@@ -308,11 +306,7 @@ const simplify::SimplifyResult& Canvas::result() {
 }
 
 const simplify::SimplifyResult& Canvas::shown() {
-    auto since_change = [&] {
-        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
-                                                         changed_at_)
-            .count();
-    };
+    auto since_change = [&] { return ms_since(changed_at_); };
     if (job_.valid() && job_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
         take(job_.get());
         preview_job_.reset();

@@ -91,9 +91,11 @@ class Canvas {
 
   private:
     bool fail(const std::string& why);
-    //! Something changed: the result is stale; unless only ε changed, the results kept for
-    //! other scales are too.
-    void changed(bool only_epsilon = false);
+    //! What changed: ε alone (the results kept for other scales still hold), the options, or
+    //! the drawing itself (its picture is drawn again).
+    enum class Change { Epsilon, Options, Drawing };
+    //! Something changed: the result is stale.
+    void changed(Change what);
 
     drawing::Drawing drawing_;
     std::string name_, error_;
