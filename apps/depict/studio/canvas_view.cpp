@@ -12,7 +12,6 @@
 #include "depict/core/error.h"
 #include "depict/core/file.h"
 #include "depict/core/log.h"
-#include "depict/drawing/raster.h"
 #include "widgets.h"
 
 namespace depict::studio {
