@@ -43,12 +43,14 @@ echo "ratio = studio / engine (the studio's cost over the engine's frame); rende
 # The canvas stays live (issue: the studio for drawings): the largest real sketch, ε moved by a
 # slider (6 → 7 → 7.7 → 8.5) as a user does: from the change to the exact result on screen
 # (latency, the window running meanwhile), to the preview that reuses the previous level
-# (simplify::coarsen), and the window's frames meanwhile; then the same moves with the preview
-# off; and one over-sketched stroke merged (target: ≤ 100 ms each).
+# (simplify::coarsen), and the window's frames meanwhile (each one's time from waking to the
+# swap: the window draws on input and on the worker's results); the same moves with the preview
+# off and with auto (the default: a preview only where the exact result takes over 100 ms); and
+# one over-sketched stroke merged (target: ≤ 100 ms each).
 SKETCHES="${DEPICT_SKETCHES:-$(cd "$(dirname "$0")/../.." && pwd)/shared/data/sketches}"
 sketch=$(ls -S "$SKETCHES"/*.scap 2>/dev/null | head -1 || true)
 if [ -n "$sketch" ]; then
-  for preview in on off; do
+  for preview in on off auto; do
     "${RUN[@]}" "$DEPICT" studio "$sketch" -q --exec \
       "option preview $preview; epsilon 6; wait-frames 60; report $work/a.json; epsilon 7; wait-frames 60; report $work/b.json; epsilon 7.7; wait-frames 60; report $work/c.json; epsilon 8.5; wait-frames 60; report $work/d.json; wait-frames 30; report $work/i.json; stroke 100,100 160,120 220,130 300,160; save-report $work/s.json; quit"
     python3 - "$work" "$sketch" "$preview" <<'PY'
@@ -61,7 +63,7 @@ lat = " / ".join(f"{x['latency_ms']:.0f}" for x in r)
 job = " / ".join(f"{x['simplify_ms']:.0f}" for x in r)
 line = (f"canvas on {os.path.basename(sys.argv[2])} ({r[0]['input_lines']} strokes), preview {preview}: "
         f"exact result on screen {lat} ms after the move (simplification {job} ms)")
-if preview == "on":
+if preview != "off" and all(x["preview_latency_ms"] > 0 for x in r):
     line += ", preview on screen " + " / ".join(f"{x['preview_latency_ms']:.0f}" for x in r) + " ms"
 line += (f"; frames while working: {idle['busy_frames']}, mean {idle['busy_frame_ms_mean']:.1f} ms, "
          f"p95 {idle['busy_frame_ms_p95']:.1f} ms; idle frame {idle['window_frame_ms']:.1f} ms; "

@@ -314,9 +314,10 @@ TEST(Studio, CanvasPreviewsThenSettlesOnTheVerbsResult) {
     test::write_text(dir / "in.svg", test::hatch_svg(6));
     const auto r = run_studio(
         dir.path(), {"in.svg", "--exec",
-                     "epsilon 4; wait-frames 30; epsilon 9; wait-frames 30; save a.svg; "
-                     "report a.json; epsilon 4; wait-frames 3; save b.svg; report b.json; "
-                     "option preview off; epsilon 12; wait-frames 30; save c.svg; "
+                     "option preview on; epsilon 4; wait-frames 30; epsilon 9; wait-frames 30; "
+                     "save a.svg; report a.json; epsilon 4; wait-frames 3; save b.svg; "
+                     "report b.json; option preview off; epsilon 12; wait-frames 30; save c.svg; "
+                     "option preview auto; epsilon 15; wait-frames 30; save d.svg; "
                      "option preview sometimes; quit"});
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.err.find("preview"), std::string::npos) << "the refused value is warned";
@@ -325,10 +326,11 @@ TEST(Studio, CanvasPreviewsThenSettlesOnTheVerbsResult) {
             {"simplify", (dir / "in.svg").string(), "-e", eps, "-o", (dir / out).string(), "-q"});
         EXPECT_EQ(c.code, 0) << c.err;
     };
-    cli("9", "cli9.svg"), cli("4", "cli4.svg"), cli("12", "cli12.svg");
+    cli("9", "cli9.svg"), cli("4", "cli4.svg"), cli("12", "cli12.svg"), cli("15", "cli15.svg");
     EXPECT_TRUE(same_bytes(dir / "a.svg", dir / "cli9.svg"));
     EXPECT_TRUE(same_bytes(dir / "b.svg", dir / "cli4.svg"));
     EXPECT_TRUE(same_bytes(dir / "c.svg", dir / "cli12.svg"));
+    EXPECT_TRUE(same_bytes(dir / "d.svg", dir / "cli15.svg"));
     const auto a = nlohmann::json::parse(test::read_text(dir / "a.json"));
     EXPECT_GT(a["latency_ms"].get<double>(), 0.0) << "the live result was on screen";
     const auto b = nlohmann::json::parse(test::read_text(dir / "b.json"));

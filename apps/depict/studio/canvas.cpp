@@ -61,6 +61,7 @@ bool Canvas::fail(const std::string& why) {
 
 void Canvas::changed(Change what) {
     changed_at_ = std::chrono::steady_clock::now();
+    preview_latency_ms = 0;  // this change's, when it has one
     error_.clear();
     stale_ = true;
     ++revision;
@@ -106,9 +107,10 @@ bool Canvas::set_option(const std::string& name, const std::string& value) {
         else if (name == "significance")
             o.significance = simplify::parse_significance(value);
         else if (name == "preview") {
-            if (value != "on" && value != "off") throw InputError("expected on or off");
+            if (value != "auto" && value != "on" && value != "off")
+                throw InputError("expected auto, on or off");
             // How results are shown, not what they are: nothing to recompute.
-            preview_ = value == "on";
+            preview_ = value;
             ++revision;
             return true;
         } else {
@@ -229,7 +231,7 @@ std::function<Canvas::Outcome()> Canvas::job(std::shared_ptr<Preview> preview,
     std::optional<simplify::SimplifyResult> base;
     if (preview && from) base = *from;
     return [d = drawing_, levels = lod_.empty() ? std::vector<float>{eps_} : lod_, o = options_,
-            single = lod_.empty(), generation = generation_, preview, base]() {
+            single = lod_.empty(), generation = generation_, preview, base, wake = wake_]() {
         Outcome out;
         out.eps = single ? levels[0] : 0.0f, out.generation = generation;
         if (d.strokes.empty()) return out;
@@ -239,8 +241,11 @@ std::function<Canvas::Outcome()> Canvas::job(std::shared_ptr<Preview> preview,
             try {
                 p.results.push_back(simplify::coarsen(d, *base, o));
                 p.ms = ms_since(t0);
-                const std::lock_guard<std::mutex> lock(preview->m);
-                preview->ready = std::move(p);
+                {
+                    const std::lock_guard<std::mutex> lock(preview->m);
+                    preview->ready = std::move(p);
+                }
+                (*wake)();
             } catch (const InputError&) {
                 // No preview; the exact result follows (and reports any error).
             }
@@ -268,6 +273,10 @@ void Canvas::take(Outcome o) {
     }
     results_ = std::move(o.results);
     simplify_ms = o.ms;
+    // The fastest exact result for this drawing and options (a process's first is slower).
+    if (o.error.empty() && !results_.empty())
+        exact_ms_ = o.generation == exact_generation_ ? std::min(exact_ms_, o.ms) : o.ms,
+        exact_generation_ = o.generation;
     preview_shown_ = false;
     ++shown_revision;
     if (!o.error.empty()) error_ = o.error;
@@ -282,6 +291,11 @@ bool Canvas::from_cache() {
     preview_shown_ = false;
     ++shown_revision;
     return true;
+}
+
+void Canvas::on_ready(std::function<void()> wake) {
+    const std::lock_guard<std::mutex> lock(wake_->m);
+    wake_->call = std::move(wake);
 }
 
 const simplify::SimplifyResult& Canvas::at_level() const {
@@ -307,8 +321,9 @@ const simplify::SimplifyResult& Canvas::result() {
 
 const simplify::SimplifyResult& Canvas::shown() {
     auto since_change = [&] { return ms_since(changed_at_); };
-    if (job_.valid() && job_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
-        take(job_.get());
+    if (job_.valid() &&
+        (*finished_ || job_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)) {
+        take(job_.get());  // a finished job: returns at once
         preview_job_.reset();
         if (!stale_) latency_ms = since_change();
     }
@@ -334,7 +349,11 @@ const simplify::SimplifyResult& Canvas::shown() {
         }
         // A preview from the nearest finer exact result, when ε grew past one.
         const simplify::SimplifyResult* from = nullptr;
-        if (preview_ && lod_.empty()) {
+        // Auto: only where the exact result is slow to come. Below kPreviewAfterMs it is on
+        // screen soon enough itself, and a preview would delay it (its coarsening and its
+        // picture take the cores the exact job needs).
+        const bool wanted = preview_ == "on" || (preview_ == "auto" && exact_ms_ > kPreviewAfterMs);
+        if (wanted && lod_.empty()) {
             const auto it = cache_.lower_bound(eps_);
             if (it != cache_.begin() && !std::prev(it)->second.results.empty())
                 from = &std::prev(it)->second.results[0];
@@ -343,7 +362,14 @@ const simplify::SimplifyResult& Canvas::shown() {
         // The whole machine: a re-simplification is short, and its latency is what the user
         // waits for; the window shares the cores for that long (the palette and pattern tools,
         // whose work lasts seconds, leave it a core: worker.h).
-        job_ = std::async(std::launch::async, job(preview_job_, from));
+        finished_ = std::make_shared<std::atomic<bool>>(false);
+        job_ = std::async(std::launch::async,
+                          [work = job(preview_job_, from), finished = finished_, wake = wake_] {
+                              Outcome o = work();
+                              *finished = true;
+                              (*wake)();
+                              return o;
+                          });
     }
     return at_level();
 }

@@ -5,6 +5,7 @@
 //! command (script.h) and a panel widget, so a test replays a session and compares its saved
 //! files with the batch verbs'.
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <functional>
@@ -64,11 +65,17 @@ class Canvas {
     const simplify::SimplifyResult& shown();
     //! \brief Whether a simplification is running on the worker.
     bool busy() const { return job_.valid(); }
+    //! \brief Called from the worker's thread when a preview or a result is ready (the studio
+    //! wakes its window with it, so it need not redraw on a timer while the worker has the
+    //! cores); `nullptr` stops the calls (before the window goes).
+    void on_ready(std::function<void()> wake);
     //! \brief Whether shown() is a preview: while the exact result at a larger ε is computed,
     //! the window shows the nearest finer result simplified again (simplify::coarsen), which
-    //! takes a few milliseconds. `option preview off` turns it off.
+    //! takes a few milliseconds. `option preview auto` (the default) previews when the exact
+    //! simplifications of the drawing take more than kPreviewAfterMs; `on` always, `off` never.
     bool showing_preview() const { return preview_shown_; }
-    bool preview() const { return preview_; }
+    const std::string& preview() const { return preview_; }
+    static constexpr double kPreviewAfterMs = 100.0;
     //! \brief Whether the shown result is the current one (nothing left to simplify).
     bool settled() const { return !stale_ && !job_.valid(); }
     //! \brief The report `depict simplify --report` writes for this level (seconds left out).
@@ -116,6 +123,15 @@ class Canvas {
         std::mutex m;
         std::optional<Outcome> ready;
     };
+    //! The worker's call to the window (on_ready), shared with the jobs.
+    struct Wake {
+        std::mutex m;
+        std::function<void()> call;
+        void operator()() {
+            const std::lock_guard<std::mutex> lock(m);
+            if (call) call();
+        }
+    };
     //! Simplify a copy of the drawing at the current options (on any thread); with `preview`,
     //! first the preview from `from` (a finer exact result), handed over through it.
     std::function<Outcome()> job(std::shared_ptr<Preview> preview = {},
@@ -129,7 +145,16 @@ class Canvas {
     bool stale_ = true;
     std::future<Outcome> job_;
     std::shared_ptr<Preview> preview_job_;
-    bool preview_ = true, preview_shown_ = false;
+    std::shared_ptr<Wake> wake_ = std::make_shared<Wake>();
+    //! Set by the running job as it returns (before it wakes the window, so the window that
+    //! wakes finds the result and need not poll for it).
+    std::shared_ptr<std::atomic<bool>> finished_;
+    std::string preview_ = "auto";
+    bool preview_shown_ = false;
+    //! The fastest exact simplification of the drawing and options (auto previews past
+    //! kPreviewAfterMs), and their generation.
+    double exact_ms_ = 0;
+    int exact_generation_ = -1;
     //! Exact single-level results by ε for the current drawing and options (generation_),
     //! so moving the slider back is instant and a larger ε has a finer result to preview from.
     std::map<float, Outcome> cache_;

@@ -236,11 +236,12 @@ void canvas_panel(Canvas& cv, CanvasView& v, bool timings) {
     float weight = cv.sketch_weight();
     if (ImGui::SliderFloat("sketch weight", &weight, 0.1f, 10.0f, "%.1f"))
         cv.set_option("sketch-weight", fmt::format("{}", weight));
-    bool preview = cv.preview();
-    if (ImGui::Checkbox("preview", &preview)) cv.set_option("preview", preview ? "on" : "off");
+    combo("preview", "preview", {"auto", "on", "off"}, cv.preview());
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip(
-            "while ε grows, show the finer result simplified again until the exact one is ready");
+            "while ε grows, show the finer result simplified again until the exact one is "
+            "ready (auto: when the exact one takes over %.0f ms)",
+            Canvas::kPreviewAfterMs);
     // The level-of-detail series: ε, 2ε, 4ε, 8ε; its level as a second slider.
     bool lod = !cv.lod().empty();
     if (ImGui::Checkbox("levels of detail", &lod)) {

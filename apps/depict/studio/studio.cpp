@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <map>
@@ -163,6 +164,12 @@ struct Views {
     std::unique_ptr<studio::PatternTool> pattern;  // stroke patterns by example
     studio::PatternView pattern_view;
     bool pattern_shown = false;
+    //! Wakes the window from a worker's thread (set once the window exists).
+    std::function<void()> wake;
+    void open_canvas(drawing::Drawing d, std::string name) {
+        canvas = std::make_unique<studio::Canvas>(std::move(d), std::move(name));
+        canvas->on_ready(wake);
+    }
     void show(const std::string& mode) {
         canvas_shown = mode == "canvas";
         palette_shown = mode == "palette";
@@ -257,13 +264,13 @@ bool execute(Views& v, ScriptRunner& r, const studio::Command& c, double frame_m
         if (v.canvas)
             v.canvas->replace(std::move(d), "lines from the 3D view");
         else
-            v.canvas = std::make_unique<studio::Canvas>(std::move(d), "lines from the 3D view");
+            v.open_canvas(std::move(d), "lines from the 3D view");
         v.show("canvas");
         return true;
     }
     if (studio::is_canvas_command(n)) {
         if (!v.canvas && n == "load")
-            v.canvas = std::make_unique<studio::Canvas>(studio::Canvas::read(c.args[0]), c.args[0]);
+            v.open_canvas(studio::Canvas::read(c.args[0]), c.args[0]);
         else if (!v.canvas)
             fail(n + ": no drawing yet (open one, load one or send-lines)");
         else
@@ -467,7 +474,7 @@ int run_studio(const StudioOptions& o, const Common& common) {
     Views views;
     const std::string ext = fs::path(o.mesh).extension().string();
     if (ext == ".svg" || ext == ".scap" || ext == ".jhf") {
-        views.canvas = std::make_unique<studio::Canvas>(studio::Canvas::read(o.mesh), o.mesh);
+        views.open_canvas(studio::Canvas::read(o.mesh), o.mesh);
         views.show("canvas");
     } else if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".PNG" || ext == ".JPG") {
         views.palette =
@@ -515,12 +522,15 @@ int run_studio(const StudioOptions& o, const Common& common) {
     struct ViewsGuard {
         Views& views;
         ~ViewsGuard() {
+            if (views.canvas) views.canvas->on_ready(nullptr);
             views.scene.reset();
             views.canvas_view.picture.release();
             views.palette_view.textures.clear();
         }
     } views_guard{views};
     GLFWwindow* win = ctx->window();
+    views.wake = [] { glfwPostEmptyEvent(); };
+    if (views.canvas) views.canvas->on_ready(views.wake);
     glfwSwapInterval(commands.empty() ? 1 : 0);  // a script runs as fast as it can
 
     IMGUI_CHECKVERSION();
@@ -553,14 +563,20 @@ int run_studio(const StudioOptions& o, const Common& common) {
     int record_frames = 24;
 
     auto last_frame = Clock::now();
+    long long frames_drawn = 0;
     while (!script.quit && !glfwWindowShouldClose(win)) {
         const auto t0 = Clock::now();
-        const bool working = (views.palette && views.palette->busy()) ||
-                             (views.canvas && views.canvas->busy()) ||
-                             (views.pattern && views.pattern->busy());
+        const bool long_work =
+            (views.palette && views.palette->busy()) || (views.pattern && views.pattern->busy());
+        const bool working = long_work || (views.canvas && views.canvas->busy());
         const bool animating = scene && (scene->playing || scene->dirty());
         if (script.done() && !working && !animating) {
             glfwWaitEventsTimeout(0.05);  // idle: wake for the watcher
+        } else if (working && !long_work && !animating) {
+            // The canvas simplifies on every core for a tenth of a second or so: the window
+            // draws on input, and when the worker wakes it with a preview or the result
+            // (Canvas::on_ready), not on a timer that would take a core from the work.
+            glfwWaitEventsTimeout(0.25);
         } else if (working && !animating) {
             // A tool works off this thread: at most 60 frames a second (at once on input), so
             // the window leaves the cores to the work.
@@ -816,8 +832,13 @@ int run_studio(const StudioOptions& o, const Common& common) {
         // meanwhile (the report's busy_frame_ms; the UI must stay live).
         if (views.palette_shown && views.palette && views.palette->busy())
             views.palette_view.busy_frame_ms.push_back(frame_ms);
-        if (views.canvas_shown && views.canvas && views.canvas->busy())
-            views.canvas_view.busy_frame_ms.push_back(frame_ms);
+        // The canvas's window draws on input and on the worker's results, not on a timer: what
+        // counts is how long such a frame takes, from waking to the swap (the window's first
+        // frame, which builds the font atlas and the GL programs, left out).
+        if (views.canvas_shown && views.canvas && views.canvas->busy() && frames_drawn > 0)
+            views.canvas_view.busy_frame_ms.push_back(
+                std::chrono::duration<double, std::milli>(Clock::now() - last_frame).count());
+        ++frames_drawn;
     }
     return 0;
 }
