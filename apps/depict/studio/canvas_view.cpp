@@ -138,7 +138,10 @@ void draw_canvas(Canvas& cv, CanvasView& v, ImDrawList* list, ImVec2 a0, ImVec2 
                 width += p.width;
             }
             if (pts.size() < 2) return;
-            width = std::max(1.0f, width / static_cast<float>(s.samples.size()) * scale);
+            // Whole pixels: ImGui then draws the line with its antialiased-line texture, two
+            // triangles a segment instead of six (llvmpipe sets up every triangle on one core).
+            width =
+                std::max(1.0f, std::round(width / static_cast<float>(s.samples.size()) * scale));
             pic.AddPolyline(pts.data(), static_cast<int>(pts.size()), col,
                             s.closed ? ImDrawFlags_Closed : ImDrawFlags_None, width);
         };
