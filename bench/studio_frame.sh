@@ -40,7 +40,8 @@ PY
 done
 echo "ratio = studio / engine (the studio's cost over the engine's frame); render_ms includes mesh loading and PNG writing"
 
-# The canvas stays live (issue: the studio for drawings): the largest real sketch, ε moved by a
+# The canvas stays live (issue: the studio for drawings): the largest real sketch (ring, 395
+# strokes) and the one with the most strokes (LbkSmart03, 476), ε moved by a
 # slider (6 → 7 → 7.7 → 8.5) as a user does: from the change to the exact result on screen
 # (latency, the window running meanwhile), to the preview that reuses the previous level
 # (simplify::coarsen), and the window's frames meanwhile (each one's time from waking to the
@@ -48,8 +49,8 @@ echo "ratio = studio / engine (the studio's cost over the engine's frame); rende
 # off and with auto (the default: a preview only where the exact result takes over 100 ms); and
 # one over-sketched stroke merged (target: ≤ 100 ms each).
 SKETCHES="${DEPICT_SKETCHES:-$(cd "$(dirname "$0")/../.." && pwd)/shared/data/sketches}"
-sketch=$(ls -S "$SKETCHES"/*.scap 2>/dev/null | head -1 || true)
-if [ -n "$sketch" ]; then
+if [ -f "$SKETCHES/ring_SA_cluster.scap" ]; then
+  for sketch in "$SKETCHES/ring_SA_cluster.scap" "$SKETCHES/LbkSmart03_SA_cluster.scap"; do
   for preview in on off auto; do
     "${RUN[@]}" "$DEPICT" studio "$sketch" -q --exec \
       "option preview $preview; epsilon 6; wait-frames 60; report $work/a.json; epsilon 7; wait-frames 60; report $work/b.json; epsilon 7.7; wait-frames 60; report $work/c.json; epsilon 8.5; wait-frames 60; report $work/d.json; wait-frames 30; report $work/i.json; stroke 100,100 160,120 220,130 300,160; save-report $work/s.json; quit"
@@ -70,6 +71,7 @@ line += (f"; frames while working: {idle['busy_frames']}, mean {idle['busy_frame
          f"one over-sketched stroke merged in {s['stroke_ms']:.1f} ms")
 print(line)
 PY
+  done
   done
 else
   echo "canvas: no real sketches (DEPICT_SKETCHES); skipped"
