@@ -255,13 +255,29 @@ Synthesis synthesize(const Analysis& ref, const Target& target, const SynthesisO
             0, nref,
             [&](std::size_t r) {
                 const auto& ro = roff[r];
+                // The mutual nearest pairs (a, b): b the known target neighbour nearest to
+                // reference neighbour a, and a the one nearest to b. Searched from the smaller
+                // side (each search scans the other side), and summed in a's order either way,
+                // so the sums have the same bits.
+                thread_local std::vector<std::size_t> mate;
+                constexpr std::size_t kNone = ~std::size_t{0};
+                mate.assign(ro.size(), kNone);
+                if (koff.size() < ro.size()) {
+                    for (std::size_t b = 0; b < koff.size(); ++b) {
+                        const std::size_t a = nearest(ro, koff[b]);
+                        if (nearest(koff, ro[a]) == b) mate[a] = b;
+                    }
+                } else {
+                    for (std::size_t a = 0; a < ro.size(); ++a) {
+                        const std::size_t b = nearest(koff, ro[a]);
+                        if (nearest(ro, koff[b]) == a) mate[a] = b;
+                    }
+                }
                 double sh = 0, pa = 0, ovv = 0, su = 0, co = 0;
                 int pairs = 0;
                 for (std::size_t a = 0; a < ro.size(); ++a) {
-                    // Nearest known target neighbour to reference neighbour a, and back.
-                    const std::size_t b = nearest(koff, ro[a]);
-                    const std::size_t back = nearest(ro, koff[b]);
-                    if (back != a) continue;
+                    const std::size_t b = mate[a];
+                    if (b == kNone) continue;
                     const int er = rring[r][a];
                     const int et = out.source[static_cast<std::size_t>(known[b])];
                     const std::size_t k = m.at(er, et);
