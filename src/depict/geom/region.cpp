@@ -143,6 +143,7 @@ std::vector<glm::dvec2> lloyd_points(const Region& r, int n, Rng& rng, int itera
     std::vector<std::vector<glm::dvec2>> part_sum(kChunks, std::vector<glm::dvec2>(count));
     std::vector<std::vector<long long>> part_num(kChunks, std::vector<long long>(count));
     std::vector<int> owner(m);
+    std::vector<glm::dvec2> cell_pos(count);
     for (int it = 0; it < iterations; ++it) {
         // Counting sort of the seeds into cells.
         std::fill(start.begin(), start.end(), 0);
@@ -157,6 +158,9 @@ std::vector<glm::dvec2> lloyd_points(const Region& r, int n, Rng& rng, int itera
         for (std::size_t s = 0; s < count; ++s)
             items[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_idx[s])]++)] =
                 static_cast<int>(s);
+        // The seeds' positions in cell order too: the search reads them in a row.
+        for (std::size_t k = 0; k < count; ++k)
+            cell_pos[k] = seeds[static_cast<std::size_t>(items[k])];
         parallel_for(
             0, m,
             [&](std::size_t i) {
@@ -175,7 +179,7 @@ std::vector<glm::dvec2> lloyd_points(const Region& r, int n, Rng& rng, int itera
                                 static_cast<std::size_t>(cx);
                             for (int k = start[c]; k < start[c + 1]; ++k) {
                                 const int s = items[static_cast<std::size_t>(k)];
-                                const glm::dvec2 d = seeds[static_cast<std::size_t>(s)] - p;
+                                const glm::dvec2 d = cell_pos[static_cast<std::size_t>(k)] - p;
                                 const double d2 = glm::dot(d, d);
                                 if (d2 < bd || (d2 == bd && s < best)) {
                                     bd = d2;
