@@ -97,13 +97,22 @@ void BM_FramePatternOverToon(benchmark::State& state) {
     const scene::Style toon_style = scene::load_style("toon");
     const render::ToonShading sh = render::toon_shading_from_style(toon_style);
     render::ToonRenderer toon;
-    const scene::Style style = scene::load_style(state.range(0) == 0 ? "halftone" : "hatching");
+    const int which = static_cast<int>(state.range(0));
+    scene::Style style = scene::load_style(which == 0 ? "halftone" : "hatching");
+    if (which == 2) style.doc["pattern"]["paper_contrast"] = 0;  // the lines without the grain
     const render::PatternStyle ps = render::pattern_from_style(style);
     render::PatternRenderer r(ps.kind);
     render::PatternAnimator anim(s->mesh, ps, s->cam, 1280, 960);
     const bool blending = state.range(1) == 1;
+    auto frames_now = [&] {
+        std::vector<render::PatternFrame> frames = anim.frames();
+        if (blending)
+            for (auto& f : frames) f.scale = 0.5 * (ps.lod_s0 + ps.lod_s1);
+        return frames;
+    };
+    // Warm: both programs compiled (the one-layer and the transition's) before the timing.
     toon.draw(*s->gpu, s->cam, toon_style, sh, 1280, 960);
-    r.draw(*s->gpu, s->cam, style, ps, anim.frames(), 1280, 960);
+    r.draw(*s->gpu, s->cam, style, ps, frames_now(), 1280, 960);
     glFinish();
     scene::Camera a = s->cam, b = s->cam;
     b.eye += glm::vec3(0.01f, 0.0f, 0.0f);
@@ -117,10 +126,7 @@ void BM_FramePatternOverToon(benchmark::State& state) {
         auto t1 = clock::now();
         anim.advance(flip ? b : a, flip ? a : b);
         flip = !flip;
-        std::vector<render::PatternFrame> frames = anim.frames();
-        if (blending)
-            for (auto& f : frames) f.scale = 0.5 * (ps.lod_s0 + ps.lod_s1);
-        r.draw(*s->gpu, flip ? b : a, style, ps, frames, 1280, 960);
+        r.draw(*s->gpu, flip ? b : a, style, ps, frames_now(), 1280, 960);
         glFinish();
         auto t2 = clock::now();
         toon_s += std::chrono::duration<double>(t1 - t0).count();
@@ -130,11 +136,13 @@ void BM_FramePatternOverToon(benchmark::State& state) {
     state.counters["toon_ms"] = 1e3 * toon_s / n;
     state.counters["pattern_ms"] = 1e3 * pattern_s / n;
     state.counters["ratio"] = pattern_s / toon_s;
-    state.SetLabel(std::string(state.range(0) == 0 ? "halftone" : "hatching") +
+    state.SetLabel(std::string(which == 0   ? "halftone"
+                               : which == 1 ? "hatching"
+                                            : "hatching without the paper grain") +
                    (blending ? ", LOD blend" : "") + " over toon");
 }
 BENCHMARK(BM_FramePatternOverToon)
-    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgsProduct({{0, 1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -20,6 +20,16 @@
 #ifndef PATTERN_GRAIN
 #define PATTERN_GRAIN 0
 #endif
+// PATTERN_REFERENCE: 1 when a tone reference is drawn first (pattern.shading, or
+// pattern.surface shading): the program that reads it.
+#ifndef PATTERN_REFERENCE
+#define PATTERN_REFERENCE 1
+#endif
+// PATTERN_LAYERS: the number of hatching layers (1 to 8), a constant so the loop over them
+// unrolls (on llvmpipe a loop to a uniform count costs more than its layers).
+#ifndef PATTERN_LAYERS
+#define PATTERN_LAYERS 2
+#endif
 
 in vec3 v_position;
 in vec3 v_normal;
@@ -38,10 +48,9 @@ uniform float u_height;         // framebuffer height (gl_FragCoord is y up)
 uniform vec4 u_ink;             // linear RGB + alpha
 uniform vec4 u_paper;           // the colour under the ink
 uniform float u_edge;           // halftone antialiasing e
-// Hatching: u_hatch_count layers (render/patterns/pattern_renderer.h HatchLayer), each the
+// Hatching: PATTERN_LAYERS layers (render/patterns/pattern_renderer.h HatchLayer), each the
 // lines' unit normal in uv (xy), 1 / spacing (z) and width (w); the tone where they begin (x)
 // and the gain 1 / (begin − full) (y); the ink, premultiplied.
-uniform int u_hatch_count;
 uniform vec4 u_hatch_dir[8];
 uniform vec4 u_hatch_tone[8];
 uniform vec4 u_hatch_ink[8];
@@ -130,11 +139,18 @@ float grain(vec2 uv, vec2 gx, vec2 gy) {
 // The paper effect on halftone and hatching (PATTERN_GRAIN): the marks' opacity remapped by
 // the grain h, a · clamp(1 − c (1 − 2h), 0, 1) — the ink takes on the grain's high points
 // (h ≥ ½) and fails in its hollows, by up to c; never more ink than the mark has.
-float on_paper(float a, vec2 uv, vec2 gx, vec2 gy) {
+// on_paper(a) = a · paper(uv, gx, gy): the factor is the same for every mark at this uv.
+float paper(vec2 uv, vec2 gx, vec2 gy) {
 #if PATTERN_GRAIN
     float s = u_grain_scale;
-    return a * clamp(1.0 - u_paper_contrast * (1.0 - 2.0 * grain(s * uv, s * gx, s * gy)), 0.0,
-                     1.0);
+    return clamp(1.0 - u_paper_contrast * (1.0 - 2.0 * grain(s * uv, s * gx, s * gy)), 0.0, 1.0);
+#else
+    return 1.0;
+#endif
+}
+float on_paper(float a, vec2 uv, vec2 gx, vec2 gy) {
+#if PATTERN_GRAIN
+    return a * paper(uv, gx, gy);
 #else
     return a;
 #endif
@@ -150,14 +166,22 @@ vec4 marks(vec2 uv, vec2 gx, vec2 gy, float tone) {
 #if PATTERN_KIND == 0
     return inked(on_paper(halftone(uv, duv, tone), uv, gx, gy));
 #elif PATTERN_KIND == 1
-    // Each layer's lines over the layers before (each its own ink), the paper effect on each.
+    // Each layer's lines over the layers before (each its own ink), the paper effect on each
+    // (the grain at this uv once: four octaves of noise are the costliest part of the mark).
+#if PATTERN_GRAIN
+    float grain_here = paper(uv, gx, gy);
+#endif
     vec4 m = vec4(0.0);
-    for (int k = 0; k < u_hatch_count; ++k) {
+    for (int k = 0; k < PATTERN_LAYERS; ++k) {
         vec4 d = u_hatch_dir[k];
         float s = dot(uv, d.xy) * d.z;
         float ds = (abs(dot(gx, d.xy)) + abs(dot(gy, d.xy))) * d.z;
         float w = clamp((u_hatch_tone[k].x - tone) * u_hatch_tone[k].y, 0.0, 1.0) * d.w;
-        float a = on_paper(hatch(s, ds, w), uv, gx, gy);
+#if PATTERN_GRAIN
+        float a = hatch(s, ds, w) * grain_here;
+#else
+        float a = hatch(s, ds, w);
+#endif
         m = u_hatch_ink[k] * a + m * (1.0 - u_hatch_ink[k].a * a);
     }
     return m;
@@ -178,6 +202,7 @@ void main() {
     float ndv = abs(dot(n, normalize(-v_position)));
     float tone;
     vec3 surface = u_paper.rgb;
+#if PATTERN_REFERENCE
     if (u_tone_source == 1 || u_surface_shading == 1) {
         // The reference is one sample a pixel: a multisampled fragment at the silhouette whose
         // pixel centre missed the object finds its background there, and takes a neighbour
@@ -199,6 +224,9 @@ void main() {
         }
     }
     if (u_tone_source == 0) tone = texture(u_ramp, vec2(ndl, ndv)).r;
+#else
+    tone = texture(u_ramp, vec2(ndl, ndv)).r;
+#endif
     vec2 q = vec2(gl_FragCoord.x, u_height - gl_FragCoord.y);
     vec2 d = q - v_frame_ou.xy;
     vec2 uv = vec2(dot(d, v_frame_ou.zw), dot(d, v_frame_vt.xy));

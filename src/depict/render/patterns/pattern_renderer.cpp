@@ -264,11 +264,12 @@ PatternRenderer::PatternRenderer(PatternKind kind) : kind_(kind) {
         static const image::Image lut = halftone_lut();  // the screen's: the same for all
         halftone_lut_ = std::make_unique<gl::Texture2D>(lut);
     }
-    program_for(false, false);  // the common one, compiled now (shader errors show up here)
+    // The common one, compiled now (shader errors show up here).
+    program_for(false, false, false, kind == PatternKind::Hatching ? 2 : 0);
 }
 
-gl::Program& PatternRenderer::program_for(bool blend, bool grain) {
-    const int key = (blend ? 1 : 0) + (grain ? 2 : 0);
+gl::Program& PatternRenderer::program_for(bool blend, bool grain, bool reference, int layers) {
+    const int key = (blend ? 1 : 0) + (grain ? 2 : 0) + (reference ? 4 : 0) + 8 * layers;
     auto it = programs_.find(key);
     if (it == programs_.end())
         it = programs_
@@ -277,8 +278,10 @@ gl::Program& PatternRenderer::program_for(bool blend, bool grain) {
                               {"mesh.vert", "pattern.frag"}, gl::embedded_shader_sources(),
                               fmt::format("#define PATTERN_KIND {}\n#define "
                                           "PATTERN_BLEND {}\n#define PATTERN_GRAIN "
-                                          "{}\n#define PATTERN_FRAMES 1\n",
-                                          static_cast<int>(kind_), blend ? 1 : 0, grain ? 1 : 0)))
+                                          "{}\n#define PATTERN_REFERENCE {}\n"
+                                          "#define PATTERN_LAYERS {}\n#define PATTERN_FRAMES 1\n",
+                                          static_cast<int>(kind_), blend ? 1 : 0, grain ? 1 : 0,
+                                          reference ? 1 : 0, layers)))
                  .first;
     return it->second;
 }
@@ -360,9 +363,12 @@ void PatternRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
         blending = blending || (lod.t > 0.0 && lod.t < 1.0);
     }
     // Only a frame with an object in a level-of-detail transition needs the two-layer program.
-    // The paper effect on halftone and hatching needs the grain (paper always has it).
-    gl::Program& program =
-        program_for(blending, kind_ != PatternKind::Paper && ps.paper_contrast > 0.0f);
+    // The paper effect on halftone and hatching needs the grain (paper always has it); a tone
+    // reference, the program that reads it (a quarter of the fragment's time on llvmpipe when
+    // built in and left unused).
+    gl::Program& program = program_for(
+        blending, kind_ != PatternKind::Paper && ps.paper_contrast > 0.0f, reference != 0,
+        kind_ == PatternKind::Hatching ? static_cast<int>(ps.hatching.size()) : 0);
     program.use();
     set_view_and_lights(program, cam, style, aspect);
     poses_.bind(program);
@@ -407,7 +413,6 @@ void PatternRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
         tone.emplace_back(h.tone_begin, 1.0f / (h.tone_begin - h.tone_full), 0.0f, 0.0f);
         ink.emplace_back(glm::vec3(h.ink) * h.ink.a, h.ink.a);
     }
-    program.set("u_hatch_count", static_cast<int>(ps.hatching.size()));
     if (!ps.hatching.empty()) {
         program.set_array("u_hatch_dir", dir);
         program.set_array("u_hatch_tone", tone);

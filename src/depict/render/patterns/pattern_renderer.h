@@ -147,7 +147,9 @@ class PatternRenderer {
   private:
     //! The program for one layer (no object in a level-of-detail transition) or two, with the
     //! paper effect or without; compiled when first needed.
-    gl::Program& program_for(bool blend, bool grain);
+    //! The program for a frame: in a level-of-detail transition or not, with the paper grain or
+    //! not, reading a tone reference or not, and the number of hatching layers (0 otherwise).
+    gl::Program& program_for(bool blend, bool grain, bool reference, int layers);
     PatternKind kind_;
     std::map<int, gl::Program> programs_;
     ObjectPoses poses_;
