@@ -85,6 +85,19 @@ ParticleTree::ParticleTree(const TriangleMesh& mesh, std::uint64_t seed, float j
     node_particles_.reserve(nodes_.size());
     for (const Node& nd : nodes_) node_particles_.push_back(particles_[nd.particle]);
     std::vector<Anchor>().swap(particles_);  // only the build needs them by triangle
+    cut_nodes_.reserve(nodes_.size());
+    for (const Node& nd : nodes_) {
+        CutNode cn;
+        cn.centre = 0.5f * (nd.lo + nd.hi);
+        cn.radius = 0.5f * glm::length(nd.hi - nd.lo);
+        cn.first_child = nd.first_child;
+        cn.child_count = nd.child_count;
+        cn.parents_particle = nd.parents_particle;
+        cn.threshold = nd.threshold;
+        cn.particle = nd.particle;
+        cut_nodes_.push_back(cn);
+    }
+    std::vector<Node>().swap(nodes_);
 }
 
 Anchor ParticleTree::at(std::uint32_t tri, glm::vec3 b, std::uint64_t id) const {
@@ -249,7 +262,7 @@ SphereView view_triangle(const glm::mat4& vp, float half_w, float half_h, float 
 
 void ParticleTree::visit(const View& v, std::uint32_t id, std::vector<Anchor>& out,
                          std::vector<std::uint32_t>& pending, SelectionStats& st) const {
-    const Node& nd = nodes_[id];
+    const CutNode& nd = cut_nodes_[id];
     ++st.visited;
     if (out.size() >= v.budget) {
         st.truncated = true;
@@ -262,8 +275,7 @@ void ParticleTree::visit(const View& v, std::uint32_t id, std::vector<Anchor>& o
     const SphereView sv =
         nd.child_count == 0
             ? view_triangle(v.vp, v.half_w, v.half_h, v.margin, &corners_[nd.first_child])
-            : view_sphere(v.vp, v.focal_px, v.half_w, v.half_h, v.margin, 0.5f * (nd.lo + nd.hi),
-                          0.5f * glm::length(nd.hi - nd.lo));
+            : view_sphere(v.vp, v.focal_px, v.half_w, v.half_h, v.margin, nd.centre, nd.radius);
     if (!sv.visible || !(sv.diameter > v.min_size * nd.threshold)) return;
     if (nd.child_count > 0) {
         for (std::uint32_t c = nd.first_child + nd.child_count; c-- > nd.first_child;)

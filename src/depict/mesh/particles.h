@@ -60,7 +60,7 @@ class ParticleTree {
                 std::size_t max_anchors = 8u << 20) const;
 
     std::size_t particle_count() const { return global_.size(); }
-    std::size_t node_count() const { return nodes_.size(); }
+    std::size_t node_count() const { return cut_nodes_.size(); }
     //! \brief The depth of the tree (1 for a single leaf).
     int depth() const { return depth_; }
 
@@ -89,7 +89,19 @@ class ParticleTree {
     std::vector<std::uint32_t> global_, tri_object_;
     std::vector<glm::vec3> positions_, normals_;
     std::vector<Anchor> particles_;  //!< per triangle, while building (node_particles_ after)
-    std::vector<Node> nodes_;
+    std::vector<Node> nodes_;        //!< while building (cut_nodes_ after)
+    //! What the cut reads of a node, 32 bytes (two to a cache line): its box as the sphere the
+    //! cut projects, computed once here instead of at every visit.
+    struct CutNode {
+        glm::vec3 centre{0.0f};
+        float radius = 0.0f;
+        std::uint32_t first_child = 0;
+        std::uint16_t child_count = 0;
+        std::uint16_t parents_particle = 0;
+        float threshold = 1.0f;
+        std::uint32_t particle = 0;
+    };
+    std::vector<CutNode> cut_nodes_;
     std::vector<Anchor> node_particles_;  //!< particles_[nodes_[i].particle], in node order
     std::vector<glm::vec3> corners_;      //!< the leaves' triangles, three corners each, in order
     int depth_ = 0;
