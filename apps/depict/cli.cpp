@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <glm/geometric.hpp>
@@ -91,13 +93,24 @@ void CameraOptions::add_to(CLI::App& sub) {
     sub.add_option("--object-motion", object_motion,
                    "Objects moving on their own over the frames: OBJECT:spin:DEG[,AXIS] "
                    "OBJECT:move:DX,DY,DZ OBJECT:scale:F, joined with '+' (OBJECT an id or *)");
-    sub.add_option("--view", view, "Direction from the camera toward the model, X,Y,Z");
-    sub.add_option("--fov", fov, "Vertical field of view in degrees")->capture_default_str();
+    view_option =
+        sub.add_option("--view", view, "Direction from the camera toward the model, X,Y,Z");
+    fov_option =
+        sub.add_option("--fov", fov, "Vertical field of view in degrees")->capture_default_str();
+    sub.add_option("--camera", camera,
+                   "A camera the mesh file defines (glTF, Collada, FBX, …), by name or index, "
+                   "instead of the automatic framing: its position, direction, field of view "
+                   "and clip planes (a wrong name lists the file's cameras)");
 }
 
 void CameraOptions::validate() const {
     if (frames < 1 || frames > 100000) throw InputError("--frames must be in [1, 100000]");
     if (!(fov > 1.0f && fov < 170.0f)) throw InputError("--fov must be in (1, 170) degrees");
+    if (!camera.empty() &&
+        ((view_option && view_option->count() > 0) || (fov_option && fov_option->count() > 0)))
+        throw InputError(
+            "--camera takes the file camera's direction and field of view: "
+            "give --view and --fov only without it");
     try {
         scene::ObjectMotion::parse(object_motion, std::numeric_limits<std::uint32_t>::max());
     } catch (const InputError& e) {
@@ -128,7 +141,43 @@ scene::CameraPath CameraOptions::camera_path(bool other_motion) const {
         path.empty() && frames > 1 && object_motion.empty() && !other_motion ? "orbit:360" : path);
 }
 
+namespace {
+
+std::string describe(const mesh::FileCamera& c, std::size_t index) {
+    return fmt::format("{} '{}' {}", index, c.name,
+                       c.orthographic ? std::string("orthographic")
+                                      : fmt::format("perspective {:.1f}°", c.fov_y_deg));
+}
+
+// The file's camera named (or numbered) `which`, as a depict camera looking at `mesh`.
+scene::Camera file_camera(const mesh::TriangleMesh& mesh, const std::string& which) {
+    const auto& cams = mesh.cameras;
+    if (cams.empty()) throw InputError("--camera " + which + ": the mesh file defines no camera");
+    std::size_t k = cams.size();
+    for (std::size_t i = 0; i < cams.size(); ++i)
+        if (cams[i].name == which) k = i;
+    if (k == cams.size() && !which.empty() &&
+        std::all_of(which.begin(), which.end(), [](unsigned char ch) { return std::isdigit(ch); }))
+        k = which.size() < 10 ? static_cast<std::size_t>(std::stoul(which)) : cams.size();
+    if (k >= cams.size()) {
+        std::string list;
+        for (std::size_t i = 0; i < cams.size(); ++i)
+            list += (i ? ", " : "") + describe(cams[i], i);
+        throw InputError("--camera " + which +
+                         ": the mesh file has no such camera (its cameras: " + list + ")");
+    }
+    try {
+        return scene::camera_from_file(cams[k], mesh);
+    } catch (const InputError& e) {
+        throw InputError(
+            fmt::format("--camera {}: camera {} '{}': {}", which, k, cams[k].name, e.reason()));
+    }
+}
+
+}  // namespace
+
 scene::Camera CameraOptions::base(const mesh::TriangleMesh& mesh, float aspect) const {
+    if (!camera.empty()) return file_camera(mesh, camera);
     const glm::vec3 direction = view.empty() ? glm::vec3(-0.35f, -0.35f, -1.0f) : parse_view(view);
     return scene::frame_model(mesh, aspect, direction, fov);
 }

@@ -83,6 +83,10 @@ struct CameraOptions {
     int frames = 1;
     std::string path, view, object_motion;
     float fov = 35.0f;
+    //! --camera NAME|INDEX: a camera the mesh file defines, instead of the automatic framing.
+    std::string camera;
+    CLI::Option* view_option = nullptr;  //!< to tell a given --view or --fov from the default
+    CLI::Option* fov_option = nullptr;
 
     //! \brief Add --frames, --camera-path, --object-motion, --view, --fov to a sub-command.
     void add_to(CLI::App& sub);
@@ -94,7 +98,9 @@ struct CameraOptions {
     //! \brief The camera path: orbit:360 by default when there are several frames and nothing
     //! else moves (no --object-motion, and `other_motion` false: e.g. a moving light).
     scene::CameraPath camera_path(bool other_motion = false) const;
-    //! \brief The camera at time 0: framing `mesh` from --view (or the default direction).
+    //! \brief The camera at time 0: the file's camera named by --camera, or one framing
+    //! `mesh` from --view (or the default direction). \throw InputError for a --camera the
+    //! file does not define (the message lists those it does) or an orthographic one.
     scene::Camera base(const mesh::TriangleMesh& mesh, float aspect) const;
     //! \brief The whole shot: the camera path from base(), the objects' motion, the lights
     //! turning `light_orbit_deg` by the end. \throw InputError as object_animation.

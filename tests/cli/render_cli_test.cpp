@@ -288,7 +288,20 @@ TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
          "does not exist"},
         {{"render", "builtin:sphere", "-o", out, "--frames", "4", "--state-only"},
          "--state-only saves the state"},
+        {{"render", "builtin:sphere", "-o", out, "--camera", "0"}, "defines no camera"},
     };
+    const fs::path cameras = test::data_file("usr/share/assimp/models/glTF2/cameras/Cameras.gltf");
+    if (!cameras.empty()) {
+        const std::string c = cameras.string();
+        cases.push_back({{"render", c, "-o", out, "--camera", "nope"},
+                         "no such camera (its cameras: 0 'nodes[1]' perspective 40.1°, 1 "
+                         "'nodes[2]' orthographic)"});
+        cases.push_back({{"render", c, "-o", out, "--camera", "7"}, "no such camera"});
+        cases.push_back({{"render", c, "-o", out, "--camera", "1"}, "is orthographic"});
+        cases.push_back({{"render", c, "-o", out, "--camera", "0", "--view", "0,0,-1"},
+                         "give --view and --fov only without it"});
+        cases.push_back({{"render", c, "-o", out, "--camera", "nodes[1]", "--fov", "20"}, "--fov"});
+    }
     const int before = test::count_files(dir.path());
     for (const auto& c : cases) {
         auto r = run_cli(c.args);
@@ -299,6 +312,38 @@ TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
     }
     EXPECT_EQ(test::count_files(dir.path()), before) << "a failed command wrote a file";
     EXPECT_EQ(test::read_text(dir / "precious.png"), precious);
+}
+
+// A camera of the file (by index or name) frames the picture as the file says: Cameras.gltf's
+// perspective camera at (0.5, 0.5, 3), yfov 0.7, sees the square turned −45° about x between
+// the rows and columns a pinhole at that pose puts its corners (computed here from the file's
+// numbers: x 0.5 ± 0.5 over a depth of 3 or 3.71, y 0.5 then 0.5 − 0.707 at depth 3.71).
+TEST(CliRender, AFileCameraFramesThePictureAsTheFileSays) {
+    DEPICT_REQUIRE_DATA(path, "usr/share/assimp/models/glTF2/cameras/Cameras.gltf");
+    test::TempDir dir;
+    for (const char* which : {"0", "nodes[1]"}) {
+        const fs::path out = dir / (std::string(which).size() == 1 ? "index.png" : "name.png");
+        auto r = run_cli(
+            {"render", path.string(), "--camera", which, "--size", "200x200", "-o", out.string()});
+        ASSERT_EQ(r.code, 0) << r.err;
+        const image::Image img = image::read_image(out);
+        const glm::vec4 bg = img.at(0, 0);
+        auto covered = [&](double x, double y) {
+            const glm::vec4 c = img.at(static_cast<int>(x), static_cast<int>(y));
+            return glm::distance(c, bg) > 0.05f;
+        };
+        const double f = 100.0 / std::tan(0.35);  // pixels per unit at depth 1
+        const double z0 = 3.0, z1 = 3.0 + std::sqrt(0.5);
+        const double row_near = 100.0 + 0.5 * f / z0;                    // y = 0, z = 0
+        const double row_far = 100.0 - (std::sqrt(0.5) - 0.5) * f / z1;  // y = 0.707, z = -0.707
+        const double mid_row = 0.5 * (row_near + row_far);
+        EXPECT_TRUE(covered(100, mid_row)) << which;
+        EXPECT_FALSE(covered(100, row_near + 4)) << which << ": below the near edge";
+        EXPECT_FALSE(covered(100, row_far - 4)) << which << ": above the far edge";
+        const double half_near = 0.5 * f / z0;  // x = 0 and 1 at the near edge
+        EXPECT_TRUE(covered(100 - half_near + 4, row_near - 2)) << which;
+        EXPECT_FALSE(covered(100 - half_near - 4, row_near - 2)) << which;
+    }
 }
 
 TEST(CliDemo, BadInputsExitWith2) {

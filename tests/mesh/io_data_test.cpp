@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <glm/geometric.hpp>
@@ -11,6 +12,7 @@
 #include "depict/core/file.h"
 #include "depict/core/rng.h"
 #include "depict/mesh/io.h"
+#include "depict/scene/camera.h"
 #include "helpers.h"
 
 namespace depict::mesh {
@@ -107,8 +109,8 @@ TEST(MeshIoData, DamagedModelsGiveAMeshOrAnInputErrorWithinTheLimit) {
                     << e.what();
                 ++refused;
             } catch (const std::exception& e) {
-                ADD_FAILURE() << files[i] << " variant " << k << ": not an InputError: "
-                              << e.what();
+                ADD_FAILURE() << files[i] << " variant " << k
+                              << ": not an InputError: " << e.what();
             }
             const double secs =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -129,6 +131,48 @@ TEST(MeshIoData, StanfordBunnyFromNpm) {
     // it has real extent in every axis.
     glm::vec3 e = m.bounds().extent();
     EXPECT_GT(std::min({e.x, e.y, e.z}), 0.3f * std::max({e.x, e.y, e.z}));
+}
+
+// The file's cameras (glTF2/cameras/Cameras.gltf: a unit square turned −45° about x, a
+// perspective camera, yfov 0.7 rad, and an orthographic one, ymag 1, both at (0.5, 0.5, 3) looking
+// down −z): in world space once (assimp 5.2 also copies the node's translation into the
+// camera), and the square's corners, turned by the file's quaternion here, land where a pinhole
+// at that pose with that yfov puts them, within half a pixel.
+TEST(MeshIoData, GltfCamerasProjectTheSquareWhereTheFileSays) {
+    DEPICT_REQUIRE_DATA(path, "usr/share/assimp/models/glTF2/cameras/Cameras.gltf");
+    const TriangleMesh m = load_mesh(path.string());
+    ASSERT_EQ(m.cameras.size(), 2u);
+    const FileCamera& persp = m.cameras[0];
+    EXPECT_FALSE(persp.orthographic);
+    EXPECT_LT(glm::distance(persp.eye, glm::vec3(0.5f, 0.5f, 3.0f)), 1e-5f);
+    EXPECT_LT(glm::distance(persp.direction, glm::vec3(0.0f, 0.0f, -1.0f)), 1e-5f);
+    EXPECT_NEAR(persp.fov_y_deg, 0.7 * 180.0 / 3.14159265358979, 1e-3);
+    EXPECT_TRUE(m.cameras[1].orthographic);
+    EXPECT_NEAR(m.cameras[1].half_height, 1.0f, 1e-5f);
+
+    const glm::dvec4 q = glm::normalize(glm::dvec4(-0.383, 0.0, 0.0, 0.92375));  // x y z w
+    const double angle = 2.0 * std::atan2(q.x, q.w);                             // about x
+    const int size = 400;
+    const double f = 1.0 / std::tan(0.35);  // yfov / 2; the aspect is 1
+    const scene::Camera cam = scene::camera_from_file(persp, m);
+    const glm::mat4 vp = cam.projection(1.0f) * cam.view();
+    for (const glm::dvec3 corner :
+         {glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(1, 1, 0), glm::dvec3(0, 1, 0)}) {
+        const glm::dvec3 p(corner.x, corner.y * std::cos(angle), corner.y * std::sin(angle));
+        // The mesh has the corner where the node puts it.
+        float nearest = 1e9f;
+        for (const glm::vec3& v : m.positions)
+            nearest = std::min(nearest, static_cast<float>(glm::distance(glm::dvec3(v), p)));
+        EXPECT_LT(nearest, 1e-3f);
+        const glm::dvec3 d = p - glm::dvec3(0.5, 0.5, 3.0);
+        const double ex = (d.x / -d.z * f + 1.0) * 0.5 * size,
+                     ey = (1.0 - d.y / -d.z * f) * 0.5 * size;
+        const glm::vec4 c = vp * glm::vec4(glm::vec3(p), 1.0f);
+        const double px = (c.x / c.w + 1.0) * 0.5 * size, py = (1.0 - c.y / c.w) * 0.5 * size;
+        EXPECT_NEAR(px, ex, 0.5) << corner.x << "," << corner.y;
+        EXPECT_NEAR(py, ey, 0.5) << corner.x << "," << corner.y;
+    }
+    EXPECT_THROW(scene::camera_from_file(m.cameras[1], m), InputError);
 }
 
 }  // namespace

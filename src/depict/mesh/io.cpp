@@ -2,14 +2,14 @@
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
-
+#include <assimp/version.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cmath>
-#include <cstdint>
 #include <assimp/Importer.hpp>
 #include <cctype>
+#include <cmath>
+#include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
 
@@ -46,6 +46,61 @@ TriangleMesh finish(TriangleMesh m, const std::string& name) {
     validate(m, name);
     compute_vertex_normals(m);
     return m;
+}
+
+// The file's cameras in world space. aiCamera's pose is relative to the node of the same name;
+// its conventions differ by importer (checked on assimp-testmodels' glTF2/cameras/Cameras.gltf
+// and Collada/cameras.dae): mHorizontalFOV is the whole horizontal angle (not the half the
+// header says), glTF's importer derives it from yfov (assimp 5.2: yfov × aspect; later:
+// 2 atan(tan(yfov / 2) aspect)) and also copies the node's translation into mPosition, where
+// glTF places a camera at its node's origin looking down −z. Orthographic: mOrthographicWidth
+// (half the width) or, from glTF, a zero field of view.
+std::vector<FileCamera> file_cameras(const aiScene* scene, const fs::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const bool gltf = ext == ".gltf" || ext == ".glb";
+    const unsigned major = aiGetVersionMajor(), minor = aiGetVersionMinor();
+    const bool linear_gltf_fov = major < 5 || (major == 5 && minor < 3);
+    std::vector<FileCamera> out;
+    for (unsigned i = 0; i < scene->mNumCameras; ++i) {
+        const aiCamera* c = scene->mCameras[i];
+        if (!c) continue;
+        aiMatrix4x4 g;  // the node's world transform (identity without a node)
+        if (const aiNode* n = scene->mRootNode->FindNode(c->mName)) {
+            g = n->mTransformation;
+            for (const aiNode* p = n->mParent; p; p = p->mParent) g = p->mTransformation * g;
+        }
+        const aiMatrix3x3 r(g);
+        FileCamera fc;
+        fc.name = c->mName.length > 0 ? c->mName.C_Str() : "camera" + std::to_string(i);
+        const aiVector3D eye = g * (gltf ? aiVector3D(0, 0, 0) : c->mPosition);
+        aiVector3D dir = r * (gltf ? aiVector3D(0, 0, -1) : c->mLookAt);
+        aiVector3D up = r * (gltf ? aiVector3D(0, 1, 0) : c->mUp);
+        if (dir.Length() < 1e-12f || up.Length() < 1e-12f) continue;  // no usable pose
+        dir.Normalize();
+        up.Normalize();
+        fc.eye = glm::vec3(eye.x, eye.y, eye.z);
+        fc.direction = glm::vec3(dir.x, dir.y, dir.z);
+        fc.up = glm::vec3(up.x, up.y, up.z);
+        fc.aspect = c->mAspect > 0.0f && std::isfinite(c->mAspect) ? c->mAspect : 0.0f;
+        fc.near_plane = c->mClipPlaneNear > 0.0f ? c->mClipPlaneNear : 0.0f;
+        fc.far_plane = c->mClipPlaneFar > fc.near_plane ? c->mClipPlaneFar : 0.0f;
+        const float aspect = fc.aspect > 0.0f ? fc.aspect : 1.0f;
+        fc.orthographic = c->mOrthographicWidth > 0.0f || !(c->mHorizontalFOV > 0.0f);
+        if (fc.orthographic) {
+            fc.half_height = c->mOrthographicWidth / aspect;
+        } else {
+            const double h = c->mHorizontalFOV;
+            const double fy =
+                gltf && linear_gltf_fov ? h / aspect : 2.0 * std::atan(std::tan(0.5 * h) / aspect);
+            fc.fov_y_deg = static_cast<float>(fy * 180.0 / 3.14159265358979323846);
+        }
+        if (!std::isfinite(fc.eye.x + fc.eye.y + fc.eye.z + fc.fov_y_deg + fc.half_height))
+            continue;
+        out.push_back(fc);
+    }
+    return out;
 }
 
 // Through the file system, not from memory: glTF buffers, OBJ materials and other side files are
@@ -113,6 +168,7 @@ TriangleMesh import_with_assimp(const fs::path& path, std::size_t max_triangles)
         for (unsigned c = 0; c < node->mNumChildren; ++c) visit(node->mChildren[c], xf);
     };
     visit(scene->mRootNode, aiMatrix4x4());
+    out.cameras = file_cameras(scene, path);
     return out;
 }
 
@@ -128,6 +184,27 @@ std::string serialize(const TriangleMesh& m) {
     w.bytes(m.attribute.data(), m.attribute.size() * sizeof(float));
     w.u64(m.object_names.size());
     for (const auto& n : m.object_names) w.str(n);
+    w.u64(m.cameras.size());
+    for (const auto& c : m.cameras) {
+        w.str(c.name);
+        const float v[16] = {c.orthographic ? 1.0f : 0.0f,
+                             c.eye.x,
+                             c.eye.y,
+                             c.eye.z,
+                             c.direction.x,
+                             c.direction.y,
+                             c.direction.z,
+                             c.up.x,
+                             c.up.y,
+                             c.up.z,
+                             c.fov_y_deg,
+                             c.aspect,
+                             c.near_plane,
+                             c.far_plane,
+                             c.half_height,
+                             0.0f};
+        w.bytes(v, sizeof v);
+    }
     return w.take();
 }
 
@@ -143,6 +220,21 @@ TriangleMesh deserialize(const std::string& bytes, const std::string& name) {
         const auto objects = r.u64();
         if (objects > bytes.size() / 8) throw std::runtime_error("bad object count");
         for (unsigned long long i = 0; i < objects; ++i) m.object_names.push_back(r.str());
+        const auto cameras = r.u64();
+        if (cameras > bytes.size() / 64) throw std::runtime_error("bad camera count");
+        for (unsigned long long i = 0; i < cameras; ++i) {
+            FileCamera c;
+            c.name = r.str();
+            std::vector<float> v;
+            r.array(v, 16);
+            c.orthographic = v[0] != 0.0f;
+            c.eye = {v[1], v[2], v[3]};
+            c.direction = {v[4], v[5], v[6]};
+            c.up = {v[7], v[8], v[9]};
+            c.fov_y_deg = v[10], c.aspect = v[11], c.near_plane = v[12], c.far_plane = v[13];
+            c.half_height = v[14];
+            m.cameras.push_back(std::move(c));
+        }
         if (!r.done()) throw std::runtime_error("trailing bytes");
     } catch (const std::runtime_error& e) {
         throw InputError(name, 0, std::string("not a readable mesh: ") + e.what());
@@ -170,8 +262,8 @@ std::size_t default_memory_limit() {
 TriangleMesh import_isolated(const fs::path& path, std::uintmax_t size, const MeshLimits& lim) {
     const std::string name = path.string();
     IsolateLimits il;
-    il.seconds = lim.seconds_per_100mb *
-                 std::max(1.0, std::ceil(static_cast<double>(size) / 100e6));
+    il.seconds =
+        lim.seconds_per_100mb * std::max(1.0, std::ceil(static_cast<double>(size) / 100e6));
     il.bytes = lim.memory_bytes;
     if (il.bytes == 0 || sanitized_build()) il.bytes = default_memory_limit();
     std::string bytes;
@@ -179,7 +271,8 @@ TriangleMesh import_isolated(const fs::path& path, std::uintmax_t size, const Me
         bytes = run_isolated(
             [&] {
                 try {
-                    return std::string(1, 'M') + serialize(import_with_assimp(path, lim.max_triangles));
+                    return std::string(1, 'M') +
+                           serialize(import_with_assimp(path, lim.max_triangles));
                 } catch (const InputError& e) {
                     return std::string(1, 'I') + e.reason();
                 }

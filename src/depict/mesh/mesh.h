@@ -17,6 +17,19 @@ struct Bounds {
     float diagonal() const;
 };
 
+//! \brief A camera the mesh file defines (glTF, Collada, FBX, … through assimp), placed in world
+//! space by its node: where it is, where it looks, its field of view and clip planes.
+struct FileCamera {
+    std::string name;
+    bool orthographic = false;
+    glm::vec3 eye{0.0f}, direction{0.0f, 0.0f, -1.0f}, up{0.0f, 1.0f, 0.0f};
+    float fov_y_deg = 0.0f;    //!< perspective: the vertical field of view
+    float aspect = 0.0f;       //!< the width / height the file states (0: none)
+    float near_plane = 0.0f;   //!< 0: none stated
+    float far_plane = 0.0f;    //!< 0: none stated
+    float half_height = 0.0f;  //!< orthographic: half the view's height, in world units
+};
+
 struct TriangleMesh {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;            //!< per vertex, unit length
@@ -26,6 +39,8 @@ struct TriangleMesh {
     //! Optional per-vertex scalar (a user map: the luminance of the file's vertex colours);
     //! empty, or one value per vertex.
     std::vector<float> attribute;
+    //! The cameras the file defines, in its order (none for most formats).
+    std::vector<FileCamera> cameras;
 
     std::size_t vertex_count() const { return positions.size(); }
     std::size_t triangle_count() const { return triangles.size(); }

@@ -1,9 +1,13 @@
 #include "depict/scene/camera.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+
+#include "depict/core/error.h"
 
 namespace depict::scene {
 
@@ -69,6 +73,26 @@ Camera frame_model(const mesh::TriangleMesh& mesh, float aspect, glm::vec3 direc
     }
     cam.eye = c - dir * far_d;
     fit_clip_planes(cam, c, r);
+    return cam;
+}
+
+Camera camera_from_file(const mesh::FileCamera& fc, const mesh::TriangleMesh& mesh) {
+    if (fc.orthographic)
+        throw InputError("it is orthographic; depict renders perspective views only so far");
+    if (!(fc.fov_y_deg > 1.0f && fc.fov_y_deg < 170.0f))
+        throw InputError(
+            fmt::format("its field of view, {:.2f}°, is outside (1°, 170°)", fc.fov_y_deg));
+    Camera cam;
+    cam.eye = fc.eye;
+    cam.up = fc.up;
+    cam.fov_y_deg = fc.fov_y_deg;
+    const glm::vec3 centre = mesh.bounds().center();
+    const float radius = std::max(mesh.bounding_radius(), 1e-6f);
+    const float ahead = std::max(glm::dot(centre - fc.eye, fc.direction), 1e-3f * radius);
+    cam.target = fc.eye + fc.direction * ahead;
+    fit_clip_planes(cam, centre, radius);
+    if (fc.near_plane > 0.0f) cam.near_plane = fc.near_plane;
+    if (fc.far_plane > cam.near_plane) cam.far_plane = fc.far_plane;
     return cam;
 }
 

@@ -33,6 +33,14 @@ Camera frame_model(const mesh::TriangleMesh& mesh, float aspect,
                    glm::vec3 direction = glm::vec3(-0.35f, -0.35f, -1.0f), float fov_y_deg = 35.0f,
                    float margin = 1.08f);
 
+//! \brief The camera a mesh file defines, looking at `mesh`: its eye, direction, up, vertical
+//! field of view and clip planes (fitted to the model where the file states none); the target
+//! (what camera paths orbit and zoom about) where the view ray passes nearest the model's centre.
+//! The picture's aspect is the output's, the vertical field of view the file's.
+//! \throw InputError for an orthographic camera (perspective views only so far) or a field of
+//! view outside (1°, 170°).
+Camera camera_from_file(const mesh::FileCamera& fc, const mesh::TriangleMesh& mesh);
+
 //! \brief Tighten near/far around a sphere (centre, radius) seen by `cam`.
 void fit_clip_planes(Camera& cam, const glm::vec3& center, float radius);
 
