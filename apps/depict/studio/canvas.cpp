@@ -274,9 +274,10 @@ void Canvas::take(Outcome o) {
     results_ = std::move(o.results);
     simplify_ms = o.ms;
     // The fastest exact result for this drawing and options (a process's first is slower).
-    if (o.error.empty() && !results_.empty())
-        exact_ms_ = o.generation == exact_generation_ ? std::min(exact_ms_, o.ms) : o.ms,
+    if (o.error.empty() && !results_.empty()) {
+        exact_ms_ = o.generation == exact_generation_ ? std::min(exact_ms_, o.ms) : o.ms;
         exact_generation_ = o.generation;
+    }
     preview_shown_ = false;
     ++shown_revision;
     if (!o.error.empty()) error_ = o.error;

@@ -31,6 +31,14 @@ int line_of(const std::string& text, std::size_t pos) {
            static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
 }
 
+// ".GLB" → ".glb": formats are told by their extension, whatever its case.
+std::string lower_extension(const fs::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
 // The size limit, checked before a mesh is copied anywhere.
 void check_triangles(std::size_t n, std::size_t limit, const std::string& name) {
     if (n > limit)
@@ -56,9 +64,7 @@ TriangleMesh finish(TriangleMesh m, const std::string& name) {
 // glTF places a camera at its node's origin looking down −z. Orthographic: mOrthographicWidth
 // (half the width) or, from glTF, a zero field of view.
 std::vector<FileCamera> file_cameras(const aiScene* scene, const fs::path& path) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string ext = lower_extension(path);
     const bool gltf = ext == ".gltf" || ext == ".glb";
     const unsigned major = aiGetVersionMajor(), minor = aiGetVersionMinor();
     const bool linear_gltf_fov = major < 5 || (major == 5 && minor < 3);
@@ -365,9 +371,7 @@ TriangleMesh parse_positions_cells(const std::string& text, const std::string& n
 TriangleMesh load_mesh(const std::string& spec, const MeshLimits& limits) {
     if (spec.rfind("builtin:", 0) == 0) return builtin_mesh(spec.substr(8));
     fs::path path(spec);
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string ext = lower_extension(path);
     std::error_code ec;
     auto size = std::filesystem::file_size(path, ec);
     if (ext == ".js" || ext == ".json" || ext.empty()) {
