@@ -7,6 +7,9 @@
 #ifndef PATTERN_FRAMES
 #define PATTERN_FRAMES 0
 #endif
+#ifndef MATERIAL_COLOR
+#define MATERIAL_COLOR 0
+#endif
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -19,6 +22,9 @@ uniform mat4 u_projection;
 out vec3 v_position;  // view space
 out vec3 v_normal;    // view space, not normalised
 flat out uint v_object;
+#if MATERIAL_COLOR
+#include "common/material_vertex.glsl"
+#endif
 
 #if PATTERN_FRAMES
 // Dynamic patterns: the object's pattern frame, read once per vertex rather than per fragment
@@ -36,6 +42,9 @@ void main() {
     v_position = p.xyz;
     v_normal = u_normal_matrix * (mat3(model) * a_normal);  // rigid motions and uniform scales
     v_object = a_object;
+#if MATERIAL_COLOR
+    pass_material(a_object);
+#endif
 #if PATTERN_FRAMES
     int k = min(int(a_object), u_frame_count - 1);
     vec4 f0 = u_frames[2 * k], f1 = u_frames[2 * k + 1];

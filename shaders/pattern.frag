@@ -25,6 +25,15 @@
 #ifndef PATTERN_REFERENCE
 #define PATTERN_REFERENCE 1
 #endif
+// MATERIAL_COLOR (common/material.glsl): the paper under the marks from the mesh file's
+// materials (1) or tinted by them (2); 0 when the surface is the paper colour alone, or the
+// tone reference's colours (which then carry the materials themselves).
+#ifndef MATERIAL_COLOR
+#define MATERIAL_COLOR 0
+#endif
+#if MATERIAL_COLOR
+#include "common/material.glsl"
+#endif
 // PATTERN_LAYERS: the number of hatching layers (1 to 8), a constant so the loop over them
 // unrolls (on llvmpipe a loop to a uniform count costs more than its layers).
 #ifndef PATTERN_LAYERS
@@ -226,6 +235,9 @@ void main() {
     if (u_tone_source == 0) tone = texture(u_ramp, vec2(ndl, ndv)).r;
 #else
     tone = texture(u_ramp, vec2(ndl, ndv)).r;
+#endif
+#if MATERIAL_COLOR
+    surface = with_material(vec4(surface, 1.0), material_color()).rgb;
 #endif
     vec2 q = vec2(gl_FragCoord.x, u_height - gl_FragCoord.y);
     vec2 d = q - v_frame_ou.xy;

@@ -10,6 +10,12 @@
 #ifndef TOON_SHADING
 #define TOON_SHADING 1
 #endif
+#ifndef MATERIAL_COLOR
+#define MATERIAL_COLOR 0
+#endif
+#if MATERIAL_COLOR
+#include "common/material.glsl"
+#endif
 
 in vec3 v_position;
 in vec3 v_normal;
@@ -28,21 +34,34 @@ layout(location = 1) out vec4 o_surface;
 
 void main() {
     vec3 n = shading_normal(v_normal);
+#if MATERIAL_COLOR
+    vec4 material = material_color();
+#endif
 #if TOON_SHADING == 1
     // The key light alone sets the tone; the ramp carries the colours.
     float tone = clamp(dot(n, light_direction(0, v_position)), 0.0, 1.0);
     o_color = texture(u_ramp, vec2(tone, 0.5));
+#if MATERIAL_COLOR
+    o_color = with_material(o_color, material);
+#endif
 #else
-    vec3 c = u_ambient * u_base_color.rgb;
+#if MATERIAL_COLOR == 1
+    vec4 albedo = material;  // the material is the albedo
+#elif MATERIAL_COLOR == 2
+    vec4 albedo = u_base_color * material;
+#else
+    vec4 albedo = u_base_color;
+#endif
+    vec3 c = u_ambient * albedo.rgb;
     for (int i = 0; i < u_light_count; ++i) {
         vec3 l = light_direction(i, v_position);
-        c += max(dot(n, l), 0.0) * u_light_color[i].rgb * u_base_color.rgb;
+        c += max(dot(n, l), 0.0) * u_light_color[i].rgb * albedo.rgb;
 #if TOON_SHADING == 2
         vec3 r = reflect(-l, n);
         c += dot(n, l) > 0.0 ? u_specular * pow(max(dot(r, normalize(-v_position)), 0.0), u_shininess) * u_light_color[i].rgb : vec3(0.0);
 #endif
     }
-    o_color = vec4(c, u_base_color.a);
+    o_color = vec4(c, albedo.a);
 #endif
     o_surface = vec4(o_color.rgb * o_color.a, o_color.a);
 }

@@ -27,6 +27,13 @@
 #define XT_NEEDS_IMAGE 0
 #endif
 
+#ifndef MATERIAL_COLOR
+#define MATERIAL_COLOR 0
+#endif
+#if MATERIAL_COLOR
+#include "common/material.glsl"
+#endif
+
 in vec3 v_position;
 in vec3 v_normal;
 #if XT_SHAPE0
@@ -169,6 +176,9 @@ void main() {
     o_color = vec4(texture_colour0, g_alpha);
 #else
     o_color = g_alpha > 0.0 ? vec4(g_rgb / g_alpha, g_alpha) : vec4(0.0);
+#endif
+#if MATERIAL_COLOR
+    o_color = with_material(o_color, material_color());
 #endif
     o_surface = o_color;
 #if XT_PASSES

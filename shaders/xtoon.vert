@@ -9,6 +9,9 @@
 
 #include "common/objects.glsl"
 
+#ifndef MATERIAL_COLOR
+#define MATERIAL_COLOR 0
+#endif
 #ifndef XT_SHAPE0
 #define XT_SHAPE0 0
 #define XT_SHAPE1 0
@@ -26,6 +29,9 @@ layout(location = 4) in vec3 a_shape1;
 layout(location = 5) in vec3 a_shape2;
 layout(location = 6) in vec3 a_shape3;
 layout(location = 7) in float a_attribute;
+#if MATERIAL_COLOR
+#include "common/material_vertex.glsl"
+#endif
 
 uniform mat4 u_model_view;
 uniform mat3 u_normal_matrix;
@@ -73,6 +79,9 @@ void main() {
     vec4 p = u_model_view * (model * vec4(a_position, 1.0));
     v_position = p.xyz;
     v_normal = normal_to_view(model, a_normal);
+#if MATERIAL_COLOR
+    pass_material(a_object);
+#endif
 #if XT_SHAPE0
     v_shape0 = shape_normal(XT_SHAPE0, v_normal, normal_to_view(model, a_shape0),
                             u_shape_weight[0]);

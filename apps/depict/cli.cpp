@@ -141,13 +141,13 @@ scene::CameraPath CameraOptions::camera_path(bool other_motion) const {
         path.empty() && frames > 1 && object_motion.empty() && !other_motion ? "orbit:360" : path);
 }
 
-namespace {
-
-std::string describe(const mesh::FileCamera& c, std::size_t index) {
+std::string describe_camera(const mesh::FileCamera& c, std::size_t index) {
     return fmt::format("{} '{}' {}", index, c.name,
                        c.orthographic ? std::string("orthographic")
                                       : fmt::format("perspective {:.1f}°", c.fov_y_deg));
 }
+
+namespace {
 
 // The file's camera named (or numbered) `which`, as a depict camera looking at `mesh`.
 scene::Camera file_camera(const mesh::TriangleMesh& mesh, const std::string& which) {
@@ -162,7 +162,7 @@ scene::Camera file_camera(const mesh::TriangleMesh& mesh, const std::string& whi
     if (k >= cams.size()) {
         std::string list;
         for (std::size_t i = 0; i < cams.size(); ++i)
-            list += (i ? ", " : "") + describe(cams[i], i);
+            list += (i ? ", " : "") + describe_camera(cams[i], i);
         throw InputError("--camera " + which +
                          ": the mesh file has no such camera (its cameras: " + list + ")");
     }

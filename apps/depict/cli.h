@@ -108,6 +108,9 @@ struct CameraOptions {
                      float light_orbit_deg = 0.0f) const;
 };
 
+//! \brief "0 'name' perspective 40.1°": a camera of the file as --camera's messages list it.
+std::string describe_camera(const mesh::FileCamera& camera, std::size_t index);
+
 //! \brief What reading the input mesh may cost (render, lines): --max-triangles, --mesh-timeout.
 struct MeshInputOptions {
     mesh::MeshLimits limits;

@@ -30,6 +30,7 @@ struct RenderOptions {
     CameraOptions camera;
     MeshInputOptions mesh_input;
     int samples = 0;
+    std::string color;  //!< style, material, tint: overrides the style's "color"
     float crease = 0.0f;
     std::string report;        //!< dynamic patterns: the measured sliding per frame (.json)
     float light_orbit = 0.0f;  //!< degrees the lights turn about the up axis over the frames
@@ -43,7 +44,98 @@ struct RenderOptions {
     std::string video_preset = image::VideoOptions{}.preset;  //!< video: encoder speed
     std::string exr_compression = "zip";  //!< EXR: image::parse_exr_compression's names
     std::string on = "1";  //!< stop-motion timing: re-lay the marks every N frames, or auto
+    bool list = false;     //!< print what the mesh file holds and render nothing
 };
+
+std::string hex_color(const glm::vec4& linear) {
+    return fmt::format("#{:02x}{:02x}{:02x}", image::linear_to_srgb8(linear.r),
+                       image::linear_to_srgb8(linear.g), image::linear_to_srgb8(linear.b));
+}
+
+// render FILE --list: the file as authored — its objects with their materials, the materials,
+// the textures and the cameras — the names --camera and styles refer to.
+int list_mesh(const RenderOptions& o, const Common& common) {
+    const mesh::TriangleMesh m = mesh::load_mesh(o.mesh, o.mesh_input.checked());
+    std::vector<std::size_t> triangles(std::max<std::size_t>(1, m.object_count()), 0);
+    for (const auto& t : m.triangles)
+        ++triangles[std::min<std::size_t>(t[0] < m.vertex_object.size() ? m.vertex_object[t[0]] : 0,
+                                          triangles.size() - 1)];
+    const mesh::MaterialSet none;
+    const mesh::MaterialSet& set = m.materials ? *m.materials : none;
+    auto wrap_name = [](mesh::Material::Wrap w) {
+        return w == mesh::Material::Wrap::Mirror  ? "mirror"
+               : w == mesh::Material::Wrap::Clamp ? "clamp"
+                                                  : "repeat";
+    };
+    if (common.json) {
+        nlohmann::json objects = nlohmann::json::array(), materials = nlohmann::json::array(),
+                       textures = nlohmann::json::array(), cameras = nlohmann::json::array();
+        for (std::size_t k = 0; k < m.object_count(); ++k) {
+            nlohmann::json obj = {{"name", m.object_names[k]}, {"triangles", triangles[k]}};
+            if (const mesh::Material* mat = m.material_of(k)) obj["material"] = mat->name;
+            objects.push_back(obj);
+        }
+        for (const auto& mat : set.materials) {
+            nlohmann::json j = {{"name", mat.name},
+                                {"color", hex_color(mat.base_color)},
+                                {"opacity", mat.base_color.a}};
+            if (mat.texture >= 0)
+                j["texture"] = {{"name", set.textures[static_cast<std::size_t>(mat.texture)].name},
+                                {"wrap", {wrap_name(mat.wrap_u), wrap_name(mat.wrap_v)}}};
+            materials.push_back(j);
+        }
+        for (const auto& t : set.textures)
+            textures.push_back({{"name", t.name}, {"width", t.width}, {"height", t.height}});
+        for (std::size_t i = 0; i < m.cameras.size(); ++i) {
+            const auto& c = m.cameras[i];
+            nlohmann::json j = {{"index", i},
+                                {"name", c.name},
+                                {"type", c.orthographic ? "orthographic" : "perspective"},
+                                {"eye", {c.eye.x, c.eye.y, c.eye.z}},
+                                {"direction", {c.direction.x, c.direction.y, c.direction.z}}};
+            if (!c.orthographic) j["fov_y_deg"] = c.fov_y_deg;
+            cameras.push_back(j);
+        }
+        print_json({{"mesh", o.mesh},
+                    {"triangles", m.triangle_count()},
+                    {"texture_coordinates", !m.corner_uvs.empty()},
+                    {"objects", objects},
+                    {"materials", materials},
+                    {"textures", textures},
+                    {"cameras", cameras}});
+        return 0;
+    }
+    fmt::print("{}: {} triangles, {} objects, {} materials, {} textures, {} cameras{}\n", o.mesh,
+               m.triangle_count(), m.object_count(), set.materials.size(), set.textures.size(),
+               m.cameras.size(), m.corner_uvs.empty() ? "" : ", texture coordinates");
+    fmt::print("objects:\n");
+    for (std::size_t k = 0; k < m.object_count(); ++k) {
+        const mesh::Material* mat = m.material_of(k);
+        fmt::print("  {} '{}' {} triangles{}\n", k, m.object_names[k], triangles[k],
+                   mat ? ", material '" + mat->name + "'" : std::string());
+    }
+    if (!set.materials.empty()) fmt::print("materials:\n");
+    for (std::size_t i = 0; i < set.materials.size(); ++i) {
+        const auto& mat = set.materials[i];
+        std::string tex;
+        if (mat.texture >= 0)
+            tex = fmt::format(", texture '{}' ({}, {})",
+                              set.textures[static_cast<std::size_t>(mat.texture)].name,
+                              wrap_name(mat.wrap_u), wrap_name(mat.wrap_v));
+        fmt::print("  {} '{}' {}{}{}\n", i, mat.name, hex_color(mat.base_color),
+                   mat.base_color.a < 1.0f ? fmt::format(" opacity {:.2f}", mat.base_color.a)
+                                           : std::string(),
+                   tex);
+    }
+    if (!set.textures.empty()) fmt::print("textures:\n");
+    for (std::size_t i = 0; i < set.textures.size(); ++i)
+        fmt::print("  {} '{}' {}x{}\n", i, set.textures[i].name, set.textures[i].width,
+                   set.textures[i].height);
+    if (!m.cameras.empty()) fmt::print("cameras:\n");
+    for (std::size_t i = 0; i < m.cameras.size(); ++i)
+        fmt::print("  {}\n", describe_camera(m.cameras[i], i));
+    return 0;
+}
 
 // What -o names: frames as PNG or EXR files, or one video file.
 enum class OutputKind { Png, Exr, Video };
@@ -60,6 +152,11 @@ OutputKind output_kind(const std::string& output) {
 }
 
 int run_render(const RenderOptions& o, const Common& common) {
+    if (o.list) {
+        if (!o.output.empty()) throw InputError("--list prints what the file holds: give no -o");
+        return list_mesh(o, common);
+    }
+    if (o.output.empty()) throw InputError("-o/--output is required (or --list)");
     auto t0 = std::chrono::steady_clock::now();
     fs::path out(o.output);
     const OutputKind kind = output_kind(o.output);
@@ -97,6 +194,7 @@ int run_render(const RenderOptions& o, const Common& common) {
             throw InputError("--samples must be 1, 2, 4, 8 or 16");
         style.samples = o.samples;
     }
+    if (!o.color.empty()) style.color = scene::color_source_named(o.color, "--color");
     const bool patterned = render::is_pattern_renderer(style.shading);
     const bool painterly = render::is_painterly_renderer(style.shading);
     if (!o.report.empty() && !patterned && !painterly)
@@ -281,8 +379,11 @@ Verb add_render(CLI::App& app, Common& common) {
     sub->add_option("-o,--output", o->output,
                     "Output: .png or .exr (OUT_0000.png … when --frames > 1; EXR: linear half "
                     "float, premultiplied), or the whole sequence as a .mp4, .webm, .gif or "
-                    ".apng video (encoded by ffmpeg)")
-        ->required();
+                    ".apng video (encoded by ffmpeg)");
+    sub->add_flag("--list", o->list,
+                  "Print what the mesh file holds — its objects and their materials, the "
+                  "materials (colour, texture), textures and cameras (the names --camera takes) "
+                  "— and render nothing (--json: as JSON)");
     sub->add_option("--passes", o->passes,
                     "Also write the frame's passes for compositing: all, or names and groups "
                     "separated by commas — surface, marks, strokes (strokes1 …), lines "
@@ -338,6 +439,11 @@ Verb add_render(CLI::App& app, Common& common) {
         ->capture_default_str();
     sub->add_option("--samples", o->samples,
                     "Antialiasing samples (1, 2, 4, 8, 16; default from style)");
+    sub->add_option("--color", o->color,
+                    "Where the surface colour comes from (default from the style's \"color\"): "
+                    "style, its own colours; material, the mesh file's materials (base colour and "
+                    "texture) shaded by the style's tones; tint, the style's colours times the "
+                    "materials'");
     add_common(*sub, common, /*with_seed=*/true);
     return {sub, [o, &common]() { return run_render(*o, common); }};
 }

@@ -64,8 +64,12 @@ class Mesh:
     def triangle_count(self) -> int: ...
     @property
     def bounding_radius(self) -> float: ...
+    @property
+    def materials(self) -> list[dict[str, Any] | None]: ...
+    @property
+    def cameras(self) -> list[dict[str, Any]]: ...
 
-Camera = dict[str, Any]  # view (x, y, z), fov, path, object_motion
+Camera = dict[str, Any]  # camera (a file camera), view (x, y, z), fov, path, object_motion
 Style = Union[str, PathLike[str], dict[str, Any]]
 
 def render(mesh: Mesh | Path, style: Style = "toon", *, size: tuple[int, int] = (800, 600),
@@ -75,6 +79,7 @@ def render(mesh: Mesh | Path, style: Style = "toon", *, size: tuple[int, int] = 
            save_state: Path | None = None,
            state_only: bool | Literal["replay"] = False, passes: str | None = None,
            on: int | Literal["auto"] = 1,
+           color: Literal["style", "material", "tint"] | None = None,
            progress: Progress = None) -> tuple[list[Image], dict[str, Any]]: ...
 def lines(mesh: Mesh | Path, *, size: tuple[int, int] = (800, 600), camera: Camera | None = None,
           frames: int = 1, kinds: str = "all", hidden: Literal["drop", "keep"] = "drop",

@@ -117,7 +117,8 @@ cli::CameraOptions camera_options(const py::object& camera, int frames) {
     if (!camera.is_none()) {
         if (!py::isinstance<py::dict>(camera))
             throw InputError(
-                "camera: expected a dict with view, fov, path and object_motion (any of them)");
+                "camera: expected a dict with view, fov, path, object_motion and camera (any of "
+                "them)");
         for (auto [k, v] : camera.cast<py::dict>()) {
             const std::string key = py::str(k);
             if (key == "view") {
@@ -137,11 +138,18 @@ cli::CameraOptions camera_options(const py::object& camera, int frames) {
                 c.path = v.cast<std::string>();
             } else if (key == "object_motion") {
                 c.object_motion = v.cast<std::string>();
+            } else if (key == "camera") {  // a camera of the file, by name or index
+                c.camera = py::str(v).cast<std::string>();
             } else {
                 throw InputError("camera: unknown key '" + key +
-                                 "' (view, fov, path, object_motion)");
+                                 "' (view, fov, path, object_motion, camera)");
             }
         }
+        const py::dict d = camera.cast<py::dict>();
+        if (d.contains("camera") && (d.contains("view") || d.contains("fov")))
+            throw InputError(
+                "camera: a camera of the file takes its own direction and field of view: give "
+                "view and fov only without it");
     }
     c.validate();
     return c;
@@ -167,7 +175,7 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
                  std::uint64_t seed, int samples, float crease, float light_orbit,
                  const py::object& frame_range, const py::object& load_state,
                  const py::object& save_state, const py::object& state_only_obj,
-                 const py::object& passes_obj, const py::object& on_obj,
+                 const py::object& passes_obj, const py::object& on_obj, const py::object& color,
                  const py::object& progress) {
     const InputsScope inputs;  // this call's inputs, released when it returns
     const auto t0 = std::chrono::steady_clock::now();
@@ -179,6 +187,8 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
             throw InputError("samples must be 1, 2, 4, 8 or 16");
         style.samples = samples;
     }
+    if (!color.is_none())
+        style.color = scene::color_source_named(py::str(color).cast<std::string>(), "color");
     if (!(std::abs(light_orbit) <= 36000.0f))
         throw InputError("light_orbit must be a number of degrees in [-36000, 36000]");
     if (!(crease >= 0.0f && crease <= 180.0f))
@@ -405,6 +415,48 @@ makes one from arrays (normals computed when not given).)doc")
             },
             "Per vertex, the object it belongs to.")
         .def_readonly("object_names", &TriangleMesh::object_names)
+        .def_property_readonly(
+            "materials",
+            [](const TriangleMesh& t) {
+                py::list out;
+                for (std::size_t k = 0; k < t.object_count(); ++k) {
+                    const mesh::Material* mat = t.material_of(k);
+                    if (!mat) {
+                        out.append(py::none());
+                        continue;
+                    }
+                    py::dict d;
+                    d["name"] = mat->name;
+                    d["color"] = py::make_tuple(mat->base_color.r, mat->base_color.g,
+                                                mat->base_color.b, mat->base_color.a);
+                    d["texture"] =
+                        mat->texture < 0
+                            ? py::object(py::none())
+                            : py::object(py::str(
+                                  t.materials->textures[static_cast<std::size_t>(mat->texture)]
+                                      .name));
+                    out.append(d);
+                }
+                return out;
+            },
+            "Per object, its material as the file gives it: a dict of name, color (linear RGBA) "
+            "and texture (its file or '*N' for an embedded one, or None), or None.")
+        .def_property_readonly(
+            "cameras",
+            [](const TriangleMesh& t) {
+                py::list out;
+                for (const auto& c : t.cameras) {
+                    py::dict d;
+                    d["name"] = c.name;
+                    d["orthographic"] = c.orthographic;
+                    d["eye"] = py::make_tuple(c.eye.x, c.eye.y, c.eye.z);
+                    d["direction"] = py::make_tuple(c.direction.x, c.direction.y, c.direction.z);
+                    d["fov_y_deg"] = c.fov_y_deg;
+                    out.append(d);
+                }
+                return out;
+            },
+            "The cameras the file defines (the names camera={'camera': NAME} takes), as dicts.")
         .def_property_readonly("vertex_count", &TriangleMesh::vertex_count)
         .def_property_readonly("triangle_count", &TriangleMesh::triangle_count)
         .def_property_readonly("bounding_radius", &TriangleMesh::bounding_radius)
@@ -419,12 +471,14 @@ makes one from arrays (normals computed when not given).)doc")
           py::arg("crease_angle") = 0.0f, py::arg("light_orbit") = 0.0f,
           py::arg("frame_range") = py::none(), py::arg("load_state") = py::none(),
           py::arg("save_state") = py::none(), py::arg("state_only") = py::bool_(false),
-          py::arg("passes") = py::none(), py::arg("on") = 1, py::arg("progress") = py::none(),
+          py::arg("passes") = py::none(), py::arg("on") = 1, py::arg("color") = py::none(),
+          py::arg("progress") = py::none(),
           R"doc(Render a mesh with any of depict's renderers; returns (frames, report).
 
 mesh: a depict.Mesh or a mesh file's path. style: a preset name (toon, lambert, phong, xtoon-…,
 painterly, halftone, hatching, paper, …), a style JSON file or a dict (docs/style-reference.md).
-size: (width, height). camera: a dict of view (X, Y, Z toward the model), fov (degrees), path
+size: (width, height). camera: a dict of camera (a camera of the file, by name or index: --camera),
+view (X, Y, Z toward the model), fov (degrees), path
 (orbit:DEG[,ELEV] pan:DX,DY zoom:F dolly:F roll:DEG keyframes:FILE.json, joined with '+'),
 object_motion (OBJECT:spin:DEG[,AXIS] …). frames: along the path (orbit:360 by default when
 several frames and nothing else moves). seed: same seed, same pixels. samples: antialiasing
@@ -440,6 +494,8 @@ motion, tone, highlight, detail; color, data) as depict render --passes: report[
 per frame a dict of float32 arrays H × W × channels (colour passes premultiplied, linear; over
 report["background"] in order they give the frame). on: stop-motion timing, 1 … 8 or "auto"
 (--on): the marks re-laid every N frames, report["key_frames"] lists those frames.
+color: None (the style's "color"), "style", "material" or "tint" (--color: the mesh file's
+materials shaded by the style, or the style's colours tinted by them; docs/scenes.md).
 progress: callable(label, done, total) (depict.render shows a tqdm bar when tqdm is installed).
 
 frames is a list of depict.Image (the pixels `depict render` writes for the same arguments);

@@ -289,6 +289,10 @@ TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
         {{"render", "builtin:sphere", "-o", out, "--frames", "4", "--state-only"},
          "--state-only saves the state"},
         {{"render", "builtin:sphere", "-o", out, "--camera", "0"}, "defines no camera"},
+        {{"render", "builtin:sphere", "-o", out, "--color", "materials"},
+         "colour source 'materials': give style, material or tint"},
+        {{"render", "builtin:sphere"}, "-o/--output is required (or --list)"},
+        {{"render", "builtin:sphere", "--list", "-o", out}, "--list prints what the file holds"},
     };
     const fs::path cameras = test::data_file("usr/share/assimp/models/glTF2/cameras/Cameras.gltf");
     if (!cameras.empty()) {
@@ -343,6 +347,58 @@ TEST(CliRender, AFileCameraFramesThePictureAsTheFileSays) {
         const double half_near = 0.5 * f / z0;  // x = 0 and 1 at the near edge
         EXPECT_TRUE(covered(100 - half_near + 4, row_near - 2)) << which;
         EXPECT_FALSE(covered(100 - half_near - 4, row_near - 2)) << which;
+    }
+}
+
+// render FILE --list: the file as authored, nothing written — the milk truck's five objects
+// (the truck's three primitives, the wheels twice) with their materials, the four materials
+// with the glass's colour as the file gives it (diffuse 0, 0.0405, 0.0212 linear: #003928 in
+// sRGB) and the one texture, 2048 × 2048; the cameras of Cameras.gltf as --camera names them.
+TEST(CliRender, ListShowsTheFilesObjectsMaterialsTexturesAndCameras) {
+    DEPICT_REQUIRE_DATA(truck, "usr/share/assimp/models/glTF/CesiumMilkTruck/CesiumMilkTruck.gltf");
+    test::TempDir dir;
+    auto r = run_cli({"render", truck.string(), "--list"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("3624 triangles, 5 objects, 4 materials, 1 textures, 0 cameras"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("'Effect-glass' #003928"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("0 'CesiumMilkTruck.png' 2048x2048"), std::string::npos) << r.out;
+    auto j = run_cli({"render", truck.string(), "--list", "--json"});
+    ASSERT_EQ(j.code, 0) << j.err;
+    const auto doc = nlohmann::json::parse(j.out);
+    ASSERT_EQ(doc["objects"].size(), 5u);
+    int wheels = 0;
+    for (const auto& o : doc["objects"]) wheels += o.value("material", "") == "Effect-wheels";
+    EXPECT_EQ(wheels, 2);
+    EXPECT_EQ(doc["textures"][0]["width"], 2048);
+    EXPECT_EQ(test::count_files(dir.path()), 0);
+    DEPICT_REQUIRE_DATA(cameras, "usr/share/assimp/models/glTF2/cameras/Cameras.gltf");
+    auto c = run_cli({"render", cameras.string(), "--list"});
+    ASSERT_EQ(c.code, 0) << c.err;
+    EXPECT_NE(c.out.find("cameras:\n  0 'nodes[1]' perspective 40.1°\n  1 'nodes[2]' orthographic"),
+              std::string::npos)
+        << c.out;
+}
+
+// A mesh without materials has white ones: every renderer gives the style's own picture when
+// its colours are tinted by them (the same bytes), from the toon ramp to the painting's
+// strokes and the patterns' paper or shaded surface.
+TEST(CliRender, TintByTheWhiteOfAMeshWithoutMaterialsIsTheStyle) {
+    test::TempDir dir;
+    for (const char* style :
+         {"toon", "phong", "xtoon-plastic", "halftone", "hatching-ink-toon", "painterly"}) {
+        std::string bytes[2];
+        for (int k = 0; k < 2; ++k) {
+            const fs::path out = dir / (std::string(style) + std::to_string(k) + ".png");
+            std::vector<std::string> args = {"render", "builtin:torus", "--style", style,
+                                             "--size", "160x120",       "-o",      out.string()};
+            if (k == 1) args.insert(args.end(), {"--color", "tint"});
+            auto r = run_cli(args);
+            ASSERT_EQ(r.code, 0) << style << ": " << r.err;
+            bytes[k] = test::read_text(out);
+        }
+        EXPECT_TRUE(bytes[0] == bytes[1]) << style;
     }
 }
 

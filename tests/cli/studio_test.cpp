@@ -139,6 +139,29 @@ TEST(Studio, ScreenshotsAreDepictRendersFramesForEveryRenderer) {
     }
 }
 
+// The colour source from the panel (its script command: set color material): the studio
+// shows the milk truck in its materials as depict render --color shows it, byte for byte.
+TEST(Studio, MaterialsColourTheStudiosPictureAsTheyColourTheClis) {
+    REQUIRE_XVFB();
+    DEPICT_REQUIRE_DATA(truck, "usr/share/assimp/models/glTF/CesiumMilkTruck/CesiumMilkTruck.gltf");
+    TempDir dir;
+    const auto r =
+        run_studio(dir.path(), {truck.string(), "--size", "128x96", "--style", "hatching", "--exec",
+                                "screenshot plain.png; set color material; screenshot "
+                                "material.png; set color tint; screenshot tint.png; quit"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (const char* c : {"material", "tint"}) {
+        const auto cli = test::run_cli({"render", truck.string(), "--size", "128x96", "--style",
+                                        "hatching", "--color", c, "-o",
+                                        (dir / (std::string("cli_") + c + ".png")).string(), "-q"});
+        ASSERT_EQ(cli.code, 0) << cli.err;
+        EXPECT_TRUE(
+            same_bytes(dir / (std::string(c) + ".png"), dir / (std::string("cli_") + c + ".png")))
+            << c;
+        EXPECT_FALSE(same_bytes(dir / (std::string(c) + ".png"), dir / "plain.png")) << c;
+    }
+}
+
 TEST(Studio, SetChangesThePictureAndSaveStyleRoundTripsThroughTheCli) {
     REQUIRE_XVFB();
     TempDir dir;

@@ -5,12 +5,16 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <glm/geometric.hpp>
+#include <map>
+#include <nlohmann/json.hpp>
 
 #include "depict/core/error.h"
 #include "depict/core/file.h"
 #include "depict/core/rng.h"
+#include "depict/image/io.h"
 #include "depict/mesh/io.h"
 #include "depict/scene/camera.h"
 #include "helpers.h"
@@ -173,6 +177,159 @@ TEST(MeshIoData, GltfCamerasProjectTheSquareWhereTheFileSays) {
         EXPECT_NEAR(py, ey, 0.5) << corner.x << "," << corner.y;
     }
     EXPECT_THROW(scene::camera_from_file(m.cameras[1], m), InputError);
+}
+
+// Accessor `i` of a glTF 2 document as floats (FLOAT or UNSIGNED_SHORT components), read
+// from its buffer here, independently of assimp.
+std::vector<float> gltf_accessor(const nlohmann::json& doc, const std::string& bin, int i) {
+    const auto& a = doc["accessors"][i];
+    const auto& view = doc["bufferViews"][a["bufferView"].get<int>()];
+    const std::map<std::string, int> widths = {{"SCALAR", 1}, {"VEC2", 2}, {"VEC3", 3}};
+    const int n = widths.at(a["type"].get<std::string>());
+    const int type = a["componentType"].get<int>(), size = type == 5126 ? 4 : 2;
+    const std::size_t stride = view.value("byteStride", n * size);
+    const std::size_t start = view.value("byteOffset", 0) + a.value("byteOffset", 0);
+    std::vector<float> out;
+    for (std::size_t e = 0; e < a["count"].get<std::size_t>(); ++e)
+        for (int c = 0; c < n; ++c) {
+            const char* p = bin.data() + start + e * stride + static_cast<std::size_t>(c * size);
+            if (type == 5126) {
+                float f;
+                std::memcpy(&f, p, 4);
+                out.push_back(f);
+            } else {
+                std::uint16_t u;
+                std::memcpy(&u, p, 2);
+                out.push_back(u);
+            }
+        }
+    return out;
+}
+
+// The wraps of a glTF 2 file's first sampler (a .gltf, or the JSON chunk of a .glb).
+std::pair<Material::Wrap, Material::Wrap> gltf_wraps(const std::filesystem::path& path) {
+    std::string text = test::read_text(path);
+    if (path.extension() == ".glb") {
+        std::uint32_t length = 0;
+        std::memcpy(&length, text.data() + 12, 4);
+        text = text.substr(20, length);
+    }
+    const auto sampler = nlohmann::json::parse(text)["samplers"][0];
+    auto wrap = [](int gl) {
+        return gl == 33648   ? Material::Wrap::Mirror
+               : gl == 33071 ? Material::Wrap::Clamp
+                             : Material::Wrap::Repeat;
+    };
+    return {wrap(sampler.value("wrapS", 10497)), wrap(sampler.value("wrapT", 10497))};
+}
+
+// BoxTextured (glTF 2 with its .bin and PNG beside it, the same as one .glb, and with both
+// embedded as data URIs): every triangle corner has the position and texture coordinate the
+// file's own accessors give it (read here from BoxTextured0.bin, v turned to OpenGL's
+// bottom-up convention), and the one material's texture is CesiumLogoFlat.png, texel for texel,
+// with the wraps of the file's sampler (the .gltf mirrors across and clamps down, the others
+// repeat).
+TEST(MeshIoData, BoxTexturedHasTheFilesCoordinatesAndTexture) {
+    DEPICT_REQUIRE_DATA(gltf, kModels + "glTF2/BoxTextured-glTF/BoxTextured.gltf");
+    const nlohmann::json doc = nlohmann::json::parse(test::read_text(gltf));
+    const std::string bin = test::read_text(gltf.parent_path() / "BoxTextured0.bin");
+    const auto& prim = doc["meshes"][0]["primitives"][0];
+    const auto index = gltf_accessor(doc, bin, prim["indices"].get<int>());
+    const auto pos = gltf_accessor(doc, bin, prim["attributes"]["POSITION"].get<int>());
+    const auto tex = gltf_accessor(doc, bin, prim["attributes"]["TEXCOORD_0"].get<int>());
+    glm::mat4 node(1.0f);  // the root node's matrix, column-major as glTF stores it
+    for (int k = 0; k < 16; ++k) node[k / 4][k % 4] = doc["nodes"][0]["matrix"][k].get<float>();
+    auto key = [](glm::vec3 p, glm::vec2 uv) {
+        auto r = [](float f) { return std::lround(f * 1e4f); };
+        return std::vector<long>{r(p.x), r(p.y), r(p.z), r(uv.x), r(uv.y)};
+    };
+    std::vector<std::vector<long>> expected;
+    for (float fi : index) {
+        const auto i = static_cast<std::size_t>(fi);
+        const glm::vec3 p(node * glm::vec4(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], 1.0f));
+        expected.push_back(key(p, glm::vec2(tex[2 * i], 1.0f - tex[2 * i + 1])));
+    }
+    std::sort(expected.begin(), expected.end());
+
+    const image::Image png = image::read_image(gltf.parent_path() / "CesiumLogoFlat.png");
+    std::vector<unsigned char> png_bytes(png.pixel_count() * 4);
+    image::to_srgb8_rgba(png, png_bytes.data());
+    for (const char* f : {"glTF2/BoxTextured-glTF/BoxTextured.gltf",
+                          "glTF2/BoxTextured-glTF-Binary/BoxTextured.glb",
+                          "glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf"}) {
+        DEPICT_REQUIRE_DATA(path, kModels + f);
+        const TriangleMesh m = load_mesh(path.string());
+        ASSERT_EQ(m.corner_uvs.size(), 3 * m.triangle_count()) << f;
+        std::vector<std::vector<long>> got;
+        for (std::size_t t = 0; t < m.triangle_count(); ++t)
+            for (int k = 0; k < 3; ++k)
+                got.push_back(key(m.positions[m.triangles[t][k]], m.corner_uvs[3 * t + k]));
+        std::sort(got.begin(), got.end());
+        EXPECT_EQ(got, expected) << f;
+        ASSERT_TRUE(m.has_materials()) << f;
+        ASSERT_EQ(m.object_count(), 1u);
+        const Material* mat = m.material_of(0);
+        ASSERT_NE(mat, nullptr) << f;
+        EXPECT_EQ(mat->name, "Texture");
+        EXPECT_EQ(mat->base_color, glm::vec4(1.0f)) << f << ": no baseColorFactor, so white";
+        const auto [wrap_u, wrap_v] = gltf_wraps(path);
+        EXPECT_EQ(mat->wrap_u, wrap_u) << f;
+        EXPECT_EQ(mat->wrap_v, wrap_v) << f;
+        ASSERT_EQ(mat->texture, 0) << f;
+        const Texture& t = m.materials->textures[0];
+        EXPECT_EQ(t.width, png.width());
+        EXPECT_EQ(t.height, png.height());
+        EXPECT_TRUE(t.rgba == png_bytes) << f << ": the texture is not the PNG's pixels";
+    }
+}
+
+// CesiumMilkTruck (glTF 1): four materials as the file names them, the glass and window trim
+// their diffuse colours, the body and the wheels one texture (read once) that is the PNG beside
+// the file; each object has the material of its primitive.
+TEST(MeshIoData, MilkTruckMaterialsAreTheFilesMaterials) {
+    DEPICT_REQUIRE_DATA(path, kModels + "glTF/CesiumMilkTruck/CesiumMilkTruck.gltf");
+    const TriangleMesh m = load_mesh(path.string());
+    ASSERT_TRUE(m.has_materials());
+    std::map<std::string, const Material*> by_name;  // glTF 1 materials go by their ids
+    for (const auto& mat : m.materials->materials)
+        by_name[mat.name.substr(mat.name.rfind('-') + 1)] = &mat;
+    for (const char* n : {"glass", "truck", "wheels", "window_trim"})
+        ASSERT_TRUE(by_name.count(n)) << n;
+    const glm::vec4 glass(0.0f, 0.0405063f, 0.0212407f, 1.0f);  // "diffuse" in the file
+    EXPECT_LT(glm::distance(by_name["glass"]->base_color, glass), 1e-5f);
+    EXPECT_LT(
+        glm::distance(by_name["window_trim"]->base_color, glm::vec4(0.064f, 0.064f, 0.064f, 1)),
+        1e-5f);
+    EXPECT_EQ(by_name["glass"]->texture, -1);
+    ASSERT_EQ(m.materials->textures.size(), 1u);
+    EXPECT_EQ(by_name["truck"]->texture, 0);
+    EXPECT_EQ(by_name["wheels"]->texture, 0);
+    const image::Image png = image::read_image(path.parent_path() / "CesiumMilkTruck.png");
+    EXPECT_EQ(m.materials->textures[0].width, png.width());
+    // Three primitives of the truck mesh and the wheels twice: five objects, each with one.
+    std::map<std::string, int> objects_with;
+    for (std::size_t k = 0; k < m.object_count(); ++k) {
+        const Material* mat = m.material_of(k);
+        ASSERT_NE(mat, nullptr) << m.object_names[k];
+        ++objects_with[mat->name.substr(mat->name.rfind('-') + 1)];
+    }
+    EXPECT_EQ(objects_with["wheels"], 2);
+    EXPECT_EQ(objects_with["glass"], 1);
+    EXPECT_EQ(objects_with["truck"], 1);
+}
+
+// A texture the file names but that is not there: the mesh loads, its material keeps its
+// colour and has no texture (a warning names the file).
+TEST(MeshIoData, AMissingTextureLeavesTheMaterialsColour) {
+    DEPICT_REQUIRE_DATA(gltf, kModels + "glTF2/BoxTextured-glTF/BoxTextured.gltf");
+    test::TempDir dir;
+    std::filesystem::copy(gltf, dir / "BoxTextured.gltf");
+    std::filesystem::copy(gltf.parent_path() / "BoxTextured0.bin", dir / "BoxTextured0.bin");
+    const TriangleMesh m = load_mesh((dir / "BoxTextured.gltf").string());
+    ASSERT_TRUE(m.has_materials());
+    EXPECT_EQ(m.material_of(0)->texture, -1);
+    EXPECT_TRUE(m.materials->textures.empty());
+    EXPECT_EQ(m.corner_uvs.size(), 3 * m.triangle_count());
 }
 
 }  // namespace

@@ -102,6 +102,69 @@ TEST(SplitByObject, OneMeshPerObject) {
     EXPECT_NO_THROW(validate(parts[1], "part"));
 }
 
+// Texture coordinates are per corner: each corner keeps its own through welding (which merges
+// the soup's 36 vertices into 8 and drops a degenerate triangle with its corners), crease
+// splitting and the split by object.
+TEST(CornerUvs, FollowTheirCornersThroughWeldCreasesAndSplits) {
+    TriangleMesh m = triangle_soup_cube();
+    auto uv_of = [](glm::vec3 p, std::size_t f) {  // a function of the corner, unique to it
+        return glm::vec2(p.x + 3.0f * p.y + 9.0f * p.z, static_cast<float>(f));
+    };
+    for (std::size_t f = 0; f < m.triangles.size(); ++f)
+        for (int k = 0; k < 3; ++k)
+            m.corner_uvs.push_back(uv_of(m.positions[m.triangles[f][k]], f));
+    // A degenerate triangle last, whose corners must go with it.
+    m.triangles.emplace_back(0, 0, 1);
+    for (int k = 0; k < 3; ++k) m.corner_uvs.emplace_back(-1.0f);
+    auto check = [&](const TriangleMesh& t, const char* when) {
+        ASSERT_EQ(t.corner_uvs.size(), 3 * t.triangles.size()) << when;
+        for (std::size_t f = 0; f < t.triangles.size(); ++f)
+            for (int k = 0; k < 3; ++k)
+                EXPECT_EQ(t.corner_uvs[3 * f + k],
+                          uv_of(t.positions[t.triangles[f][k]],
+                                static_cast<std::size_t>(t.corner_uvs[3 * f + k].y)))
+                    << when << " " << f;
+    };
+    EXPECT_EQ(weld(m), 1u);
+    EXPECT_EQ(m.positions.size(), 8u);
+    check(m, "welded");
+    split_creases(m, 30.0f);
+    EXPECT_EQ(m.positions.size(), 24u);
+    check(m, "creases split");
+    TriangleMesh two = m;
+    append(two, m);
+    ASSERT_EQ(two.object_count(), 2u);
+    for (const TriangleMesh& part : split_by_object(two)) check(part, "split by object");
+}
+
+// Appending meshes keeps each object's material: the second mesh's indices move past the
+// first's materials and textures, and an object without one stays without.
+TEST(MeshMaterials, AppendKeepsEachObjectsMaterial) {
+    TriangleMesh a = make_cube(1.0f), b = make_cube(2.0f), plain = make_cube(3.0f);
+    auto set_a = std::make_shared<MaterialSet>();
+    set_a->materials = {{"red", glm::vec4(1, 0, 0, 1), -1}};
+    a.materials = set_a;
+    a.object_material = {0};
+    auto set_b = std::make_shared<MaterialSet>();
+    set_b->textures.push_back(Texture{"t.png", 1, 1, {1, 2, 3, 4}});
+    set_b->materials = {{"unused", glm::vec4(1), -1}, {"textured", glm::vec4(0, 1, 0, 1), 0}};
+    b.materials = set_b;
+    b.object_material = {1};
+    append(a, b);
+    append(a, plain);
+    ASSERT_EQ(a.object_count(), 3u);
+    ASSERT_NE(a.material_of(0), nullptr);
+    EXPECT_EQ(a.material_of(0)->name, "red");
+    ASSERT_NE(a.material_of(1), nullptr);
+    EXPECT_EQ(a.material_of(1)->name, "textured");
+    ASSERT_EQ(a.material_of(1)->texture, 0);
+    EXPECT_EQ(a.materials->textures[0].rgba, (std::vector<std::uint8_t>{1, 2, 3, 4}));
+    EXPECT_EQ(a.material_of(2), nullptr);
+    EXPECT_EQ(a.materials.get() != set_a.get(), true)
+        << "the first mesh's set is shared, not changed";
+    EXPECT_EQ(set_a->materials.size(), 1u);
+}
+
 TEST(Validate, RejectsEmptyNonFiniteAndBadIndices) {
     TriangleMesh empty;
     EXPECT_THROW(validate(empty, "e.obj"), InputError);

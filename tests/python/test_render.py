@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import depict
-from conftest import SOURCE_DIR, run_cli
+from conftest import SOURCE_DIR, data_file, run_cli
 
 SIZE = (160, 120)
 
@@ -151,3 +151,30 @@ def test_sphere_silhouette_radius():
     r = np.linalg.norm(pts - [200, 200], axis=1)
     assert r.std() / r.mean() < 0.01
     assert 150 < r.mean() < 200
+
+
+def test_materials_and_file_cameras_are_the_clis(tmp_path):
+    """The mesh file's materials (Mesh.materials, color="material") and cameras (Mesh.cameras,
+    camera={"camera": ...}) give depict render --color and --camera's pixels."""
+    truck = data_file("deb/usr/share/assimp/models/glTF/CesiumMilkTruck/CesiumMilkTruck.gltf")
+    mesh = depict.Mesh.load(str(truck))
+    names = [m["name"] if m else None for m in mesh.materials]
+    assert len(names) == len(mesh.object_names)
+    assert names.count("Effect-wheels") == 2
+    glass = next(m for m in mesh.materials if m and m["name"] == "Effect-glass")
+    assert glass["color"][1] == pytest.approx(0.0405063, abs=1e-6) and glass["texture"] is None
+    frames, _ = depict.render(mesh, "hatching", size=SIZE, color="material")
+    assert frames[0].to_png() == cli_frames(tmp_path, str(truck), "--style", "hatching",
+                                            "--color", "material")[0]
+    with pytest.raises(depict.InputError, match="give style, material or tint"):
+        depict.render(mesh, "toon", size=SIZE, color="materials")
+
+    cams = data_file("deb/usr/share/assimp/models/glTF2/cameras/Cameras.gltf")
+    cameras = depict.Mesh.load(str(cams)).cameras
+    assert [c["name"] for c in cameras] == ["nodes[1]", "nodes[2]"]
+    assert [c["orthographic"] for c in cameras] == [False, True]
+    frames, _ = depict.render(str(cams), "warm", size=SIZE, camera={"camera": "nodes[1]"})
+    assert frames[0].to_png() == cli_frames(tmp_path, str(cams), "--style", "warm",
+                                            "--camera", "0")[0]
+    with pytest.raises(depict.InputError, match="view and fov only without it"):
+        depict.render(str(cams), "warm", size=SIZE, camera={"camera": "0", "view": (0, 0, -1)})

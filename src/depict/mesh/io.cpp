@@ -11,12 +11,15 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "depict/core/error.h"
 #include "depict/core/file.h"
 #include "depict/core/isolate.h"
 #include "depict/core/log.h"
+#include "depict/image/io.h"
 #include "depict/mesh/procedural.h"
 
 namespace depict::mesh {
@@ -109,6 +112,113 @@ std::vector<FileCamera> file_cameras(const aiScene* scene, const fs::path& path)
     return out;
 }
 
+// Textures larger than this on either side are read at a reduced size (a box filter), which
+// bounds what crosses from the reading child and what the GPU holds.
+constexpr int kMaxTextureSide = 4096;
+
+Texture texture_from_image(const image::Image& img, std::string name) {
+    int step = 1;
+    while (img.width() / step > kMaxTextureSide || img.height() / step > kMaxTextureSide) ++step;
+    Texture t;
+    t.name = std::move(name);
+    t.width = std::max(1, img.width() / step);
+    t.height = std::max(1, img.height() / step);
+    t.rgba.resize(static_cast<std::size_t>(t.width) * static_cast<std::size_t>(t.height) * 4);
+    for (int y = 0; y < t.height; ++y)
+        for (int x = 0; x < t.width; ++x) {
+            glm::vec4 sum(0.0f);
+            for (int j = 0; j < step; ++j)
+                for (int i = 0; i < step; ++i) sum += img.clamped(x * step + i, y * step + j);
+            sum /= static_cast<float>(step * step);
+            std::uint8_t* px = &t.rgba[(static_cast<std::size_t>(y) * t.width + x) * 4];
+            for (int c = 0; c < 3; ++c) px[c] = image::linear_to_srgb8(sum[c]);
+            px[3] = static_cast<std::uint8_t>(std::lround(std::clamp(sum.a, 0.0f, 1.0f) * 255.0f));
+        }
+    return t;
+}
+
+// The texture a material names: embedded in the file ("*N", or a name the file embeds), or a
+// file beside it. A texture that cannot be read is left out with a warning, so the mesh still
+// loads (its material keeps its colour).
+std::optional<Texture> read_texture(const aiScene* scene, const aiString& ref,
+                                    const fs::path& model) {
+    const std::string spec = ref.C_Str();
+    const std::string where = model.string() + ": texture '" + spec + "'";
+    try {
+        if (const aiTexture* t = scene->GetEmbeddedTexture(ref.C_Str())) {
+            if (t->mHeight == 0) {  // compressed (PNG, JPEG): mWidth bytes
+                const std::string_view bytes(reinterpret_cast<const char*>(t->pcData), t->mWidth);
+                return texture_from_image(image::decode_image(bytes, where), spec);
+            }
+            if (t->mWidth > 65536 || t->mHeight > 65536) throw InputError(where, 0, "too large");
+            image::Image img(static_cast<int>(t->mWidth), static_cast<int>(t->mHeight));
+            for (unsigned y = 0; y < t->mHeight; ++y)
+                for (unsigned x = 0; x < t->mWidth; ++x) {
+                    const aiTexel& p = t->pcData[y * t->mWidth + x];
+                    img.at(static_cast<int>(x), static_cast<int>(y)) =
+                        glm::vec4(image::srgb8_to_linear(p.r), image::srgb8_to_linear(p.g),
+                                  image::srgb8_to_linear(p.b), p.a / 255.0f);
+                }
+            return texture_from_image(img, spec);
+        }
+        fs::path file(spec);
+        if (file.is_relative()) file = model.parent_path() / file;
+        return texture_from_image(image::read_image(file), spec);
+    } catch (const InputError& e) {
+        log::warn("{}: texture left out: {}", where, e.what());
+    }
+    return std::nullopt;
+}
+
+// The file's materials: the base colour factor (glTF) or the diffuse colour, the opacity, and
+// the base-colour or diffuse texture (each texture read once however many materials use it).
+std::shared_ptr<MaterialSet> read_materials(const aiScene* scene, const fs::path& model) {
+    auto set = std::make_shared<MaterialSet>();
+    std::map<std::string, int> texture_index;
+    for (unsigned i = 0; i < scene->mNumMaterials; ++i) {
+        const aiMaterial* am = scene->mMaterials[i];
+        Material m;
+        aiString name;
+        if (am && am->Get(AI_MATKEY_NAME, name) == AI_SUCCESS) m.name = name.C_Str();
+        if (m.name.empty()) m.name = "material" + std::to_string(i);
+        aiColor4D c(1.0f, 1.0f, 1.0f, 1.0f);
+        if (am && am->Get(AI_MATKEY_BASE_COLOR, c) != AI_SUCCESS)
+            if (am->Get(AI_MATKEY_COLOR_DIFFUSE, c) != AI_SUCCESS) c = aiColor4D(1, 1, 1, 1);
+        float opacity = 1.0f;
+        if (am && am->Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS && opacity < c.a) c.a = opacity;
+        m.base_color = glm::clamp(glm::vec4(c.r, c.g, c.b, c.a), glm::vec4(0.0f), glm::vec4(1.0f));
+        if (!std::isfinite(m.base_color.r + m.base_color.g + m.base_color.b + m.base_color.a))
+            m.base_color = glm::vec4(1.0f);
+        aiString ref;
+        if (am &&
+            (am->GetTexture(aiTextureType_BASE_COLOR, 0, &ref) == AI_SUCCESS ||
+             am->GetTexture(aiTextureType_DIFFUSE, 0, &ref) == AI_SUCCESS) &&
+            ref.length > 0) {
+            auto [it, fresh] = texture_index.try_emplace(ref.C_Str(), -1);
+            if (fresh)
+                if (auto t = read_texture(scene, ref, model)) {
+                    it->second = static_cast<int>(set->textures.size());
+                    set->textures.push_back(std::move(*t));
+                }
+            m.texture = it->second;
+            auto wrap = [&](const char* key, unsigned type, unsigned index) {
+                int mode = aiTextureMapMode_Wrap;
+                am->Get(key, type, index, mode);
+                return mode == aiTextureMapMode_Mirror  ? Material::Wrap::Mirror
+                       : mode == aiTextureMapMode_Clamp ? Material::Wrap::Clamp
+                                                        : Material::Wrap::Repeat;
+            };
+            const unsigned type = am->GetTextureCount(aiTextureType_BASE_COLOR) > 0
+                                      ? aiTextureType_BASE_COLOR
+                                      : aiTextureType_DIFFUSE;
+            m.wrap_u = wrap(_AI_MATKEY_MAPPINGMODE_U_BASE, type, 0);
+            m.wrap_v = wrap(_AI_MATKEY_MAPPINGMODE_V_BASE, type, 0);
+        }
+        set->materials.push_back(std::move(m));
+    }
+    return set;
+}
+
 // Through the file system, not from memory: glTF buffers, OBJ materials and other side files are
 // found next to the main file. Runs in the reading child (import_isolated): the raw mesh only.
 TriangleMesh import_with_assimp(const fs::path& path, std::size_t max_triangles) {
@@ -151,6 +261,11 @@ TriangleMesh import_with_assimp(const fs::path& path, std::size_t max_triangles)
             if (m->mName.length > 0)
                 oname += (oname.empty() ? "" : "/") + std::string(m->mName.C_Str());
             out.object_names.push_back(oname.empty() ? "object" + std::to_string(obj) : oname);
+            out.object_material.push_back(
+                m->mMaterialIndex < scene->mNumMaterials ? m->mMaterialIndex : kNoMaterial);
+            const aiVector3D* uv = m->HasTextureCoords(0) ? m->mTextureCoords[0] : nullptr;
+            if (uv && out.corner_uvs.size() < 3 * out.triangles.size())
+                out.corner_uvs.resize(3 * out.triangles.size(), glm::vec2(0.0f));
             auto base = static_cast<std::uint32_t>(out.positions.size());
             const aiColor4D* colors = m->HasVertexColors(0) ? m->mColors[0] : nullptr;
             if (colors && out.attribute.size() < base) out.attribute.resize(base, 0.0f);
@@ -169,12 +284,19 @@ TriangleMesh import_with_assimp(const fs::path& path, std::size_t max_triangles)
                 if (face.mNumIndices != 3) continue;
                 out.triangles.emplace_back(base + face.mIndices[0], base + face.mIndices[1],
                                            base + face.mIndices[2]);
+                for (int k = 0; k < 3 && (uv || !out.corner_uvs.empty()); ++k) {
+                    const aiVector3D t = uv ? uv[face.mIndices[k]] : aiVector3D(0, 0, 0);
+                    out.corner_uvs.emplace_back(std::isfinite(t.x) ? t.x : 0.0f,
+                                                std::isfinite(t.y) ? t.y : 0.0f);
+                }
             }
         }
         for (unsigned c = 0; c < node->mNumChildren; ++c) visit(node->mChildren[c], xf);
     };
     visit(scene->mRootNode, aiMatrix4x4());
     out.cameras = file_cameras(scene, path);
+    if (scene->mNumMaterials > 0) out.materials = read_materials(scene, path);
+    if (!out.has_materials()) out.object_material.clear();
     return out;
 }
 
@@ -211,6 +333,32 @@ std::string serialize(const TriangleMesh& m) {
                              0.0f};
         w.bytes(v, sizeof v);
     }
+    w.u64(m.object_material.size());
+    w.bytes(m.object_material.data(), m.object_material.size() * sizeof(std::uint32_t));
+    w.u64(m.corner_uvs.size());
+    w.bytes(m.corner_uvs.data(), m.corner_uvs.size() * sizeof(glm::vec2));
+    const MaterialSet none;
+    const MaterialSet& set = m.materials ? *m.materials : none;
+    w.u64(set.materials.size());
+    for (const auto& mat : set.materials) {
+        w.str(mat.name);
+        const float v[7] = {mat.base_color.r,
+                            mat.base_color.g,
+                            mat.base_color.b,
+                            mat.base_color.a,
+                            static_cast<float>(mat.texture),
+                            static_cast<float>(mat.wrap_u),
+                            static_cast<float>(mat.wrap_v)};
+        w.bytes(v, sizeof v);
+    }
+    w.u64(set.textures.size());
+    for (const auto& t : set.textures) {
+        w.str(t.name);
+        w.u64(static_cast<std::uint64_t>(t.width));
+        w.u64(static_cast<std::uint64_t>(t.height));
+        w.u64(t.rgba.size());
+        w.bytes(t.rgba.data(), t.rgba.size());
+    }
     return w.take();
 }
 
@@ -241,6 +389,43 @@ TriangleMesh deserialize(const std::string& bytes, const std::string& name) {
             c.half_height = v[14];
             m.cameras.push_back(std::move(c));
         }
+        r.array(m.object_material, r.u64());
+        r.array(m.corner_uvs, r.u64());
+        auto set = std::make_shared<MaterialSet>();
+        const auto materials = r.u64();
+        if (materials > bytes.size() / 36) throw std::runtime_error("bad material count");
+        for (unsigned long long i = 0; i < materials; ++i) {
+            Material mat;
+            mat.name = r.str();
+            std::vector<float> v;
+            r.array(v, 7);
+            mat.base_color = {v[0], v[1], v[2], v[3]};
+            mat.texture = static_cast<int>(v[4]);
+            auto wrap = [](float w) {
+                return w == 1.0f   ? Material::Wrap::Mirror
+                       : w == 2.0f ? Material::Wrap::Clamp
+                                   : Material::Wrap::Repeat;
+            };
+            mat.wrap_u = wrap(v[5]), mat.wrap_v = wrap(v[6]);
+            set->materials.push_back(std::move(mat));
+        }
+        const auto textures = r.u64();
+        if (textures > bytes.size() / 32) throw std::runtime_error("bad texture count");
+        for (unsigned long long i = 0; i < textures; ++i) {
+            Texture t;
+            t.name = r.str();
+            const auto w = r.u64(), h = r.u64();
+            if (w == 0 || h == 0 || w > 65536 || h > 65536)
+                throw std::runtime_error("bad texture size");
+            r.array(t.rgba, r.u64());
+            if (t.rgba.size() != w * h * 4) throw std::runtime_error("bad texture data");
+            t.width = static_cast<int>(w), t.height = static_cast<int>(h);
+            set->textures.push_back(std::move(t));
+        }
+        for (const auto& mat : set->materials)
+            if (mat.texture < -1 || mat.texture >= static_cast<int>(set->textures.size()))
+                throw std::runtime_error("bad texture index");
+        if (!set->materials.empty()) m.materials = std::move(set);
         if (!r.done()) throw std::runtime_error("trailing bytes");
     } catch (const std::runtime_error& e) {
         throw InputError(name, 0, std::string("not a readable mesh: ") + e.what());
@@ -251,6 +436,14 @@ TriangleMesh deserialize(const std::string& bytes, const std::string& name) {
     for (std::uint32_t o : m.vertex_object)
         if (o >= m.object_names.size())
             throw InputError(name, 0, "not a readable mesh: bad object id");
+    if (!m.corner_uvs.empty() && m.corner_uvs.size() != 3 * m.triangles.size())
+        throw InputError(name, 0, "not a readable mesh: inconsistent texture coordinates");
+    const std::size_t material_count = m.materials ? m.materials->materials.size() : 0;
+    if (!m.object_material.empty() && m.object_material.size() != m.object_names.size())
+        throw InputError(name, 0, "not a readable mesh: inconsistent materials");
+    for (std::uint32_t k : m.object_material)
+        if (k != kNoMaterial && k >= material_count)
+            throw InputError(name, 0, "not a readable mesh: bad material index");
     return m;
 }
 

@@ -14,6 +14,12 @@ namespace depict::mesh {
 
 float Bounds::diagonal() const { return glm::length(max - min); }
 
+const Material* TriangleMesh::material_of(std::size_t object) const {
+    if (!materials || object >= object_material.size()) return nullptr;
+    const std::uint32_t m = object_material[object];
+    return m < materials->materials.size() ? &materials->materials[m] : nullptr;
+}
+
 Bounds TriangleMesh::bounds() const {
     Bounds b;
     if (positions.empty()) return b;
@@ -105,14 +111,19 @@ std::size_t weld(TriangleMesh& mesh) {
     }
     std::vector<glm::uvec3> tris;
     tris.reserve(mesh.triangles.size());
-    for (const auto& t : mesh.triangles) {
+    const bool has_uvs = mesh.corner_uvs.size() == 3 * mesh.triangles.size();
+    std::vector<glm::vec2> uvs;
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+        const auto& t = mesh.triangles[f];
         glm::uvec3 r(remap[t[0]], remap[t[1]], remap[t[2]]);
         if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2]) continue;
         glm::vec3 n =
             glm::cross(positions[r[1]] - positions[r[0]], positions[r[2]] - positions[r[0]]);
         if (!(glm::dot(n, n) > 0.0f)) continue;
         tris.push_back(r);
+        if (has_uvs) uvs.insert(uvs.end(), &mesh.corner_uvs[3 * f], &mesh.corner_uvs[3 * f] + 3);
     }
+    mesh.corner_uvs = std::move(uvs);
     std::size_t dropped = mesh.triangles.size() - tris.size();
     mesh.positions = std::move(positions);
     mesh.vertex_object = std::move(objects);
@@ -205,10 +216,15 @@ std::vector<TriangleMesh> split_by_object(const TriangleMesh& mesh) {
     auto object_of = [&](std::uint32_t v) {
         return v < mesh.vertex_object.size() ? mesh.vertex_object[v] : 0u;
     };
-    for (const auto& tri : mesh.triangles) {
+    const bool has_uvs = mesh.corner_uvs.size() == 3 * mesh.triangles.size();
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+        const auto& tri = mesh.triangles[f];
         std::uint32_t o =
             std::min<std::uint32_t>(object_of(tri[0]), static_cast<std::uint32_t>(objects - 1));
         TriangleMesh& m = out[o];
+        if (has_uvs)
+            m.corner_uvs.insert(m.corner_uvs.end(), &mesh.corner_uvs[3 * f],
+                                &mesh.corner_uvs[3 * f] + 3);
         glm::uvec3 t;
         for (int k = 0; k < 3; ++k) {
             if (local[tri[k]] == UINT32_MAX) {
@@ -221,8 +237,14 @@ std::vector<TriangleMesh> split_by_object(const TriangleMesh& mesh) {
         }
         m.triangles.push_back(t);
     }
-    for (std::size_t o = 0; o < objects; ++o)
+    for (std::size_t o = 0; o < objects; ++o) {
         out[o].object_names = {o < mesh.object_names.size() ? mesh.object_names[o] : "object"};
+        if (mesh.materials) {
+            out[o].materials = mesh.materials;
+            out[o].object_material = {o < mesh.object_material.size() ? mesh.object_material[o]
+                                                                      : kNoMaterial};
+        }
+    }
     return out;
 }
 
@@ -253,9 +275,50 @@ void validate(const TriangleMesh& mesh, const std::string& source) {
         throw InputError(source, 0, "degenerate mesh: all vertices coincide");
 }
 
+namespace {
+// The materials of `mesh` followed by those of `other` (whose objects keep theirs).
+void append_materials(TriangleMesh& mesh, const TriangleMesh& other, std::size_t objects_before) {
+    if (!mesh.materials && !other.materials) return;
+    auto set = std::make_shared<MaterialSet>();
+    if (mesh.materials) *set = *mesh.materials;
+    const auto material_base = static_cast<std::uint32_t>(set->materials.size());
+    const auto texture_base = static_cast<int>(set->textures.size());
+    if (other.materials) {
+        for (Material m : other.materials->materials) {
+            if (m.texture >= 0) m.texture += texture_base;
+            set->materials.push_back(std::move(m));
+        }
+        set->textures.insert(set->textures.end(), other.materials->textures.begin(),
+                             other.materials->textures.end());
+    }
+    mesh.object_material.resize(objects_before, kNoMaterial);
+    const std::size_t added = std::max<std::size_t>(1, other.object_names.size());
+    for (std::size_t k = 0; k < added; ++k) {
+        const std::uint32_t m =
+            k < other.object_material.size() ? other.object_material[k] : kNoMaterial;
+        mesh.object_material.push_back(m == kNoMaterial ? kNoMaterial : material_base + m);
+    }
+    mesh.materials = std::move(set);
+}
+}  // namespace
+
 void append(TriangleMesh& mesh, const TriangleMesh& other) {
     auto base = static_cast<std::uint32_t>(mesh.positions.size());
     auto obj_base = static_cast<std::uint32_t>(mesh.object_names.size());
+    append_materials(mesh, other, obj_base);
+    const bool uvs_here =
+        mesh.corner_uvs.size() == 3 * mesh.triangles.size() && !mesh.corner_uvs.empty();
+    const bool uvs_there =
+        other.corner_uvs.size() == 3 * other.triangles.size() && !other.corner_uvs.empty();
+    if (uvs_here || uvs_there) {
+        mesh.corner_uvs.resize(3 * mesh.triangles.size(), glm::vec2(0.0f));
+        if (uvs_there)
+            mesh.corner_uvs.insert(mesh.corner_uvs.end(), other.corner_uvs.begin(),
+                                   other.corner_uvs.end());
+        else
+            mesh.corner_uvs.resize(mesh.corner_uvs.size() + 3 * other.triangles.size(),
+                                   glm::vec2(0.0f));
+    }
     mesh.positions.insert(mesh.positions.end(), other.positions.begin(), other.positions.end());
     mesh.normals.insert(mesh.normals.end(), other.normals.begin(), other.normals.end());
     for (const auto& t : other.triangles) mesh.triangles.push_back(t + glm::uvec3(base));

@@ -4,7 +4,10 @@
 
 #include <cstdint>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,6 +33,38 @@ struct FileCamera {
     float half_height = 0.0f;  //!< orthographic: half the view's height, in world units
 };
 
+//! \brief A texture a material uses, decoded: 8-bit RGBA in sRGB, rows from the top.
+struct Texture {
+    std::string name;  //!< the file it came from, or "*N" for the file's embedded texture N
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> rgba;  //!< width × height × 4 bytes
+};
+
+//! \brief An object's material as the file gives it: the base colour factor (glTF
+//! metallic-roughness) or the diffuse colour (OBJ, FBX, Collada), times its texture if any.
+struct Material {
+    std::string name;
+    glm::vec4 base_color{1.0f};  //!< linear RGB, straight alpha (the opacity)
+    int texture = -1;            //!< index into MaterialSet::textures; -1: none
+    //! How the texture continues outside [0, 1] in u and in v (glTF's sampler wrapS, wrapT).
+    enum class Wrap {
+        Repeat = 0,
+        Mirror = 1,
+        Clamp = 2
+    } wrap_u = Wrap::Repeat,
+      wrap_v = Wrap::Repeat;
+};
+
+//! \brief The materials and textures of a file, shared by every copy of its mesh (a posed
+//! mesh per frame does not copy the textures).
+struct MaterialSet {
+    std::vector<Material> materials;
+    std::vector<Texture> textures;
+};
+
+//! Marks an object without a material (object_material): it is white, as glTF's default.
+inline constexpr std::uint32_t kNoMaterial = 0xFFFFFFFFu;
+
 struct TriangleMesh {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;            //!< per vertex, unit length
@@ -41,10 +76,22 @@ struct TriangleMesh {
     std::vector<float> attribute;
     //! The cameras the file defines, in its order (none for most formats).
     std::vector<FileCamera> cameras;
+    //! The file's materials (null: none, as for OBJ without MTL, PLY, STL, the built-ins).
+    std::shared_ptr<const MaterialSet> materials;
+    //! The material of each object (an index into materials->materials, or kNoMaterial);
+    //! empty when there are no materials.
+    std::vector<std::uint32_t> object_material;
+    //! Texture coordinates per triangle corner (3 per triangle, in triangle order), or empty.
+    //! Per corner, not per vertex, so welding and crease splitting keep the topology and the
+    //! texture seams alike. OpenGL's convention: v = 0 is the image's bottom row.
+    std::vector<glm::vec2> corner_uvs;
 
     std::size_t vertex_count() const { return positions.size(); }
     std::size_t triangle_count() const { return triangles.size(); }
     std::size_t object_count() const { return object_names.size(); }
+    bool has_materials() const { return materials && !materials->materials.empty(); }
+    //! \brief Object k's material, or nullptr (no materials, or none for that object).
+    const Material* material_of(std::size_t object) const;
     Bounds bounds() const;
     //! \brief Radius of the smallest sphere around bounds().center() holding every vertex.
     float bounding_radius() const;

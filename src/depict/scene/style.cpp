@@ -299,6 +299,7 @@ Style parse_style(const std::string& text, const std::string& file) {
             if (r.has(k))
                 r.fail(k, "only the xtoon renderer takes this (set \"renderer\": \"xtoon\")");
     s.background = r.color("background");
+    s.color = color_source_named(r.choice("color"), file);
     s.samples = r.integer("samples");
     if (s.samples & (s.samples - 1)) r.fail("samples", "must be 1, 2, 4, 8 or 16");
     if (r.has("lights")) {
@@ -309,6 +310,13 @@ Style parse_style(const std::string& text, const std::string& file) {
             s.lights.push_back(parse_light(r.element("lights", i)));
     }
     return s;
+}
+
+ColorSource color_source_named(const std::string& name, const std::string& where) {
+    if (name == "style") return ColorSource::Style;
+    if (name == "material") return ColorSource::Material;
+    if (name == "tint") return ColorSource::Tint;
+    throw InputError(where, 0, "colour source '" + name + "': give style, material or tint");
 }
 
 std::vector<std::string> builtin_style_names() {

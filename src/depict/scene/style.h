@@ -80,12 +80,22 @@ class StyleReader {
     std::string path_, file_, schema_;
 };
 
+//! \brief Where a style's surface colour comes from (the "color" key): its own colours, the
+//! mesh file's materials shaded by its tones (a toon ramp's or X-Toon texture's luminance over
+//! its lightest colour, Lambert's light), or its colours tinted by the materials. Files without
+//! materials render as white materials. Also shaders' MATERIAL_COLOR (common/material.glsl).
+enum class ColorSource { Style = 0, Material = 1, Tint = 2 };
+
+//! \brief "style", "material", "tint" → ColorSource. \throw InputError naming the choices.
+ColorSource color_source_named(const std::string& name, const std::string& where);
+
 struct Style {
     std::string shading =
         "toon";  //!< the renderer: "toon", "lambert" or "xtoon" ("renderer" or "shading" key)
-    glm::vec4 background{1.0f};          //!< linear RGB + alpha
-    std::vector<Light> lights{Light{}};  //!< the first is the key light that toon shading uses
-    int samples = 4;                     //!< MSAA samples (1, 2, 4, 8)
+    glm::vec4 background{1.0f};              //!< linear RGB + alpha
+    std::vector<Light> lights{Light{}};      //!< the first is the key light that toon shading uses
+    int samples = 4;                         //!< MSAA samples (1, 2, 4, 8)
+    ColorSource color = ColorSource::Style;  //!< the "color" key
     nlohmann::json doc = nlohmann::json::object();  //!< the whole document, for the renderers
     std::string file;  //!< where it came from ("" for a built-in style)
 

@@ -87,6 +87,10 @@ std::vector<ParamSpec> build() {
              "the renderer (`shading` is the older name of this key; give one of them)");
     b.choice("shading", nullptr, renderers, "the older name of `renderer`");
     b.color("background", "#ffffff", "the colour behind the model");
+    b.choice("color", "style", {"style", "material", "tint"},
+             "where the surface colour comes from: the style's colours; the mesh file's "
+             "materials (base colour and texture) shaded by the style's tones; or the style's "
+             "colours multiplied by the materials'");
     b.integer("samples", 4, 1, 16, "MSAA samples: 1, 2, 4, 8 or 16").choices = {"1", "2", "4", "8",
                                                                                 "16"};
     b.list("lights", 0,

@@ -401,6 +401,7 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
     st = PainterlyStats{};
     // 1. Colour from the layer's shading, lit by the painterly style's lights.
     scene::Style sh = pl.shading_style;
+    if (style.color != scene::ColorSource::Style) sh.color = style.color;  // the materials'
     sh.samples = 1;
     sh.lights = style.lights;
     unsigned color_tex = 0;

@@ -265,23 +265,26 @@ PatternRenderer::PatternRenderer(PatternKind kind) : kind_(kind) {
         halftone_lut_ = std::make_unique<gl::Texture2D>(lut);
     }
     // The common one, compiled now (shader errors show up here).
-    program_for(false, false, false, kind == PatternKind::Hatching ? 2 : 0);
+    program_for(false, false, false, kind == PatternKind::Hatching ? 2 : 0, 0);
 }
 
-gl::Program& PatternRenderer::program_for(bool blend, bool grain, bool reference, int layers) {
-    const int key = (blend ? 1 : 0) + (grain ? 2 : 0) + (reference ? 4 : 0) + 8 * layers;
+gl::Program& PatternRenderer::program_for(bool blend, bool grain, bool reference, int layers,
+                                          int material) {
+    const int key =
+        (blend ? 1 : 0) + (grain ? 2 : 0) + (reference ? 4 : 0) + 8 * layers + 128 * material;
     auto it = programs_.find(key);
     if (it == programs_.end())
         it = programs_
-                 .emplace(key,
-                          gl::Program(
-                              {"mesh.vert", "pattern.frag"}, gl::embedded_shader_sources(),
-                              fmt::format("#define PATTERN_KIND {}\n#define "
-                                          "PATTERN_BLEND {}\n#define PATTERN_GRAIN "
-                                          "{}\n#define PATTERN_REFERENCE {}\n"
-                                          "#define PATTERN_LAYERS {}\n#define PATTERN_FRAMES 1\n",
-                                          static_cast<int>(kind_), blend ? 1 : 0, grain ? 1 : 0,
-                                          reference ? 1 : 0, layers)))
+                 .emplace(
+                     key,
+                     gl::Program({"mesh.vert", "pattern.frag"}, gl::embedded_shader_sources(),
+                                 fmt::format("#define PATTERN_KIND {}\n#define "
+                                             "PATTERN_BLEND {}\n#define PATTERN_GRAIN "
+                                             "{}\n#define PATTERN_REFERENCE {}\n"
+                                             "#define PATTERN_LAYERS {}\n#define PATTERN_FRAMES 1\n"
+                                             "#define MATERIAL_COLOR {}\n",
+                                             static_cast<int>(kind_), blend ? 1 : 0, grain ? 1 : 0,
+                                             reference ? 1 : 0, layers, material)))
                  .first;
     return it->second;
 }
@@ -313,6 +316,12 @@ unsigned PatternRenderer::draw_reference(const gl::MeshBuffer& mesh, const scene
     // The reference in the style's light, one sample a pixel (the marks antialias themselves).
     scene::Style sh = ps.shading ? *ps.shading : style;
     if (!ps.shading) sh.shading = "toon";  // the style's own toon section: ps.tone
+    // The materials are in the reference when it is the surface (else on the paper only: the
+    // tone stays the shading's).
+    if (ps.surface != PatternSurface::Shading)
+        sh.color = scene::ColorSource::Style;
+    else if (style.color != scene::ColorSource::Style)
+        sh.color = style.color;
     sh.samples = 1;
     sh.lights = style.lights;
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
@@ -366,10 +375,15 @@ void PatternRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
     // The paper effect on halftone and hatching needs the grain (paper always has it); a tone
     // reference, the program that reads it (a quarter of the fragment's time on llvmpipe when
     // built in and left unused).
+    // The materials colour the paper here; a shaded surface has them from its reference.
+    const int material = ps.surface == PatternSurface::Paper ? static_cast<int>(style.color) : 0;
     gl::Program& program = program_for(
         blending, kind_ != PatternKind::Paper && ps.paper_contrast > 0.0f, reference != 0,
-        kind_ == PatternKind::Hatching ? static_cast<int>(ps.hatching.size()) : 0);
+        kind_ == PatternKind::Hatching ? static_cast<int>(ps.hatching.size()) : 0, material);
     program.use();
+    if (material != 0)
+        bind_materials(program, mesh,
+                       0.2126f * ps.paper.r + 0.7152f * ps.paper.g + 0.0722f * ps.paper.b);
     set_view_and_lights(program, cam, style, aspect);
     poses_.bind(program);
     const image::Image& ramp = ps.tone.ramp.empty() ? ToonShading::default_ramp() : ps.tone.ramp;

@@ -145,11 +145,10 @@ class PatternRenderer {
     void read_pass(int k, image::Image& into) { frame_.resolved().read_into(k, into); }
 
   private:
-    //! The program for one layer (no object in a level-of-detail transition) or two, with the
-    //! paper effect or without; compiled when first needed.
     //! The program for a frame: in a level-of-detail transition or not, with the paper grain or
-    //! not, reading a tone reference or not, and the number of hatching layers (0 otherwise).
-    gl::Program& program_for(bool blend, bool grain, bool reference, int layers);
+    //! not, reading a tone reference or not, the number of hatching layers (0 otherwise), and the
+    //! paper's colour source (scene::ColorSource, 0 when the surface is not the paper).
+    gl::Program& program_for(bool blend, bool grain, bool reference, int layers, int material);
     PatternKind kind_;
     std::map<int, gl::Program> programs_;
     ObjectPoses poses_;

@@ -79,19 +79,35 @@ ToonShading toon_shading_from_style(const scene::Style& style) {
     return s;
 }
 
-ToonRenderer::ToonRenderer() { program_for(ToonShading::Mode::Toon); }
+ToonRenderer::ToonRenderer() { program_for(ToonShading::Mode::Toon, scene::ColorSource::Style); }
 
-gl::Program& ToonRenderer::program_for(ToonShading::Mode mode) {
-    // TOON_SHADING in toon.frag: 0 Lambert, 1 toon, 2 Phong — the Mode's own numbers.
-    const int code = static_cast<int>(mode);
-    auto it = programs_.find(code);
+gl::Program& ToonRenderer::program_for(ToonShading::Mode mode, scene::ColorSource color) {
+    // TOON_SHADING in toon.frag: 0 Lambert, 1 toon, 2 Phong — the Mode's own numbers;
+    // MATERIAL_COLOR: the ColorSource's.
+    const int code = static_cast<int>(mode), colour = static_cast<int>(color);
+    auto it = programs_.find(code + 4 * colour);
     if (it == programs_.end())
         it = programs_
-                 .emplace(code,
-                          gl::Program({"mesh.vert", "toon.frag"}, gl::embedded_shader_sources(),
-                                      "#define TOON_SHADING " + std::to_string(code) + "\n"))
+                 .emplace(
+                     code + 4 * colour,
+                     gl::Program({"mesh.vert", "toon.frag"}, gl::embedded_shader_sources(),
+                                 "#define TOON_SHADING " + std::to_string(code) +
+                                     "\n#define MATERIAL_COLOR " + std::to_string(colour) + "\n"))
                  .first;
     return it->second;
+}
+
+void bind_materials(gl::Program& program, const gl::MeshBuffer& mesh, float style_peak) {
+    program.set("u_material_count", mesh.bind_materials());
+    program.set("u_material_textures", static_cast<int>(gl::MeshBuffer::kMaterialTextureUnit));
+    program.set("u_style_peak", style_peak);
+}
+
+float luminance_peak(const image::Image& img) {
+    float peak = 0.0f;
+    for (const auto& p : img.pixels())
+        peak = std::max(peak, 0.2126f * p.r + 0.7152f * p.g + 0.0722f * p.b);
+    return peak;
 }
 
 image::Image ToonRenderer::render(const gl::MeshBuffer& mesh, const scene::Camera& cam,
@@ -106,7 +122,7 @@ void ToonRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
                         int height) {
     frame_.begin(width, height, style.samples, style.background);
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    gl::Program& program = program_for(shading.mode);
+    gl::Program& program = program_for(shading.mode, style.color);
     program.use();
     set_view_and_lights(program, cam, style, aspect);
     poses_.bind(program);
@@ -118,6 +134,8 @@ void ToonRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
     gl::upload_image(ramp_, ramp);
     ramp_->bind(0);
     program.set("u_ramp", 0);
+    if (style.color != scene::ColorSource::Style)
+        bind_materials(program, mesh, luminance_peak(ramp));  // a ramp has at most 256 texels
 
     mesh.draw();
     gl::check_error("drawing with the toon shader");

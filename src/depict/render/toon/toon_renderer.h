@@ -42,6 +42,12 @@ ToonShading toon_shading_from_style(const scene::Style& style);
 //! key's JSON path.
 scene::Style shading_style_at(const scene::StyleReader& r, const char* key);
 
+//! \brief Bind `mesh`'s materials for `program` (common/material.glsl), `style_peak` the
+//! luminance of the style's lightest colour (ColorSource::Material divides by it).
+void bind_materials(gl::Program& program, const gl::MeshBuffer& mesh, float style_peak);
+//! \brief The largest luminance of `img`'s pixels.
+float luminance_peak(const image::Image& img);
+
 class ToonRenderer {
   public:
     //! \brief Compile the toon program (the others when first drawn); a GL context must be
@@ -67,7 +73,7 @@ class ToonRenderer {
 
   private:
     //! The program of a mode, compiled when first needed (toon's in the constructor).
-    gl::Program& program_for(ToonShading::Mode mode);
+    gl::Program& program_for(ToonShading::Mode mode, scene::ColorSource color);
     std::map<int, gl::Program> programs_;
     FrameTargets frame_;
     ObjectPoses poses_;

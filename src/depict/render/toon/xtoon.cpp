@@ -12,6 +12,7 @@
 #include "depict/gl/shader_source.h"
 #include "depict/image/io.h"
 #include "depict/mesh/curvature.h"
+#include "depict/render/toon/toon_renderer.h"
 #include "depict/render/toon/toon_texture.h"
 
 namespace depict::render {
@@ -425,9 +426,11 @@ XToonRenderer::XToonRenderer() {
     blank_ = std::make_unique<gl::Texture2D>(white);
 }
 
-gl::Program& XToonRenderer::program_for(const XToonStyle& xs, const std::vector<int>& folds) {
+gl::Program& XToonRenderer::program_for(const XToonStyle& xs, const std::vector<int>& folds,
+                                        scene::ColorSource color) {
     bool attribute = false, motion = false, image = false;
-    std::string d = fmt::format("#define XT_LAYERS {}\n", xs.layers.size());
+    std::string d = fmt::format("#define XT_LAYERS {}\n#define MATERIAL_COLOR {}\n",
+                                xs.layers.size(), static_cast<int>(color));
     for (std::size_t i = 0; i < 4; ++i) {
         const XToonLayer* l = i < xs.layers.size() ? &xs.layers[i] : nullptr;
         int map = l ? map_code(l->detail.kind) : 0,
@@ -477,6 +480,8 @@ void XToonRenderer::set_style(const XToonStyle& xs) {
     }
     // The composite is opaque when the first layer is: a normal layer over an opaque one keeps
     // coverage 1, and the other modes keep the coverage under them.
+    style_peak_ = 0.0f;
+    for (const auto& l : xs.layers) style_peak_ = std::max(style_peak_, luminance_peak(l.texture));
     opaque_ = xs.layers[0].opacity >= 1.0f;
     for (const auto& px : xs.layers[0].texture.pixels()) opaque_ = opaque_ && px.a >= 1.0f;
 }
@@ -641,8 +646,9 @@ void XToonRenderer::draw(const scene::Camera& cam, const scene::Style& style, co
     }
 
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    gl::Program& program = program_for(xs, folds);
+    gl::Program& program = program_for(xs, folds, style.color);
     program.use();
+    if (style.color != scene::ColorSource::Style) bind_materials(program, *gpu_, style_peak_);
     set_view_and_lights(program, cam, style, aspect);
     poses_.bind(program);
     program.set("u_prev_view_projection", prev ? *prev : cam.projection(aspect) * cam.view());

@@ -123,7 +123,9 @@ class XToonRenderer {
     ObjectPoses poses_;
     //! The program specialised for a style's layers and which of their maps are folded into
     //! their texture this frame (compiled once per distinct signature).
-    gl::Program& program_for(const XToonStyle& xs, const std::vector<int>& folds);
+    gl::Program& program_for(const XToonStyle& xs, const std::vector<int>& folds,
+                             scene::ColorSource color);
+    float style_peak_ = 1.0f;  //!< the layers' textures' lightest luminance (ColorSource)
     //! A map's automatic parameters resolved for this frame and camera.
     ResolvedDetail resolve(const DetailMap& d, const scene::Camera& cam, int width,
                            int height) const;
