@@ -25,7 +25,8 @@ void main() {
     float ndl = dot(n, l);
     float highlight = ndl > 0.0 ? pow(max(dot(reflect(-l, n), v), 0.0), u_shininess) : 0.0;
     o_normal = vec4(n, 1.0);
-    o_data = vec4(-v_position.z, float(v_object) + 1.0, clamp(ndl, 0.0, 1.0), highlight);
+    o_data = vec4(-v_position.z, float(v_object) + 1.0,
+                  clamp(ndl, 0.0, 1.0) * light_reach(0, v_position), highlight);
     vec2 now = v_clip.xy / v_clip.w, before = v_prev_clip.xy / v_prev_clip.w;
     vec2 d = 0.5 * (now - before) * u_viewport;
     o_motion = vec4(d.x, -d.y, 0.0, 1.0);

@@ -207,7 +207,7 @@ void main() {
     vec3 n = shading_normal(v_normal);
     // The tone at n·l, lightened by the virtual back light toward silhouettes (small n·v) so
     // that marks stop short of them: one lookup in the table of both.
-    float ndl = clamp(dot(n, light_direction(0, v_position)), 0.0, 1.0);
+    float ndl = clamp(dot(n, light_direction(0, v_position)), 0.0, 1.0) * light_reach(0, v_position);
     float ndv = abs(dot(n, normalize(-v_position)));
     float tone;
     vec3 surface = u_paper.rgb;

@@ -39,7 +39,7 @@ void main() {
 #endif
 #if TOON_SHADING == 1
     // The key light alone sets the tone; the ramp carries the colours.
-    float tone = clamp(dot(n, light_direction(0, v_position)), 0.0, 1.0);
+    float tone = clamp(dot(n, light_direction(0, v_position)), 0.0, 1.0) * light_reach(0, v_position);
     o_color = texture(u_ramp, vec2(tone, 0.5));
 #if MATERIAL_COLOR
     o_color = with_material(o_color, material);
@@ -55,10 +55,11 @@ void main() {
     vec3 c = u_ambient * albedo.rgb;
     for (int i = 0; i < u_light_count; ++i) {
         vec3 l = light_direction(i, v_position);
-        c += max(dot(n, l), 0.0) * u_light_color[i].rgb * albedo.rgb;
+        float reach = light_reach(i, v_position);
+        c += reach * max(dot(n, l), 0.0) * u_light_color[i].rgb * albedo.rgb;
 #if TOON_SHADING == 2
         vec3 r = reflect(-l, n);
-        c += dot(n, l) > 0.0 ? u_specular * pow(max(dot(r, normalize(-v_position)), 0.0), u_shininess) * u_light_color[i].rgb : vec3(0.0);
+        c += dot(n, l) > 0.0 ? reach * u_specular * pow(max(dot(r, normalize(-v_position)), 0.0), u_shininess) * u_light_color[i].rgb : vec3(0.0);
 #endif
     }
     o_color = vec4(c, albedo.a);

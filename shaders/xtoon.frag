@@ -87,6 +87,7 @@ vec4 g_detail = vec4(0.0);
 #endif
 
 vec3 g_p, g_n_mesh, g_l;
+float g_reach;  // how much of the key light reaches the fragment (a spot's cone)
 vec3 g_rgb = vec3(0.0);  // premultiplied
 float g_alpha = 0.0;
 vec3 texture_colour0;     // layer 0's colour, straight (the whole answer with one layer)
@@ -110,7 +111,7 @@ void layer(const int i, const int map, const int exponent, const int fold, const
         vec3 m = mix(g_n_mesh, n_abs, w);
         n = dot(m, m) > 1e-8 ? normalize(m) : n_abs;
     }
-    float tone = clamp(dot(n, g_l), 0.0, 1.0);
+    float tone = clamp(dot(n, g_l), 0.0, 1.0) * g_reach;
     // The texture row: linear in the map's proxy when folded, else 1 − D from the formula.
     vec2 fold_row = u_layers[i].fold;
     float row = fold != 0
@@ -146,6 +147,7 @@ void main() {
     g_p = v_position;
     g_n_mesh = shading_normal(v_normal);
     g_l = light_direction(0, g_p);
+    g_reach = light_reach(0, g_p);
 #if XT_SHAPE0
     layer(0, XT_MAP0, XT_EXP0, XT_FOLD0, XT_LOCAL0, XT_LEXP0, XT_SHAPE0, v_shape0, XT_BLEND0);
 #else

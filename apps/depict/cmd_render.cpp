@@ -30,7 +30,8 @@ struct RenderOptions {
     CameraOptions camera;
     MeshInputOptions mesh_input;
     int samples = 0;
-    std::string color;  //!< style, material, tint: overrides the style's "color"
+    std::string color;             //!< style, material, tint: overrides the style's "color"
+    std::string lights = "style";  //!< style, or file: the mesh file's lights
     float crease = 0.0f;
     std::string report;        //!< dynamic patterns: the measured sliding per frame (.json)
     float light_orbit = 0.0f;  //!< degrees the lights turn about the up axis over the frames
@@ -52,6 +53,12 @@ std::string hex_color(const glm::vec4& linear) {
                        image::linear_to_srgb8(linear.g), image::linear_to_srgb8(linear.b));
 }
 
+const char* light_type(const mesh::FileLight& l) {
+    return l.type == mesh::FileLight::Type::Directional ? "directional"
+           : l.type == mesh::FileLight::Type::Spot      ? "spot"
+                                                        : "point";
+}
+
 // render FILE --list: the file as authored — its objects with their materials, the materials,
 // the textures and the cameras — the names --camera and styles refer to.
 int list_mesh(const RenderOptions& o, const Common& common) {
@@ -69,7 +76,20 @@ int list_mesh(const RenderOptions& o, const Common& common) {
     };
     if (common.json) {
         nlohmann::json objects = nlohmann::json::array(), materials = nlohmann::json::array(),
-                       textures = nlohmann::json::array(), cameras = nlohmann::json::array();
+                       textures = nlohmann::json::array(), cameras = nlohmann::json::array(),
+                       lights = nlohmann::json::array();
+        for (const auto& l : m.lights) {
+            nlohmann::json j = {{"name", l.name},
+                                {"type", light_type(l)},
+                                {"color", {l.color.r, l.color.g, l.color.b}}};
+            if (l.type != mesh::FileLight::Type::Directional)
+                j["position"] = {l.position.x, l.position.y, l.position.z};
+            if (l.type != mesh::FileLight::Type::Point)
+                j["direction"] = {l.direction.x, l.direction.y, l.direction.z};
+            if (l.type == mesh::FileLight::Type::Spot)
+                j["cone_deg"] = {l.inner_cone_deg, l.outer_cone_deg};
+            lights.push_back(j);
+        }
         for (std::size_t k = 0; k < m.object_count(); ++k) {
             nlohmann::json obj = {{"name", m.object_names[k]}, {"triangles", triangles[k]}};
             if (const mesh::Material* mat = m.material_of(k)) obj["material"] = mat->name;
@@ -102,12 +122,14 @@ int list_mesh(const RenderOptions& o, const Common& common) {
                     {"objects", objects},
                     {"materials", materials},
                     {"textures", textures},
-                    {"cameras", cameras}});
+                    {"cameras", cameras},
+                    {"lights", lights}});
         return 0;
     }
-    fmt::print("{}: {} triangles, {} objects, {} materials, {} textures, {} cameras{}\n", o.mesh,
-               m.triangle_count(), m.object_count(), set.materials.size(), set.textures.size(),
-               m.cameras.size(), m.corner_uvs.empty() ? "" : ", texture coordinates");
+    fmt::print("{}: {} triangles, {} objects, {} materials, {} textures, {} cameras, {} lights{}\n",
+               o.mesh, m.triangle_count(), m.object_count(), set.materials.size(),
+               set.textures.size(), m.cameras.size(), m.lights.size(),
+               m.corner_uvs.empty() ? "" : ", texture coordinates");
     fmt::print("objects:\n");
     for (std::size_t k = 0; k < m.object_count(); ++k) {
         const mesh::Material* mat = m.material_of(k);
@@ -134,6 +156,20 @@ int list_mesh(const RenderOptions& o, const Common& common) {
     if (!m.cameras.empty()) fmt::print("cameras:\n");
     for (std::size_t i = 0; i < m.cameras.size(); ++i)
         fmt::print("  {}\n", describe_camera(m.cameras[i], i));
+    if (!m.lights.empty()) fmt::print("lights:\n");
+    for (std::size_t i = 0; i < m.lights.size(); ++i) {
+        const auto& l = m.lights[i];
+        std::string where;
+        if (l.type != mesh::FileLight::Type::Directional)
+            where += fmt::format(" at {:g},{:g},{:g}", l.position.x, l.position.y, l.position.z);
+        if (l.type != mesh::FileLight::Type::Point)
+            where += fmt::format(" toward {:.3f},{:.3f},{:.3f}", l.direction.x, l.direction.y,
+                                 l.direction.z);
+        if (l.type == mesh::FileLight::Type::Spot)
+            where += fmt::format(", cone {:.1f}° (full from {:.1f}°)", l.outer_cone_deg,
+                                 l.inner_cone_deg);
+        fmt::print("  {} '{}' {}{}\n", i, l.name, light_type(l), where);
+    }
     return 0;
 }
 
@@ -195,6 +231,10 @@ int run_render(const RenderOptions& o, const Common& common) {
         style.samples = o.samples;
     }
     if (!o.color.empty()) style.color = scene::color_source_named(o.color, "--color");
+    if (o.lights != "style" && o.lights != "file")
+        throw InputError("--lights " + o.lights +
+                         ": give style (the style's lights) or file (the "
+                         "mesh file's)");
     const bool patterned = render::is_pattern_renderer(style.shading);
     const bool painterly = render::is_painterly_renderer(style.shading);
     if (!o.report.empty() && !patterned && !painterly)
@@ -224,6 +264,7 @@ int run_render(const RenderOptions& o, const Common& common) {
     if (o.state_only && !o.report.empty())
         throw InputError("--state-only draws no frame: --report has nothing to measure");
     mesh::TriangleMesh m = mesh::load_mesh(o.mesh, o.mesh_input.checked());
+    if (o.lights == "file") style.lights = scene::lights_from_file(m);
     if (o.crease > 0.0f) {
         std::size_t added = mesh::split_creases(m, o.crease);
         mesh::compute_vertex_normals(m);
@@ -382,7 +423,8 @@ Verb add_render(CLI::App& app, Common& common) {
                     ".apng video (encoded by ffmpeg)");
     sub->add_flag("--list", o->list,
                   "Print what the mesh file holds — its objects and their materials, the "
-                  "materials (colour, texture), textures and cameras (the names --camera takes) "
+                  "materials (colour, texture), textures, cameras (the names --camera takes) and "
+                  "lights "
                   "— and render nothing (--json: as JSON)");
     sub->add_option("--passes", o->passes,
                     "Also write the frame's passes for compositing: all, or names and groups "
@@ -436,6 +478,10 @@ Verb add_render(CLI::App& app, Common& common) {
                     "re-laid every N frames (1–8) and held between; auto: re-laid once the "
                     "surface has slipped 3 pixels, held at most 4 frames; a list for the shots "
                     "of a sequence, each later one with its first frame: 2,1@48,auto@96")
+        ->capture_default_str();
+    sub->add_option("--lights", o->lights,
+                    "Which lights: style (the style's) or file (the mesh file's directional, "
+                    "point and spot lights, in world space, the first the key light)")
         ->capture_default_str();
     sub->add_option("--samples", o->samples,
                     "Antialiasing samples (1, 2, 4, 8, 16; default from style)");

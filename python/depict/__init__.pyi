@@ -80,6 +80,7 @@ def render(mesh: Mesh | Path, style: Style = "toon", *, size: tuple[int, int] = 
            state_only: bool | Literal["replay"] = False, passes: str | None = None,
            on: int | Literal["auto"] = 1,
            color: Literal["style", "material", "tint"] | None = None,
+           lights: Literal["style", "file"] = "style",
            progress: Progress = None) -> tuple[list[Image], dict[str, Any]]: ...
 def lines(mesh: Mesh | Path, *, size: tuple[int, int] = (800, 600), camera: Camera | None = None,
           frames: int = 1, kinds: str = "all", hidden: Literal["drop", "keep"] = "drop",

@@ -176,7 +176,7 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
                  const py::object& frame_range, const py::object& load_state,
                  const py::object& save_state, const py::object& state_only_obj,
                  const py::object& passes_obj, const py::object& on_obj, const py::object& color,
-                 const py::object& progress) {
+                 const std::string& lights, const py::object& progress) {
     const InputsScope inputs;  // this call's inputs, released when it returns
     const auto t0 = std::chrono::steady_clock::now();
     const cli::CameraOptions cam_opts = camera_options(camera, frames);
@@ -229,6 +229,10 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
     cam_opts.camera_path(light_orbit != 0.0f);  // a bad path fails before the mesh is read
     std::unique_ptr<TriangleMesh> loaded;
     const TriangleMesh& given = as_mesh(mesh_obj, loaded);
+    if (lights == "file")
+        style.lights = scene::lights_from_file(given);
+    else if (lights != "style")
+        throw InputError("lights must be 'style' (the style's lights) or 'file' (the mesh file's)");
     const bool painterly = render::is_painterly_renderer(style.shading);
     std::vector<image::Image> images;
     std::vector<render::FramePasses> frame_passes;
@@ -472,7 +476,7 @@ makes one from arrays (normals computed when not given).)doc")
           py::arg("frame_range") = py::none(), py::arg("load_state") = py::none(),
           py::arg("save_state") = py::none(), py::arg("state_only") = py::bool_(false),
           py::arg("passes") = py::none(), py::arg("on") = 1, py::arg("color") = py::none(),
-          py::arg("progress") = py::none(),
+          py::arg("lights") = "style", py::arg("progress") = py::none(),
           R"doc(Render a mesh with any of depict's renderers; returns (frames, report).
 
 mesh: a depict.Mesh or a mesh file's path. style: a preset name (toon, lambert, phong, xtoon-â€¦,
@@ -496,6 +500,7 @@ report["background"] in order they give the frame). on: stop-motion timing, 1 â€
 (--on): the marks re-laid every N frames, report["key_frames"] lists those frames.
 color: None (the style's "color"), "style", "material" or "tint" (--color: the mesh file's
 materials shaded by the style, or the style's colours tinted by them; docs/scenes.md).
+lights: "style" or "file" (--lights: the mesh file's directional, point and spot lights).
 progress: callable(label, done, total) (depict.render shows a tqdm bar when tqdm is installed).
 
 frames is a list of depict.Image (the pixels `depict render` writes for the same arguments);

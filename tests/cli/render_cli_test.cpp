@@ -292,6 +292,10 @@ TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
         {{"render", "builtin:sphere", "-o", out, "--color", "materials"},
          "colour source 'materials': give style, material or tint"},
         {{"render", "builtin:sphere"}, "-o/--output is required (or --list)"},
+        {{"render", "builtin:sphere", "-o", out, "--lights", "sun"},
+         "--lights sun: give style (the style's lights) or file"},
+        {{"render", "builtin:sphere", "-o", out, "--lights", "file"},
+         "the mesh file defines no light"},
         {{"render", "builtin:sphere", "--list", "-o", out}, "--list prints what the file holds"},
     };
     const fs::path cameras = test::data_file("usr/share/assimp/models/glTF2/cameras/Cameras.gltf");
@@ -379,6 +383,36 @@ TEST(CliRender, ListShowsTheFilesObjectsMaterialsTexturesAndCameras) {
     EXPECT_NE(c.out.find("cameras:\n  0 'nodes[1]' perspective 40.1°\n  1 'nodes[2]' orthographic"),
               std::string::npos)
         << c.out;
+}
+
+// --lights file: the file's lights replace the style's. Collada/lights.dae's key light is a
+// point lamp above its model's side (0, 1, −1): lit by it, the model's side toward −z is lighter
+// than the side toward +z, which the style's upper-left camera light does not give.
+TEST(CliRender, TheFilesLightsLightTheModel) {
+    DEPICT_REQUIRE_DATA(path, "usr/share/assimp/models/Collada/lights.dae");
+    test::TempDir dir;
+    for (const char* lights : {"style", "file"}) {
+        const fs::path out = dir / (std::string(lights) + ".png");
+        auto r = run_cli({"render", path.string(), "--style", "lambert", "--lights", lights,
+                          "--view", "-1,0,0", "--size", "160x120", "-o", out.string()});
+        ASSERT_EQ(r.code, 0) << r.err;
+    }
+    EXPECT_FALSE(test::read_text(dir / "style.png") == test::read_text(dir / "file.png"));
+    // Seen along −x (the view's right is −z): the right half lit more than the left.
+    const image::Image img = image::read_image(dir / "file.png");
+    const glm::vec4 bg = img.at(0, 0);
+    double left = 0, right = 0;
+    int nl = 0, nr = 0;
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) {
+            const glm::vec4 p = img.at(x, y);
+            if (glm::distance(p, bg) < 1e-3f) continue;
+            (x < img.width() / 2 ? left : right) += p.g;
+            ++(x < img.width() / 2 ? nl : nr);
+        }
+    ASSERT_GT(nl, 100);
+    ASSERT_GT(nr, 100);
+    EXPECT_GT(right / nr, left / nl + 0.05);
 }
 
 // A mesh without materials has white ones: every renderer gives the style's own picture when

@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "depict/core/error.h"
 #include "depict/core/file.h"
@@ -316,6 +317,58 @@ TEST(MeshIoData, MilkTruckMaterialsAreTheFilesMaterials) {
     EXPECT_EQ(objects_with["wheels"], 2);
     EXPECT_EQ(objects_with["glass"], 1);
     EXPECT_EQ(objects_with["truck"], 1);
+}
+
+// Collada/lights.dae (Blender, Z up): each light where its node's matrix puts it, read here
+// from the XML (the translation column; Z up turned to depict's Y up: (x, z, −y)); the kinds as
+// the file's <light> elements say (<point>, <directional>, <spot>; the <ambient> "Hemi" left
+// out, the style's ambient term does that), directional and spot ones pointing down their
+// node's −z (straight down here: the nodes are not turned).
+TEST(MeshIoData, ColladaLightsAreWhereTheirNodesPutThem) {
+    DEPICT_REQUIRE_DATA(path, kModels + "Collada/lights.dae");
+    const std::string xml = test::read_text(path);
+    ASSERT_NE(xml.find("<up_axis>Z_UP</up_axis>"), std::string::npos);
+    const TriangleMesh m = load_mesh(path.string());
+    std::map<std::string, const FileLight*> by_name;
+    for (const auto& l : m.lights) by_name[l.name] = &l;
+    int checked = 0;
+    for (const char* name : {"Lamp", "Sun", "Spot", "Hemi", "Area"}) {
+        const std::size_t def = xml.find(std::string("<light id=\"") + name + "-light\"");
+        ASSERT_NE(def, std::string::npos) << name;
+        std::string kind;
+        for (const char* k : {"point", "directional", "spot", "ambient"}) {
+            const std::size_t at = xml.find(std::string("<") + k + ">", def);
+            if (at != std::string::npos && (kind.empty() || at < xml.find("<" + kind + ">", def)))
+                kind = k;
+        }
+        if (kind == "ambient") {
+            EXPECT_EQ(by_name.count(name), 0u) << name << ": ambient lights are left out";
+            continue;
+        }
+        ASSERT_EQ(by_name.count(name), 1u) << name;
+        const FileLight& l = *by_name[name];
+        const FileLight::Type want = kind == "point"         ? FileLight::Type::Point
+                                     : kind == "directional" ? FileLight::Type::Directional
+                                                             : FileLight::Type::Spot;
+        EXPECT_EQ(l.type, want) << name;
+        const std::size_t node = xml.find(std::string("<node id=\"") + name + "\"");
+        const std::size_t mat = xml.find('>', xml.find("<matrix", node)) + 1;
+        std::istringstream in(xml.substr(mat, xml.find('<', mat) - mat));
+        float a[16];
+        for (float& v : a) in >> v;
+        const glm::vec3 z_up(a[3], a[7], a[11]);
+        const glm::vec3 expected(z_up.x, z_up.z, -z_up.y);
+        if (want != FileLight::Type::Directional) {
+            EXPECT_LT(glm::distance(l.position, expected), 1e-4f) << name;
+        }
+        if (want != FileLight::Type::Point) {
+            EXPECT_LT(glm::distance(l.direction, glm::vec3(0, -1, 0)), 1e-5f) << name;
+        }
+        EXPECT_EQ(l.color, glm::vec3(1.0f)) << name;
+        ++checked;
+    }
+    EXPECT_EQ(checked, 4);
+    EXPECT_EQ(m.lights.size(), 4u);
 }
 
 // A texture the file names but that is not there: the mesh loads, its material keeps its

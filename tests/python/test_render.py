@@ -178,3 +178,12 @@ def test_materials_and_file_cameras_are_the_clis(tmp_path):
                                             "--camera", "0")[0]
     with pytest.raises(depict.InputError, match="view and fov only without it"):
         depict.render(str(cams), "warm", size=SIZE, camera={"camera": "0", "view": (0, 0, -1)})
+
+
+def test_file_lights_are_the_clis(tmp_path):
+    lamp = data_file("deb/usr/share/assimp/models/Collada/lights.dae")
+    frames, _ = depict.render(str(lamp), "lambert", size=SIZE, lights="file")
+    assert frames[0].to_png() == cli_frames(tmp_path, str(lamp), "--style", "lambert",
+                                            "--lights", "file")[0]
+    with pytest.raises(depict.InputError, match="defines no light"):
+        depict.render("builtin:sphere", size=SIZE, lights="file")

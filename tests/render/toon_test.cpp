@@ -80,6 +80,53 @@ TEST(ToonRenderer, LambertBrightestPixelFacesTheLight) {
     EXPECT_GT(checked, 500);
 }
 
+// A spot at the eye aimed down the view axis, a 12° cone fading over its outer half: where a
+// pixel's ray is inside 6° the sphere is lit as Lambert (ambient + n·l), outside 12° it has
+// the ambient light only, and in between the fade lies between the two.
+TEST(ToonRenderer, ASpotLightsItsConeOnly) {
+    gl::headless_context();
+    SphereScene sc;
+    scene::Style style = scene::parse_style(
+        R"({"renderer": "lambert", "samples": 1, "background": "#00000000",
+            "lights": [{"type": "spot", "position": [0, 0, 0], "aim": [0, 0, -1], "cone": 12,
+                        "cone_blend": 0.5}]})",
+        "spot.json");
+    const ToonShading shading = toon_shading_from_style(style);
+    gl::MeshBuffer gpu(sc.mesh);
+    ToonRenderer r;
+    const image::Image img = r.render(gpu, sc.cam, style, shading, W, H);
+    const float t = std::tan(glm::radians(sc.cam.fov_y_deg) / 2);
+    int inside = 0, outside = 0, fade = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            auto n = sc.normal_at(x, y);
+            if (!n || n->z < 0.3f) continue;
+            const glm::vec3 ray = glm::normalize(glm::vec3(((x + 0.5f) / W * 2 - 1) * t * sc.aspect,
+                                                           (1 - (y + 0.5f) / H * 2) * t, -1.0f));
+            const float angle = glm::degrees(std::acos(-ray.z));
+            const float lit =
+                shading.base_color.g * (shading.ambient + std::max(0.0f, glm::dot(*n, -ray)));
+            const float dark = shading.base_color.g * shading.ambient;
+            const float g = img.at(x, y).g;
+            if (angle < 5.8f) {
+                ASSERT_NEAR(g, lit, 0.01f) << x << "," << y;
+                ++inside;
+            } else if (angle > 12.2f) {
+                ASSERT_NEAR(g, dark, 0.005f) << x << "," << y;
+                ++outside;
+            } else if (angle > 6.2f && angle < 11.8f) {
+                EXPECT_GT(g, dark - 0.005f);
+                EXPECT_LT(g, lit + 0.005f);
+                ++fade;
+            }
+        }
+    EXPECT_GT(inside, 200);
+    EXPECT_GT(outside, 2000);
+    EXPECT_GT(fade, 200);
+    EXPECT_THROW(scene::parse_style(R"({"lights": [{"type": "spot"}]})", "s.json"), InputError);
+    EXPECT_THROW(scene::parse_style(R"({"lights": [{"cone": 10}]})", "s.json"), InputError);
+}
+
 TEST(ToonRenderer, PhongIsLambertPlusTheHighlightOfTheReflectedLight) {
     // Everywhere on the analytic sphere: albedo (ambient + n·l) + specular (r·v)^shininess,
     // r the light reflected about n and v toward the eye; the highlight peaks where r = v.

@@ -99,6 +99,10 @@ json document_setting(const ParamSpec& s, const std::string& renderer, const jso
     }
     // Keys that need a sibling to mean anything.
     if (s.path == "toon.smooth") doc["toon"]["ramp"] = json::array({"#000000", "#ffffff"});
+    if (s.path == "lights[].cone" || s.path == "lights[].cone_blend") {
+        doc["lights"][0]["type"] = "spot";
+        doc["lights"][0]["position"] = json::array({0, 0, 1});
+    }
     return doc;
 }
 

@@ -112,6 +112,51 @@ std::vector<FileCamera> file_cameras(const aiScene* scene, const fs::path& path)
     return out;
 }
 
+// The file's lights in world space: placed by the node of the same name (aiLight's position
+// and direction are in its frame), the colour times the intensity as assimp gives it. Ambient
+// lights (the style's ambient term does that) and area lights are left out.
+std::vector<FileLight> file_lights(const aiScene* scene) {
+    std::vector<FileLight> out;
+    for (unsigned i = 0; i < scene->mNumLights; ++i) {
+        const aiLight* l = scene->mLights[i];
+        if (!l) continue;
+        FileLight fl;
+        if (l->mType == aiLightSource_DIRECTIONAL)
+            fl.type = FileLight::Type::Directional;
+        else if (l->mType == aiLightSource_POINT)
+            fl.type = FileLight::Type::Point;
+        else if (l->mType == aiLightSource_SPOT)
+            fl.type = FileLight::Type::Spot;
+        else
+            continue;
+        aiMatrix4x4 g;
+        if (const aiNode* n = scene->mRootNode->FindNode(l->mName)) {
+            g = n->mTransformation;
+            for (const aiNode* p = n->mParent; p; p = p->mParent) g = p->mTransformation * g;
+        }
+        const aiVector3D pos = g * l->mPosition;
+        aiVector3D dir = aiMatrix3x3(g) * l->mDirection;
+        if (fl.type != FileLight::Type::Point) {
+            if (!(dir.Length() > 1e-12f)) continue;  // no usable direction
+            dir.Normalize();
+        }
+        fl.name = l->mName.length > 0 ? l->mName.C_Str() : "light" + std::to_string(i);
+        fl.position = glm::vec3(pos.x, pos.y, pos.z);
+        fl.direction = fl.type == FileLight::Type::Point ? glm::vec3(0.0f, 0.0f, -1.0f)
+                                                         : glm::vec3(dir.x, dir.y, dir.z);
+        fl.color = glm::max(glm::vec3(l->mColorDiffuse.r, l->mColorDiffuse.g, l->mColorDiffuse.b),
+                            glm::vec3(0.0f));
+        constexpr float kDeg = 57.29577951308232f;
+        fl.outer_cone_deg = std::clamp(l->mAngleOuterCone * kDeg, 0.1f, 89.9f);
+        fl.inner_cone_deg = std::clamp(l->mAngleInnerCone * kDeg, 0.0f, fl.outer_cone_deg);
+        if (!std::isfinite(fl.position.x + fl.position.y + fl.position.z + fl.color.r + fl.color.g +
+                           fl.color.b + fl.outer_cone_deg + fl.inner_cone_deg))
+            continue;
+        out.push_back(fl);
+    }
+    return out;
+}
+
 // Textures larger than this on either side are read at a reduced size (a box filter), which
 // bounds what crosses from the reading child and what the GPU holds.
 constexpr int kMaxTextureSide = 4096;
@@ -295,6 +340,7 @@ TriangleMesh import_with_assimp(const fs::path& path, std::size_t max_triangles)
     };
     visit(scene->mRootNode, aiMatrix4x4());
     out.cameras = file_cameras(scene, path);
+    out.lights = file_lights(scene);
     if (scene->mNumMaterials > 0) out.materials = read_materials(scene, path);
     if (!out.has_materials()) out.object_material.clear();
     return out;
@@ -331,6 +377,23 @@ std::string serialize(const TriangleMesh& m) {
                              c.far_plane,
                              c.half_height,
                              0.0f};
+        w.bytes(v, sizeof v);
+    }
+    w.u64(m.lights.size());
+    for (const auto& l : m.lights) {
+        w.str(l.name);
+        const float v[12] = {static_cast<float>(l.type),
+                             l.position.x,
+                             l.position.y,
+                             l.position.z,
+                             l.direction.x,
+                             l.direction.y,
+                             l.direction.z,
+                             l.color.r,
+                             l.color.g,
+                             l.color.b,
+                             l.inner_cone_deg,
+                             l.outer_cone_deg};
         w.bytes(v, sizeof v);
     }
     w.u64(m.object_material.size());
@@ -388,6 +451,22 @@ TriangleMesh deserialize(const std::string& bytes, const std::string& name) {
             c.fov_y_deg = v[10], c.aspect = v[11], c.near_plane = v[12], c.far_plane = v[13];
             c.half_height = v[14];
             m.cameras.push_back(std::move(c));
+        }
+        const auto lights = r.u64();
+        if (lights > bytes.size() / 48) throw std::runtime_error("bad light count");
+        for (unsigned long long i = 0; i < lights; ++i) {
+            FileLight l;
+            l.name = r.str();
+            std::vector<float> v;
+            r.array(v, 12);
+            l.type = v[0] == 0.0f   ? FileLight::Type::Directional
+                     : v[0] == 2.0f ? FileLight::Type::Spot
+                                    : FileLight::Type::Point;
+            l.position = {v[1], v[2], v[3]};
+            l.direction = {v[4], v[5], v[6]};
+            l.color = {v[7], v[8], v[9]};
+            l.inner_cone_deg = v[10], l.outer_cone_deg = v[11];
+            m.lights.push_back(std::move(l));
         }
         r.array(m.object_material, r.u64());
         r.array(m.corner_uvs, r.u64());

@@ -33,6 +33,16 @@ struct FileCamera {
     float half_height = 0.0f;  //!< orthographic: half the view's height, in world units
 };
 
+//! \brief A light the mesh file defines, placed in world space by its node.
+struct FileLight {
+    std::string name;
+    enum class Type { Directional, Point, Spot } type = Type::Point;
+    glm::vec3 position{0.0f};                //!< point, spot
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};  //!< directional, spot: where the light travels
+    glm::vec3 color{1.0f};                   //!< linear RGB times the file's intensity
+    float inner_cone_deg = 0.0f, outer_cone_deg = 45.0f;  //!< spot: half-angles
+};
+
 //! \brief A texture a material uses, decoded: 8-bit RGBA in sRGB, rows from the top.
 struct Texture {
     std::string name;  //!< the file it came from, or "*N" for the file's embedded texture N
@@ -76,6 +86,8 @@ struct TriangleMesh {
     std::vector<float> attribute;
     //! The cameras the file defines, in its order (none for most formats).
     std::vector<FileCamera> cameras;
+    //! The lights the file defines (directional, point, spot; ambient and area lights left out).
+    std::vector<FileLight> lights;
     //! The file's materials (null: none, as for OBJ without MTL, PLY, STL, the built-ins).
     std::shared_ptr<const MaterialSet> materials;
     //! The material of each object (an index into materials->materials, or kNoMaterial);

@@ -57,15 +57,19 @@ void set_view_and_lights(gl::Program& program, const scene::Camera& cam, const s
     program.set("u_normal_matrix", glm::mat3(glm::inverseTranspose(view)));
     program.set("u_projection", cam.projection(aspect));
     const int count = static_cast<int>(std::min<std::size_t>(style.lights.size(), 8));
-    std::vector<glm::vec4> lights, colors;
+    std::vector<glm::vec4> lights, colors, spots;
     for (int i = 0; i < count; ++i) {
         const auto& l = style.lights[static_cast<std::size_t>(i)];
         lights.push_back(scene::view_space(l, cam));
-        colors.emplace_back(l.color * l.intensity, 1.0f);
+        float inner = 0.0f;
+        spots.push_back(scene::view_space_spot(l, cam, &inner));
+        // The colour's alpha carries the spot's inner cosine (where its fade ends).
+        colors.emplace_back(l.color * l.intensity, inner);
     }
     program.set("u_light_count", count);
     program.set_array("u_light", lights);
     program.set_array("u_light_color", colors);
+    program.set_array("u_light_spot", spots);
 }
 
 ObjectPoses::~ObjectPoses() {

@@ -1,17 +1,66 @@
 #include "depict/scene/light.h"
 
+#include <algorithm>
+#include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "depict/core/error.h"
 
 namespace depict::scene {
 
 glm::vec4 view_space(const Light& light, const Camera& cam) {
-    float w = light.type == Light::Type::Point ? 1.0f : 0.0f;
+    float w = light.type == Light::Type::Directional ? 0.0f : 1.0f;
     glm::vec3 v = light.vector;
     if (w == 0.0f) v = glm::normalize(v);
     if (light.space == Light::Space::Camera) return glm::vec4(v, w);
     glm::vec4 out = cam.view() * glm::vec4(v, w);
     if (w == 0.0f) out = glm::vec4(glm::normalize(glm::vec3(out)), 0.0f);
     return out;
+}
+
+std::vector<Light> lights_from_file(const mesh::TriangleMesh& mesh) {
+    if (mesh.lights.empty())
+        throw InputError(
+            "--lights file: the mesh file defines no light (directional, point or "
+            "spot)");
+    float brightest = 0.0f;
+    for (const auto& fl : mesh.lights)
+        brightest = std::max({brightest, fl.color.r, fl.color.g, fl.color.b});
+    std::vector<Light> out;
+    for (const auto& fl : mesh.lights) {
+        Light l;
+        l.space = Light::Space::World;
+        l.intensity = 1.0f;
+        l.color = brightest > 0.0f ? fl.color / brightest : glm::vec3(0.0f);
+        if (fl.type == mesh::FileLight::Type::Directional) {
+            l.type = Light::Type::Directional;
+            l.vector = -fl.direction;  // toward the light
+        } else {
+            l.type =
+                fl.type == mesh::FileLight::Type::Spot ? Light::Type::Spot : Light::Type::Point;
+            l.vector = fl.position;
+            l.aim = fl.direction;
+            l.cone_deg = fl.outer_cone_deg;
+            l.cone_blend = std::clamp(1.0f - fl.inner_cone_deg / fl.outer_cone_deg, 0.0f, 1.0f);
+        }
+        out.push_back(l);
+        if (out.size() == 8) break;  // the shaders' most
+    }
+    return out;
+}
+
+glm::vec4 view_space_spot(const Light& light, const Camera& cam, float* inner_cos) {
+    if (light.type != Light::Type::Spot) {
+        *inner_cos = 0.0f;
+        return glm::vec4(0.0f, 0.0f, 0.0f, -2.0f);
+    }
+    glm::vec3 aim = glm::normalize(light.aim);
+    if (light.space == Light::Space::World)
+        aim = glm::normalize(glm::vec3(cam.view() * glm::vec4(aim, 0.0f)));
+    const float outer = glm::radians(light.cone_deg);
+    *inner_cos = std::cos(outer * (1.0f - light.cone_blend));
+    return glm::vec4(aim, std::cos(outer));
 }
 
 }  // namespace depict::scene

@@ -249,14 +249,26 @@ Light parse_light(const StyleReader& r) {
     r.only_schema_keys();
     Light l;
     std::string type = r.choice("type");
-    l.type = type == "point" ? Light::Type::Point : Light::Type::Directional;
+    l.type = type == "point"  ? Light::Type::Point
+             : type == "spot" ? Light::Type::Spot
+                              : Light::Type::Directional;
     l.space = r.choice("space") == "world" ? Light::Space::World : Light::Space::Camera;
     if (l.type == Light::Type::Directional) {
         l.vector = r.vec3("direction", l.vector);
         if (!(glm::length(l.vector) > 0.0f)) r.fail(r.path_of("direction"), "must not be zero");
     } else {
-        if (!r.has("position")) r.fail(r.path_of("position"), "a point light needs a position");
+        if (!r.has("position"))
+            r.fail(r.path_of("position"), "a " + type + " light needs a position");
         l.vector = r.vec3("position", glm::vec3(0.0f));
+    }
+    if (l.type == Light::Type::Spot) {
+        l.aim = r.vec3("aim", l.aim);
+        if (!(glm::length(l.aim) > 0.0f)) r.fail(r.path_of("aim"), "must not be zero");
+        l.cone_deg = static_cast<float>(r.number("cone"));
+        l.cone_blend = static_cast<float>(r.number("cone_blend"));
+    } else {
+        for (const char* k : {"aim", "cone", "cone_blend"})
+            if (r.has(k)) r.fail(r.path_of(k), "only a spot light takes this");
     }
     l.color = glm::vec3(r.color("color"));
     l.intensity = static_cast<float>(r.number("intensity"));

@@ -95,10 +95,16 @@ std::vector<ParamSpec> build() {
                                                                                 "16"};
     b.list("lights", 0,
            "the lights; toon shading uses the first (the key light), others sum up to 8");
-    b.choice("lights[].type", "directional", {"directional", "point"}, "the kind of light");
+    b.choice("lights[].type", "directional", {"directional", "point", "spot"}, "the kind of light");
     b.add("lights[].direction", ParamType::Vec3, "toward a directional light").def =
         json::array({-0.4, 0.6, 0.7});
-    b.add("lights[].position", ParamType::Vec3, "where a point light is (a point light needs it)");
+    b.add("lights[].position", ParamType::Vec3,
+          "where a point or spot light is (a point or spot light needs it)");
+    b.add("lights[].aim", ParamType::Vec3, "spot: the direction it points along").def =
+        json::array({0, 0, -1});
+    b.number("lights[].cone", 30, 0.1, 89.9, "spot: the cone's half-angle, degrees");
+    b.number("lights[].cone_blend", 0.15, 0, 1,
+             "spot: the share of the cone over which the light fades toward its edge");
     b.choice("lights[].space", "camera", {"camera", "world"},
              "camera: x right, y up, z toward the viewer; world: the mesh's axes");
     b.color("lights[].color", "#ffffff", "the light's colour");

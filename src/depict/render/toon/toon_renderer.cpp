@@ -79,20 +79,24 @@ ToonShading toon_shading_from_style(const scene::Style& style) {
     return s;
 }
 
-ToonRenderer::ToonRenderer() { program_for(ToonShading::Mode::Toon, scene::ColorSource::Style); }
+ToonRenderer::ToonRenderer() {
+    program_for(ToonShading::Mode::Toon, scene::ColorSource::Style, false);
+}
 
-gl::Program& ToonRenderer::program_for(ToonShading::Mode mode, scene::ColorSource color) {
+gl::Program& ToonRenderer::program_for(ToonShading::Mode mode, scene::ColorSource color,
+                                       bool spots) {
     // TOON_SHADING in toon.frag: 0 Lambert, 1 toon, 2 Phong — the Mode's own numbers;
-    // MATERIAL_COLOR: the ColorSource's.
+    // MATERIAL_COLOR: the ColorSource's; LIGHT_SPOTS: whether a light is a spot.
     const int code = static_cast<int>(mode), colour = static_cast<int>(color);
-    auto it = programs_.find(code + 4 * colour);
+    const int key = code + 4 * colour + 16 * (spots ? 1 : 0);
+    auto it = programs_.find(key);
     if (it == programs_.end())
         it = programs_
-                 .emplace(
-                     code + 4 * colour,
-                     gl::Program({"mesh.vert", "toon.frag"}, gl::embedded_shader_sources(),
-                                 "#define TOON_SHADING " + std::to_string(code) +
-                                     "\n#define MATERIAL_COLOR " + std::to_string(colour) + "\n"))
+                 .emplace(key,
+                          gl::Program({"mesh.vert", "toon.frag"}, gl::embedded_shader_sources(),
+                                      "#define TOON_SHADING " + std::to_string(code) +
+                                          "\n#define MATERIAL_COLOR " + std::to_string(colour) +
+                                          "\n#define LIGHT_SPOTS " + (spots ? "1" : "0") + "\n"))
                  .first;
     return it->second;
 }
@@ -122,7 +126,9 @@ void ToonRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
                         int height) {
     frame_.begin(width, height, style.samples, style.background);
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    gl::Program& program = program_for(shading.mode, style.color);
+    bool spots = false;
+    for (const auto& l : style.lights) spots = spots || l.type == scene::Light::Type::Spot;
+    gl::Program& program = program_for(shading.mode, style.color, spots);
     program.use();
     set_view_and_lights(program, cam, style, aspect);
     poses_.bind(program);

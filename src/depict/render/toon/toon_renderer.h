@@ -73,7 +73,7 @@ class ToonRenderer {
 
   private:
     //! The program of a mode, compiled when first needed (toon's in the constructor).
-    gl::Program& program_for(ToonShading::Mode mode, scene::ColorSource color);
+    gl::Program& program_for(ToonShading::Mode mode, scene::ColorSource color, bool spots);
     std::map<int, gl::Program> programs_;
     FrameTargets frame_;
     ObjectPoses poses_;
