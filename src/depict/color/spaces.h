@@ -16,6 +16,11 @@ using glm::dvec3;
 
 //! \brief D65 white, Y = 1 (from its xy chromaticity, as sRGB defines it).
 dvec3 d65_white();
+
+//! \brief Relative luminance Y of a linear RGB colour (Rec. 709 / sRGB primaries).
+inline float luminance(float r, float g, float b) {
+    return 0.2126f * r + 0.7152f * g + 0.0722f * b;
+}
 //! \brief D50 white, Y = 1 (ICC profile connection space).
 dvec3 d50_white();
 

@@ -59,6 +59,17 @@ TriangleMesh finish(TriangleMesh m, const std::string& name) {
     return m;
 }
 
+// The world transform of the node named `name` (identity without one): cameras and lights are
+// placed by the node of their name.
+aiMatrix4x4 node_world(const aiScene* scene, const aiString& name) {
+    aiMatrix4x4 g;
+    if (const aiNode* n = scene->mRootNode->FindNode(name)) {
+        g = n->mTransformation;
+        for (const aiNode* p = n->mParent; p; p = p->mParent) g = p->mTransformation * g;
+    }
+    return g;
+}
+
 // The file's cameras in world space. aiCamera's pose is relative to the node of the same name;
 // its conventions differ by importer (checked on assimp-testmodels' glTF2/cameras/Cameras.gltf
 // and Collada/cameras.dae): mHorizontalFOV is the whole horizontal angle (not the half the
@@ -75,11 +86,7 @@ std::vector<FileCamera> file_cameras(const aiScene* scene, const fs::path& path)
     for (unsigned i = 0; i < scene->mNumCameras; ++i) {
         const aiCamera* c = scene->mCameras[i];
         if (!c) continue;
-        aiMatrix4x4 g;  // the node's world transform (identity without a node)
-        if (const aiNode* n = scene->mRootNode->FindNode(c->mName)) {
-            g = n->mTransformation;
-            for (const aiNode* p = n->mParent; p; p = p->mParent) g = p->mTransformation * g;
-        }
+        const aiMatrix4x4 g = node_world(scene, c->mName);
         const aiMatrix3x3 r(g);
         FileCamera fc;
         fc.name = c->mName.length > 0 ? c->mName.C_Str() : "camera" + std::to_string(i);
@@ -129,11 +136,7 @@ std::vector<FileLight> file_lights(const aiScene* scene) {
             fl.type = FileLight::Type::Spot;
         else
             continue;
-        aiMatrix4x4 g;
-        if (const aiNode* n = scene->mRootNode->FindNode(l->mName)) {
-            g = n->mTransformation;
-            for (const aiNode* p = n->mParent; p; p = p->mParent) g = p->mTransformation * g;
-        }
+        const aiMatrix4x4 g = node_world(scene, l->mName);
         const aiVector3D pos = g * l->mPosition;
         aiVector3D dir = aiMatrix3x3(g) * l->mDirection;
         if (fl.type != FileLight::Type::Point) {

@@ -382,8 +382,7 @@ void PatternRenderer::draw(const gl::MeshBuffer& mesh, const scene::Camera& cam,
         kind_ == PatternKind::Hatching ? static_cast<int>(ps.hatching.size()) : 0, material);
     program.use();
     if (material != 0)
-        bind_materials(program, mesh,
-                       0.2126f * ps.paper.r + 0.7152f * ps.paper.g + 0.0722f * ps.paper.b);
+        bind_materials(program, mesh, color::luminance(ps.paper.r, ps.paper.g, ps.paper.b));
     set_view_and_lights(program, cam, style, aspect);
     poses_.bind(program);
     const image::Image& ramp = ps.tone.ramp.empty() ? ToonShading::default_ramp() : ps.tone.ramp;

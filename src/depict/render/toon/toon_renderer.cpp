@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <string>
 
+#include "depict/color/spaces.h"
 #include "depict/core/error.h"
 #include "depict/gl/context.h"
 #include "depict/gl/shader_source.h"
@@ -109,8 +110,7 @@ void bind_materials(gl::Program& program, const gl::MeshBuffer& mesh, float styl
 
 float luminance_peak(const image::Image& img) {
     float peak = 0.0f;
-    for (const auto& p : img.pixels())
-        peak = std::max(peak, 0.2126f * p.r + 0.7152f * p.g + 0.0722f * p.b);
+    for (const auto& p : img.pixels()) peak = std::max(peak, color::luminance(p.r, p.g, p.b));
     return peak;
 }
 
