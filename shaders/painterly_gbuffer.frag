@@ -4,6 +4,8 @@
 // and the Gaussian curvature; (2) the object id + 1 (0: no surface) and |n·v| with the true
 // view vector (perspective: toward the eye from this point, not the view axis). Cleared to zeros.
 
+#include "common/view.glsl"
+
 in vec3 v_position;
 in vec3 v_normal;
 in vec3 v_dir1;
@@ -23,5 +25,5 @@ void main() {
     vec3 d = v_dir1 - dot(v_dir1, n) * n;
     float len = length(d);
     o_curvature = vec4(len > 0.0 ? d.xy / len : vec2(0.0), v_curvature);
-    o_object = vec4(float(v_object) + 1.0, abs(dot(n, normalize(-v_position))), 0.0, 1.0);
+    o_object = vec4(float(v_object) + 1.0, abs(dot(n, toward_viewer(v_position))), 0.0, 1.0);
 }

@@ -21,7 +21,7 @@ layout(location = 2) out vec4 o_motion;  // x, y in pixels, 0, 1
 void main() {
     vec3 n = shading_normal(v_normal);
     vec3 l = light_direction(0, v_position);
-    vec3 v = normalize(-v_position);
+    vec3 v = toward_viewer(v_position);
     float ndl = dot(n, l);
     float highlight = ndl > 0.0 ? pow(max(dot(reflect(-l, n), v), 0.0), u_shininess) : 0.0;
     o_normal = vec4(n, 1.0);

@@ -208,7 +208,7 @@ void main() {
     // The tone at n·l, lightened by the virtual back light toward silhouettes (small n·v) so
     // that marks stop short of them: one lookup in the table of both.
     float ndl = clamp(dot(n, light_direction(0, v_position)), 0.0, 1.0) * light_reach(0, v_position);
-    float ndv = abs(dot(n, normalize(-v_position)));
+    float ndv = abs(dot(n, toward_viewer(v_position)));
     float tone;
     vec3 surface = u_paper.rgb;
 #if PATTERN_REFERENCE

@@ -59,7 +59,7 @@ void main() {
         c += reach * max(dot(n, l), 0.0) * u_light_color[i].rgb * albedo.rgb;
 #if TOON_SHADING == 2
         vec3 r = reflect(-l, n);
-        c += dot(n, l) > 0.0 ? reach * u_specular * pow(max(dot(r, normalize(-v_position)), 0.0), u_shininess) * u_light_color[i].rgb : vec3(0.0);
+        c += dot(n, l) > 0.0 ? reach * u_specular * pow(max(dot(r, toward_viewer(v_position)), 0.0), u_shininess) * u_light_color[i].rgb : vec3(0.0);
 #endif
     }
     o_color = vec4(c, albedo.a);

@@ -73,6 +73,7 @@ depict_test_runner(depict_gl_tests "gl"
   gl/framebuffer_test.cpp
   render/toon_test.cpp
   render/material_test.cpp
+  render/orthographic_test.cpp
   render/xtoon_test.cpp
   render/pattern_render_test.cpp
   render/painterly_test.cpp

@@ -101,6 +101,9 @@ void CameraOptions::add_to(CLI::App& sub) {
                    "A camera the mesh file defines (glTF, Collada, FBX, …), by name or index, "
                    "instead of the automatic framing: its position, direction, field of view "
                    "and clip planes (a wrong name lists the file's cameras)");
+    sub.add_flag("--orthographic", orthographic,
+                 "Frame the model with an orthographic view (parallel rays along --view) "
+                 "instead of a perspective one");
 }
 
 void CameraOptions::validate() const {
@@ -111,6 +114,10 @@ void CameraOptions::validate() const {
         throw InputError(
             "--camera takes the file camera's direction and field of view: "
             "give --view and --fov only without it");
+    if (orthographic && !camera.empty())
+        throw InputError("--orthographic frames the model itself: give it without --camera");
+    if (orthographic && fov_option && fov_option->count() > 0)
+        throw InputError("--orthographic has no field of view: give --fov only without it");
     try {
         scene::ObjectMotion::parse(object_motion, std::numeric_limits<std::uint32_t>::max());
     } catch (const InputError& e) {
@@ -179,7 +186,7 @@ scene::Camera file_camera(const mesh::TriangleMesh& mesh, const std::string& whi
 scene::Camera CameraOptions::base(const mesh::TriangleMesh& mesh, float aspect) const {
     if (!camera.empty()) return file_camera(mesh, camera);
     const glm::vec3 direction = view.empty() ? glm::vec3(-0.35f, -0.35f, -1.0f) : parse_view(view);
-    return scene::frame_model(mesh, aspect, direction, fov);
+    return scene::frame_model(mesh, aspect, direction, fov, 1.08f, orthographic);
 }
 
 scene::Shot CameraOptions::shot(const mesh::TriangleMesh& mesh, float aspect,

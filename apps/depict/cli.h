@@ -85,13 +85,17 @@ struct CameraOptions {
     float fov = 35.0f;
     //! --camera NAME|INDEX: a camera the mesh file defines, instead of the automatic framing.
     std::string camera;
+    //! --orthographic: the automatic framing with parallel rays (no --fov).
+    bool orthographic = false;
     CLI::Option* view_option = nullptr;  //!< to tell a given --view or --fov from the default
     CLI::Option* fov_option = nullptr;
 
-    //! \brief Add --frames, --camera-path, --object-motion, --view, --fov to a sub-command.
+    //! \brief Add --frames, --camera-path, --object-motion, --view, --fov, --camera,
+    //! --orthographic to a sub-command.
     void add_to(CLI::App& sub);
-    //! \brief \throw InputError for --frames or --fov out of range, or a malformed
-    //! --object-motion (its object ids are checked by object_animation).
+    //! \brief \throw InputError for --frames or --fov out of range, --fov or --camera beside
+    //! --orthographic, or a malformed --object-motion (its object ids are checked by
+    //! object_animation).
     void validate() const;
     //! \brief --object-motion for `mesh`. \throw InputError for an object it does not have.
     ObjectAnimation object_animation(const mesh::TriangleMesh& mesh) const;
@@ -99,8 +103,9 @@ struct CameraOptions {
     //! else moves (no --object-motion, and `other_motion` false: e.g. a moving light).
     scene::CameraPath camera_path(bool other_motion = false) const;
     //! \brief The camera at time 0: the file's camera named by --camera, or one framing
-    //! `mesh` from --view (or the default direction). \throw InputError for a --camera the
-    //! file does not define (the message lists those it does) or an orthographic one.
+    //! `mesh` from --view (or the default direction), perspective or --orthographic.
+    //! \throw InputError for a --camera the file does not define (the message lists those it
+    //! does).
     scene::Camera base(const mesh::TriangleMesh& mesh, float aspect) const;
     //! \brief The whole shot: the camera path from base(), the objects' motion, the lights
     //! turning `light_orbit_deg` by the end. \throw InputError as object_animation.

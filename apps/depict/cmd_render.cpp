@@ -113,7 +113,10 @@ int list_mesh(const RenderOptions& o, const Common& common) {
                                 {"type", c.orthographic ? "orthographic" : "perspective"},
                                 {"eye", {c.eye.x, c.eye.y, c.eye.z}},
                                 {"direction", {c.direction.x, c.direction.y, c.direction.z}}};
-            if (!c.orthographic) j["fov_y_deg"] = c.fov_y_deg;
+            if (c.orthographic)
+                j["half_height"] = c.half_height;
+            else
+                j["fov_y_deg"] = c.fov_y_deg;
             cameras.push_back(j);
         }
         print_json({{"mesh", o.mesh},

@@ -110,15 +110,16 @@ std::pair<int, int> as_size(const py::object& o) {
     return cli::parse_size(std::to_string(s.first) + "x" + std::to_string(s.second), "size");
 }
 
-// The camera keywords: view (X,Y,Z toward the model), fov, path, object_motion.
+// The camera keywords: view (X,Y,Z toward the model), fov, path, object_motion, camera,
+// orthographic.
 cli::CameraOptions camera_options(const py::object& camera, int frames) {
     cli::CameraOptions c;
     c.frames = frames;
     if (!camera.is_none()) {
         if (!py::isinstance<py::dict>(camera))
             throw InputError(
-                "camera: expected a dict with view, fov, path, object_motion and camera (any of "
-                "them)");
+                "camera: expected a dict with view, fov, path, object_motion, camera and "
+                "orthographic (any of them)");
         for (auto [k, v] : camera.cast<py::dict>()) {
             const std::string key = py::str(k);
             if (key == "view") {
@@ -140,9 +141,13 @@ cli::CameraOptions camera_options(const py::object& camera, int frames) {
                 c.object_motion = v.cast<std::string>();
             } else if (key == "camera") {  // a camera of the file, by name or index
                 c.camera = py::str(v).cast<std::string>();
+            } else if (key == "orthographic") {
+                if (!py::isinstance<py::bool_>(v))
+                    throw InputError("camera orthographic: expected True or False");
+                c.orthographic = v.cast<bool>();
             } else {
                 throw InputError("camera: unknown key '" + key +
-                                 "' (view, fov, path, object_motion, camera)");
+                                 "' (view, fov, path, object_motion, camera, orthographic)");
             }
         }
         const py::dict d = camera.cast<py::dict>();
@@ -150,6 +155,12 @@ cli::CameraOptions camera_options(const py::object& camera, int frames) {
             throw InputError(
                 "camera: a camera of the file takes its own direction and field of view: give "
                 "view and fov only without it");
+        if (c.orthographic && !c.camera.empty())
+            throw InputError(
+                "camera: orthographic frames the model itself: give it without a camera of the "
+                "file");
+        if (c.orthographic && d.contains("fov"))
+            throw InputError("camera: orthographic has no field of view: give fov only without it");
     }
     c.validate();
     return c;
@@ -455,7 +466,10 @@ makes one from arrays (normals computed when not given).)doc")
                     d["orthographic"] = c.orthographic;
                     d["eye"] = py::make_tuple(c.eye.x, c.eye.y, c.eye.z);
                     d["direction"] = py::make_tuple(c.direction.x, c.direction.y, c.direction.z);
-                    d["fov_y_deg"] = c.fov_y_deg;
+                    if (c.orthographic)
+                        d["half_height"] = c.half_height;
+                    else
+                        d["fov_y_deg"] = c.fov_y_deg;
                     out.append(d);
                 }
                 return out;
@@ -482,7 +496,7 @@ makes one from arrays (normals computed when not given).)doc")
 mesh: a depict.Mesh or a mesh file's path. style: a preset name (toon, lambert, phong, xtoon-…,
 painterly, halftone, hatching, paper, …), a style JSON file or a dict (docs/style-reference.md).
 size: (width, height). camera: a dict of camera (a camera of the file, by name or index: --camera),
-view (X, Y, Z toward the model), fov (degrees), path
+view (X, Y, Z toward the model), fov (degrees), orthographic (True: parallel rays), path
 (orbit:DEG[,ELEV] pan:DX,DY zoom:F dolly:F roll:DEG keyframes:FILE.json, joined with '+'),
 object_motion (OBJECT:spin:DEG[,AXIS] …). frames: along the path (orbit:360 by default when
 several frames and nothing else moves). seed: same seed, same pixels. samples: antialiasing

@@ -1,4 +1,6 @@
 // X-Toon detail maps (thesis §2.2.1, §2.2.2, §2.4): D ∈ [0, 1], 1 = full detail.
+#include "common/view.glsl"
+
 const int MAP_NONE = 0;
 const int MAP_DEPTH = 1;       // D = 1 − log(z / zmin) / log(r), z along the focal axis
 const int MAP_FOCUS = 2;       // two-sided depth of field around zc, z = distance to the eye
@@ -32,16 +34,20 @@ float power(float x, float e, int exponent) {
 
 // The quantity each map is a function of — depth along the focal axis, the squared distance to
 // the eye (`fold` 1) or the distance (2), |n·v| and v·r with v = −p/|p| (the dot product scaled
-// instead of the vector normalised), the motion or attribute value. detail_value applies the
+// instead of the vector normalised; orthographic: v = +z and the distance is the depth), the
+// motion or attribute value. detail_value applies the
 // map's formula to it; a folded map (xtoon.cpp fold_plan) instead looks up the layer's texture,
 // resampled along it on the CPU, so no logarithm or power is evaluated per fragment. Motion and
 // attribute maps are linear in their value (`fold` 3): the original texture's row is linear in
 // it, and the texture's clamp is the map's.
 float detail_proxy(int map, int fold, vec3 p, vec3 n, vec3 l, float attr, float motion) {
+    bool ortho = orthographic_view();
     if (map == MAP_DEPTH) return -p.z;
-    if (map == MAP_FOCUS) return fold == 1 ? dot(p, p) : length(p);
-    if (map == MAP_SILHOUETTE) return abs(dot(n, p)) * inversesqrt(dot(p, p));
-    if (map == MAP_HIGHLIGHT) return -dot(p, reflect(-l, n)) * inversesqrt(dot(p, p));
+    if (map == MAP_FOCUS) return ortho ? (fold == 1 ? p.z * p.z : -p.z)
+                                       : (fold == 1 ? dot(p, p) : length(p));
+    if (map == MAP_SILHOUETTE) return ortho ? abs(n.z) : abs(dot(n, p)) * inversesqrt(dot(p, p));
+    if (map == MAP_HIGHLIGHT)
+        return ortho ? reflect(-l, n).z : -dot(p, reflect(-l, n)) * inversesqrt(dot(p, p));
     if (map == MAP_MOTION) return motion;
     if (map == MAP_ATTRIBUTE) return attr;
     return 0.0;

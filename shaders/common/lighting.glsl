@@ -2,6 +2,8 @@
 // (w = 1); u_light_color[i].rgb is linear colour times intensity. A spot (scene/light.h):
 // u_light_spot[i] its aim and the cosine of its cone's half-angle (w = -2 for other lights),
 // u_light_color[i].a the cosine where its fade toward the cone's edge ends.
+#include "common/view.glsl"
+
 const int MAX_LIGHTS = 8;
 uniform int u_light_count;
 uniform vec4 u_light[MAX_LIGHTS];

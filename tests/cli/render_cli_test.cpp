@@ -297,6 +297,8 @@ TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
         {{"render", "builtin:sphere", "-o", out, "--lights", "file"},
          "the mesh file defines no light"},
         {{"render", "builtin:sphere", "--list", "-o", out}, "--list prints what the file holds"},
+        {{"render", "builtin:sphere", "-o", out, "--orthographic", "--fov", "20"},
+         "--orthographic has no field of view"},
     };
     const fs::path cameras = test::data_file("usr/share/assimp/models/glTF2/cameras/Cameras.gltf");
     if (!cameras.empty()) {
@@ -305,7 +307,8 @@ TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
                          "no such camera (its cameras: 0 'nodes[1]' perspective 40.1°, 1 "
                          "'nodes[2]' orthographic)"});
         cases.push_back({{"render", c, "-o", out, "--camera", "7"}, "no such camera"});
-        cases.push_back({{"render", c, "-o", out, "--camera", "1"}, "is orthographic"});
+        cases.push_back({{"render", c, "-o", out, "--camera", "1", "--orthographic"},
+                         "--orthographic frames the model itself: give it without --camera"});
         cases.push_back({{"render", c, "-o", out, "--camera", "0", "--view", "0,0,-1"},
                          "give --view and --fov only without it"});
         cases.push_back({{"render", c, "-o", out, "--camera", "nodes[1]", "--fov", "20"}, "--fov"});
@@ -352,6 +355,45 @@ TEST(CliRender, AFileCameraFramesThePictureAsTheFileSays) {
         EXPECT_TRUE(covered(100 - half_near + 4, row_near - 2)) << which;
         EXPECT_FALSE(covered(100 - half_near - 4, row_near - 2)) << which;
     }
+}
+
+// The file's orthographic camera (Cameras.gltf's second: xmag = ymag = 1 at (0.5, 0.5, 3)):
+// parallel rays put the square's x in [0, 1] at columns 50 to 150 of 200 whatever the depth,
+// its near edge (y = 0) at row 150 and its far edge (y = 0.707) at row 79.3, where the
+// perspective camera's rows differ (the far edge foreshortened).
+TEST(CliRender, AnOrthographicFileCameraProjectsAlongParallelRays) {
+    DEPICT_REQUIRE_DATA(path, "usr/share/assimp/models/glTF2/cameras/Cameras.gltf");
+    test::TempDir dir;
+    const fs::path out = dir / "ortho.png";
+    auto r = run_cli(
+        {"render", path.string(), "--camera", "nodes[2]", "--size", "200x200", "-o", out.string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const image::Image img = image::read_image(out);
+    const glm::vec4 bg = img.at(0, 0);
+    auto covered = [&](double x, double y) {
+        return glm::distance(img.at(static_cast<int>(x), static_cast<int>(y)), bg) > 0.05f;
+    };
+    const double row_near = 150.0, row_far = 100.0 - (std::sqrt(0.5) - 0.5) * 100.0;
+    for (const double row : {row_far + 3, 0.5 * (row_near + row_far), row_near - 3}) {
+        EXPECT_TRUE(covered(53, row)) << row;
+        EXPECT_TRUE(covered(147, row)) << row;
+        EXPECT_FALSE(covered(47, row)) << row;
+        EXPECT_FALSE(covered(153, row)) << row;
+    }
+    EXPECT_FALSE(covered(100, row_near + 3));
+    EXPECT_FALSE(covered(100, row_far - 3));
+    // --orthographic frames a model itself: a sphere's outline is a circle of its own radius,
+    // which fills the picture's height up to the framing's margin (1.08).
+    const fs::path sphere = dir / "sphere.png";
+    r = run_cli({"render", "builtin:sphere", "--orthographic", "--style", "toon", "--size",
+                 "216x216", "-o", sphere.string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const image::Image s = image::read_image(sphere);
+    const glm::vec4 sbg = s.at(0, 0);
+    double area = 0;
+    for (int y = 0; y < s.height(); ++y)
+        for (int x = 0; x < s.width(); ++x) area += glm::distance(s.at(x, y), sbg) > 0.05f;
+    EXPECT_NEAR(std::sqrt(area / M_PI), 108.0 / 1.08, 1.5);
 }
 
 // render FILE --list: the file as authored, nothing written — the milk truck's five objects

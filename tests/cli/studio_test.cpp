@@ -162,6 +162,35 @@ TEST(Studio, MaterialsColourTheStudiosPictureAsTheyColourTheClis) {
     }
 }
 
+// Orthographic views in the studio: the file's orthographic camera and --orthographic give the
+// CLI's bytes; `camera perspective` then `camera orthographic` (the panel's checkbox) comes back
+// to the same view, the perspective one in between a different picture.
+TEST(Studio, OrthographicViewsAreTheClis) {
+    REQUIRE_XVFB();
+    DEPICT_REQUIRE_DATA(cams, "usr/share/assimp/models/glTF2/cameras/Cameras.gltf");
+    TempDir dir;
+    auto r =
+        run_studio(dir.path(), {cams.string(), "--camera", "nodes[2]", "--size", "120x90", "--exec",
+                                "screenshot file.png; camera perspective; screenshot "
+                                "persp.png; camera orthographic; screenshot back.png; quit"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    auto cli = test::run_cli({"render", cams.string(), "--camera", "nodes[2]", "--size", "120x90",
+                              "-o", (dir / "cli_file.png").string(), "-q"});
+    ASSERT_EQ(cli.code, 0) << cli.err;
+    EXPECT_TRUE(same_bytes(dir / "file.png", dir / "cli_file.png"));
+    EXPECT_FALSE(same_bytes(dir / "file.png", dir / "persp.png"));
+    EXPECT_LT(test::fraction_different(image::read_image(dir / "file.png"),
+                                       image::read_image(dir / "back.png"), 2.0f / 255.0f),
+              2e-3);
+    r = run_studio(dir.path(), {"builtin:pair", "--orthographic", "--size", "120x90", "--style",
+                                "xtoon-plastic", "--exec", "screenshot o.png; quit"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    cli = test::run_cli({"render", "builtin:pair", "--orthographic", "--size", "120x90", "--style",
+                         "xtoon-plastic", "-o", (dir / "cli_o.png").string(), "-q"});
+    ASSERT_EQ(cli.code, 0) << cli.err;
+    EXPECT_TRUE(same_bytes(dir / "o.png", dir / "cli_o.png"));
+}
+
 TEST(Studio, SetChangesThePictureAndSaveStyleRoundTripsThroughTheCli) {
     REQUIRE_XVFB();
     TempDir dir;

@@ -142,7 +142,8 @@ TEST(MeshIoData, StanfordBunnyFromNpm) {
 // perspective camera, yfov 0.7 rad, and an orthographic one, ymag 1, both at (0.5, 0.5, 3) looking
 // down −z): in world space once (assimp 5.2 also copies the node's translation into the
 // camera), and the square's corners, turned by the file's quaternion here, land where a pinhole
-// at that pose with that yfov puts them, within half a pixel.
+// at that pose with that yfov puts them, and where parallel rays of that height put them, within
+// half a pixel.
 TEST(MeshIoData, GltfCamerasProjectTheSquareWhereTheFileSays) {
     DEPICT_REQUIRE_DATA(path, "usr/share/assimp/models/glTF2/cameras/Cameras.gltf");
     const TriangleMesh m = load_mesh(path.string());
@@ -177,7 +178,20 @@ TEST(MeshIoData, GltfCamerasProjectTheSquareWhereTheFileSays) {
         EXPECT_NEAR(px, ex, 0.5) << corner.x << "," << corner.y;
         EXPECT_NEAR(py, ey, 0.5) << corner.x << "," << corner.y;
     }
-    EXPECT_THROW(scene::camera_from_file(m.cameras[1], m), InputError);
+    // The orthographic camera (xmag = ymag = 1: one unit each side of its axis): the corners
+    // land at their offsets from (0.5, 0.5), one unit to half the picture, whatever their depth.
+    const scene::Camera ortho = scene::camera_from_file(m.cameras[1], m);
+    EXPECT_TRUE(ortho.orthographic);
+    const glm::mat4 ovp = ortho.projection(1.0f) * ortho.view();
+    for (const glm::dvec3 corner :
+         {glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(1, 1, 0), glm::dvec3(0, 1, 0)}) {
+        const glm::dvec3 p(corner.x, corner.y * std::cos(angle), corner.y * std::sin(angle));
+        const double ex = (p.x - 0.5 + 1.0) * 0.5 * size, ey = (1.0 - (p.y - 0.5)) * 0.5 * size;
+        const glm::vec4 c = ovp * glm::vec4(glm::vec3(p), 1.0f);
+        EXPECT_NEAR((c.x / c.w + 1.0) * 0.5 * size, ex, 0.5) << corner.x << "," << corner.y;
+        EXPECT_NEAR((1.0 - c.y / c.w) * 0.5 * size, ey, 0.5) << corner.x << "," << corner.y;
+        EXPECT_GT(ortho.depth(glm::vec3(p)), ortho.near_plane);
+    }
 }
 
 // Accessor `i` of a glTF 2 document as floats (FLOAT or UNSIGNED_SHORT components), read

@@ -178,6 +178,22 @@ def test_materials_and_file_cameras_are_the_clis(tmp_path):
                                             "--camera", "0")[0]
     with pytest.raises(depict.InputError, match="view and fov only without it"):
         depict.render(str(cams), "warm", size=SIZE, camera={"camera": "0", "view": (0, 0, -1)})
+    assert cameras[1]["half_height"] == pytest.approx(1.0)
+    frames, _ = depict.render(str(cams), "xtoon-plastic", size=SIZE, camera={"camera": 1})
+    assert frames[0].to_png() == cli_frames(tmp_path, str(cams), "--style", "xtoon-plastic",
+                                            "--camera", "nodes[2]")[0]
+
+
+def test_orthographic_framing_is_the_clis(tmp_path):
+    for style in ("toon", "painterly"):
+        frames, _ = depict.render("builtin:pair", style, size=SIZE,
+                                  camera={"orthographic": True, "view": (1, -0.5, -1)})
+        assert frames[0].to_png() == cli_frames(tmp_path, "builtin:pair", "--style", style,
+                                                "--orthographic", "--view", "1,-0.5,-1")[0]
+    with pytest.raises(depict.InputError, match="no field of view"):
+        depict.render("builtin:sphere", size=SIZE, camera={"orthographic": True, "fov": 20})
+    with pytest.raises(depict.InputError, match="expected True or False"):
+        depict.render("builtin:sphere", size=SIZE, camera={"orthographic": 1})
 
 
 def test_file_lights_are_the_clis(tmp_path):

@@ -49,6 +49,20 @@ TEST(CameraPath, DollyZoomPanRoll) {
     EXPECT_LT(dist(combo.eye, glm::vec3(2, 0, 0)), 1e-4f);
 }
 
+TEST(CameraPath, OrthographicZoomAndDollyNarrowTheView) {
+    // Moving an orthographic camera changes nothing seen: zoom and dolly scale its height, by
+    // the factor at the end and a power of it on the way.
+    Camera o = base();
+    o.orthographic = true;
+    o.half_height = 3.0f;
+    EXPECT_NEAR(CameraPath::parse("zoom:2").at(o, 1.0f, 1.0f).half_height, 1.5f, 1e-5f);
+    EXPECT_NEAR(CameraPath::parse("zoom:4").at(o, 0.5f, 1.0f).half_height, 1.5f, 1e-5f);
+    const Camera d = CameraPath::parse("dolly:0.5").at(o, 1.0f, 1.0f);
+    EXPECT_NEAR(d.half_height, 1.5f, 1e-5f);
+    EXPECT_NEAR(glm::length(d.eye - d.target), 2.0f, 1e-5f);
+    EXPECT_NEAR(CameraPath::parse("orbit:90").at(o, 1.0f, 1.0f).half_height, 3.0f, 1e-6f);
+}
+
 TEST(CameraPath, KeyframesInterpolate) {
     test::TempDir dir;
     test::write_text(dir / "k.json", R"([{"t":0,"eye":[0,0,4],"target":[0,0,0],"fov":30},

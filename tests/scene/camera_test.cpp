@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <glm/matrix.hpp>
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
 #include "depict/mesh/procedural.h"
@@ -77,6 +77,53 @@ TEST(FrameModel, ClipPlanesHugTheModel) {
     EXPECT_LT(cam.near_plane, d - 1.0f);
     EXPECT_GT(cam.far_plane, d + 1.0f);
     EXPECT_LT(cam.far_plane, d + 1.2f);
+}
+
+// An orthographic camera maps a point's offset from the view axis to the picture linearly,
+// half_height world units to half the picture's height, whatever its depth; the view vector is
+// the same everywhere, against the focal axis.
+TEST(Camera, OrthographicProjectsAlongParallelRays) {
+    Camera c;
+    c.eye = {0, 0, 5};
+    c.target = {0, 0, 0};
+    c.orthographic = true;
+    c.half_height = 2.0f;
+    c.near_plane = 1.0f;
+    c.far_plane = 9.0f;
+    const float aspect = 1.5f;
+    const glm::mat4 pv = c.projection(aspect) * c.view();
+    for (const float z : {-3.0f, 0.0f, 3.5f}) {
+        const glm::vec4 q = pv * glm::vec4(1.5f, -0.5f, z, 1.0f);
+        EXPECT_NEAR(q.w, 1.0f, 1e-6f);
+        EXPECT_NEAR(q.x, 1.5f / (2.0f * aspect), 1e-6f) << z;
+        EXPECT_NEAR(q.y, -0.5f / 2.0f, 1e-6f) << z;
+        // Depth maps to [-1, 1] between the planes, linearly.
+        EXPECT_NEAR(q.z, -1.0f + 2.0f * ((5.0f - z) - 1.0f) / 8.0f, 1e-5f) << z;
+        EXPECT_NEAR(glm::distance(c.toward_viewer({1.5f, -0.5f, z}), glm::vec3(0, 0, 1)), 0.0f,
+                    1e-6f);
+    }
+    c.orthographic = false;
+    EXPECT_NEAR(glm::distance(c.toward_viewer({0, 3, 1}), glm::normalize(glm::vec3(0, -3, 4))),
+                0.0f, 1e-6f);
+}
+
+// An orthographic framing of a sphere: its outline, a circle of the sphere's own radius (no
+// perspective: r / half_height of the half picture), fills the smaller side up to the margin.
+TEST(FrameModel, OrthographicFramingFitsTheSphereToTheMargin) {
+    const float r = 2.0f, margin = 1.1f, aspect = 4.0f / 3.0f;
+    mesh::TriangleMesh sphere = mesh::make_sphere(r, 64, 128);
+    for (auto& p : sphere.positions) p += glm::vec3(1, 2, 3);
+    const Camera cam =
+        frame_model(sphere, aspect, glm::vec3(0.3f, -0.2f, -1.0f), 35.0f, margin, true);
+    ASSERT_TRUE(cam.orthographic);
+    EXPECT_NEAR(cam.half_height, r * margin, 2e-3f * r);
+    const glm::mat4 pv = cam.projection(aspect) * cam.view();
+    for (const auto& p : sphere.positions) {
+        const glm::vec4 c = pv * glm::vec4(p, 1.0f);
+        ASSERT_GT(cam.depth(p), cam.near_plane);
+        ASSERT_LT(cam.depth(p), cam.far_plane);
+        ASSERT_LE(std::hypot(c.x * aspect, c.y), 1.0f / margin + 1e-4f);
+    }
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "depict/core/error.h"
 #include "depict/core/file.h"
@@ -204,6 +206,8 @@ void Session::camera(const std::string& move) {
     CameraOffsets& o = offsets_;
     if (move == "reset") {
         o = {};
+    } else if (move == "orthographic" || move == "perspective") {
+        orthographic_ = move == "orthographic";
     } else {
         const auto colon = move.find(':');
         const std::string name = move.substr(0, colon);
@@ -244,7 +248,8 @@ void Session::camera(const std::string& move) {
             o.roll += v[0];
         } else {
             throw InputError("camera " + move +
-                             ": expected orbit:YAW[,PITCH], pan:DX,DY, dolly:F, roll:DEG or reset");
+                             ": expected orbit:YAW[,PITCH], pan:DX,DY, dolly:F, roll:DEG, reset, "
+                             "orthographic or perspective");
         }
     }
     live_ = true;
@@ -271,6 +276,15 @@ bool Session::light(const glm::vec3& d) {
 scene::Camera Session::camera_at(int i) const {
     const float radius = mesh_.bounding_radius();
     scene::Camera b = setup_.base;
+    // Another projection: the target as large in the picture in both (the view's height there).
+    const float half_angle = glm::radians(b.fov_y_deg) * 0.5f;
+    if (orthographic_ && *orthographic_ && !b.orthographic) {
+        b.orthographic = true;
+        b.half_height = glm::length(b.target - b.eye) * std::tan(half_angle);
+    } else if (orthographic_ && !*orthographic_ && b.orthographic) {
+        b.orthographic = false;
+        b.eye = b.target - b.focal_axis() * (b.half_height / std::tan(half_angle));
+    }
     if (!offsets_.identity())
         b = scene::CameraPath::parse(fmt::format("orbit:{},{}+dolly:{}+pan:{},{}+roll:{}",
                                                  offsets_.yaw, offsets_.pitch, offsets_.dolly,

@@ -74,10 +74,12 @@ class Session {
     int reloads() const { return reloads_; }
 
     // [SECTION] Camera
-    //! \brief Move the camera: orbit:YAW[,PITCH] pan:DX,DY dolly:F roll:DEG (relative), reset.
-    //! \throw InputError for a malformed move.
+    //! \brief Move the camera: orbit:YAW[,PITCH] pan:DX,DY dolly:F roll:DEG (relative), reset;
+    //! or change its projection: orthographic, perspective (the target keeps its size in the
+    //! picture). \throw InputError for a malformed move.
     void camera(const std::string& move);
     const CameraOffsets& offsets() const { return offsets_; }
+    bool orthographic() const { return camera_at(frame_).orthographic; }
     //! \brief The key light's direction (camera space).
     bool light(const glm::vec3& direction);
 
@@ -124,6 +126,7 @@ class Session {
     std::string style_file_, error_;
     std::unique_ptr<render::StyleRenderer> renderer_;
     CameraOffsets offsets_;
+    std::optional<bool> orthographic_;  //!< the projection chosen here (none: the shot's own)
     image::Image picture_;
     int frame_ = 0;
     int drawn_ = -1;        // the frame the renderer's state is at (-1: none yet)

@@ -757,6 +757,10 @@ int run_studio(const StudioOptions& o, const Common& common) {
                         "drag: orbit, right drag: pan, wheel: dolly,\n"
                         "shift drag: roll, ctrl drag: the key light");
                     if (ImGui::Button("reset view")) session.camera("reset");
+                    ImGui::SameLine();
+                    bool ortho = session.orthographic();
+                    if (ImGui::Checkbox("orthographic", &ortho))
+                        session.camera(ortho ? "orthographic" : "perspective");
                     glm::vec3 l = session.style().lights.front().vector;
                     if (ImGui::DragFloat3("key light", &l.x, 0.01f)) session.light(l);
                 }

@@ -198,6 +198,7 @@ void ParticleTree::build(std::uint32_t node, std::vector<std::uint32_t>& items, 
 struct ParticleTree::View {
     glm::mat4 vp;
     float focal_px, half_w, half_h, margin, min_size;
+    bool orthographic;   //!< clip w is 1 everywhere: sizes do not shrink with depth
     std::size_t budget;  //!< the most anchors one share of the tree may add
 };
 
@@ -211,14 +212,16 @@ struct SphereView {
 };
 
 SphereView view_sphere(const glm::mat4& vp, float focal_px, float half_w, float half_h,
-                       float margin, glm::vec3 c, float r) {
+                       float margin, bool orthographic, glm::vec3 c, float r) {
     SphereView v;
     const glm::vec4 clip = vp * glm::vec4(c, 1.0f);
-    if (clip.w + r <= 1e-6f) return v;  // wholly behind the eye
-    if (clip.w <= r) {                  // the eye is in (or at) the sphere: refine
-        v.diameter = INFINITY;
-        v.visible = true;
-        return v;
+    if (!orthographic) {  // (orthographic: no eye to be behind or inside; clip.w is 1)
+        if (clip.w + r <= 1e-6f) return v;  // wholly behind the eye
+        if (clip.w <= r) {                  // the eye is in (or at) the sphere: refine
+            v.diameter = INFINITY;
+            v.visible = true;
+            return v;
+        }
     }
     v.diameter = 2.0f * r * focal_px / clip.w;
     const float x = clip.x / clip.w * half_w, y = clip.y / clip.w * half_h;
@@ -275,7 +278,8 @@ void ParticleTree::visit(const View& v, std::uint32_t id, std::vector<Anchor>& o
     const SphereView sv =
         nd.child_count == 0
             ? view_triangle(v.vp, v.half_w, v.half_h, v.margin, &corners_[nd.first_child])
-            : view_sphere(v.vp, v.focal_px, v.half_w, v.half_h, v.margin, nd.centre, nd.radius);
+            : view_sphere(v.vp, v.focal_px, v.half_w, v.half_h, v.margin, v.orthographic, nd.centre,
+                          nd.radius);
     if (!sv.visible || !(sv.diameter > v.min_size * nd.threshold)) return;
     if (nd.child_count > 0) {
         for (std::uint32_t c = nd.first_child + nd.child_count; c-- > nd.first_child;)
@@ -297,7 +301,9 @@ void ParticleTree::select(const glm::mat4& vp, int width, int height, float min_
     v.half_w = 0.5f * static_cast<float>(width);
     v.half_h = 0.5f * static_cast<float>(height);
     // |row 1 of P·V| = P[1][1] for a rigid view: the focal length in half-heights.
+    // (Orthographic: pixels per world unit, the same at every depth.)
     v.focal_px = glm::length(glm::vec3(vp[0][1], vp[1][1], vp[2][1])) * v.half_h;
+    v.orthographic = vp[0][3] == 0.0f && vp[1][3] == 0.0f && vp[2][3] == 0.0f;
     v.margin = margin;
     v.min_size = min_size;
     v.budget = max_anchors;

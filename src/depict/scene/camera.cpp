@@ -25,10 +25,17 @@ glm::mat4 Camera::view() const {
 }
 
 glm::mat4 Camera::projection(float aspect) const {
+    if (orthographic)
+        return glm::ortho(-half_height * aspect, half_height * aspect, -half_height, half_height,
+                          near_plane, far_plane);
     return glm::perspective(glm::radians(fov_y_deg), aspect, near_plane, far_plane);
 }
 
 float Camera::depth(const glm::vec3& p) const { return glm::dot(p - eye, focal_axis()); }
+
+glm::vec3 Camera::toward_viewer(const glm::vec3& p) const {
+    return orthographic ? -focal_axis() : glm::normalize(eye - p);
+}
 
 void fit_clip_planes(Camera& cam, const glm::vec3& center, float radius) {
     float d = cam.depth(center);
@@ -52,13 +59,22 @@ float ndc_extent(const mesh::TriangleMesh& mesh, const Camera& cam, float aspect
 }  // namespace
 
 Camera frame_model(const mesh::TriangleMesh& mesh, float aspect, glm::vec3 direction,
-                   float fov_y_deg, float margin) {
+                   float fov_y_deg, float margin, bool orthographic) {
     Camera cam;
     cam.fov_y_deg = fov_y_deg;
     const glm::vec3 c = mesh.bounds().center();
     const float r = std::max(mesh.bounding_radius(), 1e-6f);
     const glm::vec3 dir = glm::normalize(direction);
     cam.target = c;
+    if (orthographic) {
+        // The projection is linear: the extent at half height 1, times the margin, is the one.
+        cam.orthographic = true;
+        cam.eye = c - dir * (3.0f * r);
+        cam.half_height = 1.0f;
+        fit_clip_planes(cam, c, r);
+        cam.half_height = std::max(ndc_extent(mesh, cam, aspect) * margin, 1e-6f * r);
+        return cam;
+    }
     // Far enough for the bounding sphere to fit: a safe start.
     float half_v = glm::radians(fov_y_deg) * 0.5f;
     float half = std::min(half_v, std::atan(std::tan(half_v) * aspect));
@@ -77,15 +93,20 @@ Camera frame_model(const mesh::TriangleMesh& mesh, float aspect, glm::vec3 direc
 }
 
 Camera camera_from_file(const mesh::FileCamera& fc, const mesh::TriangleMesh& mesh) {
-    if (fc.orthographic)
-        throw InputError("it is orthographic; depict renders perspective views only so far");
-    if (!(fc.fov_y_deg > 1.0f && fc.fov_y_deg < 170.0f))
+    if (fc.orthographic && !(fc.half_height > 0.0f))
+        throw InputError("it is orthographic with no height");
+    if (!fc.orthographic && !(fc.fov_y_deg > 1.0f && fc.fov_y_deg < 170.0f))
         throw InputError(
             fmt::format("its field of view, {:.2f}°, is outside (1°, 170°)", fc.fov_y_deg));
     Camera cam;
     cam.eye = fc.eye;
     cam.up = fc.up;
-    cam.fov_y_deg = fc.fov_y_deg;
+    if (fc.orthographic) {
+        cam.orthographic = true;
+        cam.half_height = fc.half_height;
+    } else {
+        cam.fov_y_deg = fc.fov_y_deg;
+    }
     const glm::vec3 centre = mesh.bounds().center();
     const float radius = std::max(mesh.bounding_radius(), 1e-6f);
     const float ahead = std::max(glm::dot(centre - fc.eye, fc.direction), 1e-3f * radius);

@@ -160,12 +160,16 @@ Camera CameraPath::at(const Camera& base, float t, float radius) const {
             }
             case CameraMove::Kind::Zoom: {
                 float k = std::pow(m.a, t);
+                cam.half_height /= k;  // what an orthographic view zooms
                 float half = glm::radians(cam.fov_y_deg) * 0.5f;
                 cam.fov_y_deg = glm::degrees(2.0f * std::atan(std::tan(half) / k));
                 break;
             }
             case CameraMove::Kind::Dolly:
                 cam.eye = cam.target + (cam.eye - cam.target) * std::pow(m.a, t);
+                // Moving an orthographic camera changes nothing seen: it narrows the view as
+                // much, as coming closer would (what a wheel over an orthographic view does).
+                cam.half_height *= std::pow(m.a, t);
                 break;
             case CameraMove::Kind::Roll:
                 cam.roll_deg += m.a * t;

@@ -5,10 +5,10 @@
 //! normalised time t = frame / (frames − 1) (t = 0 for a single frame):
 //!   orbit:DEG[,ELEVATION_DEG]  turn around the target about the up axis
 //!   pan:DX,DY                  move eye and target sideways, in units of the framing radius
-//!   zoom:FACTOR                narrow the field of view by FACTOR at the end
-//!   dolly:FACTOR               multiply the eye-target distance by FACTOR at the end
-//!   roll:DEG                   rotate about the focal axis
-//!   keyframes:FILE.json        [{"t":0,"eye":[x,y,z],"target":[...],"fov":35}, ...], linear
+//!   zoom:FACTOR                narrow the field of view (orthographic: its height) by FACTOR
+//!   dolly:FACTOR               multiply the eye-target distance (orthographic: the height) by
+//!   FACTOR roll:DEG                   rotate about the focal axis keyframes:FILE.json
+//!   [{"t":0,"eye":[x,y,z],"target":[...],"fov":35}, ...], linear
 //! Example: `orbit:360`, `orbit:90+dolly:0.6`.
 
 #include <string>

@@ -29,6 +29,7 @@ std::uint64_t Shot::fingerprint() const {
         h.add(c.near_plane);
         h.add(c.far_plane);
         h.add(c.roll_deg);
+        if (c.orthographic) h.add(c.half_height);  // perspective shots keep their fingerprints
         h.add_all(models(i));
     }
     return h.value();

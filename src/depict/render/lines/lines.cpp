@@ -61,13 +61,22 @@ struct Touch {
 
 // World → pixel projection with linear depth (the clip w).
 struct Projector {
-    glm::mat4 vp;
+    glm::mat4 vp, view;
     float width, height, near_plane;
-    // x, y in pixels (y down), z = depth along the focal axis.
+    bool orthographic;  // depth is then affine in screen space, not its inverse
+    Projector(const scene::Camera& cam, int w, int h)
+        : vp(cam.projection(static_cast<float>(w) / static_cast<float>(h)) * cam.view()),
+          view(cam.view()),
+          width(static_cast<float>(w)),
+          height(static_cast<float>(h)),
+          near_plane(cam.near_plane),
+          orthographic(cam.orthographic) {}
+    // x, y in pixels (y down), z = depth along the focal axis (clip w in perspective).
     vec3 operator()(vec3 p) const {
         vec4 c = vp * vec4(p, 1.0f);
-        if (!(c.w > near_plane)) return vec3(0.0f, 0.0f, -1.0f);
-        return {(c.x / c.w * 0.5f + 0.5f) * width, (0.5f - c.y / c.w * 0.5f) * height, c.w};
+        const float z = orthographic ? -(view * vec4(p, 1.0f)).z : c.w;
+        if (!(z > near_plane)) return vec3(0.0f, 0.0f, -1.0f);
+        return {(c.x / c.w * 0.5f + 0.5f) * width, (0.5f - c.y / c.w * 0.5f) * height, z};
     }
 };
 
@@ -148,9 +157,7 @@ void rasterize_depth(const mesh::TriangleMesh& m, const scene::Camera& cam, int 
                      std::vector<vec3>& s, std::vector<std::vector<std::uint32_t>>& binned) {
     depth.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), kInf);
     if (ids) ids->assign(depth.size(), -1);
-    const Projector proj{
-        cam.projection(static_cast<float>(width) / static_cast<float>(height)) * cam.view(),
-        static_cast<float>(width), static_cast<float>(height), cam.near_plane};
+    const Projector proj(cam, width, height);
     s.resize(m.positions.size());
     parallel_for(
         0, s.size(), [&](std::size_t i) { s[i] = proj(m.positions[i]); }, 4096);
@@ -190,7 +197,10 @@ void rasterize_depth(const mesh::TriangleMesh& m, const scene::Camera& cam, int 
             const float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
             if (!(std::abs(area) > 1e-12f)) continue;
             const float inv = 1.0f / area;
-            const float iw0 = 1.0f / a.z, iw1 = 1.0f / b.z, iw2 = 1.0f / c.z;
+            // Depth is not linear in screen space in perspective; its inverse is.
+            const bool affine = proj.orthographic;
+            const float iw0 = affine ? a.z : 1.0f / a.z, iw1 = affine ? b.z : 1.0f / b.z,
+                        iw2 = affine ? c.z : 1.0f / c.z;
             // Barycentrics are affine in the pixel position: step them along each row.
             const float d0x = -(c.y - b.y) * inv, d1x = -(a.y - c.y) * inv;
             for (int y = iy0; y <= iy1; ++y) {
@@ -201,8 +211,8 @@ void rasterize_depth(const mesh::TriangleMesh& m, const scene::Camera& cam, int 
                 for (int x = ix0; x <= ix1; ++x, w0 += d0x, w1 += d1x) {
                     const float w2 = 1.0f - w0 - w1;
                     if (w0 < 0.0f || w1 < 0.0f || w2 < 0.0f) continue;
-                    // Depth is not linear in screen space; its inverse is.
-                    const float z = 1.0f / (w0 * iw0 + w1 * iw1 + w2 * iw2);
+                    const float zi = w0 * iw0 + w1 * iw1 + w2 * iw2;
+                    const float z = affine ? zi : 1.0f / zi;
                     const std::size_t at = static_cast<std::size_t>(y) * width + x;
                     if (z < depth[at]) {
                         depth[at] = z;
@@ -252,8 +262,7 @@ class Extractor {
           segments_(ws.segments),
           depth_(ws.depth),
           face_id_(ws.face_id),
-          proj_{cam.projection(static_cast<float>(width) / static_cast<float>(height)) * cam.view(),
-                static_cast<float>(width), static_cast<float>(height), cam.near_plane} {}
+          proj_(cam, width, height) {}
 
     drawing::Drawing run(LineStats* stats) {
         collect_segments();
@@ -285,7 +294,11 @@ class Extractor {
         segments_.clear();
         const auto& W = lm_.welded_;
         const auto& S = lm_.smooth_;
-        const vec3 eye = cam_.eye;
+        // Toward the viewer, not normalised: toward the eye, or against the view axis when the
+        // view is orthographic.
+        const vec3 eye = cam_.eye, back = -cam_.focal_axis();
+        const bool ortho = cam_.orthographic;
+        auto viewer = [&](const vec3& p) { return ortho ? back : eye - p; };
         const std::size_t ns = S.positions.size();
         const bool want_sil = o_.kinds & kSilhouette, want_sug = o_.kinds & kSuggestive;
         auto& ndotv = ws_.ndotv;
@@ -295,7 +308,7 @@ class Extractor {
         parallel_for(
             0, ns,
             [&](std::size_t i) {
-                ndotv[i] = glm::dot(S.normals[i], glm::normalize(eye - S.positions[i]));
+                ndotv[i] = glm::dot(S.normals[i], glm::normalize(viewer(S.positions[i])));
             },
             4096);
         if (want_sug) {
@@ -304,7 +317,7 @@ class Extractor {
             parallel_for(
                 0, ns,
                 [&](std::size_t i) {
-                    const vec3 v = glm::normalize(eye - S.positions[i]);
+                    const vec3 v = glm::normalize(viewer(S.positions[i]));
                     const vec3 n = S.normals[i];
                     const float ndv = glm::dot(n, v);
                     const vec3 w = v - ndv * n;
@@ -370,8 +383,8 @@ class Extractor {
                 if (o_.kinds & kBorder) kind = 2;
             } else if (e.crease) {
                 const vec3 mid = 0.5f * (a + b);
-                const bool front0 = glm::dot(lm_.face_normals_[e.f0], eye - mid) > 0.0f;
-                const bool front1 = glm::dot(lm_.face_normals_[e.f1], eye - mid) > 0.0f;
+                const bool front0 = glm::dot(lm_.face_normals_[e.f0], viewer(mid)) > 0.0f;
+                const bool front1 = glm::dot(lm_.face_normals_[e.f1], viewer(mid)) > 0.0f;
                 if (front0 != front1 && want_sil)
                     kind = 0;
                 else if (o_.kinds & kCrease)

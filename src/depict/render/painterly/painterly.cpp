@@ -478,8 +478,12 @@ void PainterlyRenderer::paint_layer(std::size_t index, const scene::Camera& cam,
         if (clip.w > 0.0f)
             px = glm::vec2((clip.x / clip.w * 0.5f + 0.5f) * width,
                            (clip.y / clip.w * 0.5f + 0.5f) * height);
+        // The eye depth: clip w in perspective; orthographic, undone from clip z.
+        const float depth = cam.orthographic ? 0.5f * (clip.z * (cam.far_plane - cam.near_plane) +
+                                                       cam.far_plane + cam.near_plane)
+                                             : clip.w;
         glm::vec4* si = &in[kVec4PerInput * i];
-        si[0] = glm::vec4(px, clip.w, 0.0f);
+        si[0] = glm::vec4(px, depth, 0.0f);
         if (!exact) continue;  // visibility only: no jitter
         // One stream per stroke id and layer: each attribute its own draws, in a fixed order
         // (the later ones drawn after the first, so adding them changed no earlier stroke).

@@ -145,8 +145,8 @@ Projected project(const SurfaceSample& s, const scene::Camera& cam, const glm::m
                   int width, int height) {
     Projected p;
     const glm::vec4 clip = view_proj * glm::vec4(s.position, 1.0f);
-    p.front = glm::dot(s.normal, cam.eye - s.position) > 0.0f;
-    p.before_near = clip.w > cam.near_plane;
+    p.front = glm::dot(s.normal, cam.toward_viewer(s.position)) > 0.0f;
+    p.before_near = (cam.orthographic ? cam.depth(s.position) : clip.w) > cam.near_plane;
     if (clip.w <= 0) return p;
     const glm::dvec3 ndc = glm::dvec3(clip) / static_cast<double>(clip.w);
     p.pixel = glm::dvec2((ndc.x * 0.5 + 0.5) * width, (0.5 - ndc.y * 0.5) * height);
@@ -171,12 +171,13 @@ SampleMatch match_samples(const std::vector<SurfaceSample>& samples, std::uint32
         o.normal = glm::mat3(model) * s.normal;  // rigid or uniformly scaled: the sign suffices
         return o;
     };
-    // n·v (or n·v / distance²) of a placed sample seen from `eye`.
-    auto weight = [weights](const SurfaceSample& q, glm::vec3 eye) {
-        const glm::vec3 to_eye = eye - q.position;
-        const float d2 = glm::dot(to_eye, to_eye);
-        const float facing = std::max(
-            0.0f, glm::dot(glm::normalize(q.normal), to_eye) / std::sqrt(std::max(d2, 1e-20f)));
+    // n·v (or n·v / distance², what a sample's area shrinks by in the picture: n·v alone in an
+    // orthographic view) of a placed sample seen by `cam`.
+    auto weight = [weights](const SurfaceSample& q, const scene::Camera& cam) {
+        const glm::vec3 to_eye = cam.eye - q.position;
+        const float d2 = cam.orthographic ? 1.0f : glm::dot(to_eye, to_eye);
+        const float facing =
+            std::max(0.0f, glm::dot(glm::normalize(q.normal), cam.toward_viewer(q.position)));
         return static_cast<double>(weights == SampleWeights::Facing ? facing : facing / d2);
     };
     const double mx = 0.5 * (relax - 1.0) * width, my = 0.5 * (relax - 1.0) * height;
@@ -201,7 +202,7 @@ SampleMatch match_samples(const std::vector<SurfaceSample>& samples, std::uint32
             set->cur.push_back(c.pixel);
             // The mean over the two frames.
             if (weights != SampleWeights::None)
-                set->weight.push_back(0.5 * (weight(sp, prev.eye) + weight(sc, cur.eye)));
+                set->weight.push_back(0.5 * (weight(sp, prev) + weight(sc, cur)));
         }
     }
     return m;

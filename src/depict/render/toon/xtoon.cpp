@@ -533,7 +533,8 @@ ResolvedDetail XToonRenderer::resolve(const DetailMap& d, const scene::Camera& c
     ResolvedDetail out;
     out.d = d;
     const float radius = radius_;
-    const float dist = glm::length(center_ - cam.eye);
+    // Orthographic views measure depth and the focus along the view axis (detail.glsl).
+    const float dist = cam.orthographic ? cam.depth(center_) : glm::length(center_ - cam.eye);
     float& zmin = out.d.zmin;
     float& r = out.d.r;
     switch (d.kind) {
@@ -551,7 +552,7 @@ ResolvedDetail XToonRenderer::resolve(const DetailMap& d, const scene::Camera& c
                                                glm::min(*d.focus_uv * glm::vec2(width, height),
                                                         glm::vec2(width - 1, height - 1)))
                                 : center_;
-            out.zc = glm::length(f - cam.eye);
+            out.zc = cam.orthographic ? cam.depth(f) : glm::length(f - cam.eye);
             if (zmin <= 0) zmin = 0.1f * radius;
             if (r <= 1) r = 6.0f;
             const float zmin_m = out.zc - zmin, zmax_m = out.zc - r * zmin;
