@@ -46,6 +46,7 @@ depict_test_runner(depict_tests ""
   mesh/io_test.cpp
   scene/camera_test.cpp
   scene/camera_path_test.cpp
+  scene/animation_test.cpp
   scene/object_motion_test.cpp
   scene/style_test.cpp
   scene/style_schema_test.cpp

@@ -83,9 +83,18 @@ mesh::MeshLimits MeshInputOptions::checked() const {
     return l;
 }
 
-void CameraOptions::add_to(CLI::App& sub) {
-    sub.add_option("--frames", frames, "Number of frames along the camera path")
-        ->capture_default_str();
+void CameraOptions::add_to(CLI::App& sub, bool with_fps) {
+    frames_option =
+        sub.add_option("--frames", frames,
+                       "Number of frames along the camera path (with --animation: as many as "
+                       "the animation lasts unless given)")
+            ->capture_default_str();
+    sub.add_option("--animation", animation,
+                   "Play a keyframe animation of the mesh file (glTF, Collada, FBX, 3DS …), by "
+                   "name or index: its objects (and its camera, with --camera) move as its keys "
+                   "say (render --list shows them)");
+    if (with_fps)
+        sub.add_option("--fps", fps, "--animation: frames per second")->capture_default_str();
     sub.add_option("--camera-path", path,
                    "Camera motion: orbit:DEG[,ELEV] pan:DX,DY zoom:F dolly:F roll:DEG "
                    "keyframes:FILE.json, joined with '+' (default orbit:360 for several frames "
@@ -114,6 +123,7 @@ void CameraOptions::validate() const {
         throw InputError(
             "--camera takes the file camera's direction and field of view: "
             "give --view and --fov only without it");
+    if (!(fps > 0.0 && fps <= 1000.0)) throw InputError("--fps must be in (0, 1000]");
     if (orthographic && !camera.empty())
         throw InputError("--orthographic frames the model itself: give it without --camera");
     if (orthographic && fov_option && fov_option->count() > 0)
@@ -134,18 +144,28 @@ ObjectAnimation CameraOptions::object_animation(const mesh::TriangleMesh& mesh) 
     }
     for (const auto& b : mesh::object_bounds(mesh)) a.centres.push_back(b.center());
     a.radius = mesh.bounding_radius();
+    a.file = file_animation;
     return a;
 }
 
 std::vector<glm::mat4> ObjectAnimation::at_frame(int i, int n) const {
-    if (motion.empty()) return {};
-    return motion.at(scene::CameraPath::frame_time(i, n), centres, radius);
+    return scene::object_models(motion, centres, radius, file.get(), i, n);
+}
+
+void CameraOptions::adopt(const mesh::TriangleMesh& mesh) {
+    if (animation.empty()) return;
+    file_animation = std::make_shared<scene::FileAnimation>(
+        mesh.nodes, scene::find_animation(mesh, animation), fps);
+    if (!frames_given && !(frames_option && frames_option->count() > 0))
+        frames = file_animation->frame_count();
 }
 
 scene::CameraPath CameraOptions::camera_path(bool other_motion) const {
     // Several frames and nothing else moving: the camera turns round the model.
-    return scene::CameraPath::parse(
-        path.empty() && frames > 1 && object_motion.empty() && !other_motion ? "orbit:360" : path);
+    return scene::CameraPath::parse(path.empty() && frames > 1 && object_motion.empty() &&
+                                            animation.empty() && !other_motion
+                                        ? "orbit:360"
+                                        : path);
 }
 
 std::string describe_camera(const mesh::FileCamera& c, std::size_t index) {
@@ -156,8 +176,8 @@ std::string describe_camera(const mesh::FileCamera& c, std::size_t index) {
 
 namespace {
 
-// The file's camera named (or numbered) `which`, as a depict camera looking at `mesh`.
-scene::Camera file_camera(const mesh::TriangleMesh& mesh, const std::string& which) {
+// The file's camera named (or numbered) `which`.
+std::size_t file_camera_index(const mesh::TriangleMesh& mesh, const std::string& which) {
     const auto& cams = mesh.cameras;
     if (cams.empty()) throw InputError("--camera " + which + ": the mesh file defines no camera");
     std::size_t k = cams.size();
@@ -173,20 +193,50 @@ scene::Camera file_camera(const mesh::TriangleMesh& mesh, const std::string& whi
         throw InputError("--camera " + which +
                          ": the mesh file has no such camera (its cameras: " + list + ")");
     }
+    return k;
+}
+
+// That camera as a depict camera looking at `extent` (the mesh, or what its animation sweeps).
+scene::Camera file_camera(const mesh::TriangleMesh& mesh, const std::string& which,
+                          const mesh::TriangleMesh& extent) {
+    const auto& cams = mesh.cameras;
+    const std::size_t k = file_camera_index(mesh, which);
     try {
-        return scene::camera_from_file(cams[k], mesh);
+        return scene::camera_from_file(cams[k], extent);
     } catch (const InputError& e) {
         throw InputError(
             fmt::format("--camera {}: camera {} '{}': {}", which, k, cams[k].name, e.reason()));
     }
 }
 
+// What an animation sweeps: the corners of each object's box at every frame (the mesh itself
+// when nothing is keyed), for the framing and the clip planes to hold the whole shot.
+mesh::TriangleMesh swept(const mesh::TriangleMesh& mesh, const scene::FileAnimation* animation,
+                         int frames) {
+    if (!animation) return mesh;
+    const std::vector<mesh::Bounds> boxes = mesh::object_bounds(mesh);
+    mesh::TriangleMesh out;
+    for (int i = 0; i < frames; ++i) {
+        const std::vector<glm::mat4> models = animation->object_models(animation->time(i));
+        for (std::size_t k = 0; k < boxes.size(); ++k)
+            for (int c = 0; c < 8; ++c) {
+                const glm::vec3 p((c & 1) ? boxes[k].max.x : boxes[k].min.x,
+                                  (c & 2) ? boxes[k].max.y : boxes[k].min.y,
+                                  (c & 4) ? boxes[k].max.z : boxes[k].min.z);
+                out.positions.push_back(glm::vec3(
+                    (k < models.size() ? models[k] : glm::mat4(1.0f)) * glm::vec4(p, 1.0f)));
+            }
+    }
+    return out;
+}
+
 }  // namespace
 
 scene::Camera CameraOptions::base(const mesh::TriangleMesh& mesh, float aspect) const {
-    if (!camera.empty()) return file_camera(mesh, camera);
+    const mesh::TriangleMesh shot_extent = swept(mesh, file_animation.get(), frames);
+    if (!camera.empty()) return file_camera(mesh, camera, shot_extent);
     const glm::vec3 direction = view.empty() ? glm::vec3(-0.35f, -0.35f, -1.0f) : parse_view(view);
-    return scene::frame_model(mesh, aspect, direction, fov, 1.08f, orthographic);
+    return scene::frame_model(shot_extent, aspect, direction, fov, 1.08f, orthographic);
 }
 
 scene::Shot CameraOptions::shot(const mesh::TriangleMesh& mesh, float aspect,
@@ -195,11 +245,16 @@ scene::Shot CameraOptions::shot(const mesh::TriangleMesh& mesh, float aspect,
     s.frames = frames;
     s.path = camera_path(light_orbit_deg != 0.0f);
     s.base = base(mesh, aspect);
-    s.radius = mesh.bounding_radius();
+    const mesh::TriangleMesh shot_extent = swept(mesh, file_animation.get(), frames);
+    s.radius = shot_extent.bounding_radius();
+    s.model_centre = shot_extent.bounds().center();
     const ObjectAnimation a = object_animation(mesh);
     s.motion = a.motion;
     s.centres = a.centres;
     s.light_orbit_deg = light_orbit_deg;
+    s.animation = file_animation;
+    if (!camera.empty() && file_animation)
+        s.file_camera = mesh.cameras[file_camera_index(mesh, camera)];
     return s;
 }
 

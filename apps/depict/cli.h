@@ -15,6 +15,7 @@
 #include "depict/drawing/svg.h"
 #include "depict/mesh/io.h"
 #include "depict/mesh/mesh.h"
+#include "depict/scene/animation.h"
 #include "depict/scene/camera.h"
 #include "depict/scene/camera_path.h"
 #include "depict/scene/object_motion.h"
@@ -68,19 +69,27 @@ std::string frame_path(const std::filesystem::path& out, int i, int n);
 //! \brief Parse --view X,Y,Z (a direction toward the model). \throw InputError.
 glm::vec3 parse_view(const std::string& s);
 
-//! \brief The camera options of the verbs that look at a mesh (render, lines).
-//! \brief Objects moving on their own over the frames (--object-motion).
+//! \brief Objects moving over the frames: the file's keys (--animation), then --object-motion.
 struct ObjectAnimation {
     scene::ObjectMotion motion;
+    std::shared_ptr<const scene::FileAnimation> file;
     std::vector<glm::vec3> centres;  //!< per object, its bounding-box centre
     float radius = 1.0f;
-    bool empty() const { return motion.empty(); }
+    bool empty() const { return motion.empty() && !file; }
     //! \brief The objects' model matrices at frame i of n (empty when nothing moves).
     std::vector<glm::mat4> at_frame(int i, int n) const;
 };
 
+//! \brief The camera options of the verbs that look at a mesh (render, lines, the studio).
 struct CameraOptions {
     int frames = 1;
+    //! --animation NAME|INDEX: the file's keyframe animation to play, at `fps` frames a second
+    //! (render's --fps, which also sets a video's rate).
+    std::string animation;
+    double fps = 24.0;
+    std::shared_ptr<const scene::FileAnimation> file_animation;  //!< set by adopt()
+    CLI::Option* frames_option = nullptr;
+    bool frames_given = false;  //!< frames is the count even with an animation (Python)
     std::string path, view, object_motion;
     float fov = 35.0f;
     //! --camera NAME|INDEX: a camera the mesh file defines, instead of the automatic framing.
@@ -91,8 +100,11 @@ struct CameraOptions {
     CLI::Option* fov_option = nullptr;
 
     //! \brief Add --frames, --camera-path, --object-motion, --view, --fov, --camera,
-    //! --orthographic to a sub-command.
-    void add_to(CLI::App& sub);
+    //! --orthographic, --animation (and --fps unless the verb has its own) to a sub-command.
+    void add_to(CLI::App& sub, bool with_fps = true);
+    //! \brief Take `mesh`'s animation named by --animation (and, without --frames, as many
+    //! frames as it lasts). \throw InputError for an animation the file does not have.
+    void adopt(const mesh::TriangleMesh& mesh);
     //! \brief \throw InputError for --frames or --fov out of range, --fov or --camera beside
     //! --orthographic, or a malformed --object-motion (its object ids are checked by
     //! object_animation).

@@ -48,41 +48,41 @@ int run_lines(const LinesOptions& o, const Common& common) {
     lo.crease_angle_deg = o.crease;
     lo.suggestive_threshold = o.suggestive;
     lo.stroke_width = o.width;
-    scene::CameraPath path = o.camera.camera_path();
-    if (!o.camera.view.empty()) parse_view(o.camera.view);  // a bad --view fails before loading
+    o.camera.camera_path();  // a bad path or --view fails before loading
+    if (!o.camera.view.empty()) parse_view(o.camera.view);
     mesh::TriangleMesh m = mesh::load_mesh(o.mesh, o.mesh_input.checked());
-    const ObjectAnimation objects = o.camera.object_animation(m);
-    for (int i = 0; i < o.camera.frames; ++i) check_not_input(frame_path(out, i, o.camera.frames));
+    CameraOptions camera = o.camera;
+    camera.adopt(m);
+    const int n = camera.frames;
+    for (int i = 0; i < n; ++i) check_not_input(frame_path(out, i, n));
 
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    const scene::Camera base = o.camera.base(m, aspect);
-    const float radius = m.bounding_radius();
+    // The shot render draws: the same cameras and poses frame by frame.
+    const scene::Shot shot = camera.shot(m, aspect);
+    const bool moving = !camera.object_animation(m).empty();
     const auto tp = std::chrono::steady_clock::now();
-    auto lm = std::make_unique<render::lines::LineMesh>(
-        objects.empty() ? m : mesh::posed(m, objects.at_frame(0, o.camera.frames)), lo);
+    auto lm =
+        std::make_unique<render::lines::LineMesh>(moving ? mesh::posed(m, shot.models(0)) : m, lo);
     const double prep_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
     log::verbose("{}: {} triangles, {} crease edges; curvature in {:.3f} s", o.mesh,
                  lm->welded().triangle_count(), lm->crease_edge_count(), prep_s);
 
-    Progress progress("lines " + fs::path(o.mesh).filename().string(),
-                      static_cast<std::size_t>(o.camera.frames));
+    Progress progress("lines " + fs::path(o.mesh).filename().string(), static_cast<std::size_t>(n));
     nlohmann::json frames = nlohmann::json::array();
     double extract_s = 0.0;
     render::lines::LineWorkspace workspace;  // buffers reused frame to frame
-    for (int i = 0; i < o.camera.frames; ++i) {
-        const scene::Camera cam =
-            path.at(base, scene::CameraPath::frame_time(i, o.camera.frames), radius);
+    for (int i = 0; i < n; ++i) {
+        const scene::Camera cam = shot.camera(i);
         render::lines::LineStats st;
         const auto te = std::chrono::steady_clock::now();
-        // Objects moving on their own: the lines of the mesh as posed in this frame.
-        if (!objects.empty() && i > 0)
-            lm = std::make_unique<render::lines::LineMesh>(
-                mesh::posed(m, objects.at_frame(i, o.camera.frames)), lo);
+        // Objects moving (the file's keys, --object-motion): the mesh as posed in this frame.
+        if (moving && i > 0)
+            lm = std::make_unique<render::lines::LineMesh>(mesh::posed(m, shot.models(i)), lo);
         drawing::Drawing d =
             render::lines::extract_lines(*lm, cam, width, height, lo, &st, &workspace);
         extract_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
-        const std::string p = frame_path(out, i, o.camera.frames);
+        const std::string p = frame_path(out, i, n);
         drawing::RasterOptions r;
         r.width = width, r.height = height;
         write_drawing(p, d, drawing::WidthStyle::Stroke, r);
@@ -101,14 +101,14 @@ int run_lines(const LinesOptions& o, const Common& common) {
                     {"size", {width, height}},
                     {"frames", frames},
                     {"curvature_seconds", prep_s},
-                    {"extract_seconds_per_frame", extract_s / o.camera.frames},
+                    {"extract_seconds_per_frame", extract_s / n},
                     {"seconds", secs}});
     } else {
         log::info("wrote {}{} ({} strokes{}, {:.1f} ms per frame)",
                   frames.front()["output"].get<std::string>(),
-                  o.camera.frames > 1 ? fmt::format(" … {} frames", o.camera.frames) : "",
-                  frames.front()["strokes"].get<std::size_t>(),
-                  o.camera.frames > 1 ? " in the first" : "", 1e3 * extract_s / o.camera.frames);
+                  n > 1 ? fmt::format(" … {} frames", n) : "",
+                  frames.front()["strokes"].get<std::size_t>(), n > 1 ? " in the first" : "",
+                  1e3 * extract_s / n);
     }
     return 0;
 }

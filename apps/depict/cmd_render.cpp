@@ -119,6 +119,15 @@ int list_mesh(const RenderOptions& o, const Common& common) {
                 j["fov_y_deg"] = c.fov_y_deg;
             cameras.push_back(j);
         }
+        nlohmann::json animations = nlohmann::json::array();
+        if (m.nodes)
+            for (std::size_t i = 0; i < m.nodes->animations.size(); ++i) {
+                const auto& a = m.nodes->animations[i];
+                animations.push_back({{"index", i},
+                                      {"name", a.name},
+                                      {a.in_frames ? "frames" : "seconds", a.duration},
+                                      {"nodes", a.channels.size()}});
+            }
         print_json({{"mesh", o.mesh},
                     {"triangles", m.triangle_count()},
                     {"texture_coordinates", !m.corner_uvs.empty()},
@@ -126,7 +135,8 @@ int list_mesh(const RenderOptions& o, const Common& common) {
                     {"materials", materials},
                     {"textures", textures},
                     {"cameras", cameras},
-                    {"lights", lights}});
+                    {"lights", lights},
+                    {"animations", animations}});
         return 0;
     }
     fmt::print("{}: {} triangles, {} objects, {} materials, {} textures, {} cameras, {} lights{}\n",
@@ -173,6 +183,9 @@ int list_mesh(const RenderOptions& o, const Common& common) {
                                  l.inner_cone_deg);
         fmt::print("  {} '{}' {}{}\n", i, l.name, light_type(l), where);
     }
+    if (m.nodes && !m.nodes->animations.empty()) fmt::print("animations:\n");
+    for (std::size_t i = 0; m.nodes && i < m.nodes->animations.size(); ++i)
+        fmt::print("  {}\n", scene::describe_animation(m.nodes->animations[i], i));
     return 0;
 }
 
@@ -219,7 +232,9 @@ int run_render(const RenderOptions& o, const Common& common) {
     video.preset = o.video_preset;
     video.check();
     if (kind == OutputKind::Video) image::require_ffmpeg(out);
-    o.camera.validate();
+    CameraOptions camera = o.camera;  // --animation's frames come with the mesh (adopt)
+    camera.fps = o.fps;
+    camera.validate();
     const render::Timing timing = render::Timing::parse(o.on);
     auto [width, height] = parse_size(o.size);
     check_output_folder(o.output);
@@ -252,9 +267,9 @@ int run_render(const RenderOptions& o, const Common& common) {
                          : render::select_passes(o.passes, render::pass_names(style));
     if (!(o.crease >= 0.0f && o.crease <= 180.0f))
         throw InputError("--crease-angle must be in [0, 180] degrees");
-    const render::FrameRange range =
-        o.frame_range.empty() ? render::FrameRange{0, o.camera.frames - 1}
-                              : render::FrameRange::parse(o.frame_range, o.camera.frames);
+    // (Checked again once the mesh gives an animation its frames.)
+    if (!o.frame_range.empty() && camera.animation.empty())
+        render::FrameRange::parse(o.frame_range, camera.frames);
     if (!o.load_state.empty()) {
         if (!fs::is_regular_file(o.load_state))
             throw InputError(o.load_state, 0, "--load-state: no such file");
@@ -267,6 +282,10 @@ int run_render(const RenderOptions& o, const Common& common) {
     if (o.state_only && !o.report.empty())
         throw InputError("--state-only draws no frame: --report has nothing to measure");
     mesh::TriangleMesh m = mesh::load_mesh(o.mesh, o.mesh_input.checked());
+    camera.adopt(m);
+    const render::FrameRange range = o.frame_range.empty()
+                                         ? render::FrameRange{0, camera.frames - 1}
+                                         : render::FrameRange::parse(o.frame_range, camera.frames);
     if (o.lights == "file") style.lights = scene::lights_from_file(m);
     if (o.crease > 0.0f) {
         std::size_t added = mesh::split_creases(m, o.crease);
@@ -278,11 +297,11 @@ int run_render(const RenderOptions& o, const Common& common) {
                  m.triangle_count(), m.object_count());
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
     // A moving light is motion enough: no default orbit.
-    scene::Shot shot = o.camera.shot(m, aspect, o.light_orbit);
+    scene::Shot shot = camera.shot(m, aspect, o.light_orbit);
     // --state-only: the state before the range's first frame, no frame drawn.
     const int last = o.state_only ? range.first - 1 : range.last;
     // A video is one file; frames are a file each (and a PNG a pass beside them).
-    const int frame_files = kind == OutputKind::Video ? 1 : o.camera.frames;
+    const int frame_files = kind == OutputKind::Video ? 1 : camera.frames;
     if (kind == OutputKind::Video)
         check_not_input(out);
     else
@@ -299,7 +318,7 @@ int run_render(const RenderOptions& o, const Common& common) {
     // On twos: a state is saved before a key frame (a held frame needs its key's marks).
     const std::vector<bool> keys = render::key_frames(shot, m, timing, width, height);
     const int saved_at = last + 1;
-    if (!o.save_state.empty() && saved_at < o.camera.frames &&
+    if (!o.save_state.empty() && saved_at < camera.frames &&
         !keys[static_cast<std::size_t>(saved_at)])
         throw InputError(o.save_state, 0,
                          fmt::format("--save-state: frame {} holds the marks of an earlier key "
@@ -384,7 +403,7 @@ int run_render(const RenderOptions& o, const Common& common) {
              {"style", o.style},
              {"shading", style.shading},
              {"size", {width, height}},
-             {"frames", o.camera.frames},
+             {"frames", camera.frames},
              {"frame_range", {range.first, range.last}},
              {"replayed_frames", replayed},
              {"replay_seconds", replay_secs},
@@ -441,7 +460,8 @@ Verb add_render(CLI::App& app, Common& common) {
                     "EXR: zip (lossless, smallest), none or rle (fastest to write), zips, piz, "
                     "or dwaa (lossy, small)")
         ->capture_default_str();
-    sub->add_option("--fps", o->fps, "Video: frames per second")->capture_default_str();
+    sub->add_option("--fps", o->fps, "Frames per second: a video's, and --animation's")
+        ->capture_default_str();
     sub->add_option("--quality", o->quality,
                     "Video: 0–100, the encoder's constant quality (MP4, WebM)")
         ->capture_default_str();
@@ -451,7 +471,7 @@ Verb add_render(CLI::App& app, Common& common) {
         ->capture_default_str();
     sub->add_option("--style", o->style, style_option_help())->capture_default_str();
     sub->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
-    o->camera.add_to(*sub);
+    o->camera.add_to(*sub, false);  // render's --fps is the video's and the animation's
     o->mesh_input.add_to(*sub);
     sub->add_option(
         "--crease-angle", o->crease,

@@ -115,6 +115,7 @@ std::pair<int, int> as_size(const py::object& o) {
 cli::CameraOptions camera_options(const py::object& camera, int frames) {
     cli::CameraOptions c;
     c.frames = frames;
+    c.frames_given = true;  // frames= is always the count, with an animation too
     if (!camera.is_none()) {
         if (!py::isinstance<py::dict>(camera))
             throw InputError(
@@ -141,13 +142,18 @@ cli::CameraOptions camera_options(const py::object& camera, int frames) {
                 c.object_motion = v.cast<std::string>();
             } else if (key == "camera") {  // a camera of the file, by name or index
                 c.camera = py::str(v).cast<std::string>();
+            } else if (key == "animation") {  // a keyframe animation of the file
+                c.animation = py::str(v).cast<std::string>();
+            } else if (key == "fps") {
+                c.fps = v.cast<double>();
             } else if (key == "orthographic") {
                 if (!py::isinstance<py::bool_>(v))
                     throw InputError("camera orthographic: expected True or False");
                 c.orthographic = v.cast<bool>();
             } else {
                 throw InputError("camera: unknown key '" + key +
-                                 "' (view, fov, path, object_motion, camera, orthographic)");
+                                 "' (view, fov, path, object_motion, camera, orthographic, "
+                                 "animation, fps)");
             }
         }
         const py::dict d = camera.cast<py::dict>();
@@ -240,6 +246,8 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
     cam_opts.camera_path(light_orbit != 0.0f);  // a bad path fails before the mesh is read
     std::unique_ptr<TriangleMesh> loaded;
     const TriangleMesh& given = as_mesh(mesh_obj, loaded);
+    cli::CameraOptions shot_opts = cam_opts;
+    shot_opts.adopt(given);  // animation: the file's keys
     if (lights == "file")
         style.lights = scene::lights_from_file(given);
     else if (lights != "style")
@@ -267,7 +275,7 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
         gl::Context& ctx = gl::headless_context();
         gl_renderer = ctx.renderer();
         render::SequenceRenderer sequence(*m, style, seed, width, height,
-                                          cam_opts.shot(*m, aspect, light_orbit), timing);
+                                          shot_opts.shot(*m, aspect, light_orbit), timing);
         for (int i = 0; i < frames; ++i)
             if (sequence.is_key(i)) keys.push_back(i);
         replayed = sequence.start_at(range.first, load_path);
@@ -350,26 +358,26 @@ py::tuple lines(const py::object& mesh_obj, const py::object& size_obj, const py
     lo.crease_angle_deg = crease;
     lo.suggestive_threshold = suggestive;
     lo.stroke_width = width_px;
-    const scene::CameraPath path = cam_opts.camera_path();
+    cam_opts.camera_path();  // a bad path fails before the mesh is read
     std::unique_ptr<TriangleMesh> loaded;
     const TriangleMesh& m = as_mesh(mesh_obj, loaded);
+    cli::CameraOptions shot_opts = cam_opts;
+    shot_opts.adopt(m);
     std::vector<drawing::Drawing> out;
     nlohmann::json stats = nlohmann::json::array();
     run_long(progress, [&] {
-        const cli::ObjectAnimation objects = cam_opts.object_animation(m);
+        // The shot depict lines draws: its cameras and poses frame by frame.
+        const bool moving = !shot_opts.object_animation(m).empty();
         const float aspect = static_cast<float>(width) / static_cast<float>(height);
-        const scene::Camera base = cam_opts.base(m, aspect);
-        const float radius = m.bounding_radius();
+        const scene::Shot shot = shot_opts.shot(m, aspect);
         auto lm = std::make_unique<render::lines::LineMesh>(
-            objects.empty() ? m : mesh::posed(m, objects.at_frame(0, frames)), lo);
+            moving ? mesh::posed(m, shot.models(0)) : m, lo);
         render::lines::LineWorkspace workspace;
         Progress bar("lines", static_cast<std::size_t>(frames));
         for (int i = 0; i < frames; ++i) {
-            const scene::Camera cam =
-                path.at(base, scene::CameraPath::frame_time(i, frames), radius);
-            if (!objects.empty() && i > 0)
-                lm = std::make_unique<render::lines::LineMesh>(
-                    mesh::posed(m, objects.at_frame(i, frames)), lo);
+            const scene::Camera cam = shot.camera(i);
+            if (moving && i > 0)
+                lm = std::make_unique<render::lines::LineMesh>(mesh::posed(m, shot.models(i)), lo);
             render::lines::LineStats st;
             out.push_back(
                 render::lines::extract_lines(*lm, cam, width, height, lo, &st, &workspace));

@@ -30,6 +30,7 @@ add_library(depict
   mesh/procedural.cpp
   mesh/abstract_shapes.cpp
   mesh/curvature.cpp
+  scene/animation.cpp
   scene/camera.cpp
   scene/camera_path.cpp
   scene/object_motion.cpp

@@ -299,6 +299,8 @@ TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
         {{"render", "builtin:sphere", "--list", "-o", out}, "--list prints what the file holds"},
         {{"render", "builtin:sphere", "-o", out, "--orthographic", "--fov", "20"},
          "--orthographic has no field of view"},
+        {{"render", "builtin:sphere", "-o", out, "--animation", "0"},
+         "--animation 0: the mesh file has no animation"},
     };
     const fs::path cameras = test::data_file("usr/share/assimp/models/glTF2/cameras/Cameras.gltf");
     if (!cameras.empty()) {
@@ -313,6 +315,11 @@ TEST(CliRender, BadInputsExitWithCode2WriteNothingAndKeepInputs) {
                          "give --view and --fov only without it"});
         cases.push_back({{"render", c, "-o", out, "--camera", "nodes[1]", "--fov", "20"}, "--fov"});
     }
+    const fs::path nested = test::data_file(
+        "usr/share/assimp/models/Collada/anims_with_full_rotations_between_keys.DAE");
+    if (!nested.empty())
+        cases.push_back({{"render", nested.string(), "-o", out, "--animation", "walk"},
+                         "no such animation (its animations: 0 'animation' 11.97 s, 64 nodes)"});
     const int before = test::count_files(dir.path());
     for (const auto& c : cases) {
         auto r = run_cli(c.args);
@@ -394,6 +401,31 @@ TEST(CliRender, AnOrthographicFileCameraProjectsAlongParallelRays) {
     for (int y = 0; y < s.height(); ++y)
         for (int x = 0; x < s.width(); ++x) area += glm::distance(s.at(x, y), sbg) > 0.05f;
     EXPECT_NEAR(std::sqrt(area / M_PI), 108.0 / 1.08, 1.5);
+}
+
+// --animation plays the file's keys: as many frames as it lasts at --fps (11.97 s at 2 a
+// second: 24), or --frames; the objects move (frames differ), render and lines alike, and
+// --list names the animation.
+TEST(CliRender, AnAnimationOfTheFilePlaysItsKeys) {
+    DEPICT_REQUIRE_DATA(
+        path, "usr/share/assimp/models/Collada/anims_with_full_rotations_between_keys.DAE");
+    test::TempDir dir;
+    auto r = run_cli({"render", path.string(), "--animation", "animation", "--fps", "2", "--size",
+                      "64x48", "-o", (dir / "a.png").string(), "-q"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(test::count_files(dir.path()), 24);
+    EXPECT_FALSE(test::read_text(dir / "a_0000.png") == test::read_text(dir / "a_0006.png"));
+    r = run_cli({"lines", path.string(), "--animation", "0", "--frames", "3", "--fps", "0.25",
+                 "--size", "320x240", "-o", (dir / "l.svg").string(), "-q"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_FALSE(test::read_text(dir / "l_0000.svg") == test::read_text(dir / "l_0001.svg"));
+    r = run_cli({"lines", path.string(), "--animation", "0", "--fps", "0", "-o",
+                 (dir / "bad.svg").string()});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--fps must be in (0, 1000]"), std::string::npos) << r.err;
+    const auto list = run_cli({"render", path.string(), "--list"});
+    EXPECT_NE(list.out.find("animations:\n  0 'animation' 11.97 s, 64 nodes"), std::string::npos)
+        << list.out;
 }
 
 // render FILE --list: the file as authored, nothing written — the milk truck's five objects

@@ -1,4 +1,5 @@
 // Mesh loading on Debian's assimp-testmodels and the npm bunny.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include "depict/core/rng.h"
 #include "depict/image/io.h"
 #include "depict/mesh/io.h"
+#include "depict/scene/animation.h"
 #include "depict/scene/camera.h"
 #include "helpers.h"
 
@@ -397,6 +399,57 @@ TEST(MeshIoData, AMissingTextureLeavesTheMaterialsColour) {
     EXPECT_EQ(m.material_of(0)->texture, -1);
     EXPECT_TRUE(m.materials->textures.empty());
     EXPECT_EQ(m.corner_uvs.size(), 3 * m.triangle_count());
+}
+
+// Collada/anims_with_full_rotations_between_keys.DAE (3ds Max, Z up): 64 boxes, each a child of
+// the one before, all turning about the same z axis from 1080° to 1440° between two keys (a
+// whole turn between them, which assimp splits into quarter-turn keys). Box b turns with its
+// b ancestors: at time t the b-th box is its rest place turned b·θ(t) about the up axis, θ read
+// here from each box's own keys in the XML, linear in t (slerp about a fixed axis is). Checked
+// at several times, for every box.
+TEST(MeshIoData, ColladaNestedKeysTurnEachBoxWithItsParents) {
+    DEPICT_REQUIRE_DATA(path, kModels + "Collada/anims_with_full_rotations_between_keys.DAE");
+    const std::string xml = test::read_text(path);
+    ASSERT_NE(xml.find("<up_axis>Z_UP</up_axis>"), std::string::npos);
+    auto floats = [&](const std::string& id) {
+        const std::size_t at = xml.find('>', xml.find("id=\"" + id + "\"")) + 1;
+        std::istringstream in(xml.substr(at, xml.find('<', at) - at));
+        std::vector<double> v;
+        for (double x; in >> x;) v.push_back(x);
+        return v;
+    };
+    const TriangleMesh m = load_mesh(path.string());
+    ASSERT_TRUE(m.nodes);
+    ASSERT_EQ(m.nodes->animations.size(), 1u);
+    const scene::FileAnimation anim(m.nodes, 0, 24.0);
+    const std::vector<Bounds> rest = object_bounds(m);
+    int checked = 0;
+    for (const double t : {0.0, 1.7, 4.0, 6.0, 9.25, 12.0}) {
+        const std::vector<glm::mat4> models = anim.object_models(t);
+        ASSERT_EQ(models.size(), m.object_count());
+        double turned = 0.0;  // the sum of the ancestors' angles, degrees
+        for (int b = 1; b <= 64; ++b) {
+            const std::string box = fmt::format("Box{:03d}", b);
+            const std::vector<double> times = floats(box + "-rotateZ.ANGLE-input-array"),
+                                      angles = floats(box + "-rotateZ.ANGLE-output-array");
+            ASSERT_EQ(times.size(), 2u) << box;
+            const double s = std::clamp((t - times[0]) / (times[1] - times[0]), 0.0, 1.0);
+            turned += angles[0] + s * (angles[1] - angles[0]);
+            std::size_t k = m.object_count();
+            for (std::size_t o = 0; o < m.object_count(); ++o)
+                if (m.object_names[o].rfind(box + "-Pivot", 0) == 0) k = o;
+            ASSERT_LT(k, m.object_count()) << box;
+            const glm::dvec3 c = rest[k].center();
+            const double a = glm::radians(turned);  // about Collada's z: depict's y
+            const glm::dvec3 want(std::cos(a) * c.x + std::sin(a) * c.z, c.y,
+                                  -std::sin(a) * c.x + std::cos(a) * c.z);
+            const glm::vec3 got = glm::vec3(models[k] * glm::vec4(glm::vec3(c), 1.0f));
+            EXPECT_LT(glm::distance(glm::dvec3(got), want), 2e-3 * (1.0 + glm::length(c)))
+                << box << " at t = " << t;
+            ++checked;
+        }
+    }
+    EXPECT_EQ(checked, 6 * 64);
 }
 
 }  // namespace

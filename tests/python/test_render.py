@@ -184,6 +184,18 @@ def test_materials_and_file_cameras_are_the_clis(tmp_path):
                                             "--camera", "nodes[2]")[0]
 
 
+def test_file_animation_is_the_clis(tmp_path):
+    nested = data_file("deb/usr/share/assimp/models/Collada/anims_with_full_rotations_between_keys.DAE")
+    frames, _ = depict.render(str(nested), "toon", size=SIZE, frames=3,
+                              camera={"animation": 0, "fps": 0.25})
+    cli = cli_frames(tmp_path, str(nested), "--style", "toon", "--animation", "0", "--fps", "0.25",
+                     frames=3)
+    assert [f.to_png() for f in frames] == cli
+    assert frames[0].to_png() != frames[1].to_png()
+    with pytest.raises(depict.InputError, match="no such animation"):
+        depict.render(str(nested), size=SIZE, camera={"animation": "walk"})
+
+
 def test_orthographic_framing_is_the_clis(tmp_path):
     for style in ("toon", "painterly"):
         frames, _ = depict.render("builtin:pair", style, size=SIZE,

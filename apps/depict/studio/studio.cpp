@@ -502,10 +502,12 @@ int run_studio(const StudioOptions& o, const Common& common) {
         setup.width = width;
         setup.height = height;
         setup.seed = common.seed;
-        setup.frames = o.camera.frames;
-        setup.path = o.camera.camera_path();
-        setup.objects = o.camera.object_animation(m);
-        setup.base = o.camera.base(m, static_cast<float>(width) / static_cast<float>(height));
+        CameraOptions camera = o.camera;
+        camera.adopt(m);  // --animation: its frames and keys
+        setup.frames = camera.frames;
+        setup.path = camera.camera_path();
+        setup.objects = camera.object_animation(m);
+        setup.base = camera.base(m, static_cast<float>(width) / static_cast<float>(height));
         views.scene =
             std::make_unique<studio::Session>(std::move(m), std::move(style), std::move(setup));
     }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <glm/gtc/type_ptr.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -99,6 +100,13 @@ std::vector<FileCamera> file_cameras(const aiScene* scene, const fs::path& path)
         fc.eye = glm::vec3(eye.x, eye.y, eye.z);
         fc.direction = glm::vec3(dir.x, dir.y, dir.z);
         fc.up = glm::vec3(up.x, up.y, up.z);
+        // The pose in its node's frame, for an animation of the node to move it.
+        const aiVector3D le = gltf ? aiVector3D(0, 0, 0) : c->mPosition;
+        const aiVector3D ld = gltf ? aiVector3D(0, 0, -1) : c->mLookAt;
+        const aiVector3D lu = gltf ? aiVector3D(0, 1, 0) : c->mUp;
+        fc.local_eye = glm::vec3(le.x, le.y, le.z);
+        fc.local_direction = glm::vec3(ld.x, ld.y, ld.z);
+        fc.local_up = glm::vec3(lu.x, lu.y, lu.z);
         fc.aspect = c->mAspect > 0.0f && std::isfinite(c->mAspect) ? c->mAspect : 0.0f;
         fc.near_plane = c->mClipPlaneNear > 0.0f ? c->mClipPlaneNear : 0.0f;
         fc.far_plane = c->mClipPlaneFar > fc.near_plane ? c->mClipPlaneFar : 0.0f;
@@ -117,6 +125,82 @@ std::vector<FileCamera> file_cameras(const aiScene* scene, const fs::path& path)
         out.push_back(fc);
     }
     return out;
+}
+
+glm::vec3 vec(const aiVector3D& v) { return {v.x, v.y, v.z}; }
+glm::quat quat(const aiQuaternion& q) { return glm::normalize(glm::quat(q.w, q.x, q.y, q.z)); }
+
+// The file's nodes (parents first, in the order the objects are visited), the node of each
+// object, and its animations' keys in seconds (ticks / ticks per second; a file that states no
+// rate keeps its ticks as frames). `index` maps each aiNode to its place.
+NodeGraph node_graph(const aiScene* scene, std::map<const aiNode*, int>& index) {
+    NodeGraph g;
+    std::function<void(const aiNode*, int)> walk = [&](const aiNode* n, int parent) {
+        Node node;
+        node.name = n->mName.C_Str();
+        node.parent = parent;
+        const aiMatrix4x4& t = n->mTransformation;
+        node.local = glm::transpose(glm::make_mat4(&t.a1));  // assimp's rows are glm's columns
+        aiVector3D s, p;
+        aiQuaternion r;
+        t.Decompose(s, r, p);
+        node.translation = vec(p), node.scale = vec(s), node.rotation = quat(r);
+        const int here = static_cast<int>(g.nodes.size());
+        index[n] = here;
+        g.nodes.push_back(std::move(node));
+        for (unsigned c = 0; c < n->mNumChildren; ++c) walk(n->mChildren[c], here);
+    };
+    walk(scene->mRootNode, -1);
+    std::map<std::string, int> by_name;
+    for (std::size_t i = g.nodes.size(); i-- > 0;) by_name[g.nodes[i].name] = static_cast<int>(i);
+    for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
+        const aiAnimation* an = scene->mAnimations[a];
+        if (!an) continue;
+        NodeAnimation anim;
+        anim.name = an->mName.length > 0 ? an->mName.C_Str() : "animation" + std::to_string(a);
+        anim.in_frames = !(an->mTicksPerSecond > 0.0);
+        const double tick = anim.in_frames ? 1.0 : 1.0 / an->mTicksPerSecond;
+        for (unsigned c = 0; c < an->mNumChannels; ++c) {
+            const aiNodeAnim* ch = an->mChannels[c];
+            const auto found = ch ? by_name.find(ch->mNodeName.C_Str()) : by_name.end();
+            if (found == by_name.end()) continue;
+            NodeKeys k;
+            k.node = found->second;
+            // Keys kept only while their times increase (a file's repeated or reversed key is
+            // dropped), and only finite values.
+            auto keep = [&](double t, std::vector<double>& times) {
+                const double s = t * tick;
+                if (!std::isfinite(s) || (!times.empty() && !(s > times.back()))) return false;
+                times.push_back(s);
+                return true;
+            };
+            for (unsigned i = 0; i < ch->mNumPositionKeys; ++i) {
+                const glm::vec3 v = vec(ch->mPositionKeys[i].mValue);
+                if (std::isfinite(v.x + v.y + v.z) &&
+                    keep(ch->mPositionKeys[i].mTime, k.position_times))
+                    k.positions.push_back(v);
+            }
+            for (unsigned i = 0; i < ch->mNumRotationKeys; ++i) {
+                const aiQuaternion& q = ch->mRotationKeys[i].mValue;
+                if (std::isfinite(q.w + q.x + q.y + q.z) &&
+                    q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z > 1e-12f &&
+                    keep(ch->mRotationKeys[i].mTime, k.rotation_times))
+                    k.rotations.push_back(quat(q));
+            }
+            for (unsigned i = 0; i < ch->mNumScalingKeys; ++i) {
+                const glm::vec3 v = vec(ch->mScalingKeys[i].mValue);
+                if (std::isfinite(v.x + v.y + v.z) &&
+                    keep(ch->mScalingKeys[i].mTime, k.scale_times))
+                    k.scales.push_back(v);
+            }
+            for (const auto* times : {&k.position_times, &k.rotation_times, &k.scale_times})
+                if (!times->empty()) anim.duration = std::max(anim.duration, times->back());
+            if (!k.positions.empty() || !k.rotations.empty() || !k.scales.empty())
+                anim.channels.push_back(std::move(k));
+        }
+        if (!anim.channels.empty()) g.animations.push_back(std::move(anim));
+    }
+    return g;
 }
 
 // The file's lights in world space: placed by the node of the same name (aiLight's position
@@ -297,6 +381,8 @@ TriangleMesh import_with_assimp(const fs::path& path, std::size_t max_triangles)
     check_triangles(total, max_triangles, name);
 
     TriangleMesh out;
+    std::map<const aiNode*, int> node_index;
+    auto graph = std::make_shared<NodeGraph>(node_graph(scene, node_index));
     std::function<void(const aiNode*, const aiMatrix4x4&)> visit = [&](const aiNode* node,
                                                                        const aiMatrix4x4& parent) {
         aiMatrix4x4 xf = parent * node->mTransformation;
@@ -309,6 +395,7 @@ TriangleMesh import_with_assimp(const fs::path& path, std::size_t max_triangles)
             if (m->mName.length > 0)
                 oname += (oname.empty() ? "" : "/") + std::string(m->mName.C_Str());
             out.object_names.push_back(oname.empty() ? "object" + std::to_string(obj) : oname);
+            graph->object_node.push_back(node_index.at(node));
             out.object_material.push_back(
                 m->mMaterialIndex < scene->mNumMaterials ? m->mMaterialIndex : kNoMaterial);
             const aiVector3D* uv = m->HasTextureCoords(0) ? m->mTextureCoords[0] : nullptr;
@@ -343,7 +430,10 @@ TriangleMesh import_with_assimp(const fs::path& path, std::size_t max_triangles)
     };
     visit(scene->mRootNode, aiMatrix4x4());
     out.cameras = file_cameras(scene, path);
+    for (auto& c : out.cameras)
+        if (const aiNode* n = scene->mRootNode->FindNode(c.name.c_str())) c.node = node_index.at(n);
     out.lights = file_lights(scene);
+    out.nodes = std::move(graph);
     if (scene->mNumMaterials > 0) out.materials = read_materials(scene, path);
     if (!out.has_materials()) out.object_material.clear();
     return out;
@@ -381,6 +471,11 @@ std::string serialize(const TriangleMesh& m) {
                              c.half_height,
                              0.0f};
         w.bytes(v, sizeof v);
+        const float local[9] = {c.local_eye.x,       c.local_eye.y,       c.local_eye.z,
+                                c.local_direction.x, c.local_direction.y, c.local_direction.z,
+                                c.local_up.x,        c.local_up.y,        c.local_up.z};
+        w.bytes(local, sizeof local);
+        w.u64(static_cast<std::uint64_t>(static_cast<std::int64_t>(c.node)));
     }
     w.u64(m.lights.size());
     for (const auto& l : m.lights) {
@@ -425,7 +520,96 @@ std::string serialize(const TriangleMesh& m) {
         w.u64(t.rgba.size());
         w.bytes(t.rgba.data(), t.rgba.size());
     }
+    const NodeGraph no_nodes;
+    const NodeGraph& g = m.nodes ? *m.nodes : no_nodes;
+    w.u64(g.nodes.size());
+    for (const auto& n : g.nodes) {
+        w.str(n.name);
+        w.u64(static_cast<std::uint64_t>(static_cast<std::int64_t>(n.parent)));
+        w.bytes(glm::value_ptr(n.local), 16 * sizeof(float));
+        const float trs[10] = {n.translation.x, n.translation.y, n.translation.z, n.rotation.w,
+                               n.rotation.x,    n.rotation.y,    n.rotation.z,    n.scale.x,
+                               n.scale.y,       n.scale.z};
+        w.bytes(trs, sizeof trs);
+    }
+    w.u64(g.object_node.size());
+    for (int k : g.object_node) w.u64(static_cast<std::uint64_t>(static_cast<std::int64_t>(k)));
+    w.u64(g.animations.size());
+    for (const auto& a : g.animations) {
+        w.str(a.name);
+        w.bytes(&a.duration, sizeof a.duration);
+        w.u64(a.in_frames ? 1 : 0);
+        w.u64(a.channels.size());
+        for (const auto& k : a.channels) {
+            w.u64(static_cast<std::uint64_t>(k.node));
+            w.u64(k.position_times.size());
+            w.bytes(k.position_times.data(), k.position_times.size() * sizeof(double));
+            w.bytes(k.positions.data(), k.positions.size() * sizeof(glm::vec3));
+            w.u64(k.rotation_times.size());
+            w.bytes(k.rotation_times.data(), k.rotation_times.size() * sizeof(double));
+            w.bytes(k.rotations.data(), k.rotations.size() * sizeof(glm::quat));
+            w.u64(k.scale_times.size());
+            w.bytes(k.scale_times.data(), k.scale_times.size() * sizeof(double));
+            w.bytes(k.scales.data(), k.scales.size() * sizeof(glm::vec3));
+        }
+    }
     return w.take();
+}
+
+// The node graph serialize() wrote (null when the file had no nodes), every index checked.
+std::shared_ptr<const NodeGraph> read_node_graph(ByteReader& r, std::size_t size,
+                                                 std::size_t objects) {
+    auto g = std::make_shared<NodeGraph>();
+    const auto nodes = r.u64();
+    if (nodes > size / 64) throw std::runtime_error("bad node count");
+    auto index = [](std::uint64_t v, std::size_t n, const char* what) {
+        const auto i = static_cast<std::int64_t>(v);
+        if (i < -1 || i >= static_cast<std::int64_t>(n)) throw std::runtime_error(what);
+        return static_cast<int>(i);
+    };
+    for (unsigned long long i = 0; i < nodes; ++i) {
+        Node n;
+        n.name = r.str();
+        n.parent = index(r.u64(), i, "bad node parent");  // parents come first
+        std::vector<float> v;
+        r.array(v, 26);
+        n.local = glm::make_mat4(v.data());
+        n.translation = {v[16], v[17], v[18]};
+        n.rotation = glm::quat(v[19], v[20], v[21], v[22]);
+        n.scale = {v[23], v[24], v[25]};
+        g->nodes.push_back(std::move(n));
+    }
+    const auto object_nodes = r.u64();
+    if (object_nodes != 0 && object_nodes != objects) throw std::runtime_error("bad object nodes");
+    for (unsigned long long i = 0; i < object_nodes; ++i)
+        g->object_node.push_back(index(r.u64(), g->nodes.size(), "bad object node"));
+    const auto animations = r.u64();
+    if (animations > size / 16) throw std::runtime_error("bad animation count");
+    for (unsigned long long a = 0; a < animations; ++a) {
+        NodeAnimation an;
+        an.name = r.str();
+        std::vector<double> d;
+        r.array(d, 1);
+        an.duration = d[0];
+        an.in_frames = r.u64() != 0;
+        const auto channels = r.u64();
+        if (channels > size / 32) throw std::runtime_error("bad channel count");
+        for (unsigned long long c = 0; c < channels; ++c) {
+            NodeKeys k;
+            k.node = index(r.u64(), g->nodes.size(), "bad channel node");
+            if (k.node < 0) throw std::runtime_error("bad channel node");
+            r.array(k.position_times, r.u64());
+            r.array(k.positions, k.position_times.size());
+            r.array(k.rotation_times, r.u64());
+            r.array(k.rotations, k.rotation_times.size());
+            r.array(k.scale_times, r.u64());
+            r.array(k.scales, k.scale_times.size());
+            an.channels.push_back(std::move(k));
+        }
+        g->animations.push_back(std::move(an));
+    }
+    if (g->nodes.empty()) return nullptr;
+    return g;
 }
 
 // Every count is checked against the bytes received before anything is allocated.
@@ -453,6 +637,12 @@ TriangleMesh deserialize(const std::string& bytes, const std::string& name) {
             c.up = {v[7], v[8], v[9]};
             c.fov_y_deg = v[10], c.aspect = v[11], c.near_plane = v[12], c.far_plane = v[13];
             c.half_height = v[14];
+            std::vector<float> local;
+            r.array(local, 9);
+            c.local_eye = {local[0], local[1], local[2]};
+            c.local_direction = {local[3], local[4], local[5]};
+            c.local_up = {local[6], local[7], local[8]};
+            c.node = static_cast<int>(static_cast<std::int64_t>(r.u64()));
             m.cameras.push_back(std::move(c));
         }
         const auto lights = r.u64();
@@ -508,6 +698,11 @@ TriangleMesh deserialize(const std::string& bytes, const std::string& name) {
             if (mat.texture < -1 || mat.texture >= static_cast<int>(set->textures.size()))
                 throw std::runtime_error("bad texture index");
         if (!set->materials.empty()) m.materials = std::move(set);
+        m.nodes = read_node_graph(r, bytes.size(), m.object_names.size());
+        for (const auto& c : m.cameras)
+            if (c.node < -1 || (c.node >= 0 && (!m.nodes || static_cast<std::size_t>(c.node) >=
+                                                                m.nodes->nodes.size())))
+                throw std::runtime_error("bad camera node");
         if (!r.done()) throw std::runtime_error("trailing bytes");
     } catch (const std::runtime_error& e) {
         throw InputError(name, 0, std::string("not a readable mesh: ") + e.what());

@@ -333,6 +333,13 @@ void append(TriangleMesh& mesh, const TriangleMesh& other) {
     if (other.object_names.empty()) mesh.object_names.push_back("object");
     mesh.object_names.insert(mesh.object_names.end(), other.object_names.begin(),
                              other.object_names.end());
+    // The first mesh's nodes and animations stay, its objects on their nodes; the appended
+    // objects are on none (the other mesh's animations are not merged).
+    if (mesh.nodes) {
+        auto g = std::make_shared<NodeGraph>(*mesh.nodes);
+        g->object_node.resize(mesh.object_names.size(), -1);
+        mesh.nodes = std::move(g);
+    }
 }
 
 std::vector<Bounds> object_bounds(const TriangleMesh& mesh) {

@@ -3,6 +3,7 @@
 //! triangle belongs to (a file with several objects loads as one mesh with object ids).
 
 #include <cstdint>
+#include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -31,6 +32,10 @@ struct FileCamera {
     float near_plane = 0.0f;   //!< 0: none stated
     float far_plane = 0.0f;    //!< 0: none stated
     float half_height = 0.0f;  //!< orthographic: half the view's height, in world units
+    //! The node that places it (an index into NodeGraph::nodes; -1: none), and its pose in that
+    //! node's frame: what an animation of the node moves.
+    int node = -1;
+    glm::vec3 local_eye{0.0f}, local_direction{0.0f, 0.0f, -1.0f}, local_up{0.0f, 1.0f, 0.0f};
 };
 
 //! \brief A light the mesh file defines, placed in world space by its node.
@@ -72,6 +77,43 @@ struct MaterialSet {
     std::vector<Texture> textures;
 };
 
+//! \brief A node of the file's hierarchy: its parent (an earlier node; -1 for the root) and its
+//! transform relative to it, as a matrix and as translation, rotation and scale (what keys set).
+struct Node {
+    std::string name;
+    int parent = -1;
+    glm::mat4 local{1.0f};
+    glm::vec3 translation{0.0f}, scale{1.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+};
+
+//! \brief The keys of one node in an animation; a channel without keys of a kind keeps the
+//! node's own value of it. Times in seconds, increasing.
+struct NodeKeys {
+    int node = 0;
+    std::vector<double> position_times, rotation_times, scale_times;
+    std::vector<glm::vec3> positions, scales;
+    std::vector<glm::quat> rotations;
+};
+
+//! \brief A keyframe animation of the file (glTF animation, Collada clip, FBX take, 3DS track).
+struct NodeAnimation {
+    std::string name;
+    double duration = 0.0;  //!< seconds: the last key's time
+    //! The file stated no rate (3DS): its times are in frames, played one key frame per
+    //! output frame (seconds = ticks / --fps).
+    bool in_frames = false;
+    std::vector<NodeKeys> channels;
+};
+
+//! \brief The file's node hierarchy and animations, shared by every copy of its mesh: which
+//! node places each object (its vertices are stored where the nodes' own transforms put them).
+struct NodeGraph {
+    std::vector<Node> nodes;       //!< parents before their children
+    std::vector<int> object_node;  //!< per object, its node (-1: none)
+    std::vector<NodeAnimation> animations;
+};
+
 //! Marks an object without a material (object_material): it is white, as glTF's default.
 inline constexpr std::uint32_t kNoMaterial = 0xFFFFFFFFu;
 
@@ -97,6 +139,8 @@ struct TriangleMesh {
     //! Per corner, not per vertex, so welding and crease splitting keep the topology and the
     //! texture seams alike. OpenGL's convention: v = 0 is the image's bottom row.
     std::vector<glm::vec2> corner_uvs;
+    //! The file's nodes and keyframe animations (null: none, as for OBJ, PLY, the built-ins).
+    std::shared_ptr<const NodeGraph> nodes;
 
     std::size_t vertex_count() const { return positions.size(); }
     std::size_t triangle_count() const { return triangles.size(); }
@@ -129,7 +173,8 @@ std::size_t weld(TriangleMesh& mesh);
 //! non-zero area. \throw InputError naming `source`.
 void validate(const TriangleMesh& mesh, const std::string& source);
 
-//! \brief Append `other` to `mesh`, giving its objects new ids after the existing ones.
+//! \brief Append `other` to `mesh`, giving its objects new ids after the existing ones (and no
+//! node: `mesh`'s nodes and animations stay, `other`'s are not merged).
 void append(TriangleMesh& mesh, const TriangleMesh& other);
 
 //! \brief The bounding box of each object (object_count() of them, at least one).

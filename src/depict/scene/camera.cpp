@@ -93,6 +93,10 @@ Camera frame_model(const mesh::TriangleMesh& mesh, float aspect, glm::vec3 direc
 }
 
 Camera camera_from_file(const mesh::FileCamera& fc, const mesh::TriangleMesh& mesh) {
+    return camera_from_file(fc, mesh.bounds().center(), std::max(mesh.bounding_radius(), 1e-6f));
+}
+
+Camera camera_from_file(const mesh::FileCamera& fc, const glm::vec3& centre, float radius) {
     if (fc.orthographic && !(fc.half_height > 0.0f))
         throw InputError("it is orthographic with no height");
     if (!fc.orthographic && !(fc.fov_y_deg > 1.0f && fc.fov_y_deg < 170.0f))
@@ -107,8 +111,6 @@ Camera camera_from_file(const mesh::FileCamera& fc, const mesh::TriangleMesh& me
     } else {
         cam.fov_y_deg = fc.fov_y_deg;
     }
-    const glm::vec3 centre = mesh.bounds().center();
-    const float radius = std::max(mesh.bounding_radius(), 1e-6f);
     const float ahead = std::max(glm::dot(centre - fc.eye, fc.direction), 1e-3f * radius);
     cam.target = fc.eye + fc.direction * ahead;
     fit_clip_planes(cam, centre, radius);

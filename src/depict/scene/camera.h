@@ -49,6 +49,8 @@ Camera frame_model(const mesh::TriangleMesh& mesh, float aspect,
 //! height) the file's. \throw InputError for a field of view outside (1°, 170°) or an
 //! orthographic view of no height.
 Camera camera_from_file(const mesh::FileCamera& fc, const mesh::TriangleMesh& mesh);
+//! \brief The same for a model of that centre and bounding radius.
+Camera camera_from_file(const mesh::FileCamera& fc, const glm::vec3& centre, float radius);
 
 //! \brief Tighten near/far around a sphere (centre, radius) seen by `cam`.
 void fit_clip_planes(Camera& cam, const glm::vec3& center, float radius);

@@ -4,9 +4,26 @@
 
 namespace depict::scene {
 
+std::vector<glm::mat4> object_models(const ObjectMotion& motion,
+                                     const std::vector<glm::vec3>& centres, float radius,
+                                     const FileAnimation* animation, int i, int n) {
+    std::vector<glm::mat4> keyed;
+    if (animation) keyed = animation->object_models(animation->time(i));
+    if (motion.empty()) return keyed;
+    std::vector<glm::mat4> moved = motion.at(CameraPath::frame_time(i, n), centres, radius);
+    for (std::size_t k = 0; k < moved.size() && k < keyed.size(); ++k)
+        moved[k] = moved[k] * keyed[k];
+    return moved;
+}
+
 std::vector<glm::mat4> Shot::models(int i) const {
-    if (motion.empty()) return {};
-    return motion.at(time(i), centres, radius);
+    return object_models(motion, centres, radius, animation.get(), i, frames);
+}
+
+Camera Shot::camera(int i) const {
+    if (!animation || !file_camera || file_camera->node < 0) return path.at(base, time(i), radius);
+    const mesh::FileCamera fc = animation->camera(*file_camera, animation->time(i));
+    return path.at(camera_from_file(fc, model_centre, radius), time(i), radius);
 }
 
 Style Shot::lights(const Style& style, int i) const {

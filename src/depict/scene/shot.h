@@ -6,8 +6,11 @@
 
 #include <cstdint>
 #include <glm/mat4x4.hpp>
+#include <memory>
+#include <optional>
 #include <vector>
 
+#include "depict/scene/animation.h"
 #include "depict/scene/camera.h"
 #include "depict/scene/camera_path.h"
 #include "depict/scene/object_motion.h"
@@ -23,9 +26,16 @@ struct Shot {
     ObjectMotion motion;
     std::vector<glm::vec3> centres;  //!< per object, its bounding-box centre (motion pivots)
     float light_orbit_deg = 0.0f;    //!< how far the lights turn about the up axis by the end
+    //! The file's keyframe animation played over the frames (null: none): it moves the objects
+    //! (before `motion`) and, when the base camera is the file's `file_camera`, the camera.
+    std::shared_ptr<const FileAnimation> animation;
+    std::optional<mesh::FileCamera> file_camera;
+    glm::vec3 model_centre{0.0f};  //!< the model's centre (a moving file camera's target)
 
     float time(int i) const { return CameraPath::frame_time(i, frames); }
-    Camera camera(int i) const { return path.at(base, time(i), radius); }
+    //! \brief The camera at frame i: the base (or the file camera where the animation puts it)
+    //! moved along the path.
+    Camera camera(int i) const;
     //! \brief The objects' model matrices at frame i (empty when nothing moves).
     std::vector<glm::mat4> models(int i) const;
     //! \brief `style` with its lights where they are at frame i.
@@ -34,5 +44,11 @@ struct Shot {
     //! shots with the same fingerprint show the same frames.
     std::uint64_t fingerprint() const;
 };
+
+//! \brief The objects' model matrices at frame i of n: the file animation's (if any), then the
+//! motion's (if any) after it; empty when nothing moves.
+std::vector<glm::mat4> object_models(const ObjectMotion& motion,
+                                     const std::vector<glm::vec3>& centres, float radius,
+                                     const FileAnimation* animation, int i, int n);
 
 }  // namespace depict::scene
