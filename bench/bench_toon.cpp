@@ -2,7 +2,9 @@
 // terrain and Wuson.ply (assimp-testmodels). Lambert is the baseline; "draw" ends with glFinish,
 // "readback" adds the float RGBA read into an Image. The milk truck (glTF, a 2048² texture)
 // with the colour from the style, the materials or both (/0 style, /1 material, /2 tint): the
-// cost of the materials beside the plain frame.
+// cost of the materials beside the plain frame. The file's animation: evaluating the keys of
+// Collada/anims_with_full_rotations_between_keys.DAE (64 nested nodes) for a frame, beside the
+// toon frame of the posed boxes at 1280×960 (the evaluation, the poses' upload and the draw).
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
 
@@ -13,6 +15,7 @@
 #include "depict/mesh/io.h"
 #include "depict/mesh/procedural.h"
 #include "depict/render/toon/toon_renderer.h"
+#include "depict/scene/animation.h"
 
 namespace {
 using namespace depict;
@@ -81,6 +84,70 @@ void BM_Toon_MilkTruck_Draw(benchmark::State& s) {
     run(s, 2, "toon", false, static_cast<scene::ColorSource>(s.range(0)));
 }
 
+// The nested boxes, their animation and the toon frame posed by it.
+struct Animated {
+    mesh::TriangleMesh mesh;
+    std::unique_ptr<gl::MeshBuffer> gpu;
+    std::unique_ptr<scene::FileAnimation> animation;
+    scene::Camera cam;
+};
+
+Animated* animated() {
+    static std::unique_ptr<Animated> a;
+    const char* file =
+        "/usr/share/assimp/models/Collada/anims_with_full_rotations_between_keys.DAE";
+    if (!a && std::filesystem::exists(file)) {
+        gl::headless_context();
+        a = std::make_unique<Animated>();
+        a->mesh = mesh::load_mesh(file);
+        a->gpu = std::make_unique<gl::MeshBuffer>(a->mesh);
+        a->animation = std::make_unique<scene::FileAnimation>(a->mesh.nodes, 0, 24.0);
+        a->cam = scene::frame_model(a->mesh, 1280.0f / 960.0f);
+    }
+    return a.get();
+}
+
+void BM_Animation_NestedBoxes_Eval(benchmark::State& state) {
+    Animated* a = animated();
+    if (!a) {
+        state.SkipWithError("the model is not installed (assimp-testmodels)");
+        return;
+    }
+    int frame = 0;
+    for (auto _ : state) {
+        auto models = a->animation->object_models(a->animation->time(frame++ % 288));
+        benchmark::DoNotOptimize(models.data());
+    }
+    state.counters["nodes"] = static_cast<double>(a->mesh.nodes->nodes.size());
+}
+
+void BM_Toon_NestedBoxes_AnimatedDraw(benchmark::State& state) {
+    Animated* a = animated();
+    if (!a) {
+        state.SkipWithError("the model is not installed (assimp-testmodels)");
+        return;
+    }
+    const bool animate = state.range(0) != 0;
+    const scene::Style style = scene::load_style("toon");
+    const render::ToonShading sh = render::toon_shading_from_style(style);
+    render::ToonRenderer r;
+    r.poses().set(a->animation->object_models(0.0));
+    r.draw(*a->gpu, a->cam, style, sh, 1280, 960);  // warm up
+    glFinish();
+    int frame = 0;
+    for (auto _ : state) {
+        if (animate) r.poses().set(a->animation->object_models(a->animation->time(frame++ % 288)));
+        r.draw(*a->gpu, a->cam, style, sh, 1280, 960);
+        glFinish();
+    }
+}
+
+BENCHMARK(BM_Animation_NestedBoxes_Eval)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Toon_NestedBoxes_AnimatedDraw)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_Toon_Terrain200K_Draw)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Lambert_Terrain200K_Draw)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Toon_Terrain200K_Readback)->Unit(benchmark::kMillisecond)->UseRealTime();

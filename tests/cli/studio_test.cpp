@@ -191,6 +191,50 @@ TEST(Studio, OrthographicViewsAreTheClis) {
     EXPECT_TRUE(same_bytes(dir / "o.png", dir / "cli_o.png"));
 }
 
+// The file's animation in the studio: Collada's 64 nested turning boxes; its frame 1 is the
+// CLI's frame 1, byte for byte, and not its frame 0.
+TEST(Studio, TheFilesAnimationPlaysAsInTheCli) {
+    REQUIRE_XVFB();
+    DEPICT_REQUIRE_DATA(
+        anim, "usr/share/assimp/models/Collada/anims_with_full_rotations_between_keys.DAE");
+    TempDir dir;
+    const auto r = run_studio(
+        dir.path(), {anim.string(), "--animation", "0", "--fps", "0.5", "--size", "160x120",
+                     "--exec", "screenshot f0.png; frame 1; screenshot f1.png; quit"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto cli =
+        test::run_cli({"render", anim.string(), "--animation", "0", "--fps", "0.5", "--size",
+                       "160x120", "--frame-range", "1:1", "-o", (dir / "cli.png").string(), "-q"});
+    ASSERT_EQ(cli.code, 0) << cli.err;
+    EXPECT_TRUE(same_bytes(dir / "f1.png", dir / "cli_0001.png"));
+    EXPECT_FALSE(same_bytes(dir / "f0.png", dir / "f1.png"));
+}
+
+// --lights file and --color in the studio: the CLI's bytes, and the file's lights kept in the
+// style document (save-style, then the CLI with that style, gives the same picture again).
+TEST(Studio, TheFilesLightsAndColourAreTheClis) {
+    REQUIRE_XVFB();
+    DEPICT_REQUIRE_DATA(lamp, "usr/share/assimp/models/Collada/lights.dae");
+    TempDir dir;
+    const auto r = run_studio(
+        dir.path(), {lamp.string(), "--style", "lambert", "--lights", "file", "--color", "material",
+                     "--size", "120x90", "--exec", "screenshot s.png; save-style lit.json; quit"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    auto cli =
+        test::run_cli({"render", lamp.string(), "--style", "lambert", "--lights", "file", "--color",
+                       "material", "--size", "120x90", "-o", (dir / "cli.png").string(), "-q"});
+    ASSERT_EQ(cli.code, 0) << cli.err;
+    EXPECT_TRUE(same_bytes(dir / "s.png", dir / "cli.png"));
+    cli = test::run_cli({"render", lamp.string(), "--style", (dir / "lit.json").string(), "--size",
+                         "120x90", "-o", (dir / "saved.png").string(), "-q"});
+    ASSERT_EQ(cli.code, 0) << cli.err;
+    EXPECT_TRUE(same_bytes(dir / "saved.png", dir / "cli.png"));
+    const auto bad =
+        run_studio(dir.path(), {"builtin:sphere", "--lights", "lamp", "--exec", "quit"});
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("--lights lamp: give style"), std::string::npos) << bad.err;
+}
+
 TEST(Studio, SetChangesThePictureAndSaveStyleRoundTripsThroughTheCli) {
     REQUIRE_XVFB();
     TempDir dir;

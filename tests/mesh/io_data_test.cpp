@@ -196,14 +196,14 @@ TEST(MeshIoData, GltfCamerasProjectTheSquareWhereTheFileSays) {
     }
 }
 
-// Accessor `i` of a glTF 2 document as floats (FLOAT or UNSIGNED_SHORT components), read
+// Accessor `i` of a glTF 2 document as floats (FLOAT, UNSIGNED_INT or UNSIGNED_SHORT), read
 // from its buffer here, independently of assimp.
 std::vector<float> gltf_accessor(const nlohmann::json& doc, const std::string& bin, int i) {
     const auto& a = doc["accessors"][i];
     const auto& view = doc["bufferViews"][a["bufferView"].get<int>()];
     const std::map<std::string, int> widths = {{"SCALAR", 1}, {"VEC2", 2}, {"VEC3", 3}};
     const int n = widths.at(a["type"].get<std::string>());
-    const int type = a["componentType"].get<int>(), size = type == 5126 ? 4 : 2;
+    const int type = a["componentType"].get<int>(), size = type == 5126 || type == 5125 ? 4 : 2;
     const std::size_t stride = view.value("byteStride", n * size);
     const std::size_t start = view.value("byteOffset", 0) + a.value("byteOffset", 0);
     std::vector<float> out;
@@ -214,6 +214,10 @@ std::vector<float> gltf_accessor(const nlohmann::json& doc, const std::string& b
                 float f;
                 std::memcpy(&f, p, 4);
                 out.push_back(f);
+            } else if (type == 5125) {
+                std::uint32_t u;
+                std::memcpy(&u, p, 4);
+                out.push_back(static_cast<float>(u));
             } else {
                 std::uint16_t u;
                 std::memcpy(&u, p, 2);
@@ -399,6 +403,67 @@ TEST(MeshIoData, AMissingTextureLeavesTheMaterialsColour) {
     EXPECT_EQ(m.material_of(0)->texture, -1);
     EXPECT_TRUE(m.materials->textures.empty());
     EXPECT_EQ(m.corner_uvs.size(), 3 * m.triangle_count());
+}
+
+// glTF2/textureTransform/TextureTransformTest.gltf (KHR_texture_transform): every corner of the
+// offset, rotated and scaled planes has the coordinate the extension's formula gives, computed
+// here from the document: uv' = offset + R(rotation) (scale uv) in glTF's v-down space, uv read
+// from the primitive's TEXCOORD_0 accessor in the .bin; the markers without a transform keep
+// theirs.
+TEST(MeshIoData, GltfTextureTransformsMoveTheCoordinatesAsTheExtensionSays) {
+    DEPICT_REQUIRE_DATA(path, kModels + "glTF2/textureTransform/TextureTransformTest.gltf");
+    const auto doc = nlohmann::json::parse(test::read_text(path));
+    const std::string bin = test::read_text(path.parent_path() / "TextureTransformTest.bin");
+    const TriangleMesh m = load_mesh(path.string());
+    int checked = 0, moved = 0;
+    for (const auto& mesh_doc : doc["meshes"]) {
+        const std::string name = mesh_doc["name"];
+        const auto& prim = mesh_doc["primitives"][0];
+        const auto& mat = doc["materials"][prim["material"].get<int>()];
+        const auto& tex = mat["pbrMetallicRoughness"]["baseColorTexture"];
+        glm::vec2 offset(0.0f), scale(1.0f);
+        float rotation = 0.0f;
+        if (tex.contains("extensions")) {
+            const auto& k = tex["extensions"]["KHR_texture_transform"];
+            if (k.contains("offset")) offset = {k["offset"][0], k["offset"][1]};
+            if (k.contains("scale")) scale = {k["scale"][0], k["scale"][1]};
+            rotation = k.value("rotation", 0.0f);
+        }
+        const std::vector<float> uv = gltf_accessor(doc, bin, prim["attributes"]["TEXCOORD_0"]);
+        const std::vector<float> index = gltf_accessor(doc, bin, prim["indices"]);
+        for (std::size_t o = 0; o < m.object_count(); ++o) {
+            if (m.object_names[o].size() < name.size() ||
+                m.object_names[o].compare(m.object_names[o].size() - name.size(), name.size(),
+                                          name) != 0)
+                continue;
+            // The plane's corners as a set (assimp orders a primitive's corners its own way):
+            // each coordinate the object has is one the formula gives, and the other way round.
+            std::vector<glm::vec2> want, got;
+            for (const float v : index) {
+                const auto k = static_cast<std::size_t>(v);
+                const glm::vec2 sc = glm::vec2(uv[2 * k], uv[2 * k + 1]) * scale;
+                const glm::vec2 t =
+                    offset + glm::vec2(std::cos(rotation) * sc.x + std::sin(rotation) * sc.y,
+                                       -std::sin(rotation) * sc.x + std::cos(rotation) * sc.y);
+                want.emplace_back(t.x, 1.0f - t.y);  // OpenGL's v up
+            }
+            for (std::size_t f = 0; f < m.triangles.size(); ++f)
+                if (m.vertex_object[m.triangles[f].x] == o)
+                    for (std::size_t c = 0; c < 3; ++c) got.push_back(m.corner_uvs[3 * f + c]);
+            ASSERT_EQ(got.size(), want.size()) << m.object_names[o];
+            auto nearest = [](const glm::vec2& p, const std::vector<glm::vec2>& in) {
+                float d = 1e9f;
+                for (const auto& q : in) d = std::min(d, glm::distance(p, q));
+                return d;
+            };
+            for (const auto& p : got) EXPECT_LT(nearest(p, want), 1e-5f) << m.object_names[o];
+            for (const auto& p : want) EXPECT_LT(nearest(p, got), 1e-5f) << m.object_names[o];
+            checked += static_cast<int>(got.size());
+            moved += tex.contains("extensions");
+        }
+    }
+    EXPECT_EQ(checked, 12 * 6);  // 12 planes of two triangles
+    EXPECT_EQ(moved, 6);
 }
 
 // Collada/anims_with_full_rotations_between_keys.DAE (3ds Max, Z up): 64 boxes, each a child of

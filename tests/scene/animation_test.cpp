@@ -81,12 +81,13 @@ TEST(FileAnimation, RotationsTakeTheShorterArcAndCamerasFollowTheirNode) {
     const glm::mat4 w = a.node_worlds(1.0)[1];
     const glm::vec3 x = glm::normalize(glm::vec3(w[0]));
     EXPECT_NEAR(std::atan2(-x.z, x.x), -5.0f * kPi / 180.0f, 1e-4f);
-    // A camera on the hand looking down its −z moves and turns with it.
+    // A camera on the hand (at rest: at the hand's (3, 0, 0), looking down −z) moves and turns
+    // with it.
     mesh::FileCamera c;
     c.node = 2;
-    c.local_eye = {0, 0, 0};
-    c.local_direction = {0, 0, -1};
-    c.local_up = {0, 1, 0};
+    c.eye = {3, 0, 0};
+    c.direction = {0, 0, -1};
+    c.up = {0, 1, 0};
     const mesh::FileCamera at = a.camera(c, 2.0);
     const glm::mat4 hand = a.node_worlds(2.0)[2];
     EXPECT_LT(glm::distance(at.eye, glm::vec3(hand[3])), 1e-5f);

@@ -274,8 +274,10 @@ bool Session::light(const glm::vec3& d) {
 }
 
 scene::Camera Session::camera_at(int i) const {
-    const float radius = mesh_.bounding_radius();
-    scene::Camera b = setup_.base;
+    // What the shot holds: with the file's animation, all the objects sweep (as the CLI).
+    const float radius = setup_.shot.animation ? setup_.shot.radius : mesh_.bounding_radius();
+    // The framed view, or the file camera where the file's keys put it at frame i.
+    scene::Camera b = setup_.shot.file_camera ? setup_.shot.base_at(i) : setup_.base;
     // Another projection: the target as large in the picture in both (the view's height there).
     const float half_angle = glm::radians(b.fov_y_deg) * 0.5f;
     if (orthographic_ && *orthographic_ && !b.orthographic) {

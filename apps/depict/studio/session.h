@@ -32,6 +32,8 @@ struct SessionSetup {
     scene::CameraPath path;
     cli::ObjectAnimation objects;
     scene::Camera base;
+    //! The CLI's shot (for a file camera that follows the file's animation: base_at).
+    scene::Shot shot;
 };
 
 //! \brief The interactive camera: offsets from the framed view (all zero: the CLI's camera).

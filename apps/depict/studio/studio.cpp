@@ -54,6 +54,7 @@ struct StudioOptions {
     MeshInputOptions mesh_input;
     int samples = 0;
     float crease = 0.0f;
+    std::string lights = "style", color;  //!< as render's --lights, --color
 };
 
 // The window's pixels as an image (a screenshot with the UI).
@@ -488,10 +489,24 @@ int run_studio(const StudioOptions& o, const Common& common) {
             style.samples = o.samples;
             style.doc["samples"] = o.samples;
         }
+        if (!o.color.empty()) {
+            style.color = scene::color_source_named(o.color, "--color");
+            style.doc["color"] = o.color;
+        }
+        if (o.lights != "style" && o.lights != "file")
+            throw InputError("--lights " + o.lights +
+                             ": give style (the style's lights) or file (the mesh file's)");
         render::check_style(style);
         if (!(o.crease >= 0.0f && o.crease <= 180.0f))
             throw InputError("--crease-angle must be in [0, 180] degrees");
         mesh::TriangleMesh m = mesh::load_mesh(o.mesh, o.mesh_input.checked());
+        if (o.lights == "file") {
+            // Into the style document too: edits re-read it, save-style keeps them.
+            style.lights = scene::lights_from_file(m);
+            style.doc["lights"] = nlohmann::json::array();
+            for (const auto& l : style.lights)
+                style.doc["lights"].push_back(scene::light_document(l));
+        }
         if (o.crease > 0.0f) {
             mesh::split_creases(m, o.crease);
             mesh::compute_vertex_normals(m);
@@ -507,7 +522,9 @@ int run_studio(const StudioOptions& o, const Common& common) {
         setup.frames = camera.frames;
         setup.path = camera.camera_path();
         setup.objects = camera.object_animation(m);
-        setup.base = camera.base(m, static_cast<float>(width) / static_cast<float>(height));
+        const float aspect = static_cast<float>(width) / static_cast<float>(height);
+        setup.base = camera.base(m, aspect);
+        setup.shot = camera.shot(m, aspect);
         views.scene =
             std::make_unique<studio::Session>(std::move(m), std::move(style), std::move(setup));
     }
@@ -870,6 +887,13 @@ Verb add_studio(CLI::App& app, Common& common) {
     o->mesh_input.add_to(*sub);
     sub->add_option("--crease-angle", o->crease, "As depict render --crease-angle");
     sub->add_option("--samples", o->samples, "Antialiasing samples (1, 2, 4, 8, 16)");
+    sub->add_option("--lights", o->lights,
+                    "Which lights: style (the style's) or file (the mesh file's directional, "
+                    "point and spot lights, kept in the style document)")
+        ->capture_default_str();
+    sub->add_option("--color", o->color,
+                    "Where the surface colour comes from: style, material or tint (the style's "
+                    "\"color\")");
     sub->add_option("--script", o->script, "Run the studio commands in this file");
     sub->add_option("--exec", o->exec, "Run these studio commands, separated by ';'");
     add_common(*sub, common, true);

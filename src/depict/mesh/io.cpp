@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <glm/gtc/type_ptr.hpp>
 #include <map>
@@ -100,13 +101,6 @@ std::vector<FileCamera> file_cameras(const aiScene* scene, const fs::path& path)
         fc.eye = glm::vec3(eye.x, eye.y, eye.z);
         fc.direction = glm::vec3(dir.x, dir.y, dir.z);
         fc.up = glm::vec3(up.x, up.y, up.z);
-        // The pose in its node's frame, for an animation of the node to move it.
-        const aiVector3D le = gltf ? aiVector3D(0, 0, 0) : c->mPosition;
-        const aiVector3D ld = gltf ? aiVector3D(0, 0, -1) : c->mLookAt;
-        const aiVector3D lu = gltf ? aiVector3D(0, 1, 0) : c->mUp;
-        fc.local_eye = glm::vec3(le.x, le.y, le.z);
-        fc.local_direction = glm::vec3(ld.x, ld.y, ld.z);
-        fc.local_up = glm::vec3(lu.x, lu.y, lu.z);
         fc.aspect = c->mAspect > 0.0f && std::isfinite(c->mAspect) ? c->mAspect : 0.0f;
         fc.near_plane = c->mClipPlaneNear > 0.0f ? c->mClipPlaneNear : 0.0f;
         fc.far_plane = c->mClipPlaneFar > fc.near_plane ? c->mClipPlaneFar : 0.0f;
@@ -123,6 +117,64 @@ std::vector<FileCamera> file_cameras(const aiScene* scene, const fs::path& path)
         if (!std::isfinite(fc.eye.x + fc.eye.y + fc.eye.z + fc.fov_y_deg + fc.half_height))
             continue;
         out.push_back(fc);
+    }
+    return out;
+}
+
+// glTF 2's KHR_texture_transform on each material's base-colour texture, read from the
+// document itself (assimp 5.2 folds it into a transform of its own conventions and orders the
+// materials its own way): by material name (names used once), uv' = T(offset) R(rotation)
+// S(scale) uv in glTF's texture space (v down). A .gltf's JSON or a .glb's first chunk;
+// anything unreadable gives no transforms.
+struct UvTransform {
+    glm::vec2 offset{0.0f}, scale{1.0f};
+    float rotation = 0.0f;
+    glm::vec2 operator()(glm::vec2 uv) const {  // in glTF's convention, v down
+        const glm::vec2 s = uv * scale;
+        const float c = std::cos(rotation), n = std::sin(rotation);
+        return glm::vec2(c * s.x + n * s.y, -n * s.x + c * s.y) + offset;
+    }
+};
+
+std::map<std::string, UvTransform> gltf_texture_transforms(const fs::path& path) {
+    std::map<std::string, UvTransform> out;
+    const std::string ext = lower_extension(path);
+    if (ext != ".gltf" && ext != ".glb") return out;
+    try {
+        std::string text = read_file(path.string());
+        if (ext == ".glb") {
+            if (text.size() < 20) return out;
+            std::uint32_t length = 0;
+            std::memcpy(&length, text.data() + 12, 4);
+            if (length > text.size() - 20) return out;
+            text = text.substr(20, length);
+        }
+        const auto doc = nlohmann::json::parse(text);
+        if (!doc.contains("materials") || !doc["materials"].is_array()) return out;
+        std::map<std::string, int> uses;
+        for (const auto& m : doc["materials"]) ++uses[m.value("name", "")];
+        for (const auto& m : doc["materials"]) {
+            const std::string name = m.value("name", "");
+            if (name.empty() || uses[name] != 1) continue;
+            const auto* ext_t = m.contains("pbrMetallicRoughness") &&
+                                        m["pbrMetallicRoughness"].contains("baseColorTexture")
+                                    ? &m["pbrMetallicRoughness"]["baseColorTexture"]
+                                    : nullptr;
+            if (ext_t && ext_t->contains("extensions") &&
+                (*ext_t)["extensions"].contains("KHR_texture_transform")) {
+                const auto& k = (*ext_t)["extensions"]["KHR_texture_transform"];
+                UvTransform u;
+                if (k.contains("offset"))
+                    u.offset = {k["offset"][0].get<float>(), k["offset"][1].get<float>()};
+                if (k.contains("scale"))
+                    u.scale = {k["scale"][0].get<float>(), k["scale"][1].get<float>()};
+                u.rotation = k.value("rotation", 0.0f);
+                if (std::isfinite(u.offset.x + u.offset.y + u.scale.x + u.scale.y + u.rotation))
+                    out[name] = u;
+            }
+        }
+    } catch (const std::exception&) {  // assimp read it; the extension is then not applied
+        out.clear();
     }
     return out;
 }
@@ -435,6 +487,20 @@ TriangleMesh import_with_assimp(const fs::path& path, std::size_t max_triangles)
     out.lights = file_lights(scene);
     out.nodes = std::move(graph);
     if (scene->mNumMaterials > 0) out.materials = read_materials(scene, path);
+    // KHR_texture_transform: the corner coordinates of each object whose material has one.
+    const auto transforms = gltf_texture_transforms(path);
+    if (!transforms.empty() && !out.corner_uvs.empty() && out.materials)
+        for (std::size_t f = 0; f < out.triangles.size(); ++f) {
+            const std::uint32_t mat = out.object_material[out.vertex_object[out.triangles[f].x]];
+            if (mat >= out.materials->materials.size()) continue;
+            const auto found = transforms.find(out.materials->materials[mat].name);
+            if (found == transforms.end()) continue;
+            for (int k = 0; k < 3; ++k) {
+                glm::vec2& uv = out.corner_uvs[3 * f + static_cast<std::size_t>(k)];
+                const glm::vec2 t = found->second(glm::vec2(uv.x, 1.0f - uv.y));
+                uv = glm::vec2(t.x, 1.0f - t.y);  // back to OpenGL's v up
+            }
+        }
     if (!out.has_materials()) out.object_material.clear();
     return out;
 }
@@ -471,10 +537,6 @@ std::string serialize(const TriangleMesh& m) {
                              c.half_height,
                              0.0f};
         w.bytes(v, sizeof v);
-        const float local[9] = {c.local_eye.x,       c.local_eye.y,       c.local_eye.z,
-                                c.local_direction.x, c.local_direction.y, c.local_direction.z,
-                                c.local_up.x,        c.local_up.y,        c.local_up.z};
-        w.bytes(local, sizeof local);
         w.u64(static_cast<std::uint64_t>(static_cast<std::int64_t>(c.node)));
     }
     w.u64(m.lights.size());
@@ -637,11 +699,6 @@ TriangleMesh deserialize(const std::string& bytes, const std::string& name) {
             c.up = {v[7], v[8], v[9]};
             c.fov_y_deg = v[10], c.aspect = v[11], c.near_plane = v[12], c.far_plane = v[13];
             c.half_height = v[14];
-            std::vector<float> local;
-            r.array(local, 9);
-            c.local_eye = {local[0], local[1], local[2]};
-            c.local_direction = {local[3], local[4], local[5]};
-            c.local_up = {local[6], local[7], local[8]};
             c.node = static_cast<int>(static_cast<std::int64_t>(r.u64()));
             m.cameras.push_back(std::move(c));
         }

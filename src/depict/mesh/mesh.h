@@ -32,10 +32,9 @@ struct FileCamera {
     float near_plane = 0.0f;   //!< 0: none stated
     float far_plane = 0.0f;    //!< 0: none stated
     float half_height = 0.0f;  //!< orthographic: half the view's height, in world units
-    //! The node that places it (an index into NodeGraph::nodes; -1: none), and its pose in that
-    //! node's frame: what an animation of the node moves.
+    //! The node that places it (an index into NodeGraph::nodes; -1: none): what an animation of
+    //! the node moves.
     int node = -1;
-    glm::vec3 local_eye{0.0f}, local_direction{0.0f, 0.0f, -1.0f}, local_up{0.0f, 1.0f, 0.0f};
 };
 
 //! \brief A light the mesh file defines, placed in world space by its node.

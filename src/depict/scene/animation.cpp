@@ -54,9 +54,7 @@ FileAnimation::FileAnimation(std::shared_ptr<const mesh::NodeGraph> graph, std::
         const mesh::Node& n = graph_->nodes[i];
         rest[i] = n.parent < 0 ? n.local : rest[static_cast<std::size_t>(n.parent)] * n.local;
     }
-    for (int node : graph_->object_node)
-        rest_inverse_.push_back(node < 0 ? glm::mat4(1.0f)
-                                         : glm::inverse(rest[static_cast<std::size_t>(node)]));
+    for (const glm::mat4& w : rest) rest_inverse_.push_back(glm::inverse(w));
 }
 
 double FileAnimation::time(int frame) const {
@@ -85,21 +83,25 @@ std::vector<glm::mat4> FileAnimation::node_worlds(double t) const {
 
 std::vector<glm::mat4> FileAnimation::object_models(double t) const {
     const std::vector<glm::mat4> world = node_worlds(t);
-    std::vector<glm::mat4> out(rest_inverse_.size(), glm::mat4(1.0f));
+    std::vector<glm::mat4> out(graph_->object_node.size(), glm::mat4(1.0f));
     for (std::size_t k = 0; k < out.size(); ++k) {
-        const int node = graph_->object_node[k];
-        if (node >= 0) out[k] = world[static_cast<std::size_t>(node)] * rest_inverse_[k];
+        const auto node = static_cast<std::size_t>(graph_->object_node[k]);
+        if (graph_->object_node[k] >= 0) out[k] = world[node] * rest_inverse_[node];
     }
     return out;
 }
 
 mesh::FileCamera FileAnimation::camera(const mesh::FileCamera& c, double t) const {
     if (c.node < 0 || static_cast<std::size_t>(c.node) >= graph_->nodes.size()) return c;
-    const glm::mat4 w = node_worlds(t)[static_cast<std::size_t>(c.node)];
+    // The node's motion from its rest pose, applied to the camera's rest pose in the world (as
+    // objects move): importers differ in what they leave in the camera's own fields (3DS and
+    // glTF also copy the node's translation there), not in where the rest pose puts it.
+    const auto n = static_cast<std::size_t>(c.node);
+    const glm::mat4 w = node_worlds(t)[n] * rest_inverse_[n];
     mesh::FileCamera out = c;
-    out.eye = glm::vec3(w * glm::vec4(c.local_eye, 1.0f));
+    out.eye = glm::vec3(w * glm::vec4(c.eye, 1.0f));
     const glm::mat3 r(w);
-    const glm::vec3 d = r * c.local_direction, u = r * c.local_up;
+    const glm::vec3 d = r * c.direction, u = r * c.up;
     if (glm::length(d) > 1e-12f && glm::length(u) > 1e-12f)
         out.direction = glm::normalize(d), out.up = glm::normalize(u);
     return out;

@@ -38,7 +38,7 @@ class FileAnimation {
     std::size_t index_;
     double fps_;
     std::vector<int> keyed_;               //!< per node, its channel in the animation (-1: none)
-    std::vector<glm::mat4> rest_inverse_;  //!< per object, its node's rest world, inverted
+    std::vector<glm::mat4> rest_inverse_;  //!< per node, its rest world transform, inverted
 };
 
 //! \brief The animation `which` (a name or an index) of `mesh`. \throw InputError when the

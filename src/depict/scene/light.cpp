@@ -1,5 +1,7 @@
 #include "depict/scene/light.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -48,6 +50,29 @@ std::vector<Light> lights_from_file(const mesh::TriangleMesh& mesh) {
         if (out.size() == 8) break;  // the shaders' most
     }
     return out;
+}
+
+nlohmann::json light_document(const Light& l) {
+    // Each float as its shortest decimal (89.9f is 89.9, not 89.9000015 as a double): what
+    // parses back to the same float and within the schema's ranges.
+    auto num = [](float f) { return std::stod(fmt::format("{}", f)); };
+    auto v3 = [&](const glm::vec3& v) {
+        return nlohmann::json::array({num(v.x), num(v.y), num(v.z)});
+    };
+    nlohmann::json j;
+    j["type"] = l.type == Light::Type::Directional ? "directional"
+                : l.type == Light::Type::Spot      ? "spot"
+                                                   : "point";
+    j["space"] = l.space == Light::Space::World ? "world" : "camera";
+    j[l.type == Light::Type::Directional ? "direction" : "position"] = v3(l.vector);
+    if (l.type == Light::Type::Spot) {
+        j["aim"] = v3(l.aim);
+        j["cone"] = num(l.cone_deg);
+        j["cone_blend"] = num(l.cone_blend);
+    }
+    j["color"] = v3(glm::clamp(l.color, glm::vec3(0.0f), glm::vec3(1.0f)));
+    j["intensity"] = num(l.intensity);
+    return j;
 }
 
 glm::vec4 view_space_spot(const Light& light, const Camera& cam, float* inner_cos) {

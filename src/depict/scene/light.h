@@ -3,6 +3,7 @@
 //! (camera space: x right, y up, z toward the viewer, so a light follows an orbiting camera).
 
 #include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "depict/scene/camera.h"
@@ -39,5 +40,9 @@ glm::vec4 view_space_spot(const Light& light, const Camera& cam, float* inner_co
 //! brightest channel of all is 1 (files state watts, candela or none; a style's tones want
 //! light near 1). \throw InputError when the file defines none.
 std::vector<Light> lights_from_file(const mesh::TriangleMesh& mesh);
+
+//! \brief A light as a style document's "lights" entry (docs/style-reference.md): parsing it
+//! gives the light back (the studio keeps the file's lights in its style document this way).
+nlohmann::json light_document(const Light& light);
 
 }  // namespace depict::scene

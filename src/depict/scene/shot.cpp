@@ -20,10 +20,10 @@ std::vector<glm::mat4> Shot::models(int i) const {
     return object_models(motion, centres, radius, animation.get(), i, frames);
 }
 
-Camera Shot::camera(int i) const {
-    if (!animation || !file_camera || file_camera->node < 0) return path.at(base, time(i), radius);
+Camera Shot::base_at(int i) const {
+    if (!animation || !file_camera || file_camera->node < 0) return base;
     const mesh::FileCamera fc = animation->camera(*file_camera, animation->time(i));
-    return path.at(camera_from_file(fc, model_centre, radius), time(i), radius);
+    return camera_from_file(fc, model_centre, radius);
 }
 
 Style Shot::lights(const Style& style, int i) const {

@@ -33,9 +33,11 @@ struct Shot {
     glm::vec3 model_centre{0.0f};  //!< the model's centre (a moving file camera's target)
 
     float time(int i) const { return CameraPath::frame_time(i, frames); }
-    //! \brief The camera at frame i: the base (or the file camera where the animation puts it)
-    //! moved along the path.
-    Camera camera(int i) const;
+    //! \brief The camera at frame i before the path moves it: the base, or the file camera
+    //! where the animation puts it.
+    Camera base_at(int i) const;
+    //! \brief The camera at frame i: base_at(i) moved along the path.
+    Camera camera(int i) const { return path.at(base_at(i), time(i), radius); }
     //! \brief The objects' model matrices at frame i (empty when nothing moves).
     std::vector<glm::mat4> models(int i) const;
     //! \brief `style` with its lights where they are at frame i.
