@@ -209,15 +209,14 @@ scene::Camera file_camera(const mesh::TriangleMesh& mesh, const std::string& whi
     }
 }
 
-// What an animation sweeps: the corners of each object's box at every frame (the mesh itself
-// when nothing is keyed), for the framing and the clip planes to hold the whole shot.
-mesh::TriangleMesh swept(const mesh::TriangleMesh& mesh, const scene::FileAnimation* animation,
+// What an animation sweeps: the corners of each object's box at every frame, for the framing
+// and the clip planes to hold the whole shot.
+mesh::TriangleMesh swept(const mesh::TriangleMesh& mesh, const scene::FileAnimation& animation,
                          int frames) {
-    if (!animation) return mesh;
     const std::vector<mesh::Bounds> boxes = mesh::object_bounds(mesh);
     mesh::TriangleMesh out;
     for (int i = 0; i < frames; ++i) {
-        const std::vector<glm::mat4> models = animation->object_models(animation->time(i));
+        const std::vector<glm::mat4> models = animation.object_models(animation.time(i));
         for (std::size_t k = 0; k < boxes.size(); ++k)
             for (int c = 0; c < 8; ++c) {
                 const glm::vec3 p((c & 1) ? boxes[k].max.x : boxes[k].min.x,
@@ -230,13 +229,21 @@ mesh::TriangleMesh swept(const mesh::TriangleMesh& mesh, const scene::FileAnimat
     return out;
 }
 
+// The camera at time 0 of `o` for `mesh`, framing `extent` (the mesh, or what its animation
+// sweeps).
+scene::Camera framed(const CameraOptions& o, const mesh::TriangleMesh& mesh,
+                     const mesh::TriangleMesh& extent, float aspect) {
+    if (!o.camera.empty()) return file_camera(mesh, o.camera, extent);
+    const glm::vec3 direction =
+        o.view.empty() ? glm::vec3(-0.35f, -0.35f, -1.0f) : parse_view(o.view);
+    return scene::frame_model(extent, aspect, direction, o.fov, 1.08f, o.orthographic);
+}
+
 }  // namespace
 
 scene::Camera CameraOptions::base(const mesh::TriangleMesh& mesh, float aspect) const {
-    const mesh::TriangleMesh shot_extent = swept(mesh, file_animation.get(), frames);
-    if (!camera.empty()) return file_camera(mesh, camera, shot_extent);
-    const glm::vec3 direction = view.empty() ? glm::vec3(-0.35f, -0.35f, -1.0f) : parse_view(view);
-    return scene::frame_model(shot_extent, aspect, direction, fov, 1.08f, orthographic);
+    if (!file_animation) return framed(*this, mesh, mesh, aspect);
+    return framed(*this, mesh, swept(mesh, *file_animation, frames), aspect);
 }
 
 scene::Shot CameraOptions::shot(const mesh::TriangleMesh& mesh, float aspect,
@@ -244,10 +251,13 @@ scene::Shot CameraOptions::shot(const mesh::TriangleMesh& mesh, float aspect,
     scene::Shot s;
     s.frames = frames;
     s.path = camera_path(light_orbit_deg != 0.0f);
-    s.base = base(mesh, aspect);
-    const mesh::TriangleMesh shot_extent = swept(mesh, file_animation.get(), frames);
-    s.radius = shot_extent.bounding_radius();
-    s.model_centre = shot_extent.bounds().center();
+    // The extent swept once, for the framing and the clip planes (the mesh when nothing is keyed).
+    mesh::TriangleMesh sweep;
+    if (file_animation) sweep = swept(mesh, *file_animation, frames);
+    const mesh::TriangleMesh& extent = file_animation ? sweep : mesh;
+    s.base = framed(*this, mesh, extent, aspect);
+    s.radius = extent.bounding_radius();
+    s.model_centre = extent.bounds().center();
     const ObjectAnimation a = object_animation(mesh);
     s.motion = a.motion;
     s.centres = a.centres;

@@ -523,8 +523,8 @@ int run_studio(const StudioOptions& o, const Common& common) {
         setup.path = camera.camera_path();
         setup.objects = camera.object_animation(m);
         const float aspect = static_cast<float>(width) / static_cast<float>(height);
-        setup.base = camera.base(m, aspect);
         setup.shot = camera.shot(m, aspect);
+        setup.base = setup.shot.base;
         views.scene =
             std::make_unique<studio::Session>(std::move(m), std::move(style), std::move(setup));
     }
