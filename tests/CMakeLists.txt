@@ -50,6 +50,7 @@ depict_test_runner(depict_tests ""
   scene/object_motion_test.cpp
   scene/style_test.cpp
   scene/style_schema_test.cpp
+  scene/scene_document_test.cpp
   render/toon_texture_test.cpp
   render/lines_test.cpp
   render/pattern_frame_test.cpp
@@ -81,6 +82,8 @@ depict_test_runner(depict_gl_tests "gl"
   render/sequence_test.cpp
   render/passes_test.cpp
   render/timing_test.cpp
+  render/scene_renderer_test.cpp
+  cli/scene_cli_test.cpp
   cli/render_cli_test.cpp
   cli/render_outputs_test.cpp
   cli/threads_test.cpp
@@ -102,7 +105,7 @@ depict_test_runner(depict_data_tests "data"
 # The fuzz targets' seeds and kept regression inputs (tests/fuzz_corpus/<target>/regress_*),
 # replayed through the same harnesses without libFuzzer: each must end without a crash, an
 # uncaught exception or a hang (the time limit).
-foreach(name image style positions_cells scap svg simplify palette synth mesh motion)
+foreach(name image style scene positions_cells scap svg simplify palette synth mesh motion)
   add_executable(replay_${name} ${PROJECT_SOURCE_DIR}/fuzz/fuzz_${name}.cpp
                                 ${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp)
   target_link_libraries(replay_${name} PRIVATE depict depict_warnings)
@@ -183,7 +186,7 @@ endif()
 add_custom_target(depict_test_programs)
 add_dependencies(depict_test_programs depict_cli depict_tests depict_gl_tests depict_data_tests
                  palette_score)
-foreach(name image style positions_cells scap svg simplify palette synth mesh motion)
+foreach(name image style scene positions_cells scap svg simplify palette synth mesh motion)
   add_dependencies(depict_test_programs replay_${name})
 endforeach()
 if(TARGET depict_view)

@@ -18,8 +18,10 @@
 #include "depict/image/video.h"
 #include "depict/mesh/io.h"
 #include "depict/render/passes.h"
+#include "depict/render/scene_renderer.h"
 #include "depict/render/sequence.h"
 #include "depict/render/style_renderer.h"
+#include "depict/scene/scene_document.h"
 
 namespace depict::cli {
 namespace fs = std::filesystem;
@@ -44,9 +46,42 @@ struct RenderOptions {
     int quality = 80;         //!< video
     std::string video_preset = image::VideoOptions{}.preset;  //!< video: encoder speed
     std::string exr_compression = "zip";  //!< EXR: image::parse_exr_compression's names
-    std::string on = "1";  //!< stop-motion timing: re-lay the marks every N frames, or auto
-    bool list = false;     //!< print what the mesh file holds and render nothing
+    std::string on = "1";     //!< stop-motion timing: re-lay the marks every N frames, or auto
+    bool list = false;        //!< print what the mesh file holds and render nothing
+    CLI::App* sub = nullptr;  //!< to tell the options given from the defaults (scene documents)
 };
+
+bool given(const RenderOptions& o, const char* option) { return o.sub && o.sub->count(option) > 0; }
+
+// A scene document gives what the command line does not: its size, seed, camera, lights and
+// frames (an option given replaces the document's value; camera options replace its camera).
+void adopt_document(const scene::SceneDocument& d, RenderOptions& o, Common& common) {
+    if (given(o, "--style"))
+        throw InputError(d.file, 0,
+                         "the scene document gives the styles (\"styles\", \"objects\"): "
+                         "--style is for a mesh file");
+    if (d.size && !given(o, "--size")) o.size = fmt::format("{}x{}", d.size->first, d.size->second);
+    if (d.seed && !given(o, "--seed")) common.seed = *d.seed;
+    CameraOptions& c = o.camera;
+    const bool camera_given = given(o, "--camera") || given(o, "--view") || given(o, "--fov") ||
+                              given(o, "--orthographic");
+    if (!camera_given) {
+        c.camera = d.camera;
+        if (d.view) c.view = fmt::format("{},{},{}", d.view->x, d.view->y, d.view->z);
+        if (d.fov) c.fov = *d.fov;
+        c.orthographic = d.orthographic;
+    }
+    if (!d.path.empty() && !given(o, "--camera-path")) c.path = d.path;
+    if (!d.object_motion.empty() && !given(o, "--object-motion")) c.object_motion = d.object_motion;
+    if (!d.animation.empty() && !given(o, "--animation")) c.animation = d.animation;
+    if (d.frames && !given(o, "--frames")) {
+        c.frames = *d.frames;
+        c.frames_given = true;
+    }
+    if (d.fps && !given(o, "--fps")) o.fps = *d.fps;
+    if (!d.lights.empty() && !given(o, "--lights")) o.lights = d.lights;
+    if (!d.frame_range.empty() && !given(o, "--frame-range")) o.frame_range = d.frame_range;
+}
 
 std::string hex_color(const glm::vec4& linear) {
     return fmt::format("#{:02x}{:02x}{:02x}", image::linear_to_srgb8(linear.r),
@@ -61,8 +96,17 @@ const char* light_type(const mesh::FileLight& l) {
 
 // render FILE --list: the file as authored — its objects with their materials, the materials,
 // the textures and the cameras — the names --camera and styles refer to.
-int list_mesh(const RenderOptions& o, const Common& common) {
-    const mesh::TriangleMesh m = mesh::load_mesh(o.mesh, o.mesh_input.checked());
+int list_mesh(const RenderOptions& o, const Common& common,
+              const scene::SceneDocument* doc = nullptr) {
+    const mesh::TriangleMesh m = doc ? scene::load_scene_mesh(*doc, o.mesh_input.checked())
+                                     : mesh::load_mesh(o.mesh, o.mesh_input.checked());
+    // A scene document: each object's style and layer.
+    std::optional<scene::StyleAssignment> styles;
+    if (doc) styles = scene::assign_styles(*doc, m);
+    auto style_of = [&](std::size_t k) {
+        const auto& g = styles->groups[styles->object_group[k]];
+        return std::make_pair(styles->style_names[g.style], g.layer);
+    };
     std::vector<std::size_t> triangles(std::max<std::size_t>(1, m.object_count()), 0);
     for (const auto& t : m.triangles)
         ++triangles[std::min<std::size_t>(t[0] < m.vertex_object.size() ? m.vertex_object[t[0]] : 0,
@@ -93,6 +137,10 @@ int list_mesh(const RenderOptions& o, const Common& common) {
         for (std::size_t k = 0; k < m.object_count(); ++k) {
             nlohmann::json obj = {{"name", m.object_names[k]}, {"triangles", triangles[k]}};
             if (const mesh::Material* mat = m.material_of(k)) obj["material"] = mat->name;
+            if (styles) {
+                obj["style"] = style_of(k).first;
+                obj["layer"] = style_of(k).second;
+            }
             objects.push_back(obj);
         }
         for (const auto& mat : set.materials) {
@@ -146,8 +194,11 @@ int list_mesh(const RenderOptions& o, const Common& common) {
     fmt::print("objects:\n");
     for (std::size_t k = 0; k < m.object_count(); ++k) {
         const mesh::Material* mat = m.material_of(k);
-        fmt::print("  {} '{}' {} triangles{}\n", k, m.object_names[k], triangles[k],
-                   mat ? ", material '" + mat->name + "'" : std::string());
+        fmt::print("  {} '{}' {} triangles{}{}\n", k, m.object_names[k], triangles[k],
+                   mat ? ", material '" + mat->name + "'" : std::string(),
+                   styles
+                       ? fmt::format(", style '{}' layer {}", style_of(k).first, style_of(k).second)
+                       : std::string());
     }
     if (!set.materials.empty()) fmt::print("materials:\n");
     for (std::size_t i = 0; i < set.materials.size(); ++i) {
@@ -203,10 +254,17 @@ OutputKind output_kind(const std::string& output) {
                      "or .apng video");
 }
 
-int run_render(const RenderOptions& o, const Common& common) {
+int run_render(const RenderOptions& given_options, Common& common) {
+    // A scene document (scene/scene_document.h): the meshes, a style per object, the shot.
+    std::optional<scene::SceneDocument> doc;
+    RenderOptions o = given_options;
+    if (o.mesh.rfind("builtin:", 0) != 0 && scene::is_scene_document(o.mesh)) {
+        doc = scene::load_scene_document(o.mesh);
+        adopt_document(*doc, o, common);
+    }
     if (o.list) {
         if (!o.output.empty()) throw InputError("--list prints what the file holds: give no -o");
-        return list_mesh(o, common);
+        return list_mesh(o, common, doc ? &*doc : nullptr);
     }
     if (o.output.empty()) throw InputError("-o/--output is required (or --list)");
     auto t0 = std::chrono::steady_clock::now();
@@ -242,29 +300,47 @@ int run_render(const RenderOptions& o, const Common& common) {
 
     // Validate every input before any GL work or output. Every file read is protected from
     // being overwritten (core/file.h).
-    scene::Style style = scene::load_style(o.style);
-    if (o.samples > 0) {
-        if (o.samples > 16 || (o.samples & (o.samples - 1)))
-            throw InputError("--samples must be 1, 2, 4, 8 or 16");
-        style.samples = o.samples;
+    // The styles: --style's, or the scene document's (each adjusted by --samples and --color).
+    std::vector<scene::Style> styles;
+    if (doc)
+        for (const auto& s : doc->styles) styles.push_back(s.style);
+    else
+        styles.push_back(scene::load_style(o.style));
+    if (o.samples > 0 && (o.samples > 16 || (o.samples & (o.samples - 1))))
+        throw InputError("--samples must be 1, 2, 4, 8 or 16");
+    const scene::ColorSource color =
+        o.color.empty() ? scene::ColorSource::Style : scene::color_source_named(o.color, "--color");
+    for (std::size_t i = 0; i < styles.size(); ++i) {
+        scene::Style& s = styles[i];
+        if (o.samples > 0) s.samples = o.samples;
+        if (!o.color.empty()) s.color = color;
+        // One background under every style (the document's, else its default style's).
+        if (doc) s.background = doc->background.value_or(styles[doc->default_style].background);
+        try {
+            render::check_style(s);  // before reading the mesh: a bad style costs nothing
+        } catch (const InputError& e) {
+            if (!doc) throw;
+            throw InputError(doc->file, 0,
+                             "styles." + doc->styles[i].name + ": " +
+                                 (e.file() == doc->file ? e.reason() : std::string(e.what())));
+        }
     }
-    if (!o.color.empty()) style.color = scene::color_source_named(o.color, "--color");
+    // The style of the reports and passes: the only one (checked once the objects have theirs).
+    scene::Style style = styles[doc ? doc->default_style : 0];
     if (o.lights != "style" && o.lights != "file")
         throw InputError("--lights " + o.lights +
                          ": give style (the style's lights) or file (the "
                          "mesh file's)");
-    const bool patterned = render::is_pattern_renderer(style.shading);
-    const bool painterly = render::is_painterly_renderer(style.shading);
-    if (!o.report.empty() && !patterned && !painterly)
-        throw InputError(
-            "--report measures the sliding of dynamic patterns or the strokes of a painting: it "
-            "needs a halftone, hatching, paper or painterly style");
+    auto check_report = [&](const scene::Style& s) {
+        if (!o.report.empty() && !render::is_pattern_renderer(s.shading) &&
+            !render::is_painterly_renderer(s.shading))
+            throw InputError(
+                "--report measures the sliding of dynamic patterns or the strokes of a painting: "
+                "it needs a halftone, hatching, paper or painterly style");
+    };
+    if (!doc) check_report(style);  // a scene's objects have their styles once it is read
     if (!(std::abs(o.light_orbit) <= 36000.0f))
         throw InputError("--light-orbit must be a number of degrees in [-36000, 36000]");
-    render::check_style(style);  // before reading the mesh: a bad style costs nothing
-    const std::vector<std::string> passes =
-        o.passes.empty() ? std::vector<std::string>{}
-                         : render::select_passes(o.passes, render::pass_names(style));
     if (!(o.crease >= 0.0f && o.crease <= 180.0f))
         throw InputError("--crease-angle must be in [0, 180] degrees");
     // (Checked again once the mesh gives an animation its frames.)
@@ -281,12 +357,44 @@ int run_render(const RenderOptions& o, const Common& common) {
             "--state-only saves the state at the range's first frame: give --save-state");
     if (o.state_only && !o.report.empty())
         throw InputError("--state-only draws no frame: --report has nothing to measure");
-    mesh::TriangleMesh m = mesh::load_mesh(o.mesh, o.mesh_input.checked());
+    mesh::TriangleMesh m = doc ? scene::load_scene_mesh(*doc, o.mesh_input.checked())
+                               : mesh::load_mesh(o.mesh, o.mesh_input.checked());
+    scene::StyleAssignment assignment =
+        doc ? scene::assign_styles(*doc, m) : scene::single_style(styles.front(), m.object_count());
+    if (doc)  // the styles adjusted above, in the order assign_styles keeps
+        for (std::size_t k = 0; k < assignment.styles.size(); ++k)
+            for (std::size_t i = 0; i < doc->styles.size(); ++i)
+                if (doc->styles[i].name == assignment.style_names[k])
+                    assignment.styles[k] = styles[i];
+    const bool several = assignment.styles.size() > 1 || assignment.groups.size() > 1;
+    if (several) {
+        const char* what = !o.passes.empty()       ? "--passes"
+                           : !o.report.empty()     ? "--report"
+                           : !o.save_state.empty() ? "--save-state"
+                           : !o.load_state.empty() ? "--load-state"
+                                                   : nullptr;
+        if (what)
+            throw InputError(o.mesh, 0,
+                             fmt::format("{} is for one style, and this scene draws its objects "
+                                         "in {} styles: render them one style at a time for it",
+                                         what, assignment.styles.size()));
+    } else {
+        style = assignment.styles.front();
+    }
+    check_report(style);
+    const bool patterned = render::is_pattern_renderer(style.shading);
+    const bool painterly = render::is_painterly_renderer(style.shading);
+    const std::vector<std::string> passes =
+        o.passes.empty() ? std::vector<std::string>{}
+                         : render::select_passes(o.passes, render::pass_names(style));
     camera.adopt(m);
     const render::FrameRange range = o.frame_range.empty()
                                          ? render::FrameRange{0, camera.frames - 1}
                                          : render::FrameRange::parse(o.frame_range, camera.frames);
-    if (o.lights == "file") style.lights = scene::lights_from_file(m);
+    if (o.lights == "file") {
+        style.lights = scene::lights_from_file(m);
+        for (auto& s : assignment.styles) s.lights = style.lights;
+    }
     if (o.crease > 0.0f) {
         std::size_t added = mesh::split_creases(m, o.crease);
         mesh::compute_vertex_normals(m);
@@ -325,8 +433,8 @@ int run_render(const RenderOptions& o, const Common& common) {
                                      "frame (--on {}): end the range before a key frame",
                                      saved_at, timing.describe()));
     gl::Context& ctx = gl::headless_context();
-    render::SequenceRenderer sequence(m, style, common.seed, width, height, std::move(shot),
-                                      timing);
+    if (!several) assignment.styles.front() = style;
+    render::SceneRenderer sequence(m, assignment, common.seed, width, height, shot, timing);
     const int replayed = sequence.start_at(range.first, o.load_state);
     Progress progress("render " + fs::path(o.mesh).filename().string(),
                       static_cast<std::size_t>(replayed + last - range.first + 1));
@@ -341,7 +449,7 @@ int run_render(const RenderOptions& o, const Common& common) {
     render::FramePasses frame_passes;
     for (int i = range.first; i <= last; ++i) {
         image::Image img = sequence.render_next(passes.empty() ? nullptr : &frame_passes);
-        const render::FrameStats& st = sequence.stats();
+        const render::FrameStats& st = sequence.sequence().stats();
         // On twos a held frame re-lays nothing: its marks are the key frame's.
         if (st.tracked)
             sliding.push_back(
@@ -374,7 +482,7 @@ int run_render(const RenderOptions& o, const Common& common) {
         outputs.push_back(out.string());
     }
     progress.finish();
-    if (!o.save_state.empty()) sequence.save_state(o.save_state);
+    if (!o.save_state.empty()) sequence.sequence().save_state(o.save_state);
     if (!o.report.empty()) {
         // Painterly: the strokes per frame and layer; patterns: the sliding per frame and object.
         nlohmann::json report = {{"mesh", o.mesh},
@@ -384,7 +492,7 @@ int run_render(const RenderOptions& o, const Common& common) {
         if (painterly) {
             report["frames"] = strokes;
         } else {
-            report["surface_samples"] = sequence.renderer().surface_samples();
+            report["surface_samples"] = sequence.sequence().renderer().surface_samples();
             report["frames"] = sliding;
         }
         write_file_atomic(o.report, report.dump(2) + "\n");
@@ -402,6 +510,7 @@ int run_render(const RenderOptions& o, const Common& common) {
              {"objects", m.object_count()},
              {"style", o.style},
              {"shading", style.shading},
+             {"styles", assignment.style_names},
              {"size", {width, height}},
              {"frames", camera.frames},
              {"frame_range", {range.first, range.last}},
@@ -514,6 +623,7 @@ Verb add_render(CLI::App& app, Common& common) {
                     "texture) shaded by the style's tones; tint, the style's colours times the "
                     "materials'");
     add_common(*sub, common, /*with_seed=*/true);
+    o->sub = sub;
     return {sub, [o, &common]() { return run_render(*o, common); }};
 }
 

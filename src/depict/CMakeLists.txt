@@ -38,6 +38,7 @@ add_library(depict
   scene/light.cpp
   scene/style.cpp
   scene/style_schema.cpp
+  scene/scene_document.cpp
   gl/context.cpp
   gl/shader_source.cpp
   gl/program.cpp
@@ -59,6 +60,7 @@ add_library(depict
   render/frame.cpp
   render/style_renderer.cpp
   render/sequence.cpp
+  render/scene_renderer.cpp
   render/passes.cpp
   render/toon/toon_ramp.cpp
   render/toon/toon_renderer.cpp

@@ -1,0 +1,227 @@
+#include "depict/render/scene_renderer.h"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "depict/core/check.h"
+#include "depict/core/error.h"
+#include "depict/core/progress.h"
+#include "depict/gl/context.h"
+#include "depict/gl/framebuffer.h"
+#include "depict/gl/mesh_buffer.h"
+#include "depict/gl/program.h"
+#include "depict/gl/shader_source.h"
+#include "depict/image/draw.h"
+#include "depict/render/frame.h"
+
+namespace depict::render {
+namespace {
+
+// Chebyshev distance (pixels) to the nearest pixel where `cov` > 0, capped at cap: two
+// chamfer passes.
+std::vector<int> distance_to(const std::vector<float>& cov, int w, int h, int cap) {
+    std::vector<int> d(cov.size());
+    for (std::size_t i = 0; i < cov.size(); ++i) d[i] = cov[i] > 0.0f ? 0 : cap;
+    auto at = [&](int x, int y) -> int& { return d[static_cast<std::size_t>(y) * w + x]; };
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            int& v = at(x, y);
+            if (x > 0) v = std::min(v, at(x - 1, y) + 1);
+            if (y > 0) {
+                v = std::min(v, at(x, y - 1) + 1);
+                if (x > 0) v = std::min(v, at(x - 1, y - 1) + 1);
+                if (x + 1 < w) v = std::min(v, at(x + 1, y - 1) + 1);
+            }
+        }
+    for (int y = h - 1; y >= 0; --y)
+        for (int x = w - 1; x >= 0; --x) {
+            int& v = at(x, y);
+            if (x + 1 < w) v = std::min(v, at(x + 1, y) + 1);
+            if (y + 1 < h) {
+                v = std::min(v, at(x, y + 1) + 1);
+                if (x + 1 < w) v = std::min(v, at(x + 1, y + 1) + 1);
+                if (x > 0) v = std::min(v, at(x - 1, y + 1) + 1);
+            }
+        }
+    return d;
+}
+
+}  // namespace
+
+int default_halo_px(int width, int height) {
+    return std::max(3, static_cast<int>(std::lround(0.015 * std::min(width, height))));
+}
+
+image::Image composite_styles(const std::vector<image::Image>& pictures,
+                              const std::vector<std::vector<float>>& coverage,
+                              const scene::StyleAssignment& a, int halo_px) {
+    DEPICT_CHECK(!pictures.empty() && pictures.size() == a.styles.size());
+    DEPICT_CHECK(coverage.size() == a.groups.size());
+    const int w = pictures.front().width(), h = pictures.front().height();
+    const std::size_t n = pictures.front().pixel_count();
+    for (const auto& p : pictures) DEPICT_CHECK(p.pixel_count() == n);
+    for (const auto& c : coverage) DEPICT_CHECK(c.size() == n);
+    // Where nothing covers a pixel: the group nearest within the halo, the highest layer first,
+    // then the nearest, then the first; beyond every halo, the lowest layer's first group.
+    const int cap = halo_px + 1;
+    std::vector<std::vector<int>> dist;
+    for (const auto& c : coverage) dist.push_back(distance_to(c, w, h, cap));
+    std::size_t bottom = 0;
+    for (std::size_t g = 1; g < a.groups.size(); ++g)
+        if (a.groups[g].layer < a.groups[bottom].layer) bottom = g;
+
+    image::Image out(w, h, glm::vec4(0.0f));
+    glm::vec4* dst = out.data();
+    for (std::size_t i = 0; i < n; ++i) {
+        glm::vec4 sum(0.0f);
+        float covered = 0.0f;
+        for (std::size_t g = 0; g < a.groups.size(); ++g) {
+            const float c = coverage[g][i];
+            if (c <= 0.0f) continue;
+            const glm::vec4 p = pictures[a.groups[g].style].data()[i];
+            sum += c * glm::vec4(glm::vec3(p) * p.a, p.a);
+            covered += c;
+        }
+        if (covered < 1.0f) {
+            std::size_t owner = bottom;
+            int best_layer = std::numeric_limits<int>::min(), best_d = cap;
+            for (std::size_t g = 0; g < a.groups.size(); ++g) {
+                const int dg = dist[g][i];
+                if (dg > halo_px) continue;
+                const int lg = a.groups[g].layer;
+                if (lg > best_layer || (lg == best_layer && dg < best_d)) {
+                    owner = g;
+                    best_layer = lg;
+                    best_d = dg;
+                }
+            }
+            const glm::vec4 p = pictures[a.groups[owner].style].data()[i];
+            sum += (1.0f - std::min(covered, 1.0f)) * glm::vec4(glm::vec3(p) * p.a, p.a);
+        }
+        dst[i] = sum;
+    }
+    image::unpremultiply(out);
+    return out;
+}
+
+// Each group's coverage, drawn with the styles' most samples: the mesh as the renderers draw
+// it, an object writing 1 into its group's channel (four groups a draw).
+struct SceneRenderer::Coverage {
+    gl::Program program{{"coverage.vert", "coverage.frag"}, gl::embedded_shader_sources()};
+    gl::MeshBuffer mesh;
+    std::unique_ptr<gl::Framebuffer> msaa, resolved;
+    ObjectPoses poses;
+    unsigned groups_buffer = 0;
+    int objects = 0;
+    image::Image read;
+    explicit Coverage(const mesh::TriangleMesh& m) : mesh(m) {}
+    ~Coverage() {
+        if (groups_buffer != 0) glDeleteBuffers(1, &groups_buffer);
+    }
+};
+
+SceneRenderer::SceneRenderer(const mesh::TriangleMesh& mesh,
+                             const scene::StyleAssignment& assignment, std::uint64_t seed,
+                             int width, int height, const scene::Shot& shot, Timing timing)
+    : assignment_(assignment),
+      width_(width),
+      height_(height),
+      halo_px_(assignment.halo_px > 0 ? assignment.halo_px : default_halo_px(width, height)) {
+    DEPICT_CHECK(!assignment_.styles.empty() && !assignment_.groups.empty());
+    for (const auto& style : assignment_.styles)
+        sequences_.push_back(
+            std::make_unique<SequenceRenderer>(mesh, style, seed, width, height, shot, timing));
+    if (!composited()) return;
+    gl_ = std::make_unique<Coverage>(mesh);
+    int samples = 1;
+    for (const auto& s : assignment_.styles) samples = std::max(samples, s.samples);
+    gl_->msaa = std::make_unique<gl::Framebuffer>(width, height, std::vector<unsigned>{GL_RGBA16F},
+                                                  true, samples);
+    gl_->resolved = std::make_unique<gl::Framebuffer>(width, height,
+                                                      std::vector<unsigned>{GL_RGBA16F}, false, 1);
+    std::vector<std::uint32_t> groups = assignment_.object_group;
+    if (groups.empty()) groups.push_back(0);
+    gl_->objects = static_cast<int>(groups.size());
+    glCreateBuffers(1, &gl_->groups_buffer);
+    glNamedBufferData(gl_->groups_buffer, static_cast<GLsizeiptr>(groups.size() * 4), groups.data(),
+                      GL_STATIC_DRAW);
+    coverage_.assign(assignment_.groups.size(),
+                     std::vector<float>(static_cast<std::size_t>(width) * height, 0.0f));
+}
+
+SceneRenderer::~SceneRenderer() = default;
+
+int SceneRenderer::start_at(int first, const std::string& state) {
+    if (!state.empty() && composited())
+        throw InputError(state, 0,
+                         "a render state holds one style's: a scene of several styles renders "
+                         "a range by replaying from frame 0 (give no --load-state)");
+    int replayed = 0;
+    for (auto& s : sequences_) replayed = s->start_at(first, state);
+    return replayed;
+}
+
+double SceneRenderer::replay_to(int frame, Progress* progress) {
+    double secs = 0.0;
+    for (std::size_t k = 0; k < sequences_.size(); ++k)
+        secs += sequences_[k]->replay_to(frame, k == 0 ? progress : nullptr);
+    return secs;
+}
+
+void SceneRenderer::draw_coverage(int frame) {
+    Coverage& c = *gl_;
+    const scene::Shot& s = shot();
+    const scene::Camera cam = s.camera(frame);
+    c.msaa->bind();
+    c.program.use();
+    set_view_and_lights(c.program, cam, assignment_.styles.front(),
+                        static_cast<float>(width_) / static_cast<float>(height_));
+    const std::vector<glm::mat4> models = s.models(frame);
+    if (models.empty())
+        c.poses.clear();
+    else
+        c.poses.set(models);
+    c.poses.bind(c.program);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, c.groups_buffer);
+    c.program.set("u_objects", c.objects);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    const std::size_t n = static_cast<std::size_t>(width_) * height_;
+    for (std::size_t first = 0; first < assignment_.groups.size(); first += 4) {
+        c.msaa->bind();
+        c.msaa->clear(0, glm::vec4(0.0f));
+        c.msaa->clear_depth();
+        c.program.set("u_first_group", static_cast<int>(first));
+        c.mesh.draw();
+        c.msaa->resolve(*c.resolved);
+        c.resolved->read_into(0, c.read);
+        const glm::vec4* px = c.read.data();
+        for (std::size_t k = 0; k < 4 && first + k < assignment_.groups.size(); ++k) {
+            std::vector<float>& cov = coverage_[first + k];
+            for (std::size_t i = 0; i < n; ++i)
+                cov[i] = std::clamp(px[i][static_cast<int>(k)], 0.0f, 1.0f);
+        }
+    }
+    gl::check_error("drawing the styles' coverage");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+image::Image SceneRenderer::render_next(FramePasses* passes) {
+    if (!composited()) return sequences_.front()->render_next(passes);
+    if (passes)
+        throw InputError(
+            "--passes: a scene of several styles is one composited picture (its passes are "
+            "each style's: render the styles one at a time for passes)");
+    const int frame = next_frame();
+    std::vector<image::Image> pictures;
+    for (auto& s : sequences_) pictures.push_back(s->render_next(nullptr));
+    draw_coverage(frame);
+    return composite_styles(pictures, coverage_, assignment_, halo_px_);
+}
+
+}  // namespace depict::render
