@@ -18,6 +18,7 @@
 #include "depict/core/log.h"
 #include "depict/drawing/scap.h"
 #include "depict/image/io.h"
+#include "depict/render/style_renderer.h"
 #include "depict/scene/style.h"
 
 namespace depict::cli {
@@ -166,6 +167,57 @@ scene::CameraPath CameraOptions::camera_path(bool other_motion) const {
                                             animation.empty() && !other_motion
                                         ? "orbit:360"
                                         : path);
+}
+
+void adopt_scene_document(const scene::SceneDocument& d, const CLI::App& sub, std::string& size,
+                          std::uint64_t& seed, CameraOptions& c, double& fps, std::string& lights,
+                          std::string* frame_range) {
+    auto given = [&](const char* option) { return sub.count(option) > 0; };
+    if (given("--style"))
+        throw InputError(d.file, 0,
+                         "the scene document gives the styles (\"styles\", \"objects\"): "
+                         "--style is for a mesh file");
+    if (d.size && !given("--size")) size = fmt::format("{}x{}", d.size->first, d.size->second);
+    if (d.seed && !given("--seed")) seed = *d.seed;
+    if (!given("--camera") && !given("--view") && !given("--fov") && !given("--orthographic")) {
+        c.camera = d.camera;
+        if (d.view) c.view = fmt::format("{},{},{}", d.view->x, d.view->y, d.view->z);
+        if (d.fov) c.fov = *d.fov;
+        c.orthographic = d.orthographic;
+    }
+    if (!d.path.empty() && !given("--camera-path")) c.path = d.path;
+    if (!d.object_motion.empty() && !given("--object-motion")) c.object_motion = d.object_motion;
+    if (!d.animation.empty() && !given("--animation")) c.animation = d.animation;
+    if (d.frames && !given("--frames")) {
+        c.frames = *d.frames;
+        c.frames_given = true;
+    }
+    if (d.fps && !given("--fps")) fps = *d.fps;
+    if (!d.lights.empty() && !given("--lights")) lights = d.lights;
+    if (frame_range && !d.frame_range.empty() && !given("--frame-range"))
+        *frame_range = d.frame_range;
+}
+
+void check_scene_style(const scene::SceneDocument* doc, std::size_t i, const scene::Style& style) {
+    try {
+        render::check_style(style);
+    } catch (const InputError& e) {
+        if (!doc) throw;
+        throw InputError(doc->file, 0,
+                         "styles." + doc->styles[i].name + ": " +
+                             (e.file() == doc->file ? e.reason() : std::string(e.what())));
+    }
+}
+
+scene::StyleAssignment assign_scene_styles(const scene::SceneDocument* doc,
+                                           const mesh::TriangleMesh& mesh,
+                                           const std::vector<scene::Style>& styles) {
+    if (!doc) return scene::single_style(styles.front(), mesh.object_count());
+    scene::StyleAssignment a = scene::assign_styles(*doc, mesh);
+    for (std::size_t k = 0; k < a.styles.size(); ++k)  // in the order assign_styles keeps
+        for (std::size_t i = 0; i < doc->styles.size(); ++i)
+            if (doc->styles[i].name == a.style_names[k]) a.styles[k] = styles[i];
+    return a;
 }
 
 std::string describe_camera(const mesh::FileCamera& c, std::size_t index) {

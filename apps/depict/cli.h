@@ -19,6 +19,7 @@
 #include "depict/scene/camera.h"
 #include "depict/scene/camera_path.h"
 #include "depict/scene/object_motion.h"
+#include "depict/scene/scene_document.h"
 #include "depict/scene/shot.h"
 
 namespace depict::cli {
@@ -124,6 +125,25 @@ struct CameraOptions {
     scene::Shot shot(const mesh::TriangleMesh& mesh, float aspect,
                      float light_orbit_deg = 0.0f) const;
 };
+
+//! \brief A scene document's values for the options `sub` was not given (an option on the
+//! command line replaces the document's value; camera options — --camera, --view, --fov,
+//! --orthographic — replace its whole camera): the size, seed, camera, frames, fps, lights and
+//! (render) the frame range. \throw InputError when --style is given (the document gives the
+//! styles).
+void adopt_scene_document(const scene::SceneDocument& d, const CLI::App& sub, std::string& size,
+                          std::uint64_t& seed, CameraOptions& camera, double& fps,
+                          std::string& lights, std::string* frame_range);
+
+//! \brief render::check_style for style `i` of a run: the scene document's `styles[i]` (its
+//! errors then name the document and "styles.NAME"), or --style's (`doc` null).
+void check_scene_style(const scene::SceneDocument* doc, std::size_t i, const scene::Style& style);
+//! \brief Which style draws each object of `mesh`: the document's assignment with `styles`
+//! (the document's styles in its order, adjusted by the run's options) in place of its own, or
+//! `styles[0]` for every object without a document. \throw InputError as assign_styles.
+scene::StyleAssignment assign_scene_styles(const scene::SceneDocument* doc,
+                                           const mesh::TriangleMesh& mesh,
+                                           const std::vector<scene::Style>& styles);
 
 //! \brief "0 'name' perspective 40.1°": a camera of the file as --camera's messages list it.
 std::string describe_camera(const mesh::FileCamera& camera, std::size_t index);

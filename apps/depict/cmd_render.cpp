@@ -51,38 +51,6 @@ struct RenderOptions {
     CLI::App* sub = nullptr;  //!< to tell the options given from the defaults (scene documents)
 };
 
-bool given(const RenderOptions& o, const char* option) { return o.sub && o.sub->count(option) > 0; }
-
-// A scene document gives what the command line does not: its size, seed, camera, lights and
-// frames (an option given replaces the document's value; camera options replace its camera).
-void adopt_document(const scene::SceneDocument& d, RenderOptions& o, Common& common) {
-    if (given(o, "--style"))
-        throw InputError(d.file, 0,
-                         "the scene document gives the styles (\"styles\", \"objects\"): "
-                         "--style is for a mesh file");
-    if (d.size && !given(o, "--size")) o.size = fmt::format("{}x{}", d.size->first, d.size->second);
-    if (d.seed && !given(o, "--seed")) common.seed = *d.seed;
-    CameraOptions& c = o.camera;
-    const bool camera_given = given(o, "--camera") || given(o, "--view") || given(o, "--fov") ||
-                              given(o, "--orthographic");
-    if (!camera_given) {
-        c.camera = d.camera;
-        if (d.view) c.view = fmt::format("{},{},{}", d.view->x, d.view->y, d.view->z);
-        if (d.fov) c.fov = *d.fov;
-        c.orthographic = d.orthographic;
-    }
-    if (!d.path.empty() && !given(o, "--camera-path")) c.path = d.path;
-    if (!d.object_motion.empty() && !given(o, "--object-motion")) c.object_motion = d.object_motion;
-    if (!d.animation.empty() && !given(o, "--animation")) c.animation = d.animation;
-    if (d.frames && !given(o, "--frames")) {
-        c.frames = *d.frames;
-        c.frames_given = true;
-    }
-    if (d.fps && !given(o, "--fps")) o.fps = *d.fps;
-    if (!d.lights.empty() && !given(o, "--lights")) o.lights = d.lights;
-    if (!d.frame_range.empty() && !given(o, "--frame-range")) o.frame_range = d.frame_range;
-}
-
 std::string hex_color(const glm::vec4& linear) {
     return fmt::format("#{:02x}{:02x}{:02x}", image::linear_to_srgb8(linear.r),
                        image::linear_to_srgb8(linear.g), image::linear_to_srgb8(linear.b));
@@ -260,7 +228,8 @@ int run_render(const RenderOptions& given_options, Common& common) {
     RenderOptions o = given_options;
     if (o.mesh.rfind("builtin:", 0) != 0 && scene::is_scene_document(o.mesh)) {
         doc = scene::load_scene_document(o.mesh);
-        adopt_document(*doc, o, common);
+        adopt_scene_document(*doc, *o.sub, o.size, common.seed, o.camera, o.fps, o.lights,
+                             &o.frame_range);
     }
     if (o.list) {
         if (!o.output.empty()) throw InputError("--list prints what the file holds: give no -o");
@@ -316,14 +285,7 @@ int run_render(const RenderOptions& given_options, Common& common) {
         if (!o.color.empty()) s.color = color;
         // One background under every style (the document's, else its default style's).
         if (doc) s.background = doc->background.value_or(styles[doc->default_style].background);
-        try {
-            render::check_style(s);  // before reading the mesh: a bad style costs nothing
-        } catch (const InputError& e) {
-            if (!doc) throw;
-            throw InputError(doc->file, 0,
-                             "styles." + doc->styles[i].name + ": " +
-                                 (e.file() == doc->file ? e.reason() : std::string(e.what())));
-        }
+        check_scene_style(doc ? &*doc : nullptr, i, s);  // a bad style costs nothing
     }
     // The style of the reports and passes: the only one (checked once the objects have theirs).
     scene::Style style = styles[doc ? doc->default_style : 0];
@@ -359,13 +321,7 @@ int run_render(const RenderOptions& given_options, Common& common) {
         throw InputError("--state-only draws no frame: --report has nothing to measure");
     mesh::TriangleMesh m = doc ? scene::load_scene_mesh(*doc, o.mesh_input.checked())
                                : mesh::load_mesh(o.mesh, o.mesh_input.checked());
-    scene::StyleAssignment assignment =
-        doc ? scene::assign_styles(*doc, m) : scene::single_style(styles.front(), m.object_count());
-    if (doc)  // the styles adjusted above, in the order assign_styles keeps
-        for (std::size_t k = 0; k < assignment.styles.size(); ++k)
-            for (std::size_t i = 0; i < doc->styles.size(); ++i)
-                if (doc->styles[i].name == assignment.style_names[k])
-                    assignment.styles[k] = styles[i];
+    scene::StyleAssignment assignment = assign_scene_styles(doc ? &*doc : nullptr, m, styles);
     const bool several = assignment.styles.size() > 1 || assignment.groups.size() > 1;
     if (several) {
         const char* what = !o.passes.empty()       ? "--passes"

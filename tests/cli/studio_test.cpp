@@ -210,6 +210,40 @@ TEST(Studio, TheFilesAnimationPlaysAsInTheCli) {
     EXPECT_FALSE(same_bytes(dir / "f0.png", dir / "f1.png"));
 }
 
+// A scene document in the studio: its composite is `depict render scene.json`'s at each frame
+// (a hatched torus, which tracks its pattern, beside a flat sphere); edit-style picks the style
+// the commands edit, and the edited scene is the CLI's with that edit in the document.
+TEST(Studio, ASceneDocumentIsTheClisAndEachStyleIsEdited) {
+    REQUIRE_XVFB();
+    TempDir dir;
+    auto scene = [](const char* sphere) {
+        return std::string(R"({"meshes": "builtin:pair", "styles": {"ink": "hatching",
+            "flat": {"renderer": "toon", "toon": {"ramp": [")") +
+               sphere + R"("]}}}, "style": "flat",
+            "objects": [{"match": "torus", "style": "ink"}], "background": "#ffeecc",
+            "size": [120, 80], "frames": 3, "camera": {"path": "orbit:30"}})";
+    };
+    test::write_text(dir / "scene.json", scene("#ff0000"));
+    test::write_text(dir / "green.json", scene("#00ff00"));
+    const auto r = run_studio(
+        dir.path(), {"scene.json", "--exec",
+                     "screenshot s0.png; frame 2; screenshot s2.png; edit-style flat; set "
+                     "toon.ramp [\"#00ff00\"]; screenshot e2.png; edit-style nope; quit"});
+    EXPECT_EQ(r.code, 2) << r.err;  // the last command names a style the scene lacks
+    EXPECT_NE(r.err.find("edit-style nope: the scene has no such style (ink, flat)"),
+              std::string::npos)
+        << r.err;
+    for (const char* doc : {"scene", "green"}) {
+        const auto cli = test::run_cli({"render", (dir / (std::string(doc) + ".json")).string(),
+                                        "-o", (dir / (std::string(doc) + ".png")).string(), "-q"});
+        ASSERT_EQ(cli.code, 0) << cli.err;
+    }
+    EXPECT_TRUE(same_bytes(dir / "s0.png", dir / "scene_0000.png"));
+    EXPECT_TRUE(same_bytes(dir / "s2.png", dir / "scene_0002.png"));
+    EXPECT_TRUE(same_bytes(dir / "e2.png", dir / "green_0002.png"));
+    EXPECT_FALSE(same_bytes(dir / "s2.png", dir / "e2.png"));
+}
+
 // --lights file and --color in the studio: the CLI's bytes, and the file's lights kept in the
 // style document (save-style, then the CLI with that style, gives the same picture again).
 TEST(Studio, TheFilesLightsAndColourAreTheClis) {

@@ -402,6 +402,15 @@ void group(Session& session, const std::string& schema_group, const json* node,
 }  // namespace
 
 void style_panel(Session& session, PanelState& state) {
+    // A scene document's styles: the one the panel edits.
+    const auto& names = session.style_names();
+    if (names.size() > 1 &&
+        ImGui::BeginCombo("scene style", names[session.edited_style()].c_str())) {
+        for (std::size_t k = 0; k < names.size(); ++k)
+            if (ImGui::Selectable(names[k].c_str(), k == session.edited_style()))
+                session.edit_style(names[k]);
+        ImGui::EndCombo();
+    }
     const json& doc = session.document();
     // Presets, the renderer.
     const std::string title =

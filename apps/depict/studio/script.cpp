@@ -49,6 +49,7 @@ Command parse_line(const std::string& raw, const std::string& source, int line) 
         {"unset", {1, 1}},
         {"renderer", {1, 1}},
         {"load-style", {1, 1}},
+        {"edit-style", {1, 1}},
         {"save-style", {1, 1}},
         {"camera", {1, 16}},
         {"light", {1, 1}},
@@ -104,7 +105,8 @@ Command parse_line(const std::string& raw, const std::string& source, int line) 
     auto it = arity.find(c.name);
     if (it == arity.end())
         return fail(
-            "unknown command (set, unset, renderer, load-style, save-style, camera, light, frame, "
+            "unknown command (set, unset, renderer, load-style, edit-style, save-style, camera, "
+            "light, frame, "
             "play, pause, step, wait-frames, wait-reload, screenshot, record, report, "
             "bench, show, quit; the canvas: load, epsilon, option, lod, level, stroke, undo, "
             "redo, color-by, view, save, save-drawing, save-report, send-lines, mode; the "

@@ -6,6 +6,7 @@
 //!   unset PATH          back to the default
 //!   renderer NAME       switch renderer (the keys only the old one reads are dropped)
 //!   load-style STYLE    a preset or a JSON file (hot-reloaded from then on)
+//!   edit-style NAME     a scene document's style the commands above edit from now on
 //!   save-style F.json   the style as a file `depict render --style` reads back identically
 //!   camera MOVE...      orbit:YAW[,PITCH] pan:DX,DY dolly:F roll:DEG reset (relative)
 //!   light X,Y,Z         the key light's direction (camera space)

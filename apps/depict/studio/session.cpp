@@ -3,12 +3,14 @@
 #include <epoxy/gl.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "depict/core/check.h"
 #include "depict/core/error.h"
 #include "depict/core/file.h"
 #include "depict/core/log.h"
@@ -59,6 +61,45 @@ json::json_pointer pointer_of(const std::string& path_in) {
 Session::Session(mesh::TriangleMesh mesh, scene::Style style, SessionSetup setup)
     : mesh_(std::move(mesh)), style_(std::move(style)), setup_(std::move(setup)) {
     style_file_ = style_.file;
+    assignment_ = scene::single_style(style_, mesh_.object_count());
+    style_files_ = {style_file_};
+    others_.resize(1);
+}
+
+Session::Session(mesh::TriangleMesh mesh, scene::StyleAssignment styles, SessionSetup setup)
+    : mesh_(std::move(mesh)), setup_(std::move(setup)), assignment_(std::move(styles)) {
+    DEPICT_CHECK(!assignment_.styles.empty());
+    style_ = assignment_.styles.front();
+    for (const auto& st : assignment_.styles)  // a style written inline has no file of its own
+        style_files_.push_back(st.file == setup_.mesh_name ? std::string() : st.file);
+    style_file_ = style_files_.front();
+    others_.resize(assignment_.styles.size());
+}
+
+Session::~Session() = default;
+
+// [SECTION] Scene styles
+bool Session::edit_style(const std::string& name) {
+    const auto& names = assignment_.style_names;
+    const auto it = std::find(names.begin(), names.end(), name);
+    ++revision_;
+    if (it == names.end()) {
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+        error_ = "edit-style " + name + ": the scene has no such style (" + list + ")";
+        return false;
+    }
+    const auto k = static_cast<std::size_t>(it - names.begin());
+    if (k == current_) return true;
+    assignment_.styles[current_] = style_;
+    style_files_[current_] = style_file_;
+    others_[current_] = std::move(renderer_);
+    current_ = k;
+    style_ = assignment_.styles[k];
+    style_file_ = style_files_[k];
+    renderer_ = std::move(others_[k]);
+    error_.clear();
+    return true;
 }
 
 // [SECTION] Style
@@ -332,7 +373,27 @@ void Session::draw_frame(int i) {
         if (!query_) glGenQueries(1, &query_);
         glBeginQuery(GL_TIME_ELAPSED, query_);
     }
-    picture_ = renderer_->frame(camera_at(i), setup_.objects.at_frame(i, setup_.frames), style_);
+    const scene::Camera cam = camera_at(i);
+    const std::vector<glm::mat4> models = setup_.objects.at_frame(i, setup_.frames);
+    if (!composited()) {
+        picture_ = renderer_->frame(cam, models, style_);
+    } else {
+        // Each style draws the whole mesh; the picture takes each pixel from the styles whose
+        // objects cover it, as `depict render scene.json` does.
+        std::vector<image::Image> pictures;
+        for (std::size_t k = 0; k < others_.size(); ++k)
+            pictures.push_back(k == current_
+                                   ? renderer_->frame(cam, models, style_)
+                                   : others_[k]->frame(cam, models, assignment_.styles[k]));
+        if (!coverage_)
+            coverage_ = std::make_unique<render::CoverageRenderer>(mesh_, assignment_, setup_.width,
+                                                                   setup_.height);
+        const int halo = assignment_.halo_px > 0
+                             ? assignment_.halo_px
+                             : render::default_halo_px(setup_.width, setup_.height);
+        picture_ =
+            render::composite_styles(pictures, coverage_->draw(cam, models), assignment_, halo);
+    }
     if (timed) {
         glEndQuery(GL_TIME_ELAPSED);
         GLuint64 ns = 0;
@@ -346,14 +407,15 @@ void Session::draw_frame(int i) {
 
 const image::Image& Session::picture() {
     if (!dirty_) return picture_;
-    if (!renderer_) {
-        renderer_ = std::make_unique<render::StyleRenderer>(mesh_, style_, setup_.seed,
-                                                            setup_.width, setup_.height);
+    if (ensure_renderers()) {
         drawn_ = -1;
         in_step_ = false;
     }
-    const std::string& r = style_.shading;
-    const bool stateless = r == "toon" || r == "lambert" || r == "phong";
+    bool stateless = true;
+    for (std::size_t k = 0; k < others_.size(); ++k) {
+        const std::string& r = k == current_ ? style_.shading : assignment_.styles[k].shading;
+        stateless = stateless && (r == "toon" || r == "lambert" || r == "phong");
+    }
     if (live_) {
         // A moved camera continues the sequence: strokes age, patterns track the move.
         draw_frame(frame_);
@@ -361,7 +423,7 @@ const image::Image& Session::picture() {
         in_step_ = false;
         live_ = false;
     } else if (stateless) {
-        renderer_->restart();
+        restart_all();
         draw_frame(frame_);
         drawn_ = frame_;
         in_step_ = true;
@@ -370,13 +432,35 @@ const image::Image& Session::picture() {
         drawn_ = frame_;
     } else {
         // Not the next frame: replay from frame 0, so the picture is the CLI's frame.
-        renderer_->restart();
+        restart_all();
         for (int k = 0; k <= frame_; ++k) draw_frame(k);
         drawn_ = frame_;
         in_step_ = true;
     }
     dirty_ = false;
     return picture_;
+}
+
+bool Session::ensure_renderers() {
+    bool made = false;
+    if (!renderer_) {
+        renderer_ = std::make_unique<render::StyleRenderer>(mesh_, style_, setup_.seed,
+                                                            setup_.width, setup_.height);
+        made = true;
+    }
+    for (std::size_t k = 0; k < others_.size(); ++k)
+        if (k != current_ && !others_[k]) {
+            others_[k] = std::make_unique<render::StyleRenderer>(
+                mesh_, assignment_.styles[k], setup_.seed, setup_.width, setup_.height);
+            made = true;
+        }
+    return made;
+}
+
+void Session::restart_all() {
+    renderer_->restart();
+    for (auto& r : others_)
+        if (r) r->restart();
 }
 
 const render::FrameStats& Session::stats() const {

@@ -15,9 +15,11 @@
 #include "depict/drawing/drawing.h"
 #include "depict/image/image.h"
 #include "depict/mesh/mesh.h"
+#include "depict/render/scene_renderer.h"
 #include "depict/render/style_renderer.h"
 #include "depict/scene/camera.h"
 #include "depict/scene/camera_path.h"
+#include "depict/scene/scene_document.h"
 #include "depict/scene/style.h"
 
 namespace depict::studio {
@@ -47,6 +49,20 @@ struct CameraOffsets {
 class Session {
   public:
     Session(mesh::TriangleMesh mesh, scene::Style style, SessionSetup setup);
+    //! \brief A scene document's objects, each in its style (render/scene_renderer.h): the
+    //! style panel edits one of them at a time (edit_style), the picture is the composite
+    //! `depict render scene.json` draws.
+    Session(mesh::TriangleMesh mesh, scene::StyleAssignment styles, SessionSetup setup);
+    ~Session();
+
+    // [SECTION] Scene styles
+    //! \brief The scene's style names (one, "style", without a scene document).
+    const std::vector<std::string>& style_names() const { return assignment_.style_names; }
+    //! \brief Which of them the style calls below edit.
+    std::size_t edited_style() const { return current_; }
+    //! \brief Edit the scene's style `name` from now on (its renderer keeps its state). False,
+    //! with error(), for a name the scene does not have.
+    bool edit_style(const std::string& name);
 
     // [SECTION] Style
     //! \brief Set the parameter at `path` ("painterly.layers[0].epsilon", "style." optional) to
@@ -126,7 +142,21 @@ class Session {
     scene::Style style_;
     SessionSetup setup_;
     std::string style_file_, error_;
-    std::unique_ptr<render::StyleRenderer> renderer_;
+    std::unique_ptr<render::StyleRenderer> renderer_;  // the edited style's
+    // A scene's styles: each style's document and file kept while another is edited, and its
+    // renderer (others_[current_] is null: renderer_ draws it), and the coverage.
+    scene::StyleAssignment assignment_;
+    std::vector<std::string> style_files_;
+    std::size_t current_ = 0;
+    std::vector<std::unique_ptr<render::StyleRenderer>> others_;
+    std::unique_ptr<render::CoverageRenderer> coverage_;
+    bool composited() const {
+        return assignment_.styles.size() > 1 || assignment_.groups.size() > 1;
+    }
+    //! The scene's renderers (the edited one included) restarted, created where missing;
+    //! returns whether one was created.
+    bool ensure_renderers();
+    void restart_all();
     CameraOffsets offsets_;
     std::optional<bool> orthographic_;  //!< the projection chosen here (none: the shot's own)
     image::Image picture_;

@@ -355,6 +355,8 @@ bool execute_scene(studio::Session& s, ScriptRunner& r, const studio::Command& c
         warn_if(s.switch_renderer(c.args[0]));
     } else if (n == "load-style") {
         warn_if(s.load_style(c.args[0]));
+    } else if (n == "edit-style") {
+        if (!s.edit_style(c.args[0])) fail(s.error());
     } else if (n == "save-style") {
         try {
             s.save_style(c.args[0]);
@@ -461,7 +463,15 @@ bool execute_scene(studio::Session& s, ScriptRunner& r, const studio::Command& c
     return true;
 }
 
-int run_studio(const StudioOptions& o, const Common& common) {
+int run_studio(const StudioOptions& given_options, const CLI::App& sub, const Common& common) {
+    // A scene document: its meshes, a style per object and its shot (as depict render reads it).
+    StudioOptions o = given_options;
+    std::uint64_t seed = common.seed;
+    std::optional<scene::SceneDocument> doc;
+    if (o.mesh.rfind("builtin:", 0) != 0 && scene::is_scene_document(o.mesh)) {
+        doc = scene::load_scene_document(o.mesh);
+        adopt_scene_document(*doc, sub, o.size, seed, o.camera, o.camera.fps, o.lights, nullptr);
+    }
     auto [width, height] = parse_size(o.size);
     o.camera.validate();
     int win_w = width + static_cast<int>(kPanelWidth), win_h = std::max(height, 720);
@@ -482,31 +492,57 @@ int run_studio(const StudioOptions& o, const Common& common) {
             std::make_unique<studio::PaletteTool>(studio::PaletteTool::read(o.mesh), o.mesh);
         views.show("palette");
     } else {
-        scene::Style style = scene::load_style(o.style);
-        if (o.samples > 0) {
-            if (o.samples > 16 || (o.samples & (o.samples - 1)))
-                throw InputError("--samples must be 1, 2, 4, 8 or 16");
-            style.samples = o.samples;
-            style.doc["samples"] = o.samples;
-        }
-        if (!o.color.empty()) {
-            style.color = scene::color_source_named(o.color, "--color");
-            style.doc["color"] = o.color;
-        }
+        // The styles: --style's, or the scene's; the options go into each style's document
+        // too, so edits (which re-read it) and save-style keep them.
+        std::vector<scene::Style> styles;
+        if (doc)
+            for (const auto& st : doc->styles) styles.push_back(st.style);
+        else
+            styles.push_back(scene::load_style(o.style));
+        if (o.samples > 0 && (o.samples > 16 || (o.samples & (o.samples - 1))))
+            throw InputError("--samples must be 1, 2, 4, 8 or 16");
         if (o.lights != "style" && o.lights != "file")
             throw InputError("--lights " + o.lights +
                              ": give style (the style's lights) or file (the mesh file's)");
-        render::check_style(style);
+        // A scene's one background (the document's, else its default style's) under every style.
+        nlohmann::json background;
+        if (doc)
+            background = !doc->background_json.is_null()
+                             ? doc->background_json
+                             : styles[doc->default_style].doc.value("background", nlohmann::json());
+        for (std::size_t i = 0; i < styles.size(); ++i) {
+            scene::Style& style = styles[i];
+            if (o.samples > 0) {
+                style.samples = o.samples;
+                style.doc["samples"] = o.samples;
+            }
+            if (!o.color.empty()) {
+                style.color = scene::color_source_named(o.color, "--color");
+                style.doc["color"] = o.color;
+            }
+            if (doc) {
+                style.background = doc->background.value_or(styles[doc->default_style].background);
+                if (background.is_null())
+                    style.doc.erase("background");
+                else
+                    style.doc["background"] = background;
+            }
+            check_scene_style(doc ? &*doc : nullptr, i, style);
+        }
         if (!(o.crease >= 0.0f && o.crease <= 180.0f))
             throw InputError("--crease-angle must be in [0, 180] degrees");
-        mesh::TriangleMesh m = mesh::load_mesh(o.mesh, o.mesh_input.checked());
+        mesh::TriangleMesh m = doc ? scene::load_scene_mesh(*doc, o.mesh_input.checked())
+                                   : mesh::load_mesh(o.mesh, o.mesh_input.checked());
         if (o.lights == "file") {
-            // Into the style document too: edits re-read it, save-style keeps them.
-            style.lights = scene::lights_from_file(m);
-            style.doc["lights"] = nlohmann::json::array();
-            for (const auto& l : style.lights)
-                style.doc["lights"].push_back(scene::light_document(l));
+            const std::vector<scene::Light> lights = scene::lights_from_file(m);
+            for (auto& style : styles) {
+                style.lights = lights;
+                style.doc["lights"] = nlohmann::json::array();
+                for (const auto& l : style.lights)
+                    style.doc["lights"].push_back(scene::light_document(l));
+            }
         }
+        scene::StyleAssignment assignment = assign_scene_styles(doc ? &*doc : nullptr, m, styles);
         if (o.crease > 0.0f) {
             mesh::split_creases(m, o.crease);
             mesh::compute_vertex_normals(m);
@@ -516,7 +552,7 @@ int run_studio(const StudioOptions& o, const Common& common) {
         setup.style_source = o.style;
         setup.width = width;
         setup.height = height;
-        setup.seed = common.seed;
+        setup.seed = seed;
         CameraOptions camera = o.camera;
         camera.adopt(m);  // --animation: its frames and keys
         setup.frames = camera.frames;
@@ -525,8 +561,12 @@ int run_studio(const StudioOptions& o, const Common& common) {
         const float aspect = static_cast<float>(width) / static_cast<float>(height);
         setup.shot = camera.shot(m, aspect);
         setup.base = setup.shot.base;
-        views.scene =
-            std::make_unique<studio::Session>(std::move(m), std::move(style), std::move(setup));
+        if (doc)
+            views.scene = std::make_unique<studio::Session>(std::move(m), std::move(assignment),
+                                                            std::move(setup));
+        else
+            views.scene = std::make_unique<studio::Session>(
+                std::move(m), std::move(assignment.styles.front()), std::move(setup));
     }
 
     std::unique_ptr<gl::Context> ctx;
@@ -897,7 +937,7 @@ Verb add_studio(CLI::App& app, Common& common) {
     sub->add_option("--script", o->script, "Run the studio commands in this file");
     sub->add_option("--exec", o->exec, "Run these studio commands, separated by ';'");
     add_common(*sub, common, true);
-    return {sub, [o, &common]() { return run_studio(*o, common); }};
+    return {sub, [o, sub, &common]() { return run_studio(*o, *sub, common); }};
 }
 
 }  // namespace depict::cli

@@ -23,7 +23,7 @@ class Framebuffer {
 
     //! \brief Bind for drawing, set the viewport, enable every colour target.
     void bind();
-    //! \brief Clear colour target `index` to `value` (and depth to 1 with index 0).
+    //! \brief Clear colour target `index` to `value` (the depth buffer: clear_depth).
     void clear(int index, const glm::vec4& value);
     void clear_depth(float depth = 1.0f);
     //! \brief Resolve every colour target into `dst` (same size, single-sampled).

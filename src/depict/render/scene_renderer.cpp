@@ -107,52 +107,101 @@ image::Image composite_styles(const std::vector<image::Image>& pictures,
     return out;
 }
 
-// Each group's coverage, drawn with the styles' most samples: the mesh as the renderers draw
-// it, an object writing 1 into its group's channel (four groups a draw).
-struct SceneRenderer::Coverage {
+struct CoverageRenderer::Impl {
     gl::Program program{{"coverage.vert", "coverage.frag"}, gl::embedded_shader_sources()};
     gl::MeshBuffer mesh;
     std::unique_ptr<gl::Framebuffer> msaa, resolved;
     ObjectPoses poses;
     unsigned groups_buffer = 0;
     int objects = 0;
+    std::size_t groups = 0;
+    scene::Style lights;  // the uniforms' source (no light is used)
     image::Image read;
-    explicit Coverage(const mesh::TriangleMesh& m) : mesh(m) {}
-    ~Coverage() {
+    explicit Impl(const mesh::TriangleMesh& m) : mesh(m) {}
+    ~Impl() {
         if (groups_buffer != 0) glDeleteBuffers(1, &groups_buffer);
     }
 };
+
+CoverageRenderer::CoverageRenderer(const mesh::TriangleMesh& mesh,
+                                   const scene::StyleAssignment& assignment, int width, int height)
+    : impl_(std::make_unique<Impl>(mesh)), width_(width), height_(height) {
+    Impl& c = *impl_;
+    int samples = 1;
+    for (const auto& s : assignment.styles) samples = std::max(samples, s.samples);
+    c.msaa = std::make_unique<gl::Framebuffer>(width, height, std::vector<unsigned>{GL_RGBA16F},
+                                               true, samples);
+    c.resolved = std::make_unique<gl::Framebuffer>(width, height, std::vector<unsigned>{GL_RGBA16F},
+                                                   false, 1);
+    std::vector<std::uint32_t> groups = assignment.object_group;
+    if (groups.empty()) groups.push_back(0);
+    c.objects = static_cast<int>(groups.size());
+    c.groups = assignment.groups.size();
+    glCreateBuffers(1, &c.groups_buffer);
+    glNamedBufferData(c.groups_buffer, static_cast<GLsizeiptr>(groups.size() * 4), groups.data(),
+                      GL_STATIC_DRAW);
+    coverage_.assign(c.groups, std::vector<float>(static_cast<std::size_t>(width) * height, 0.0f));
+}
+
+CoverageRenderer::~CoverageRenderer() = default;
+
+const std::vector<std::vector<float>>& CoverageRenderer::draw(
+    const scene::Camera& cam, const std::vector<glm::mat4>& models) {
+    Impl& c = *impl_;
+    c.program.use();
+    set_view_and_lights(c.program, cam, c.lights,
+                        static_cast<float>(width_) / static_cast<float>(height_));
+    if (models.empty())
+        c.poses.clear();
+    else
+        c.poses.set(models);
+    c.poses.bind(c.program);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, c.groups_buffer);
+    c.program.set("u_objects", c.objects);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    const std::size_t n = static_cast<std::size_t>(width_) * height_;
+    for (std::size_t first = 0; first < c.groups; first += 4) {
+        c.msaa->bind();
+        c.msaa->clear(0, glm::vec4(0.0f));
+        c.msaa->clear_depth();
+        c.program.set("u_first_group", static_cast<int>(first));
+        c.mesh.draw();
+        c.msaa->resolve(*c.resolved);
+        c.resolved->read_into(0, c.read);
+        const glm::vec4* px = c.read.data();
+        for (std::size_t k = 0; k < 4 && first + k < c.groups; ++k) {
+            std::vector<float>& cov = coverage_[first + k];
+            for (std::size_t i = 0; i < n; ++i)
+                cov[i] = std::clamp(px[i][static_cast<int>(k)], 0.0f, 1.0f);
+        }
+    }
+    gl::check_error("drawing the styles' coverage");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return coverage_;
+}
 
 SceneRenderer::SceneRenderer(const mesh::TriangleMesh& mesh,
                              const scene::StyleAssignment& assignment, std::uint64_t seed,
                              int width, int height, const scene::Shot& shot, Timing timing)
     : assignment_(assignment),
-      width_(width),
-      height_(height),
       halo_px_(assignment.halo_px > 0 ? assignment.halo_px : default_halo_px(width, height)) {
     DEPICT_CHECK(!assignment_.styles.empty() && !assignment_.groups.empty());
     for (const auto& style : assignment_.styles)
         sequences_.push_back(
             std::make_unique<SequenceRenderer>(mesh, style, seed, width, height, shot, timing));
-    if (!composited()) return;
-    gl_ = std::make_unique<Coverage>(mesh);
-    int samples = 1;
-    for (const auto& s : assignment_.styles) samples = std::max(samples, s.samples);
-    gl_->msaa = std::make_unique<gl::Framebuffer>(width, height, std::vector<unsigned>{GL_RGBA16F},
-                                                  true, samples);
-    gl_->resolved = std::make_unique<gl::Framebuffer>(width, height,
-                                                      std::vector<unsigned>{GL_RGBA16F}, false, 1);
-    std::vector<std::uint32_t> groups = assignment_.object_group;
-    if (groups.empty()) groups.push_back(0);
-    gl_->objects = static_cast<int>(groups.size());
-    glCreateBuffers(1, &gl_->groups_buffer);
-    glNamedBufferData(gl_->groups_buffer, static_cast<GLsizeiptr>(groups.size() * 4), groups.data(),
-                      GL_STATIC_DRAW);
-    coverage_.assign(assignment_.groups.size(),
-                     std::vector<float>(static_cast<std::size_t>(width) * height, 0.0f));
+    if (composited())
+        coverage_ = std::make_unique<CoverageRenderer>(mesh, assignment_, width, height);
 }
 
 SceneRenderer::~SceneRenderer() = default;
+
+const std::vector<std::vector<float>>& SceneRenderer::coverage() const {
+    static const std::vector<std::vector<float>> none;
+    return coverage_ ? coverage_->coverage() : none;
+}
 
 int SceneRenderer::start_at(int first, const std::string& state) {
     if (!state.empty() && composited())
@@ -171,46 +220,6 @@ double SceneRenderer::replay_to(int frame, Progress* progress) {
     return secs;
 }
 
-void SceneRenderer::draw_coverage(int frame) {
-    Coverage& c = *gl_;
-    const scene::Shot& s = shot();
-    const scene::Camera cam = s.camera(frame);
-    c.msaa->bind();
-    c.program.use();
-    set_view_and_lights(c.program, cam, assignment_.styles.front(),
-                        static_cast<float>(width_) / static_cast<float>(height_));
-    const std::vector<glm::mat4> models = s.models(frame);
-    if (models.empty())
-        c.poses.clear();
-    else
-        c.poses.set(models);
-    c.poses.bind(c.program);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, c.groups_buffer);
-    c.program.set("u_objects", c.objects);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_BLEND);
-    const std::size_t n = static_cast<std::size_t>(width_) * height_;
-    for (std::size_t first = 0; first < assignment_.groups.size(); first += 4) {
-        c.msaa->bind();
-        c.msaa->clear(0, glm::vec4(0.0f));
-        c.msaa->clear_depth();
-        c.program.set("u_first_group", static_cast<int>(first));
-        c.mesh.draw();
-        c.msaa->resolve(*c.resolved);
-        c.resolved->read_into(0, c.read);
-        const glm::vec4* px = c.read.data();
-        for (std::size_t k = 0; k < 4 && first + k < assignment_.groups.size(); ++k) {
-            std::vector<float>& cov = coverage_[first + k];
-            for (std::size_t i = 0; i < n; ++i)
-                cov[i] = std::clamp(px[i][static_cast<int>(k)], 0.0f, 1.0f);
-        }
-    }
-    gl::check_error("drawing the styles' coverage");
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-}
-
 image::Image SceneRenderer::render_next(FramePasses* passes) {
     if (!composited()) return sequences_.front()->render_next(passes);
     if (passes)
@@ -220,8 +229,9 @@ image::Image SceneRenderer::render_next(FramePasses* passes) {
     const int frame = next_frame();
     std::vector<image::Image> pictures;
     for (auto& s : sequences_) pictures.push_back(s->render_next(nullptr));
-    draw_coverage(frame);
-    return composite_styles(pictures, coverage_, assignment_, halo_px_);
+    const scene::Shot& s = shot();
+    return composite_styles(pictures, coverage_->draw(s.camera(frame), s.models(frame)),
+                            assignment_, halo_px_);
 }
 
 }  // namespace depict::render

@@ -31,6 +31,29 @@ image::Image composite_styles(const std::vector<image::Image>& pictures,
 //! picture's smaller side, at least 3 pixels.
 int default_halo_px(int width, int height);
 
+//! \brief Each style group's antialiased coverage of the picture (the mesh drawn as the
+//! renderers draw it, an object writing 1 into its group's channel, four groups a draw, with the
+//! styles' most samples). Needs a GL context.
+class CoverageRenderer {
+  public:
+    CoverageRenderer(const mesh::TriangleMesh& mesh, const scene::StyleAssignment& assignment,
+                     int width, int height);
+    ~CoverageRenderer();
+    CoverageRenderer(const CoverageRenderer&) = delete;
+    CoverageRenderer& operator=(const CoverageRenderer&) = delete;
+    //! \brief Per group, its coverage of each pixel (top row first), seen by `cam`, the objects
+    //! at `models` (empty: where the mesh has them).
+    const std::vector<std::vector<float>>& draw(const scene::Camera& cam,
+                                                const std::vector<glm::mat4>& models);
+    const std::vector<std::vector<float>>& coverage() const { return coverage_; }
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+    std::vector<std::vector<float>> coverage_;
+    int width_, height_;
+};
+
 class SceneRenderer {
   public:
     //! \brief The renderers of `assignment`'s styles (a GL context must be current) for the shot
@@ -58,16 +81,13 @@ class SceneRenderer {
     std::size_t style_count() const { return sequences_.size(); }
     const scene::Shot& shot() const { return sequences_.front()->shot(); }
     //! \brief The last frame's coverage of each group (empty with one style).
-    const std::vector<std::vector<float>>& coverage() const { return coverage_; }
+    const std::vector<std::vector<float>>& coverage() const;
 
   private:
-    void draw_coverage(int frame);
     scene::StyleAssignment assignment_;
     std::vector<std::unique_ptr<SequenceRenderer>> sequences_;
-    int width_, height_, halo_px_;
-    struct Coverage;
-    std::unique_ptr<Coverage> gl_;
-    std::vector<std::vector<float>> coverage_;
+    int halo_px_;
+    std::unique_ptr<CoverageRenderer> coverage_;
 };
 
 }  // namespace depict::render

@@ -373,6 +373,7 @@ SceneDocument parse_scene_document(const std::string& text, const std::string& f
         const nlohmann::json plain = nlohmann::json::parse(j.dump());
         const StyleReader colour(&plain, "", file);
         d.background = colour.color_at(plain["background"], "background");
+        d.background_json = plain["background"];
     }
     if (j.contains("size")) {
         const json& s = j["size"];

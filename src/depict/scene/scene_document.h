@@ -52,6 +52,7 @@ struct SceneDocument {
     std::size_t default_style = 0;
     std::vector<SceneObjects> objects;
     std::optional<glm::vec4> background;  //!< linear RGB, straight alpha
+    nlohmann::json background_json;       //!< as written (null when not given)
     std::optional<std::pair<int, int>> size;
     std::optional<std::uint64_t> seed;
     // The camera ("camera"): each, when set, as the same CLI option.
