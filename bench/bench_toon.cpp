@@ -14,8 +14,10 @@
 #include "depict/gl/context.h"
 #include "depict/mesh/io.h"
 #include "depict/mesh/procedural.h"
+#include "depict/render/scene_renderer.h"
 #include "depict/render/toon/toon_renderer.h"
 #include "depict/scene/animation.h"
+#include "depict/scene/scene_document.h"
 
 namespace {
 using namespace depict;
@@ -142,7 +144,43 @@ void BM_Toon_NestedBoxes_AnimatedDraw(benchmark::State& state) {
     }
 }
 
+// A scene of styles per object (render/scene_renderer.h) on the milk truck at 1280×960, each
+// frame read back: 0 the toon style alone, 1 hatching alone, 2 toon for the body and hatching
+// for the wheels (both styles drawn, the coverage pass and the composite). The scene's own
+// cost is 2 − (0 + 1).
+void BM_Scene_MilkTruck_Frame(benchmark::State& state) {
+    Scene* s = scene_for(2);
+    if (!s) {
+        state.SkipWithError("the model is not installed (assimp-testmodels)");
+        return;
+    }
+    const int which = static_cast<int>(state.range(0));
+    scene::StyleAssignment a;
+    if (which < 2) {
+        a = scene::single_style(scene::load_style(which == 0 ? "toon" : "hatching"),
+                                s->mesh.object_count());
+    } else {
+        a.styles = {scene::load_style("toon"), scene::load_style("hatching")};
+        a.style_names = {"body", "wheels"};
+        a.groups = {{0, 0}, {1, 1}};
+        for (std::size_t k = 0; k < s->mesh.object_count(); ++k) {
+            const mesh::Material* m = s->mesh.material_of(k);
+            a.object_group.push_back(m && m->name == "Effect-wheels" ? 1 : 0);
+        }
+    }
+    scene::Shot shot;
+    shot.frames = 1 << 20;
+    shot.base = s->cam;
+    render::SceneRenderer r(s->mesh, a, 1, 1280, 960, shot);
+    r.render_next();  // warm up
+    for (auto _ : state) {
+        image::Image img = r.render_next();
+        benchmark::DoNotOptimize(img.data());
+    }
+}
+
 BENCHMARK(BM_Animation_NestedBoxes_Eval)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Scene_MilkTruck_Frame)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Toon_NestedBoxes_AnimatedDraw)
     ->Arg(0)
     ->Arg(1)

@@ -169,10 +169,15 @@ scene::CameraPath CameraOptions::camera_path(bool other_motion) const {
                                         : path);
 }
 
-void adopt_scene_document(const scene::SceneDocument& d, const CLI::App& sub, std::string& size,
+bool given_option(const CLI::App& sub, const char* name) {
+    const CLI::Option* o = sub.get_option_no_throw(name);
+    return o && o->count() > 0;
+}
+
+void adopt_scene_document(const scene::SceneDocument& d,
+                          const std::function<bool(const char*)>& given, std::string& size,
                           std::uint64_t& seed, CameraOptions& c, double& fps, std::string& lights,
                           std::string* frame_range) {
-    auto given = [&](const char* option) { return sub.count(option) > 0; };
     if (given("--style"))
         throw InputError(d.file, 0,
                          "the scene document gives the styles (\"styles\", \"objects\"): "
@@ -196,6 +201,49 @@ void adopt_scene_document(const scene::SceneDocument& d, const CLI::App& sub, st
     if (!d.lights.empty() && !given("--lights")) lights = d.lights;
     if (frame_range && !d.frame_range.empty() && !given("--frame-range"))
         *frame_range = d.frame_range;
+}
+
+std::vector<scene::Style> run_styles(const scene::SceneDocument* doc, const std::string& style,
+                                     int samples, const std::string& color, const char* dashes,
+                                     bool in_documents) {
+    std::vector<scene::Style> styles;
+    if (doc)
+        for (const auto& s : doc->styles) styles.push_back(s.style);
+    else
+        styles.push_back(scene::load_style(style));
+    if (samples < 0 || samples > 16 || (samples & (samples - 1)))
+        throw InputError(std::string(dashes) + "samples must be 1, 2, 4, 8 or 16");
+    const scene::ColorSource source =
+        color.empty() ? scene::ColorSource::Style
+                      : scene::color_source_named(color, std::string(dashes) + "color");
+    // A scene's one background, and its JSON as written (re-read, it gives the same colour).
+    nlohmann::json background;
+    if (doc)
+        background = !doc->background_json.is_null()
+                         ? doc->background_json
+                         : styles[doc->default_style].doc.value("background", nlohmann::json());
+    const glm::vec4 background_color =
+        doc ? doc->background.value_or(styles[doc->default_style].background) : glm::vec4(0.0f);
+    for (std::size_t i = 0; i < styles.size(); ++i) {
+        scene::Style& s = styles[i];
+        if (samples > 0) {
+            s.samples = samples;
+            if (in_documents) s.doc["samples"] = samples;
+        }
+        if (!color.empty()) {
+            s.color = source;
+            if (in_documents) s.doc["color"] = color;
+        }
+        if (doc) {
+            s.background = background_color;
+            if (in_documents && background.is_null())
+                s.doc.erase("background");
+            else if (in_documents)
+                s.doc["background"] = background;
+        }
+        check_scene_style(doc, i, s);
+    }
+    return styles;
 }
 
 void check_scene_style(const scene::SceneDocument* doc, std::size_t i, const scene::Style& style) {

@@ -126,15 +126,30 @@ struct CameraOptions {
                      float light_orbit_deg = 0.0f) const;
 };
 
-//! \brief A scene document's values for the options `sub` was not given (an option on the
+//! \brief Whether the command line gave `sub` the option `name` ("--size"; false for one the
+//! verb does not have).
+bool given_option(const CLI::App& sub, const char* name);
+
+//! \brief A scene document's values for the options not `given` ("--size": whether the run
+//! gave it) (an option on the
 //! command line replaces the document's value; camera options — --camera, --view, --fov,
 //! --orthographic — replace its whole camera): the size, seed, camera, frames, fps, lights and
 //! (render) the frame range. \throw InputError when --style is given (the document gives the
 //! styles).
-void adopt_scene_document(const scene::SceneDocument& d, const CLI::App& sub, std::string& size,
+void adopt_scene_document(const scene::SceneDocument& d,
+                          const std::function<bool(const char*)>& given, std::string& size,
                           std::uint64_t& seed, CameraOptions& camera, double& fps,
                           std::string& lights, std::string* frame_range);
 
+//! \brief The styles of a run, loaded and checked: `style` (a preset or file), or the scene
+//! document's in its order, each with `samples` (0: its own) and `color` ("": its own) and,
+//! in a scene, the one background (the document's, else its default style's). `in_documents`:
+//! written into each style's document too (the studio re-reads it on every edit). `dashes`
+//! prefixes the option names in messages ("--" on the command line, "" in Python).
+//! \throw InputError (a scene style's naming "styles.NAME").
+std::vector<scene::Style> run_styles(const scene::SceneDocument* doc, const std::string& style,
+                                     int samples, const std::string& color, const char* dashes,
+                                     bool in_documents);
 //! \brief render::check_style for style `i` of a run: the scene document's `styles[i]` (its
 //! errors then name the document and "styles.NAME"), or --style's (`doc` null).
 void check_scene_style(const scene::SceneDocument* doc, std::size_t i, const scene::Style& style);

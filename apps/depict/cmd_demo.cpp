@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
+#include <functional>
 #include <set>
 
 #include "cli.h"
@@ -167,6 +168,28 @@ class Runner {
                         not_made_.insert(*v);
             return false;
         };
+        // "write": a JSON file (a scene document naming the inputs) put into the gallery first.
+        if (!it.write_to.empty()) {
+            bool missing = false;
+            std::function<void(nlohmann::json&)> expand = [&](nlohmann::json& v) {
+                if (v.is_string()) {
+                    auto e = vars_.expand(v.get<std::string>());
+                    if (!e || missing_input(*e))
+                        missing = true;
+                    else
+                        v = *e;
+                }
+                if (v.is_structured())
+                    for (auto& e : v) expand(e);
+            };
+            nlohmann::json doc = it.write_json;
+            expand(doc);
+            if (missing) return leave_out();
+            const fs::path to = dir_ / it.write_to;
+            std::error_code ec;
+            fs::create_directories(to.parent_path(), ec);
+            write_file_atomic(to, doc.dump(2) + "\n");
+        }
         std::vector<std::vector<std::string>> commands;
         for (const auto& c : it.commands) {
             std::vector<std::string> args;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "cli.h"
 #include "depict/core/error.h"
@@ -27,10 +28,23 @@ struct LinesOptions {
     CameraOptions camera;
     MeshInputOptions mesh_input;
     float crease = 40.0f, suggestive = 1.0f, width = 1.5f;
+    CLI::App* sub = nullptr;
 };
 
-int run_lines(const LinesOptions& o, const Common& common) {
+int run_lines(const LinesOptions& given_options, const Common& common) {
     const auto t0 = std::chrono::steady_clock::now();
+    // A scene document: its meshes placed and joined (lines per object, MESH/OBJECT), its
+    // size and shot; its styles are render's.
+    LinesOptions o = given_options;
+    std::optional<scene::SceneDocument> doc;
+    if (o.mesh.rfind("builtin:", 0) != 0 && scene::is_scene_document(o.mesh)) {
+        doc = scene::load_scene_document(o.mesh);
+        std::uint64_t seed = 0;
+        std::string lights;
+        adopt_scene_document(
+            *doc, [&](const char* opt) { return given_option(*o.sub, opt); }, o.size, seed,
+            o.camera, o.camera.fps, lights, nullptr);
+    }
     fs::path out(o.output);
     check_drawing_output(o.output);
     o.camera.validate();
@@ -50,7 +64,8 @@ int run_lines(const LinesOptions& o, const Common& common) {
     lo.stroke_width = o.width;
     o.camera.camera_path();  // a bad path or --view fails before loading
     if (!o.camera.view.empty()) parse_view(o.camera.view);
-    mesh::TriangleMesh m = mesh::load_mesh(o.mesh, o.mesh_input.checked());
+    mesh::TriangleMesh m = doc ? scene::load_scene_mesh(*doc, o.mesh_input.checked())
+                               : mesh::load_mesh(o.mesh, o.mesh_input.checked());
     CameraOptions camera = o.camera;
     camera.adopt(m);
     const int n = camera.frames;
@@ -122,7 +137,8 @@ Verb add_lines(CLI::App& app, Common& common) {
         "Extract a line drawing from a mesh: silhouettes, creases, borders, suggestive contours");
     sub->add_option("mesh", o->mesh,
                     "Mesh file (OBJ, PLY, STL, OFF, glTF/GLB, FBX, DAE, … or the npm bunny's "
-                    "index.js), or builtin:sphere|torus|cube|pair|terrain[:CELLS]")
+                    "index.js), builtin:sphere|torus|cube|pair|terrain[:CELLS], or a scene "
+                    "document (.json: its meshes and shot, docs/scenes.md)")
         ->required();
     sub->add_option("-o,--output", o->output,
                     "Output .svg (vector) or .png (rasterised); OUT_0000 … for several frames")
@@ -144,6 +160,7 @@ Verb add_lines(CLI::App& app, Common& common) {
         ->capture_default_str();
     sub->add_option("--width", o->width, "Stroke width, pixels")->capture_default_str();
     add_common(*sub, common);
+    o->sub = sub;
     return {sub, [o, &common]() { return run_lines(*o, common); }};
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "cli.h"
 #include "depict/core/error.h"
@@ -228,8 +229,9 @@ int run_render(const RenderOptions& given_options, Common& common) {
     RenderOptions o = given_options;
     if (o.mesh.rfind("builtin:", 0) != 0 && scene::is_scene_document(o.mesh)) {
         doc = scene::load_scene_document(o.mesh);
-        adopt_scene_document(*doc, *o.sub, o.size, common.seed, o.camera, o.fps, o.lights,
-                             &o.frame_range);
+        adopt_scene_document(
+            *doc, [&](const char* opt) { return given_option(*o.sub, opt); }, o.size, common.seed,
+            o.camera, o.fps, o.lights, &o.frame_range);
     }
     if (o.list) {
         if (!o.output.empty()) throw InputError("--list prints what the file holds: give no -o");
@@ -270,23 +272,9 @@ int run_render(const RenderOptions& given_options, Common& common) {
     // Validate every input before any GL work or output. Every file read is protected from
     // being overwritten (core/file.h).
     // The styles: --style's, or the scene document's (each adjusted by --samples and --color).
-    std::vector<scene::Style> styles;
-    if (doc)
-        for (const auto& s : doc->styles) styles.push_back(s.style);
-    else
-        styles.push_back(scene::load_style(o.style));
-    if (o.samples > 0 && (o.samples > 16 || (o.samples & (o.samples - 1))))
-        throw InputError("--samples must be 1, 2, 4, 8 or 16");
-    const scene::ColorSource color =
-        o.color.empty() ? scene::ColorSource::Style : scene::color_source_named(o.color, "--color");
-    for (std::size_t i = 0; i < styles.size(); ++i) {
-        scene::Style& s = styles[i];
-        if (o.samples > 0) s.samples = o.samples;
-        if (!o.color.empty()) s.color = color;
-        // One background under every style (the document's, else its default style's).
-        if (doc) s.background = doc->background.value_or(styles[doc->default_style].background);
-        check_scene_style(doc ? &*doc : nullptr, i, s);  // a bad style costs nothing
-    }
+    // (Before reading the mesh: a bad style costs nothing.)
+    const std::vector<scene::Style> styles =
+        run_styles(doc ? &*doc : nullptr, o.style, o.samples, o.color, "--", false);
     // The style of the reports and passes: the only one (checked once the objects have theirs).
     scene::Style style = styles[doc ? doc->default_style : 0];
     if (o.lights != "style" && o.lights != "file")
@@ -502,7 +490,8 @@ Verb add_render(CLI::App& app, Common& common) {
                                        "painterly (headless OpenGL 4.5)");
     sub->add_option("mesh", o->mesh,
                     "Mesh file (OBJ, PLY, STL, OFF, glTF/GLB, FBX, DAE, … or the npm bunny's "
-                    "index.js), or builtin:sphere|torus|cube|pair|terrain[:CELLS]")
+                    "index.js), builtin:sphere|torus|cube|pair|terrain[:CELLS], or a scene "
+                    "document (.json: meshes, a style per object, the shot; docs/scenes.md)")
         ->required();
     sub->add_option("-o,--output", o->output,
                     "Output: .png or .exr (OUT_0000.png … when --frames > 1; EXR: linear half "

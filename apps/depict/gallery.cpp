@@ -1,6 +1,7 @@
 #include "gallery.h"
 
 #include <algorithm>
+#include <functional>
 #include <regex>
 #include <set>
 
@@ -92,7 +93,7 @@ class Reader {
 Item read_item(const Reader& r, const nlohmann::json& j, const std::string& path) {
     r.object(j, path,
              {"title", "note", "figure", "run", "window", "python", "image", "frames", "shown",
-              "also", "summary", "identical", "docs"});
+              "also", "summary", "identical", "docs", "write"});
     Item it;
     it.where = r.file().filename().string() + ": " + path;
     it.title = r.string(j, path, "title");
@@ -149,6 +150,24 @@ Item read_item(const Reader& r, const nlohmann::json& j, const std::string& path
         const auto& s = r.object(j["identical"], path + ".identical", {"files", "to"});
         it.identical = r.string(s, path + ".identical", "files", true);
         it.identical_to = r.string(s, path + ".identical", "to", true);
+    }
+    if (j.contains("write")) {
+        const auto& w = r.object(j["write"], path + ".write", {"to", "json"});
+        it.write_to = r.string(w, path + ".write", "to", true);
+        if (!w.contains("json") || !w["json"].is_object())
+            r.fail(path + ".write.json", "expected the JSON object to write");
+        it.write_json = w["json"];
+        // Every string's variables known (they are expanded when the item runs).
+        std::function<void(const nlohmann::json&, const std::string&)> check =
+            [&](const nlohmann::json& v, const std::string& at) {
+                if (v.is_string()) r.checked(v, at);
+                if (v.is_object())
+                    for (const auto& [k, e] : v.items()) check(e, at + "." + k);
+                if (v.is_array())
+                    for (std::size_t i = 0; i < v.size(); ++i)
+                        check(v[i], at + "[" + std::to_string(i) + "]");
+            };
+        check(it.write_json, path + ".write.json");
     }
     if (j.contains("docs")) {
         if (!j["docs"].is_object()) r.fail(path + ".docs", "expected {\"NAME.png\": OUTPUT}");

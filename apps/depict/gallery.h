@@ -36,6 +36,10 @@ struct Item {
     //! docs picture name (under docs/images) → the output it is (relative to the gallery).
     std::map<std::string, std::string> docs;
     std::string where;  //!< "FILE: items[K]", for messages
+    //! A JSON file the item writes (relative to the gallery) before its commands run, its
+    //! strings' variables expanded (a scene document naming the inputs): "write".
+    std::string write_to;
+    nlohmann::json write_json;
 };
 
 //! \brief A file put into the gallery before the section's items run.

@@ -56,6 +56,7 @@ __all__ = [
     "Palette", "Prototype", "Simplified", "Stroke", "analyze", "coarsen", "color",
     "exact_replay_frames",
     "lines", "oversketch", "load_style", "palette", "read_image", "recolor", "render",
+    "render_scene",
     "set_log_level", "set_threads", "simplify", "style_presets", "style_schema", "synth",
     "toon_texture", "__version__",
 ]
@@ -110,6 +111,7 @@ def _default_progress():
 
 _depict._set_default_progress(_default_progress)
 render = _depict.render
+render_scene = _depict.render_scene
 lines = _depict.lines
 simplify = _depict.simplify
 palette = _depict.palette

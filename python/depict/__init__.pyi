@@ -82,6 +82,13 @@ def render(mesh: Mesh | Path, style: Style = "toon", *, size: tuple[int, int] = 
            color: Literal["style", "material", "tint"] | None = None,
            lights: Literal["style", "file"] = "style",
            progress: Progress = None) -> tuple[list[Image], dict[str, Any]]: ...
+def render_scene(scene: Path, *, size: tuple[int, int] | str | None = None,
+                 camera: Camera | None = None, frames: int | None = None,
+                 seed: int | None = None, samples: int = 0,
+                 color: Literal["style", "material", "tint"] | None = None,
+                 lights: Literal["style", "file"] | None = None,
+                 frame_range: tuple[int, int] | str | None = None,
+                 progress: Progress = None) -> tuple[list[Image], dict[str, Any]]: ...
 def lines(mesh: Mesh | Path, *, size: tuple[int, int] = (800, 600), camera: Camera | None = None,
           frames: int = 1, kinds: str = "all", hidden: Literal["drop", "keep"] = "drop",
           crease_angle: float = 40.0, suggestive_threshold: float = 1.0, width: float = 1.5,

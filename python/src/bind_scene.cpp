@@ -15,10 +15,12 @@
 #include "depict/mesh/io.h"
 #include "depict/mesh/mesh.h"
 #include "depict/render/lines/lines.h"
+#include "depict/render/scene_renderer.h"
 #include "depict/render/sequence.h"
 #include "depict/render/style_renderer.h"
 #include "depict/render/toon/toon_texture.h"
 #include "depict/scene/camera_path.h"
+#include "depict/scene/scene_document.h"
 #include "depict/scene/style.h"
 #include "depict/scene/style_schema.h"
 
@@ -339,6 +341,109 @@ py::tuple render(const py::object& mesh_obj, const py::object& style_obj,
     return py::make_tuple(out, rep);
 }
 
+// A scene document (scene/scene_document.h): each object in its style, the document's shot; a
+// keyword given replaces the document's value, as an option does on the command line.
+py::tuple render_scene(const py::object& path_obj, const py::object& size_obj,
+                       const py::object& camera, const py::object& frames_obj,
+                       const py::object& seed_obj, int samples, const py::object& color,
+                       const py::object& lights_obj, const py::object& frame_range,
+                       const py::object& progress) {
+    const InputsScope inputs;
+    const auto t0 = std::chrono::steady_clock::now();
+    if (!is_path(path_obj)) throw InputError("render_scene: expected a scene document's path");
+    const scene::SceneDocument doc = scene::load_scene_document(fspath(path_obj));
+    cli::CameraOptions c =
+        camera_options(camera, frames_obj.is_none() ? 1 : frames_obj.cast<int>());
+    c.frames_given = !frames_obj.is_none();  // else the document's or the animation's
+    const py::dict cam = camera.is_none() ? py::dict() : camera.cast<py::dict>();
+    std::string size = "800x600";
+    if (!size_obj.is_none()) {
+        const auto [w, h] = as_size(size_obj);
+        size = fmt::format("{}x{}", w, h);
+    }
+    std::uint64_t seed = seed_obj.is_none() ? 1 : seed_obj.cast<std::uint64_t>();
+    std::string lights = lights_obj.is_none() ? "style" : py::str(lights_obj).cast<std::string>();
+    std::string range_spec;
+    double fps = c.fps;
+    const std::map<std::string, bool> given = {{"--size", !size_obj.is_none()},
+                                               {"--seed", !seed_obj.is_none()},
+                                               {"--frames", !frames_obj.is_none()},
+                                               {"--lights", !lights_obj.is_none()},
+                                               {"--frame-range", !frame_range.is_none()},
+                                               {"--camera", cam.contains("camera")},
+                                               {"--view", cam.contains("view")},
+                                               {"--fov", cam.contains("fov")},
+                                               {"--orthographic", cam.contains("orthographic")},
+                                               {"--camera-path", cam.contains("path")},
+                                               {"--object-motion", cam.contains("object_motion")},
+                                               {"--animation", cam.contains("animation")},
+                                               {"--fps", cam.contains("fps")}};
+    cli::adopt_scene_document(
+        doc,
+        [&](const char* option) {
+            const auto it = given.find(option);
+            return it != given.end() && it->second;
+        },
+        size, seed, c, fps, lights, &range_spec);
+    c.fps = fps;
+    c.validate();
+    const auto [width, height] = cli::parse_size(size, "size");
+    if (lights != "style" && lights != "file")
+        throw InputError("lights must be 'style' (the styles' lights) or 'file' (the mesh file's)");
+    const std::vector<scene::Style> styles = cli::run_styles(
+        &doc, "", samples, color.is_none() ? "" : py::str(color).cast<std::string>(), "", false);
+    c.camera_path();  // a bad path fails before the meshes are read
+    TriangleMesh m;
+    {
+        py::gil_scoped_release release;
+        m = scene::load_scene_mesh(doc, {});
+    }
+    scene::StyleAssignment assignment = cli::assign_scene_styles(&doc, m, styles);
+    c.adopt(m);
+    const render::FrameRange range =
+        !frame_range.is_none() ? as_frame_range(frame_range, c.frames)
+        : range_spec.empty()   ? render::FrameRange{0, c.frames - 1}
+                               : render::FrameRange::parse(range_spec, c.frames, "frame_range");
+    if (lights == "file")
+        for (auto& s : assignment.styles) s.lights = scene::lights_from_file(m);
+    std::vector<image::Image> images;
+    std::string gl_renderer;
+    run_long(progress, [&] {
+        const float aspect = static_cast<float>(width) / static_cast<float>(height);
+        gl::Context& ctx = gl::headless_context();
+        gl_renderer = ctx.renderer();
+        render::SceneRenderer r(m, assignment, seed, width, height, c.shot(m, aspect));
+        const int replayed = r.start_at(range.first, "");
+        Progress bar("render", static_cast<std::size_t>(replayed + range.count()));
+        r.replay_to(range.first, &bar);
+        for (int i = range.first; i <= range.last; ++i) {
+            images.push_back(r.render_next());
+            bar.advance();
+        }
+    });
+    nlohmann::json objects = nlohmann::json::array();
+    for (std::size_t k = 0; k < assignment.object_group.size() && k < m.object_count(); ++k) {
+        const auto& g = assignment.groups[assignment.object_group[k]];
+        objects.push_back({{"name", m.object_names[k]},
+                           {"style", assignment.style_names[g.style]},
+                           {"layer", g.layer}});
+    }
+    const nlohmann::json report = {
+        {"scene", doc.file},
+        {"styles", assignment.style_names},
+        {"objects", objects},
+        {"size", {width, height}},
+        {"frames", c.frames},
+        {"frame_range", {range.first, range.last}},
+        {"triangles", m.triangle_count()},
+        {"seed", seed},
+        {"gl_renderer", gl_renderer},
+        {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+    py::list out;
+    for (auto& img : images) out.append(py::cast(std::move(img)));
+    return py::make_tuple(out, to_python(report));
+}
+
 py::tuple lines(const py::object& mesh_obj, const py::object& size_obj, const py::object& camera,
                 int frames, const std::string& kinds, const std::string& hidden, float crease,
                 float suggestive, float width_px, const py::object& progress) {
@@ -527,6 +632,20 @@ progress: callable(label, done, total) (depict.render shows a tqdm bar when tqdm
 
 frames is a list of depict.Image (the pixels `depict render` writes for the same arguments);
 report a dict (per frame: painterly strokes per layer, pattern sliding per object).)doc");
+    m.def("render_scene", &render_scene, py::arg("scene"), py::kw_only(),
+          py::arg("size") = py::none(), py::arg("camera") = py::none(),
+          py::arg("frames") = py::none(), py::arg("seed") = py::none(), py::arg("samples") = 0,
+          py::arg("color") = py::none(), py::arg("lights") = py::none(),
+          py::arg("frame_range") = py::none(), py::arg("progress") = py::none(),
+          R"doc(Render a scene document (scene.json: mesh files, a style per object, the shot;
+docs/scenes.md); returns (frames, report).
+
+Each keyword left None takes the document's value (else depict render's default); one given
+replaces it, as an option does on the command line: size, camera (a dict as render's; its
+camera, view, fov or orthographic replace the document's whole camera), frames, seed, lights
+("style" or "file"), frame_range; samples (0: each style's) and color (None: each style's)
+apply to every style. frames are the pixels `depict render scene.json` writes; report names
+the styles and each object's style and layer.)doc");
     m.def(
         "lines", &lines, py::arg("mesh"), py::kw_only(), py::arg("size") = py::make_tuple(800, 600),
         py::arg("camera") = py::none(), py::arg("frames") = 1, py::arg("kinds") = "all",

@@ -84,6 +84,21 @@ TEST(SceneCli, OneStyleIsTheCommandLine) {
     EXPECT_EQ(image::read_image(dir / "c.png").width(), 60);
 }
 
+// depict lines of a scene of two files: its objects' lines in layers named MESH/OBJECT, the
+// document's size and camera.
+TEST(SceneCli, LinesOfASceneHaveALayerPerObject) {
+    test::TempDir dir;
+    test::write_text(dir / "scene.json", R"({"meshes": ["builtin:pair",
+        {"file": "builtin:sphere", "name": "ball", "translate": [0, 2.6, 0], "scale": 0.8}],
+        "size": [200, 150], "camera": {"view": [0, 0, -1]}})");
+    auto r = run_cli({"lines", (dir / "scene.json").string(), "-o", (dir / "l.svg").string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string svg = test::read_text(dir / "l.svg");
+    for (const char* layer : {"pair/torus", "pair/sphere", "ball/sphere"})
+        EXPECT_NE(svg.find(layer), std::string::npos) << layer;
+    EXPECT_NE(svg.find("width=\"200\""), std::string::npos);
+}
+
 TEST(SceneCli, ListShowsEachObjectsStyle) {
     test::TempDir dir;
     test::write_text(dir / "scene.json", pair_scene());

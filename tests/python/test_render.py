@@ -215,3 +215,28 @@ def test_file_lights_are_the_clis(tmp_path):
                                             "--lights", "file")[0]
     with pytest.raises(depict.InputError, match="defines no light"):
         depict.render("builtin:sphere", size=SIZE, lights="file")
+
+
+def test_scene_document_is_the_clis(tmp_path):
+    # A hatched torus (its pattern tracked over the frames) beside a flat red sphere.
+    scene = tmp_path / "scene.json"
+    scene.write_text(json.dumps({
+        "meshes": "builtin:pair",
+        "styles": {"ink": "hatching",
+                   "flat": {"renderer": "toon", "toon": {"ramp": ["#ff0000"]}}},
+        "style": "flat",
+        "objects": [{"match": "torus", "style": "ink", "layer": 1}],
+        "size": [96, 64], "frames": 3, "camera": {"path": "orbit:30"}}))
+    # size= replaces the document's, as cli_frames's --size does.
+    frames, report = depict.render_scene(scene, size=SIZE)
+    assert report["styles"] == ["ink", "flat"]
+    assert [o["style"] for o in report["objects"]] == ["ink", "flat"]
+    assert [f.to_png() for f in frames] == cli_frames(tmp_path, str(scene), frames=3)
+    # Left None, the document's values: its size; frames=1 replaces its three.
+    one, report = depict.render_scene(scene, frames=1)
+    assert (one[0].width, one[0].height) == (96, 64)
+    assert len(one) == 1 and report["frames"] == 1
+    scene.write_text(json.dumps({"meshes": "builtin:pair",
+                                 "objects": [{"match": "cube*", "style": "toon"}]}))
+    with pytest.raises(depict.InputError, match=r"objects\[0\]\.match: 'cube\*' matches no object"):
+        depict.render_scene(scene)

@@ -84,6 +84,42 @@ TEST(Lines, CoarseConvexMeshesShowTheirWholeSilhouette) {
     }
 }
 
+// A large face of another object in front hides a silhouette, however near its vertices are
+// (the slack for a coarse mesh's own faces is not for other objects): a sphere half behind a
+// two-triangle wall, seen from the front, shows its silhouette only beside the wall.
+TEST(Lines, AnotherObjectsLargeFaceHidesASilhouette) {
+    mesh::TriangleMesh m = mesh::make_sphere(1.0f, 48, 96);
+    mesh::TriangleMesh wall;  // x in [-3, 0], y in [-3, 3], at z = 1.5, facing +z
+    wall.positions = {{-3, -3, 1.5f}, {0, -3, 1.5f}, {0, 3, 1.5f}, {-3, 3, 1.5f}};
+    wall.normals.assign(4, vec3(0, 0, 1));
+    wall.triangles = {{0, 1, 2}, {0, 2, 3}};
+    wall.vertex_object.assign(4, 0);
+    wall.object_names = {"wall"};
+    mesh::append(m, wall);
+    LineOptions o;
+    o.kinds = kSilhouette;
+    o.keep_hidden = true;
+    LineMesh lm(m, o);
+    const int size = 400;
+    const scene::Camera cam = camera_at({0, 0, 6});
+    const drawing::Drawing d = extract_lines(lm, cam, size, size, o);
+    const float wall_right = project(cam, {0, 0, 1.5f}, size, size).x;
+    int visible_left = 0, visible_right = 0, hidden_left = 0;
+    for (const auto& s : d.strokes) {
+        if (s.category == "wall" || s.category == "hidden/wall") continue;
+        const bool hidden = s.category.rfind("hidden/", 0) == 0;
+        for (const auto& p : s.samples) {
+            if (std::abs(p.position.x - wall_right) < 3.0f) continue;  // where the wall ends
+            const bool left = p.position.x < wall_right;
+            if (hidden && left) ++hidden_left;
+            if (!hidden) (left ? visible_left : visible_right) += 1;
+        }
+    }
+    EXPECT_EQ(visible_left, 0) << "the sphere's silhouette shows through the wall";
+    EXPECT_GT(hidden_left, 20);
+    EXPECT_GT(visible_right, 20);
+}
+
 TEST(Lines, CubeShowsExactlyItsVisibleEdges) {
     mesh::TriangleMesh m = mesh::make_cube(1.0f);
     const int w = 640, h = 480;

@@ -19,6 +19,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "../cli.h"
 #include "canvas.h"
@@ -470,7 +471,9 @@ int run_studio(const StudioOptions& given_options, const CLI::App& sub, const Co
     std::optional<scene::SceneDocument> doc;
     if (o.mesh.rfind("builtin:", 0) != 0 && scene::is_scene_document(o.mesh)) {
         doc = scene::load_scene_document(o.mesh);
-        adopt_scene_document(*doc, sub, o.size, seed, o.camera, o.camera.fps, o.lights, nullptr);
+        adopt_scene_document(
+            *doc, [&](const char* opt) { return given_option(sub, opt); }, o.size, seed, o.camera,
+            o.camera.fps, o.lights, nullptr);
     }
     auto [width, height] = parse_size(o.size);
     o.camera.validate();
@@ -494,41 +497,11 @@ int run_studio(const StudioOptions& given_options, const CLI::App& sub, const Co
     } else {
         // The styles: --style's, or the scene's; the options go into each style's document
         // too, so edits (which re-read it) and save-style keep them.
-        std::vector<scene::Style> styles;
-        if (doc)
-            for (const auto& st : doc->styles) styles.push_back(st.style);
-        else
-            styles.push_back(scene::load_style(o.style));
-        if (o.samples > 0 && (o.samples > 16 || (o.samples & (o.samples - 1))))
-            throw InputError("--samples must be 1, 2, 4, 8 or 16");
+        std::vector<scene::Style> styles =
+            run_styles(doc ? &*doc : nullptr, o.style, o.samples, o.color, "--", true);
         if (o.lights != "style" && o.lights != "file")
             throw InputError("--lights " + o.lights +
                              ": give style (the style's lights) or file (the mesh file's)");
-        // A scene's one background (the document's, else its default style's) under every style.
-        nlohmann::json background;
-        if (doc)
-            background = !doc->background_json.is_null()
-                             ? doc->background_json
-                             : styles[doc->default_style].doc.value("background", nlohmann::json());
-        for (std::size_t i = 0; i < styles.size(); ++i) {
-            scene::Style& style = styles[i];
-            if (o.samples > 0) {
-                style.samples = o.samples;
-                style.doc["samples"] = o.samples;
-            }
-            if (!o.color.empty()) {
-                style.color = scene::color_source_named(o.color, "--color");
-                style.doc["color"] = o.color;
-            }
-            if (doc) {
-                style.background = doc->background.value_or(styles[doc->default_style].background);
-                if (background.is_null())
-                    style.doc.erase("background");
-                else
-                    style.doc["background"] = background;
-            }
-            check_scene_style(doc ? &*doc : nullptr, i, style);
-        }
         if (!(o.crease >= 0.0f && o.crease <= 180.0f))
             throw InputError("--crease-angle must be in [0, 180] degrees");
         mesh::TriangleMesh m = doc ? scene::load_scene_mesh(*doc, o.mesh_input.checked())
@@ -915,7 +888,8 @@ Verb add_studio(CLI::App& app, Common& common) {
         "Design a style live: every renderer in a window, its style edited from a panel, "
         "hot-reloaded from its file, scriptable (GLFW + Dear ImGui; needs a display)");
     sub->add_option("input", o->mesh,
-                    "A mesh (as depict render reads, or builtin:sphere|torus|cube|pair|terrain) "
+                    "A mesh or a scene document (as depict render reads, or "
+                    "builtin:sphere|torus|cube|pair|terrain) "
                     "for the 3D view, a drawing (.svg, .scap, .jhf) for the canvas, or a picture "
                     "(.png, .jpg) for the palette tool")
         ->required();

@@ -503,7 +503,7 @@ class Extractor {
     // 0 clipped (behind the eye or off the canvas), 1 visible, 2 hidden. A silhouette point
     // sits on a depth discontinuity, so it is compared with the farthest surface around it;
     // other lines with the surface under them, allowing for the depth change across a pixel.
-    int visibility(vec3 p, bool silhouette) const {
+    int visibility(vec3 p, bool silhouette, std::uint32_t object) const {
         const vec3 s = proj_(p);
         if (s.z <= 0.0f || s.x < 0.0f || s.y < 0.0f || s.x >= static_cast<float>(width_) ||
             s.y >= static_cast<float>(height_))
@@ -519,7 +519,8 @@ class Extractor {
                 far_d = std::max(far_d, d);
                 if (d < kInf) lo = std::min(lo, d), hi = std::max(hi, d);
                 if (silhouette && !self)
-                    self = next_to_face(p, face_id_[static_cast<std::size_t>(yy) * width_ + xx]);
+                    self = next_to_face(p, face_id_[static_cast<std::size_t>(yy) * width_ + xx],
+                                        object);
             }
         const float tol = o_.depth_tolerance * lm_.radius_;
         // The smooth silhouette of a coarse mesh runs a little behind the mesh's own faces
@@ -529,10 +530,13 @@ class Extractor {
         return s.z <= here + slack ? 1 : 2;
     }
 
-    // Whether p lies within one edge length of a vertex of face f.
-    bool next_to_face(vec3 p, std::int32_t f) const {
+    // Whether p lies within one edge length of a vertex of face f, a face of p's own object (a
+    // large face of another object in front, a bumper before a wheel, hides it).
+    bool next_to_face(vec3 p, std::int32_t f, std::uint32_t object) const {
         if (f < 0) return false;
         const auto& t = lm_.welded_.triangles[static_cast<std::size_t>(f)];
+        const auto& objects = lm_.welded_.vertex_object;
+        if (t[0] < objects.size() && objects[t[0]] != object) return false;
         const auto& P = lm_.welded_.positions;
         const float e = std::max({glm::distance(P[t[0]], P[t[1]]), glm::distance(P[t[1]], P[t[2]]),
                                   glm::distance(P[t[2]], P[t[0]])});
@@ -559,7 +563,7 @@ class Extractor {
             if (vis != 0) runs.back().p.push_back(vec2(s));
         };
         const bool sil = c.kind == 0;
-        int prev = visibility(pts[0], sil);
+        int prev = visibility(pts[0], sil, c.object);
         add(prev, pts[0]);
         for (std::size_t i = 1; i < pts.size(); ++i) {
             const vec3 a = pts[i - 1], b = pts[i];
@@ -569,13 +573,13 @@ class Extractor {
             const int n = std::clamp(static_cast<int>(std::ceil(len)), 1, 4096);
             for (int k = 1; k <= n; ++k) {
                 const float t = static_cast<float>(k) / static_cast<float>(n);
-                const int vis = visibility(glm::mix(a, b, t), sil);
+                const int vis = visibility(glm::mix(a, b, t), sil, c.object);
                 if (vis != prev) {
                     // The change lies between the previous sample and this one: bisect.
                     float lo = static_cast<float>(k - 1) / static_cast<float>(n), hi = t;
                     for (int it = 0; it < 6; ++it) {
                         float mid = 0.5f * (lo + hi);
-                        (visibility(glm::mix(a, b, mid), sil) == prev ? lo : hi) = mid;
+                        (visibility(glm::mix(a, b, mid), sil, c.object) == prev ? lo : hi) = mid;
                     }
                     add(vis, glm::mix(a, b, hi));
                     prev = vis;
