@@ -311,23 +311,24 @@ int run_render(const RenderOptions& given_options, Common& common) {
                                : mesh::load_mesh(o.mesh, o.mesh_input.checked());
     scene::StyleAssignment assignment = assign_scene_styles(doc ? &*doc : nullptr, m, styles);
     const bool several = assignment.styles.size() > 1 || assignment.groups.size() > 1;
+    if (several && !o.passes.empty())
+        throw InputError(o.mesh, 0,
+                         fmt::format("--passes is for one style, and this scene draws its objects "
+                                     "in {} styles: render them one style at a time for passes",
+                                     assignment.styles.size()));
+    if (!several) style = assignment.styles.front();
+    // --report: each style's that measures something (patterns' sliding, painterly strokes).
+    std::vector<bool> reported;
+    for (const auto& s : assignment.styles)
+        reported.push_back(render::is_pattern_renderer(s.shading) ||
+                           render::is_painterly_renderer(s.shading));
     if (several) {
-        const char* what = !o.passes.empty()       ? "--passes"
-                           : !o.report.empty()     ? "--report"
-                           : !o.save_state.empty() ? "--save-state"
-                           : !o.load_state.empty() ? "--load-state"
-                                                   : nullptr;
-        if (what)
-            throw InputError(o.mesh, 0,
-                             fmt::format("{} is for one style, and this scene draws its objects "
-                                         "in {} styles: render them one style at a time for it",
-                                         what, assignment.styles.size()));
+        if (!o.report.empty() &&
+            std::find(reported.begin(), reported.end(), true) == reported.end())
+            check_report(style);  // none of the scene's styles: the same message
     } else {
-        style = assignment.styles.front();
+        check_report(style);
     }
-    check_report(style);
-    const bool patterned = render::is_pattern_renderer(style.shading);
-    const bool painterly = render::is_painterly_renderer(style.shading);
     const std::vector<std::string> passes =
         o.passes.empty() ? std::vector<std::string>{}
                          : render::select_passes(o.passes, render::pass_names(style));
@@ -384,8 +385,8 @@ int run_render(const RenderOptions& given_options, Common& common) {
                       static_cast<std::size_t>(replayed + last - range.first + 1));
     const double replay_secs = sequence.replay_to(range.first, &progress);
     nlohmann::json outputs = nlohmann::json::array();
-    nlohmann::json sliding = nlohmann::json::array();
-    nlohmann::json strokes = nlohmann::json::array();  // painterly: per frame and layer
+    // Per style: painterly, the strokes per frame and layer; patterns, the sliding per frame.
+    std::vector<nlohmann::json> report_frames(assignment.styles.size(), nlohmann::json::array());
     nlohmann::json pass_files = nlohmann::json::array();
     std::unique_ptr<image::VideoWriter> encoder;
     if (kind == OutputKind::Video && last >= range.first)
@@ -393,16 +394,20 @@ int run_render(const RenderOptions& given_options, Common& common) {
     render::FramePasses frame_passes;
     for (int i = range.first; i <= last; ++i) {
         image::Image img = sequence.render_next(passes.empty() ? nullptr : &frame_passes);
-        const render::FrameStats& st = sequence.sequence().stats();
-        // On twos a held frame re-lays nothing: its marks are the key frame's.
-        if (st.tracked)
-            sliding.push_back(
-                {{"frame", i}, {"objects", render::sliding_report(st, m.object_names)}});
-        else if (patterned && st.held)
-            sliding.push_back({{"frame", i}, {"held", true}});
-        if (painterly)
-            strokes.push_back(
-                {{"frame", i}, {"held", st.held}, {"layers", render::painterly_report(st)}});
+        for (std::size_t k = 0; k < assignment.styles.size(); ++k) {
+            if (!reported[k]) continue;
+            const render::FrameStats& st = sequence.sequence(k).stats();
+            nlohmann::json& frames = report_frames[k];
+            // On twos a held frame re-lays nothing: its marks are the key frame's.
+            if (render::is_painterly_renderer(assignment.styles[k].shading))
+                frames.push_back(
+                    {{"frame", i}, {"held", st.held}, {"layers", render::painterly_report(st)}});
+            else if (st.tracked)
+                frames.push_back(
+                    {{"frame", i}, {"objects", render::sliding_report(st, m.object_names)}});
+            else if (st.held)
+                frames.push_back({{"frame", i}, {"held", true}});
+        }
         if (encoder) {
             encoder->add(img);
         } else {
@@ -426,18 +431,30 @@ int run_render(const RenderOptions& given_options, Common& common) {
         outputs.push_back(out.string());
     }
     progress.finish();
-    if (!o.save_state.empty()) sequence.sequence().save_state(o.save_state);
+    if (!o.save_state.empty()) sequence.save_state(o.save_state);
     if (!o.report.empty()) {
         // Painterly: the strokes per frame and layer; patterns: the sliding per frame and object.
         nlohmann::json report = {{"mesh", o.mesh},
                                  {"style", o.style},
                                  {"size", {width, height}},
                                  {"on", timing.describe()}};
-        if (painterly) {
-            report["frames"] = strokes;
+        auto style_report = [&](std::size_t k, nlohmann::json& into) {
+            if (!render::is_painterly_renderer(assignment.styles[k].shading))
+                into["surface_samples"] = sequence.sequence(k).renderer().surface_samples();
+            into["frames"] = report_frames[k];
+        };
+        if (!several) {
+            style_report(0, report);
         } else {
-            report["surface_samples"] = sequence.sequence().renderer().surface_samples();
-            report["frames"] = sliding;
+            // A scene: each measured style's report under its name.
+            report["styles"] = nlohmann::json::array();
+            for (std::size_t k = 0; k < assignment.styles.size(); ++k) {
+                if (!reported[k]) continue;
+                nlohmann::json r = {{"name", assignment.style_names[k]},
+                                    {"shading", assignment.styles[k].shading}};
+                style_report(k, r);
+                report["styles"].push_back(r);
+            }
         }
         write_file_atomic(o.report, report.dump(2) + "\n");
     }

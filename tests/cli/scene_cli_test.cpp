@@ -1,6 +1,7 @@
 // `depict render scene.json`: a style per object in one picture, the document's shot as the
 // command line's options would give it (and an option given replacing the document's), and
 // bad documents: exit 2, the JSON path named, nothing written, the document untouched.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -99,6 +100,54 @@ TEST(SceneCli, LinesOfASceneHaveALayerPerObject) {
     EXPECT_NE(svg.find("width=\"200\""), std::string::npos);
 }
 
+// A scene of two stateful styles (a hatched torus tracking its pattern, a painted sphere ageing
+// its strokes) in shards: frames 2–3 continued from the state saved after frames 0–1 are the
+// bytes of one run; the report has each style's figures; a state of another scene is refused.
+TEST(SceneCli, ShardsOfASceneAreOneRunAndReportEachStyle) {
+    test::TempDir dir;
+    const std::string scene = R"({"meshes": "builtin:pair", "styles": {"ink": "hatching",
+        "paint": "painterly"}, "objects": [{"match": "torus", "style": "ink"},
+        {"match": "sphere", "style": "paint", "layer": 1}], "size": [96, 64], "frames": 4,
+        "camera": {"path": "orbit:40"}})";
+    test::write_text(dir / "scene.json", scene);
+    const std::string doc = (dir / "scene.json").string();
+    auto whole = run_cli({"render", doc, "-o", (dir / "whole.png").string(), "--report",
+                          (dir / "report.json").string()});
+    ASSERT_EQ(whole.code, 0) << whole.err;
+    auto a = run_cli({"render", doc, "--frame-range", "0:1", "--save-state",
+                      (dir / "state.bin").string(), "-o", (dir / "part.png").string()});
+    ASSERT_EQ(a.code, 0) << a.err;
+    auto b = run_cli({"render", doc, "--frame-range", "2:3", "--load-state",
+                      (dir / "state.bin").string(), "-o", (dir / "part.png").string(), "--json"});
+    ASSERT_EQ(b.code, 0) << b.err;
+    EXPECT_EQ(nlohmann::json::parse(b.out)["replayed_frames"], 0) << b.out;
+    for (int i = 0; i < 4; ++i) {
+        const std::string f = fmt::format("_{:04d}.png", i);
+        EXPECT_EQ(test::read_text(dir / ("whole" + f)), test::read_text(dir / ("part" + f))) << f;
+    }
+    const auto report = nlohmann::json::parse(test::read_text(dir / "report.json"));
+    ASSERT_EQ(report["styles"].size(), 2u) << report.dump();
+    EXPECT_EQ(report["styles"][0]["name"], "ink");
+    EXPECT_EQ(report["styles"][0]["frames"].size(), 3u);  // tracked from frame 1 on
+    EXPECT_GT(report["styles"][0]["surface_samples"].get<int>(), 0);
+    EXPECT_EQ(report["styles"][1]["name"], "paint");
+    EXPECT_EQ(report["styles"][1]["frames"].size(), 4u);
+    // The state of this scene into one with other styles: refused, naming them.
+    test::write_text(dir / "other.json", R"({"meshes": "builtin:pair", "styles": {"ink": "hatching",
+        "wash": "painterly"}, "objects": [{"match": "torus", "style": "ink"},
+        {"match": "sphere", "style": "wash"}], "size": [96, 64], "frames": 4,
+        "camera": {"path": "orbit:40"}})");
+    fs::create_directories(dir / "out");
+    auto bad =
+        run_cli({"render", (dir / "other.json").string(), "--frame-range", "2:3", "--load-state",
+                 (dir / "state.bin").string(), "-o", (dir / "out" / "x.png").string()});
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("saved for a scene of other styles (ink, paint, here ink, wash)"),
+              std::string::npos)
+        << bad.err;
+    EXPECT_EQ(test::count_files(dir / "out"), 0);
+}
+
 TEST(SceneCli, ListShowsEachObjectsStyle) {
     test::TempDir dir;
     test::write_text(dir / "scene.json", pair_scene());
@@ -137,7 +186,6 @@ TEST(SceneCli, BadDocumentsExitWith2AndWriteNothing) {
         {"{\"meshes\": \"builtin:pair\",\n\"style\": }", {}, "scene.json:2: malformed JSON"},
         {R"({"meshes": "builtin:pair"})", {"--style", "toon"}, "--style is for a mesh file"},
         {pair_scene(), {"--passes", "all"}, "--passes is for one style"},
-        {pair_scene(), {"--save-state", "STATE"}, "--save-state is for one style"},
     };
     for (const auto& c : cases) {
         test::write_text(dir / "scene.json", c.doc);

@@ -45,6 +45,24 @@ class Fnv1a {
 };
 
 //! \brief Plain values appended in the machine's byte order (little-endian on every platform
+
+//! \brief Append the FNV-1a hash of `bytes` to them (8 bytes): a file's checksum.
+inline void append_checksum(std::string& bytes) {
+    Fnv1a h;
+    h.add(bytes.data(), bytes.size());
+    const std::uint64_t sum = h.value();
+    bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+}
+//! \brief Whether the last 8 bytes of `bytes` are the FNV-1a hash of those before them.
+inline bool checksum_matches(std::string_view bytes) {
+    if (bytes.size() < 8) return false;
+    std::uint64_t sum = 0;
+    std::memcpy(&sum, bytes.data() + bytes.size() - 8, 8);
+    Fnv1a h;
+    h.add(bytes.data(), bytes.size() - 8);
+    return h.value() == sum;
+}
+
 //! depict builds for).
 class ByteWriter {
   public:

@@ -1,13 +1,18 @@
 #include "depict/render/scene_renderer.h"
 
 #include <epoxy/gl.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
+#include "depict/core/binary.h"
 #include "depict/core/check.h"
 #include "depict/core/error.h"
+#include "depict/core/file.h"
+#include "depict/core/parallel.h"
 #include "depict/core/progress.h"
 #include "depict/gl/context.h"
 #include "depict/gl/framebuffer.h"
@@ -67,42 +72,50 @@ image::Image composite_styles(const std::vector<image::Image>& pictures,
     // Where nothing covers a pixel: the group nearest within the halo, the highest layer first,
     // then the nearest, then the first; beyond every halo, the lowest layer's first group.
     const int cap = halo_px + 1;
-    std::vector<std::vector<int>> dist;
-    for (const auto& c : coverage) dist.push_back(distance_to(c, w, h, cap));
+    std::vector<std::vector<int>> dist(coverage.size());
+    parallel_for(0, coverage.size(),
+                 [&](std::size_t g) { dist[g] = distance_to(coverage[g], w, h, cap); });
     std::size_t bottom = 0;
     for (std::size_t g = 1; g < a.groups.size(); ++g)
         if (a.groups[g].layer < a.groups[bottom].layer) bottom = g;
 
     image::Image out(w, h, glm::vec4(0.0f));
     glm::vec4* dst = out.data();
-    for (std::size_t i = 0; i < n; ++i) {
-        glm::vec4 sum(0.0f);
-        float covered = 0.0f;
-        for (std::size_t g = 0; g < a.groups.size(); ++g) {
-            const float c = coverage[g][i];
-            if (c <= 0.0f) continue;
-            const glm::vec4 p = pictures[a.groups[g].style].data()[i];
-            sum += c * glm::vec4(glm::vec3(p) * p.a, p.a);
-            covered += c;
-        }
-        if (covered < 1.0f) {
-            std::size_t owner = bottom;
-            int best_layer = std::numeric_limits<int>::min(), best_d = cap;
-            for (std::size_t g = 0; g < a.groups.size(); ++g) {
-                const int dg = dist[g][i];
-                if (dg > halo_px) continue;
-                const int lg = a.groups[g].layer;
-                if (lg > best_layer || (lg == best_layer && dg < best_d)) {
-                    owner = g;
-                    best_layer = lg;
-                    best_d = dg;
+    // Rows in parallel: each pixel is its own (the same bytes whatever the threads).
+    parallel_for(
+        0, static_cast<std::size_t>(h),
+        [&](std::size_t row) {
+            for (std::size_t i = row * static_cast<std::size_t>(w);
+                 i < (row + 1) * static_cast<std::size_t>(w); ++i) {
+                glm::vec4 sum(0.0f);
+                float covered = 0.0f;
+                for (std::size_t g = 0; g < a.groups.size(); ++g) {
+                    const float c = coverage[g][i];
+                    if (c <= 0.0f) continue;
+                    const glm::vec4 p = pictures[a.groups[g].style].data()[i];
+                    sum += c * glm::vec4(glm::vec3(p) * p.a, p.a);
+                    covered += c;
                 }
+                if (covered < 1.0f) {
+                    std::size_t owner = bottom;
+                    int best_layer = std::numeric_limits<int>::min(), best_d = cap;
+                    for (std::size_t g = 0; g < a.groups.size(); ++g) {
+                        const int dg = dist[g][i];
+                        if (dg > halo_px) continue;
+                        const int lg = a.groups[g].layer;
+                        if (lg > best_layer || (lg == best_layer && dg < best_d)) {
+                            owner = g;
+                            best_layer = lg;
+                            best_d = dg;
+                        }
+                    }
+                    const glm::vec4 p = pictures[a.groups[owner].style].data()[i];
+                    sum += (1.0f - std::min(covered, 1.0f)) * glm::vec4(glm::vec3(p) * p.a, p.a);
+                }
+                dst[i] = sum;
             }
-            const glm::vec4 p = pictures[a.groups[owner].style].data()[i];
-            sum += (1.0f - std::min(covered, 1.0f)) * glm::vec4(glm::vec3(p) * p.a, p.a);
-        }
-        dst[i] = sum;
-    }
+        },
+        16);
     image::unpremultiply(out);
     return out;
 }
@@ -204,13 +217,68 @@ const std::vector<std::vector<float>>& SceneRenderer::coverage() const {
 }
 
 int SceneRenderer::start_at(int first, const std::string& state) {
-    if (!state.empty() && composited())
-        throw InputError(state, 0,
-                         "a render state holds one style's: a scene of several styles renders "
-                         "a range by replaying from frame 0 (give no --load-state)");
-    int replayed = 0;
-    for (auto& s : sequences_) replayed = s->start_at(first, state);
-    return replayed;
+    if (sequences_.size() == 1) return sequences_.front()->start_at(first, state);
+    if (!state.empty()) load_state(state);
+    return frames_before(next_frame(), first, state);
+}
+
+namespace {
+constexpr std::string_view kSceneMagic = "depict-scene-state\n";
+}
+
+void SceneRenderer::save_state(const std::string& path) const {
+    if (sequences_.size() == 1) return sequences_.front()->save_state(path);
+    ByteWriter w;
+    w.put(static_cast<std::uint32_t>(sequences_.size()));
+    for (std::size_t k = 0; k < sequences_.size(); ++k) {
+        w.put(std::string_view(assignment_.style_names[k]));
+        w.put(std::string_view(sequences_[k]->state_bytes(path)));
+    }
+    std::string bytes(kSceneMagic);
+    bytes += w.bytes();
+    append_checksum(bytes);
+    write_file_atomic(path, bytes);
+}
+
+void SceneRenderer::load_state(const std::string& path) {
+    if (sequences_.size() == 1) return sequences_.front()->load_state(path);
+    const std::string bytes = read_file(path);
+    if (bytes.size() < kSceneMagic.size() + 8 ||
+        bytes.compare(0, kSceneMagic.size(), kSceneMagic) != 0)
+        throw InputError(path, 0,
+                         "not the render state of a scene of several styles (saved by "
+                         "--save-state of a scene document)");
+    if (!checksum_matches(bytes))
+        throw InputError(path, 0, "a damaged render state (its checksum differs)");
+    ByteReader in(
+        std::string_view(bytes).substr(kSceneMagic.size(), bytes.size() - kSceneMagic.size() - 8),
+        path);
+    const auto count = in.get<std::uint32_t>();
+    std::vector<std::pair<std::string, std::string>> parts;
+    for (std::uint32_t k = 0; k < count && k < 4096; ++k) {
+        std::string name = in.get_string();
+        parts.emplace_back(std::move(name), in.get_string());
+    }
+    if (!in.done()) in.fail("bytes after the scene's render states");
+    std::vector<std::string> names;
+    for (const auto& p : parts) names.push_back(p.first);
+    if (names != assignment_.style_names) {
+        auto join = [](const std::vector<std::string>& v) {
+            std::string s;
+            for (const auto& n : v) s += (s.empty() ? "" : ", ") + n;
+            return s;
+        };
+        throw InputError(path, 0,
+                         "this render state was saved for a scene of other styles (" + join(names) +
+                             ", here " + join(assignment_.style_names) + ")");
+    }
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+        try {
+            sequences_[k]->load_state_bytes(parts[k].second, path);
+        } catch (const InputError& e) {
+            throw InputError(path, 0, "style '" + parts[k].first + "': " + e.reason());
+        }
+    }
 }
 
 double SceneRenderer::replay_to(int frame, Progress* progress) {

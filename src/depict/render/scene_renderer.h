@@ -68,8 +68,15 @@ class SceneRenderer {
     //! \brief Whether several styles are composited (else it is one SequenceRenderer).
     bool composited() const { return sequences_.size() > 1 || assignment_.groups.size() > 1; }
     int next_frame() const { return sequences_.front()->next_frame(); }
-    //! \brief As SequenceRenderer::start_at; a state only for one style.
+    //! \brief As SequenceRenderer::start_at (a state save_state wrote).
     int start_at(int first, const std::string& state);
+    //! \brief The state every style's sequence carries to the next frame, in one file: with one
+    //! style SequenceRenderer's own; with several, "depict-scene-state\n", each style's name and
+    //! state in turn, and an FNV-1a checksum. \throw InputError as SequenceRenderer's.
+    void save_state(const std::string& path) const;
+    //! \brief \throw InputError for a file that is not a state of this scene (another set of
+    //! styles, or any difference SequenceRenderer::load_state names, with its style).
+    void load_state(const std::string& path);
     //! \brief As SequenceRenderer::replay_to, for every style (`progress` a unit a frame).
     double replay_to(int frame, Progress* progress = nullptr);
     //! \brief Draw the next frame; `passes` only with one style. \throw InputError past the

@@ -205,16 +205,18 @@ int SequenceRenderer::key_of(int i) const {
 
 SequenceRenderer::~SequenceRenderer() = default;
 
+int frames_before(int next, int first, const std::string& state) {
+    if (next > first)
+        throw InputError(state, 0,
+                         fmt::format("this state continues at frame {}, after the first frame "
+                                     "asked for, {}",
+                                     next, first));
+    return first - next;
+}
+
 int SequenceRenderer::start_at(int first, const std::string& state) {
-    if (!state.empty()) {
-        load_state(state);
-        if (next_frame() > first)
-            throw InputError(state, 0,
-                             fmt::format("this state continues at frame {}, after the first "
-                                         "frame asked for, {}",
-                                         next_frame(), first));
-    }
-    return first - next_frame();
+    if (!state.empty()) load_state(state);
+    return frames_before(next_frame(), first, state);
 }
 
 void SequenceRenderer::check_drawable(int frame) const {
@@ -288,6 +290,10 @@ nlohmann::json SequenceRenderer::header() const {
 }
 
 void SequenceRenderer::save_state(const std::string& path) const {
+    write_file_atomic(path, state_bytes(path));
+}
+
+std::string SequenceRenderer::state_bytes(const std::string& path) const {
     const int next = next_frame();
     if (next < shot_.frames && !keys_[static_cast<std::size_t>(next)])
         throw InputError(path, 0,
@@ -303,22 +309,18 @@ void SequenceRenderer::save_state(const std::string& path) const {
     rest.put(std::string_view(head));
     bytes += rest.bytes();
     bytes += body.bytes();
-    Fnv1a h;
-    h.add(bytes.data(), bytes.size());
-    const std::uint64_t sum = h.value();
-    bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
-    write_file_atomic(path, bytes);
+    append_checksum(bytes);
+    return bytes;
 }
 
 void SequenceRenderer::load_state(const std::string& path) {
-    const std::string bytes = read_file(path);
+    load_state_bytes(read_file(path), path);
+}
+
+void SequenceRenderer::load_state_bytes(const std::string& bytes, const std::string& path) {
     if (bytes.size() < kMagic.size() + 8 || bytes.compare(0, kMagic.size(), kMagic) != 0)
         throw InputError(path, 0, "not a depict render state (saved by --save-state)");
-    std::uint64_t sum = 0;
-    std::memcpy(&sum, bytes.data() + bytes.size() - 8, 8);
-    Fnv1a h;
-    h.add(bytes.data(), bytes.size() - 8);
-    if (h.value() != sum)
+    if (!checksum_matches(bytes))
         throw InputError(path, 0, "a damaged render state (its checksum differs)");
     ByteReader in(std::string_view(bytes).substr(kMagic.size(), bytes.size() - kMagic.size() - 8),
                   path);

@@ -100,6 +100,10 @@ class SequenceRenderer {
     //! \brief Continue from a state `path` holds. \throw InputError for a file that is not one,
     //! is damaged, or was made from another version, renderer, mesh, style, seed, size or shot.
     void load_state(const std::string& path);
+    //! \brief The bytes save_state writes, and load_state from bytes (`path` names them in
+    //! messages): a scene's states, one a style, in one file (render/scene_renderer.h).
+    std::string state_bytes(const std::string& path) const;
+    void load_state_bytes(const std::string& bytes, const std::string& path);
 
   private:
     nlohmann::json header() const;
@@ -116,6 +120,10 @@ class SequenceRenderer {
     //! The key frame whose marks frame i holds (i itself when it is one).
     int key_of(int i) const;
 };
+
+//! \brief How many frames a sequence at frame `next` (continued from the file `state`)
+//! replays to draw from `first`. \throw InputError when the state is past it.
+int frames_before(int next, int first, const std::string& state);
 
 //! \brief A hash of the mesh's geometry and objects (what a render state depends on).
 std::uint64_t mesh_fingerprint(const mesh::TriangleMesh& mesh);
