@@ -175,7 +175,6 @@ const std::vector<std::vector<float>>& CoverageRenderer::draw(
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
-    const std::size_t n = static_cast<std::size_t>(width_) * height_;
     for (std::size_t first = 0; first < c.groups; first += 4) {
         c.msaa->bind();
         c.msaa->clear(0, glm::vec4(0.0f));
@@ -185,11 +184,18 @@ const std::vector<std::vector<float>>& CoverageRenderer::draw(
         c.msaa->resolve(*c.resolved);
         c.resolved->read_into(0, c.read);
         const glm::vec4* px = c.read.data();
-        for (std::size_t k = 0; k < 4 && first + k < c.groups; ++k) {
-            std::vector<float>& cov = coverage_[first + k];
-            for (std::size_t i = 0; i < n; ++i)
-                cov[i] = std::clamp(px[i][static_cast<int>(k)], 0.0f, 1.0f);
-        }
+        const std::size_t groups = std::min<std::size_t>(4, c.groups - first);
+        parallel_for(
+            0, static_cast<std::size_t>(height_),
+            [&](std::size_t y) {
+                const std::size_t row = y * static_cast<std::size_t>(width_);
+                for (std::size_t k = 0; k < groups; ++k) {
+                    float* cov = coverage_[first + k].data() + row;
+                    for (std::size_t x = 0; x < static_cast<std::size_t>(width_); ++x)
+                        cov[x] = std::clamp(px[row + x][static_cast<int>(k)], 0.0f, 1.0f);
+                }
+            },
+            16);
     }
     gl::check_error("drawing the styles' coverage");
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
