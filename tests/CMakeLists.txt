@@ -146,6 +146,12 @@ if(DEPICT_HAVE_PYTHON)
       LABELS python TIMEOUT 600)
   endforeach()
   set_tests_properties(Python.render Python.docs Python.dask PROPERTIES LABELS "python;gl")
+  # The Blender add-on (blender/depict_addon) in Blender itself: skipped without Blender.
+  add_test(NAME Blender.Addon
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/run.sh ${CMAKE_BINARY_DIR}/python
+            $<TARGET_FILE:depict_cli> ${CMAKE_CURRENT_BINARY_DIR}/blender)
+  set_tests_properties(Blender.Addon PROPERTIES LABELS "python;gl" SKIP_RETURN_CODE 77
+                       TIMEOUT 300)
 endif()
 
 # Palettes at a given size beside the npm peers (bench/palette_quality.sh --check): depict's

@@ -96,6 +96,10 @@ void CameraOptions::add_to(CLI::App& sub, bool with_fps) {
                    "say (render --list shows them)");
     if (with_fps)
         sub.add_option("--fps", fps, "--animation: frames per second")->capture_default_str();
+    sub.add_option("--animation-start", animation_start,
+                   "--animation: its time at frame 0, in seconds (the file's frames for a file "
+                   "that states no rate)")
+        ->capture_default_str();
     sub.add_option("--camera-path", path,
                    "Camera motion: orbit:DEG[,ELEV] pan:DX,DY zoom:F dolly:F roll:DEG "
                    "keyframes:FILE.json, joined with '+' (default orbit:360 for several frames "
@@ -125,6 +129,8 @@ void CameraOptions::validate() const {
             "--camera takes the file camera's direction and field of view: "
             "give --view and --fov only without it");
     if (!(fps > 0.0 && fps <= 1000.0)) throw InputError("--fps must be in (0, 1000]");
+    if (!(animation_start >= 0.0 && animation_start <= 1e6))
+        throw InputError("--animation-start must be in [0, 1e6] seconds");
     if (orthographic && !camera.empty())
         throw InputError("--orthographic frames the model itself: give it without --camera");
     if (orthographic && fov_option && fov_option->count() > 0)
@@ -156,7 +162,7 @@ std::vector<glm::mat4> ObjectAnimation::at_frame(int i, int n) const {
 void CameraOptions::adopt(const mesh::TriangleMesh& mesh) {
     if (animation.empty()) return;
     file_animation = std::make_shared<scene::FileAnimation>(
-        mesh.nodes, scene::find_animation(mesh, animation), fps);
+        mesh.nodes, scene::find_animation(mesh, animation), fps, animation_start);
     if (!frames_given && !(frames_option && frames_option->count() > 0))
         frames = file_animation->frame_count();
 }
@@ -193,6 +199,7 @@ void adopt_scene_document(const scene::SceneDocument& d,
     if (!d.path.empty() && !given("--camera-path")) c.path = d.path;
     if (!d.object_motion.empty() && !given("--object-motion")) c.object_motion = d.object_motion;
     if (!d.animation.empty() && !given("--animation")) c.animation = d.animation;
+    if (d.animation_start && !given("--animation-start")) c.animation_start = *d.animation_start;
     if (d.frames && !given("--frames")) {
         c.frames = *d.frames;
         c.frames_given = true;
@@ -334,6 +341,7 @@ mesh::TriangleMesh swept(const mesh::TriangleMesh& mesh, const scene::FileAnimat
 scene::Camera framed(const CameraOptions& o, const mesh::TriangleMesh& mesh,
                      const mesh::TriangleMesh& extent, float aspect) {
     if (!o.camera.empty()) return file_camera(mesh, o.camera, extent);
+    if (o.pose) return scene::camera_from_file(*o.pose, extent);
     const glm::vec3 direction =
         o.view.empty() ? glm::vec3(-0.35f, -0.35f, -1.0f) : parse_view(o.view);
     return scene::frame_model(extent, aspect, direction, o.fov, 1.08f, o.orthographic);

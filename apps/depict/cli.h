@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,8 @@ struct CameraOptions {
     //! (render's --fps, which also sets a video's rate).
     std::string animation;
     double fps = 24.0;
+    //! --animation-start: the animation's time (seconds) at frame 0.
+    double animation_start = 0.0;
     std::shared_ptr<const scene::FileAnimation> file_animation;  //!< set by adopt()
     CLI::Option* frames_option = nullptr;
     bool frames_given = false;  //!< frames is the count even with an animation (Python)
@@ -97,6 +100,9 @@ struct CameraOptions {
     std::string camera;
     //! --orthographic: the automatic framing with parallel rays (no --fov).
     bool orthographic = false;
+    //! A camera given by its pose (Python's camera={"eye", "direction", "up", "fov"}: the
+    //! Blender add-on's active camera), its clip planes from the model as a file camera's.
+    std::optional<mesh::FileCamera> pose;
     CLI::Option* view_option = nullptr;  //!< to tell a given --view or --fov from the default
     CLI::Option* fov_option = nullptr;
 

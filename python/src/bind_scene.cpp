@@ -30,7 +30,8 @@ namespace {
 using mesh::TriangleMesh;
 
 TriangleMesh mesh_from_arrays(const py::object& vertices, const py::object& faces,
-                              const py::object& normals) {
+                              const py::object& normals, const py::object& object_ids,
+                              const py::object& object_names) {
     auto v = as_doubles(vertices, "Mesh: vertices");
     if (v.ndim() != 2 || v.shape(1) != 3)
         throw InputError("Mesh: vertices must have shape (N, 3), got " + shape_of(v));
@@ -58,6 +59,34 @@ TriangleMesh mesh_from_arrays(const py::object& vertices, const py::object& face
     }
     m.vertex_object.assign(nv, 0);
     m.object_names = {"mesh"};
+    // Objects: per vertex its object (0 … K−1), and their names (the lines' layers, the scene
+    // document's globs).
+    if (!object_ids.is_none()) {
+        py::array oa = py::array::ensure(object_ids);
+        if (!oa || (oa.dtype().kind() != 'i' && oa.dtype().kind() != 'u'))
+            throw InputError("Mesh: object_ids must be an integer array, one per vertex");
+        auto o = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(oa);
+        if (o.ndim() != 1 || static_cast<std::size_t>(o.shape(0)) != nv)
+            throw InputError("Mesh: object_ids must hold one id per vertex, got " + shape_of(o));
+        long long most = 0;
+        for (std::size_t i = 0; i < nv; ++i) {
+            const long long k = o.at(static_cast<py::ssize_t>(i));
+            if (k < 0 || k > 1000000)
+                throw InputError(
+                    fmt::format("Mesh: object id {} of vertex {} is out of range", k, i));
+            m.vertex_object[i] = static_cast<std::uint32_t>(k);
+            most = std::max(most, k);
+        }
+        m.object_names.clear();
+        for (long long k = 0; k <= most; ++k) m.object_names.push_back(fmt::format("object{}", k));
+    }
+    if (!object_names.is_none()) {
+        const auto names = object_names.cast<std::vector<std::string>>();
+        if (names.size() != m.object_names.size())
+            throw InputError(fmt::format("Mesh: {} object names for {} objects", names.size(),
+                                         m.object_names.size()));
+        m.object_names = names;
+    }
     if (!normals.is_none()) {
         auto n = as_doubles(normals, "Mesh: normals");
         if (n.ndim() != 2 || n.shape(0) != v.shape(0) || n.shape(1) != 3)
@@ -148,6 +177,18 @@ cli::CameraOptions camera_options(const py::object& camera, int frames) {
                 c.animation = py::str(v).cast<std::string>();
             } else if (key == "fps") {
                 c.fps = v.cast<double>();
+            } else if (key == "animation_start") {  // the animation's time at frame 0
+                c.animation_start = v.cast<double>();
+            } else if (key == "eye" || key == "direction" || key == "up") {
+                // A camera by its pose (the Blender add-on's active camera).
+                auto d = as_doubles(v, ("camera " + key).c_str());
+                if (d.size() != 3) throw InputError("camera " + key + ": expected three numbers");
+                check_finite(d.data(), 3, ("camera " + key).c_str());
+                if (!c.pose) c.pose = mesh::FileCamera{};
+                const glm::vec3 p(d.data()[0], d.data()[1], d.data()[2]);
+                (key == "eye"         ? c.pose->eye
+                 : key == "direction" ? c.pose->direction
+                                      : c.pose->up) = p;
             } else if (key == "orthographic") {
                 if (!py::isinstance<py::bool_>(v))
                     throw InputError("camera orthographic: expected True or False");
@@ -155,7 +196,7 @@ cli::CameraOptions camera_options(const py::object& camera, int frames) {
             } else {
                 throw InputError("camera: unknown key '" + key +
                                  "' (view, fov, path, object_motion, camera, orthographic, "
-                                 "animation, fps)");
+                                 "animation, fps, animation_start, eye, direction, up)");
             }
         }
         const py::dict d = camera.cast<py::dict>();
@@ -169,6 +210,19 @@ cli::CameraOptions camera_options(const py::object& camera, int frames) {
                 "file");
         if (c.orthographic && d.contains("fov"))
             throw InputError("camera: orthographic has no field of view: give fov only without it");
+        if (c.pose) {
+            if (!d.contains("eye") || !d.contains("direction"))
+                throw InputError("camera: a camera by its pose needs eye and direction (up, fov)");
+            if (d.contains("camera") || d.contains("view") || c.orthographic)
+                throw InputError(
+                    "camera: a camera by its pose (eye, direction) takes no camera, view or "
+                    "orthographic");
+            if (glm::length(c.pose->direction) < 1e-9f || glm::length(c.pose->up) < 1e-9f)
+                throw InputError("camera: direction and up must not be zero");
+            c.pose->direction = glm::normalize(c.pose->direction);
+            c.pose->up = glm::normalize(c.pose->up);
+            c.pose->fov_y_deg = c.fov;
+        }
     }
     c.validate();
     return c;
@@ -365,19 +419,21 @@ py::tuple render_scene(const py::object& path_obj, const py::object& size_obj,
     std::string lights = lights_obj.is_none() ? "style" : py::str(lights_obj).cast<std::string>();
     std::string range_spec;
     double fps = c.fps;
-    const std::map<std::string, bool> given = {{"--size", !size_obj.is_none()},
-                                               {"--seed", !seed_obj.is_none()},
-                                               {"--frames", !frames_obj.is_none()},
-                                               {"--lights", !lights_obj.is_none()},
-                                               {"--frame-range", !frame_range.is_none()},
-                                               {"--camera", cam.contains("camera")},
-                                               {"--view", cam.contains("view")},
-                                               {"--fov", cam.contains("fov")},
-                                               {"--orthographic", cam.contains("orthographic")},
-                                               {"--camera-path", cam.contains("path")},
-                                               {"--object-motion", cam.contains("object_motion")},
-                                               {"--animation", cam.contains("animation")},
-                                               {"--fps", cam.contains("fps")}};
+    const std::map<std::string, bool> given = {
+        {"--size", !size_obj.is_none()},
+        {"--seed", !seed_obj.is_none()},
+        {"--frames", !frames_obj.is_none()},
+        {"--lights", !lights_obj.is_none()},
+        {"--frame-range", !frame_range.is_none()},
+        {"--camera", cam.contains("camera")},
+        {"--view", cam.contains("view")},
+        {"--fov", cam.contains("fov")},
+        {"--orthographic", cam.contains("orthographic")},
+        {"--camera-path", cam.contains("path")},
+        {"--object-motion", cam.contains("object_motion")},
+        {"--animation", cam.contains("animation")},
+        {"--fps", cam.contains("fps")},
+        {"--animation-start", cam.contains("animation_start")}};
     cli::adopt_scene_document(
         doc,
         [&](const char* option) {
@@ -508,9 +564,11 @@ Mesh.load(path) reads OBJ, PLY, STL, OFF, glTF/GLB, FBX, DAE, … (assimp) or bu
 builtin:torus, builtin:cube, builtin:pair, builtin:terrain[:CELLS]; Mesh(vertices, faces)
 makes one from arrays (normals computed when not given).)doc")
         .def(py::init(&mesh_from_arrays), py::arg("vertices"), py::arg("faces"),
-             py::arg("normals") = py::none(),
+             py::arg("normals") = py::none(), py::arg("object_ids") = py::none(),
+             py::arg("object_names") = py::none(),
              "A mesh from vertices (N×3), faces (M×3 vertex indices, counter-clockwise seen from "
-             "outside) and optional normals (N×3).")
+             "outside), optional normals (N×3), object_ids (one per vertex, 0 … K−1) and "
+             "object_names (K).")
         .def_static(
             "load",
             [](const std::string& path, long long max_triangles, double timeout) {

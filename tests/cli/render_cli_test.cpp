@@ -423,6 +423,17 @@ TEST(CliRender, AnAnimationOfTheFilePlaysItsKeys) {
                  (dir / "bad.svg").string()});
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("--fps must be in (0, 1000]"), std::string::npos) << r.err;
+    // --animation-start 3 at 2 frames a second: 6 frames fewer (the frames themselves are
+    // FileAnimation.AStartTimeShiftsTheFrames's; the framing holds what the shorter run sweeps).
+    r = run_cli({"render", path.string(), "--animation", "0", "--fps", "2", "--animation-start",
+                 "3", "--size", "64x48", "-o", (dir / "s.png").string(), "-q"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir / "s_0017.png"));
+    EXPECT_FALSE(fs::exists(dir / "s_0018.png"));
+    r = run_cli({"render", path.string(), "--animation", "0", "--animation-start", "-1", "-o",
+                 (dir / "bad.png").string()});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--animation-start must be in [0, 1e6]"), std::string::npos) << r.err;
     const auto list = run_cli({"render", path.string(), "--list"});
     EXPECT_NE(list.out.find("animations:\n  0 'animation' 11.97 s, 64 nodes"), std::string::npos)
         << list.out;

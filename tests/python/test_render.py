@@ -240,3 +240,32 @@ def test_scene_document_is_the_clis(tmp_path):
                                  "objects": [{"match": "cube*", "style": "toon"}]}))
     with pytest.raises(depict.InputError, match=r"objects\[0\]\.match: 'cube\*' matches no object"):
         depict.render_scene(scene)
+
+
+def test_a_camera_by_its_pose_and_a_mesh_of_objects():
+    # A unit sphere from (0, 0, 4), fov 40°: the silhouette's radius is
+    # tan(asin(1/4)) / tan(20°) of the half height, in pixels.
+    import math
+    sphere = depict.Mesh.load("builtin:sphere")
+    w, h = 400, 300
+    drawings, _ = depict.lines(sphere, size=(w, h), kinds="silhouette",
+                               camera={"eye": (0, 0, 4), "direction": (0, 0, -1), "up": (0, 1, 0),
+                                       "fov": 40})
+    want = math.tan(math.asin(0.25)) / math.tan(math.radians(20)) * h / 2
+    pts = np.concatenate([s.points for s in drawings[0].strokes])
+    radii = np.hypot(pts[:, 0] - w / 2, pts[:, 1] - h / 2)
+    assert abs(radii.mean() - want) < 0.01 * want and radii.std() < 0.01 * want
+    # Two objects from arrays: their lines in a layer each, named as given.
+    v = np.concatenate([sphere.vertices, sphere.vertices + (3, 0, 0)])
+    f = np.concatenate([sphere.faces, sphere.faces + len(sphere.vertices)])
+    ids = np.repeat([0, 1], len(sphere.vertices))
+    two = depict.Mesh(v, f, object_ids=ids, object_names=["left", "right"])
+    assert two.object_names == ["left", "right"]
+    drawings, _ = depict.lines(two, size=(w, h), kinds="silhouette")
+    assert {s.category for s in drawings[0].strokes} == {"left", "right"}
+    with pytest.raises(depict.InputError, match="needs eye and direction"):
+        depict.lines(sphere, camera={"eye": (0, 0, 4)})
+    with pytest.raises(depict.InputError, match="2 object names for 1 objects"):
+        depict.Mesh(sphere.vertices, sphere.faces, object_names=["a", "b"])
+    with pytest.raises(depict.InputError, match="one id per vertex"):
+        depict.Mesh(sphere.vertices, sphere.faces, object_ids=[0, 1])

@@ -70,6 +70,18 @@ TEST(FileAnimation, KeysAreInterpolatedAndComposedDownTheHierarchy) {
     EXPECT_LT(glm::distance(glm::vec3(a.node_worlds(9.0)[2][3]), glm::vec3(1, 4, 0)), 1e-5f);
 }
 
+// --animation-start: frame 0 is the animation's time `start` (a Blender export keys frame F at
+// F / fps): the frames are those of a run from 0 shifted by start · fps, and fewer of them.
+TEST(FileAnimation, AStartTimeShiftsTheFrames) {
+    const FileAnimation from0(arm(), 0, 24.0), late(arm(), 0, 24.0, 0.5);
+    EXPECT_DOUBLE_EQ(late.time(0), 0.5);
+    EXPECT_DOUBLE_EQ(late.time(6), 0.75);
+    EXPECT_EQ(late.frame_count(), 37);  // 0.5 s to 2 s at 24 frames a second, both ends
+    for (int i : {0, 5, 36})
+        EXPECT_EQ(late.object_models(late.time(i))[0], from0.object_models(from0.time(i + 12))[0])
+            << i;
+}
+
 TEST(FileAnimation, RotationsTakeTheShorterArcAndCamerasFollowTheirNode) {
     auto g = arm();
     // 350° written as the key after 0°: the shorter arc is −10°, not +350°.

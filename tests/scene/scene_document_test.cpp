@@ -69,7 +69,8 @@ TEST(SceneDocument, ReadsEveryKey) {
                   {"match": ["sph*", "ball/*"], "style": "zeta"}],
       "background": "#000000", "size": "320x240", "seed": 7,
       "camera": {"view": [0, 0, -1], "fov": 30, "path": "orbit:90"},
-      "lights": "file", "frames": 12, "fps": 12, "animation": 0, "frame_range": "2:5",
+      "lights": "file", "frames": 12, "fps": 12, "animation": 0, "animation_start": 0.25,
+      "frame_range": "2:5",
       "object_motion": "0:spin:90", "halo_px": 5})";
     const SceneDocument d = parse_scene_document(text, (dir / "scene.json").string());
     ASSERT_EQ(d.meshes.size(), 2u);
@@ -101,6 +102,7 @@ TEST(SceneDocument, ReadsEveryKey) {
     EXPECT_EQ(d.lights, "file");
     EXPECT_EQ(*d.frames, 12);
     EXPECT_EQ(d.animation, "0");
+    EXPECT_EQ(*d.animation_start, 0.25);
     EXPECT_EQ(d.frame_range, "2:5");
     EXPECT_EQ(*d.halo_px, 5);
 }
@@ -140,6 +142,7 @@ TEST(SceneDocument, ErrorsNameTheJsonPath) {
         {"{" + meshes + R"(, "lights": "sun"})", "lights: must be \"style\""},
         {"{" + meshes + R"(, "frames": 0})", "frames: must be in [1, 100000]"},
         {"{" + meshes + R"(, "fps": 0})", "fps: must be in (0, 1000]"},
+        {"{" + meshes + R"(, "animation_start": -1})", "animation_start: must be in [0, 1e+06]"},
         {"{" + meshes + R"(, "object_motion": "0:wobble:3"})", "object_motion:"},
         {"{" + meshes + R"(, "background": "grey"})", "background: not a colour"},
         {R"({"meshes": ["a.obj", "sub/a.ply"]})", "meshes[1]: two meshes are named 'a'"},

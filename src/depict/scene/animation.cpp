@@ -42,9 +42,10 @@ glm::mat4 keyed_local(const mesh::Node& n, const mesh::NodeKeys& k, double t) {
 }  // namespace
 
 FileAnimation::FileAnimation(std::shared_ptr<const mesh::NodeGraph> graph, std::size_t index,
-                             double fps)
-    : graph_(std::move(graph)), index_(index), fps_(fps) {
-    DEPICT_CHECK(graph_ && index_ < graph_->animations.size() && fps_ > 0.0);
+                             double fps, double start)
+    : graph_(std::move(graph)), index_(index), fps_(fps), start_(start) {
+    DEPICT_CHECK(graph_ && index_ < graph_->animations.size() && fps_ > 0.0 &&
+                 std::isfinite(start_));
     keyed_.assign(graph_->nodes.size(), -1);
     const auto& channels = animation().channels;
     for (std::size_t c = 0; c < channels.size(); ++c)
@@ -58,11 +59,11 @@ FileAnimation::FileAnimation(std::shared_ptr<const mesh::NodeGraph> graph, std::
 }
 
 double FileAnimation::time(int frame) const {
-    return animation().in_frames ? static_cast<double>(frame) : frame / fps_;
+    return start_ + (animation().in_frames ? static_cast<double>(frame) : frame / fps_);
 }
 
 int FileAnimation::frame_count() const {
-    const double d = animation().duration;
+    const double d = animation().duration - start_;
     const double frames = animation().in_frames ? d : d * fps_;
     return static_cast<int>(std::clamp(std::floor(frames + 1e-6), 0.0, 99999.0)) + 1;
 }

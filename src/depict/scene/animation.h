@@ -16,14 +16,16 @@ namespace depict::scene {
 
 class FileAnimation {
   public:
-    //! \brief Animation `index` of `graph`, played at `fps` output frames a second.
-    FileAnimation(std::shared_ptr<const mesh::NodeGraph> graph, std::size_t index, double fps);
+    //! \brief Animation `index` of `graph`, played at `fps` output frames a second from its
+    //! time `start` (seconds, or the file's frames when it states no rate) at output frame 0.
+    FileAnimation(std::shared_ptr<const mesh::NodeGraph> graph, std::size_t index, double fps,
+                  double start = 0.0);
 
     const mesh::NodeAnimation& animation() const { return graph_->animations[index_]; }
-    //! \brief The animation's time at output frame i: i / fps seconds, or the file's frame i
-    //! when it states no rate (mesh::NodeAnimation::in_frames).
+    //! \brief The animation's time at output frame i: start + i / fps seconds, or the file's
+    //! frame start + i when it states no rate (mesh::NodeAnimation::in_frames).
     double time(int frame) const;
-    //! \brief Output frames from the first key to the last, both included.
+    //! \brief Output frames from the start to the last key, both included (at least one).
     int frame_count() const;
     //! \brief Every node's world transform at time t.
     std::vector<glm::mat4> node_worlds(double t) const;
@@ -36,7 +38,7 @@ class FileAnimation {
   private:
     std::shared_ptr<const mesh::NodeGraph> graph_;
     std::size_t index_;
-    double fps_;
+    double fps_, start_;
     std::vector<int> keyed_;               //!< per node, its channel in the animation (-1: none)
     std::vector<glm::mat4> rest_inverse_;  //!< per node, its rest world transform, inverted
 };

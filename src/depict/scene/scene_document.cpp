@@ -24,8 +24,10 @@ namespace {
 // The keys a scene document may have, and those of a mesh entry and of an "objects" entry
 // (docs/scene.schema.json lists the same; a test holds them together).
 const std::set<std::string> kTopKeys = {
-    "meshes", "styles", "style", "objects",   "background",  "size",          "seed",   "camera",
-    "lights", "frames", "fps",   "animation", "frame_range", "object_motion", "halo_px"};
+    "meshes",          "styles",      "style",         "objects",
+    "background",      "size",        "seed",          "camera",
+    "lights",          "frames",      "fps",           "animation",
+    "animation_start", "frame_range", "object_motion", "halo_px"};
 const std::set<std::string> kMeshKeys = {"file", "name", "translate", "rotate", "scale"};
 const std::set<std::string> kObjectKeys = {"match", "material", "style", "layer"};
 const std::set<std::string> kCameraKeys = {"file", "view", "fov", "orthographic", "path"};
@@ -453,6 +455,8 @@ SceneDocument parse_scene_document(const std::string& text, const std::string& f
         if (!(*d.fps > 0.0)) r.fail("fps", "must be in (0, 1000]");
     }
     if (j.contains("animation")) d.animation = r.name_or_index(j["animation"], "animation");
+    if (j.contains("animation_start"))
+        d.animation_start = r.number(j["animation_start"], "animation_start", 0.0, 1e6);
     if (j.contains("frame_range")) d.frame_range = r.string(j["frame_range"], "frame_range");
     if (j.contains("object_motion")) {
         d.object_motion = r.string(j["object_motion"], "object_motion");

@@ -66,6 +66,7 @@ struct SceneDocument {
     std::optional<int> frames;
     std::optional<double> fps;
     std::string animation;
+    std::optional<double> animation_start;  //!< --animation-start (seconds)
     std::string frame_range;
     std::optional<int> halo_px;  //!< how far a style's lines and strokes reach past its objects
 };

@@ -1,0 +1,496 @@
+# depict inside Blender (docs/blender.md): render the scene with a depict style per object, its
+# lines as Grease Pencil strokes, and an image's palette as a Blender palette. The add-on
+# exports the evaluated scene as glTF (modifiers applied, the active camera, the lights, the
+# material colours), writes a depict scene document beside it (scene/scene_document.h) and
+# calls the depict Python package, so a picture here is `depict render scene.json`'s.
+import json
+import os
+import pathlib
+import re
+import sys
+import tempfile
+
+import bpy
+from bpy.props import BoolProperty, EnumProperty, FloatProperty, StringProperty
+
+bl_info = {
+    "name": "depict",
+    "author": "the depict authors",
+    "version": (0, 1, 0),
+    "blender": (3, 4, 0),
+    "location": "Properties > Render / Object > depict; Image Editor > Image",
+    "description": "Expressive rendering (X-Toon, painterly, halftone, hatching, lines) and "
+                   "style tools (palettes) with depict",
+    "category": "Render",
+    "doc_url": "https://depict.invalid/docs/blender.md",
+}
+
+# [SECTION] Finding depict
+
+_SEARCHED = []
+
+
+def _import_depict():
+    """The depict package: importable as it is, else from the add-on's preference, the
+    DEPICT_PYTHONPATH variable, or a build beside the add-on (blender/../build/python)."""
+    try:
+        import depict  # noqa: F401
+        return sys.modules["depict"]
+    except ImportError:
+        pass
+    places = []
+    prefs = bpy.context.preferences.addons.get(__name__)
+    if prefs and prefs.preferences.package_dir:
+        places.append(prefs.preferences.package_dir)
+    if os.environ.get("DEPICT_PYTHONPATH"):
+        places.extend(os.environ["DEPICT_PYTHONPATH"].split(os.pathsep))
+    places.append(str(pathlib.Path(__file__).resolve().parents[2] / "build" / "python"))
+    _SEARCHED[:] = places
+    for p in places:
+        if p and os.path.isdir(os.path.join(p, "depict")):
+            if p not in sys.path:
+                sys.path.insert(0, p)
+            try:
+                import depict  # noqa: F401
+                return sys.modules["depict"]
+            except ImportError:
+                sys.path.remove(p)
+    raise RuntimeError("the depict Python package is not found (searched: " +
+                       ", ".join(places) + "): set its folder in the add-on's preferences")
+
+
+class DepictPreferences(bpy.types.AddonPreferences):
+    bl_idname = __name__
+    package_dir: StringProperty(
+        name="depict package folder", subtype="DIR_PATH",
+        description="The folder holding the depict Python package (a build's build/python)")
+
+    def draw(self, context):
+        self.layout.prop(self, "package_dir")
+
+
+# [SECTION] The scene as depict reads it
+
+
+def _glob_escape(name):
+    """A Blender name as a glob that matches it alone."""
+    return re.sub(r"([\[\]\*\?\\])", r"\\\1", name)
+
+
+def _style_value(style):
+    """A style as the scene document names it: a preset's name, or a file's absolute path."""
+    style = style.strip()
+    if not style:
+        return None
+    if style.startswith("//") or os.sep in style or style.endswith(".json"):
+        return bpy.path.abspath(style)
+    return style
+
+
+def _picture_size(scene):
+    r = scene.render
+    pct = r.resolution_percentage / 100.0
+    return max(1, round(r.resolution_x * pct)), max(1, round(r.resolution_y * pct))
+
+
+def export_scene(context, folder, animation=False):
+    """Export the evaluated scene into `folder` (scene.gltf) and write scene.json: a style per
+    object, the active camera, the lights, the picture's size; with `animation`, the scene's
+    frame range (its objects' and camera's keys, sampled at every frame, merged into one glTF
+    animation that depict plays at the scene's frame rate). Returns the document's path."""
+    scene = context.scene
+    folder = pathlib.Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    gltf = folder / "scene.gltf"
+    meshes = [o for o in scene.objects if o.type in {"MESH", "CURVE", "SURFACE", "META", "FONT"}
+              and o.visible_get()]
+    if not meshes:
+        raise RuntimeError("the scene has no visible mesh to render")
+    if scene.camera is None:
+        raise RuntimeError("the scene has no active camera")
+    bpy.ops.export_scene.gltf(filepath=str(gltf), export_format="GLTF_SEPARATE",
+                              use_selection=False, export_apply=True, export_cameras=True,
+                              export_lights=True, export_yup=True, export_extras=False,
+                              use_visible=True, export_animations=animation,
+                              **({"export_frame_range": True, "export_force_sampling": True,
+                                  "export_nla_strips": False, "export_current_frame": False}
+                                 if animation else {}))
+    default = _style_value(scene.depict_style) or "toon"
+    styles, objects = {}, []
+
+    def name_of(value):
+        for k, v in styles.items():
+            if v == value:
+                return k
+        key = re.sub(r"[^A-Za-z0-9_-]", "_", os.path.splitext(os.path.basename(value))[0])
+        while key in styles:
+            key += "_"
+        styles[key] = value
+        return key
+
+    default_name = name_of(default)
+    for o in meshes:
+        value = _style_value(o.depict_style)
+        if value and value != default:
+            # The glTF node is the object; its primitives are NODE/MESH to depict.
+            objects.append({"match": _glob_escape(o.name) + "/*", "style": name_of(value),
+                            "layer": o.depict_layer})
+    # The active camera: the glTF camera of its node (depict reads the file's cameras in order).
+    exported = json.loads(gltf.read_text())
+    cam = next((n["camera"] for n in exported.get("nodes", [])
+                if n.get("name") == scene.camera.name and "camera" in n), 0)
+    w, h = _picture_size(scene)
+    doc = {"meshes": "scene.gltf", "styles": styles, "style": default_name, "objects": objects,
+           "size": [w, h], "camera": {"file": cam}, "seed": scene.depict_seed,
+           "lights": "file" if any(o.type == "LIGHT" and o.visible_get()
+                                   for o in scene.objects) else "style"}
+    if animation:
+        frames = scene.frame_end - scene.frame_start + 1
+        if exported.get("animations"):  # else nothing moves but the frame
+            doc["animation"] = 0
+        doc["frames"] = frames
+        fps = scene.render.fps / scene.render.fps_base
+        doc["fps"] = fps
+        # The exporter keys frame F at F / fps seconds: frame 0 of depict's is frame_start.
+        doc["animation_start"] = scene.frame_start / fps
+    if scene.world is not None and scene.depict_background == "WORLD":
+        c = scene.world.color
+        doc["background"] = [min(1.0, max(0.0, x)) ** (1 / 2.2) for x in (c.r, c.g, c.b)]
+    elif scene.depict_background == "TRANSPARENT":
+        doc["background"] = "transparent"
+    path = folder / "scene.json"
+    path.write_text(json.dumps(doc, indent=2) + "\n")
+    return path
+
+
+def _to_blender_image(picture, name):
+    """A depict.Image as a float Blender image (linear, rows bottom-up)."""
+    import numpy as np
+    px = picture.to_numpy("float32", "linear")[::-1]
+    img = bpy.data.images.get(name)
+    if img is None or tuple(img.size) != (picture.width, picture.height) or not img.is_float:
+        if img is not None:
+            bpy.data.images.remove(img)
+        img = bpy.data.images.new(name, picture.width, picture.height, alpha=True,
+                                  float_buffer=True)
+    img.pixels.foreach_set(np.ascontiguousarray(px, dtype=np.float32).ravel())
+    img.update()
+    return img
+
+
+# [SECTION] Operators
+
+
+class DEPICT_OT_render(bpy.types.Operator):
+    """Render the current frame with depict: a style per object (Object > depict), the active
+    camera and lights, into the image 'depict' (and the output path when asked)"""
+    bl_idname = "render.depict_render"
+    bl_label = "Render with depict"
+    bl_options = {"REGISTER"}
+
+    keep_dir: StringProperty(name="Keep files in", subtype="DIR_PATH",
+                             description="Keep the exported glTF and scene.json here")
+    save: BoolProperty(name="Save to the output path", default=False)
+    animation: BoolProperty(
+        name="Frame range", default=False,
+        description="Render the scene's frame range as one sequence (painterly strokes age, "
+                    "patterns track the motion, X-Toon's motion map follows), each frame saved "
+                    "to the output path")
+
+    def execute(self, context):
+        try:
+            depict = _import_depict()
+            with tempfile.TemporaryDirectory(prefix="depict-") as tmp:
+                folder = bpy.path.abspath(self.keep_dir) if self.keep_dir else tmp
+                scene = context.scene
+                doc = export_scene(context, folder, animation=self.animation)
+                frames, report = depict.render_scene(str(doc))
+                # The current frame's picture shown (the range's first when outside it).
+                shown = scene.frame_current - scene.frame_start if self.animation else 0
+                img = _to_blender_image(frames[min(max(shown, 0), len(frames) - 1)], "depict")
+                if self.save or self.animation:
+                    first = scene.frame_start if self.animation else scene.frame_current
+                    for i, f in enumerate(frames):
+                        out = bpy.path.abspath(scene.render.frame_path(frame=first + i))
+                        if not out.lower().endswith(".png"):
+                            out += ".png"
+                        os.makedirs(os.path.dirname(out) or ".", exist_ok=True)
+                        f.write(out)
+                    self.report({"INFO"}, f"depict: wrote {len(frames)} frame(s) to {out}")
+        except (RuntimeError, OSError) as e:
+            self.report({"ERROR"}, f"depict: {e}")
+            return {"CANCELLED"}
+        except Exception as e:  # depict.Error and the rest: a report, never a crash
+            self.report({"ERROR"}, f"depict: {e}")
+            return {"CANCELLED"}
+        for area in context.screen.areas if context.screen else []:
+            if area.type == "IMAGE_EDITOR":
+                area.spaces.active.image = img
+        self.report({"INFO"}, "depict: {} styles, {:.2f} s".format(len(report["styles"]),
+                                                                     report["seconds"]))
+        return {"FINISHED"}
+
+
+class DEPICT_OT_lines_to_gpencil(bpy.types.Operator):
+    """The scene's lines seen by the active camera (depict lines: silhouettes, creases, borders,
+    suggestive contours, hidden lines removed) as a Grease Pencil object, a layer per object"""
+    bl_idname = "object.depict_lines_to_gpencil"
+    bl_label = "depict lines to Grease Pencil"
+    bl_options = {"REGISTER", "UNDO"}
+
+    kinds: StringProperty(name="Kinds", default="all",
+                          description="silhouette, crease, border, suggestive, or all")
+    crease_angle: FloatProperty(name="Crease angle", default=40.0, min=0.0, max=180.0)
+    distance: FloatProperty(name="Distance", default=0.0, min=0.0,
+                            description="How far in front of the camera the strokes lie "
+                                        "(0: the scene's centre)")
+
+    def execute(self, context):
+        try:
+            depict = _import_depict()
+            scene = context.scene
+            if scene.camera is None:
+                raise RuntimeError("the scene has no active camera")
+            # The evaluated meshes and the camera handed over in memory (no file between).
+            drawings, _ = depict.lines(scene_mesh(context, depict), size=_picture_size(scene),
+                                       camera=camera_pose(scene), kinds=self.kinds,
+                                       crease_angle=self.crease_angle)
+            gp = lines_to_gpencil(context, drawings[0], self.distance)
+        except Exception as e:
+            self.report({"ERROR"}, f"depict: {e}")
+            return {"CANCELLED"}
+        self.report({"INFO"}, f"depict: {len(drawings[0].strokes)} strokes into {gp.name}")
+        return {"FINISHED"}
+
+
+def scene_mesh(context, depict):
+    """The visible meshes of the evaluated scene (modifiers applied) in world space, one depict
+    object per Blender object (named as it), as a depict.Mesh."""
+    import numpy as np
+    depsgraph = context.evaluated_depsgraph_get()
+    verts, faces, ids, names = [], [], [], []
+    base = 0
+    for o in context.scene.objects:
+        if o.type not in {"MESH", "CURVE", "SURFACE", "META", "FONT"} or not o.visible_get():
+            continue
+        ev = o.evaluated_get(depsgraph)
+        me = ev.to_mesh()
+        try:
+            me.calc_loop_triangles()
+            n, t = len(me.vertices), len(me.loop_triangles)
+            if n == 0 or t == 0:
+                continue
+            co = np.empty(n * 3, dtype=np.float64)
+            me.vertices.foreach_get("co", co)
+            co = co.reshape(n, 3)
+            m = np.array(ev.matrix_world)
+            co = co @ m[:3, :3].T + m[:3, 3]
+            tri = np.empty(t * 3, dtype=np.int64)
+            me.loop_triangles.foreach_get("vertices", tri)
+            verts.append(co)
+            faces.append(tri.reshape(t, 3) + base)
+            ids.append(np.full(n, len(names), dtype=np.int64))
+            names.append(o.name)
+            base += n
+        finally:
+            ev.to_mesh_clear()
+    if not names:
+        raise RuntimeError("the scene has no visible mesh")
+    return depict.Mesh(np.concatenate(verts), np.concatenate(faces),
+                       object_ids=np.concatenate(ids), object_names=names)
+
+
+def camera_pose(scene):
+    """The active camera as depict's camera={"eye", "direction", "up", "fov"} (Blender's world,
+    z up): the vertical field of view of the frame it renders (its sensor fit included)."""
+    import math
+    cam = scene.camera
+    m = cam.matrix_world
+    frame = cam.data.view_frame(scene=scene)
+    half = (max(v.y for v in frame) - min(v.y for v in frame)) / 2 / abs(frame[0].z)
+    if cam.data.type != "PERSP":
+        raise RuntimeError("depict lines from Blender take a perspective camera")
+    return {"eye": tuple(m.translation), "direction": tuple(-m.col[2].xyz),
+            "up": tuple(m.col[1].xyz), "fov": math.degrees(2 * math.atan(half))}
+
+
+def lines_to_gpencil(context, drawing, distance=0.0):
+    """Put a depict drawing (pixels of the camera's picture) into a Grease Pencil object, each
+    point where the camera sees that pixel at `distance` along its view axis."""
+    from mathutils import Vector
+    scene = context.scene
+    cam = scene.camera
+    w, h = _picture_size(scene)
+    import numpy as np
+    frame = cam.data.view_frame(scene=scene)  # the frame's corners at depth 1 (camera space)
+    xs, ys, z = [v.x for v in frame], [v.y for v in frame], frame[0].z
+    x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
+    m = np.array(cam.matrix_world)
+    if distance <= 0.0:
+        centre = sum((o.matrix_world.translation for o in scene.objects if o.type == "MESH"),
+                     Vector()) / max(1, sum(1 for o in scene.objects if o.type == "MESH"))
+        distance = max(1e-3, -(cam.matrix_world.inverted() @ centre).z)
+    data = bpy.data.grease_pencils.new("depict lines")
+    obj = bpy.data.objects.new("depict lines", data)
+    context.collection.objects.link(obj)
+    mat = bpy.data.materials.new("depict lines")
+    bpy.data.materials.create_gpencil_data(mat)
+    mat.grease_pencil.color = (0.0, 0.0, 0.0, 1.0)
+    data.materials.append(mat)
+    layers = {}
+    scale = distance / -z
+    for s in drawing.strokes:
+        name = s.category or "lines"
+        if name not in layers:
+            layer = data.layers.new(name)
+            layers[name] = layer.frames.new(scene.frame_current)
+        pts = np.asarray(s.points, dtype=np.float64)
+        st = layers[name].strokes.new()
+        st.display_mode = "3DSPACE"
+        st.line_width = 10
+        st.points.add(len(pts))
+        # Pixel → the frame at depth 1 → `distance` along the view axis → world.
+        local = np.empty((len(pts), 4))
+        local[:, 0] = (x0 + pts[:, 0] / w * (x1 - x0)) * scale
+        local[:, 1] = (y0 + (1.0 - pts[:, 1] / h) * (y1 - y0)) * scale
+        local[:, 2] = z * scale
+        local[:, 3] = 1.0
+        world = local @ m.T
+        st.points.foreach_set("co", world[:, :3].astype(np.float32).ravel())
+        st.use_cyclic = bool(s.closed)
+    return obj
+
+
+class DEPICT_OT_palette(bpy.types.Operator):
+    """The colour palette of the image shown (depict palette: perceptual mean-shift regions),
+    as a Blender palette and a swatch image"""
+    bl_idname = "image.depict_palette"
+    bl_label = "depict palette"
+    bl_options = {"REGISTER", "UNDO"}
+
+    image: StringProperty(name="Image", description="The image (default: the one shown)")
+    tolerance: FloatProperty(name="Tolerance", default=0.0, min=0.0,
+                             description="ΔE within which colours merge (0: depict's default)")
+
+    def execute(self, context):
+        try:
+            depict = _import_depict()
+            img = bpy.data.images.get(self.image) if self.image else None
+            if img is None and context.space_data and context.space_data.type == "IMAGE_EDITOR":
+                img = context.space_data.image
+            if img is None:
+                raise RuntimeError("no image: show one in the image editor or name it")
+            pal = image_palette(depict, img, self.tolerance)
+        except Exception as e:
+            self.report({"ERROR"}, f"depict: {e}")
+            return {"CANCELLED"}
+        self.report({"INFO"}, f"depict: {len(pal.colors)} colours into palette {pal.name}")
+        return {"FINISHED"}
+
+
+def _image_as_depict(depict, img):
+    import numpy as np
+    w, h = img.size
+    px = np.empty(w * h * 4, dtype=np.float32)
+    img.pixels.foreach_get(px)
+    px = px.reshape(h, w, 4)[::-1]
+    # Blender's float images hold linear light; byte images sRGB values (pixels as 0..1).
+    space = "linear" if img.is_float else "srgb"
+    return depict.Image.from_numpy(np.ascontiguousarray(px), space)
+
+
+def image_palette(depict, img, tolerance=0.0):
+    """depict.palette of a Blender image into the Blender palette 'depict NAME' (sRGB
+    colours, as palettes hold them), largest first."""
+    kwargs = {"tolerance": tolerance} if tolerance > 0 else {}
+    result = depict.palette(_image_as_depict(depict, img), **kwargs)
+    name = "depict " + img.name
+    pal = bpy.data.palettes.get(name) or bpy.data.palettes.new(name)
+    while len(pal.colors):
+        pal.colors.remove(pal.colors[0])
+    for p in result.prototypes:
+        hx = p.hex.lstrip("#")
+        c = pal.colors.new()
+        c.color = tuple(int(hx[i:i + 2], 16) / 255.0 for i in (0, 2, 4))
+    return pal
+
+
+# [SECTION] Panels
+
+
+class DEPICT_PT_render(bpy.types.Panel):
+    bl_label = "depict"
+    bl_space_type = "PROPERTIES"
+    bl_region_type = "WINDOW"
+    bl_context = "render"
+
+    def draw(self, context):
+        col = self.layout.column()
+        col.prop(context.scene, "depict_style")
+        col.prop(context.scene, "depict_background")
+        col.prop(context.scene, "depict_seed")
+        col.operator(DEPICT_OT_render.bl_idname, icon="RENDER_STILL")
+        op = col.operator(DEPICT_OT_render.bl_idname, text="Render frame range with depict",
+                          icon="RENDER_ANIMATION")
+        op.animation = True
+        col.operator(DEPICT_OT_lines_to_gpencil.bl_idname, icon="GREASEPENCIL")
+
+
+class DEPICT_PT_object(bpy.types.Panel):
+    bl_label = "depict"
+    bl_space_type = "PROPERTIES"
+    bl_region_type = "WINDOW"
+    bl_context = "object"
+
+    def draw(self, context):
+        col = self.layout.column()
+        col.prop(context.object, "depict_style")
+        col.prop(context.object, "depict_layer")
+
+
+def _image_menu(self, context):
+    self.layout.operator(DEPICT_OT_palette.bl_idname)
+
+
+_CLASSES = (DepictPreferences, DEPICT_OT_render, DEPICT_OT_lines_to_gpencil, DEPICT_OT_palette,
+            DEPICT_PT_render, DEPICT_PT_object)
+
+
+def _style_search(self, context, edit_text):
+    try:
+        names = _import_depict().style_presets()
+    except RuntimeError:
+        names = []
+    return [n for n in names if edit_text.lower() in n.lower()]
+
+
+def register():
+    for c in _CLASSES:
+        bpy.utils.register_class(c)
+    bpy.types.Object.depict_style = StringProperty(
+        name="Style", search=_style_search, search_options={"SUGGESTION"}, description="A depict style for this object: a preset (toon, hatching, "
+        "painterly, xtoon-…) or a style file (empty: the scene's)")
+    bpy.types.Object.depict_layer = bpy.props.IntProperty(
+        name="Layer", default=0, min=-1000, max=1000,
+        description="Where no object covers a pixel, the lines and strokes of the highest "
+                    "layer nearby are kept")
+    bpy.types.Scene.depict_style = StringProperty(
+        name="Style", default="toon", search=_style_search, search_options={"SUGGESTION"},
+        description="The depict style of objects without one")
+    bpy.types.Scene.depict_seed = bpy.props.IntProperty(name="Seed", default=1, min=0)
+    bpy.types.Scene.depict_background = EnumProperty(
+        name="Background", default="STYLE",
+        items=[("STYLE", "Style", "The default style's background"),
+               ("WORLD", "World", "The world's colour"),
+               ("TRANSPARENT", "Transparent", "No background")])
+    bpy.types.IMAGE_MT_image.append(_image_menu)
+
+
+def unregister():
+    bpy.types.IMAGE_MT_image.remove(_image_menu)
+    for p in ("depict_style", "depict_layer"):
+        delattr(bpy.types.Object, p)
+    for p in ("depict_style", "depict_seed", "depict_background"):
+        delattr(bpy.types.Scene, p)
+    for c in reversed(_CLASSES):
+        bpy.utils.unregister_class(c)

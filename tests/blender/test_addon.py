@@ -1,0 +1,236 @@
+# The Blender add-on (blender/depict_addon, docs/blender.md) in Blender's background mode:
+#   blender -b --factory-startup --python-exit-code 1 --python test_addon.py -- OUT_DIR
+# (DEPICT_PYTHONPATH: the depict package's folder; DEPICT_CLI: the depict program). It installs
+# from its zip into a clean user profile and registers and unregisters cleanly; a scene of two
+# objects in two styles, a camera and a light renders as `depict render` renders the scene
+# document it exports; a cube's lines become Grease Pencil strokes where the camera sees them;
+# an image's palette is depict.palette's; errors are Blender reports, never a crash.
+import json
+import os
+import pathlib
+import subprocess
+import sys
+import traceback
+import zipfile
+
+import bpy
+import numpy as np
+
+OUT = pathlib.Path(sys.argv[sys.argv.index("--") + 1])
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+CLI = os.environ["DEPICT_CLI"]
+sys.path.insert(0, os.environ["DEPICT_PYTHONPATH"])
+import depict  # noqa: E402
+
+FAILURES = []
+
+
+def check(ok, what):
+    if not ok:
+        FAILURES.append(what)
+        print("FAIL:", what)
+
+
+def test(fn):
+    try:
+        fn()
+        print("ok  ", fn.__name__)
+    except Exception:
+        FAILURES.append(fn.__name__)
+        print("FAIL:", fn.__name__)
+        traceback.print_exc()
+    return fn
+
+
+def clean_scene():
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    bpy.ops.preferences.addon_enable(module="depict_addon")
+    scene = bpy.context.scene
+    scene.render.resolution_x, scene.render.resolution_y = 160, 120
+    scene.render.resolution_percentage = 100
+    return scene
+
+
+def add_camera(scene, location=(0.0, -7.0, 1.5)):
+    cam = bpy.data.objects.new("Camera", bpy.data.cameras.new("Camera"))
+    scene.collection.objects.link(cam)
+    cam.location = location
+    direction = -cam.location
+    cam.rotation_euler = direction.to_track_quat("-Z", "Y").to_euler()
+    scene.camera = cam
+    return cam
+
+
+@test
+def installs_from_its_zip_and_registers_cleanly():
+    zpath = OUT / "depict_addon.zip"
+    with zipfile.ZipFile(zpath, "w") as z:
+        for f in (ROOT / "blender" / "depict_addon").rglob("*.py"):
+            z.write(f, pathlib.Path("depict_addon") / f.relative_to(ROOT / "blender" / "depict_addon"))
+    bpy.ops.preferences.addon_install(filepath=str(zpath), overwrite=True)
+    bpy.ops.preferences.addon_enable(module="depict_addon")
+    check(hasattr(bpy.ops.render, "depict_render"), "the render operator is registered")
+    check(hasattr(bpy.types.Object, "depict_style"), "objects have a depict style")
+    bpy.ops.preferences.addon_disable(module="depict_addon")
+    check(not hasattr(bpy.types.Object, "depict_style"), "unregistered: no depict style left")
+    check("DEPICT_PT_object" not in dir(bpy.types), "unregistered: no panel left")
+    bpy.ops.preferences.addon_enable(module="depict_addon")
+    check(hasattr(bpy.types.Object, "depict_style"), "registers again")
+
+
+@test
+def two_objects_in_two_styles_render_as_depict_render():
+    scene = clean_scene()
+    bpy.ops.mesh.primitive_uv_sphere_add(radius=1.0, location=(-1.3, 0.0, 0.0))
+    ball = bpy.context.object
+    ball.name = "Ball"
+    bpy.ops.mesh.primitive_cube_add(size=1.6, location=(1.3, 0.0, 0.0))
+    box = bpy.context.object
+    box.name = "Box"
+    box.modifiers.new("bevel", "BEVEL").width = 0.2  # modifiers applied on export
+    ball.depict_style = "hatching"
+    ball.depict_layer = 1
+    scene.depict_style = "toon"
+    add_camera(scene)
+    sun = bpy.data.objects.new("Sun", bpy.data.lights.new("Sun", "SUN"))
+    scene.collection.objects.link(sun)
+    sun.rotation_euler = (0.6, 0.2, 0.3)
+    keep = OUT / "two"
+    result = bpy.ops.render.depict_render(keep_dir=str(keep))
+    check(result == {"FINISHED"}, f"the operator finished ({result})")
+    doc = json.loads((keep / "scene.json").read_text())
+    check(doc["styles"] == {"toon": "toon", "hatching": "hatching"}, f"styles {doc['styles']}")
+    check(doc["objects"] == [{"match": "Ball/*", "style": "hatching", "layer": 1}],
+          f"objects {doc['objects']}")
+    check(doc["lights"] == "file" and doc["size"] == [160, 120], "lights and size")
+    ref = OUT / "two.png"
+    subprocess.run([CLI, "render", str(keep / "scene.json"), "-o", str(ref), "-q"], check=True)
+    img = bpy.data.images["depict"]
+    px = np.empty(160 * 120 * 4, dtype=np.float32)
+    img.pixels.foreach_get(px)
+    ours = px.reshape(120, 160, 4)[::-1]
+    # Encoded as depict encodes its PNGs: the CLI's bytes.
+    mine = depict.Image.from_numpy(np.ascontiguousarray(ours), "linear").to_png()
+    check(mine == ref.read_bytes(), "the add-on's picture is the CLI's PNG, byte for byte")
+    want = depict.Image.read(str(ref)).to_numpy("float32", "linear")
+    # Each object in its style: the hatched ball has ink and paper, the toon box flat bands.
+    check(len(np.unique(np.round(want[:, :80, 0], 2))) > len(np.unique(np.round(want[60:, 110:, 0], 2))),
+          "the hatched half holds more tones than the toon box")
+
+
+@test
+def a_frame_range_is_one_sequence_that_follows_the_keys():
+    # A cube keyed from x = -2 (frame 1) to x = 2 (frame 9): frame k's picture has the cube
+    # where Blender puts it at frame k, and the frames are one painterly sequence (its strokes
+    # carried from frame to frame: the CLI's frames of the same document, byte for byte).
+    scene = clean_scene()
+    scene.frame_start, scene.frame_end = 1, 9
+    scene.render.fps = 24
+    bpy.ops.mesh.primitive_cube_add(size=1.0)
+    cube = bpy.context.object
+    cube.location = (-2.0, 0.0, 0.0)
+    cube.keyframe_insert("location", frame=1)
+    cube.location = (2.0, 0.0, 0.0)
+    cube.keyframe_insert("location", frame=9)
+    for fc in cube.animation_data.action.fcurves:
+        for k in fc.keyframe_points:
+            k.interpolation = "LINEAR"
+    scene.depict_style = "painterly"
+    cam = add_camera(scene, (0.0, -8.0, 0.0))
+    scene.render.filepath = str(OUT / "range" / "f_")
+    keep = OUT / "range_doc"
+    result = bpy.ops.render.depict_render(keep_dir=str(keep), animation=True)
+    check(result == {"FINISHED"}, f"the operator finished ({result})")
+    doc = json.loads((keep / "scene.json").read_text())
+    check(doc.get("frames") == 9 and doc.get("animation") == 0 and doc.get("fps") == 24,
+          f"the document's frames {doc.get('frames')}, animation {doc.get('animation')}")
+    files = sorted((OUT / "range").glob("f_*.png"))
+    check(len(files) == 9, f"{len(files)} frames written")
+    from bpy_extras.object_utils import world_to_camera_view
+    for frame in (1, 5, 9):
+        scene.frame_set(frame)
+        want_x = world_to_camera_view(scene, cam, cube.matrix_world.translation).x * 160
+        px = depict.Image.read(str(files[frame - 1])).to_numpy("float32", "linear")
+        ink = np.where((np.abs(px[..., :3] - px[0, 0, :3]).max(axis=2) > 0.05).any(axis=0))[0]
+        got_x = 0.5 * (ink.min() + ink.max()) if len(ink) else -1
+        check(abs(got_x - want_x) < 4, f"frame {frame}: the cube at x {got_x}, Blender's {want_x:.1f}")
+    cli = OUT / "range_cli"
+    cli.mkdir(exist_ok=True)
+    subprocess.run([CLI, "render", str(keep / "scene.json"), "-o", str(cli / "c.png"), "-q"],
+                   check=True)
+    same = all((cli / f"c_{i:04d}.png").read_bytes() == files[i].read_bytes() for i in range(9))
+    check(same, "the frames are the CLI's sequence of the same document")
+
+
+@test
+def a_bad_style_is_a_report_not_a_crash():
+    scene = clean_scene()
+    bpy.ops.mesh.primitive_cube_add()
+    bpy.context.object.depict_style = "no-such-style"
+    add_camera(scene)
+    try:
+        bpy.ops.render.depict_render()
+        check(False, "a bad style raised no error")
+    except RuntimeError as e:
+        check("not a built-in style" in str(e), f"the report names the problem: {e}")
+    scene.camera = None
+    try:
+        bpy.ops.render.depict_render()
+        check(False, "no camera raised no error")
+    except RuntimeError as e:
+        check("no active camera" in str(e), f"the report names the problem: {e}")
+
+
+@test
+def a_cubes_lines_become_grease_pencil_strokes_where_the_camera_sees_them():
+    scene = clean_scene()
+    bpy.ops.mesh.primitive_cube_add(size=2.0)
+    cam = add_camera(scene, (4.0, -5.0, 3.0))
+    result = bpy.ops.object.depict_lines_to_gpencil(kinds="silhouette,crease")
+    check(result == {"FINISHED"}, f"the operator finished ({result})")
+    gp = bpy.data.objects["depict lines"]
+    strokes = [s for layer in gp.data.layers for f in layer.frames for s in f.strokes]
+    check(len(strokes) > 0, "strokes were made")
+    # depict lines of the same scene exported to glTF (its file camera): as many strokes,
+    # each point back on its pixel.
+    from bpy_extras.object_utils import world_to_camera_view
+    gltf_dir = OUT / "cube"
+    bpy.ops.render.depict_render(keep_dir=str(gltf_dir))
+    drawings, _ = depict.lines(str(gltf_dir / "scene.gltf"), size=(160, 120),
+                               camera={"camera": 0}, kinds="silhouette,crease")
+    check(len(strokes) == len(drawings[0].strokes),
+          f"{len(strokes)} strokes, depict lines draws {len(drawings[0].strokes)}")
+    worst = 0.0
+    for s, d in zip(strokes, drawings[0].strokes):
+        for p, q in zip(s.points, d.points):
+            v = world_to_camera_view(scene, cam, p.co)
+            worst = max(worst, abs(v.x * 160 - q[0]), abs((1 - v.y) * 120 - q[1]))
+    check(worst < 0.05, f"points project back to their pixels (worst {worst:.4f} px)")
+    # The cube's 9 visible edges seen from a corner: 6 silhouette + 3 inner creases.
+    check(sum(len(s.points) for s in strokes) > 8, "the strokes have points")
+
+
+@test
+def an_images_palette_is_depict_palettes():
+    clean_scene()
+    img = bpy.data.images.new("bands", 60, 20, alpha=False)
+    px = np.zeros((20, 60, 4), dtype=np.float32)
+    px[..., 3] = 1
+    px[:, :20, :3] = (0.9, 0.1, 0.1)
+    px[:, 20:40, :3] = (0.1, 0.6, 0.2)
+    px[:, 40:, :3] = (0.1, 0.2, 0.8)
+    img.pixels.foreach_set(px.ravel())
+    result = bpy.ops.image.depict_palette(image="bands")
+    check(result == {"FINISHED"}, f"the operator finished ({result})")
+    pal = bpy.data.palettes["depict bands"]
+    path = OUT / "bands.png"
+    img.filepath_raw = str(path)
+    img.file_format = "PNG"
+    img.save()
+    want = depict.palette(str(path))
+    got = ["#%02x%02x%02x" % tuple(round(c * 255) for c in col.color) for col in pal.colors]
+    check(got == [p.hex for p in want.prototypes], f"palette {got}, depict {[p.hex for p in want.prototypes]}")
+
+
+print(f"{len(FAILURES)} failure(s)")
+sys.exit(1 if FAILURES else 0)
