@@ -415,6 +415,91 @@ def image_palette(depict, img, tolerance=0.0):
     return pal
 
 
+# Grease Pencil strokes on a plane (front: x right, z up; top: x right, y up) as a depict
+# drawing (y down), widths from the pressure times the line width (1 unit per 100 pixels).
+_PLANES = {"XZ": (0, 2), "XY": (0, 1)}
+_WIDTH_PER_PIXEL = 0.01
+
+
+def gpencil_drawing(depict, frame, plane="XZ"):
+    import numpy as np
+    a, b = _PLANES[plane]
+    strokes = []
+    for st in frame.strokes:
+        n = len(st.points)
+        if n < 2:
+            continue
+        co = np.empty(n * 3, dtype=np.float64)
+        st.points.foreach_get("co", co)
+        co = co.reshape(n, 3)
+        pressure = np.empty(n, dtype=np.float64)
+        st.points.foreach_get("pressure", pressure)
+        pts = np.stack([co[:, a], -co[:, b]], axis=1)
+        strokes.append(depict.Stroke(pts, widths=pressure * st.line_width * _WIDTH_PER_PIXEL,
+                                     closed=st.use_cyclic))
+    if not strokes:
+        raise RuntimeError("the layer has no stroke at this frame")
+    return depict.Drawing(strokes=strokes)
+
+
+def set_gpencil_strokes(frame, drawing, plane="XZ", line_width=100):
+    """Replace the frame's strokes by the drawing's (on the same plane)."""
+    import numpy as np
+    a, b = _PLANES[plane]
+    material = frame.strokes[0].material_index if len(frame.strokes) else 0
+    frame.clear()
+    for s in drawing.strokes:
+        pts = np.asarray(s.points, dtype=np.float64)
+        st = frame.strokes.new()
+        st.display_mode = "3DSPACE"
+        st.line_width = line_width
+        st.material_index = material
+        st.points.add(len(pts))
+        co = np.zeros((len(pts), 3))
+        co[:, a], co[:, b] = pts[:, 0], -pts[:, 1]
+        st.points.foreach_set("co", co.astype(np.float32).ravel())
+        widths = np.asarray(s.widths, dtype=np.float64)
+        st.points.foreach_set("pressure",
+                              (widths / (line_width * _WIDTH_PER_PIXEL)).astype(np.float32))
+        st.use_cyclic = bool(s.closed)
+
+
+class DEPICT_OT_simplify_gpencil(bpy.types.Operator):
+    """Simplify the active Grease Pencil layer at the scale epsilon (depict simplify, thesis
+    ch. 7: strokes closer than epsilon merged into one, the drawing's density reduced)"""
+    bl_idname = "gpencil.depict_simplify"
+    bl_label = "depict simplify"
+    bl_options = {"REGISTER", "UNDO"}
+
+    epsilon: FloatProperty(name="Epsilon", default=0.0, min=0.0,
+                           description="The scale, in Blender units on the plane (0: automatic)")
+    plane: EnumProperty(name="Plane", default="XZ",
+                        items=[("XZ", "Front (XZ)", "Strokes drawn in the front view"),
+                               ("XY", "Top (XY)", "Strokes drawn in the top view")])
+
+    @classmethod
+    def poll(cls, context):
+        o = context.active_object
+        return o is not None and o.type == "GPENCIL" and o.data.layers.active is not None
+
+    def execute(self, context):
+        try:
+            depict = _import_depict()
+            layer = context.active_object.data.layers.active
+            frame = layer.active_frame
+            if frame is None:
+                raise RuntimeError("the active layer has no frame here")
+            drawing = gpencil_drawing(depict, frame, self.plane)
+            result = depict.simplify(drawing, self.epsilon if self.epsilon > 0 else "auto")
+            set_gpencil_strokes(frame, result.drawing, self.plane)
+        except Exception as e:
+            self.report({"ERROR"}, f"depict: {e}")
+            return {"CANCELLED"}
+        self.report({"INFO"}, "depict: {} strokes into {}".format(
+            len(drawing.strokes), len(result.drawing.strokes)))
+        return {"FINISHED"}
+
+
 # [SECTION] Panels
 
 
@@ -453,7 +538,7 @@ def _image_menu(self, context):
 
 
 _CLASSES = (DepictPreferences, DEPICT_OT_render, DEPICT_OT_lines_to_gpencil, DEPICT_OT_palette,
-            DEPICT_PT_render, DEPICT_PT_object)
+            DEPICT_OT_simplify_gpencil, DEPICT_PT_render, DEPICT_PT_object)
 
 
 def _style_search(self, context, edit_text):

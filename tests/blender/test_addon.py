@@ -232,5 +232,39 @@ def an_images_palette_is_depict_palettes():
     check(got == [p.hex for p in want.prototypes], f"palette {got}, depict {[p.hex for p in want.prototypes]}")
 
 
+@test
+def simplifying_a_grease_pencil_layer_is_depict_simplify():
+    # A shared sketch (beside the checkout, as CI has it) drawn as a Grease Pencil layer in the
+    # front view: the operator's strokes are depict.simplify's of the sketch, point for point.
+    sketches = ROOT.parent / "shared" / "data" / "sketches"
+    files = sorted(sketches.glob("*.scap")) if sketches.is_dir() else []
+    if not files:
+        print("skip simplifying_a_grease_pencil_layer_is_depict_simplify: no shared sketches")
+        return
+    scene = clean_scene()
+    sketch = depict.Drawing.read(str(files[0]))
+    data = bpy.data.grease_pencils.new("sketch")
+    obj = bpy.data.objects.new("sketch", data)
+    scene.collection.objects.link(obj)
+    mat = bpy.data.materials.new("ink")
+    bpy.data.materials.create_gpencil_data(mat)
+    data.materials.append(mat)
+    frame = data.layers.new("strokes").frames.new(scene.frame_current)
+    addon = sys.modules["depict_addon"]
+    addon.set_gpencil_strokes(frame, sketch, "XZ")
+    bpy.context.view_layer.objects.active = obj
+    eps = 8.0
+    result = bpy.ops.gpencil.depict_simplify(epsilon=eps, plane="XZ")
+    check(result == {"FINISHED"}, f"the operator finished ({result})")
+    want = depict.simplify(sketch, eps).drawing
+    got = addon.gpencil_drawing(depict, data.layers["strokes"].active_frame, "XZ")
+    check(len(got.strokes) == len(want.strokes) and len(want.strokes) < len(sketch.strokes),
+          f"{len(got.strokes)} strokes, depict simplify makes {len(want.strokes)} of "
+          f"{len(sketch.strokes)}")
+    worst = max((float(np.abs(np.asarray(a.points) - np.asarray(b.points)).max())
+                 for a, b in zip(got.strokes, want.strokes)), default=0.0)
+    check(worst < 1e-3, f"the strokes are depict simplify's (worst {worst})")
+
+
 print(f"{len(FAILURES)} failure(s)")
 sys.exit(1 if FAILURES else 0)
