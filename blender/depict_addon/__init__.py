@@ -500,6 +500,86 @@ class DEPICT_OT_simplify_gpencil(bpy.types.Operator):
         return {"FINISHED"}
 
 
+class DEPICT_OT_oversketch_gpencil(bpy.types.Operator):
+    """Over-sketch: merge the last strokes drawn on the active layer into the others (depict
+    oversketch, thesis ch. 7: the new strokes replace what they retrace at the scale epsilon)"""
+    bl_idname = "gpencil.depict_oversketch"
+    bl_label = "depict over-sketch"
+    bl_options = {"REGISTER", "UNDO"}
+
+    epsilon: FloatProperty(name="Epsilon", default=8.0, min=1e-3,
+                           description="The scale, in Blender units on the plane")
+    last: bpy.props.IntProperty(name="Last strokes", default=1, min=1,
+                                description="How many of the layer's last strokes are the "
+                                            "over-sketch")
+    plane: EnumProperty(name="Plane", default="XZ", items=[(k, k, k) for k in _PLANES])
+
+    poll = DEPICT_OT_simplify_gpencil.poll
+
+    def execute(self, context):
+        try:
+            depict = _import_depict()
+            frame = context.active_object.data.layers.active.active_frame
+            if frame is None:
+                raise RuntimeError("the active layer has no frame here")
+            drawing = gpencil_drawing(depict, frame, self.plane)
+            if self.last >= len(drawing.strokes):
+                raise RuntimeError(f"the layer has {len(drawing.strokes)} strokes: over-sketch "
+                                   f"the last {self.last} of them onto what?")
+            base = depict.Drawing(strokes=drawing.strokes[:-self.last])
+            sketch = depict.Drawing(strokes=drawing.strokes[-self.last:])
+            result = depict.oversketch(base, sketch, self.epsilon)
+            set_gpencil_strokes(frame, result.drawing, self.plane)
+        except Exception as e:
+            self.report({"ERROR"}, f"depict: {e}")
+            return {"CANCELLED"}
+        self.report({"INFO"}, f"depict: {len(result.drawing.strokes)} strokes")
+        return {"FINISHED"}
+
+
+class DEPICT_OT_fill_pattern_gpencil(bpy.types.Operator):
+    """Fill the region of the active layer's last closed stroke with a stroke pattern made from
+    a reference layer's strokes (depict synth, thesis ch. 8), into a new layer"""
+    bl_idname = "gpencil.depict_fill_pattern"
+    bl_label = "depict fill with a pattern"
+    bl_options = {"REGISTER", "UNDO"}
+
+    reference: StringProperty(name="Reference layer",
+                              description="The layer whose strokes are the pattern's example")
+    scale: FloatProperty(name="Scale", default=12.0, min=1e-3,
+                         description="The pattern's scale, in Blender units on the plane")
+    seed: bpy.props.IntProperty(name="Seed", default=1, min=0)
+    plane: EnumProperty(name="Plane", default="XZ", items=[(k, k, k) for k in _PLANES])
+
+    poll = DEPICT_OT_simplify_gpencil.poll
+
+    def execute(self, context):
+        try:
+            depict = _import_depict()
+            data = context.active_object.data
+            ref_layer = data.layers.get(self.reference)
+            if ref_layer is None or ref_layer.active_frame is None:
+                raise RuntimeError(f"no reference layer '{self.reference}' with strokes here")
+            region_frame = data.layers.active.active_frame
+            if region_frame is None or data.layers.active == ref_layer:
+                raise RuntimeError("draw the region (a closed stroke) on another layer")
+            reference = gpencil_drawing(depict, ref_layer.active_frame, self.plane)
+            region = gpencil_drawing(depict, region_frame, self.plane)
+            closed = [s for s in region.strokes if s.closed]
+            if not closed:
+                raise RuntimeError("the active layer has no closed stroke to fill")
+            pattern, _ = depict.synth(reference, self.scale,
+                                      region=depict.Drawing(strokes=closed[-1:]), seed=self.seed)
+            layer = data.layers.new("depict pattern")
+            set_gpencil_strokes(layer.frames.new(context.scene.frame_current), pattern,
+                                self.plane)
+        except Exception as e:
+            self.report({"ERROR"}, f"depict: {e}")
+            return {"CANCELLED"}
+        self.report({"INFO"}, f"depict: {len(pattern.strokes)} strokes")
+        return {"FINISHED"}
+
+
 # [SECTION] Panels
 
 
@@ -538,7 +618,8 @@ def _image_menu(self, context):
 
 
 _CLASSES = (DepictPreferences, DEPICT_OT_render, DEPICT_OT_lines_to_gpencil, DEPICT_OT_palette,
-            DEPICT_OT_simplify_gpencil, DEPICT_PT_render, DEPICT_PT_object)
+            DEPICT_OT_simplify_gpencil, DEPICT_OT_oversketch_gpencil,
+            DEPICT_OT_fill_pattern_gpencil, DEPICT_PT_render, DEPICT_PT_object)
 
 
 def _style_search(self, context, edit_text):

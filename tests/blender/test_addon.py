@@ -266,5 +266,60 @@ def simplifying_a_grease_pencil_layer_is_depict_simplify():
     check(worst < 1e-3, f"the strokes are depict simplify's (worst {worst})")
 
 
+def gp_object(scene, name="sketch"):
+    data = bpy.data.grease_pencils.new(name)
+    obj = bpy.data.objects.new(name, data)
+    scene.collection.objects.link(obj)
+    mat = bpy.data.materials.new("ink")
+    bpy.data.materials.create_gpencil_data(mat)
+    data.materials.append(mat)
+    bpy.context.view_layer.objects.active = obj
+    return obj
+
+
+@test
+def over_sketching_and_pattern_fills_are_depicts():
+    scene = clean_scene()
+    addon = sys.modules["depict_addon"]
+    # Three strokes and a fourth retracing the first: depict.oversketch of the first three and
+    # the last.
+    lines = [depict.Stroke([(0, 0), (100, 0)]), depict.Stroke([(0, 40), (100, 40)]),
+             depict.Stroke([(0, 80), (100, 80)]), depict.Stroke([(10, 3), (90, 2)])]
+    obj = gp_object(scene)
+    frame = obj.data.layers.new("strokes").frames.new(scene.frame_current)
+    addon.set_gpencil_strokes(frame, depict.Drawing(strokes=lines), "XZ")
+    result = bpy.ops.gpencil.depict_oversketch(epsilon=8.0, last=1)
+    check(result == {"FINISHED"}, f"over-sketch finished ({result})")
+    want = depict.oversketch(depict.Drawing(strokes=lines[:3]), depict.Drawing(strokes=lines[3:]),
+                             8.0).drawing
+    got = addon.gpencil_drawing(depict, obj.data.layers["strokes"].active_frame)
+    check(len(got.strokes) == len(want.strokes), f"{len(got.strokes)} vs {len(want.strokes)}")
+    worst = max(float(np.abs(np.asarray(a.points) - np.asarray(b.points)).max())
+                for a, b in zip(got.strokes, want.strokes))
+    check(worst < 1e-3, f"over-sketch is depict's (worst {worst})")
+    # A hatching reference and a closed square region: depict.synth's strokes in a new layer.
+    ref = [depict.Stroke([(x, 0), (x + 12, 12)]) for x in range(0, 120, 8)]
+    ref += [depict.Stroke([(x, 20), (x + 12, 32)]) for x in range(0, 120, 8)]
+    square = depict.Stroke([(0, 0), (150, 0), (150, 150), (0, 150)], closed=True)
+    obj = gp_object(scene, "pattern")
+    addon.set_gpencil_strokes(obj.data.layers.new("reference").frames.new(1),
+                              depict.Drawing(strokes=ref))
+    region_layer = obj.data.layers.new("region")
+    addon.set_gpencil_strokes(region_layer.frames.new(1), depict.Drawing(strokes=[square]))
+    obj.data.layers.active = region_layer
+    result = bpy.ops.gpencil.depict_fill_pattern(reference="reference", scale=12.0, seed=3)
+    check(result == {"FINISHED"}, f"the fill finished ({result})")
+    want, _ = depict.synth(depict.Drawing(strokes=ref), 12.0,
+                           region=depict.Drawing(strokes=[square]), seed=3)
+    got = addon.gpencil_drawing(depict, obj.data.layers["depict pattern"].active_frame)
+    check(len(got.strokes) == len(want.strokes) > 10,
+          f"{len(got.strokes)} pattern strokes, depict synth makes {len(want.strokes)}")
+    try:
+        bpy.ops.gpencil.depict_fill_pattern(reference="nope")
+        check(False, "an unknown reference layer raised no error")
+    except RuntimeError as e:
+        check("no reference layer 'nope'" in str(e), f"the report names it: {e}")
+
+
 print(f"{len(FAILURES)} failure(s)")
 sys.exit(1 if FAILURES else 0)
