@@ -93,7 +93,16 @@ def _picture_size(scene):
     return max(1, round(r.resolution_x * pct)), max(1, round(r.resolution_y * pct))
 
 
-def export_scene(context, folder, animation=False):
+def _with_lines(depict, value, width):
+    """A style (a preset's name, a file or a document) with depict's mesh lines drawn over it,
+    as an inline document (its own lines kept when it has them)."""
+    doc = depict.load_style(value) if isinstance(value, str) else dict(value)
+    if "lines" not in doc and "lines" not in doc.get("pattern", {}):
+        doc["lines"] = {"width": width}
+    return doc
+
+
+def export_scene(context, folder, animation=False, lines=False, line_width=1.5):
     """Export the evaluated scene into `folder` (scene.gltf) and write scene.json: a style per
     object, the active camera, the lights, the picture's size; with `animation`, the scene's
     frame range (its objects' and camera's keys, sampled at every frame, merged into one glTF
@@ -158,6 +167,9 @@ def export_scene(context, folder, animation=False):
         doc["background"] = [min(1.0, max(0.0, x)) ** (1 / 2.2) for x in (c.r, c.g, c.b)]
     elif scene.depict_background == "TRANSPARENT":
         doc["background"] = "transparent"
+    if lines:  # the lines over every style (an overlay of depict's mesh lines)
+        depict = _import_depict()
+        doc["styles"] = {k: _with_lines(depict, v, line_width) for k, v in styles.items()}
     path = folder / "scene.json"
     path.write_text(json.dumps(doc, indent=2) + "\n")
     return path
@@ -191,6 +203,10 @@ class DEPICT_OT_render(bpy.types.Operator):
     keep_dir: StringProperty(name="Keep files in", subtype="DIR_PATH",
                              description="Keep the exported glTF and scene.json here")
     save: BoolProperty(name="Save to the output path", default=False)
+    lines: BoolProperty(name="Lines", default=False,
+                        description="Draw depict's lines (silhouettes, creases, borders, "
+                                    "hidden removed) over every style")
+    line_width: FloatProperty(name="Line width", default=1.5, min=0.1, max=64.0)
     animation: BoolProperty(
         name="Frame range", default=False,
         description="Render the scene's frame range as one sequence (painterly strokes age, "
@@ -203,7 +219,8 @@ class DEPICT_OT_render(bpy.types.Operator):
             with tempfile.TemporaryDirectory(prefix="depict-") as tmp:
                 folder = bpy.path.abspath(self.keep_dir) if self.keep_dir else tmp
                 scene = context.scene
-                doc = export_scene(context, folder, animation=self.animation)
+                doc = export_scene(context, folder, animation=self.animation, lines=self.lines,
+                                   line_width=self.line_width)
                 frames, report = depict.render_scene(str(doc))
                 # The current frame's picture shown (the range's first when outside it).
                 shown = scene.frame_current - scene.frame_start if self.animation else 0
@@ -361,6 +378,16 @@ def lines_to_gpencil(context, drawing, distance=0.0):
     return obj
 
 
+def _target_image(context, name):
+    """The image named, else the one the image editor shows."""
+    img = bpy.data.images.get(name) if name else None
+    if img is None and context.space_data and context.space_data.type == "IMAGE_EDITOR":
+        img = context.space_data.image
+    if img is None:
+        raise RuntimeError("no image: show one in the image editor or name it")
+    return img
+
+
 class DEPICT_OT_palette(bpy.types.Operator):
     """The colour palette of the image shown (depict palette: perceptual mean-shift regions),
     as a Blender palette and a swatch image"""
@@ -375,17 +402,57 @@ class DEPICT_OT_palette(bpy.types.Operator):
     def execute(self, context):
         try:
             depict = _import_depict()
-            img = bpy.data.images.get(self.image) if self.image else None
-            if img is None and context.space_data and context.space_data.type == "IMAGE_EDITOR":
-                img = context.space_data.image
-            if img is None:
-                raise RuntimeError("no image: show one in the image editor or name it")
+            img = _target_image(context, self.image)
             pal = image_palette(depict, img, self.tolerance)
         except Exception as e:
             self.report({"ERROR"}, f"depict: {e}")
             return {"CANCELLED"}
         self.report({"INFO"}, f"depict: {len(pal.colors)} colours into palette {pal.name}")
         return {"FINISHED"}
+
+
+class DEPICT_OT_recolor(bpy.types.Operator):
+    """Recolour the image shown through its depict palette as you edited it (each colour of
+    the palette 'depict IMAGE' moved is a depict recolor edit), into the image 'IMAGE
+    recoloured'"""
+    bl_idname = "image.depict_recolor"
+    bl_label = "depict recolour"
+    bl_options = {"REGISTER", "UNDO"}
+
+    image: StringProperty(name="Image", description="The image (default: the one shown)")
+
+    def execute(self, context):
+        try:
+            depict = _import_depict()
+            img = _target_image(context, self.image)
+            out = image_recolored(depict, img)
+        except Exception as e:
+            self.report({"ERROR"}, f"depict: {e}")
+            return {"CANCELLED"}
+        self.report({"INFO"}, f"depict: recoloured into {out.name}")
+        return {"FINISHED"}
+
+
+def image_recolored(depict, img):
+    """depict.recolor of a Blender image through its palette 'depict NAME' as edited: each
+    colour whose value differs from the one extracted is an edit K:hex=#rrggbb."""
+    pal = bpy.data.palettes.get("depict " + img.name)
+    if pal is None or "depict_extracted" not in pal:
+        raise RuntimeError(f"no depict palette of '{img.name}': make one first (depict palette)")
+    picture = _image_as_depict(depict, img)
+    kwargs = {"tolerance": pal["depict_tolerance"]} if pal.get("depict_tolerance", 0) > 0 else {}
+    palette = depict.palette(picture, **kwargs)
+    extracted = list(pal["depict_extracted"])
+    if len(extracted) != len(pal.colors) or [p.hex for p in palette.prototypes] != extracted:
+        raise RuntimeError("the palette's colours were added or removed, or the image changed: "
+                           "make the palette again")
+    edits = []
+    for k, c in enumerate(pal.colors):
+        hx = "#%02x%02x%02x" % tuple(round(min(1.0, max(0.0, x)) * 255) for x in c.color)
+        if hx != extracted[k]:
+            edits.append(f"{k + 1}:hex={hx}")
+    result = depict.recolor(picture, palette, edits=edits) if edits else picture
+    return _to_blender_image(result, img.name + " recoloured")
 
 
 def _image_as_depict(depict, img):
@@ -408,6 +475,9 @@ def image_palette(depict, img, tolerance=0.0):
     pal = bpy.data.palettes.get(name) or bpy.data.palettes.new(name)
     while len(pal.colors):
         pal.colors.remove(pal.colors[0])
+    # What was extracted, for depict recolour to tell the edited colours from the rest.
+    pal["depict_extracted"] = [p.hex for p in result.prototypes]
+    pal["depict_tolerance"] = tolerance
     for p in result.prototypes:
         hx = p.hex.lstrip("#")
         c = pal.colors.new()
@@ -615,9 +685,11 @@ class DEPICT_PT_object(bpy.types.Panel):
 
 def _image_menu(self, context):
     self.layout.operator(DEPICT_OT_palette.bl_idname)
+    self.layout.operator(DEPICT_OT_recolor.bl_idname)
 
 
 _CLASSES = (DepictPreferences, DEPICT_OT_render, DEPICT_OT_lines_to_gpencil, DEPICT_OT_palette,
+            DEPICT_OT_recolor,
             DEPICT_OT_simplify_gpencil, DEPICT_OT_oversketch_gpencil,
             DEPICT_OT_fill_pattern_gpencil, DEPICT_PT_render, DEPICT_PT_object)
 

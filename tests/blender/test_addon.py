@@ -96,8 +96,22 @@ def two_objects_in_two_styles_render_as_depict_render():
     scene.collection.objects.link(sun)
     sun.rotation_euler = (0.6, 0.2, 0.3)
     keep = OUT / "two"
+    # With lines over every style: more dark pixels, and still the CLI's picture of the document.
+    lined = OUT / "two_lines"
+    result = bpy.ops.render.depict_render(keep_dir=str(lined), lines=True, line_width=2.0)
+    check(result == {"FINISHED"}, f"the operator with lines finished ({result})")
+    with_lines = np.empty(160 * 120 * 4, dtype=np.float32)
+    bpy.data.images["depict"].pixels.foreach_get(with_lines)
+    ldoc = json.loads((lined / "scene.json").read_text())
+    check(all(isinstance(v, dict) and ("lines" in v or "lines" in v.get("pattern", {}))
+              for v in ldoc["styles"].values()), "every style has lines")
     result = bpy.ops.render.depict_render(keep_dir=str(keep))
     check(result == {"FINISHED"}, f"the operator finished ({result})")
+    without = np.empty(160 * 120 * 4, dtype=np.float32)
+    bpy.data.images["depict"].pixels.foreach_get(without)
+    dark = lambda p: int((p.reshape(-1, 4)[:, :3].max(axis=1) < 0.05).sum())  # noqa: E731
+    check(dark(with_lines) > dark(without) + 50, f"lines drawn: {dark(with_lines)} dark pixels "
+          f"vs {dark(without)}")
     doc = json.loads((keep / "scene.json").read_text())
     check(doc["styles"] == {"toon": "toon", "hatching": "hatching"}, f"styles {doc['styles']}")
     check(doc["objects"] == [{"match": "Ball/*", "style": "hatching", "layer": 1}],
@@ -230,6 +244,20 @@ def an_images_palette_is_depict_palettes():
     want = depict.palette(str(path))
     got = ["#%02x%02x%02x" % tuple(round(c * 255) for c in col.color) for col in pal.colors]
     check(got == [p.hex for p in want.prototypes], f"palette {got}, depict {[p.hex for p in want.prototypes]}")
+    # Its first colour edited in the palette: the recoloured image is depict recolor's with
+    # that edit.
+    pal.colors[0].color = (0.0, 1.0, 0.0)
+    result = bpy.ops.image.depict_recolor(image="bands")
+    check(result == {"FINISHED"}, f"recolour finished ({result})")
+    out = bpy.data.images["bands recoloured"]
+    px = np.empty(60 * 20 * 4, dtype=np.float32)
+    out.pixels.foreach_get(px)
+    ours = px.reshape(20, 60, 4)[::-1]
+    addon = sys.modules["depict_addon"]
+    picture = addon._image_as_depict(depict, img)
+    expect = depict.recolor(picture, depict.palette(picture), edits=["1:hex=#00ff00"])
+    diff = float(np.abs(ours - expect.to_numpy("float32", "linear")).max())
+    check(diff < 1e-6, f"the recoloured image is depict recolor's (largest difference {diff})")
 
 
 @test
