@@ -281,14 +281,16 @@ int run_render(const RenderOptions& given_options, Common& common) {
         throw InputError("--lights " + o.lights +
                          ": give style (the style's lights) or file (the "
                          "mesh file's)");
-    auto check_report = [&](const scene::Style& s) {
-        if (!o.report.empty() && !render::is_pattern_renderer(s.shading) &&
-            !render::is_painterly_renderer(s.shading))
+    auto measures = [](const scene::Style& s) {
+        return render::is_pattern_renderer(s.shading) || render::is_painterly_renderer(s.shading);
+    };
+    auto check_report = [&](bool measured) {
+        if (!o.report.empty() && !measured)
             throw InputError(
                 "--report measures the sliding of dynamic patterns or the strokes of a painting: "
                 "it needs a halftone, hatching, paper or painterly style");
     };
-    if (!doc) check_report(style);  // a scene's objects have their styles once it is read
+    if (!doc) check_report(measures(style));  // a scene's objects have theirs once it is read
     if (!(std::abs(o.light_orbit) <= 36000.0f))
         throw InputError("--light-orbit must be a number of degrees in [-36000, 36000]");
     if (!(o.crease >= 0.0f && o.crease <= 180.0f))
@@ -319,16 +321,8 @@ int run_render(const RenderOptions& given_options, Common& common) {
     if (!several) style = assignment.styles.front();
     // --report: each style's that measures something (patterns' sliding, painterly strokes).
     std::vector<bool> reported;
-    for (const auto& s : assignment.styles)
-        reported.push_back(render::is_pattern_renderer(s.shading) ||
-                           render::is_painterly_renderer(s.shading));
-    if (several) {
-        if (!o.report.empty() &&
-            std::find(reported.begin(), reported.end(), true) == reported.end())
-            check_report(style);  // none of the scene's styles: the same message
-    } else {
-        check_report(style);
-    }
+    for (const auto& s : assignment.styles) reported.push_back(measures(s));
+    check_report(std::find(reported.begin(), reported.end(), true) != reported.end());
     const std::vector<std::string> passes =
         o.passes.empty() ? std::vector<std::string>{}
                          : render::select_passes(o.passes, render::pass_names(style));
@@ -378,7 +372,6 @@ int run_render(const RenderOptions& given_options, Common& common) {
                                      "frame (--on {}): end the range before a key frame",
                                      saved_at, timing.describe()));
     gl::Context& ctx = gl::headless_context();
-    if (!several) assignment.styles.front() = style;
     render::SceneRenderer sequence(m, assignment, common.seed, width, height, shot, timing);
     const int replayed = sequence.start_at(range.first, o.load_state);
     Progress progress("render " + fs::path(o.mesh).filename().string(),

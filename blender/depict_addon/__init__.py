@@ -87,6 +87,11 @@ def _style_value(style):
     return style
 
 
+def _renderable(o):
+    """Whether the object draws: geometry (a mesh, or what evaluates to one) and visible."""
+    return o.type in {"MESH", "CURVE", "SURFACE", "META", "FONT"} and o.visible_get()
+
+
 def _picture_size(scene):
     r = scene.render
     pct = r.resolution_percentage / 100.0
@@ -111,8 +116,7 @@ def export_scene(context, folder, animation=False, lines=False, line_width=1.5):
     folder = pathlib.Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     gltf = folder / "scene.gltf"
-    meshes = [o for o in scene.objects if o.type in {"MESH", "CURVE", "SURFACE", "META", "FONT"}
-              and o.visible_get()]
+    meshes = [o for o in scene.objects if _renderable(o)]
     if not meshes:
         raise RuntimeError("the scene has no visible mesh to render")
     if scene.camera is None:
@@ -234,10 +238,7 @@ class DEPICT_OT_render(bpy.types.Operator):
                         os.makedirs(os.path.dirname(out) or ".", exist_ok=True)
                         f.write(out)
                     self.report({"INFO"}, f"depict: wrote {len(frames)} frame(s) to {out}")
-        except (RuntimeError, OSError) as e:
-            self.report({"ERROR"}, f"depict: {e}")
-            return {"CANCELLED"}
-        except Exception as e:  # depict.Error and the rest: a report, never a crash
+        except Exception as e:  # depict.Error, OSError and the rest: a report, never a crash
             self.report({"ERROR"}, f"depict: {e}")
             return {"CANCELLED"}
         for area in context.screen.areas if context.screen else []:
@@ -288,7 +289,7 @@ def scene_mesh(context, depict):
     verts, faces, ids, names = [], [], [], []
     base = 0
     for o in context.scene.objects:
-        if o.type not in {"MESH", "CURVE", "SURFACE", "META", "FONT"} or not o.visible_get():
+        if not _renderable(o):
             continue
         ev = o.evaluated_get(depsgraph)
         me = ev.to_mesh()
