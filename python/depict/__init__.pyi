@@ -46,7 +46,10 @@ def read_image(path: Path) -> Image: ...
 class Mesh:
     def __init__(self, vertices: ArrayLike, faces: ArrayLike,
                  normals: ArrayLike | None = None, object_ids: ArrayLike | None = None,
-                 object_names: list[str] | None = None) -> None: ...
+                 object_names: list[str] | None = None,
+                 materials: list[dict[str, Any]] | None = None,
+                 object_materials: Sequence[int] | None = None,
+                 lights: list[dict[str, Any]] | None = None) -> None: ...
     @staticmethod
     def load(path: str, max_triangles: int = 50_000_000, timeout: float = 10.0) -> Mesh: ...
     @property
@@ -83,12 +86,13 @@ def render(mesh: Mesh | Path, style: Style = "toon", *, size: tuple[int, int] = 
            color: Literal["style", "material", "tint"] | None = None,
            lights: Literal["style", "file"] = "style",
            progress: Progress = None) -> tuple[list[Image], dict[str, Any]]: ...
-def render_scene(scene: Path, *, size: tuple[int, int] | str | None = None,
+def render_scene(scene: Path | dict[str, Any], *, size: tuple[int, int] | str | None = None,
                  camera: Camera | None = None, frames: int | None = None,
                  seed: int | None = None, samples: int = 0,
                  color: Literal["style", "material", "tint"] | None = None,
                  lights: Literal["style", "file"] | None = None,
                  frame_range: tuple[int, int] | str | None = None,
+                 mesh: Mesh | None = None,
                  progress: Progress = None) -> tuple[list[Image], dict[str, Any]]: ...
 def lines(mesh: Mesh | Path, *, size: tuple[int, int] = (800, 600), camera: Camera | None = None,
           frames: int = 1, kinds: str = "all", hidden: Literal["drop", "keep"] = "drop",

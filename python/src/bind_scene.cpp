@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 
 #include "../../apps/depict/cli.h"
 #include "bind.h"
@@ -29,9 +30,120 @@ namespace {
 
 using mesh::TriangleMesh;
 
+// A vector of `n` finite numbers from a Python sequence (`what` names it in errors).
+glm::vec3 vec3_of(const py::handle& o, const std::string& what) {
+    auto d = as_doubles(o, what.c_str());
+    if (d.size() != 3) throw InputError(what + ": expected three numbers");
+    check_finite(d.data(), 3, what.c_str());
+    return {d.data()[0], d.data()[1], d.data()[2]};
+}
+
+// Mesh(materials=[{"name", "color"}], object_materials=[...]): what a file's materials give
+// (the base colour, linear RGB or RGBA) and each object's, as mesh::load_mesh reads them.
+void set_materials(TriangleMesh& m, const py::object& materials,
+                   const py::object& object_materials) {
+    if (materials.is_none() != object_materials.is_none())
+        throw InputError("Mesh: give materials and object_materials together");
+    if (materials.is_none()) return;
+    auto set = std::make_shared<mesh::MaterialSet>();
+    std::size_t i = 0;
+    for (const auto item : materials.cast<py::list>()) {
+        const std::string where = fmt::format("Mesh: materials[{}]", i++);
+        if (!py::isinstance<py::dict>(item))
+            throw InputError(where + ": expected a dict with name and color");
+        mesh::Material mat;
+        for (auto [k, v] : item.cast<py::dict>()) {
+            const std::string key = py::str(k);
+            if (key == "name") {
+                mat.name = py::str(v).cast<std::string>();
+            } else if (key == "color") {
+                auto c = as_doubles(v, (where + ".color").c_str());
+                if (c.size() != 3 && c.size() != 4)
+                    throw InputError(where + ".color: expected 3 or 4 numbers (linear RGB[A])");
+                check_finite(c.data(), static_cast<std::size_t>(c.size()), where.c_str());
+                for (py::ssize_t q = 0; q < c.size(); ++q) {
+                    if (c.data()[q] < 0.0 || c.data()[q] > 1.0)
+                        throw InputError(where + ".color: each component must be in [0, 1]");
+                    mat.base_color[static_cast<int>(q)] = static_cast<float>(c.data()[q]);
+                }
+            } else {
+                throw InputError(where + ": unknown key '" + key + "' (name, color)");
+            }
+        }
+        set->materials.push_back(mat);
+    }
+    const auto ids = object_materials.cast<std::vector<long long>>();
+    if (ids.size() != m.object_names.size())
+        throw InputError(fmt::format("Mesh: {} object_materials for {} objects", ids.size(),
+                                     m.object_names.size()));
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+        if (ids[k] < -1 || ids[k] >= static_cast<long long>(set->materials.size()))
+            throw InputError(
+                fmt::format("Mesh: object_materials[{}] = {} is not a material "
+                            "(0 … {}, or -1 for none)",
+                            k, ids[k], set->materials.size() - 1));
+        m.object_material.push_back(ids[k] < 0 ? mesh::kNoMaterial
+                                               : static_cast<std::uint32_t>(ids[k]));
+    }
+    m.materials = std::move(set);
+}
+
+// Mesh(lights=[{"type", "position", "direction", "color", "inner_cone", "outer_cone",
+// "name"}]): the lights a file would define (depict render's --lights file).
+void set_lights(TriangleMesh& m, const py::object& lights) {
+    if (lights.is_none()) return;
+    std::size_t i = 0;
+    for (const auto item : lights.cast<py::list>()) {
+        const std::string where = fmt::format("Mesh: lights[{}]", i++);
+        if (!py::isinstance<py::dict>(item))
+            throw InputError(where + ": expected a dict with type, position, direction, color");
+        mesh::FileLight l;
+        for (auto [k, v] : item.cast<py::dict>()) {
+            const std::string key = py::str(k);
+            if (key == "type") {
+                const std::string t = py::str(v);
+                if (t == "directional")
+                    l.type = mesh::FileLight::Type::Directional;
+                else if (t == "point")
+                    l.type = mesh::FileLight::Type::Point;
+                else if (t == "spot")
+                    l.type = mesh::FileLight::Type::Spot;
+                else
+                    throw InputError(where + ".type: directional, point or spot, got '" + t + "'");
+            } else if (key == "name") {
+                l.name = py::str(v).cast<std::string>();
+            } else if (key == "position") {
+                l.position = vec3_of(v, where + ".position");
+            } else if (key == "direction") {
+                l.direction = vec3_of(v, where + ".direction");
+                if (glm::length(l.direction) < 1e-9f)
+                    throw InputError(where + ".direction: must not be zero");
+                l.direction = glm::normalize(l.direction);
+            } else if (key == "color") {
+                l.color = vec3_of(v, where + ".color");
+                if (l.color.r < 0.0f || l.color.g < 0.0f || l.color.b < 0.0f)
+                    throw InputError(where + ".color: must not be negative");
+            } else if (key == "inner_cone" || key == "outer_cone") {
+                const float deg = v.cast<float>();
+                if (!(deg >= 0.0f && deg <= 90.0f))
+                    throw InputError(where + "." + key + ": a half-angle in [0, 90] degrees");
+                (key == "inner_cone" ? l.inner_cone_deg : l.outer_cone_deg) = deg;
+            } else {
+                throw InputError(where + ": unknown key '" + key +
+                                 "' (type, name, position, direction, color, inner_cone, "
+                                 "outer_cone)");
+            }
+        }
+        if (l.inner_cone_deg > l.outer_cone_deg)
+            throw InputError(where + ": inner_cone is wider than outer_cone");
+        m.lights.push_back(l);
+    }
+}
+
 TriangleMesh mesh_from_arrays(const py::object& vertices, const py::object& faces,
                               const py::object& normals, const py::object& object_ids,
-                              const py::object& object_names) {
+                              const py::object& object_names, const py::object& materials,
+                              const py::object& object_materials, const py::object& lights) {
     auto v = as_doubles(vertices, "Mesh: vertices");
     if (v.ndim() != 2 || v.shape(1) != 3)
         throw InputError("Mesh: vertices must have shape (N, 3), got " + shape_of(v));
@@ -98,6 +210,8 @@ TriangleMesh mesh_from_arrays(const py::object& vertices, const py::object& face
         m.normals.assign(nv, glm::vec3(0, 0, 1));
         mesh::compute_vertex_normals(m);
     }
+    set_materials(m, materials, object_materials);
+    set_lights(m, lights);
     mesh::validate(m, "Mesh");
     return m;
 }
@@ -189,6 +303,13 @@ cli::CameraOptions camera_options(const py::object& camera, int frames) {
                 (key == "eye"         ? c.pose->eye
                  : key == "direction" ? c.pose->direction
                                       : c.pose->up) = p;
+            } else if (key == "half_height") {
+                // A camera by its pose, orthographic: half the view's height in world units.
+                const float x = v.cast<float>();
+                if (!(x > 0.0f && x < 1e30f))
+                    throw InputError("camera half_height: must be a positive number");
+                if (!c.pose) c.pose = mesh::FileCamera{};
+                c.pose->half_height = x;
             } else if (key == "orthographic") {
                 if (!py::isinstance<py::bool_>(v))
                     throw InputError("camera orthographic: expected True or False");
@@ -196,7 +317,8 @@ cli::CameraOptions camera_options(const py::object& camera, int frames) {
             } else {
                 throw InputError("camera: unknown key '" + key +
                                  "' (view, fov, path, object_motion, camera, orthographic, "
-                                 "animation, fps, animation_start, eye, direction, up)");
+                                 "animation, fps, animation_start, eye, direction, up, "
+                                 "half_height)");
             }
         }
         const py::dict d = camera.cast<py::dict>();
@@ -222,6 +344,10 @@ cli::CameraOptions camera_options(const py::object& camera, int frames) {
             c.pose->direction = glm::normalize(c.pose->direction);
             c.pose->up = glm::normalize(c.pose->up);
             c.pose->fov_y_deg = c.fov;
+            c.pose->orthographic = d.contains("half_height");
+            if (c.pose->orthographic && d.contains("fov"))
+                throw InputError(
+                    "camera: half_height makes the pose orthographic: give fov only without it");
         }
     }
     c.validate();
@@ -401,11 +527,26 @@ py::tuple render_scene(const py::object& path_obj, const py::object& size_obj,
                        const py::object& camera, const py::object& frames_obj,
                        const py::object& seed_obj, int samples, const py::object& color,
                        const py::object& lights_obj, const py::object& frame_range,
-                       const py::object& progress) {
+                       const py::object& mesh_obj, const py::object& progress) {
     const InputsScope inputs;
     const auto t0 = std::chrono::steady_clock::now();
-    if (!is_path(path_obj)) throw InputError("render_scene: expected a scene document's path");
-    const scene::SceneDocument doc = scene::load_scene_document(fspath(path_obj));
+    // The document: a file, or a dict as the file would hold (its files relative to the
+    // working folder); its meshes, or the mesh given (the Blender add-on's evaluated scene).
+    if (!mesh_obj.is_none() && !py::isinstance<TriangleMesh>(mesh_obj))
+        throw InputError("render_scene: mesh must be a depict.Mesh");
+    const bool given_mesh = !mesh_obj.is_none();
+    scene::SceneDocument doc;
+    if (py::isinstance<py::dict>(path_obj)) {
+        const std::string text =
+            py::module_::import("json").attr("dumps")(path_obj).cast<std::string>();
+        doc = scene::parse_scene_document(text, "scene", given_mesh);
+    } else if (is_path(path_obj)) {
+        if (given_mesh)
+            throw InputError("render_scene: mesh= goes with a document given as a dict");
+        doc = scene::load_scene_document(fspath(path_obj));
+    } else {
+        throw InputError("render_scene: expected a scene document's path or a dict");
+    }
     cli::CameraOptions c =
         camera_options(camera, frames_obj.is_none() ? 1 : frames_obj.cast<int>());
     c.frames_given = !frames_obj.is_none();  // else the document's or the animation's
@@ -450,7 +591,9 @@ py::tuple render_scene(const py::object& path_obj, const py::object& size_obj,
         &doc, "", samples, color.is_none() ? "" : py::str(color).cast<std::string>(), "", false);
     c.camera_path();  // a bad path fails before the meshes are read
     TriangleMesh m;
-    {
+    if (given_mesh) {
+        m = mesh_obj.cast<const TriangleMesh&>();
+    } else {
         py::gil_scoped_release release;
         m = scene::load_scene_mesh(doc, {});
     }
@@ -500,6 +643,34 @@ py::tuple render_scene(const py::object& path_obj, const py::object& size_obj,
     return py::make_tuple(out, to_python(report));
 }
 
+// Line workspaces kept between calls: a fresh one per call costs a picture-sized depth and
+// face buffer in new pages each time (a third of a small mesh's frame at 1280x960). A pool,
+// not one workspace, so calls from several Python threads do not wait for each other.
+class WorkspacePool {
+  public:
+    std::unique_ptr<render::lines::LineWorkspace> take() {
+        const std::lock_guard lock(mutex_);
+        if (free_.empty()) return std::make_unique<render::lines::LineWorkspace>();
+        auto w = std::move(free_.back());
+        free_.pop_back();
+        return w;
+    }
+    void give(std::unique_ptr<render::lines::LineWorkspace> w) {
+        const std::lock_guard lock(mutex_);
+        if (free_.size() < kKept) free_.push_back(std::move(w));
+    }
+
+  private:
+    static constexpr std::size_t kKept = 4;
+    std::mutex mutex_;
+    std::vector<std::unique_ptr<render::lines::LineWorkspace>> free_;
+};
+
+WorkspacePool& line_workspaces() {
+    static WorkspacePool pool;
+    return pool;
+}
+
 py::tuple lines(const py::object& mesh_obj, const py::object& size_obj, const py::object& camera,
                 int frames, const std::string& kinds, const std::string& hidden, float crease,
                 float suggestive, float width_px, const py::object& progress) {
@@ -533,7 +704,7 @@ py::tuple lines(const py::object& mesh_obj, const py::object& size_obj, const py
         const scene::Shot shot = shot_opts.shot(m, aspect);
         auto lm = std::make_unique<render::lines::LineMesh>(
             moving ? mesh::posed(m, shot.models(0)) : m, lo);
-        render::lines::LineWorkspace workspace;
+        auto workspace = line_workspaces().take();
         Progress bar("lines", static_cast<std::size_t>(frames));
         for (int i = 0; i < frames; ++i) {
             const scene::Camera cam = shot.camera(i);
@@ -541,12 +712,13 @@ py::tuple lines(const py::object& mesh_obj, const py::object& size_obj, const py
                 lm = std::make_unique<render::lines::LineMesh>(mesh::posed(m, shot.models(i)), lo);
             render::lines::LineStats st;
             out.push_back(
-                render::lines::extract_lines(*lm, cam, width, height, lo, &st, &workspace));
+                render::lines::extract_lines(*lm, cam, width, height, lo, &st, workspace.get()));
             nlohmann::json f = render::lines::stats_json(st);
             f["frame"] = i;
             stats.push_back(f);
             bar.advance();
         }
+        line_workspaces().give(std::move(workspace));
     });
     py::list drawings;
     for (auto& d : out) drawings.append(py::cast(std::move(d)));
@@ -565,10 +737,15 @@ builtin:torus, builtin:cube, builtin:pair, builtin:terrain[:CELLS]; Mesh(vertice
 makes one from arrays (normals computed when not given).)doc")
         .def(py::init(&mesh_from_arrays), py::arg("vertices"), py::arg("faces"),
              py::arg("normals") = py::none(), py::arg("object_ids") = py::none(),
-             py::arg("object_names") = py::none(),
+             py::arg("object_names") = py::none(), py::arg("materials") = py::none(),
+             py::arg("object_materials") = py::none(), py::arg("lights") = py::none(),
              "A mesh from vertices (N×3), faces (M×3 vertex indices, counter-clockwise seen from "
-             "outside), optional normals (N×3), object_ids (one per vertex, 0 … K−1) and "
-             "object_names (K).")
+             "outside), optional normals (N×3), object_ids (one per vertex, 0 … K−1), "
+             "object_names (K), materials (dicts with name and color, linear RGB[A] in [0, 1]: "
+             "a style's \"color\": \"material\" and a scene's material globs use them) with "
+             "object_materials (K indices, -1: none), and lights (dicts with type directional, "
+             "point or spot, position, direction, color, inner_cone, outer_cone in degrees: "
+             "what --lights file takes).")
         .def_static(
             "load",
             [](const std::string& path, long long max_triangles, double timeout) {
@@ -694,9 +871,14 @@ report a dict (per frame: painterly strokes per layer, pattern sliding per objec
           py::arg("size") = py::none(), py::arg("camera") = py::none(),
           py::arg("frames") = py::none(), py::arg("seed") = py::none(), py::arg("samples") = 0,
           py::arg("color") = py::none(), py::arg("lights") = py::none(),
-          py::arg("frame_range") = py::none(), py::arg("progress") = py::none(),
+          py::arg("frame_range") = py::none(), py::arg("mesh") = py::none(),
+          py::arg("progress") = py::none(),
           R"doc(Render a scene document (scene.json: mesh files, a style per object, the shot;
-docs/scenes.md); returns (frames, report).
+docs/scenes.md), or a dict holding what the file would; returns (frames, report).
+
+With mesh (a depict.Mesh: its object names are what the document's globs match, its materials
+and lights what the file's would be) the dict names no "meshes": the Blender add-on's render
+engine hands its evaluated scene over so.
 
 Each keyword left None takes the document's value (else depict render's default); one given
 replaces it, as an option does on the command line: size, camera (a dict as render's; its

@@ -78,23 +78,41 @@ def installs_from_its_zip_and_registers_cleanly():
     check(hasattr(bpy.types.Object, "depict_style"), "registers again")
 
 
-@test
-def two_objects_in_two_styles_render_as_depict_render():
-    scene = clean_scene()
+def two_object_scene(scene):
+    """A UV sphere 'Ball' (hatching, layer 1) and a bevelled cube 'Box' in a red material, a
+    camera and a sun."""
     bpy.ops.mesh.primitive_uv_sphere_add(radius=1.0, location=(-1.3, 0.0, 0.0))
     ball = bpy.context.object
     ball.name = "Ball"
     bpy.ops.mesh.primitive_cube_add(size=1.6, location=(1.3, 0.0, 0.0))
     box = bpy.context.object
     box.name = "Box"
-    box.modifiers.new("bevel", "BEVEL").width = 0.2  # modifiers applied on export
+    box.modifiers.new("bevel", "BEVEL").width = 0.2
+    red = bpy.data.materials.new("Red")
+    red.use_nodes = True
+    red.node_tree.nodes["Principled BSDF"].inputs["Base Color"].default_value = (0.8, 0.05, 0.05, 1)
+    box.data.materials.append(red)
     ball.depict_style = "hatching"
     ball.depict_layer = 1
-    scene.depict_style = "toon"
-    add_camera(scene)
+    cam = add_camera(scene)
     sun = bpy.data.objects.new("Sun", bpy.data.lights.new("Sun", "SUN"))
     scene.collection.objects.link(sun)
     sun.rotation_euler = (0.6, 0.2, 0.3)
+    return ball, box, cam
+
+
+def srgb_of(img, w=160, h=120):
+    px = np.empty(w * h * 4, dtype=np.float32)
+    img.pixels.foreach_get(px)
+    linear = depict.Image.from_numpy(np.ascontiguousarray(px.reshape(h, w, 4)[::-1]), "linear")
+    return linear.to_numpy("float32", "srgb")
+
+
+@test
+def two_objects_in_two_styles_render_as_depict_render():
+    scene = clean_scene()
+    two_object_scene(scene)  # the box's bevel: modifiers applied on export
+    scene.depict_style = "toon"
     keep = OUT / "two"
     # With lines over every style: more dark pixels, and still the CLI's picture of the document.
     lined = OUT / "two_lines"
@@ -130,6 +148,44 @@ def two_objects_in_two_styles_render_as_depict_render():
     # Each object in its style: the hatched ball has ink and paper, the toon box flat bands.
     check(len(np.unique(np.round(want[:, :80, 0], 2))) > len(np.unique(np.round(want[60:, 110:, 0], 2))),
           "the hatched half holds more tones than the toon box")
+
+
+@test
+def the_render_engine_draws_what_the_export_draws():
+    # depict as Blender's render engine (F12): the evaluated scene handed over in memory (no
+    # file) gives the picture the exported scene document gives, to within 2/255 per channel
+    # (float rounding between the glTF export and the handover); the material's colour where
+    # the style takes it; an orthographic camera too; a bad style is an error report.
+    scene = clean_scene()
+    ball, box, cam = two_object_scene(scene)
+    style = OUT / "material-toon.json"
+    style.write_text(json.dumps({"renderer": "toon", "color": "material"}))
+    scene.depict_style = str(style)
+    scene.render.engine = "DEPICT"
+    scene.view_settings.view_transform = "Standard"
+    scene.render.image_settings.file_format = "PNG"
+    scene.render.image_settings.color_mode = "RGBA"
+    for view in ("PERSP", "ORTHO"):
+        cam.data.type = view
+        cam.data.ortho_scale = 6.0
+        result = bpy.ops.render.depict_render()
+        check(result == {"FINISHED"}, f"the operator finished ({result})")
+        want = srgb_of(bpy.data.images["depict"])
+        scene.render.filepath = str(OUT / f"engine_{view}.png")
+        bpy.ops.render.render(write_still=True)
+        got = depict.Image.read(str(OUT / f"engine_{view}.png")).to_numpy("float32", "srgb")
+        diff = float(np.abs(got - want).max())
+        check(diff <= 2.5 / 255, f"{view}: the engine's picture is the export's (largest "
+              f"difference {diff * 255:.1f}/255)")
+        r, g, b = got[60, 120, :3]  # the box's middle
+        check(r > 2 * g and r > 2 * b, f"{view}: the box takes its red material ({r, g, b})")
+        check(len(np.unique(np.round(got[:, :80, 0], 2))) > 4, f"{view}: the ball is hatched")
+    ball.depict_style = "no-such-style"
+    try:
+        bpy.ops.render.render(write_still=False)
+        check(False, "a bad style in the engine raised no error")
+    except RuntimeError as e:
+        check("depict: scene: styles.no-such-style" in str(e), f"the report names it: {e}")
 
 
 @test
@@ -244,6 +300,15 @@ def an_images_palette_is_depict_palettes():
     want = depict.palette(str(path))
     got = ["#%02x%02x%02x" % tuple(round(c * 255) for c in col.color) for col in pal.colors]
     check(got == [p.hex for p in want.prototypes], f"palette {got}, depict {[p.hex for p in want.prototypes]}")
+    sw, want_sw = bpy.data.images.get("depict bands swatch"), want.swatch()
+    check(sw is not None and tuple(sw.size) == (want_sw.width, want_sw.height),
+          "the swatch image is depict's swatch's size")
+    if sw is not None:
+        spx = np.empty(sw.size[0] * sw.size[1] * 4, dtype=np.float32)
+        sw.pixels.foreach_get(spx)
+        spx = spx.reshape(sw.size[1], sw.size[0], 4)[::-1]
+        d = float(np.abs(spx - want_sw.to_numpy("float32", "linear")).max())
+        check(d < 1e-6, f"the swatch image is depict's swatch (largest difference {d})")
     # Its first colour edited in the palette: the recoloured image is depict recolor's with
     # that edit.
     pal.colors[0].color = (0.0, 1.0, 0.0)
@@ -303,6 +368,62 @@ def gp_object(scene, name="sketch"):
     data.materials.append(mat)
     bpy.context.view_layer.objects.active = obj
     return obj
+
+
+@test
+def the_camera_view_plane_is_the_pictures_pixels():
+    # Strokes put through the camera onto a moved Grease Pencil object at depth 6 lie where
+    # Blender's own projection (world_to_camera_view) sees those pixels, at that depth; read
+    # back they are the same pixels; depict simplify on the camera view (epsilon in pixels) is
+    # depict.simplify of those pixels, put back at the strokes' depth.
+    from bpy_extras.object_utils import world_to_camera_view
+    from mathutils import Vector
+    scene = clean_scene()
+    cam = add_camera(scene)
+    addon = sys.modules["depict_addon"]
+    obj = gp_object(scene)
+    obj.location, obj.rotation_euler = (0.5, 1.0, -0.3), (0.2, 0.0, 0.4)
+    bpy.context.view_layer.update()
+    lines = [depict.Stroke([(20, 30), (80, 28), (140, 30)], widths=[2.0, 3.0, 2.0]),
+             depict.Stroke([(22, 33), (138, 32)]), depict.Stroke([(20, 90), (140, 100)])]
+    put = addon.Plane("VIEW", bpy.context, obj)
+    put.depths = [6.0]
+    frame = obj.data.layers.new("strokes").frames.new(scene.frame_current)
+    addon.set_gpencil_strokes(frame, depict.Drawing(strokes=lines), put)
+
+    def seen(fr):  # each point as Blender's camera sees it: pixel (y down) and depth
+        out = []
+        for st in fr.strokes:
+            for p in st.points:
+                v = world_to_camera_view(scene, cam, obj.matrix_world @ Vector(p.co))
+                out.append((v.x * 160, (1 - v.y) * 120, v.z))
+        return np.array(out)
+
+    where = seen(frame)
+    want_px = np.concatenate([np.asarray(s.points) for s in lines])
+    check(np.abs(where[:, :2] - want_px).max() < 1e-3 and np.abs(where[:, 2] - 6).max() < 1e-4,
+          f"the strokes lie where the camera sees their pixels at depth 6 ({where})")
+    back = addon.gpencil_drawing(depict, frame, addon.Plane("VIEW", bpy.context, obj))
+    diff = max(float(np.abs(np.asarray(a.points) - np.asarray(b.points)).max()) +
+               float(np.abs(np.asarray(a.widths) - np.asarray(b.widths)).max())
+               for a, b in zip(back.strokes, lines))
+    check(diff < 1e-3, f"read back, the strokes are the same pixels and widths ({diff})")
+    result = bpy.ops.gpencil.depict_simplify(epsilon=8.0, plane="VIEW")
+    check(result == {"FINISHED"}, f"simplify on the camera view finished ({result})")
+    want = depict.simplify(depict.Drawing(strokes=lines), 8.0).drawing
+    got = addon.gpencil_drawing(depict, frame, addon.Plane("VIEW", bpy.context, obj))
+    check(len(got.strokes) == len(want.strokes) == 2,
+          f"{len(got.strokes)} strokes, depict simplify makes {len(want.strokes)} of 3")
+    worst = max(float(np.abs(np.asarray(a.points) - np.asarray(b.points)).max())
+                for a, b in zip(got.strokes, want.strokes))
+    check(worst < 1e-3, f"the strokes are depict simplify's pixels (worst {worst})")
+    check(np.abs(seen(frame)[:, 2] - 6).max() < 1e-4, "the simplified strokes lie at depth 6")
+    scene.camera = None
+    try:
+        bpy.ops.gpencil.depict_simplify(epsilon=8.0, plane="VIEW")
+        check(False, "the camera view without a camera raised no error")
+    except RuntimeError as e:
+        check("no active camera" in str(e), f"the report says there is no camera: {e}")
 
 
 @test

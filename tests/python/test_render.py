@@ -269,3 +269,82 @@ def test_a_camera_by_its_pose_and_a_mesh_of_objects():
         depict.Mesh(sphere.vertices, sphere.faces, object_names=["a", "b"])
     with pytest.raises(depict.InputError, match="one id per vertex"):
         depict.Mesh(sphere.vertices, sphere.faces, object_ids=[0, 1])
+
+
+def test_a_scene_given_in_memory_is_the_files():
+    # The Blender add-on's render engine: a scene document as a dict and its mesh as arrays.
+    # builtin:pair rebuilt from its own arrays renders as the document naming it, byte for byte.
+    pair = depict.Mesh.load("builtin:pair")
+    rebuilt = depict.Mesh(pair.vertices, pair.faces, normals=pair.normals,
+                          object_ids=pair.object_ids, object_names=pair.object_names)
+    doc = {"styles": {"ink": "hatching", "flat": "toon"}, "style": "flat",
+           "objects": [{"match": "torus", "style": "ink", "layer": 1}], "size": list(SIZE)}
+    want, _ = depict.render_scene(dict(doc, meshes="builtin:pair"))
+    got, report = depict.render_scene(doc, mesh=rebuilt)
+    assert got[0].to_png() == want[0].to_png()
+    assert [o["style"] for o in report["objects"]] == ["ink", "flat"]
+    with pytest.raises(depict.InputError, match="meshes: the scene's mesh is given"):
+        depict.render_scene(dict(doc, meshes="builtin:pair"), mesh=rebuilt)
+    with pytest.raises(depict.InputError, match="meshes: required"):
+        depict.render_scene(doc)
+    with pytest.raises(depict.InputError, match="mesh= goes with a document given as a dict"):
+        depict.render_scene("scene.json", mesh=rebuilt)
+
+
+def two_spheres(**kwargs):
+    sphere = depict.Mesh.load("builtin:sphere")
+    n = len(sphere.vertices)
+    return depict.Mesh(np.concatenate([sphere.vertices - (1.5, 0, 0), sphere.vertices + (1.5, 0, 0)]),
+                       np.concatenate([sphere.faces, sphere.faces + n]),
+                       object_ids=np.repeat([0, 1], n), object_names=["left", "right"], **kwargs)
+
+
+FRONT = {"eye": (0, 0, 8), "direction": (0, 0, -1), "up": (0, 1, 0), "fov": 40}
+
+
+def test_a_meshs_materials_and_lights_from_arrays():
+    # Materials: each sphere in its base colour (color="material"); a material glob picks the
+    # blue one's style.
+    mesh = two_spheres(materials=[{"name": "Red paint", "color": (0.8, 0.05, 0.05)},
+                                  {"name": "Blue paint", "color": (0.05, 0.05, 0.8, 1.0)}],
+                       object_materials=[0, 1])
+    frames, report = depict.render_scene(
+        {"styles": {"flat": "toon", "ink": "hatching"}, "style": "flat",
+         "objects": [{"material": "Blue*", "style": "ink"}]},
+        mesh=mesh, size=(200, 100), camera=FRONT, color="material")
+    assert [o["style"] for o in report["objects"]] == ["flat", "ink"]
+    px = frames[0].to_numpy("float32", "linear")
+    left = px[50, 74, :3]  # the left sphere's centre (17 pixels to the unit at 8, 40°)
+    assert left[0] > 2 * left[2], f"the red sphere is red: {left}"
+    # Lights (what --lights file takes): a directional light travelling toward -x lights the
+    # spheres' +x sides (the picture's right: the camera looks down -z with y up), and back.
+    def sides(direction):
+        m = two_spheres(lights=[{"type": "directional", "direction": direction}])
+        f, _ = depict.render_scene({"style": "lambert"}, mesh=m, size=(200, 100), camera=FRONT,
+                                   lights="file")
+        lum = f[0].to_numpy("float32", "linear")[..., :3].sum(axis=2)
+        return lum[45:55, 60:68].mean(), lum[45:55, 80:88].mean()  # the left sphere's sides
+    west, east = sides((-1, 0, 0))
+    assert east > west + 0.2, (west, east)
+    west, east = sides((1, 0, 0))
+    assert west > east + 0.2, (west, east)
+    with pytest.raises(depict.InputError, match=r"materials\[0\]\.color: each component"):
+        two_spheres(materials=[{"name": "x", "color": (2, 0, 0)}], object_materials=[0, 0])
+    with pytest.raises(depict.InputError, match="1 object_materials for 2 objects"):
+        two_spheres(materials=[{"name": "x", "color": (1, 0, 0)}], object_materials=[0])
+    with pytest.raises(depict.InputError, match="give materials and object_materials together"):
+        two_spheres(materials=[{"name": "x", "color": (1, 0, 0)}])
+    with pytest.raises(depict.InputError, match=r"lights\[0\]\.type: directional, point or spot"):
+        two_spheres(lights=[{"type": "area"}])
+
+
+def test_an_orthographic_camera_by_its_pose():
+    # half_height 2 over 120 pixels: the unit sphere's silhouette is 30 pixels in radius.
+    sphere = depict.Mesh.load("builtin:sphere")
+    cam = {"eye": (0, 0, 5), "direction": (0, 0, -1), "up": (0, 1, 0), "half_height": 2.0}
+    drawings, _ = depict.lines(sphere, size=(160, 120), kinds="silhouette", camera=cam)
+    pts = np.concatenate([s.points for s in drawings[0].strokes])
+    radii = np.hypot(pts[:, 0] - 80, pts[:, 1] - 60)
+    assert abs(radii.mean() - 30) < 0.3 and radii.std() < 0.3, (radii.mean(), radii.std())
+    with pytest.raises(depict.InputError, match="half_height makes the pose orthographic"):
+        depict.lines(sphere, camera=dict(cam, fov=40))

@@ -239,7 +239,8 @@ bool glob_match(const std::string& pattern, const std::string& name) {
     return p == pattern.size();
 }
 
-SceneDocument parse_scene_document(const std::string& text, const std::string& file) {
+SceneDocument parse_scene_document(const std::string& text, const std::string& file,
+                                   bool meshes_given) {
     json j;
     try {
         j = json::parse(text);
@@ -261,14 +262,20 @@ SceneDocument parse_scene_document(const std::string& text, const std::string& f
     SceneDocument d;
     d.file = file;
 
-    if (!j.contains("meshes")) r.fail("meshes", "required: the mesh files of the scene");
-    const json& meshes = j["meshes"];
-    if (meshes.is_array()) {
-        if (meshes.empty()) r.fail("meshes", "must name at least one mesh file");
-        for (std::size_t i = 0; i < meshes.size(); ++i)
-            d.meshes.push_back(read_mesh(r, meshes[i], fmt::format("meshes[{}]", i)));
+    if (meshes_given) {
+        // The caller's mesh stands for the scene: no file to read (load_scene_mesh is not used).
+        if (j.contains("meshes"))
+            r.fail("meshes", "the scene's mesh is given beside the document: name no mesh file");
     } else {
-        d.meshes.push_back(read_mesh(r, meshes, "meshes"));
+        if (!j.contains("meshes")) r.fail("meshes", "required: the mesh files of the scene");
+        const json& meshes = j["meshes"];
+        if (meshes.is_array()) {
+            if (meshes.empty()) r.fail("meshes", "must name at least one mesh file");
+            for (std::size_t i = 0; i < meshes.size(); ++i)
+                d.meshes.push_back(read_mesh(r, meshes[i], fmt::format("meshes[{}]", i)));
+        } else {
+            d.meshes.push_back(read_mesh(r, meshes, "meshes"));
+        }
     }
     std::set<std::string> mesh_names;
     for (std::size_t i = 0; i < d.meshes.size(); ++i)

@@ -79,8 +79,11 @@ const std::vector<std::string>& scene_document_keys(const std::string& where);
 bool is_scene_document(const std::filesystem::path& path);
 
 //! \brief Parse a scene document; the styles are loaded (presets, files relative to the
-//! document, inline documents) and checked. \throw InputError naming the file and JSON path.
-SceneDocument parse_scene_document(const std::string& text, const std::string& file);
+//! document, inline documents) and checked. With `meshes_given` the caller holds the scene's
+//! mesh (Python's render_scene(mesh=), the Blender add-on's render engine) and the document
+//! names none. \throw InputError naming the file and JSON path.
+SceneDocument parse_scene_document(const std::string& text, const std::string& file,
+                                   bool meshes_given = false);
 //! \brief Read and parse the file. \throw InputError.
 SceneDocument load_scene_document(const std::string& file);
 
