@@ -152,6 +152,13 @@ if(DEPICT_HAVE_PYTHON)
             $<TARGET_FILE:depict_cli> ${CMAKE_CURRENT_BINARY_DIR}/blender)
   set_tests_properties(Blender.Addon PROPERTIES LABELS "python;gl" SKIP_RETURN_CODE 77
                        TIMEOUT 300)
+  # Its screenshots (docs/blender.md), made by Blender with its interface drawn under
+  # xvfb-run: each step's window shot, and simplify inking less than the sketch it merged.
+  add_test(NAME Blender.Screenshots
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/screenshots.sh ${CMAKE_BINARY_DIR}/python
+            ${CMAKE_CURRENT_BINARY_DIR}/blender-screenshots)
+  set_tests_properties(Blender.Screenshots PROPERTIES LABELS "python;gl" SKIP_RETURN_CODE 77
+                       TIMEOUT 600)
 endif()
 
 # Palettes at a given size beside the npm peers (bench/palette_quality.sh --check): depict's

@@ -59,6 +59,22 @@ def _import_depict():
                        ", ".join(places) + "): set its folder in the add-on's preferences")
 
 
+def _on_gl_thread(fn, *args, **kwargs):
+    """Run a depict call that draws with OpenGL on the add-on's own thread, and wait for it.
+    depict's headless OpenGL context (EGL) is current on the thread that made it, and a thread
+    has one current context at a time: Blender's interface keeps its own current on the main
+    thread (EGL refuses depict's there: EGL_BAD_ACCESS), and F12 renders on another thread.
+    One thread, kept on the depict module so that it outlives a reload of the add-on."""
+    import concurrent.futures
+    depict = _import_depict()
+    worker = getattr(depict, "_blender_gl_thread", None)
+    if worker is None:
+        worker = concurrent.futures.ThreadPoolExecutor(max_workers=1,
+                                                       thread_name_prefix="depict-gl")
+        depict._blender_gl_thread = worker
+    return worker.submit(fn, *args, **kwargs).result()
+
+
 class DepictPreferences(bpy.types.AddonPreferences):
     bl_idname = __name__
     package_dir: StringProperty(
@@ -242,7 +258,7 @@ class DEPICT_OT_render(bpy.types.Operator):
                 scene = context.scene
                 doc = export_scene(context, folder, animation=self.animation, lines=self.lines,
                                    line_width=self.line_width)
-                frames, report = depict.render_scene(str(doc))
+                frames, report = _on_gl_thread(depict.render_scene, str(doc))
                 # The current frame's picture shown (the range's first when outside it).
                 shown = scene.frame_current - scene.frame_start if self.animation else 0
                 img = _to_blender_image(frames[min(max(shown, 0), len(frames) - 1)], "depict")
@@ -475,7 +491,7 @@ def render_evaluated(depict, depsgraph):
            "seed": scene.depict_seed, "lights": "file" if lights else "style"}
     if _background(scene) is not None:
         doc["background"] = _background(scene)
-    return depict.render_scene(doc, mesh=mesh, camera=camera_pose(scene, y_up=True))
+    return _on_gl_thread(depict.render_scene, doc, mesh=mesh, camera=camera_pose(scene, y_up=True))
 
 
 class DepictRenderEngine(bpy.types.RenderEngine):
