@@ -518,6 +518,20 @@ class DepictRenderEngine(bpy.types.RenderEngine):
         self.end_result(result)
 
 
+def gpencil_object(context, name):
+    """A new Grease Pencil object in the active collection, with a black ink material of its
+    name, made the active object."""
+    data = bpy.data.grease_pencils.new(name)
+    obj = bpy.data.objects.new(name, data)
+    context.collection.objects.link(obj)
+    mat = bpy.data.materials.new(name)
+    bpy.data.materials.create_gpencil_data(mat)
+    mat.grease_pencil.color = (0.0, 0.0, 0.0, 1.0)
+    data.materials.append(mat)
+    context.view_layer.objects.active = obj
+    return obj
+
+
 def lines_to_gpencil(context, drawing, distance=0.0):
     """Put a depict drawing (pixels of the camera's picture) into a Grease Pencil object, each
     point where the camera sees that pixel at `distance` along its view axis (0: the depth of
@@ -529,13 +543,8 @@ def lines_to_gpencil(context, drawing, distance=0.0):
         centres = [np.array(o.matrix_world.translation) for o in scene.objects if o.type == "MESH"]
         centre = np.mean(centres, axis=0) if centres else np.zeros(3)
         distance = max(1e-3, float(view.pixels(centre[None, :])[1][0]))
-    data = bpy.data.grease_pencils.new("depict lines")
-    obj = bpy.data.objects.new("depict lines", data)
-    context.collection.objects.link(obj)
-    mat = bpy.data.materials.new("depict lines")
-    bpy.data.materials.create_gpencil_data(mat)
-    mat.grease_pencil.color = (0.0, 0.0, 0.0, 1.0)
-    data.materials.append(mat)
+    obj = gpencil_object(context, "depict lines")
+    data = obj.data
     layers = {}
     for s in drawing.strokes:
         name = s.category or "lines"

@@ -4,7 +4,8 @@
 # (DEPICT_PYTHONPATH: the depict package's folder). Each step sets the interface up, waits for
 # Blender to draw it, and saves the window: the render panel and engine with depict's picture,
 # the object panel, lines as Grease Pencil over Suzanne, a sketch before and after depict
-# simplify on the camera view, a picture and its palette. Writes OUT_DIR/screenshots.ok when
+# simplify on the camera view, an over-sketch before and after, a pattern fill, a picture and
+# its palette, and the picture recoloured through it. Writes OUT_DIR/screenshots.ok when
 # every step went through.
 import pathlib
 import sys
@@ -30,8 +31,8 @@ def window():
 
 
 def area(kind):
-    """The screen's area of this kind; the largest one is the 3D viewport's at the start."""
-    return next(a for a in window()[1].areas if a.type == kind)
+    """The screen's largest area of this kind."""
+    return max((a for a in window()[1].areas if a.type == kind), key=lambda a: a.width * a.height)
 
 
 def shoot(name, only=None):
@@ -158,14 +159,8 @@ def step_simplify():
         if o.type == "GPENCIL":
             bpy.data.objects.remove(o)
     scene = bpy.context.scene
-    data = bpy.data.grease_pencils.new("sketch")
-    obj = bpy.data.objects.new("sketch", data)
-    scene.collection.objects.link(obj)
-    mat = bpy.data.materials.new("ink")
-    bpy.data.materials.create_gpencil_data(mat)
-    data.materials.append(mat)
-    bpy.context.view_layer.objects.active = obj
-    frame = data.layers.new("strokes").frames.new(scene.frame_current)
+    obj = depict_addon.gpencil_object(bpy.context, "sketch")
+    frame = obj.data.layers.new("strokes").frames.new(scene.frame_current)
     plane = depict_addon.Plane("VIEW", bpy.context, obj)
     plane.depths = [7.0]
     depict_addon.set_gpencil_strokes(frame, sketch(), plane, line_width=30)
@@ -186,6 +181,77 @@ def step_simplify_after():
     ink = [int((a[..., :3].max(axis=2) < 0.5).sum()) for a in (BEFORE[0], after)]
     if not ink[1] < ink[0]:
         raise RuntimeError(f"simplify left {ink[1]} inked pixels of {ink[0]}")
+
+
+def view_strokes(name, layers):
+    """A new Grease Pencil object with these layers ({name: [depict.Stroke]}, in picture
+    pixels) on the camera view at depth 7; the last layer active."""
+    for o in list(bpy.data.objects):
+        if o.type == "GPENCIL":
+            bpy.data.objects.remove(o)
+    obj = depict_addon.gpencil_object(bpy.context, name)
+    for layer_name, strokes in layers.items():
+        layer = obj.data.layers.new(layer_name)
+        plane = depict_addon.Plane("VIEW", bpy.context, obj)
+        plane.depths = [7.0]
+        depict_addon.set_gpencil_strokes(layer.frames.new(bpy.context.scene.frame_current),
+                                         depict.Drawing(strokes=strokes), plane, line_width=30)
+        obj.data.layers.active = layer
+    return obj
+
+
+def wave(x0, x1, y, amplitude, n=40, bump=0.0):
+    """y + amplitude sin((x - 80) / 40) from x0 to x1, less a hump of `bump` pixels at 240."""
+    xs = np.linspace(x0, x1, n)
+    ys = y + amplitude * np.sin((xs - 80) / 40.0) - bump * np.exp(-((xs - 240) / 40.0) ** 2)
+    return depict.Stroke(np.stack([xs, ys], axis=1), widths=np.full(n, 6.0))
+
+
+def step_oversketch():
+    # A wave and a line; the last stroke redraws the wave's middle with a hump.
+    view_strokes("over-sketch", {"strokes": [wave(80, 400, 150, 30), wave(80, 400, 250, 0),
+                                             wave(180, 300, 150, 30, n=20, bump=15)]})
+
+
+def step_oversketch_before():
+    BEFORE[:] = [shoot("blender_oversketch_before.png", area("VIEW_3D"))]
+    with bpy.context.temp_override(window=window()[0]):
+        bpy.ops.gpencil.depict_oversketch(epsilon=20.0, last=1, plane="VIEW")
+    # One wave and the line are left, the wave's middle pulled toward the over-sketch's hump
+    # (its top 15 px above the wave's 127.3 at x = 240): nearer the hump than the old middle.
+    obj = bpy.context.active_object
+    got = depict_addon.gpencil_drawing(depict, obj.data.layers["strokes"].active_frame,
+                                       depict_addon.Plane("VIEW", bpy.context, obj))
+    pts = np.concatenate([np.asarray(st.points) for st in got.strokes])
+    near = lambda x, y: float(np.hypot(pts[:, 0] - x, pts[:, 1] - y).min())  # noqa: E731
+    if not (len(got.strokes) == 2 and near(240, 112.3) < near(240, 127.3) - 2):
+        raise RuntimeError(f"over-sketch: {len(got.strokes)} strokes, {near(240, 112.3):.1f} "
+                           f"px from the hump's top, {near(240, 127.3):.1f} from the old middle")
+
+
+def step_oversketch_after():
+    shoot("blender_oversketch_after.png", area("VIEW_3D"))
+
+
+def step_fill():
+    # A block of hatching (the reference) and a closed region to fill with its pattern; the
+    # scale below the hatching's spacing (9 px), so that each stroke is an element.
+    hatch = [depict.Stroke([(x, y), (x + 14, y - 14)], widths=[4.0, 4.0])
+             for x in range(40, 130, 9) for y in (150, 190, 230)]
+    t = np.linspace(0, 2 * np.pi, 48, endpoint=False)
+    ring = depict.Stroke(np.stack([320 + 100 * np.cos(t), 180 + 100 * np.sin(t)], axis=1),
+                         widths=np.full(48, 6.0), closed=True)
+    view_strokes("pattern", {"reference": hatch, "region": [ring]})
+    with bpy.context.temp_override(window=window()[0]):
+        bpy.ops.gpencil.depict_fill_pattern(reference="reference", scale=6.0, seed=2,
+                                            plane="VIEW")
+    made = bpy.context.active_object.data.layers["depict pattern"].active_frame.strokes
+    if len(made) < 20:
+        raise RuntimeError(f"the fill made {len(made)} strokes")
+
+
+def step_fill_shot():
+    shoot("blender_fill_pattern.png", area("VIEW_3D"))
 
 
 def step_palette():
@@ -225,11 +291,24 @@ def step_palette_fit():
 
 def step_palette_shot():
     shoot("blender_palette.png")
+    # The palette's first colour (the paper) moved to a pale blue: depict recolour.
+    bpy.data.palettes["depict painting"].colors[0].color = (0.62, 0.78, 0.95)
+    with bpy.context.temp_override(window=window()[0]):
+        bpy.ops.image.depict_recolor(image="painting")
+    area("IMAGE_EDITOR").spaces.active.image = bpy.data.images["painting recoloured"]
+    if float(np.abs(np.array(bpy.data.images["painting recoloured"].pixels[:]) -
+                    np.array(bpy.data.images["painting"].pixels[:])).max()) < 0.1:
+        raise RuntimeError("the recoloured picture is the picture")
+
+
+def step_recolor_shot():
+    shoot("blender_recolor.png")
 
 
 STEPS = [step_render, step_render_shot, step_object, step_object_shot, step_lines,
          step_lines_shot, step_simplify, step_simplify_before, step_simplify_after,
-         step_palette, step_palette_fit, step_palette_shot]
+         step_oversketch, step_oversketch_before, step_oversketch_after, step_fill,
+         step_fill_shot, step_palette, step_palette_fit, step_palette_shot, step_recolor_shot]
 FAILED = []
 
 

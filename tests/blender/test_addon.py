@@ -325,6 +325,10 @@ def an_images_palette_is_depict_palettes():
     check(diff < 1e-6, f"the recoloured image is depict recolor's (largest difference {diff})")
 
 
+def gp_object(scene, name="sketch"):
+    return sys.modules["depict_addon"].gpencil_object(bpy.context, name)
+
+
 @test
 def simplifying_a_grease_pencil_layer_is_depict_simplify():
     # A shared sketch (beside the checkout, as CI has it) drawn as a Grease Pencil layer in the
@@ -336,16 +340,10 @@ def simplifying_a_grease_pencil_layer_is_depict_simplify():
         return
     scene = clean_scene()
     sketch = depict.Drawing.read(str(files[0]))
-    data = bpy.data.grease_pencils.new("sketch")
-    obj = bpy.data.objects.new("sketch", data)
-    scene.collection.objects.link(obj)
-    mat = bpy.data.materials.new("ink")
-    bpy.data.materials.create_gpencil_data(mat)
-    data.materials.append(mat)
+    data = gp_object(scene).data
     frame = data.layers.new("strokes").frames.new(scene.frame_current)
     addon = sys.modules["depict_addon"]
     addon.set_gpencil_strokes(frame, sketch, "XZ")
-    bpy.context.view_layer.objects.active = obj
     eps = 8.0
     result = bpy.ops.gpencil.depict_simplify(epsilon=eps, plane="XZ")
     check(result == {"FINISHED"}, f"the operator finished ({result})")
@@ -357,17 +355,6 @@ def simplifying_a_grease_pencil_layer_is_depict_simplify():
     worst = max((float(np.abs(np.asarray(a.points) - np.asarray(b.points)).max())
                  for a, b in zip(got.strokes, want.strokes)), default=0.0)
     check(worst < 1e-3, f"the strokes are depict simplify's (worst {worst})")
-
-
-def gp_object(scene, name="sketch"):
-    data = bpy.data.grease_pencils.new(name)
-    obj = bpy.data.objects.new(name, data)
-    scene.collection.objects.link(obj)
-    mat = bpy.data.materials.new("ink")
-    bpy.data.materials.create_gpencil_data(mat)
-    data.materials.append(mat)
-    bpy.context.view_layer.objects.active = obj
-    return obj
 
 
 @test
