@@ -91,6 +91,18 @@ def step_render():
     scene = scene_setup()
     with bpy.context.temp_override(window=window()[0]):
         bpy.ops.render.depict_render(lines=True)
+        # The engine too, with Blender's interface up (its OpenGL context current here).
+        scene.render.dither_intensity = 0.0  # Blender dithers 8-bit output by default
+        scene.render.filepath = str(OUT / "engine.png")
+        bpy.ops.render.render(write_still=True)
+    engine = depict.Image.read(str(OUT / "engine.png")).to_numpy("float32", "srgb")
+    px = np.empty(W * H * 4, dtype=np.float32)
+    bpy.data.images["depict"].pixels.foreach_get(px)
+    op = depict.Image.from_numpy(np.ascontiguousarray(px.reshape(H, W, 4)[::-1]), "linear")
+    diff = float(np.abs(engine - op.to_numpy("float32", "srgb")).max())
+    (OUT / "engine.png").unlink()
+    if diff > 2.0 / 255:  # a level of rounding, as test_addon.py allows
+        raise RuntimeError(f"the engine's picture differs from the operator's by {diff * 255:.1f}/255")
     props = area("PROPERTIES")
     props.spaces.active.context = "RENDER"
     view = area("VIEW_3D")

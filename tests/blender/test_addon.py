@@ -154,8 +154,9 @@ def two_objects_in_two_styles_render_as_depict_render():
 def the_render_engine_draws_what_the_export_draws():
     # depict as Blender's render engine (F12): the evaluated scene handed over in memory (no
     # file) gives the picture the exported scene document gives, to within 2/255 per channel
-    # (float rounding between the glTF export and the handover); the material's colour where
-    # the style takes it; an orthographic camera too; a bad style is an error report.
+    # (float rounding between the glTF export and the handover; Blender's dither off); the
+    # material's colour where the style takes it; an orthographic camera too; a bad style is an
+    # error report.
     scene = clean_scene()
     ball, box, cam = two_object_scene(scene)
     style = OUT / "material-toon.json"
@@ -165,6 +166,7 @@ def the_render_engine_draws_what_the_export_draws():
     scene.view_settings.view_transform = "Standard"
     scene.render.image_settings.file_format = "PNG"
     scene.render.image_settings.color_mode = "RGBA"
+    scene.render.dither_intensity = 0.0  # Blender dithers 8-bit output by default
     for view in ("PERSP", "ORTHO"):
         cam.data.type = view
         cam.data.ortho_scale = 6.0
@@ -175,7 +177,8 @@ def the_render_engine_draws_what_the_export_draws():
         bpy.ops.render.render(write_still=True)
         got = depict.Image.read(str(OUT / f"engine_{view}.png")).to_numpy("float32", "srgb")
         diff = float(np.abs(got - want).max())
-        check(diff <= 2.5 / 255, f"{view}: the engine's picture is the export's (largest "
+        print(f"  {view}: the engine and the export differ by at most {diff * 255:.1f}/255")
+        check(diff <= 2.0 / 255, f"{view}: the engine's picture is the export's (largest "
               f"difference {diff * 255:.1f}/255)")
         r, g, b = got[60, 120, :3]  # the box's middle
         check(r > 2 * g and r > 2 * b, f"{view}: the box takes its red material ({r, g, b})")
