@@ -5,10 +5,13 @@
 // cost of the materials beside the plain frame. The file's animation: evaluating the keys of
 // Collada/anims_with_full_rotations_between_keys.DAE (64 nested nodes) for a frame, beside the
 // toon frame of the posed boxes at 1280×960 (the evaluation, the poses' upload and the draw).
+// Skinning a 100K-vertex mesh for a frame, beside the toon frame of the same mesh.
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
 
 #include <filesystem>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <memory>
 
 #include "depict/gl/context.h"
@@ -144,6 +147,84 @@ void BM_Toon_NestedBoxes_AnimatedDraw(benchmark::State& state) {
     }
 }
 
+// Skinning: the 200K-triangle terrain (101K vertices) on two bones — the second, at the
+// terrain's middle, turning about its axis — each vertex weighted by where it lies across the
+// middle. /0 the animation's deformation of a frame (morph-free linear blend skinning of
+// positions and normals, each object's fitted similarity and its vertices in that frame), /1
+// that and the vertices' upload and the toon draw, beside BM_Toon_Terrain200K_Draw.
+struct Skinned {
+    mesh::TriangleMesh mesh;
+    std::unique_ptr<gl::MeshBuffer> gpu;
+    std::unique_ptr<scene::FileAnimation> animation;
+    scene::Camera cam;
+};
+
+Skinned* skinned() {
+    static std::unique_ptr<Skinned> s;
+    if (s) return s.get();
+    gl::headless_context();
+    s = std::make_unique<Skinned>();
+    s->mesh = mesh::make_terrain(317);
+    const mesh::Bounds b = s->mesh.bounds();
+    const float mid = b.center().x, half = 0.5f * (b.max.x - b.min.x);
+    auto graph = std::make_shared<mesh::NodeGraph>();
+    mesh::Node root, joint;
+    root.name = "root";
+    joint.name = "joint";
+    joint.parent = 0;
+    joint.translation = glm::vec3(mid, 0.0f, 0.0f);
+    joint.local = glm::translate(glm::mat4(1.0f), joint.translation);
+    graph->nodes = {root, joint};
+    graph->object_node = {-1};
+    mesh::NodeAnimation turn;
+    turn.name = "turn";
+    mesh::NodeKeys k;
+    k.node = 1;
+    k.rotation_times = {0.0, 1.0, 2.0};
+    k.rotations = {glm::quat(1, 0, 0, 0), glm::angleAxis(0.6f, glm::vec3(0, 0, 1)),
+                   glm::quat(1, 0, 0, 0)};
+    turn.duration = 2.0;
+    turn.channels = {k};
+    graph->animations = {turn};
+    s->mesh.nodes = graph;
+    auto d = std::make_shared<mesh::Deformation>();
+    d->base = s->mesh.positions;
+    d->bone_node = {0, 1};
+    d->bone_offset = {glm::mat4(1.0f), glm::inverse(joint.local)};
+    for (const glm::vec3& p : s->mesh.positions) {
+        const float w = glm::clamp(0.5f + (p.x - mid) / half, 0.0f, 1.0f);
+        d->joints.emplace_back(0, 1, 0, 0);
+        d->weights.emplace_back(1.0f - w, w, 0.0f, 0.0f);
+    }
+    s->mesh.deformation = d;
+    s->gpu = std::make_unique<gl::MeshBuffer>(s->mesh);
+    s->animation = std::make_unique<scene::FileAnimation>(
+        graph, 0, 24.0, 0.0, std::make_shared<mesh::TriangleMesh>(s->mesh));
+    s->cam = scene::frame_model(s->mesh, 1280.0f / 960.0f);
+    return s.get();
+}
+
+void BM_Skin_Terrain100K(benchmark::State& state) {
+    Skinned* s = skinned();
+    const bool draw = state.range(0) != 0;
+    const scene::Style style = scene::load_style("toon");
+    const render::ToonShading sh = render::toon_shading_from_style(style);
+    render::ToonRenderer r;
+    int frame = 1;
+    for (auto _ : state) {
+        // A new time each frame: nothing cached.
+        const auto pose = s->animation->deformed(s->animation->time(frame++ % 48));
+        benchmark::DoNotOptimize(pose->local.data());
+        if (draw) {
+            s->gpu->update_vertices(pose->local, pose->local_normals);
+            r.poses().set(pose->fits);
+            r.draw(*s->gpu, s->cam, style, sh, 1280, 960);
+            glFinish();
+        }
+    }
+    state.counters["vertices"] = static_cast<double>(s->mesh.vertex_count());
+}
+
 // A scene of styles per object (render/scene_renderer.h) on the milk truck at 1280×960, each
 // frame read back: 0 the toon style alone, 1 hatching alone, 2 toon for the body and hatching
 // for the wheels (both styles drawn, the coverage pass and the composite). The scene's own
@@ -180,6 +261,7 @@ void BM_Scene_MilkTruck_Frame(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Animation_NestedBoxes_Eval)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Skin_Terrain100K)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Scene_MilkTruck_Frame)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Toon_NestedBoxes_AnimatedDraw)
     ->Arg(0)

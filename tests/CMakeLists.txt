@@ -47,6 +47,7 @@ depict_test_runner(depict_tests ""
   scene/camera_test.cpp
   scene/camera_path_test.cpp
   scene/animation_test.cpp
+  scene/deform_test.cpp
   scene/object_motion_test.cpp
   scene/style_test.cpp
   scene/style_schema_test.cpp
@@ -136,7 +137,7 @@ endif()
 # the package was built for, importing it from the build tree; DEPICT_CLI is the built depict
 # the tests compare with. Label python; the render tests need GL too.
 if(DEPICT_HAVE_PYTHON)
-  foreach(name color image styles render drawing palette docs dask)
+  foreach(name color image styles render deform drawing palette docs dask)
     add_test(NAME Python.${name}
       COMMAND ${DEPICT_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
               ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py
@@ -145,7 +146,7 @@ if(DEPICT_HAVE_PYTHON)
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;DEPICT_CLI=$<TARGET_FILE:depict_cli>;PYTHONDONTWRITEBYTECODE=1"
       LABELS python TIMEOUT 600)
   endforeach()
-  set_tests_properties(Python.render Python.docs Python.dask PROPERTIES LABELS "python;gl")
+  set_tests_properties(Python.render Python.deform Python.docs Python.dask PROPERTIES LABELS "python;gl")
   # The Blender add-on (blender/depict_addon) in Blender itself: skipped without Blender.
   add_test(NAME Blender.Addon
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender/run.sh ${CMAKE_BINARY_DIR}/python

@@ -324,8 +324,29 @@ mesh::TriangleMesh swept(const mesh::TriangleMesh& mesh, const scene::FileAnimat
     mesh::TriangleMesh out;
     for (int i = 0; i < frames; ++i) {
         const std::vector<glm::mat4> models = animation.object_models(animation.time(i));
+        // A deforming object's box where its vertices are (its fitted similarity's box of the
+        // rest need not hold them).
+        const auto pose = animation.deformed(animation.time(i));
+        std::vector<mesh::Bounds> deformed(boxes.size());
+        std::vector<char> seen(boxes.size(), 0);
+        if (pose && pose->world.size() == mesh.positions.size())
+            for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+                const std::uint32_t k = v < mesh.vertex_object.size() ? mesh.vertex_object[v] : 0;
+                if (k >= deformed.size() || !pose->deforms[k]) continue;
+                const glm::vec3& p = pose->world[v];
+                deformed[k].min = seen[k] ? glm::min(deformed[k].min, p) : p;
+                deformed[k].max = seen[k] ? glm::max(deformed[k].max, p) : p;
+                seen[k] = 1;
+            }
         for (std::size_t k = 0; k < boxes.size(); ++k)
             for (int c = 0; c < 8; ++c) {
+                if (pose && k < pose->deforms.size() && pose->deforms[k]) {
+                    const mesh::Bounds& b = deformed[k];
+                    out.positions.emplace_back((c & 1) ? b.max.x : b.min.x,
+                                               (c & 2) ? b.max.y : b.min.y,
+                                               (c & 4) ? b.max.z : b.min.z);
+                    continue;
+                }
                 const glm::vec3 p((c & 1) ? boxes[k].max.x : boxes[k].min.x,
                                   (c & 2) ? boxes[k].max.y : boxes[k].min.y,
                                   (c & 4) ? boxes[k].max.z : boxes[k].min.z);
@@ -359,10 +380,14 @@ scene::Shot CameraOptions::shot(const mesh::TriangleMesh& mesh, float aspect,
     scene::Shot s;
     s.frames = frames;
     s.path = camera_path(light_orbit_deg != 0.0f);
+    // A deforming mesh's animation skins and morphs this mesh (its vertices as the renderers
+    // hold them, crease splits included).
+    const std::shared_ptr<const scene::FileAnimation> played =
+        file_animation ? file_animation->deforming(mesh) : nullptr;
     // The extent swept once, for the framing and the clip planes (the mesh when nothing is keyed).
     mesh::TriangleMesh sweep;
-    if (file_animation) sweep = swept(mesh, *file_animation, frames);
-    const mesh::TriangleMesh& extent = file_animation ? sweep : mesh;
+    if (played) sweep = swept(mesh, *played, frames);
+    const mesh::TriangleMesh& extent = played ? sweep : mesh;
     s.base = framed(*this, mesh, extent, aspect);
     s.radius = extent.bounding_radius();
     s.model_centre = extent.bounds().center();
@@ -370,7 +395,7 @@ scene::Shot CameraOptions::shot(const mesh::TriangleMesh& mesh, float aspect,
     s.motion = a.motion;
     s.centres = a.centres;
     s.light_orbit_deg = light_orbit_deg;
-    s.animation = file_animation;
+    s.animation = played;
     if (!camera.empty() && file_animation)
         s.file_camera = mesh.cameras[file_camera_index(mesh, camera)];
     return s;

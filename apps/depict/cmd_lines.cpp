@@ -77,7 +77,7 @@ int run_lines(const LinesOptions& given_options, const Common& common) {
     const bool moving = !camera.object_animation(m).empty();
     const auto tp = std::chrono::steady_clock::now();
     auto lm =
-        std::make_unique<render::lines::LineMesh>(moving ? mesh::posed(m, shot.models(0)) : m, lo);
+        std::make_unique<render::lines::LineMesh>(moving ? shot.posed(m, 0) : m, lo);
     const double prep_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
     log::verbose("{}: {} triangles, {} crease edges; curvature in {:.3f} s", o.mesh,
@@ -93,7 +93,7 @@ int run_lines(const LinesOptions& given_options, const Common& common) {
         const auto te = std::chrono::steady_clock::now();
         // Objects moving (the file's keys, --object-motion): the mesh as posed in this frame.
         if (moving && i > 0)
-            lm = std::make_unique<render::lines::LineMesh>(mesh::posed(m, shot.models(i)), lo);
+            lm = std::make_unique<render::lines::LineMesh>(shot.posed(m, i), lo);
         drawing::Drawing d =
             render::lines::extract_lines(*lm, cam, width, height, lo, &st, &workspace);
         extract_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();

@@ -20,6 +20,7 @@
 #include "depict/render/sequence.h"
 #include "depict/render/style_renderer.h"
 #include "depict/render/toon/toon_texture.h"
+#include "depict/scene/animation.h"
 #include "depict/scene/camera_path.h"
 #include "depict/scene/scene_document.h"
 #include "depict/scene/style.h"
@@ -702,14 +703,13 @@ py::tuple lines(const py::object& mesh_obj, const py::object& size_obj, const py
         const bool moving = !shot_opts.object_animation(m).empty();
         const float aspect = static_cast<float>(width) / static_cast<float>(height);
         const scene::Shot shot = shot_opts.shot(m, aspect);
-        auto lm = std::make_unique<render::lines::LineMesh>(
-            moving ? mesh::posed(m, shot.models(0)) : m, lo);
+        auto lm = std::make_unique<render::lines::LineMesh>(moving ? shot.posed(m, 0) : m, lo);
         auto workspace = line_workspaces().take();
         Progress bar("lines", static_cast<std::size_t>(frames));
         for (int i = 0; i < frames; ++i) {
             const scene::Camera cam = shot.camera(i);
             if (moving && i > 0)
-                lm = std::make_unique<render::lines::LineMesh>(mesh::posed(m, shot.models(i)), lo);
+                lm = std::make_unique<render::lines::LineMesh>(shot.posed(m, i), lo);
             render::lines::LineStats st;
             out.push_back(
                 render::lines::extract_lines(*lm, cam, width, height, lo, &st, workspace.get()));
@@ -823,6 +823,30 @@ makes one from arrays (normals computed when not given).)doc")
                 return out;
             },
             "The cameras the file defines (the names camera={'camera': NAME} takes), as dicts.")
+        .def_property_readonly(
+            "deforms", [](const TriangleMesh& t) { return t.deformation != nullptr; },
+            "Whether the file skins (bones) or morphs (targets) the mesh's vertices.")
+        .def(
+            "at",
+            [](const TriangleMesh& t, double time, const py::object& animation) {
+                const InputsScope inputs;
+                if (!std::isfinite(time)) throw InputError("at: time must be a finite number");
+                const std::string which = py::str(animation).cast<std::string>();
+                // The animation as depict render --animation plays it, at `time` itself.
+                const scene::FileAnimation played(
+                    t.nodes, scene::find_animation(t, which), 1.0, 0.0,
+                    t.deformation ? std::make_shared<TriangleMesh>(t) : nullptr);
+                TriangleMesh shape = t;
+                if (const auto pose = played.deformed(time))
+                    shape.positions = pose->local, shape.normals = pose->local_normals;
+                TriangleMesh out = mesh::posed(shape, played.object_models(time));
+                out.nodes = nullptr;  // a still: nothing left to play
+                return out;
+            },
+            py::arg("time"), py::arg("animation") = 0,
+            "The mesh where the file's animation (a name or an index) puts it at `time` seconds "
+            "(the file's frames when it states no rate): its nodes' keys, skinning and morph "
+            "targets applied, as depict render --animation draws that time; a still mesh.")
         .def_property_readonly("vertex_count", &TriangleMesh::vertex_count)
         .def_property_readonly("triangle_count", &TriangleMesh::triangle_count)
         .def_property_readonly("bounding_radius", &TriangleMesh::bounding_radius)

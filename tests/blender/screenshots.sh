@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Blender.Screenshots: the add-on's screenshots (screenshots.py) made by Blender with its
-# interface drawn on a virtual display (xvfb-run), into OUT (docs/images refreshes the docs').
+# interface drawn on a virtual display (xvfb-run), into OUT (docs/images/blender refreshes the
+# docs'; the gallery's --docs-check leaves that folder to this).
 # Skipped (exit 77) without Blender or xvfb-run. Usage: screenshots.sh PYTHON_PACKAGE_DIR OUT
 set -euo pipefail
 for tool in blender xvfb-run; do

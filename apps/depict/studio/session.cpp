@@ -340,7 +340,11 @@ drawing::Drawing Session::lines_drawing(unsigned kinds) const {
     render::lines::LineOptions lo;
     lo.kinds = kinds;
     const std::vector<glm::mat4> models = setup_.objects.at_frame(frame_, setup_.frames);
-    const render::lines::LineMesh lm(models.empty() ? mesh_ : mesh::posed(mesh_, models), lo);
+    const auto pose = setup_.shot.deformed(frame_);
+    mesh::TriangleMesh shape = mesh_;
+    if (pose && pose->local.size() == shape.positions.size())
+        shape.positions = pose->local, shape.normals = pose->local_normals;
+    const render::lines::LineMesh lm(models.empty() ? shape : mesh::posed(shape, models), lo);
     return render::lines::extract_lines(lm, camera_at(frame_), setup_.width, setup_.height, lo);
 }
 
@@ -375,6 +379,14 @@ void Session::draw_frame(int i) {
     }
     const scene::Camera cam = camera_at(i);
     const std::vector<glm::mat4> models = setup_.objects.at_frame(i, setup_.frames);
+    // A deforming mesh: this frame's vertices to every renderer (as the CLI's sequence does).
+    const auto pose = setup_.shot.deformed(i);
+    if (pose) {
+        renderer_->set_vertices(pose->local, pose->local_normals);
+        for (std::size_t k = 0; k < others_.size(); ++k)
+            if (k != current_ && others_[k])
+                others_[k]->set_vertices(pose->local, pose->local_normals);
+    }
     if (!composited()) {
         picture_ = renderer_->frame(cam, models, style_);
     } else {
@@ -391,6 +403,7 @@ void Session::draw_frame(int i) {
         const int halo = assignment_.halo_px > 0
                              ? assignment_.halo_px
                              : render::default_halo_px(setup_.width, setup_.height);
+        if (pose) coverage_->set_vertices(pose->local, pose->local_normals);
         picture_ =
             render::composite_styles(pictures, coverage_->draw(cam, models), assignment_, halo);
     }

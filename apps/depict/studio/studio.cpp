@@ -533,6 +533,7 @@ int run_studio(const StudioOptions& given_options, const CLI::App& sub, const Co
         setup.objects = camera.object_animation(m);
         const float aspect = static_cast<float>(width) / static_cast<float>(height);
         setup.shot = camera.shot(m, aspect);
+        setup.objects.file = setup.shot.animation;  // a deforming mesh's: its fitted models
         setup.base = setup.shot.base;
         if (doc)
             views.scene = std::make_unique<studio::Session>(std::move(m), std::move(assignment),

@@ -78,10 +78,11 @@ MeshBuffer::MeshBuffer(const mesh::TriangleMesh& m)
     glCreateVertexArrays(1, &vao_);
     glCreateBuffers(textured ? 4 : 3, vbo_);
     glCreateBuffers(1, &ibo_);
+    // Vertices and normals may be replaced (update_vertices: a deforming mesh's frames).
     glNamedBufferStorage(vbo_[0], static_cast<GLsizeiptr>(positions.size() * sizeof(glm::vec3)),
-                         positions.data(), 0);
+                         positions.data(), GL_DYNAMIC_STORAGE_BIT);
     glNamedBufferStorage(vbo_[1], static_cast<GLsizeiptr>(normals.size() * sizeof(glm::vec3)),
-                         normals.data(), 0);
+                         normals.data(), GL_DYNAMIC_STORAGE_BIT);
     glNamedBufferStorage(vbo_[2], static_cast<GLsizeiptr>(objects.size() * sizeof(std::uint32_t)),
                          objects.data(), 0);
     glNamedBufferStorage(ibo_, static_cast<GLsizeiptr>(triangles.size() * sizeof(glm::uvec3)),
@@ -107,6 +108,20 @@ MeshBuffer::MeshBuffer(const mesh::TriangleMesh& m)
     glVertexArrayElementBuffer(vao_, ibo_);
     if (m.has_materials()) upload_materials(m);
     check_error("uploading a mesh");
+}
+
+void MeshBuffer::update_vertices(const std::vector<glm::vec3>& positions,
+                                 const std::vector<glm::vec3>& normals) {
+    if (positions.size() != vertices_ || normals.size() != vertices_)
+        throw GlError("MeshBuffer::update_vertices: " + std::to_string(positions.size()) +
+                      " vertices for a mesh of " + std::to_string(vertices_));
+    const std::vector<glm::vec3> p = gathered(positions, source_);
+    const std::vector<glm::vec3> n = gathered(normals, source_);
+    glNamedBufferSubData(vbo_[0], 0, static_cast<GLsizeiptr>(p.size() * sizeof(glm::vec3)),
+                         p.data());
+    glNamedBufferSubData(vbo_[1], 0, static_cast<GLsizeiptr>(n.size() * sizeof(glm::vec3)),
+                         n.data());
+    check_error("updating a mesh's vertices");
 }
 
 // Per object two vec4: the material's colour (linear, straight alpha) and (texture layer or

@@ -30,6 +30,10 @@ class MeshBuffer {
     //! returns the number of objects described (0 without materials: every object white).
     int bind_materials() const;
 
+    //! \brief Replace the vertices and normals (a deforming mesh's frame; as many as the
+    //! mesh's). \throw GlError on another count.
+    void update_vertices(const std::vector<glm::vec3>& positions,
+                         const std::vector<glm::vec3>& normals);
     //! \brief Add (or replace) a per-vertex attribute at `location` (≥ 3): one value per vertex.
     void set_attribute(unsigned location, const std::vector<glm::vec3>& values);
     void set_attribute(unsigned location, const std::vector<float>& values);

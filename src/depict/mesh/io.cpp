@@ -250,7 +250,34 @@ NodeGraph node_graph(const aiScene* scene, std::map<const aiNode*, int>& index) 
             if (!k.positions.empty() || !k.rotations.empty() || !k.scales.empty())
                 anim.channels.push_back(std::move(k));
         }
-        if (!anim.channels.empty()) g.animations.push_back(std::move(anim));
+        // Morph-target weights, by the node whose meshes they blend (assimp names the channel
+        // after the node); a key's targets not given keep weight 0.
+        for (unsigned c = 0; c < an->mNumMorphMeshChannels; ++c) {
+            const aiMeshMorphAnim* ch = an->mMorphMeshChannels[c];
+            const auto found = ch ? by_name.find(ch->mName.C_Str()) : by_name.end();
+            if (found == by_name.end() || ch->mNumKeys == 0) continue;
+            MorphKeys k;
+            k.node = found->second;
+            for (unsigned i = 0; i < ch->mNumKeys; ++i)
+                for (unsigned j = 0; j < ch->mKeys[i].mNumValuesAndWeights; ++j)
+                    k.targets = std::max(k.targets, std::min(ch->mKeys[i].mValues[j] + 1, 64u));
+            for (unsigned i = 0; i < ch->mNumKeys; ++i) {
+                const double t = ch->mKeys[i].mTime * tick;
+                if (!std::isfinite(t) || (!k.times.empty() && !(t > k.times.back()))) continue;
+                k.times.push_back(t);
+                k.weights.resize(k.times.size() * k.targets, 0.0f);
+                for (unsigned j = 0; j < ch->mKeys[i].mNumValuesAndWeights; ++j) {
+                    const unsigned v = ch->mKeys[i].mValues[j];
+                    const double w = ch->mKeys[i].mWeights[j];
+                    if (v < k.targets && std::isfinite(w))
+                        k.weights[(k.times.size() - 1) * k.targets + v] = static_cast<float>(w);
+                }
+            }
+            if (k.targets == 0 || k.times.empty()) continue;
+            anim.duration = std::max(anim.duration, k.times.back());
+            anim.morphs.push_back(std::move(k));
+        }
+        if (!anim.channels.empty() || !anim.morphs.empty()) g.animations.push_back(std::move(anim));
     }
     return g;
 }
@@ -435,6 +462,65 @@ TriangleMesh import_with_assimp(const fs::path& path, std::size_t max_triangles)
     TriangleMesh out;
     std::map<const aiNode*, int> node_index;
     auto graph = std::make_shared<NodeGraph>(node_graph(scene, node_index));
+    Deformation deform;  // the bones and targets of the meshes met, if any
+    struct RawTarget {
+        std::size_t first;  // the object's first vertex
+        Deformation::Target target;
+    };
+    std::vector<RawTarget> targets;
+    auto to_glm = [](const aiMatrix4x4& t) { return glm::transpose(glm::make_mat4(&t.a1)); };
+    // A mesh's bones: each vertex keeps its four heaviest, normalised to sum 1. The offsets
+    // take a stored vertex (placed by the mesh's node, `xf`) back to the mesh's space first.
+    auto read_bones = [&](const aiMesh* m, const aiMatrix4x4& xf, std::size_t base) {
+        const glm::mat4 unplace = glm::inverse(to_glm(xf));
+        deform.joints.resize(base + m->mNumVertices, glm::uvec4(0));
+        deform.weights.resize(base + m->mNumVertices, glm::vec4(0.0f));
+        for (unsigned b = 0; b < m->mNumBones; ++b) {
+            const aiBone* bone = m->mBones[b];
+            const aiNode* node = bone ? scene->mRootNode->FindNode(bone->mName) : nullptr;
+            if (!node) continue;
+            const auto id = static_cast<std::uint32_t>(deform.bone_node.size());
+            deform.bone_node.push_back(node_index.at(node));
+            deform.bone_offset.push_back(to_glm(bone->mOffsetMatrix) * unplace);
+            for (unsigned i = 0; i < bone->mNumWeights; ++i) {
+                const aiVertexWeight& vw = bone->mWeights[i];
+                if (vw.mVertexId >= m->mNumVertices || !(vw.mWeight > 0.0f)) continue;
+                glm::vec4& w = deform.weights[base + vw.mVertexId];
+                int lightest = 0;
+                for (int k = 1; k < 4; ++k)
+                    if (w[k] < w[lightest]) lightest = k;
+                if (vw.mWeight > w[lightest]) {
+                    w[lightest] = vw.mWeight;
+                    deform.joints[base + vw.mVertexId][lightest] = id;
+                }
+            }
+        }
+        for (std::size_t v = base; v < base + m->mNumVertices; ++v) {
+            const float sum = deform.weights[v].x + deform.weights[v].y + deform.weights[v].z +
+                              deform.weights[v].w;
+            if (sum > 0.0f && std::isfinite(sum))
+                deform.weights[v] /= sum;
+            else
+                deform.weights[v] = glm::vec4(0.0f);
+        }
+    };
+    // A mesh's morph targets (assimp holds each target's vertices, not their offsets), the
+    // offsets placed by the mesh's node as its vertices are.
+    auto read_targets = [&](const aiMesh* m, const aiMatrix4x4& xf, std::size_t base,
+                            std::uint32_t obj) {
+        const glm::mat3 place(to_glm(xf));
+        for (unsigned a = 0; a < m->mNumAnimMeshes && a < 64; ++a) {
+            const aiAnimMesh* am = m->mAnimMeshes[a];
+            if (!am || !am->HasPositions() || am->mNumVertices != m->mNumVertices) continue;
+            RawTarget t{base, {obj, a, std::isfinite(am->mWeight) ? am->mWeight : 0.0f, {}}};
+            t.target.delta.reserve(m->mNumVertices);
+            for (unsigned v = 0; v < m->mNumVertices; ++v) {
+                const glm::vec3 d = place * (vec(am->mVertices[v]) - vec(m->mVertices[v]));
+                t.target.delta.push_back(std::isfinite(d.x + d.y + d.z) ? d : glm::vec3(0.0f));
+            }
+            targets.push_back(std::move(t));
+        }
+    };
     std::function<void(const aiNode*, const aiMatrix4x4&)> visit = [&](const aiNode* node,
                                                                        const aiMatrix4x4& parent) {
         aiMatrix4x4 xf = parent * node->mTransformation;
@@ -466,6 +552,8 @@ TriangleMesh import_with_assimp(const fs::path& path, std::size_t max_triangles)
                 else if (!out.attribute.empty())
                     out.attribute.push_back(0.0f);
             }
+            if (m->HasBones()) read_bones(m, xf, base);
+            if (m->mNumAnimMeshes > 0) read_targets(m, xf, base, obj);
             for (unsigned f = 0; f < m->mNumFaces; ++f) {
                 const aiFace& face = m->mFaces[f];
                 if (face.mNumIndices != 3) continue;
@@ -481,6 +569,20 @@ TriangleMesh import_with_assimp(const fs::path& path, std::size_t max_triangles)
         for (unsigned c = 0; c < node->mNumChildren; ++c) visit(node->mChildren[c], xf);
     };
     visit(scene->mRootNode, aiMatrix4x4());
+    if (!deform.bone_node.empty() || !targets.empty()) {
+        deform.base = out.positions;
+        if (!deform.joints.empty()) {
+            deform.joints.resize(out.positions.size(), glm::uvec4(0));
+            deform.weights.resize(out.positions.size(), glm::vec4(0.0f));
+        }
+        for (auto& t : targets) {  // offsets for the whole mesh, 0 off the object
+            std::vector<glm::vec3> delta(out.positions.size(), glm::vec3(0.0f));
+            std::copy(t.target.delta.begin(), t.target.delta.end(), delta.begin() + t.first);
+            t.target.delta = std::move(delta);
+            deform.targets.push_back(std::move(t.target));
+        }
+        out.deformation = std::make_shared<Deformation>(std::move(deform));
+    }
     out.cameras = file_cameras(scene, path);
     for (auto& c : out.cameras)
         if (const aiNode* n = scene->mRootNode->FindNode(c.name.c_str())) c.node = node_index.at(n);
@@ -614,6 +716,29 @@ std::string serialize(const TriangleMesh& m) {
             w.bytes(k.scale_times.data(), k.scale_times.size() * sizeof(double));
             w.bytes(k.scales.data(), k.scales.size() * sizeof(glm::vec3));
         }
+        w.u64(a.morphs.size());
+        for (const auto& k : a.morphs) {
+            w.u64(static_cast<std::uint64_t>(k.node));
+            w.u64(k.targets);
+            w.u64(k.times.size());
+            w.bytes(k.times.data(), k.times.size() * sizeof(double));
+            w.bytes(k.weights.data(), k.weights.size() * sizeof(float));
+        }
+    }
+    const Deformation no_deformation;
+    const Deformation& d = m.deformation ? *m.deformation : no_deformation;
+    w.u64(d.bone_node.size());
+    for (int n : d.bone_node) w.u64(static_cast<std::uint64_t>(n));
+    w.bytes(d.bone_offset.data(), d.bone_offset.size() * sizeof(glm::mat4));
+    w.u64(d.joints.size());
+    w.bytes(d.joints.data(), d.joints.size() * sizeof(glm::uvec4));
+    w.bytes(d.weights.data(), d.weights.size() * sizeof(glm::vec4));
+    w.u64(d.targets.size());
+    for (const auto& t : d.targets) {
+        w.u64(t.object);
+        w.u64(t.index);
+        w.bytes(&t.weight, sizeof t.weight);
+        w.bytes(t.delta.data(), t.delta.size() * sizeof(glm::vec3));
     }
     return w.take();
 }
@@ -668,10 +793,62 @@ std::shared_ptr<const NodeGraph> read_node_graph(ByteReader& r, std::size_t size
             r.array(k.scales, k.scale_times.size());
             an.channels.push_back(std::move(k));
         }
+        const auto morphs = r.u64();
+        if (morphs > size / 32) throw std::runtime_error("bad morph channel count");
+        for (unsigned long long c = 0; c < morphs; ++c) {
+            MorphKeys k;
+            k.node = index(r.u64(), g->nodes.size(), "bad morph channel node");
+            if (k.node < 0) throw std::runtime_error("bad morph channel node");
+            const auto targets = r.u64();
+            if (targets == 0 || targets > 64) throw std::runtime_error("bad morph target count");
+            k.targets = static_cast<std::uint32_t>(targets);
+            r.array(k.times, r.u64());
+            r.array(k.weights, k.times.size() * k.targets);
+            an.morphs.push_back(std::move(k));
+        }
         g->animations.push_back(std::move(an));
     }
     if (g->nodes.empty()) return nullptr;
     return g;
+}
+
+// The deformation serialize() wrote (null when nothing deforms), every index checked.
+std::shared_ptr<const Deformation> read_deformation(ByteReader& r, std::size_t size,
+                                                    const TriangleMesh& m, const NodeGraph* g) {
+    auto d = std::make_shared<Deformation>();
+    const auto bones = r.u64();
+    if (bones > size / 64) throw std::runtime_error("bad bone count");
+    for (unsigned long long b = 0; b < bones; ++b) {
+        const auto n = r.u64();
+        if (!g || n >= g->nodes.size()) throw std::runtime_error("bad bone node");
+        d->bone_node.push_back(static_cast<int>(n));
+    }
+    r.array(d->bone_offset, bones);
+    const auto skinned = r.u64();
+    if (skinned != 0 && skinned != m.positions.size()) throw std::runtime_error("bad skin");
+    r.array(d->joints, skinned);
+    r.array(d->weights, skinned);
+    for (const auto& j : d->joints)
+        for (int k = 0; k < 4; ++k)
+            if (j[k] >= std::max<std::uint64_t>(bones, 1)) throw std::runtime_error("bad joint");
+    const auto targets = r.u64();
+    if (targets > size / 16) throw std::runtime_error("bad target count");
+    for (unsigned long long t = 0; t < targets; ++t) {
+        Deformation::Target target;
+        const auto object = r.u64(), index = r.u64();
+        if (object >= m.object_names.size() || index >= 64)
+            throw std::runtime_error("bad target object");
+        target.object = static_cast<std::uint32_t>(object);
+        target.index = static_cast<std::uint32_t>(index);
+        std::vector<float> w;
+        r.array(w, 1);
+        target.weight = w[0];
+        r.array(target.delta, m.positions.size());
+        d->targets.push_back(std::move(target));
+    }
+    if (bones == 0 && targets == 0) return nullptr;
+    d->base = m.positions;
+    return d;
 }
 
 // Every count is checked against the bytes received before anything is allocated.
@@ -756,6 +933,7 @@ TriangleMesh deserialize(const std::string& bytes, const std::string& name) {
                 throw std::runtime_error("bad texture index");
         if (!set->materials.empty()) m.materials = std::move(set);
         m.nodes = read_node_graph(r, bytes.size(), m.object_names.size());
+        m.deformation = read_deformation(r, bytes.size(), m, m.nodes.get());
         for (const auto& c : m.cameras)
             if (c.node < -1 || (c.node >= 0 && (!m.nodes || static_cast<std::size_t>(c.node) >=
                                                                 m.nodes->nodes.size())))

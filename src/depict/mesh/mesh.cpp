@@ -92,6 +92,7 @@ std::size_t weld(TriangleMesh& mesh) {
     std::unordered_map<Key, std::uint32_t, KeyHash> index;
     index.reserve(mesh.positions.size());
     std::vector<std::uint32_t> remap(mesh.positions.size());
+    std::vector<std::uint32_t> source;  // the first old vertex of each new one
     std::vector<glm::vec3> positions;
     std::vector<std::uint32_t> objects;
     std::vector<float> attribute;
@@ -103,6 +104,7 @@ std::size_t weld(TriangleMesh& mesh) {
         Key k{obj, {float_bits(p.x), float_bits(p.y), float_bits(p.z)}};
         auto [it, inserted] = index.try_emplace(k, static_cast<std::uint32_t>(positions.size()));
         if (inserted) {
+            source.push_back(static_cast<std::uint32_t>(i));
             positions.push_back(p);
             objects.push_back(obj);
             if (has_attribute) attribute.push_back(mesh.attribute[i]);
@@ -130,7 +132,32 @@ std::size_t weld(TriangleMesh& mesh) {
     mesh.attribute = std::move(attribute);
     mesh.triangles = std::move(tris);
     mesh.normals.clear();
+    if (mesh.deformation)  // a merged vertex deforms as the first of its copies
+        mesh.deformation =
+            std::make_shared<Deformation>(mesh.deformation->remapped(source, mesh.positions));
     return dropped;
+}
+
+Deformation Deformation::remapped(const std::vector<std::uint32_t>& source,
+                                  const std::vector<glm::vec3>& positions) const {
+    Deformation d;
+    d.bone_node = bone_node;
+    d.bone_offset = bone_offset;
+    d.base = positions;
+    auto take = [&](const auto& from, auto& to, auto none) {
+        if (from.empty()) return;
+        to.resize(source.size(), none);
+        for (std::size_t i = 0; i < source.size(); ++i)
+            if (source[i] != kNoVertex && source[i] < from.size()) to[i] = from[source[i]];
+    };
+    take(joints, d.joints, glm::uvec4(0));
+    take(weights, d.weights, glm::vec4(0.0f));
+    for (const Target& t : targets) {
+        Target n{t.object, t.index, t.weight, {}};
+        take(t.delta, n.delta, glm::vec3(0.0f));
+        d.targets.push_back(std::move(n));
+    }
+    return d;
 }
 
 namespace {
@@ -171,6 +198,7 @@ std::size_t split_creases(TriangleMesh& mesh, float angle_deg) {
     std::size_t added = 0;
     const bool has_objects = mesh.vertex_object.size() == nv;
     const bool has_attribute = mesh.attribute.size() == nv;
+    std::vector<std::uint32_t> copied;  // the vertex each added one copies
     for (std::size_t v = 0; v < nv; ++v) {
         const std::uint32_t b = start[v], e = start[v + 1];
         if (e - b < 2) continue;
@@ -195,6 +223,7 @@ std::size_t split_creases(TriangleMesh& mesh, float angle_deg) {
             if (root == keep) continue;
             if (copy_of[root] < 0) {
                 copy_of[root] = static_cast<std::int64_t>(mesh.positions.size());
+                copied.push_back(static_cast<std::uint32_t>(v));
                 mesh.positions.push_back(mesh.positions[v]);
                 if (has_objects) mesh.vertex_object.push_back(mesh.vertex_object[v]);
                 if (has_attribute) mesh.attribute.push_back(mesh.attribute[v]);
@@ -206,6 +235,13 @@ std::size_t split_creases(TriangleMesh& mesh, float angle_deg) {
         }
     }
     mesh.normals.clear();
+    if (mesh.deformation && added > 0) {  // a copy deforms as the vertex it copies
+        std::vector<std::uint32_t> source(nv);
+        for (std::size_t v = 0; v < nv; ++v) source[v] = static_cast<std::uint32_t>(v);
+        source.insert(source.end(), copied.begin(), copied.end());
+        mesh.deformation =
+            std::make_shared<Deformation>(mesh.deformation->remapped(source, mesh.positions));
+    }
     return added;
 }
 
@@ -340,6 +376,13 @@ void append(TriangleMesh& mesh, const TriangleMesh& other) {
         g->object_node.resize(mesh.object_names.size(), -1);
         mesh.nodes = std::move(g);
     }
+    // Likewise its deformation (the appended vertices do not deform); the other's is dropped.
+    if (mesh.deformation) {
+        std::vector<std::uint32_t> source(mesh.positions.size(), Deformation::kNoVertex);
+        for (std::uint32_t v = 0; v < base; ++v) source[v] = v;
+        mesh.deformation =
+            std::make_shared<Deformation>(mesh.deformation->remapped(source, mesh.positions));
+    }
 }
 
 std::vector<Bounds> object_bounds(const TriangleMesh& mesh) {
@@ -362,6 +405,7 @@ std::vector<Bounds> object_bounds(const TriangleMesh& mesh) {
 
 TriangleMesh posed(const TriangleMesh& mesh, const std::vector<glm::mat4>& models) {
     TriangleMesh out = mesh;
+    out.deformation = nullptr;  // a pose of it: its vertices are no longer the rest's
     std::vector<glm::mat3> normal_matrices;
     for (const auto& m : models) normal_matrices.push_back(glm::inverseTranspose(glm::mat3(m)));
     for (std::size_t i = 0; i < out.positions.size(); ++i) {

@@ -95,6 +95,15 @@ struct NodeKeys {
     std::vector<glm::quat> rotations;
 };
 
+//! \brief The morph-target weights of one node's meshes in an animation (glTF "weights"
+//! channels, FBX blend-shape channels): per key, a weight per target.
+struct MorphKeys {
+    int node = 0;
+    std::uint32_t targets = 0;   //!< weights a key
+    std::vector<double> times;   //!< seconds, increasing
+    std::vector<float> weights;  //!< times.size() × targets
+};
+
 //! \brief A keyframe animation of the file (glTF animation, Collada clip, FBX take, 3DS track).
 struct NodeAnimation {
     std::string name;
@@ -103,6 +112,7 @@ struct NodeAnimation {
     //! output frame (seconds = ticks / --fps).
     bool in_frames = false;
     std::vector<NodeKeys> channels;
+    std::vector<MorphKeys> morphs;
 };
 
 //! \brief The file's node hierarchy and animations, shared by every copy of its mesh: which
@@ -111,6 +121,37 @@ struct NodeGraph {
     std::vector<Node> nodes;       //!< parents before their children
     std::vector<int> object_node;  //!< per object, its node (-1: none)
     std::vector<NodeAnimation> animations;
+};
+
+//! \brief How a file deforms its vertices, per vertex of the mesh (in its order): skinning by
+//! bones (glTF skins, FBX and Collada bones: each vertex follows up to four nodes, weighted)
+//! and morph targets (glTF targets, FBX blend shapes: offsets blended by animated weights).
+//! Kept through weld, split_creases and append (remapped); what a frame makes of it is
+//! scene::FileAnimation::deform's.
+struct Deformation {
+    std::vector<glm::vec3> base;  //!< the vertices as stored (the rest the rest is relative to)
+    //! Per bone, its node and the matrix taking a stored vertex into the bone's space (the
+    //! inverse bind matrix after the inverse of the mesh node's world, which placed it).
+    std::vector<int> bone_node;
+    std::vector<glm::mat4> bone_offset;
+    //! Per vertex its bones and weights (summing to 1, or all 0: the vertex is not skinned);
+    //! both empty without bones.
+    std::vector<glm::uvec4> joints;
+    std::vector<glm::vec4> weights;
+    struct Target {
+        std::uint32_t object = 0;      //!< the object it deforms
+        std::uint32_t index = 0;       //!< its place among the object's targets (the weights')
+        float weight = 0.0f;           //!< the file's weight without an animation
+        std::vector<glm::vec3> delta;  //!< per vertex (of the whole mesh; 0 off the object)
+    };
+    std::vector<Target> targets;
+
+    bool skinned() const { return !joints.empty(); }
+    //! \brief The same deformation for vertices taken from these (new vertex i is old vertex
+    //! source[i]; kNoVertex: a vertex that does not deform).
+    Deformation remapped(const std::vector<std::uint32_t>& source,
+                         const std::vector<glm::vec3>& positions) const;
+    static constexpr std::uint32_t kNoVertex = 0xFFFFFFFFu;
 };
 
 //! Marks an object without a material (object_material): it is white, as glTF's default.
@@ -140,6 +181,8 @@ struct TriangleMesh {
     std::vector<glm::vec2> corner_uvs;
     //! The file's nodes and keyframe animations (null: none, as for OBJ, PLY, the built-ins).
     std::shared_ptr<const NodeGraph> nodes;
+    //! The file's skinning and morph targets (null: nothing deforms).
+    std::shared_ptr<const Deformation> deformation;
 
     std::size_t vertex_count() const { return positions.size(); }
     std::size_t triangle_count() const { return triangles.size(); }

@@ -158,6 +158,11 @@ CoverageRenderer::CoverageRenderer(const mesh::TriangleMesh& mesh,
 
 CoverageRenderer::~CoverageRenderer() = default;
 
+void CoverageRenderer::set_vertices(const std::vector<glm::vec3>& positions,
+                                    const std::vector<glm::vec3>& normals) {
+    impl_->mesh.update_vertices(positions, normals);
+}
+
 const std::vector<std::vector<float>>& CoverageRenderer::draw(
     const scene::Camera& cam, const std::vector<glm::mat4>& models) {
     Impl& c = *impl_;
@@ -304,6 +309,8 @@ image::Image SceneRenderer::render_next(FramePasses* passes) {
     std::vector<image::Image> pictures;
     for (auto& s : sequences_) pictures.push_back(s->render_next(nullptr));
     const scene::Shot& s = shot();
+    if (const auto pose = s.deformed(frame))
+        coverage_->set_vertices(pose->local, pose->local_normals);
     return composite_styles(pictures, coverage_->draw(s.camera(frame), s.models(frame)),
                             assignment_, halo_px_);
 }

@@ -46,6 +46,9 @@ class CoverageRenderer {
     const std::vector<std::vector<float>>& draw(const scene::Camera& cam,
                                                 const std::vector<glm::mat4>& models);
     const std::vector<std::vector<float>>& coverage() const { return coverage_; }
+    //! \brief A deforming mesh's vertices and normals for the next draws (StyleRenderer's).
+    void set_vertices(const std::vector<glm::vec3>& positions,
+                      const std::vector<glm::vec3>& normals);
 
   private:
     struct Impl;

@@ -252,6 +252,7 @@ double SequenceRenderer::replay_to(int frame, Progress* progress, bool exact_tai
     if (!exact_tail && margin > 0 && next_frame() < frame) inexact_at_ = frame;
     while (next_frame() < frame) {
         const int i = next_frame();
+        deform(i);
         if (i == held_from) {
             // With its passes: the held frames after it may be asked for theirs.
             FramePasses passes;
@@ -270,8 +271,14 @@ image::Image SequenceRenderer::render_next(FramePasses* passes) {
     if (i >= shot_.frames)
         throw InputError(fmt::format("frame {} is past the shot's {} frames", i, shot_.frames));
     check_drawable(i);
+    deform(i);
     return renderer_.frame(shot_.camera(i), shot_.models(i), shot_.lights(style_, i), passes,
                            keys_[static_cast<std::size_t>(i)]);
+}
+
+void SequenceRenderer::deform(int i) {
+    if (const auto pose = shot_.deformed(i))
+        renderer_.set_vertices(pose->local, pose->local_normals);
 }
 
 nlohmann::json SequenceRenderer::header() const {

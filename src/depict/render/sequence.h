@@ -106,6 +106,8 @@ class SequenceRenderer {
     void load_state_bytes(const std::string& bytes, const std::string& path);
 
   private:
+    //! A deforming mesh's vertices at frame i handed to the renderer.
+    void deform(int i);
     nlohmann::json header() const;
     const mesh::TriangleMesh& mesh_;
     StyleRenderer renderer_;

@@ -79,6 +79,9 @@ void check_style(const scene::Style& style) {
 
 struct StyleRenderer::Impl {
     const mesh::TriangleMesh& mesh;
+    //! A deforming mesh's frame (set_vertices): what the lines are drawn from; null: `mesh`.
+    std::unique_ptr<mesh::TriangleMesh> shape;
+    const mesh::TriangleMesh& drawn() const { return shape ? *shape : mesh; }
     std::uint64_t seed;
     bool xtoon = false, patterned = false, painterly = false;
     ToonShading shading;
@@ -157,6 +160,22 @@ StyleRenderer::StyleRenderer(const mesh::TriangleMesh& mesh, const scene::Style&
 
 StyleRenderer::~StyleRenderer() = default;
 
+void StyleRenderer::set_vertices(const std::vector<glm::vec3>& positions,
+                                 const std::vector<glm::vec3>& normals) {
+    Impl& d = *impl_;
+    if (positions.size() != d.mesh.positions.size() || normals.size() != positions.size())
+        throw InternalError("StyleRenderer::set_vertices: another mesh's vertices");
+    // The lines' mesh (a copy) and the GPU's follow; the pattern and painterly samples stay on
+    // the rest surface, moved by the objects' (fitted) model matrices.
+    if (!d.shape) d.shape = std::make_unique<mesh::TriangleMesh>(d.mesh);
+    d.shape->positions = positions;
+    d.shape->normals = normals;
+    if (d.gpu) d.gpu->update_vertices(positions, normals);
+    if (d.xrenderer) d.xrenderer->set_vertices(positions, normals);
+    if (d.painter) d.painter->set_vertices(positions, normals);
+    // The lines' mesh is rebuilt at each frame of moving objects, from d.drawn().
+}
+
 void StyleRenderer::restart() {
     frames_ = 0;
     stats_ = {};
@@ -206,7 +225,7 @@ image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<gl
     d.set_passes(passes != nullptr);
     if (d.line_style.on && (first || !d.line_mesh))
         d.line_mesh = std::make_unique<lines::LineMesh>(
-            models.empty() ? d.mesh : mesh::posed(d.mesh, models), d.line_style.options);
+            models.empty() ? d.drawn() : mesh::posed(d.drawn(), models), d.line_style.options);
     if (!models.empty()) {
         // Each object placed by its own model matrix (the previous frame's too, for the
         // motion detail map).
@@ -260,7 +279,7 @@ image::Image StyleRenderer::frame(const scene::Camera& cam, const std::vector<gl
         // blended over the frame; objects moving on their own: the lines of the mesh as posed
         // in this frame.
         if (!models.empty() && !first)
-            d.line_mesh = std::make_unique<lines::LineMesh>(mesh::posed(d.mesh, models),
+            d.line_mesh = std::make_unique<lines::LineMesh>(mesh::posed(d.drawn(), models),
                                                             d.line_style.options);
         drawing::Drawing lines_drawn = lines::extract_lines(
             *d.line_mesh, cam, width_, height_, d.line_style.options, nullptr, &d.line_workspace);

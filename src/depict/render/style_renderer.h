@@ -67,6 +67,11 @@ class StyleRenderer {
     image::Image frame(const scene::Camera& cam, const std::vector<glm::mat4>& models,
                        const scene::Style& frame_style, FramePasses* passes = nullptr,
                        bool relay = true);
+    //! \brief A deforming mesh's vertices and normals for the next frames (each object's in
+    //! the frame its model matrix moves: scene::DeformedPose's local ones), as many as the
+    //! mesh's. \throw InternalError on another count.
+    void set_vertices(const std::vector<glm::vec3>& positions,
+                      const std::vector<glm::vec3>& normals);
     //! \brief The next frame's state without drawing it (replaying the frames before a shard of
     //! a sequence): the pattern frames tracked, the strokes aged, the previous camera kept for
     //! the motion map. `exact`: as frame() leaves it; false: enough for a frame at least

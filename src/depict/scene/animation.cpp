@@ -2,14 +2,18 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/LU>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 #include "depict/core/check.h"
 #include "depict/core/error.h"
+#include "depict/core/parallel.h"
 
 namespace depict::scene {
 namespace {
@@ -42,7 +46,8 @@ glm::mat4 keyed_local(const mesh::Node& n, const mesh::NodeKeys& k, double t) {
 }  // namespace
 
 FileAnimation::FileAnimation(std::shared_ptr<const mesh::NodeGraph> graph, std::size_t index,
-                             double fps, double start)
+                             double fps, double start,
+                             std::shared_ptr<const mesh::TriangleMesh> deforming)
     : graph_(std::move(graph)), index_(index), fps_(fps), start_(start) {
     DEPICT_CHECK(graph_ && index_ < graph_->animations.size() && fps_ > 0.0 &&
                  std::isfinite(start_));
@@ -56,6 +61,186 @@ FileAnimation::FileAnimation(std::shared_ptr<const mesh::NodeGraph> graph, std::
         rest[i] = n.parent < 0 ? n.local : rest[static_cast<std::size_t>(n.parent)] * n.local;
     }
     for (const glm::mat4& w : rest) rest_inverse_.push_back(glm::inverse(w));
+    // What deforms: the objects with a skinned vertex or a target (a deformation that no longer
+    // matches its mesh's vertices is left out, as a rigid mesh).
+    const mesh::Deformation* d = deforming ? deforming->deformation.get() : nullptr;
+    const std::size_t n = deforming ? deforming->positions.size() : 0;
+    if (!d || d->base.size() != n || (d->skinned() && d->joints.size() != n) ||
+        deforming->normals.size() != n || deforming->vertex_object.size() != n)
+        return;
+    for (const int b : d->bone_node)
+        if (b < 0 || static_cast<std::size_t>(b) >= graph_->nodes.size()) return;
+    const std::size_t objects = graph_->object_node.size();
+    object_deforms_.assign(objects, 0);
+    object_vertices_.assign(objects, {});
+    for (std::uint32_t v = 0; v < n; ++v) {
+        const std::uint32_t o = deforming->vertex_object[v];
+        if (o >= objects) return;
+        object_vertices_[o].push_back(v);
+        if (d->skinned() && glm::dot(d->weights[v], glm::vec4(1.0f)) > 0.0f) object_deforms_[o] = 1;
+    }
+    for (const auto& t : d->targets) {
+        if (t.object >= objects || t.delta.size() != n) return;
+        object_deforms_[t.object] = 1;
+        std::vector<std::uint32_t> moved;
+        for (std::uint32_t v = 0; v < n; ++v)
+            if (t.delta[v] != glm::vec3(0.0f)) moved.push_back(v);
+        target_vertices_.push_back(std::move(moved));
+    }
+    deforming_ = std::move(deforming);
+}
+
+std::shared_ptr<const FileAnimation> FileAnimation::deforming(
+    const mesh::TriangleMesh& mesh) const {
+    auto out = std::make_shared<FileAnimation>(
+        graph_, index_, fps_, start_,
+        mesh.deformation ? std::make_shared<mesh::TriangleMesh>(mesh) : nullptr);
+    return out;
+}
+
+float FileAnimation::morph_weight(std::size_t object, std::uint32_t index, float rest,
+                                  double t) const {
+    const int node = object < graph_->object_node.size() ? graph_->object_node[object] : -1;
+    for (const auto& k : animation().morphs) {
+        if (k.node != node || index >= k.targets || k.times.empty()) continue;
+        if (t <= k.times.front()) return k.weights[index];
+        if (t >= k.times.back()) return k.weights[(k.times.size() - 1) * k.targets + index];
+        const auto i = static_cast<std::size_t>(
+            std::upper_bound(k.times.begin(), k.times.end(), t) - k.times.begin());
+        const double a = (t - k.times[i - 1]) / (k.times[i] - k.times[i - 1]);
+        const float w0 = k.weights[(i - 1) * k.targets + index];
+        const float w1 = k.weights[i * k.targets + index];
+        return w0 + static_cast<float>(a) * (w1 - w0);
+    }
+    return rest;
+}
+
+std::shared_ptr<const DeformedPose> FileAnimation::deformed(double t) const {
+    if (!deforming_) return nullptr;
+    const std::lock_guard lock(cache_mutex_);
+    if (!cached_ || cached_t_ != t) {
+        cached_ = compute(t);
+        cached_t_ = t;
+    }
+    return cached_;
+}
+
+std::shared_ptr<const DeformedPose> FileAnimation::compute(double t) const {
+    const mesh::TriangleMesh& m = *deforming_;
+    const mesh::Deformation& d = *m.deformation;
+    const std::size_t n = m.positions.size();
+    auto pose = std::make_shared<DeformedPose>();
+    std::vector<glm::vec3>& p = pose->world;
+    p = d.base;
+    std::vector<glm::vec3> normals = m.normals;
+    // Morph targets, in the stored (rest) space; normals recomputed where they moved vertices.
+    bool morphed = false;
+    for (std::size_t k = 0; k < d.targets.size(); ++k) {
+        const auto& target = d.targets[k];
+        const float w = morph_weight(target.object, target.index, target.weight, t);
+        if (w == 0.0f) continue;
+        morphed = true;
+        for (const std::uint32_t v : target_vertices_[k]) p[v] += w * target.delta[v];
+    }
+    if (morphed) {
+        mesh::TriangleMesh shape;
+        shape.positions = p;
+        shape.triangles = m.triangles;
+        shape.normals.assign(n, glm::vec3(0.0f, 0.0f, 1.0f));
+        mesh::compute_vertex_normals(shape);
+        normals = std::move(shape.normals);
+    }
+    // Skinning by the bones' nodes at t; a deforming object's unskinned vertices follow its node.
+    const std::vector<glm::mat4> worlds = node_worlds(t);
+    std::vector<glm::mat4> bones(d.bone_node.size());
+    std::vector<glm::mat3> bone_normals(bones.size());
+    for (std::size_t b = 0; b < bones.size(); ++b) {
+        bones[b] = worlds[static_cast<std::size_t>(d.bone_node[b])] * d.bone_offset[b];
+        bone_normals[b] = glm::inverseTranspose(glm::mat3(bones[b]));
+    }
+    const std::vector<glm::mat4> rigid = rigid_models(t);
+    std::vector<glm::mat3> rigid_normals;
+    for (const auto& r : rigid) rigid_normals.push_back(glm::inverseTranspose(glm::mat3(r)));
+    parallel_for(
+        0, n,
+        [&](std::size_t v) {
+            const std::uint32_t o = m.vertex_object[v];
+            if (!object_deforms_[o]) return;
+            const glm::vec4 w = d.skinned() ? d.weights[v] : glm::vec4(0.0f);
+            if (w.x + w.y + w.z + w.w > 0.0f) {
+                const glm::uvec4 j = d.joints[v];
+                const glm::vec4 q(p[v], 1.0f);
+                glm::vec3 at(0.0f), nn(0.0f);
+                for (int k = 0; k < 4; ++k) {
+                    if (w[k] == 0.0f) continue;
+                    at += w[k] * glm::vec3(bones[j[k]] * q);
+                    nn += w[k] * (bone_normals[j[k]] * normals[v]);
+                }
+                p[v] = at;
+                normals[v] = glm::length(nn) > 0.0f ? glm::normalize(nn) : normals[v];
+            } else if (o < rigid.size()) {
+                p[v] = glm::vec3(rigid[o] * glm::vec4(p[v], 1.0f));
+                normals[v] = glm::normalize(rigid_normals[o] * normals[v]);
+            }
+        },
+        4096);
+    // Each deforming object's similarity (Umeyama's least squares, with scale) from its rest to
+    // its pose, from one pass of sums (centroids, cross-covariance, spread), and its vertices in
+    // that frame.
+    const std::size_t objects = object_deforms_.size();
+    pose->fits.assign(objects, glm::mat4(1.0f));
+    pose->deforms = object_deforms_;
+    pose->local = d.base;
+    pose->local_normals = m.normals;
+    for (std::size_t o = 0; o < objects; ++o) {
+        if (!object_deforms_[o]) continue;
+        const auto& vs = object_vertices_[o];
+        if (vs.empty()) continue;
+        Eigen::Vector3d mb = Eigen::Vector3d::Zero(), md = Eigen::Vector3d::Zero();
+        Eigen::Matrix3d cross = Eigen::Matrix3d::Zero();
+        double spread = 0.0;
+        for (const std::uint32_t v : vs) {
+            const Eigen::Vector3d b(d.base[v].x, d.base[v].y, d.base[v].z);
+            const Eigen::Vector3d q(p[v].x, p[v].y, p[v].z);
+            mb += b, md += q;
+            cross.noalias() += q * b.transpose();
+            spread += b.squaredNorm();
+        }
+        const double count = static_cast<double>(vs.size());
+        mb /= count, md /= count;
+        cross = cross / count - md * mb.transpose();
+        spread = spread / count - mb.squaredNorm();
+        Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+        double scale = 1.0;
+        if (vs.size() >= 3 && spread > 1e-20) {
+            const Eigen::JacobiSVD<Eigen::Matrix3d> svd(cross,
+                                                        Eigen::ComputeFullU | Eigen::ComputeFullV);
+            Eigen::Vector3d sign(1.0, 1.0, 1.0);
+            if (svd.matrixU().determinant() * svd.matrixV().determinant() < 0.0) sign(2) = -1.0;
+            r = svd.matrixU() * sign.asDiagonal() * svd.matrixV().transpose();
+            scale = svd.singularValues().dot(sign) / spread;
+            if (!(scale > 1e-9) || !std::isfinite(scale)) r.setIdentity(), scale = 1.0;
+        }
+        const Eigen::Vector3d shift = md - scale * r * mb;
+        glm::mat4 fit(1.0f);
+        for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) fit[j][i] = static_cast<float>(scale * r(i, j));
+            fit[3][i] = static_cast<float>(shift(i));
+        }
+        pose->fits[o] = fit;
+        const glm::mat4 back = glm::inverse(fit);
+        const glm::mat3 turn = glm::mat3(back);
+        parallel_for(
+            0, vs.size(),
+            [&](std::size_t i) {
+                const std::uint32_t v = vs[i];
+                pose->local[v] = glm::vec3(back * glm::vec4(p[v], 1.0f));
+                const glm::vec3 nl = turn * normals[v];
+                pose->local_normals[v] = glm::length(nl) > 0.0f ? glm::normalize(nl) : normals[v];
+            },
+            4096);
+    }
+    return pose;
 }
 
 double FileAnimation::time(int frame) const {
@@ -83,6 +268,14 @@ std::vector<glm::mat4> FileAnimation::node_worlds(double t) const {
 }
 
 std::vector<glm::mat4> FileAnimation::object_models(double t) const {
+    std::vector<glm::mat4> out = rigid_models(t);
+    if (const auto pose = deformed(t))
+        for (std::size_t k = 0; k < out.size() && k < pose->fits.size(); ++k)
+            if (pose->deforms[k]) out[k] = pose->fits[k];
+    return out;
+}
+
+std::vector<glm::mat4> FileAnimation::rigid_models(double t) const {
     const std::vector<glm::mat4> world = node_worlds(t);
     std::vector<glm::mat4> out(graph_->object_node.size(), glm::mat4(1.0f));
     for (std::size_t k = 0; k < out.size(); ++k) {

@@ -20,6 +20,21 @@ std::vector<glm::mat4> Shot::models(int i) const {
     return object_models(motion, centres, radius, animation.get(), i, frames);
 }
 
+std::shared_ptr<const DeformedPose> Shot::deformed(int i) const {
+    return animation ? animation->deformed(animation->time(i)) : nullptr;
+}
+
+mesh::TriangleMesh Shot::posed(const mesh::TriangleMesh& mesh, int i) const {
+    const std::vector<glm::mat4> m = models(i);
+    const auto d = deformed(i);
+    if (!d || d->local.size() != mesh.positions.size())
+        return m.empty() ? mesh : mesh::posed(mesh, m);
+    mesh::TriangleMesh shape = mesh;
+    shape.positions = d->local;
+    shape.normals = d->local_normals;
+    return m.empty() ? shape : mesh::posed(shape, m);
+}
+
 Camera Shot::base_at(int i) const {
     if (!animation || !file_camera || file_camera->node < 0) return base;
     const mesh::FileCamera fc = animation->camera(*file_camera, animation->time(i));

@@ -40,6 +40,11 @@ struct Shot {
     Camera camera(int i) const { return path.at(base_at(i), time(i), radius); }
     //! \brief The objects' model matrices at frame i (empty when nothing moves).
     std::vector<glm::mat4> models(int i) const;
+    //! \brief A deforming mesh's vertices at frame i, each object's in the frame its model
+    //! matrix moves (FileAnimation::deformed); null when nothing deforms.
+    std::shared_ptr<const DeformedPose> deformed(int i) const;
+    //! \brief `mesh` where frame i puts it: deformed, then placed by models(i).
+    mesh::TriangleMesh posed(const mesh::TriangleMesh& mesh, int i) const;
     //! \brief `style` with its lights where they are at frame i.
     Style lights(const Style& style, int i) const;
     //! \brief A hash of every camera, model matrix and light turn of the shot's frames: two

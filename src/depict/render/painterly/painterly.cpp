@@ -227,6 +227,11 @@ PainterlyRenderer::~PainterlyRenderer() {
     glDeleteVertexArrays(1, &vao_);
 }
 
+void PainterlyRenderer::set_vertices(const std::vector<glm::vec3>& positions,
+                                     const std::vector<glm::vec3>& normals) {
+    gpu_->update_vertices(positions, normals);
+}
+
 void PainterlyRenderer::set_object_models(const std::vector<glm::mat4>& models) {
     models_ = models;
     poses_.set(models);

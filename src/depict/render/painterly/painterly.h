@@ -139,6 +139,10 @@ class PainterlyRenderer {
     void load_state(ByteReader& in);
     //! \brief Objects moving on their own: set per frame (empty: none move).
     void set_object_models(const std::vector<glm::mat4>& models);
+    //! \brief A deforming mesh's vertices and normals for the next frames' pictures under the
+    //! strokes (the strokes' samples stay on the rest surface, moved by the object models).
+    void set_vertices(const std::vector<glm::vec3>& positions,
+                      const std::vector<glm::vec3>& normals);
 
     const std::vector<PainterlyStats>& stats() const { return stats_; }
     const std::vector<StrokeRecord>& strokes(std::size_t layer) const { return records_[layer]; }

@@ -486,6 +486,14 @@ void XToonRenderer::set_style(const XToonStyle& xs) {
     for (const auto& px : xs.layers[0].texture.pixels()) opaque_ = opaque_ && px.a >= 1.0f;
 }
 
+void XToonRenderer::set_vertices(const std::vector<glm::vec3>& positions,
+                                 const std::vector<glm::vec3>& normals) {
+    if (!gpu_) throw InternalError("XToonRenderer::set_vertices before set_mesh");
+    mesh_copy_.positions = positions;
+    mesh_copy_.normals = normals;
+    gpu_->update_vertices(positions, normals);
+}
+
 void XToonRenderer::set_mesh(const mesh::TriangleMesh& m, const XToonStyle& xs) {
     set_style(xs);
     mesh_copy_ = m;  // kept for picking the focus under a pixel

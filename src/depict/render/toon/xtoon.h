@@ -96,6 +96,10 @@ class XToonRenderer {
     //! vertex attributes), and the style's textures (set_style). Call again when the mesh or
     //! the layers' shapes change.
     void set_mesh(const mesh::TriangleMesh& mesh, const XToonStyle& xs);
+    //! \brief A deforming mesh's vertices and normals for the next frames (the abstracted
+    //! normals of shape layers stay the rest's).
+    void set_vertices(const std::vector<glm::vec3>& positions,
+                      const std::vector<glm::vec3>& normals);
     //! \brief Upload the style's textures and images; call when only the style changes (same
     //! shapes). draw() must then get the same style.
     void set_style(const XToonStyle& xs);
