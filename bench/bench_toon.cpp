@@ -151,7 +151,7 @@ void BM_Toon_NestedBoxes_AnimatedDraw(benchmark::State& state) {
 // terrain's middle, turning about its axis — each vertex weighted by where it lies across the
 // middle. /0 the animation's deformation of a frame (morph-free linear blend skinning of
 // positions and normals, each object's fitted similarity and its vertices in that frame), /1
-// that and the vertices' upload and the toon draw, beside BM_Toon_Terrain200K_Draw.
+// that and the vertices' upload, /2 and the toon draw, beside BM_Toon_Terrain200K_Draw.
 struct Skinned {
     mesh::TriangleMesh mesh;
     std::unique_ptr<gl::MeshBuffer> gpu;
@@ -206,7 +206,7 @@ Skinned* skinned() {
 
 void BM_Skin_Terrain100K(benchmark::State& state) {
     Skinned* s = skinned();
-    const bool draw = state.range(0) != 0;
+    const int what = static_cast<int>(state.range(0));
     const scene::Style style = scene::load_style("toon");
     const render::ToonShading sh = render::toon_shading_from_style(style);
     render::ToonRenderer r;
@@ -215,12 +215,12 @@ void BM_Skin_Terrain100K(benchmark::State& state) {
         // A new time each frame: nothing cached.
         const auto pose = s->animation->deformed(s->animation->time(frame++ % 48));
         benchmark::DoNotOptimize(pose->local.data());
-        if (draw) {
+        if (what >= 1) {
             s->gpu->update_vertices(pose->local, pose->local_normals);
             r.poses().set(pose->fits);
-            r.draw(*s->gpu, s->cam, style, sh, 1280, 960);
-            glFinish();
         }
+        if (what >= 2) r.draw(*s->gpu, s->cam, style, sh, 1280, 960);
+        if (what >= 1) glFinish();
     }
     state.counters["vertices"] = static_cast<double>(s->mesh.vertex_count());
 }
@@ -261,7 +261,7 @@ void BM_Scene_MilkTruck_Frame(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Animation_NestedBoxes_Eval)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Skin_Terrain100K)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Skin_Terrain100K)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Scene_MilkTruck_Frame)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Toon_NestedBoxes_AnimatedDraw)
     ->Arg(0)

@@ -210,6 +210,26 @@ TEST(Studio, TheFilesAnimationPlaysAsInTheCli) {
     EXPECT_FALSE(same_bytes(dir / "f0.png", dir / "f1.png"));
 }
 
+// A skinned mesh in the studio: glTF2/simple_skin bent by its bones at frame 2 (1 s at fps 2),
+// hatched: the studio's frame is the CLI's, byte for byte (the deformed vertices and the
+// pattern tracked over the frames before), and not the straight strip of frame 0.
+TEST(Studio, ASkinnedMeshBendsAsInTheCli) {
+    REQUIRE_XVFB();
+    DEPICT_REQUIRE_DATA(skin, "usr/share/assimp/models/glTF2/simple_skin/simple_skin.gltf");
+    TempDir dir;
+    const auto r = run_studio(dir.path(), {skin.string(), "--animation", "0", "--fps", "2",
+                                           "--style", "hatching", "--size", "160x120", "--exec",
+                                           "frame 2; screenshot f2.png; frame 0; screenshot "
+                                           "f0.png; quit"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto cli = test::run_cli({"render", skin.string(), "--animation", "0", "--fps", "2",
+                                    "--style", "hatching", "--size", "160x120", "--frame-range",
+                                    "2:2", "-o", (dir / "cli.png").string(), "-q"});
+    ASSERT_EQ(cli.code, 0) << cli.err;
+    EXPECT_TRUE(same_bytes(dir / "f2.png", dir / "cli_0002.png"));
+    EXPECT_FALSE(same_bytes(dir / "f0.png", dir / "f2.png"));
+}
+
 // A scene document in the studio: its composite is `depict render scene.json`'s at each frame
 // (a hatched torus, which tracks its pattern, beside a flat sphere); edit-style picks the style
 // the commands edit, and the edited scene is the CLI's with that edit in the document.

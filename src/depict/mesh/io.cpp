@@ -825,7 +825,8 @@ std::shared_ptr<const Deformation> read_deformation(ByteReader& r, std::size_t s
     }
     r.array(d->bone_offset, bones);
     const auto skinned = r.u64();
-    if (skinned != 0 && skinned != m.positions.size()) throw std::runtime_error("bad skin");
+    if (skinned != 0 && (skinned != m.positions.size() || bones == 0))
+        throw std::runtime_error("bad skin");
     r.array(d->joints, skinned);
     r.array(d->weights, skinned);
     for (const auto& j : d->joints)

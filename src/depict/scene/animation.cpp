@@ -70,6 +70,11 @@ FileAnimation::FileAnimation(std::shared_ptr<const mesh::NodeGraph> graph, std::
         return;
     for (const int b : d->bone_node)
         if (b < 0 || static_cast<std::size_t>(b) >= graph_->nodes.size()) return;
+    if (d->bone_offset.size() != d->bone_node.size() || d->weights.size() != d->joints.size())
+        return;
+    for (const auto& j : d->joints)
+        for (int k = 0; k < 4; ++k)
+            if (j[k] >= d->bone_node.size()) return;
     const std::size_t objects = graph_->object_node.size();
     object_deforms_.assign(objects, 0);
     object_vertices_.assign(objects, {});
