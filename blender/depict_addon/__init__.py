@@ -1033,10 +1033,14 @@ def register():
 
 def _compatible_panels():
     """Blender's own panels that hold for any engine (output, dimensions, colour management,
-    …: those marked for BLENDER_RENDER), shown for depict's too."""
+    lights, …: those marked for BLENDER_RENDER), and Eevee's material panels (the surface's
+    Base Color is what depict takes), shown for depict's too."""
     for panel in bpy.types.Panel.__subclasses__():
         engines = getattr(panel, "COMPAT_ENGINES", None)
-        if isinstance(engines, set) and "BLENDER_RENDER" in engines:
+        if not isinstance(engines, set):
+            continue
+        if "BLENDER_RENDER" in engines or (
+                "BLENDER_EEVEE" in engines and getattr(panel, "bl_context", "") == "material"):
             yield panel
 
 

@@ -70,9 +70,14 @@ def installs_from_its_zip_and_registers_cleanly():
     bpy.ops.preferences.addon_install(filepath=str(zpath), overwrite=True)
     bpy.ops.preferences.addon_enable(module="depict_addon")
     check(hasattr(bpy.ops.render, "depict_render"), "the render operator is registered")
+    check("DEPICT" in bpy.types.EEVEE_MATERIAL_PT_surface.COMPAT_ENGINES and
+          "DEPICT" in bpy.types.RENDER_PT_format.COMPAT_ENGINES,
+          "the engine shows the material surface and the output format panels")
     check(hasattr(bpy.types.Object, "depict_style"), "objects have a depict style")
     bpy.ops.preferences.addon_disable(module="depict_addon")
     check(not hasattr(bpy.types.Object, "depict_style"), "unregistered: no depict style left")
+    check("DEPICT" not in bpy.types.EEVEE_MATERIAL_PT_surface.COMPAT_ENGINES,
+          "unregistered: no panel left marked for the engine")
     check("DEPICT_PT_object" not in dir(bpy.types), "unregistered: no panel left")
     bpy.ops.preferences.addon_enable(module="depict_addon")
     check(hasattr(bpy.types.Object, "depict_style"), "registers again")
