@@ -59,6 +59,38 @@ TEST(ParticleTree, OneParticlePerTriangleAndUniqueIds) {
     }
 }
 
+// A deforming mesh's frame (refit): the sphere squashed to an ellipsoid (z halved), the
+// tree refitted: every anchor lies on the ellipsoid, and the cut's guarantee holds on it (every
+// vertex facing the camera within the cut size of an anchor on the screen).
+TEST(ParticleTree, ARefittedTreeRidesTheDeformedSurface) {
+    const TriangleMesh m = make_sphere(1.0f, 24, 48);
+    ParticleTree t(m, 3);
+    TriangleMesh squashed = m;
+    for (auto& p : squashed.positions) p.z *= 0.5f;
+    compute_vertex_normals(squashed);
+    t.refit(squashed.triangles, squashed.positions, squashed.normals);
+    const scene::Camera cam = scene::frame_model(m, float(W) / H, glm::vec3(0, -1, -0.3f));
+    const glm::mat4 vp = view_proj(cam);
+    std::vector<Anchor> a;
+    const float size = 8.0f;
+    t.select(vp, W, H, size, a);
+    ASSERT_GT(a.size(), 50u);
+    for (const auto& x : a) {
+        const glm::vec3 q(x.position.x, x.position.y, 2.0f * x.position.z);
+        ASSERT_NEAR(glm::length(q), 1.0f, 0.03f) << "on the ellipsoid";
+    }
+    // The cut's guarantee on the squashed surface: each vertex facing the camera is within
+    // the cut size of an anchor (what the strokes cover).
+    for (std::size_t v = 0; v < squashed.positions.size(); ++v) {
+        const glm::vec3 p = squashed.positions[v];
+        if (glm::dot(squashed.normals[v], cam.eye - p) <= 0.0f) continue;
+        const glm::vec2 s = to_pixels(vp, p);
+        float best = INFINITY;
+        for (const auto& x : a) best = std::min(best, glm::length(to_pixels(vp, x.position) - s));
+        ASSERT_LT(best, size) << "vertex " << v;
+    }
+}
+
 TEST(ParticleTree, EveryVertexIsWithinTheCutSizeOfAnAnchor) {
     // The cut stops where a subtree's projection is under k·ε, and a subtree's particle lies in
     // its box: every surface point (here every vertex) projects within k·ε of some anchor.

@@ -177,3 +177,27 @@ def test_an_animated_frame_is_the_mesh_posed_at_its_time():
     def covered(f):
         return f.to_numpy("float32")[..., :3].min(axis=2) < 0.99
     assert (covered(frames[0]) != covered(frames[4])).mean() > 0.02
+
+
+def test_painterly_strokes_ride_the_bending_surface():
+    # Painted at frame 2 (1 s: bent 90°), the strokes cover where the bent strip is (the toon
+    # picture of Mesh.at(1.0)), not where the straight strip was: their anchors follow the skin.
+    path = str(data_file(SKIN))
+    mesh = depict.Mesh.load(path)
+    frames, _ = depict.render(path, "painterly", size=(160, 120), frames=3,
+                              camera=dict(CAMERA, animation=0, fps=2))
+    paper = frames[0].to_numpy("float32")[0, 0, :3]
+
+    def painted(f):
+        return np.abs(f.to_numpy("float32")[..., :3] - paper).max(axis=2) > 0.02
+
+    def covered(t):
+        f, _ = depict.render(mesh.at(t), "toon", size=(160, 120), camera=CAMERA)
+        return f[0].to_numpy("float32")[..., :3].min(axis=2) < 0.99
+
+    def iou(a, b):
+        return (a & b).sum() / max(1, (a | b).sum())
+
+    strokes = painted(frames[2])
+    bent, straight = iou(strokes, covered(1.0)), iou(strokes, covered(0.0))
+    assert bent > 0.7 and bent > straight + 0.2, (bent, straight)

@@ -46,7 +46,7 @@ constexpr int kMaxOctreeLevel = 48;
 }  // namespace
 
 ParticleTree::ParticleTree(const TriangleMesh& mesh, std::uint64_t seed, float jitter, int object)
-    : jitter_(jitter) {
+    : jitter_(jitter), seed_(seed) {
     // The object's triangles only, each with its corners and normals (so the trees of a mesh
     // of many objects cost what their objects do), numbered locally; ids keep the mesh's.
     const bool normals = mesh.normals.size() == mesh.positions.size();
@@ -98,6 +98,46 @@ ParticleTree::ParticleTree(const TriangleMesh& mesh, std::uint64_t seed, float j
         cut_nodes_.push_back(cn);
     }
     std::vector<Node>().swap(nodes_);
+}
+
+void ParticleTree::refit(const std::vector<glm::uvec3>& triangles,
+                         const std::vector<glm::vec3>& positions,
+                         const std::vector<glm::vec3>& normals) {
+    const bool with_normals = normals.size() == positions.size();
+    for (std::size_t i = 0; i < global_.size(); ++i) {
+        if (global_[i] >= triangles.size())
+            throw InternalError("ParticleTree::refit: a triangle lost");
+        const glm::uvec3 tri = triangles[global_[i]];
+        for (int k = 0; k < 3; ++k) {
+            if (tri[k] >= positions.size())
+                throw InternalError("ParticleTree::refit: a vertex lost");
+            positions_[3 * i + static_cast<std::size_t>(k)] = positions[tri[k]];
+            normals_[3 * i + static_cast<std::size_t>(k)] =
+                with_normals ? normals[tri[k]] : glm::vec3(0.0f);
+        }
+    }
+    // Children come after their parents: boxes from the leaves up.
+    std::vector<glm::vec3> lo(cut_nodes_.size()), hi(cut_nodes_.size());
+    for (std::size_t n = cut_nodes_.size(); n-- > 0;) {
+        CutNode& cn = cut_nodes_[n];
+        const std::uint64_t id = node_particles_[n].id;
+        node_particles_[n] =
+            at(cn.particle, jittered_centroid(splitmix(seed_ ^ splitmix(id)), jitter_), id);
+        if (cn.child_count == 0) {
+            const glm::vec3* p = &positions_[3 * static_cast<std::size_t>(cn.particle)];
+            for (int k = 0; k < 3; ++k)
+                corners_[cn.first_child + static_cast<std::uint32_t>(k)] = p[k];
+            lo[n] = glm::min(p[0], glm::min(p[1], p[2]));
+            hi[n] = glm::max(p[0], glm::max(p[1], p[2]));
+        } else {
+            lo[n] = glm::vec3(INFINITY);
+            hi[n] = glm::vec3(-INFINITY);
+            for (std::uint32_t c = cn.first_child; c < cn.first_child + cn.child_count; ++c)
+                lo[n] = glm::min(lo[n], lo[c]), hi[n] = glm::max(hi[n], hi[c]);
+        }
+        cn.centre = 0.5f * (lo[n] + hi[n]);
+        cn.radius = 0.5f * glm::length(hi[n] - lo[n]);
+    }
 }
 
 Anchor ParticleTree::at(std::uint32_t tri, glm::vec3 b, std::uint64_t id) const {

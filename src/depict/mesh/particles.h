@@ -59,6 +59,13 @@ class ParticleTree {
                 std::vector<Anchor>& out, SelectionStats* stats = nullptr, float margin = 32.0f,
                 std::size_t max_anchors = 8u << 20) const;
 
+    //! \brief The same tree on the same triangles moved (a deforming mesh's frame: `mesh` has
+    //! the tree's mesh's triangles with other vertices): each particle where its barycentric
+    //! place is now, the boxes refitted; the hierarchy, the ids and the particles each node
+    //! takes stay, so strokes anchored on them ride the surface as it bends.
+    void refit(const std::vector<glm::uvec3>& triangles, const std::vector<glm::vec3>& positions,
+               const std::vector<glm::vec3>& normals);
+
     std::size_t particle_count() const { return global_.size(); }
     std::size_t node_count() const { return cut_nodes_.size(); }
     //! \brief The depth of the tree (1 for a single leaf).
@@ -105,7 +112,8 @@ class ParticleTree {
     std::vector<Anchor> node_particles_;  //!< particles_[nodes_[i].particle], in node order
     std::vector<glm::vec3> corners_;      //!< the leaves' triangles, three corners each, in order
     int depth_ = 0;
-    float jitter_ = 0.2f;  //!< the particles' jitter, for the ones run-time subdivision makes
+    float jitter_ = 0.2f;     //!< the particles' jitter, for the ones run-time subdivision makes
+    std::uint64_t seed_ = 1;  //!< the particles' seed (refit places them again)
 };
 
 }  // namespace depict::mesh

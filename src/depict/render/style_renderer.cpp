@@ -165,8 +165,8 @@ void StyleRenderer::set_vertices(const std::vector<glm::vec3>& positions,
     Impl& d = *impl_;
     if (positions.size() != d.mesh.positions.size() || normals.size() != positions.size())
         throw InternalError("StyleRenderer::set_vertices: another mesh's vertices");
-    // The lines' mesh (a copy) and the GPU's follow; the pattern and painterly samples stay on
-    // the rest surface, moved by the objects' (fitted) model matrices.
+    // The lines' mesh (a copy), the GPU's and the painterly particles follow; the pattern
+    // samples stay on the rest surface, moved by the objects' (fitted) model matrices.
     if (!d.shape) d.shape = std::make_unique<mesh::TriangleMesh>(d.mesh);
     d.shape->positions = positions;
     d.shape->normals = normals;

@@ -164,6 +164,7 @@ PainterlyRenderer::PainterlyRenderer(const mesh::TriangleMesh& mesh, const Paint
     DEPICT_CHECK(!ps.layers.empty());
     radius_ = mesh.bounding_radius();
     center_ = mesh.bounds().center();
+    triangles_ = mesh.triangles;
     const std::size_t objects = std::max<std::size_t>(1, mesh.object_count());
     for (std::size_t k = 0; k < objects; ++k) {
         try {
@@ -230,6 +231,8 @@ PainterlyRenderer::~PainterlyRenderer() {
 void PainterlyRenderer::set_vertices(const std::vector<glm::vec3>& positions,
                                      const std::vector<glm::vec3>& normals) {
     gpu_->update_vertices(positions, normals);
+    for (auto& t : trees_)  // the strokes' anchors ride the bent surface
+        if (t) t->refit(triangles_, positions, normals);
 }
 
 void PainterlyRenderer::set_object_models(const std::vector<glm::mat4>& models) {

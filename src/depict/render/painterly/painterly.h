@@ -139,8 +139,8 @@ class PainterlyRenderer {
     void load_state(ByteReader& in);
     //! \brief Objects moving on their own: set per frame (empty: none move).
     void set_object_models(const std::vector<glm::mat4>& models);
-    //! \brief A deforming mesh's vertices and normals for the next frames' pictures under the
-    //! strokes (the strokes' samples stay on the rest surface, moved by the object models).
+    //! \brief A deforming mesh's vertices and normals for the next frames: the pictures under
+    //! the strokes, and the particles the strokes are anchored on (ParticleTree::refit).
     void set_vertices(const std::vector<glm::vec3>& positions,
                       const std::vector<glm::vec3>& normals);
 
@@ -171,6 +171,7 @@ class PainterlyRenderer {
     float radius_ = 1.0f;
     glm::vec3 center_{0.0f};
     std::vector<std::unique_ptr<mesh::ParticleTree>> trees_;  //!< per object (null: none)
+    std::vector<glm::uvec3> triangles_;  //!< the mesh's (set_vertices refits the trees on them)
     std::vector<glm::mat4> models_;
     std::unique_ptr<gl::MeshBuffer> gpu_;
     gl::Program gbuffer_program_, blur_program_, march_program_;
