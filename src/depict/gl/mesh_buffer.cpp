@@ -115,12 +115,16 @@ void MeshBuffer::update_vertices(const std::vector<glm::vec3>& positions,
     if (positions.size() != vertices_ || normals.size() != vertices_)
         throw GlError("MeshBuffer::update_vertices: " + std::to_string(positions.size()) +
                       " vertices for a mesh of " + std::to_string(vertices_));
-    const std::vector<glm::vec3> p = gathered(positions, source_);
-    const std::vector<glm::vec3> n = gathered(normals, source_);
-    glNamedBufferSubData(vbo_[0], 0, static_cast<GLsizeiptr>(p.size() * sizeof(glm::vec3)),
-                         p.data());
-    glNamedBufferSubData(vbo_[1], 0, static_cast<GLsizeiptr>(n.size() * sizeof(glm::vec3)),
-                         n.data());
+    // Without texture seams the GPU holds the mesh's vertices as they are: no copy.
+    auto upload = [&](unsigned vbo, const std::vector<glm::vec3>& values) {
+        const std::vector<glm::vec3> split =
+            source_.empty() ? std::vector<glm::vec3>() : gathered(values, source_);
+        const std::vector<glm::vec3>& v = source_.empty() ? values : split;
+        glNamedBufferSubData(vbo, 0, static_cast<GLsizeiptr>(v.size() * sizeof(glm::vec3)),
+                             v.data());
+    };
+    upload(vbo_[0], positions);
+    upload(vbo_[1], normals);
     check_error("updating a mesh's vertices");
 }
 

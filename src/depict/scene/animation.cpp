@@ -163,7 +163,7 @@ std::shared_ptr<const DeformedPose> FileAnimation::compute(double t) const {
         bones[b] = worlds[static_cast<std::size_t>(d.bone_node[b])] * d.bone_offset[b];
         bone_normals[b] = glm::inverseTranspose(glm::mat3(bones[b]));
     }
-    const std::vector<glm::mat4> rigid = rigid_models(t);
+    const std::vector<glm::mat4> rigid = rigid_models(worlds);
     std::vector<glm::mat3> rigid_normals;
     for (const auto& r : rigid) rigid_normals.push_back(glm::inverseTranspose(glm::mat3(r)));
     parallel_for(
@@ -273,15 +273,14 @@ std::vector<glm::mat4> FileAnimation::node_worlds(double t) const {
 }
 
 std::vector<glm::mat4> FileAnimation::object_models(double t) const {
-    std::vector<glm::mat4> out = rigid_models(t);
+    std::vector<glm::mat4> out = rigid_models(node_worlds(t));
     if (const auto pose = deformed(t))
         for (std::size_t k = 0; k < out.size() && k < pose->fits.size(); ++k)
             if (pose->deforms[k]) out[k] = pose->fits[k];
     return out;
 }
 
-std::vector<glm::mat4> FileAnimation::rigid_models(double t) const {
-    const std::vector<glm::mat4> world = node_worlds(t);
+std::vector<glm::mat4> FileAnimation::rigid_models(const std::vector<glm::mat4>& world) const {
     std::vector<glm::mat4> out(graph_->object_node.size(), glm::mat4(1.0f));
     for (std::size_t k = 0; k < out.size(); ++k) {
         const auto node = static_cast<std::size_t>(graph_->object_node[k]);

@@ -71,7 +71,8 @@ class FileAnimation {
     double fps_, start_;
     std::vector<int> keyed_;               //!< per node, its channel in the animation (-1: none)
     std::vector<glm::mat4> rest_inverse_;  //!< per node, its rest world transform, inverted
-    std::vector<glm::mat4> rigid_models(double t) const;
+    //! Per object, its node's motion from rest, from the nodes' world transforms.
+    std::vector<glm::mat4> rigid_models(const std::vector<glm::mat4>& node_worlds) const;
     std::shared_ptr<const DeformedPose> compute(double t) const;
     std::shared_ptr<const mesh::TriangleMesh> deforming_;
     std::vector<char> object_deforms_;
