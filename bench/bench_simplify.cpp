@@ -197,7 +197,8 @@ void BM_SimplifyAllSketches(benchmark::State& state) {
     for (const auto& d : all) strokes += d.strokes.size();
     simplify::SimplifyOptions o;
     o.eps = 8.0f;
-    if (state.range(0) == 0) o.corner_angle = 180.0f, o.overlap_turn = 180.0f;
+    if (state.range(0) == 0)
+        o.corner_angle = 180.0f, o.overlap_turn = 180.0f, o.crossing_angle = 90.0f;
     for (auto _ : state)
         for (const auto& d : all) {
             if (state.range(0) == 2) o.eps = simplify::auto_scale(d).epsilon;

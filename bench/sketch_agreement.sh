@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Agreement of `depict simplify` with the artists' clusters on the real sketches: for each
-# .scap, the adjusted Rand index (ARI) at ε = 2, 4, …, 20, its best value, the value at ε = 8
-# and at the automatic ε (no --epsilon), then the medians over all drawings. Prints a table
-# (TSV) on stdout. Further arguments go to every `depict simplify` (e.g. --corner-angle 180
-# --overlap-turn 180 for the thesis' merging).
+# .scap, the adjusted Rand index (ARI) over a geometric grid of ε (1.5 · 1.12^k, k = 0 … 35:
+# 1.5 to 79, a step of 12 %), its best value and where, the value at ε = 8 and at the automatic
+# ε (no --epsilon), then the medians over all drawings. Prints a table (TSV) on stdout.
+# Further arguments go to every `depict simplify` (e.g. --corner-angle 180 --overlap-turn 180
+# --crossing-angle 90 for the thesis' merging).
 #
 #   bash bench/sketch_agreement.sh [DEPICT_BINARY] [SKETCH_DIR] [SIMPLIFY OPTIONS…]
 #
@@ -20,38 +21,45 @@ if ! ls "$dir"/*.scap >/dev/null 2>&1; then
 fi
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-eps_list="2 4 6 8 10 12 14 16 18 20"
-ari_of() {  # the ARI of the last report
-  python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["levels"][0].get("adjusted_rand_index", "nan"))' "$tmp/r.json"
-}
-printf 'drawing\tbest_ari\tbest_eps\tari_at_8\tari_auto\tauto_eps\n'
+eps_list="8 $(awk 'BEGIN { for (k = 0; k < 36; ++k) printf "%.3f ", 1.5 * 1.12 ^ k }')"
 for f in "$dir"/*.scap; do
   name="$(basename "$f" .scap)"
-  best=-1 best_e=0 at8=nan auto=nan auto_e=nan
+  mkdir -p "$tmp/$name"
   for e in $eps_list; do
-    if ! "$bin" simplify "$f" -o "$tmp/o.svg" -e "$e" --report "$tmp/r.json" --quiet "$@" 2>/dev/null; then
-      continue
-    fi
-    ari="$(ari_of)"
-    if [ "$e" = 8 ]; then at8="$ari"; fi
-    if python3 -c 'import sys; sys.exit(0 if float(sys.argv[1]) > float(sys.argv[2]) else 1)' "$ari" "$best"; then
-      best="$ari" best_e="$e"
-    fi
+    "$bin" simplify "$f" -o "$tmp/o.svg" -e "$e" --report "$tmp/$name/$e.json" --quiet "$@" \
+      2>/dev/null || rm -f "$tmp/$name/$e.json"
   done
-  if "$bin" simplify "$f" -o "$tmp/o.svg" --report "$tmp/r.json" --quiet "$@" 2>/dev/null; then
-    auto="$(ari_of)"
-    auto_e="$(python3 -c 'import json,sys; print("%.2f" % json.load(open(sys.argv[1]))["levels"][0]["epsilon"])' "$tmp/r.json")"
-  fi
-  printf '%s\t%.3f\t%s\t%.3f\t%.3f\t%s\n' "$name" "$best" "$best_e" "$at8" "$auto" "$auto_e"
-done | tee "$tmp/table.tsv"
-python3 - "$tmp/table.tsv" <<'EOF'
-import statistics, sys
-rows = [l.split("\t") for l in open(sys.argv[1]) if l.strip()]
-best = [float(r[1]) for r in rows]
-at8 = [float(r[3]) for r in rows if r[3].strip() != "nan"]
-auto = [float(r[4]) for r in rows if r[4].strip() != "nan"]
-near = sum(1 for r in rows if r[4].strip() != "nan" and float(r[4]) >= float(r[1]) - 0.1)
+  "$bin" simplify "$f" -o "$tmp/o.svg" --report "$tmp/$name/auto.json" --quiet "$@" \
+    2>/dev/null || rm -f "$tmp/$name/auto.json"
+done
+python3 - "$tmp" <<'PY'
+import json, os, statistics, sys
+root = sys.argv[1]
+def ari(path):
+    try:
+        level = json.load(open(path))["levels"][0]
+    except OSError:
+        return None, None
+    return level.get("adjusted_rand_index", float("nan")), level["epsilon"]
+print("drawing\tbest_ari\tbest_eps\tari_at_8\tari_auto\tauto_eps")
+best, at8, auto, near = [], [], [], 0
+for name in sorted(os.listdir(root)):
+    folder = os.path.join(root, name)
+    if not os.path.isdir(folder):
+        continue
+    grid = [ari(os.path.join(folder, f)) for f in os.listdir(folder) if f not in ("auto.json", "8.json")]
+    grid = [g for g in grid if g[0] is not None]
+    b = max(grid) if grid else (float("nan"), float("nan"))
+    e8 = ari(os.path.join(folder, "8.json"))[0]
+    a, ae = ari(os.path.join(folder, "auto.json"))
+    best.append(b[0])
+    if e8 is not None: at8.append(e8)
+    if a is not None:
+        auto.append(a)
+        near += a >= b[0] - 0.1
+    print(f"{name}\t{b[0]:.3f}\t{b[1]:.2f}\t{e8 if e8 is not None else float('nan'):.3f}\t"
+          f"{a if a is not None else float('nan'):.3f}\t{ae if ae is not None else float('nan'):.2f}")
 print(f"median\t{statistics.median(best):.3f}\t\t{statistics.median(at8):.3f}\t{statistics.median(auto):.3f}")
-print(f"# automatic ε within 0.1 of the best: {near} of {len(rows)}", file=sys.stderr)
-print(f"# {len(rows)} drawings", file=sys.stderr)
-EOF
+print(f"# automatic ε within 0.1 of the best: {near} of {len(best)}", file=sys.stderr)
+print(f"# {len(best)} drawings", file=sys.stderr)
+PY

@@ -33,6 +33,7 @@ struct SimplifyCli {
     std::string eps = "auto";  // a number, or auto (simplify::auto_scale)
     float color_range = 50.0f, sketch_weight = 2.0f, junction_turn = 20.0f,
           corner_angle = simplify::SimplifyOptions{}.corner_angle,
+          crossing_angle = simplify::SimplifyOptions{}.crossing_angle,
           overlap_turn = simplify::SimplifyOptions{}.overlap_turn;
     bool width_from_hull = false;
     int smooth = 0;
@@ -67,6 +68,7 @@ simplify::SimplifyOptions options_from(const SimplifyCli& o) {
     so.width_from_hull = o.width_from_hull;
     so.junction_turn = o.junction_turn;
     so.corner_angle = o.corner_angle;
+    so.crossing_angle = o.crossing_angle;
     so.overlap_turn = o.overlap_turn;
     if (o.smooth < 0 || o.smooth > 100) throw InputError("--smooth must be in [0, 100]");
     so.smooth = o.smooth;
@@ -286,6 +288,11 @@ void add_shared(CLI::App* sub, SimplifyCli& o) {
            "(degrees; 85 by default, chosen on the shared sketches), so an outline's sides "
            "cluster apart; 180 keeps every corner, "
            "as the thesis")
+        ->capture_default_str();
+    sub->add_option("--crossing-angle", o.crossing_angle,
+                    "A line may cross itself where its branches meet at more than this "
+                    "(degrees, in [0, 90]): a loop or a figure of eight drawn in pieces becomes "
+                    "one line; 90 takes every return within ε as a fold, as the thesis")
         ->capture_default_str();
     sub->add_flag("--width-from-hull", o.width_from_hull,
                   "Draw each new line as wide as its cluster's mean hull thickness");

@@ -151,9 +151,9 @@ drawing::RasterOptions raster_options(const py::object& size, const std::string&
 simplify::SimplifyOptions simplify_options(
     float eps, const std::string& strategy, const std::string& category_by,
     const std::string& attribute, float color_range, float junction_turn, float overlap_turn,
-    float corner_angle, bool width_from_hull, int smooth, const std::string& significance,
-    const py::object& eps_for, const py::object& strategy_for, const py::object& categories,
-    const py::object& priority) {
+    float corner_angle, float crossing_angle, bool width_from_hull, int smooth,
+    const std::string& significance, const py::object& eps_for, const py::object& strategy_for,
+    const py::object& categories, const py::object& priority) {
     simplify::SimplifyOptions so;
     so.eps = eps;
     so.strategy = simplify::parse_strategy(strategy);
@@ -165,6 +165,7 @@ simplify::SimplifyOptions simplify_options(
     so.junction_turn = junction_turn;
     so.overlap_turn = overlap_turn;
     so.corner_angle = corner_angle;
+    so.crossing_angle = crossing_angle;
     if (smooth < 0 || smooth > 100) throw InputError("smooth must be in [0, 100]");
     so.smooth = smooth;
     so.significance = simplify::parse_significance(significance);
@@ -219,7 +220,7 @@ Simplified make_simplified(Drawing in, simplify::SimplifyResult r, float eps, do
 #define DEPICT_SIMPLIFY_ARGS                                                                     \
     const std::string &strategy, const std::string &category_by, const std::string &attribute,   \
         float color_range, float junction_turn, float overlap_turn, float corner_angle,          \
-        bool width_from_hull, int smooth, const std::string &significance,                       \
+        float crossing_angle, bool width_from_hull, int smooth, const std::string &significance, \
         const py::object &eps_for, const py::object &strategy_for, const py::object &categories, \
         const py::object &priority
 // Their Python keywords and defaults (the CLI's).
@@ -229,12 +230,14 @@ Simplified make_simplified(Drawing in, simplify::SimplifyResult r, float eps, do
     py::arg("junction_turn") = 20.0f,                                                              \
     py::arg("overlap_turn") = simplify::SimplifyOptions{}.overlap_turn,                            \
     py::arg("corner_angle") = simplify::SimplifyOptions{}.corner_angle,                            \
+    py::arg("crossing_angle") = simplify::SimplifyOptions{}.crossing_angle,                        \
     py::arg("width_from_hull") = false, py::arg("smooth") = 0, py::arg("significance") = "nature", \
     py::arg("epsilon_for") = py::none(), py::arg("strategy_for") = py::none(),                     \
     py::arg("categories") = py::none(), py::arg("priority") = py::none()
-#define DEPICT_SIMPLIFY_PASS                                                                  \
-    strategy, category_by, attribute, color_range, junction_turn, overlap_turn, corner_angle, \
-        width_from_hull, smooth, significance, eps_for, strategy_for, categories, priority
+#define DEPICT_SIMPLIFY_PASS                                                                      \
+    strategy, category_by, attribute, color_range, junction_turn, overlap_turn, corner_angle,     \
+        crossing_angle, width_from_hull, smooth, significance, eps_for, strategy_for, categories, \
+        priority
 
 py::object simplify_fn(const Drawing& d, const py::object& epsilon, DEPICT_SIMPLIFY_ARGS,
                        const py::object& progress) {
@@ -564,6 +567,8 @@ epsilon: a scale in canvas units, 'auto' (the default: chosen from the drawing's
 near-parallel strokes, as `depict simplify`; .report['epsilon_auto'] says how), or an
 increasing list of scales (a level-of-detail series, each level from the previous one;
 returns a list). corner_angle: cut lines at turns sharper than this (degrees; 180 keeps them);
+crossing_angle: a line may cross itself where its branches meet at more than this (degrees;
+90: every return within epsilon is a fold, as the thesis);
 overlap_turn: lines overlapping end to end merge only when they run within this of each other. strategy: 'average' or 'longest'.
 category_by: 'none', 'layer', 'color', 'nature' (or categories={NAME: [stroke ids]}).
 attribute: 'color', 'width', 'none', …; epsilon_for / strategy_for: per category.

@@ -305,6 +305,8 @@ TEST(CliSimplify, BadInputsExitWith2AndWriteNothing) {
              Case{{"simplify", one, "-o", out, "--corner-angle", "0"}, "--corner-angle"},
              Case{{"simplify", one, "-o", out, "--corner-angle", "200"}, "--corner-angle"},
              Case{{"simplify", one, "-o", out, "--overlap-turn", "-1"}, "--overlap-turn"},
+             Case{{"simplify", one, "-o", out, "--crossing-angle", "91"}, "--crossing-angle"},
+             Case{{"simplify", one, "-o", out, "--crossing-angle", "-2"}, "--crossing-angle"},
              Case{{"simplify", one, "-o", out, "-e", "5", "--strategy", "median"}, "strategy"},
              Case{{"simplify", one, "-o", out, "-e", "5", "--category-by", "mood"},
                   "--category-by"},

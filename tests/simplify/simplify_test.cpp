@@ -406,6 +406,76 @@ TEST(Simplify, JunctionsAreNotContinuations) {
     }
 }
 
+TEST(Simplify, ALineMayCrossItselfButNotFold) {
+    // A figure of eight (x = 120 sin t, y = 60 sin 2t: its branches cross at 90° in the middle)
+    // drawn twice, the copy 3 units off: one line, crossing itself, with the default crossing
+    // angle (35°); cut at the crossing when every return within ε is a fold (90°, the thesis).
+    auto eight = [](vec2 off) {
+        std::vector<vec2> p;
+        for (int i = 0; i <= 240; ++i) {
+            const float t = 2 * kPi * static_cast<float>(i) / 240.0f;
+            p.push_back(vec2(200, 150) + vec2(120 * std::sin(t), 60 * std::sin(2 * t)) + off);
+        }
+        return line_stroke(p);
+    };
+    const drawing::Drawing twice = drawing_of({eight({0, 0}), eight({2, -2.2f})});
+    SimplifyOptions o;
+    o.eps = 10;
+    SimplifyResult r = simplify(twice, o);
+    ASSERT_EQ(r.drawing.strokes.size(), 1u);
+    EXPECT_EQ(r.cluster_strokes[0], (std::vector<int>{0, 1}));
+    EXPECT_EQ(to_epsilon_lines(twice, {0}, o.eps, o.corner_angle, o.crossing_angle).size(), 1u);
+    o.crossing_angle = 90;
+    EXPECT_GT(to_epsilon_lines(twice, {0}, o.eps, o.corner_angle, o.crossing_angle).size(), 1u);
+    EXPECT_GT(simplify(twice, o).drawing.strokes.size(), 1u);
+    // Still folds at any crossing angle: a hairpin (legs 0.6 ε apart, running back along each
+    // other) and a curl at a stroke's end whose loop (0.8 ε across, 2.5 ε round) crosses the
+    // stroke — shorter than kCrossingArc ε of arc, a hook, not a loop.
+    std::vector<vec2> hairpin, hook;
+    for (int i = 0; i <= 40; ++i) hairpin.push_back({60.0f + 4.0f * i, 100.0f});
+    for (int i = 0; i <= 40; ++i) hairpin.push_back({220.0f - 4.0f * i, 106.0f});
+    for (int i = 0; i <= 40; ++i) hook.push_back({60.0f + 4.0f * i, 200.0f});
+    for (int i = 1; i <= 40; ++i) {
+        const float t = 2 * kPi * static_cast<float>(i) / 36.0f;  // a little over a turn
+        hook.push_back(vec2(220, 196) + 4.0f * vec2(std::sin(t), std::cos(t)));
+    }
+    const drawing::Drawing shapes = drawing_of({line_stroke(hairpin), line_stroke(hook)});
+    for (float angle : {35.0f, 60.0f, 89.0f}) {
+        EXPECT_EQ(to_epsilon_lines(shapes, {0}, 10, 180, angle).size(), 2u) << angle;
+        EXPECT_GT(to_epsilon_lines(shapes, {1}, 10, 180, angle).size(), 1u) << angle;
+    }
+    EXPECT_FALSE(crosses({1, 0}, {-1, 0.01f}, 35));  // back along itself: a fold
+    EXPECT_TRUE(crosses({1, 0}, {1, 1}, 35));        // 45° across
+    EXPECT_FALSE(crosses({1, 0}, {1, 1}, 50));
+    EXPECT_FALSE(crosses({1, 0}, {0, 1}, 90));  // the thesis: never
+    for (float bad : {-1.0f, 91.0f, NAN}) {
+        o.crossing_angle = bad;
+        EXPECT_THROW(simplify(twice, o), InputError) << bad;
+    }
+}
+
+TEST(Simplify, LoopsDrawnInPiecesAreOneLineOnRealSketches) {
+    // The shared sketches of one self-crossing curve drawn in pieces (loop, pretzel; their
+    // artists' clusters: one): one cluster at some ε of the grid with the default crossing
+    // angle, never as the thesis merges (a crossing folds).
+    DEPICT_REQUIRE_SKETCHES(sketches);
+    for (const char* name : {"loop", "pretzel"}) {
+        const drawing::Drawing d =
+            drawing::read_scap(sketches / (std::string(name) + "_SA_cluster.scap"));
+        auto one_at_some_scale = [&](float crossing_angle) {
+            for (float eps = 4.0f; eps <= 30.0f; eps *= 1.12f) {
+                SimplifyOptions o;
+                o.eps = eps;
+                o.crossing_angle = crossing_angle;
+                if (simplify(d, o).drawing.strokes.size() == 1) return true;
+            }
+            return false;
+        };
+        EXPECT_TRUE(one_at_some_scale(SimplifyOptions{}.crossing_angle)) << name;
+        EXPECT_FALSE(one_at_some_scale(90.0f)) << name;
+    }
+}
+
 TEST(Simplify, AContainedLineMovesTheNewLineByItsWeight) {
     // A sketch from x = 40 to 160 at y = 106 over a line at y = 100 from 20 to 280: inside the
     // path the new line lies at the weighted mean, 100 + 6 W / (1 + W) (ch. 7.2.1, "in the
@@ -740,9 +810,12 @@ TEST(AutoScale, IsTheSpacingOfNearParallelStrokes) {
     const AutoScale a = auto_scale(d);
     EXPECT_NEAR(a.spacing, 4.0f, 0.01f);
     EXPECT_NEAR(a.diameter, std::hypot(360.0f, 150.0f), 1e-3f);  // (380, 100) to (20, 250)
+    // The median stroke: the lengths are 360, 360, 360, 76 and √(100² + 40²).
+    EXPECT_NEAR(a.stroke_length, 360.0f, 1e-3f);
+    const float stroke_weight = 1.0f - kAutoScaleSizeWeight - kAutoScaleSpacingWeight;
     EXPECT_NEAR(a.epsilon,
                 kAutoScaleFactor * std::pow(a.diameter, kAutoScaleSizeWeight) *
-                    std::pow(4.0f, 1.0f - kAutoScaleSizeWeight),
+                    std::pow(4.0f, kAutoScaleSpacingWeight) * std::pow(360.0f, stroke_weight),
                 0.01f);
     EXPECT_GT(a.paired, a.samples / 2);
     EXPECT_LT(a.paired, a.samples);  // the crossing and the far lines have no parallel neighbour
@@ -756,12 +829,15 @@ TEST(AutoScale, IsTheSpacingOfNearParallelStrokes) {
                          vec2(500, -30);
     EXPECT_NEAR(auto_scale(m).epsilon / a.epsilon, 2.0f, 0.02f);
     // One stroke alone has no neighbour: its spacing is the sampling step, a thousandth of
-    // its extent, so ε = factor · 500 · 1000^(size weight − 1).
+    // its extent (500), and its length the stroke's.
     const AutoScale one = auto_scale(drawing_of({segment({0, 0}, {300, 400})}));
     EXPECT_EQ(one.paired, 0u);
     EXPECT_NEAR(one.spacing, 0.5f, 1e-4f);
+    EXPECT_NEAR(one.stroke_length, 500.0f, 1e-3f);
     EXPECT_NEAR(one.epsilon,
-                kAutoScaleFactor * 500.0f * std::pow(1000.0f, kAutoScaleSizeWeight - 1.0f), 1e-3f);
+                kAutoScaleFactor * std::pow(500.0f, 1.0f - kAutoScaleSpacingWeight) *
+                    std::pow(0.5f, kAutoScaleSpacingWeight),
+                1e-3f);
     // Nothing to measure: an error, not a guess.
     EXPECT_THROW(auto_scale(drawing_of({})), InputError);
     EXPECT_THROW(auto_scale(drawing_of({line_stroke({{5, 5}, {5, 5}})})), InputError);

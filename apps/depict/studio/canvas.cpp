@@ -127,6 +127,9 @@ bool Canvas::set_option(const std::string& name, const std::string& value) {
             } else if (name == "corner-angle") {
                 if (!(x > 0 && x <= 180)) throw InputError("must be in (0, 180]");
                 o.corner_angle = x;
+            } else if (name == "crossing-angle") {
+                if (!(x >= 0 && x <= 90)) throw InputError("must be in [0, 90]");
+                o.crossing_angle = x;
             } else if (name == "color-range") {
                 if (!(x > 0)) throw InputError("must be > 0");
                 o.color_range = x;
@@ -140,7 +143,8 @@ bool Canvas::set_option(const std::string& name, const std::string& value) {
             } else {
                 throw InputError(
                     "unknown option (strategy, attribute, category-by, significance, "
-                    "junction-turn, overlap-turn, corner-angle, color-range, smooth, "
+                    "junction-turn, overlap-turn, corner-angle, crossing-angle, color-range, "
+                    "smooth, "
                     "sketch-weight, preview)");
             }
         }

@@ -236,6 +236,9 @@ void canvas_panel(Canvas& cv, CanvasView& v, bool timings) {
     float corner = o.corner_angle;
     if (ImGui::SliderFloat("corner angle", &corner, 1.0f, 180.0f, "%.0f°"))
         cv.set_option("corner-angle", fmt::format("{}", corner));
+    float crossing = o.crossing_angle;
+    if (ImGui::SliderFloat("crossing angle", &crossing, 0.0f, 90.0f, "%.0f°"))
+        cv.set_option("crossing-angle", fmt::format("{}", crossing));
     float weight = cv.sketch_weight();
     if (ImGui::SliderFloat("sketch weight", &weight, 0.1f, 10.0f, "%.1f"))
         cv.set_option("sketch-weight", fmt::format("{}", weight));

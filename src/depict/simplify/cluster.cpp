@@ -287,7 +287,7 @@ int zone_samples(const EpsLine& a, int a0, int a1, const EpsLine& b, int b0, int
 // two merged hulls; where the normal meets neither, the closest hull points projected onto it
 // (Fig. 7.7).
 void build_hull(EpsLine& l, const Builder& from, const EpsLine& a, const EpsLine& b,
-                const IndexGrid& ga, const IndexGrid& gb, float eps) {
+                const IndexGrid& ga, const IndexGrid& gb, float eps, float crossing_angle) {
     const std::size_t n = l.size();
     l.hull_pos.resize(n), l.hull_neg.resize(n);
     const float ra = hull_radius(a), rb = hull_radius(b);
@@ -304,6 +304,7 @@ void build_hull(EpsLine& l, const Builder& from, const EpsLine& a, const EpsLine
         return (r + gap) * 1.001f + 1e-4f * eps;
     };
     const float sa = strip_of(a, ra), sb = strip_of(b, rb);
+    const float cross_cos = crossing_cos(crossing_angle);
     for (std::size_t k = 0; k < n; ++k) {
         const std::size_t k0 = k > 0 ? k - 1 : (l.closed ? n - 1 : k);
         const std::size_t k1 = k + 1 < n ? k + 1 : (l.closed ? 0 : k);
@@ -322,7 +323,10 @@ void build_hull(EpsLine& l, const Builder& from, const EpsLine& a, const EpsLine
         float tmin = 0.0f, tmax = 0.0f;
         bool hit = false;
         // Each hull boundary segment of m near c: both sides, the end caps, the closing pair.
-        // `strip` > 0: only the samples within the strip of the normal through c.
+        // `strip` > 0: only the samples within the strip of the normal through c. The width
+        // is measured across the line: a part of m running across it there (crossing it at
+        // more than the crossing angle: another branch, the far leg of a bend) is not part of
+        // it (end caps are, their samples' direction being m's).
         auto segments = [&](const EpsLine& m, const IndexGrid& g, float r, float strip, auto&& f) {
             const int sz = static_cast<int>(m.size());
             auto each = [&](int i) {
@@ -332,6 +336,10 @@ void build_hull(EpsLine& l, const Builder& from, const EpsLine& a, const EpsLine
                         std::abs(glm::dot(w, nrm)) > limit + strip)
                         return;
                 }
+                if (cross_cos >= 0.0f &&
+                    crosses_cos(t, tangent_at(m.p, m.closed, static_cast<std::size_t>(i)),
+                                cross_cos))
+                    return;
                 if (i + 1 < sz) {
                     f(m.hull_pos[i], m.hull_pos[i + 1]);
                     f(m.hull_neg[i], m.hull_neg[i + 1]);
@@ -455,6 +463,31 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
     for (int i = 0; i < n; ++i) oa[i] = da[i] < eps;
     for (int j = 0; j < m; ++j) ob[j] = db[j] < eps;
     auto ra = runs(oa, A0.closed), rb = runs(ob, B0.closed);
+    // Where one line crosses the other (each going on past both ends of the run), they do not
+    // overlap: the run is not part of the zone (a crossing alone is no path either way).
+    auto drop_crossings = [&](std::vector<std::pair<int, int>>& r, const EpsLine& l,
+                              const std::vector<int>& nearest_of, const EpsLine& other) {
+        if (!(o.crossing_angle < 90.0f)) return;
+        const int size = static_cast<int>(l.size());
+        r.erase(std::remove_if(r.begin(), r.end(),
+                               [&](const std::pair<int, int>& run) {
+                                   if (!l.closed && (run.first == 0 || run.second == size - 1))
+                                       return false;
+                                   const int len = run.second >= run.first
+                                                       ? run.second - run.first
+                                                       : run.second + size - run.first;
+                                   const auto mid =
+                                       static_cast<std::size_t>((run.first + len / 2) % size);
+                                   const int j = nearest_of[mid];
+                                   return j >= 0 && crosses(tangent_at(l.p, l.closed, mid),
+                                                            tangent_at(other.p, other.closed,
+                                                                       static_cast<std::size_t>(j)),
+                                                            o.crossing_angle);
+                               }),
+                r.end());
+    };
+    drop_crossings(ra, A0, ia, B0);
+    drop_crossings(rb, B0, ib, A0);
     if (ra.empty() || rb.empty()) return std::nullopt;
 
     Builder out;
@@ -480,9 +513,28 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
         if (!(ra[0].first == 0 && ra[0].second == n - 1) ||
             !(rb[0].first == 0 && rb[0].second == m - 1))
             return std::nullopt;
-        b_store = rotated(*pb, ia[0]), pb = &b_store;
+        // Where a loop crosses itself, the nearest sample of the other may lie on the branch
+        // across: the match of a sample is the nearest running along it.
+        auto match = [&](int i) {
+            if (!(o.crossing_angle < 90.0f)) return ia[static_cast<std::size_t>(i)];
+            const vec2 ti = tangent_at(A0.p, true, static_cast<std::size_t>(i));
+            float best = kInf;
+            int arg = ia[static_cast<std::size_t>(i)];
+            gb0.grid.near(A0.p[static_cast<std::size_t>(i)], 1, [&](int j) {
+                const float d =
+                    d2(A0.p[static_cast<std::size_t>(i)], B0.p[static_cast<std::size_t>(j)]);
+                if (d >= eps * eps || d > best || (d == best && j > arg) ||
+                    crosses(ti, tangent_at(B0.p, true, static_cast<std::size_t>(j)),
+                            o.crossing_angle))
+                    return;
+                best = d, arg = j;
+            });
+            return arg;
+        };
+        const int j0 = match(0);
+        b_store = rotated(*pb, j0), pb = &b_store;
         const int quarter = std::max(1, n / 4);
-        int j1 = ia[static_cast<std::size_t>(quarter)] - ia[0];
+        int j1 = match(quarter) - j0;
         j1 = ((j1 % m) + m) % m;
         if (j1 > m / 2) {  // runs the other way
             b_store = rotated(reversed(*pb), m - 1), pb = &b_store;
@@ -595,9 +647,12 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
     l.closed = closed;
     if (l.p.empty()) return std::nullopt;
     // The morphological property; parts copied from one ε-line cannot fold on themselves.
-    if (folds(l.p, closed, eps, &out.part, &out.verbatim)) return std::nullopt;
+    if (folds(l.p, closed, eps, &out.part, &out.verbatim, o.crossing_angle)) return std::nullopt;
+    // No kink: the parts copied turn less (their lines were cut at corners), so a turn this
+    // sharp is where the new line passes from one part to the next.
+    if (has_corner(l.p, closed, o.max_turn)) return std::nullopt;
     IndexGrid ga((*pa), cell), gb((*pb), cell);
-    build_hull(l, out, (*pa), (*pb), ga, gb, eps);
+    build_hull(l, out, (*pa), (*pb), ga, gb, eps, o.crossing_angle);
     float es = 0.0f;
     for (std::size_t k = 0; k < l.size(); ++k)
         es = std::max(es, glm::distance(l.hull_pos[k], l.hull_neg[k]) / eps);

@@ -34,6 +34,17 @@ struct ClusterOptions {
     //! many degrees of the other (their tangents over 1.2 ε): a stroke that continues another
     //! does, two sides meeting at a corner do not. 180 takes every such path, as the thesis.
     float overlap_turn = 180.0f;
+    //! A merge whose new line turns by more than this (degrees, between chords of 1.2 ε:
+    //! corners() in epsilon_line.h) is refused, so the blend makes no kink. The simplification
+    //! sets it 15° above the corner angle its input lines were cut at. 180: any turn, as the
+    //! thesis.
+    float max_turn = 180.0f;
+    //! A line may cross itself where its branches meet at more than this (degrees, crosses()
+    //! in epsilon_line.h): the merged line of a loop drawn in pieces is not refused as a fold
+    //! there, a transversal crossing of the lines inside a line is not an overlap, and the
+    //! branch crossing a sample's normal does not widen its hull. 90: every return within ε
+    //! is a fold, as the thesis.
+    float crossing_angle = 90.0f;
     //! Over-sketching: edges only between ε-lines of different sets (ch. 7.4, Fig. 7.12).
     bool between_sets_only = false;
 };

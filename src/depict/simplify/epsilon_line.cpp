@@ -75,14 +75,24 @@ void EpsLine::update_bounds() {
     }
 }
 
+glm::vec2 tangent_at(const std::vector<glm::vec2>& p, bool closed, std::size_t i) {
+    const long n = static_cast<long>(p.size()), k = static_cast<long>(i);
+    if (n < 2) return glm::vec2(0.0f);
+    auto at = [&](long j) {
+        if (closed) return p[static_cast<std::size_t>(((j % n) + n) % n)];
+        return p[static_cast<std::size_t>(std::clamp(j, 0L, n - 1))];
+    };
+    return at(k + 2) - at(k - 2);
+}
+
 bool folds(const std::vector<glm::vec2>& p, bool closed, float eps, const std::vector<int>* part,
-           const std::vector<char>* verbatim) {
+           const std::vector<char>* verbatim, float crossing_angle) {
     if (p.size() < 3) return false;
     const std::vector<float> a = arc(p);
     const float total = a.back() + (closed ? glm::distance(p.back(), p.front()) : 0.0f);
     // Only a line longer than 1.5 ε can come back within ε of itself.
     if (total <= 1.5f * eps) return false;
-    const float eps2 = eps * eps;
+    const float eps2 = eps * eps, cross_cos = crossing_cos(crossing_angle);
     // The verbatim part with the most samples is not walked: its pairs with itself never
     // count, and its pairs with the other samples are found from their side.
     int skip = -1;
@@ -123,32 +133,59 @@ bool folds(const std::vector<glm::vec2>& p, bool closed, float eps, const std::v
             if (glm::dot(d, d) >= eps2) return;
             float s = std::abs(a[jj] - a[i]);
             if (closed) s = std::min(s, total - s);
-            bad = s > 1.5f * eps;
+            bad = s > 1.5f * eps &&
+                  (s <= kCrossingArc * eps ||
+                   !crosses_cos(tangent_at(p, closed, i), tangent_at(p, closed, jj), cross_cos));
         });
         if (bad) return true;
     }
     return false;
 }
 
-std::vector<char> corners(const std::vector<glm::vec2>& p, bool closed, float angle_deg) {
-    const std::size_t n = p.size();
-    std::vector<char> out(n, 0);
-    // Chords of 1.2 ε (k = 4 samples of kStep · ε) ending one sample before i and starting one
-    // after it: a corner lies within a step of its nearest sample, so each chord stays on its
-    // own side and a square corner measures 90° wherever the samples fall.
+namespace {
+
+// The cosine of the turn between the chords of 1.2 ε (k = 4 samples of kStep · ε) ending one
+// sample before i and starting one after it, for every sample where both exist (1, no turn,
+// elsewhere): a corner lies within a step of its nearest sample, so each chord stays on its
+// own side and a square corner measures 90° wherever the samples fall. `stop_below`: return as
+// soon as one is below it (the rest left at 1). Empty when the line is too short to measure.
+std::vector<float> chord_turns(const std::vector<glm::vec2>& p, bool closed, float stop_below) {
     const auto k = static_cast<long>(std::ceil(1.0f / kStep));
-    const long nn = static_cast<long>(n);
-    if (!(angle_deg < 180.0f) || nn < 2 * k + 3 || (closed && nn < 4 * k + 4)) return out;
-    const float limit = angle_deg * 3.14159265358979f / 180.0f;
+    const long nn = static_cast<long>(p.size());
+    if (nn < 2 * k + 3 || (closed && nn < 4 * k + 4)) return {};
     auto at = [&](long i) { return p[static_cast<std::size_t>(((i % nn) + nn) % nn)]; };
-    std::vector<float> turn(n, 0.0f);
+    std::vector<float> cosine(p.size(), 1.0f);
     for (long i = closed ? 0 : k + 1; i < (closed ? nn : nn - k - 1); ++i) {
         const glm::vec2 a = at(i - 1) - at(i - 1 - k), b = at(i + 1 + k) - at(i + 1);
         const float la = glm::length(a), lb = glm::length(b);
         if (la <= 0.0f || lb <= 0.0f) continue;
-        turn[static_cast<std::size_t>(i)] =
-            std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0f, 1.0f));
+        const float c = std::clamp(glm::dot(a, b) / (la * lb), -1.0f, 1.0f);
+        cosine[static_cast<std::size_t>(i)] = c;
+        if (c < stop_below) break;
     }
+    return cosine;
+}
+
+}  // namespace
+
+bool has_corner(const std::vector<glm::vec2>& p, bool closed, float angle_deg) {
+    if (!(angle_deg < 180.0f)) return false;
+    const float limit = std::cos(angle_deg * 3.14159265358979f / 180.0f);
+    for (float c : chord_turns(p, closed, limit))
+        if (c < limit) return true;
+    return false;
+}
+
+std::vector<char> corners(const std::vector<glm::vec2>& p, bool closed, float angle_deg) {
+    const std::size_t n = p.size();
+    std::vector<char> out(n, 0);
+    if (!(angle_deg < 180.0f)) return out;
+    const float limit = angle_deg * 3.14159265358979f / 180.0f;
+    const std::vector<float> cosine = chord_turns(p, closed, -2.0f);
+    if (cosine.empty()) return out;
+    std::vector<float> turn(n, 0.0f);
+    for (std::size_t i = 0; i < n; ++i) turn[i] = cosine[i] < 1.0f ? std::acos(cosine[i]) : 0.0f;
+    const auto k = static_cast<long>(std::ceil(1.0f / kStep));
     // The sharpest turn within k samples (the first of equals) is the corner.
     for (std::size_t i = 0; i < n; ++i) {
         if (!(turn[i] > limit)) continue;
@@ -167,10 +204,11 @@ std::vector<char> corners(const std::vector<glm::vec2>& p, bool closed, float an
 }
 
 std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vector<int>& which,
-                                      float eps, float corner_angle) {
+                                      float eps, float corner_angle, float crossing_angle) {
     const float step = eps * kStep;
     // Each stroke on its own (in parallel), its ε-lines then put in the strokes' order.
     std::vector<std::vector<EpsLine>> per_stroke(which.size());
+    const float cross_cos = crossing_cos(crossing_angle);
     parallel_for(0, which.size(), [&](std::size_t n) {
         const int si = which[n];
         std::vector<EpsLine>& out = per_stroke[n];
@@ -199,7 +237,7 @@ std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vect
         if (closed && p.size() > 2 && glm::distance(p.back(), p.front()) < 0.5f * step)
             p.pop_back();  // the closing point is the first one
         if (!closed && p.size() > 2 && glm::distance(p.front(), p.back()) < eps &&
-            !folds(p, true, eps))
+            !folds(p, true, eps, nullptr, nullptr, crossing_angle))
             closed = true;  // closed at the scale ε (ch. 7.2.4)
         // Attributes: from the nearest input sample (by arc fraction).
         const std::vector<float> pa = arc(pts), qa = arc(p);
@@ -213,7 +251,7 @@ std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vect
         // Corners: where the line turns by more than corner_angle between chords of 1.2 ε of
         // arc on each side, the sharpest turn of its neighbourhood (an L, a square's corner; an
         // arc of radius r turns 1.2 ε / r there: at 60°, only bends tighter than r = 1.15 ε).
-        if (closed && folds(p, true, eps))
+        if (closed && folds(p, true, eps, nullptr, nullptr, crossing_angle))
             closed = false;  // a folded loop is cut like an open line
         const std::vector<char> corner = corners(p, closed, corner_angle);
         // Pieces as runs of sample indices; a corner sample ends one piece and starts the next.
@@ -247,7 +285,10 @@ std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vect
                 g.near(p[i], 1, [&](int j) {
                     const auto jj = static_cast<std::size_t>(j);
                     if (!bad && jj >= begin && jj < i && glm::distance(p[jj], p[i]) < eps &&
-                        qa[i] - qa[jj] > 1.5f * eps)
+                        qa[i] - qa[jj] > 1.5f * eps &&
+                        (qa[i] - qa[jj] <= kCrossingArc * eps ||
+                         !crosses_cos(tangent_at(p, false, i), tangent_at(p, false, jj),
+                                      cross_cos)))
                         bad = true;
                 });
                 if (bad) pieces.push_back(cur), cur.clear(), begin = i;

@@ -105,13 +105,48 @@ class SampleGrid {
 //! \brief The cached grid of l's samples with cell `cell` (built when missing or different).
 const SampleGrid& grid_of(const EpsLine& l, float cell);
 
+//! \brief The line's direction at sample i: the chord from two samples before it to two after
+//! (cyclic on closed lines, clamped at an open line's ends); not normalised.
+glm::vec2 tangent_at(const std::vector<glm::vec2>& p, bool closed, std::size_t i);
+
+//! Arc (in ε) after which a line coming back across itself crosses instead of folding: a loop
+//! of circumference 8 ε turns by 90° between chords of ε, the fitted lines' bound.
+constexpr float kCrossingArc = 8.0f;
+
+//! \brief The cosine below which two lines cross for crosses_cos(): cos(crossing_angle), or −1
+//! (never) for crossing_angle ≥ 90.
+inline float crossing_cos(float crossing_angle) {
+    return crossing_angle < 90.0f ? std::cos(crossing_angle * 3.14159265358979f / 180.0f) : -1.0f;
+}
+
+//! \brief True when two directions cross: the lines they give (whichever way each runs) meet
+//! at more than the angle whose cosine is `c` (crossing_cos()); never for c < 0 or a zero
+//! direction.
+inline bool crosses_cos(glm::vec2 ta, glm::vec2 tb, float c) {
+    if (c < 0.0f) return false;
+    const float aa = ta.x * ta.x + ta.y * ta.y, bb = tb.x * tb.x + tb.y * tb.y;
+    const float d = ta.x * tb.x + ta.y * tb.y;
+    return aa > 0.0f && bb > 0.0f && d * d < aa * bb * c * c;
+}
+
+//! \brief crosses_cos() for an angle in degrees (never for crossing_angle ≥ 90).
+inline bool crosses(glm::vec2 ta, glm::vec2 tb, float crossing_angle) {
+    return crosses_cos(ta, tb, crossing_cos(crossing_angle));
+}
+
 //! \brief True when the polyline folds at the scale ε: two samples closer than ε whose arc
 //! distance along the line exceeds 1.5 ε (a curve of radius ≥ ε never does; a fold or a
 //! hairpin tighter than about 0.8 ε does). Arc distance is cyclic on closed lines.
 //! `part` and `verbatim` (optional): pairs of samples within one part marked verbatim are
-//! skipped (a piece copied from an ε-line does not fold on itself).
+//! skipped (a piece copied from an ε-line does not fold on itself). `crossing_angle` < 90:
+//! where the line comes back across itself — its directions at the two samples crossing at
+//! more than that (crosses()) — after more than kCrossingArc ε of arc, it crosses, which is
+//! not a fold: a loop or a figure of eight drawn in one line stays one line, while a curl
+//! tighter than that (a hook at a stroke's end) still folds. 90 takes every return as a fold,
+//! as the thesis.
 bool folds(const std::vector<glm::vec2>& p, bool closed, float eps,
-           const std::vector<int>* part = nullptr, const std::vector<char>* verbatim = nullptr);
+           const std::vector<int>* part = nullptr, const std::vector<char>* verbatim = nullptr,
+           float crossing_angle = 90.0f);
 
 //! \brief The corners of a regularly sampled line (step kStep · ε): samples where the chords
 //! of 1.2 ε of arc before and after (from the samples next to it) turn by more than
@@ -119,13 +154,19 @@ bool folds(const std::vector<glm::vec2>& p, bool closed, float eps,
 //! within 1.5 ε of an open line's ends.
 std::vector<char> corners(const std::vector<glm::vec2>& p, bool closed, float angle_deg);
 
+//! \brief True when the line has a corner sharper than `angle_deg` (corners() not empty), found
+//! without listing them.
+bool has_corner(const std::vector<glm::vec2>& p, bool closed, float angle_deg);
+
 //! \brief Resample the strokes of `d` listed in `which` regularly (Catmull-Rom, step kStep · ε)
 //! and split them into ε-lines where they fold (ch. 7.3.1: follow the line and cut it as soon
 //! as it comes back within ε of itself) and at corners sharper than `corner_angle` degrees
 //! (corners(); 180 keeps them, as the thesis). Lines whose ends are closer than ε and that do
 //! not fold are closed (ch. 7.2.4); a closed line with corners is cut at each. Zero-length
-//! strokes become one-sample ε-lines.
+//! strokes become one-sample ε-lines. `crossing_angle`: a stroke that crosses itself at more
+//! than that is not cut there (folds()); 90 cuts it, as the thesis.
 std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vector<int>& which,
-                                      float eps, float corner_angle = 180.0f);
+                                      float eps, float corner_angle = 180.0f,
+                                      float crossing_angle = 90.0f);
 
 }  // namespace depict::simplify

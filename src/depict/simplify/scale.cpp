@@ -55,15 +55,20 @@ AutoScale auto_scale(const drawing::Drawing& d) {
     AutoScale s;
     std::vector<glm::dvec2> all;
     double length = 0.0;
-    for (const auto& st : d.strokes)
+    std::vector<double> stroke_lengths;
+    for (const auto& st : d.strokes) {
+        double own = 0.0;
         for (std::size_t i = 0; i < st.samples.size(); ++i) {
             if (!std::isfinite(st.samples[i].position.x) ||
                 !std::isfinite(st.samples[i].position.y))
                 throw InputError(
                     "cannot choose ε automatically: a stroke has a point that is not finite");
             all.push_back(glm::dvec2(st.samples[i].position));
-            if (i) length += glm::distance(st.samples[i - 1].position, st.samples[i].position);
+            if (i) own += glm::distance(st.samples[i - 1].position, st.samples[i].position);
         }
+        length += own;
+        stroke_lengths.push_back(own);
+    }
     s.diameter = diameter(std::move(all));
     if (!(s.diameter > 0.0f) || !std::isfinite(s.diameter))
         throw InputError("cannot choose ε automatically: the drawing has no finite extent");
@@ -136,10 +141,18 @@ AutoScale auto_scale(const drawing::Drawing& d) {
     } else {
         auto mid = dist.begin() + static_cast<long>(dist.size() / 2);
         std::nth_element(dist.begin(), mid, dist.end());
-        s.spacing = *mid;
+        s.spacing = std::max(*mid, s.step);  // finer than the measure's step: the step
     }
+    // The median stroke (the mean of the middle two of an even count).
+    std::sort(stroke_lengths.begin(), stroke_lengths.end());
+    const std::size_t half = stroke_lengths.size() / 2;
+    s.stroke_length = static_cast<float>(
+        stroke_lengths.size() % 2 ? stroke_lengths[half]
+                                  : 0.5 * (stroke_lengths[half - 1] + stroke_lengths[half]));
+    const float stroke_weight = 1.0f - kAutoScaleSizeWeight - kAutoScaleSpacingWeight;
     const float e = kAutoScaleFactor * std::pow(s.diameter, kAutoScaleSizeWeight) *
-                    std::pow(std::max(s.spacing, 1e-6f * s.diameter), 1.0f - kAutoScaleSizeWeight);
+                    std::pow(s.spacing, kAutoScaleSpacingWeight) *
+                    std::pow(std::max(s.stroke_length, s.step), stroke_weight);
     s.epsilon = std::clamp(e, s.diameter / 400.0f, s.diameter / 10.0f);
     return s;
 }
@@ -148,7 +161,9 @@ nlohmann::json auto_scale_json(const AutoScale& s) {
     return {{"spacing", s.spacing},
             {"factor", kAutoScaleFactor},
             {"size_weight", kAutoScaleSizeWeight},
+            {"spacing_weight", kAutoScaleSpacingWeight},
             {"diameter", s.diameter},
+            {"stroke_length", s.stroke_length},
             {"step", s.step},
             {"samples", s.samples},
             {"paired_samples", s.paired}};

@@ -56,7 +56,8 @@ void simplify_category(const drawing::Drawing& d, const std::string& category,
                        const std::vector<int>& strokes, float eps, Strategy strategy,
                        const SimplifyOptions& o, SimplifyResult& r, const std::vector<int>* sets,
                        float sketch_weight) {
-    std::vector<EpsLine> lines = to_epsilon_lines(d, strokes, eps, o.corner_angle);
+    std::vector<EpsLine> lines =
+        to_epsilon_lines(d, strokes, eps, o.corner_angle, o.crossing_angle);
     if (sets)
         for (auto& l : lines) {
             l.set = (*sets)[static_cast<std::size_t>(l.stroke)];
@@ -71,6 +72,8 @@ void simplify_category(const drawing::Drawing& d, const std::string& category,
     co.between_sets_only = sets != nullptr;
     co.junction_turn = o.junction_turn;
     co.overlap_turn = o.overlap_turn;
+    co.crossing_angle = o.crossing_angle;
+    co.max_turn = std::min(180.0f, o.corner_angle + kKinkMargin);
     Clustering c = cluster(lines, co);
     r.merges += c.merges;
     r.pairs_tested += c.pairs_tested;
@@ -162,6 +165,9 @@ SimplifyResult run(const drawing::Drawing& d, const SimplifyOptions& o,
     if (!(o.overlap_turn >= 0.0f && o.overlap_turn <= 180.0f))
         throw InputError("the overlap turn (--overlap-turn) must be in [0, 180] degrees, got " +
                          std::to_string(o.overlap_turn));
+    if (!(o.crossing_angle >= 0.0f && o.crossing_angle <= 90.0f))
+        throw InputError("the crossing angle (--crossing-angle) must be in [0, 90] degrees, got " +
+                         std::to_string(o.crossing_angle));
     if (!(o.corner_angle > 0.0f && o.corner_angle <= 180.0f))
         throw InputError("the corner angle (--corner-angle) must be in (0, 180] degrees, got " +
                          std::to_string(o.corner_angle));

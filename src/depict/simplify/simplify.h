@@ -34,6 +34,9 @@ Strategy parse_strategy(const std::string& s);
 CategoryBy parse_category_by(const std::string& s);
 Attribute parse_attribute(const std::string& s);
 
+//! How much more than the corner angle a merged line may turn (ClusterOptions::max_turn).
+constexpr float kKinkMargin = 25.0f;
+
 struct SimplifyOptions {
     float eps = 10.0f;
     Strategy strategy = Strategy::Average;
@@ -50,6 +53,10 @@ struct SimplifyOptions {
     //! corners() in epsilon_line.h), so an outline's sides cluster apart; 180 keeps every
     //! corner, as the thesis.
     float corner_angle = 85.0f;
+    //! A line may cross itself where its branches meet at more than this (degrees,
+    //! ClusterOptions::crossing_angle): a loop drawn in pieces becomes one looping line; 90
+    //! takes every return within ε as a fold, as the thesis.
+    float crossing_angle = 35.0f;
     AttributeDistance custom;      //!< Attribute::Custom
     bool width_from_hull = false;  //!< each new line as wide as its group's mean hull thickness
     int smooth = 0;                //!< Laplacian smoothing passes on the new lines
