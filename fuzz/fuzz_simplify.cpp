@@ -1,6 +1,7 @@
 // Line-drawing simplification (simplify/simplify.h) on arbitrary .scap text: the first byte
-// picks ε (1 to 64, or with its top bit the automatic ε of simplify/scale.h), the rest is the
-// drawing. Every input ends in a result or a
+// picks ε (1 to 63 by twos, or with its top bit the automatic ε of simplify/scale.h), the
+// strategy and whether lines may cross themselves (the default crossing angle, or 90°: every
+// return a fold), the rest is the drawing. Every input ends in a result or a
 // depict::Error — never a crash or a hang (libFuzzer's -timeout catches those).
 #include <cstddef>
 #include <cstdint>
@@ -18,9 +19,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             std::string(reinterpret_cast<const char*>(data) + 1, size - 1), "fuzz.scap");
         depict::simplify::SimplifyOptions o;
         o.eps = (data[0] & 128) ? depict::simplify::auto_scale(d).epsilon
-                                : 1.0f + static_cast<float>(data[0] % 64);
+                                : 1.0f + 2.0f * static_cast<float>(data[0] % 32);
         o.strategy = (data[0] & 64) ? depict::simplify::Strategy::Longest
                                     : depict::simplify::Strategy::Average;
+        if (data[0] & 32) o.crossing_angle = 90.0f;
         auto r = depict::simplify::simplify(d, o);
         if (!r.drawing.strokes.empty()) depict::simplify::oversketch(d, r.drawing, o);
     } catch (const depict::Error&) {

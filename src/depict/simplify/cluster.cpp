@@ -429,6 +429,23 @@ bool continues(const EpsLine& a, int a0, int a1, const EpsLine& b, int b0, int b
     return turn_between(a, a0 - reach, a1, b, b0, b1 + reach) <= max_turn;
 }
 
+// True when the run [first, second] of l's samples close to `other` is where the two cross:
+// l goes on past both its ends (always on a closed line) and, at its middle, l and the other
+// line's nearest sample run across each other at more than `crossing_angle` (a crossing alone
+// is no path either way; beside a real overlap it must not count as one).
+bool crossing_run(const EpsLine& l, std::pair<int, int> run, const std::vector<int>& nearest_of,
+                  const EpsLine& other, float crossing_angle) {
+    const int size = static_cast<int>(l.size());
+    if (!l.closed && (run.first == 0 || run.second == size - 1)) return false;
+    const int len =
+        run.second >= run.first ? run.second - run.first : run.second + size - run.first;
+    const auto mid = static_cast<std::size_t>((run.first + len / 2) % size);
+    const int j = nearest_of[mid];
+    return j >= 0 &&
+           crosses(tangent_at(l.p, l.closed, mid),
+                   tangent_at(other.p, other.closed, static_cast<std::size_t>(j)), crossing_angle);
+}
+
 }  // namespace
 
 std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, const ClusterOptions& o,
@@ -463,31 +480,20 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
     for (int i = 0; i < n; ++i) oa[i] = da[i] < eps;
     for (int j = 0; j < m; ++j) ob[j] = db[j] < eps;
     auto ra = runs(oa, A0.closed), rb = runs(ob, B0.closed);
-    // Where one line crosses the other (each going on past both ends of the run), they do not
-    // overlap: the run is not part of the zone (a crossing alone is no path either way).
-    auto drop_crossings = [&](std::vector<std::pair<int, int>>& r, const EpsLine& l,
-                              const std::vector<int>& nearest_of, const EpsLine& other) {
-        if (!(o.crossing_angle < 90.0f)) return;
-        const int size = static_cast<int>(l.size());
-        r.erase(std::remove_if(r.begin(), r.end(),
-                               [&](const std::pair<int, int>& run) {
-                                   if (!l.closed && (run.first == 0 || run.second == size - 1))
-                                       return false;
-                                   const int len = run.second >= run.first
-                                                       ? run.second - run.first
-                                                       : run.second + size - run.first;
-                                   const auto mid =
-                                       static_cast<std::size_t>((run.first + len / 2) % size);
-                                   const int j = nearest_of[mid];
-                                   return j >= 0 && crosses(tangent_at(l.p, l.closed, mid),
-                                                            tangent_at(other.p, other.closed,
-                                                                       static_cast<std::size_t>(j)),
-                                                            o.crossing_angle);
-                               }),
-                r.end());
-    };
-    drop_crossings(ra, A0, ia, B0);
-    drop_crossings(rb, B0, ib, A0);
+    // Where one line crosses the other they do not overlap: the run is not part of the zone.
+    if (o.crossing_angle < 90.0f) {
+        auto drop = [&](std::vector<std::pair<int, int>>& r, const EpsLine& l,
+                        const std::vector<int>& nearest_of, const EpsLine& other) {
+            r.erase(std::remove_if(r.begin(), r.end(),
+                                   [&](std::pair<int, int> run) {
+                                       return crossing_run(l, run, nearest_of, other,
+                                                           o.crossing_angle);
+                                   }),
+                    r.end());
+        };
+        drop(ra, A0, ia, B0);
+        drop(rb, B0, ib, A0);
+    }
     if (ra.empty() || rb.empty()) return std::nullopt;
 
     Builder out;
