@@ -287,7 +287,7 @@ int zone_samples(const EpsLine& a, int a0, int a1, const EpsLine& b, int b0, int
 // two merged hulls; where the normal meets neither, the closest hull points projected onto it
 // (Fig. 7.7).
 void build_hull(EpsLine& l, const Builder& from, const EpsLine& a, const EpsLine& b,
-                const IndexGrid& ga, const IndexGrid& gb, float eps, float crossing_angle) {
+                const IndexGrid& ga, const IndexGrid& gb, float eps, float cross_cos) {
     const std::size_t n = l.size();
     l.hull_pos.resize(n), l.hull_neg.resize(n);
     const float ra = hull_radius(a), rb = hull_radius(b);
@@ -304,7 +304,6 @@ void build_hull(EpsLine& l, const Builder& from, const EpsLine& a, const EpsLine
         return (r + gap) * 1.001f + 1e-4f * eps;
     };
     const float sa = strip_of(a, ra), sb = strip_of(b, rb);
-    const float cross_cos = crossing_cos(crossing_angle);
     for (std::size_t k = 0; k < n; ++k) {
         const std::size_t k0 = k > 0 ? k - 1 : (l.closed ? n - 1 : k);
         const std::size_t k1 = k + 1 < n ? k + 1 : (l.closed ? 0 : k);
@@ -431,10 +430,10 @@ bool continues(const EpsLine& a, int a0, int a1, const EpsLine& b, int b0, int b
 
 // True when the run [first, second] of l's samples close to `other` is where the two cross:
 // l goes on past both its ends (always on a closed line) and, at its middle, l and the other
-// line's nearest sample run across each other at more than `crossing_angle` (a crossing alone
-// is no path either way; beside a real overlap it must not count as one).
+// line's nearest sample cross (crosses_cos(), `cross_cos` from crossing_cos()): a crossing
+// alone is no path either way; beside a real overlap it must not count as one.
 bool crossing_run(const EpsLine& l, std::pair<int, int> run, const std::vector<int>& nearest_of,
-                  const EpsLine& other, float crossing_angle) {
+                  const EpsLine& other, float cross_cos) {
     const int size = static_cast<int>(l.size());
     if (!l.closed && (run.first == 0 || run.second == size - 1)) return false;
     const int len =
@@ -442,8 +441,8 @@ bool crossing_run(const EpsLine& l, std::pair<int, int> run, const std::vector<i
     const auto mid = static_cast<std::size_t>((run.first + len / 2) % size);
     const int j = nearest_of[mid];
     return j >= 0 &&
-           crosses(tangent_at(l.p, l.closed, mid),
-                   tangent_at(other.p, other.closed, static_cast<std::size_t>(j)), crossing_angle);
+           crosses_cos(tangent_at(l.p, l.closed, mid),
+                       tangent_at(other.p, other.closed, static_cast<std::size_t>(j)), cross_cos);
 }
 
 }  // namespace
@@ -481,13 +480,13 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
     for (int j = 0; j < m; ++j) ob[j] = db[j] < eps;
     auto ra = runs(oa, A0.closed), rb = runs(ob, B0.closed);
     // Where one line crosses the other they do not overlap: the run is not part of the zone.
-    if (o.crossing_angle < 90.0f) {
+    const float cross_cos = crossing_cos(o.crossing_angle);  // < 0: crossings not allowed
+    if (cross_cos >= 0.0f) {
         auto drop = [&](std::vector<std::pair<int, int>>& r, const EpsLine& l,
                         const std::vector<int>& nearest_of, const EpsLine& other) {
             r.erase(std::remove_if(r.begin(), r.end(),
                                    [&](std::pair<int, int> run) {
-                                       return crossing_run(l, run, nearest_of, other,
-                                                           o.crossing_angle);
+                                       return crossing_run(l, run, nearest_of, other, cross_cos);
                                    }),
                     r.end());
         };
@@ -522,20 +521,19 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
         // Where a loop crosses itself, the nearest sample of the other may lie on the branch
         // across: the match of a sample is the nearest running along it.
         auto match = [&](int i) {
-            if (!(o.crossing_angle < 90.0f)) return ia[static_cast<std::size_t>(i)];
-            const vec2 ti = tangent_at(A0.p, true, static_cast<std::size_t>(i));
-            float best = kInf;
-            int arg = ia[static_cast<std::size_t>(i)];
-            gb0.grid.near(A0.p[static_cast<std::size_t>(i)], 1, [&](int j) {
-                const float d =
-                    d2(A0.p[static_cast<std::size_t>(i)], B0.p[static_cast<std::size_t>(j)]);
-                if (d >= eps * eps || d > best || (d == best && j > arg) ||
-                    crosses(ti, tangent_at(B0.p, true, static_cast<std::size_t>(j)),
-                            o.crossing_angle))
-                    return;
-                best = d, arg = j;
+            const auto ii = static_cast<std::size_t>(i);
+            if (cross_cos < 0.0f) return ia[ii];
+            const vec2 ti = tangent_at(A0.p, true, ii);
+            float best = eps * eps;
+            int arg = -1;
+            gb0.grid.near(A0.p[ii], 1, [&](int j) {
+                const auto jj = static_cast<std::size_t>(j);
+                const float d = d2(A0.p[ii], B0.p[jj]);
+                if ((d < best || (d == best && j < arg)) &&
+                    !crosses_cos(ti, tangent_at(B0.p, true, jj), cross_cos))
+                    best = d, arg = j;
             });
-            return arg;
+            return arg >= 0 ? arg : ia[ii];  // none running along: the nearest
         };
         const int j0 = match(0);
         b_store = rotated(*pb, j0), pb = &b_store;
@@ -658,7 +656,7 @@ std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, cons
     // sharp is where the new line passes from one part to the next.
     if (has_corner(l.p, closed, o.max_turn)) return std::nullopt;
     IndexGrid ga((*pa), cell), gb((*pb), cell);
-    build_hull(l, out, (*pa), (*pb), ga, gb, eps, o.crossing_angle);
+    build_hull(l, out, (*pa), (*pb), ga, gb, eps, cross_cos);
     float es = 0.0f;
     for (std::size_t k = 0; k < l.size(); ++k)
         es = std::max(es, glm::distance(l.hull_pos[k], l.hull_neg[k]) / eps);

@@ -36,8 +36,8 @@ struct ClusterOptions {
     float overlap_turn = 180.0f;
     //! A merge whose new line turns by more than this (degrees, between chords of 1.2 ε:
     //! corners() in epsilon_line.h) is refused, so the blend makes no kink. The simplification
-    //! sets it 15° above the corner angle its input lines were cut at. 180: any turn, as the
-    //! thesis.
+    //! sets it kKinkMargin above the corner angle its input lines were cut at. 180: any turn,
+    //! as the thesis.
     float max_turn = 180.0f;
     //! A line may cross itself where its branches meet at more than this (degrees, crosses()
     //! in epsilon_line.h): the merged line of a loop drawn in pieces is not refused as a fold

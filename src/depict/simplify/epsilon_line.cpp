@@ -13,6 +13,17 @@
 namespace depict::simplify {
 namespace {
 
+// Samples i and j of line p, closer than ε and `apart` of arc from each other: a fold unless
+// they are within 1.5 ε of arc (neighbours on the line) or the line crosses itself there (more
+// than kCrossingArc ε apart, its directions crossing: crosses_cos()). The directions are only
+// looked at for samples that far apart.
+bool returns_as_fold(float apart, float eps, const std::vector<glm::vec2>& p, bool closed,
+                     std::size_t i, std::size_t j, float cross_cos) {
+    return apart > 1.5f * eps &&
+           (apart <= kCrossingArc * eps ||
+            !crosses_cos(tangent_at(p, closed, i), tangent_at(p, closed, j), cross_cos));
+}
+
 std::vector<float> arc(const std::vector<glm::vec2>& p) {
     std::vector<float> a(p.size(), 0.0f);
     for (std::size_t i = 1; i < p.size(); ++i) a[i] = a[i - 1] + glm::distance(p[i - 1], p[i]);
@@ -133,9 +144,7 @@ bool folds(const std::vector<glm::vec2>& p, bool closed, float eps, const std::v
             if (glm::dot(d, d) >= eps2) return;
             float s = std::abs(a[jj] - a[i]);
             if (closed) s = std::min(s, total - s);
-            bad = s > 1.5f * eps &&
-                  (s <= kCrossingArc * eps ||
-                   !crosses_cos(tangent_at(p, closed, i), tangent_at(p, closed, jj), cross_cos));
+            bad = returns_as_fold(s, eps, p, closed, i, jj, cross_cos);
         });
         if (bad) return true;
     }
@@ -285,10 +294,7 @@ std::vector<EpsLine> to_epsilon_lines(const drawing::Drawing& d, const std::vect
                 g.near(p[i], 1, [&](int j) {
                     const auto jj = static_cast<std::size_t>(j);
                     if (!bad && jj >= begin && jj < i && glm::distance(p[jj], p[i]) < eps &&
-                        qa[i] - qa[jj] > 1.5f * eps &&
-                        (qa[i] - qa[jj] <= kCrossingArc * eps ||
-                         !crosses_cos(tangent_at(p, false, i), tangent_at(p, false, jj),
-                                      cross_cos)))
+                        returns_as_fold(qa[i] - qa[jj], eps, p, false, i, jj, cross_cos))
                         bad = true;
                 });
                 if (bad) pieces.push_back(cur), cur.clear(), begin = i;
