@@ -6,8 +6,10 @@
 
 #include <filesystem>
 
+#include "depict/core/background.h"
 #include "depict/gl/context.h"
 #include "depict/image/exr.h"
+#include "depict/image/io.h"
 #include "depict/image/video.h"
 #include "depict/mesh/io.h"
 #include "depict/mesh/procedural.h"
@@ -85,6 +87,42 @@ void write_passes(benchmark::State& state, const char* style_name, bool exr, boo
     fs::remove_all(dir);
 }
 
+// Four frames of a sequence drawn and written one after the other, by the drawing thread (as
+// depict render wrote them before) or, `overlapped`, each on a BackgroundJob while the next is
+// drawn (as it does now, two sets of passes in turn): the picture as PNG, or with every pass
+// as one EXR a frame.
+void sequence(benchmark::State& state, bool exr, bool overlapped) {
+    Setup s("toon", exr);
+    const std::vector<std::string> all = render::pass_names(s.style);
+    const fs::path dir = fs::temp_directory_path() / "depict-bench-sequence";
+    fs::create_directories(dir);
+    render::FramePasses buffers[2];
+    constexpr int kFrames = 4;
+    for (auto _ : state) {
+        BackgroundJob writer;
+        for (int f = 0; f < kFrames; ++f) {
+            const render::FramePasses* drawn = &buffers[f % 2];
+            image::Image img =
+                s.renderer.frame(s.cam, {}, s.style, exr ? &buffers[f % 2] : nullptr);
+            auto write = [&, f, drawn, picture = std::move(img)] {
+                const fs::path out = dir / ("f" + std::to_string(f) + (exr ? ".exr" : ".png"));
+                if (exr)
+                    render::write_exr_frame(out, picture, *drawn, all);
+                else
+                    image::write_png(out, picture);
+            };
+            if (overlapped)
+                writer.run(write);
+            else
+                write();
+        }
+        writer.wait();
+    }
+    state.counters["frames/s"] = benchmark::Counter(static_cast<double>(kFrames),
+                                                    benchmark::Counter::kIsIterationInvariantRate);
+    fs::remove_all(dir);
+}
+
 void BM_Frame1080_Toon(benchmark::State& s) { frame(s, "toon", false); }
 void BM_Frame1080_Toon_Passes(benchmark::State& s) { frame(s, "toon", true); }
 void BM_Frame1080_Hatching(benchmark::State& s) { frame(s, "hatching", false); }
@@ -108,6 +146,10 @@ void BM_WriteExr1080_Toon_Zips(benchmark::State& s) {
 void BM_WriteExr1080_Toon_Dwaa(benchmark::State& s) {
     write_passes(s, "toon", true, false, image::ExrCompression::dwaa);
 }
+void BM_Sequence1080_Toon_Png(benchmark::State& s) { sequence(s, false, false); }
+void BM_Sequence1080_Toon_Png_Overlapped(benchmark::State& s) { sequence(s, false, true); }
+void BM_Sequence1080_Toon_ExrPasses(benchmark::State& s) { sequence(s, true, false); }
+void BM_Sequence1080_Toon_ExrPasses_Overlapped(benchmark::State& s) { sequence(s, true, true); }
 void BM_EncodeExr1080_Hatching(benchmark::State& s) { write_passes(s, "hatching", true, true); }
 void BM_WriteExr1080_Hatching(benchmark::State& s) { write_passes(s, "hatching", true); }
 void BM_WritePngPasses1080_Hatching(benchmark::State& s) { write_passes(s, "hatching", false); }
@@ -121,6 +163,10 @@ BENCHMARK(BM_WriteExr1080_Toon_None)->Unit(benchmark::kMillisecond)->UseRealTime
 BENCHMARK(BM_WriteExr1080_Toon_Piz)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WriteExr1080_Toon_Zips)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WriteExr1080_Toon_Dwaa)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Sequence1080_Toon_Png)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Sequence1080_Toon_Png_Overlapped)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Sequence1080_Toon_ExrPasses)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Sequence1080_Toon_ExrPasses_Overlapped)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Frame1080_Hatching)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Frame1080_Hatching_Passes)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_WriteExr1080_Hatching)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -32,6 +32,7 @@ depict_test_runner(depict_tests ""
   core/rng_test.cpp
   core/progress_test.cpp
   core/parallel_test.cpp
+  core/background_test.cpp
   color/spaces_test.cpp
   color/difference_test.cpp
   color/terms_test.cpp

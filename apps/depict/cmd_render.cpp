@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "cli.h"
+#include "depict/core/background.h"
 #include "depict/core/error.h"
 #include "depict/core/file.h"
 #include "depict/core/log.h"
@@ -384,9 +385,17 @@ int run_render(const RenderOptions& given_options, Common& common) {
     std::unique_ptr<image::VideoWriter> encoder;
     if (kind == OutputKind::Video && last >= range.first)
         encoder = std::make_unique<image::VideoWriter>(out, width, height, video);
-    render::FramePasses frame_passes;
+    // Frame k is encoded and written on a thread of its own while frame k + 1 is drawn (the
+    // same bytes, written as before): two sets of passes in turn, the one being written left
+    // alone until its job is done (BackgroundJob::run waits for it before the next starts).
+    render::FramePasses frame_passes[2];
+    std::vector<std::vector<std::string>> frame_pass_files(
+        static_cast<std::size_t>(std::max(0, last - range.first + 1)));
+    BackgroundJob writer;
     for (int i = range.first; i <= last; ++i) {
-        image::Image img = sequence.render_next(passes.empty() ? nullptr : &frame_passes);
+        const auto nth = static_cast<std::size_t>(i - range.first);
+        render::FramePasses& fp = frame_passes[nth % 2];
+        image::Image img = sequence.render_next(passes.empty() ? nullptr : &fp);
         for (std::size_t k = 0; k < assignment.styles.size(); ++k) {
             if (!reported[k]) continue;
             const render::FrameStats& st = sequence.sequence(k).stats();
@@ -405,20 +414,25 @@ int run_render(const RenderOptions& given_options, Common& common) {
             encoder->add(img);
         } else {
             std::string p = frame_path(out, i, frame_files);
-            if (kind == OutputKind::Exr) {
-                render::write_exr_frame(p, img, frame_passes, passes, exr);
-            } else {
-                image::write_png(p, img, o.bit_depth);
-                if (!passes.empty())
-                    for (const std::string& f :
-                         render::write_png_passes(p, frame_passes, passes, o.bit_depth,
-                                                  sequence.shot().camera(i).far_plane))
-                        pass_files.push_back(f);
-            }
             outputs.push_back(p);
+            const float far = sequence.shot().camera(i).far_plane;
+            const render::FramePasses* drawn = &fp;
+            writer.run([&, p, far, nth, drawn, picture = std::move(img)] {
+                if (kind == OutputKind::Exr) {
+                    render::write_exr_frame(p, picture, *drawn, passes, exr);
+                } else {
+                    image::write_png(p, picture, o.bit_depth);
+                    if (!passes.empty())
+                        frame_pass_files[nth] =
+                            render::write_png_passes(p, *drawn, passes, o.bit_depth, far);
+                }
+            });
         }
         progress.advance();
     }
+    writer.wait();
+    for (const auto& files : frame_pass_files)
+        for (const std::string& f : files) pass_files.push_back(f);
     if (encoder) {
         encoder->finish();
         outputs.push_back(out.string());

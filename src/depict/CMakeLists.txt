@@ -15,6 +15,7 @@ add_library(depict
   core/progress.cpp
   core/memory.cpp
   core/isolate.cpp
+  core/background.cpp
   color/spaces.cpp
   color/difference.cpp
   color/terms.cpp

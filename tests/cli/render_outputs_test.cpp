@@ -193,6 +193,55 @@ TEST(CliRenderOutputs, SixteenBitPngAndSameBytes) {
     EXPECT_EQ(test::read_text(e1), test::read_text(e2)) << "the same command, other bytes";
 }
 
+// A sequence writes frame k while it draws frame k + 1, with two sets of passes in turn: each
+// frame's files (the picture and every pass, PNG and EXR) must be the bytes of that frame
+// rendered alone (--frame-range k:k), not of its neighbour's passes.
+TEST(CliRenderOutputs, EachFrameOfASequenceIsWrittenAsWhenRenderedAlone) {
+    test::TempDir dir;
+    fs::create_directories(dir / "alone");
+    auto render = [&](const fs::path& out, const char* range) {
+        std::vector<std::string> a = {
+            "render", "builtin:torus", "--style",  "hatching", "--size", "64x48", "--frames",
+            "3",      "--camera-path", "orbit:90", "--passes", "all",    "-o",    out.string()};
+        if (range) a.insert(a.end(), {"--frame-range", range});
+        return run_cli(a);
+    };
+    for (const char* ext : {".png", ".exr"}) {
+        ASSERT_EQ(render(dir / (std::string("s") + ext), nullptr).code, 0);
+        for (const char* range : {"0:0", "1:1", "2:2"})
+            ASSERT_EQ(render(dir / "alone" / (std::string("s") + ext), range).code, 0) << range;
+    }
+    int compared = 0;
+    for (const auto& e : fs::directory_iterator(dir / "alone")) {
+        const fs::path seq = dir / e.path().filename();
+        ASSERT_TRUE(fs::exists(seq)) << seq;
+        EXPECT_EQ(test::read_text(seq), test::read_text(e.path())) << e.path().filename();
+        ++compared;
+    }
+    EXPECT_EQ(compared, 3 * (1 + 9) + 3);  // PNG: the frame and 9 passes; EXR: one file
+    // And the frames differ (the camera moves), so a frame written with another's passes
+    // could not pass the comparison.
+    EXPECT_NE(test::read_text(dir / "s_0000.depth.png"), test::read_text(dir / "s_0001.depth.png"));
+    EXPECT_NE(test::read_text(dir / "s_0001.exr"), test::read_text(dir / "s_0002.exr"));
+}
+
+// A frame that cannot be written (its path is a folder) stops the sequence with the reason:
+// the frames before it are written, none after it, no temporary file is left.
+TEST(CliRenderOutputs, AFrameThatCannotBeWrittenStopsTheSequence) {
+    test::TempDir dir;
+    fs::create_directories(dir / "f_0002.png");
+    auto r = run_cli({"render", "builtin:torus", "--size", "48x36", "--frames", "5", "-o",
+                      (dir / "f.png").string()});
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("f_0002.png"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::exists(dir / "f_0000.png"));
+    EXPECT_TRUE(fs::exists(dir / "f_0001.png"));
+    EXPECT_FALSE(fs::exists(dir / "f_0003.png"));
+    EXPECT_FALSE(fs::exists(dir / "f_0004.png"));
+    for (const auto& e : fs::directory_iterator(dir.path()))
+        EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
 TEST(CliRenderOutputs, VideoDecodesToTheFramesAsked) {
     NEED_PROGRAM("ffprobe");
     test::TempDir dir;
