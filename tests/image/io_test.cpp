@@ -1,8 +1,11 @@
 #include "depict/image/io.h"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
+#include <zlib.h>
 
 #include <cmath>
+#include <random>
 
 #include "depict/color/spaces.h"
 #include "depict/core/error.h"
@@ -40,6 +43,62 @@ TEST(ImageIo, EncodingIsDeterministic) {
     Image img(64, 32, glm::vec4(0.2f, 0.4f, 0.6f, 1.0f));
     img.at(3, 4) = glm::vec4(1.0f);
     EXPECT_EQ(encode_png(img), encode_png(img));
+}
+
+// The PNG's chunks checked by zlib itself, independently of depict's reader (stb_image does
+// not check the stream's Adler-32): every chunk's CRC, and the IDAT stream — deflated in bands
+// of rows on several workers and joined — inflated by zlib's uncompress() (which checks the
+// zlib header and the Adler-32 of the whole) to exactly one filter byte (0–4) and the row's
+// samples per row. The bytes do not depend on the number of threads.
+TEST(ImageIo, PngStreamIsOneValidZlibStreamWhateverTheThreads) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    for (const auto& [w, h, opaque] : {std::tuple{300, 517, true}, std::tuple{129, 130, false},
+                                       std::tuple{7, 1, true}, std::tuple{64, 64, false}}) {
+        Image img(w, h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)  // flat bands, gradients and noise
+                img.at(x, y) = (y / 40) % 3 == 0 ? glm::vec4(0.3f, 0.5f, 0.7f, 1.0f)
+                               : (y / 40) % 3 == 1
+                                   ? glm::vec4(x / float(w), y / float(h), 0.2f, 1.0f)
+                                   : glm::vec4(u(rng), u(rng), u(rng), 1.0f);
+        if (!opaque) img.at(0, 0).a = 0.5f;
+        const std::string png = encode_png(img);
+        {
+            tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+            EXPECT_EQ(encode_png(img), png) << "other bytes on one thread";
+        }
+        ASSERT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n"));
+        std::string idat;
+        std::size_t at = 8;
+        auto be32 = [&](std::size_t i) {
+            return (uint32_t(uint8_t(png[i])) << 24) | (uint32_t(uint8_t(png[i + 1])) << 16) |
+                   (uint32_t(uint8_t(png[i + 2])) << 8) | uint32_t(uint8_t(png[i + 3]));
+        };
+        while (at + 12 <= png.size()) {
+            const uint32_t len = be32(at);
+            const std::string type = png.substr(at + 4, 4);
+            ASSERT_LE(at + 12 + len, png.size());
+            const auto* body = reinterpret_cast<const Bytef*>(png.data() + at + 4);
+            EXPECT_EQ(crc32(0L, body, 4 + len), be32(at + 8 + len)) << type << " CRC";
+            if (type == "IDAT") idat += png.substr(at + 8, len);
+            at += 12 + len;
+        }
+        EXPECT_EQ(at, png.size());
+        const std::size_t stride = static_cast<std::size_t>(w) * (opaque ? 3 : 4);
+        std::vector<Bytef> raw(static_cast<std::size_t>(h) * (stride + 1) + 1);
+        uLongf n = raw.size();
+        ASSERT_EQ(uncompress(raw.data(), &n, reinterpret_cast<const Bytef*>(idat.data()),
+                             static_cast<uLong>(idat.size())),
+                  Z_OK)
+            << w << "x" << h;
+        ASSERT_EQ(n, static_cast<std::size_t>(h) * (stride + 1));
+        for (int y = 0; y < h; ++y) ASSERT_LE(raw[static_cast<std::size_t>(y) * (stride + 1)], 4);
+        // And the samples are the picture's (stb_image reading the same file).
+        const Image back = decode_image(png, "mem");
+        EXPECT_EQ(linear_to_srgb8(back.at(w - 1, h - 1).g),
+                  linear_to_srgb8(img.at(w - 1, h - 1).g));
+    }
 }
 
 TEST(ImageIo, ReadsGreyGreyAlphaAndSixteenBitPng) {

@@ -268,18 +268,49 @@ std::string assemble_png(const std::vector<unsigned char>& px, std::size_t w, st
         },
         8);
 
-    z_stream zs{};
-    if (deflateInit2(&zs, 6, Z_DEFLATED, 15, 8, Z_RLE) != Z_OK)
-        throw IoError("PNG encoding: zlib initialisation failed");
-    std::vector<unsigned char> z(deflateBound(&zs, static_cast<uLong>(filtered.size())));
-    zs.next_in = filtered.data();
-    zs.avail_in = static_cast<uInt>(filtered.size());
-    zs.next_out = z.data();
-    zs.avail_out = static_cast<uInt>(z.size());
-    int rc = deflate(&zs, Z_FINISH);
-    std::size_t zsize = zs.total_out;
-    deflateEnd(&zs);
-    if (rc != Z_STREAM_END) throw IoError("PNG encoding: zlib deflate failed");
+    // Deflated in bands of kBandRows rows, each by its own worker as raw deflate ending on a
+    // sync flush (byte-aligned, not final), so the bands concatenate into one zlib stream; with
+    // Z_RLE a match never reaches back past its run, so cutting the stream costs only a block
+    // header a band. The bands are fixed by the picture, so the bytes do not depend on the
+    // threads. The zlib header and the Adler-32 of the whole (combined from the bands') are added
+    // here.
+    constexpr std::size_t kBandRows = 64;
+    const std::size_t bands = (h + kBandRows - 1) / kBandRows,
+                      band_bytes = kBandRows * (stride + 1);
+    std::vector<std::vector<unsigned char>> z(bands);
+    std::vector<uLong> sums(bands);
+    std::vector<char> failed(bands, 0);
+    parallel_for(0, bands, [&](std::size_t b) {
+        const unsigned char* in = filtered.data() + b * band_bytes;
+        const std::size_t n = std::min(band_bytes, filtered.size() - b * band_bytes);
+        const bool last = b + 1 == bands;
+        sums[b] = adler32(adler32(0L, nullptr, 0), in, static_cast<uInt>(n));
+        z_stream zs{};
+        if (deflateInit2(&zs, 6, Z_DEFLATED, -15, 8, Z_RLE) != Z_OK) {
+            failed[b] = 1;
+            return;
+        }
+        z[b].resize(deflateBound(&zs, static_cast<uLong>(n)) + 16);
+        zs.next_in = const_cast<unsigned char*>(in);
+        zs.avail_in = static_cast<uInt>(n);
+        zs.next_out = z[b].data();
+        zs.avail_out = static_cast<uInt>(z[b].size());
+        const int rc = deflate(&zs, last ? Z_FINISH : Z_SYNC_FLUSH);
+        if ((last ? rc != Z_STREAM_END : rc != Z_OK) || zs.avail_in != 0) failed[b] = 1;
+        z[b].resize(zs.total_out);
+        deflateEnd(&zs);
+    });
+    if (std::find(failed.begin(), failed.end(), 1) != failed.end())
+        throw IoError("PNG encoding: zlib deflate failed");
+    std::vector<unsigned char> idat = {0x78, 0x01};  // deflate, 32K window (as zlib for Z_RLE)
+    uLong sum = adler32(0L, nullptr, 0);
+    for (std::size_t b = 0; b < bands; ++b) {
+        idat.insert(idat.end(), z[b].begin(), z[b].end());
+        const std::size_t n = std::min(band_bytes, filtered.size() - b * band_bytes);
+        sum = adler32_combine(sum, sums[b], static_cast<z_off_t>(n));
+    }
+    for (int i = 3; i >= 0; --i)
+        idat.push_back(static_cast<unsigned char>((sum >> (8 * i)) & 0xFF));
 
     std::string png = "\x89PNG\r\n\x1a\n";
     unsigned char ihdr[13];
@@ -296,7 +327,7 @@ std::string assemble_png(const std::vector<unsigned char>& px, std::size_t w, st
         const unsigned char srgb = 0;
         put_chunk(png, "sRGB", &srgb, 1);
     }
-    put_chunk(png, "IDAT", z.data(), zsize);
+    put_chunk(png, "IDAT", idat.data(), idat.size());
     put_chunk(png, "IEND", nullptr, 0);
     return png;
 }
@@ -315,7 +346,9 @@ std::string encode_png(const Image& img) {
     };
     // RGB when every pixel is opaque (a quarter smaller), RGBA otherwise.
     bool opaque = true;
-    for (std::size_t i = 0; i < n && opaque; ++i) opaque = alpha8(img.data()[i].a) == 255;
+    // (alpha8(a) == 255 exactly when the product it rounds is at least 254.5: no lround here.)
+    for (std::size_t i = 0; i < n && opaque; ++i)
+        opaque = clamp01(img.data()[i].a) * 255.0f >= 254.5f;
     const int bpp = opaque ? 3 : 4;
     const auto ub = static_cast<std::size_t>(bpp);
     std::vector<unsigned char> px(ub * n);
