@@ -33,6 +33,7 @@ depict_test_runner(depict_tests ""
   core/progress_test.cpp
   core/parallel_test.cpp
   core/background_test.cpp
+  core/memory_test.cpp
   color/spaces_test.cpp
   color/difference_test.cpp
   color/terms_test.cpp

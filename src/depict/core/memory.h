@@ -3,8 +3,11 @@
 //! fault per 4 KiB page on first touch, and on virtual machines those faults can cost more than
 //! the work done on the data (a 2048² palette extraction spent a third of its time there).
 //! LargeAllocator asks the kernel for transparent huge pages (madvise MADV_HUGEPAGE, 2 MiB
-//! pages) for blocks of 4 MiB and more; smaller blocks come from operator new as usual. The
-//! memory and its contents are the same either way: only the paging changes.
+//! pages) for blocks of 4 MiB and more; smaller blocks come from operator new as usual. A few
+//! freed large blocks (at most 8, 256 MiB in all) are kept for the next allocation of their
+//! size, so a sequence's pictures, frame after frame, reuse pages already mapped instead of new
+//! ones the kernel must zero. The memory and its contents are the same either way: only the
+//! paging changes.
 
 #include <cstddef>
 #include <new>
@@ -15,6 +18,8 @@ namespace depict {
 namespace detail {
 void* allocate_large(std::size_t bytes);
 void deallocate_large(void* p, std::size_t bytes) noexcept;
+//! The bytes of the freed large blocks kept for reuse.
+std::size_t cached_large_bytes();
 }  // namespace detail
 
 template <class T>
