@@ -23,6 +23,7 @@ constexpr std::size_t kCacheBytes = std::size_t{256} << 20;
 // float picture is 33 MB). The oldest is freed when the cache is full. Never destroyed: images
 // freed by other static destructors at exit still find it (and what it holds stays reachable).
 struct BlockCache {
+    BlockCache() { blocks.reserve(kCacheBlocks + 1); }  // remembering a block never allocates
     std::mutex mutex;
     std::vector<std::pair<void*, std::size_t>> blocks;  // oldest first
     std::size_t bytes = 0;
@@ -62,27 +63,26 @@ void deallocate_large(void* p, std::size_t bytes) noexcept {
         return;
     }
     const std::size_t size = rounded(bytes);
-    std::vector<void*> freed;
+    if (size > kCacheBytes) {
+        std::free(p);
+        return;
+    }
+    // The blocks pushed out to make room, freed once the lock is released (munmap is slow).
+    // Kept blocks are at most kCacheBlocks and the new one stays, so that many at most.
+    void* freed[kCacheBlocks];
+    std::size_t n_freed = 0;
     {
         BlockCache& c = cache();
         std::lock_guard<std::mutex> lock(c.mutex);
-        if (size > kCacheBytes) {
-            freed.push_back(p);
-        } else {
-            try {
-                c.blocks.emplace_back(p, size);
-                c.bytes += size;
-            } catch (...) {  // no room to remember it: give it back
-                freed.push_back(p);
-            }
-            while (c.blocks.size() > kCacheBlocks || c.bytes > kCacheBytes) {
-                freed.push_back(c.blocks.front().first);
-                c.bytes -= c.blocks.front().second;
-                c.blocks.erase(c.blocks.begin());
-            }
+        c.blocks.emplace_back(p, size);  // within the reserved capacity
+        c.bytes += size;
+        while (c.blocks.size() > kCacheBlocks || c.bytes > kCacheBytes) {
+            freed[n_freed++] = c.blocks.front().first;
+            c.bytes -= c.blocks.front().second;
+            c.blocks.erase(c.blocks.begin());
         }
     }
-    for (void* f : freed) std::free(f);
+    for (std::size_t i = 0; i < n_freed; ++i) std::free(freed[i]);
 }
 
 std::size_t cached_large_bytes() {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <memory>
 
@@ -277,17 +278,20 @@ std::string assemble_png(const std::vector<unsigned char>& px, std::size_t w, st
     constexpr std::size_t kBandRows = 64;
     const std::size_t bands = (h + kBandRows - 1) / kBandRows,
                       band_bytes = kBandRows * (stride + 1);
+    auto band_size = [&](std::size_t b) {
+        return std::min(band_bytes, filtered.size() - b * band_bytes);
+    };
     std::vector<std::vector<unsigned char>> z(bands);
     std::vector<uLong> sums(bands);
-    std::vector<char> failed(bands, 0);
+    std::atomic<bool> failed{false};
     parallel_for(0, bands, [&](std::size_t b) {
         const unsigned char* in = filtered.data() + b * band_bytes;
-        const std::size_t n = std::min(band_bytes, filtered.size() - b * band_bytes);
+        const std::size_t n = band_size(b);
         const bool last = b + 1 == bands;
         sums[b] = adler32(adler32(0L, nullptr, 0), in, static_cast<uInt>(n));
         z_stream zs{};
         if (deflateInit2(&zs, 6, Z_DEFLATED, -15, 8, Z_RLE) != Z_OK) {
-            failed[b] = 1;
+            failed = true;
             return;
         }
         z[b].resize(deflateBound(&zs, static_cast<uLong>(n)) + 16);
@@ -296,18 +300,16 @@ std::string assemble_png(const std::vector<unsigned char>& px, std::size_t w, st
         zs.next_out = z[b].data();
         zs.avail_out = static_cast<uInt>(z[b].size());
         const int rc = deflate(&zs, last ? Z_FINISH : Z_SYNC_FLUSH);
-        if ((last ? rc != Z_STREAM_END : rc != Z_OK) || zs.avail_in != 0) failed[b] = 1;
+        if ((last ? rc != Z_STREAM_END : rc != Z_OK) || zs.avail_in != 0) failed = true;
         z[b].resize(zs.total_out);
         deflateEnd(&zs);
     });
-    if (std::find(failed.begin(), failed.end(), 1) != failed.end())
-        throw IoError("PNG encoding: zlib deflate failed");
+    if (failed) throw IoError("PNG encoding: zlib deflate failed");
     std::vector<unsigned char> idat = {0x78, 0x01};  // deflate, 32K window (as zlib for Z_RLE)
     uLong sum = adler32(0L, nullptr, 0);
     for (std::size_t b = 0; b < bands; ++b) {
         idat.insert(idat.end(), z[b].begin(), z[b].end());
-        const std::size_t n = std::min(band_bytes, filtered.size() - b * band_bytes);
-        sum = adler32_combine(sum, sums[b], static_cast<z_off_t>(n));
+        sum = adler32_combine(sum, sums[b], static_cast<z_off_t>(band_size(b)));
     }
     for (int i = 3; i >= 0; --i)
         idat.push_back(static_cast<unsigned char>((sum >> (8 * i)) & 0xFF));
