@@ -90,6 +90,7 @@ void BM_SimplifyUniform(benchmark::State& state) {
     const drawing::Drawing d = uniform(static_cast<int>(state.range(0)), 7);
     simplify::SimplifyOptions o;
     o.eps = 6.0f;
+    if (state.range(1) == 0) o.cover_angle = 0.0f;  // without the covered copies' pass
     std::size_t out = 0, pairs = 0;
     for (auto _ : state) {
         auto r = simplify::simplify(d, o);
@@ -198,7 +199,9 @@ void BM_SimplifyAllSketches(benchmark::State& state) {
     simplify::SimplifyOptions o;
     o.eps = 8.0f;
     if (state.range(0) == 0)
-        o.corner_angle = 180.0f, o.overlap_turn = 180.0f, o.crossing_angle = 90.0f;
+        o.corner_angle = 180.0f, o.overlap_turn = 180.0f, o.crossing_angle = 90.0f,
+        o.cover_angle = 0.0f;
+    if (state.range(0) == 3) o.cover_angle = 0.0f;  // the default cues but this one
     for (auto _ : state)
         for (const auto& d : all) {
             if (state.range(0) == 2) o.eps = simplify::auto_scale(d).epsilon;
@@ -209,10 +212,8 @@ void BM_SimplifyAllSketches(benchmark::State& state) {
 }
 
 BENCHMARK(BM_SimplifyUniform)
-    ->Arg(500)
-    ->Arg(1000)
-    ->Arg(2000)
-    ->Arg(5000)
+    ->ArgNames({"strokes", "cover"})
+    ->ArgsProduct({{500, 1000, 2000, 5000}, {1, 0}})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 BENCHMARK(BM_SimplifySketch)->Unit(benchmark::kMillisecond);
@@ -223,6 +224,7 @@ BENCHMARK(BM_SimplifyAllSketches)
     ->Arg(0)
     ->Arg(1)
     ->Arg(2)
+    ->Arg(3)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 

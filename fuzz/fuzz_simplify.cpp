@@ -23,6 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         o.strategy = (data[0] & 64) ? depict::simplify::Strategy::Longest
                                     : depict::simplify::Strategy::Average;
         if (data[0] & 32) o.crossing_angle = 90.0f;
+        if (size % 3 == 0) o.cover_angle = 90.0f;  // every copy within ε joins, any direction
         auto r = depict::simplify::simplify(d, o);
         if (!r.drawing.strokes.empty()) depict::simplify::oversketch(d, r.drawing, o);
     } catch (const depict::Error&) {

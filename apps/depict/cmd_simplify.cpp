@@ -34,6 +34,7 @@ struct SimplifyCli {
     float color_range = 50.0f, sketch_weight = 2.0f, junction_turn = 20.0f,
           corner_angle = simplify::SimplifyOptions{}.corner_angle,
           crossing_angle = simplify::SimplifyOptions{}.crossing_angle,
+          cover_angle = simplify::SimplifyOptions{}.cover_angle,
           overlap_turn = simplify::SimplifyOptions{}.overlap_turn;
     bool width_from_hull = false;
     int smooth = 0;
@@ -69,6 +70,7 @@ simplify::SimplifyOptions options_from(const SimplifyCli& o) {
     so.junction_turn = o.junction_turn;
     so.corner_angle = o.corner_angle;
     so.crossing_angle = o.crossing_angle;
+    so.cover_angle = o.cover_angle;
     so.overlap_turn = o.overlap_turn;
     if (o.smooth < 0 || o.smooth > 100) throw InputError("--smooth must be in [0, 100]");
     so.smooth = o.smooth;
@@ -293,6 +295,12 @@ void add_shared(CLI::App* sub, SimplifyCli& o) {
                     "A line may cross itself where its branches meet at more than this "
                     "(degrees, in [0, 90]): a loop or a figure of eight drawn in pieces becomes "
                     "one line; 90 takes every return within ε as a fold, as the thesis")
+        ->capture_default_str();
+    sub->add_option("--cover-angle", o.cover_angle,
+                    "After the merges, a line within ε of a longer one over its whole length, "
+                    "running within this many degrees of it, joins its cluster: an over-drawn "
+                    "copy the merge left is not a line of its own (degrees, in [0, 90]; 0: "
+                    "never, as the thesis)")
         ->capture_default_str();
     sub->add_flag("--width-from-hull", o.width_from_hull,
                   "Draw each new line as wide as its cluster's mean hull thickness");

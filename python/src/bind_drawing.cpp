@@ -151,7 +151,7 @@ drawing::RasterOptions raster_options(const py::object& size, const std::string&
 simplify::SimplifyOptions simplify_options(
     float eps, const std::string& strategy, const std::string& category_by,
     const std::string& attribute, float color_range, float junction_turn, float overlap_turn,
-    float corner_angle, float crossing_angle, bool width_from_hull, int smooth,
+    float corner_angle, float crossing_angle, float cover_angle, bool width_from_hull, int smooth,
     const std::string& significance, const py::object& eps_for, const py::object& strategy_for,
     const py::object& categories, const py::object& priority) {
     simplify::SimplifyOptions so;
@@ -166,6 +166,7 @@ simplify::SimplifyOptions simplify_options(
     so.overlap_turn = overlap_turn;
     so.corner_angle = corner_angle;
     so.crossing_angle = crossing_angle;
+    so.cover_angle = cover_angle;
     if (smooth < 0 || smooth > 100) throw InputError("smooth must be in [0, 100]");
     so.smooth = smooth;
     so.significance = simplify::parse_significance(significance);
@@ -217,12 +218,12 @@ Simplified make_simplified(Drawing in, simplify::SimplifyResult r, float eps, do
     return s;
 }
 
-#define DEPICT_SIMPLIFY_ARGS                                                                     \
-    const std::string &strategy, const std::string &category_by, const std::string &attribute,   \
-        float color_range, float junction_turn, float overlap_turn, float corner_angle,          \
-        float crossing_angle, bool width_from_hull, int smooth, const std::string &significance, \
-        const py::object &eps_for, const py::object &strategy_for, const py::object &categories, \
-        const py::object &priority
+#define DEPICT_SIMPLIFY_ARGS                                                                   \
+    const std::string &strategy, const std::string &category_by, const std::string &attribute, \
+        float color_range, float junction_turn, float overlap_turn, float corner_angle,        \
+        float crossing_angle, float cover_angle, bool width_from_hull, int smooth,             \
+        const std::string &significance, const py::object &eps_for,                            \
+        const py::object &strategy_for, const py::object &categories, const py::object &priority
 // Their Python keywords and defaults (the CLI's).
 #define DEPICT_SIMPLIFY_KEYWORDS                                                                   \
     py::arg("strategy") = "average", py::arg("category_by") = "none",                              \
@@ -231,13 +232,14 @@ Simplified make_simplified(Drawing in, simplify::SimplifyResult r, float eps, do
     py::arg("overlap_turn") = simplify::SimplifyOptions{}.overlap_turn,                            \
     py::arg("corner_angle") = simplify::SimplifyOptions{}.corner_angle,                            \
     py::arg("crossing_angle") = simplify::SimplifyOptions{}.crossing_angle,                        \
+    py::arg("cover_angle") = simplify::SimplifyOptions{}.cover_angle,                              \
     py::arg("width_from_hull") = false, py::arg("smooth") = 0, py::arg("significance") = "nature", \
     py::arg("epsilon_for") = py::none(), py::arg("strategy_for") = py::none(),                     \
     py::arg("categories") = py::none(), py::arg("priority") = py::none()
-#define DEPICT_SIMPLIFY_PASS                                                                      \
-    strategy, category_by, attribute, color_range, junction_turn, overlap_turn, corner_angle,     \
-        crossing_angle, width_from_hull, smooth, significance, eps_for, strategy_for, categories, \
-        priority
+#define DEPICT_SIMPLIFY_PASS                                                                       \
+    strategy, category_by, attribute, color_range, junction_turn, overlap_turn, corner_angle,      \
+        crossing_angle, cover_angle, width_from_hull, smooth, significance, eps_for, strategy_for, \
+        categories, priority
 
 py::object simplify_fn(const Drawing& d, const py::object& epsilon, DEPICT_SIMPLIFY_ARGS,
                        const py::object& progress) {
@@ -568,7 +570,9 @@ near-parallel strokes, as `depict simplify`; .report['epsilon_auto'] says how), 
 increasing list of scales (a level-of-detail series, each level from the previous one;
 returns a list). corner_angle: cut lines at turns sharper than this (degrees; 180 keeps them);
 crossing_angle: a line may cross itself where its branches meet at more than this (degrees;
-90: every return within epsilon is a fold, as the thesis);
+90: every return within epsilon is a fold, as the thesis); cover_angle: after the merges, a
+line within epsilon of a longer one over its whole length, running within this of it, joins
+its cluster (degrees; 0: never, as the thesis);
 overlap_turn: lines overlapping end to end merge only when they run within this of each other. strategy: 'average' or 'longest'.
 category_by: 'none', 'layer', 'color', 'nature' (or categories={NAME: [stroke ids]}).
 attribute: 'color', 'width', 'none', …; epsilon_for / strategy_for: per category.

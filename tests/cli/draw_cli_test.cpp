@@ -307,6 +307,8 @@ TEST(CliSimplify, BadInputsExitWith2AndWriteNothing) {
              Case{{"simplify", one, "-o", out, "--overlap-turn", "-1"}, "--overlap-turn"},
              Case{{"simplify", one, "-o", out, "--crossing-angle", "91"}, "--crossing-angle"},
              Case{{"simplify", one, "-o", out, "--crossing-angle", "-2"}, "--crossing-angle"},
+             Case{{"simplify", one, "-o", out, "--cover-angle", "-1"}, "--cover-angle"},
+             Case{{"simplify", one, "-o", out, "--cover-angle", "120"}, "--cover-angle"},
              Case{{"simplify", one, "-o", out, "-e", "5", "--strategy", "median"}, "strategy"},
              Case{{"simplify", one, "-o", out, "-e", "5", "--category-by", "mood"},
                   "--category-by"},

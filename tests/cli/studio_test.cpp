@@ -445,14 +445,16 @@ TEST(Studio, CanvasAutomaticScaleAndCuesAreTheVerbs) {
     const auto r = run_studio(dir.path(), {"in.svg", "--exec",
                                            "epsilon auto; option corner-angle 60; "
                                            "option overlap-turn 45; option crossing-angle 60; "
-                                           "save a.svg; option corner-angle 0; "
-                                           "option crossing-angle 95; save b.svg; quit"});
+                                           "option cover-angle 20; save a.svg; "
+                                           "option corner-angle 0; option crossing-angle 95; "
+                                           "option cover-angle 91; save b.svg; quit"});
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.err.find("corner-angle"), std::string::npos) << "the refused angle is warned";
     EXPECT_NE(r.err.find("crossing-angle"), std::string::npos) << "the refused angle is warned";
+    EXPECT_NE(r.err.find("cover-angle"), std::string::npos) << "the refused angle is warned";
     const auto c = test::run_cli({"simplify", (dir / "in.svg").string(), "--corner-angle", "60",
-                                  "--overlap-turn", "45", "--crossing-angle", "60", "-o",
-                                  (dir / "cli.svg").string(), "-q"});
+                                  "--overlap-turn", "45", "--crossing-angle", "60", "--cover-angle",
+                                  "20", "-o", (dir / "cli.svg").string(), "-q"});
     ASSERT_EQ(c.code, 0) << c.err;
     EXPECT_TRUE(same_bytes(dir / "a.svg", dir / "cli.svg"));
     EXPECT_TRUE(same_bytes(dir / "b.svg", dir / "a.svg")) << "a refused angle changed the result";

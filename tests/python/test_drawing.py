@@ -100,9 +100,10 @@ def test_automatic_scale_is_depict_simplify_without_epsilon(tmp_path):
     src = tmp_path / "ring.svg"
     d.write(str(src))
     d = depict.Drawing.read(str(src))
-    r = depict.simplify(d, corner_angle=60, overlap_turn=45)  # epsilon="auto"
+    r = depict.simplify(d, corner_angle=60, overlap_turn=45, cover_angle=20)  # epsilon="auto"
     out, rep = tmp_path / "s.svg", tmp_path / "s.json"
-    run_cli("simplify", src, "-o", out, "--corner-angle", 60, "--overlap-turn", 45, "--report", rep)
+    run_cli("simplify", src, "-o", out, "--corner-angle", 60, "--overlap-turn", 45,
+            "--cover-angle", 20, "--report", rep)
     assert r.drawing.to_svg() == out.read_text()
     cli = json.loads(rep.read_text())["levels"][0]
     mine = dict(r.report)
@@ -113,6 +114,8 @@ def test_automatic_scale_is_depict_simplify_without_epsilon(tmp_path):
         depict.simplify(d, "fine")
     with pytest.raises(depict.InputError, match="corner"):
         depict.simplify(d, 10.0, corner_angle=0)
+    with pytest.raises(depict.InputError, match="cover"):
+        depict.simplify(d, 10.0, cover_angle=95)
 
 
 def test_lod_series_is_depict_simplify_lod(tmp_path):

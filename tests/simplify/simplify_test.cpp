@@ -406,6 +406,46 @@ TEST(Simplify, JunctionsAreNotContinuations) {
     }
 }
 
+TEST(Simplify, CoveredCopiesJoinTheLineTheyLieAlong) {
+    // Three copies of a segment 6 apart at ε = 10: two merge (their hull 6 wide), the third
+    // would widen the hull to 12, so no merge takes it, but it lies within ε of the new line
+    // all along and runs along it: it joins that cluster, the new line as without it.
+    SimplifyOptions o;
+    o.eps = 10;
+    const drawing::Stroke a = segment({60, 100}, {300, 100}), b = segment({60, 106}, {300, 106}),
+                          c = segment({60, 112}, {300, 112});
+    SimplifyResult r = simplify(drawing_of({a, b, c}), o);
+    ASSERT_EQ(r.drawing.strokes.size(), 1u);
+    EXPECT_EQ(r.cluster_strokes[0], (std::vector<int>{0, 1, 2}));
+    const SimplifyResult two_ab = simplify(drawing_of({a, b}), o),
+                         two_bc = simplify(drawing_of({b, c}), o);
+    const auto line = positions(r.drawing.strokes[0]);
+    EXPECT_TRUE(line == positions(two_ab.drawing.strokes[0]) ||
+                line == positions(two_bc.drawing.strokes[0]));
+    expect_coverage(drawing_of({a, b, c}), r, o.eps);
+    // As the thesis (0): the third copy is a line of its own.
+    o.cover_angle = 0;
+    EXPECT_EQ(simplify(drawing_of({a, b, c}), o).drawing.strokes.size(), 2u);
+    o.cover_angle = SimplifyOptions{}.cover_angle;
+    // A tick across the line, within ε of it all along but at 90°: not a copy.
+    const drawing::Stroke tick = segment({180, 96}, {180, 104});
+    r = simplify(drawing_of({a, b, tick}), o);
+    ASSERT_EQ(r.drawing.strokes.size(), 2u);
+    EXPECT_NE(r.stroke_cluster[2], r.stroke_cluster[0]);
+    // A copy that leaves the line by more than ε in its middle is not covered.
+    std::vector<vec2> bump;
+    for (int i = 0; i <= 48; ++i) {
+        const float x = 80.0f + 4.0f * static_cast<float>(i);
+        bump.push_back({x, 112.0f + 30.0f * std::exp(-std::pow((x - 180.0f) / 20.0f, 2.0f))});
+    }
+    r = simplify(drawing_of({a, b, line_stroke(bump)}), o);
+    EXPECT_NE(r.stroke_cluster[2], r.stroke_cluster[0]);
+    for (float bad : {-1.0f, 91.0f, NAN}) {
+        o.cover_angle = bad;
+        EXPECT_THROW(simplify(drawing_of({a}), o), InputError) << bad;
+    }
+}
+
 TEST(Simplify, ALineMayCrossItselfButNotFold) {
     // A figure of eight (x = 120 sin t, y = 60 sin 2t: its branches cross at 90° in the middle)
     // drawn twice, the copy 3 units off: one line, crossing itself, with the default crossing

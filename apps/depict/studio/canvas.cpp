@@ -130,6 +130,9 @@ bool Canvas::set_option(const std::string& name, const std::string& value) {
             } else if (name == "crossing-angle") {
                 if (!(x >= 0 && x <= 90)) throw InputError("must be in [0, 90]");
                 o.crossing_angle = x;
+            } else if (name == "cover-angle") {
+                if (!(x >= 0 && x <= 90)) throw InputError("must be in [0, 90]");
+                o.cover_angle = x;
             } else if (name == "color-range") {
                 if (!(x > 0)) throw InputError("must be > 0");
                 o.color_range = x;
@@ -143,9 +146,8 @@ bool Canvas::set_option(const std::string& name, const std::string& value) {
             } else {
                 throw InputError(
                     "unknown option (strategy, attribute, category-by, significance, "
-                    "junction-turn, overlap-turn, corner-angle, crossing-angle, color-range, "
-                    "smooth, "
-                    "sketch-weight, preview)");
+                    "junction-turn, overlap-turn, corner-angle, crossing-angle, cover-angle, "
+                    "color-range, smooth, sketch-weight, preview)");
             }
         }
     } catch (const InputError& e) {

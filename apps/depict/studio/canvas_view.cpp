@@ -239,6 +239,9 @@ void canvas_panel(Canvas& cv, CanvasView& v, bool timings) {
     float crossing = o.crossing_angle;
     if (ImGui::SliderFloat("crossing angle", &crossing, 0.0f, 90.0f, "%.0f°"))
         cv.set_option("crossing-angle", fmt::format("{}", crossing));
+    float cover = o.cover_angle;
+    if (ImGui::SliderFloat("cover angle", &cover, 0.0f, 90.0f, "%.0f°"))
+        cv.set_option("cover-angle", fmt::format("{}", cover));
     float weight = cv.sketch_weight();
     if (ImGui::SliderFloat("sketch weight", &weight, 0.1f, 10.0f, "%.1f"))
         cv.set_option("sketch-weight", fmt::format("{}", weight));

@@ -445,6 +445,88 @@ bool crossing_run(const EpsLine& l, std::pair<int, int> run, const std::vector<i
                        tangent_at(other.p, other.closed, static_cast<std::size_t>(j)), cross_cos);
 }
 
+// When every sample of `r` has a sample of `s` closer than ε whose direction is within the
+// angle of cosine `cmin` of its own, and their mean attribute distance is below 1 (as a
+// merge's, E < 1): the mean distance from r's samples to s; else nullopt.
+std::optional<float> covered_by(const EpsLine& r, const EpsLine& s, const ClusterOptions& o,
+                                float cmin) {
+    const float eps = o.eps;
+    if (o.between_sets_only && r.set == s.set) return std::nullopt;
+    if (r.lo.x < s.lo.x - eps || r.lo.y < s.lo.y - eps || r.hi.x > s.hi.x + eps ||
+        r.hi.y > s.hi.y + eps)
+        return std::nullopt;
+    const IndexGrid g(s, std::max(eps, 1e-6f));
+    double sum = 0.0, attr = 0.0;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        float best = eps * eps;
+        int arg = -1;
+        g.near(r.p[i], eps, [&](int j) {
+            const float d = d2(r.p[i], s.p[static_cast<std::size_t>(j)]);
+            if (d < best || (d == best && j < arg)) best = d, arg = j;
+        });
+        if (arg < 0) return std::nullopt;
+        const vec2 ta = tangent_at(r.p, r.closed, i),
+                   tb = tangent_at(s.p, s.closed, static_cast<std::size_t>(arg));
+        if (std::abs(glm::dot(ta, tb)) < cmin * glm::length(ta) * glm::length(tb))
+            return std::nullopt;
+        sum += std::sqrt(best);
+        const auto j = static_cast<std::size_t>(arg);
+        attr += attribute_distance(o, r.lab[i], r.width[i], s.lab[j], s.width[j]);
+    }
+    const double n = static_cast<double>(std::max<std::size_t>(r.size(), 1));
+    if (!(attr / n < 1.0)) return std::nullopt;
+    return static_cast<float>(sum / n);
+}
+
+// After the merges: each open line covered by a longer one (covered_by()) joins the cluster of
+// the one it lies nearest, shortest lines first. The longer line is left as it is, so the
+// coverage of every input within ε holds; a node records each join (left: the line, right:
+// the covered one).
+void absorb_covered(Clustering& c, std::vector<char>& alive, const ClusterOptions& o) {
+    if (!(o.cover_angle > 0.0f)) return;
+    const float cmin = std::cos(std::min(o.cover_angle, 90.0f) * 3.14159265358979f / 180.0f);
+    std::vector<int> live;
+    for (std::size_t i = 0; i < c.nodes.size(); ++i)
+        if (alive[i]) live.push_back(static_cast<int>(i));
+    std::vector<float> len(c.nodes.size(), 0.0f);
+    for (int i : live)
+        len[static_cast<std::size_t>(i)] = c.nodes[static_cast<std::size_t>(i)].length();
+    std::sort(live.begin(), live.end(), [&](int a, int b) {
+        return std::tie(len[static_cast<std::size_t>(a)], a) <
+               std::tie(len[static_cast<std::size_t>(b)], b);
+    });
+    // The lines never change shape here: the coverage is tested on the nodes as merged, and
+    // holder[k] is the node that now stands for live[k].
+    std::vector<int> holder = live;
+    const float cell = std::max(o.eps, 1e-6f);
+    for (int id : live) grid_of(c.nodes[static_cast<std::size_t>(id)], cell);
+    std::vector<std::optional<float>> mean(live.size());
+    for (std::size_t ri = 0; ri < live.size(); ++ri) {
+        const EpsLine& r = c.nodes[static_cast<std::size_t>(live[ri])];
+        if (r.closed || r.size() == 0) continue;
+        parallel_for(ri + 1, live.size(), [&](std::size_t si) {
+            mean[si] = covered_by(r, c.nodes[static_cast<std::size_t>(live[si])], o, cmin);
+        });
+        std::size_t best = 0;
+        for (std::size_t si = ri + 1; si < live.size(); ++si)
+            if (mean[si] && (!best || *mean[si] < *mean[best])) best = si;
+        for (std::size_t si = ri + 1; si < live.size(); ++si) mean[si].reset();
+        if (!best) continue;
+        const int into = holder[best], from = holder[ri];
+        EpsLine joined = c.nodes[static_cast<std::size_t>(into)];
+        const auto& more = c.nodes[static_cast<std::size_t>(from)].members;
+        joined.members.insert(joined.members.end(), more.begin(), more.end());
+        std::sort(joined.members.begin(), joined.members.end());
+        joined.left = into, joined.right = from, joined.stroke = -1;
+        joined.set = std::max(joined.set, c.nodes[static_cast<std::size_t>(from)].set);
+        alive[static_cast<std::size_t>(into)] = alive[static_cast<std::size_t>(from)] = 0;
+        c.nodes.push_back(std::move(joined));
+        alive.push_back(1);
+        holder[best] = static_cast<int>(c.nodes.size()) - 1;
+        ++c.merges;
+    }
+}
+
 }  // namespace
 
 std::optional<EpsLine> merge_pair(const EpsLine& a_in, const EpsLine& b_in, const ClusterOptions& o,
@@ -790,6 +872,7 @@ Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
         for (int j : neighbours_then_insert(id)) candidate(j, id);
         test_batch();
     }
+    absorb_covered(c, alive, o);
     for (std::size_t i = 0; i < c.nodes.size(); ++i)
         if (alive[i]) c.roots.push_back(static_cast<int>(i));
     return c;

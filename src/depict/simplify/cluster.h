@@ -45,6 +45,12 @@ struct ClusterOptions {
     //! branch crossing a sample's normal does not widen its hull. 90: every return within ε
     //! is a fold, as the thesis.
     float crossing_angle = 90.0f;
+    //! After the merges, an open line that lies within ε of a longer line over its whole
+    //! length, every sample's direction within this many degrees of the nearest sample's of
+    //! the longer one, joins that line's cluster (the longer line unchanged): an over-drawn
+    //! copy the ε-group rules could not merge is not left as a line of its own. 0: never, as
+    //! the thesis.
+    float cover_angle = 0.0f;
     //! Over-sketching: edges only between ε-lines of different sets (ch. 7.4, Fig. 7.12).
     bool between_sets_only = false;
 };

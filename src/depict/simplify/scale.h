@@ -11,7 +11,7 @@ namespace depict::simplify {
 
 //! The automatic ε and what it was chosen from.
 struct AutoScale {
-    //! kAutoScaleFactor · diameter^0.35 · spacing^0.35 · stroke_length^0.3
+    //! kAutoScaleFactor · diameter^0.45 · spacing^0.15 · stroke_length^0.4
     float epsilon = 0.0f;
     //! Median distance to the nearest near-parallel sample of another stroke (at least step).
     float spacing = 0.0f;
@@ -24,9 +24,9 @@ struct AutoScale {
 
 //! ε = kAutoScaleFactor · diameter^kAutoScaleSizeWeight · spacing^kAutoScaleSpacingWeight ·
 //! stroke_length^(1 − both weights), fitted on the shared sketches (docs/simplify.md).
-constexpr float kAutoScaleFactor = 0.3413f;
-constexpr float kAutoScaleSizeWeight = 0.35f;
-constexpr float kAutoScaleSpacingWeight = 0.35f;
+constexpr float kAutoScaleFactor = 0.1108f;
+constexpr float kAutoScaleSizeWeight = 0.45f;
+constexpr float kAutoScaleSpacingWeight = 0.15f;
 //! Neighbours farther than this fraction of the diameter are not over-drawn copies.
 constexpr float kAutoScaleReach = 0.05f;
 

@@ -73,6 +73,7 @@ void simplify_category(const drawing::Drawing& d, const std::string& category,
     co.junction_turn = o.junction_turn;
     co.overlap_turn = o.overlap_turn;
     co.crossing_angle = o.crossing_angle;
+    co.cover_angle = o.cover_angle;
     co.max_turn = std::min(180.0f, o.corner_angle + kKinkMargin);
     Clustering c = cluster(lines, co);
     r.merges += c.merges;
@@ -168,6 +169,9 @@ SimplifyResult run(const drawing::Drawing& d, const SimplifyOptions& o,
     if (!(o.crossing_angle >= 0.0f && o.crossing_angle <= 90.0f))
         throw InputError("the crossing angle (--crossing-angle) must be in [0, 90] degrees, got " +
                          std::to_string(o.crossing_angle));
+    if (!(o.cover_angle >= 0.0f && o.cover_angle <= 90.0f))
+        throw InputError("the cover angle (--cover-angle) must be in [0, 90] degrees, got " +
+                         std::to_string(o.cover_angle));
     if (!(o.corner_angle > 0.0f && o.corner_angle <= 180.0f))
         throw InputError("the corner angle (--corner-angle) must be in (0, 180] degrees, got " +
                          std::to_string(o.corner_angle));

@@ -57,6 +57,10 @@ struct SimplifyOptions {
     //! ClusterOptions::crossing_angle): a loop drawn in pieces becomes one looping line; 90
     //! takes every return within ε as a fold, as the thesis.
     float crossing_angle = 35.0f;
+    //! After the merges, an open line within ε of a longer one over its whole length, running
+    //! within this many degrees of it, joins its cluster (ClusterOptions::cover_angle): an
+    //! over-drawn copy left unmerged. 0: never, as the thesis.
+    float cover_angle = 35.0f;
     AttributeDistance custom;      //!< Attribute::Custom
     bool width_from_hull = false;  //!< each new line as wide as its group's mean hull thickness
     int smooth = 0;                //!< Laplacian smoothing passes on the new lines
