@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <glm/geometric.hpp>
 #include <map>
+#include <numeric>
 
 #include "depict/core/error.h"
 #include "depict/core/rng.h"
@@ -133,7 +134,7 @@ TEST(Simplify, RealSketchesKeepTheCoverageAndMorphologicalProperties) {
 
 TEST(Cluster, RootsPartitionTheInputLines) {
     // Every input ε-line ends in exactly one cluster, on every real sketch (a node merged with
-    // itself once made members double until memory ran out).
+    // itself once made members double until memory ran out), merged or joined as a copy.
     DEPICT_REQUIRE_SKETCHES(sketches);
     for (const auto& e : fs::directory_iterator(sketches)) {
         if (e.path().extension() != ".scap") continue;
@@ -142,6 +143,7 @@ TEST(Cluster, RootsPartitionTheInputLines) {
         for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
         ClusterOptions o;
         o.eps = 8.0f;
+        o.cover_angle = SimplifyOptions{}.cover_angle;  // the covered copies' joins too
         std::vector<EpsLine> in = to_epsilon_lines(d, all, o.eps);
         const std::size_t n = in.size();
         Clustering c = cluster(std::move(in), o);
@@ -156,6 +158,27 @@ TEST(Cluster, RootsPartitionTheInputLines) {
 
 // Found by fuzz_simplify: one point millions of units away made a three-sample stroke minutes
 // of work at a small ε. The work is bounded by the ε-line samples, refused before any is made.
+TEST(Cluster, TheSameClustersWhetherTheNewLinesAreKeptOrMadeAgain) {
+    // The queue keeps the ε-groups' new lines up to a budget and makes the others again when
+    // they are collapsed: with no budget at all, every line is made again, the same.
+    DEPICT_REQUIRE_SKETCHES(sketches);
+    const drawing::Drawing d = drawing::read_scap(sketches / "Giraffe03_SA_cluster.scap");
+    std::vector<int> strokes(d.strokes.size());
+    std::iota(strokes.begin(), strokes.end(), 0);
+    ClusterOptions kept, again;
+    kept.eps = again.eps = 12.0f;
+    again.kept_bytes = 0;
+    const auto lines = to_epsilon_lines(d, strokes, kept.eps, 85.0f, 35.0f);
+    const Clustering a = cluster(lines, kept), b = cluster(lines, again);
+    ASSERT_GT(a.merges, 10u);
+    ASSERT_EQ(a.roots, b.roots);
+    EXPECT_EQ(a.merges, b.merges);
+    for (int r : a.roots) {
+        EXPECT_EQ(a.nodes[r].p, b.nodes[r].p);
+        EXPECT_EQ(a.nodes[r].members, b.nodes[r].members);
+    }
+}
+
 TEST(Simplify, TooMuchLineForTheScaleIsAnInputError) {
     drawing::Drawing d;
     d.width = d.height = 200;

@@ -763,9 +763,16 @@ Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
     Clustering c;
     c.nodes = std::move(inputs);
     std::vector<char> alive(c.nodes.size(), 1);
+    // An ε-group: its error and nodes (a < b), `first` the one merge_pair was given first, and
+    // its new line in results[result] while the lines kept stay under o.kept_bytes; past that,
+    // only the error is kept (result = kNone) and the line is made again if the edge is
+    // collapsed (from the same two nodes: the same line). Many overlapping lines make
+    // quadratically many ε-groups: 2 000 strokes piled along one line make 2 million, whose
+    // lines took 4 GB.
+    constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
     struct Edge {
         float error;
-        int a, b;
+        int a, b, first;
         std::size_t result;
         bool operator>(const Edge& e) const {
             return std::tie(error, a, b) > std::tie(e.error, e.a, e.b);
@@ -773,6 +780,11 @@ Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
     };
     std::priority_queue<Edge, std::vector<Edge>, std::greater<Edge>> queue;
     std::vector<EpsLine> results;
+    std::size_t kept_bytes = 0;
+    auto bytes_of = [](const EpsLine& l) {
+        return l.size() * (3 * sizeof(vec2) + sizeof(glm::vec3) + 2 * sizeof(float)) +
+               l.members.size() * sizeof(int) + sizeof(EpsLine);
+    };
     // Pairs (i, j) tested in a batch: merge_pair on each in parallel (they only read the
     // nodes), then the ε-groups queued in the batch's order, so that the result is the same
     // bytes whatever the threads.
@@ -791,19 +803,32 @@ Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
         // The nodes' sample grids are made here, once: merge_pair only reads them.
         const float cell = std::max(o.eps, 1e-6f);
         for (const auto& [i, j] : batch) grid_of(c.nodes[i], cell), grid_of(c.nodes[j], cell);
-        tested.assign(batch.size(), std::nullopt);
         errors.assign(batch.size(), 0.0f);
-        parallel_for(0, batch.size(), [&](std::size_t k) {
-            tested[k] =
-                merge_pair(c.nodes[batch[k].first], c.nodes[batch[k].second], o, &errors[k]);
-        });
-        c.pairs_tested += batch.size();
-        for (std::size_t k = 0; k < batch.size(); ++k)
-            if (tested[k]) {
-                results.push_back(std::move(*tested[k]));
+        // In slices, so that a batch of millions of pairs never holds all their lines at once.
+        constexpr std::size_t kSlice = 4096;
+        for (std::size_t s0 = 0; s0 < batch.size(); s0 += kSlice) {
+            const std::size_t s1 = std::min(batch.size(), s0 + kSlice);
+            tested.assign(s1 - s0, std::nullopt);
+            parallel_for(s0, s1, [&](std::size_t k) {
+                tested[k - s0] =
+                    merge_pair(c.nodes[batch[k].first], c.nodes[batch[k].second], o, &errors[k]);
+            });
+            for (std::size_t k = s0; k < s1; ++k) {
+                std::optional<EpsLine>& t = tested[k - s0];
+                if (!t) continue;
                 const auto [i, j] = batch[k];
-                queue.push({errors[k], std::min(i, j), std::max(i, j), results.size() - 1});
+                std::size_t result = kNone;
+                const std::size_t bytes = bytes_of(*t);
+                if (kept_bytes + bytes <= o.kept_bytes) {
+                    kept_bytes += bytes;
+                    results.push_back(std::move(*t));
+                    result = results.size() - 1;
+                }
+                t.reset();
+                queue.push({errors[k], std::min(i, j), std::max(i, j), i, result});
             }
+        }
+        c.pairs_tested += batch.size();
         batch.clear();
     };
     // Candidate pairs from a coarse grid of the nodes' boxes (grown by ε/2 each, so boxes
@@ -857,11 +882,20 @@ Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
     while (!queue.empty()) {
         Edge e = queue.top();
         queue.pop();
-        if (!alive[e.a] || !alive[e.b]) {   // an endpoint was merged since
-            results[e.result] = EpsLine();  // free it
-            continue;
+        std::optional<EpsLine> line;
+        if (e.result != kNone) {
+            kept_bytes -= bytes_of(results[e.result]);
+            line = std::move(results[e.result]);
+            results[e.result] = EpsLine();  // freed
         }
-        EpsLine merged = std::move(results[e.result]);
+        if (!alive[e.a] || !alive[e.b]) continue;  // an endpoint was merged since
+        if (!line) {
+            const int second = e.first == e.a ? e.b : e.a;
+            line = merge_pair(c.nodes[static_cast<std::size_t>(e.first)],
+                              c.nodes[static_cast<std::size_t>(second)], o);
+            if (!line) continue;  // cannot happen: the same nodes give the same ε-group
+        }
+        EpsLine merged = std::move(*line);
         merged.left = e.a, merged.right = e.b;
         alive[e.a] = alive[e.b] = 0;
         c.nodes.push_back(std::move(merged));

@@ -51,6 +51,10 @@ struct ClusterOptions {
     //! copy the ε-group rules could not merge is not left as a line of its own. 0: never, as
     //! the thesis.
     float cover_angle = 0.0f;
+    //! The new lines of the ε-groups waiting in the queue are kept up to this many bytes; the
+    //! others are made again when collapsed (the same lines: the result does not depend on
+    //! it), so that many overlapping lines need memory for their errors only.
+    std::size_t kept_bytes = std::size_t{256} << 20;
     //! Over-sketching: edges only between ε-lines of different sets (ch. 7.4, Fig. 7.12).
     bool between_sets_only = false;
 };
