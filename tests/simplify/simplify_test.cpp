@@ -921,7 +921,8 @@ TEST(AutoScale, IsSimilarityInvariantOnRealSketches) {
 TEST(AutoScale, AgreesWithTheArtistsBetterThanAFixedScale) {
     // On the real sketches, the automatic ε against a fixed ε of 8 (what a user would guess
     // without it: the scale of the docs' examples) and against each drawing's best ε of a grid:
-    // the median agreement is higher than at 8, and most drawings are within 0.1 of their best.
+    // the median agreement is higher than at 8 and reaches the 0.65 issue 21 asked for, and
+    // three drawings in four are within 0.1 of their best.
     DEPICT_REQUIRE_SKETCHES(sketches);
     std::vector<double> at_auto, at_8;
     int near_best = 0, drawings = 0;
@@ -951,7 +952,8 @@ TEST(AutoScale, AgreesWithTheArtistsBetterThanAFixedScale) {
         return v[v.size() / 2];
     };
     EXPECT_GT(median(at_auto), median(at_8) + 0.05);
-    EXPECT_GE(near_best, drawings * 2 / 3) << near_best << " of " << drawings;
+    EXPECT_GE(median(at_auto), 0.65);
+    EXPECT_GE(near_best, drawings * 3 / 4) << near_best << " of " << drawings;
 }
 
 TEST(Simplify, BadAndDegenerateInputs) {
