@@ -499,18 +499,40 @@ void absorb_covered(Clustering& c, std::vector<char>& alive, const ClusterOption
     // holder[k] is the node that now stands for live[k].
     std::vector<int> holder = live;
     const float cell = std::max(o.eps, 1e-6f);
-    for (int id : live) grid_of(c.nodes[static_cast<std::size_t>(id)], cell);
-    std::vector<std::optional<float>> mean(live.size());
+    // Every sample of the lines, by its line's rank in `live`: a line covering r has a sample
+    // within ε of r's first, so those are the only ones to test.
+    std::vector<vec2> samples;
+    std::vector<int> rank_of;
+    for (std::size_t k = 0; k < live.size(); ++k) {
+        const EpsLine& l = c.nodes[static_cast<std::size_t>(live[k])];
+        samples.insert(samples.end(), l.p.begin(), l.p.end());
+        rank_of.insert(rank_of.end(), l.size(), static_cast<int>(k));
+    }
+    if (samples.empty()) return;
+    const SampleGrid all(samples, cell);
+    std::vector<int> stamp(live.size(), -1), candidates;
     for (std::size_t ri = 0; ri < live.size(); ++ri) {
         const EpsLine& r = c.nodes[static_cast<std::size_t>(live[ri])];
         if (r.closed || r.size() == 0) continue;
-        parallel_for(ri + 1, live.size(), [&](std::size_t si) {
-            mean[si] = covered_by(r, c.nodes[static_cast<std::size_t>(live[si])], o, cmin);
+        candidates.clear();
+        all.near(r.p[0], 1, [&](int j) {
+            const int k = rank_of[static_cast<std::size_t>(j)];
+            if (k <= static_cast<int>(ri) ||
+                stamp[static_cast<std::size_t>(k)] == static_cast<int>(ri) ||
+                d2(r.p[0], samples[static_cast<std::size_t>(j)]) >= o.eps * o.eps)
+                return;
+            stamp[static_cast<std::size_t>(k)] = static_cast<int>(ri);
+            candidates.push_back(k);
         });
+        std::sort(candidates.begin(), candidates.end());
         std::size_t best = 0;
-        for (std::size_t si = ri + 1; si < live.size(); ++si)
-            if (mean[si] && (!best || *mean[si] < *mean[best])) best = si;
-        for (std::size_t si = ri + 1; si < live.size(); ++si) mean[si].reset();
+        float best_mean = kInf;
+        for (int k : candidates) {
+            const EpsLine& s = c.nodes[static_cast<std::size_t>(live[static_cast<std::size_t>(k)])];
+            grid_of(s, cell);
+            const std::optional<float> mean = covered_by(r, s, o, cmin);
+            if (mean && *mean < best_mean) best = static_cast<std::size_t>(k), best_mean = *mean;
+        }
         if (!best) continue;
         const int into = holder[best], from = holder[ri];
         EpsLine joined = c.nodes[static_cast<std::size_t>(into)];
