@@ -802,6 +802,7 @@ Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
     };
     std::priority_queue<Edge, std::vector<Edge>, std::greater<Edge>> queue;
     std::vector<EpsLine> results;
+    std::vector<std::size_t> free_slots;  // of results, freed by collapsed or stale edges
     std::size_t kept_bytes = 0;
     auto bytes_of = [](const EpsLine& l) {
         return l.size() * (3 * sizeof(vec2) + sizeof(glm::vec3) + 2 * sizeof(float)) +
@@ -843,8 +844,14 @@ Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
                 const std::size_t bytes = bytes_of(*t);
                 if (kept_bytes + bytes <= o.kept_bytes) {
                     kept_bytes += bytes;
-                    results.push_back(std::move(*t));
-                    result = results.size() - 1;
+                    if (free_slots.empty()) {
+                        results.push_back(std::move(*t));
+                        result = results.size() - 1;
+                    } else {
+                        result = free_slots.back();
+                        free_slots.pop_back();
+                        results[result] = std::move(*t);
+                    }
                 }
                 t.reset();
                 queue.push({errors[k], std::min(i, j), std::max(i, j), i, result});
@@ -908,7 +915,8 @@ Clustering cluster(std::vector<EpsLine> inputs, const ClusterOptions& o) {
         if (e.result != kNone) {
             kept_bytes -= bytes_of(results[e.result]);
             line = std::move(results[e.result]);
-            results[e.result] = EpsLine();  // freed
+            results[e.result] = EpsLine();
+            free_slots.push_back(e.result);
         }
         if (!alive[e.a] || !alive[e.b]) continue;  // an endpoint was merged since
         if (!line) {
