@@ -485,16 +485,12 @@ std::optional<float> covered_by(const EpsLine& r, const EpsLine& s, const Cluste
 void absorb_covered(Clustering& c, std::vector<char>& alive, const ClusterOptions& o) {
     if (!(o.cover_angle > 0.0f)) return;
     const float cmin = std::cos(std::min(o.cover_angle, 90.0f) * 3.14159265358979f / 180.0f);
-    std::vector<int> live;
+    std::vector<std::pair<float, int>> by_length;  // (length, node), shortest first
     for (std::size_t i = 0; i < c.nodes.size(); ++i)
-        if (alive[i]) live.push_back(static_cast<int>(i));
-    std::vector<float> len(c.nodes.size(), 0.0f);
-    for (int i : live)
-        len[static_cast<std::size_t>(i)] = c.nodes[static_cast<std::size_t>(i)].length();
-    std::sort(live.begin(), live.end(), [&](int a, int b) {
-        return std::tie(len[static_cast<std::size_t>(a)], a) <
-               std::tie(len[static_cast<std::size_t>(b)], b);
-    });
+        if (alive[i]) by_length.emplace_back(c.nodes[i].length(), static_cast<int>(i));
+    std::sort(by_length.begin(), by_length.end());
+    std::vector<int> live;
+    for (const auto& [length, id] : by_length) live.push_back(id);
     // The lines never change shape here: the coverage is tested on the nodes as merged, and
     // holder[k] is the node that now stands for live[k].
     std::vector<int> holder = live;
@@ -529,8 +525,7 @@ void absorb_covered(Clustering& c, std::vector<char>& alive, const ClusterOption
         float best_mean = kInf;
         for (int k : candidates) {
             const EpsLine& s = c.nodes[static_cast<std::size_t>(live[static_cast<std::size_t>(k)])];
-            grid_of(s, cell);
-            const std::optional<float> mean = covered_by(r, s, o, cmin);
+            const std::optional<float> mean = covered_by(r, s, o, cmin);  // builds s's grid once
             if (mean && *mean < best_mean) best = static_cast<std::size_t>(k), best_mean = *mean;
         }
         if (!best) continue;
